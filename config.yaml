@@ -1,0 +1,48 @@
+# Motion Doodles tunables. Every value has a comment saying what it does and where it
+# comes from. Distances are screen pixels, times seconds, angles degrees.
+# Loaded once by doodles/config.py into frozen dataclasses; an unknown or mistyped key
+# is an error naming this file and the key.
+
+sketch:
+  # --- point filter (thesis 4.2: drop points too close to the previous one) ---
+  min_point_distance_px: 2.0      # raw points closer than this to the last kept point are jitter
+  resample_spacing_px: 3.0        # geometry is measured on points this far apart along the pen path,
+                                  # so 60 Hz and 200 Hz input, slow and fast, look the same
+  # --- rough segmentation (thesis 4.2.2: split where the pen turns up<->down) ---
+  vertical_hysteresis_px: 5.0     # the pen must come back this far before a turn counts (tremor is ~1-2 px)
+  # --- corner detection (thesis 4.2.3, IPAN99 inscribed triangle) ---
+  corner_d_min_px: 8.0            # shortest triangle side: shorter sides see tremor as corners
+  corner_d_max_px: 30.0           # longest triangle side at small sizes
+  corner_d_max_ratio: 0.12        # ...and at large sizes a fraction of the rough segment's length,
+                                  # so a big, slowly drawn hat still has corners
+  corner_alpha_max_deg: 140.0     # an inscribed angle at most this sharp is a corner candidate
+  corner_sharp_deg: 75.0          # a candidate this sharp (a cusp: moonwalk, hat drawn fast) is kept
+                                  # whatever the pen speed (the thesis's weak spot, 6.3)
+  corner_speed_ratio: 0.6         # thesis 4.2.3: other candidates are kept only where the pen was slower
+                                  # than this fraction of the local mean speed (thesis: ~0.3; children's
+                                  # mice slow down less, and the shape test above already rejects noise)
+  corner_speed_window_px: 90.0    # the local mean speed is taken over this much pen path either side
+  corner_min_part_px: 12.0        # a corner closer than this to a segment end only trims a hook: ignored
+  # --- linear / curved (thesis 4.2.3, [Sez2001]) ---
+  linear_ratio_max: 1.025         # arclength / chord at most this is a straight segment (thesis value)
+  linearity_step_px: 9.0          # arclength is measured on points this far apart, so tremor does not
+                                  # add length (1 px of jitter every 3 px would add 5 %)
+  # --- merging and pauses (thesis 4.2.3 special steps) ---
+  merge_angle_deg: 20.0           # neighbouring straight segments whose directions differ less are one
+  pause_s: 0.18                   # the pen resting (moving < min_point_distance_px) this long is a pause;
+                                  # pauses split straight segments (shuffle steps, thesis 6.1.4)
+  # --- tokens (thesis 4.2.4, Figure 4.5): undirected slope bins for straight tokens ---
+  bin_h_max_deg: 25.0             # theta < this or > 180 - this: h (horizontal)
+  bin_g_min_deg: 65.0             # theta in [this, 180 - this]: g (vertical); between h and g: e (/) or f (\)
+  # --- gestures (thesis 4.2.5) ---
+  loop_turn_min_deg: 245.0        # thesis: an up-loop needs a self-intersection or this much net turning
+  hat_top_min_px: 10.0            # a hat's flat top must be at least this long
+  tiny_segment_px: 6.0            # segments shorter than this carry no shape: joined to a neighbour
+
+motion:
+  # --- motion parsing (thesis 4.3.1, Table 4.2; SPEC section 5) ---
+  tiptoe_apex_max: 0.36           # apex in the first 36 % of a step's span: tiptoe (thesis A.3)
+  stomp_apex_min: 0.64            # apex in the last 36 %: stomp; in between: walk
+  step_legs_angle_deg: 70.0       # max_step_length: heel distance with the legs at this angle (thesis 4.3.1)
+  jump_threshold_leg_ratio: 0.75  # jump_threshold = this x leg length above the ground (thesis: "arbitrary")
+  feet_apart_after: [walk, tiptoe, stomp, stiff-walk]   # an arc after these starts with feet apart: leap

@@ -1,0 +1,1 @@
+"""doodles.character"""

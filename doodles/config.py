@@ -1,0 +1,142 @@
+"""config.yaml, read once into frozen dataclasses.
+
+Every key is checked: an unknown key, a missing key or a value of the wrong type is a
+DataError naming the file and the key (STYLE habit 6). YAML is read with safe loading only.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, get_type_hints
+
+import yaml
+
+from doodles.errors import DataError
+
+ROOT = Path(__file__).resolve().parent.parent
+CONFIG_PATH = ROOT / "config.yaml"
+SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+@dataclasses.dataclass(frozen=True)
+class SketchParams:
+    """Thresholds of the sketch analyser (thesis 4.2); see config.yaml for each."""
+
+    min_point_distance_px: float
+    resample_spacing_px: float
+    vertical_hysteresis_px: float
+    corner_d_min_px: float
+    corner_d_max_px: float
+    corner_d_max_ratio: float
+    corner_alpha_max_deg: float
+    corner_sharp_deg: float
+    corner_speed_ratio: float
+    corner_speed_window_px: float
+    corner_min_part_px: float
+    linear_ratio_max: float
+    linearity_step_px: float
+    merge_angle_deg: float
+    pause_s: float
+    bin_h_max_deg: float
+    bin_g_min_deg: float
+    loop_turn_min_deg: float
+    hat_top_min_px: float
+    tiny_segment_px: float
+
+
+@dataclasses.dataclass(frozen=True)
+class MotionParams:
+    """Rules of motion parsing (thesis 4.3.1, Table 4.2); see config.yaml for each."""
+
+    tiptoe_apex_max: float
+    stomp_apex_min: float
+    step_legs_angle_deg: float
+    jump_threshold_leg_ratio: float
+    feet_apart_after: tuple[str, ...]
+
+
+@dataclasses.dataclass(frozen=True)
+class Config:
+    sketch: SketchParams
+    motion: MotionParams
+
+
+def read_yaml(path: Path | str) -> Any:
+    """Safe-load one YAML (or JSON) file; any failure is a DataError naming the file."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise DataError(str(path), "no such file") from None
+    except IsADirectoryError:
+        raise DataError(str(path), "is a directory, not a file") from None
+    except UnicodeDecodeError:
+        raise DataError(str(path), "is not UTF-8 text") from None
+    except OSError as exc:
+        raise DataError(str(path), f"cannot be read ({exc.strerror})") from None
+    try:
+        return yaml.load(text, Loader=SafeLoader)  # noqa: S506 - SafeLoader/CSafeLoader only
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        raise DataError(str(path), f"is not valid YAML/JSON{where}") from None
+
+
+def _coerce(value: Any, typ: Any, where: str, path: str) -> Any:
+    if typ is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise DataError(path, f"{where} must be a number, not {value!r}")
+        if not math.isfinite(value):
+            raise DataError(path, f"{where} must be a finite number")
+        return float(value)
+    if typ == tuple[str, ...]:
+        if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+            raise DataError(path, f"{where} must be a list of names")
+        return tuple(value)
+    raise TypeError(f"unsupported config type {typ}")  # a programming error, not a data error
+
+
+def build_dataclass(cls: type, data: Any, where: str, path: str) -> Any:
+    """Fill a frozen dataclass from a mapping, naming file and key on any mismatch."""
+    if not isinstance(data, dict):
+        raise DataError(path, f"{where} must be a mapping")
+    hints = get_type_hints(cls)
+    names = [f.name for f in dataclasses.fields(cls)]
+    unknown = sorted(set(data) - set(names))
+    if unknown:
+        raise DataError(path, f"unknown key {where}.{unknown[0]}")
+    values = {}
+    for name in names:
+        if name not in data:
+            raise DataError(path, f"missing key {where}.{name}")
+        typ = hints[name]
+        if dataclasses.is_dataclass(typ):
+            values[name] = build_dataclass(typ, data[name], f"{where}.{name}", path)
+        else:
+            values[name] = _coerce(data[name], typ, f"{where}.{name}", path)
+    return cls(**values)
+
+
+def load_config(path: Path | str = CONFIG_PATH) -> Config:
+    data = read_yaml(path)
+    if not isinstance(data, dict):
+        raise DataError(str(path), "must be a mapping with 'sketch' and 'motion'")
+    unknown = sorted(set(data) - {"sketch", "motion"})
+    if unknown:
+        raise DataError(str(path), f"unknown key {unknown[0]}")
+    for key in ("sketch", "motion"):
+        if key not in data:
+            raise DataError(str(path), f"missing key {key}")
+    return Config(
+        sketch=build_dataclass(SketchParams, data["sketch"], "sketch", str(path)),
+        motion=build_dataclass(MotionParams, data["motion"], "motion", str(path)),
+    )
+
+
+@lru_cache(maxsize=1)
+def default_config() -> Config:
+    """The project's config.yaml, read once per process."""
+    return load_config(CONFIG_PATH)

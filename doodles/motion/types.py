@@ -1,0 +1,42 @@
+"""What motion parsing produces: one Motion per move the character makes (thesis 4.3.1)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from doodles.sketch.types import Gesture
+
+MOTION_KINDS = ("walk", "tiptoe", "stomp", "jump", "leap", "moonwalk", "hop", "shuffle",
+                "slide", "front-flip", "back-flip", "jump-stomp", "stiff-walk")
+
+
+@dataclass(frozen=True)
+class Motion:
+    """One move, with the literal content of its doodle (SPEC section 5).
+
+    start, end: where the feet are at the start and the end (screen px, y down, on the
+    ground); apex: the doodle's highest point (screen px), repositioned half-way when it
+    does not lie between start and end (thesis A.1). Times are the stroke's own (s).
+    direction: "right" or "left": the way the character travels.
+    """
+
+    kind: str
+    loops: int
+    start_time: float
+    end_time: float
+    start: tuple[float, float]
+    end: tuple[float, float]
+    apex: tuple[float, float]
+    direction: str
+    gestures: tuple[Gesture, ...] = ()
+    stroke: int = 0
+
+    @property
+    def duration_s(self) -> float:
+        return self.end_time - self.start_time
+
+    def to_json(self) -> dict:
+        return {"kind": self.kind, "loops": self.loops,
+                "start_time": round(self.start_time, 6), "end_time": round(self.end_time, 6),
+                "start": [round(v, 3) for v in self.start], "end": [round(v, 3) for v in self.end],
+                "apex": [round(v, 3) for v in self.apex]}
