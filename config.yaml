@@ -16,7 +16,7 @@ sketch:
   corner_d_max_ratio: 0.12        # ...and at large sizes a fraction of the rough segment's length,
                                   # so a big, slowly drawn hat still has corners
   corner_alpha_max_deg: 140.0     # an inscribed angle at most this sharp is a corner candidate
-  corner_sharp_deg: 75.0          # a candidate this sharp (a cusp: moonwalk, hat drawn fast) is kept
+  corner_sharp_deg: 120.0         # a candidate this sharp (a cusp: moonwalk, hat drawn fast) is kept
                                   # whatever the pen speed (the thesis's weak spot, 6.3)
   corner_speed_ratio: 0.6         # thesis 4.2.3: other candidates are kept only where the pen was slower
                                   # than this fraction of the local mean speed (thesis: ~0.3; children's

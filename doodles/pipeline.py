@@ -1,15 +1,23 @@
 """One call from strokes to tokens, gestures and motions (what `main.py analyze` prints).
 
-CONTRACT: analyze(strokes, scene, config=None) -> Analysis. Filled in with the analyser.
+Each stroke is analysed on its own (a child draws one stroke at a time); motion parsing
+runs over the strokes in order, so the character's state (feet apart after a step) carries
+from one stroke to the next.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from doodles.config import Config, default_config
+from doodles.motion import controllers as _register_controllers  # noqa: F401 - fills registry
+from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
+from doodles.sketch.analyzer import analyze_stroke
 from doodles.sketch.types import Gesture, Token
 from doodles.world.scene import Scene
 
@@ -29,4 +37,28 @@ class Analysis:
 def analyze(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
             config: Config | None = None) -> Analysis:
     """Analyse each stroke (points [x, y, t], screen px, y down) and parse the motions."""
-    raise NotImplementedError("the analyser is being written")
+    config = config or default_config()
+    state = ParseState(scene, config.motion)
+    tokens, gestures, motions = [], [], []
+    for n, stroke in enumerate(strokes):
+        found = analyze_stroke(stroke, config.sketch)
+        tokens.append(found.tokens)
+        mine = [dataclasses.replace(g, stroke=n) for g in found.gestures]
+        gestures += mine
+        xs, ys, ts = stroke_arrays(stroke)
+        made, _ = parse_motions(mine, xs, ys, ts, state, done=True)
+        motions += made
+    return Analysis(tuple(tokens), tuple(gestures), tuple(motions))
+
+
+def stroke_arrays(stroke: Sequence[Sequence[float]]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """x, y and non-decreasing t of a stroke as float arrays (odd clocks clamped)."""
+    if len(stroke) == 0:
+        empty = np.zeros(0)
+        return empty, empty, empty
+    arr = np.asarray(stroke, dtype=float).reshape(-1, 3)
+    ts = arr[:, 2].copy()
+    ts[~np.isfinite(ts)] = -np.inf
+    ts = np.maximum.accumulate(ts)
+    ts[~np.isfinite(ts)] = 0.0
+    return arr[:, 0], arr[:, 1], ts

@@ -1,0 +1,141 @@
+"""The sketch analyser: points in, one at a time; certain gestures out (thesis 4.2.1).
+
+Each new point is filtered and resampled (PenTrack), checked for an up/down turn
+(RoughSegmenter); a rough segment that closes is searched for corners, cut into pieces,
+labelled as tokens (TokenStream) and handed to the gesture grammar, which commits every
+gesture that is already certain. Work per point is bounded (amortised: a closing segment
+costs time proportional to its own length, once).
+
+analyze_stroke(points) is the batch form: all the tokens first, then the grammar over all
+of them at once. The property tests check the two agree.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from doodles.config import SketchParams, default_config
+from doodles.sketch import gestures as _register_gestures  # noqa: F401 - fills the registry
+from doodles.sketch.corners import corner_indices
+from doodles.sketch.grammar import Context, parse
+from doodles.sketch.rough import RoughSegmenter
+from doodles.sketch.tokens import TokenStream
+from doodles.sketch.track import PenTrack
+from doodles.sketch.types import Gesture, Token
+
+
+@dataclass(frozen=True)
+class StrokeAnalysis:
+    tokens: tuple[Token, ...]
+    gestures: tuple[Gesture, ...]
+    track: PenTrack
+
+    @property
+    def token_string(self) -> str:
+        return "".join(t.kind for t in self.tokens)
+
+
+class TokenBuilder:
+    """Points to final tokens: the part of the analysis below the grammar."""
+
+    def __init__(self, params: SketchParams) -> None:
+        self.p = params
+        self.track = PenTrack(params)
+        self.rough = RoughSegmenter(params.vertical_hysteresis_px)
+        self.stream = TokenStream(self.track, params)
+        self.seg_start = 0
+        self.done = False
+
+    def add(self, x: float, y: float, t: float) -> list[Token]:
+        before = len(self.track)
+        made = self.track.add(x, y, t)
+        out: list[Token] = []
+        for i in range(before, before + made):
+            boundary = self.rough.push(i, self.track.ys)
+            if boundary is not None and boundary > self.seg_start:
+                out += self._close(self.seg_start, boundary)
+                self.seg_start = boundary
+        return out
+
+    def finish(self) -> list[Token]:
+        if self.done:
+            return []
+        self.done = True
+        self.track.finish()
+        out: list[Token] = []
+        last = len(self.track) - 1
+        if last > self.seg_start:
+            out += self._close(self.seg_start, last)
+        return out + self.stream.finish()
+
+    def _close(self, s: int, e: int) -> list[Token]:
+        tr = self.track
+        lo = max(s, e - 100_000)   # guard: corner search on one huge segment stays linear
+        x = np.asarray(tr.xs[s:e + 1])
+        y = np.asarray(tr.ys[s:e + 1])
+        t = np.asarray(tr.ts[s:e + 1])
+        cuts = [s + c for c in corner_indices(x, y, t, lo - s, e - s, self.p)]
+        bounds = [s, *cuts, e]
+        out: list[Token] = []
+        tiny = self.p.tiny_segment_px / self.p.resample_spacing_px
+        for a, b in zip(bounds, bounds[1:]):
+            if b - a < tiny and len(bounds) > 2:
+                continue       # a hook at a corner carries no shape
+            out += self.stream.push(a, b)
+        return out
+
+
+class Analyzer:
+    """Incremental analyser: add() points as they come; it returns newly certain gestures."""
+
+    def __init__(self, params: SketchParams | None = None) -> None:
+        self.params = params or default_config().sketch
+        self.builder = TokenBuilder(self.params)
+        self.ctx = Context(self.builder.track, self.params)
+        self.tokens: list[Token] = []
+        self.gestures: list[Gesture] = []
+        self._used = 0
+
+    @property
+    def track(self) -> PenTrack:
+        return self.builder.track
+
+    def add(self, x: float, y: float, t: float) -> list[Gesture]:
+        new = self.builder.add(x, y, t)
+        return self._parse(new, done=False) if new else []
+
+    def finish(self) -> list[Gesture]:
+        return self._parse(self.builder.finish(), done=True)
+
+    def result(self) -> StrokeAnalysis:
+        return StrokeAnalysis(tuple(self.tokens), tuple(self.gestures), self.track)
+
+    def _parse(self, new: list[Token], done: bool) -> list[Gesture]:
+        self.tokens += new
+        found, used = parse(self.tokens[self._used:], self.ctx, done)
+        self._used += used
+        self.gestures += found
+        return found
+
+
+def stroke_tokens(points: Iterable[Sequence[float]], params: SketchParams) -> TokenBuilder:
+    builder = TokenBuilder(params)
+    for p in points:
+        builder.add(float(p[0]), float(p[1]), float(p[2]))
+    return builder
+
+
+def analyze_stroke(points: Iterable[Sequence[float]],
+                   params: SketchParams | None = None) -> StrokeAnalysis:
+    """Batch analysis of one stroke of [x, y, t] points (screen px, y down; seconds)."""
+    params = params or default_config().sketch
+    builder = TokenBuilder(params)
+    tokens: list[Token] = []
+    for p in points:
+        tokens += builder.add(float(p[0]), float(p[1]), float(p[2]))
+    tokens += builder.finish()
+    found, _ = parse(tokens, Context(builder.track, params), done=True)
+    return StrokeAnalysis(tuple(tokens), tuple(found), builder.track)

@@ -1,0 +1,99 @@
+"""Tokens to gestures (thesis 4.2.5): a registry of gesture matchers and the parser.
+
+Each gesture is a plugin registered with @gesture(name); registration order is priority
+(thesis: "defined implicitly by the order in which they are added"). The parser takes the
+longest match at the current token, then the earliest registered. It commits a gesture
+only when no gesture could still grow into a longer match with tokens yet to come, so
+what it reports while the pen moves is never taken back: an arc waits until a down-loop
+is ruled out (SPEC section 4), a hat until its top ends.
+
+Directions: a drawn left-to-right arc turns clockwise (tokens a); mirrored, b. Loops turn
+the other way to an arc of the same drawing direction (up-loop), or the same way with
+the pen going backwards under each loop (down-loop).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from doodles.config import SketchParams
+from doodles.sketch.geometry import decimate, self_intersects, signed_turning_deg
+from doodles.sketch.track import PenTrack
+from doodles.sketch.types import Gesture, Token
+
+
+@dataclass(frozen=True)
+class Context:
+    track: PenTrack
+    params: SketchParams
+
+    def polyline(self, first: Token, last: Token) -> tuple[np.ndarray, np.ndarray]:
+        step = max(1, int(round(self.params.linearity_step_px / self.params.resample_spacing_px)))
+        idx = decimate(first.rs_start, last.rs_end, step)
+        xs, ys = self.track.xs, self.track.ys
+        return np.asarray([xs[i] for i in idx]), np.asarray([ys[i] for i in idx])
+
+    def turning(self, tokens: Sequence[Token]) -> float:
+        return signed_turning_deg(*self.polyline(tokens[0], tokens[-1]))
+
+    def crosses(self, tokens: Sequence[Token]) -> bool:
+        return self_intersects(*self.polyline(tokens[0], tokens[-1]))
+
+
+Matcher = Callable[[Sequence[Token], Context], "Gesture | None"]
+Viable = Callable[[Sequence[Token], Context], bool]
+
+
+@dataclass(frozen=True)
+class GestureRule:
+    name: str
+    match: Matcher      # longest gesture starting at tokens[0] using only these tokens
+    viable: Viable      # could tokens (all of them) be the start of a longer match?
+
+
+REGISTRY: list[GestureRule] = []
+
+
+def gesture(name: str) -> Callable[[type], type]:
+    """Register a gesture plugin: a class with static match(tokens, ctx) and viable()."""
+    def register(cls: type) -> type:
+        if any(rule.name == name for rule in REGISTRY):
+            raise ValueError(f"gesture {name!r} is registered twice")
+        REGISTRY.append(GestureRule(name, cls.match, cls.viable))
+        return cls
+    return register
+
+
+def parse(tokens: Sequence[Token], ctx: Context, done: bool,
+          rules: Sequence[GestureRule] | None = None) -> tuple[list[Gesture], int]:
+    """Gestures that are certain from tokens[0:], and how many tokens they used up.
+
+    With done=False (the pen is still down) it stops at the first place where a longer
+    match might still come; with done=True it reads everything.
+    """
+    rules = REGISTRY if rules is None else rules
+    out: list[Gesture] = []
+    pos = 0
+    while pos < len(tokens):
+        rest = tokens[pos:]
+        if not done and any(rule.viable(rest, ctx) for rule in rules):
+            break
+        best: Gesture | None = None
+        for rule in rules:
+            found = rule.match(rest, ctx)
+            if found is not None and (best is None or len(found.tokens) > len(best.tokens)):
+                best = found
+        if best is None:
+            pos += 1           # a token no gesture uses (a curl, a scribble): skipped
+            continue
+        out.append(best)
+        pos += len(best.tokens)
+    return out, pos
+
+
+def make(kind: str, direction: str, tokens: Sequence[Token], loops: int = 0) -> Gesture:
+    return Gesture(kind=kind, direction=direction, loops=loops, start=tokens[0].start,
+                   end=tokens[-1].end, tokens=tuple(tokens))

@@ -1,0 +1,116 @@
+"""Segments to tokens (thesis 4.2.3 special steps and 4.2.4).
+
+A piece of the track becomes a token: straight if arclength / chord <= linear_ratio_max
+(measured on points linearity_step_px apart, so tremor adds no length), else curved, a
+(clockwise) or b (counter-clockwise) by its net turning. Straight tokens are binned by
+undirected slope (Figure 4.5; bin edges in config.yaml). TokenStream then merges nearly
+colinear straight neighbours (a wobbly line split by the rough segmentation is one line)
+and splits straight tokens where the pen paused (shuffle steps, thesis 6.1.4). It holds
+back at most one straight token, which may still merge with what comes next.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from doodles.config import SketchParams
+from doodles.sketch.geometry import (
+    decimate,
+    path_length,
+    signed_turning_deg,
+    undirected_angle_deg,
+)
+from doodles.sketch.track import PenTrack
+from doodles.sketch.types import Token
+
+
+def make_token(track: PenTrack, s: int, e: int, params: SketchParams) -> Token:
+    """Label the track's samples s..e (inclusive) as one token."""
+    x, y = track.xs, track.ys
+    step = max(1, int(round(params.linearity_step_px / params.resample_spacing_px)))
+    idx = decimate(s, e, step)
+    xs = np.asarray([x[i] for i in idx])
+    ys = np.asarray([y[i] for i in idx])
+    dx, dy = x[e] - x[s], y[e] - y[s]
+    chord = math.hypot(dx, dy)
+    length = path_length(xs, ys)
+    straight = chord > 0 and length / chord <= params.linear_ratio_max
+    turning = signed_turning_deg(xs, ys)
+    if straight:
+        theta = undirected_angle_deg(dx, dy)
+        kind = _slope_bin(theta, params)
+        angle = 0.0
+    else:
+        kind = "b" if turning > 0 else "a"
+        angle = turning
+    lead = min(e, s + max(1, int(round(params.corner_d_min_px / params.resample_spacing_px))))
+    return Token(kind=kind, angle_deg=angle, vdir="up" if dy > 0 else "down",
+                 start=track.raw[s], end=track.raw[e], x0=x[s], y0=y[s], x1=x[e], y1=y[e],
+                 length_px=(e - s) * params.resample_spacing_px, entry_dx=x[lead] - x[s],
+                 rs_start=s, rs_end=e)
+
+
+def _slope_bin(theta: float, params: SketchParams) -> str:
+    if theta < params.bin_h_max_deg or theta > 180.0 - params.bin_h_max_deg:
+        return "h"
+    if params.bin_g_min_deg <= theta <= 180.0 - params.bin_g_min_deg:
+        return "g"
+    return "e" if theta < 90.0 else "f"
+
+
+def _colinear(a: Token, b: Token, params: SketchParams) -> bool:
+    """Thesis 4.2.3: neighbouring straight segments that are nearly one line."""
+    if not (a.straight and b.straight):
+        return False
+    ax, ay, bx, by = a.x1 - a.x0, a.y1 - a.y0, b.x1 - b.x0, b.y1 - b.y0
+    if a.kind == "h" and b.kind == "h" and ax * bx > 0:
+        return True            # a wobbly flat line: tremor split it, not the child
+    dot = ax * bx + ay * by
+    cross = ax * by - ay * bx
+    return dot > 0 and abs(math.degrees(math.atan2(cross, dot))) < params.merge_angle_deg
+
+
+class TokenStream:
+    """Pieces in (sample ranges, in order), final tokens out."""
+
+    def __init__(self, track: PenTrack, params: SketchParams) -> None:
+        self.track = track
+        self.p = params
+        self.held: Token | None = None       # a straight token that may still merge
+
+    def push(self, s: int, e: int) -> list[Token]:
+        token = make_token(self.track, s, e, self.p)
+        if self.held is not None and _colinear(self.held, token, self.p):
+            merged = make_token(self.track, self.held.rs_start, e, self.p)
+            if merged.straight:
+                self.held = merged
+                return []
+        out = self._release()
+        if token.straight:
+            self.held = token
+        else:
+            out.append(token)
+        return out
+
+    def finish(self) -> list[Token]:
+        return self._release()
+
+    def _release(self) -> list[Token]:
+        if self.held is None:
+            return []
+        held, self.held = self.held, None
+        return self._split_at_pauses(held)
+
+    def _split_at_pauses(self, token: Token) -> list[Token]:
+        """Thesis 4.2.3: a straight segment is cut where the pen came to a stop."""
+        ts = self.track.ts
+        edge = max(1, int(round(self.p.tiny_segment_px / self.p.resample_spacing_px)))
+        cuts = [i for i in range(token.rs_start + edge, token.rs_end - edge + 1)
+                if ts[i] - ts[i - 1] >= self.p.pause_s]
+        cuts = [c for n, c in enumerate(cuts) if n == 0 or c - cuts[n - 1] >= edge]
+        if not cuts:
+            return [token]
+        bounds = [token.rs_start, *cuts, token.rs_end]
+        return [make_token(self.track, a, b, self.p) for a, b in zip(bounds, bounds[1:])]

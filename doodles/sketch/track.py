@@ -1,0 +1,91 @@
+"""The pen track: raw points in, evenly spaced viewer-coordinate points out.
+
+Thesis 4.2: incoming points closer than a set distance to the previous one are dropped
+(jitter). We then resample the kept polyline every `resample_spacing_px` of pen path, so
+that a 60 Hz mouse and a 200 Hz pen, slow and fast, give the same geometry, and corner
+and curvature tests can use index offsets as distances. Screen y (down) becomes viewer y
+(up) here, once, at the edge of the analysis code (SPEC section 3).
+
+Times: backwards or repeated timestamps are clamped to be non-decreasing. Where the pen
+rested (no motion for longer than `pause_s`), the whole rest is placed before the next
+movement, so a pause shows as one time gap between two neighbouring resampled points.
+Each call to add() costs O(1 + distance moved / spacing).
+"""
+
+from __future__ import annotations
+
+import math
+
+from doodles.config import SketchParams
+
+
+class PenTrack:
+    def __init__(self, params: SketchParams) -> None:
+        self.p = params
+        self.xs: list[float] = []      # resampled points, viewer coordinates (y up)
+        self.ys: list[float] = []
+        self.ts: list[float] = []
+        self.raw: list[int] = []       # raw index of the input point nearest each sample
+        self.raw_count = 0
+        self._last_t = -math.inf
+        self._kept: tuple[float, float, float, int] | None = None   # last kept point
+        self._need = 0.0               # path still to travel before the next sample
+
+    def __len__(self) -> int:
+        return len(self.xs)
+
+    def add(self, x: float, y: float, t: float) -> int:
+        """Feed one raw point (screen px, y down; seconds). Returns how many samples it made."""
+        index = self.raw_count
+        self.raw_count += 1
+        if not (math.isfinite(x) and math.isfinite(y)):
+            return 0
+        t = t if math.isfinite(t) else self._last_t
+        t = max(t, self._last_t) if math.isfinite(self._last_t) else t
+        if not math.isfinite(t):
+            t = 0.0
+        self._last_t = t
+        y = -y
+        if self._kept is None:
+            self._kept = (x, y, t, index)
+            self._emit(x, y, t, index)
+            self._need = self.p.resample_spacing_px
+            return 1
+        kx, ky, kt, kindex = self._kept
+        dist = math.hypot(x - kx, y - ky)
+        if dist < self.p.min_point_distance_px:
+            return 0                   # thesis 4.2: jitter; the rest goes on the clock
+        made = self._walk(kx, ky, kt, kindex, x, y, t, index, dist)
+        self._kept = (x, y, t, index)
+        return made
+
+    def finish(self) -> int:
+        """Add the pen-up point as a last sample unless a sample is already close to it."""
+        if self._kept is None or not self.xs:
+            return 0
+        kx, ky, kt, kindex = self._kept
+        if math.hypot(kx - self.xs[-1], ky - self.ys[-1]) > self.p.resample_spacing_px / 3:
+            self._emit(kx, ky, kt, kindex)
+            return 1
+        return 0
+
+    def _walk(self, ax, ay, at, ai, bx, by, bt, bi, dist) -> int:
+        spacing = self.p.resample_spacing_px
+        dt = bt - at
+        rested = dt > self.p.pause_s   # the pen sat at a, then moved: the rest goes first
+        made = 0
+        along = self._need
+        while along <= dist:
+            f = along / dist
+            t = bt if rested else at + f * dt
+            self._emit(ax + f * (bx - ax), ay + f * (by - ay), t, ai if f < 0.5 else bi)
+            made += 1
+            along += spacing
+        self._need = along - dist
+        return made
+
+    def _emit(self, x: float, y: float, t: float, raw_index: int) -> None:
+        self.xs.append(x)
+        self.ys.append(y)
+        self.ts.append(t)
+        self.raw.append(raw_index)
