@@ -36,6 +36,9 @@ sketch:
   bin_g_min_deg: 65.0             # theta in [this, 180 - this]: g (vertical); between h and g: e (/) or f (\)
   # --- gestures (thesis 4.2.5) ---
   loop_turn_min_deg: 245.0        # thesis: an up-loop needs a self-intersection or this much net turning
+  spike_tip_arm_px: 15.0          # a spike's tip is judged with arms this long...
+  spike_tip_min_deg: 50.0         # ...and must turn at least this much there (an arc's top is round)
+  spike_side_ratio_max: 1.06      # a spike's sides may bow a little (arclength / chord)
   hat_top_min_px: 10.0            # a hat's flat top must be at least this long
   tiny_segment_px: 6.0            # segments shorter than this carry no shape: joined to a neighbour
 

@@ -43,6 +43,9 @@ class SketchParams:
     bin_h_max_deg: float
     bin_g_min_deg: float
     loop_turn_min_deg: float
+    spike_tip_arm_px: float
+    spike_tip_min_deg: float
+    spike_side_ratio_max: float
     hat_top_min_px: float
     tiny_segment_px: float
 

@@ -1,14 +1,41 @@
 """Session files: format motion-doodles-session, version 1 (SPEC; issue 2).
 
-CONTRACT (shared by every module): the Session dataclass below. Loading, validation and
-atomic saving are filled in by the io work.
+CONTRACT (shared by every module): the Session dataclass below.
+
+A session is YAML or JSON (by its suffix when saving; either is read). Loading is safe
+loading only and every problem is one DataError naming the file and what is wrong. Odd
+strokes are not errors: an empty stroke, one point, a pen held still, timestamps that
+repeat or go backwards, far off-screen points all load as they are; the analyser copes.
+Saving is atomic: the new file is written beside the old one and swapped in with
+os.replace, so a failed save never harms an existing session.
 """
 
 from __future__ import annotations
 
+import json
+import os
+import tempfile
 from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from doodles.config import read_yaml
+from doodles.errors import DataError
+from doodles.io.checks import finite_number, mapping, require_keys, short_repr, type_name
+from doodles.io.names import CHARACTERS_DIR, LEVELS_DIR, character_file, level_file
 
 Stroke = tuple[tuple[float, float, float], ...]   # (x, y, t): screen px, y down; seconds
+
+FORMAT = "motion-doodles-session"
+VERSION = 1
+MODES = ("2d", "3d")
+REQUIRED_KEYS = ("format", "version", "level", "character", "mode", "strokes")
+# A guard, not a limit a child can reach (a minute of drawing at 200 Hz is 12,000 points):
+# it stops a tiny YAML file full of aliases from expanding into billions of points.
+MAX_POINTS = 2_000_000
+SafeDumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
 
 @dataclass(frozen=True)
@@ -19,3 +46,169 @@ class Session:
     strokes: tuple[Stroke, ...] = ()
     version: int = 1
     camera: dict | None = None     # 3D mode only (issue 6)
+
+
+def load_session(path: Path | str, *, levels_dir: Path = LEVELS_DIR,
+                 characters_dir: Path = CHARACTERS_DIR) -> Session:
+    """Read and validate one session file; any problem is a DataError naming the file."""
+    name = str(path)
+    data = _read_json(name) if name.lower().endswith(".json") else _read_yaml(name)
+    return session_from_data(data, name, levels_dir=levels_dir, characters_dir=characters_dir)
+
+
+def session_from_data(data: Any, path: str, *, levels_dir: Path = LEVELS_DIR,
+                      characters_dir: Path = CHARACTERS_DIR) -> Session:
+    """Validate already-parsed session data (a mapping); path is only used in messages."""
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise DataError(path, f"is not a Motion Doodles session (needs format: {FORMAT})")
+    require_keys(data, REQUIRED_KEYS, path)
+    version = data["version"]
+    if isinstance(version, bool) or not isinstance(version, int):
+        raise DataError(path, f"version must be a whole number, not {short_repr(version)}")
+    if version != VERSION:
+        raise DataError(path, f"version {version} is not supported "
+                              f"(this program reads version {VERSION})")
+    level = level_file(data["level"], path, levels_dir).stem
+    character = character_file(data["character"], path, characters_dir).stem
+    mode = data["mode"]
+    if mode not in MODES:
+        raise DataError(path, f"mode must be one of {', '.join(MODES)}, not {short_repr(mode)}")
+    camera = data.get("camera")
+    if camera is not None:
+        camera = dict(mapping(camera, "camera", path))
+    return Session(level=level, character=character, mode=mode,
+                   strokes=_strokes(data["strokes"], path), version=version, camera=camera)
+
+
+def _strokes(value: Any, path: str) -> tuple[Stroke, ...]:
+    if not isinstance(value, list):
+        raise DataError(path, f"strokes must be a list of strokes, not {type_name(value)}")
+    for i, stroke in enumerate(value):
+        if not isinstance(stroke, list):
+            raise DataError(path, f"strokes[{i}] must be a list of [x, y, t] points, "
+                                  f"not {type_name(stroke)}")
+    if sum(len(stroke) for stroke in value) > MAX_POINTS:
+        raise DataError(path, f"has more than {MAX_POINTS} points")
+    return tuple(_stroke(stroke, f"strokes[{i}]", path) for i, stroke in enumerate(value))
+
+
+def _stroke(points: list, where: str, path: str) -> Stroke:
+    out = []
+    for j, point in enumerate(points):
+        if not isinstance(point, list) or len(point) != 3:
+            raise DataError(path, f"{where}[{j}] must be a point [x, y, t], "
+                                  f"not {short_repr(point)}")
+        out.append(tuple(finite_number(v, f"{where}[{j}][{k}]", path)
+                         for k, v in enumerate(point)))
+    return tuple(out)
+
+
+def _read_yaml(path: str) -> Any:
+    try:
+        return read_yaml(path)
+    except DataError as exc:         # name the file as the caller gave it
+        raise DataError(path, exc.problem) from None
+    except RecursionError:
+        raise DataError(path, "is nested too deeply") from None
+
+
+def _refuse_constant(name: str) -> float:
+    raise ValueError(f"{name} is not a finite number")
+
+
+def _read_json(path: str) -> Any:
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise DataError(path, "no such file") from None
+    except IsADirectoryError:
+        raise DataError(path, "is a directory, not a file") from None
+    except UnicodeDecodeError:
+        raise DataError(path, "is not UTF-8 text") from None
+    except OSError as exc:
+        raise DataError(path, f"cannot be read ({exc.strerror})") from None
+    try:
+        return json.loads(text, parse_constant=_refuse_constant)
+    except json.JSONDecodeError as exc:
+        raise DataError(path, f"is not valid JSON at line {exc.lineno}") from None
+    except ValueError as exc:        # NaN / Infinity
+        raise DataError(path, f"is not valid: {exc} (JSON has no NaN or Infinity)") from None
+    except RecursionError:
+        raise DataError(path, "is nested too deeply") from None
+
+
+def session_to_data(session: Session, path: str = "session") -> dict:
+    """The mapping a session file holds; checks the session so it will load again."""
+    data = {"format": FORMAT, "version": VERSION, "level": session.level,
+            "character": session.character, "mode": session.mode,
+            "strokes": [[[_plain_number(v) for v in point] for point in stroke]
+                        for stroke in session.strokes]}
+    if session.camera is not None:
+        data["camera"] = dict(session.camera)
+    as_lists = json.loads(json.dumps(data))   # tuples → lists, as a loaded file would have
+    session_from_data(as_lists, path)         # refuse to write what could not be read back
+    return data
+
+
+def _plain_number(value: float) -> int | float:
+    """Whole numbers are written as 620, not 620.0; they load back as the same float."""
+    number = float(value)
+    if number.is_integer() and abs(number) < 2**53:
+        return int(number)
+    return number
+
+
+def save_session(session: Session, path: Path | str) -> None:
+    """Write a session atomically: JSON for a .json path, YAML otherwise.
+
+    The file appears complete or not at all; an old file at path is untouched if anything
+    fails. Problems are DataErrors naming path.
+    """
+    name = str(path)
+    data = session_to_data(session, name)
+    if name.lower().endswith(".json"):
+        text = json.dumps(data, allow_nan=False, separators=(",", ":")) + "\n"
+    else:
+        text = ("# Motion Doodles session: see README.md\n"
+                + yaml.dump(data, Dumper=SafeDumper, sort_keys=False,
+                            default_flow_style=None, width=100))
+    write_atomic(Path(name), text)
+
+
+def write_atomic(target: Path, text: str) -> None:
+    """Write text to target via a temporary file in the same folder and os.replace."""
+    directory = target.parent if str(target.parent) else Path(".")
+    tmp_name = None
+    try:
+        with tempfile.NamedTemporaryFile("w", encoding="utf-8", dir=directory,
+                                         prefix=f".{target.name}.", suffix=".tmp",
+                                         delete=False) as tmp:
+            tmp_name = tmp.name
+            tmp.write(text)
+            tmp.flush()
+            os.fsync(tmp.fileno())
+        os.replace(tmp_name, target)
+        tmp_name = None
+    except OSError as exc:
+        raise DataError(str(target), f"cannot be saved ({exc.strerror or exc})") from None
+    finally:
+        if tmp_name is not None:
+            try:
+                os.unlink(tmp_name)
+            except OSError:
+                pass
+    _sync_directory(directory)
+
+
+def _sync_directory(directory: Path) -> None:
+    """Make the rename itself durable where the system allows it (POSIX)."""
+    try:
+        fd = os.open(directory, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)

@@ -13,7 +13,6 @@ from doodles.sketch.grammar import Context, gesture, make
 from doodles.sketch.types import Gesture, Token
 
 SIDES = "efgab"     # what may climb or fall at a hat's sides (thesis: curves too)
-SPIKE_SIDES = "efg"
 
 
 def sense(token: Token) -> int:
@@ -51,15 +50,37 @@ def loop_evidence(tokens: Sequence[Token], ctx: Context, extra_turn_deg: float =
     return turn >= ctx.params.loop_turn_min_deg + extra_turn_deg or ctx.crosses(tokens)
 
 
-def arc_pair_ok(up: Token, down: Token) -> bool:
-    """An up token then a down token, at least one curved, turning one way."""
+def pair_sense(up: Token, down: Token, ctx: Context) -> int:
+    """Turning sense of an up-down pair: its curved tokens', else the pair's whole turn."""
+    s = common_sense((up, down))
+    if s is None:
+        return 0
+    return s or (1 if ctx.turning((up, down)) > 0 else -1)
+
+
+def is_spike(up: Token, down: Token, ctx: Context) -> bool:
+    """Two straight-ish sides meeting at a point (thesis 4.2.5; the tip test is ours)."""
+    limit = ctx.params.spike_side_ratio_max
+    if up.kind == "h" or down.kind == "h" or not (rises(up) and falls(down)):
+        return False
+    if up.ratio > limit or down.ratio > limit:
+        return False
+    return (up.straight and down.straight) or ctx.sharp_join(up, down)
+
+
+def arc_pair_ok(up: Token, down: Token, ctx: Context) -> bool:
+    """An up token then a down token turning one way, not a spike (thesis 4.2.5).
+
+    The thesis wants one token curved; two straight halves that meet in a rounded top
+    (a flat bump, a tiptoe's steep climb and long fall) are an arc too.
+    """
     if up.kind == "h" and down.kind == "h":
         return False
     if not (rises(up) or up.kind == "h") or not (falls(down) or down.kind == "h"):
         return False
-    if up.straight and down.straight:
+    if common_sense((up, down)) is None or is_spike(up, down, ctx):
         return False
-    return common_sense((up, down)) not in (None, 0)
+    return not (up.straight and down.straight and ctx.sharp_join(up, down))
 
 
 @gesture("down-loop")
@@ -117,15 +138,15 @@ class UpLoop:
 
     @staticmethod
     def _pair_ok(up: Token, down: Token, s: int, ctx: Context) -> bool:
-        if not arc_pair_ok(up, down) or common_sense((up, down)) != s:
+        if not arc_pair_ok(up, down, ctx) or pair_sense(up, down, ctx) != s:
             return False
         return loop_evidence((up, down), ctx)
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        if len(tokens) < 2 or not arc_pair_ok(tokens[0], tokens[1]):
+        if len(tokens) < 2 or not arc_pair_ok(tokens[0], tokens[1], ctx):
             return None
-        s = common_sense(tokens[:2])
+        s = pair_sense(tokens[0], tokens[1], ctx)
         loops = 0
         while 2 * loops + 1 < len(tokens) and UpLoop._pair_ok(
                 tokens[2 * loops], tokens[2 * loops + 1], s, ctx):
@@ -145,7 +166,7 @@ class UpLoop:
         if len(found.tokens) == len(tokens):
             return True                            # another loop may follow
         last = tokens[-1]
-        return rises(last) and sense(last) in (0, common_sense(found.tokens))
+        return rises(last) and sense(last) in (0, pair_sense(*found.tokens[:2], ctx))
 
 
 @gesture("arc")
@@ -154,12 +175,12 @@ class Arc:
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        if len(tokens) < 2 or not arc_pair_ok(tokens[0], tokens[1]):
+        if len(tokens) < 2 or not arc_pair_ok(tokens[0], tokens[1], ctx):
             return None
         pair = tokens[:2]
         if loop_evidence(pair, ctx):
             return None                            # that is a loop, not an arc
-        return make("arc", "right" if common_sense(pair) < 0 else "left", pair)
+        return make("arc", "right" if pair_sense(*pair, ctx) < 0 else "left", pair)
 
     @staticmethod
     def viable(tokens: Sequence[Token], ctx: Context) -> bool:
@@ -203,14 +224,15 @@ class Spike:
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
         if len(tokens) < 2:
             return None
-        up, down = tokens[0], tokens[1]
-        if up.kind in SPIKE_SIDES and down.kind in SPIKE_SIDES and rises(up) and falls(down):
+        if is_spike(tokens[0], tokens[1], ctx):
             return make("spike", travel_direction(tokens[:2]), tokens[:2])
         return None
 
     @staticmethod
     def viable(tokens: Sequence[Token], ctx: Context) -> bool:
-        return len(tokens) == 1 and tokens[0].kind in SPIKE_SIDES and rises(tokens[0])
+        t = tokens[0]
+        return (len(tokens) == 1 and t.kind != "h" and rises(t)
+                and t.ratio <= ctx.params.spike_side_ratio_max)
 
 
 @gesture("line")

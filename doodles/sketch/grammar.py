@@ -14,6 +14,7 @@ the pen going backwards under each loop (down-loop).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -41,6 +42,31 @@ class Context:
 
     def crosses(self, tokens: Sequence[Token]) -> bool:
         return self_intersects(*self.polyline(tokens[0], tokens[-1]))
+
+    def sharp_join(self, before: Token, after: Token) -> bool:
+        """Is the join of two tokens a point (a spike's tip), not a rounded top?
+
+        The direction must change by at least spike_tip_min_deg within arms of
+        spike_tip_arm_px, and that bend must be most of the bend seen with arms three
+        times as long (a corner, not a tight curve; as in corners.py).
+        """
+        sp = self.params.resample_spacing_px
+        k = max(1, int(round(self.params.spike_tip_arm_px / sp)))
+        j = before.rs_end
+        small = _bend(self.track, j, k, before.rs_start, after.rs_end)
+        wide = _bend(self.track, j, 3 * k, before.rs_start, after.rs_end)
+        return small >= self.params.spike_tip_min_deg and small >= 0.6 * wide
+
+
+def _bend(track: PenTrack, j: int, k: int, lo: int, hi: int) -> float:
+    a, b = max(lo, j - k), min(hi, j + k)
+    ax, ay = track.xs[j] - track.xs[a], track.ys[j] - track.ys[a]
+    bx, by = track.xs[b] - track.xs[j], track.ys[b] - track.ys[j]
+    na, nb = math.hypot(ax, ay), math.hypot(bx, by)
+    if na == 0 or nb == 0:
+        return 0.0
+    cos = max(-1.0, min(1.0, (ax * bx + ay * by) / (na * nb)))
+    return math.degrees(math.acos(cos))
 
 
 Matcher = Callable[[Sequence[Token], Context], "Gesture | None"]

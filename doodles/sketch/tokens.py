@@ -6,7 +6,7 @@ A piece of the track becomes a token: straight if arclength / chord <= linear_ra
 undirected slope (Figure 4.5; bin edges in config.yaml). TokenStream then merges nearly
 colinear straight neighbours (a wobbly line split by the rough segmentation is one line)
 and splits straight tokens where the pen paused (shuffle steps, thesis 6.1.4). It holds
-back at most one straight token, which may still merge with what comes next.
+back at most one flat (h) token, which may still merge with what comes next.
 """
 
 from __future__ import annotations
@@ -26,8 +26,13 @@ from doodles.sketch.track import PenTrack
 from doodles.sketch.types import Token
 
 
-def make_token(track: PenTrack, s: int, e: int, params: SketchParams) -> Token:
-    """Label the track's samples s..e (inclusive) as one token."""
+def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
+               flat: bool = False) -> Token:
+    """Label the track's samples s..e (inclusive) as one token.
+
+    flat=True: pieces of a wobbly flat line merged back together; it is straight if its
+    chord is horizontal, however much the tremor lengthened it.
+    """
     x, y = track.xs, track.ys
     step = max(1, int(round(params.linearity_step_px / params.resample_spacing_px)))
     idx = decimate(s, e, step)
@@ -37,6 +42,8 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams) -> Token:
     chord = math.hypot(dx, dy)
     length = path_length(xs, ys)
     straight = chord > 0 and length / chord <= params.linear_ratio_max
+    if flat and chord > 0:
+        straight = _slope_bin(undirected_angle_deg(dx, dy), params) == "h"
     turning = signed_turning_deg(xs, ys)
     if straight:
         theta = undirected_angle_deg(dx, dy)
@@ -49,6 +56,7 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams) -> Token:
     return Token(kind=kind, angle_deg=angle, vdir="up" if dy > 0 else "down",
                  start=track.raw[s], end=track.raw[e], x0=x[s], y0=y[s], x1=x[e], y1=y[e],
                  length_px=(e - s) * params.resample_spacing_px, entry_dx=x[lead] - x[s],
+                 ratio=length / chord if chord > 0 else float("inf"),
                  rs_start=s, rs_end=e)
 
 
@@ -60,13 +68,18 @@ def _slope_bin(theta: float, params: SketchParams) -> str:
     return "e" if theta < 90.0 else "f"
 
 
+def _both_flat(a: Token, b: Token) -> bool:
+    """Two horizontal pieces going the same way: a flat line that tremor split."""
+    return a.kind == "h" and b.kind == "h" and (a.x1 - a.x0) * (b.x1 - b.x0) > 0
+
+
 def _colinear(a: Token, b: Token, params: SketchParams) -> bool:
     """Thesis 4.2.3: neighbouring straight segments that are nearly one line."""
     if not (a.straight and b.straight):
         return False
+    if _both_flat(a, b):
+        return True
     ax, ay, bx, by = a.x1 - a.x0, a.y1 - a.y0, b.x1 - b.x0, b.y1 - b.y0
-    if a.kind == "h" and b.kind == "h" and ax * bx > 0:
-        return True            # a wobbly flat line: tremor split it, not the child
     dot = ax * bx + ay * by
     cross = ax * by - ay * bx
     return dot > 0 and abs(math.degrees(math.atan2(cross, dot))) < params.merge_angle_deg
@@ -83,13 +96,19 @@ class TokenStream:
     def push(self, s: int, e: int) -> list[Token]:
         token = make_token(self.track, s, e, self.p)
         if self.held is not None and _colinear(self.held, token, self.p):
-            merged = make_token(self.track, self.held.rs_start, e, self.p)
+            merged = make_token(self.track, self.held.rs_start, e, self.p,
+                                flat=_both_flat(self.held, token))
             if merged.straight:
                 self.held = merged
                 return []
         out = self._release()
-        if token.straight:
+        # only a flat piece can still merge: pieces split at a corner bend by more than
+        # merge_angle_deg, and pieces on either side of an up/down turn are colinear only
+        # when both are nearly horizontal
+        if token.kind == "h":
             self.held = token
+        elif token.straight:
+            out += self._split_at_pauses(token)
         else:
             out.append(token)
         return out

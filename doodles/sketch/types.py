@@ -36,6 +36,7 @@ class Token:
     y1: float = 0.0
     length_px: float = 0.0
     entry_dx: float = 0.0   # horizontal pen motion just after the start (sign matters)
+    ratio: float = 1.0      # arclength / chord (thesis 4.2.3): 1 is perfectly straight
     rs_start: int = 0       # the same ends as indices into the resampled track
     rs_end: int = 0
 

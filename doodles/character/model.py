@@ -1,0 +1,76 @@
+"""A character as the synthesis uses it: skeleton, rest pose and drawing (thesis 3.2).
+
+Built from the dict doodles.io.character.load_character returns. Keys beyond `name` and
+`links` are optional and documented in characters/README.md ("Keys of the motion
+synthesis"): masses, rest_pose, drawing.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from doodles.character.skeleton import DEFAULT_MASSES, LINK_NAMES, Skeleton
+from doodles.errors import DataError
+
+DEFAULT_DRAWING = {"colour": [40, 40, 60], "far_colour": [120, 120, 150],
+                   "width_px": 5, "head_radius_ratio": 0.42}
+
+
+@dataclass(frozen=True)
+class Character:
+    """name, skeleton, rest pose (keyframe angles by link name) and drawing options."""
+
+    name: str
+    skeleton: Skeleton
+    rest_pose: dict[str, float] = field(default_factory=dict)
+    drawing: dict[str, Any] = field(default_factory=lambda: dict(DEFAULT_DRAWING))
+
+
+def _number(value: Any, where: str, path: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise DataError(path, f"{where} must be a finite number, not {value!r}")
+    return float(value)
+
+
+def _number_map(data: Any, where: str, path: str, allowed: set[str]) -> dict[str, float]:
+    if not isinstance(data, Mapping):
+        raise DataError(path, f"{where} must be a mapping")
+    out = {}
+    for key, value in data.items():
+        if key not in allowed:
+            raise DataError(path, f"unknown key {where}.{key} (known: {', '.join(sorted(allowed))})")
+        out[key] = _number(value, f"{where}.{key}", path)
+    return out
+
+
+def character_from_dict(data: Mapping[str, Any], path: str = "<character>") -> Character:
+    """Check the synthesis's keys and build the Character (links already validated)."""
+    masses = _number_map(data.get("masses", {}), "masses", path, set(DEFAULT_MASSES))
+    if any(m <= 0 for m in masses.values()):
+        raise DataError(path, "masses must be positive")
+    rest = _number_map(data.get("rest_pose", {}), "rest_pose", path, set(LINK_NAMES))
+    drawing = dict(DEFAULT_DRAWING)
+    raw_drawing = data.get("drawing", {})
+    if not isinstance(raw_drawing, Mapping):
+        raise DataError(path, "drawing must be a mapping")
+    unknown = sorted(set(raw_drawing) - set(DEFAULT_DRAWING) - {"strokes"})
+    if unknown:
+        raise DataError(path, f"unknown key drawing.{unknown[0]}")
+    drawing.update(raw_drawing)
+    skeleton = Skeleton.from_links(data["links"], masses)
+    return Character(str(data.get("name", "character")), skeleton, rest, drawing)
+
+
+def default_character() -> Character:
+    """characters/default.yaml, read through the io loader."""
+    from doodles.io.character import load_character
+    return character_from_dict(load_character("default"), "characters/default.yaml")
+
+
+def load(name: str) -> Character:
+    """characters/<name>.yaml as a Character (DataError when it cannot be used)."""
+    from doodles.io.character import load_character
+    return character_from_dict(load_character(name), f"characters/{name}.yaml")

@@ -1,0 +1,48 @@
+"""Characters: characters/NAME.yaml read into a dict (keys in characters/README.md).
+
+This reader checks what the analyser needs, the name and the link lengths; the other
+top-level keys (masses, rest pose, drawing: the synthesis's, issue 3) are passed through
+untouched for doodles.character to read.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from doodles.config import read_yaml
+from doodles.errors import DataError
+from doodles.io.checks import finite_number, mapping, positive_number, require_keys, type_name
+from doodles.io.names import CHARACTERS_DIR, character_file
+
+# thesis 3.2: three torso links, head, arm, leg and foot (mirrored left and right)
+REQUIRED_LINKS = ("pelvis", "belly", "chest", "head", "upper_arm", "lower_arm",
+                  "thigh", "shin", "heel", "toe")
+
+
+def load_character(name: str = "default", directory: Path = CHARACTERS_DIR) -> dict:
+    """Read and validate characters/<name>.yaml; problems are DataErrors naming the key."""
+    path = character_file(name, "character", directory)
+    return character_from_data(read_yaml(path), str(path))
+
+
+def character_from_data(data: Any, path: str) -> dict:
+    """A validated copy: 'links' as floats; every other key exactly as it was read."""
+    data = mapping(data, "the character", path)
+    require_keys(data, ("name", "links"), path)
+    if not isinstance(data["name"], str):
+        raise DataError(path, f"name must be text, not {type_name(data['name'])}")
+    links = mapping(data["links"], "links", path)
+    for link in REQUIRED_LINKS:
+        if link not in links:
+            raise DataError(path, f"missing key 'links.{link}'")
+    checked = {}
+    for link, length in links.items():
+        where = f"links.{link}"
+        if link in REQUIRED_LINKS:
+            checked[link] = positive_number(length, where, path)
+        else:                          # e.g. the 3D character's zero-length offsets
+            checked[link] = finite_number(length, where, path)
+            if checked[link] < 0:
+                raise DataError(path, f"{where} must not be negative, not {length!r}")
+    return {**data, "links": checked}

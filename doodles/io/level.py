@@ -1,0 +1,72 @@
+"""Levels: levels/NAME.yaml read into a Level (keys documented in levels/README.md).
+
+Screen pixels, y down. Keys this reader does not know yet are kept in Level.extra, so a
+level written for a later version (sky, props, goal: issue 8) still loads.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from doodles.config import read_yaml
+from doodles.errors import DataError
+from doodles.io.checks import finite_number, mapping, positive_int, require_keys, type_name
+from doodles.io.names import LEVELS_DIR, level_file
+
+REQUIRED_KEYS = ("width", "height", "ground", "start_x")
+KNOWN_KEYS = ("name", *REQUIRED_KEYS)
+
+
+@dataclass(frozen=True)
+class Level:
+    """One scene: its size, the ground profile and where the character starts."""
+
+    key: str                                  # the plain name sessions use ("default")
+    name: str                                 # the title shown to the child ("Meadow")
+    width: int
+    height: int
+    ground: tuple[tuple[float, float], ...]   # polyline, screen px, x never decreasing
+    start_x: float
+    extra: dict = field(default_factory=dict, compare=False)   # keys for later issues
+
+
+def load_level(name: str = "default", directory: Path = LEVELS_DIR) -> Level:
+    """Read and validate levels/<name>.yaml; problems are DataErrors naming file and key."""
+    path = level_file(name, "level", directory)
+    return level_from_data(read_yaml(path), name, str(path))
+
+
+def level_from_data(data: Any, key: str, path: str) -> Level:
+    data = mapping(data, "the level", path)
+    require_keys(data, REQUIRED_KEYS, path)
+    title = data.get("name", key)
+    if not isinstance(title, str):
+        raise DataError(path, f"name must be text, not {type_name(title)}")
+    width = positive_int(data["width"], "width", path)
+    height = positive_int(data["height"], "height", path)
+    ground = _ground(data["ground"], path)
+    start_x = finite_number(data["start_x"], "start_x", path)
+    if not 0 <= start_x <= width:
+        raise DataError(path, f"start_x must be between 0 and width ({width}), not {start_x:g}")
+    extra = {k: v for k, v in data.items() if k not in KNOWN_KEYS}
+    return Level(key, title, width, height, ground, start_x, extra)
+
+
+def _ground(value: Any, path: str) -> tuple[tuple[float, float], ...]:
+    if not isinstance(value, list) or len(value) < 2:
+        raise DataError(path, "ground must be a list of at least two [x, y] points")
+    points = []
+    for i, point in enumerate(value):
+        if not isinstance(point, list) or len(point) != 2:
+            raise DataError(path, f"ground[{i}] must be a point [x, y], not {type_name(point)}")
+        x = finite_number(point[0], f"ground[{i}][0]", path)
+        y = finite_number(point[1], f"ground[{i}][1]", path)
+        if points and x < points[-1][0]:
+            raise DataError(path, f"ground[{i}] goes back to x={x:g}: ground x must run "
+                                  "left to right")
+        points.append((x, y))
+    if points[-1][0] <= points[0][0]:
+        raise DataError(path, "ground must span some width (its x values are all the same)")
+    return tuple(points)

@@ -1,0 +1,76 @@
+"""Two-link leg IK by the cosine law and the geometry of a planted foot (thesis 4.3.2).
+
+World coordinates (y up); angles as in doodles.character.skeleton (0 up, clockwise +).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+from doodles.character.skeleton import HEEL_FLAT_DEG, TOE_FLAT_DEG, Skeleton
+
+REACH = 0.9995          # never ask for a perfectly straight leg: the knee would flicker
+
+
+def direction_deg(dx: float, dy: float) -> float:
+    """The skeleton's angle of the vector (dx, dy): atan2(dx, dy) in degrees."""
+    return math.degrees(math.atan2(dx, dy))
+
+
+def two_link_ik(hip: tuple[float, float], target: tuple[float, float], thigh: float,
+                shin: float) -> tuple[float, float]:
+    """Absolute thigh and shin angles putting the ankle on target, knee forward (+x side).
+
+    Cosine law: the hip angle between the hip-ankle line and the thigh is
+    acos((thigh^2 + d^2 - shin^2) / (2 thigh d)). Out of reach the leg points at the target.
+    """
+    dx, dy = target[0] - hip[0], target[1] - hip[1]
+    dist = math.hypot(dx, dy)
+    dist = min(max(dist, abs(thigh - shin) + 1e-6), (thigh + shin) * REACH)
+    base = direction_deg(dx, dy)
+    cos_hip = (thigh * thigh + dist * dist - shin * shin) / (2.0 * thigh * dist)
+    hip_angle = math.degrees(math.acos(min(1.0, max(-1.0, cos_hip))))
+    thigh_abs = base - hip_angle            # knee towards the facing direction
+    tr = math.radians(thigh_abs)
+    kx, ky = hip[0] + thigh * math.sin(tr), hip[1] + thigh * math.cos(tr)
+    shin_abs = direction_deg(target[0] - kx, target[1] - ky)
+    return thigh_abs, shin_abs
+
+
+def _rotate_cw(px: float, py: float, x: float, y: float, deg: float) -> tuple[float, float]:
+    r = math.radians(deg)
+    dx, dy = x - px, y - py
+    return px + dx * math.cos(r) + dy * math.sin(r), py - dx * math.sin(r) + dy * math.cos(r)
+
+
+def flat_offsets(skeleton: Skeleton, side: str) -> tuple[float, float, float]:
+    """For a flat foot: (heel x - ankle x, toe x - ankle x, ankle height above the heel)."""
+    heel, toe = skeleton.length(f"heel_{side}"), skeleton.length(f"toe_{side}")
+    hr, tr = math.radians(HEEL_FLAT_DEG), math.radians(TOE_FLAT_DEG)
+    heel_dx = heel * math.sin(hr)
+    return heel_dx, heel_dx + toe * math.sin(tr), -heel * math.cos(hr)
+
+
+def planted_ankle(skeleton: Skeleton, side: str, site_x: float, pitch_deg: float,
+                  ground: Callable[[float], float]) -> tuple[float, float]:
+    """Where the ankle is for a foot planted at site_x (its flat ankle x) with a pitch.
+
+    Pitch > 0 lifts the heel about the toe tip (tiptoe, push-off, the moonwalk's lift);
+    pitch < 0 lifts the toes about the heel (heel strike). The foot rests on the higher of
+    the ground heights under its heel and toe, so it never sinks into a slope.
+    """
+    heel_dx, toe_dx, height = flat_offsets(skeleton, side)
+    floor = max(ground(site_x + heel_dx), ground(site_x + toe_dx))
+    ax, ay = site_x, floor + height
+    pivot_x = site_x + (toe_dx if pitch_deg >= 0 else heel_dx)
+    return _rotate_cw(pivot_x, floor, ax, ay, pitch_deg)
+
+
+def site_of(skeleton: Skeleton, side: str, heel_pt: tuple[float, float],
+            toe_pt: tuple[float, float], pitch_deg: float) -> float:
+    """The flat-ankle x of a foot whose lower point (toe or heel) touches the ground."""
+    heel_dx, toe_dx, _ = flat_offsets(skeleton, side)
+    if pitch_deg >= 0:
+        return toe_pt[0] - toe_dx
+    return heel_pt[0] - heel_dx

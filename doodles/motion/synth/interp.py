@@ -1,0 +1,20 @@
+"""Catmull-Rom interpolation between keyframes (thesis 4.3.2: keyframes treated as a loop)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def catmull_rom(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray,
+                s: float) -> np.ndarray:
+    """The uniform Catmull-Rom spline from p1 (s=0) to p2 (s=1), p0 and p3 its neighbours."""
+    s2 = s * s
+    s3 = s2 * s
+    return 0.5 * (2.0 * p1 + (p2 - p0) * s + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * s2
+                  + (3.0 * (p1 - p2) + p3 - p0) * s3)
+
+
+def smoothstep(u: float) -> float:
+    """0 -> 0, 1 -> 1 with zero slope at both ends (clamped)."""
+    u = min(1.0, max(0.0, u))
+    return u * u * (3.0 - 2.0 * u)

@@ -1,0 +1,98 @@
+"""Clean parametric doodles for unit tests (the human-like corpus is tests/corpus).
+
+Every function returns points [x, y, t] in screen pixels (y down) and seconds, drawn at
+a steady pace, rounded to whole pixels: the simplest stroke a gesture can be.
+"""
+
+from __future__ import annotations
+
+import math
+
+GROUND = 620.0
+
+
+def _timed(path: list[tuple[float, float]], speed_px_s: float = 400.0, t0: float = 0.0,
+           hz: float = 100.0) -> list[list[float]]:
+    """Sample a dense path at hz with the pen moving at speed_px_s."""
+    out = [[round(path[0][0]), round(path[0][1]), t0]]
+    step = speed_px_s / hz
+    t, carry = t0, 0.0
+    for (ax, ay), (bx, by) in zip(path, path[1:]):
+        d = math.hypot(bx - ax, by - ay)
+        carry += d
+        while carry >= step:
+            carry -= step
+            f = 1.0 - carry / d if d else 1.0
+            t += 1.0 / hz
+            out.append([round(ax + f * (bx - ax)), round(ay + f * (by - ay)), round(t, 3)])
+    t += 1.0 / hz
+    out.append([round(path[-1][0]), round(path[-1][1]), round(t, 3)])
+    return out
+
+
+def arc_path(x0: float, width: float, height: float, apex: float = 0.5,
+             n: int = 60) -> list[tuple[float, float]]:
+    """A bump from (x0, ground) to (x0 + width, ground); apex at fraction `apex` of it.
+
+    A negative width draws it right to left.
+    """
+    pts = []
+    for i in range(n + 1):
+        u = i / n
+        # two half-sines meeting at the apex: rises over [0, apex], falls over [apex, 1]
+        v = 0.5 * u / apex if u <= apex else 0.5 + 0.5 * (u - apex) / (1 - apex)
+        pts.append((x0 + width * u, GROUND - height * math.sin(math.pi * v)))
+    return pts
+
+
+def polyline_path(corners: list[tuple[float, float]], n_per: int = 20) -> list[tuple[float, float]]:
+    pts = [corners[0]]
+    for (ax, ay), (bx, by) in zip(corners, corners[1:]):
+        pts += [(ax + (bx - ax) * k / n_per, ay + (by - ay) * k / n_per) for k in range(1, n_per + 1)]
+    return pts
+
+
+def loop_path(x0: float, loops: int, radius: float, advance: float, down: bool,
+              leftward: bool = False) -> list[tuple[float, float]]:
+    """Trochoid loops. up-loop: counter-clockwise cursive l's (for rightward drawing);
+    down-loop: a clockwise wheel rolling forward, entered and left through an arc."""
+    pts = []
+    n = 90 * loops
+    sign = -1 if leftward else 1
+    if not down:
+        for i in range(n + 1):
+            th = 2 * math.pi * loops * i / n
+            x = advance * th / (2 * math.pi) - 0.9 * radius * math.sin(th) + 0.9 * radius * th / (2 * math.pi) * 0
+            y = radius * (1 - math.cos(th)) * 1.2
+            pts.append((x, y))
+        # make it go up first and curl back: a prolate cycloid with loops at the top
+        pts = [(x0 + sign * (advance * (i / n) * loops + radius * math.sin(2 * math.pi * loops * i / n)),
+                GROUND - radius * 1.2 * (1 - math.cos(2 * math.pi * loops * i / n)))
+               for i in range(n + 1)]
+        return pts
+    # down-loop: up and over (half turn), `loops` full clockwise turns, then down
+    total = math.pi + 2 * math.pi * loops
+    cx, cy = x0, GROUND - radius
+    for i in range(n + 60 + 1):
+        th = total * i / (n + 60)
+        # angle measured clockwise from the leftmost point of the wheel
+        ang = math.pi - th
+        drift = advance * th / (2 * math.pi)
+        x = cx + radius + radius * math.cos(ang) + drift
+        y = cy - radius * math.sin(ang)
+        pts.append((x0 + sign * (x - x0), y))
+    pts.append((pts[-1][0], GROUND))
+    return pts
+
+
+def stroke(*paths: list[tuple[float, float]], speed_px_s: float = 400.0,
+           hz: float = 100.0) -> list[list[float]]:
+    """Join paths into one stroke, drawn at a steady speed."""
+    joined: list[tuple[float, float]] = []
+    for p in paths:
+        joined += p if not joined else p[1:]
+    return _timed(joined, speed_px_s, hz=hz)
+
+
+def mirror(points: list[list[float]], axis_x: float = 640.0) -> list[list[float]]:
+    return [[2 * axis_x - x, y, t] for x, y, t in points]
