@@ -22,7 +22,11 @@ sketch:
                                   # than this fraction of the local mean speed (thesis: ~0.3; children's
                                   # mice slow down less, and the shape test above already rejects noise)
   corner_speed_window_px: 90.0    # the local mean speed is taken over this much pen path either side
-  corner_min_part_px: 12.0        # a corner closer than this to a segment end only trims a hook: ignored
+  corner_min_part_px: 6.0         # a corner closer than this to a segment end is ignored (shorter hooks
+                                  # are cut off and then dropped by the hook filter below)
+  hook_max_px: 30.0               # a token shorter than this...
+  hook_ratio: 0.25                # ...and than this fraction of its longer neighbour is a hook (a finger
+                                  # landing, a wobble at a spike's tip): dropped
   # --- linear / curved (thesis 4.2.3, [Sez2001]) ---
   linear_ratio_max: 1.025         # arclength / chord at most this is a straight segment (thesis value)
   linearity_step_px: 9.0          # arclength is measured on points this far apart, so tremor does not
@@ -36,16 +40,26 @@ sketch:
   bin_g_min_deg: 65.0             # theta in [this, 180 - this]: g (vertical); between h and g: e (/) or f (\)
   # --- gestures (thesis 4.2.5) ---
   loop_turn_min_deg: 245.0        # thesis: an up-loop needs a self-intersection or this much net turning
-  spike_tip_arm_px: 15.0          # a spike's tip is judged with arms this long...
-  spike_tip_min_deg: 50.0         # ...and must turn at least this much there (an arc's top is round)
-  spike_side_ratio_max: 1.06      # a spike's sides may bow a little (arclength / chord)
-  hat_top_min_px: 10.0            # a hat's flat top must be at least this long
+  spike_tip_arm_px: 9.0           # a spike's tip: the bend within arms this long (or spike_tip_arm_ratio
+  spike_tip_arm_ratio: 0.04       # of the shorter side, for big spikes) must be most of the
+  spike_tip_min_deg: 75.0         # bend within arms 5x longer, which is at least this (an arc's top,
+                                  # however tall and narrow, is round: its bend grows with the arms)
+  spike_tip_share: 0.6            # "most of": the share needed when a side is bowed
+  spike_tip_share_straight: 0.42  # ...and when both sides are straight (real finger M's: median 0.75,
+                                  # 10th percentile 0.44; parabola and sine arcs: 0.28-0.40)
+  spike_side_ratio_max: 1.05      # a spike's sides may bow a little (arclength / chord; real M's: 95 % <= 1.037)
+  hat_top_min_px: 10.0
+  hat_side_min_deg: 55.0          # a hat's sides climb and fall at least this steeply (a square bump;
+                                  # an arc with a flattened top has gentler sides)
+  arc_turn_min_deg: 30.0          # an arc's up-down pair turns at least this much overall            # a hat's flat top must be at least this long
   tiny_segment_px: 6.0            # segments shorter than this carry no shape: joined to a neighbour
 
 motion:
   # --- motion parsing (thesis 4.3.1, Table 4.2; SPEC section 5) ---
-  tiptoe_apex_max: 0.36           # apex in the first 36 % of a step's span: tiptoe (thesis A.3)
-  stomp_apex_min: 0.64            # apex in the last 36 %: stomp; in between: walk
+  tiptoe_apex_max: 0.33           # apex in the first third of a step's span: tiptoe (thesis A.3)
+  stomp_apex_min: 0.67            # apex in the last third: stomp; in between: walk
+  apex_band: 0.1                  # the apex's x is the middle of the points this close to the top
+                                  # (a fraction of the doodle's height): a flat top has no one highest pixel
   step_legs_angle_deg: 70.0       # max_step_length: heel distance with the legs at this angle (thesis 4.3.1)
   jump_threshold_leg_ratio: 0.75  # jump_threshold = this x leg length above the ground (thesis: "arbitrary")
   feet_apart_after: [walk, tiptoe, stomp, stiff-walk]   # an arc after these starts with feet apart: leap

@@ -36,6 +36,8 @@ class SketchParams:
     corner_speed_ratio: float
     corner_speed_window_px: float
     corner_min_part_px: float
+    hook_max_px: float
+    hook_ratio: float
     linear_ratio_max: float
     linearity_step_px: float
     merge_angle_deg: float
@@ -44,9 +46,14 @@ class SketchParams:
     bin_g_min_deg: float
     loop_turn_min_deg: float
     spike_tip_arm_px: float
+    spike_tip_arm_ratio: float
     spike_tip_min_deg: float
+    spike_tip_share: float
+    spike_tip_share_straight: float
     spike_side_ratio_max: float
     hat_top_min_px: float
+    hat_side_min_deg: float
+    arc_turn_min_deg: float
     tiny_segment_px: float
 
 
@@ -56,6 +63,7 @@ class MotionParams:
 
     tiptoe_apex_max: float
     stomp_apex_min: float
+    apex_band: float
     step_legs_angle_deg: float
     jump_threshold_leg_ratio: float
     feet_apart_after: tuple[str, ...]

@@ -76,12 +76,20 @@ def controller(name: str, pattern: Sequence[str],
     return register
 
 
-def doodle_of(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray) -> Doodle:
-    """Ends, apex (the highest point) and times of a gesture, from the raw points."""
+def doodle_of(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray,
+              apex_band: float) -> Doodle:
+    """Ends, apex and times of a gesture, from the raw points.
+
+    The apex's height is the highest point's (screen y is down: the least y); its x is the
+    middle of the points within apex_band of the doodle's height from the top, so tremor
+    on a flat top does not throw it from one end of the top to the other.
+    """
     a, b = g.start, g.end
-    seg = ys[a:b + 1]
-    top = a + int(np.argmin(seg))                       # screen y is down: min is highest
-    return Doodle(g, float(xs[a]), float(xs[b]), float(xs[top]), float(ys[top]),
+    seg_x, seg_y = xs[a:b + 1], ys[a:b + 1]
+    top_y = float(seg_y.min())
+    height = max(float(seg_y.max()) - top_y, 0.0)
+    near = seg_x[seg_y <= top_y + max(1.0, apex_band * height)]
+    return Doodle(g, float(xs[a]), float(xs[b]), float(near.mean()), top_y,
                   float(ts[a]), float(ts[b]))
 
 
@@ -89,7 +97,7 @@ def parse_motions(gestures: Sequence[Gesture], xs: np.ndarray, ys: np.ndarray,
                   ts: np.ndarray, state: ParseState, done: bool = True
                   ) -> tuple[list[Motion], int]:
     """Motions certain from gestures[0:], and how many gestures they used."""
-    doodles = [doodle_of(g, xs, ys, ts) for g in gestures]
+    doodles = [doodle_of(g, xs, ys, ts, state.params.apex_band) for g in gestures]
     out: list[Motion] = []
     pos = 0
     while pos < len(doodles):

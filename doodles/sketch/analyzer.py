@@ -22,7 +22,7 @@ from doodles.sketch import gestures as _register_gestures  # noqa: F401 - fills 
 from doodles.sketch.corners import corner_indices
 from doodles.sketch.grammar import Context, parse
 from doodles.sketch.rough import RoughSegmenter
-from doodles.sketch.tokens import TokenStream
+from doodles.sketch.tokens import HookFilter, TokenStream, merge_colinear_pieces
 from doodles.sketch.track import PenTrack
 from doodles.sketch.types import Gesture, Token
 
@@ -46,6 +46,7 @@ class TokenBuilder:
         self.track = PenTrack(params)
         self.rough = RoughSegmenter(params.vertical_hysteresis_px)
         self.stream = TokenStream(self.track, params)
+        self.hooks = HookFilter(params)
         self.seg_start = 0
         self.done = False
 
@@ -69,7 +70,9 @@ class TokenBuilder:
         last = len(self.track) - 1
         if last > self.seg_start:
             out += self._close(self.seg_start, last)
-        return out + self.stream.finish()
+        for token in self.stream.finish():
+            out += self.hooks.push(token)
+        return out + self.hooks.finish()
 
     def _close(self, s: int, e: int) -> list[Token]:
         tr = self.track
@@ -78,13 +81,10 @@ class TokenBuilder:
         y = np.asarray(tr.ys[s:e + 1])
         t = np.asarray(tr.ts[s:e + 1])
         cuts = [s + c for c in corner_indices(x, y, t, lo - s, e - s, self.p)]
-        bounds = [s, *cuts, e]
         out: list[Token] = []
-        tiny = self.p.tiny_segment_px / self.p.resample_spacing_px
-        for a, b in zip(bounds, bounds[1:]):
-            if b - a < tiny and len(bounds) > 2:
-                continue       # a hook at a corner carries no shape
-            out += self.stream.push(a, b)
+        for a, b in merge_colinear_pieces(tr, [s, *cuts, e], self.p):
+            for token in self.stream.push(a, b):
+                out += self.hooks.push(token)
         return out
 
 

@@ -58,11 +58,16 @@ def corner_indices(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int
         bend, na, nb = _bend_deg(x, y, lo, hi, k)
         wide, wa, wb = _bend_deg(x, y, lo, hi, 3 * k)
         real = (na >= k_min * sp * 0.8) & (nb >= k_min * sp * 0.8)
+        # path lengths of the arms, which the segment's ends may cut short
+        small_back, small_ahead = idx - np.maximum(idx - k, lo), np.minimum(idx + k, hi) - idx
+        wide_back, wide_ahead = idx - np.maximum(idx - 3 * k, lo), np.minimum(idx + 3 * k, hi) - idx
+        # a smooth curve bends in proportion to the path it spans, a corner does not:
+        # allow the wide bend only part of the growth a curve would show
+        growth = (wide_back + wide_ahead) / np.maximum(small_back + small_ahead, 1)
+        concentrated = wide <= bend * (1.0 + (growth - 1.0) * (1.0 - CONCENTRATION))
         # a corner joins at least one straight arm; a tight curl (loop top) has none
-        arm_back = (idx - np.maximum(idx - 3 * k, lo)) * sp
-        arm_ahead = (np.minimum(idx + 3 * k, hi) - idx) * sp
-        straight = (wa >= STRAIGHT_ARM * arm_back) | (wb >= STRAIGHT_ARM * arm_ahead)
-        good = real & straight & (bend >= bend_limit) & (bend >= CONCENTRATION * wide)
+        straight = ((wa >= STRAIGHT_ARM * wide_back * sp) | (wb >= STRAIGHT_ARM * wide_ahead * sp))
+        good = real & straight & concentrated & (bend >= bend_limit)
         best = np.maximum(best, np.where(good, bend, 0.0))
     return _pick(best, x, y, t, lo, hi, k_max, params)
 

@@ -2,11 +2,17 @@
 
 Registered in priority order: down-loop, up-loop, arc, hat, spike, line.
 Token letters are for left-to-right drawing; mirrored strokes swap a<->b (and e<->f),
-which every rule below handles through the turning sense instead of fixed letters.
+which every rule below handles through turning senses instead of fixed letters.
+
+Where the thesis reads letters alone, children's strokes need a little more (6.3): an
+arc is judged by the turning of its whole up-down pair (a flick at its foot may curl the
+other way), a spike by its pointed tip (a finger bows its sides a little), a hat by its
+steep sides (an arc with a flattened top is still an arc).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 from doodles.sketch.grammar import Context, gesture, make
@@ -20,14 +26,6 @@ def sense(token: Token) -> int:
     return {"a": -1, "b": 1}.get(token.kind, 0)
 
 
-def common_sense(tokens: Sequence[Token]) -> int | None:
-    """The one turning sense of the curved tokens; 0 if none curved, None if mixed."""
-    senses = {sense(t) for t in tokens} - {0}
-    if len(senses) > 1:
-        return None
-    return senses.pop() if senses else 0
-
-
 def rises(t: Token) -> bool:
     return t.vdir == "up"
 
@@ -37,7 +35,7 @@ def falls(t: Token) -> bool:
 
 
 def travel_direction(tokens: Sequence[Token]) -> str:
-    """Which way the pen went overall; a tie is broken by the first straight slope."""
+    """Which way the pen went overall; a tie is broken by the first token."""
     dx = tokens[-1].x1 - tokens[0].x0
     if dx == 0:
         dx = tokens[0].x1 - tokens[0].x0
@@ -50,86 +48,103 @@ def loop_evidence(tokens: Sequence[Token], ctx: Context, extra_turn_deg: float =
     return turn >= ctx.params.loop_turn_min_deg + extra_turn_deg or ctx.crosses(tokens)
 
 
-def pair_sense(up: Token, down: Token, ctx: Context) -> int:
-    """Turning sense of an up-down pair: its curved tokens', else the pair's whole turn."""
-    s = common_sense((up, down))
-    if s is None:
-        return 0
-    return s or (1 if ctx.turning((up, down)) > 0 else -1)
+def up_then_down(up: Token, down: Token) -> bool:
+    """A climb then a fall; a flat token may stand for either, but not for both."""
+    if up.kind == "h" and down.kind == "h":
+        return False
+    return (rises(up) or up.kind == "h") and (falls(down) or down.kind == "h")
 
 
 def is_spike(up: Token, down: Token, ctx: Context) -> bool:
-    """Two straight-ish sides meeting at a point (thesis 4.2.5; the tip test is ours)."""
+    """Two straight sides meeting at a point (thesis 4.2.5; the tip test is ours)."""
     limit = ctx.params.spike_side_ratio_max
     if up.kind == "h" or down.kind == "h" or not (rises(up) and falls(down)):
         return False
     if up.ratio > limit or down.ratio > limit:
         return False
-    return (up.straight and down.straight) or ctx.sharp_join(up, down)
+    return ctx.sharp_join(up, down)
 
 
-def arc_pair_ok(up: Token, down: Token, ctx: Context) -> bool:
-    """An up token then a down token turning one way, not a spike (thesis 4.2.5).
+def pair_turn_sense(up: Token, down: Token, ctx: Context) -> int:
+    """-1 if the pair turns clockwise overall, +1 counter-clockwise, 0 if it hardly turns."""
+    turn = ctx.turning((up, down))
+    if abs(turn) < ctx.params.arc_turn_min_deg:
+        return 0
+    return 1 if turn > 0 else -1
 
-    The thesis wants one token curved; two straight halves that meet in a rounded top
-    (a flat bump, a tiptoe's steep climb and long fall) are an arc too.
-    """
-    if up.kind == "h" and down.kind == "h":
-        return False
-    if not (rises(up) or up.kind == "h") or not (falls(down) or down.kind == "h"):
-        return False
-    if common_sense((up, down)) is None or is_spike(up, down, ctx):
-        return False
-    return not (up.straight and down.straight and ctx.sharp_join(up, down))
+
+def runs(tokens: Sequence[Token]) -> list[list[Token]]:
+    """Tokens grouped into climbs and falls (a tight curl may cut one into two tokens)."""
+    out: list[list[Token]] = []
+    for t in tokens:
+        if out and out[-1][-1].vdir == t.vdir:
+            out[-1].append(t)
+        else:
+            out.append([t])
+    return out
+
+
+def run_sense(run: Sequence[Token], ctx: Context) -> int:
+    turn = ctx.turning(run)
+    return 0 if abs(turn) < ctx.params.arc_turn_min_deg else (1 if turn > 0 else -1)
+
+
+def flatten(parts: Sequence[Sequence[Token]]) -> list[Token]:
+    return [t for part in parts for t in part]
 
 
 @gesture("down-loop")
 class DownLoop:
-    """a(aa)*a drawn left to right: a wheel rolling forward (SPEC section 4)."""
+    """a(aa)*a drawn left to right: a wheel rolling forward (SPEC section 4).
+
+    Read on climbs and falls rather than single tokens: the inner ones all turn one way
+    (clockwise drawn rightwards), and under each loop the pen goes backwards.
+    """
 
     @staticmethod
-    def _shape_len(tokens: Sequence[Token]) -> int:
-        """How many leading tokens follow the a(aa)*a letter pattern (loops not yet checked)."""
-        if not tokens or not rises(tokens[0]) or tokens[0].kind == "h":
+    def _shape_len(parts: Sequence[Sequence[Token]], ctx: Context, growing: bool = False) -> int:
+        """How many leading climbs/falls fit the pattern (loops not yet checked).
+
+        growing: the last one may still get more tokens, so only its direction counts.
+        """
+        if not parts or not rises(parts[0][0]):
             return 0
-        s = sense(tokens[0])
+        s = 0
         n = 1
-        while n < len(tokens):
-            t = tokens[n]
-            climb = n % 2 == 0
-            if climb and not (rises(t) and t.curved):
-                break                              # the inner climbs are curved
-            if not climb and not falls(t):
-                break
-            if t.curved:
-                if s == 0:
-                    s = sense(t)
-                elif sense(t) != s:
-                    break
-            if climb and t.entry_dx * s <= 0:
-                break                              # under a loop the pen goes backwards
+        while n < len(parts):
+            part = parts[n]
+            if growing and n == len(parts) - 1:
+                n += 1                             # alternation is all we know of it yet
+                continue
+            if n % 2 == 0:                         # an inner climb: after a fall
+                s = s or run_sense(parts[n - 1], ctx)
+                inner = [*parts[n - 1], *part]
+                if s == 0 or any(sense(t) != s for t in inner):
+                    break                          # the inner turns are curves, all one way
+                if part[0].entry_dx * s <= 0:
+                    break                          # under a loop the pen goes backwards
             n += 1
         return n
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        n = DownLoop._shape_len(tokens)
+        parts = runs(tokens)
+        n = DownLoop._shape_len(parts, ctx)
         for end in range(n if n % 2 == 0 else n - 1, 3, -2):
-            part = tokens[:end]
-            s = common_sense(part)
-            if not s or any(t.straight for t in part[1:-1]):
-                continue
+            used = flatten(parts[:end])
+            s = run_sense(parts[1], ctx)
             loops = (end - 2) // 2
             direction = "right" if s < 0 else "left"
-            if travel_direction(part) != direction:
+            if travel_direction(used) != direction:
                 continue
-            if loop_evidence(part, ctx, 180.0 + 360.0 * (loops - 1)):
-                return make("down-loop", direction, part, loops)
+            if loop_evidence(used, ctx, 180.0 + 360.0 * (loops - 1)):
+                return make("down-loop", direction, used, loops)
         return None
 
     @staticmethod
     def viable(tokens: Sequence[Token], ctx: Context) -> bool:
-        return DownLoop._shape_len(tokens) == len(tokens)
+        parts = runs(tokens)
+        return DownLoop._shape_len(parts, ctx, growing=True) == len(parts)
 
 
 @gesture("up-loop")
@@ -137,54 +152,83 @@ class UpLoop:
     """A cursive l: up, curl back over the top, down across the up-stroke; l l l = 3 loops."""
 
     @staticmethod
-    def _pair_ok(up: Token, down: Token, s: int, ctx: Context) -> bool:
-        if not arc_pair_ok(up, down, ctx) or pair_sense(up, down, ctx) != s:
-            return False
-        return loop_evidence((up, down), ctx)
+    def _loop_sense(up: Sequence[Token], down: Sequence[Token], ctx: Context) -> int:
+        """The turning sense of a climb and a fall if together they are one loop, else 0."""
+        if not (rises(up[0]) and falls(down[0])) or up[0].kind == "h":
+            return 0                               # a loop's climb starts climbing
+        if all(t.straight for t in (*up, *down)):
+            return 0
+        pair = [*up, *down]
+        if not loop_evidence(pair, ctx):
+            return 0
+        return run_sense(pair, ctx)
+
+    @staticmethod
+    def _loops(parts: Sequence[Sequence[Token]], ctx: Context) -> tuple[int, int]:
+        if len(parts) < 2:
+            return 0, 0
+        s = UpLoop._loop_sense(parts[0], parts[1], ctx)
+        if s == 0:
+            return 0, 0
+        loops = 1
+        while 2 * loops + 1 < len(parts) and UpLoop._loop_sense(
+                parts[2 * loops], parts[2 * loops + 1], ctx) == s:
+            loops += 1
+        return loops, s
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        if len(tokens) < 2 or not arc_pair_ok(tokens[0], tokens[1], ctx):
-            return None
-        s = pair_sense(tokens[0], tokens[1], ctx)
-        loops = 0
-        while 2 * loops + 1 < len(tokens) and UpLoop._pair_ok(
-                tokens[2 * loops], tokens[2 * loops + 1], s, ctx):
-            loops += 1
+        parts = runs(tokens)
+        loops, s = UpLoop._loops(parts, ctx)
         if loops == 0:
             return None
-        # an up-loop turns against an arc of the same drawing direction
-        return make("up-loop", "right" if s > 0 else "left", tokens[:2 * loops], loops)
+        used = flatten(parts[:2 * loops])
+        # an up-loop turns against an arc of the same drawing direction; it may end a
+        # little behind its start (the fall crosses the climb), never far behind
+        direction = "right" if s > 0 else "left"
+        xs = [v for t in used for v in (t.x0, t.x1)]
+        back = (used[0].x0 - used[-1].x1) * (1 if s > 0 else -1)
+        if back > 0.5 * (max(xs) - min(xs)):
+            return None
+        return make("up-loop", direction, used, loops)
 
     @staticmethod
     def viable(tokens: Sequence[Token], ctx: Context) -> bool:
-        if len(tokens) == 1:
-            return rises(tokens[0]) and tokens[0].kind != "h"
-        found = UpLoop.match(tokens, ctx)
-        if found is None or len(found.tokens) < len(tokens) - 1:
+        parts = runs(tokens)
+        loops, _ = UpLoop._loops(parts, ctx)
+        if loops == 0 and not rises(tokens[0]):
             return False
-        if len(found.tokens) == len(tokens):
-            return True                            # another loop may follow
-        last = tokens[-1]
-        return rises(last) and sense(last) in (0, pair_sense(*found.tokens[:2], ctx))
+        # after the loops found so far: a climb, or a climb and a fall that may still grow
+        # into one more loop, or the last fall itself growing
+        return len(parts) - 2 * loops <= 2
 
 
 @gesture("arc")
 class Arc:
-    """An up token then a down token, one curved, one turning sense (thesis 4.2.5)."""
+    """An up token then a down token, turning one way (thesis 4.2.5)."""
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        if len(tokens) < 2 or not arc_pair_ok(tokens[0], tokens[1], ctx):
+        if len(tokens) < 2:
             return None
-        pair = tokens[:2]
-        if loop_evidence(pair, ctx):
+        up, down = tokens[0], tokens[1]
+        if not up_then_down(up, down) or is_spike(up, down, ctx):
+            return None
+        s = pair_turn_sense(up, down, ctx)
+        if s == 0 or (down.x1 - up.x0) * s > 0:
+            return None     # over an arc's top the pen goes the way it turns: clockwise, right
+        if loop_evidence(tokens[:2], ctx):
             return None                            # that is a loop, not an arc
-        return make("arc", "right" if pair_sense(*pair, ctx) < 0 else "left", pair)
+        return make("arc", "right" if s < 0 else "left", tokens[:2])
 
     @staticmethod
     def viable(tokens: Sequence[Token], ctx: Context) -> bool:
         return len(tokens) == 1 and (rises(tokens[0]) or tokens[0].kind == "h")
+
+
+def _steep(t: Token, ctx: Context) -> bool:
+    angle = math.degrees(math.atan2(abs(t.y1 - t.y0), abs(t.x1 - t.x0)))
+    return angle >= ctx.params.hat_side_min_deg
 
 
 @gesture("hat")
@@ -193,7 +237,7 @@ class Hat:
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        if len(tokens) < 3 or tokens[0].kind not in SIDES or not rises(tokens[0]):
+        if len(tokens) < 3 or not Hat._side(tokens[0], ctx) or not rises(tokens[0]):
             return None
         n = 1
         while n < len(tokens) and tokens[n].kind == "h":
@@ -201,7 +245,7 @@ class Hat:
         if n == 1 or n >= len(tokens):
             return None
         last = tokens[n]
-        if last.kind not in SIDES or not falls(last):
+        if not Hat._side(last, ctx) or not falls(last):
             return None
         top = tokens[1:n]
         if sum(t.length_px for t in top) < ctx.params.hat_top_min_px:
@@ -210,9 +254,13 @@ class Hat:
         return make("hat", "left" if dx < 0 else "right", tokens[:n + 1])
 
     @staticmethod
+    def _side(t: Token, ctx: Context) -> bool:
+        return t.kind in SIDES and _steep(t, ctx)
+
+    @staticmethod
     def viable(tokens: Sequence[Token], ctx: Context) -> bool:
         first = tokens[0]
-        return (first.kind in SIDES and rises(first)
+        return (Hat._side(first, ctx) and rises(first)
                 and all(t.kind == "h" for t in tokens[1:]))
 
 
@@ -222,9 +270,7 @@ class Spike:
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        if len(tokens) < 2:
-            return None
-        if is_spike(tokens[0], tokens[1], ctx):
+        if len(tokens) >= 2 and is_spike(tokens[0], tokens[1], ctx):
             return make("spike", travel_direction(tokens[:2]), tokens[:2])
         return None
 

@@ -46,16 +46,26 @@ class Context:
     def sharp_join(self, before: Token, after: Token) -> bool:
         """Is the join of two tokens a point (a spike's tip), not a rounded top?
 
-        The direction must change by at least spike_tip_min_deg within arms of
-        spike_tip_arm_px, and that bend must be most of the bend seen with arms three
-        times as long (a corner, not a tight curve; as in corners.py).
+        Seen with arms five times spike_tip_arm_px the direction changes by at least
+        spike_tip_min_deg, and a good share of that change is already there within arms of
+        spike_tip_arm_px: a point, not a round top, however tall and narrow (as corners.py).
         """
         sp = self.params.resample_spacing_px
-        k = max(1, int(round(self.params.spike_tip_arm_px / sp)))
-        j = before.rs_end
+        arm = max(self.params.spike_tip_arm_px,
+                  self.params.spike_tip_arm_ratio * min(before.length_px, after.length_px))
+        k = max(1, int(round(arm / sp)))
+        # the tip is the highest point between them (a dropped hook may lie in between)
+        ys = self.track.ys
+        j = max(range(before.rs_end, after.rs_start + 1), key=lambda i: ys[i])
         small = _bend(self.track, j, k, before.rs_start, after.rs_end)
-        wide = _bend(self.track, j, 3 * k, before.rs_start, after.rs_end)
-        return small >= self.params.spike_tip_min_deg and small >= 0.6 * wide
+        wide = _bend(self.track, j, 5 * k, before.rs_start, after.rs_end)
+        if wide < self.params.spike_tip_min_deg:
+            return False
+        # straight sides need a less pointed tip: a finger rounds a spike's tip a little
+        both_straight = before.straight and after.straight
+        need = (self.params.spike_tip_share_straight if both_straight
+                else self.params.spike_tip_share)
+        return small >= need * wide
 
 
 def _bend(track: PenTrack, j: int, k: int, lo: int, hi: int) -> float:

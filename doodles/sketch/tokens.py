@@ -85,6 +85,67 @@ def _colinear(a: Token, b: Token, params: SketchParams) -> bool:
     return dot > 0 and abs(math.degrees(math.atan2(cross, dot))) < params.merge_angle_deg
 
 
+def merge_colinear_pieces(track: PenTrack, bounds: list[int],
+                          params: SketchParams) -> list[tuple[int, int]]:
+    """Join neighbouring pieces of one rough segment that are nearly one straight line.
+
+    A corner test can cut a line at a slight kink; thesis 4.2.3 merges such pieces.
+    """
+    pieces: list[tuple[int, int]] = []
+    last: Token | None = None
+    for a, b in zip(bounds, bounds[1:]):
+        token = make_token(track, a, b, params)
+        if last is not None and _colinear(last, token, params):
+            merged = make_token(track, pieces[-1][0], b, params)
+            if merged.straight:
+                pieces[-1] = (pieces[-1][0], b)
+                last = merged
+                continue
+        pieces.append((a, b))
+        last = token
+    return pieces
+
+
+class HookFilter:
+    """Drops hooks: tokens that are short next to their longer neighbour (config: hook_*).
+
+    A finger landing, a wobble at a spike's tip or a flick at pen-up makes a token a few
+    pixels long that no child meant. Only a short token is held, until its next neighbour
+    is known; longer ones pass at once.
+    """
+
+    def __init__(self, params: SketchParams) -> None:
+        self.p = params
+        self.prev: Token | None = None     # the last token let through
+        self.held: Token | None = None     # a short token waiting for its next neighbour
+
+    def push(self, token: Token) -> list[Token]:
+        out: list[Token] = []
+        if self.held is not None:
+            if not self._is_hook(self.held, self.prev, token):
+                out.append(self._let(self.held))
+            self.held = None
+        if token.length_px < self.p.hook_max_px:
+            self.held = token
+        else:
+            out.append(self._let(token))
+        return out
+
+    def finish(self) -> list[Token]:
+        held, self.held = self.held, None
+        if held is None or self._is_hook(held, self.prev, None):
+            return []
+        return [self._let(held)]
+
+    def _let(self, token: Token) -> Token:
+        self.prev = token
+        return token
+
+    def _is_hook(self, token: Token, before: Token | None, after: Token | None) -> bool:
+        longest = max((t.length_px for t in (before, after) if t is not None), default=0.0)
+        return token.length_px < self.p.hook_ratio * longest
+
+
 class TokenStream:
     """Pieces in (sample ranges, in order), final tokens out."""
 

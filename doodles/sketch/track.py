@@ -9,7 +9,7 @@ and curvature tests can use index offsets as distances. Screen y (down) becomes 
 Times: backwards or repeated timestamps are clamped to be non-decreasing. Where the pen
 rested (no motion for longer than `pause_s`), the whole rest is placed before the next
 movement, so a pause shows as one time gap between two neighbouring resampled points.
-Each call to add() costs O(1 + distance moved / spacing).
+Each call to add() costs O(1 + distance moved / spacing), at most MAX_SAMPLES_PER_POINT.
 """
 
 from __future__ import annotations
@@ -17,6 +17,8 @@ from __future__ import annotations
 import math
 
 from doodles.config import SketchParams
+
+MAX_SAMPLES_PER_POINT = 200   # bounded work per input point, whatever the input
 
 
 class PenTrack:
@@ -71,6 +73,11 @@ class PenTrack:
 
     def _walk(self, ax, ay, at, ai, bx, by, bt, bi, dist) -> int:
         spacing = self.p.resample_spacing_px
+        if dist > MAX_SAMPLES_PER_POINT * spacing:
+            # no hand moves this far between two samples (a glitch, a far-off point):
+            # cover the jump with a bounded number of samples so the work stays bounded
+            spacing = dist / MAX_SAMPLES_PER_POINT
+            self._need = min(self._need, spacing)
         dt = bt - at
         rested = dt > self.p.pause_s   # the pen sat at a, then moved: the rest goes first
         made = 0
@@ -81,7 +88,7 @@ class PenTrack:
             self._emit(ax + f * (bx - ax), ay + f * (by - ay), t, ai if f < 0.5 else bi)
             made += 1
             along += spacing
-        self._need = along - dist
+        self._need = min(along - dist, self.p.resample_spacing_px)
         return made
 
     def _emit(self, x: float, y: float, t: float, raw_index: int) -> None:

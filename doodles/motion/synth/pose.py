@@ -12,8 +12,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from doodles.character.skeleton import (
-    HEEL_FLAT_DEG, JOINT, LINK, TOE_FLAT_DEG, Skeleton, absolute_angles, centre_of_mass,
-    joint_positions, relative_angles)
+    HEEL_FLAT_DEG,
+    JOINT,
+    LINK,
+    TOE_FLAT_DEG,
+    Skeleton,
+    absolute_angles,
+    centre_of_mass,
+    joint_positions,
+    relative_angles,
+)
 from doodles.motion.synth.ik import two_link_ik
 
 SIDES = ("l", "r")
@@ -88,7 +96,8 @@ def solve(draft: Draft) -> Pose:
     rel = relative_angles(absolute)
     for side in draft.targets:
         for link in (f"thigh_{side}", f"shin_{side}"):
-            key[LINK[link]] = rel[LINK[link]]
+            keyed = key[LINK[link]]       # the IK angle nearest the keyed one, not wrapped
+            key[LINK[link]] = keyed + (rel[LINK[link]] - keyed + 180.0) % 360.0 - 180.0
     return Pose(root, tuple(absolute), joints, key, centre_of_mass(skel, joints), draft.spin)
 
 

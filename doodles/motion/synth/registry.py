@@ -55,8 +55,12 @@ def _behaviours(raw: Any, where: str, path: str) -> tuple[tuple[str, dict], ...]
         raise DataError(path, f"{where}.behaviours must be a list")
     out = []
     for item in raw:
-        name, params = (item, {}) if isinstance(item, str) else next(iter(item.items()), (None, None)) \
-            if isinstance(item, Mapping) and len(item) == 1 else (None, None)
+        name, params = None, None
+        if isinstance(item, str):
+            name, params = item, {}
+        elif isinstance(item, Mapping) and len(item) == 1:
+            name, params = next(iter(item.items()))
+            params = {} if params is None else params
         if name not in BEHAVIOURS:
             raise DataError(path, f"{where}: unknown behaviour {item!r} "
                                   f"(known: {', '.join(sorted(BEHAVIOURS))})")

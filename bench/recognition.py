@@ -1,0 +1,176 @@
+"""Recognition benchmark: run the analyser on the synthetic doodle corpus and score it.
+
+    python bench/recognition.py [--split tuning|heldout|both] [--show-failures N]
+
+For each split (tests/corpus/<split>/, labels in labels.json; built by
+tests/corpus/build.py) it prints the share of doodles with EVERY gesture right (kind,
+direction and loops, as one sequence) and with EVERY motion right (kind and loops), a
+per-scenario breakdown and the first N failures (expected vs got). Odd strokes marked
+"unlabelled" are only run, to count crashes. A benchmark prints figures; it is not part of
+the pass/fail suite (tests/test_recognition.py asserts on the same numbers).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CORPUS = ROOT / "tests" / "corpus"
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+
+def gesture_key(g: dict) -> tuple:
+    return (g["kind"], g["direction"], int(g.get("loops", 0)))
+
+
+def motion_key(m: dict) -> tuple:
+    return (m["kind"], int(m.get("loops", 0)))
+
+
+def gesture_text(keys) -> str:
+    return " ".join(f"{k}{'>' if d == 'right' else '<'}{'x%d' % n if n else ''}"
+                    for k, d, n in keys) or "-"
+
+
+def motion_text(keys) -> str:
+    return " ".join(f"{k}{'x%d' % n if n else ''}" for k, n in keys) or "-"
+
+
+@dataclass
+class Outcome:
+    name: str
+    scenario: str
+    gestures_ok: bool
+    motions_ok: bool
+    expected: dict
+    got: dict | None
+    error: str | None = None
+
+
+@dataclass
+class Report:
+    split: str
+    outcomes: list = field(default_factory=list)
+    odd_errors: list = field(default_factory=list)    # (file, error) for unlabelled strokes
+    odd_count: int = 0
+    seconds: float = 0.0
+
+    @property
+    def labelled(self) -> list:
+        return self.outcomes
+
+    def rate(self, attr: str) -> float:
+        return sum(getattr(o, attr) for o in self.outcomes) / max(1, len(self.outcomes))
+
+    @property
+    def gestures_rate(self) -> float:
+        return self.rate("gestures_ok")
+
+    @property
+    def motions_rate(self) -> float:
+        return self.rate("motions_ok")
+
+    @property
+    def failures(self) -> list:
+        return [o for o in self.outcomes if not (o.gestures_ok and o.motions_ok)]
+
+
+def load_strokes(path: Path) -> list:
+    return json.loads(path.read_text())["strokes"]
+
+
+def evaluate(split: str, corpus: Path = CORPUS) -> Report:
+    """Run the analyser on every doodle of a split (doodles.pipeline.analyze contract)."""
+    from doodles.pipeline import analyze
+    from doodles.world.scene import flat_scene
+
+    scene = flat_scene()
+    folder = corpus / split
+    labels = json.loads((folder / "labels.json").read_text())
+    report = Report(split)
+    start = time.perf_counter()
+    for name in sorted(labels):
+        truth = labels[name]
+        strokes = load_strokes(folder / name)
+        if truth.get("unlabelled"):
+            report.odd_count += 1
+            try:
+                analyze(strokes, scene).to_json()
+            except Exception as exc:               # robustness: odd strokes must not crash
+                report.odd_errors.append((name, f"{type(exc).__name__}: {exc}"))
+            continue
+        want_g = [gesture_key(g) for g in truth["gestures"]]
+        want_m = [motion_key(m) for m in truth["motions"]]
+        try:
+            got = analyze(strokes, scene).to_json()
+        except Exception as exc:
+            report.outcomes.append(Outcome(name, truth["scenario"], False, False, truth, None,
+                                           f"{type(exc).__name__}: {exc}"))
+            continue
+        got_g = [gesture_key(g) for g in got["gestures"]]
+        got_m = [motion_key(m) for m in got["motions"]]
+        report.outcomes.append(Outcome(name, truth["scenario"], got_g == want_g,
+                                       got_m == want_m, truth, got))
+    report.seconds = time.perf_counter() - start
+    return report
+
+
+def print_report(report: Report, show_failures: int, out=sys.stdout) -> None:
+    n = len(report.outcomes)
+    print(f"== {report.split}: {n} labelled doodles, {report.seconds:.1f} s", file=out)
+    print(f"   gestures all right: {100 * report.gestures_rate:5.1f} %", file=out)
+    print(f"   motions all right:  {100 * report.motions_rate:5.1f} %", file=out)
+    print(f"   odd strokes run: {report.odd_count}, crashed: {len(report.odd_errors)}", file=out)
+    for name, err in report.odd_errors:
+        print(f"     CRASH {name}: {err}", file=out)
+    by = defaultdict(list)
+    for o in report.outcomes:
+        by[o.scenario].append(o)
+    print(f"   {'scenario':40s} {'n':>3s} {'gest%':>6s} {'mot%':>6s}", file=out)
+    for scenario in sorted(by):
+        rows = by[scenario]
+        g = 100 * sum(o.gestures_ok for o in rows) / len(rows)
+        m = 100 * sum(o.motions_ok for o in rows) / len(rows)
+        flag = "" if g == 100 and m == 100 else "  <"
+        print(f"   {scenario:40s} {len(rows):3d} {g:6.1f} {m:6.1f}{flag}", file=out)
+    failures = report.failures
+    if failures and show_failures:
+        print(f"   failures ({len(failures)}, showing {min(show_failures, len(failures))}):",
+              file=out)
+    for o in failures[:show_failures]:
+        print(f"   - {o.name}  [{o.scenario}] {o.expected.get('hand', '')}", file=out)
+        want_g = [gesture_key(g) for g in o.expected["gestures"]]
+        want_m = [motion_key(m) for m in o.expected["motions"]]
+        if o.error:
+            print(f"       ERROR {o.error}", file=out)
+            continue
+        print(f"       tokens:   {o.got['tokens']}", file=out)
+        mark = "  " if o.gestures_ok else "!!"
+        print(f"     {mark}gestures: want {gesture_text(want_g)}", file=out)
+        print(f"                 got  {gesture_text(gesture_key(g) for g in o.got['gestures'])}",
+              file=out)
+        mark = "  " if o.motions_ok else "!!"
+        print(f"     {mark}motions:  want {motion_text(want_m)}", file=out)
+        print(f"                 got  {motion_text(motion_key(m) for m in o.got['motions'])}",
+              file=out)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description="Score the analyser on the doodle corpus.")
+    parser.add_argument("--split", choices=["tuning", "heldout", "both"], default="both")
+    parser.add_argument("--show-failures", type=int, default=10, metavar="N")
+    args = parser.parse_args(argv)
+    for split in (["tuning", "heldout"] if args.split == "both" else [args.split]):
+        print_report(evaluate(split), args.show_failures)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

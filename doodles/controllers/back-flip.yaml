@@ -1,0 +1,18 @@
+# back-flip: the loop gestures (SPEC section 5; thesis Table A.2). The body turns backward, one
+# full turn per drawn loop; one turn takes the average time per drawn loop (the CURL and
+# SPIN share of the drawing time divided by the loops). SPIN lasts until every loop is
+# done; UNCURL ends on ground contact. CURL to UNCURL follow one pair of half-parabolae.
+motion: back-flip
+params:
+  spin: backward               # forward: head over the toes (front flip); backward: back flip
+  apex_margin_px: 8
+  catch_lift_px: 10
+states:
+  - {name: CROUCH, keyframe: flip_crouch, fraction: 0.15, behaviours: [plant_feet]}
+  - {name: LAUNCH, keyframe: flip_launch, fraction: 0.10, behaviours: [plant_feet]}
+  - {name: ASCENT, keyframe: flip_ascent, fraction: 0.08, behaviours: [flight]}
+  - {name: CURL, keyframe: flip_curl, fraction: 0.10, behaviours: [spin, flight]}
+  - {name: SPIN, keyframe: flip_spin, fraction: 0.26, until: loops, behaviours: [spin, flight]}
+  - {name: UNCURL, keyframe: flip_uncurl, fraction: 0.09, until: contact, behaviours: [flight]}
+  - {name: LANDING, keyframe: flip_landing, fraction: 0.12, behaviours: [plant_feet]}
+  - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.10, behaviours: [plant_feet]}

@@ -1,0 +1,16 @@
+# hop: the hat gesture: a one-legged hop; the other foot comes down at the end.
+# States, keyframes and timing from thesis Table A.1. Each state ends on its keyframe;
+# 'fraction' is its share of the gesture's drawing time; DESCENT ends on ground contact
+# (its fraction is the time planned for it). Behaviours: doodles/motion/synth/behaviours.py.
+motion: hop
+params:
+  apex_margin_px: 8        # thesis A.1: a too-low apex is raised this far above take-off
+  catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
+states:
+  - {name: ANTICIPATE, keyframe: hop_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: LAUNCH, keyframe: hop_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: ASCENT, keyframe: hop_ascent, fraction: 0.21, behaviours: [flight]}
+  - {name: DESCENT, keyframe: hop_descent, fraction: 0.21, until: contact,
+     behaviours: [{flight: {lands_on: support}}]}
+  - {name: LANDING, keyframe: hop_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.12, behaviours: [plant_feet]}

@@ -1,0 +1,16 @@
+# jump-stomp: a high or long spike: a jump that lands with a stamp.
+# States, keyframes and timing from thesis Table A.1. Each state ends on its keyframe;
+# 'fraction' is its share of the gesture's drawing time; DESCENT ends on ground contact
+# (its fraction is the time planned for it). Behaviours: doodles/motion/synth/behaviours.py.
+motion: jump-stomp
+params:
+  apex_margin_px: 8        # thesis A.1: a too-low apex is raised this far above take-off
+  catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
+states:
+  - {name: ANTICIPATE, keyframe: jumpstomp_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LAUNCH, keyframe: jumpstomp_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: ASCENT, keyframe: jumpstomp_ascent, fraction: 0.21, behaviours: [flight]}
+  - {name: DESCENT, keyframe: jumpstomp_descent, fraction: 0.21, until: contact,
+     behaviours: [{flight: {lands_on: both}}]}
+  - {name: LANDING, keyframe: jumpstomp_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.12, behaviours: [plant_feet]}

@@ -1,0 +1,115 @@
+# The keyframe database (thesis 4.3.2): one pose per controller state, the pose at the END
+# of that state. Degrees. Conventions (doodles/character/skeleton.py, doodles/motion/synth/keyframes.py):
+#   pelvis: torso lean from upright, + forward     belly, chest, head: + bends forward
+#   upper_arm_*: + swung forward from hanging       lower_arm_*: + elbow bent (forearm forward)
+#   thigh_*: + swung forward (hip flexion)           shin_*: + knee bent (shin goes back)
+#   heel_*: the foot's pitch: 0 flat, + heel raised (on the toes), - toes raised (heel strike)
+#   toe_*: toe bend (0)                              base: start from that keyframe; mirror: swap l/r
+# Asymmetric keyframes are authored with the SWING foot on the LEFT (_l); the runner
+# mirrors them when the right foot swings (thesis A.3: each leg mirrors the other).
+# Sources of the poses: [Wil2001] (walk, tiptoe, jump), [Muy1955] (flips).
+
+stand: {upper_arm_l: 6, upper_arm_r: 6, lower_arm_l: 12, lower_arm_r: 12, thigh_l: 2, thigh_r: 2, shin_l: 3, shin_r: 3}
+
+# --- jump, leap, hop, jump-stomp (thesis A.1) ---
+jump_anticipate: {pelvis: 38, belly: 6, chest: 6, head: -22, upper_arm_l: -45, upper_arm_r: -45,
+                  lower_arm_l: 25, lower_arm_r: 25, thigh_l: 85, thigh_r: 85, shin_l: 105, shin_r: 105}
+jump_launch: {pelvis: 8, head: -5, upper_arm_l: 105, upper_arm_r: 105, lower_arm_l: 30, lower_arm_r: 30,
+              thigh_l: -2, thigh_r: -2, shin_l: 2, shin_r: 2, heel_l: 50, heel_r: 50}
+jump_ascent: {pelvis: 8, upper_arm_l: 170, upper_arm_r: 170, lower_arm_l: 20, lower_arm_r: 20,
+              thigh_l: 70, thigh_r: 70, shin_l: 100, shin_r: 100, heel_l: 25, heel_r: 25}
+jump_descent: {pelvis: 10, upper_arm_l: 100, upper_arm_r: 100, lower_arm_l: 30, lower_arm_r: 30,
+               thigh_l: 32, thigh_r: 32, shin_l: 38, shin_r: 38}
+jump_landing: {pelvis: 34, belly: 6, head: -18, upper_arm_l: 45, upper_arm_r: 45, lower_arm_l: 35,
+               lower_arm_r: 35, thigh_l: 80, thigh_r: 80, shin_l: 100, shin_r: 100}
+
+leap_anticipate: {base: jump_anticipate, thigh_l: 40, shin_l: 90, heel_l: 30, thigh_r: 80, shin_r: 80,
+                  upper_arm_l: 40, upper_arm_r: -60}
+leap_launch: {base: jump_launch, thigh_l: -25, shin_l: 15, heel_l: 60, thigh_r: 30, shin_r: 40, heel_r: 20,
+              upper_arm_l: 110, upper_arm_r: 30}
+leap_ascent: {pelvis: 14, upper_arm_l: -40, upper_arm_r: 130, lower_arm_l: 10, lower_arm_r: 10,
+              thigh_l: 85, shin_l: 10, heel_l: 10, thigh_r: -45, shin_r: 60, heel_r: 40}
+leap_descent: {pelvis: 10, upper_arm_l: -20, upper_arm_r: 90, lower_arm_l: 20, lower_arm_r: 20,
+               thigh_l: 45, shin_l: 15, heel_l: 0, thigh_r: -20, shin_r: 35, heel_r: 30}
+leap_landing: {pelvis: 25, upper_arm_l: 10, upper_arm_r: 50, lower_arm_l: 30, lower_arm_r: 30,
+               thigh_l: 70, shin_l: 75, thigh_r: 0, shin_r: 60, heel_r: 35}
+
+hop_anticipate: {pelvis: 25, head: -12, upper_arm_l: 40, upper_arm_r: -40, lower_arm_l: 40, lower_arm_r: 30,
+                 thigh_r: 60, shin_r: 75, thigh_l: 5, shin_l: 95, heel_l: 30}
+hop_launch: {pelvis: 8, upper_arm_l: 120, upper_arm_r: 100, lower_arm_l: 20, lower_arm_r: 20,
+             thigh_r: 0, shin_r: 3, heel_r: 50, thigh_l: 20, shin_l: 95, heel_l: 35}
+hop_ascent: {base: hop_launch, thigh_r: 35, shin_r: 55, heel_r: 25}
+hop_descent: {base: hop_launch, upper_arm_l: 80, upper_arm_r: 70, thigh_r: 25, shin_r: 30, heel_r: 0}
+hop_landing: {base: hop_anticipate, thigh_l: 10, shin_l: 90}
+
+jumpstomp_anticipate: {base: jump_anticipate, upper_arm_l: -50, upper_arm_r: -50}
+jumpstomp_launch: {base: jump_launch}
+jumpstomp_ascent: {pelvis: 5, upper_arm_l: 175, upper_arm_r: 175, lower_arm_l: 60, lower_arm_r: 60,
+                   thigh_l: 105, thigh_r: 105, shin_l: 120, shin_r: 120}
+jumpstomp_descent: {pelvis: 5, upper_arm_l: 20, upper_arm_r: 20, lower_arm_l: 90, lower_arm_r: 90,
+                    thigh_l: 12, thigh_r: 12, shin_l: 8, shin_r: 8}
+jumpstomp_landing: {pelvis: 20, head: -10, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 100,
+                    lower_arm_r: 100, thigh_l: 70, thigh_r: 70, shin_l: 85, shin_r: 85}
+
+# --- flips (thesis A.2, [Muy1955]) ---
+flip_crouch: {base: jump_anticipate, upper_arm_l: -50, upper_arm_r: -50}
+flip_launch: {base: jump_launch, upper_arm_l: 120, upper_arm_r: 120}
+flip_ascent: {pelvis: 5, upper_arm_l: 175, upper_arm_r: 175, thigh_l: 20, thigh_r: 20, shin_l: 20, shin_r: 20,
+              heel_l: 30, heel_r: 30}
+flip_curl: {pelvis: 35, belly: 25, chest: 20, head: 25, upper_arm_l: 70, upper_arm_r: 70, lower_arm_l: 100,
+            lower_arm_r: 100, thigh_l: 135, thigh_r: 135, shin_l: 150, shin_r: 150, heel_l: 20, heel_r: 20}
+flip_spin: {base: flip_curl}
+flip_uncurl: {pelvis: 8, upper_arm_l: 120, upper_arm_r: 120, lower_arm_l: 20, lower_arm_r: 20,
+              thigh_l: 35, thigh_r: 35, shin_l: 40, shin_r: 40}
+flip_landing: {base: jump_landing}
+
+# --- walk, tiptoe, stomp, stiff-walk (thesis A.3, [Wil2001]); swing foot = left ---
+walk_down: {pelvis: 6, upper_arm_l: 28, upper_arm_r: -28, lower_arm_l: 25, lower_arm_r: 15,
+            thigh_r: 22, shin_r: 28, heel_r: 0, thigh_l: -22, shin_l: 32, heel_l: 35}
+walk_passing: {pelvis: 4, upper_arm_l: 5, upper_arm_r: -5, lower_arm_l: 15, lower_arm_r: 15,
+               thigh_r: 2, shin_r: 6, heel_r: 0, thigh_l: 40, shin_l: 75, heel_l: 10}
+walk_up: {pelvis: 5, upper_arm_l: -22, upper_arm_r: 22, lower_arm_l: 10, lower_arm_r: 25,
+          thigh_r: -18, shin_r: 6, heel_r: 25, thigh_l: 42, shin_l: 30, heel_l: 0}
+walk_contact: {pelvis: 5, upper_arm_l: -30, upper_arm_r: 30, lower_arm_l: 10, lower_arm_r: 28,
+               thigh_r: -24, shin_r: 10, heel_r: 18, thigh_l: 28, shin_l: 3, heel_l: -15}
+
+tiptoe_down: {pelvis: 16, head: 10, upper_arm_l: 45, upper_arm_r: 35, lower_arm_l: 95, lower_arm_r: 95,
+              thigh_r: 30, shin_r: 40, heel_r: 40, thigh_l: -15, shin_l: 45, heel_l: 55}
+tiptoe_passing: {base: tiptoe_down, thigh_r: 15, shin_r: 25, heel_r: 45, thigh_l: 45, shin_l: 85, heel_l: 55,
+                 upper_arm_l: 40, upper_arm_r: 40}
+tiptoe_up: {base: tiptoe_down, thigh_r: -5, shin_r: 15, heel_r: 50, thigh_l: 45, shin_l: 50, heel_l: 50,
+            upper_arm_l: 35, upper_arm_r: 45}
+tiptoe_contact: {base: tiptoe_down, thigh_r: -12, shin_r: 25, heel_r: 50, thigh_l: 30, shin_l: 35, heel_l: 40,
+                 upper_arm_l: 35, upper_arm_r: 45}
+
+stomp_down: {pelvis: 18, belly: 5, head: -5, upper_arm_l: 40, upper_arm_r: -30, lower_arm_l: 90,
+             lower_arm_r: 90, thigh_r: 40, shin_r: 50, heel_r: 0, thigh_l: -15, shin_l: 35, heel_l: 30}
+stomp_passing: {base: stomp_down, thigh_r: 20, shin_r: 25, thigh_l: 85, shin_l: 90, heel_l: 0,
+                upper_arm_l: 10, upper_arm_r: 0}
+stomp_up: {base: stomp_down, thigh_r: 5, shin_r: 10, heel_r: 15, thigh_l: 80, shin_l: 60, heel_l: 0,
+           upper_arm_l: -30, upper_arm_r: 40}
+stomp_contact: {base: stomp_down, thigh_r: -10, shin_r: 20, heel_r: 20, thigh_l: 35, shin_l: 30, heel_l: 0,
+                upper_arm_l: -40, upper_arm_r: 45}
+
+stiff_down: {pelvis: 0, upper_arm_l: 40, upper_arm_r: -40, thigh_r: 15, thigh_l: -15, heel_l: 20}
+stiff_passing: {pelvis: 0, upper_arm_l: 5, upper_arm_r: -5, heel_r: 10}
+stiff_up: {pelvis: 0, upper_arm_l: -35, upper_arm_r: 35, thigh_r: -15, thigh_l: 25, heel_r: 20}
+stiff_contact: {pelvis: 0, upper_arm_l: -45, upper_arm_r: 45, thigh_r: -18, thigh_l: 18, heel_r: 15, heel_l: -10}
+
+# --- moonwalk and shuffle (thesis A.4); the first dragged foot = left ---
+moon_lift: {pelvis: -4, head: 5, upper_arm_l: 15, upper_arm_r: -10, lower_arm_l: 45, lower_arm_r: 30,
+            thigh_r: 28, shin_r: 50, heel_r: 45, thigh_l: -2, shin_l: 2, heel_l: 0}
+moon_drag: {base: moon_lift, upper_arm_l: -10, upper_arm_r: 15}
+moon_lift_b: {mirror: moon_lift}
+moon_drag_b: {mirror: moon_drag}
+
+shuffle_lift: {pelvis: 8, upper_arm_l: 10, upper_arm_r: -10, lower_arm_l: 40, lower_arm_r: 40,
+               thigh_l: 18, shin_l: 28, thigh_r: 18, shin_r: 28}
+shuffle_drag: {mirror: shuffle_lift}
+
+# --- slide (thesis A.5): support = right, the left leg rises behind ---
+slide_prep: {pelvis: 22, upper_arm_l: 40, upper_arm_r: -30, lower_arm_l: 30, lower_arm_r: 30,
+             thigh_r: 45, shin_r: 55, thigh_l: 10, shin_l: 40, heel_l: 25}
+slide_push: {pelvis: 30, head: -10, upper_arm_l: 95, upper_arm_r: -50, lower_arm_l: 15, lower_arm_r: 15,
+             thigh_r: 45, shin_r: 50, thigh_l: -45, shin_l: 55, heel_l: 40}
+slide_glide: {base: slide_push, upper_arm_l: 100, upper_arm_r: -55}

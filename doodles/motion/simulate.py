@@ -1,0 +1,113 @@
+"""Motions in, frames out: the character performing a chain of motions (thesis 4.3.2).
+
+Each motion lasts exactly as long as its doodle took to draw, and the motions play back
+to back from t = 0 (no frozen gaps). Frames are sampled at a fixed rate; everything is
+deterministic, so the same input gives bit-identical frames. Output is in screen pixels
+(y down); the synthesis works in world coordinates (y up) and converts here, once.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from doodles.character.model import Character, character_from_dict
+from doodles.character.skeleton import JOINT_NAMES, LINK
+from doodles.motion.synth.behaviours import clamp_reach
+from doodles.motion.synth.ik import planted_ankle
+from doodles.motion.synth.pose import Draft, solve
+from doodles.motion.synth.registry import ControllerSpec, controller_for, default_controllers
+from doodles.motion.synth.runner import Body, Foot, Run
+from doodles.motion.types import Motion
+from doodles.world.scene import Scene
+
+OUTPUT_JOINTS = JOINT_NAMES          # head neck pelvis elbows hands knees ankles heels toes + spine
+
+
+@dataclass(frozen=True)
+class Frame:
+    """One sampled pose. Screen px (y down); t in seconds from the start of playback."""
+
+    t: float
+    motion: str | None
+    state: str | None
+    com: tuple[float, float]
+    joints: dict[str, tuple[float, float]]
+    planted: tuple[str, ...] = ()          # feet on the ground and held there ("l", "r")
+    motion_index: int | None = None
+
+    def to_json(self) -> dict:
+        return {"t": round(self.t, 6), "motion": self.motion, "state": self.state,
+                "com": [round(v, 3) for v in self.com],
+                "joints": {k: [round(v[0], 3), round(v[1], 3)] for k, v in self.joints.items()}}
+
+
+def rest_body(character: Character, ground, x: float, stand: np.ndarray) -> Body:
+    """Standing still, feet together with their ankles at x (thesis A.3: starts at rest)."""
+    key = stand.copy()
+    for link, value in character.rest_pose.items():
+        key[LINK[link]] = value
+    draft = Draft(character.skeleton, key)
+    targets = {s: planted_ankle(character.skeleton, s, x, 0.0, ground) for s in ("l", "r")}
+    rx = sum(targets[s][0] - draft.relative(f"ankle_{s}")[0] for s in targets) / 2
+    ry = sum(targets[s][1] - draft.relative(f"ankle_{s}")[1] for s in targets) / 2
+    draft.root = clamp_reach(draft, (rx, ry), targets)
+    draft.targets = targets
+    pose = solve(draft)
+    feet = {s: Foot(True, x, tuple(pose.joint(f"ankle_{s}")), 0.0) for s in ("l", "r")}
+    return Body(pose, feet)
+
+
+def _frame(t: float, pose, kind: str | None, state: str | None, planted, index) -> Frame:
+    joints = {name: (float(p[0]), -float(p[1])) for name, p in zip(JOINT_NAMES, pose.joints, strict=True)}
+    return Frame(t, kind, state, (float(pose.com[0]), -float(pose.com[1])), joints,
+                 tuple(sorted(planted)), index)
+
+
+def simulate_motions(motions: Sequence[Motion], character: Character, scene: Scene,
+                     fps: float = 60.0,
+                     controllers: Mapping[str, ControllerSpec] | None = None) -> list[Frame]:
+    """Perform the motions back to back; frames every 1/fps s from 0 to the last end."""
+    if not fps > 0 or not math.isfinite(fps):
+        raise ValueError("fps must be a positive number")
+    controllers = controllers if controllers is not None else default_controllers()
+    specs = [controller_for(m.kind, controllers) for m in motions]
+
+    def ground(x: float) -> float:
+        return -scene.ground_at(x)
+
+    stand = next(iter(controllers.values())).keyframes["stand"]
+    x0 = motions[0].start[0] if motions else scene.start_x
+    body = rest_body(character, ground, x0, stand)
+    if not motions:
+        return [_frame(0.0, body.pose, None, None, ("l", "r"), None)]
+    total = sum(max(m.duration_s, 1e-3) for m in motions)
+    count = int(math.floor(total * fps + 1e-9)) + 1
+    frames, index = [], 0
+    run = Run(motions[0], specs[0], character, ground, 0.0, body)
+    for k in range(count):
+        t = k / fps
+        while t > run.t_end and index + 1 < len(motions):
+            body = run.finish()
+            index += 1
+            run = Run(motions[index], specs[index], character, ground, run.t_end, body)
+        pose, draft = run.pose_at(min(t, run.t_end))
+        frames.append(_frame(t, pose, motions[index].kind, run.state_name(), draft.sites, index))
+    return frames
+
+
+def simulate_session(session, fps: float = 60.0) -> dict:
+    """What `main.py simulate` prints: {"fps", "motions", "frames"} (screen px, y down)."""
+    from doodles.io.character import load_character
+    from doodles.pipeline import analyze
+    from doodles.world.build import scene_for
+    scene = scene_for(session.level, session.character)
+    character = character_from_dict(load_character(session.character),
+                                    f"characters/{session.character}.yaml")
+    analysis = analyze(session.strokes, scene)
+    frames = simulate_motions(analysis.motions, character, scene, fps)
+    return {"fps": fps, "motions": [m.to_json() for m in analysis.motions],
+            "frames": [f.to_json() for f in frames]}

@@ -1,0 +1,201 @@
+"""Named behaviours a controller state runs each frame (thesis 4.3.2 tools, Appendix A).
+
+A behaviour reads the running controller (`ctx.run`: feet, flight and arc plans) and
+writes into the frame's Draft: the root position, ankle targets for the leg IK, the feet
+that are planted and where, the body's spin. Controllers name them in YAML; new motions
+reuse them without new Python. Order matters: feet first, then the root placement.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from doodles.character.skeleton import LINK
+from doodles.motion.synth.ik import REACH, planted_ankle
+from doodles.motion.synth.interp import smoothstep
+from doodles.motion.synth.pose import Draft, foot_points
+
+BEHAVIOURS: dict[str, Callable[[Ctx, Draft], None]] = {}
+EASES: dict[str, Callable[[float], float]] = {
+    "linear": lambda u: u, "inout": smoothstep,
+    "in": lambda u: u * u, "out": lambda u: 1.0 - (1.0 - u) * (1.0 - u)}
+
+
+@dataclass
+class Ctx:
+    """What a behaviour sees: the running controller, the state, its time and progress."""
+
+    run: Any                 # doodles.motion.synth.runner.Run
+    state: int
+    t: float
+    s: float
+    params: dict = field(default_factory=dict)
+
+
+def behaviour(name: str) -> Callable:
+    """Register a behaviour under the name controllers use (STYLE habit 4)."""
+    def register(fn: Callable[[Ctx, Draft], None]) -> Callable[[Ctx, Draft], None]:
+        BEHAVIOURS[name] = fn
+        return fn
+    return register
+
+
+def _pitch(draft: Draft, side: str) -> float:
+    return float(draft.key[LINK[f"heel_{side}"]])
+
+
+def _lerp(a: tuple[float, float], b: tuple[float, float], u: float) -> tuple[float, float]:
+    return a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u
+
+
+def _planted_target(ctx: Ctx, draft: Draft, side: str) -> tuple[float, float]:
+    """Ankle target of a foot that stays planted (or one coming down to be planted)."""
+    run = ctx.run
+    foot = run.entry_feet[ctx.state][side]
+    if foot.planted or side in draft.sites:
+        site = draft.sites.get(side, foot.site)
+        draft.sites[side] = site
+        return planted_ankle(run.skeleton, side, site, _pitch(draft, side), run.ground)
+    # thesis A.5 PREP: an airborne foot comes down beside the other one during this state
+    other = run.entry_feet[ctx.state][run.other(side)]
+    site = run.landing_sites.get(side)              # where a landing planned it (thesis A.1)
+    if site is None:
+        site = other.site if other.planted else foot.ankle[0]
+    land = planted_ankle(run.skeleton, side, site, _pitch(draft, side), run.ground)
+    lift = run.param("catch_lift_px", 10.0) * math.sin(math.pi * ctx.s)
+    x, y = _lerp(foot.ankle, land, smoothstep(ctx.s))
+    if ctx.s >= 1.0:
+        draft.sites[side] = site
+    return x, y + lift
+
+
+def clamp_reach(draft: Draft, root: tuple[float, float],
+                targets: dict[str, tuple[float, float]]) -> tuple[float, float]:
+    """Lower the hips until every targeted leg can reach its ankle target."""
+    x, y = root
+    for side, (ax, ay) in targets.items():
+        reach = draft.skeleton.leg_length(side) * REACH * 0.999
+        dx = x - ax
+        if abs(dx) < reach:
+            y = min(y, ay + math.sqrt(reach * reach - dx * dx))
+    return x, y
+
+
+@behaviour("plant_feet")
+def plant_feet(ctx: Ctx, draft: Draft) -> None:
+    """Feet on the ground, legs by IK, hips where the keyframe puts them over the feet.
+
+    params: feet: both | support (a one-legged hop). thesis A.1 ANTICIPATE, LANDING.
+    """
+    run = ctx.run
+    sides = ("l", "r") if ctx.params.get("feet", "both") == "both" else (run.support,)
+    targets = {side: _planted_target(ctx, draft, side) for side in sides}
+    anchors = [s for s in sides if s in draft.sites] or list(sides)
+    n = len(anchors)
+    rx = sum(targets[s][0] - draft.relative(f"ankle_{s}")[0] for s in anchors) / n
+    ry = sum(targets[s][1] - draft.relative(f"ankle_{s}")[1] for s in anchors) / n
+    root = clamp_reach(draft, (rx, ry), {s: targets[s] for s in anchors})
+    for side in ("l", "r"):
+        foot = run.entry_feet[ctx.state][side]
+        if side not in sides and foot.planted:      # a foot leaving the ground eases off it
+            start = planted_ankle(run.skeleton, side, foot.site, foot.pitch, run.ground)
+            rel = draft.relative(f"ankle_{side}")
+            targets[side] = _lerp(start, (root[0] + rel[0], root[1] + rel[1]), smoothstep(ctx.s))
+    draft.root = root
+    draft.targets.update(targets)
+
+
+@behaviour("flight")
+def flight(ctx: Ctx, draft: Draft) -> None:
+    """The CoM on the two half-parabolae (thesis 4.3.2, Figure 4.9); legs keyframed.
+
+    params: lands_on: both | support — which feet the landing is aimed for (thesis A.1).
+    """
+    com = ctx.run.plan.com_at(ctx.t)
+    rel = draft.relative_com()
+    draft.root = (com[0] - rel[0], com[1] - rel[1])
+
+
+@behaviour("spin")
+def spin(ctx: Ctx, draft: Draft) -> None:
+    """Turn the whole body: loops x 360 degrees at one turn per spin time (thesis A.2)."""
+    draft.spin = ctx.run.spin_at(ctx.t)
+
+
+@behaviour("support_leg")
+def support_leg(ctx: Ctx, draft: Draft) -> None:
+    """The support foot stays where it is (thesis A.3: the support foot does not move)."""
+    draft.targets[ctx.run.support] = _planted_target(ctx, draft, ctx.run.support)
+
+
+@behaviour("swing_planted")
+def swing_planted(ctx: Ctx, draft: Draft) -> None:
+    """The swing foot still on the ground, rolling onto its toes (walk DOWN)."""
+    draft.targets[ctx.run.swing] = _planted_target(ctx, draft, ctx.run.swing)
+
+
+def _lift_clear(ctx: Ctx, draft: Draft, side: str, ankle: tuple[float, float]) -> tuple[float, float]:
+    heel, toe = foot_points(draft.skeleton, side, ankle, _pitch(draft, side))
+    sink = max(ctx.run.ground(heel[0]) - heel[1], ctx.run.ground(toe[0]) - toe[1], 0.0)
+    return ankle[0], ankle[1] + sink
+
+
+@behaviour("swing_arc")
+def swing_arc(ctx: Ctx, draft: Draft) -> None:
+    """The swing foot on the drawn arc stretched to start at the foot (thesis A.3, Fig. A.6)."""
+    run = ctx.run
+    arc = run.arc
+    ankle = _lift_clear(ctx, draft, run.swing, arc.ankle_at(ctx.t))
+    draft.targets[run.swing] = ankle
+    if ctx.t >= arc.t1 - 1e-9:
+        draft.sites[run.swing] = arc.site
+
+
+@behaviour("hips_over_feet")
+def hips_over_feet(ctx: Ctx, draft: Draft) -> None:
+    """Hips above the feet's midpoint, height from the support leg's keyframe (thesis A.3)."""
+    run = ctx.run
+    sup, swg = draft.targets[run.support], draft.targets[run.swing]
+    x = 0.5 * (sup[0] + swg[0])
+    y = sup[1] - draft.relative(f"ankle_{run.support}")[1]
+    if ctx.state == 0:             # ease in from wherever the last motion left the hips
+        u = smoothstep(ctx.s)
+        x = run.start_root[0] + (x - run.start_root[0]) * u
+        y = run.start_root[1] + (y - run.start_root[1]) * u
+    draft.root = clamp_reach(draft, (x, y), {run.support: sup, run.swing: swg})
+
+
+@behaviour("stiff_legs")
+def stiff_legs(ctx: Ctx, draft: Draft) -> None:
+    """Both legs straight; the swing leg on the ray from the hip to the walk's foot (A.3)."""
+    run = ctx.run
+    sup = draft.targets[run.support]
+    reach = draft.skeleton.leg_length(run.support) * REACH * 0.999
+    x = draft.root[0]
+    dx = x - sup[0]
+    y = sup[1] + math.sqrt(max(reach * reach - dx * dx, 0.0))
+    if ctx.state == 0:             # ease in from wherever the last motion left the hips
+        y = run.start_root[1] + (y - run.start_root[1]) * smoothstep(ctx.s)
+    draft.root = (x, y)
+    if run.swing not in draft.sites:
+        wx, wy = draft.targets[run.swing]
+        dist = math.hypot(wx - x, wy - y) or 1.0
+        ray = (x + (wx - x) * reach / dist, y + (wy - y) * reach / dist)
+        draft.targets[run.swing] = _lift_clear(ctx, draft, run.swing, ray)
+
+
+@behaviour("slide_foot")
+def slide_foot(ctx: Ctx, draft: Draft) -> None:
+    """A planted foot glides along the ground (moonwalk/shuffle DRAG, slide PUSH/GLIDE).
+
+    params: foot: swing | support; share: part of the motion's span covered in this state;
+    ease: linear | in | out | inout. Run before plant_feet, which then holds it there.
+    """
+    run = ctx.run
+    side = run.swing if ctx.params.get("foot", "swing") == "swing" else run.support
+    start = run.entry_feet[ctx.state][side].site
+    ease = EASES[ctx.params.get("ease", "inout")]
+    draft.sites[side] = start + run.span * float(ctx.params.get("share", 1.0)) * ease(ctx.s)

@@ -1,0 +1,65 @@
+"""Drawing the scene, the doodle and the character onto a pygame Surface (no window).
+
+Everything is given in scene pixels (screen, y down) and scaled by `scale` onto the
+surface. The 2D character faces right: its right limbs are the far ones, drawn first and
+paler (thesis 3.2, Figure 3.2).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import pygame
+
+from doodles.character.model import Character
+from doodles.world.scene import Scene
+
+SKY = (236, 244, 252)
+GROUND = (120, 170, 90)
+GROUND_EDGE = (70, 120, 50)
+INK = (230, 90, 60)
+BONES_FAR = (("neck", "elbow_r"), ("elbow_r", "hand_r"), ("pelvis", "knee_r"),
+             ("knee_r", "ankle_r"), ("ankle_r", "heel_r"), ("heel_r", "toe_r"))
+BONES_NEAR = (("pelvis", "belly"), ("belly", "chest"), ("chest", "neck"),
+              ("pelvis", "knee_l"), ("knee_l", "ankle_l"), ("ankle_l", "heel_l"),
+              ("heel_l", "toe_l"), ("neck", "elbow_l"), ("elbow_l", "hand_l"))
+
+
+def _pt(p: Sequence[float], scale: float) -> tuple[int, int]:
+    return int(round(p[0] * scale)), int(round(p[1] * scale))
+
+
+def draw_scene(surface: pygame.Surface, scene: Scene, scale: float = 1.0) -> None:
+    """Sky and the ground polygon under the level's profile."""
+    surface.fill(SKY)
+    top = [_pt(p, scale) for p in scene.ground]
+    h = surface.get_height()
+    poly = [(top[0][0], h), *top, (top[-1][0], h)]
+    pygame.draw.polygon(surface, GROUND, poly)
+    pygame.draw.lines(surface, GROUND_EDGE, False, top, max(1, int(3 * scale)))
+
+
+def draw_stroke(surface: pygame.Surface, points: Sequence[Sequence[float]], scale: float = 1.0,
+                colour: tuple[int, int, int] = INK, width: int = 3) -> None:
+    """The doodle as drawn (x, y[, t] points)."""
+    if len(points) >= 2:
+        pygame.draw.lines(surface, colour, False, [_pt(p, scale) for p in points],
+                          max(1, int(width * scale)))
+
+
+def draw_character(surface: pygame.Surface, joints: Mapping[str, Sequence[float]],
+                   character: Character, scale: float = 1.0) -> None:
+    """The stick figure of one frame: far limbs, near limbs, then the head."""
+    style = character.drawing
+    width = max(1, int(round(float(style["width_px"]) * scale)))
+    for bones, colour in ((BONES_FAR, tuple(style["far_colour"])), (BONES_NEAR, tuple(style["colour"]))):
+        for a, b in bones:
+            pygame.draw.line(surface, colour, _pt(joints[a], scale), _pt(joints[b], scale), width)
+            pygame.draw.circle(surface, colour, _pt(joints[b], scale), max(1, width // 2))
+    neck, crown = joints["neck"], joints["head"]
+    centre = ((neck[0] + crown[0]) / 2, (neck[1] + crown[1]) / 2)
+    radius = character.skeleton.length("head") * float(style["head_radius_ratio"]) * scale
+    pygame.draw.circle(surface, tuple(style["colour"]), _pt(centre, scale), max(2, int(radius)))
+    # a nose on the facing side shows which way the face points (always right in 2D)
+    nose = (centre[0] + (crown[1] - neck[1]) * -0.35, centre[1] + (crown[0] - neck[0]) * 0.35)
+    pygame.draw.circle(surface, tuple(style["colour"]), _pt(nose, scale), max(1, width // 2 + 1))

@@ -1,0 +1,252 @@
+"""Motion Doodles: the command line, and the one place that wires the parts together.
+
+    python main.py                      open the app (the window comes with issue 4)
+    python main.py scene [--json]       the scene's size, ground and thresholds
+    python main.py analyze FILE...      tokens, gestures and motions of session files
+    python main.py simulate FILE        the character's frames, as JSON
+    python main.py render FILE --out anim.gif
+
+A bad input file is one line on stderr, "FILE: problem", and exit status 2; the other
+files of the same call are still processed. Nothing here runs at import.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any
+
+from doodles import pipeline
+from doodles.config import Config, default_config
+from doodles.errors import DataError
+from doodles.io.level import load_level
+from doodles.io.session import Session, load_session
+from doodles.world.build import scene_for
+
+EXIT_OK = 0
+EXIT_BAD_INPUT = 2
+
+
+class Problem(Exception):
+    """One line for stderr; the command goes on with the next file and exits 2."""
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except BrokenPipeError:          # `python main.py analyze ... | head`
+        sys.stderr.close()
+        return EXIT_OK
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="main.py", description="Motion Doodles: draw a doodle, the character moves.")
+    parser.set_defaults(run=run_app)
+    sub = parser.add_subparsers(title="commands", metavar="COMMAND")
+
+    scene = sub.add_parser("scene", help="print a level's size, ground and thresholds")
+    scene.add_argument("--level", default="default", help="level name (levels/NAME.yaml)")
+    scene.add_argument("--character", default="default",
+                       help="character name (characters/NAME.yaml)")
+    scene.add_argument("--json", action="store_true", help="print one JSON object")
+    scene.set_defaults(run=cmd_scene)
+
+    analyze = sub.add_parser("analyze", help="tokens, gestures and motions of session files")
+    analyze.add_argument("files", nargs="+", metavar="FILE", help="session files")
+    analyze.add_argument("--json", action="store_true", help="one JSON object per line")
+    analyze.set_defaults(run=cmd_analyze)
+
+    simulate = sub.add_parser("simulate", help="the character's frames for a session")
+    simulate.add_argument("file", metavar="FILE", help="a session file")
+    simulate.add_argument("--fps", type=positive_int, default=60, help="frames per second")
+    simulate.add_argument("--json", action="store_true", help="print one JSON object")
+    simulate.set_defaults(run=cmd_simulate)
+
+    render = sub.add_parser("render", help="write an animated GIF of a session")
+    render.add_argument("file", metavar="FILE", help="a session file")
+    render.add_argument("--out", required=True, help="the GIF to write")
+    render.add_argument("--fps", type=positive_int, default=25, help="frames per second")
+    render.add_argument("--size", type=size_arg, default=(960, 540), help="WIDTHxHEIGHT")
+    render.set_defaults(run=cmd_render)
+    return parser
+
+
+def positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if not 1 <= value <= 1000:
+        raise argparse.ArgumentTypeError(f"{value} must be between 1 and 1000")
+    return value
+
+
+def size_arg(text: str) -> tuple[int, int]:
+    parts = text.lower().split("x")
+    if len(parts) != 2 or not all(p.isdigit() for p in parts):
+        raise argparse.ArgumentTypeError(f"{text!r} is not WIDTHxHEIGHT, e.g. 960x540")
+    width, height = int(parts[0]), int(parts[1])
+    if not (16 <= width <= 4096 and 16 <= height <= 4096):
+        raise argparse.ArgumentTypeError(f"{text!r}: each side must be 16 to 4096 pixels")
+    return width, height
+
+
+# --- the app --------------------------------------------------------------------------
+
+def run_app(args: argparse.Namespace) -> int:
+    """Open the drawing window. The window comes with issue 4; until then, say so."""
+    print("The Motion Doodles window is coming soon; for now try "
+          "`python main.py analyze sessions/<file>.yaml` (see README.md).")
+    return EXIT_OK
+
+
+# --- scene ----------------------------------------------------------------------------
+
+def cmd_scene(args: argparse.Namespace) -> int:
+    try:
+        scene = scene_for(args.level, args.character, default_config())
+        title = load_level(args.level).name
+    except DataError as exc:       # a bad --level/--character name, or a broken data file
+        flag = {"level": "--level", "character": "--character"}.get(exc.path)
+        return fail(f"{flag}: {exc.problem}" if flag else str(exc))
+    if args.json:
+        print(json.dumps(scene.to_json()))
+        return EXIT_OK
+    info = scene.to_json()
+    print(f"{title} (level {args.level}, character {args.character}): "
+          f"{info['width']}x{info['height']} px, ground y {info['ground_y']:g} at start "
+          f"x {info['start_x']:g}, jump threshold {info['jump_threshold']:g} px above the "
+          f"ground, max step length {info['max_step_length']:g} px")
+    return EXIT_OK
+
+
+# --- analyze --------------------------------------------------------------------------
+
+def cmd_analyze(args: argparse.Namespace) -> int:
+    config = default_config()
+    status = EXIT_OK
+    for file in args.files:
+        try:
+            result = {"file": file, **analyze_file(file, config)}
+            text = json.dumps(result, allow_nan=False) if args.json else format_table(result)
+        except Problem as exc:
+            status = fail(str(exc))
+            continue
+        except Exception as exc:  # noqa: BLE001 - a bug must still be one line, not a trace
+            status = fail(internal_error(file, exc))
+            continue
+        print(text, flush=True)
+    return status
+
+
+def analyze_file(file: str, config: Config) -> dict:
+    """The analysis of one session file as JSON-ready data; Problem if it cannot be had."""
+    session = read_session(file)
+    try:
+        scene = scene_for(session.level, session.character, config)
+        analysis = pipeline.analyze(session.strokes, scene, config)
+    except DataError as exc:          # the session's level or character file is broken
+        raise Problem(f"{file}: {exc}") from None
+    except NotImplementedError as exc:
+        raise Problem(f"{file}: analysis is not available yet ({exc})") from None
+    return analysis.to_json()
+
+
+def format_table(result: dict) -> str:
+    """A readable table: the tokens, then one row per gesture and one per motion."""
+    lines = [result["file"], f"  tokens   {result['tokens'] or '(none)'}"]
+    for g in result["gestures"]:
+        lines.append(f"  gesture  {g['kind']:<10} {g['direction']:<5} loops {g['loops']:<2} "
+                     f"points {g['start']}-{g['end']}")
+    for m in result["motions"]:
+        lines.append(f"  motion   {m['kind']:<10} loops {m['loops']:<2} "
+                     f"{m['start_time']:8.3f}-{m['end_time']:.3f} s  "
+                     f"{point(m['start'])} -> {point(m['end'])}  apex {point(m['apex'])}")
+    if not result["gestures"] and not result["motions"]:
+        lines.append("  (no gestures, no motions)")
+    return "\n".join(lines)
+
+
+def point(xy: Sequence[float]) -> str:
+    return f"({xy[0]:.0f}, {xy[1]:.0f})"
+
+
+# --- simulate and render (issue 3) ----------------------------------------------------
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    def run(simulate_session: Callable[..., dict], session: Session) -> str:
+        result = simulate_session(session, args.fps)
+        if args.json:
+            return json.dumps(result, allow_nan=False)
+        frames = result.get("frames", [])
+        kinds = " ".join(m["kind"] for m in result.get("motions", [])) or "(no motions)"
+        return (f"{args.file}: {len(frames)} frames at {result.get('fps', args.fps)} fps; "
+                f"motions: {kinds}")
+    return run_optional(args.file, "doodles.motion.simulate", "simulate_session",
+                        "simulate", run)
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    def run(render_gif: Callable[..., Any], session: Session) -> str:
+        try:
+            render_gif(session, args.out, args.fps, size=args.size)
+        except OSError as exc:
+            raise Problem(f"{args.out}: cannot be written ({exc.strerror or exc})") from None
+        return f"wrote {args.out}"
+    return run_optional(args.file, "doodles.render.gif", "render_gif", "render", run)
+
+
+def run_optional(file: str, module: str, function: str, command: str,
+                 run: Callable[[Callable[..., Any], Session], str]) -> int:
+    """Load the session, import module.function lazily (it may not exist yet), run it."""
+    try:
+        session = read_session(file)
+        implementation = import_optional(module, function, command)
+        text = run(implementation, session)
+    except Problem as exc:
+        return fail(str(exc))
+    except Exception as exc:  # noqa: BLE001 - a bug must still be one line, not a trace
+        return fail(internal_error(file, exc))
+    print(text, flush=True)
+    return EXIT_OK
+
+
+def import_optional(module: str, function: str, command: str) -> Callable[..., Any]:
+    try:
+        loaded = __import__(module, fromlist=[function])
+        return getattr(loaded, function)
+    except ModuleNotFoundError as exc:
+        if exc.name == "PIL":
+            raise Problem(f"{command} needs Pillow: python -m pip install -e '.[export]'") from None
+        if exc.name and module.startswith(exc.name):   # the module itself is not written yet
+            raise Problem(f"{command} is not available yet") from None
+        raise
+    except AttributeError:
+        raise Problem(f"{command} is not available yet") from None
+
+
+# --- shared ---------------------------------------------------------------------------
+
+def read_session(file: str) -> Session:
+    try:
+        return load_session(file)
+    except DataError as exc:
+        raise Problem(str(exc) if exc.path == file else f"{file}: {exc}") from None
+
+
+def internal_error(file: str, exc: BaseException) -> str:
+    detail = " ".join(str(exc).split())[:200]
+    return f"{file}: internal error (a bug, please report it): {type(exc).__name__}: {detail}"
+
+
+def fail(message: str) -> int:
+    print(" ".join(message.split()), file=sys.stderr, flush=True)   # always one line
+    return EXIT_BAD_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())

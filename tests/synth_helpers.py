@@ -1,0 +1,95 @@
+"""Shared helpers for the synthesis tests: hand-made Motions and the checks they assert."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from doodles.character.model import default_character
+from doodles.character.skeleton import END, JOINT_NAMES, START
+from doodles.motion.simulate import simulate_motions
+from doodles.motion.types import Motion
+from doodles.world.scene import flat_scene
+
+GROUND_Y = 620.0
+SCENE = flat_scene(ground_y=GROUND_Y)
+CHARACTER = default_character()
+
+
+def motion(kind: str, x0: float, x1: float, apex_h: float, duration: float, loops: int = 0,
+           apex_x: float | None = None, t0: float = 0.0) -> Motion:
+    """A Motion as the analyser would give it (screen px, y down) on flat ground."""
+    ax = (x0 + x1) / 2 if apex_x is None else apex_x
+    return Motion(kind, loops, t0, t0 + duration, (x0, GROUND_Y), (x1, GROUND_Y),
+                  (ax, GROUND_Y - apex_h), "right" if x1 >= x0 else "left")
+
+
+def chain(*specs: tuple) -> list[Motion]:
+    """Motions back to back in stroke time: each spec is motion()'s arguments sans t0."""
+    out, t = [], 0.0
+    for spec in specs:
+        m = motion(*spec, t0=t) if len(spec) <= 6 else motion(*spec[:6], apex_x=spec[6], t0=t)
+        out.append(m)
+        t = m.end_time
+    return out
+
+
+def run(motions, fps: float = 60.0, **kw):
+    return simulate_motions(motions, CHARACTER, SCENE, fps, **kw)
+
+
+def joints_array(frames) -> np.ndarray:
+    """frames x joints x 2."""
+    return np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames])
+
+
+def rest_lengths() -> np.ndarray:
+    return np.array(CHARACTER.skeleton.lengths)
+
+
+def bone_errors(frames) -> float:
+    pts = joints_array(frames)
+    lengths = np.hypot(*(pts[:, list(END)] - pts[:, list(START)]).transpose(2, 0, 1))
+    return float(np.max(np.abs(lengths / rest_lengths()[None, :] - 1.0)))
+
+
+def max_sink(frames) -> float:
+    """How far any heel or toe ever goes below the ground (px, positive = below)."""
+    worst = -math.inf
+    for f in frames:
+        for name in ("heel_l", "heel_r", "toe_l", "toe_r"):
+            x, y = f.joints[name]
+            worst = max(worst, y - SCENE.ground_at(x))
+    return worst
+
+
+def max_step(frames) -> float:
+    pts = joints_array(frames)
+    return float(np.max(np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1))))
+
+
+def ankles_mean_x(frame) -> float:
+    return (frame.joints["ankle_l"][0] + frame.joints["ankle_r"][0]) / 2
+
+
+def last_frame_of(frames, index: int):
+    return [f for f in frames if f.motion_index == index][-1]
+
+
+def planted_drift(frames, kinds: tuple[str, ...]) -> float:
+    """Largest frame-to-frame move of a planted foot's ground-contact point (px)."""
+    worst = 0.0
+    for a, b in zip(frames, frames[1:], strict=False):
+        if a.motion not in kinds or b.motion not in kinds:
+            continue
+        for side in set(a.planted) & set(b.planted):
+            for name in (f"heel_{side}", f"toe_{side}"):
+                pa, pb = a.joints[name], b.joints[name]
+                on_ground = abs(pa[1] - GROUND_Y) < 0.5 and abs(pb[1] - GROUND_Y) < 0.5
+                if on_ground:
+                    worst = max(worst, math.hypot(pb[0] - pa[0], pb[1] - pa[1]))
+    return worst
+
+
+

@@ -1,0 +1,101 @@
+"""Gestures to motions: every row of SPEC section 5's table, both drawing directions."""
+
+from __future__ import annotations
+
+import pytest
+from shapes import GROUND, arc_path, loop_path, mirror, polyline_path, stroke
+
+from doodles.motion.parse import CONTROLLERS, controller
+from doodles.pipeline import analyze
+from doodles.world.scene import flat_scene
+
+SCENE = flat_scene()          # jump_threshold 84 px, max_step_length 128.5 px
+
+
+def motions(points):
+    return [(m.kind, m.loops) for m in analyze([points], SCENE).motions]
+
+
+def step(x, w=90, h=40, apex=0.5):
+    return arc_path(x, w, h, apex)
+
+
+def flat(x0, x1):
+    return polyline_path([(x0, GROUND), (x1, GROUND)])
+
+
+CASES = {
+    "walk": (stroke(step(200), step(290), step(380)), [("walk", 0)] * 3),
+    "jump high": (stroke(arc_path(200, 110, 150)), [("jump", 0)]),
+    "jump far": (stroke(arc_path(200, 220, 60)), [("jump", 0)]),
+    "leap after a step": (stroke(step(200), arc_path(290, 240, 140)), [("walk", 0), ("leap", 0)]),
+    "moonwalk": (stroke(step(400), flat(490, 330), step(330)), [("moonwalk", 0)]),
+    "hop": (stroke(polyline_path([(200, 620), (200, 520), (300, 520), (300, 620)])), [("hop", 0)]),
+    "shuffle": (stroke(flat(200, 300)), [("shuffle", 0)]),
+    "slide": (stroke(flat(200, 500)), [("slide", 0)]),
+    "back-flip x2": (stroke(loop_path(200, 2, 40, 60, down=False)), [("back-flip", 2)]),
+    "front-flip x1": (stroke(loop_path(200, 1, 40, 60, down=True)), [("front-flip", 1)]),
+    "front-flip x3": (stroke(loop_path(200, 3, 40, 60, down=True)), [("front-flip", 3)]),
+    "jump-stomp": (stroke(polyline_path([(200, 620), (260, 470), (320, 620)])), [("jump-stomp", 0)]),
+    "stiff-walk": (stroke(polyline_path([(200, 620), (230, 570), (260, 620), (290, 570), (320, 620)])),
+                   [("stiff-walk", 0)] * 2),
+    "shuffle-step (fig 6.16)": (stroke(step(200), flat(290, 380), step(380)),
+                                [("walk", 0), ("shuffle", 0), ("walk", 0)]),
+    "stiff-leg (fig 6.17)": (stroke(polyline_path([(200, 620), (230, 570), (260, 620)]), step(260)),
+                             [("stiff-walk", 0), ("walk", 0)]),
+}
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_table_row_left_to_right(name):
+    points, expected = CASES[name]
+    assert motions(points) == expected
+
+
+SWAP = {"front-flip": "back-flip", "back-flip": "front-flip"}
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_table_row_right_to_left(name):
+    """Drawn leftwards the same moves happen backwards; flips swap (SPEC erratum)."""
+    points, expected = CASES[name]
+    assert motions(mirror(points)) == [(SWAP.get(k, k), n) for k, n in expected]
+
+
+def test_apex_place_picks_the_walk_style():
+    x = 200
+    assert motions(stroke(arc_path(x, 100, 45, apex=0.2))) == [("tiptoe", 0)]
+    assert motions(stroke(arc_path(x, 100, 45, apex=0.5))) == [("walk", 0)]
+    assert motions(stroke(arc_path(x, 100, 45, apex=0.8))) == [("stomp", 0)]
+    assert motions(mirror(stroke(arc_path(x, 100, 45, apex=0.2)))) == [("tiptoe", 0)]
+
+
+def test_a_moonwalk_needs_the_line_going_back():
+    forward = stroke(step(200), flat(290, 400), step(400))
+    assert motions(forward) == [("walk", 0), ("shuffle", 0), ("walk", 0)]
+
+
+def test_a_big_arc_after_the_line_is_no_moonwalk():
+    points = stroke(step(400), flat(490, 400), arc_path(400, 250, 150))
+    assert [k for k, _ in motions(points)] == ["walk", "shuffle", "jump"]
+
+
+def test_motion_carries_where_and_when():
+    points = stroke(arc_path(200, 240, 150))
+    (m,) = analyze([points], SCENE).motions
+    assert m.start == (200, GROUND) and m.end == (440, GROUND)
+    assert abs(m.apex[0] - 320) <= 4 and abs(m.apex[1] - (GROUND - 150)) <= 1
+    assert m.start_time == points[0][2] and m.end_time == points[-1][2]
+
+
+def test_feet_apart_state_carries_across_strokes():
+    first = stroke(step(200))
+    second = [[x, y, t + 5] for x, y, t in stroke(arc_path(290, 240, 150))]
+    kinds = [m.kind for m in analyze([first, second], SCENE).motions]
+    assert kinds == ["walk", "leap"]
+
+
+def test_controller_registry_refuses_a_second_registration_of_a_name():
+    with pytest.raises(ValueError):
+        controller("arc", ("arc",))(lambda doodles, state: "jump")
+    assert [c.name for c in CONTROLLERS][:2] == ["moonwalk", "arc"]

@@ -1,0 +1,79 @@
+"""Recognition on doodles the analyser was not tuned on, and on real finger strokes.
+
+- tests/corpus/heldout: synthetic children's doodles (tests/corpus/strokegen.py) drawn with
+  other seeds AND other hands/devices than tests/corpus/tuning; every gesture of a doodle
+  must be right (kind, direction, loops) in >= 95 % of them, every motion in >= 90 %.
+- tests/data/touch-gestures.json: real single-stroke finger gestures (Vatavu et al. 2017
+  low-vision set, via Gester): an "M" is two spikes drawn to the right, a swipe is one line
+  in its direction, in >= 95 % of the samples (a few real samples are malformed).
+- odd strokes (scribbles, taps, a pen held still) must not crash the analyser.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from bench.recognition import evaluate, gesture_text, print_report  # noqa: E402
+
+TOUCH = ROOT / "tests" / "data" / "touch-gestures.json"
+GESTURES_MIN = 0.95
+MOTIONS_MIN = 0.90
+TOUCH_MIN = 0.95
+EXPECTED_TOUCH = {"letter_M": [("spike", "right", 0), ("spike", "right", 0)],
+                  "left": [("line", "left", 0)], "right": [("line", "right", 0)]}
+
+
+@pytest.fixture(scope="module")
+def heldout():
+    return evaluate("heldout")
+
+
+def test_heldout_gestures(heldout, capsys):
+    if heldout.gestures_rate < GESTURES_MIN:
+        with capsys.disabled():
+            print_report(heldout, show_failures=15)
+    assert heldout.gestures_rate >= GESTURES_MIN, (
+        f"{100 * heldout.gestures_rate:.1f} % of heldout doodles have every gesture right "
+        f"(need {100 * GESTURES_MIN:.0f} %); run bench/recognition.py --split heldout")
+
+
+def test_heldout_motions(heldout):
+    assert heldout.motions_rate >= MOTIONS_MIN, (
+        f"{100 * heldout.motions_rate:.1f} % of heldout doodles have every motion right "
+        f"(need {100 * MOTIONS_MIN:.0f} %); run bench/recognition.py --split heldout")
+
+
+def test_odd_strokes_do_not_crash(heldout):
+    assert heldout.odd_count > 0
+    assert not heldout.odd_errors, heldout.odd_errors
+
+
+def test_real_touch_gestures():
+    from doodles.pipeline import analyze
+    from doodles.world.scene import flat_scene
+
+    scene = flat_scene()
+    samples = json.loads(TOUCH.read_text())["samples"]
+    wrong = []
+    for index, sample in enumerate(samples):
+        want = EXPECTED_TOUCH[sample["gesture"]]
+        try:
+            got = analyze([sample["points"]], scene).to_json()["gestures"]
+            got = [(g["kind"], g["direction"], int(g["loops"])) for g in got]
+        except Exception as exc:                  # a crash counts as wrong, and is shown
+            got = [(f"CRASH {type(exc).__name__}: {exc}", "", 0)]
+        if got != want:
+            wrong.append((index, sample["gesture"], sample.get("subject"), got))
+    rate = 1 - len(wrong) / len(samples)
+    for index, kind, subject, got in wrong[:40]:
+        print(f"touch sample {index} ({kind}, subject {subject}): got {gesture_text(got)}")
+    assert rate >= TOUCH_MIN, (f"{100 * rate:.1f} % of {len(samples)} real touch gestures "
+                               f"read right (need {100 * TOUCH_MIN:.0f} %)")

@@ -1,0 +1,237 @@
+"""What the moves must show (issue 3): feet land where the doodle ends, nothing sinks,
+planted feet stay planted, bones keep their length, timing is the drawing's."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from synth_helpers import (
+    GROUND_Y,
+    ankles_mean_x,
+    bone_errors,
+    chain,
+    joints_array,
+    last_frame_of,
+    max_sink,
+    max_step,
+    motion,
+    planted_drift,
+    run,
+)
+
+from doodles.character.skeleton import LINK
+from doodles.motion.synth.registry import default_controllers
+
+AIRBORNE = {
+    "jump": chain(("jump", 200, 400, 180, 1.2)),
+    "leap": chain(("walk", 200, 290, 30, 0.6), ("leap", 290, 520, 150, 1.6)),
+    "hop": chain(("hop", 200, 330, 120, 1.2)),
+    "jump-stomp": chain(("jump-stomp", 200, 360, 170, 1.2)),
+    "front-flip": chain(("front-flip", 200, 420, 220, 2.0, 1)),
+    "back-flip": chain(("back-flip", 600, 380, 240, 2.4, 2)),
+    "backwards-jump": chain(("jump", 600, 450, 150, 1.2)),
+}
+GROUNDED = {
+    "walk": chain(("walk", 200, 290, 30, 0.6), ("walk", 290, 380, 30, 0.6), ("walk", 380, 470, 30, 0.6)),
+    "tiptoe": chain(("tiptoe", 200, 270, 30, 0.6, 0, 215), ("tiptoe", 270, 340, 30, 0.6, 0, 285)),
+    "stomp": chain(("stomp", 200, 290, 40, 0.6, 0, 275), ("stomp", 290, 380, 40, 0.6, 0, 365)),
+    "stiff-walk": chain(("stiff-walk", 200, 290, 30, 0.6), ("stiff-walk", 290, 380, 30, 0.6)),
+    "walk-back": chain(("walk", 500, 420, 30, 0.6), ("walk", 420, 340, 30, 0.6)),
+    "moonwalk": chain(("moonwalk", 500, 420, 20, 1.2), ("moonwalk", 420, 340, 20, 1.2)),
+    "shuffle": chain(("shuffle", 200, 260, 0, 0.5), ("shuffle", 260, 320, 0, 0.5)),
+    "slide": chain(("slide", 200, 450, 0, 1.2), ("slide", 450, 700, 0, 1.2)),
+}
+MIXED = chain(("walk", 200, 290, 30, 0.6), ("jump", 290, 450, 150, 1.2), ("slide", 450, 650, 0, 1.0),
+              ("walk", 650, 740, 30, 0.6), ("front-flip", 740, 900, 200, 2.0, 1),
+              ("moonwalk", 900, 830, 20, 1.0), ("hop", 830, 950, 100, 1.2),
+              ("tiptoe", 950, 1010, 25, 0.6, 0, 960), ("stiff-walk", 1010, 1090, 25, 0.6))
+ALL = {**AIRBORNE, **GROUNDED, "mixed": MIXED}
+
+
+@pytest.mark.parametrize("name", sorted(AIRBORNE))
+def test_feet_land_where_the_doodle_ends(name):
+    frames = run(AIRBORNE[name])
+    for i, m in enumerate(AIRBORNE[name]):
+        if m.kind not in ("walk",):
+            assert ankles_mean_x(last_frame_of(frames, i)) == pytest.approx(m.end[0], abs=3)
+
+
+def test_feet_land_where_the_doodle_ends_in_a_chain():
+    frames = run(MIXED)
+    for i, m in enumerate(MIXED):
+        if m.kind in ("jump", "hop", "front-flip"):
+            assert ankles_mean_x(last_frame_of(frames, i)) == pytest.approx(m.end[0], abs=3)
+
+
+@pytest.mark.parametrize("name", sorted(ALL))
+def test_sound_frames(name):
+    frames = run(ALL[name])
+    pts = joints_array(frames)
+    assert np.isfinite(pts).all() and np.isfinite([f.com for f in frames]).all()
+    assert max_sink(frames) <= 1.0                       # no toe or heel > 1 px underground
+    assert bone_errors(frames) <= 0.01                   # bones within 1 %
+    assert max_step(frames) <= 40.0                      # no joint jumps > 40 px at 60 fps
+
+
+@pytest.mark.parametrize("name", ["walk", "tiptoe", "stomp", "stiff-walk", "walk-back"])
+def test_planted_feet_stay_planted(name):
+    frames = run(GROUNDED[name])
+    assert any(len(f.planted) == 1 for f in frames)     # a foot really swings
+    assert planted_drift(frames, ("walk", "tiptoe", "stomp", "stiff-walk")) < 1.0
+
+
+def test_walk_steps_land_on_the_arc_ends_and_alternate():
+    motions = GROUNDED["walk"]
+    frames = run(motions)
+    swings = []
+    for i, m in enumerate(motions):
+        end = last_frame_of(frames, i)
+        swing = "l" if end.state.endswith("LEFT") else "r"
+        swings.append(swing)
+        heel_x = end.joints[f"heel_{swing}"][0]     # heel strike: the heel is on the ground
+        flat_ankle_x = heel_x + 12 * math.sin(math.radians(15))
+        assert flat_ankle_x == pytest.approx(m.end[0], abs=1.0)
+        assert end.state.startswith("CONTACT")
+    assert swings[0] != swings[1] != swings[2]
+
+
+def test_walk_hips_over_the_feet_midpoint():
+    frames = run(GROUNDED["walk"])
+    for f in frames:
+        if f.state.startswith("DOWN"):        # the first state eases in from the last pose
+            continue
+        mid = (f.joints["ankle_l"][0] + f.joints["ankle_r"][0]) / 2
+        assert f.joints["pelvis"][0] == pytest.approx(mid, abs=1e-6)
+
+
+def test_swing_foot_lifts_as_high_as_the_arc():
+    low = run(chain(("walk", 200, 290, 15, 0.6)))
+    high = run(chain(("walk", 200, 290, 45, 0.6)))
+    lift = [min(f.joints[a][1] for f in fr for a in ("ankle_l", "ankle_r")) for fr in (low, high)]
+    assert lift[0] - lift[1] > 20                         # screen y: smaller is higher
+
+
+@pytest.mark.parametrize("name", ["jump", "jump-stomp", "front-flip", "back-flip"])
+def test_com_peaks_at_the_apex(name):
+    motions = AIRBORNE[name]
+    frames = run(motions)
+    assert min(f.com[1] for f in frames) == pytest.approx(motions[-1].apex[1], abs=5)
+
+
+def test_low_apex_is_raised_above_take_off():
+    frames = run(chain(("jump", 200, 400, 10, 1.2)))     # apex below the standing CoM
+    assert min(f.com[1] for f in frames) < frames[0].com[1] - 5     # still goes up
+
+
+def test_motion_lasts_as_long_as_its_doodle_and_speed_scales():
+    slow, fast = run(chain(("jump", 200, 400, 150, 1.2))), run(chain(("jump", 200, 400, 150, 0.6)))
+    assert slow[-1].t == pytest.approx(1.2, abs=1 / 60) and fast[-1].t == pytest.approx(0.6, abs=1 / 60)
+    def first(frames, state):
+        return next(f.t for f in frames if f.state == state)
+    assert first(fast, "LANDING") == pytest.approx(first(slow, "LANDING") / 2, abs=2 / 60)
+
+
+def test_chain_plays_back_to_back_without_pops():
+    frames = run(MIXED)
+    total = sum(m.duration_s for m in MIXED)
+    assert frames[-1].t == pytest.approx(total, abs=1 / 60)
+    assert all(f.motion is not None for f in frames)
+    boundaries = [k for k in range(1, len(frames)) if frames[k].motion_index != frames[k - 1].motion_index]
+    assert len(boundaries) == len(MIXED) - 1
+    pts = joints_array(frames)
+    typical = np.median(np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1)).max(axis=1))
+    for k in boundaries:                                  # no bigger jump at a hand-over than inside
+        assert np.hypot(*(pts[k] - pts[k - 1]).T).max() < max(3 * typical, 12.0)
+
+
+def test_flip_spins_once_per_loop_at_the_drawn_rate():
+    for loops in (1, 2, 3):
+        m = motion("back-flip", 200, 420, 240, 1.0 + loops * 0.6, loops=loops)
+        frames = run([m])
+        # the body's turn: the angle of the pelvis->neck line, unwrapped
+        ang = np.unwrap([math.atan2(f.joints["neck"][0] - f.joints["pelvis"][0],
+                                    -(f.joints["neck"][1] - f.joints["pelvis"][1])) for f in frames])
+        assert ang[-1] - ang[0] == pytest.approx(-2 * math.pi * loops, abs=0.05)   # backward
+        spin = [f for f in frames if f.state == "SPIN"]
+        assert spin and frames.index(spin[-1]) < next(i for i, f in enumerate(frames) if f.state == "UNCURL")
+    front = run([motion("front-flip", 200, 420, 240, 1.6, loops=1)])
+    ang = np.unwrap([math.atan2(f.joints["neck"][0] - f.joints["pelvis"][0],
+                                -(f.joints["neck"][1] - f.joints["pelvis"][1])) for f in front])
+    assert ang[-1] - ang[0] == pytest.approx(2 * math.pi, abs=0.05)
+
+
+def test_flip_tucks_and_jump_crouches():
+    frames = run(AIRBORNE["front-flip"])
+    spin = [f for f in frames if f.state == "SPIN"]
+    knee_to_chest = min(math.dist(f.joints["knee_l"], f.joints["chest"]) for f in spin)
+    assert knee_to_chest < 35                              # tucked into a ball
+    jump = run(AIRBORNE["jump"])
+    stand_hip = jump[0].joints["pelvis"][1]
+    crouch = max(f.joints["pelvis"][1] for f in jump if f.state == "ANTICIPATE")
+    assert crouch - stand_hip > 25                          # crouches before the take-off
+
+
+def test_walk_styles_differ_visibly():
+    keys = default_controllers()
+    for a, b in (("walk", "tiptoe"), ("walk", "stomp"), ("tiptoe", "stomp")):
+        ka = np.array([keys[a].keyframes[s.keyframe] for s in keys[a].states])
+        kb = np.array([keys[b].keyframes[s.keyframe] for s in keys[b].states])
+        assert np.abs(ka - kb).max() > 20
+    tiptoe = run(GROUNDED["tiptoe"])
+    heels_up = [f.joints["heel_r"][1] < GROUND_Y - 4 or f.joints["heel_l"][1] < GROUND_Y - 4 for f in tiptoe]
+    assert all(heels_up[5:])                                # a tiptoe never puts a heel down
+
+
+def test_stiff_walk_keeps_legs_straight():
+    frames = run(GROUNDED["stiff-walk"])
+    for f in frames[10:]:
+        for side in "lr":
+            hip_ankle = math.dist(f.joints["pelvis"], f.joints[f"ankle_{side}"])
+            assert hip_ankle > 0.97 * 112
+
+
+def test_moonwalk_lifts_a_heel_and_drags_backwards():
+    frames = run(GROUNDED["moonwalk"])
+    ends = [a for a, b in zip(frames, frames[1:], strict=False) if a.state.startswith("LIFT") and a.state != b.state]
+    assert len(ends) == 4
+    assert all(min(f.joints["heel_l"][1], f.joints["heel_r"][1]) < GROUND_Y - 5 for f in ends)
+    drag = [f for f in frames if f.state.startswith("DRAG")]
+    assert all(max(f.joints["toe_l"][1], f.joints["toe_r"][1]) == pytest.approx(GROUND_Y, abs=0.5) for f in drag)
+    toe_flat_dx = 14 + 12 * math.sin(math.radians(195))      # a foot's site from its toe tip
+    toes = (frames[-1].joints["toe_l"][0] + frames[-1].joints["toe_r"][0]) / 2
+    assert toes - toe_flat_dx == pytest.approx(340, abs=1)
+    assert frames[-1].joints["head"][0] < frames[0].joints["head"][0] - 100    # went backwards
+
+
+def test_slide_glides_on_one_foot():
+    frames = run(GROUNDED["slide"])
+    glide = [f for f in frames if f.state.startswith("GLIDE")]
+    assert all(len(f.planted) == 1 for f in glide)
+    assert max(min(f.joints["heel_l"][1], f.joints["heel_r"][1]) for f in glide) < GROUND_Y - 15
+    assert {f.state.split("_")[0] for f in frames} == {"PREP", "PUSH", "GLIDE"}
+
+
+def test_replay_is_bit_identical():
+    a, b = run(MIXED), run(MIXED)
+    assert [f.to_json() for f in a] == [f.to_json() for f in b]
+    assert joints_array(a).tobytes() == joints_array(b).tobytes()
+
+
+def test_character_always_faces_right():
+    frames = run(GROUNDED["walk-back"] + [])
+    for f in frames:                                        # knees bend forward (+x)
+        for side in "lr":
+            hip, knee, ankle = (f.joints[n] for n in ("pelvis", f"knee_{side}", f"ankle_{side}"))
+            cross = (knee[0] - hip[0]) * (ankle[1] - hip[1]) - (knee[1] - hip[1]) * (ankle[0] - hip[0])
+            assert cross >= -1e-6
+
+
+def test_no_motions_gives_one_resting_frame():
+    frames = run([])
+    assert len(frames) == 1 and frames[0].motion is None and frames[0].state is None
+
+
+def test_heel_channel_is_foot_pitch():
+    assert LINK["heel_l"] < LINK["toe_l"]
