@@ -9,7 +9,8 @@ sketch:
   resample_spacing_px: 3.0        # geometry is measured on points this far apart along the pen path,
                                   # so 60 Hz and 200 Hz input, slow and fast, look the same
   # --- rough segmentation (thesis 4.2.2: split where the pen turns up<->down) ---
-  vertical_hysteresis_px: 5.0     # the pen must come back this far before a turn counts (tremor is ~1-2 px)
+  vertical_hysteresis_px: 7.0     # the pen must come back this far before a turn counts (tremor and
+                                  # wobble reach 2-3 px each way; the smallest step is ~20 px tall)
   # --- corner detection (thesis 4.2.3, IPAN99 inscribed triangle) ---
   corner_d_min_px: 8.0            # shortest triangle side: shorter sides see tremor as corners
   corner_d_max_px: 30.0           # longest triangle side at small sizes
@@ -25,13 +26,23 @@ sketch:
   corner_min_part_px: 6.0         # a corner closer than this to a segment end is ignored (shorter hooks
                                   # are cut off and then dropped by the hook filter below)
   hook_max_px: 30.0               # a token shorter than this...
-  hook_ratio: 0.25                # ...and than this fraction of its longer neighbour is a hook (a finger
+  hook_ratio: 0.25                # ...and than this fraction of its neighbours is a hook (a finger
                                   # landing, a wobble at a spike's tip): dropped
+  hook_min_px: 10.0               # a token shorter than this beside any neighbour is a hook too
+  hook_top_ratio: 0.1             # a flat piece between a climb and a fall is a hook only when shorter
+                                  # than this fraction of both (finger M tips: ~0.05; narrow hat tops 0.15+)
+  line_min_px: 20.0               # a straight token shorter than this makes no line gesture on its own
   # --- linear / curved (thesis 4.2.3, [Sez2001]) ---
   linear_ratio_max: 1.025         # arclength / chord at most this is a straight segment (thesis value)
-  linearity_step_px: 9.0          # arclength is measured on points this far apart, so tremor does not
-                                  # add length (1 px of jitter every 3 px would add 5 %)
+  linear_offset_px: 3.5           # ...and so is one that never strays from its chord by more than this
+  linear_offset_ratio: 0.05       # or this fraction of the chord: a wobbly line is long but not bent
+                                  # (a curve with this offset has a ratio of only 1.007)
+  linearity_step_px: 9.0          # arclength is measured on points at least this far apart, and on at
+  linearity_pieces: 8.0           # most this many pieces, so tremor does not add length (1 px of jitter
+                                  # every 3 px would add 5 %; a wobble of 3 px over 200 px adds 1.4 %)
   # --- merging and pauses (thesis 4.2.3 special steps) ---
+  end_trim_px: 9.0                # turning is measured without this much at each end of a token or
+                                  # gesture: a flick of the pen there turns it round in a few pixels
   merge_angle_deg: 20.0           # neighbouring straight segments whose directions differ less are one
   pause_s: 0.18                   # the pen resting (moving < min_point_distance_px) this long is a pause;
                                   # pauses split straight segments (shuffle steps, thesis 6.1.4)

@@ -162,12 +162,16 @@ def print_report(report: Report, show_failures: int, out=sys.stdout) -> None:
               file=out)
 
 
+SPLIT_SETS = {"both": ["tuning", "heldout"], "all": ["tuning", "stress", "heldout"]}
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description="Score the analyser on the doodle corpus.")
-    parser.add_argument("--split", choices=["tuning", "heldout", "both"], default="both")
+    parser.add_argument("--split", choices=["tuning", "stress", "heldout", "both", "all"],
+                        default="both")
     parser.add_argument("--show-failures", type=int, default=10, metavar="N")
     args = parser.parse_args(argv)
-    for split in (["tuning", "heldout"] if args.split == "both" else [args.split]):
+    for split in SPLIT_SETS.get(args.split, [args.split]):
         print_report(evaluate(split), args.show_failures)
     return 0
 

@@ -38,8 +38,15 @@ class SketchParams:
     corner_min_part_px: float
     hook_max_px: float
     hook_ratio: float
+    hook_min_px: float
+    hook_top_ratio: float
+    line_min_px: float
     linear_ratio_max: float
+    linear_offset_px: float
+    linear_offset_ratio: float
     linearity_step_px: float
+    linearity_pieces: float
+    end_trim_px: float
     merge_angle_deg: float
     pause_s: float
     bin_h_max_deg: float

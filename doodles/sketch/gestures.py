@@ -1,6 +1,6 @@
 """The six gestures of SPEC section 4 (thesis 4.2.5, Figure 4.6) as grammar plugins.
 
-Registered in priority order: down-loop, up-loop, arc, hat, spike, line.
+Registered in priority order: down-loop, up-loop, hat, arc, spike, line.
 Token letters are for left-to-right drawing; mirrored strokes swap a<->b (and e<->f),
 which every rule below handles through turning senses instead of fixed letters.
 
@@ -203,29 +203,6 @@ class UpLoop:
         return len(parts) - 2 * loops <= 2
 
 
-@gesture("arc")
-class Arc:
-    """An up token then a down token, turning one way (thesis 4.2.5)."""
-
-    @staticmethod
-    def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        if len(tokens) < 2:
-            return None
-        up, down = tokens[0], tokens[1]
-        if not up_then_down(up, down) or is_spike(up, down, ctx):
-            return None
-        s = pair_turn_sense(up, down, ctx)
-        if s == 0 or (down.x1 - up.x0) * s > 0:
-            return None     # over an arc's top the pen goes the way it turns: clockwise, right
-        if loop_evidence(tokens[:2], ctx):
-            return None                            # that is a loop, not an arc
-        return make("arc", "right" if s < 0 else "left", tokens[:2])
-
-    @staticmethod
-    def viable(tokens: Sequence[Token], ctx: Context) -> bool:
-        return len(tokens) == 1 and (rises(tokens[0]) or tokens[0].kind == "h")
-
-
 def _steep(t: Token, ctx: Context) -> bool:
     angle = math.degrees(math.atan2(abs(t.y1 - t.y0), abs(t.x1 - t.x0)))
     return angle >= ctx.params.hat_side_min_deg
@@ -264,6 +241,59 @@ class Hat:
                 and all(t.kind == "h" for t in tokens[1:]))
 
 
+def _high(top: Token, first: Token, peak: float) -> bool:
+    """Is a flat token up at an arc's top (not a line along the ground)?"""
+    return min(top.y0, top.y1) >= first.y0 + 0.5 * (peak - first.y0)
+
+
+@gesture("arc")
+class Arc:
+    """An up token then a down token, turning one way (thesis 4.2.5).
+
+    A slowly drawn top may come out as a flat token of its own: climb, flat top(s), fall
+    is an arc too when the sides are not a hat's.
+    """
+
+    @staticmethod
+    def _tops(tokens: Sequence[Token]) -> int:
+        """How many flat tokens right after the first one sit up at the top."""
+        peak = max(max(t.y0, t.y1) for t in tokens)
+        n = 1
+        while n < len(tokens) and tokens[n].kind == "h" and _high(tokens[n], tokens[0], peak):
+            n += 1
+        return n - 1
+
+    @staticmethod
+    def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
+        if len(tokens) < 2:
+            return None
+        tops = Arc._tops(tokens[:-1]) if len(tokens) > 2 else 0
+        for end in sorted({tops + 2, 2}, reverse=True):
+            part = tokens[:end]
+            up, down = part[0], part[-1]
+            if not up_then_down(up, down) or (end == 2 and is_spike(up, down, ctx)):
+                continue
+            if end > 2 and (not falls(down) or up.kind == "h"):
+                continue
+            turn = ctx.turning(part)
+            if abs(turn) < ctx.params.arc_turn_min_deg:
+                continue
+            s = 1 if turn > 0 else -1
+            if (down.x1 - up.x0) * s > 0:
+                continue    # over an arc's top the pen goes the way it turns: clockwise, right
+            if loop_evidence(part, ctx):
+                continue                           # that is a loop, not an arc
+            return make("arc", "right" if s < 0 else "left", part)
+        return None
+
+    @staticmethod
+    def viable(tokens: Sequence[Token], ctx: Context) -> bool:
+        first = tokens[0]
+        if not (rises(first) or first.kind == "h"):
+            return False
+        return len(tokens) == 1 or (first.kind != "h" and Arc._tops(tokens) == len(tokens) - 1)
+
+
 @gesture("spike")
 class Spike:
     """Two straight tokens, up then down: ^ (thesis 4.2.5)."""
@@ -287,7 +317,7 @@ class Line:
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        if tokens and tokens[0].straight:
+        if tokens and tokens[0].straight and tokens[0].length_px >= ctx.params.line_min_px:
             return make("line", travel_direction(tokens[:1]), tokens[:1])
         return None
 

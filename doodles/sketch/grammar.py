@@ -31,14 +31,25 @@ class Context:
     track: PenTrack
     params: SketchParams
 
-    def polyline(self, first: Token, last: Token) -> tuple[np.ndarray, np.ndarray]:
-        step = max(1, int(round(self.params.linearity_step_px / self.params.resample_spacing_px)))
-        idx = decimate(first.rs_start, last.rs_end, step)
+    def polyline(self, first: Token, last: Token, trim: bool = False
+                 ) -> tuple[np.ndarray, np.ndarray]:
+        """The pen path from first's start to last's end, thinned to linearity_step_px.
+
+        trim: leave out end_trim_px at each end, where a flick of the pen can turn the
+        path round in a few pixels (a stroke's last 3 px going back would add 100 degrees).
+        """
+        sp = self.params.resample_spacing_px
+        lo, hi = first.rs_start, last.rs_end
+        if trim:
+            cut = int(round(self.params.end_trim_px / sp))
+            if hi - lo > 4 * cut:
+                lo, hi = lo + cut, hi - cut
+        idx = decimate(lo, hi, max(1, int(round(self.params.linearity_step_px / sp))))
         xs, ys = self.track.xs, self.track.ys
         return np.asarray([xs[i] for i in idx]), np.asarray([ys[i] for i in idx])
 
     def turning(self, tokens: Sequence[Token]) -> float:
-        return signed_turning_deg(*self.polyline(tokens[0], tokens[-1]))
+        return signed_turning_deg(*self.polyline(tokens[0], tokens[-1], trim=True))
 
     def crosses(self, tokens: Sequence[Token]) -> bool:
         return self_intersects(*self.polyline(tokens[0], tokens[-1]))

@@ -1,7 +1,7 @@
 """Segments to tokens (thesis 4.2.3 special steps and 4.2.4).
 
 A piece of the track becomes a token: straight if arclength / chord <= linear_ratio_max
-(measured on points linearity_step_px apart, so tremor adds no length), else curved, a
+(measured on a few evenly spaced points, so tremor adds no length), else curved, a
 (clockwise) or b (counter-clockwise) by its net turning. Straight tokens are binned by
 undirected slope (Figure 4.5; bin edges in config.yaml). TokenStream then merges nearly
 colinear straight neighbours (a wobbly line split by the rough segmentation is one line)
@@ -34,17 +34,28 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
     chord is horizontal, however much the tremor lengthened it.
     """
     x, y = track.xs, track.ys
-    step = max(1, int(round(params.linearity_step_px / params.resample_spacing_px)))
+    # measure on at most linearity_pieces pieces: tremor and wobble shorter than a piece
+    # add no length, while a real curve (a quarter circle: 1.11) keeps its excess
+    piece = max(params.linearity_step_px, (e - s) * params.resample_spacing_px / params.linearity_pieces)
+    step = max(1, int(round(piece / params.resample_spacing_px)))
     idx = decimate(s, e, step)
     xs = np.asarray([x[i] for i in idx])
     ys = np.asarray([y[i] for i in idx])
     dx, dy = x[e] - x[s], y[e] - y[s]
     chord = math.hypot(dx, dy)
     length = path_length(xs, ys)
-    straight = chord > 0 and length / chord <= params.linear_ratio_max
+    straight = chord > 0 and (length / chord <= params.linear_ratio_max
+                              or _max_offset(track, s, e) <= max(params.linear_offset_px,
+                                                                 params.linear_offset_ratio * chord))
     if flat and chord > 0:
         straight = _slope_bin(undirected_angle_deg(dx, dy), params) == "h"
-    turning = signed_turning_deg(xs, ys)
+    cut = int(round(params.end_trim_px / params.resample_spacing_px))
+    if e - s > 4 * cut:        # a flick at either end is no part of the token's turn
+        trimmed = decimate(s + cut, e - cut, step)
+        turning = signed_turning_deg(np.asarray([x[i] for i in trimmed]),
+                                     np.asarray([y[i] for i in trimmed]))
+    else:
+        turning = signed_turning_deg(xs, ys)
     if straight:
         theta = undirected_angle_deg(dx, dy)
         kind = _slope_bin(theta, params)
@@ -58,6 +69,17 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
                  length_px=(e - s) * params.resample_spacing_px, entry_dx=x[lead] - x[s],
                  ratio=length / chord if chord > 0 else float("inf"),
                  rs_start=s, rs_end=e)
+
+
+def _max_offset(track: PenTrack, s: int, e: int) -> float:
+    """Farthest distance of the samples s..e from their chord."""
+    x = np.asarray(track.xs[s:e + 1])
+    y = np.asarray(track.ys[s:e + 1])
+    dx, dy = x[-1] - x[0], y[-1] - y[0]
+    chord = math.hypot(dx, dy)
+    if chord == 0:
+        return 0.0
+    return float(np.abs((x - x[0]) * dy - (y - y[0]) * dx).max() / chord)
 
 
 def _slope_bin(theta: float, params: SketchParams) -> str:
@@ -110,40 +132,49 @@ class HookFilter:
     """Drops hooks: tokens that are short next to their longer neighbour (config: hook_*).
 
     A finger landing, a wobble at a spike's tip or a flick at pen-up makes a token a few
-    pixels long that no child meant. Only a short token is held, until its next neighbour
-    is known; longer ones pass at once.
+    pixels long that no child meant. Short tokens are held, together, until the next
+    longer one arrives; longer ones pass at once.
     """
 
     def __init__(self, params: SketchParams) -> None:
         self.p = params
         self.prev: Token | None = None     # the last token let through
-        self.held: Token | None = None     # a short token waiting for its next neighbour
+        self.held: list[Token] = []        # short tokens waiting for their next neighbour
 
     def push(self, token: Token) -> list[Token]:
-        out: list[Token] = []
-        if self.held is not None:
-            if not self._is_hook(self.held, self.prev, token):
-                out.append(self._let(self.held))
-            self.held = None
         if token.length_px < self.p.hook_max_px:
-            self.held = token
-        else:
-            out.append(self._let(token))
-        return out
+            self.held.append(token)
+            if sum(t.length_px for t in self.held) < self.p.hook_max_px:
+                return []
+            return self._judge(None)       # together they are too long to be one hook
+        return self._judge(token) + [self._let(token)]
 
     def finish(self) -> list[Token]:
-        held, self.held = self.held, None
-        if held is None or self._is_hook(held, self.prev, None):
+        return self._judge(None)
+
+    def _judge(self, after: Token | None) -> list[Token]:
+        held, self.held = self.held, []
+        if not held or self._is_hook(held, self.prev, after):
             return []
-        return [self._let(held)]
+        return [self._let(t) for t in held]
 
     def _let(self, token: Token) -> Token:
         self.prev = token
         return token
 
-    def _is_hook(self, token: Token, before: Token | None, after: Token | None) -> bool:
-        longest = max((t.length_px for t in (before, after) if t is not None), default=0.0)
-        return token.length_px < self.p.hook_ratio * longest
+    def _is_hook(self, held: list[Token], before: Token | None, after: Token | None) -> bool:
+        length = sum(t.length_px for t in held)
+        if length >= self.p.hook_max_px:
+            return False
+        # with both neighbours known, a hook is short beside both (a stomp's steep little
+        # fall before a big leap is no hook); at a stroke's end, beside the one it has
+        sides = [t.length_px for t in (before, after) if t is not None]
+        if (len(held) == 1 and held[0].kind == "h" and before is not None and after is not None
+                and before.vdir == "up" and after.vdir == "down"):
+            # a flat piece between a climb and a fall is a narrow top (a hat's, an arc's)
+            # unless it is tiny beside both sides, like a finger's flat M tip
+            return length < self.p.hook_top_ratio * min(sides)
+        return length < max(self.p.hook_min_px, self.p.hook_ratio * min(sides, default=0.0))
 
 
 class TokenStream:

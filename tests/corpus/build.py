@@ -23,7 +23,7 @@ sys.path.insert(0, str(HERE.parents[1]))
 
 from tests.corpus import strokegen as sg  # noqa: E402
 
-SPLIT_SEEDS = {"tuning": 1_000_003, "heldout": 2_000_029}
+SPLIT_SEEDS = {"tuning": 1_000_003, "heldout": 2_000_029, "stress": 3_000_017}
 REPS = {"singles": 3, "chains": 3, "random": 24, "negatives": 2}
 DIRECTIONS = ("right", "left")
 
@@ -82,11 +82,15 @@ def build(split: str, out_root: Path = HERE) -> dict:
     return labels
 
 
+SPLIT_SETS = {"both": ["tuning", "heldout"], "all": ["tuning", "stress", "heldout"]}
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--split", choices=["tuning", "heldout", "both"], default="both")
+    parser.add_argument("--split", choices=["tuning", "stress", "heldout", "both", "all"],
+                        default="both")
     args = parser.parse_args(argv)
-    for split in (["tuning", "heldout"] if args.split == "both" else [args.split]):
+    for split in SPLIT_SETS.get(args.split, [args.split]):
         labels = build(split)
         size = sum(p.stat().st_size for p in (HERE / split).glob("*.json"))
         odd = sum(1 for v in labels.values() if v.get("unlabelled"))

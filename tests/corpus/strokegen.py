@@ -126,7 +126,28 @@ HELDOUT = HandRanges(
     shuffle_span=(40.0, 102.0), slide_span=(170.0, 420.0),
 )
 
-SPLITS = {"tuning": TUNING, "heldout": HELDOUT}
+# A second tuning split at the extremes, beyond the held-out ranges on both sides (slower and
+# faster, coarser and finer sampling, shakier), so that tuning on tuning + stress brackets
+# the held-out hands without ever seeing them.
+STRESS = HandRanges(
+    name="stress",
+    devices=(("mouse", 0.4, (40.0, 60.0)), ("pen", 0.3, (200.0, 240.0)),
+             ("touch", 0.3, (55.0, 80.0))),
+    speed=((120.0, 200.0), (1500.0, 2200.0)), curve_radius_ref=(60.0, 350.0),
+    tremor_px=(1.0, 1.8), tremor_ms=(8.0, 60.0), jitter_ms=(2.0, 4.0), drop_prob=(0.02, 0.08),
+    slant=(-0.25, 0.25), baseline_px=(-4.0, 4.0), baseline_slope=(-0.015, 0.015),
+    baseline_drift_px=(1.0, 3.0), wobble_px=(1.0, 2.8),
+    corner_slow=(0.1, 0.35), fast_corner_prob=0.3, fast_corner=(0.4, 0.7),
+    gesture_speed=(0.6, 1.5), isochrony=(0.3, 0.9), hook_prob=0.5, hook_px=(3.0, 7.0), pause_s=(0.3, 0.9),
+    step_span=(45.0, 105.0), step_height=(20.0, 58.0),
+    jump_tall_height=(120.0, 320.0), jump_tall_span=(80.0, 240.0),
+    jump_wide_span=(170.0, 430.0), jump_wide_height=(40.0, 115.0),
+    loop_height=(55.0, 220.0), spike_small_height=(22.0, 58.0), spike_big_height=(120.0, 300.0),
+    hat_height=(28.0, 150.0), hat_top=(22.0, 150.0),
+    shuffle_span=(38.0, 104.0), slide_span=(165.0, 450.0),
+)
+
+SPLITS = {"tuning": TUNING, "heldout": HELDOUT, "stress": STRESS}
 
 
 @dataclass(frozen=True)
