@@ -37,6 +37,8 @@ sketch:
   linear_offset_px: 3.5           # ...and so is one that never strays from its chord by more than this
   linear_offset_ratio: 0.05       # or this fraction of the chord: a wobbly line is long but not bent
                                   # (a curve with this offset has a ratio of only 1.007)
+  straight_turn_max_deg: 20.0     # ...and so is one whose tangent turns no more than this overall
+  straight_turn_offset_ratio: 0.1 # ...while staying within this fraction of its chord (no S-bend)
   linearity_step_px: 9.0          # arclength is measured on points at least this far apart, and on at
   linearity_pieces: 8.0           # most this many pieces, so tremor does not add length (1 px of jitter
                                   # every 3 px would add 5 %; a wobble of 3 px over 200 px adds 1.4 %)
@@ -51,6 +53,8 @@ sketch:
   bin_g_min_deg: 65.0             # theta in [this, 180 - this]: g (vertical); between h and g: e (/) or f (\)
   # --- gestures (thesis 4.2.5) ---
   loop_turn_min_deg: 245.0        # thesis: an up-loop needs a self-intersection or this much net turning
+  cusp_deg: 100.0                 # ...counting no turn sharper than this between two 9 px pieces (a
+                                  # reversal, as at a moonwalk's drag; a loop curls, it does not reverse)
   spike_tip_arm_px: 9.0           # a spike's tip: the bend within arms this long (or spike_tip_arm_ratio
   spike_tip_arm_ratio: 0.04       # of the shorter side, for big spikes) must be most of the
   spike_tip_min_deg: 75.0         # bend within arms 5x longer, which is at least this (an arc's top,
@@ -58,7 +62,8 @@ sketch:
   spike_tip_share: 0.6            # "most of": the share needed when a side is bowed
   spike_tip_share_straight: 0.42  # ...and when both sides are straight (real finger M's: median 0.75,
                                   # 10th percentile 0.44; parabola and sine arcs: 0.28-0.40)
-  spike_side_ratio_max: 1.05      # a spike's sides may bow a little (arclength / chord; real M's: 95 % <= 1.037)
+  spike_side_offset_ratio: 0.1    # a spike's sides stray from their chords by at most this fraction
+                                  # of them (finger M's: 95 % within 0.09; arcs' curved halves: 0.12+)
   hat_top_min_px: 10.0
   hat_side_min_deg: 55.0          # a hat's sides climb and fall at least this steeply (a square bump;
                                   # an arc with a flattened top has gentler sides)

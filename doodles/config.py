@@ -44,6 +44,8 @@ class SketchParams:
     linear_ratio_max: float
     linear_offset_px: float
     linear_offset_ratio: float
+    straight_turn_max_deg: float
+    straight_turn_offset_ratio: float
     linearity_step_px: float
     linearity_pieces: float
     end_trim_px: float
@@ -52,12 +54,13 @@ class SketchParams:
     bin_h_max_deg: float
     bin_g_min_deg: float
     loop_turn_min_deg: float
+    cusp_deg: float
     spike_tip_arm_px: float
     spike_tip_arm_ratio: float
     spike_tip_min_deg: float
     spike_tip_share: float
     spike_tip_share_straight: float
-    spike_side_ratio_max: float
+    spike_side_offset_ratio: float
     hat_top_min_px: float
     hat_side_min_deg: float
     arc_turn_min_deg: float

@@ -22,8 +22,11 @@ def path_length(xs: np.ndarray, ys: np.ndarray) -> float:
     return float(np.hypot(np.diff(xs), np.diff(ys)).sum()) if len(xs) > 1 else 0.0
 
 
-def signed_turning_deg(xs: np.ndarray, ys: np.ndarray) -> float:
-    """Net turning of the tangent along a polyline, counter-clockwise positive (degrees)."""
+def signed_turning_deg(xs: np.ndarray, ys: np.ndarray, cusp_deg: float = 180.0) -> float:
+    """Net turning of the tangent along a polyline, counter-clockwise positive (degrees).
+
+    Turns sharper than cusp_deg at one vertex (the pen reversing) are left out.
+    """
     dx, dy = np.diff(xs), np.diff(ys)
     keep = (dx != 0) | (dy != 0)
     dx, dy = dx[keep], dy[keep]
@@ -31,7 +34,8 @@ def signed_turning_deg(xs: np.ndarray, ys: np.ndarray) -> float:
         return 0.0
     cross = dx[:-1] * dy[1:] - dy[:-1] * dx[1:]
     dot = dx[:-1] * dx[1:] + dy[:-1] * dy[1:]
-    return float(np.degrees(np.arctan2(cross, dot).sum()))
+    turns = np.degrees(np.arctan2(cross, dot))
+    return float(turns[np.abs(turns) <= cusp_deg].sum())
 
 
 def undirected_angle_deg(dx: float, dy: float) -> float:

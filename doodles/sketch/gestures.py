@@ -44,7 +44,7 @@ def travel_direction(tokens: Sequence[Token]) -> str:
 
 def loop_evidence(tokens: Sequence[Token], ctx: Context, extra_turn_deg: float = 0.0) -> bool:
     """Thesis 4.2.5: a loop crosses itself or turns at least loop_turn_min_deg."""
-    turn = abs(ctx.turning(tokens))
+    turn = abs(ctx.smooth_turning(tokens))    # a moonwalk's cusp is no loop
     return turn >= ctx.params.loop_turn_min_deg + extra_turn_deg or ctx.crosses(tokens)
 
 
@@ -57,12 +57,18 @@ def up_then_down(up: Token, down: Token) -> bool:
 
 def is_spike(up: Token, down: Token, ctx: Context) -> bool:
     """Two straight sides meeting at a point (thesis 4.2.5; the tip test is ours)."""
-    limit = ctx.params.spike_side_ratio_max
     if up.kind == "h" or down.kind == "h" or not (rises(up) and falls(down)):
         return False
-    if up.ratio > limit or down.ratio > limit:
+    if not (spike_side(up, ctx) and spike_side(down, ctx)):
         return False
     return ctx.sharp_join(up, down)
+
+
+def spike_side(t: Token, ctx: Context) -> bool:
+    """Straight enough for a spike's side: a finger bows it a little, tremor shakes it."""
+    p = ctx.params
+    chord = math.hypot(t.x1 - t.x0, t.y1 - t.y0)
+    return t.offset_px <= max(p.linear_offset_px * 0.6, p.spike_side_offset_ratio * chord)
 
 
 def pair_turn_sense(up: Token, down: Token, ctx: Context) -> int:
@@ -74,10 +80,13 @@ def pair_turn_sense(up: Token, down: Token, ctx: Context) -> int:
 
 
 def runs(tokens: Sequence[Token]) -> list[list[Token]]:
-    """Tokens grouped into climbs and falls (a tight curl may cut one into two tokens)."""
+    """Tokens grouped into climbs and falls (a tight curl may cut one into two tokens).
+
+    A flat token stands alone: a line along the ground is no part of a loop's fall.
+    """
     out: list[list[Token]] = []
     for t in tokens:
-        if out and out[-1][-1].vdir == t.vdir:
+        if out and out[-1][-1].vdir == t.vdir and "h" not in (t.kind, out[-1][-1].kind):
             out[-1].append(t)
         else:
             out.append([t])
@@ -307,8 +316,7 @@ class Spike:
     @staticmethod
     def viable(tokens: Sequence[Token], ctx: Context) -> bool:
         t = tokens[0]
-        return (len(tokens) == 1 and t.kind != "h" and rises(t)
-                and t.ratio <= ctx.params.spike_side_ratio_max)
+        return len(tokens) == 1 and t.kind != "h" and rises(t) and spike_side(t, ctx)
 
 
 @gesture("line")

@@ -51,6 +51,11 @@ class Context:
     def turning(self, tokens: Sequence[Token]) -> float:
         return signed_turning_deg(*self.polyline(tokens[0], tokens[-1], trim=True))
 
+    def smooth_turning(self, tokens: Sequence[Token]) -> float:
+        """Turning without cusps: how far the path curls, not how often it reverses."""
+        return signed_turning_deg(*self.polyline(tokens[0], tokens[-1], trim=True),
+                                  cusp_deg=self.params.cusp_deg)
+
     def crosses(self, tokens: Sequence[Token]) -> bool:
         return self_intersects(*self.polyline(tokens[0], tokens[-1]))
 

@@ -44,11 +44,6 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
     dx, dy = x[e] - x[s], y[e] - y[s]
     chord = math.hypot(dx, dy)
     length = path_length(xs, ys)
-    straight = chord > 0 and (length / chord <= params.linear_ratio_max
-                              or _max_offset(track, s, e) <= max(params.linear_offset_px,
-                                                                 params.linear_offset_ratio * chord))
-    if flat and chord > 0:
-        straight = _slope_bin(undirected_angle_deg(dx, dy), params) == "h"
     cut = int(round(params.end_trim_px / params.resample_spacing_px))
     if e - s > 4 * cut:        # a flick at either end is no part of the token's turn
         trimmed = decimate(s + cut, e - cut, step)
@@ -56,6 +51,15 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
                                      np.asarray([y[i] for i in trimmed]))
     else:
         turning = signed_turning_deg(xs, ys)
+    straight = chord > 0 and (length / chord <= params.linear_ratio_max
+                              or _max_offset(track, s, e) <= max(params.linear_offset_px,
+                                                                 params.linear_offset_ratio * chord))
+    if not straight and chord > 0 and abs(turning) <= params.straight_turn_max_deg:
+        # a wobbly line is long and never quite straight, but it does not turn: a curve's
+        # half turns 45 degrees or more
+        straight = _max_offset(track, s, e) <= params.straight_turn_offset_ratio * chord
+    if flat and chord > 0:
+        straight = _slope_bin(undirected_angle_deg(dx, dy), params) == "h"
     if straight:
         theta = undirected_angle_deg(dx, dy)
         kind = _slope_bin(theta, params)
@@ -66,8 +70,9 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
     lead = min(e, s + max(1, int(round(params.corner_d_min_px / params.resample_spacing_px))))
     return Token(kind=kind, angle_deg=angle, vdir="up" if dy > 0 else "down",
                  start=track.raw[s], end=track.raw[e], x0=x[s], y0=y[s], x1=x[e], y1=y[e],
-                 length_px=(e - s) * params.resample_spacing_px, entry_dx=x[lead] - x[s],
+                 length_px=length, entry_dx=x[lead] - x[s],
                  ratio=length / chord if chord > 0 else float("inf"),
+                 offset_px=_max_offset(track, s, e),
                  rs_start=s, rs_end=e)
 
 

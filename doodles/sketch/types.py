@@ -34,9 +34,10 @@ class Token:
     y0: float = 0.0
     x1: float = 0.0
     y1: float = 0.0
-    length_px: float = 0.0
+    length_px: float = 0.0  # pen path, measured over tremor (as the ratio is)
     entry_dx: float = 0.0   # horizontal pen motion just after the start (sign matters)
     ratio: float = 1.0      # arclength / chord (thesis 4.2.3): 1 is perfectly straight
+    offset_px: float = 0.0  # farthest distance of the segment from its chord
     rs_start: int = 0       # the same ends as indices into the resampled track
     rs_end: int = 0
 
