@@ -43,8 +43,8 @@ sketch:
   linearity_pieces: 8.0           # most this many pieces, so tremor does not add length (1 px of jitter
                                   # every 3 px would add 5 %; a wobble of 3 px over 200 px adds 1.4 %)
   # --- merging and pauses (thesis 4.2.3 special steps) ---
-  end_trim_px: 9.0                # turning is measured without this much at each end of a token or
-                                  # gesture: a flick of the pen there turns it round in a few pixels
+  end_trim_px: 9.0                # turning is measured without this much at the stroke's two ends: a
+                                  # flick of the pen at pen-down or pen-up turns it round in a few px
   merge_angle_deg: 20.0           # neighbouring straight segments whose directions differ less are one
   pause_s: 0.18                   # the pen resting (moving < min_point_distance_px) this long is a pause;
                                   # pauses split straight segments (shuffle steps, thesis 6.1.4)
@@ -64,7 +64,7 @@ sketch:
                                   # 10th percentile 0.44; parabola and sine arcs: 0.28-0.40)
   spike_side_offset_ratio: 0.1    # a spike's sides stray from their chords by at most this fraction
                                   # of them (finger M's: 95 % within 0.09; arcs' curved halves: 0.12+)
-  hat_top_min_px: 10.0
+  hat_top_min_px: 10.0            # a hat's flat top is at least this long
   hat_side_min_deg: 55.0          # a hat's sides climb and fall at least this steeply (a square bump;
                                   # an arc with a flattened top has gentler sides)
   arc_turn_min_deg: 30.0          # an arc's up-down pair turns at least this much overall            # a hat's flat top must be at least this long

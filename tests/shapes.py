@@ -11,19 +11,34 @@ import math
 GROUND = 620.0
 
 
+def _slowdown(path: list[tuple[float, float]]) -> list[float]:
+    """Speed factor at each path point: a hand slows to a fifth of its pace at a corner."""
+    factors = []
+    for i in range(len(path)):
+        a, b = path[max(0, i - 3)], path[min(len(path) - 1, i + 3)]
+        p = path[i]
+        ang_in = math.atan2(p[1] - a[1], p[0] - a[0]) if p != a else None
+        ang_out = math.atan2(b[1] - p[1], b[0] - p[0]) if b != p else None
+        if ang_in is None or ang_out is None:
+            factors.append(1.0)
+            continue
+        turn = abs((ang_out - ang_in + math.pi) % (2 * math.pi) - math.pi)
+        factors.append(1.0 - 0.8 * min(1.0, turn / math.radians(50)))
+    return factors
+
+
 def _timed(path: list[tuple[float, float]], speed_px_s: float = 400.0, t0: float = 0.0,
            hz: float = 100.0) -> list[list[float]]:
-    """Sample a dense path at hz with the pen moving at speed_px_s."""
+    """Sample a dense path at hz with the pen moving at speed_px_s, slower at corners."""
     out = [[round(path[0][0]), round(path[0][1]), t0]]
-    step = speed_px_s / hz
-    t, carry = t0, 0.0
-    for (ax, ay), (bx, by) in zip(path, path[1:]):
+    slow = _slowdown(path)
+    t, clock = t0, t0
+    for k, ((ax, ay), (bx, by)) in enumerate(zip(path, path[1:])):
         d = math.hypot(bx - ax, by - ay)
-        carry += d
-        while carry >= step:
-            carry -= step
-            f = 1.0 - carry / d if d else 1.0
+        clock += d / (speed_px_s * slow[k])
+        while t + 1.0 / hz <= clock:
             t += 1.0 / hz
+            f = 1.0 - (clock - t) * speed_px_s * slow[k] / d if d else 1.0
             out.append([round(ax + f * (bx - ax)), round(ay + f * (by - ay)), round(t, 3)])
     t += 1.0 / hz
     out.append([round(path[-1][0]), round(path[-1][1]), round(t, 3)])
@@ -32,16 +47,16 @@ def _timed(path: list[tuple[float, float]], speed_px_s: float = 400.0, t0: float
 
 def arc_path(x0: float, width: float, height: float, apex: float = 0.5,
              n: int = 60) -> list[tuple[float, float]]:
-    """A bump from (x0, ground) to (x0 + width, ground); apex at fraction `apex` of it.
-
-    A negative width draws it right to left.
+    """A round bump (half an ellipse) from (x0, ground) to (x0 + width, ground), warped
+    sideways so that its top is at fraction `apex` of the way. A negative width draws it
+    right to left.
     """
+    power = math.log(apex) / math.log(0.5)
     pts = []
     for i in range(n + 1):
-        u = i / n
-        # two half-sines meeting at the apex: rises over [0, apex], falls over [apex, 1]
-        v = 0.5 * u / apex if u <= apex else 0.5 + 0.5 * (u - apex) / (1 - apex)
-        pts.append((x0 + width * u, GROUND - height * math.sin(math.pi * v)))
+        theta = math.pi * (1 - i / n)
+        u = (1 + math.cos(theta)) / 2          # 0 .. 1 along the span
+        pts.append((x0 + width * u ** power, GROUND - height * math.sin(theta)))
     return pts
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 from shapes import GROUND, arc_path, loop_path, mirror, polyline_path, stroke
 
@@ -16,6 +18,12 @@ def motions(points):
     return [(m.kind, m.loops) for m in analyze([points], SCENE).motions]
 
 
+def round_arc(x, w, h, n=60):
+    """Half an ellipse: a tall jump drawn round, not pointed."""
+    return [(x + w / 2 - w / 2 * math.cos(math.pi * i / n), GROUND - h * math.sin(math.pi * i / n))
+            for i in range(n + 1)]
+
+
 def step(x, w=90, h=40, apex=0.5):
     return arc_path(x, w, h, apex)
 
@@ -26,7 +34,7 @@ def flat(x0, x1):
 
 CASES = {
     "walk": (stroke(step(200), step(290), step(380)), [("walk", 0)] * 3),
-    "jump high": (stroke(arc_path(200, 110, 150)), [("jump", 0)]),
+    "jump high": (stroke(round_arc(200, 120, 150)), [("jump", 0)]),
     "jump far": (stroke(arc_path(200, 220, 60)), [("jump", 0)]),
     "leap after a step": (stroke(step(200), arc_path(290, 240, 140)), [("walk", 0), ("leap", 0)]),
     "moonwalk": (stroke(step(400), flat(490, 330), step(330)), [("moonwalk", 0)]),

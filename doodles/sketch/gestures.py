@@ -111,10 +111,11 @@ class DownLoop:
     """
 
     @staticmethod
-    def _shape_len(parts: Sequence[Sequence[Token]], ctx: Context, growing: bool = False) -> int:
+    def _shape_len(parts: Sequence[Sequence[Token]], ctx: Context) -> int:
         """How many leading climbs/falls fit the pattern (loops not yet checked).
 
-        growing: the last one may still get more tokens, so only its direction counts.
+        Every test is on single tokens or on a finished fall, so a climb still growing
+        that fails now cannot pass later: the same count serves to say "viable".
         """
         if not parts or not rises(parts[0][0]):
             return 0
@@ -122,9 +123,6 @@ class DownLoop:
         n = 1
         while n < len(parts):
             part = parts[n]
-            if growing and n == len(parts) - 1:
-                n += 1                             # alternation is all we know of it yet
-                continue
             if n % 2 == 0:                         # an inner climb: after a fall
                 s = s or run_sense(parts[n - 1], ctx)
                 inner = [*parts[n - 1], *part]
@@ -153,7 +151,7 @@ class DownLoop:
     @staticmethod
     def viable(tokens: Sequence[Token], ctx: Context) -> bool:
         parts = runs(tokens)
-        return DownLoop._shape_len(parts, ctx, growing=True) == len(parts)
+        return DownLoop._shape_len(parts, ctx) == len(parts)
 
 
 @gesture("up-loop")
@@ -264,25 +262,24 @@ class Arc:
     """
 
     @staticmethod
-    def _tops(tokens: Sequence[Token]) -> int:
-        """How many flat tokens right after the first one sit up at the top."""
-        peak = max(max(t.y0, t.y1) for t in tokens)
-        n = 1
-        while n < len(tokens) and tokens[n].kind == "h" and _high(tokens[n], tokens[0], peak):
-            n += 1
-        return n - 1
+    def _tops_ok(part: Sequence[Token]) -> bool:
+        """Are all tokens between the first and the last flat ones up at the top?"""
+        peak = max(max(t.y0, t.y1) for t in part)
+        return all(t.kind == "h" and _high(t, part[0], peak) for t in part[1:-1])
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        if len(tokens) < 2:
-            return None
-        tops = Arc._tops(tokens[:-1]) if len(tokens) > 2 else 0
-        for end in sorted({tops + 2, 2}, reverse=True):
-            part = tokens[:end]
-            up, down = part[0], part[-1]
-            if not up_then_down(up, down) or (end == 2 and is_spike(up, down, ctx)):
+        flats = 0
+        while 1 + flats < len(tokens) and tokens[1 + flats].kind == "h":
+            flats += 1
+        for tops in range(min(flats, len(tokens) - 2), -1, -1):
+            part = tokens[:tops + 2]
+            if len(part) < 2 or not Arc._tops_ok(part):
                 continue
-            if end > 2 and (not falls(down) or up.kind == "h"):
+            up, down = part[0], part[-1]
+            if not up_then_down(up, down) or (tops == 0 and is_spike(up, down, ctx)):
+                continue
+            if tops and (not falls(down) or up.kind == "h"):
                 continue
             turn = ctx.turning(part)
             if abs(turn) < ctx.params.arc_turn_min_deg:
@@ -300,7 +297,10 @@ class Arc:
         first = tokens[0]
         if not (rises(first) or first.kind == "h"):
             return False
-        return len(tokens) == 1 or (first.kind != "h" and Arc._tops(tokens) == len(tokens) - 1)
+        if len(tokens) == 1:
+            return True
+        # climb, flat top(s) so far: a fall may still come (it cannot raise the peak)
+        return first.kind != "h" and Arc._tops_ok([*tokens, tokens[-1]])
 
 
 @gesture("spike")

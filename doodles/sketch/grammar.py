@@ -35,15 +35,13 @@ class Context:
                  ) -> tuple[np.ndarray, np.ndarray]:
         """The pen path from first's start to last's end, thinned to linearity_step_px.
 
-        trim: leave out end_trim_px at each end, where a flick of the pen can turn the
-        path round in a few pixels (a stroke's last 3 px going back would add 100 degrees).
+        trim: leave out end_trim_px at the stroke's own ends, where a flick of the pen can
+        turn the path round in a few pixels (3 px going back would add 100 degrees).
         """
         sp = self.params.resample_spacing_px
         lo, hi = first.rs_start, last.rs_end
         if trim:
-            cut = int(round(self.params.end_trim_px / sp))
-            if hi - lo > 4 * cut:
-                lo, hi = lo + cut, hi - cut
+            lo, hi = self.track.trimmed(lo, hi, self.params)
         idx = decimate(lo, hi, max(1, int(round(self.params.linearity_step_px / sp))))
         xs, ys = self.track.xs, self.track.ys
         return np.asarray([xs[i] for i in idx]), np.asarray([ys[i] for i in idx])

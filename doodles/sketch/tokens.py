@@ -44,9 +44,9 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
     dx, dy = x[e] - x[s], y[e] - y[s]
     chord = math.hypot(dx, dy)
     length = path_length(xs, ys)
-    cut = int(round(params.end_trim_px / params.resample_spacing_px))
-    if e - s > 4 * cut:        # a flick at either end is no part of the token's turn
-        trimmed = decimate(s + cut, e - cut, step)
+    lo, hi = track.trimmed(s, e, params)   # a flick at pen-down or pen-up turns nothing
+    if (lo, hi) != (s, e):
+        trimmed = decimate(lo, hi, step)
         turning = signed_turning_deg(np.asarray([x[i] for i in trimmed]),
                                      np.asarray([y[i] for i in trimmed]))
     else:

@@ -32,6 +32,7 @@ class PenTrack:
         self._last_t = -math.inf
         self._kept: tuple[float, float, float, int] | None = None   # last kept point
         self._need = 0.0               # path still to travel before the next sample
+        self.finished = False          # pen-up has come
 
     def __len__(self) -> int:
         return len(self.xs)
@@ -61,8 +62,19 @@ class PenTrack:
         self._kept = (x, y, t, index)
         return made
 
+    def trimmed(self, s: int, e: int, params: SketchParams) -> tuple[int, int]:
+        """s..e without end_trim_px at the stroke's own ends, where a flick of the pen
+        at pen-down or pen-up can turn the path round in a few pixels."""
+        cut = int(round(params.end_trim_px / params.resample_spacing_px))
+        if e - s <= 4 * cut:
+            return s, e
+        lo = s + cut if s == 0 else s
+        hi = e - cut if self.finished and e == len(self.xs) - 1 else e
+        return lo, hi
+
     def finish(self) -> int:
         """Add the pen-up point as a last sample unless a sample is already close to it."""
+        self.finished = True
         if self._kept is None or not self.xs:
             return 0
         kx, ky, kt, kindex = self._kept
