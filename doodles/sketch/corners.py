@@ -24,6 +24,7 @@ from doodles.config import SketchParams
 
 CONCENTRATION = 0.6   # see module docstring; part of the method, not a tunable
 STRAIGHT_ARM = 0.92   # an arm whose chord is this much of its path is straight
+VERY_STRAIGHT = 0.97  # ...and this much: a ruler line
 
 
 def _bend_deg(x: np.ndarray, y: np.ndarray, lo: int, hi: int, k: int) -> np.ndarray:
@@ -53,6 +54,7 @@ def corner_indices(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int
     k_max = max(k_min, int(round(d_max / sp)))
     bend_limit = 180.0 - params.corner_alpha_max_deg    # inscribed angle <= alpha_max
     best = np.zeros(n)
+    both = np.zeros(n)
     idx = np.arange(lo, hi + 1)
     for k in sorted({int(v) for v in np.geomspace(k_min, k_max, num=4).round()}):
         bend, na, nb = _bend_deg(x, y, lo, hi, k)
@@ -66,13 +68,19 @@ def corner_indices(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int
         growth = (wide_back + wide_ahead) / np.maximum(small_back + small_ahead, 1)
         concentrated = wide <= bend * (1.0 + (growth - 1.0) * (1.0 - CONCENTRATION))
         # a corner joins at least one straight arm; a tight curl (loop top) has none
-        straight = ((wa >= STRAIGHT_ARM * wide_back * sp) | (wb >= STRAIGHT_ARM * wide_ahead * sp))
-        good = real & straight & concentrated & (bend >= bend_limit)
+        back_straight = wa >= STRAIGHT_ARM * wide_back * sp
+        ahead_straight = wb >= STRAIGHT_ARM * wide_ahead * sp
+        good = real & (back_straight | ahead_straight) & concentrated & (bend >= bend_limit)
         best = np.maximum(best, np.where(good, bend, 0.0))
-    return _pick(best, x, y, t, lo, hi, k_max, params)
+        # two straight arms meeting: a corner however fast it was drawn (a junction with
+        # the ground, a hat's corner); the speed test is for corners on curves
+        ruled = ((wa >= VERY_STRAIGHT * wide_back * sp) & (wb >= VERY_STRAIGHT * wide_ahead * sp)
+                 & (wide_back >= 2 * k) & (wide_ahead >= 2 * k))
+        both = np.maximum(both, np.where(good & ruled, bend, 0.0))
+    return _pick(best, both, x, y, t, lo, hi, k_max, params)
 
 
-def _pick(best: np.ndarray, x, y, t, lo: int, hi: int, k_max: int,
+def _pick(best: np.ndarray, both: np.ndarray, x, y, t, lo: int, hi: int, k_max: int,
           params: SketchParams) -> list[int]:
     """Strongest candidate per neighbourhood, then the speed and end-distance tests."""
     sp = params.resample_spacing_px
@@ -87,7 +95,8 @@ def _pick(best: np.ndarray, x, y, t, lo: int, hi: int, k_max: int,
             continue
         if any(abs(i - c) <= k_max for c in chosen):
             continue
-        if best[j] < 180.0 - params.corner_sharp_deg and not _slow(t, i, lo, hi, params):
+        sharp = best[j] >= 180.0 - params.corner_sharp_deg or both[j] > 0
+        if not sharp and not _slow(t, i, lo, hi, params):
             continue
         chosen.append(i)
     return sorted(chosen)
