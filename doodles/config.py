@@ -46,6 +46,8 @@ class SketchParams:
     linear_offset_ratio: float
     straight_turn_max_deg: float
     straight_turn_offset_ratio: float
+    flat_offset_px: float
+    flat_offset_ratio: float
     linearity_step_px: float
     linearity_pieces: float
     end_trim_px: float

@@ -58,6 +58,11 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
         # a wobbly line is long and never quite straight, but it does not turn: a curve's
         # half turns 45 degrees or more
         straight = _max_offset(track, s, e) <= params.straight_turn_offset_ratio * chord
+    if not straight and chord > 0 and _slope_bin(undirected_angle_deg(dx, dy), params) == "h":
+        # a flat piece that stays near its chord is a line along the ground, however it
+        # wobbles (a low arc's half strays 13 % or more)
+        straight = _max_offset(track, s, e) <= max(params.flat_offset_px,
+                                                   params.flat_offset_ratio * chord)
     if flat and chord > 0:
         straight = _slope_bin(undirected_angle_deg(dx, dy), params) == "h"
     if straight:
