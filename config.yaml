@@ -31,6 +31,8 @@ sketch:
   hook_min_px: 10.0               # a token shorter than this beside any neighbour is a hook too
   hook_top_ratio: 0.1             # a flat piece between a climb and a fall is a hook only when shorter
                                   # than this fraction of both (finger M tips: ~0.05; narrow hat tops 0.15+)
+  lead_min_deg: 55.0              # a line this steep down at pen-down (or up at pen-up) only brings the
+                                  # pen to the ground (or away): no move
   line_min_px: 20.0               # a straight token shorter than this makes no line gesture on its own
   # --- linear / curved (thesis 4.2.3, [Sez2001]) ---
   linear_ratio_max: 1.025         # arclength / chord at most this is a straight segment (thesis value)
@@ -64,8 +66,8 @@ sketch:
   spike_tip_share: 0.6            # "most of": the share needed when a side is bowed
   spike_tip_share_straight: 0.42  # ...and when both sides are straight (real finger M's: median 0.75,
                                   # 10th percentile 0.44; parabola and sine arcs: 0.28-0.40)
-  spike_side_offset_ratio: 0.1    # a spike's sides stray from their chords by at most this fraction
-                                  # of them (finger M's: 95 % within 0.09; arcs' curved halves: 0.12+)
+  spike_side_bow_max: 0.085       # a spike's sides bow from their chords by at most this fraction
+                                  # (fitted; corpus spikes: 95 % <= 0.076, arcs' halves: 95 % >= 0.088)
   hat_top_min_px: 10.0            # a hat's flat top is at least this long
   hat_side_min_deg: 55.0          # a hat's sides climb and fall at least this steeply (a square bump;
                                   # an arc with a flattened top has gentler sides)

@@ -41,6 +41,7 @@ class SketchParams:
     hook_min_px: float
     hook_top_ratio: float
     line_min_px: float
+    lead_min_deg: float
     linear_ratio_max: float
     linear_offset_px: float
     linear_offset_ratio: float
@@ -62,7 +63,7 @@ class SketchParams:
     spike_tip_min_deg: float
     spike_tip_share: float
     spike_tip_share_straight: float
-    spike_side_offset_ratio: float
+    spike_side_bow_max: float
     hat_top_min_px: float
     hat_side_min_deg: float
     arc_turn_min_deg: float

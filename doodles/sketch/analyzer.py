@@ -115,7 +115,7 @@ class Analyzer:
 
     def _parse(self, new: list[Token], done: bool) -> list[Gesture]:
         self.tokens += new
-        found, used = parse(self.tokens[self._used:], self.ctx, done)
+        found, used = parse(self.tokens[self._used:], self.ctx, done, at_start=self._used == 0)
         self._used += used
         self.gestures += found
         return found

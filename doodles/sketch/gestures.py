@@ -65,10 +65,12 @@ def is_spike(up: Token, down: Token, ctx: Context) -> bool:
 
 
 def spike_side(t: Token, ctx: Context) -> bool:
-    """Straight enough for a spike's side: a finger bows it a little, tremor shakes it."""
-    p = ctx.params
-    chord = math.hypot(t.x1 - t.x0, t.y1 - t.y0)
-    return t.offset_px <= max(p.linear_offset_px * 0.6, p.spike_side_offset_ratio * chord)
+    """Straight enough for a spike's side: a finger bows it a little, tremor shakes it.
+
+    Judged by the fitted bow, which tremor does not inflate: drawn spikes' sides bow at
+    most 0.08 (99 %: 0.10), arcs' halves at least 0.09 (95 %), finger M's 0.10 (95 %).
+    """
+    return t.bow <= ctx.params.spike_side_bow_max
 
 
 def pair_turn_sense(up: Token, down: Token, ctx: Context) -> int:

@@ -117,12 +117,13 @@ def gesture(name: str) -> Callable[[type], type]:
     return register
 
 
-def parse(tokens: Sequence[Token], ctx: Context, done: bool,
+def parse(tokens: Sequence[Token], ctx: Context, done: bool, at_start: bool = True,
           rules: Sequence[GestureRule] | None = None) -> tuple[list[Gesture], int]:
     """Gestures that are certain from tokens[0:], and how many tokens they used up.
 
     With done=False (the pen is still down) it stops at the first place where a longer
-    match might still come; with done=True it reads everything.
+    match might still come; with done=True it reads everything. at_start: tokens[0] is
+    the stroke's first token.
     """
     rules = REGISTRY if rules is None else rules
     out: list[Gesture] = []
@@ -136,12 +137,28 @@ def parse(tokens: Sequence[Token], ctx: Context, done: bool,
             found = rule.match(rest, ctx)
             if found is not None and (best is None or len(found.tokens) > len(best.tokens)):
                 best = found
+        if best is not None and len(tokens) > 1 and _lead(
+                best, at_start and pos == 0, done and pos == len(tokens) - 1, ctx):
+            best = None
         if best is None:
             pos += 1           # a token no gesture uses (a curl, a scribble): skipped
             continue
         out.append(best)
         pos += len(best.tokens)
     return out, pos
+
+
+def _lead(found: Gesture, first: bool, last: bool, ctx: Context) -> bool:
+    """A steep line down to the ground at pen-down, or up off it at pen-up, is the pen
+    coming and going, not a move: the doodle starts and ends on the ground (SPEC 5).
+    (A stroke that is nothing but a line stays a line.)"""
+    t = found.tokens[0]
+    if found.kind != "line":
+        return False
+    steep = math.degrees(math.atan2(abs(t.y1 - t.y0), abs(t.x1 - t.x0)))
+    if steep < ctx.params.lead_min_deg:
+        return False
+    return (first and t.vdir == "down") or (last and t.vdir == "up")
 
 
 def make(kind: str, direction: str, tokens: Sequence[Token], loops: int = 0) -> Gesture:

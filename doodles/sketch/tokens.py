@@ -77,7 +77,7 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
                  start=track.raw[s], end=track.raw[e], x0=x[s], y0=y[s], x1=x[e], y1=y[e],
                  length_px=length, entry_dx=x[lead] - x[s],
                  ratio=length / chord if chord > 0 else float("inf"),
-                 offset_px=_max_offset(track, s, e),
+                 offset_px=_max_offset(track, s, e), bow=_bow(track, s, e),
                  rs_start=s, rs_end=e)
 
 
@@ -90,6 +90,24 @@ def _max_offset(track: PenTrack, s: int, e: int) -> float:
     if chord == 0:
         return 0.0
     return float(np.abs((x - x[0]) * dy - (y - y[0]) * dx).max() / chord)
+
+
+def _bow(track: PenTrack, s: int, e: int) -> float:
+    """How far the piece bows from its chord, as a fraction of the chord.
+
+    A least-squares fit of a parabola v = 4 b u (1 - u) in the chord's frame: tremor
+    averages out, where the farthest single sample would count it in full.
+    """
+    x = np.asarray(track.xs[s:e + 1])
+    y = np.asarray(track.ys[s:e + 1])
+    dx, dy = x[-1] - x[0], y[-1] - y[0]
+    chord2 = dx * dx + dy * dy
+    if chord2 == 0:
+        return 0.0
+    u = ((x - x[0]) * dx + (y - y[0]) * dy) / chord2
+    v = ((x - x[0]) * dy - (y - y[0]) * dx) / chord2
+    w = 4.0 * u * (1.0 - u)
+    return abs(float((v * w).sum() / max(float((w * w).sum()), 1e-12)))
 
 
 def _slope_bin(theta: float, params: SketchParams) -> str:

@@ -38,6 +38,7 @@ class Token:
     entry_dx: float = 0.0   # horizontal pen motion just after the start (sign matters)
     ratio: float = 1.0      # arclength / chord (thesis 4.2.3): 1 is perfectly straight
     offset_px: float = 0.0  # farthest distance of the segment from its chord
+    bow: float = 0.0        # fitted bow from the chord, as a fraction of the chord
     rs_start: int = 0       # the same ends as indices into the resampled track
     rs_end: int = 0
 
