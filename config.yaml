@@ -59,15 +59,16 @@ sketch:
   loop_turn_min_deg: 245.0        # thesis: an up-loop needs a self-intersection or this much net turning
   cusp_deg: 100.0                 # ...counting no turn sharper than this between two 9 px pieces (a
                                   # reversal, as at a moonwalk's drag; a loop curls, it does not reverse)
-  spike_tip_arm_px: 9.0           # a spike's tip: the bend within arms this long (or spike_tip_arm_ratio
-  spike_tip_arm_ratio: 0.04       # of the shorter side, for big spikes) must be most of the
-  spike_tip_min_deg: 75.0         # bend within arms 5x longer, which is at least this (an arc's top,
-                                  # however tall and narrow, is round: its bend grows with the arms)
-  spike_tip_share: 0.6            # "most of": the share needed when a side is bowed
-  spike_tip_share_straight: 0.42  # ...and when both sides are straight (real finger M's: median 0.75,
-                                  # 10th percentile 0.44; parabola and sine arcs: 0.28-0.40)
   spike_side_bow_max: 0.085       # a spike's sides bow from their chords by at most this fraction
                                   # (fitted; corpus spikes: 95 % <= 0.076, arcs' halves: 95 % >= 0.088)
+  spike_bowed_side_max: 0.12      # ...or this much, if their tip is a point (spike_tip_share)
+  spike_tip_arm_px: 9.0           # a spike's tip is judged with arms this long (or spike_tip_arm_ratio
+  spike_tip_arm_ratio: 0.04       # of the shorter side) and five times longer:
+  spike_tip_min_deg: 75.0         # with the long arms the pen turns at least this much at a tip
+  spike_steep_tip_deg: 100.0      # straight sides meeting at this bend or more: a spike (finger M's:
+                                  # 95 % >= 101; corpus arcs with straight halves: median 87)
+  spike_tip_share_straight: 0.85  # ...or whose short-arm bend is this share of the long one (a point)
+  spike_tip_share: 0.6            # bowed sides need this share: a clear point
   hat_top_min_px: 10.0            # a hat's flat top is at least this long
   hat_side_min_deg: 55.0          # a hat's sides climb and fall at least this steeply (a square bump;
                                   # an arc with a flattened top has gentler sides)
@@ -83,3 +84,32 @@ motion:
   step_legs_angle_deg: 70.0       # max_step_length: heel distance with the legs at this angle (thesis 4.3.1)
   jump_threshold_leg_ratio: 0.75  # jump_threshold = this x leg length above the ground (thesis: "arbitrary")
   feet_apart_after: [walk, tiptoe, stomp, stiff-walk]   # an arc after these starts with feet apart: leap
+
+app:
+  # --- the window and the loop (issue 4; STYLE habit 1: fixed timestep, capped catch-up) ---
+  window_width_px: 1280           # the window opens this wide (resizable; F11 toggles fullscreen)
+  window_height_px: 720           # ...and this high
+  update_hz: 60.0                 # the world is updated in fixed steps of 1 / this seconds
+  max_catch_up_steps: 4           # after a stall at most this many steps run before the next frame
+                                  # (the rest of the lag is dropped: the toy slows, it never spirals)
+  fps_cap: 60.0                   # frames drawn per second at most (`play --uncapped` ignores it)
+  # --- buttons and ink ---
+  button_px: 88                   # side of a square icon button: at least 80 for small fingers
+  button_gap_px: 8                # space between two buttons
+  ink_width_px: 5                 # the stroke as drawn, before a doodle is recognised in it
+  gesture_width_px: 9             # a recognised doodle's coloured ink is this wide
+  marker_spacing_px: 34.0         # a doodle's shape marker (circle, triangle, ...) repeats this often
+  # --- the toy's timings ---
+  idle_demo_s: 45.0               # nobody touches it this long: a demo plays (the child's work waits)
+  slow_motion: 0.35               # slow motion plays the character at this fraction of real speed
+  trail_every_s: 0.1              # the motion trail keeps one ghost pose this often...
+  trail_length: 8                 # ...and this many ghosts
+  parabola_count: 6               # the fitted half-parabolae of the last this-many jumps are shown
+  teleport_step_ratio: 2.0        # a stroke starting farther than this x max_step_length from a resting
+                                  # character moves it there first (no giant leap across the screen)
+  stroke_gap_max_s: 1.5           # playing a session: the longest wait between two strokes...
+  stroke_gap_default_s: 0.8       # ...and the wait when a file's strokes all start at t = 0
+  undo_levels: 50                 # undo remembers this many steps (memory stays bounded)
+  toast_s: 5.0                    # a message (saved, cannot open, coming soon) stays this long
+  volume: 0.5                     # sound effects' volume, 0 to 1
+  sample_rate_hz: 22050           # the sound effects are made with numpy at start-up at this rate

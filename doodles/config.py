@@ -63,7 +63,9 @@ class SketchParams:
     spike_tip_min_deg: float
     spike_tip_share: float
     spike_tip_share_straight: float
+    spike_steep_tip_deg: float
     spike_side_bow_max: float
+    spike_bowed_side_max: float
     hat_top_min_px: float
     hat_side_min_deg: float
     arc_turn_min_deg: float
@@ -83,9 +85,41 @@ class MotionParams:
 
 
 @dataclasses.dataclass(frozen=True)
+class AppParams:
+    """The window, the loop and the toy's timings (issue 4); see config.yaml for each."""
+
+    window_width_px: int
+    window_height_px: int
+    update_hz: float
+    max_catch_up_steps: int
+    fps_cap: float
+    button_px: int
+    button_gap_px: int
+    ink_width_px: int
+    gesture_width_px: int
+    marker_spacing_px: float
+    idle_demo_s: float
+    slow_motion: float
+    trail_every_s: float
+    trail_length: int
+    parabola_count: int
+    teleport_step_ratio: float
+    stroke_gap_max_s: float
+    stroke_gap_default_s: float
+    undo_levels: int
+    toast_s: float
+    volume: float
+    sample_rate_hz: int
+
+
+@dataclasses.dataclass(frozen=True)
 class Config:
     sketch: SketchParams
     motion: MotionParams
+    app: AppParams
+
+
+SECTIONS = ("sketch", "motion", "app")
 
 
 def read_yaml(path: Path | str) -> Any:
@@ -116,6 +150,10 @@ def _coerce(value: Any, typ: Any, where: str, path: str) -> Any:
         if not math.isfinite(value):
             raise DataError(path, f"{where} must be a finite number")
         return float(value)
+    if typ is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise DataError(path, f"{where} must be a whole number, not {value!r}")
+        return value
     if typ == tuple[str, ...]:
         if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
             raise DataError(path, f"{where} must be a list of names")
@@ -147,16 +185,17 @@ def build_dataclass(cls: type, data: Any, where: str, path: str) -> Any:
 def load_config(path: Path | str = CONFIG_PATH) -> Config:
     data = read_yaml(path)
     if not isinstance(data, dict):
-        raise DataError(str(path), "must be a mapping with 'sketch' and 'motion'")
-    unknown = sorted(set(data) - {"sketch", "motion"})
+        raise DataError(str(path), "must be a mapping with 'sketch', 'motion' and 'app'")
+    unknown = sorted(set(data) - set(SECTIONS))
     if unknown:
         raise DataError(str(path), f"unknown key {unknown[0]}")
-    for key in ("sketch", "motion"):
+    for key in SECTIONS:
         if key not in data:
             raise DataError(str(path), f"missing key {key}")
     return Config(
         sketch=build_dataclass(SketchParams, data["sketch"], "sketch", str(path)),
         motion=build_dataclass(MotionParams, data["motion"], "motion", str(path)),
+        app=build_dataclass(AppParams, data["app"], "app", str(path)),
     )
 
 

@@ -59,9 +59,20 @@ def is_spike(up: Token, down: Token, ctx: Context) -> bool:
     """Two straight sides meeting at a point (thesis 4.2.5; the tip test is ours)."""
     if up.kind == "h" or down.kind == "h" or not (rises(up) and falls(down)):
         return False
-    if not (spike_side(up, ctx) and spike_side(down, ctx)):
+    p = ctx.params
+    most = max(up.bow, down.bow)
+    if most > p.spike_bowed_side_max:
         return False
-    return ctx.sharp_join(up, down)
+    small, wide = ctx.tip(up, down)
+    if wide < p.spike_tip_min_deg:
+        return False                   # a wide tent: the pen hardly turned at the top
+    share = small / wide
+    if most <= p.spike_side_bow_max:
+        # two straight sides: a spike if the tip is steep or pointed; a flat, round top
+        # on straight halves is a low arc (corpus arcs: tip bend 68-115, share 0.44-0.83)
+        return wide >= p.spike_steep_tip_deg or share >= p.spike_tip_share_straight
+    # sides bowed a little more (a finger's M) make a spike only with a pointed tip
+    return share >= p.spike_tip_share
 
 
 def spike_side(t: Token, ctx: Context) -> bool:

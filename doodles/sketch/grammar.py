@@ -57,29 +57,23 @@ class Context:
     def crosses(self, tokens: Sequence[Token]) -> bool:
         return self_intersects(*self.polyline(tokens[0], tokens[-1]))
 
-    def sharp_join(self, before: Token, after: Token) -> bool:
-        """Is the join of two tokens a point (a spike's tip), not a rounded top?
+    def tip(self, before: Token, after: Token) -> tuple[float, float]:
+        """How a climb and a fall meet: (bend within short arms, bend within long arms).
 
-        Seen with arms five times spike_tip_arm_px the direction changes by at least
-        spike_tip_min_deg, and a good share of that change is already there within arms of
-        spike_tip_arm_px: a point, not a round top, however tall and narrow (as corners.py).
+        The arms are spike_tip_arm_px (or spike_tip_arm_ratio of the shorter side) and five
+        times that, from the highest point between the two tokens (a dropped hook may lie
+        there). A point has most of its bend within the short arms; a round top's bend
+        grows with the arms (as in corners.py).
         """
         sp = self.params.resample_spacing_px
         arm = max(self.params.spike_tip_arm_px,
                   self.params.spike_tip_arm_ratio * min(before.length_px, after.length_px))
         k = max(1, int(round(arm / sp)))
-        # the tip is the highest point between them (a dropped hook may lie in between)
         ys = self.track.ys
         j = max(range(before.rs_end, after.rs_start + 1), key=lambda i: ys[i])
         small = _bend(self.track, j, k, before.rs_start, after.rs_end)
         wide = _bend(self.track, j, 5 * k, before.rs_start, after.rs_end)
-        if wide < self.params.spike_tip_min_deg:
-            return False
-        # straight sides need a less pointed tip: a finger rounds a spike's tip a little
-        both_straight = before.straight and after.straight
-        need = (self.params.spike_tip_share_straight if both_straight
-                else self.params.spike_tip_share)
-        return small >= need * wide
+        return small, wide
 
 
 def _bend(track: PenTrack, j: int, k: int, lo: int, hi: int) -> float:
