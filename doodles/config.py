@@ -58,6 +58,10 @@ class SketchParams:
     bin_g_min_deg: float
     loop_turn_min_deg: float
     cusp_deg: float
+    loop_curl_min_deg: float
+    loop_flat_max: float
+    loop_drag_bow_max: float
+    loop_join_max_deg: float
     spike_tip_arm_px: float
     spike_tip_arm_ratio: float
     spike_tip_min_deg: float

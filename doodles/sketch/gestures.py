@@ -93,16 +93,21 @@ def pair_turn_sense(up: Token, down: Token, ctx: Context) -> int:
 
 
 def runs(tokens: Sequence[Token]) -> list[list[Token]]:
-    """Tokens grouped into climbs and falls (a tight curl may cut one into two tokens).
-
-    A flat token stands alone: a line along the ground is no part of a loop's fall.
-    """
+    """Tokens grouped into climbs and falls (a tight curl may cut one into two tokens)."""
     out: list[list[Token]] = []
     for t in tokens:
-        if out and out[-1][-1].vdir == t.vdir and "h" not in (t.kind, out[-1][-1].kind):
+        if out and out[-1][-1].vdir == t.vdir:
             out[-1].append(t)
         else:
             out.append([t])
+    return out
+
+
+def without_flat_tail(run: Sequence[Token]) -> list[Token]:
+    """A loop's last fall without the line along the ground that may follow it."""
+    out = list(run)
+    while out and out[-1].kind == "h":
+        out.pop()
     return out
 
 
@@ -119,39 +124,52 @@ def flatten(parts: Sequence[Sequence[Token]]) -> list[Token]:
 class DownLoop:
     """a(aa)*a drawn left to right: a wheel rolling forward (SPEC section 4).
 
-    Read on climbs and falls rather than single tokens: the inner ones all turn one way
-    (clockwise drawn rightwards), and under each loop the pen goes backwards.
+    Read on climbs and falls rather than single tokens. Under each loop the pen goes
+    backwards, and the fall into it and the climb out of it curl round together, one
+    way (clockwise drawn rightwards) by most of a turn: a moonwalk's drag back along
+    the ground reverses at a cusp instead, and a walk's next step goes forwards.
     """
 
     @staticmethod
-    def _shape_len(parts: Sequence[Sequence[Token]], ctx: Context) -> int:
-        """How many leading climbs/falls fit the pattern (loops not yet checked).
+    def _shape_len(parts: Sequence[Sequence[Token]], ctx: Context, growing: bool) -> int:
+        """How many leading climbs/falls fit the pattern (loops not yet counted).
 
-        Every test is on single tokens or on a finished fall, so a climb still growing
-        that fails now cannot pass later: the same count serves to say "viable".
+        growing: the last part may still get tokens; only what cannot change is tested.
         """
-        if not parts or not rises(parts[0][0]):
+        if not parts or not rises(parts[0][0]) or parts[0][0].kind == "h":
             return 0
         s = 0
         n = 1
         while n < len(parts):
             part = parts[n]
             if n % 2 == 0:                         # an inner climb: after a fall
-                s = s or run_sense(parts[n - 1], ctx)
-                inner = [*parts[n - 1], *part]
-                if s == 0 or any(sense(t) != s for t in inner):
-                    break                          # the inner turns are curves, all one way
-                if part[0].entry_dx * s <= 0:
+                fall_sense = run_sense(parts[n - 1], ctx)
+                s = s or fall_sense
+                if s == 0 or fall_sense != s or part[0].entry_dx * s <= 0:
                     break                          # under a loop the pen goes backwards
+                inner = [*parts[n - 1], *part]
+                drag = sum(t.length_px for t in inner
+                           if t.kind == "h" and t.bow <= ctx.params.loop_drag_bow_max)
+                if drag > ctx.params.loop_flat_max * sum(t.length_px for t in inner):
+                    break                          # a drag along the ground: a moonwalk
+                if any(ctx.join_bend(a, b) > ctx.params.loop_join_max_deg
+                       for a, b in zip(inner, inner[1:])):
+                    break                          # a loop curls; a moonwalk turns on cusps
+                if not (growing and n == len(parts) - 1):
+                    if ctx.smooth_turning(inner) * s < ctx.params.loop_curl_min_deg:
+                        break
             n += 1
         return n
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
         parts = runs(tokens)
-        n = DownLoop._shape_len(parts, ctx)
+        n = DownLoop._shape_len(parts, ctx, growing=False)
         for end in range(n if n % 2 == 0 else n - 1, 3, -2):
-            used = flatten(parts[:end])
+            last = without_flat_tail(parts[end - 1])
+            if not last:
+                continue
+            used = flatten(parts[:end - 1]) + last
             s = run_sense(parts[1], ctx)
             loops = (end - 2) // 2
             direction = "right" if s < 0 else "left"
@@ -164,7 +182,7 @@ class DownLoop:
     @staticmethod
     def viable(tokens: Sequence[Token], ctx: Context) -> bool:
         parts = runs(tokens)
-        return DownLoop._shape_len(parts, ctx) == len(parts)
+        return DownLoop._shape_len(parts, ctx, growing=True) == len(parts)
 
 
 @gesture("up-loop")
@@ -174,7 +192,8 @@ class UpLoop:
     @staticmethod
     def _loop_sense(up: Sequence[Token], down: Sequence[Token], ctx: Context) -> int:
         """The turning sense of a climb and a fall if together they are one loop, else 0."""
-        if not (rises(up[0]) and falls(down[0])) or up[0].kind == "h":
+        down = without_flat_tail(down)
+        if not down or not (rises(up[0]) and falls(down[0])) or up[0].kind == "h":
             return 0                               # a loop's climb starts climbing
         if all(t.straight for t in (*up, *down)):
             return 0
@@ -202,7 +221,7 @@ class UpLoop:
         loops, s = UpLoop._loops(parts, ctx)
         if loops == 0:
             return None
-        used = flatten(parts[:2 * loops])
+        used = flatten(parts[:2 * loops - 1]) + without_flat_tail(parts[2 * loops - 1])
         # an up-loop turns against an arc of the same drawing direction; it may end a
         # little behind its start (the fall crosses the climb), never far behind
         direction = "right" if s > 0 else "left"
