@@ -115,7 +115,8 @@ class Analyzer:
 
     def _parse(self, new: list[Token], done: bool) -> list[Gesture]:
         self.tokens += new
-        found, used = parse(self.tokens[self._used:], self.ctx, done, at_start=self._used == 0)
+        found, used = parse(self.tokens[self._used:], self.ctx, done, at_start=self._used == 0,
+                            stroke_tokens=len(self.tokens))
         self._used += used
         self.gestures += found
         return found

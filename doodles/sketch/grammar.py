@@ -118,13 +118,16 @@ def gesture(name: str) -> Callable[[type], type]:
 
 
 def parse(tokens: Sequence[Token], ctx: Context, done: bool, at_start: bool = True,
+          stroke_tokens: int | None = None,
           rules: Sequence[GestureRule] | None = None) -> tuple[list[Gesture], int]:
     """Gestures that are certain from tokens[0:], and how many tokens they used up.
 
     With done=False (the pen is still down) it stops at the first place where a longer
     match might still come; with done=True it reads everything. at_start: tokens[0] is
-    the stroke's first token.
+    the stroke's first token; stroke_tokens: how many tokens the stroke has so far
+    (default: these), which tells a lone line from a line leading in to a doodle.
     """
+    total = len(tokens) if stroke_tokens is None else stroke_tokens
     rules = REGISTRY if rules is None else rules
     out: list[Gesture] = []
     pos = 0
@@ -137,8 +140,13 @@ def parse(tokens: Sequence[Token], ctx: Context, done: bool, at_start: bool = Tr
             found = rule.match(rest, ctx)
             if found is not None and (best is None or len(found.tokens) > len(best.tokens)):
                 best = found
-        if best is not None and len(tokens) > 1 and _lead(
-                best, at_start and pos == 0, done and pos == len(tokens) - 1, ctx):
+        lead = best is not None and _lead(best, at_start and pos == 0,
+                                          done and pos == len(tokens) - 1, ctx)
+        if lead and total == 1:
+            if not done:
+                break              # a lead-in, or a stroke that is just this line: wait
+            lead = False
+        if lead:
             best = None
         if best is None:
             pos += 1           # a token no gesture uses (a curl, a scribble): skipped
