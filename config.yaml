@@ -74,7 +74,8 @@ sketch:
   spike_steep_tip_deg: 100.0      # straight sides meeting at this bend or more: a spike (finger M's:
                                   # 95 % >= 101; corpus arcs with straight halves: median 87)
   spike_tip_share_straight: 0.85  # ...or whose short-arm bend is this share of the long one (a point)
-  spike_tip_share: 0.6            # bowed sides need this share: a clear point
+  spike_tip_share: 0.6            # bowed sides need this share: a clear point (sides at least
+  spike_big_side_px: 120.0        # this long; shorter bowed sides need spike_tip_share_straight)
   hat_top_min_px: 10.0            # a hat's flat top is at least this long
   hat_side_min_deg: 55.0          # a hat's sides climb and fall at least this steeply (a square bump;
                                   # an arc with a flattened top has gentler sides)

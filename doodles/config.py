@@ -68,6 +68,7 @@ class SketchParams:
     spike_tip_share: float
     spike_tip_share_straight: float
     spike_steep_tip_deg: float
+    spike_big_side_px: float
     spike_side_bow_max: float
     spike_bowed_side_max: float
     hat_top_min_px: float

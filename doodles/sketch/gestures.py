@@ -71,8 +71,11 @@ def is_spike(up: Token, down: Token, ctx: Context) -> bool:
         # two straight sides: a spike if the tip is steep or pointed; a flat, round top
         # on straight halves is a low arc (corpus arcs: tip bend 68-115, share 0.44-0.83)
         return wide >= p.spike_steep_tip_deg or share >= p.spike_tip_share_straight
-    # sides bowed a little more (a finger's M) make a spike only with a pointed tip
-    return share >= p.spike_tip_share
+    # sides bowed a little more make a spike only with a pointed tip; a big one (a
+    # finger's M) may be less pointed than a small bump, where a lopsided, pointy top
+    # is a tiptoe's or a stomp's arc
+    big = min(up.length_px, down.length_px) >= p.spike_big_side_px
+    return share >= (p.spike_tip_share if big else p.spike_tip_share_straight)
 
 
 def spike_side(t: Token, ctx: Context) -> bool:
