@@ -297,19 +297,22 @@ class Arc:
     """
 
     @staticmethod
-    def _tops_ok(part: Sequence[Token]) -> bool:
-        """Are all tokens between the first and the last flat ones up at the top?"""
+    def _tops_ok(part: Sequence[Token], ctx: Context) -> bool:
+        """Are all tokens between the first and the last flat (or tiny) and up at the top?"""
         peak = max(max(t.y0, t.y1) for t in part)
-        return all(t.kind == "h" and _high(t, part[0], peak) for t in part[1:-1])
+        tiny = ctx.params.hook_max_px
+        return all((t.kind == "h" or t.length_px < tiny) and _high(t, part[0], peak)
+                   for t in part[1:-1])
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
         flats = 0
-        while 1 + flats < len(tokens) and tokens[1 + flats].kind == "h":
+        while 1 + flats < len(tokens) and (tokens[1 + flats].kind == "h"
+                                           or tokens[1 + flats].length_px < ctx.params.hook_max_px):
             flats += 1
         for tops in range(min(flats, len(tokens) - 2), -1, -1):
             part = tokens[:tops + 2]
-            if len(part) < 2 or not Arc._tops_ok(part):
+            if len(part) < 2 or not Arc._tops_ok(part, ctx):
                 continue
             up, down = part[0], part[-1]
             if not up_then_down(up, down) or (tops == 0 and is_spike(up, down, ctx)):
@@ -335,7 +338,7 @@ class Arc:
         if len(tokens) == 1:
             return True
         # climb, flat top(s) so far: a fall may still come (it cannot raise the peak)
-        return first.kind != "h" and Arc._tops_ok([*tokens, tokens[-1]])
+        return first.kind != "h" and Arc._tops_ok([*tokens, tokens[-1]], ctx)
 
 
 @gesture("spike")
