@@ -70,13 +70,16 @@ def corner_indices(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int
         # a corner joins at least one straight arm; a tight curl (loop top) has none
         back_straight = wa >= STRAIGHT_ARM * wide_back * sp
         ahead_straight = wb >= STRAIGHT_ARM * wide_ahead * sp
-        good = real & (back_straight | ahead_straight) & concentrated & (bend >= bend_limit)
-        best = np.maximum(best, np.where(good, bend, 0.0))
-        # two straight arms meeting: a corner however fast it was drawn (a junction with
-        # the ground, a hat's corner); the speed test is for corners on curves
+        shaped = real & concentrated
+        good = shaped & (back_straight | ahead_straight) & (bend >= bend_limit)
+        # two ruler-straight arms meeting: a corner however fast it was drawn and however
+        # shallow (a line along the ground meeting a step's climb, a hat's corner); the
+        # speed test and alpha_max are for corners on curves
         ruled = ((wa >= VERY_STRAIGHT * wide_back * sp) & (wb >= VERY_STRAIGHT * wide_ahead * sp)
-                 & (wide_back >= 2 * k) & (wide_ahead >= 2 * k))
-        both = np.maximum(both, np.where(good & ruled, bend, 0.0))
+                 & (wide_back >= 2 * k) & (wide_ahead >= 2 * k)
+                 & shaped & (bend >= params.corner_ruled_min_deg))
+        best = np.maximum(best, np.where(good | ruled, bend, 0.0))
+        both = np.maximum(both, np.where(ruled, bend, 0.0))
     return _pick(best, both, x, y, t, lo, hi, k_max, params)
 
 
