@@ -62,7 +62,6 @@ class SketchParams:
     loop_curl_min_deg: float
     loop_flat_max: float
     loop_drag_bow_max: float
-    loop_join_max_deg: float
     spike_tip_arm_px: float
     spike_tip_arm_ratio: float
     spike_tip_min_deg: float

@@ -155,9 +155,6 @@ class DownLoop:
                            if t.kind == "h" and t.bow <= ctx.params.loop_drag_bow_max)
                 if drag > ctx.params.loop_flat_max * sum(t.length_px for t in inner):
                     break                          # a drag along the ground: a moonwalk
-                if any(ctx.join_bend(a, b) > ctx.params.loop_join_max_deg
-                       for a, b in zip(inner, inner[1:])):
-                    break                          # a loop curls; a moonwalk turns on cusps
                 if not (growing and n == len(parts) - 1):
                     if ctx.smooth_turning(inner) * s < ctx.params.loop_curl_min_deg:
                         break

@@ -76,12 +76,6 @@ class Context:
         return small, wide
 
 
-    def join_bend(self, before: Token, after: Token) -> float:
-        """The turn where two tokens meet, seen with arms of corner_d_min_px."""
-        k = max(1, int(round(self.params.corner_d_min_px / self.params.resample_spacing_px)))
-        return _bend(self.track, before.rs_end, k, before.rs_start, after.rs_end)
-
-
 def _bend(track: PenTrack, j: int, k: int, lo: int, hi: int) -> float:
     a, b = max(lo, j - k), min(hi, j + k)
     ax, ay = track.xs[j] - track.xs[a], track.ys[j] - track.ys[a]
