@@ -61,7 +61,7 @@ class SketchParams:
     cusp_deg: float
     loop_curl_min_deg: float
     loop_flat_max: float
-    loop_drag_bow_max: float
+    flat_heading_deg: float
     spike_tip_arm_px: float
     spike_tip_arm_ratio: float
     spike_tip_min_deg: float

@@ -151,9 +151,8 @@ class DownLoop:
                 if s == 0 or fall_sense != s or part[0].entry_dx * s <= 0:
                     break                          # under a loop the pen goes backwards
                 inner = [*parts[n - 1], *part]
-                drag = sum(t.length_px for t in inner
-                           if t.kind == "h" and t.bow <= ctx.params.loop_drag_bow_max)
-                if drag > ctx.params.loop_flat_max * sum(t.length_px for t in inner):
+                backwards = 180.0 if s < 0 else 0.0        # heading under the loop
+                if ctx.flat_share(inner, backwards) > ctx.params.loop_flat_max:
                     break                          # a drag along the ground: a moonwalk
                 if not (growing and n == len(parts) - 1):
                     if ctx.smooth_turning(inner) * s < ctx.params.loop_curl_min_deg:
