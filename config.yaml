@@ -17,6 +17,7 @@ sketch:
   corner_d_max_ratio: 0.12        # ...and at large sizes a fraction of the rough segment's length,
                                   # so a big, slowly drawn hat still has corners
   corner_alpha_max_deg: 140.0     # an inscribed angle at most this sharp is a corner candidate
+  corner_cusp_deg: 120.0          # ...or a reversal this sharp that wider arms do not see grow
   corner_ruled_min_deg: 36.0      # ...or, between two ruler-straight arms, a bend of at least this
   corner_sharp_deg: 120.0         # a candidate this sharp (a cusp: moonwalk, hat drawn fast) is kept
                                   # whatever the pen speed (the thesis's weak spot, 6.3)

@@ -33,6 +33,7 @@ class SketchParams:
     corner_d_max_ratio: float
     corner_alpha_max_deg: float
     corner_ruled_min_deg: float
+    corner_cusp_deg: float
     corner_sharp_deg: float
     corner_speed_ratio: float
     corner_speed_window_px: float

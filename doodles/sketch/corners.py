@@ -71,7 +71,9 @@ def corner_indices(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int
         back_straight = wa >= STRAIGHT_ARM * wide_back * sp
         ahead_straight = wb >= STRAIGHT_ARM * wide_ahead * sp
         shaped = real & concentrated
-        good = shaped & (back_straight | ahead_straight) & (bend >= bend_limit)
+        # a reversal that wider arms see no more of is a cusp, even between wobbly arms
+        cusp = shaped & (bend >= params.corner_cusp_deg) & (wide <= bend)
+        good = (shaped & (back_straight | ahead_straight) & (bend >= bend_limit)) | cusp
         # two ruler-straight arms meeting: a corner however fast it was drawn and however
         # shallow (a line along the ground meeting a step's climb, a hat's corner); the
         # speed test and alpha_max are for corners on curves
