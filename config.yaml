@@ -17,7 +17,7 @@ sketch:
   corner_d_max_ratio: 0.12        # ...and at large sizes a fraction of the rough segment's length,
                                   # so a big, slowly drawn hat still has corners
   corner_alpha_max_deg: 140.0     # an inscribed angle at most this sharp is a corner candidate
-  corner_cusp_deg: 120.0          # ...or a reversal this sharp that wider arms do not see grow
+  corner_cusp_deg: 100.0          # ...or a reversal this sharp that wider arms do not see grow
   corner_ruled_min_deg: 36.0      # ...or, between two ruler-straight arms, a bend of at least this
   corner_sharp_deg: 120.0         # a candidate this sharp (a cusp: moonwalk, hat drawn fast) is kept
                                   # whatever the pen speed (the thesis's weak spot, 6.3)
@@ -113,7 +113,7 @@ app:
   trail_every_s: 0.1              # the motion trail keeps one ghost pose this often...
   trail_length: 8                 # ...and this many ghosts
   parabola_count: 6               # the fitted half-parabolae of the last this-many jumps are shown
-  teleport_step_ratio: 2.0        # a stroke starting farther than this x max_step_length from a resting
+  teleport_step_ratio: 0.75       # a stroke starting farther than this x max_step_length from a resting
                                   # character moves it there first (no giant leap across the screen)
   stroke_gap_max_s: 1.5           # playing a session: the longest wait between two strokes...
   stroke_gap_default_s: 0.8       # ...and the wait when a file's strokes all start at t = 0
