@@ -87,7 +87,7 @@ motion:
   # --- motion parsing (thesis 4.3.1, Table 4.2; SPEC section 5) ---
   tiptoe_apex_max: 0.33           # apex in the first third of a step's span: tiptoe (thesis A.3)
   stomp_apex_min: 0.67            # apex in the last third: stomp; in between: walk
-  apex_band: 0.1                  # the apex's x is the middle of the points this close to the top
+  apex_band: 0.05                  # the apex's x is the middle of the points this close to the top
                                   # (a fraction of the doodle's height): a flat top has no one highest pixel
   step_legs_angle_deg: 70.0       # max_step_length: heel distance with the legs at this angle (thesis 4.3.1)
   jump_threshold_leg_ratio: 0.75  # jump_threshold = this x leg length above the ground (thesis: "arbitrary")
