@@ -131,8 +131,8 @@ HELDOUT = HandRanges(
 # the held-out hands without ever seeing them.
 STRESS = HandRanges(
     name="stress",
-    devices=(("mouse", 0.4, (40.0, 60.0)), ("pen", 0.3, (200.0, 240.0)),
-             ("touch", 0.3, (55.0, 80.0))),
+    devices=(("mouse", 0.3, (40.0, 60.0)), ("pen", 0.25, (200.0, 240.0)),
+             ("touch", 0.2, (55.0, 80.0)), ("touchpad", 0.25, (60.0, 78.0))),
     speed=((120.0, 200.0), (1500.0, 2200.0)), curve_radius_ref=(60.0, 350.0),
     tremor_px=(0.6, 1.4), tremor_ms=(20.0, 60.0), jitter_ms=(2.0, 4.0), drop_prob=(0.02, 0.08),
     slant=(-0.25, 0.25), baseline_px=(-4.0, 4.0), baseline_slope=(-0.015, 0.015),
