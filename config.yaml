@@ -35,7 +35,7 @@ sketch:
                                   # than this fraction of both (finger M tips: ~0.05; narrow hat tops 0.15+)
   lead_min_deg: 55.0              # a line this steep down at pen-down (or up at pen-up) only brings the
                                   # pen to the ground (or away): no move
-  line_min_px: 20.0               # a straight token shorter than this makes no line gesture on its own
+  line_min_px: 10.0               # a straight token shorter than this makes no line gesture on its own
   # --- linear / curved (thesis 4.2.3, [Sez2001]) ---
   linear_ratio_max: 1.025         # arclength / chord at most this is a straight segment (thesis value)
   linear_offset_px: 3.5           # ...and so is one that never strays from its chord by more than this
