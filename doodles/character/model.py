@@ -17,6 +17,7 @@ from doodles.errors import DataError
 
 DEFAULT_DRAWING = {"colour": [40, 40, 60], "far_colour": [120, 120, 150],
                    "width_px": 5, "head_radius_ratio": 0.42}
+MAX_DRAWN_RATIO = 100.0     # a drawn point this many link lengths from its bone is a broken file
 
 
 @dataclass(frozen=True)
@@ -46,6 +47,34 @@ def _number_map(data: Any, where: str, path: str, allowed: set[str]) -> dict[str
     return out
 
 
+def drawn_strokes(data: Any, path: str) -> dict[str, tuple[tuple[tuple[float, float], ...], ...]]:
+    """drawing.strokes (issue 5, doodles/character/sketch_links.py): link kind -> polylines
+    of [along, across] points in the link's frame, in units of the link's length."""
+    if not isinstance(data, Mapping):
+        raise DataError(path, "drawing.strokes must be a mapping of link kinds to lines")
+    out = {}
+    for kind, lines in data.items():
+        where = f"drawing.strokes.{kind}"
+        if kind not in DEFAULT_MASSES:
+            known = ", ".join(sorted(DEFAULT_MASSES))
+            raise DataError(path, f"unknown key {where} (known: {known})")
+        if not isinstance(lines, list) or not all(
+                isinstance(line, list) and len(line) >= 2 for line in lines):
+            raise DataError(path, f"{where} must be a list of lines of at least two points")
+        out[kind] = tuple(tuple(_point(p, f"{where}[{i}]", path) for p in line)
+                          for i, line in enumerate(lines))
+    return out
+
+
+def _point(value: Any, where: str, path: str) -> tuple[float, float]:
+    if not isinstance(value, list) or len(value) != 2:
+        raise DataError(path, f"{where} points must be [along, across] pairs")
+    along, across = (_number(v, where, path) for v in value)
+    if max(abs(along), abs(across)) > MAX_DRAWN_RATIO:
+        raise DataError(path, f"{where} has a point {MAX_DRAWN_RATIO:g} link lengths away or more")
+    return along, across
+
+
 def character_from_dict(data: Mapping[str, Any], path: str = "<character>") -> Character:
     """Check the synthesis's keys and build the Character (links already validated)."""
     masses = _number_map(data.get("masses", {}), "masses", path, set(DEFAULT_MASSES))
@@ -60,6 +89,8 @@ def character_from_dict(data: Mapping[str, Any], path: str = "<character>") -> C
     if unknown:
         raise DataError(path, f"unknown key drawing.{unknown[0]}")
     drawing.update(raw_drawing)
+    if "strokes" in drawing:
+        drawing["strokes"] = drawn_strokes(drawing["strokes"], path)
     skeleton = Skeleton.from_links(data["links"], masses)
     return Character(str(data.get("name", "character")), skeleton, rest, drawing)
 

@@ -33,7 +33,8 @@ class StrokeBox:
 
     @property
     def ends(self) -> tuple[np.ndarray, np.ndarray]:
-        return (self.centre - self.half_major * self.axis, self.centre + self.half_major * self.axis)
+        reach = self.half_major * self.axis
+        return (self.centre - reach, self.centre + reach)
 
     @property
     def length(self) -> float:
@@ -75,7 +76,8 @@ def oriented_box(points: Sequence[Sequence[float]]) -> StrokeBox:
         axis = -axis
     normal = np.array([-axis[1], axis[0]])
     along, across = (pts - mean) @ axis, (pts - mean) @ normal
-    centre = mean + axis * (along.max() + along.min()) / 2 + normal * (across.max() + across.min()) / 2
+    centre = (mean + axis * (along.max() + along.min()) / 2
+              + normal * (across.max() + across.min()) / 2)
     return StrokeBox(pts, centre, axis, normal, float(along.max() - along.min()) / 2,
                      float(across.max() - across.min()) / 2)
 

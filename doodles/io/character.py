@@ -46,3 +46,41 @@ def character_from_data(data: Any, path: str) -> dict:
             if checked[link] < 0:
                 raise DataError(path, f"{where} must not be negative, not {length!r}")
     return {**data, "links": checked}
+
+
+# --- drawn characters (issue 5, doodles/character/sketch.py) ----------------------------
+
+PROTECTED_CHARACTERS = ("default",)     # shipped characters a drawing must never replace
+
+
+def new_character_path(name: Any, directory: Path = CHARACTERS_DIR) -> Path:
+    """Where a drawn character called name is saved; a DataError for a path or 'default'."""
+    from doodles.io.names import check_plain_name
+    name = check_plain_name(name, "character name", "--name")
+    if name in PROTECTED_CHARACTERS:
+        raise DataError("--name", f"{name!r} is the built-in character: choose another name")
+    return directory / f"{name}.yaml"
+
+
+def save_character(mapping: dict, path: Path | str) -> None:
+    """Validate a character mapping (as the loaders do) and write it as YAML, atomically."""
+    import json
+
+    import yaml
+
+    from doodles.character.model import character_from_dict
+    from doodles.io.session import write_atomic
+    target = Path(path)
+    character_from_dict(character_from_data(mapping, str(target)), str(target))
+    head = {k: v for k, v in mapping.items() if k != "drawing"}
+    drawing = dict(mapping.get("drawing", {}))
+    strokes = drawing.pop("strokes", {})
+    text = ("# A drawn character (doodles/character/sketch.py); keys: characters/README.md\n"
+            + yaml.safe_dump(head, sort_keys=False, default_flow_style=None, width=100)
+            + yaml.safe_dump({"drawing": drawing}, sort_keys=False, default_flow_style=None))
+    if strokes:
+        text += "  strokes:   # link kind -> lines of [along, across] in the link's frame\n"
+        for kind, lines in strokes.items():
+            text += f"    {kind}:\n" + "".join(
+                f"    - {json.dumps([[float(a), float(c)] for a, c in line])}\n" for line in lines)
+    write_atomic(target, text)

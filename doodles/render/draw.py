@@ -52,6 +52,9 @@ def draw_character(surface: pygame.Surface, joints: Mapping[str, Sequence[float]
     """The stick figure of one frame: far limbs, near limbs, then the head."""
     style = character.drawing
     width = max(1, int(round(float(style["width_px"]) * scale)))
+    if style.get("strokes"):
+        draw_drawn_character(surface, joints, character, scale)
+        return
     for bones, colour in ((BONES_FAR, tuple(style["far_colour"])), (BONES_NEAR, tuple(style["colour"]))):
         for a, b in bones:
             pygame.draw.line(surface, colour, _pt(joints[a], scale), _pt(joints[b], scale), width)
@@ -63,3 +66,44 @@ def draw_character(surface: pygame.Surface, joints: Mapping[str, Sequence[float]
     # a nose on the facing side shows which way the face points (always right in 2D)
     nose = (centre[0] + (crown[1] - neck[1]) * -0.35, centre[1] + (crown[0] - neck[0]) * 0.35)
     pygame.draw.circle(surface, tuple(style["colour"]), _pt(nose, scale), max(1, width // 2 + 1))
+
+
+# A drawn character (issue 5, thesis 3.2): each link is drawn with the child's own stroke,
+# stored in the link's frame (doodles/character/sketch_links.py): far limbs, the body and
+# head, then the near leg and arm in front.
+DRAWN_ORDER = (
+    ("far", (("upper_arm", "neck", "elbow_r"), ("lower_arm", "elbow_r", "hand_r"),
+             ("thigh", "pelvis", "knee_r"), ("shin", "knee_r", "ankle_r"),
+             ("heel", "ankle_r", "heel_r"), ("toe", "heel_r", "toe_r"))),
+    ("near", (("pelvis", "pelvis", "belly"), ("belly", "belly", "chest"),
+              ("chest", "chest", "neck"), ("head", "neck", "head"),
+              ("thigh", "pelvis", "knee_l"), ("shin", "knee_l", "ankle_l"),
+              ("heel", "ankle_l", "heel_l"), ("toe", "heel_l", "toe_l"),
+              ("upper_arm", "neck", "elbow_l"), ("lower_arm", "elbow_l", "hand_l"))),
+)
+
+
+def drawn_link_points(line: Sequence[Sequence[float]], start: Sequence[float],
+                      end: Sequence[float]) -> list[tuple[float, float]]:
+    """A stored line (along, across in link lengths) placed on the bone start -> end."""
+    ux, uy = end[0] - start[0], end[1] - start[1]        # u * length; v * length = (-uy, ux)
+    return [(start[0] + a * ux - c * uy, start[1] + a * uy + c * ux) for a, c in line]
+
+
+def draw_drawn_character(surface: pygame.Surface, joints: Mapping[str, Sequence[float]],
+                         character: Character, scale: float = 1.0) -> None:
+    """The child's strokes, each carried and turned by its bone; a plain line for a link
+    that has no stroke."""
+    style, strokes = character.drawing, character.drawing["strokes"]
+    width = max(1, int(round(float(style["width_px"]) * scale)))
+    for layer, links in DRAWN_ORDER:
+        colour = tuple(style["far_colour"] if layer == "far" else style["colour"])
+        for kind, a, b in links:
+            lines = strokes.get(kind)
+            if not lines:
+                pygame.draw.line(surface, colour, _pt(joints[a], scale), _pt(joints[b], scale),
+                                 width)
+                continue
+            for line in lines:
+                pts = [_pt(p, scale) for p in drawn_link_points(line, joints[a], joints[b])]
+                pygame.draw.lines(surface, colour, False, pts, width)
