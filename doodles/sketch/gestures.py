@@ -279,6 +279,18 @@ class Hat:
                 and all(t.kind == "h" for t in tokens[1:]))
 
 
+def arc_turn(up: Token, down: Token, path_turn: float) -> float:
+    """How much an arc turns: along its path, or from its climb's chord to its fall's,
+    whichever says more (the path's ends may be trimmed; two straight halves still turn
+    at their top)."""
+    chords = math.degrees(math.atan2(down.y1 - down.y0, down.x1 - down.x0)
+                          - math.atan2(up.y1 - up.y0, up.x1 - up.x0))
+    chords = (chords + 180.0) % 360.0 - 180.0
+    if chords * path_turn >= 0 and abs(chords) > abs(path_turn):
+        return chords
+    return path_turn
+
+
 def _high(top: Token, first: Token, peak: float) -> bool:
     """Is a flat token up at an arc's top (not a line along the ground)?"""
     return min(top.y0, top.y1) >= first.y0 + 0.5 * (peak - first.y0)
@@ -315,7 +327,7 @@ class Arc:
                 continue
             if tops and (not falls(down) or up.kind == "h"):
                 continue
-            turn = ctx.turning(part)
+            turn = arc_turn(up, down, ctx.turning(part))
             if abs(turn) < ctx.params.arc_turn_min_deg:
                 continue
             s = 1 if turn > 0 else -1
