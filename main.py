@@ -1,10 +1,13 @@
 """Motion Doodles: the command line, and the one place that wires the parts together.
 
-    python main.py                      open the app (the window comes with issue 4)
+    python main.py                      open the app (a demo plays until someone draws)
+    python main.py play FILE [--headless] [--uncapped]
+                                        replay a session in the app; headless: frame times
     python main.py scene [--json]       the scene's size, ground and thresholds
     python main.py analyze FILE...      tokens, gestures and motions of session files
     python main.py simulate FILE        the character's frames, as JSON
     python main.py render FILE --out anim.gif
+    python main.py character new STROKES_FILE --name NAME   a character from seven strokes
 
 A bad input file is one line on stderr, "FILE: problem", and exit status 2; the other
 files of the same call are still processed. Nothing here runs at import.
@@ -66,12 +69,29 @@ def build_parser() -> argparse.ArgumentParser:
     simulate.add_argument("--json", action="store_true", help="print one JSON object")
     simulate.set_defaults(run=cmd_simulate)
 
+    play = sub.add_parser("play", help="replay a session's strokes in the app")
+    play.add_argument("file", metavar="FILE", help="a session file")
+    play.add_argument("--headless", action="store_true",
+                      help="no window; print {frames, frame_ms_p50, frame_ms_p99} as JSON")
+    play.add_argument("--uncapped", action="store_true",
+                      help="as fast as possible (simulated clock), not in real time")
+    play.set_defaults(run=cmd_play)
+
     render = sub.add_parser("render", help="write an animated GIF of a session")
     render.add_argument("file", metavar="FILE", help="a session file")
     render.add_argument("--out", required=True, help="the GIF to write")
     render.add_argument("--fps", type=positive_int, default=25, help="frames per second")
     render.add_argument("--size", type=size_arg, default=(960, 540), help="WIDTHxHEIGHT")
     render.set_defaults(run=cmd_render)
+
+    character = sub.add_parser("character", help="characters drawn in seven strokes")
+    character_sub = character.add_subparsers(title="character commands", metavar="ACTION",
+                                             required=True)
+    new = character_sub.add_parser("new", help="build characters/NAME.yaml from a drawing")
+    new.add_argument("file", metavar="STROKES_FILE",
+                     help="a session file whose strokes are the seven parts")
+    new.add_argument("--name", required=True, help="the new character's plain name")
+    new.set_defaults(run=cmd_character_new)
     return parser
 
 
@@ -98,10 +118,19 @@ def size_arg(text: str) -> tuple[int, int]:
 # --- the app --------------------------------------------------------------------------
 
 def run_app(args: argparse.Namespace) -> int:
-    """Open the drawing window. The window comes with issue 4; until then, say so."""
-    print("The Motion Doodles window is coming soon; for now try "
-          "`python main.py analyze sessions/<file>.yaml` (see README.md).")
-    return EXIT_OK
+    """Open the drawing window (a demo plays until someone draws)."""
+    from doodles.app.run import run_window
+    return run_window(default_config())
+
+
+def cmd_play(args: argparse.Namespace) -> int:
+    """Replay a session's strokes with their timing, in the window or headless."""
+    try:
+        session = read_session(args.file)
+    except Problem as exc:
+        return fail(str(exc))
+    from doodles.app.run import run_play
+    return run_play(default_config(), session, headless=args.headless, uncapped=args.uncapped)
 
 
 # --- scene ----------------------------------------------------------------------------
@@ -227,6 +256,33 @@ def import_optional(module: str, function: str, command: str) -> Callable[..., A
         raise
     except AttributeError:
         raise Problem(f"{command} is not available yet") from None
+
+
+# --- character new (issue 5) ----------------------------------------------------------
+
+def cmd_character_new(args: argparse.Namespace) -> int:
+    """Seven strokes -> characters/NAME.yaml; print which stroke became which part."""
+    from doodles.character.sketch import SketchProblem, build_character, recognise_parts
+    from doodles.io.character import new_character_path, save_character
+    try:
+        target = new_character_path(args.name)
+        strokes = read_session(args.file).strokes
+        mapping = build_character(strokes, args.name)
+        save_character(mapping, target)
+        scene = scene_for("default", args.name, default_config())
+    except SketchProblem as exc:
+        return fail(f"{args.file}: {exc}")
+    except DataError as exc:
+        return fail(str(exc))
+    except Problem as exc:
+        return fail(str(exc))
+    except Exception as exc:  # noqa: BLE001 - a bug must still be one line, not a trace
+        return fail(internal_error(args.file, exc))
+    print(f"{args.file}: {recognise_parts(strokes).describe()}")
+    print("links (px): " + " ".join(f"{k} {v:g}" for k, v in mapping["links"].items()))
+    print(f"wrote {target} (max step length {scene.max_step_length:.0f} px, "
+          f"jump threshold {scene.jump_threshold:.0f} px)")
+    return EXIT_OK
 
 
 # --- shared ---------------------------------------------------------------------------

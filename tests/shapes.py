@@ -60,31 +60,30 @@ def arc_path(x0: float, width: float, height: float, apex: float = 0.5,
     return pts
 
 
-def polyline_path(corners: list[tuple[float, float]], n_per: int = 20) -> list[tuple[float, float]]:
+def polyline_path(corners: list[tuple[float, float]],
+                  n_per: int = 20) -> list[tuple[float, float]]:
     pts = [corners[0]]
     for (ax, ay), (bx, by) in zip(corners, corners[1:]):
-        pts += [(ax + (bx - ax) * k / n_per, ay + (by - ay) * k / n_per) for k in range(1, n_per + 1)]
+        pts += [(ax + (bx - ax) * k / n_per, ay + (by - ay) * k / n_per)
+                for k in range(1, n_per + 1)]
     return pts
 
 
 def loop_path(x0: float, loops: int, radius: float, advance: float, down: bool,
               leftward: bool = False) -> list[tuple[float, float]]:
-    """Trochoid loops. up-loop: counter-clockwise cursive l's (for rightward drawing);
-    down-loop: a clockwise wheel rolling forward, entered and left through an arc."""
-    pts = []
+    """Trochoid loops. up-loop: counter-clockwise cursive l's (for rightward drawing), a
+    prolate cycloid with its loops at the top; down-loop: a clockwise wheel rolling
+    forward, entered and left through an arc."""
     n = 90 * loops
     sign = -1 if leftward else 1
     if not down:
+        pts = []
         for i in range(n + 1):
             th = 2 * math.pi * loops * i / n
-            x = advance * th / (2 * math.pi) - 0.9 * radius * math.sin(th) + 0.9 * radius * th / (2 * math.pi) * 0
-            y = radius * (1 - math.cos(th)) * 1.2
-            pts.append((x, y))
-        # make it go up first and curl back: a prolate cycloid with loops at the top
-        pts = [(x0 + sign * (advance * (i / n) * loops + radius * math.sin(2 * math.pi * loops * i / n)),
-                GROUND - radius * 1.2 * (1 - math.cos(2 * math.pi * loops * i / n)))
-               for i in range(n + 1)]
+            x = advance * (i / n) * loops + radius * math.sin(th)
+            pts.append((x0 + sign * x, GROUND - radius * 1.2 * (1 - math.cos(th))))
         return pts
+    pts = []
     # down-loop: up and over (half turn), `loops` full clockwise turns, then down
     total = math.pi + 2 * math.pi * loops
     cx, cy = x0, GROUND - radius

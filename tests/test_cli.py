@@ -9,6 +9,7 @@ from __future__ import annotations
 import importlib.util
 import json
 import math
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -203,11 +204,15 @@ def test_scene_bad_names(args: list[str], expected: str) -> None:
     assert result.stderr.startswith(expected) and len(result.stderr.splitlines()) == 1
 
 
-def test_no_command_points_to_analyze() -> None:
-    result = run()
-    assert result.returncode == 0
-    assert "python main.py analyze sessions/" in result.stdout
-    assert len(result.stdout.splitlines()) == 1
+def test_no_command_without_a_display_points_to_render() -> None:
+    """`python main.py` opens the window (issue 4); with no display it says so in one line."""
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    env["SDL_VIDEODRIVER"] = "x11"
+    result = subprocess.run([sys.executable, str(MAIN)], cwd=REPO_ROOT, capture_output=True,
+                            text=True, timeout=120, env=env)
+    assert result.returncode == 1
+    ours = [line for line in result.stderr.splitlines() if "Motion Doodles" in line]
+    assert len(ours) == 1 and "python main.py render sessions/demo.yaml --out demo.gif" in ours[0]
 
 
 def test_importing_main_does_no_work(capsys: pytest.CaptureFixture[str]) -> None:

@@ -1,0 +1,95 @@
+"""Frame times of the app loop for a busy scene at 1280x720 (issue 4: p99 under 8 ms).
+
+    python bench/frame.py [--repeat 2] [--cli]
+
+The busy scene: every bundled session's strokes drawn one after another into one stage
+(hundreds of doodles of ink), motion trail and parabolae on, the character performing all
+the while. The same loop as `python main.py play FILE --headless --uncapped`, with no
+window and a virtual clock; --cli runs exactly that command on the busy session instead.
+Prints one JSON line: {"frames", "frame_ms_p50", "frame_ms_p99", ...}.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+os.environ["SDL_VIDEODRIVER"] = "dummy"
+os.environ["SDL_AUDIODRIVER"] = "dummy"
+os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+
+from doodles.io.session import Session, load_session, save_session  # noqa: E402
+
+SOURCES = ("demo", "moves", "flips", "walk", "example")
+
+
+def busy_session(repeat: int) -> Session:
+    """All bundled strokes, `repeat` times over, on one session clock."""
+    strokes, clock = [], 0.0
+    for _ in range(repeat):
+        for name in SOURCES:
+            for stroke in load_session(ROOT / "sessions" / f"{name}.yaml").strokes:
+                if not stroke:
+                    continue
+                t0 = stroke[0][2]
+                strokes.append(tuple((x, y, clock + t - t0) for x, y, t in stroke))
+                clock = strokes[-1][-1][2] + 0.6
+    return Session(strokes=tuple(strokes))
+
+
+def run_in_process(session: Session) -> dict:
+    from doodles.app.app import App, AppOptions
+    from doodles.config import default_config
+
+    with tempfile.TemporaryDirectory() as folder:
+        app = App(
+            default_config(),
+            AppOptions(headless=True, uncapped=True, sound=False, sessions_dir=Path(folder)),
+        )
+        app.draw_screen.options.trail = True
+        app.draw_screen.options.parabolae = True
+        app.play(session)
+        stats = app.run(until=lambda: app.draw_screen.finished)
+        work = app.draw_screen.work
+        result = {
+            **stats.summary(),
+            "strokes": len(work.drawing.strokes),
+            "gestures": sum(len(s.gestures) for s in work.drawing.strokes),
+            "motions": len(work.drawing.motions()),
+            "size": list(app.size),
+        }
+        app.close()
+    return result
+
+
+def run_cli(session: Session) -> dict:
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "busy.yaml"
+        save_session(session, path)
+        done = subprocess.run(
+            [sys.executable, str(ROOT / "main.py"), "play", str(path), "--headless", "--uncapped"],
+            capture_output=True,
+            text=True,
+        )
+        return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=2, help="bundled strokes this many times")
+    parser.add_argument("--cli", action="store_true", help="run main.py play --headless --uncapped")
+    args = parser.parse_args()
+    session = busy_session(args.repeat)
+    result = run_cli(session) if args.cli else run_in_process(session)
+    print(json.dumps({**result, "points": sum(len(s) for s in session.strokes)}), flush=True)
+
+
+if __name__ == "__main__":
+    main()

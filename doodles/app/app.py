@@ -1,0 +1,213 @@
+"""The app: one window, a fixed-timestep loop, screens switched by name (issue 4).
+
+The loop (STYLE habit 1): read every event, stamping it with the clock; run the fixed
+update steps the elapsed time calls for (at most max_catch_up_steps; the rest of a stall
+is dropped); draw once; flip. Headless runs use the same loop with SDL's dummy video
+driver, and a VirtualClock when uncapped, so they are deterministic and as fast as the
+machine allows. Frame times (events + updates + draw + flip) are kept for the report.
+"""
+
+from __future__ import annotations
+
+import gc
+import queue
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pygame
+
+from doodles.config import ROOT, Config
+from doodles.errors import DataError
+from doodles.io.session import Session
+
+from .cheat import HelpSheet
+from .clock import RealClock, VirtualClock
+from .draw_screen import DrawScreen
+from .screen import Screen
+from .sheets import FileSheet, LevelSheet
+from .sound import Sounds
+from .stage import Stage
+from .stats import FrameStats
+from .store import AUTOSAVE_NAME, Saver, new_save_path, open_session
+from .widgets import Toast
+
+SESSIONS_DIR = ROOT / "sessions"
+TITLE = "Motion Doodles"
+SWITCH_INTERVAL_S = 0.001  # the saver's thread gives the GIL back quickly: frames stay even
+
+
+@dataclass
+class AppOptions:
+    headless: bool = False
+    uncapped: bool = False
+    sound: bool = True
+    sessions_dir: Path = SESSIONS_DIR
+    demo_files: list[Path] = field(default_factory=list)
+    size: tuple[int, int] | None = None
+
+
+class App:
+    """The window (or a headless surface), the screens and the loop."""
+
+    def __init__(self, config: Config, options: AppOptions) -> None:
+        self.config, self.options = config, options
+        params = config.app
+        size = options.size or (params.window_width_px, params.window_height_px)
+        flags = 0 if options.headless else pygame.RESIZABLE
+        pygame.display.init()
+        pygame.font.init()
+        self.window = pygame.display.set_mode(size, flags)
+        pygame.display.set_caption(TITLE)
+        self.clock = VirtualClock(params.fps_cap) if options.uncapped else RealClock(params.fps_cap)
+        self.now = self.clock.now()
+        self.sessions_dir = options.sessions_dir
+        self.demo_files = list(options.demo_files)
+        self.sound = Sounds(params.sample_rate_hz, params.volume, enabled=options.sound)
+        self.toast = Toast(params.toast_s)
+        self.reports: queue.SimpleQueue = queue.SimpleQueue()
+        self.saver = Saver(lambda ok, path, problem: self.reports.put((ok, path, problem)))
+        self.stats = FrameStats()
+        self.running = True
+        self.screens: dict[str, Screen] = {}
+        self.screens["draw"] = DrawScreen(self)
+        self.screens["help"] = HelpSheet(self)
+        self.screens["open"] = FileSheet(self)
+        self.screens["level"] = LevelSheet(self)
+        self.current: Screen = self.screens["draw"]
+        self.current.enter()
+        self._last = self.clock.now()
+        self._lag = 0.0
+        self._old_interval = sys.getswitchinterval()
+        sys.setswitchinterval(SWITCH_INTERVAL_S)
+        gc.collect()
+        gc.freeze()  # start-up objects (controllers, samples, fonts) leave the GC's scans
+
+    @property
+    def size(self) -> tuple[int, int]:
+        return self.window.get_size()
+
+    @property
+    def draw_screen(self) -> DrawScreen:
+        return self.screens["draw"]  # type: ignore[return-value]
+
+    def switch(self, name: str, **options: object) -> None:
+        """Leave the current screen and enter the one called name."""
+        self.current.exit()
+        self.current = self.screens[name]
+        self.current.enter(**options)
+
+    # --- the loop -------------------------------------------------------------------------
+    def frame(self) -> None:
+        """One pass of the loop: events, fixed updates, one draw."""
+        start = time.perf_counter()
+        for event in pygame.event.get():
+            self.now = self.clock.now()
+            self.handle(event)
+        self.now = self.clock.now()
+        dt = 1.0 / self.config.app.update_hz
+        self._lag += self.now - self._last
+        self._last = self.now
+        steps = 0
+        while self._lag >= dt - 1e-9 and steps < self.config.app.max_catch_up_steps:
+            self.current.update(dt)
+            self._lag -= dt
+            steps += 1
+        if steps == self.config.app.max_catch_up_steps:
+            self._lag = min(self._lag, dt)  # drop the rest of a stall
+        self._reports()
+        self.current.draw(self.window)
+        self.toast.draw(self.window, self.now)
+        pygame.display.flip()
+        spent = time.perf_counter() - start
+        self.stats.add(spent)
+        self.clock.frame_done(spent)
+
+    def run(self, until=None, max_frames: int | None = None) -> FrameStats:
+        """Loop until the window closes, until() is true, or max_frames have been drawn."""
+        frames = 0
+        while self.running and (max_frames is None or frames < max_frames):
+            self.frame()
+            frames += 1
+            if until is not None and until():
+                break
+        return self.stats
+
+    def handle(self, event: pygame.event.Event) -> None:
+        if event.type == pygame.QUIT:
+            self.running = False
+        elif event.type == pygame.WINDOWSIZECHANGED:
+            for screen in self.screens.values():
+                screen.resize(self.size)
+        elif event.type == pygame.KEYDOWN and event.key == pygame.K_F11:
+            pygame.display.toggle_fullscreen()
+        elif (
+            event.type == pygame.KEYDOWN
+            and self.toast.visible(self.now)
+            and event.key == pygame.K_ESCAPE
+        ):
+            self.toast.hide()
+        else:
+            self.current.handle(event, self.now)
+
+    # --- saving and opening ---------------------------------------------------------------
+    def autosave(self, stage: Stage) -> None:
+        if stage.drawing.strokes and self.options.sessions_dir is not None:
+            self.saver.autosave(
+                stage.level,
+                stage.character_name,
+                stage.drawing.strokes,
+                self.sessions_dir / AUTOSAVE_NAME,
+            )
+
+    def save_now(self, stage: Stage) -> None:
+        if not stage.drawing.strokes:
+            self.toast.show("hourglass", "Nothing to save yet: draw something first!", self.now)
+            return
+        self.saver.save_session(stage.session(), new_save_path(self.sessions_dir))
+
+    def open_file(self, path: Path) -> None:
+        """Open a session; a file that will not load is a friendly message, work kept."""
+        try:
+            session = open_session(path)
+        except DataError as exc:
+            self.toast.show(
+                "sad",
+                f"That file could not be opened, so your drawing stays. ({exc.problem})",
+                self.now,
+            )
+            return
+        self.draw_screen.open(session)
+
+    def play(self, session: Session) -> None:
+        self.draw_screen.play(session)
+
+    def _reports(self) -> None:
+        while not self.reports.empty():
+            ok, path, problem = self.reports.get()
+            if ok:
+                self.toast.show("happy", f"Saved! ({path.name})", self.now)
+            else:
+                self.toast.show(
+                    "sad", f"Could not save, the old file is safe. ({problem})", self.now
+                )
+
+    def coming_soon(self) -> None:
+        self.toast.show("hourglass", "Drawing your own character is coming soon!", self.now)
+
+    def toggle_mute(self) -> None:
+        self.sound.muted = not self.sound.muted
+
+    def close(self) -> None:
+        """End a stroke in progress, finish the saves, let pygame go."""
+        work = self.draw_screen.work
+        if work.drawing_now:
+            live = work.drawing.live
+            x, y, t = live.points[-1]
+            work.pen_up(x, y, t)
+            self.autosave(work)
+        self.saver.close()
+        self.sound.close()
+        sys.setswitchinterval(self._old_interval)
+        pygame.display.quit()

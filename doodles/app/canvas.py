@@ -1,0 +1,140 @@
+"""The cached layers of the picture: the scene's background and the ink baked onto it.
+
+Each frame starts by blitting one opaque window-sized surface (scene + every stroke so
+far); only what moves (the character, the trail, the pen) is drawn on top. A new stroke
+segment is added to the cached surface as it is drawn; a recognised doodle is repainted
+once, in its colour with its marker shape. The cache is rebuilt only on resize, undo,
+clear and open.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+import pygame
+
+from doodles.config import AppParams
+from doodles.render.draw import draw_scene
+from doodles.sketch.types import Gesture
+from doodles.world.scene import Scene
+
+from . import palette
+from .live import StrokeRecord
+from .shapes import draw_marker
+
+
+class View:
+    """Scene pixels to window pixels: uniform scale, centred (letterboxed)."""
+
+    def __init__(self, scene_size: tuple[int, int], window_size: tuple[int, int]) -> None:
+        sw, sh = scene_size
+        ww, wh = window_size
+        self.window_size = window_size
+        self.scale = min(ww / sw, wh / sh)
+        self.offset = ((ww - sw * self.scale) / 2.0, (wh - sh * self.scale) / 2.0)
+        self.rect = pygame.Rect(
+            round(self.offset[0]),
+            round(self.offset[1]),
+            round(sw * self.scale),
+            round(sh * self.scale),
+        )
+
+    def to_scene(self, x: float, y: float) -> tuple[float, float]:
+        return (x - self.offset[0]) / self.scale, (y - self.offset[1]) / self.scale
+
+    def px(self, x: float, y: float) -> tuple[int, int]:
+        return (
+            int(x * self.scale + self.offset[0] + 0.5),
+            int(y * self.scale + self.offset[1] + 0.5),
+        )
+
+    def px_many(self, points: np.ndarray) -> list[tuple[int, int]]:
+        """Many scene points (n x >=2) to window pixels, in one numpy step."""
+        arr = np.asarray(points, dtype=float).reshape(-1, points.shape[-1] if len(points) else 2)
+        xy = np.rint(arr[:, :2] * self.scale + self.offset).astype(int)
+        return list(map(tuple, xy.tolist()))
+
+
+class InkLayer:
+    """Background and strokes, cached in one opaque surface the size of the window."""
+
+    def __init__(self, scene: Scene, view: View, params: AppParams) -> None:
+        self.scene, self.view, self.params = scene, view, params
+        self.background = (
+            pygame.Surface(view.window_size).convert()
+            if pygame.display.get_surface()
+            else pygame.Surface(view.window_size)
+        )
+        self.background.fill(palette.LETTERBOX)
+        draw_scene(self.background.subsurface(view.rect), scene, view.scale)
+        self.surface = self.background.copy()
+
+    def width(self, px: float) -> int:
+        return max(1, int(round(px * self.view.scale)))
+
+    def rebuild(
+        self,
+        strokes: Iterable[StrokeRecord],
+        live: Sequence[tuple[float, float, float]] = (),
+        live_gestures: Sequence[Gesture] = (),
+    ) -> None:
+        """Repaint every stroke (after undo, clear, open)."""
+        self.surface.blit(self.background, (0, 0))
+        for record in strokes:
+            self.paint_stroke(record.points, record.gestures)
+        if live:
+            self.paint_stroke(np.asarray(live, dtype=float).reshape(-1, 3), live_gestures)
+
+    def paint_stroke(self, points: np.ndarray, gestures: Sequence[Gesture]) -> None:
+        pts = self.view.px_many(points)
+        self._polyline(pts, palette.INK, self.width(self.params.ink_width_px))
+        for gesture in gestures:
+            self.paint_gesture(points, gesture)
+
+    def add_segment(self, a: Sequence[float], b: Sequence[float]) -> None:
+        """One new piece of the stroke being drawn, in plain ink."""
+        w = self.width(self.params.ink_width_px)
+        pa, pb = self.view.px(a[0], a[1]), self.view.px(b[0], b[1])
+        pygame.draw.line(self.surface, palette.INK, pa, pb, w)
+        pygame.draw.circle(self.surface, palette.INK, pb, max(1, w // 2))
+
+    def add_dot(self, a: Sequence[float]) -> None:
+        w = self.width(self.params.ink_width_px)
+        pygame.draw.circle(self.surface, palette.INK, self.view.px(a[0], a[1]), max(1, w // 2))
+
+    def paint_gesture(self, points: np.ndarray, gesture: Gesture) -> None:
+        """A recognised doodle: thick line in its colour, its marker shape along it."""
+        lo, hi = max(0, gesture.start), min(len(points) - 1, gesture.end)
+        if hi <= lo:
+            return
+        part = np.asarray(points[lo : hi + 1], dtype=float)
+        style = palette.style_for(gesture.kind)
+        pts = self.view.px_many(part)
+        self._polyline(pts, style.colour, self.width(self.params.gesture_width_px))
+        size = self.width(self.params.gesture_width_px * 0.95)
+        for i in marker_indices(part, self.params.marker_spacing_px):
+            draw_marker(self.surface, style.marker, pts[i], size, style.colour)
+
+    def _polyline(self, pts: list[tuple[int, int]], colour, width: int) -> None:
+        if len(pts) == 1:
+            pygame.draw.circle(self.surface, colour, pts[0], max(1, width // 2))
+            return
+        if len(pts) >= 2:
+            pygame.draw.lines(self.surface, colour, False, pts, width)
+            radius = max(1, width // 2)
+            for p in pts[::2]:  # round joins: lines() leaves notches
+                pygame.draw.circle(self.surface, colour, p, radius)
+            pygame.draw.circle(self.surface, colour, pts[-1], radius)
+
+
+def marker_indices(points: np.ndarray, spacing_px: float) -> list[int]:
+    """Indices of points every spacing_px of pen path, starting half a spacing in."""
+    if len(points) < 2:
+        return [0] if len(points) else []
+    steps = np.hypot(np.diff(points[:, 0]), np.diff(points[:, 1]))
+    along = np.concatenate(([0.0], np.cumsum(steps)))
+    if along[-1] < spacing_px * 0.5:
+        return [len(points) // 2]
+    marks = np.arange(spacing_px * 0.5, along[-1], spacing_px)
+    return sorted(set(np.searchsorted(along, marks).clip(0, len(points) - 1).tolist()))

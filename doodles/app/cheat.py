@@ -1,0 +1,86 @@
+"""The "?" cheat sheet: every doodle and the move it makes, animated, no reading needed.
+
+Each card draws its doodle as a pen would (in the doodle's colour, with its marker shape)
+while the little character performs the move, then holds the picture and starts again.
+The samples are simulated once, the first time the sheet opens.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pygame
+
+from doodles.render.draw import draw_character
+
+from . import palette
+from .samples import GROUND_Y, all_samples, frames_of
+from .shapes import draw_marker
+from .sheets import Sheet, caption
+
+HOLD_S = 1.3  # the finished picture stays this long before the card starts again
+FPS = 30.0
+CARD_SPAN = (360.0, 340.0)  # local scene width and height a card shows
+
+
+class HelpSheet(Sheet):
+    icon = "help"
+    columns = 5
+
+    def __init__(self, app) -> None:
+        super().__init__(app)
+        self.samples = []
+        self.frames = []
+        self.t = 0.0
+
+    def load(self) -> None:
+        if not self.samples:
+            character = self.app.screens["draw"].work.character
+            self.samples = all_samples()
+            self.frames = [frames_of(s, character, FPS) for s in self.samples]
+        self.t = 0.0
+
+    def count(self) -> int:
+        return len(self.samples)
+
+    def update(self, dt: float) -> None:
+        self.t += dt
+
+    def choose(self, index: int) -> None:
+        self.t = 0.0  # a tap starts every card again
+
+    def draw_card(self, surface: pygame.Surface, index: int, rect: pygame.Rect) -> None:
+        sample, frames = self.samples[index], self.frames[index]
+        xs = np.concatenate([p[1][:, 0] for p in sample.parts])
+        mid_x = (float(xs.min()) + float(xs.max())) / 2
+        scale = min(rect.w / CARD_SPAN[0], (rect.h - 24) / CARD_SPAN[1])
+        origin = (rect.centerx - mid_x * scale, rect.y + 8 - (GROUND_Y - CARD_SPAN[1] + 20) * scale)
+
+        def px(x: float, y: float) -> tuple[int, int]:
+            return int(origin[0] + x * scale), int(origin[1] + y * scale)
+
+        ground_y = px(0, GROUND_Y)[1]
+        pygame.draw.line(
+            surface, (70, 120, 50), (rect.x + 6, ground_y), (rect.right - 6, ground_y), 3
+        )
+        period = sample.duration_s + HOLD_S
+        t = self.t % period
+        for kind, pts in sample.parts:
+            self._doodle(surface, kind, pts, t, px, scale)
+        k = min(len(frames) - 1, int(t * FPS))
+        dx, dy = (origin[0] - rect.x) / scale, (origin[1] - rect.y) / scale
+        joints = {name: (x + dx, y + dy) for name, (x, y) in frames[k].joints.items()}
+        draw_character(
+            surface.subsurface(rect), joints, self.app.screens["draw"].work.character, scale
+        )
+        caption(surface, rect, sample.move)
+
+    @staticmethod
+    def _doodle(surface, kind, pts, t, px, scale) -> None:
+        shown = pts[pts[:, 2] <= t]
+        if len(shown) < 2:
+            return
+        style = palette.style_for(kind)
+        line = [px(x, y) for x, y, _ in shown]
+        pygame.draw.lines(surface, style.colour, False, line, max(3, int(9 * scale)))
+        for i in range(len(line) // 4, len(line), max(1, len(pts) // 3)):
+            draw_marker(surface, style.marker, line[i], max(4, 9 * scale), style.colour)

@@ -1,0 +1,226 @@
+"""The drawing screen: the child draws, the character performs, the buttons act.
+
+Its mode is an explicit state: DRAWING (the child's own work), DEMO (a bundled session
+plays by itself on a separate stage while nobody draws; the child's work waits) or
+PLAYING (a session's strokes are being replayed into the child's stage: `main.py play`).
+Any press ends DEMO and PLAYING and then counts as usual.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import pygame
+
+from doodles.errors import DataError
+from doodles.io.session import Session, load_session
+
+from .pointer import PenEvent, PointerInput
+from .screen import Screen
+from .stage import Stage
+from .toolbar import make_toolbar
+from .widgets import get_font
+
+DRAWING, DEMO, PLAYING = "drawing", "demo", "playing"
+DEMO_REST_S = 2.5  # between two demo sessions
+
+
+@dataclass
+class ViewOptions:
+    """The toggles a child can flip (each is a button)."""
+
+    slow: bool = False
+    parabolae: bool = False
+    trail: bool = False
+
+
+class DrawScreen(Screen):
+    name = "draw"
+
+    def __init__(self, app, level: str = "default") -> None:
+        super().__init__(app)
+        self.pointer = PointerInput()
+        self.options = ViewOptions()
+        self.work = Stage(app.config, app.size, level)
+        self.demo_stage: Stage | None = None
+        self.player = None
+        self.mode = DRAWING
+        self.idle_s = 0.0
+        self.rest_s = 0.0
+        self.demo_index = 0
+        self.on_button = False
+        self.toolbar = make_toolbar(self)
+        self.toolbar.layout(app.size)
+
+    @property
+    def stage(self) -> Stage:
+        return self.demo_stage if self.mode == DEMO and self.demo_stage else self.work
+
+    # --- input ----------------------------------------------------------------------------
+    def handle(self, event: pygame.event.Event, stamp: float) -> None:
+        if event.type == pygame.KEYDOWN:
+            self.key(event)
+            return
+        if event.type == pygame.DROPFILE:
+            self.app.open_file(Path(event.file))
+            return
+        for pen in self.pointer.handle(event, stamp, self.app.size):
+            self.pen(pen)
+
+    def key(self, event: pygame.event.Event) -> None:
+        ctrl = bool(event.mod & pygame.KMOD_CTRL)
+        shift = bool(event.mod & pygame.KMOD_SHIFT)
+        self.wake()
+        if ctrl and event.key == pygame.K_z:
+            self.redo() if shift else self.undo()
+        elif ctrl and event.key == pygame.K_y:
+            self.redo()
+        elif ctrl and event.key == pygame.K_s:
+            self.app.save_now(self.work)
+        elif ctrl and event.key == pygame.K_o:
+            self.app.switch("open")
+        elif event.key in (pygame.K_F1, pygame.K_QUESTION) or event.unicode == "?":
+            self.app.switch("help")
+
+    def pen(self, pen: PenEvent) -> None:
+        if pen.kind == "down":
+            self.wake()
+            self.on_button = self.toolbar.press(pen.x, pen.y, self.app.now)
+            if self.on_button or self.app.current is not self:
+                return
+        if self.on_button:
+            self.on_button = pen.kind != "up"
+            return
+        stage = self.work
+        x, y = stage.view.to_scene(pen.x, pen.y)
+        t = stage.session_time(pen.t)
+        {"down": stage.pen_down, "move": stage.pen_move, "up": stage.pen_up}[pen.kind](x, y, t)
+
+    def wake(self) -> None:
+        """Someone is here: end the demo or the replay, start the idle count again."""
+        self.idle_s = 0.0
+        if self.mode == DEMO:
+            self.player = None
+            self.demo_stage = None
+        elif self.mode == PLAYING and self.player is not None:
+            self.player.stop(self.work)
+            self.player = None
+        self.mode = DRAWING
+
+    # --- actions (the buttons) ------------------------------------------------------------
+    def undo(self) -> None:
+        if self.work.undo():
+            self.app.autosave(self.work)
+
+    def redo(self) -> None:
+        if self.work.redo():
+            self.app.autosave(self.work)
+
+    def clear(self) -> None:
+        self.work.clear()
+
+    def replay(self) -> None:
+        self.work.replay()
+
+    def toggle(self, name: str) -> None:
+        setattr(self.options, name, not getattr(self.options, name))
+
+    def play(self, session: Session) -> None:
+        """Replay a session's strokes into a fresh stage of its level (`main.py play`)."""
+        from .player import StrokePlayer
+
+        self.wake()
+        self.work = Stage(self.app.config, self.app.size, session.level, session.character)
+        self.player = StrokePlayer(session.strokes, self.app.config.app)
+        self.mode = PLAYING
+
+    def open(self, session: Session) -> None:
+        """Show an opened session at once and replay its moves (undo brings back the old)."""
+        self.wake()
+        if (session.level, session.character) != (self.work.level, self.work.character_name):
+            self.work = Stage(self.app.config, self.app.size, session.level, session.character)
+        self.work.load(session)
+
+    def choose_level(self, level: str) -> None:
+        self.wake()
+        if level != self.work.level:
+            self.work = Stage(self.app.config, self.app.size, level, self.work.character_name)
+
+    @property
+    def finished(self) -> bool:
+        """Nothing left to replay or perform (headless `play` stops here)."""
+        return self.mode != PLAYING and not self.work.performer.busy and not self.work.drawing_now
+
+    # --- stepping -------------------------------------------------------------------------
+    def update(self, dt: float) -> None:
+        replaying = self.mode == PLAYING
+        if self.player is not None:
+            self.player.update(self.stage, dt)
+            if self.player.done and not self.stage.drawing_now:
+                self.player = None
+                if self.mode == PLAYING:
+                    self.mode = DRAWING
+        speed = self.app.config.app.slow_motion if self.options.slow else 1.0
+        self.stage.update(dt, speed)
+        for kind in self.stage.started:
+            self.app.sound.for_motion(kind)
+        self.stage.started.clear()
+        if self.work.finished:
+            self.work.finished.clear()
+            if not replaying:  # a replay is not new work
+                self.app.autosave(self.work)
+        self._idle(dt)
+
+    def _idle(self, dt: float) -> None:
+        if self.work.drawing_now or not self.app.demo_files:
+            return
+        self.idle_s += dt
+        if self.mode == DRAWING and self.idle_s >= self.app.config.app.idle_demo_s:
+            self.start_demo()
+        elif self.mode == DEMO and self.player is None and not self.stage.performer.busy:
+            self.rest_s += dt
+            if self.rest_s >= DEMO_REST_S:
+                self.start_demo()
+
+    def start_demo(self) -> None:
+        """Play the next bundled session on a stage of its own."""
+        from .player import StrokePlayer
+
+        files: Sequence[Path] = self.app.demo_files
+        for _ in range(len(files)):
+            path = files[self.demo_index % len(files)]
+            self.demo_index += 1
+            try:
+                session = load_session(path)
+                stage = Stage(self.app.config, self.app.size, session.level, session.character)
+            except DataError:
+                continue
+            self.demo_stage, self.mode, self.rest_s = stage, DEMO, 0.0
+            self.player = StrokePlayer(session.strokes, self.app.config.app)
+            return
+
+    def resize(self, size: tuple[int, int]) -> None:
+        self.toolbar.layout(size)
+        for stage in (self.work, self.demo_stage):
+            if stage is not None:
+                stage.resize(size)
+
+    # --- drawing --------------------------------------------------------------------------
+    def draw(self, surface: pygame.Surface) -> None:
+        self.stage.draw(surface, self.options.parabolae, self.options.trail)
+        self.toolbar.draw(surface, self.app.now)
+        if self.mode == DEMO:
+            self._demo_badge(surface)
+
+    def _demo_badge(self, surface: pygame.Surface) -> None:
+        """A pulsing hand in the corner: touch anywhere to draw."""
+        phase = (self.app.now * 2.0) % 2.0
+        r = int(26 + 6 * abs(1.0 - phase))
+        x, y = surface.get_width() - 70, surface.get_height() - 70
+        pygame.draw.circle(surface, (255, 226, 140), (x, y), r + 10)
+        pygame.draw.circle(surface, (90, 96, 110), (x, y), r + 10, 3)
+        pygame.draw.circle(surface, (60, 60, 72), (x, y), 9)
+        label = get_font(22).render("demo", True, (60, 60, 72))
+        surface.blit(label, label.get_rect(midtop=(x, y + r + 12)))

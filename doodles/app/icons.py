@@ -1,0 +1,269 @@
+"""Button icons drawn with pygame primitives: pictures a child reads without reading.
+
+Each painter draws into a square rect (any size) in one ink colour. ICONS maps a button's
+name to its painter.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import pygame
+
+from . import palette
+from .shapes import arc_points, arrow_head
+
+Painter = Callable[[pygame.Surface, pygame.Rect, tuple], None]
+
+
+def _u(rect: pygame.Rect, x: float, y: float) -> tuple[float, float]:
+    """A point in the rect's unit square."""
+    return rect.x + x * rect.w, rect.y + y * rect.h
+
+
+def _w(rect: pygame.Rect, f: float = 0.07) -> int:
+    return max(2, int(rect.w * f))
+
+
+def curved_arrow(surface, rect, ink, backwards: bool) -> None:
+    c, r = _u(rect, 0.5, 0.58), rect.w * 0.28
+    start, end = (
+        (math.radians(-20), math.radians(-200))
+        if backwards
+        else (math.radians(-160), math.radians(20))
+    )
+    pts = arc_points(c, r, start, end)
+    pygame.draw.lines(surface, ink, False, pts, _w(rect))
+    (x0, y0), (x1, y1) = pts[-2], pts[-1]
+    arrow_head(
+        surface, ink, (x1, y1 + rect.h * 0.02), math.atan2(y1 - y0, x1 - x0) + 0.3, rect.w * 0.2
+    )
+
+
+def undo(surface, rect, ink) -> None:
+    curved_arrow(surface, rect, ink, backwards=True)
+
+
+def redo(surface, rect, ink) -> None:
+    curved_arrow(surface, rect, ink, backwards=False)
+
+
+def clear(surface, rect, ink) -> None:
+    """A rubbish bin."""
+    body = [_u(rect, 0.28, 0.32), _u(rect, 0.72, 0.32), _u(rect, 0.66, 0.84), _u(rect, 0.34, 0.84)]
+    pygame.draw.polygon(surface, ink, body, _w(rect))
+    pygame.draw.line(surface, ink, _u(rect, 0.2, 0.26), _u(rect, 0.8, 0.26), _w(rect))
+    pygame.draw.line(surface, ink, _u(rect, 0.42, 0.18), _u(rect, 0.58, 0.18), _w(rect))
+    for x in (0.42, 0.5, 0.58):
+        pygame.draw.line(surface, ink, _u(rect, x, 0.42), _u(rect, x, 0.74), _w(rect, 0.04))
+
+
+def replay(surface, rect, ink) -> None:
+    """A play triangle inside a circling arrow."""
+    pygame.draw.polygon(
+        surface, ink, [_u(rect, 0.42, 0.36), _u(rect, 0.64, 0.5), _u(rect, 0.42, 0.64)]
+    )
+    pts = arc_points(_u(rect, 0.5, 0.5), rect.w * 0.32, math.radians(-60), math.radians(230))
+    pygame.draw.lines(surface, ink, False, pts, _w(rect, 0.06))
+    arrow_head(surface, ink, pts[-1], math.radians(320), rect.w * 0.15)
+
+
+def slow(surface, rect, ink) -> None:
+    """A snail."""
+    c = _u(rect, 0.44, 0.54)
+    for k, r in enumerate((0.26, 0.17, 0.08)):
+        pygame.draw.circle(
+            surface, ink, c, int(rect.w * r), _w(rect, 0.05) if k else _w(rect, 0.06)
+        )
+    pygame.draw.line(surface, ink, _u(rect, 0.16, 0.8), _u(rect, 0.86, 0.8), _w(rect))
+    pygame.draw.line(surface, ink, _u(rect, 0.74, 0.8), _u(rect, 0.82, 0.5), _w(rect, 0.06))
+    pygame.draw.line(surface, ink, _u(rect, 0.82, 0.5), _u(rect, 0.86, 0.34), _w(rect, 0.04))
+    pygame.draw.circle(surface, ink, _u(rect, 0.87, 0.31), _w(rect, 0.05))
+
+
+def parabola(surface, rect, ink) -> None:
+    """A dotted jump curve with a ball at its top."""
+    for k in range(9):
+        u = k / 8
+        x, y = 0.15 + 0.7 * u, 0.8 - 2.4 * u * (1 - u)
+        pygame.draw.circle(surface, ink, _u(rect, x, y), _w(rect, 0.045))
+    pygame.draw.circle(surface, palette.REDDISH_PURPLE, _u(rect, 0.5, 0.2), int(rect.w * 0.09))
+    pygame.draw.line(surface, ink, _u(rect, 0.08, 0.86), _u(rect, 0.92, 0.86), _w(rect, 0.05))
+
+
+def _figure(surface, rect, ink, x: float, width: int) -> None:
+    pygame.draw.circle(surface, ink, _u(rect, x, 0.25), int(rect.w * 0.07), width)
+    pygame.draw.line(surface, ink, _u(rect, x, 0.33), _u(rect, x, 0.58), width)
+    pygame.draw.line(surface, ink, _u(rect, x, 0.58), _u(rect, x - 0.08, 0.82), width)
+    pygame.draw.line(surface, ink, _u(rect, x, 0.58), _u(rect, x + 0.08, 0.82), width)
+    pygame.draw.line(surface, ink, _u(rect, x - 0.09, 0.46), _u(rect, x + 0.09, 0.4), width)
+
+
+def trail(surface, rect, ink) -> None:
+    """Three figures, paler and paler behind."""
+    for k, x in enumerate((0.25, 0.48, 0.72)):
+        _figure(surface, rect, palette.faded(ink, 0.6 - 0.3 * k), x, _w(rect, 0.05))
+
+
+def save(surface, rect, ink) -> None:
+    """An arrow down into a box."""
+    pygame.draw.lines(
+        surface,
+        ink,
+        False,
+        [_u(rect, 0.2, 0.55), _u(rect, 0.2, 0.82), _u(rect, 0.8, 0.82), _u(rect, 0.8, 0.55)],
+        _w(rect),
+    )
+    pygame.draw.line(surface, ink, _u(rect, 0.5, 0.15), _u(rect, 0.5, 0.58), _w(rect))
+    arrow_head(surface, ink, _u(rect, 0.5, 0.68), math.pi / 2, rect.w * 0.2)
+
+
+def open_file(surface, rect, ink) -> None:
+    """A folder."""
+    pts = [
+        _u(rect, 0.16, 0.3),
+        _u(rect, 0.4, 0.3),
+        _u(rect, 0.46, 0.38),
+        _u(rect, 0.84, 0.38),
+        _u(rect, 0.84, 0.78),
+        _u(rect, 0.16, 0.78),
+    ]
+    pygame.draw.polygon(surface, ink, pts, _w(rect))
+    pygame.draw.line(surface, ink, _u(rect, 0.16, 0.48), _u(rect, 0.84, 0.48), _w(rect, 0.05))
+
+
+def character(surface, rect, ink) -> None:
+    """A stick figure and a pencil."""
+    _figure(surface, rect, ink, 0.36, _w(rect, 0.06))
+    tip, end = _u(rect, 0.6, 0.8), _u(rect, 0.86, 0.3)
+    pygame.draw.line(surface, palette.ORANGE, tip, end, _w(rect, 0.12))
+    pygame.draw.circle(surface, ink, tip, _w(rect, 0.05))
+
+
+def level(surface, rect, ink) -> None:
+    """Hills and a sun."""
+    pygame.draw.circle(surface, palette.ORANGE, _u(rect, 0.72, 0.28), int(rect.w * 0.1))
+    hills = [
+        _u(rect, 0.1, 0.8),
+        _u(rect, 0.35, 0.45),
+        _u(rect, 0.52, 0.65),
+        _u(rect, 0.68, 0.5),
+        _u(rect, 0.9, 0.8),
+    ]
+    pygame.draw.polygon(surface, palette.BLUISH_GREEN, hills)
+    pygame.draw.lines(surface, ink, True, hills, _w(rect, 0.05))
+
+
+def three_d(surface, rect, ink) -> None:
+    """A cube."""
+    f = [_u(rect, 0.2, 0.38), _u(rect, 0.6, 0.38), _u(rect, 0.6, 0.8), _u(rect, 0.2, 0.8)]
+    b = [(x + rect.w * 0.2, y - rect.h * 0.18) for x, y in f]
+    pygame.draw.polygon(surface, ink, f, _w(rect, 0.05))
+    pygame.draw.lines(surface, ink, False, [f[0], b[0], b[1], b[2], f[2]], _w(rect, 0.05))
+    pygame.draw.line(surface, ink, f[1], b[1], _w(rect, 0.05))
+
+
+def sound(surface, rect, ink) -> None:
+    """A loudspeaker with waves."""
+    _speaker(surface, rect, ink)
+    for r in (0.16, 0.27):
+        pts = arc_points(_u(rect, 0.5, 0.5), rect.w * r, math.radians(-45), math.radians(45), 10)
+        pygame.draw.lines(surface, ink, False, pts, _w(rect, 0.06))
+
+
+def muted(surface, rect, ink) -> None:
+    """A loudspeaker with a cross."""
+    _speaker(surface, rect, ink)
+    pygame.draw.line(
+        surface, palette.VERMILLION, _u(rect, 0.6, 0.36), _u(rect, 0.84, 0.64), _w(rect)
+    )
+    pygame.draw.line(
+        surface, palette.VERMILLION, _u(rect, 0.6, 0.64), _u(rect, 0.84, 0.36), _w(rect)
+    )
+
+
+def _speaker(surface, rect, ink) -> None:
+    pygame.draw.polygon(
+        surface,
+        ink,
+        [
+            _u(rect, 0.16, 0.4),
+            _u(rect, 0.3, 0.4),
+            _u(rect, 0.48, 0.24),
+            _u(rect, 0.48, 0.76),
+            _u(rect, 0.3, 0.6),
+            _u(rect, 0.16, 0.6),
+        ],
+    )
+
+
+def help_sheet(surface, rect, ink) -> None:
+    """A big question mark, drawn."""
+    pts = arc_points(_u(rect, 0.5, 0.36), rect.w * 0.17, math.radians(180), math.radians(400), 16)
+    pts.append(_u(rect, 0.5, 0.62))
+    pygame.draw.lines(surface, ink, False, pts, _w(rect, 0.1))
+    pygame.draw.circle(surface, ink, _u(rect, 0.5, 0.78), _w(rect, 0.07))
+
+
+def close(surface, rect, ink) -> None:
+    """A cross (leave a sheet)."""
+    pygame.draw.line(surface, ink, _u(rect, 0.26, 0.26), _u(rect, 0.74, 0.74), _w(rect, 0.1))
+    pygame.draw.line(surface, ink, _u(rect, 0.26, 0.74), _u(rect, 0.74, 0.26), _w(rect, 0.1))
+
+
+def sad(surface, rect, ink) -> None:
+    """A sad face (something did not work)."""
+    pygame.draw.circle(surface, ink, _u(rect, 0.5, 0.5), int(rect.w * 0.36), _w(rect, 0.06))
+    for x in (0.38, 0.62):
+        pygame.draw.circle(surface, ink, _u(rect, x, 0.42), _w(rect, 0.05))
+    pygame.draw.lines(
+        surface,
+        ink,
+        False,
+        arc_points(_u(rect, 0.5, 0.78), rect.w * 0.16, math.radians(-150), math.radians(-30), 10),
+        _w(rect, 0.06),
+    )
+
+
+def happy(surface, rect, ink) -> None:
+    """A tick (it worked)."""
+    pygame.draw.lines(
+        surface,
+        palette.BLUISH_GREEN,
+        False,
+        [_u(rect, 0.2, 0.52), _u(rect, 0.42, 0.74), _u(rect, 0.8, 0.28)],
+        _w(rect, 0.12),
+    )
+
+
+def hourglass(surface, rect, ink) -> None:
+    """Coming soon."""
+    pts = [_u(rect, 0.28, 0.18), _u(rect, 0.72, 0.18), _u(rect, 0.28, 0.82), _u(rect, 0.72, 0.82)]
+    pygame.draw.lines(surface, ink, True, pts, _w(rect, 0.06))
+    pygame.draw.polygon(
+        surface, palette.ORANGE, [_u(rect, 0.4, 0.72), _u(rect, 0.6, 0.72), _u(rect, 0.5, 0.56)]
+    )
+
+
+ICONS: dict[str, Painter] = {
+    "undo": undo,
+    "redo": redo,
+    "clear": clear,
+    "replay": replay,
+    "slow": slow,
+    "parabola": parabola,
+    "trail": trail,
+    "save": save,
+    "open": open_file,
+    "character": character,
+    "level": level,
+    "3d": three_d,
+    "sound": sound,
+    "muted": muted,
+    "help": help_sheet,
+    "close": close,
+    "sad": sad,
+    "happy": happy,
+    "hourglass": hourglass,
+}

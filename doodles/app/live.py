@@ -1,0 +1,177 @@
+"""The live drawing model: strokes as they are drawn, their doodles and moves, undo/redo.
+
+Points go straight into the incremental Analyzer as they arrive; gestures come out as
+soon as they are certain and are parsed into motions at once, with the same hold-back
+rules as the batch pipeline (doodles.pipeline.analyze), so a session drawn live and the
+same session analysed from its file give the same motions (tested). Points are kept in
+scene pixels (y down) and session seconds, exactly as a session file stores them.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from doodles.config import Config
+from doodles.motion import controllers as _register_controllers  # noqa: F401 - fills registry
+from doodles.motion.parse import ParseState, parse_motions
+from doodles.motion.types import Motion
+from doodles.sketch.analyzer import Analyzer
+from doodles.sketch.types import Gesture
+from doodles.world.scene import Scene
+
+
+@dataclass(frozen=True)
+class StrokeRecord:
+    """A finished stroke: its points (n x 3: x, y, t), doodles and moves."""
+
+    points: np.ndarray
+    gestures: tuple[Gesture, ...]
+    motions: tuple[Motion, ...]
+    feet_apart_after: bool
+
+    def point_list(self) -> tuple[tuple[float, float, float], ...]:
+        return tuple((float(x), float(y), float(t)) for x, y, t in self.points)
+
+
+@dataclass
+class Found:
+    """What one call added: newly certain gestures and motions."""
+
+    gestures: list[Gesture] = field(default_factory=list)
+    motions: list[Motion] = field(default_factory=list)
+
+
+class LiveStroke:
+    """One stroke in progress."""
+
+    def __init__(self, index: int, state: ParseState, config: Config) -> None:
+        self.index = index
+        self.state = state
+        self.analyzer = Analyzer(config.sketch)
+        self.points: list[tuple[float, float, float]] = []
+        self.gestures: list[Gesture] = []
+        self.motions: list[Motion] = []
+        self._pending: list[Gesture] = []
+
+    def add(self, x: float, y: float, t: float) -> Found:
+        if self.points and t < self.points[-1][2]:
+            t = self.points[-1][2]  # a clock never runs backwards inside a stroke
+        self.points.append((x, y, t))
+        return self._take(self.analyzer.add(x, y, t), done=False)
+
+    def finish(self) -> tuple[StrokeRecord, Found]:
+        found = self._take(self.analyzer.finish(), done=True)
+        points = np.asarray(self.points, dtype=float).reshape(-1, 3)
+        record = StrokeRecord(
+            points, tuple(self.gestures), tuple(self.motions), self.state.feet_apart
+        )
+        return record, found
+
+    def _take(self, new: list[Gesture], done: bool) -> Found:
+        found = Found()
+        if not new and not (done and self._pending):
+            return found
+        mine = [dataclasses.replace(g, stroke=self.index) for g in new]
+        self.gestures += mine
+        found.gestures = mine
+        self._pending += mine
+        arr = np.asarray(self.points, dtype=float).reshape(-1, 3)
+        motions, used = parse_motions(
+            self._pending, arr[:, 0], arr[:, 1], arr[:, 2], self.state, done=done
+        )
+        self._pending = self._pending[used:]
+        self.motions += motions
+        found.motions = motions
+        return found
+
+
+class Drawing:
+    """All strokes of a session, the one being drawn, and undo/redo as snapshots."""
+
+    def __init__(self, scene: Scene, config: Config) -> None:
+        self.scene = scene
+        self.config = config
+        self.strokes: tuple[StrokeRecord, ...] = ()
+        self.live: LiveStroke | None = None
+        self._undo: list[tuple[StrokeRecord, ...]] = []
+        self._redo: list[tuple[StrokeRecord, ...]] = []
+
+    @property
+    def can_undo(self) -> bool:
+        return bool(self._undo) or self.live is not None
+
+    @property
+    def can_redo(self) -> bool:
+        return bool(self._redo) and self.live is None
+
+    @property
+    def feet_apart(self) -> bool:
+        return self.strokes[-1].feet_apart_after if self.strokes else False
+
+    def motions(self) -> list[Motion]:
+        return [m for s in self.strokes for m in s.motions]
+
+    def begin(self, x: float, y: float, t: float) -> Found:
+        if self.live is not None:
+            self.end()
+        state = ParseState(self.scene, self.config.motion, feet_apart=self.feet_apart)
+        self.live = LiveStroke(len(self.strokes), state, self.config)
+        return self.live.add(x, y, t)
+
+    def add(self, x: float, y: float, t: float) -> Found:
+        return self.live.add(x, y, t) if self.live is not None else Found()
+
+    def end(self) -> Found:
+        """Finish the stroke; it becomes one undo step."""
+        if self.live is None:
+            return Found()
+        record, found = self.live.finish()
+        self.live = None
+        self._change(self.strokes + (record,))
+        return found
+
+    def clear(self) -> bool:
+        if self.live is not None:
+            self.end()
+        if not self.strokes:
+            return False
+        self._change(())
+        return True
+
+    def load(self, records: tuple[StrokeRecord, ...]) -> None:
+        """Replace everything (opening a session); undo brings the old drawing back."""
+        self.live = None
+        self._change(tuple(records))
+
+    def undo(self) -> bool:
+        if self.live is not None:
+            self.end()
+        if not self._undo:
+            return False
+        self._redo.append(self.strokes)
+        self.strokes = self._undo.pop()
+        return True
+
+    def redo(self) -> bool:
+        if self.live is not None or not self._redo:
+            return False
+        self._undo.append(self.strokes)
+        self.strokes = self._redo.pop()
+        return True
+
+    def _change(self, strokes: tuple[StrokeRecord, ...]) -> None:
+        self._undo.append(self.strokes)
+        del self._undo[: -self.config.app.undo_levels]
+        self._redo.clear()
+        self.strokes = strokes
+
+
+def record_of(points, index: int, feet_apart: bool, scene: Scene, config: Config) -> StrokeRecord:
+    """Analyse a stroke from a file point by point, exactly as if it were drawn live."""
+    live = LiveStroke(index, ParseState(scene, config.motion, feet_apart=feet_apart), config)
+    for x, y, t in points:
+        live.add(float(x), float(y), float(t))
+    return live.finish()[0]

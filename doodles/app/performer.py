@@ -1,0 +1,145 @@
+"""The character performing motions as they arrive: a timeline that only grows.
+
+The synthesis is a chain of controller Runs (doodles.motion.synth.runner), each starting
+from the body the one before left. Here the chain is built one motion at a time, as the
+analyser makes them certain: a motion that arrives while another plays is queued and
+follows it back to back (as in simulate_motions); one that arrives while the character
+rests starts at once. Playback time only ever moves forward, so the character never
+jumps back when a new motion arrives.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from doodles.character.model import Character
+from doodles.character.skeleton import JOINT_NAMES
+from doodles.config import AppParams
+from doodles.motion.simulate import rest_body
+from doodles.motion.synth.flight import FlightPlan
+from doodles.motion.synth.registry import controller_for, default_controllers
+from doodles.motion.synth.runner import Body, Run
+from doodles.motion.types import Motion
+from doodles.world.scene import Scene
+
+SCREEN = np.array([1.0, -1.0])  # world (y up) to screen (y down)
+PARABOLA_SAMPLES = 24
+
+
+@dataclass(frozen=True)
+class Parabola:
+    """A fitted flight path of the centre of mass, ready to draw (screen px)."""
+
+    points: tuple[tuple[float, float], ...]
+    apex: tuple[float, float]
+
+
+def parabola_of(plan: FlightPlan) -> Parabola:
+    """Sample the two half-parabolae of a flight plan (thesis 4.3.2, Figure 4.9)."""
+    pts = []
+    for k in range(PARABOLA_SAMPLES + 1):
+        x, y = plan.com_at(plan.t0 + (plan.t1 - plan.t0) * k / PARABOLA_SAMPLES)
+        pts.append((x, -y))
+    return Parabola(tuple(pts), (plan.apex[0], -plan.apex[1]))
+
+
+class Performer:
+    """The character's timeline: queue motions, update(dt), read joints."""
+
+    def __init__(self, character: Character, scene: Scene, params: AppParams) -> None:
+        self.character, self.scene, self.params = character, scene, params
+        self.controllers = default_controllers()
+        self._stand = next(iter(self.controllers.values())).keyframes["stand"]
+        self.queue: deque[Motion] = deque()
+        self.trail: deque[np.ndarray] = deque(maxlen=max(1, params.trail_length))
+        self.parabolae: deque[Parabola] = deque(maxlen=max(1, params.parabola_count))
+        self.rest_at(scene.start_x, fresh=True)
+
+    def _ground(self, x: float) -> float:
+        return -self.scene.ground_at(x)
+
+    # --- control ------------------------------------------------------------------------
+    def rest_at(self, x: float, fresh: bool = False) -> None:
+        """Stand still at x, forgetting everything queued (clear, undo, a new session)."""
+        self.body: Body = rest_body(self.character, self._ground, x, self._stand)
+        self.run: Run | None = None
+        self.queue.clear()
+        self.trail.clear()
+        self.parabolae.clear()
+        self.t = 0.0
+        self.fresh = fresh  # nothing performed yet: the first move may start anywhere
+        self._trail_clock = 0.0
+        self._plan: FlightPlan | None = None
+        self.joints = self.body.pose.joints * SCREEN
+        self.motion_kind: str | None = None
+
+    def add(self, motions: list[Motion]) -> None:
+        self.queue.extend(motions)
+
+    @property
+    def busy(self) -> bool:
+        return self.run is not None or bool(self.queue)
+
+    @property
+    def feet_x(self) -> float:
+        return sum(f.site for f in self.body.feet.values()) / len(self.body.feet)
+
+    # --- stepping -----------------------------------------------------------------------
+    def update(self, dt: float) -> list[str]:
+        """Advance playback by dt seconds; the kinds of the motions that started."""
+        started = []
+        if self.run is None and self.queue:
+            started.append(self._start(self.t, idle=True))
+        self.t += dt
+        while self.run is not None and self.t > self.run.t_end:
+            t_end = self.run.t_end
+            self.run.pose_at(t_end)  # a motion shorter than a step: walk its states first
+            self.body = self.run.finish()  # (Run.finish alone fails on states never entered)
+            self.run = None
+            if self.queue:
+                started.append(self._start(t_end, idle=False))
+        if self.run is not None:
+            pose, _ = self.run.pose_at(self.t)
+            self._note_plan()
+        else:
+            pose = self.body.pose
+            self.motion_kind = None
+        self.joints = pose.joints * SCREEN
+        self._update_trail(dt)
+        return started
+
+    def _start(self, t_begin: float, idle: bool) -> str:
+        motion = self.queue.popleft()
+        far = self.params.teleport_step_ratio * self.scene.max_step_length
+        if idle and (self.fresh or abs(self.feet_x - motion.start[0]) > far):
+            self.body = rest_body(self.character, self._ground, motion.start[0], self._stand)
+            self.trail.clear()
+        self.fresh = False
+        spec = controller_for(motion.kind, self.controllers)
+        self.run = Run(motion, spec, self.character, self._ground, t_begin, self.body)
+        self.motion_kind = motion.kind
+        return motion.kind
+
+    def _note_plan(self) -> None:
+        plan = self.run.plan if self.run is not None else None
+        if plan is not None and plan is not self._plan:
+            self._plan = plan
+            self.parabolae.append(parabola_of(plan))
+
+    def _update_trail(self, dt: float) -> None:
+        self._trail_clock += dt
+        if self._trail_clock < self.params.trail_every_s:
+            return
+        self._trail_clock = 0.0
+        if self.run is not None:
+            self.trail.append(self.joints)
+        elif self.trail:
+            self.trail.popleft()  # resting: the ghosts catch up and vanish
+
+    def joint_map(self, joints: np.ndarray | None = None) -> dict[str, tuple[float, float]]:
+        """Joints by name (screen px), as doodles.render.draw.draw_character wants them."""
+        arr = self.joints if joints is None else joints
+        return dict(zip(JOINT_NAMES, map(tuple, arr.tolist())))
