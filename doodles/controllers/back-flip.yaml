@@ -7,12 +7,13 @@ params:
   spin: backward               # forward: head over the toes (front flip); backward: back flip
   apex_margin_px: 8
   catch_lift_px: 10
+  catch_by: 0.6            # a foot still in the air is down by this share of the state
 states:
   - {name: CROUCH, keyframe: flip_crouch, fraction: 0.15, behaviours: [plant_feet]}
   - {name: LAUNCH, keyframe: flip_launch, fraction: 0.10, behaviours: [plant_feet]}
   - {name: ASCENT, keyframe: flip_ascent, fraction: 0.08, behaviours: [flight]}
   - {name: CURL, keyframe: flip_curl, fraction: 0.10, behaviours: [spin, flight]}
   - {name: SPIN, keyframe: flip_spin, fraction: 0.26, until: loops, behaviours: [spin, flight]}
-  - {name: UNCURL, keyframe: flip_uncurl, fraction: 0.09, until: contact, behaviours: [flight]}
+  - {name: UNCURL, keyframe: flip_uncurl, fraction: 0.09, until: contact, behaviours: [spin, flight]}
   - {name: LANDING, keyframe: flip_landing, fraction: 0.12, behaviours: [plant_feet]}
   - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.10, behaviours: [plant_feet]}

@@ -65,22 +65,44 @@ def _planted_target(ctx: Ctx, draft: Draft, side: str) -> tuple[float, float]:
     if site is None:
         site = other.site if other.planted else foot.ankle[0]
     land = planted_ankle(run.skeleton, side, site, _pitch(draft, side), run.ground)
-    lift = run.param("catch_lift_px", 10.0) * math.sin(math.pi * ctx.s)
-    x, y = _lerp(foot.ankle, land, smoothstep(ctx.s))
-    if ctx.s >= 1.0:
+    u = min(1.0, ctx.s / run.param("catch_by", 1.0))   # down early: the rest is settling
+    lift = run.param("catch_lift_px", 10.0) * math.sin(math.pi * u)
+    x, y = _lerp(foot.ankle, land, smoothstep(u))
+    if u >= 1.0:
         draft.sites[side] = site
     return x, y + lift
 
 
 def clamp_reach(draft: Draft, root: tuple[float, float],
                 targets: dict[str, tuple[float, float]]) -> tuple[float, float]:
-    """Lower the hips until every targeted leg can reach its ankle target."""
+    """Lower the hips until every targeted leg can reach its ankle target.
+
+    A leg folds no shorter than |thigh - shin|: for strange proportions (very long thighs,
+    tiny shins, thesis Figure 6.27) the hips are also kept that far from each ankle target,
+    raised first, then moved the least way that keeps every leg within both reaches.
+    """
     x, y = root
+    reach = {s: draft.skeleton.leg_length(s) * REACH * 0.999 for s in targets}
+    folded = {s: abs(draft.skeleton.length(f"thigh_{s}") - draft.skeleton.length(f"shin_{s}"))
+              * 1.01 + 0.5 for s in targets}
     for side, (ax, ay) in targets.items():
-        reach = draft.skeleton.leg_length(side) * REACH * 0.999
+        if abs(x - ax) < folded[side]:
+            y = max(y, ay + math.sqrt(folded[side] ** 2 - (x - ax) ** 2))
+    for side, (ax, ay) in targets.items():
         dx = x - ax
-        if abs(dx) < reach:
-            y = min(y, ay + math.sqrt(reach * reach - dx * dx))
+        if abs(dx) < reach[side]:
+            y = min(y, ay + math.sqrt(reach[side] ** 2 - dx * dx))
+    for _ in range(12):              # alternating projections onto the rings of reach
+        moved = False
+        for side, (ax, ay) in targets.items():
+            d = math.hypot(x - ax, y - ay)
+            limit = (folded[side] if d < folded[side]
+                     else reach[side] if d > reach[side] + 1e-6 else None)
+            if limit is not None and d > 1e-9:
+                x, y = ax + (x - ax) * limit / d, ay + (y - ay) * limit / d
+                moved = True
+        if not moved:
+            break
     return x, y
 
 
@@ -103,7 +125,8 @@ def plant_feet(ctx: Ctx, draft: Draft) -> None:
         if side not in sides and foot.planted:      # a foot leaving the ground eases off it
             start = planted_ankle(run.skeleton, side, foot.site, foot.pitch, run.ground)
             rel = draft.relative(f"ankle_{side}")
-            targets[side] = _lerp(start, (root[0] + rel[0], root[1] + rel[1]), smoothstep(ctx.s))
+            eased = _lerp(start, (root[0] + rel[0], root[1] + rel[1]), smoothstep(ctx.s))
+            targets[side] = _lift_clear(ctx, draft, side, eased)   # any proportions: never sinks
     draft.root = root
     draft.targets.update(targets)
 

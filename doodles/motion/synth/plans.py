@@ -36,21 +36,44 @@ class ArcPlan:
 
 @dataclass(frozen=True)
 class SpinPlan:
-    """loops x 360 degrees between t0 and t1 at a constant rate (thesis A.2).
+    """loops x 360 degrees from t0 to t1 (thesis A.2), the turn speeding up and slowing down.
 
-    spin_time_s, the time of one turn, is the average time per drawn loop: the loops'
-    share of the drawing time divided by the number of loops.
+    spin_time_s, the time of one turn, is the average time per drawn loop: the spinning
+    states' share of the drawing time divided by the number of loops. The rate is steady
+    between t_full and t_ease and ramps linearly before and after (the tuck starts and
+    ends the turn: limits.py rule 3), so the body never starts or stops turning with a jerk.
     """
 
     t0: float
     t1: float
     total_deg: float
     loops: int
+    t_full: float | None = None          # full rate from here ...
+    t_ease: float | None = None          # ... to here
 
     @property
     def spin_time_s(self) -> float:
         return (self.t1 - self.t0) / max(self.loops, 1)
 
+    def _ramps(self) -> tuple[float, float]:
+        full = self.t0 if self.t_full is None else min(max(self.t_full, self.t0), self.t1)
+        ease = self.t1 if self.t_ease is None else min(max(self.t_ease, full), self.t1)
+        return full, ease
+
+    def rate_deg_s(self) -> float:
+        """The steady rate (degrees per second, signed)."""
+        full, ease = self._ramps()
+        span = 0.5 * (full - self.t0) + (ease - full) + 0.5 * (self.t1 - ease)
+        return self.total_deg / max(span, 1e-9)
+
     def angle_at(self, t: float) -> float:
-        u = min(1.0, max(0.0, (t - self.t0) / max(self.t1 - self.t0, 1e-9)))
-        return self.total_deg * u
+        full, ease = self._ramps()
+        rate = self.rate_deg_s()
+        t = min(max(t, self.t0), self.t1)
+        up = min(t, full) - self.t0
+        angle = 0.5 * rate * up * up / max(full - self.t0, 1e-9) if full > self.t0 else 0.0
+        angle += rate * max(0.0, min(t, ease) - full)
+        if t > ease:
+            down, span = t - ease, max(self.t1 - ease, 1e-9)
+            angle += rate * (down - 0.5 * down * down / span)
+        return self.total_deg if t >= self.t1 else angle

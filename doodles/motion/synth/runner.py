@@ -23,6 +23,14 @@ from doodles.motion.synth.flight import plan_flight
 from doodles.motion.synth.ik import planted_ankle, site_of
 from doodles.motion.synth.interp import catmull_rom
 from doodles.motion.synth.keyframes import mirrored
+from doodles.motion.synth.limits import (
+    MIN_GROUND_SHARE,
+    TUCK_MARGIN,
+    body_radius,
+    limit_key,
+    min_rise_time,
+    min_spin_time,
+)
 from doodles.motion.synth.plans import ArcPlan, SpinPlan
 from doodles.motion.synth.pose import Draft, Pose, solve
 from doodles.motion.synth.registry import ControllerSpec
@@ -31,6 +39,7 @@ from doodles.motion.types import Motion
 SIDES = ("l", "r")
 SIDE_NAMES = {"l": "LEFT", "r": "RIGHT"}
 CONTACT_TOL_PX = 0.5
+LANDING_TOL_PX = 2.0         # a landing foot this close to its planned site has landed
 
 
 @dataclass
@@ -73,6 +82,8 @@ class Run:
         self.support = self.other(self.swing)
         keys = [spec.keyframes[s.keyframe] for s in spec.states]
         self.kfs = [mirrored(k) if self.swing == "r" else k for k in keys]   # authored: swing = l
+        self.limited: set[int] = set()
+        self.fractions = self._fractions(body)
         self.bounds = self._schedule(0, t_begin)
         self.entry_keys: list[np.ndarray | None] = [body.pose.key] + [None] * (len(keys) - 1)
         self.entry_feet = [copy.deepcopy(body.feet)] + [None] * (len(keys) - 1)
@@ -105,7 +116,7 @@ class Run:
     def _schedule(self, first: int, t_from: float) -> list[tuple[float, float]]:
         """State time bounds from `first` on, sharing [t_from, t_end] by the fractions."""
         old = getattr(self, "bounds", [])[:first]
-        fractions = [s.fraction for s in self.spec.states[first:]]
+        fractions = self.fractions[first:]
         total = sum(fractions) or 1.0
         out, t = list(old), t_from
         for f in fractions:
@@ -114,6 +125,41 @@ class Run:
             t += dt
         out[-1] = (out[-1][0], self.t_end)
         return out
+
+    def _fractions(self, body: Body) -> list[float]:
+        """The states' shares of the motion; a big or spinning jump's airborne states
+        borrow time from its ground states (limits.py rule 2; the total stays literal)."""
+        out = [s.fraction for s in self.spec.states]
+        air = [i for i in range(len(out)) if self._uses(i, "flight") is not None]
+        planned = sum(out[i] for i in air)
+        if not air or planned >= 1.0:
+            return out
+        need = self._air_time_needed(body, air, out) / (self.t_end - self.t_begin)
+        share = min(max(planned, need), 1.0 - MIN_GROUND_SHARE)
+        if share <= planned:
+            return out
+        return [f * (share / planned if i in air else (1.0 - share) / (1.0 - planned))
+                for i, f in enumerate(out)]
+
+    def _air_time_needed(self, body: Body, air: list[int], fractions: list[float]) -> float:
+        """The shortest flight that keeps the CoM's rise and fall, and the spin, drawable."""
+        m = self.motion
+        com_y = float(body.pose.com[1])
+        land_y = com_y + self.ground(m.end[0]) - self.ground(m.start[0])
+        apex_y = -m.apex[1]
+        ratio = 0.5 if abs(self.span) < 1e-6 else (m.apex[0] - m.start[0]) / self.span
+        ratio = min(0.75, max(0.25, ratio))
+        need = max(min_rise_time(apex_y - com_y) / ratio, min_rise_time(apex_y - land_y) / (1 - ratio))
+        spins = [i for i in air if self._uses(i, "spin") is not None]
+        if spins:
+            tuck = max(spins, key=lambda i: fractions[i])
+            draft = Draft(self.skeleton, self.kfs[tuck])
+            radius = TUCK_MARGIN * body_radius(self.skeleton, draft.relative_joints(), draft.relative_com())
+            ramped = 0.5 * fractions[spins[0]] + 0.375 * fractions[spins[-1]] \
+                + sum(fractions[i] for i in spins[1:-1])          # the full-rate equivalent
+            need = max(need, min_spin_time(360.0 * max(1, m.loops), radius, self.span,
+                                           ramped / sum(fractions[i] for i in air)))
+        return need
 
     # --- plans made on entering a state ------------------------------------------------
     def _uses(self, i: int, name: str) -> dict | None:
@@ -130,15 +176,39 @@ class Run:
         return j
 
     def _enter(self, i: int, pose: Pose) -> None:
+        self._limit(i, pose)
         if self._uses(i, "flight") is not None and self.plan is None:
             self._plan_flight(i, pose)
         if self._uses(i, "spin") is not None and self.spin is None:
-            last = self._run_of(i, "spin")
-            sign = 1.0 if self.spec.params.get("spin", "forward") == "forward" else -1.0
-            loops = max(1, self.motion.loops)
-            self.spin = SpinPlan(self.bounds[i][0], self.bounds[last][1], sign * 360.0 * loops, loops)
+            self._plan_spin(i)
         if self._uses(i, "swing_arc") is not None and self.arc is None:
             self._plan_arc(i, pose)
+
+    def _limit(self, i: int, pose: Pose) -> None:
+        """Approach the keyframes only as far as their time allows (limits.py rule 1); a
+        flight's keyframes all at take-off, since its landing is planned with the last."""
+        if i in self.limited:
+            return
+        last = self._run_of(i, "flight") if self._uses(i, "flight") is not None else i
+        entry = pose.key
+        for j in range(i, last + 1):
+            self.kfs[j] = limit_key(self.skeleton, entry, self.kfs[j],
+                                    self.bounds[j][1] - self.bounds[j][0])
+            entry = self.kfs[j]
+            self.limited.add(j)
+
+    def _plan_spin(self, i: int) -> None:
+        """thesis A.2: loops x 360 degrees; the turn ramps up over the first spinning state
+        (the curl) and down over the last (the uncurl), done before its last quarter."""
+        last = self._run_of(i, "spin")
+        sign = 1.0 if self.spec.params.get("spin", "forward") == "forward" else -1.0
+        loops = max(1, self.motion.loops)
+        t0, full = self.bounds[i]
+        ease, t1 = self.bounds[last] if last > i else (full, full)
+        if last == i:
+            full = t0
+        t1 = ease + 0.75 * (t1 - ease)
+        self.spin = SpinPlan(t0, t1, sign * 360.0 * loops, loops, full, ease)
 
     def _plan_arc(self, i: int, pose: Pose) -> None:
         last = self._run_of(i, "swing_arc")
@@ -185,7 +255,7 @@ class Run:
         s = min(1.0, max(0.0, (t - start) / max(end - start, 1e-9)))
         n = len(self.kfs)
         p1 = self.entry_keys[i]
-        p0 = p1 if i == 0 else self.kfs[(i - 2) % n]
+        p0 = p1 if i == 0 else self.entry_keys[i - 1]
         key = catmull_rom(p0, p1, self.kfs[i], self.kfs[(i + 1) % n], s)
         draft = Draft(self.skeleton, key)
         for name, params in self.spec.states[i].behaviours:
@@ -194,11 +264,25 @@ class Run:
             draft.root = self.hold_root
         pose = solve(draft)
         if not draft.targets:                 # in the air: never through the floor
+            pose = self._clear_floor(draft, pose)
+        return pose, draft
+
+    def _clear_floor(self, draft: Draft, pose: Pose) -> Pose:
+        """A foot in the air that would scrape the floor bends its leg out of the way (the
+        CoM stays on its parabola); if the leg cannot, the whole body is lifted."""
+        for side in SIDES:
+            sink = -clearance(pose, self.ground, (side,))
+            if sink > 0:
+                ankle = pose.joint(f"ankle_{side}")
+                draft.targets[side] = (float(ankle[0]), float(ankle[1]) + sink + 0.25)
+        if draft.targets:
+            pose = solve(draft)
             sink = -clearance(pose, self.ground)
             if sink > 0:
                 draft.root = (draft.root[0], draft.root[1] + sink)
                 pose = solve(draft)
-        return pose, draft
+            draft.targets.clear()
+        return pose
 
     def _exit(self, i: int, t: float, pose: Pose, draft: Draft) -> None:
         """Record the feet and pose at the end of state i and enter state i + 1."""
@@ -229,11 +313,25 @@ class Run:
     def _event(self, i: int, t: float, pose: Pose) -> bool:
         until = self.spec.states[i].until
         if until == "contact" and self.plan is not None and self.plan.descending(t):
-            return clearance(pose, self.ground) < CONTACT_TOL_PX
-        if until == "loops" and self.spin is not None:
-            return abs(self.spin.angle_at(t)) >= abs(self.spin.total_deg) - 1e-9 \
-                and t < self.bounds[i][1] - 1e-9
+            return self._touched_down(pose)
+        if until == "loops" and self.spin is not None:     # the full-rate turns are done
+            done = abs(self.spin.angle_at(self.spin.t_ease or self.spin.t1))
+            return abs(self.spin.angle_at(t)) >= done - 1e-9 and t < self.bounds[i][1] - 1e-9
         return False
+
+    def _touched_down(self, pose: Pose) -> bool:
+        """The landing feet are on the ground where the doodle ends (thesis A.1); a foot
+        touching down short of that only scrapes (its leg bends: _clear_floor)."""
+        landing = tuple(self.landing_sites) or SIDES
+        if clearance(pose, self.ground, landing) >= CONTACT_TOL_PX:
+            return False
+        for side, site in self.landing_sites.items():
+            pitch = float(pose.key[LINK[f"heel_{side}"]])
+            got = site_of(self.skeleton, side, tuple(pose.joint(f"heel_{side}")),
+                          tuple(pose.joint(f"toe_{side}")), pitch)
+            if abs(got - site) > LANDING_TOL_PX:
+                return False
+        return True
 
     def pose_at(self, t: float) -> tuple[Pose, Draft]:
         """Advance the FSM to time t (never backwards) and pose the character."""
@@ -253,8 +351,17 @@ class Run:
         return spec.name if side is None else f"{spec.name}_{SIDE_NAMES[side]}"
 
     def finish(self) -> Body:
-        """The body as this motion leaves it (the next motion starts exactly here)."""
-        pose, draft = self.evaluate(len(self.kfs) - 1, self.t_end)
-        self.state = len(self.kfs) - 1
-        self._exit(self.state, self.t_end, pose, draft)
+        """The body as this motion leaves it (the next motion starts exactly here).
+
+        The FSM walks through every state it has not reached yet (a motion shorter than a
+        frame, or states that fall between two frames), so each state starts from the
+        pose the previous one really ended in.
+        """
+        last = len(self.kfs) - 1
+        while self.state < last:
+            i = self.state
+            pose, draft = self.evaluate(i, self.bounds[i][1])
+            self._exit(i, self.bounds[i][1], pose, draft)
+        pose, draft = self.evaluate(last, self.t_end)
+        self._exit(last, self.t_end, pose, draft)
         return Body(pose, self.last_feet, self.swing)

@@ -1,0 +1,277 @@
+"""The Must shows of issue 3, checked on the real motions the analyser gives for real doodles.
+
+    python bench/synthesis_check.py [--fps 60] [--split tuning stress heldout sessions]
+                                    [--show-failures N] [--touch N]
+
+Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
+(doodles.pipeline.analyze) and simulated at `fps`; each motion is checked, frame by frame:
+
+- landing:   after a jump, leap, hop, jump-stomp or flip the ankles' mean x is within
+             3 px of the motion's end x (thesis A.1: the feet land on the doodle's end)
+- sink:      no toe or heel more than 1 px below the ground
+- planted:   in walk, tiptoe and stomp a heel or toe on the ground (within 0.5 px) in two
+             frames in a row moves < 1 px between them (thesis A.3: the support foot does
+             not move)
+- bones:     every link within 1 % of its length;  finite: no NaN or infinity
+- speed:     no joint moves more than 40 px between two frames (scaled to 60 fps)
+- apex:      a jump's CoM peaks within 5 px of the doodle's apex height, unless the apex
+             was not above the take-off and landing CoM (thesis A.1: then it is raised
+             and the CoM must still rise above both)
+- duration:  each motion lasts as long as its doodle took to draw (within one frame)
+- seams:     between two motions no pop (a step more than 3x its neighbours' + 3 px) and
+             no frozen stretch (0.2 s with no joint moving 0.05 px)
+
+It prints each check's pass rate (over the motions, or the seams, it applies to), the
+failures, and how many times faster than real time the synthesis ran. A benchmark prints
+figures; tests/test_synthesis_corpus.py asserts the same checks on a fixed sample.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from doodles.character.model import character_from_dict  # noqa: E402
+from doodles.character.skeleton import END, JOINT_NAMES, START  # noqa: E402
+from doodles.io.character import load_character  # noqa: E402
+from doodles.io.session import load_session  # noqa: E402
+from doodles.motion.simulate import simulate_motions  # noqa: E402
+from doodles.pipeline import analyze  # noqa: E402
+from doodles.world.build import scene_for  # noqa: E402
+from doodles.world.scene import flat_scene  # noqa: E402
+
+CHECKS = ("landing", "sink", "planted", "bones", "finite", "speed", "apex", "duration", "seams")
+AIRBORNE = ("jump", "leap", "hop", "jump-stomp", "front-flip", "back-flip")
+JUMPS = ("jump", "leap", "hop", "jump-stomp")
+PLANTED_KINDS = ("walk", "tiptoe", "stomp")
+FEET = ("heel_l", "toe_l", "heel_r", "toe_r")
+LANDING_PX, SINK_PX, PLANTED_PX, BONE_RATIO, STEP_PX, APEX_PX = 3.0, 1.0, 1.0, 0.01, 40.0, 5.0
+APEX_MARGIN_PX = 8.0         # the controllers' apex_margin_px: how far a low apex is raised
+ON_GROUND_PX = 0.5
+FROZEN_S, FROZEN_PX = 0.2, 0.05
+SPLITS = ("tuning", "stress", "heldout", "sessions")
+
+
+@dataclass
+class Result:
+    """Per check: how many items it applied to, and the failures (one line each)."""
+
+    tried: dict = field(default_factory=lambda: defaultdict(int))
+    failures: dict = field(default_factory=lambda: defaultdict(list))
+    animated_s: float = 0.0
+    synth_s: float = 0.0
+    errors: list = field(default_factory=list)
+
+    def add(self, check: str, ok: bool, text: str) -> None:
+        self.tried[check] += 1
+        if not ok:
+            self.failures[check].append(text)
+
+    def merge(self, other: Result) -> None:
+        for c in CHECKS:
+            self.tried[c] += other.tried[c]
+            self.failures[c].extend(other.failures[c])
+        self.animated_s += other.animated_s
+        self.synth_s += other.synth_s
+        self.errors.extend(other.errors)
+
+    def rate(self, check: str) -> float:
+        n = self.tried[check]
+        return 1.0 if n == 0 else 1.0 - len(self.failures[check]) / n
+
+
+def _arrays(frames) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames], dtype=float)
+    com = np.array([f.com for f in frames], dtype=float)
+    index = np.array([-1 if f.motion_index is None else f.motion_index for f in frames])
+    return pts, com, index
+
+
+def _ground(scene, x: np.ndarray) -> np.ndarray:
+    return np.vectorize(scene.ground_at, otypes=[float])(x)
+
+
+def _frame_checks(res: Result, tag: str, m, rows: np.ndarray, pts, scene, lengths, step_scale):
+    """sink, bones, finite, speed and planted over one motion's frames (rows)."""
+    p = pts[rows]
+    finite = bool(np.isfinite(p).all())
+    res.add("finite", finite, f"{tag}: NaN or inf")
+    if not finite:
+        return
+    feet = p[:, [JOINT_NAMES.index(n) for n in FEET]]
+    below = feet[..., 1] - _ground(scene, feet[..., 0])
+    res.add("sink", below.max() <= SINK_PX, f"{tag}: a foot {below.max():.2f} px below ground")
+    bones = np.hypot(*(p[:, list(END)] - p[:, list(START)]).transpose(2, 0, 1))
+    ok = lengths > 0
+    err = np.abs(bones[:, ok] / lengths[ok] - 1.0).max()
+    res.add("bones", err <= BONE_RATIO, f"{tag}: a bone {100 * err:.2f} % off its length")
+    prev = pts[max(rows[0] - 1, 0):rows[-1] + 1]
+    steps = np.hypot(*(prev[1:] - prev[:-1]).transpose(2, 0, 1)) * step_scale
+    worst = steps.max() if steps.size else 0.0
+    res.add("speed", worst <= STEP_PX, f"{tag}: a joint moved {worst:.1f} px in a frame")
+    if m.kind in PLANTED_KINDS:
+        on = below >= -ON_GROUND_PX
+        both = on[1:] & on[:-1]
+        moved = np.hypot(*(feet[1:] - feet[:-1]).transpose(2, 0, 1))
+        drift = moved[both].max() if both.any() else 0.0
+        res.add("planted", drift < PLANTED_PX, f"{tag}: a planted foot moved {drift:.2f} px")
+
+
+def _apex_check(res: Result, tag: str, m, frames, rows, com) -> None:
+    states = [frames[r].state or "" for r in rows]
+    take = [r for r, s in zip(rows, states, strict=True) if s.startswith(("LAUNCH", "ANTICIPATE"))]
+    land = [r for r, s in zip(rows, states, strict=True) if s.startswith("LANDING")]
+    if not take or not land:
+        res.add("apex", False, f"{tag}: no take-off or no landing state")
+        return
+    take_y, land_y = com[take[-1], 1], com[land[0], 1]
+    peak = com[rows, 1].min()
+    floor = min(take_y, land_y) - APEX_MARGIN_PX
+    if m.apex[1] <= floor:
+        ok, what = abs(peak - m.apex[1]) <= APEX_PX, f"apex {m.apex[1]:.0f}"
+    else:                       # raised (thesis A.1): still a real rise above both ends
+        ok, what = peak <= min(take_y, land_y) - 0.5 * APEX_MARGIN_PX, f"raised apex {floor:.0f}"
+    res.add("apex", ok, f"{tag}: CoM peak {peak:.1f} vs {what}")
+
+
+def check_frames(name: str, motions, frames, scene, character, fps: float) -> Result:
+    """Every check on one simulated chain of motions."""
+    res = Result()
+    pts, com, index = _arrays(frames)
+    lengths = np.asarray(character.skeleton.lengths)
+    step_scale = fps / 60.0
+    for i, m in enumerate(motions):
+        rows = np.flatnonzero(index == i)
+        tag = f"{name} #{i} {m.kind}"
+        if rows.size == 0:
+            res.add("duration", m.duration_s * fps < 1.0, f"{tag}: no frames for {m.duration_s:.3f} s")
+            continue
+        _frame_checks(res, tag, m, rows, pts, scene, lengths, step_scale)
+        shown = (rows[-1] + 1 - rows[0]) / fps
+        res.add("duration", abs(shown - m.duration_s) <= 1.0 / fps + 1e-6,
+                f"{tag}: plays {shown:.3f} s, drawn in {m.duration_s:.3f} s")
+        if m.kind in AIRBORNE:
+            ankles = 0.5 * (pts[rows[-1], JOINT_NAMES.index("ankle_l"), 0]
+                            + pts[rows[-1], JOINT_NAMES.index("ankle_r"), 0])
+            res.add("landing", abs(ankles - m.end[0]) <= LANDING_PX,
+                    f"{tag}: ankles at x {ankles:.1f}, doodle ends at {m.end[0]:.1f}")
+        if m.kind in JUMPS:
+            _apex_check(res, tag, m, frames, rows, com)
+    _seam_checks(res, name, motions, pts, index, fps)
+    return res
+
+
+def _seam_checks(res: Result, name: str, motions, pts, index, fps: float) -> None:
+    steps = np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1)).max(axis=1)   # step into k+1
+    still = max(2, int(round(FROZEN_S * fps)))
+    for i in range(1, len(motions)):
+        firsts = np.flatnonzero(index == i)
+        if firsts.size == 0 or firsts[0] == 0:
+            continue
+        k = firsts[0] - 1                       # steps[k]: last frame of i-1 -> first of i
+        around = np.concatenate([steps[max(k - 2, 0):k], steps[k + 1:k + 3]])
+        limit = 3.0 * (around.max() if around.size else 0.0) + 3.0
+        lo, hi = max(k - still, 0), min(k + still, len(steps))
+        window = steps[lo:hi] < FROZEN_PX * fps / 60.0
+        frozen = any(window[j:j + still].all() for j in range(0, max(len(window) - still + 1, 0)))
+        res.add("seams", steps[k] <= limit and not frozen,
+                f"{name} #{i - 1}->{i} {motions[i - 1].kind}->{motions[i].kind}: "
+                + ("frozen" if frozen else f"pop of {steps[k]:.1f} px (neighbours {limit:.1f})"))
+
+
+def check_strokes(name: str, strokes, scene, character, fps: float = 60.0) -> Result:
+    """Analyse, simulate (timed) and check one doodle."""
+    motions = analyze(strokes, scene).motions
+    t0 = time.perf_counter()
+    frames = simulate_motions(motions, character, scene, fps)
+    synth = time.perf_counter() - t0
+    res = check_frames(name, motions, frames, scene, character, fps)
+    res.animated_s, res.synth_s = sum(m.duration_s for m in motions), synth
+    return res
+
+
+_CHARACTERS: dict = {}
+
+
+def check_session(path: Path, fps: float = 60.0) -> Result:
+    session = load_session(path)
+    if session.character not in _CHARACTERS:
+        _CHARACTERS[session.character] = character_from_dict(
+            load_character(session.character), f"characters/{session.character}.yaml")
+    scene = scene_for(session.level, session.character)
+    return check_strokes(Path(path).name, session.strokes, scene, _CHARACTERS[session.character], fps)
+
+
+def session_files(splits=SPLITS) -> list[Path]:
+    out = []
+    for split in splits:
+        folder = ROOT / "sessions" if split == "sessions" else ROOT / "tests" / "corpus" / split
+        if split != "sessions":             # sessions/*.json are the app's autosaves
+            out += sorted(p for p in folder.glob("*.json") if p.name != "labels.json")
+        out += sorted(folder.glob("*.yaml"))
+    return out
+
+
+def touch_ms(count: int | None = None) -> list[list]:
+    """Real finger-drawn M's (two spikes: jump-stomps or stiff steps), tests/data."""
+    data = json.loads((ROOT / "tests" / "data" / "touch-gestures.json").read_text())
+    ms = [s["points"] for s in data["samples"] if s["gesture"] == "letter_M"]
+    return ms if count is None else ms[:count]
+
+
+def run_all(files, fps: float, touch: int) -> Result:
+    total = Result()
+    for path in files:
+        try:
+            total.merge(check_session(path, fps))
+        except Exception as exc:           # a crash is a failure to report, not to hide
+            total.errors.append(f"{path.name}: {type(exc).__name__}: {exc}")
+    character = character_from_dict(load_character("default"), "characters/default.yaml")
+    for i, points in enumerate(touch_ms(touch)):
+        try:
+            total.merge(check_strokes(f"touch-M {i}", [points], flat_scene(), character, fps))
+        except Exception as exc:
+            total.errors.append(f"touch-M {i}: {type(exc).__name__}: {exc}")
+    return total
+
+
+def print_report(res: Result, show: int) -> None:
+    for c in CHECKS:
+        print(f"{c:9s} {100 * res.rate(c):6.2f} %  ({res.tried[c] - len(res.failures[c])}"
+              f"/{res.tried[c]})")
+    print(f"crashes   {len(res.errors)}")
+    for line in res.errors[:show]:
+        print("  CRASH", line)
+    for c in CHECKS:
+        for line in res.failures[c][:show]:
+            print(f"  {c}: {line}")
+    speed = res.animated_s / max(res.synth_s, 1e-9)
+    print(f"{res.animated_s:.1f} s of animation synthesised in {res.synth_s:.1f} s: "
+          f"{speed:.0f}x real time")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--fps", type=float, default=60.0)
+    parser.add_argument("--split", nargs="*", default=list(SPLITS), choices=SPLITS)
+    parser.add_argument("--show-failures", type=int, default=15)
+    parser.add_argument("--touch", type=int, default=None, help="how many touch M's (all)")
+    args = parser.parse_args()
+    res = run_all(session_files(args.split), args.fps, args.touch)
+    print_report(res, args.show_failures)
+
+
+if __name__ == "__main__":
+    main()
