@@ -68,6 +68,8 @@ sketch:
                                   # reversal, as at a moonwalk's drag; a loop curls, it does not reverse)
   spike_side_bow_max: 0.085       # a spike's sides bow from their chords by at most this fraction
                                   # (fitted; corpus spikes: 95 % <= 0.076, arcs' halves: 95 % >= 0.088)
+  spike_ruled_bow_max: 0.03       # sides this straight make a spike with any tip (arcs' halves: 99 %
+                                  # bow more than 0.05)
   spike_bowed_side_max: 0.12      # ...or this much, if their tip is a point (spike_tip_share)
   spike_tip_arm_px: 9.0           # a spike's tip is judged with arms this long (or spike_tip_arm_ratio
   spike_tip_arm_ratio: 0.04       # of the shorter side) and five times longer:

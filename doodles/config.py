@@ -72,6 +72,7 @@ class SketchParams:
     spike_big_side_px: float
     spike_side_bow_max: float
     spike_bowed_side_max: float
+    spike_ruled_bow_max: float
     hat_top_min_px: float
     hat_side_min_deg: float
     arc_turn_min_deg: float

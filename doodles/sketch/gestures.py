@@ -67,6 +67,8 @@ def is_spike(up: Token, down: Token, ctx: Context) -> bool:
     if wide < p.spike_tip_min_deg:
         return False                   # a wide tent: the pen hardly turned at the top
     share = small / wide
+    if most <= p.spike_ruled_bow_max:
+        return True                    # ruler-straight sides meeting at a tip: a spike
     if most <= p.spike_side_bow_max:
         # two straight sides: a spike if the tip is steep or pointed; a flat, round top
         # on straight halves is a low arc (corpus arcs: tip bend 68-115, share 0.44-0.83)

@@ -66,11 +66,14 @@ class Context:
         grows with the arms (as in corners.py).
         """
         sp = self.params.resample_spacing_px
-        arm = max(self.params.spike_tip_arm_px,
-                  self.params.spike_tip_arm_ratio * min(before.length_px, after.length_px))
-        k = max(1, int(round(arm / sp)))
         ys = self.track.ys
         j = max(range(before.rs_end, after.rs_start + 1), key=lambda i: ys[i])
+        # where the pen was sampled sparsely (fast, at 60 Hz) its tip was cut by a chord:
+        # look at it no closer than the input's own steps there
+        gap = max(self.track.gap[max(0, j - 1):j + 2])
+        arm = max(self.params.spike_tip_arm_px, gap,
+                  self.params.spike_tip_arm_ratio * min(before.length_px, after.length_px))
+        k = max(1, int(round(arm / sp)))
         small = _bend(self.track, j, k, before.rs_start, after.rs_end)
         wide = _bend(self.track, j, 5 * k, before.rs_start, after.rs_end)
         return small, wide

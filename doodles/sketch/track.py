@@ -28,6 +28,8 @@ class PenTrack:
         self.ys: list[float] = []
         self.ts: list[float] = []
         self.raw: list[int] = []       # raw index of the input point nearest each sample
+        self.gap: list[float] = []     # length of the input step each sample lies on (px):
+                                       # where input is sparse, detail finer than this is lost
         self.raw_count = 0
         self._last_t = -math.inf
         self._kept: tuple[float, float, float, int] | None = None   # last kept point
@@ -97,14 +99,15 @@ class PenTrack:
         while along <= dist:
             f = along / dist
             t = bt if rested else at + f * dt
-            self._emit(ax + f * (bx - ax), ay + f * (by - ay), t, ai if f < 0.5 else bi)
+            self._emit(ax + f * (bx - ax), ay + f * (by - ay), t, ai if f < 0.5 else bi, dist)
             made += 1
             along += spacing
         self._need = min(along - dist, self.p.resample_spacing_px)
         return made
 
-    def _emit(self, x: float, y: float, t: float, raw_index: int) -> None:
+    def _emit(self, x: float, y: float, t: float, raw_index: int, gap: float = 0.0) -> None:
         self.xs.append(x)
         self.ys.append(y)
         self.ts.append(t)
         self.raw.append(raw_index)
+        self.gap.append(gap)
