@@ -243,42 +243,63 @@ class UpLoop:
         return len(parts) - 2 * loops <= 2
 
 
-def _steep(t: Token, ctx: Context) -> bool:
-    angle = math.degrees(math.atan2(abs(t.y1 - t.y0), abs(t.x1 - t.x0)))
-    return angle >= ctx.params.hat_side_min_deg
-
-
 @gesture("hat")
 class Hat:
-    """(f|e|g|a|b) h h* (f|g|e|a|b): up, flat, down - a square bump (thesis 4.2.5)."""
+    """(f|e|g|a|b) h h* (f|g|e|a|b): up, flat, down - a square bump (thesis 4.2.5).
+
+    A side may come out as two tokens (a corner drawn with two bends): then the two
+    together must climb (or fall) steeply.
+    """
+
+    @staticmethod
+    def _climb(tokens: Sequence[Token], ctx: Context) -> int:
+        """How many leading tokens (1 or 2) make the climbing side; 0 if none does."""
+        for n in (2, 1):
+            side = tokens[:n]
+            if len(side) == n and all(t.kind in SIDES and rises(t) for t in side) \
+                    and _steep_span(side[0], side[-1], ctx):
+                return n
+        return 0
 
     @staticmethod
     def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        if len(tokens) < 3 or not Hat._side(tokens[0], ctx) or not rises(tokens[0]):
-            return None
-        n = 1
-        while n < len(tokens) and tokens[n].kind == "h":
-            n += 1
-        if n == 1 or n >= len(tokens):
-            return None
-        last = tokens[n]
-        if not Hat._side(last, ctx) or not falls(last):
-            return None
-        top = tokens[1:n]
-        if sum(t.length_px for t in top) < ctx.params.hat_top_min_px:
-            return None
-        dx = sum(t.x1 - t.x0 for t in top)
-        return make("hat", "left" if dx < 0 else "right", tokens[:n + 1])
-
-    @staticmethod
-    def _side(t: Token, ctx: Context) -> bool:
-        return t.kind in SIDES and _steep(t, ctx)
+        for first in (2, 1):
+            if Hat._climb(tokens, ctx) < first:
+                continue
+            n = first
+            while n < len(tokens) and tokens[n].kind == "h":
+                n += 1
+            if n == first or n >= len(tokens):
+                continue
+            top = tokens[first:n]
+            if sum(t.length_px for t in top) < ctx.params.hat_top_min_px:
+                continue
+            for last in (2, 1):
+                side = tokens[n:n + last]
+                if len(side) == last and all(t.kind in SIDES and falls(t) for t in side) \
+                        and _steep_span(side[0], side[-1], ctx):
+                    dx = sum(t.x1 - t.x0 for t in top)
+                    return make("hat", "left" if dx < 0 else "right", tokens[:n + last])
+        return None
 
     @staticmethod
     def viable(tokens: Sequence[Token], ctx: Context) -> bool:
-        first = tokens[0]
-        return (Hat._side(first, ctx) and rises(first)
-                and all(t.kind == "h" for t in tokens[1:]))
+        first = Hat._climb(tokens, ctx) or (
+            1 if len(tokens) == 1 and tokens[0].kind in SIDES and rises(tokens[0]) else 0)
+        if first == 0:
+            return False
+        # a climb (perhaps still one token short), flat top(s), or one falling token
+        # that a second may still complete
+        rest = tokens[first:]
+        while rest and rest[0].kind == "h":
+            rest = rest[1:]
+        return len(rest) == 0 or (len(rest) == 1 and rest[0].kind in SIDES
+                                   and falls(rest[0]) and len(tokens) > first + 1)
+
+
+def _steep_span(a: Token, b: Token, ctx: Context) -> bool:
+    angle = math.degrees(math.atan2(abs(b.y1 - a.y0), abs(b.x1 - a.x0)))
+    return angle >= ctx.params.hat_side_min_deg
 
 
 def arc_turn(up: Token, down: Token, path_turn: float) -> float:
