@@ -1,0 +1,41 @@
+"""Incremental analysis equals batch analysis on human-like strokes, and it reports
+gestures while the pen is still down (SPEC section 2: nothing waits for pen-up except
+what must)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from doodles.sketch.analyzer import Analyzer, analyze_stroke
+
+CORPUS = Path(__file__).resolve().parent / "corpus"
+FILES = sorted(p for split in ("tuning", "stress") for p in (CORPUS / split).glob("*.json")
+               if p.name != "labels.json")[::4]
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: f"{p.parent.name}/{p.stem}")
+def test_incremental_equals_batch_on_corpus(path):
+    points = json.loads(path.read_text())["strokes"][0]
+    analyzer = Analyzer()
+    seen = []
+    for x, y, t in points:
+        seen += analyzer.add(x, y, t)
+    seen += analyzer.finish()
+    assert tuple(seen) == analyze_stroke(points).gestures
+
+
+def test_chains_are_reported_while_drawing():
+    """In a chain of doodles every gesture but the last few is out before pen-up."""
+    early = total = 0
+    for path in FILES:
+        points = json.loads(path.read_text())["strokes"][0]
+        analyzer = Analyzer()
+        before_up = sum(len(analyzer.add(x, y, t)) for x, y, t in points)
+        after = len(analyzer.finish())
+        if before_up + after >= 3:
+            early += before_up
+            total += before_up + after
+    assert total > 0 and early / total > 0.5
