@@ -35,12 +35,12 @@ def motion_key(m: dict) -> tuple:
 
 
 def gesture_text(keys) -> str:
-    return " ".join(f"{k}{'>' if d == 'right' else '<'}{'x%d' % n if n else ''}"
+    return " ".join(f"{k}{'>' if d == 'right' else '<'}{f'x{n:d}' if n else ''}"
                     for k, d, n in keys) or "-"
 
 
 def motion_text(keys) -> str:
-    return " ".join(f"{k}{'x%d' % n if n else ''}" for k, n in keys) or "-"
+    return " ".join(f"{k}{f'x{n:d}' if n else ''}" for k, n in keys) or "-"
 
 
 @dataclass

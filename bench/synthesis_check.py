@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import time
 from collections import defaultdict
@@ -156,7 +155,8 @@ def check_frames(name: str, motions, frames, scene, character, fps: float) -> Re
         rows = np.flatnonzero(index == i)
         tag = f"{name} #{i} {m.kind}"
         if rows.size == 0:
-            res.add("duration", m.duration_s * fps < 1.0, f"{tag}: no frames for {m.duration_s:.3f} s")
+            res.add("duration", m.duration_s * fps < 1.0,
+                    f"{tag}: no frames for {m.duration_s:.3f} s")
             continue
         _frame_checks(res, tag, m, rows, pts, scene, lengths, step_scale)
         shown = (rows[-1] + 1 - rows[0]) / fps
@@ -211,7 +211,8 @@ def check_session(path: Path, fps: float = 60.0) -> Result:
         _CHARACTERS[session.character] = character_from_dict(
             load_character(session.character), f"characters/{session.character}.yaml")
     scene = scene_for(session.level, session.character)
-    return check_strokes(Path(path).name, session.strokes, scene, _CHARACTERS[session.character], fps)
+    return check_strokes(Path(path).name, session.strokes, scene,
+                         _CHARACTERS[session.character], fps)
 
 
 def session_files(splits=SPLITS) -> list[Path]:

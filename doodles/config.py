@@ -55,6 +55,8 @@ class SketchParams:
     linearity_pieces: float
     end_trim_px: float
     merge_angle_deg: float
+    composite_turn_max_deg: float
+    composite_line_min_px: float
     pause_s: float
     bin_h_max_deg: float
     bin_g_min_deg: float

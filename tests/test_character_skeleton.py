@@ -60,7 +60,8 @@ def test_two_link_ik_reaches_by_cosine_law():
     for target in ((20.0, -90.0), (-30.0, -70.0), (0.0, -111.0)):
         thigh, shin = two_link_ik((0.0, 0.0), target, 56.0, 56.0)
         knee = (56 * math.sin(math.radians(thigh)), 56 * math.cos(math.radians(thigh)))
-        ankle = (knee[0] + 56 * math.sin(math.radians(shin)), knee[1] + 56 * math.cos(math.radians(shin)))
+        ankle = (knee[0] + 56 * math.sin(math.radians(shin)),
+                 knee[1] + 56 * math.cos(math.radians(shin)))
         assert ankle == pytest.approx(target, abs=1e-6)
         assert knee[0] >= min(0.0, target[0]) - 1e-9        # the knee bends forward (faces right)
 

@@ -11,7 +11,8 @@ from doodles.motion.types import MOTION_KINDS
 
 STATES = {
     "jump": ["ANTICIPATE", "LAUNCH", "ASCENT", "DESCENT", "LANDING", "FOLLOWTHROUGH"],
-    "front-flip": ["CROUCH", "LAUNCH", "ASCENT", "CURL", "SPIN", "UNCURL", "LANDING", "FOLLOWTHROUGH"],
+    "front-flip": ["CROUCH", "LAUNCH", "ASCENT", "CURL", "SPIN", "UNCURL", "LANDING",
+                   "FOLLOWTHROUGH"],
     "walk": ["DOWN", "PASSING", "UP", "CONTACT"],
     "moonwalk": ["LIFT", "DRAG", "LIFT", "DRAG"],
     "slide": ["PREP", "PUSH", "GLIDE"],
@@ -43,7 +44,8 @@ def test_event_states():
 
 def test_unknown_behaviour_is_a_clear_error(tmp_path):
     (tmp_path / "bad.yaml").write_text(
-        "motion: bad\nstates:\n  - {name: A, keyframe: stand, fraction: 1, behaviours: [fly_away]}\n")
+        "motion: bad\nstates:\n"
+        "  - {name: A, keyframe: stand, fraction: 1, behaviours: [fly_away]}\n")
     with pytest.raises(DataError, match="unknown behaviour 'fly_away'.*plant_feet"):
         load_controllers([tmp_path])
 
@@ -53,7 +55,8 @@ def test_new_motion_from_a_folder_of_yaml_needs_no_python(tmp_path):
     (tmp_path / "squat-jump.yaml").write_text("""
 motion: squat-jump
 keyframes:
-  deep_squat: {pelvis: 45, thigh_l: 110, thigh_r: 110, shin_l: 130, shin_r: 130, upper_arm_l: 90, upper_arm_r: 90}
+  deep_squat: {pelvis: 45, thigh_l: 110, thigh_r: 110, shin_l: 130, shin_r: 130,
+               upper_arm_l: 90, upper_arm_r: 90}
 states:
   - {name: SQUAT, keyframe: deep_squat, fraction: 0.3, behaviours: [plant_feet]}
   - {name: LAUNCH, keyframe: jump_launch, fraction: 0.1, behaviours: [plant_feet]}

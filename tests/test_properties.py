@@ -103,7 +103,8 @@ def doodle_chains(draw):
             loops = draw(st.integers(1, 3))
             paths.append(loop_path(x, loops, draw(st.floats(30, 50)), 60, down=kind == "downloop"))
         x = paths[-1][-1][0]
-    return stroke(*paths, speed_px_s=draw(st.floats(200, 900)), hz=draw(st.sampled_from([60, 120, 200])))
+    return stroke(*paths, speed_px_s=draw(st.floats(200, 900)),
+                  hz=draw(st.sampled_from([60, 120, 200])))
 
 
 SWAP = {"front-flip": "back-flip", "back-flip": "front-flip"}

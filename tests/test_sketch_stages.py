@@ -89,7 +89,7 @@ def test_curved_tokens_carry_their_turning_sense_and_vertical_direction():
     assert [t.vdir for t in right.tokens] == ["up", "down"]
     assert right.tokens[0].angle_deg < -45 and left.tokens[0].angle_deg > 45
     n = len(stroke(arc_path(100, 100, 60)))
-    assert right.tokens[0].start == 0 and right.tokens[-1].end >= n - 2   # the last point may repeat
+    assert right.tokens[0].start == 0 and right.tokens[-1].end >= n - 2   # last point may repeat
 
 
 def test_a_wobbly_flat_line_is_merged_into_one_token():
@@ -99,7 +99,8 @@ def test_a_wobbly_flat_line_is_merged_into_one_token():
 
 def test_a_pause_splits_a_straight_line():
     first = stroke(polyline_path([(100, 600), (200, 600)]))
-    rest = [[x + 100, y, t + first[-1][2] + 0.5] for x, y, t in stroke(polyline_path([(100, 600), (200, 600)]))]
+    rest = [[x + 100, y, t + first[-1][2] + 0.5]
+            for x, y, t in stroke(polyline_path([(100, 600), (200, 600)]))]
     found = analyze_stroke(first + rest[1:])
     assert found.token_string == "hh"
     assert found.tokens[0].end == len(first) - 1 or abs(found.tokens[0].end - (len(first) - 1)) <= 1

@@ -34,7 +34,8 @@ AIRBORNE = {
     "backwards-jump": chain(("jump", 600, 450, 150, 1.2)),
 }
 GROUNDED = {
-    "walk": chain(("walk", 200, 290, 30, 0.6), ("walk", 290, 380, 30, 0.6), ("walk", 380, 470, 30, 0.6)),
+    "walk": chain(("walk", 200, 290, 30, 0.6), ("walk", 290, 380, 30, 0.6),
+                  ("walk", 380, 470, 30, 0.6)),
     "tiptoe": chain(("tiptoe", 200, 270, 30, 0.6, 0, 215), ("tiptoe", 270, 340, 30, 0.6, 0, 285)),
     "stomp": chain(("stomp", 200, 290, 40, 0.6, 0, 275), ("stomp", 290, 380, 40, 0.6, 0, 365)),
     "stiff-walk": chain(("stiff-walk", 200, 290, 30, 0.6), ("stiff-walk", 290, 380, 30, 0.6)),
@@ -43,7 +44,8 @@ GROUNDED = {
     "shuffle": chain(("shuffle", 200, 260, 0, 0.5), ("shuffle", 260, 320, 0, 0.5)),
     "slide": chain(("slide", 200, 450, 0, 1.2), ("slide", 450, 700, 0, 1.2)),
 }
-MIXED = chain(("walk", 200, 290, 30, 0.6), ("jump", 290, 450, 150, 1.2), ("slide", 450, 650, 0, 1.0),
+MIXED = chain(("walk", 200, 290, 30, 0.6), ("jump", 290, 450, 150, 1.2),
+              ("slide", 450, 650, 0, 1.0),
               ("walk", 650, 740, 30, 0.6), ("front-flip", 740, 900, 200, 2.0, 1),
               ("moonwalk", 900, 830, 20, 1.0), ("hop", 830, 950, 100, 1.2),
               ("tiptoe", 950, 1010, 25, 0.6, 0, 960), ("stiff-walk", 1010, 1090, 25, 0.6))
@@ -127,7 +129,8 @@ def test_low_apex_is_raised_above_take_off():
 
 def test_motion_lasts_as_long_as_its_doodle_and_speed_scales():
     slow, fast = run(chain(("jump", 200, 400, 150, 1.2))), run(chain(("jump", 200, 400, 150, 0.6)))
-    assert slow[-1].t == pytest.approx(1.2, abs=1 / 60) and fast[-1].t == pytest.approx(0.6, abs=1 / 60)
+    assert (slow[-1].t == pytest.approx(1.2, abs=1 / 60)
+            and fast[-1].t == pytest.approx(0.6, abs=1 / 60))
     def first(frames, state):
         return next(f.t for f in frames if f.state == state)
     assert first(fast, "LANDING") == pytest.approx(first(slow, "LANDING") / 2, abs=2 / 60)
@@ -138,11 +141,12 @@ def test_chain_plays_back_to_back_without_pops():
     total = sum(m.duration_s for m in MIXED)
     assert frames[-1].t == pytest.approx(total, abs=1 / 60)
     assert all(f.motion is not None for f in frames)
-    boundaries = [k for k in range(1, len(frames)) if frames[k].motion_index != frames[k - 1].motion_index]
+    boundaries = [k for k in range(1, len(frames))
+                  if frames[k].motion_index != frames[k - 1].motion_index]
     assert len(boundaries) == len(MIXED) - 1
     pts = joints_array(frames)
     typical = np.median(np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1)).max(axis=1))
-    for k in boundaries:                                  # no bigger jump at a hand-over than inside
+    for k in boundaries:                          # no bigger jump at a hand-over than inside
         assert np.hypot(*(pts[k] - pts[k - 1]).T).max() < max(3 * typical, 12.0)
 
 
@@ -152,10 +156,12 @@ def test_flip_spins_once_per_loop_at_the_drawn_rate():
         frames = run([m])
         # the body's turn: the angle of the pelvis->neck line, unwrapped
         ang = np.unwrap([math.atan2(f.joints["neck"][0] - f.joints["pelvis"][0],
-                                    -(f.joints["neck"][1] - f.joints["pelvis"][1])) for f in frames])
+                                    -(f.joints["neck"][1] - f.joints["pelvis"][1]))
+                         for f in frames])
         assert ang[-1] - ang[0] == pytest.approx(-2 * math.pi * loops, abs=0.05)   # backward
         spin = [f for f in frames if f.state == "SPIN"]
-        assert spin and frames.index(spin[-1]) < next(i for i, f in enumerate(frames) if f.state == "UNCURL")
+        assert spin and frames.index(spin[-1]) < next(i for i, f in enumerate(frames)
+                                                      if f.state == "UNCURL")
     front = run([motion("front-flip", 200, 420, 240, 1.6, loops=1)])
     ang = np.unwrap([math.atan2(f.joints["neck"][0] - f.joints["pelvis"][0],
                                 -(f.joints["neck"][1] - f.joints["pelvis"][1])) for f in front])
@@ -180,7 +186,8 @@ def test_walk_styles_differ_visibly():
         kb = np.array([keys[b].keyframes[s.keyframe] for s in keys[b].states])
         assert np.abs(ka - kb).max() > 20
     tiptoe = run(GROUNDED["tiptoe"])
-    heels_up = [f.joints["heel_r"][1] < GROUND_Y - 4 or f.joints["heel_l"][1] < GROUND_Y - 4 for f in tiptoe]
+    heels_up = [f.joints["heel_r"][1] < GROUND_Y - 4 or f.joints["heel_l"][1] < GROUND_Y - 4
+                for f in tiptoe]
     assert all(heels_up[5:])                                # a tiptoe never puts a heel down
 
 
@@ -194,11 +201,13 @@ def test_stiff_walk_keeps_legs_straight():
 
 def test_moonwalk_lifts_a_heel_and_drags_backwards():
     frames = run(GROUNDED["moonwalk"])
-    ends = [a for a, b in zip(frames, frames[1:], strict=False) if a.state.startswith("LIFT") and a.state != b.state]
+    ends = [a for a, b in zip(frames, frames[1:], strict=False)
+            if a.state.startswith("LIFT") and a.state != b.state]
     assert len(ends) == 4
     assert all(min(f.joints["heel_l"][1], f.joints["heel_r"][1]) < GROUND_Y - 5 for f in ends)
     drag = [f for f in frames if f.state.startswith("DRAG")]
-    assert all(max(f.joints["toe_l"][1], f.joints["toe_r"][1]) == pytest.approx(GROUND_Y, abs=0.5) for f in drag)
+    assert all(max(f.joints["toe_l"][1], f.joints["toe_r"][1]) == pytest.approx(GROUND_Y, abs=0.5)
+               for f in drag)
     toe_flat_dx = 14 + 12 * math.sin(math.radians(195))      # a foot's site from its toe tip
     toes = (frames[-1].joints["toe_l"][0] + frames[-1].joints["toe_r"][0]) / 2
     assert toes - toe_flat_dx == pytest.approx(340, abs=1)
@@ -224,7 +233,8 @@ def test_character_always_faces_right():
     for f in frames:                                        # knees bend forward (+x)
         for side in "lr":
             hip, knee, ankle = (f.joints[n] for n in ("pelvis", f"knee_{side}", f"ankle_{side}"))
-            cross = (knee[0] - hip[0]) * (ankle[1] - hip[1]) - (knee[1] - hip[1]) * (ankle[0] - hip[0])
+            cross = ((knee[0] - hip[0]) * (ankle[1] - hip[1])
+                     - (knee[1] - hip[1]) * (ankle[0] - hip[0]))
             assert cross >= -1e-6
 
 

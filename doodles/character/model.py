@@ -42,7 +42,8 @@ def _number_map(data: Any, where: str, path: str, allowed: set[str]) -> dict[str
     out = {}
     for key, value in data.items():
         if key not in allowed:
-            raise DataError(path, f"unknown key {where}.{key} (known: {', '.join(sorted(allowed))})")
+            raise DataError(path, f"unknown key {where}.{key} "
+                                  f"(known: {', '.join(sorted(allowed))})")
         out[key] = _number(value, f"{where}.{key}", path)
     return out
 

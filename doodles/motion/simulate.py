@@ -62,7 +62,8 @@ def rest_body(character: Character, ground, x: float, stand: np.ndarray) -> Body
 
 
 def _frame(t: float, pose, kind: str | None, state: str | None, planted, index) -> Frame:
-    joints = {name: (float(p[0]), -float(p[1])) for name, p in zip(JOINT_NAMES, pose.joints, strict=True)}
+    joints = {name: (float(p[0]), -float(p[1]))
+              for name, p in zip(JOINT_NAMES, pose.joints, strict=True)}
     return Frame(t, kind, state, (float(pose.com[0]), -float(pose.com[1])), joints,
                  tuple(sorted(planted)), index)
 

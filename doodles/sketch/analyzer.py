@@ -19,6 +19,7 @@ import numpy as np
 
 from doodles.config import SketchParams, default_config
 from doodles.sketch import gestures as _register_gestures  # noqa: F401 - fills the registry
+from doodles.sketch.composite import split_composite
 from doodles.sketch.corners import corner_indices
 from doodles.sketch.grammar import Context, parse
 from doodles.sketch.rough import RoughSegmenter
@@ -83,8 +84,9 @@ class TokenBuilder:
         cuts = [s + c for c in corner_indices(x, y, t, lo - s, e - s, self.p)]
         out: list[Token] = []
         for a, b in merge_colinear_pieces(tr, [s, *cuts, e], self.p):
-            for token in self.stream.push(a, b):
-                out += self.hooks.push(token)
+            for c, d in split_composite(tr, a, b, self.p):
+                for token in self.stream.push(c, d):
+                    out += self.hooks.push(token)
         return out
 
 

@@ -36,7 +36,8 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
     x, y = track.xs, track.ys
     # measure on at most linearity_pieces pieces: tremor and wobble shorter than a piece
     # add no length, while a real curve (a quarter circle: 1.11) keeps its excess
-    piece = max(params.linearity_step_px, (e - s) * params.resample_spacing_px / params.linearity_pieces)
+    piece = max(params.linearity_step_px,
+                (e - s) * params.resample_spacing_px / params.linearity_pieces)
     step = max(1, int(round(piece / params.resample_spacing_px)))
     idx = decimate(s, e, step)
     xs = np.asarray([x[i] for i in idx])
@@ -51,9 +52,10 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
                                      np.asarray([y[i] for i in trimmed]))
     else:
         turning = signed_turning_deg(xs, ys)
-    straight = chord > 0 and (length / chord <= params.linear_ratio_max
-                              or _max_offset(track, s, e) <= max(params.linear_offset_px,
-                                                                 params.linear_offset_ratio * chord))
+    straight = chord > 0 and (
+        length / chord <= params.linear_ratio_max
+        or _max_offset(track, s, e) <= max(params.linear_offset_px,
+                                           params.linear_offset_ratio * chord))
     if not straight and chord > 0 and abs(turning) <= params.straight_turn_max_deg:
         # a wobbly line is long and never quite straight, but it does not turn: a curve's
         # half turns 45 degrees or more

@@ -99,7 +99,8 @@ TUNING = HandRanges(
     slant=(-0.12, 0.12), baseline_px=(-2.0, 2.0), baseline_slope=(-0.006, 0.006),
     baseline_drift_px=(0.0, 1.5), wobble_px=(0.3, 1.5),
     corner_slow=(0.05, 0.2), fast_corner_prob=0.1, fast_corner=(0.35, 0.55),
-    gesture_speed=(0.85, 1.2), isochrony=(0.5, 0.7), hook_prob=0.25, hook_px=(2.0, 4.0), pause_s=(0.35, 0.7),
+    gesture_speed=(0.85, 1.2), isochrony=(0.5, 0.7), hook_prob=0.25, hook_px=(2.0, 4.0),
+    pause_s=(0.35, 0.7),
     step_span=(55.0, 95.0), step_height=(22.0, 50.0),
     jump_tall_height=(125.0, 240.0), jump_tall_span=(110.0, 200.0),
     jump_wide_span=(180.0, 340.0), jump_wide_height=(55.0, 110.0),
@@ -117,7 +118,8 @@ HELDOUT = HandRanges(
     slant=(-0.2, 0.2), baseline_px=(-3.0, 3.0), baseline_slope=(-0.012, 0.012),
     baseline_drift_px=(0.0, 2.5), wobble_px=(0.3, 2.5),
     corner_slow=(0.03, 0.25), fast_corner_prob=0.2, fast_corner=(0.35, 0.6),
-    gesture_speed=(0.7, 1.4), isochrony=(0.35, 0.8), hook_prob=0.4, hook_px=(2.0, 5.0), pause_s=(0.3, 0.8),
+    gesture_speed=(0.7, 1.4), isochrony=(0.35, 0.8), hook_prob=0.4, hook_px=(2.0, 5.0),
+    pause_s=(0.3, 0.8),
     step_span=(50.0, 102.0), step_height=(22.0, 57.0),
     jump_tall_height=(120.0, 300.0), jump_tall_span=(90.0, 220.0),
     jump_wide_span=(170.0, 400.0), jump_wide_height=(45.0, 115.0),
@@ -138,7 +140,8 @@ STRESS = HandRanges(
     slant=(-0.25, 0.25), baseline_px=(-4.0, 4.0), baseline_slope=(-0.015, 0.015),
     baseline_drift_px=(1.0, 3.0), wobble_px=(1.0, 2.8),
     corner_slow=(0.1, 0.35), fast_corner_prob=0.3, fast_corner=(0.4, 0.7),
-    gesture_speed=(0.6, 1.5), isochrony=(0.3, 0.9), hook_prob=0.5, hook_px=(3.0, 7.0), pause_s=(0.3, 0.9),
+    gesture_speed=(0.6, 1.5), isochrony=(0.3, 0.9), hook_prob=0.5, hook_px=(3.0, 7.0),
+    pause_s=(0.3, 0.9),
     step_span=(45.0, 105.0), step_height=(20.0, 58.0),
     jump_tall_height=(120.0, 320.0), jump_tall_span=(80.0, 240.0),
     jump_wide_span=(170.0, 430.0), jump_wide_height=(40.0, 115.0),
@@ -205,7 +208,8 @@ def sample_hand(rng: np.random.Generator, ranges: HandRanges) -> Hand:
 def bezier(p0, p1, p2, p3, n: int = 200) -> np.ndarray:
     u = np.linspace(0.0, 1.0, n)[:, None]
     p0, p1, p2, p3 = (np.asarray(p, float) for p in (p0, p1, p2, p3))
-    return ((1 - u) ** 3) * p0 + 3 * ((1 - u) ** 2) * u * p1 + 3 * (1 - u) * u * u * p2 + u ** 3 * p3
+    return (((1 - u) ** 3) * p0 + 3 * ((1 - u) ** 2) * u * p1
+            + 3 * (1 - u) * u * u * p2 + u ** 3 * p3)
 
 
 def segment_line(p0, p1, bow: float = 0.0, n: int | None = None) -> np.ndarray:
@@ -767,7 +771,7 @@ def traverse(rng, hand: Hand, raw: np.ndarray, corners: list, pauses: list,
         intervals.append((t[i], t[i] + dwell))
         t[i + 1:] += dwell
     # a pause is the pen held still at point i for `dwell`: duplicate that point in time
-    for k, (t0, t1) in enumerate(intervals):
+    for t0, t1 in intervals:
         i = int(np.searchsorted(t, t0))
         pts = np.insert(pts, i + 1, pts[i], axis=0)
         t = np.insert(t, i + 1, t1)
@@ -806,7 +810,8 @@ def sample_device(rng, hand: Hand, timed: Timed, direction: str,
     for t0, t1 in timed.pauses:
         inside = (clock >= t0) & (clock <= t1)
         paused |= inside
-        moving = np.where(clock > t1, moving - (t1 - t0), np.where(inside, moving - (clock - t0), moving))
+        moving = np.where(clock > t1, moving - (t1 - t0),
+                          np.where(inside, moving - (clock - t0), moving))
     grid_n = int(duration * 1000) + 2
     tx = hand.tremor_px * smooth_noise(rng, grid_n, hand.tremor_ms)
     ty = hand.tremor_px * smooth_noise(rng, grid_n, hand.tremor_ms)
@@ -951,7 +956,7 @@ def random_chain(rng) -> list[dict]:
 def chain_name(items: list[dict]) -> str:
     short = {"arc": lambda i: i["style"], "up-loop": lambda i: f"ul{i['n']}",
              "down-loop": lambda i: f"dl{i['n']}", "spike": lambda i: f"spike-{i['size']}",
-             "hat": lambda i: "hat", "line": lambda i: i["size"] + ("x%d" % i["pieces"]
+             "hat": lambda i: "hat", "line": lambda i: i["size"] + (f"x{i['pieces']:d}"
                                                                    if i["pieces"] > 1 else ""),
              "moonwalk": lambda i: "moonwalk"}
     return "+".join(short[i["g"]](i) for i in items)
@@ -975,7 +980,8 @@ def make_negative(rng: np.random.Generator, ranges: HandRanges, kind: str) -> Do
         pts = np.column_stack([cx + x, cy + 120 + y])
     elif kind == "jiggle":
         u = np.linspace(0, 1, 400)
-        pts = np.column_stack([cx + 2.5 * np.sin(2 * np.pi * 7 * u), cy + 2 * np.sin(2 * np.pi * 5 * u)])
+        pts = np.column_stack([cx + 2.5 * np.sin(2 * np.pi * 7 * u),
+                               cy + 2 * np.sin(2 * np.pi * 5 * u)])
     elif kind == "zigzag":
         corners = np.column_stack([cx + rng.uniform(-200, 200, 9), cy + rng.uniform(-60, 300, 9)])
         pts = np.vstack([segment_line(a, b) for a, b in zip(corners[:-1], corners[1:])])

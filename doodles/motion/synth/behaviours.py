@@ -160,7 +160,8 @@ def swing_planted(ctx: Ctx, draft: Draft) -> None:
     draft.targets[ctx.run.swing] = _planted_target(ctx, draft, ctx.run.swing)
 
 
-def _lift_clear(ctx: Ctx, draft: Draft, side: str, ankle: tuple[float, float]) -> tuple[float, float]:
+def _lift_clear(ctx: Ctx, draft: Draft, side: str,
+                ankle: tuple[float, float]) -> tuple[float, float]:
     heel, toe = foot_points(draft.skeleton, side, ankle, _pitch(draft, side))
     sink = max(ctx.run.ground(heel[0]) - heel[1], ctx.run.ground(toe[0]) - toe[1], 0.0)
     return ankle[0], ankle[1] + sink

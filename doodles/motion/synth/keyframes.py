@@ -27,7 +27,8 @@ def mirrored(vector: np.ndarray) -> np.ndarray:
     out = vector.copy()
     for name in LINK_NAMES:
         if name.endswith("_l"):
-            out[LINK[name]], out[LINK[name[:-2] + "_r"]] = vector[LINK[name[:-2] + "_r"]], vector[LINK[name]]
+            out[LINK[name]], out[LINK[name[:-2] + "_r"]] = (vector[LINK[name[:-2] + "_r"]],
+                                                            vector[LINK[name]])
     return out
 
 
@@ -52,7 +53,8 @@ def _resolve(name: str, raw: Mapping[str, Any], done: dict[str, np.ndarray],
             continue
         if key not in LINK:
             raise DataError(path, f"keyframe {name}: unknown link {key!r}")
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        if (isinstance(value, bool) or not isinstance(value, (int, float))
+                or not math.isfinite(value)):
             raise DataError(path, f"keyframe {name}.{key} must be a finite number of degrees")
         vector[LINK[key]] = float(value)
     done[name] = vector

@@ -18,11 +18,18 @@ the amplitude. Three rules, each the way an animator shortens a move:
 from __future__ import annotations
 
 import math
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
-from doodles.character.skeleton import END, JOINT_NAMES, LINK_NAMES, PARENT, Skeleton, joint_positions
+from doodles.character.skeleton import (
+    END,
+    JOINT_NAMES,
+    LINK_NAMES,
+    PARENT,
+    Skeleton,
+    joint_positions,
+)
 from doodles.motion.synth.pose import keyed_absolute
 
 MAX_SPEED_PX_S = 2400.0      # issue 3: 40 px per frame at 60 fps
@@ -36,7 +43,7 @@ FOOT_CHANNELS = [LINK_NAMES.index(n) for n in ("heel_l", "heel_r", "toe_l", "toe
 TIPS = tuple(JOINT_NAMES.index(n) for n in ("head", "hand_l", "hand_r", "toe_l", "toe_r"))
 
 
-@lru_cache(maxsize=None)
+@cache
 def _tips_below() -> tuple[tuple[int, ...], ...]:
     """Per link: the tip joints (head, hands, toes) whose chain runs through it."""
     below: list[list[int]] = [[] for _ in LINK_NAMES]

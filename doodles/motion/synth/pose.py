@@ -58,7 +58,8 @@ class Draft:
     def relative_joints(self) -> np.ndarray:
         """Joints of the keyframe pose with the root at the origin (legs as keyed)."""
         if self._rel is None:
-            self._rel = joint_positions(self.skeleton, (0.0, 0.0), keyed_absolute(self.key, self.spin))
+            self._rel = joint_positions(self.skeleton, (0.0, 0.0),
+                                        keyed_absolute(self.key, self.spin))
         return self._rel
 
     def relative_com(self) -> np.ndarray:

@@ -149,5 +149,6 @@ def load_controllers(extra_folders: Iterable[Path] = ()) -> dict[str, Controller
 
 def controller_for(kind: str, controllers: Mapping[str, ControllerSpec]) -> ControllerSpec:
     if kind not in controllers:
-        raise KeyError(f"no controller for motion {kind!r} (known: {', '.join(sorted(controllers))})")
+        raise KeyError(f"no controller for motion {kind!r} "
+                       f"(known: {', '.join(sorted(controllers))})")
     return controllers[kind]

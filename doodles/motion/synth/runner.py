@@ -61,7 +61,8 @@ class Body:
     last_swing: str = "r"
 
 
-def clearance(pose: Pose, ground: Callable[[float], float], sides: tuple[str, ...] = SIDES) -> float:
+def clearance(pose: Pose, ground: Callable[[float], float],
+              sides: tuple[str, ...] = SIDES) -> float:
     """Lowest height of a heel or toe above the ground (negative: below)."""
     return min(pose.joints[i][1] - ground(pose.joints[i][0])
                for side in sides for i in (JOINT[f"heel_{side}"], JOINT[f"toe_{side}"]))
@@ -77,7 +78,8 @@ class Run:
         self.t_begin = t_begin
         self.t_end = t_begin + max(motion.duration_s, 1e-3)
         self.span = motion.end[0] - motion.start[0]
-        self.dir = 1.0 if (motion.direction == "right" if self.span == 0 else self.span > 0) else -1.0
+        rightward = motion.direction == "right" if self.span == 0 else self.span > 0
+        self.dir = 1.0 if rightward else -1.0
         self.swing = self._choose_swing(body)
         self.support = self.other(self.swing)
         keys = [spec.keyframes[s.keyframe] for s in spec.states]
@@ -149,12 +151,14 @@ class Run:
         apex_y = -m.apex[1]
         ratio = 0.5 if abs(self.span) < 1e-6 else (m.apex[0] - m.start[0]) / self.span
         ratio = min(0.75, max(0.25, ratio))
-        need = max(min_rise_time(apex_y - com_y) / ratio, min_rise_time(apex_y - land_y) / (1 - ratio))
+        need = max(min_rise_time(apex_y - com_y) / ratio,
+                   min_rise_time(apex_y - land_y) / (1 - ratio))
         spins = [i for i in air if self._uses(i, "spin") is not None]
         if spins:
             tuck = max(spins, key=lambda i: fractions[i])
             draft = Draft(self.skeleton, self.kfs[tuck])
-            radius = TUCK_MARGIN * body_radius(self.skeleton, draft.relative_joints(), draft.relative_com())
+            radius = TUCK_MARGIN * body_radius(self.skeleton, draft.relative_joints(),
+                                               draft.relative_com())
             ramped = 0.5 * fractions[spins[0]] + 0.375 * fractions[spins[-1]] \
                 + sum(fractions[i] for i in spins[1:-1])          # the full-rate equivalent
             need = max(need, min_spin_time(360.0 * max(1, m.loops), radius, self.span,
@@ -232,7 +236,8 @@ class Run:
         feet = SIDES if lands_on == "both" else (self.support,)
         draft = Draft(self.skeleton, self.kfs[last])
         sites = {s: site_of(self.skeleton, s, tuple(draft.relative(f"heel_{s}")),
-                            tuple(draft.relative(f"toe_{s}")), float(self.kfs[last][LINK[f"heel_{s}"]]))
+                            tuple(draft.relative(f"toe_{s}")),
+                            float(self.kfs[last][LINK[f"heel_{s}"]]))
                  for s in feet}
         root_x = self.motion.end[0] - sum(sites.values()) / len(sites)
         root_y = max(planted_ankle(self.skeleton, s, root_x + sites[s],

@@ -1,0 +1,53 @@
+"""A piece that is a line and a curve joined without a corner (thesis 4.2.3 extension).
+
+A child's line along the ground often runs into the next step's climb so smoothly that
+no corner shows; the piece then looks curved overall but hardly turns (the line adds
+none, the climb a little). A real curve's half turns 45 degrees or more. Such a piece is
+cut where its longest straight, flat end stops being straight.
+"""
+
+from __future__ import annotations
+
+import math
+
+from doodles.config import SketchParams
+from doodles.sketch.tokens import make_token
+from doodles.sketch.track import PenTrack
+
+
+def split_composite(track: PenTrack, s: int, e: int, params: SketchParams) -> list[tuple[int, int]]:
+    """[(s, e)], or the piece cut into its flat straight end and the rest."""
+    token = make_token(track, s, e, params)
+    if token.straight or abs(token.angle_deg) > params.composite_turn_max_deg:
+        return [(s, e)]
+    if token.length_px < 2 * params.composite_line_min_px:
+        return [(s, e)]
+    head = _straight_run(track, s, e, +1, params)
+    tail = _straight_run(track, e, s, -1, params)
+    if max(head, tail) == 0:
+        return [(s, e)]
+    cut = s + head if head >= tail else e - tail
+    return [(s, cut), (cut, e)]
+
+
+def _straight_run(track: PenTrack, start: int, stop: int, step: int,
+                  params: SketchParams) -> int:
+    """How many samples from `start` towards `stop` stay on one flat straight line."""
+    sp = params.resample_spacing_px
+    need = int(math.ceil(params.composite_line_min_px / sp))
+    best = 0
+    xs, ys = track.xs, track.ys
+    n = abs(stop - start)
+    for length in range(need, n - need + 1, 2):
+        end = start + step * length
+        dx, dy = xs[end] - xs[start], ys[end] - ys[start]
+        chord = math.hypot(dx, dy)
+        if chord == 0 or abs(math.degrees(math.atan2(dy, abs(dx)))) > params.bin_h_max_deg:
+            break
+        lo, hi = sorted((start, end))
+        worst = max(abs((xs[i] - xs[start]) * dy - (ys[i] - ys[start]) * dx) / chord
+                    for i in range(lo, hi + 1))
+        if worst > max(params.linear_offset_px, params.linear_offset_ratio * chord):
+            break
+        best = length
+    return best
