@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from doodles.config import SketchParams
 from doodles.sketch.tokens import make_token
 from doodles.sketch.track import PenTrack
@@ -32,22 +34,32 @@ def split_composite(track: PenTrack, s: int, e: int, params: SketchParams) -> li
 
 def _straight_run(track: PenTrack, start: int, stop: int, step: int,
                   params: SketchParams) -> int:
-    """How many samples from `start` towards `stop` stay on one flat straight line."""
-    sp = params.resample_spacing_px
-    need = int(math.ceil(params.composite_line_min_px / sp))
-    best = 0
-    xs, ys = track.xs, track.ys
+    """How many samples from `start` towards `stop` stay on one flat straight line.
+
+    A longer stretch of a line-then-curve is never straighter than a shorter one, so a
+    binary search finds it in a few tests, each vectorised: bounded work per piece.
+    """
+    need = int(math.ceil(params.composite_line_min_px / params.resample_spacing_px))
     n = abs(stop - start)
-    for length in range(need, n - need + 1, 2):
-        end = start + step * length
-        dx, dy = xs[end] - xs[start], ys[end] - ys[start]
-        chord = math.hypot(dx, dy)
-        if chord == 0 or abs(math.degrees(math.atan2(dy, abs(dx)))) > params.bin_h_max_deg:
-            break
-        lo, hi = sorted((start, end))
-        worst = max(abs((xs[i] - xs[start]) * dy - (ys[i] - ys[start]) * dx) / chord
-                    for i in range(lo, hi + 1))
-        if worst > max(params.linear_offset_px, params.linear_offset_ratio * chord):
-            break
-        best = length
-    return best
+    lo, hi = need, n - need
+    if hi < lo or not _flat_straight(track, start, start + step * lo, params):
+        return 0
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        if _flat_straight(track, start, start + step * mid, params):
+            lo = mid
+        else:
+            hi = mid - 1
+    return lo
+
+
+def _flat_straight(track: PenTrack, a: int, b: int, params: SketchParams) -> bool:
+    dx, dy = track.xs[b] - track.xs[a], track.ys[b] - track.ys[a]
+    chord = math.hypot(dx, dy)
+    if chord == 0 or abs(math.degrees(math.atan2(dy, abs(dx)))) > params.bin_h_max_deg:
+        return False
+    lo, hi = min(a, b), max(a, b)
+    x = np.asarray(track.xs[lo:hi + 1]) - track.xs[a]
+    y = np.asarray(track.ys[lo:hi + 1]) - track.ys[a]
+    worst = float(np.abs(x * dy - y * dx).max()) / chord
+    return worst <= max(params.linear_offset_px, params.linear_offset_ratio * chord)
