@@ -31,8 +31,22 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
     """Label the track's samples s..e (inclusive) as one token.
 
     flat=True: pieces of a wobbly flat line merged back together; it is straight if its
-    chord is horizontal, however much the tremor lengthened it.
+    chord is horizontal, however much the tremor lengthened it. The stages ask about
+    the same pieces more than once, so the last few answers are kept (samples never
+    change once written; only the stroke's end may be trimmed later, see trimmed()).
     """
+    key = (s, e, flat, track.finished)
+    cache = track.token_cache
+    if key in cache:
+        return cache[key]
+    token = _label(track, s, e, params, flat)
+    cache[key] = token
+    if len(cache) > 64:
+        del cache[next(iter(cache))]
+    return token
+
+
+def _label(track: PenTrack, s: int, e: int, params: SketchParams, flat: bool) -> Token:
     x, y = track.xs, track.ys
     # measure on at most linearity_pieces pieces: tremor and wobble shorter than a piece
     # add no length, while a real curve (a quarter circle: 1.11) keeps its excess

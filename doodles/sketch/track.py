@@ -35,6 +35,7 @@ class PenTrack:
         self._kept: tuple[float, float, float, int] | None = None   # last kept point
         self._need = 0.0               # path still to travel before the next sample
         self.finished = False          # pen-up has come
+        self.token_cache: dict = {}    # tokens.make_token's last answers
 
     def __len__(self) -> int:
         return len(self.xs)
