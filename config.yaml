@@ -30,6 +30,8 @@ sketch:
   hook_max_px: 30.0               # a token shorter than this...
   hook_ratio: 0.25                # ...and than this fraction of its neighbours is a hook (a finger
                                   # landing, a wobble at a spike's tip): dropped
+  hook_end_max_px: 16.0           # at the stroke's two ends a hook is shorter than this (finger M's
+  hook_end_ratio: 0.08            # lead-ins: 3-15 px) or than this fraction of its long neighbour
   hook_min_px: 10.0               # a token shorter than this beside any neighbour is a hook too
   hook_top_ratio: 0.1             # a flat piece between a climb and a fall is a hook only when shorter
                                   # than this fraction of both (finger M tips: ~0.05; narrow hat tops 0.15+)

@@ -41,6 +41,8 @@ class SketchParams:
     hook_max_px: float
     hook_ratio: float
     hook_min_px: float
+    hook_end_max_px: float
+    hook_end_ratio: float
     hook_top_ratio: float
     line_min_px: float
     lead_min_deg: float

@@ -218,7 +218,13 @@ class HookFilter:
             # a flat piece between a climb and a fall is a narrow top (a hat's, an arc's)
             # unless it is tiny beside both sides, like a finger's flat M tip
             return length < self.p.hook_top_ratio * min(sides)
-        return length < max(self.p.hook_min_px, self.p.hook_ratio * min(sides, default=0.0))
+        relative = self.p.hook_ratio * min(sides, default=0.0)
+        if before is None or after is None:
+            # at pen-down or pen-up a hook is a flick of a few pixels, or tiny beside a
+            # long neighbour; a tiptoe's short steep climb at the start is no hook
+            relative = max(min(relative, self.p.hook_end_max_px),
+                           self.p.hook_end_ratio * min(sides, default=0.0))
+        return length < max(self.p.hook_min_px, relative)
 
 
 class TokenStream:
