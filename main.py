@@ -7,6 +7,7 @@
     python main.py analyze FILE...      tokens, gestures and motions of session files
     python main.py simulate FILE        the character's frames, as JSON
     python main.py render FILE --out anim.gif
+    python main.py export FILE --out NAME.gif|NAME.mp4|NAME.bvh [--fps N] [--size WxH]
     python main.py character new STROKES_FILE --name NAME   a character from seven strokes
 
 A bad input file is one line on stderr, "FILE: problem", and exit status 2; the other
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -83,6 +85,16 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--fps", type=positive_int, default=25, help="frames per second")
     render.add_argument("--size", type=size_arg, default=(960, 540), help="WIDTHxHEIGHT")
     render.set_defaults(run=cmd_render)
+
+    export = sub.add_parser("export", help="write a session as a GIF, an MP4 or a BVH file")
+    export.add_argument("file", metavar="FILE", help="a session file")
+    export.add_argument("--out", required=True,
+                        help="NAME.gif, NAME.mp4 or NAME.bvh: the suffix picks the format")
+    export.add_argument("--fps", type=positive_int, default=None,
+                        help="frames per second (GIF: 10, 20 or 25; default 25; others 30)")
+    export.add_argument("--size", type=size_arg, default=(960, 540),
+                        help="WIDTHxHEIGHT of a GIF or MP4")
+    export.set_defaults(run=cmd_export)
 
     character = sub.add_parser("character", help="characters drawn in seven strokes")
     character_sub = character.add_subparsers(title="character commands", metavar="ACTION",
@@ -227,6 +239,26 @@ def cmd_render(args: argparse.Namespace) -> int:
             raise Problem(f"{args.out}: cannot be written ({exc.strerror or exc})") from None
         return f"wrote {args.out}"
     return run_optional(args.file, "doodles.render.gif", "render_gif", "render", run)
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    """GIF, MP4 or BVH by the suffix of --out; a text progress bar when stderr is a terminal."""
+    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")   # stdout: the one result line
+    from doodles.render.export import ExportProblem, export_format, export_session
+    from doodles.render.progress import terminal_bar
+    try:
+        export_format(args.out)
+        session = read_session(args.file)
+        result = export_session(session, args.out, args.fps, args.size,
+                                progress=terminal_bar(f"exporting {args.out}"))
+    except (Problem, ExportProblem) as exc:
+        return fail(str(exc))
+    except OSError as exc:
+        return fail(f"{args.out}: cannot be written ({exc.strerror or exc})")
+    except Exception as exc:  # noqa: BLE001 - a bug must still be one line, not a trace
+        return fail(internal_error(args.file, exc))
+    print(f"wrote {args.out} ({result.frames} frames at {result.fps:g} fps)", flush=True)
+    return EXIT_OK
 
 
 def run_optional(file: str, module: str, function: str, command: str,

@@ -55,7 +55,8 @@ def draw_character(surface: pygame.Surface, joints: Mapping[str, Sequence[float]
     if style.get("strokes"):
         draw_drawn_character(surface, joints, character, scale)
         return
-    for bones, colour in ((BONES_FAR, tuple(style["far_colour"])), (BONES_NEAR, tuple(style["colour"]))):
+    layers = ((BONES_FAR, tuple(style["far_colour"])), (BONES_NEAR, tuple(style["colour"])))
+    for bones, colour in layers:
         for a, b in bones:
             pygame.draw.line(surface, colour, _pt(joints[a], scale), _pt(joints[b], scale), width)
             pygame.draw.circle(surface, colour, _pt(joints[b], scale), max(1, width // 2))

@@ -1,0 +1,91 @@
+"""The export button (issue 7): the drawing as a GIF to share and a BVH for animators.
+
+Both files go beside the saved sessions, named like a save (`doodle-DATE-TIME.gif` and
+`.bvh`). The export runs in the frame that pressed the button (a 10-second doodle takes
+well under a second); meanwhile the window shows the screen as it was with a progress bar
+over it, redrawn from the exporters' progress(fraction) callback, and events are pumped so
+the window stays responsive.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import pygame
+
+from doodles.render.export import ExportProblem, export_session
+
+from . import palette
+
+if TYPE_CHECKING:
+    from .app import App
+    from .stage import Stage
+
+GIF_FPS = 25
+GIF_SIZE = (960, 540)
+BVH_FPS = 30
+GIF_SHARE = 0.9            # of the bar: the GIF is most of the work, the BVH the rest
+BAR_W, BAR_H = 520, 36     # px
+REDRAW_STEP = 0.02         # redraw the bar when it has grown by this much
+
+
+class WindowBar:
+    """A progress bar over a snapshot of the window, drawn and flipped on each call."""
+
+    def __init__(self, window: pygame.Surface) -> None:
+        self.window = window
+        self.snapshot = window.copy()
+        self.shown = -1.0
+
+    def __call__(self, fraction: float) -> None:
+        fraction = min(max(fraction, 0.0), 1.0)
+        if fraction - self.shown < REDRAW_STEP and fraction < 1.0:
+            return
+        self.shown = fraction
+        pygame.event.pump()                    # keep the window answering the system
+        self.window.blit(self.snapshot, (0, 0))
+        w, h = self.window.get_size()
+        outer = pygame.Rect(0, 0, min(BAR_W, w - 40), BAR_H)
+        outer.center = (w // 2, h // 2)
+        pygame.draw.rect(self.window, palette.PANEL, outer.inflate(16, 16), border_radius=14)
+        pygame.draw.rect(self.window, palette.PANEL_EDGE, outer.inflate(16, 16), 3,
+                         border_radius=14)
+        filled = outer.copy()
+        filled.w = max(1, int(outer.w * fraction))
+        pygame.draw.rect(self.window, palette.ORANGE, filled, border_radius=10)
+        pygame.draw.rect(self.window, palette.INK, outer, 3, border_radius=10)
+        pygame.display.flip()
+
+
+def export_paths(sessions_dir: Path) -> tuple[Path, Path]:
+    """doodle-DATE-TIME.gif and .bvh beside the saves, names no file has yet."""
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    base, n = sessions_dir / f"doodle-{stamp}", 2
+    while base.with_suffix(".gif").exists() or base.with_suffix(".bvh").exists():
+        base, n = sessions_dir / f"doodle-{stamp}-{n}", n + 1
+    return base.with_suffix(".gif"), base.with_suffix(".bvh")
+
+
+def export_now(app: App, stage: Stage) -> None:
+    """Write the stage's drawing as GIF and BVH; a toast says where, or what went wrong."""
+    if not stage.drawing.strokes:
+        app.toast.show("hourglass", "Nothing to share yet: draw something first!", app.now)
+        return
+    gif_path, bvh_path = export_paths(app.sessions_dir)
+    bar = WindowBar(app.window)
+    session = stage.session()
+    try:
+        gif_path.parent.mkdir(parents=True, exist_ok=True)
+        export_session(session, gif_path, GIF_FPS, GIF_SIZE,
+                       progress=lambda f: bar(f * GIF_SHARE))
+        export_session(session, bvh_path, BVH_FPS,
+                       progress=lambda f: bar(GIF_SHARE + f * (1 - GIF_SHARE)))
+    except (ExportProblem, OSError) as exc:
+        app.toast.show("sad", f"Could not export the animation. ({exc})", app.now)
+        return
+    finally:
+        app.now = app.clock.now()
+    app.toast.show("happy", f"Made {gif_path.name} to share and {bvh_path.name} "
+                            f"for animators, in {gif_path.parent.name}/", app.now)

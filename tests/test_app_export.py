@@ -1,0 +1,68 @@
+"""The app's export button (issue 7): a GIF and a BVH beside the saves, a bar meanwhile."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+from app_helpers import draw_stroke, make_app, post_mouse
+from bvh import Bvh
+from PIL import Image
+
+sys.path.insert(0, str(Path(__file__).parent))
+import shapes  # noqa: E402
+
+from doodles.app import exporter  # noqa: E402
+
+STEPS = shapes.stroke(shapes.arc_path(200, 95, 32), shapes.arc_path(295, 95, 32))
+
+
+@pytest.fixture
+def app(tmp_path):
+    app = make_app(tmp_path)
+    yield app
+    app.close()
+
+
+def press(app, name: str) -> None:
+    button = next(b for b in app.draw_screen.toolbar.buttons if b.name == name)
+    post_mouse("down", *button.rect.center)
+    app.frame()
+    post_mouse("up", *button.rect.center)
+    app.frame()
+
+
+def test_export_button_writes_gif_and_bvh_with_a_bar(app, tmp_path, monkeypatch):
+    fractions: list[float] = []
+    real_call = exporter.WindowBar.__call__
+
+    def spy(self, fraction):
+        fractions.append(fraction)
+        real_call(self, fraction)
+    monkeypatch.setattr(exporter.WindowBar, "__call__", spy)
+    draw_stroke(app, STEPS)
+    press(app, "export")
+    gifs, bvhs = sorted(tmp_path.glob("doodle-*.gif")), sorted(tmp_path.glob("doodle-*.bvh"))
+    assert len(gifs) == 1 and len(bvhs) == 1 and gifs[0].stem == bvhs[0].stem
+    with Image.open(gifs[0]) as gif:
+        assert gif.size == exporter.GIF_SIZE and gif.n_frames > 5
+        assert gif.info["duration"] == 1000 // exporter.GIF_FPS
+    doc = Bvh(bvhs[0].read_text())
+    assert doc.nframes > 5 and len(doc.get_joints_names()) == 16
+    assert fractions and fractions == sorted(fractions) and fractions[-1] == 1.0
+    assert app.toast.visible(app.now) and gifs[0].name in app.toast.text
+
+
+def test_export_button_waits_for_a_drawing(app, tmp_path):
+    button = next(b for b in app.draw_screen.toolbar.buttons if b.name == "export")
+    assert not button.enabled()
+    exporter.export_now(app, app.draw_screen.work)
+    assert app.toast.icon == "hourglass" and not list(tmp_path.glob("doodle-*"))
+
+
+def test_export_names_never_overwrite(tmp_path):
+    gif, bvh = exporter.export_paths(tmp_path)
+    gif.write_text("x")
+    again = exporter.export_paths(tmp_path)
+    assert again[0] != gif and again[0].stem == again[1].stem
