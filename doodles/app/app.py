@@ -22,6 +22,7 @@ from doodles.config import ROOT, Config
 from doodles.errors import DataError
 from doodles.io.session import Session
 
+from .character_screen import CharacterScreen
 from .cheat import HelpSheet
 from .clock import RealClock, VirtualClock
 from .draw_screen import DrawScreen
@@ -75,6 +76,7 @@ class App:
         self.screens["help"] = HelpSheet(self)
         self.screens["open"] = FileSheet(self)
         self.screens["level"] = LevelSheet(self)
+        self.screens["character"] = CharacterScreen(self)
         self.current: Screen = self.screens["draw"]
         self.current.enter()
         self._last = self.clock.now()
@@ -192,9 +194,6 @@ class App:
                 self.toast.show(
                     "sad", f"Could not save, the old file is safe. ({problem})", self.now
                 )
-
-    def coming_soon(self) -> None:
-        self.toast.show("hourglass", "Drawing your own character is coming soon!", self.now)
 
     def toggle_mute(self) -> None:
         self.sound.muted = not self.sound.muted

@@ -58,6 +58,11 @@ class DrawScreen(Screen):
     def stage(self) -> Stage:
         return self.demo_stage if self.mode == DEMO and self.demo_stage else self.work
 
+    def enter(self, **options: object) -> None:
+        """Back from another screen: the press that left was seen there, not here."""
+        self.pointer = PointerInput()
+        self.on_button = False
+
     # --- input ----------------------------------------------------------------------------
     def handle(self, event: pygame.event.Event, stamp: float) -> None:
         if event.type == pygame.KEYDOWN:
@@ -147,6 +152,12 @@ class DrawScreen(Screen):
         self.wake()
         if level != self.work.level:
             self.work = Stage(self.app.config, self.app.size, level, self.work.character_name)
+
+    def choose_character(self, character: str) -> None:
+        """Use another character from now on, standing on the ground: a fresh stage, so
+        max_step_length and jump_threshold follow its legs (doodles.world.build)."""
+        self.wake()
+        self.work = Stage(self.app.config, self.app.size, self.work.level, character)
 
     @property
     def finished(self) -> bool:

@@ -119,6 +119,18 @@ def save(surface, rect, ink) -> None:
     arrow_head(surface, ink, _u(rect, 0.5, 0.68), math.pi / 2, rect.w * 0.2)
 
 
+def export(surface, rect, ink) -> None:
+    """A film frame with an arrow flying out of it: share the animation."""
+    frame = pygame.Rect(*_u(rect, 0.14, 0.34), rect.w * 0.5, rect.h * 0.46)
+    pygame.draw.rect(surface, ink, frame, _w(rect))
+    for k in range(3):
+        y = frame.y + frame.h * (0.22 + 0.28 * k)
+        pygame.draw.line(surface, ink, (frame.x + rect.w * 0.1, y),
+                         (frame.right - rect.w * 0.1, y), _w(rect, 0.04))
+    pygame.draw.line(surface, palette.ORANGE, _u(rect, 0.5, 0.5), _u(rect, 0.8, 0.2), _w(rect))
+    arrow_head(surface, palette.ORANGE, _u(rect, 0.84, 0.16), -math.pi / 4, rect.w * 0.2)
+
+
 def open_file(surface, rect, ink) -> None:
     """A folder."""
     pts = [
@@ -255,6 +267,7 @@ ICONS: dict[str, Painter] = {
     "parabola": parabola,
     "trail": trail,
     "save": save,
+    "export": export,
     "open": open_file,
     "character": character,
     "level": level,

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from .exporter import export_now
 from .widgets import Button, Toolbar
 
 if TYPE_CHECKING:
@@ -11,7 +12,7 @@ if TYPE_CHECKING:
 
 
 def make_toolbar(screen: DrawScreen) -> Toolbar:
-    """Undo, redo, clear, replay, slow, parabolae, trail, save, open, character, level,
+    """Undo, redo, clear, replay, slow, parabolae, trail, save, export, open, character, level,
     (3D when it exists), sound, help: big icons, acting on press."""
     app = screen.app
     work = lambda: screen.work  # noqa: E731 - the stage changes when a level is chosen
@@ -34,8 +35,10 @@ def make_toolbar(screen: DrawScreen) -> Toolbar:
         ),
         Button("trail", lambda: "trail", lambda: screen.toggle("trail"), is_on=lambda: opts.trail),
         Button("save", lambda: "save", lambda: app.save_now(screen.work)),
+        Button("export", lambda: "export", lambda: export_now(app, screen.work),
+               enabled=lambda: bool(work().drawing.strokes)),
         Button("open", lambda: "open", lambda: app.switch("open")),
-        Button("character", lambda: "character", app.coming_soon),
+        Button("character", lambda: "character", lambda: app.switch("character")),
         Button("level", lambda: "level", lambda: app.switch("level")),
         Button(
             "sound",
