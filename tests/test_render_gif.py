@@ -22,7 +22,8 @@ def test_character_is_drawn_where_its_joints_are():
     assert tuple(surface.get_at((600, 300)))[:3] == SKY
     draw_character(surface, frame.joints, CHARACTER)
     x, y = frame.joints["neck"]
-    hx, hy = (frame.joints["neck"][0] + frame.joints["head"][0]) / 2, (frame.joints["neck"][1] + frame.joints["head"][1]) / 2
+    (nx, ny), (tx, ty) = frame.joints["neck"], frame.joints["head"]
+    hx, hy = (nx + tx) / 2, (ny + ty) / 2
     assert tuple(surface.get_at((int(hx), int(hy))))[:3] != SKY
     assert tuple(surface.get_at((int(x) + 200, int(y))))[:3] == SKY
 
@@ -48,7 +49,8 @@ def test_simulate_session_json_shape_and_determinism():
     assert a == b and a["fps"] == 30
     assert [m["kind"] for m in a["motions"]] == ["walk"]
     assert len(a["frames"]) == 13 and a["frames"][0]["motion"] == "walk"
-    need = "head neck pelvis elbow_l elbow_r hand_l hand_r knee_l knee_r ankle_l ankle_r heel_l heel_r toe_l toe_r"
+    need = ("head neck pelvis elbow_l elbow_r hand_l hand_r knee_l knee_r ankle_l ankle_r "
+            "heel_l heel_r toe_l toe_r")
     assert set(need.split()) <= set(a["frames"][0]["joints"])
     assert a["frames"][-1]["joints"]["ankle_l"][1] == pytest.approx(620 - 11.6, abs=1) or \
         a["frames"][-1]["joints"]["ankle_r"][1] == pytest.approx(620 - 11.6, abs=1)
