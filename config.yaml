@@ -85,7 +85,9 @@ sketch:
   spike_big_side_px: 120.0        # this long; shorter bowed sides need spike_tip_share_straight)
   hat_top_min_px: 10.0            # a hat's flat top is at least this long
   hat_side_min_deg: 55.0          # a hat's sides climb and fall at least this steeply (a square bump;
-                                  # an arc with a flattened top has gentler sides)
+                                  # an arc with a flattened top has gentler sides)...
+  hat_slant_min_deg: 35.0         # ...or, if straight (bowing at most hat_slant_bow_max), this steeply:
+  hat_slant_bow_max: 0.05         # a slanted, ruled side (a stomp's gentle climb bows more)
   arc_turn_min_deg: 30.0          # an arc's up-down pair turns at least this much overall            # a hat's flat top must be at least this long
   tiny_segment_px: 6.0            # segments shorter than this carry no shape: joined to a neighbour
 

@@ -79,6 +79,8 @@ class SketchParams:
     spike_ruled_bow_max: float
     hat_top_min_px: float
     hat_side_min_deg: float
+    hat_slant_min_deg: float
+    hat_slant_bow_max: float
     arc_turn_min_deg: float
     tiny_segment_px: float
 

@@ -298,8 +298,13 @@ class Hat:
 
 
 def _steep_span(a: Token, b: Token, ctx: Context) -> bool:
+    """A hat's side: steep, or slanted but straight (a trapezoid's side; a boxy arc's
+    slanted sides bow)."""
     angle = math.degrees(math.atan2(abs(b.y1 - a.y0), abs(b.x1 - a.x0)))
-    return angle >= ctx.params.hat_side_min_deg
+    if angle >= ctx.params.hat_side_min_deg:
+        return True
+    straight = a is b and a.bow <= ctx.params.hat_slant_bow_max
+    return straight and angle >= ctx.params.hat_slant_min_deg
 
 
 def arc_turn(up: Token, down: Token, path_turn: float) -> float:
