@@ -25,6 +25,7 @@ from doodles.config import SketchParams
 CONCENTRATION = 0.6   # see module docstring; part of the method, not a tunable
 STRAIGHT_ARM = 0.92   # an arm whose chord is this much of its path is straight
 VERY_STRAIGHT = 0.97  # ...and this much: a ruler line
+CUSP_GROWTH = 1.2     # a cusp's bend hardly grows with wider arms (a curl's keeps growing)
 
 
 def _bend_deg(x: np.ndarray, y: np.ndarray, lo: int, hi: int, k: int) -> np.ndarray:
@@ -72,7 +73,7 @@ def corner_indices(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int
         ahead_straight = wb >= STRAIGHT_ARM * wide_ahead * sp
         shaped = real & concentrated
         # a reversal that wider arms see no more of is a cusp, even between wobbly arms
-        cusp = shaped & (bend >= params.corner_cusp_deg) & (wide <= bend)
+        cusp = shaped & (bend >= params.corner_cusp_deg) & (wide <= CUSP_GROWTH * bend)
         good = (shaped & (back_straight | ahead_straight) & (bend >= bend_limit)) | cusp
         # two ruler-straight arms meeting: a corner however fast it was drawn and however
         # shallow (a line along the ground meeting a step's climb, a hat's corner); the
