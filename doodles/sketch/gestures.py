@@ -15,44 +15,18 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from doodles.sketch import loops  # noqa: F401 - registers down-loop and up-loop first
+from doodles.sketch.gesture_parts import (
+    falls,
+    loop_evidence,
+    rises,
+    travel_direction,
+    up_then_down,
+)
 from doodles.sketch.grammar import Context, gesture, make
 from doodles.sketch.types import Gesture, Token
 
 SIDES = "efgab"     # what may climb or fall at a hat's sides (thesis: curves too)
-
-
-def sense(token: Token) -> int:
-    """-1 clockwise (a), +1 counter-clockwise (b), 0 straight."""
-    return {"a": -1, "b": 1}.get(token.kind, 0)
-
-
-def rises(t: Token) -> bool:
-    return t.vdir == "up"
-
-
-def falls(t: Token) -> bool:
-    return t.vdir == "down"
-
-
-def travel_direction(tokens: Sequence[Token]) -> str:
-    """Which way the pen went overall; a tie is broken by the first token."""
-    dx = tokens[-1].x1 - tokens[0].x0
-    if dx == 0:
-        dx = tokens[0].x1 - tokens[0].x0
-    return "left" if dx < 0 else "right"
-
-
-def loop_evidence(tokens: Sequence[Token], ctx: Context, extra_turn_deg: float = 0.0) -> bool:
-    """Thesis 4.2.5: a loop crosses itself or turns at least loop_turn_min_deg."""
-    turn = abs(ctx.smooth_turning(tokens))    # a moonwalk's cusp is no loop
-    return turn >= ctx.params.loop_turn_min_deg + extra_turn_deg or ctx.crosses(tokens)
-
-
-def up_then_down(up: Token, down: Token) -> bool:
-    """A climb then a fall; a flat token may stand for either, but not for both."""
-    if up.kind == "h" and down.kind == "h":
-        return False
-    return (rises(up) or up.kind == "h") and (falls(down) or down.kind == "h")
 
 
 def is_spike(up: Token, down: Token, ctx: Context) -> bool:
@@ -81,166 +55,8 @@ def is_spike(up: Token, down: Token, ctx: Context) -> bool:
 
 
 def spike_side(t: Token, ctx: Context) -> bool:
-    """Straight enough for a spike's side: a finger bows it a little, tremor shakes it.
-
-    Judged by the fitted bow, which tremor does not inflate: drawn spikes' sides bow at
-    most 0.08 (99 %: 0.10), arcs' halves at least 0.09 (95 %), finger M's 0.10 (95 %).
-    """
+    """Straight enough to start a spike: judged by the fitted bow (see is_spike)."""
     return t.bow <= ctx.params.spike_side_bow_max
-
-
-def pair_turn_sense(up: Token, down: Token, ctx: Context) -> int:
-    """-1 if the pair turns clockwise overall, +1 counter-clockwise, 0 if it hardly turns."""
-    turn = ctx.turning((up, down))
-    if abs(turn) < ctx.params.arc_turn_min_deg:
-        return 0
-    return 1 if turn > 0 else -1
-
-
-def runs(tokens: Sequence[Token]) -> list[list[Token]]:
-    """Tokens grouped into climbs and falls (a tight curl may cut one into two tokens)."""
-    out: list[list[Token]] = []
-    for t in tokens:
-        if out and out[-1][-1].vdir == t.vdir:
-            out[-1].append(t)
-        else:
-            out.append([t])
-    return out
-
-
-def without_flat_tail(run: Sequence[Token]) -> list[Token]:
-    """A loop's last fall without the line along the ground that may follow it."""
-    out = list(run)
-    while out and out[-1].kind == "h":
-        out.pop()
-    return out
-
-
-def run_sense(run: Sequence[Token], ctx: Context) -> int:
-    turn = ctx.turning(run)
-    return 0 if abs(turn) < ctx.params.arc_turn_min_deg else (1 if turn > 0 else -1)
-
-
-def flatten(parts: Sequence[Sequence[Token]]) -> list[Token]:
-    return [t for part in parts for t in part]
-
-
-@gesture("down-loop")
-class DownLoop:
-    """a(aa)*a drawn left to right: a wheel rolling forward (SPEC section 4).
-
-    Read on climbs and falls rather than single tokens. Under each loop the pen goes
-    backwards, and the fall into it and the climb out of it curl round together, one
-    way (clockwise drawn rightwards) by most of a turn: a moonwalk's drag back along
-    the ground reverses at a cusp instead, and a walk's next step goes forwards.
-    """
-
-    @staticmethod
-    def _shape_len(parts: Sequence[Sequence[Token]], ctx: Context, growing: bool) -> int:
-        """How many leading climbs/falls fit the pattern (loops not yet counted).
-
-        growing: the last part may still get tokens; only what cannot change is tested.
-        """
-        if not parts or not rises(parts[0][0]) or parts[0][0].kind == "h":
-            return 0
-        s = 0
-        n = 1
-        while n < len(parts):
-            part = parts[n]
-            if n % 2 == 0:                         # an inner climb: after a fall
-                fall_sense = run_sense(parts[n - 1], ctx)
-                s = s or fall_sense
-                if s == 0 or fall_sense != s or part[0].entry_dx * s <= 0:
-                    break                          # under a loop the pen goes backwards
-                inner = [*parts[n - 1], *part]
-                backwards = 180.0 if s < 0 else 0.0        # heading under the loop
-                if ctx.flat_share(inner, backwards) > ctx.params.loop_flat_max:
-                    break                          # a drag along the ground: a moonwalk
-                if not (growing and n == len(parts) - 1):
-                    if ctx.smooth_turning(inner) * s < ctx.params.loop_curl_min_deg:
-                        break
-            n += 1
-        return n
-
-    @staticmethod
-    def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        parts = runs(tokens)
-        n = DownLoop._shape_len(parts, ctx, growing=False)
-        for end in range(n if n % 2 == 0 else n - 1, 3, -2):
-            last = without_flat_tail(parts[end - 1])
-            if not last:
-                continue
-            used = flatten(parts[:end - 1]) + last
-            s = run_sense(parts[1], ctx)
-            loops = (end - 2) // 2
-            direction = "right" if s < 0 else "left"
-            if travel_direction(used) != direction:
-                continue
-            if loop_evidence(used, ctx, 180.0 + 360.0 * (loops - 1)):
-                return make("down-loop", direction, used, loops)
-        return None
-
-    @staticmethod
-    def viable(tokens: Sequence[Token], ctx: Context) -> bool:
-        parts = runs(tokens)
-        return DownLoop._shape_len(parts, ctx, growing=True) == len(parts)
-
-
-@gesture("up-loop")
-class UpLoop:
-    """A cursive l: up, curl back over the top, down across the up-stroke; l l l = 3 loops."""
-
-    @staticmethod
-    def _loop_sense(up: Sequence[Token], down: Sequence[Token], ctx: Context) -> int:
-        """The turning sense of a climb and a fall if together they are one loop, else 0."""
-        down = without_flat_tail(down)
-        if not down or not (rises(up[0]) and falls(down[0])) or up[0].kind == "h":
-            return 0                               # a loop's climb starts climbing
-        if all(t.straight for t in (*up, *down)):
-            return 0
-        pair = [*up, *down]
-        if not loop_evidence(pair, ctx):
-            return 0
-        return run_sense(pair, ctx)
-
-    @staticmethod
-    def _loops(parts: Sequence[Sequence[Token]], ctx: Context) -> tuple[int, int]:
-        if len(parts) < 2:
-            return 0, 0
-        s = UpLoop._loop_sense(parts[0], parts[1], ctx)
-        if s == 0:
-            return 0, 0
-        loops = 1
-        while 2 * loops + 1 < len(parts) and UpLoop._loop_sense(
-                parts[2 * loops], parts[2 * loops + 1], ctx) == s:
-            loops += 1
-        return loops, s
-
-    @staticmethod
-    def match(tokens: Sequence[Token], ctx: Context) -> Gesture | None:
-        parts = runs(tokens)
-        loops, s = UpLoop._loops(parts, ctx)
-        if loops == 0:
-            return None
-        used = flatten(parts[:2 * loops - 1]) + without_flat_tail(parts[2 * loops - 1])
-        # an up-loop turns against an arc of the same drawing direction; it may end a
-        # little behind its start (the fall crosses the climb), never far behind
-        direction = "right" if s > 0 else "left"
-        xs = [v for t in used for v in (t.x0, t.x1)]
-        back = (used[0].x0 - used[-1].x1) * (1 if s > 0 else -1)
-        if back > 0.5 * (max(xs) - min(xs)):
-            return None
-        return make("up-loop", direction, used, loops)
-
-    @staticmethod
-    def viable(tokens: Sequence[Token], ctx: Context) -> bool:
-        parts = runs(tokens)
-        loops, _ = UpLoop._loops(parts, ctx)
-        if loops == 0 and not rises(tokens[0]):
-            return False
-        # after the loops found so far: a climb, or a climb and a fall that may still grow
-        # into one more loop, or the last fall itself growing
-        return len(parts) - 2 * loops <= 2
 
 
 @gesture("hat")

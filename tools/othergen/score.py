@@ -15,8 +15,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.abspath(os.path.join(HERE, "..", "..")))
 
-from doodles.pipeline import analyze            # noqa: E402
-from doodles.world.scene import flat_scene      # noqa: E402
+from doodles.pipeline import analyze  # noqa: E402
+from doodles.world.scene import flat_scene  # noqa: E402
 
 
 def g_str(gs):
@@ -87,14 +87,16 @@ def diff_pattern(eg, gg, em, gm):
         i = next((k for k in range(min(len(eg), len(gg))) if eg[k] != gg[k]), min(len(eg), len(gg)))
         w = eg[i] if i < len(eg) else None
         g = gg[i] if i < len(gg) else None
-        f = lambda x: "none" if x is None else x[0] + (f"x{x[2]}" if x[2] else "")
+        def f(x):
+            return "none" if x is None else x[0] + (f"x{x[2]}" if x[2] else "")
         if w and g and w[0] == g[0] and w[2] == g[2]:
             return f"gesture {f(w)} drawn {w[1]} -> reported {g[1]}"
         return f"gesture {f(w)} -> {f(g)}"
     i = next((k for k in range(min(len(em), len(gm))) if em[k] != gm[k]), min(len(em), len(gm)))
     w = em[i] if i < len(em) else None
     g = gm[i] if i < len(gm) else None
-    f = lambda x: "none" if x is None else x[0] + (f"x{x[1]}" if x[1] else "")
+    def f(x):
+        return "none" if x is None else x[0] + (f"x{x[1]}" if x[1] else "")
     return f"motion {f(w)} -> {f(g)}"
 
 
