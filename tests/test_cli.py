@@ -181,7 +181,8 @@ def test_scene_json() -> None:
     assert result.returncode == 0, result.stderr
     scene = json.loads(result.stdout)
     assert scene == {"width": 1280, "height": 720, "ground_y": 620, "start_x": 200,
-                     "jump_threshold": 84, "max_step_length": pytest.approx(128.481, abs=1e-3)}
+                     "jump_threshold": 84, "max_step_length": pytest.approx(128.481, abs=1e-3),
+                     "ground": [[0, 620], [1280, 620]]}       # issue 8: the profile, screen px
     assert scene["max_step_length"] == pytest.approx(2 * 112 * math.sin(math.radians(35)),
                                                      abs=1e-3)
 

@@ -78,8 +78,13 @@ def test_unknown_name_lists_the_known_ones(tmp_path: Path) -> None:
 
 def test_default_level() -> None:
     level = load_level("default")
-    assert level == Level(key="default", name="Meadow", width=1280, height=720,
-                          ground=((0.0, 620.0), (1280.0, 620.0)), start_x=200.0)
+    assert (level.key, level.name, level.width, level.height) == ("default", "Meadow", 1280, 720)
+    assert level.ground == ((0.0, 620.0), (1280.0, 620.0)) and level.start_x == 200.0
+    assert level.sky == (236, 244, 252) and level.ground_colour == (120, 170, 90)
+    assert {p.kind for p in level.props} == {"cloud", "tree", "flag"}
+    assert level.goal is not None and level.goal.kind == "reach"
+    bare = Level(key="x", name="x", width=10, height=10, ground=((0, 5), (10, 5)), start_x=1)
+    assert bare.props == () and bare.goal is None
 
 
 def test_every_shipped_level_loads() -> None:
@@ -89,9 +94,9 @@ def test_every_shipped_level_loads() -> None:
 
 
 def test_unknown_level_keys_are_kept(tmp_path: Path) -> None:
-    write_yaml(tmp_path, "hills", {**DEFAULT_LEVEL, "sky": "blue", "goal": {"x": 1000}})
+    write_yaml(tmp_path, "hills", {**DEFAULT_LEVEL, "weather": "sunny", "music": {"x": 1}})
     level = load_level("hills", tmp_path)
-    assert level.extra == {"sky": "blue", "goal": {"x": 1000}}
+    assert level.extra == {"weather": "sunny", "music": {"x": 1}}
 
 
 def test_level_name_defaults_to_file_name(tmp_path: Path) -> None:
@@ -215,7 +220,8 @@ def test_default_scene_values() -> None:
     assert scene.jump_threshold == pytest.approx(84.0)
     assert scene.to_json() == {"width": 1280, "height": 720, "ground_y": 620.0,
                                "start_x": 200.0, "jump_threshold": 84.0,
-                               "max_step_length": 128.481}
+                               "max_step_length": 128.481,
+                               "ground": [[0.0, 620.0], [1280.0, 620.0]]}
 
 
 def test_scene_follows_the_config() -> None:

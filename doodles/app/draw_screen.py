@@ -16,7 +16,9 @@ import pygame
 
 from doodles.errors import DataError
 from doodles.io.session import Session, load_session
+from doodles.world.goals import goal_reached
 
+from .cheer import Cheer, goal_point
 from .pointer import PenEvent, PointerInput
 from .screen import Screen
 from .stage import Stage
@@ -53,6 +55,8 @@ class DrawScreen(Screen):
         self.on_button = False
         self.toolbar = make_toolbar(self)
         self.toolbar.layout(app.size)
+        self.cheer = Cheer()
+        self.cheered: Stage | None = None  # the stage whose goal was reached (cheered once)
 
     @property
     def stage(self) -> Stage:
@@ -177,12 +181,36 @@ class DrawScreen(Screen):
         self.stage.update(dt, speed)
         for kind in self.stage.started:
             self.app.sound.for_motion(kind)
+        if self.stage.started:
+            self._check_goal()
         self.stage.started.clear()
+        self._uncheer()
+        if self.cheer.update(dt):
+            self.app.sound.play("spring")
         if self.work.finished:
             self.work.finished.clear()
             if not replaying:  # a replay is not new work
                 self.app.autosave(self.work)
         self._idle(dt)
+
+    def _check_goal(self) -> None:
+        """A motion just begun does what the level asks: burst when it ends (once)."""
+        stage = self.stage
+        run, goal = stage.performer.run, stage.scene.goal
+        if run is None or self.cheered is stage or not goal_reached(goal, (run.motion,)):
+            return
+        self.cheered = stage
+        speed = self.app.config.app.slow_motion if self.options.slow else 1.0
+        left_s = max(0.0, run.t_end - stage.performer.t) / max(speed, 1e-3)
+        self.cheer.burst(stage.view.px(*goal_point(goal, stage.scene)), left_s)
+
+    def _uncheer(self) -> None:
+        """Undone or cleared: the goal can be reached, and cheered, again."""
+        stage = self.stage
+        if self.cheered is stage and not stage.drawing_now and not goal_reached(
+            stage.scene.goal, stage.drawing.motions()
+        ):
+            self.cheered = None
 
     def _idle(self, dt: float) -> None:
         if self.work.drawing_now or not self.app.demo_files:
@@ -221,6 +249,7 @@ class DrawScreen(Screen):
     # --- drawing --------------------------------------------------------------------------
     def draw(self, surface: pygame.Surface) -> None:
         self.stage.draw(surface, self.options.parabolae, self.options.trail)
+        self.cheer.draw(surface, self.stage.view.scale)
         self.toolbar.draw(surface, self.app.now)
         if self.mode == DEMO:
             self._demo_badge(surface)

@@ -1,7 +1,8 @@
 """Levels: levels/NAME.yaml read into a Level (keys documented in levels/README.md).
 
-Screen pixels, y down. Keys this reader does not know yet are kept in Level.extra, so a
-level written for a later version (sky, props, goal: issue 8) still loads.
+Screen pixels, y down. Colours, props and the goal are read by doodles/io/level_parts.py.
+Keys this reader does not know are kept in Level.extra, so a level written for a later
+version still loads.
 """
 
 from __future__ import annotations
@@ -12,11 +13,14 @@ from typing import Any
 
 from doodles.config import read_yaml
 from doodles.errors import DataError
+from doodles.io import level_parts
 from doodles.io.checks import finite_number, mapping, positive_int, require_keys, type_name
+from doodles.io.level_parts import GROUND_COLOUR, SKY, Colour, Goal, Prop
 from doodles.io.names import LEVELS_DIR, level_file
+from doodles.world.ground import Profile, with_box
 
 REQUIRED_KEYS = ("width", "height", "ground", "start_x")
-KNOWN_KEYS = ("name", *REQUIRED_KEYS)
+KNOWN_KEYS = ("name", *REQUIRED_KEYS, "sky", "ground_colour", "props", "goal")
 
 
 @dataclass(frozen=True)
@@ -29,7 +33,19 @@ class Level:
     height: int
     ground: tuple[tuple[float, float], ...]   # polyline, screen px, x never decreasing
     start_x: float
+    sky: Colour = SKY
+    ground_colour: Colour = GROUND_COLOUR
+    props: tuple[Prop, ...] = ()
+    goal: Goal | None = None
     extra: dict = field(default_factory=dict, compare=False)   # keys for later issues
+
+    @property
+    def solid_ground(self) -> Profile:
+        """The ground the character stands on: the profile with every box raised on it."""
+        profile = self.ground
+        for box in sorted((p for p in self.props if p.kind == "box"), key=lambda p: p.x):
+            profile = with_box(profile, *box.span, box.height)
+        return profile
 
 
 def load_level(name: str = "default", directory: Path = LEVELS_DIR) -> Level:
@@ -50,8 +66,14 @@ def level_from_data(data: Any, key: str, path: str) -> Level:
     start_x = finite_number(data["start_x"], "start_x", path)
     if not 0 <= start_x <= width:
         raise DataError(path, f"start_x must be between 0 and width ({width}), not {start_x:g}")
+    sky = level_parts.colour(data.get("sky", list(SKY)), "sky", path)
+    ground_colour = level_parts.colour(data.get("ground_colour", list(GROUND_COLOUR)),
+                                       "ground_colour", path)
+    props = level_parts.props(data.get("props", []), width, path)
+    goal = level_parts.goal(data.get("goal"), width, path)
     extra = {k: v for k, v in data.items() if k not in KNOWN_KEYS}
-    return Level(key, title, width, height, ground, start_x, extra)
+    return Level(key, title, width, height, ground, start_x, sky, ground_colour, props, goal,
+                 extra)
 
 
 def _ground(value: Any, path: str) -> tuple[tuple[float, float], ...]:

@@ -12,9 +12,10 @@ from collections.abc import Mapping, Sequence
 import pygame
 
 from doodles.character.model import Character
+from doodles.render.props import draw_props
 from doodles.world.scene import Scene
 
-SKY = (236, 244, 252)
+SKY = (236, 244, 252)            # the defaults; a level gives its own sky and ground
 GROUND = (120, 170, 90)
 GROUND_EDGE = (70, 120, 50)
 INK = (230, 90, 60)
@@ -29,14 +30,25 @@ def _pt(p: Sequence[float], scale: float) -> tuple[int, int]:
     return int(round(p[0] * scale)), int(round(p[1] * scale))
 
 
+def edge_colour(ground: tuple[int, int, int]) -> tuple[int, int, int]:
+    """The ground's edge line: its fill colour, darker."""
+    if tuple(ground) == GROUND:
+        return GROUND_EDGE
+    return int(ground[0] * 0.6), int(ground[1] * 0.7), int(ground[2] * 0.6)
+
+
 def draw_scene(surface: pygame.Surface, scene: Scene, scale: float = 1.0) -> None:
-    """Sky and the ground polygon under the level's profile."""
-    surface.fill(SKY)
+    """Sky, props behind, the ground polygon under the level's profile, props on it."""
+    surface.fill(scene.sky)
+    draw_props(surface, scene, scale, front=False)
     top = [_pt(p, scale) for p in scene.ground]
     h = surface.get_height()
-    poly = [(top[0][0], h), *top, (top[-1][0], h)]
-    pygame.draw.polygon(surface, GROUND, poly)
-    pygame.draw.lines(surface, GROUND_EDGE, False, top, max(1, int(3 * scale)))
+    poly = [(0, top[0][1]), *top, (surface.get_width(), top[-1][1])]
+    poly = [(0, h), *poly, (surface.get_width(), h)]
+    pygame.draw.polygon(surface, scene.ground_colour, poly)
+    draw_props(surface, scene, scale, front=True)
+    pygame.draw.lines(surface, edge_colour(scene.ground_colour), False, top,
+                      max(1, int(3 * scale)))
 
 
 def draw_stroke(surface: pygame.Surface, points: Sequence[Sequence[float]], scale: float = 1.0,

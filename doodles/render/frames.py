@@ -23,15 +23,20 @@ from doodles.render.draw import (
     draw_character,
     draw_scene,
     draw_stroke,
+    edge_colour,
 )
+from doodles.render.props import PROP_COLOURS
 from doodles.world.scene import Scene
 
 
-def scene_palette(character: Character) -> list[tuple[int, int, int]]:
-    """Every colour an export frame can contain, each once (sky, ground, ink, figure),
-    then each one's twin (see `twin`)."""
+def scene_palette(character: Character, scene: Scene | None = None) -> list[tuple[int, int, int]]:
+    """Every colour an export frame can contain, each once (sky, ground, ink, figure, the
+    level's sky, ground and props), then each one's twin (see `twin`)."""
     colours = [SKY, GROUND, GROUND_EDGE, INK,
-               tuple(character.drawing["colour"]), tuple(character.drawing["far_colour"])]
+               tuple(character.drawing["colour"]), tuple(character.drawing["far_colour"]),
+               *PROP_COLOURS]
+    if scene is not None:
+        colours += [scene.sky, scene.ground_colour, edge_colour(scene.ground_colour)]
     unique: list[tuple[int, int, int]] = []
     for colour in colours:
         rgb = tuple(int(c) for c in colour[:3])

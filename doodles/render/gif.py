@@ -60,7 +60,7 @@ def gif_images(frames: Sequence, character: Character, scene: Scene, strokes: Se
                size: tuple[int, int], progress: Progress | None = None) -> list:
     """The frames as Pillow "P" images sharing the fixed palette (drawing is 0..90 %)."""
     from PIL import Image
-    palette = scene_palette(character)
+    palette = scene_palette(character, scene)
     flat = [c for colour in palette for c in colour]
     painter = FramePainter(character, scene, strokes, size, palette)
     images = []

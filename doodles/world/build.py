@@ -22,8 +22,12 @@ def scene_for(level_name: str = "default", character_name: str = "default",
     return Scene(
         width=level.width,
         height=level.height,
-        ground=level.ground,
+        ground=level.solid_ground,
         start_x=level.start_x,
         jump_threshold=proportions.jump_threshold(links, config.motion.jump_threshold_leg_ratio),
         max_step_length=proportions.max_step_length(links, config.motion.step_legs_angle_deg),
+        sky=level.sky,
+        ground_colour=level.ground_colour,
+        props=level.props,
+        goal=level.goal,
     )

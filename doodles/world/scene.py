@@ -1,13 +1,17 @@
 """The scene the analyser and the synthesis need: size, ground and the two thresholds.
 
 jump_threshold is a height above the ground, max_step_length a horizontal distance (thesis
-4.3.1, Figure 4.7); both come from the character's legs. Screen pixels, y down.
+4.3.1, Figure 4.7); both come from the character's legs. Screen pixels, y down. The
+ground is the level's solid ground (boxes included, doodles/world/ground.py); the
+colours, props and goal are only drawn and checked, never analysed.
 """
 
 from __future__ import annotations
 
-from bisect import bisect_right
 from dataclasses import dataclass
+
+from doodles.io.level_parts import GROUND_COLOUR, SKY, Colour, Goal, Prop
+from doodles.world.ground import height_at
 
 
 @dataclass(frozen=True)
@@ -18,19 +22,14 @@ class Scene:
     start_x: float
     jump_threshold: float
     max_step_length: float
+    sky: Colour = SKY
+    ground_colour: Colour = GROUND_COLOUR
+    props: tuple[Prop, ...] = ()
+    goal: Goal | None = None
 
     def ground_at(self, x: float) -> float:
         """Screen y of the ground under x (clamped to the profile's ends)."""
-        pts = self.ground
-        if x <= pts[0][0]:
-            return pts[0][1]
-        if x >= pts[-1][0]:
-            return pts[-1][1]
-        i = bisect_right([p[0] for p in pts], x) - 1
-        (xa, ya), (xb, yb) = pts[i], pts[i + 1]
-        if xb == xa:
-            return min(ya, yb)
-        return ya + (yb - ya) * (x - xa) / (xb - xa)
+        return height_at(self.ground, x)
 
     @property
     def ground_y(self) -> float:
@@ -39,7 +38,8 @@ class Scene:
     def to_json(self) -> dict:
         return {"width": self.width, "height": self.height, "ground_y": self.ground_y,
                 "start_x": self.start_x, "jump_threshold": round(self.jump_threshold, 3),
-                "max_step_length": round(self.max_step_length, 3)}
+                "max_step_length": round(self.max_step_length, 3),
+                "ground": [[round(x, 3), round(y, 3)] for x, y in self.ground]}
 
 
 def flat_scene(width: int = 1280, height: int = 720, ground_y: float = 620.0,

@@ -57,14 +57,17 @@ def planted_ankle(skeleton: Skeleton, side: str, site_x: float, pitch_deg: float
     """Where the ankle is for a foot planted at site_x (its flat ankle x) with a pitch.
 
     Pitch > 0 lifts the heel about the toe tip (tiptoe, push-off, the moonwalk's lift);
-    pitch < 0 lifts the toes about the heel (heel strike). The foot rests on the higher of
-    the ground heights under its heel and toe, so it never sinks into a slope.
+    pitch < 0 lifts the toes about the heel (heel strike). The pitched foot is then set
+    down on the ground under it: as low as it goes with neither heel nor toe below the
+    ground, so on a slope, a step or a ledge's edge the lower of the two touches.
     """
     heel_dx, toe_dx, height = flat_offsets(skeleton, side)
-    floor = max(ground(site_x + heel_dx), ground(site_x + toe_dx))
-    ax, ay = site_x, floor + height
     pivot_x = site_x + (toe_dx if pitch_deg >= 0 else heel_dx)
-    return _rotate_cw(pivot_x, floor, ax, ay, pitch_deg)
+    heel = _rotate_cw(pivot_x, 0.0, site_x + heel_dx, 0.0, pitch_deg)
+    toe = _rotate_cw(pivot_x, 0.0, site_x + toe_dx, 0.0, pitch_deg)
+    floor = max(ground(heel[0]) - heel[1], ground(toe[0]) - toe[1])
+    ax, ay = _rotate_cw(pivot_x, 0.0, site_x, height, pitch_deg)
+    return ax, ay + floor
 
 
 def site_of(skeleton: Skeleton, side: str, heel_pt: tuple[float, float],

@@ -268,25 +268,28 @@ class Run:
         if draft.root is None:              # a state with no placement holds the hips still
             draft.root = self.hold_root
         pose = solve(draft)
-        if not draft.targets:                 # in the air: never through the floor
-            pose = self._clear_floor(draft, pose)
+        free = tuple(side for side in SIDES if side not in draft.sites)
+        if free:                              # feet in the air: never through the floor
+            pose = self._clear_floor(draft, pose, free)
         return pose, draft
 
-    def _clear_floor(self, draft: Draft, pose: Pose) -> Pose:
-        """A foot in the air that would scrape the floor bends its leg out of the way (the
-        CoM stays on its parabola); if the leg cannot, the whole body is lifted."""
-        for side in SIDES:
+    def _clear_floor(self, draft: Draft, pose: Pose, free: tuple[str, ...]) -> Pose:
+        """A foot in the air that would scrape the floor (a hill, a step's edge) bends its
+        leg out of the way (the CoM stays on its parabola); if the leg cannot and no foot
+        is planted, the whole body is lifted."""
+        given = dict(draft.targets)
+        for side in free:
             sink = -clearance(pose, self.ground, (side,))
             if sink > 0:
                 ankle = pose.joint(f"ankle_{side}")
                 draft.targets[side] = (float(ankle[0]), float(ankle[1]) + sink + 0.25)
-        if draft.targets:
+        if draft.targets != given:
             pose = solve(draft)
-            sink = -clearance(pose, self.ground)
-            if sink > 0:
+            sink = -clearance(pose, self.ground, free)
+            if sink > 0 and not draft.sites:
                 draft.root = (draft.root[0], draft.root[1] + sink)
                 pose = solve(draft)
-            draft.targets.clear()
+            draft.targets = given
         return pose
 
     def _exit(self, i: int, t: float, pose: Pose, draft: Draft) -> None:
