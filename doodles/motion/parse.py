@@ -43,10 +43,15 @@ class ParseState:
         """Thesis 4.3.1: apex below jump_threshold and span below max_step_length."""
         d0, d1 = doodles[0], doodles[-1]
         span = abs(d1.x1 - d0.x0)
-        apex_y = min(d.apex_y for d in doodles)
-        apex_x = next(d.apex_x for d in doodles if d.apex_y == apex_y)
-        height = self.scene.ground_at(apex_x) - apex_y
+        top = highest(doodles, self.scene)
+        height = self.scene.ground_at(top.apex_x) - top.apex_y
         return height < self.scene.jump_threshold and span < self.scene.max_step_length
+
+
+def highest(doodles: Sequence[Doodle], scene: Scene) -> Doodle:
+    """The doodle whose apex is highest above the ground under it (jump_threshold is a
+    height above the local ground, SPEC 5 and issue 8)."""
+    return max(doodles, key=lambda d: scene.ground_at(d.apex_x) - d.apex_y)
 
 
 Decide = Callable[[Sequence[Doodle], ParseState], "str | None"]
@@ -77,19 +82,21 @@ def controller(name: str, pattern: Sequence[str],
 
 
 def doodle_of(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray,
-              apex_band: float) -> Doodle:
+              apex_band: float, scene: Scene) -> Doodle:
     """Ends, apex and times of a gesture, from the raw points.
 
-    The apex's height is the highest point's (screen y is down: the least y); its x is the
-    middle of the points within apex_band of the doodle's height from the top, so tremor
-    on a flat top does not throw it from one end of the top to the other.
+    The apex is the point highest above the ground under it (on flat ground simply the
+    highest; on a hill, not the uphill end); its x is the middle of the points within
+    apex_band of the doodle's height from the top, so tremor on a flat top does not throw
+    it from one end of the top to the other.
     """
     a, b = g.start, g.end
     seg_x, seg_y = xs[a:b + 1], ys[a:b + 1]
-    top_y = float(seg_y.min())
-    height = max(float(seg_y.max()) - top_y, 0.0)
-    near = seg_x[seg_y <= top_y + max(1.0, apex_band * height)]
-    return Doodle(g, float(xs[a]), float(xs[b]), float(near.mean()), top_y,
+    lift = np.array([scene.ground_at(float(x)) for x in seg_x]) - seg_y
+    top = int(np.argmax(lift))
+    height = max(float(lift[top] - lift.min()), 0.0)
+    near = seg_x[lift >= lift[top] - max(1.0, apex_band * height)]
+    return Doodle(g, float(xs[a]), float(xs[b]), float(near.mean()), float(seg_y[top]),
                   float(ts[a]), float(ts[b]))
 
 
@@ -97,7 +104,7 @@ def parse_motions(gestures: Sequence[Gesture], xs: np.ndarray, ys: np.ndarray,
                   ts: np.ndarray, state: ParseState, done: bool = True
                   ) -> tuple[list[Motion], int]:
     """Motions certain from gestures[0:], and how many gestures they used."""
-    doodles = [doodle_of(g, xs, ys, ts, state.params.apex_band) for g in gestures]
+    doodles = [doodle_of(g, xs, ys, ts, state.params.apex_band, state.scene) for g in gestures]
     out: list[Motion] = []
     pos = 0
     while pos < len(doodles):
@@ -133,8 +140,8 @@ def _could_grow(c: Controller, rest: Sequence[Doodle], state: ParseState) -> boo
 
 def make_motion(kind: str, doodles: Sequence[Doodle], scene: Scene) -> Motion:
     first, last = doodles[0], doodles[-1]
-    apex_y = min(d.apex_y for d in doodles)
-    apex_x = next(d.apex_x for d in doodles if d.apex_y == apex_y)
+    top = highest(doodles, scene)
+    apex_x, apex_y = top.apex_x, top.apex_y
     lo, hi = sorted((first.x0, last.x1))
     if not lo <= apex_x <= hi:
         apex_x = (first.x0 + last.x1) / 2          # thesis A.1: repositioned half-way
