@@ -12,7 +12,15 @@ import numpy as np
 import pygame
 import pytest
 from figure_strokes import Figure, strokes
-from synth_helpers import GROUND_Y, SCENE, ankles_mean_x, last_frame_of, max_sink, planted_drift
+from synth_helpers import (
+    GROUND_Y,
+    SCENE,
+    ankles_mean_x,
+    chain,
+    last_frame_of,
+    max_sink,
+    planted_drift,
+)
 
 import main
 from doodles.character import proportions
@@ -155,26 +163,76 @@ def _scaled(motions, k: float) -> list[Motion]:
                    m.direction) for m in motions]
 
 
-@pytest.mark.parametrize("name", DRAWN)
+LANDS = ("jump", "leap", "hop", "jump-stomp", "front-flip", "back-flip")
+# every move of the table, back to back (default-character px; _scaled to each character)
+EVERY_MOVE = chain(("walk", 200, 290, 30, 0.6), ("tiptoe", 290, 360, 30, 0.6, 0, 305),
+                   ("stomp", 360, 450, 40, 0.6, 0, 435), ("jump", 450, 610, 150, 1.2),
+                   ("walk", 610, 700, 30, 0.6), ("leap", 700, 900, 150, 1.4),
+                   ("hop", 900, 1020, 110, 1.2), ("jump-stomp", 1020, 1160, 160, 1.2),
+                   ("stiff-walk", 1160, 1240, 25, 0.6), ("front-flip", 1240, 1440, 220, 2.0, 1),
+                   ("back-flip", 1440, 1260, 230, 2.2, 1), ("moonwalk", 1260, 1180, 20, 1.2),
+                   ("shuffle", 1180, 1240, 0, 0.5), ("slide", 1240, 1460, 0, 1.2),
+                   ("walk", 1460, 1550, 30, 0.6))
+
+
+def _must_shows(character, motions, what: str) -> None:
+    """The synthesis issue's Must shows on one chain: landing, no sinking, no skating, no
+    stretching, timing; and no hand through the floor (long arms in a crouch)."""
+    frames = simulate_motions(motions, character, SCENE, 60)
+    pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames])
+    assert np.isfinite(pts).all(), what
+    lengths = np.hypot(*(pts[:, list(END)] - pts[:, list(START)]).transpose(2, 0, 1))
+    assert np.max(np.abs(lengths / np.array(character.skeleton.lengths) - 1)) <= 0.01, what
+    assert max_sink(frames) <= 1.0, what                              # no toe or heel sinks
+    hands = max(f.joints[h][1] - SCENE.ground_at(f.joints[h][0])      # screen y: + is below
+                for f in frames for h in ("hand_l", "hand_r"))
+    assert hands <= 0.0, f"{what}: a hand {hands:.1f} px below the ground"
+    assert planted_drift(frames, ("walk", "tiptoe", "stomp", "stiff-walk")) < 1.0, what
+    index = np.array([f.motion_index for f in frames])
+    for i, m in enumerate(motions):
+        rows = np.flatnonzero(index == i)
+        shown = (rows[-1] + 1 - rows[0]) / 60.0                       # timing
+        assert shown == pytest.approx(m.duration_s, abs=1 / 60 + 1e-6), f"{what} #{i} {m.kind}"
+        if m.kind in LANDS:                                           # lands on the doodle's end
+            landed = ankles_mean_x(frames[rows[-1]])
+            assert landed == pytest.approx(m.end[0], abs=3), f"{what} #{i} {m.kind}"
+    assert frames[-1].t == pytest.approx(motions[-1].end_time, abs=1 / 60), what
+
+
+@pytest.mark.parametrize("name", ["default", *DRAWN])
 def test_every_move_keeps_the_synthesis_must_shows(name):
-    """Landing, no sinking, no skating, no stretching (issue 3) for every move of the table."""
+    """Landing, no sinking, no skating, no stretching, timing (issue 3) for every move of
+    the table, each alone, for every drawn character (and the default)."""
     from test_synthesis_moves import AIRBORNE, GROUNDED
     character = load(name)
     k = character.skeleton.leg_length() / 112.0
-    # hop is left out: its keyframed free leg can dip under the floor for very long
-    # thighs (a known gap of the synthesis, not of the drawing)
-    for move, motions in {**AIRBORNE, **GROUNDED}.items():
-        if move == "hop":
-            continue
-        motions = _scaled(motions, k)
-        frames = simulate_motions(motions, character, SCENE, 60)
-        pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames])
-        lengths = np.hypot(*(pts[:, list(END)] - pts[:, list(START)]).transpose(2, 0, 1))
-        assert max_sink(frames) <= 1.0, move
-        assert np.max(np.abs(lengths / np.array(character.skeleton.lengths) - 1)) <= 0.01, move
-        assert planted_drift(frames, ("walk", "tiptoe", "stomp", "stiff-walk")) < 1.0, move
-        assert frames[-1].t == pytest.approx(motions[-1].end_time, abs=1 / 60), move   # timing
-        for i, m in enumerate(motions):
-            if m.kind not in ("walk",) and move in AIRBORNE:
-                landed = ankles_mean_x(last_frame_of(frames, i))
-                assert landed == pytest.approx(m.end[0], abs=3), move
+    moves = {**AIRBORNE, **GROUNDED}
+    assert {m.kind for ms in moves.values() for m in ms} >= {m.kind for m in EVERY_MOVE}
+    for move, motions in moves.items():
+        _must_shows(character, _scaled(motions, k), f"{name} {move}")
+
+
+@pytest.mark.parametrize("name", ["default", *DRAWN])
+def test_every_move_in_a_mixed_chain(name):
+    """The same Must shows with every move of the table in one chain, each starting from
+    wherever the one before left the body (a jump right after a walk, a hop after a leap)."""
+    from test_synthesis_moves import MIXED
+    character = load(name)
+    k = character.skeleton.leg_length() / 112.0
+    _must_shows(character, _scaled(EVERY_MOVE, k), f"{name} every move")
+    _must_shows(character, _scaled(MIXED, k), f"{name} mixed")
+
+
+def test_long_arms_never_reach_through_the_floor():
+    """A character whose hands hang near its feet crouches to land with its hands on the
+    floor, not under it; arms that clear the ground are left as keyed."""
+    character = load("reach")
+    assert character.skeleton.length("upper_arm_l") + character.skeleton.length("lower_arm_l") \
+        > 0.8 * character.skeleton.leg_length()
+    k = character.skeleton.leg_length() / 112.0
+    motions = _scaled(chain(("walk", 200, 290, 30, 0.6), ("leap", 290, 520, 150, 1.6)), k)
+    frames = simulate_motions(motions, character, SCENE, 60)
+    lowest = max(f.joints[h][1] for f in frames for h in ("hand_l", "hand_r"))
+    assert GROUND_Y - 1.0 <= lowest <= GROUND_Y                       # resting on the floor
+    pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames])
+    assert np.max(np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1))) <= 40.0  # no pop

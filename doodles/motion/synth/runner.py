@@ -17,10 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from doodles.character.model import Character
-from doodles.character.skeleton import JOINT, LINK
+from doodles.character.skeleton import JOINT, LINK, centre_of_mass, joint_positions, relative_angles
 from doodles.motion.synth.behaviours import BEHAVIOURS, Ctx
 from doodles.motion.synth.flight import plan_flight
-from doodles.motion.synth.ik import planted_ankle, site_of
+from doodles.motion.synth.ik import planted_ankle, site_of, two_link_ik
 from doodles.motion.synth.interp import catmull_rom
 from doodles.motion.synth.keyframes import mirrored
 from doodles.motion.synth.limits import (
@@ -40,6 +40,7 @@ SIDES = ("l", "r")
 SIDE_NAMES = {"l": "LEFT", "r": "RIGHT"}
 CONTACT_TOL_PX = 0.5
 LANDING_TOL_PX = 2.0         # a landing foot this close to its planned site has landed
+ARM_CLEAR_PX = 0.5           # a hand stays this far above the ground
 
 
 @dataclass
@@ -271,7 +272,7 @@ class Run:
         free = tuple(side for side in SIDES if side not in draft.sites)
         if free:                              # feet in the air: never through the floor
             pose = self._clear_floor(draft, pose, free)
-        return pose, draft
+        return self._clear_arms(pose), draft
 
     def _clear_floor(self, draft: Draft, pose: Pose, free: tuple[str, ...]) -> Pose:
         """A foot in the air that would scrape the floor (a hill, a step's edge) bends its
@@ -291,6 +292,35 @@ class Run:
                 pose = solve(draft)
             draft.targets = given
         return pose
+
+    def _clear_arms(self, pose: Pose) -> Pose:
+        """Long arms never reach through the floor (a landing crouch, a flip's take-off): a
+        hand that would rests on the floor under where the keyframe puts it, the arm bent
+        at the elbow (two-link IK, elbow back), so it slides along the ground as the arm
+        swings; arms that clear the ground are left exactly as keyed (the default's always)."""
+        skel, ground = self.skeleton, self.ground
+        absolute = list(pose.absolute)
+        shoulder = pose.joint("neck")
+        for side in SIDES:
+            upper, lower = LINK[f"upper_arm_{side}"], LINK[f"lower_arm_{side}"]
+            hand = pose.joint(f"hand_{side}")
+            floor = ground(float(hand[0])) + ARM_CLEAR_PX
+            if hand[1] >= floor:
+                continue
+            # the hand slides along the floor under the keyed hand, elbow bent back
+            bent_up, bent_low = two_link_ik((-shoulder[0], shoulder[1]), (-hand[0], floor),
+                                            skel.lengths[upper], skel.lengths[lower])
+            absolute[upper], absolute[lower] = -bent_up, -bent_low
+        changed = absolute != list(pose.absolute)
+        if not changed:
+            return pose
+        joints = joint_positions(skel, pose.root, absolute)
+        key, rel = pose.key.copy(), relative_angles(absolute)
+        for side in SIDES:
+            for link in (LINK[f"upper_arm_{side}"], LINK[f"lower_arm_{side}"]):
+                key[link] += (rel[link] - key[link] + 180.0) % 360.0 - 180.0
+        return Pose(pose.root, tuple(absolute), joints, key, centre_of_mass(skel, joints),
+                    pose.spin)
 
     def _exit(self, i: int, t: float, pose: Pose, draft: Draft) -> None:
         """Record the feet and pose at the end of state i and enter state i + 1."""
