@@ -111,3 +111,33 @@ def test_figure_4_1_stroke_gives_the_thesis_tokens():
     pts = polyline_path([(100, 600), (150, 540), (200, 600), (300, 600), (300, 500)])
     up_down_flat_pole = stroke(pts)
     assert analyze_stroke(up_down_flat_pole).token_string.startswith("efhg")
+
+
+def test_a_new_gesture_plugin_needs_no_change_to_the_grammar():
+    """A plugin is a match and a viable function (thesis 4.2.5: new gestures by adding,
+    priority by order); here a zigzag of three or more straight climbs and falls."""
+    from doodles.sketch.grammar import REGISTRY, Context, GestureRule, make, parse
+
+    def match(tokens, ctx):
+        n = 0
+        while n < len(tokens) and tokens[n].kind in "efg" and (
+                n == 0 or tokens[n].vdir != tokens[n - 1].vdir):
+            n += 1
+        return make("zigzag", "right", tokens[:n]) if n >= 3 else None
+
+    def viable(tokens, ctx):
+        return match(tokens, ctx) is not None or len(tokens) < 3
+
+    pts = stroke(polyline_path([(100, 600), (130, 540), (160, 600), (190, 540), (220, 600)]))
+    plain = analyze_stroke(pts)
+    assert [g.kind for g in plain.gestures] == ["spike", "spike"]
+    rules = [GestureRule("zigzag", match, viable), *REGISTRY]
+    found, used = parse(plain.tokens, Context(plain.track, P), done=True, rules=rules)
+    assert [g.kind for g in found] == ["zigzag"] and used == len(plain.tokens)
+
+
+def test_registering_a_gesture_twice_is_refused():
+    from doodles.sketch.grammar import gesture
+
+    with pytest.raises(ValueError, match="registered twice"):
+        gesture("arc")(type("Again", (), {"match": None, "viable": None}))

@@ -124,13 +124,6 @@ class Analyzer:
         return found
 
 
-def stroke_tokens(points: Iterable[Sequence[float]], params: SketchParams) -> TokenBuilder:
-    builder = TokenBuilder(params)
-    for p in points:
-        builder.add(float(p[0]), float(p[1]), float(p[2]))
-    return builder
-
-
 def analyze_stroke(points: Iterable[Sequence[float]],
                    params: SketchParams | None = None) -> StrokeAnalysis:
     """Batch analysis of one stroke of [x, y, t] points (screen px, y down; seconds)."""
