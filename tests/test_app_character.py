@@ -44,10 +44,25 @@ def tap(app, rect) -> None:
 
 
 def open_character_screen(app):
+    """The character button opens the character list; its first card, the drawing page."""
     button = next(b for b in app.draw_screen.toolbar.buttons if b.name == "character")
     tap(app, button.rect)
+    assert app.current.name == "characters"
+    tap(app, app.current.cards[0])
     assert app.current.name == "character"
     return app.current
+
+
+def test_a_bundled_character_is_picked_from_the_list(app):
+    button = next(b for b in app.draw_screen.toolbar.buttons if b.name == "character")
+    tap(app, button.rect)
+    sheet = app.current
+    index = sheet.names.index("bobble") + 1
+    assert sheet.pictures[index - 1] is not None
+    tap(app, sheet.cards[index])
+    assert app.current.name == "draw"
+    assert app.draw_screen.work.character_name == "bobble"
+    assert app.draw_screen.work.scene == scene_for("default", "bobble")
 
 
 def button(screen, name: str):

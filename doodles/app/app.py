@@ -23,6 +23,7 @@ from doodles.errors import DataError
 from doodles.io.session import Session
 
 from .character_screen import CharacterScreen
+from .character_sheet import CharacterSheet
 from .cheat import HelpSheet
 from .clock import RealClock, VirtualClock
 from .draw_screen import DrawScreen
@@ -77,6 +78,7 @@ class App:
         self.screens["open"] = FileSheet(self)
         self.screens["level"] = LevelSheet(self)
         self.screens["character"] = CharacterScreen(self)
+        self.screens["characters"] = CharacterSheet(self)
         self.current: Screen = self.screens["draw"]
         self.current.enter()
         self._last = self.clock.now()

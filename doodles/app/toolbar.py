@@ -38,7 +38,7 @@ def make_toolbar(screen: DrawScreen) -> Toolbar:
         Button("export", lambda: "export", lambda: export_now(app, screen.work),
                enabled=lambda: bool(work().drawing.strokes)),
         Button("open", lambda: "open", lambda: app.switch("open")),
-        Button("character", lambda: "character", lambda: app.switch("character")),
+        Button("character", lambda: "character", lambda: app.switch("characters")),
         Button("level", lambda: "level", lambda: app.switch("level")),
         Button(
             "sound",
