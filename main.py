@@ -154,8 +154,10 @@ def cmd_scene(args: argparse.Namespace) -> int:
     except DataError as exc:       # a bad --level/--character name, or a broken data file
         flag = {"level": "--level", "character": "--character"}.get(exc.path)
         return fail(f"{flag}: {exc.problem}" if flag else str(exc))
-    if args.json:
-        print(json.dumps(scene.to_json()))
+    if args.json:   # the 3D mode's default camera too (world metres, y up; issue 6)
+        from doodles.world.camera import Camera
+        camera = Camera(width=scene.width, height=scene.height).to_json()
+        print(json.dumps({**scene.to_json(), "camera": camera}))
         return EXIT_OK
     info = scene.to_json()
     print(f"{title} (level {args.level}, character {args.character}): "

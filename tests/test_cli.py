@@ -182,7 +182,9 @@ def test_scene_json() -> None:
     scene = json.loads(result.stdout)
     assert scene == {"width": 1280, "height": 720, "ground_y": 620, "start_x": 200,
                      "jump_threshold": 84, "max_step_length": pytest.approx(128.481, abs=1e-3),
-                     "ground": [[0, 620], [1280, 620]]}       # issue 8: the profile, screen px
+                     "ground": [[0, 620], [1280, 620]],       # issue 8: the profile, screen px
+                     "camera": {"eye": [0, 2.5, 9], "target": [0, 0.6, 0],   # issue 6: 3D,
+                                "up": [0, 1, 0], "fov_y_deg": 40}}           # metres, y up
     assert scene["max_step_length"] == pytest.approx(2 * 112 * math.sin(math.radians(35)),
                                                      abs=1e-3)
 

@@ -101,7 +101,13 @@ def simulate_motions(motions: Sequence[Motion], character: Character, scene: Sce
 
 
 def simulate_session(session, fps: float = 60.0) -> dict:
-    """What `main.py simulate` prints: {"fps", "motions", "frames"} (screen px, y down)."""
+    """What `main.py simulate` prints: {"fps", "motions", "frames"} (screen px, y down).
+
+    A `mode: 3d` session is simulated in 3D instead (doodles/motion/sim3d.py: world
+    metres, y up, joints as [x, y, z])."""
+    if getattr(session, "mode", "2d") == "3d":
+        from doodles.motion.sim3d import simulate_session_3d
+        return simulate_session_3d(session, fps)
     from doodles.io.character import load_character
     from doodles.pipeline import analyze
     from doodles.world.build import scene_for

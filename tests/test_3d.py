@@ -1,0 +1,143 @@
+"""The 3D mode, first pass (issue 6; SPEC section 7): camera, mapping, 3D frames, CLI."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from doodles.character.model import character_from_dict
+from doodles.io.character import load_character
+from doodles.io.session import Session, save_session
+from doodles.motion.sim3d import foot_site, simulate_3d
+from doodles.motion.simulate import simulate_session
+from doodles.world.build import scene_for
+from doodles.world.camera import Camera
+from doodles.world.map3d import PX_PER_M, map_strokes
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def arc(x0, y0, x1, y1, height, t0, dur, n=30):
+    return [(x0 + (x1 - x0) * i / n, y0 + (y1 - y0) * i / n - height * math.sin(math.pi * i / n),
+             t0 + dur * i / n) for i in range(n + 1)]
+
+
+def chain(points, height, dur):
+    """One stroke of arcs through the screen points, each `dur` seconds."""
+    out: list = []
+    for n, ((a, b), (c, d)) in enumerate(zip(points, points[1:])):
+        seg = arc(a, b, c, d, height, n * dur, dur)
+        out += seg[1:] if out else seg
+    return tuple(out)
+
+
+WALK = chain([(400, 560), (480, 555), (560, 560), (600, 600), (560, 640), (480, 650),
+              (400, 640)], 30, 0.4)                    # steps with a sharp turn back
+JUMPS = chain([(400, 600), (700, 560), (500, 520)], 160, 0.8)   # two jumps, a turn between
+TURN = chain([(500, 600), (700, 600), (500, 600)], 150, 0.5)   # about-turn: 180 degrees
+
+
+@pytest.fixture(scope="module")
+def character():
+    return character_from_dict(load_character("default"), "characters/default.yaml")
+
+
+def test_camera_round_trip() -> None:
+    cam = Camera(eye=(1.0, 3.0, 8.0), target=(-0.5, 0.2, 0.0), fov_y_deg=50.0)
+    rng = np.random.default_rng(1)
+    for _ in range(50):
+        sx, sy = rng.uniform(0, 1280), rng.uniform(420, 720)
+        hit = cam.ground_point(sx, sy)
+        assert hit[1] == 0.0
+        px, py, depth = cam.project(hit)
+        assert depth > 0
+        assert (px, py) == pytest.approx((sx, sy), abs=1e-6)
+    for p in ([0, 0, 0], [2, 1.5, -3], [-1, 0.3, 4]):
+        sx, sy, _ = cam.project(p)
+        origin, direction = cam.ray(sx, sy)
+        off = np.asarray(p) - origin
+        assert np.linalg.norm(np.cross(off, direction)) < 1e-9   # p lies on the ray
+    assert cam.project(cam.target)[:2] == pytest.approx((640, 360))
+    far = cam.ground_point(640, 0)                                 # above the horizon
+    assert np.isfinite(far).all() and far[1] == 0.0
+
+
+def test_camera_json() -> None:
+    cam = Camera.from_json({"eye": [0, 4, 6], "fov_y_deg": 30})
+    assert cam.to_json() == {"eye": [0, 4, 6], "target": [0, 0.6, 0], "up": [0, 1, 0],
+                             "fov_y_deg": 30}
+    with pytest.raises(ValueError):
+        Camera.from_json({"eye": [0, 0.6, 0]})                     # eye on the target
+
+
+def test_gesture_points_lie_in_plane_q() -> None:
+    cam = Camera()
+    mapped = map_strokes([JUMPS], cam)
+    assert len(mapped.gesture_ends) == 2
+    for stroke in mapped.strokes:                  # all travel is forward, nothing below ground
+        assert min(y for _, y, _ in stroke) < 620 - 0.5 * PX_PER_M
+        assert max(y for _, y, _ in stroke) <= 620 + 1e-9
+    end = mapped.strokes[0][-1]
+    assert end[1] == pytest.approx(620, abs=1e-6)
+    s, e = np.array(mapped.gesture_starts[0]), np.array(mapped.gesture_ends[0])
+    assert (end[0] - 200) / PX_PER_M == pytest.approx(
+        np.linalg.norm(e - s) + np.linalg.norm(np.array(mapped.gesture_ends[1]) - e), rel=1e-9)
+
+
+@pytest.mark.parametrize("stroke", [WALK, JUMPS, TURN], ids=["walk", "jumps", "turn"])
+def test_feet_land_on_gesture_end_rays(stroke, character) -> None:
+    cam = Camera()
+    result = simulate_3d([stroke], character, scene_for(), cam, 60)
+    leg = character.skeleton.leg_length() / PX_PER_M
+    assert result.motions
+    for i, motion in enumerate(result.motions):
+        g = motion.gestures[-1]
+        target = cam.ground_point(*stroke[g.end][:2])           # the end ray meets the ground
+        last = [f for f in result.frames if f.motion_index == i][-1]
+        errors = [float(np.linalg.norm(foot_site(last, s, character) - target))
+                  for s in last.planted]
+        assert errors and min(errors) <= 0.02 * leg, (motion.kind, errors)
+
+
+@pytest.mark.parametrize("stroke", [WALK, JUMPS, TURN], ids=["walk", "jumps", "turn"])
+def test_heading_turns_at_most_30_degrees_a_frame(stroke, character) -> None:
+    result = simulate_3d([stroke], character, scene_for(), Camera(), 60)
+    headings = np.array([f.heading_deg for f in result.frames])
+    steps = np.abs((np.diff(headings) + 180) % 360 - 180)
+    assert steps.max() <= 30.0
+    total = abs(((headings[-1] - headings[0]) + 180) % 360 - 180)
+    assert total > 90                               # they do turn round
+
+
+def test_feet_either_side_of_q(character) -> None:
+    result = simulate_3d([JUMPS], character, scene_for(), Camera(), 60)
+    frame = result.frames[0]
+    hl, hr = np.array(frame.joints["hip_l"]), np.array(frame.joints["hip_r"])
+    assert np.linalg.norm(hl - hr) == pytest.approx(
+        2 * 0.4 * character.skeleton.length("pelvis") / PX_PER_M)
+    assert set(frame.joints) >= {"ankle_l", "ankle_r", "shoulder_l", "head"}
+
+
+def test_simulate_cli_3d_and_2d(tmp_path) -> None:
+    strokes = (tuple(JUMPS),)
+    path3, path2 = tmp_path / "s3.yaml", tmp_path / "s2.yaml"
+    save_session(Session(mode="3d", strokes=strokes,
+                         camera={"eye": [0, 3, 9], "target": [0, 0.5, 0]}), path3)
+    save_session(Session(mode="2d", strokes=strokes), path2)
+    out = subprocess.run([sys.executable, "main.py", "simulate", str(path3), "--json"],
+                         cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    data = json.loads(out.stdout)
+    assert data["camera"]["eye"] == [0, 3, 9]
+    assert all(len(v) == 3 for v in data["frames"][0]["joints"].values())
+    two = simulate_session(Session(mode="2d", strokes=strokes), 60)
+    assert "camera" not in two and all(len(v) == 2 for v in two["frames"][0]["joints"].values())
+    out2 = subprocess.run([sys.executable, "main.py", "simulate", str(path2), "--json"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert json.loads(out2.stdout) == json.loads(json.dumps(two))
