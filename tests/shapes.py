@@ -110,3 +110,16 @@ def stroke(*paths: list[tuple[float, float]], speed_px_s: float = 400.0,
 
 def mirror(points: list[list[float]], axis_x: float = 640.0) -> list[list[float]]:
     return [[2 * axis_x - x, y, t] for x, y, t in points]
+
+
+def fed(points):
+    """Feed points one by one into a new incremental Analyzer, as the app does: the
+    analyser, and every gesture it reported (while drawing, then at pen-up)."""
+    from doodles.sketch.analyzer import Analyzer
+
+    analyzer = Analyzer()
+    seen = []
+    for x, y, t in points:
+        seen += analyzer.add(x, y, t)
+    seen += analyzer.finish()
+    return analyzer, seen

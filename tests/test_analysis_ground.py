@@ -4,10 +4,10 @@ they do on flat ground; an apex is measured above the ground under it."""
 from __future__ import annotations
 
 import pytest
-from shapes import GROUND, arc_path, loop_path, polyline_path, stroke
+from shapes import GROUND, arc_path, fed, loop_path, polyline_path, stroke
 
 from doodles.pipeline import analyze
-from doodles.sketch.analyzer import Analyzer, analyze_stroke
+from doodles.sketch.analyzer import analyze_stroke
 from doodles.world.build import scene_for
 
 
@@ -56,11 +56,7 @@ def test_incremental_equals_batch_on_a_hill():
     points = on_ground(stroke(arc_path(230, 90, 40), arc_path(320, 90, 40),
                               polyline_path([(410, GROUND), (520, GROUND)]),
                               arc_path(520, 240, 150)), scene)
-    analyzer = Analyzer()
-    seen = []
-    for x, y, t in points:
-        seen += analyzer.add(x, y, t)
-    seen += analyzer.finish()
+    _, seen = fed(points)
     assert tuple(seen) == analyze_stroke(points).gestures
     assert [g.kind for g in seen] == ["arc", "arc", "line", "arc"]
 

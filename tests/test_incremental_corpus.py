@@ -8,6 +8,7 @@ import json
 from pathlib import Path
 
 import pytest
+from shapes import fed
 
 from doodles.sketch.analyzer import Analyzer, analyze_stroke
 
@@ -19,11 +20,7 @@ FILES = sorted(p for split in ("tuning", "stress") for p in (CORPUS / split).glo
 @pytest.mark.parametrize("path", FILES, ids=lambda p: f"{p.parent.name}/{p.stem}")
 def test_incremental_equals_batch_on_corpus(path):
     points = json.loads(path.read_text())["strokes"][0]
-    analyzer = Analyzer()
-    seen = []
-    for x, y, t in points:
-        seen += analyzer.add(x, y, t)
-    seen += analyzer.finish()
+    _, seen = fed(points)
     assert tuple(seen) == analyze_stroke(points).gestures
 
 

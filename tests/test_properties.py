@@ -7,7 +7,7 @@ import math
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from shapes import arc_path, loop_path, mirror, polyline_path, stroke
+from shapes import arc_path, fed, loop_path, mirror, polyline_path, stroke
 
 from doodles.pipeline import analyze
 from doodles.sketch.analyzer import Analyzer, analyze_stroke
@@ -59,13 +59,7 @@ def test_any_scribble_gives_a_valid_result(steps, dt):
     analyze([pts], flat_scene())
 
 
-def _incremental(points):
-    analyzer = Analyzer()
-    seen = []
-    for x, y, t in points:
-        seen += analyzer.add(x, y, t)
-    seen += analyzer.finish()
-    return analyzer, seen
+_incremental = fed
 
 
 @settings(max_examples=150, deadline=None)
