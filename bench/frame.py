@@ -1,11 +1,13 @@
 """Frame times of the app loop for a busy scene at 1280x720 (issue 4: p99 under 8 ms).
 
-    python bench/frame.py [--repeat 2] [--cli]
+    python bench/frame.py [--repeat 2] [--cli] [--3d]
 
 The busy scene: every bundled session's strokes drawn one after another into one stage
 (hundreds of doodles of ink), motion trail and parabolae on, the character performing all
 the while. The same loop as `python main.py play FILE --headless --uncapped`, with no
 window and a virtual clock; --cli runs exactly that command on the busy session instead.
+--3d plays the same strokes as a `mode: 3d` session (issue 6): the 3D stage, its ground
+grid, shadow and depth-sorted limbs, each stroke performed in 3D at pen-up.
 Prints one JSON line: {"frames", "frame_ms_p50", "frame_ms_p99", ...}.
 """
 
@@ -30,7 +32,7 @@ from doodles.io.session import Session, load_session, save_session  # noqa: E402
 SOURCES = ("demo", "moves", "flips", "walk", "example")
 
 
-def busy_session(repeat: int) -> Session:
+def busy_session(repeat: int, three_d: bool = False) -> Session:
     """All bundled strokes, `repeat` times over, on one session clock."""
     strokes, clock = [], 0.0
     for _ in range(repeat):
@@ -41,7 +43,7 @@ def busy_session(repeat: int) -> Session:
                 t0 = stroke[0][2]
                 strokes.append(tuple((x, y, clock + t - t0) for x, y, t in stroke))
                 clock = strokes[-1][-1][2] + 0.6
-    return Session(strokes=tuple(strokes))
+    return Session(strokes=tuple(strokes), mode="3d" if three_d else "2d")
 
 
 def run_in_process(session: Session) -> dict:
@@ -59,9 +61,12 @@ def run_in_process(session: Session) -> dict:
         stats = app.run(until=lambda: app.draw_screen.finished)
         work = app.draw_screen.work
         result = {
+            "mode": session.mode,
             **stats.summary(),
             "strokes": len(work.drawing.strokes),
-            "gestures": sum(len(s.gestures) for s in work.drawing.strokes),
+            "gestures": sum(len(s.result.mapped.gesture_ends) if session.mode == "3d"
+                            else len(s.gestures) for s in work.drawing.strokes),
+            "frame_ms_max": round(float(max(stats.ms(), default=0.0)), 3),
             "motions": len(work.drawing.motions()),
             "size": list(app.size),
         }
@@ -85,8 +90,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=2, help="bundled strokes this many times")
     parser.add_argument("--cli", action="store_true", help="run main.py play --headless --uncapped")
+    parser.add_argument("--3d", dest="three_d", action="store_true",
+                        help="the same strokes as a mode: 3d session")
     args = parser.parse_args()
-    session = busy_session(args.repeat)
+    session = busy_session(args.repeat, args.three_d)
     result = run_cli(session) if args.cli else run_in_process(session)
     print(json.dumps({**result, "points": sum(len(s) for s in session.strokes)}), flush=True)
 

@@ -158,6 +158,11 @@ class App:
     # --- saving and opening ---------------------------------------------------------------
     def autosave(self, stage: Stage) -> None:
         if stage.drawing.strokes and self.options.sessions_dir is not None:
+            if getattr(stage, "mode", "2d") == "3d":
+                self.saver.autosave(stage.level, stage.character_name, stage.records(),
+                                    self.sessions_dir / AUTOSAVE_NAME, "3d",
+                                    stage.camera.to_json())
+                return
             self.saver.autosave(
                 stage.level,
                 stage.character_name,
@@ -205,7 +210,7 @@ class App:
         work = self.draw_screen.work
         if work.drawing_now:
             live = work.drawing.live
-            x, y, t = live.points[-1]
+            x, y, t = live[-1] if isinstance(live, list) else live.points[-1]
             work.pen_up(x, y, t)
             self.autosave(work)
         self.saver.close()

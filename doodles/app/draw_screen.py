@@ -22,11 +22,18 @@ from .cheer import Cheer, goal_point
 from .pointer import PenEvent, PointerInput
 from .screen import Screen
 from .stage import Stage
+from .stage3d import ORBIT_BUTTON_DEG, ORBIT_KEY_DEG, PITCH_KEY_DEG, Stage3D
 from .toolbar import make_toolbar
 from .widgets import get_font
 
 DRAWING, DEMO, PLAYING = "drawing", "demo", "playing"
 DEMO_REST_S = 2.5  # between two demo sessions
+ORBIT_KEYS = {  # arrow keys orbit the 3D camera: (yaw, pitch) degrees per press
+    pygame.K_LEFT: (-ORBIT_KEY_DEG, 0.0),
+    pygame.K_RIGHT: (ORBIT_KEY_DEG, 0.0),
+    pygame.K_UP: (0.0, PITCH_KEY_DEG),
+    pygame.K_DOWN: (0.0, -PITCH_KEY_DEG),
+}
 
 
 @dataclass
@@ -90,6 +97,9 @@ class DrawScreen(Screen):
             self.app.save_now(self.work)
         elif ctrl and event.key == pygame.K_o:
             self.app.switch("open")
+        elif event.key in ORBIT_KEYS and self.is_3d:
+            self.work.orbit(*ORBIT_KEYS[event.key])
+            self.app.autosave(self.work)  # the camera is part of the session
         elif event.key in (pygame.K_F1, pygame.K_QUESTION) or event.unicode == "?":
             self.app.switch("help")
 
@@ -133,6 +143,25 @@ class DrawScreen(Screen):
     def replay(self) -> None:
         self.work.replay()
 
+    @property
+    def is_3d(self) -> bool:
+        return isinstance(self.work, Stage3D)
+
+    def _stage(self, level: str, character: str, three_d: bool | None = None):
+        three_d = self.is_3d if three_d is None else three_d
+        kind = Stage3D if three_d else Stage
+        return kind(self.app.config, self.app.size, level, character)
+
+    def toggle_3d(self) -> None:
+        """The 3D button: a fresh stage of the other mode (same level and character)."""
+        self.wake()
+        self.work = self._stage(self.work.level, self.work.character_name, not self.is_3d)
+
+    def orbit(self) -> None:
+        if self.is_3d:
+            self.work.orbit(ORBIT_BUTTON_DEG)
+            self.app.autosave(self.work)
+
     def toggle(self, name: str) -> None:
         setattr(self.options, name, not getattr(self.options, name))
 
@@ -141,27 +170,32 @@ class DrawScreen(Screen):
         from .player import StrokePlayer
 
         self.wake()
-        self.work = Stage(self.app.config, self.app.size, session.level, session.character)
+        self.work = self._stage(session.level, session.character, session.mode == "3d")
+        if session.mode == "3d":
+            self.work.camera = self.work.load_camera(session)
         self.player = StrokePlayer(session.strokes, self.app.config.app)
         self.mode = PLAYING
 
     def open(self, session: Session) -> None:
         """Show an opened session at once and replay its moves (undo brings back the old)."""
         self.wake()
-        if (session.level, session.character) != (self.work.level, self.work.character_name):
-            self.work = Stage(self.app.config, self.app.size, session.level, session.character)
+        three_d = session.mode == "3d"
+        if (session.level, session.character, three_d) != (
+            self.work.level, self.work.character_name, self.is_3d
+        ):
+            self.work = self._stage(session.level, session.character, three_d)
         self.work.load(session)
 
     def choose_level(self, level: str) -> None:
         self.wake()
         if level != self.work.level:
-            self.work = Stage(self.app.config, self.app.size, level, self.work.character_name)
+            self.work = self._stage(level, self.work.character_name)
 
     def choose_character(self, character: str) -> None:
         """Use another character from now on, standing on the ground: a fresh stage, so
         max_step_length and jump_threshold follow its legs (doodles.world.build)."""
         self.wake()
-        self.work = Stage(self.app.config, self.app.size, self.work.level, character)
+        self.work = self._stage(self.work.level, character)
 
     @property
     def finished(self) -> bool:
@@ -181,7 +215,7 @@ class DrawScreen(Screen):
         self.stage.update(dt, speed)
         for kind in self.stage.started:
             self.app.sound.for_motion(kind)
-        if self.stage.started:
+        if self.stage.started and not isinstance(self.stage, Stage3D):
             self._check_goal()
         self.stage.started.clear()
         self._uncheer()

@@ -176,6 +176,18 @@ def three_d(surface, rect, ink) -> None:
     pygame.draw.line(surface, ink, f[1], b[1], _w(rect, 0.05))
 
 
+def orbit(surface, rect, ink) -> None:
+    """An eye going round a flat ring: the 3D camera orbits."""
+    ring = pygame.Rect(0, 0, int(rect.w * 0.76), int(rect.h * 0.36))
+    ring.center = _u(rect, 0.5, 0.6)
+    pygame.draw.ellipse(surface, ink, ring, _w(rect, 0.05))
+    pygame.draw.circle(surface, palette.ORANGE, _u(rect, 0.5, 0.6), max(2, int(rect.w * 0.08)))
+    tip = _u(rect, 0.86, 0.58)
+    pygame.draw.polygon(surface, ink, [tip, _u(rect, 0.74, 0.5), _u(rect, 0.96, 0.44)])
+    pygame.draw.circle(surface, ink, _u(rect, 0.5, 0.26), max(3, int(rect.w * 0.1)),
+                       _w(rect, 0.04))
+
+
 def sound(surface, rect, ink) -> None:
     """A loudspeaker with waves."""
     _speaker(surface, rect, ink)
@@ -272,6 +284,7 @@ ICONS: dict[str, Painter] = {
     "character": character,
     "level": level,
     "3d": three_d,
+    "orbit": orbit,
     "sound": sound,
     "muted": muted,
     "help": help_sheet,

@@ -61,7 +61,8 @@ class AutosaveText:
     def __init__(self) -> None:
         self._cache: dict[int, tuple[StrokeRecord, str]] = {}
 
-    def text(self, level: str, character: str, strokes: tuple[StrokeRecord, ...]) -> str:
+    def text(self, level: str, character: str, strokes: tuple[StrokeRecord, ...],
+             mode: str = "2d", camera: dict | None = None) -> str:
         parts, keep = [], {}
         for record in strokes:
             cached = self._cache.get(id(record))
@@ -77,7 +78,8 @@ class AutosaveText:
                 "version": VERSION,
                 "level": level,
                 "character": character,
-                "mode": "2d",
+                "mode": mode,
+                **({"camera": camera} if camera is not None else {}),
             }
         )
         return head[:-1] + ', "strokes": [' + ",".join(parts) + "]}\n"
@@ -97,10 +99,17 @@ class Saver:
         self.jobs.put(("session", session, path, quiet))
 
     def autosave(
-        self, level: str, character: str, strokes: tuple[StrokeRecord, ...], path: Path
+        self,
+        level: str,
+        character: str,
+        strokes: tuple[StrokeRecord, ...],
+        path: Path,
+        mode: str = "2d",
+        camera: dict | None = None,
     ) -> None:
-        """Quietly write the strokes (the text is made on the saver's thread)."""
-        self.jobs.put(("autosave", (level, character, strokes), path, True))
+        """Quietly write the strokes (the text is made on the saver's thread; anything with
+        `.points` rows of x, y, t will do, each stroke's text made once)."""
+        self.jobs.put(("autosave", (level, character, strokes, mode, camera), path, True))
 
     def close(self, timeout_s: float = 5.0) -> None:
         """Finish the saves already asked for, then stop."""

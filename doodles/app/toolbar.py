@@ -13,7 +13,7 @@ if TYPE_CHECKING:
 
 def make_toolbar(screen: DrawScreen) -> Toolbar:
     """Undo, redo, clear, replay, slow, parabolae, trail, save, export, open, character, level,
-    (3D when it exists), sound, help: big icons, acting on press."""
+    3D, orbit (3D only), sound, help: big icons, acting on press."""
     app = screen.app
     work = lambda: screen.work  # noqa: E731 - the stage changes when a level is chosen
     opts = screen.options
@@ -36,10 +36,12 @@ def make_toolbar(screen: DrawScreen) -> Toolbar:
         Button("trail", lambda: "trail", lambda: screen.toggle("trail"), is_on=lambda: opts.trail),
         Button("save", lambda: "save", lambda: app.save_now(screen.work)),
         Button("export", lambda: "export", lambda: export_now(app, screen.work),
-               enabled=lambda: bool(work().drawing.strokes)),
+               enabled=lambda: bool(work().drawing.strokes) and not screen.is_3d),
         Button("open", lambda: "open", lambda: app.switch("open")),
         Button("character", lambda: "character", lambda: app.switch("characters")),
         Button("level", lambda: "level", lambda: app.switch("level")),
+        Button("3d", lambda: "3d", screen.toggle_3d, is_on=lambda: screen.is_3d),
+        Button("orbit", lambda: "orbit", screen.orbit, enabled=lambda: screen.is_3d),
         Button(
             "sound",
             lambda: "muted" if app.sound.muted else "sound",

@@ -25,13 +25,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from collections.abc import Sequence as SequenceABC
 from dataclasses import dataclass
 
 import numpy as np
 
 from doodles.character.model import Character
 from doodles.config import Config, default_config
-from doodles.motion.simulate import Frame, simulate_motions
+from doodles.motion.simulate import Frame, _frame, rest_body, simulate_motions
+from doodles.motion.synth.registry import controller_for, default_controllers
+from doodles.motion.synth.runner import Run
 from doodles.motion.types import Motion
 from doodles.pipeline import analyze
 from doodles.world.camera import Camera
@@ -166,32 +169,98 @@ def place_frame(frame: Frame, motion_start_x: float, p: Placement, skeleton_leng
 
 
 def simulate_3d(strokes, character: Character, scene: Scene, camera: Camera,
-                fps: float = 60.0, config: Config | None = None) -> Result3D:
-    """Screen strokes -> 3D frames (metres, y up) seen through camera."""
+                fps: float = 60.0, config: Config | None = None,
+                previous_heading: float | None = None, lazy: bool = False) -> Result3D:
+    """Screen strokes -> 3D frames (metres, y up) seen through camera.
+
+    previous_heading (radians): the heading the character already has (the app simulates
+    one stroke at a time); its first motion then turns from it on its heel too.
+    lazy: the frames are made when first read (LazyFrames, the same frames), so the app
+    pays for them a frame at a time as the character plays, not all at pen-up."""
     config = config or default_config()
     mapped = map_strokes(strokes, camera, config)
     flat = unrolled_scene(scene)
     motions = analyze(mapped.strokes, flat, config).motions
-    frames = simulate_motions(motions, character, flat, fps)
+    frames = None if lazy else simulate_motions(motions, character, flat, fps)
     if mapped.segments:
         first = math.atan2(mapped.segments[0].direction[2], mapped.segments[0].direction[0])
     else:
         right = camera.basis()[0]
         first = math.atan2(right[2], right[0])
     placements = place_motions(motions, mapped, first)
+    if previous_heading is not None and placements:
+        p0, m0 = placements[0], motions[0]
+        turn = abs(_wrap(p0.heading - previous_heading))
+        duration = max(m0.duration_s, 1e-3)
+        turn_s = min(duration, max(TURN_FRACTION * duration,
+                                   math.degrees(turn) / MAX_TURN_DEG_PER_S))
+        placements[0] = Placement(p0.start, p0.heading, previous_heading, p0.scale,
+                                  p0.t_begin, turn_s, p0.end)
     lengths = dict(zip(("pelvis", "chest"), (character.skeleton.length("pelvis"),
                                               character.skeleton.length("chest")), strict=True))
     origin = mapped.world_at(0.0)
     rest = Placement(origin, first, first, 1.0, 0.0, 0.0)
-    out = []
-    for f in frames:
+
+    def place(f: Frame) -> Frame3D:
         if f.motion_index is None:
-            out.append(place_frame(f, UNROLL_START_X, rest, lengths, first))
-            continue
+            return place_frame(f, UNROLL_START_X, rest, lengths, first)
         p = placements[f.motion_index]
-        out.append(place_frame(f, motions[f.motion_index].start[0], p, lengths,
-                               heading_at(p, f.t)))
+        return place_frame(f, motions[f.motion_index].start[0], p, lengths, heading_at(p, f.t))
+
+    if frames is None:
+        return Result3D(mapped, tuple(motions), tuple(placements),
+                        LazyFrames(motions, character, flat, fps, place))  # type: ignore[arg-type]
+    out = [place(f) for f in frames]
     return Result3D(mapped, tuple(motions), tuple(placements), out)
+
+
+class LazyFrames(SequenceABC):
+    """The frames of simulate_motions, placed in 3D, each made when first read (in order).
+
+    The same loop as doodles.motion.simulate.simulate_motions, one frame at a time."""
+
+    def __init__(self, motions, character: Character, flat: Scene, fps: float, place) -> None:
+        self.motions, self.character, self.fps, self.place = list(motions), character, fps, place
+        controllers = default_controllers()
+        self.specs = [controller_for(m.kind, controllers) for m in self.motions]
+        self.ground = lambda x: -flat.ground_at(x)
+        stand = next(iter(controllers.values())).keyframes["stand"]
+        x0 = self.motions[0].start[0] if self.motions else flat.start_x
+        body = rest_body(character, self.ground, x0, stand)
+        self.done: list[Frame3D] = []
+        if not self.motions:
+            self.count = 1
+            self.done.append(place(_frame(0.0, body.pose, None, None, ("l", "r"), None)))
+            return
+        total = sum(max(m.duration_s, 1e-3) for m in self.motions)
+        self.count = int(math.floor(total * fps + 1e-9)) + 1
+        self.index = 0
+        self.run = Run(self.motions[0], self.specs[0], character, self.ground, 0.0, body)
+
+    def __len__(self) -> int:
+        return self.count
+
+    def _next(self) -> None:
+        t = len(self.done) / self.fps
+        while t > self.run.t_end and self.index + 1 < len(self.motions):
+            body = self.run.finish()
+            self.index += 1
+            self.run = Run(self.motions[self.index], self.specs[self.index], self.character,
+                           self.ground, self.run.t_end, body)
+        pose, draft = self.run.pose_at(min(t, self.run.t_end))
+        self.done.append(self.place(_frame(t, pose, self.motions[self.index].kind,
+                                           self.run.state_name(), draft.sites, self.index)))
+
+    def __getitem__(self, k):  # type: ignore[override]
+        if isinstance(k, slice):
+            return [self[i] for i in range(*k.indices(self.count))]
+        if k < 0:
+            k += self.count
+        if not 0 <= k < self.count:
+            raise IndexError(k)
+        while len(self.done) <= k:
+            self._next()
+        return self.done[k]
 
 
 def simulate_session_3d(session, fps: float = 60.0) -> dict:

@@ -61,10 +61,16 @@ class Camera:
     # --- geometry -----------------------------------------------------------------------
 
     def basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(right, true up, forward) unit vectors of the view."""
-        forward = _unit(np.subtract(self.target, self.eye, dtype=float))
-        right = _unit(np.cross(forward, np.asarray(self.up, dtype=float)))
-        return right, np.cross(right, forward), forward
+        """(right, true up, forward) unit vectors of the view (read-only, made once)."""
+        cached = self.__dict__.get("_basis")
+        if cached is None:
+            forward = _unit(np.subtract(self.target, self.eye, dtype=float))
+            right = _unit(_cross(forward, np.asarray(self.up, dtype=float)))
+            cached = (right, _cross(right, forward), forward)
+            for v in cached:
+                v.flags.writeable = False
+            object.__setattr__(self, "_basis", cached)   # frozen: a cache, not a field
+        return cached
 
     @property
     def focal_px(self) -> float:
@@ -102,6 +108,11 @@ class Camera:
             return np.array([origin[0], 0.0, origin[2]])
         far = origin + flat / flat_len * MAX_GROUND_DISTANCE
         return np.array([far[0], 0.0, far[2]])
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
 
 
 def _vec(value) -> tuple[float, float, float]:

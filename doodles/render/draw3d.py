@@ -1,0 +1,205 @@
+"""Drawing the 3D mode with pygame (issue 6 item 3; SPEC section 7).
+
+World: metres, y up, the ground is y = 0 (doodles/world/camera.py); every world point
+reaches the screen through Camera.project (here vectorised as `project_many`, the same
+formula). Drawn in this order: sky, the ground below the horizon with a 1 m grid in
+perspective, the doodle's 3D path, the character's shadow (its bones flattened straight
+down onto the ground), then its bones depth-sorted, far first, each thinner and paler
+with distance, and the head. Segments that reach behind the eye are clipped at NEAR_M.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+import pygame
+
+from doodles.character.model import Character
+from doodles.world.camera import Camera
+
+SKY = (236, 244, 252)
+GROUND = (196, 222, 176)
+GRID = (150, 186, 132)
+GRID_AXIS = (110, 150, 96)
+SHADOW = (150, 168, 140)
+PATH = (230, 90, 60)
+NEAR_M = 0.15                 # clip plane in front of the eye (m)
+GRID_HALF_M = 30              # the grid spans -30..30 m in x and z
+GRID_STEP_M = 1.0
+
+# The 3D character's bones (SPEC section 6: the extra hip and shoulder links).
+BONES_3D = (
+    ("pelvis", "belly"), ("belly", "chest"), ("chest", "neck"),
+    ("pelvis", "hip_l"), ("hip_l", "knee_l"), ("knee_l", "ankle_l"), ("ankle_l", "heel_l"),
+    ("heel_l", "toe_l"),
+    ("pelvis", "hip_r"), ("hip_r", "knee_r"), ("knee_r", "ankle_r"), ("ankle_r", "heel_r"),
+    ("heel_r", "toe_r"),
+    ("neck", "shoulder_l"), ("shoulder_l", "elbow_l"), ("elbow_l", "hand_l"),
+    ("neck", "shoulder_r"), ("shoulder_r", "elbow_r"), ("elbow_r", "hand_r"),
+)
+
+
+def project_many(camera: Camera, points: np.ndarray) -> np.ndarray:
+    """World points (n x 3) -> (n x 3) screen x, screen y, depth: Camera.project, batched."""
+    right, up, forward = camera.basis()
+    rel = np.asarray(points, dtype=float).reshape(-1, 3) - np.asarray(camera.eye, dtype=float)
+    depth = rel @ forward
+    d = np.where(np.abs(depth) > 1e-9, depth, 1e-9)
+    f = camera.focal_px
+    return np.column_stack((camera.width / 2.0 + f * (rel @ right) / d,
+                            camera.height / 2.0 - f * (rel @ up) / d, depth))
+
+
+def clip_segments(camera: Camera, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Segments a[i]-b[i] (world) cut to the part in front of the NEAR_M plane."""
+    forward = camera.basis()[2]
+    eye = np.asarray(camera.eye, dtype=float)
+    da, db = (a - eye) @ forward, (b - eye) @ forward
+    keep = (da > NEAR_M) | (db > NEAR_M)
+    a, b, da, db = a[keep], b[keep], da[keep], db[keep]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.clip((NEAR_M - da) / (db - da), 0.0, 1.0)[:, None]
+    cut = a + (b - a) * t
+    a = np.where((da <= NEAR_M)[:, None], cut, a)
+    b = np.where((db <= NEAR_M)[:, None], cut, b)
+    return a, b
+
+
+def horizon_y(camera: Camera) -> float | None:
+    """Screen y of the horizon (y up cameras), None when it is not level on the screen."""
+    right, up, forward = camera.basis()
+    flat = np.array([forward[0], 0.0, forward[2]])
+    n = float(np.linalg.norm(flat))
+    if n < 1e-6 or abs(right[1]) > 1e-6:
+        return None
+    flat /= n
+    dz = float(flat @ forward)
+    return camera.height / 2.0 - camera.focal_px * float(flat @ up) / dz
+
+
+def _grid_segments() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    ticks = np.arange(-GRID_HALF_M, GRID_HALF_M + 1e-9, GRID_STEP_M)
+    n = len(ticks)
+    lo, hi = np.full(n, -GRID_HALF_M, float), np.full(n, GRID_HALF_M, float)
+    zeros = np.zeros(n)
+    a = np.concatenate([np.column_stack((ticks, zeros, lo)), np.column_stack((lo, zeros, ticks))])
+    b = np.concatenate([np.column_stack((ticks, zeros, hi)), np.column_stack((hi, zeros, ticks))])
+    axis = np.concatenate([np.abs(ticks) < 1e-9, np.abs(ticks) < 1e-9])
+    return a, b, axis
+
+
+_GRID = _grid_segments()
+
+
+def draw_ground(surface: pygame.Surface, camera: Camera, scale: float = 1.0,
+                sky=SKY, ground=GROUND) -> None:
+    """Sky, the ground below the horizon, and the 1 m grid in perspective."""
+    surface.fill(sky)
+    h = horizon_y(camera)
+    w, hh = surface.get_size()
+    if h is not None:
+        top = max(0, int(h * scale))
+        if top < hh:
+            pygame.draw.rect(surface, ground, (0, top, w, hh - top))
+    a, b, axis = _GRID
+    forward = camera.basis()[2]
+    eye = np.asarray(camera.eye, dtype=float)
+    front = ((a - eye) @ forward > NEAR_M) | ((b - eye) @ forward > NEAR_M)
+    keep_axis = axis[front]
+    ca, cb = clip_segments(camera, a, b)
+    pa, pb = project_many(camera, ca)[:, :2] * scale, project_many(camera, cb)[:, :2] * scale
+    limit = 4.0 * max(w, hh)
+    pa, pb = np.clip(pa, -limit, limit), np.clip(pb, -limit, limit)
+    width = max(1, int(round(scale)))
+    for p, q, ax in zip(pa.tolist(), pb.tolist(), keep_axis.tolist(), strict=True):
+        pygame.draw.line(surface, GRID_AXIS if ax else GRID, p, q, 2 * width if ax else width)
+
+
+def draw_path(surface: pygame.Surface, camera: Camera, points: np.ndarray,
+              scale: float = 1.0, colour=PATH, width: int = 3) -> None:
+    """A polyline in the world (a doodle mapped into its planes Q)."""
+    pts = np.asarray(points, dtype=float).reshape(-1, 3)
+    if len(pts) < 2:
+        return
+    w = max(1, int(round(width * scale)))
+    forward = camera.basis()[2]
+    if (((pts - np.asarray(camera.eye, dtype=float)) @ forward) > NEAR_M).all():
+        pygame.draw.lines(surface, colour, False, (project_many(camera, pts)[:, :2] * scale)
+                          .tolist(), w)               # all in front: one polyline
+        return
+    a, b = clip_segments(camera, pts[:-1], pts[1:])
+    if not len(a):
+        return
+    pa, pb = project_many(camera, a)[:, :2] * scale, project_many(camera, b)[:, :2] * scale
+    for p, q in zip(pa.tolist(), pb.tolist(), strict=True):
+        pygame.draw.line(surface, colour, p, q, w)
+
+
+def _mix(c, d, f: float) -> tuple[int, int, int]:
+    return tuple(int(round(x + (y - x) * f)) for x, y in zip(c, d, strict=True))  # type: ignore
+
+
+def draw_character_3d(surface: pygame.Surface, camera: Camera,
+                      joints: Mapping[str, Sequence[float]], character: Character,
+                      scale: float = 1.0, shadow: bool = True, colour=None) -> None:
+    """Shadow on the ground, then the bones far first (painter's order), then the head."""
+    style = character.drawing
+    near_colour = tuple(colour or style["colour"])
+    far_colour = tuple(colour or style["far_colour"])
+    names = [n for n in {j for bone in BONES_3D for j in bone} | {"head"} if n in joints]
+    index = {n: i for i, n in enumerate(names)}
+    world = np.array([joints[n] for n in names], dtype=float)
+    bones = [(index[a], index[b]) for a, b in BONES_3D if a in index and b in index]
+    ia = np.array([a for a, _ in bones])
+    ib = np.array([b for _, b in bones])
+    f = camera.focal_px * scale
+    if shadow:
+        flat = world.copy()
+        flat[:, 1] = 0.0
+        sa, sb = clip_segments(camera, flat[ia], flat[ib])
+        if len(sa):
+            pa = project_many(camera, sa)[:, :2] * scale
+            pb = project_many(camera, sb)[:, :2] * scale
+            mid = project_many(camera, (sa + sb) / 2.0)[:, 2]
+            for p, q, d in zip(pa.tolist(), pb.tolist(), mid.tolist(), strict=True):
+                pygame.draw.line(surface, SHADOW, p, q, max(2, int(f * 0.07 / max(d, NEAR_M))))
+    proj = project_many(camera, world)
+    if (proj[:, 2] <= NEAR_M).any():
+        return                                    # the eye is inside the character
+    xy = proj[:, :2] * scale
+    depth = (proj[ia, 2] + proj[ib, 2]) / 2.0
+    d_min, d_max = float(depth.min()), float(depth.max())
+    base_w = float(style["width_px"]) / 130.0     # px at 130 px per metre -> metres
+    for k in np.argsort(-depth):                  # far first
+        a, b = ia[k], ib[k]
+        far = (depth[k] - d_min) / (d_max - d_min) if d_max - d_min > 1e-6 else 0.0
+        col = _mix(near_colour, far_colour, far)
+        w = max(1, int(round(f * base_w / depth[k])))
+        p, q = xy[a].tolist(), xy[b].tolist()
+        pygame.draw.line(surface, col, p, q, w)
+        pygame.draw.circle(surface, col, q, max(1, w // 2))
+    if "head" in index and "neck" in index:
+        neck, crown = world[index["neck"]], world[index["head"]]
+        centre = (neck + crown) / 2.0
+        cx, cy, cd = project_many(camera, centre[None, :])[0]
+        radius_m = character.skeleton.length("head") / 130.0 * float(style["head_radius_ratio"])
+        pygame.draw.circle(surface, near_colour, (cx * scale, cy * scale),
+                           max(2, int(f * radius_m / max(cd, NEAR_M))))
+
+
+def orbit(camera: Camera, yaw_deg: float = 0.0, pitch_deg: float = 0.0,
+          min_pitch_deg: float = 5.0, max_pitch_deg: float = 80.0) -> Camera:
+    """The camera turned about its target: yaw about the vertical, pitch up and down."""
+    eye, target = np.asarray(camera.eye, float), np.asarray(camera.target, float)
+    rel = eye - target
+    dist = float(np.linalg.norm(rel))
+    flat = math.hypot(rel[0], rel[2])
+    yaw = math.atan2(rel[2], rel[0]) + math.radians(yaw_deg)
+    pitch = math.atan2(rel[1], flat) + math.radians(pitch_deg)
+    pitch = min(max(pitch, math.radians(min_pitch_deg)), math.radians(max_pitch_deg))
+    new = target + dist * np.array([math.cos(pitch) * math.cos(yaw), math.sin(pitch),
+                                    math.cos(pitch) * math.sin(yaw)])
+    from dataclasses import replace
+    return replace(camera, eye=tuple(float(v) for v in new))

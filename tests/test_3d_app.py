@@ -1,0 +1,224 @@
+"""The 3D mode in the app (issue 6 item 3), driven headless like tests/test_app.py."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pygame
+import pytest
+from app_helpers import draw_stroke, make_app, post_mouse, settle
+
+from doodles.app.stage import Stage
+from doodles.app.stage3d import Stage3D
+from doodles.io.session import load_session
+from doodles.render import draw3d
+from doodles.world.camera import Camera
+
+
+def arc(x0, y0, x1, y1, height, t0, dur, n=30):
+    return [(x0 + (x1 - x0) * i / n, y0 + (y1 - y0) * i / n - height * math.sin(math.pi * i / n),
+             t0 + dur * i / n) for i in range(n + 1)]
+
+
+def chain(points, height, dur):
+    out: list = []
+    for n, ((a, b), (c, d)) in enumerate(zip(points, points[1:])):
+        seg = arc(a, b, c, d, height, n * dur, dur)
+        out += seg[1:] if out else seg
+    return tuple(out)
+
+
+# screen strokes below the horizon of the default camera: two steps, then a jump
+STEPS = chain([(420, 600), (500, 596), (580, 600)], 30, 0.4)
+JUMP = chain([(450, 620), (760, 580)], 160, 0.8)
+
+
+@pytest.fixture
+def app(tmp_path):
+    app = make_app(tmp_path)
+    yield app
+    app.close()
+
+
+def tap(app, name: str) -> None:
+    button = next(b for b in app.draw_screen.toolbar.buttons if b.name == name)
+    post_mouse("down", *button.rect.center)
+    app.frame()
+    post_mouse("up", *button.rect.center)
+    app.frame()
+
+
+def key(app, k: int) -> None:
+    pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=k, mod=0, unicode="",
+                                         scancode=0))
+    app.frame()
+
+
+def feet(stage: Stage3D) -> np.ndarray:
+    joints = stage.performer.frame.joints
+    return (np.asarray(joints["ankle_l"]) + np.asarray(joints["ankle_r"])) / 2.0
+
+
+def test_the_3d_button_toggles_the_mode(app):
+    screen = app.draw_screen
+    assert isinstance(screen.work, Stage) and not screen.is_3d
+    tap(app, "3d")
+    assert isinstance(screen.work, Stage3D) and screen.is_3d
+    tap(app, "3d")
+    assert isinstance(screen.work, Stage) and not screen.is_3d
+    assert screen.work.session().mode == "2d"
+
+
+def test_a_stroke_moves_the_character_in_3d(app):
+    tap(app, "3d")
+    stage = app.draw_screen.work
+    before = feet(stage)
+    draw_stroke(app, JUMP)
+    settle(app)
+    assert [m.kind for m in stage.drawing.motions()] == ["jump"]
+    assert stage.performer.frame.joints["pelvis"][1] > 0.5          # standing, y up, metres
+    end = stage.camera.ground_point(JUMP[-1][0], JUMP[-1][1])
+    now = feet(stage)
+    assert np.linalg.norm(now - before) > 1.0                       # it went somewhere
+    assert math.hypot(now[0] - end[0], now[2] - end[2]) < 0.25       # onto the end ray's ground
+    sx, sy, _ = stage.camera.project((now[0], 0.0, now[2]))
+    assert math.hypot(sx - JUMP[-1][0], sy - JUMP[-1][1]) < 15      # on the screen too
+
+
+def test_the_character_flies_in_the_air_mid_jump(app):
+    tap(app, "3d")
+    stage = app.draw_screen.work
+    draw_stroke(app, JUMP)
+    heights = []
+    for _ in range(200):
+        app.frame()
+        heights.append(min(stage.performer.frame.joints["toe_l"][1],
+                           stage.performer.frame.joints["toe_r"][1]))
+    assert max(heights) > 0.1                     # both feet off the ground
+
+
+def test_arrow_keys_and_the_orbit_button_turn_the_camera(app):
+    tap(app, "3d")
+    stage = app.draw_screen.work
+    draw_stroke(app, STEPS)
+    settle(app)
+    first = stage.camera
+    shot1 = pygame.surfarray.array3d(app.window).copy()
+    key(app, pygame.K_LEFT)
+    key(app, pygame.K_LEFT)
+    moved = stage.camera
+    assert moved.eye != first.eye and moved.target == first.target
+    dist = lambda c: float(np.linalg.norm(np.subtract(c.eye, c.target)))  # noqa: E731
+    assert dist(moved) == pytest.approx(dist(first))
+    key(app, pygame.K_UP)
+    assert stage.camera.eye[1] > moved.eye[1]
+    eye = stage.camera.eye
+    tap(app, "orbit")
+    assert stage.camera.eye != eye
+    app.frame()
+    shot2 = pygame.surfarray.array3d(app.window)
+    assert (np.abs(shot2.astype(int) - shot1).sum(axis=2) > 30).mean() > 0.05
+
+
+def test_the_orbit_button_does_nothing_in_2d(app):
+    tap(app, "orbit")
+    assert not app.draw_screen.is_3d
+
+
+def test_a_saved_3d_session_has_mode_3d_and_the_camera(app, tmp_path):
+    tap(app, "3d")
+    stage = app.draw_screen.work
+    draw_stroke(app, STEPS)
+    settle(app)
+    key(app, pygame.K_RIGHT)
+    app.save_now(stage)
+    app.saver.close()
+    saved = [p for p in tmp_path.iterdir() if p.name != "autosave.json"]
+    assert len(saved) == 1
+    session = load_session(saved[0])
+    assert session.mode == "3d"
+    assert session.camera == stage.camera.to_json()
+    assert len(session.strokes) == 1
+    auto = load_session(tmp_path / "autosave.json")          # autosaved on the orbit too
+    assert auto.mode == "3d" and auto.camera == stage.camera.to_json()
+    assert np.allclose(np.asarray(auto.strokes[0]), np.asarray(session.strokes[0]), atol=1e-5)
+    # strokes drawn before the orbit are saved as seen by the saved camera: same ground
+    camera = Camera.from_json(session.camera)
+    end = camera.ground_point(*session.strokes[0][-1][:2])
+    drawn = stage.camera.ground_point(*session.strokes[0][-1][:2])
+    assert np.allclose(end, drawn)
+    first_cam = stage.drawing.strokes[0].camera
+    assert np.linalg.norm(end - first_cam.ground_point(*STEPS[-1][:2])) < 0.05
+
+
+def test_opening_a_3d_session_shows_it_in_3d(app, tmp_path):
+    tap(app, "3d")
+    draw_stroke(app, STEPS)
+    settle(app)
+    app.save_now(app.draw_screen.work)
+    app.saver.close()
+    path = next(p for p in tmp_path.iterdir() if p.name != "autosave.json")
+    tap(app, "3d")                                   # back to 2D
+    assert not app.draw_screen.is_3d
+    app.saver = type(app.saver)(app.saver.report)
+    app.open_file(path)
+    screen = app.draw_screen
+    assert screen.is_3d and len(screen.work.drawing.strokes) == 1
+    assert [m.kind for m in screen.work.drawing.motions()] == ["walk", "walk"]
+
+
+def test_undo_and_redo_in_3d(app):
+    tap(app, "3d")
+    stage = app.draw_screen.work
+    draw_stroke(app, STEPS)
+    settle(app)
+    tap(app, "undo")
+    assert not stage.drawing.strokes and stage.drawing.can_redo
+    tap(app, "redo")
+    assert len(stage.drawing.strokes) == 1
+
+
+def test_a_draw3d_frame_shows_the_grid():
+    surface = pygame.Surface((1280, 720))
+    camera = Camera()
+    draw3d.draw_ground(surface, camera)
+    # the x = 0 grid line, 3 m in front of the target, is drawn where project says
+    sx, sy, _ = camera.project((0.0, 0.0, 3.0))
+    assert tuple(surface.get_at((int(round(sx)), int(round(sy)))))[:3] == draw3d.GRID_AXIS
+    pixels = pygame.surfarray.array3d(surface).reshape(-1, 3)
+    grid = np.all(pixels == draw3d.GRID, axis=1).mean()
+    assert 0.01 < grid < 0.5
+    assert tuple(surface.get_at((640, 5)))[:3] == draw3d.SKY       # above the horizon
+    assert tuple(surface.get_at((2, 715)))[:3] in (draw3d.GROUND, draw3d.GRID)
+
+
+def test_draw3d_sorts_limbs_far_first_and_casts_a_shadow():
+    from doodles.character.model import load
+    from doodles.motion.sim3d import simulate_3d
+    from doodles.world.build import scene_for
+
+    character, scene, camera = load("default"), scene_for(), Camera()
+    frame = simulate_3d([JUMP], character, scene, camera).frames[0]
+    surface = pygame.Surface((1280, 720))
+    draw3d.draw_ground(surface, camera)
+    before = pygame.surfarray.array3d(surface).copy()
+    draw3d.draw_character_3d(surface, camera, frame.joints, character)
+    after = pygame.surfarray.array3d(surface)
+    shadow = np.all(after.reshape(-1, 3) == draw3d.SHADOW, axis=1).sum()
+    assert shadow > 20
+    near = np.all(after.reshape(-1, 3) == tuple(character.drawing["colour"]), axis=1).sum()
+    assert near > 50 and (after != before).any()
+
+
+def test_lazy_3d_frames_are_the_eager_frames():
+    from doodles.character.model import load
+    from doodles.motion.sim3d import simulate_3d
+    from doodles.world.build import scene_for
+
+    character, scene, camera = load("default"), scene_for(), Camera()
+    for strokes in ([STEPS], [JUMP], [STEPS, JUMP], []):
+        eager = simulate_3d(strokes, character, scene, camera).frames
+        lazy = simulate_3d(strokes, character, scene, camera, lazy=True).frames
+        assert len(lazy) == len(eager)
+        assert [f.to_json() for f in lazy] == [f.to_json() for f in eager]
