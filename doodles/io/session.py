@@ -76,6 +76,7 @@ def session_from_data(data: Any, path: str, *, levels_dir: Path = LEVELS_DIR,
     camera = data.get("camera")
     if camera is not None:
         camera = dict(mapping(camera, "camera", path))
+        _check_camera(camera, path)
     return Session(level=level, character=character, mode=mode,
                    strokes=_strokes(data["strokes"], path), version=version, camera=camera)
 
@@ -212,3 +213,16 @@ def _sync_directory(directory: Path) -> None:
         pass
     finally:
         os.close(fd)
+
+
+def _check_camera(camera: dict, path: str) -> None:
+    """A 3D session's camera must make a view: a bad one is a DataError, not a crash later."""
+    from doodles.world.camera import Camera
+
+    try:
+        Camera.from_json(camera)
+    except (TypeError, ValueError) as exc:
+        problem = str(exc) or type(exc).__name__
+        if not problem.startswith("camera"):
+            problem = f"camera: {problem}"
+        raise DataError(path, problem) from None
