@@ -123,3 +123,18 @@ def fed(points):
         seen += analyzer.add(x, y, t)
     seen += analyzer.finish()
     return analyzer, seen
+
+
+def screen_arc(x0, y0, x1, y1, height, t0, dur, n=30):
+    """A bump from screen point (x0, y0) to (x1, y1), `height` px up, drawn in `dur` s."""
+    return [(x0 + (x1 - x0) * i / n, y0 + (y1 - y0) * i / n - height * math.sin(math.pi * i / n),
+             t0 + dur * i / n) for i in range(n + 1)]
+
+
+def arc_chain(points, height, dur):
+    """One stroke of bumps through the screen points, each `dur` seconds."""
+    out: list = []
+    for n, ((a, b), (c, d)) in enumerate(zip(points, points[1:])):
+        seg = screen_arc(a, b, c, d, height, n * dur, dur)
+        out += seg[1:] if out else seg
+    return tuple(out)

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import json
-import math
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from shapes import arc_chain, screen_arc
 
 from doodles.character.model import character_from_dict
 from doodles.io.character import load_character
@@ -23,18 +23,7 @@ from doodles.world.map3d import PX_PER_M, map_strokes
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def arc(x0, y0, x1, y1, height, t0, dur, n=30):
-    return [(x0 + (x1 - x0) * i / n, y0 + (y1 - y0) * i / n - height * math.sin(math.pi * i / n),
-             t0 + dur * i / n) for i in range(n + 1)]
-
-
-def chain(points, height, dur):
-    """One stroke of arcs through the screen points, each `dur` seconds."""
-    out: list = []
-    for n, ((a, b), (c, d)) in enumerate(zip(points, points[1:])):
-        seg = arc(a, b, c, d, height, n * dur, dur)
-        out += seg[1:] if out else seg
-    return tuple(out)
+arc, chain = screen_arc, arc_chain
 
 
 WALK = chain([(400, 560), (480, 555), (560, 560), (600, 600), (560, 640), (480, 650),

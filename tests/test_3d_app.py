@@ -8,6 +8,7 @@ import numpy as np
 import pygame
 import pytest
 from app_helpers import draw_stroke, make_app, post_mouse, settle
+from shapes import arc_chain, screen_arc
 
 from doodles.app.stage import Stage
 from doodles.app.stage3d import Stage3D
@@ -15,18 +16,7 @@ from doodles.io.session import load_session
 from doodles.render import draw3d
 from doodles.world.camera import Camera
 
-
-def arc(x0, y0, x1, y1, height, t0, dur, n=30):
-    return [(x0 + (x1 - x0) * i / n, y0 + (y1 - y0) * i / n - height * math.sin(math.pi * i / n),
-             t0 + dur * i / n) for i in range(n + 1)]
-
-
-def chain(points, height, dur):
-    out: list = []
-    for n, ((a, b), (c, d)) in enumerate(zip(points, points[1:])):
-        seg = arc(a, b, c, d, height, n * dur, dur)
-        out += seg[1:] if out else seg
-    return tuple(out)
+arc, chain = screen_arc, arc_chain
 
 
 # screen strokes below the horizon of the default camera: two steps, then a jump
