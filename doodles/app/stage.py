@@ -26,7 +26,26 @@ from .performer import Parabola, Performer
 RESUME_GAP_S = 1.0  # a stroke drawn after a loaded session starts this long after it
 
 
-class Stage:
+class SessionClock:
+    """Session seconds for a stage (2D or 3D) whose drawing has `strokes` with `points`."""
+
+    origin: float | None = None
+
+    def session_time(self, stamp: float) -> float:
+        """Clock stamp to session seconds; the first stroke starts the session's clock."""
+        if self.origin is None:
+            last = self.last_time()
+            self.origin = stamp - (last + RESUME_GAP_S if last is not None else 0.0)
+        return stamp - self.origin
+
+    def last_time(self) -> float | None:
+        for record in reversed(self.drawing.strokes):
+            if len(record.points):
+                return float(record.points[-1][2])
+        return None
+
+
+class Stage(SessionClock):
     """One session being drawn and performed."""
 
     def __init__(
@@ -68,20 +87,6 @@ class Stage:
         self.ink.rebuild(
             self.drawing.strokes, live.points if live else (), live.gestures if live else ()
         )
-
-    # --- time -----------------------------------------------------------------------------
-    def session_time(self, stamp: float) -> float:
-        """Clock stamp to session seconds; the first stroke starts the session's clock."""
-        if self.origin is None:
-            last = self.last_time()
-            self.origin = stamp - (last + RESUME_GAP_S if last is not None else 0.0)
-        return stamp - self.origin
-
-    def last_time(self) -> float | None:
-        for record in reversed(self.drawing.strokes):
-            if len(record.points):
-                return float(record.points[-1, 2])
-        return None
 
     # --- the pen --------------------------------------------------------------------------
     def pen_down(self, x: float, y: float, t: float) -> None:

@@ -36,7 +36,7 @@ from doodles.world.map3d import PX_PER_M, UNROLL_GROUND_Y, UNROLL_START_X, Mappe
 
 from . import palette
 from .canvas import View
-from .stage import RESUME_GAP_S, draw_pencil
+from .stage import SessionClock, draw_pencil
 
 FPS = 60.0
 ORBIT_KEY_DEG = 10.0     # one arrow key press left / right
@@ -148,7 +148,7 @@ class Performer3D:
         return started
 
 
-class Stage3D:
+class Stage3D(SessionClock):
     """One 3D session being drawn and performed (the Stage interface, in 3D)."""
 
     mode = "3d"
@@ -179,19 +179,6 @@ class Stage3D:
 
     def orbit(self, yaw_deg: float = 0.0, pitch_deg: float = 0.0) -> None:
         self.camera = draw3d.orbit(self.camera, yaw_deg, pitch_deg)
-
-    # --- time -----------------------------------------------------------------------------
-    def session_time(self, stamp: float) -> float:
-        if self.origin is None:
-            last = self.last_time()
-            self.origin = stamp - (last + RESUME_GAP_S if last is not None else 0.0)
-        return stamp - self.origin
-
-    def last_time(self) -> float | None:
-        for s in reversed(self.drawing.strokes):
-            if s.points:
-                return float(s.points[-1][2])
-        return None
 
     # --- the pen --------------------------------------------------------------------------
     def pen_down(self, x: float, y: float, t: float) -> None:
