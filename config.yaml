@@ -83,6 +83,9 @@ sketch:
   spike_tip_share_straight: 0.85  # ...or whose short-arm bend is this share of the long one (a point)
   spike_tip_share: 0.6            # bowed sides need this share: a clear point (sides at least
   spike_big_side_px: 120.0        # this long; shorter bowed sides need spike_tip_share_straight)
+  spike_dome_bulge_min: 0.14      # both sides' outward bows summed: this much is a dome (an arc)...
+  spike_dome_tip_share: 0.9       # ...unless its short-arm tip bend is this share of the long one
+  spike_flat_bulge_max: 0.06      # sides bulging together no more than this: a spike at any tip
   hat_top_min_px: 10.0            # a hat's flat top is at least this long
   hat_side_min_deg: 55.0          # a hat's sides climb and fall at least this steeply (a square bump;
                                   # an arc with a flattened top has gentler sides)...

@@ -74,6 +74,9 @@ class SketchParams:
     spike_tip_share_straight: float
     spike_steep_tip_deg: float
     spike_big_side_px: float
+    spike_dome_bulge_min: float
+    spike_dome_tip_share: float
+    spike_flat_bulge_max: float
     spike_side_bow_max: float
     spike_bowed_side_max: float
     spike_ruled_bow_max: float

@@ -88,12 +88,13 @@ def _label(track: PenTrack, s: int, e: int, params: SketchParams, flat: bool) ->
     else:
         kind = "b" if turning > 0 else "a"
         angle = turning
+    bow = _bow(track, s, e)
     lead = min(e, s + max(1, int(round(params.corner_d_min_px / params.resample_spacing_px))))
     return Token(kind=kind, angle_deg=angle, vdir="up" if dy > 0 else "down",
                  start=track.raw[s], end=track.raw[e], x0=x[s], y0=y[s], x1=x[e], y1=y[e],
                  length_px=length, entry_dx=x[lead] - x[s],
                  ratio=length / chord if chord > 0 else float("inf"),
-                 offset_px=_max_offset(track, s, e), bow=_bow(track, s, e),
+                 offset_px=_max_offset(track, s, e), bow=abs(bow), bow_left=bow,
                  rs_start=s, rs_end=e)
 
 
@@ -109,7 +110,7 @@ def _max_offset(track: PenTrack, s: int, e: int) -> float:
 
 
 def _bow(track: PenTrack, s: int, e: int) -> float:
-    """How far the piece bows from its chord, as a fraction of the chord.
+    """How far the piece bows from its chord, as a fraction of the chord; > 0 to the left.
 
     A least-squares fit of a parabola v = 4 b u (1 - u) in the chord's frame: tremor
     averages out, where the farthest single sample would count it in full.
@@ -123,7 +124,7 @@ def _bow(track: PenTrack, s: int, e: int) -> float:
     u = ((x - x[0]) * dx + (y - y[0]) * dy) / chord2
     v = ((x - x[0]) * dy - (y - y[0]) * dx) / chord2
     w = 4.0 * u * (1.0 - u)
-    return abs(float((v * w).sum() / max(float((w * w).sum()), 1e-12)))
+    return -float((v * w).sum() / max(float((w * w).sum()), 1e-12))
 
 
 def _slope_bin(theta: float, params: SketchParams) -> str:

@@ -39,6 +39,7 @@ class Token:
     ratio: float = 1.0      # arclength / chord (thesis 4.2.3): 1 is perfectly straight
     offset_px: float = 0.0  # farthest distance of the segment from its chord
     bow: float = 0.0        # fitted bow from the chord, as a fraction of the chord
+    bow_left: float = 0.0   # the same, signed: > 0 bulging to the left of the chord's way
     rs_start: int = 0       # the same ends as indices into the resampled track
     rs_end: int = 0
 
