@@ -86,7 +86,9 @@ sketch:
   spike_dome_bulge_min: 0.14      # both sides' outward bows summed: this much is a dome (an arc)...
   spike_dome_tip_share: 0.9       # ...unless its short-arm tip bend is this share of the long one
   spike_flat_bulge_max: 0.06      # sides bulging together no more than this: a spike at any tip
-  hat_top_min_px: 10.0            # a hat's flat top is at least this long
+  hat_top_min_px: 10.0            # a hat's flat top is at least this long...
+  hat_top_min_ratio: 0.2          # ...and this share of its climb's height (corpus hats >= 0.22;
+                                  # arcs flattened at the apex 0.13-0.17)
   hat_side_min_deg: 55.0          # a hat's sides climb and fall at least this steeply (a square bump;
                                   # an arc with a flattened top has gentler sides)...
   hat_slant_min_deg: 35.0         # ...or, if straight (bowing at most hat_slant_bow_max), this steeply:

@@ -81,6 +81,7 @@ class SketchParams:
     spike_bowed_side_max: float
     spike_ruled_bow_max: float
     hat_top_min_px: float
+    hat_top_min_ratio: float
     hat_side_min_deg: float
     hat_slant_min_deg: float
     hat_slant_bow_max: float

@@ -96,7 +96,11 @@ class Hat:
             if n == first or n >= len(tokens):
                 continue
             top = tokens[first:n]
-            if sum(t.length_px for t in top) < ctx.params.hat_top_min_px:
+            # a square bump's top is not a speck on a tall climb: that is an arc drawn
+            # slowly over its apex (a flat token of its own there, see Arc)
+            flat = sum(t.length_px for t in top)
+            rise = tokens[first - 1].y1 - tokens[0].y0
+            if flat < max(ctx.params.hat_top_min_px, ctx.params.hat_top_min_ratio * rise):
                 continue
             for last in (2, 1):
                 side = tokens[n:n + last]
