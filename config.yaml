@@ -38,6 +38,9 @@ sketch:
   lead_min_deg: 55.0              # a line this steep down at pen-down (or up at pen-up) only brings the
                                   # pen to the ground (or away): no move
   line_min_px: 10.0               # a straight token shorter than this makes no line gesture on its own
+  sweep_turn_max_deg: 60.0        # a stroke that is one curved token turning no more than this...
+  sweep_min_px: 100.0             # ...and at least this long is a line: a swipe (thesis 4.2.5 has no
+                                  # gesture for a lone curve; the real finger swipes bow 40-60 deg)
   # --- linear / curved (thesis 4.2.3, [Sez2001]) ---
   linear_ratio_max: 1.025         # arclength / chord at most this is a straight segment (thesis value)
   linear_offset_px: 3.5           # ...and so is one that never strays from its chord by more than this

@@ -45,6 +45,8 @@ class SketchParams:
     hook_end_ratio: float
     hook_top_ratio: float
     line_min_px: float
+    sweep_turn_max_deg: float
+    sweep_min_px: float
     lead_min_deg: float
     linear_ratio_max: float
     linear_offset_px: float

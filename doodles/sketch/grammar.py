@@ -162,12 +162,23 @@ def parse(tokens: Sequence[Token], ctx: Context, done: bool, at_start: bool = Tr
             lead = False
         if lead:
             best = None
+        if best is None and total == 1 and _sweep(rest[0], ctx):
+            if not done:
+                break              # a stroke that may be just this sweep: wait for pen-up
+            best = make("line", "left" if rest[0].x1 < rest[0].x0 else "right", rest[:1])
         if best is None:
             pos += 1           # a token no gesture uses (a curl, a scribble): skipped
             continue
         out.append(best)
         pos += len(best.tokens)
     return out, pos
+
+
+def _sweep(t: Token, ctx: Context) -> bool:
+    """A whole stroke that is one long, gently curving token is a swipe: a line (the real
+    finger swipes of shared/data sweep corner to corner in a curve of 40-60 degrees)."""
+    p = ctx.params
+    return t.curved and abs(t.angle_deg) <= p.sweep_turn_max_deg and t.length_px >= p.sweep_min_px
 
 
 def _lead(found: Gesture, first: bool, last: bool, ctx: Context) -> bool:
