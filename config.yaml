@@ -50,6 +50,9 @@ sketch:
   straight_turn_offset_ratio: 0.1 # ...while staying within this fraction of its chord (no S-bend)
   flat_offset_px: 6.0             # a flat (h) piece is straight if it strays from its chord at most
   flat_offset_ratio: 0.08         # this far, or this fraction of the chord: a wobbly line on the ground
+  flat_merge_offset_px: 6.0       # two flat pieces merge into one line unless they stray from their
+  flat_merge_offset_ratio: 0.12   # common chord by more than this, and this share of it: then they
+                                  # are a low, long arc (climb and fall both under bin_h_max_deg)
   linearity_step_px: 9.0          # arclength is measured on points at least this far apart, and on at
   linearity_pieces: 8.0           # most this many pieces, so tremor does not add length (1 px of jitter
                                   # every 3 px would add 5 %; a wobble of 3 px over 200 px adds 1.4 %)

@@ -55,6 +55,8 @@ class SketchParams:
     straight_turn_offset_ratio: float
     flat_offset_px: float
     flat_offset_ratio: float
+    flat_merge_offset_px: float
+    flat_merge_offset_ratio: float
     linearity_step_px: float
     linearity_pieces: float
     end_trim_px: float

@@ -3,8 +3,10 @@ turns, whether tokens make a loop."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
+from doodles.config import SketchParams
 from doodles.sketch.grammar import Context
 from doodles.sketch.types import Token
 
@@ -36,8 +38,17 @@ def loop_evidence(tokens: Sequence[Token], ctx: Context, extra_turn_deg: float =
     return turn >= ctx.params.loop_turn_min_deg + extra_turn_deg or ctx.crosses(tokens)
 
 
-def up_then_down(up: Token, down: Token) -> bool:
-    """A climb then a fall; a flat token may stand for either, but not for both."""
+def up_then_down(up: Token, down: Token, params: SketchParams) -> bool:
+    """A climb then a fall; a flat token may stand for either. Both flat only when they
+    make a real bump: one that would not merge into one flat line (tokens.py), not a
+    line that a pause or tremor cut (a low, long arc's halves are both flat)."""
     if up.kind == "h" and down.kind == "h":
-        return False
+        if not (rises(up) and falls(down)):
+            return False
+        chord = math.hypot(down.x1 - up.x0, down.y1 - up.y0)
+        if chord == 0:
+            return False
+        # the junction's height over the chord joining the outer ends
+        bump = ((down.x1 - up.x0) * (up.y1 - up.y0) - (down.y1 - up.y0) * (up.x1 - up.x0)) / chord
+        return abs(bump) > max(params.flat_merge_offset_px, params.flat_merge_offset_ratio * chord)
     return (rises(up) or up.kind == "h") and (falls(down) or down.kind == "h")

@@ -179,7 +179,7 @@ class Arc:
             if len(part) < 2 or not Arc._tops_ok(part, ctx):
                 continue
             up, down = part[0], part[-1]
-            if not up_then_down(up, down) or (tops == 0 and is_spike(up, down, ctx)):
+            if not up_then_down(up, down, ctx.params) or (tops == 0 and is_spike(up, down, ctx)):
                 continue
             if tops and (not falls(down) or up.kind == "h"):
                 continue

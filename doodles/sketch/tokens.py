@@ -80,7 +80,11 @@ def _label(track: PenTrack, s: int, e: int, params: SketchParams, flat: bool) ->
         straight = _max_offset(track, s, e) <= max(params.flat_offset_px,
                                                    params.flat_offset_ratio * chord)
     if flat and chord > 0:
-        straight = _slope_bin(undirected_angle_deg(dx, dy), params) == "h"
+        # flat pieces merged back: one line however the tremor lengthened it, unless they
+        # bulge away from their common chord (a low, long arc's two halves)
+        straight = _slope_bin(undirected_angle_deg(dx, dy), params) == "h" and (
+            _max_offset(track, s, e) <= max(params.flat_merge_offset_px,
+                                            params.flat_merge_offset_ratio * chord))
     if straight:
         theta = undirected_angle_deg(dx, dy)
         kind = _slope_bin(theta, params)
