@@ -299,7 +299,7 @@ def chain_names(rng, n_gest):
 
 
 def plan(rng, scen):
-    u, pick = rng.uniform, lambda xs: xs[rng.integers(len(xs))]
+    pick = lambda xs: xs[rng.integers(len(xs))]
     if scen in MOTION_OF_STEP:
         return [scen] * int(rng.integers(1, 5 if scen == "walk" else 4))
     if scen in ("jump-high", "jump-long", "jump-stomp", "slide"):

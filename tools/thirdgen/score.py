@@ -13,10 +13,10 @@ import sys
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, ROOT)
 
-from doodles import pipeline                      # noqa: E402
-from doodles.config import default_config         # noqa: E402
-from doodles.io.session import load_session       # noqa: E402
-from doodles.world.build import scene_for         # noqa: E402
+from doodles import pipeline  # noqa: E402
+from doodles.config import default_config  # noqa: E402
+from doodles.io.session import load_session  # noqa: E402
+from doodles.world.build import scene_for  # noqa: E402
 
 
 def g_str(g):
