@@ -84,6 +84,7 @@ sketch:
   spike_tip_arm_px: 9.0           # a spike's tip is judged with arms this long (or spike_tip_arm_ratio
   spike_tip_arm_ratio: 0.04       # of the shorter side) and five times longer:
   spike_tip_min_deg: 75.0         # with the long arms the pen turns at least this much at a tip
+  spike_ruled_tip_min_deg: 60.0   # ...or this much between ruler-straight sides (a wide tent is a spike)
   spike_steep_tip_deg: 100.0      # straight sides meeting at this bend or more: a spike (finger M's:
                                   # 95 % >= 101; corpus arcs with straight halves: median 87)
   spike_tip_share_straight: 0.85  # ...or whose short-arm bend is this share of the long one (a point)

@@ -74,6 +74,7 @@ class SketchParams:
     spike_tip_arm_px: float
     spike_tip_arm_ratio: float
     spike_tip_min_deg: float
+    spike_ruled_tip_min_deg: float
     spike_tip_share: float
     spike_tip_share_straight: float
     spike_steep_tip_deg: float

@@ -38,7 +38,8 @@ def is_spike(up: Token, down: Token, ctx: Context) -> bool:
     if most > p.spike_bowed_side_max:
         return False
     small, wide = ctx.tip(up, down)
-    if wide < p.spike_tip_min_deg:
+    ruled = most <= p.spike_ruled_bow_max
+    if wide < (p.spike_ruled_tip_min_deg if ruled else p.spike_tip_min_deg):
         return False                   # a wide tent: the pen hardly turned at the top
     share = small / wide
     # both sides bulging outward, as a dome's do, make an arc unless the top is a clear
@@ -49,7 +50,7 @@ def is_spike(up: Token, down: Token, ctx: Context) -> bool:
         return share >= p.spike_dome_tip_share
     if bulge <= p.spike_flat_bulge_max and most <= p.spike_side_bow_max:
         return True
-    if most <= p.spike_ruled_bow_max:
+    if ruled:
         return True                    # ruler-straight sides meeting at a tip: a spike
     if most <= p.spike_side_bow_max:
         # two straight sides: a spike if the tip is steep or pointed; a flat, round top
