@@ -71,9 +71,9 @@ sketch:
   loop_turn_min_deg: 245.0        # thesis: an up-loop needs a self-intersection or this much net turning
   loop_curl_min_deg: 180.0        # under a down-loop the fall and the next climb curl round together
                                   # at least this much, half a turn (a walk's valley turns the other way)
-  loop_flat_max: 0.1              # ...and no more than this share of that goes straight back along the
-  flat_heading_deg: 18.0          # ground (within this heading): a moonwalk's drag is 0.3-0.7 of an
-                                  # arc, a round loop's bottom near 0.1 of the curl at the most
+  loop_flat_max: 0.125            # ...and no more than this share of that goes straight back along the
+  flat_heading_deg: 18.0          # ground (within this heading): a perfect circle's bottom is already
+                                  # 2 x 18 / 360 = 0.1 of it; moonwalks' drags measured 0.142-0.49
   cusp_deg: 100.0                 # ...counting no turn sharper than this between two 9 px pieces (a
                                   # reversal, as at a moonwalk's drag; a loop curls, it does not reverse)
   spike_side_bow_max: 0.085       # a spike's sides bow from their chords by at most this fraction
