@@ -81,3 +81,28 @@ def test_real_touch_gestures():
         print(f"touch sample {index} ({kind}, subject {subject}): got {gesture_text(got)}")
     assert rate >= TOUCH_MIN, (f"{100 * rate:.1f} % of {len(samples)} real touch gestures "
                                f"read right (need {100 * TOUCH_MIN:.0f} %)")
+
+
+# Two more hands, each written from SPEC alone by someone who never saw the analyser:
+# tools/othergen (jerk-limited strokes re-timed) and tools/thirdgen (sigma-lognormal pen,
+# four devices). Both are tuned on now, so these guard their figures (92.6-93.0 % and
+# 93.3 % every gesture right) against regressions; the fresh seeds of thirdgen, never
+# tuned on, read 95.7 % and 94.7 % (python tools/thirdgen/score.py --dir DIR).
+OTHER_HANDS = {"tools/othergen/out": 0.91, "tools/thirdgen/out": 0.91}
+
+
+@pytest.mark.parametrize("folder", sorted(OTHER_HANDS))
+def test_other_hands(folder):
+    from doodles.pipeline import analyze
+    from doodles.world.scene import flat_scene
+
+    scene = flat_scene()
+    labels = json.loads((ROOT / folder / "labels.json").read_text())
+    right = 0
+    for name, label in sorted(labels.items()):
+        strokes = json.loads((ROOT / folder / name).read_text())["strokes"]
+        got = analyze(strokes, scene).to_json()["gestures"]
+        want = [(g["kind"], g["direction"], int(g["loops"])) for g in label["gestures"]]
+        right += [(g["kind"], g["direction"], int(g["loops"])) for g in got] == want
+    rate = right / len(labels)
+    assert rate >= OTHER_HANDS[folder], f"{folder}: {100 * rate:.1f} % every gesture right"
