@@ -64,7 +64,7 @@ def run_in_process(session: Session) -> dict:
             "mode": session.mode,
             **stats.summary(),
             "strokes": len(work.drawing.strokes),
-            "gestures": sum(len(s.result.mapped.gesture_ends) if session.mode == "3d"
+            "gestures": sum(len(s.plan.mapped.gesture_ends) if session.mode == "3d"
                             else len(s.gestures) for s in work.drawing.strokes),
             "frame_ms_max": round(float(max(stats.ms(), default=0.0)), 3),
             "motions": len(work.drawing.motions()),

@@ -17,13 +17,22 @@ Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
 - apex:      a jump's CoM peaks within 5 px of the doodle's apex height, unless the apex
              was not above the take-off and landing CoM (thesis A.1: then it is raised
              and the CoM must still rise above both)
-- duration:  each motion lasts as long as its doodle took to draw (within one frame)
+- duration:  each motion lasts as long as its doodle took to draw (within one frame), or
+             is stretched exactly as much as the speed limit needed: it plays drawn time x
+             its stretch (within one frame), at its drawn time the governor's trial found
+             it too fast, and at its stretch the trial of its own frames finds it exactly
+             at the limit (doodles/motion/synth/governor.py: a frame's largest move at
+             38 px, or the top speed at 39 px per 1/60 s, whichever is reached first)
 - seams:     between two motions no pop (a step more than 3x its neighbours' + 3 px) and
-             no frozen stretch (0.2 s with no joint moving 0.05 px)
+             no frozen stretch (0.2 s with no joint moving 0.05 px); a new stroke that
+             starts far from the character places it there (the app's rule), which is
+             counted as a teleport, not a seam
 
 It prints each check's pass rate (over the motions, or the seams, it applies to), the
-failures, and how many times faster than real time the synthesis ran. A benchmark prints
-figures; tests/test_synthesis_corpus.py asserts the same checks on a fixed sample.
+failures, how many motions kept their drawn timing and how much the others were slowed
+(median and largest factor), and how many times faster than real time the synthesis ran.
+A benchmark prints figures; tests/test_synthesis_corpus.py asserts the same checks on a
+fixed sample.
 """
 
 from __future__ import annotations
@@ -46,7 +55,8 @@ from doodles.character.model import character_from_dict  # noqa: E402
 from doodles.character.skeleton import END, JOINT_NAMES, START  # noqa: E402
 from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
-from doodles.motion.simulate import simulate_motions  # noqa: E402
+from doodles.motion.simulate import perform  # noqa: E402
+from doodles.motion.synth.governor import MAX_STRETCH  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
 from doodles.world.build import scene_for  # noqa: E402
 from doodles.world.scene import flat_scene  # noqa: E402
@@ -72,6 +82,8 @@ class Result:
     animated_s: float = 0.0
     synth_s: float = 0.0
     errors: list = field(default_factory=list)
+    stretches: list = field(default_factory=list)      # every motion's stretch (1.0: literal)
+    teleports: int = 0
 
     def add(self, check: str, ok: bool, text: str) -> None:
         self.tried[check] += 1
@@ -85,6 +97,8 @@ class Result:
         self.animated_s += other.animated_s
         self.synth_s += other.synth_s
         self.errors.extend(other.errors)
+        self.stretches.extend(other.stretches)
+        self.teleports += other.teleports
 
     def rate(self, check: str) -> float:
         n = self.tried[check]
@@ -102,8 +116,10 @@ def _ground(scene, x: np.ndarray) -> np.ndarray:
     return np.vectorize(scene.ground_at, otypes=[float])(x)
 
 
-def _frame_checks(res: Result, tag: str, m, rows: np.ndarray, pts, scene, lengths, step_scale):
-    """sink, bones, finite, speed and planted over one motion's frames (rows)."""
+def _frame_checks(res: Result, tag: str, m, rows: np.ndarray, pts, scene, lengths, step_scale,
+                  teleported: bool = False):
+    """sink, bones, finite, speed and planted over one motion's frames (rows); the step
+    into its first frame counts, unless the character was placed at a new stroke's start."""
     p = pts[rows]
     finite = bool(np.isfinite(p).all())
     res.add("finite", finite, f"{tag}: NaN or inf")
@@ -116,7 +132,7 @@ def _frame_checks(res: Result, tag: str, m, rows: np.ndarray, pts, scene, length
     ok = lengths > 0
     err = np.abs(bones[:, ok] / lengths[ok] - 1.0).max()
     res.add("bones", err <= BONE_RATIO, f"{tag}: a bone {100 * err:.2f} % off its length")
-    prev = pts[max(rows[0] - 1, 0):rows[-1] + 1]
+    prev = pts[max(rows[0] - (0 if teleported else 1), 0):rows[-1] + 1]
     steps = np.hypot(*(prev[1:] - prev[:-1]).transpose(2, 0, 1)) * step_scale
     worst = steps.max() if steps.size else 0.0
     res.add("speed", worst <= STEP_PX, f"{tag}: a joint moved {worst:.1f} px in a frame")
@@ -145,23 +161,44 @@ def _apex_check(res: Result, tag: str, m, frames, rows, com) -> None:
     res.add("apex", ok, f"{tag}: CoM peak {peak:.1f} vs {what}")
 
 
-def check_frames(name: str, motions, frames, scene, character, fps: float) -> Result:
-    """Every check on one simulated chain of motions."""
+def _duration_check(res: Result, tag: str, m, shown: float, timing, fps: float) -> None:
+    """Literal timing, or stretched exactly as much as the speed limit needed."""
+    frame = 1.0 / fps + 1e-6
+    if timing is None or timing.stretch == 1.0:
+        res.add("duration", abs(shown - m.duration_s) <= frame,
+                f"{tag}: plays {shown:.3f} s, drawn in {m.duration_s:.3f} s")
+        return
+    k, need = timing.stretch, timing.played.need
+    why = (f"plays {shown:.3f} s, drawn in {m.duration_s:.3f} s x stretch {k:.3f}"
+           if abs(shown - timing.drawn_s * k) > frame else
+           f"stretched x{k:.3f} though its drawn moves were within the limit"
+           if not timing.literal.need > 1.0 else
+           f"stretched x{k:.3f} to {need:.3f} x the limit, not exactly to it"
+           if abs(need - 1.0) > 1e-9 and not (k == MAX_STRETCH and need > 1.0) else "")
+    res.add("duration", not why, f"{tag}: {why}")
+
+
+def check_frames(name: str, motions, frames, scene, character, fps: float,
+                 timings=None) -> Result:
+    """Every check on one simulated chain of motions (timings: simulate.perform's)."""
     res = Result()
     pts, com, index = _arrays(frames)
     lengths = np.asarray(character.skeleton.lengths)
     step_scale = fps / 60.0
+    if timings is not None:
+        res.stretches = [t.stretch for t in timings]
+        res.teleports = sum(t.teleported for t in timings)
     for i, m in enumerate(motions):
         rows = np.flatnonzero(index == i)
         tag = f"{name} #{i} {m.kind}"
+        timing = timings[i] if timings is not None else None
         if rows.size == 0:
-            res.add("duration", m.duration_s * fps < 1.0,
-                    f"{tag}: no frames for {m.duration_s:.3f} s")
+            played = m.duration_s if timing is None else timing.t_end - timing.t_begin
+            res.add("duration", played * fps < 1.0, f"{tag}: no frames for {played:.3f} s")
             continue
-        _frame_checks(res, tag, m, rows, pts, scene, lengths, step_scale)
-        shown = (rows[-1] + 1 - rows[0]) / fps
-        res.add("duration", abs(shown - m.duration_s) <= 1.0 / fps + 1e-6,
-                f"{tag}: plays {shown:.3f} s, drawn in {m.duration_s:.3f} s")
+        _frame_checks(res, tag, m, rows, pts, scene, lengths, step_scale,
+                      timing is not None and timing.teleported)
+        _duration_check(res, tag, m, (rows[-1] + 1 - rows[0]) / fps, timing, fps)
         if m.kind in AIRBORNE:
             ankles = 0.5 * (pts[rows[-1], JOINT_NAMES.index("ankle_l"), 0]
                             + pts[rows[-1], JOINT_NAMES.index("ankle_r"), 0])
@@ -169,16 +206,18 @@ def check_frames(name: str, motions, frames, scene, character, fps: float) -> Re
                     f"{tag}: ankles at x {ankles:.1f}, doodle ends at {m.end[0]:.1f}")
         if m.kind in JUMPS:
             _apex_check(res, tag, m, frames, rows, com)
-    _seam_checks(res, name, motions, pts, index, fps)
+    jumps = {i for i, t in enumerate(timings or ()) if t.teleported}
+    _seam_checks(res, name, motions, pts, index, fps, jumps)
     return res
 
 
-def _seam_checks(res: Result, name: str, motions, pts, index, fps: float) -> None:
+def _seam_checks(res: Result, name: str, motions, pts, index, fps: float,
+                 teleported=frozenset()) -> None:
     steps = np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1)).max(axis=1)   # step into k+1
     still = max(2, int(round(FROZEN_S * fps)))
     for i in range(1, len(motions)):
         firsts = np.flatnonzero(index == i)
-        if firsts.size == 0 or firsts[0] == 0:
+        if firsts.size == 0 or firsts[0] == 0 or i in teleported:
             continue
         k = firsts[0] - 1                       # steps[k]: last frame of i-1 -> first of i
         around = np.concatenate([steps[max(k - 2, 0):k], steps[k + 1:k + 3]])
@@ -195,10 +234,10 @@ def check_strokes(name: str, strokes, scene, character, fps: float = 60.0) -> Re
     """Analyse, simulate (timed) and check one doodle."""
     motions = analyze(strokes, scene).motions
     t0 = time.perf_counter()
-    frames = simulate_motions(motions, character, scene, fps)
+    frames, timings = perform(motions, character, scene, fps)
     synth = time.perf_counter() - t0
-    res = check_frames(name, motions, frames, scene, character, fps)
-    res.animated_s, res.synth_s = sum(m.duration_s for m in motions), synth
+    res = check_frames(name, motions, frames, scene, character, fps, timings)
+    res.animated_s, res.synth_s = frames[-1].t, synth
     return res
 
 
@@ -258,6 +297,13 @@ def print_report(res: Result, show: int) -> None:
     for c in CHECKS:
         for line in res.failures[c][:show]:
             print(f"  {c}: {line}")
+    stretched = sorted(k for k in res.stretches if k != 1.0)
+    n = len(res.stretches)
+    print(f"timing    {100 * (n - len(stretched)) / max(n, 1):6.2f} % of motions literal "
+          f"({n - len(stretched)}/{n}); {len(stretched)} slowed to be within the speed limit"
+          + (f", by x{np.median(stretched):.3f} median, x{stretched[-1]:.3f} at most"
+             if stretched else ""))
+    print(f"teleports {res.teleports} (a new stroke far from the character: placed at its start)")
     speed = res.animated_s / max(res.synth_s, 1e-9)
     print(f"{res.animated_s:.1f} s of animation synthesised in {res.synth_s:.1f} s: "
           f"{speed:.0f}x real time")

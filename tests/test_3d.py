@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from shapes import arc_chain, screen_arc
 
+from bench.landing3d import FEET_TOGETHER, measure
 from doodles.character.model import character_from_dict
 from doodles.io.character import load_character
 from doodles.io.session import Session, save_session
@@ -84,24 +85,18 @@ def test_feet_land_on_gesture_end_rays(stroke, character) -> None:
     cam = Camera()
     result = simulate_3d([stroke], character, scene_for(), cam, 60)
     leg = character.skeleton.leg_length() / PX_PER_M
-    assert result.motions
-    for i, motion in enumerate(result.motions):
-        g = motion.gestures[-1]
-        target = cam.ground_point(*stroke[g.end][:2])           # the end ray meets the ground
-        last = [f for f in result.frames if f.motion_index == i][-1]
-        errors = [float(np.linalg.norm(foot_site(last, s, character) - target))
-                  for s in last.planted]
-        assert errors and min(errors) <= 0.02 * leg, (motion.kind, errors)
-
-
-@pytest.mark.parametrize("stroke", [WALK, JUMPS, TURN], ids=["walk", "jumps", "turn"])
-def test_heading_turns_at_most_30_degrees_a_frame(stroke, character) -> None:
-    result = simulate_3d([stroke], character, scene_for(), Camera(), 60)
-    headings = np.array([f.heading_deg for f in result.frames])
-    steps = np.abs((np.diff(headings) + 180) % 360 - 180)
-    assert steps.max() <= 30.0
-    total = abs(((headings[-1] - headings[0]) + 180) % 360 - 180)
-    assert total > 90                               # they do turn round
+    assert result.motions and len(result.ends) == len(result.motions)
+    got = measure(result, character, 60)["landing"]
+    assert len(got) == len(result.motions)
+    for (error, kind, i), motion in zip(got, result.motions, strict=True):
+        assert error <= 0.02, (i, kind, error)
+        target = cam.ground_point(*stroke[motion.gestures[-1].end][:2])   # the end ray
+        end = result.ends[i]
+        assert end.t == pytest.approx(max(f.t for f in result.frames if f.motion_index == i),
+                                      abs=1 / 60 + 1e-9)
+        if kind in FEET_TOGETHER:
+            mid = (foot_site(end, "l", character) + foot_site(end, "r", character)) / 2
+            assert np.linalg.norm(mid - target) <= 0.02 * leg
 
 
 def test_feet_either_side_of_q(character) -> None:

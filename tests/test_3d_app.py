@@ -98,9 +98,15 @@ def test_arrow_keys_and_the_orbit_button_turn_the_camera(app):
     key(app, pygame.K_LEFT)
     key(app, pygame.K_LEFT)
     moved = stage.camera
-    assert moved.eye != first.eye and moved.target == first.target
+    assert moved.eye != first.eye
     dist = lambda c: float(np.linalg.norm(np.subtract(c.eye, c.target)))  # noqa: E731
     assert dist(moved) == pytest.approx(dist(first))
+    # round the character: it stays where it was on the screen, seen from another side
+    pelvis = stage.performer.frame.joints["pelvis"]
+    assert moved.project(pelvis)[:2] == pytest.approx(first.project(pelvis)[:2], abs=1e-6)
+    here = np.array([pelvis[0], 0.0, pelvis[2]])
+    assert np.linalg.norm(np.subtract(moved.eye, here)) == pytest.approx(
+        np.linalg.norm(np.subtract(first.eye, here)))
     key(app, pygame.K_UP)
     assert stage.camera.eye[1] > moved.eye[1]
     eye = stage.camera.eye
@@ -121,25 +127,42 @@ def test_a_saved_3d_session_has_mode_3d_and_the_camera(app, tmp_path):
     stage = app.draw_screen.work
     draw_stroke(app, STEPS)
     settle(app)
-    key(app, pygame.K_RIGHT)
+    drawn_under = stage.camera
+    key(app, pygame.K_RIGHT)                       # orbit to look: the doodle stays as drawn
+    assert stage.camera != drawn_under
     app.save_now(stage)
     app.saver.close()
     saved = [p for p in tmp_path.iterdir() if p.name != "autosave.json"]
     assert len(saved) == 1
     session = load_session(saved[0])
     assert session.mode == "3d"
-    assert session.camera == stage.camera.to_json()
-    assert len(session.strokes) == 1
-    auto = load_session(tmp_path / "autosave.json")          # autosaved on the orbit too
-    assert auto.mode == "3d" and auto.camera == stage.camera.to_json()
-    assert np.allclose(np.asarray(auto.strokes[0]), np.asarray(session.strokes[0]), atol=1e-5)
-    # strokes drawn before the orbit are saved as seen by the saved camera: same ground
+    assert session.camera == drawn_under.to_json()
+    assert session.strokes[0] == stage.drawing.strokes[0].points       # as drawn
+    auto = load_session(tmp_path / "autosave.json")
+    assert auto.mode == "3d" and auto.camera == drawn_under.to_json()
+    # a stroke drawn after the orbit is saved as its path seen by the saved camera
+    draw_stroke(app, JUMP)
+    settle(app)
+    session = stage.session()
+    assert len(session.strokes) == 2
     camera = Camera.from_json(session.camera)
-    end = camera.ground_point(*session.strokes[0][-1][:2])
-    drawn = stage.camera.ground_point(*session.strokes[0][-1][:2])
-    assert np.allclose(end, drawn)
-    first_cam = stage.drawing.strokes[0].camera
-    assert np.linalg.norm(end - first_cam.ground_point(*STEPS[-1][:2])) < 0.05
+    end = camera.ground_point(*session.strokes[1][-1][:2])
+    assert np.linalg.norm(end - stage.camera.ground_point(*JUMP[-1][:2])) < 0.05
+
+
+def test_an_opened_3d_session_makes_the_same_moves_after_an_orbit(app, tmp_path):
+    tap(app, "3d")
+    stage = app.draw_screen.work
+    draw_stroke(app, STEPS)
+    draw_stroke(app, JUMP)
+    settle(app)
+    moves = [m.kind for m in stage.drawing.motions()]
+    for _ in range(6):
+        key(app, pygame.K_LEFT)
+    key(app, pygame.K_UP)
+    fresh = Stage3D(stage.config, app.size)
+    fresh.load(stage.session())
+    assert [m.kind for m in fresh.drawing.motions()] == moves == ["walk", "walk", "leap"]
 
 
 def test_opening_a_3d_session_shows_it_in_3d(app, tmp_path):
@@ -201,14 +224,27 @@ def test_draw3d_sorts_limbs_far_first_and_casts_a_shadow():
     assert near > 50 and (after != before).any()
 
 
-def test_lazy_3d_frames_are_the_eager_frames():
+def test_a_replay_shows_the_frames_simulate_makes():
+    """The app makes its poses as they are shown; they are the CLI's frames exactly."""
     from doodles.character.model import load
+    from doodles.config import default_config
     from doodles.motion.sim3d import simulate_3d
     from doodles.world.build import scene_for
 
     character, scene, camera = load("default"), scene_for(), Camera()
-    for strokes in ([STEPS], [JUMP], [STEPS, JUMP], []):
-        eager = simulate_3d(strokes, character, scene, camera).frames
-        lazy = simulate_3d(strokes, character, scene, camera, lazy=True).frames
-        assert len(lazy) == len(eager)
-        assert [f.to_json() for f in lazy] == [f.to_json() for f in eager]
+    for strokes in ([STEPS], [JUMP], [STEPS, JUMP]):
+        stage = Stage3D(default_config(), (1280, 720))
+        for points in strokes:
+            stage.pen_down(*points[0])
+            for p in points[1:-1]:
+                stage.pen_move(*p)
+            stage.pen_up(*points[-1])
+        stage.replay()
+        expected = simulate_3d(strokes, character, scene, camera).frames
+        shown = [stage.performer.frame]
+        for _ in range(len(expected) - 1):
+            stage.update(1 / 60)
+            shown.append(stage.performer.frame)
+        assert [f.to_json() for f in shown] == [f.to_json() for f in expected]
+        stage.update(1.0)
+        assert not stage.performer.busy

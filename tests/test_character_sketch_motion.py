@@ -31,7 +31,7 @@ from doodles.character.sketch_links import full_joints
 from doodles.io.character import load_character
 from doodles.io.names import CHARACTERS_DIR, known_names
 from doodles.io.session import Session, save_session
-from doodles.motion.simulate import simulate_motions
+from doodles.motion.simulate import perform, simulate_motions
 from doodles.motion.types import Motion
 from doodles.render.draw import SKY, draw_character, draw_scene, drawn_link_points
 from doodles.render.gif import render_gif
@@ -177,8 +177,9 @@ EVERY_MOVE = chain(("walk", 200, 290, 30, 0.6), ("tiptoe", 290, 360, 30, 0.6, 0,
 
 def _must_shows(character, motions, what: str) -> None:
     """The synthesis issue's Must shows on one chain: landing, no sinking, no skating, no
-    stretching, timing; and no hand through the floor (long arms in a crouch)."""
-    frames = simulate_motions(motions, character, SCENE, 60)
+    stretching, timing (the drawn time, or slowed only if a body could not do it: runner.py);
+    and no hand through the floor (long arms in a crouch)."""
+    frames, timings = perform(motions, character, SCENE, 60)
     pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames])
     assert np.isfinite(pts).all(), what
     lengths = np.hypot(*(pts[:, list(END)] - pts[:, list(START)]).transpose(2, 0, 1))
@@ -192,11 +193,14 @@ def _must_shows(character, motions, what: str) -> None:
     for i, m in enumerate(motions):
         rows = np.flatnonzero(index == i)
         shown = (rows[-1] + 1 - rows[0]) / 60.0                       # timing
-        assert shown == pytest.approx(m.duration_s, abs=1 / 60 + 1e-6), f"{what} #{i} {m.kind}"
+        played = timings[i].t_end - timings[i].t_begin
+        assert shown == pytest.approx(played, abs=1 / 60 + 1e-6), f"{what} #{i} {m.kind}"
+        assert played == pytest.approx(m.duration_s) or timings[i].literal.need > 1.0
         if m.kind in LANDS:                                           # lands on the doodle's end
             landed = ankles_mean_x(frames[rows[-1]])
             assert landed == pytest.approx(m.end[0], abs=3), f"{what} #{i} {m.kind}"
-    assert frames[-1].t == pytest.approx(motions[-1].end_time, abs=1 / 60), what
+    late = sum(t.t_end - t.t_begin - m.duration_s for t, m in zip(timings, motions, strict=True))
+    assert frames[-1].t == pytest.approx(motions[-1].end_time + late, abs=1 / 60), what
 
 
 @pytest.mark.parametrize("name", ["default", *DRAWN])

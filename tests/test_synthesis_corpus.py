@@ -3,10 +3,10 @@ real finger-drawn M's (tests/data/touch-gestures.json), checked by bench/synthes
 
 A fixed sample: one doodle of each tuning scenario (alternating right and left), a few
 heldout and stress ones (drawn by other hands, some very fast), and six touch M's.
-What is asserted per check is what the synthesis holds on this sample today; the one
-check with a known shortfall (joint speed on doodles drawn faster than a body can move,
-see doodles/motion/synth/limits.py) is asserted as a floor on its pass rate and a cap
-on the worst step, so a regression shows.
+What is asserted per check is what the synthesis holds on this sample today. Joint speed
+holds everywhere: a doodle drawn faster than a body can move is slowed down just enough
+(doodles/motion/synth/runner.py), which the duration check checks is exactly as much as
+the limit needed; the sample has such doodles, and ones played at their drawn time.
 """
 
 from __future__ import annotations
@@ -28,10 +28,10 @@ from bench.synthesis_check import (  # noqa: E402
     touch_ms,
 )
 
-EXACT = ("sink", "bones", "finite", "duration", "apex", "seams")
-# known shortfalls on this sample (see the report of bench/synthesis_check.py): a hop drawn
-# fast whose free foot is still coming down on the motion's last frame; a stomp's planted
-# heel creeping 1.1 px in one frame.
+EXACT = ("sink", "bones", "finite", "speed", "duration", "apex", "seams")
+# known shortfalls on this sample (see the report of bench/synthesis_check.py): a leap's
+# trailing foot landing out of the legs' reach behind (stress); a stomp's planted heel
+# creeping 1.1 px in one frame.
 NEARLY = {"landing": 0.95, "planted": 0.95}
 
 
@@ -81,22 +81,26 @@ def test_corpus_sample_nearly_all(sample, check):
     assert sample.rate(check) >= NEARLY[check], "\n".join(sample.failures[check][:10])
 
 
-def test_corpus_sample_joint_speed(sample):
-    """No joint > 40 px per frame at 60 fps, except where the doodle is too fast (limits.py)."""
-    assert sample.rate("speed") >= 0.85, "\n".join(sample.failures["speed"][:10])
+def test_corpus_sample_timing_literal_or_slowed_just_enough(sample):
+    """Most motions keep their drawn time; the fast ones are slowed, none beyond 8x."""
+    stretched = [k for k in sample.stretches if k != 1.0]
+    assert len(sample.stretches) == sample.tried["duration"]
+    assert 5 <= len(stretched) <= 0.35 * len(sample.stretches)
+    assert min(stretched) > 1.0 and max(stretched) <= 8.0
 
 
 def test_corpus_sample_no_crash(sample):
     assert not sample.errors
 
 
-@pytest.mark.parametrize("check", ("landing", "sink", "bones", "finite", "duration", "seams"))
+@pytest.mark.parametrize("check", ("landing", "sink", "bones", "finite", "speed", "duration",
+                                   "seams"))
 def test_touch_ms_must_shows(touch, check):
     assert touch.tried[check] > 0
     assert not touch.failures[check], "\n".join(touch.failures[check][:10])
 
 
-def test_touch_ms_apex_and_speed(touch):
-    """Real M's are tall, quick spikes: the apex holds; the speed cap is a documented floor."""
+def test_touch_ms_apex_and_slowed_spikes(touch):
+    """Real M's are tall, quick spikes: the apex holds; most are slowed to be performable."""
     assert touch.rate("apex") >= 0.9, touch.failures["apex"]
-    assert touch.rate("speed") >= 0.15, touch.failures["speed"]
+    assert sum(k > 1.0 for k in touch.stretches) >= len(touch.stretches) // 2

@@ -161,7 +161,7 @@ class App:
             if getattr(stage, "mode", "2d") == "3d":
                 self.saver.autosave(stage.level, stage.character_name, stage.records(),
                                     self.sessions_dir / AUTOSAVE_NAME, "3d",
-                                    stage.camera.to_json())
+                                    stage.session_camera.to_json())
                 return
             self.saver.autosave(
                 stage.level,

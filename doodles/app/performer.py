@@ -3,14 +3,26 @@
 The synthesis is a chain of controller Runs (doodles.motion.synth.runner), each starting
 from the body the one before left. Here the chain is built one motion at a time, as the
 analyser makes them certain: a motion that arrives while another plays is queued and
-follows it back to back (as in simulate_motions); one that arrives while the character
-rests starts at once. Playback time only ever moves forward, so the character never
-jumps back when a new motion arrives.
+follows it back to back (as in simulate_motions), when the one before really ends: a
+motion too fast for a body is slowed down (runner.py), so it ends later than drawn. One
+that arrives while the character rests starts at once. Playback time only ever moves
+forward, so the character never jumps back when a new motion arrives.
+
+Where the character is placed (doodles.motion.simulate.starts_elsewhere, the same rule as
+`simulate`): a motion that begins a new stroke far from the character starts with the
+character standing at the stroke's start; when resting, so does any far one, and the
+first one of all starts where it is drawn.
+
+Cost: a Run is planned and timed before it plays (a trial of the whole motion). The
+next motion's is made while the current one plays, PREPARE_POSES_PER_UPDATE poses a
+frame, so a hand-over costs a frame nothing extra.
 """
 
 from __future__ import annotations
 
+import math
 from collections import deque
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,8 +30,9 @@ import numpy as np
 from doodles.character.model import Character
 from doodles.character.skeleton import JOINT_NAMES
 from doodles.config import AppParams
-from doodles.motion.simulate import rest_body
+from doodles.motion.simulate import rest_body, starts_elsewhere
 from doodles.motion.synth.flight import FlightPlan
+from doodles.motion.synth.governor import TRIAL_HZ
 from doodles.motion.synth.registry import controller_for, default_controllers
 from doodles.motion.synth.runner import Body, Run
 from doodles.motion.types import Motion
@@ -27,6 +40,25 @@ from doodles.world.scene import Scene
 
 SCREEN = np.array([1.0, -1.0])  # world (y up) to screen (y down)
 PARABOLA_SAMPLES = 24
+PREPARE_POSES_PER_UPDATE = 4    # the next motion's planning and trial: poses per frame,
+PREPARE_POSES_GUESS = 40        # ... or more, to be done in time: its planning's poses
+PREPARE_TRIALS_GUESS = 2.5      # ... and its trials' (a slowed one is tried twice)
+
+
+@dataclass
+class Pending:
+    """The next motion, being planned and timed while the current one plays."""
+
+    motion: Motion
+    run: Run
+    placed: bool                # it starts with the character placed at its start
+    steps: Iterator[None]       # the run's preparing()
+    done: int = 0               # poses made so far
+
+    @property
+    def work(self) -> float:
+        """About how many poses planning and timing it takes."""
+        return PREPARE_POSES_GUESS + PREPARE_TRIALS_GUESS * TRIAL_HZ * self.run.drawn_s
 
 
 @dataclass(frozen=True)
@@ -71,6 +103,8 @@ class Performer:
         self.parabolae.clear()
         self.t = 0.0
         self.fresh = fresh  # nothing performed yet: the first move may start anywhere
+        self.previous: Motion | None = None      # the motion performed last
+        self.pending: Pending | None = None
         self._trail_clock = 0.0
         self._plan: FlightPlan | None = None
         self.joints = self.body.pose.joints * SCREEN
@@ -85,7 +119,12 @@ class Performer:
 
     @property
     def feet_x(self) -> float:
-        return sum(f.site for f in self.body.feet.values()) / len(self.body.feet)
+        return self.body.feet_x
+
+    @property
+    def far_px(self) -> float:
+        """A stroke starting farther than this from the character: it is placed there."""
+        return self.params.teleport_step_ratio * self.scene.max_step_length
 
     # --- stepping -----------------------------------------------------------------------
     def update(self, dt: float) -> list[str]:
@@ -96,8 +135,7 @@ class Performer:
         self.t += dt
         while self.run is not None and self.t > self.run.t_end:
             t_end = self.run.t_end
-            self.run.pose_at(t_end)  # a motion shorter than a step: walk its states first
-            self.body = self.run.finish()  # (Run.finish alone fails on states never entered)
+            self.body = self.run.finish()
             self.run = None
             if self.queue:
                 started.append(self._start(t_end, idle=False))
@@ -109,19 +147,60 @@ class Performer:
             self.motion_kind = None
         self.joints = pose.joints * SCREEN
         self._update_trail(dt)
+        self._prepare_next(dt)
         return started
+
+    def _placed(self, body: Body, motion: Motion, idle: bool) -> bool:
+        """Does this motion start with the character standing at its start?"""
+        if idle and (self.fresh or abs(body.feet_x - motion.start[0]) > self.far_px):
+            return True
+        return starts_elsewhere(body, motion, self.previous, self.far_px)
 
     def _start(self, t_begin: float, idle: bool) -> str:
         motion = self.queue.popleft()
-        far = self.params.teleport_step_ratio * self.scene.max_step_length
-        if idle and (self.fresh or abs(self.feet_x - motion.start[0]) > far):
+        pending, self.pending = self.pending, None
+        if pending is not None and pending.motion is motion and not idle:
+            placed, run = pending.placed, pending.run
+            run.prepare_now()                   # what was left of its trial, if anything
+        else:
+            placed = self._placed(self.body, motion, idle)
+            run = None
+        if placed:
             self.body = rest_body(self.character, self._ground, motion.start[0], self._stand)
             self.trail.clear()
+        if run is None:
+            spec = controller_for(motion.kind, self.controllers)
+            run = Run(motion, spec, self.character, self._ground, t_begin, self.body)
         self.fresh = False
-        spec = controller_for(motion.kind, self.controllers)
-        self.run = Run(motion, spec, self.character, self._ground, t_begin, self.body)
+        self.previous = motion
+        self.run = run
         self.motion_kind = motion.kind
         return motion.kind
+
+    def _prepare_next(self, dt: float) -> None:
+        """Plan and time the queued motion a few poses at a time while the current plays,
+        spread over the frames it has left (at least PREPARE_POSES_PER_UPDATE a frame)."""
+        if self.run is None or not self.queue:
+            return
+        motion = self.queue[0]
+        if self.pending is None or self.pending.motion is not motion:
+            body = self.run.body_after()        # where the current one leaves the body
+            placed = starts_elsewhere(body, motion, self.run.motion, self.far_px)
+            if placed:
+                body = rest_body(self.character, self._ground, motion.start[0], self._stand)
+            spec = controller_for(motion.kind, self.controllers)
+            run = Run(motion, spec, self.character, self._ground, self.run.t_end, body,
+                      deferred=True)
+            self.pending = Pending(motion, run, placed, run.preparing())
+        pending = self.pending
+        frames_left = max(1.0, (self.run.t_end - self.t) / max(dt, 1e-3))
+        left = math.ceil((pending.work - pending.done) / frames_left)
+        count = max(PREPARE_POSES_PER_UPDATE, left)
+        for _ in range(count):
+            if pending.run.prepared:
+                break
+            next(pending.steps, None)
+            pending.done += 1
 
     def _note_plan(self) -> None:
         plan = self.run.plan if self.run is not None else None

@@ -3,16 +3,20 @@
 It stands in for Stage (doodles/app/stage.py) when the 3D button is on, with the same
 methods the drawing screen uses. Strokes are still drawn in scene pixels on the screen;
 at pen-up each stroke is mapped into its vertical planes Q through the camera of the
-moment (doodles/world/map3d.py) and performed in 3D (doodles/motion/sim3d.py, one stroke
-at a time, the heading carried over so the character turns on its heel between strokes).
-So unlike 2D the character starts moving when the pen lifts, not while drawing.
+moment and planned as motions on the ground (doodles/world/plan3d.py), continuing from
+where the character will stand then; the Performer3D (doodles/app/performer3d.py) plays
+the plans one after another, making the poses as they are shown. So unlike 2D the
+character starts moving when the pen lifts, not while drawing.
 
 A finished stroke is kept as its 3D path in the world (metres), so orbiting the camera
-(arrow keys, the orbit button) shows the doodle and the character from the new side.
-A session is saved with mode 3d and the current camera; strokes drawn under another
-camera are saved as their 3D paths seen through the current one (which map back onto
-the same ground points). Not in 3D yet: the motion trail, parabolae, live (mid-stroke)
-motions, level props and goals.
+(arrow keys, the orbit button: round the character, Stage3D.orbit) shows the doodle and
+the character from the new side.
+The motion trail (ghosts of the last poses) and the jumps' planned centre-of-mass paths
+(the parabolae) are drawn in the world too. A session is saved with mode 3d and the
+camera its strokes were drawn under (Stage3D.session_camera), so it replays the same
+moves; a stroke drawn after orbiting is saved as its 3D path seen through that camera
+(the same ground points). The 3D ground is
+flat and bare: a level's props, boxes and goal are 2D only (the sky colour is kept).
 """
 
 from __future__ import annotations
@@ -27,37 +31,23 @@ from doodles.character.model import Character
 from doodles.character.model import load as load_character
 from doodles.config import Config
 from doodles.io.session import Session
-from doodles.motion.sim3d import Frame3D, Result3D, simulate_3d
+from doodles.motion.parse import ParseState
 from doodles.motion.types import Motion
 from doodles.render import draw3d
+from doodles.sketch.analyzer import Analyzer
 from doodles.world.build import scene_for
 from doodles.world.camera import Camera
-from doodles.world.map3d import PX_PER_M, UNROLL_GROUND_Y, UNROLL_START_X, Mapped
+from doodles.world.plan3d import Plan3D, plan_stroke, unrolled_scene
 
 from . import palette
 from .canvas import View
+from .performer3d import Performer3D
 from .stage import SessionClock, draw_pencil
 
 FPS = 60.0
 ORBIT_KEY_DEG = 10.0     # one arrow key press left / right
 PITCH_KEY_DEG = 5.0      # one arrow key press up / down
 ORBIT_BUTTON_DEG = 30.0  # one press of the orbit button
-
-
-def world_path(mapped: Mapped, stroke: int = 0) -> np.ndarray:
-    """A mapped stroke's points in the world (n x 3, metres): each in its plane Q."""
-    out = []
-    for x, y, _ in mapped.strokes[stroke]:
-        g = mapped.world_at((x - UNROLL_START_X) / PX_PER_M)
-        out.append((g[0], (UNROLL_GROUND_Y - y) / PX_PER_M, g[2]))
-    return np.asarray(out, dtype=float).reshape(-1, 3)
-
-
-def end_heading(result: Result3D) -> float:
-    """The heading (radians) the character has when a stroke's moves are done."""
-    if result.placements:
-        return result.placements[-1].heading    # each turn ends within its motion
-    return math.radians(result.frames[0].heading_deg)
 
 
 @dataclass(frozen=True)
@@ -67,7 +57,7 @@ class Stroke3D:
     points: tuple[tuple[float, float, float], ...]
     camera: Camera
     path: np.ndarray
-    result: Result3D
+    plan: Plan3D
 
     def point_list(self) -> list[list[float]]:
         return [list(p) for p in self.points]
@@ -95,57 +85,7 @@ class Drawing3D:
         return bool(self.undone)
 
     def motions(self) -> tuple[Motion, ...]:
-        return tuple(m for s in self.strokes for m in s.result.motions)
-
-
-class Performer3D:
-    """Clips of 3D frames on one playback clock that only moves forward."""
-
-    def __init__(self, rest: Frame3D) -> None:
-        self.t = 0.0
-        self.clips: list[tuple[float, list[Frame3D]]] = []
-        self.rest = rest
-        self.run = None          # no 2D controller run (the screen's goal check skips 3D)
-        self.frame = rest
-        self._seen: tuple[int, int | None] | None = None
-
-    @property
-    def end_t(self) -> float:
-        if not self.clips:
-            return self.t
-        start, frames = self.clips[-1]
-        return start + (len(frames) - 1) / FPS
-
-    @property
-    def busy(self) -> bool:
-        return bool(self.clips) and self.t < self.end_t
-
-    def add(self, frames: list[Frame3D]) -> None:
-        if frames:
-            self.clips.append((max(self.t, self.end_t), frames))
-
-    def rest_on(self, frame: Frame3D) -> None:
-        self.clips.clear()
-        self.rest = self.frame = frame
-        self._seen = None
-
-    def update(self, dt: float) -> list[str]:
-        self.t += dt
-        started: list[str] = []
-        frame = self.rest
-        for n in range(len(self.clips) - 1, -1, -1):
-            start, frames = self.clips[n]
-            if self.t >= start:
-                k = min(int((self.t - start) * FPS), len(frames) - 1)
-                frame = frames[k]
-                key = (n, frame.motion_index)
-                playing = self.t < start + (len(frames) - 1) / FPS
-                if frame.motion is not None and key != self._seen and playing:
-                    started.append(frame.motion)
-                self._seen = key
-                break
-        self.frame = frame
-        return started
+        return tuple(m for s in self.strokes for m in s.plan.motions)
 
 
 class Stage3D(SessionClock):
@@ -158,18 +98,19 @@ class Stage3D(SessionClock):
         self.config, self.level, self.character_name = config, level, character
         self.scene = scene_for(level, character, config)
         self.character: Character = load_character(character)
+        self.ghost = draw3d.ghost_of(self.character, palette.GHOST, palette.GHOST_FAR)
         self.camera = camera or Camera(width=self.scene.width, height=self.scene.height)
         self.drawing = Drawing3D()
         self.origin: float | None = None
         self.started: list[str] = []
         self.finished: list[Stroke3D] = []
         self.pen: tuple[float, float] | None = None
-        self.performer = Performer3D(self._rest_frame())
+        self.parse_state = ParseState(unrolled_scene(self.scene), config.motion)
+        right = self.camera.basis()[0]      # standing below the camera's target, facing right
+        target = self.camera.target
+        self.performer = Performer3D(self.character, config.app, (target[0], 0.0, target[2]),
+                                     math.atan2(right[2], right[0]))
         self.resize(window_size)
-
-    def _rest_frame(self) -> Frame3D:
-        r = simulate_3d([], self.character, self.scene, self.camera, FPS, self.config)
-        return r.frames[0]
 
     # --- the picture ----------------------------------------------------------------------
     def resize(self, window_size: tuple[int, int]) -> None:
@@ -178,19 +119,25 @@ class Stage3D(SessionClock):
         self._background: tuple[tuple, pygame.Surface, list[int]] | None = None
 
     def orbit(self, yaw_deg: float = 0.0, pitch_deg: float = 0.0) -> None:
-        self.camera = draw3d.orbit(self.camera, yaw_deg, pitch_deg)
+        """Walk round the character: the yaw turns about where it stands, so it stays on
+        the screen, seen from the new side; the pitch tilts about the camera's target."""
+        self.camera = draw3d.orbit(self.camera, yaw_deg, pitch_deg,
+                                   pivot=self.performer.frame.joints["pelvis"])
 
     # --- the pen --------------------------------------------------------------------------
     def pen_down(self, x: float, y: float, t: float) -> None:
         if self.drawing.live is not None:
             self._end_stroke()
         self.drawing.live = [(x, y, t)]
+        self.analyzer = Analyzer(self.config.sketch)   # the screen's gestures, found as the
+        self.analyzer.add(x, y, t)                     # pen moves (pen-up only finishes)
 
     def pen_move(self, x: float, y: float, t: float) -> None:
         live = self.drawing.live
         if live is None:
             return
         live.append((x, y, max(t, live[-1][2])))
+        self.analyzer.add(*live[-1])
 
     def pen_up(self, x: float, y: float, t: float) -> None:
         live = self.drawing.live
@@ -209,27 +156,33 @@ class Stage3D(SessionClock):
         self.drawing.live = None
         if len(points) < 2:
             return
-        stroke = self._perform(points, self.camera, self._last_heading())
+        first = not self.drawing.strokes and not self.performer.busy
+        after = None if first else self.performer.final_point
+        self.analyzer.finish()
+        stroke = self._plan(points, self.camera, after, self.performer.final_heading,
+                            self.analyzer.gestures)
         self.drawing.strokes.append(stroke)
         self.drawing.undone.clear()
-        self.performer.add(stroke.result.frames)
+        self.performer.add(stroke.plan)
         self.finished.append(stroke)
         self._background = None
 
-    def _perform(self, points, camera: Camera, heading: float | None) -> Stroke3D:
-        result = simulate_3d([points], self.character, self.scene, camera, FPS, self.config,
-                             previous_heading=heading, lazy=True)
-        return Stroke3D(points, camera, world_path(result.mapped), result)
-
-    def _last_heading(self) -> float | None:
-        if not self.drawing.strokes:
-            return None
-        return end_heading(self.drawing.strokes[-1].result)
+    def _plan(self, points, camera: Camera, after, heading: float | None,
+              gestures=None) -> Stroke3D:
+        plan = plan_stroke(points, self.scene, camera, self.config, after, heading,
+                           self.parse_state, gestures)
+        return Stroke3D(points, camera, plan.mapped.world_path(), plan)
 
     # --- whole-drawing actions ------------------------------------------------------------
     def _rest_after(self) -> None:
+        """Undone, redone or cleared: the character stands where the strokes left it."""
         strokes = self.drawing.strokes
-        self.performer.rest_on(strokes[-1].result.frames[-1] if strokes else self._rest_frame())
+        self.parse_state.feet_apart = False          # it stands with its feet together
+        if strokes:
+            plan = strokes[-1].plan
+            self.performer.rest_at(plan.end_point, plan.end_heading)
+        else:
+            self.performer.restart()
         self.origin = None
         self._background = None
 
@@ -262,34 +215,42 @@ class Stage3D(SessionClock):
         """Open a 3D session: its camera, its strokes mapped through it, the moves replayed."""
         self.camera = self.load_camera(session)
         self.drawing = Drawing3D()
-        heading = None
+        self.parse_state = ParseState(unrolled_scene(self.scene), self.config.motion)
+        after, heading = None, None
         for points in session.strokes:
             if len(points) < 2:
                 continue
-            stroke = self._perform(tuple(tuple(map(float, p)) for p in points), self.camera,
-                                   heading)
+            stroke = self._plan(tuple(tuple(map(float, p)) for p in points), self.camera,
+                                after, heading)
             self.drawing.strokes.append(stroke)
-            heading = end_heading(stroke.result)
+            after, heading = stroke.plan.end_point, stroke.plan.end_heading
         self.origin = None
         self._background = None
         self.replay()
 
     def replay(self) -> None:
-        strokes = self.drawing.strokes
-        self.performer.rest_on(strokes[0].result.frames[0] if strokes else self._rest_frame())
-        for s in strokes:
-            self.performer.add(s.result.frames)
+        self.performer.restart([s.plan for s in self.drawing.strokes])
+
+    @property
+    def session_camera(self) -> Camera:
+        """The camera a session is saved with: the one its first stroke was drawn under
+        (else the current one). Strokes are saved as drawn under it, so an opened session
+        makes the same moves: recognition depends on the view (an arc seen from the side
+        may look like a spike), so re-projecting strokes through an orbited camera would
+        change them."""
+        return self.drawing.strokes[0].camera if self.drawing.strokes else self.camera
 
     def records(self) -> tuple:
-        """The strokes as the current camera sees them (anything with `.points`): a stroke
-        drawn under this camera is itself; one drawn under another is its 3D path projected
-        through this one (the same ground points, the same planes Q)."""
+        """The strokes as the session camera sees them (anything with `.points`): a stroke
+        drawn under it is itself; one drawn under another is its 3D path projected through
+        it (the same ground points, the same planes Q; its moves may differ on opening)."""
         out = []
+        camera = self.session_camera
         for s in self.drawing.strokes:
-            if s.camera == self.camera:
+            if s.camera == camera:
                 out.append(s)
                 continue
-            xy = draw3d.project_many(self.camera, s.path)
+            xy = draw3d.project_many(camera, s.path)
             out.append(Seen(tuple((float(x), float(y), float(p[2]))
                                   for (x, y, _), p in zip(xy, s.points, strict=True))))
         return tuple(out)
@@ -297,7 +258,7 @@ class Stage3D(SessionClock):
     def session(self) -> Session:
         return Session(level=self.level, character=self.character_name, mode="3d",
                        strokes=tuple(tuple(r.points) for r in self.records()),
-                       camera=self.camera.to_json())
+                       camera=self.session_camera.to_json())
 
     # --- stepping and drawing -------------------------------------------------------------
     def update(self, dt: float, speed: float = 1.0) -> None:
@@ -335,7 +296,15 @@ class Stage3D(SessionClock):
         if live is not None and len(live) >= 2:
             pts = self.view.px_many(np.asarray(live, dtype=float))
             pygame.draw.lines(target, palette.PEN, False, pts, max(2, int(4 * self.view.scale)))
+        scale = self.view.scale
+        if parabolae:
+            for path in self.performer.flights:
+                draw3d.draw_path(world, self.camera, path, scale, palette.PARABOLA, 3, dashed=True)
+        if trail:
+            for joints in self.performer.trail:
+                draw3d.draw_character_3d(world, self.camera, joints, self.ghost, scale,
+                                         shadow=False)
         draw3d.draw_character_3d(world, self.camera, self.performer.frame.joints,
-                                 self.character, self.view.scale)
+                                 self.character, scale)
         if self.pen is not None:
             draw_pencil(target, self.view.px(*self.pen))

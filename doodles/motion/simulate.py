@@ -1,13 +1,19 @@
 """Motions in, frames out: the character performing a chain of motions (thesis 4.3.2).
 
-Each motion lasts exactly as long as its doodle took to draw, and the motions play back
-to back from t = 0 (no frozen gaps). Frames are sampled at a fixed rate; everything is
-deterministic, so the same input gives bit-identical frames. Output is in screen pixels
-(y down); the synthesis works in world coordinates (y up) and converts here, once.
+The motions play back to back from t = 0 (no frozen gaps). Each lasts exactly as long as
+its doodle took to draw, unless a body could not do it that fast: then it is slowed down
+just enough (doodles/motion/synth/runner.py) and the ones after it start that much later,
+so frames' t runs longer than the drawing while the Motions keep the drawing's times.
+A motion that begins a new stroke far from where the character stands starts with the
+character placed at the stroke's start, as in the app (starts_elsewhere).
+Frames are sampled at a fixed rate; everything is deterministic, so the same input gives
+bit-identical frames. Output is in screen pixels (y down); the synthesis works in world
+coordinates (y up) and converts here, once.
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -16,7 +22,9 @@ import numpy as np
 
 from doodles.character.model import Character, character_from_dict
 from doodles.character.skeleton import JOINT_NAMES, LINK
+from doodles.config import default_config
 from doodles.motion.synth.behaviours import clamp_reach
+from doodles.motion.synth.governor import Moves
 from doodles.motion.synth.ik import planted_ankle
 from doodles.motion.synth.pose import Draft, solve
 from doodles.motion.synth.registry import ControllerSpec, controller_for, default_controllers
@@ -68,14 +76,44 @@ def _frame(t: float, pose, kind: str | None, state: str | None, planted, index) 
                  tuple(sorted(planted)), index)
 
 
-def simulate_motions(motions: Sequence[Motion], character: Character, scene: Scene,
-                     fps: float = 60.0,
-                     controllers: Mapping[str, ControllerSpec] | None = None) -> list[Frame]:
-    """Perform the motions back to back; frames every 1/fps s from 0 to the last end."""
+@dataclass(frozen=True)
+class Timing:
+    """How one motion was played: when, for how long, and whether it had to be slowed."""
+
+    t_begin: float             # playback time (s)
+    t_end: float
+    drawn_s: float             # how long its doodle took to draw
+    stretch: float             # t_end - t_begin = drawn_s x stretch (runner.py)
+    literal: Moves             # the governor's trial at the drawn time
+    played: Moves              # ... and as played (NaN: not governed)
+    teleported: bool           # a new stroke far away: the character was placed there first
+
+
+def teleport_px(scene: Scene) -> float:
+    """How far a new stroke may start from the character before it is placed there
+    (config.yaml app.teleport_step_ratio x max_step_length, as the app does)."""
+    return default_config().app.teleport_step_ratio * scene.max_step_length
+
+
+def starts_elsewhere(body: Body, motion: Motion, previous: Motion | None, far_px: float) -> bool:
+    """A motion that begins a new stroke farther than far_px from where the character
+    stands starts with the character placed at the stroke's start (the app's rule)."""
+    new_stroke = previous is None or motion.stroke != previous.stroke
+    return new_stroke and abs(body.feet_x - motion.start[0]) > far_px
+
+
+def perform(motions: Sequence[Motion], character: Character, scene: Scene, fps: float = 60.0,
+            controllers: Mapping[str, ControllerSpec] | None = None,
+            far_px: float | None = None, governed: bool = True) -> tuple[list[Frame], list[Timing]]:
+    """Perform the motions back to back: frames every 1/fps s from 0 to the last run's end,
+    and how each motion was timed (each run's own end: slowed motions end later).
+    far_px: the teleport distance (teleport_px); governed=False: every motion at its drawn
+    time, however fast (for comparisons)."""
     if not fps > 0 or not math.isfinite(fps):
         raise ValueError("fps must be a positive number")
     controllers = controllers if controllers is not None else default_controllers()
     specs = [controller_for(m.kind, controllers) for m in motions]
+    far_px = teleport_px(scene) if far_px is None else far_px
 
     def ground(x: float) -> float:
         return -scene.ground_at(x)
@@ -84,20 +122,38 @@ def simulate_motions(motions: Sequence[Motion], character: Character, scene: Sce
     x0 = motions[0].start[0] if motions else scene.start_x
     body = rest_body(character, ground, x0, stand)
     if not motions:
-        return [_frame(0.0, body.pose, None, None, ("l", "r"), None)]
-    total = sum(max(m.duration_s, 1e-3) for m in motions)
-    count = int(math.floor(total * fps + 1e-9)) + 1
-    frames, index = [], 0
-    run = Run(motions[0], specs[0], character, ground, 0.0, body)
-    for k in range(count):
+        return [_frame(0.0, body.pose, None, None, ("l", "r"), None)], []
+    run = Run(motions[0], specs[0], character, ground, 0.0, body, governed)
+    frames, timings, index, jump = [], [], 0, False
+    for k in itertools.count():
         t = k / fps
         while t > run.t_end and index + 1 < len(motions):
+            timings.append(_timing(run, jump))
             body = run.finish()
             index += 1
-            run = Run(motions[index], specs[index], character, ground, run.t_end, body)
+            jump = starts_elsewhere(body, motions[index], motions[index - 1], far_px)
+            if jump:
+                body = rest_body(character, ground, motions[index].start[0], stand)
+            run = Run(motions[index], specs[index], character, ground, run.t_end, body, governed)
+        if k > run.t_end * fps + 1e-9:
+            break
         pose, draft = run.pose_at(min(t, run.t_end))
         frames.append(_frame(t, pose, motions[index].kind, run.state_name(), draft.sites, index))
-    return frames
+    timings.append(_timing(run, jump))
+    return frames, timings
+
+
+def _timing(run: Run, teleported: bool) -> Timing:
+    governor = run.governor
+    return Timing(run.t_begin, run.t_end, run.drawn_s, run.stretch, governor.literal,
+                  governor.played, teleported)
+
+
+def simulate_motions(motions: Sequence[Motion], character: Character, scene: Scene,
+                     fps: float = 60.0,
+                     controllers: Mapping[str, ControllerSpec] | None = None) -> list[Frame]:
+    """Perform the motions back to back; frames every 1/fps s from 0 to the last end."""
+    return perform(motions, character, scene, fps, controllers)[0]
 
 
 def simulate_session(session, fps: float = 60.0) -> dict:

@@ -4,8 +4,9 @@ World: metres, y up, the ground is y = 0 (doodles/world/camera.py); every world 
 reaches the screen through Camera.project (here vectorised as `project_many`, the same
 formula). Drawn in this order: sky, the ground below the horizon with a 1 m grid in
 perspective, the doodle's 3D path, the character's shadow (its bones flattened straight
-down onto the ground), then its bones depth-sorted, far first, each thinner and paler
-with distance, and the head. Segments that reach behind the eye are clipped at NEAR_M.
+down onto the ground), then its bones depth-sorted, far first, thinner with distance, the
+limbs of the side turned away from the eye in the far colour (as 2D draws its far
+limbs), and the head. Segments that reach behind the eye are clipped at NEAR_M.
 """
 
 from __future__ import annotations
@@ -118,13 +119,20 @@ def draw_ground(surface: pygame.Surface, camera: Camera, scale: float = 1.0,
 
 
 def draw_path(surface: pygame.Surface, camera: Camera, points: np.ndarray,
-              scale: float = 1.0, colour=PATH, width: int = 3) -> None:
-    """A polyline in the world (a doodle mapped into its planes Q)."""
+              scale: float = 1.0, colour=PATH, width: int = 3, dashed: bool = False) -> None:
+    """A polyline in the world (a doodle mapped into its planes Q); dashed: every other
+    segment (a jump's planned path, as the 2D parabolae are drawn)."""
     pts = np.asarray(points, dtype=float).reshape(-1, 3)
     if len(pts) < 2:
         return
     w = max(1, int(round(width * scale)))
     forward = camera.basis()[2]
+    if dashed:
+        a, b = clip_segments(camera, pts[:-1:2], pts[1::2])
+        pa, pb = project_many(camera, a)[:, :2] * scale, project_many(camera, b)[:, :2] * scale
+        for p, q in zip(pa.tolist(), pb.tolist(), strict=True):
+            pygame.draw.line(surface, colour, p, q, w)
+        return
     if (((pts - np.asarray(camera.eye, dtype=float)) @ forward) > NEAR_M).all():
         pygame.draw.lines(surface, colour, False, (project_many(camera, pts)[:, :2] * scale)
                           .tolist(), w)               # all in front: one polyline
@@ -137,8 +145,11 @@ def draw_path(surface: pygame.Surface, camera: Camera, points: np.ndarray,
         pygame.draw.line(surface, colour, p, q, w)
 
 
-def _mix(c, d, f: float) -> tuple[int, int, int]:
-    return tuple(int(round(x + (y - x) * f)) for x, y in zip(c, d, strict=True))  # type: ignore
+def ghost_of(character: Character, colour, far_colour) -> Character:
+    """The character drawn in ghost colours (the motion trail)."""
+    from dataclasses import replace
+    return replace(character, drawing={**character.drawing, "colour": tuple(colour),
+                                       "far_colour": tuple(far_colour)})
 
 
 def draw_character_3d(surface: pygame.Surface, camera: Camera,
@@ -170,12 +181,11 @@ def draw_character_3d(surface: pygame.Surface, camera: Camera,
         return                                    # the eye is inside the character
     xy = proj[:, :2] * scale
     depth = (proj[ia, 2] + proj[ib, 2]) / 2.0
-    d_min, d_max = float(depth.min()), float(depth.max())
+    far_side = _far_side(proj, index)
     base_w = float(style["width_px"]) / 130.0     # px at 130 px per metre -> metres
     for k in np.argsort(-depth):                  # far first
         a, b = ia[k], ib[k]
-        far = (depth[k] - d_min) / (d_max - d_min) if d_max - d_min > 1e-6 else 0.0
-        col = _mix(near_colour, far_colour, far)
+        col = far_colour if names[b].endswith(far_side) else near_colour
         w = max(1, int(round(f * base_w / depth[k])))
         p, q = xy[a].tolist(), xy[b].tolist()
         pygame.draw.line(surface, col, p, q, w)
@@ -189,10 +199,30 @@ def draw_character_3d(surface: pygame.Surface, camera: Camera,
                            max(2, int(f * radius_m / max(cd, NEAR_M))))
 
 
+def _far_side(proj: np.ndarray, index: Mapping[str, int]) -> str:
+    """"_l" or "_r": the side whose hip is farther from the eye. Its limbs are drawn in
+    the far colour, the near side's and the body in the near colour, as in 2D."""
+    if "hip_l" not in index or "hip_r" not in index:
+        return "_r"
+    return "_l" if proj[index["hip_l"], 2] > proj[index["hip_r"], 2] else "_r"
+
+
 def orbit(camera: Camera, yaw_deg: float = 0.0, pitch_deg: float = 0.0,
-          min_pitch_deg: float = 5.0, max_pitch_deg: float = 80.0) -> Camera:
-    """The camera turned about its target: yaw about the vertical, pitch up and down."""
+          min_pitch_deg: float = 5.0, max_pitch_deg: float = 80.0,
+          pivot: Sequence[float] | None = None) -> Camera:
+    """The camera turned: yaw about the vertical through `pivot` (eye and target turn
+    together, so what stands at the pivot stays where it is on the screen; default: the
+    target), pitch up and down about the target."""
+    from dataclasses import replace
     eye, target = np.asarray(camera.eye, float), np.asarray(camera.target, float)
+    if yaw_deg and pivot is not None:
+        c, s = math.cos(math.radians(yaw_deg)), math.sin(math.radians(yaw_deg))
+        centre = np.array([pivot[0], 0.0, pivot[2]], dtype=float)
+
+        def turned(v: np.ndarray) -> np.ndarray:
+            r = v - centre
+            return centre + np.array([c * r[0] - s * r[2], r[1], s * r[0] + c * r[2]])
+        eye, target, yaw_deg = turned(eye), turned(target), 0.0
     rel = eye - target
     dist = float(np.linalg.norm(rel))
     flat = math.hypot(rel[0], rel[2])
@@ -201,5 +231,5 @@ def orbit(camera: Camera, yaw_deg: float = 0.0, pitch_deg: float = 0.0,
     pitch = min(max(pitch, math.radians(min_pitch_deg)), math.radians(max_pitch_deg))
     new = target + dist * np.array([math.cos(pitch) * math.cos(yaw), math.sin(pitch),
                                     math.cos(pitch) * math.sin(yaw)])
-    from dataclasses import replace
-    return replace(camera, eye=tuple(float(v) for v in new))
+    return replace(camera, eye=tuple(float(v) for v in new),
+                   target=tuple(float(v) for v in target))

@@ -4,6 +4,9 @@ A behaviour reads the running controller (`ctx.run`: feet, flight and arc plans)
 writes into the frame's Draft: the root position, ankle targets for the leg IK, the feet
 that are planted and where, the body's spin. Controllers name them in YAML; new motions
 reuse them without new Python. Order matters: feet first, then the root placement.
+A behaviour is a function of its state and time alone (the FSM poses any time, in any
+order, after planning: fsm.py): it reads what its state started from (`entry_feet`) and
+the plans made by then (`run.landing_site(state, side)`), never a later state's.
 """
 
 from __future__ import annotations
@@ -18,6 +21,8 @@ from doodles.motion.synth.ik import REACH, planted_ankle
 from doodles.motion.synth.interp import smoothstep
 from doodles.motion.synth.pose import Draft, foot_points
 
+MAX_LEG_LEAN_DEG = 60.0      # a leg reaching farther out than this pulls the hips sideways
+LEAN_SIN = math.sin(math.radians(MAX_LEG_LEAN_DEG))
 BEHAVIOURS: dict[str, Callable[[Ctx, Draft], None]] = {}
 EASES: dict[str, Callable[[float], float]] = {
     "linear": lambda u: u, "inout": smoothstep,
@@ -28,7 +33,7 @@ EASES: dict[str, Callable[[float], float]] = {
 class Ctx:
     """What a behaviour sees: the running controller, the state, its time and progress."""
 
-    run: Any                 # doodles.motion.synth.runner.Run
+    run: Any                 # doodles.motion.synth.fsm.ControllerRun
     state: int
     t: float
     s: float
@@ -61,7 +66,7 @@ def _planted_target(ctx: Ctx, draft: Draft, side: str) -> tuple[float, float]:
         return planted_ankle(run.skeleton, side, site, _pitch(draft, side), run.ground)
     # thesis A.5 PREP: an airborne foot comes down beside the other one during this state
     other = run.entry_feet[ctx.state][run.other(side)]
-    site = run.landing_sites.get(side)              # where a landing planned it (thesis A.1)
+    site = draft.catch_sites.get(side, run.landing_site(ctx.state, side))  # a glide's, a landing's
     if site is None:
         site = other.site if other.planted else foot.ankle[0]
     land = planted_ankle(run.skeleton, side, site, _pitch(draft, side), run.ground)
@@ -77,6 +82,8 @@ def clamp_reach(draft: Draft, root: tuple[float, float],
                 targets: dict[str, tuple[float, float]]) -> tuple[float, float]:
     """Lower the hips until every targeted leg can reach its ankle target.
 
+    The hips go down over a foot until the hip-ankle line leans MAX_LEG_LEAN_DEG from
+    the vertical, then towards the foot (a leap's trailing foot landing far behind).
     A leg folds no shorter than |thigh - shin|: for strange proportions (very long thighs,
     tiny shins, thesis Figure 6.27) the hips are also kept that far from each ankle target,
     raised first, then moved the least way that keeps every leg within both reaches.
@@ -88,10 +95,11 @@ def clamp_reach(draft: Draft, root: tuple[float, float],
     for side, (ax, ay) in targets.items():
         if abs(x - ax) < folded[side]:
             y = max(y, ay + math.sqrt(folded[side] ** 2 - (x - ax) ** 2))
-    for side, (ax, ay) in targets.items():
-        dx = x - ax
-        if abs(dx) < reach[side]:
-            y = min(y, ay + math.sqrt(reach[side] ** 2 - dx * dx))
+    for side, (ax, ay) in targets.items():     # lower the hips over a foot ...
+        dx = min(abs(x - ax), reach[side] * LEAN_SIN)
+        y = min(y, ay + math.sqrt(reach[side] ** 2 - dx * dx))
+    # ... a foot farther out than MAX_LEG_LEAN_DEG draws the hips towards it as well (the
+    # projections below), so they never squat to the floor to reach a foot far behind
     for _ in range(12):              # alternating projections onto the rings of reach
         moved = False
         for side, (ax, ay) in targets.items():
@@ -115,11 +123,16 @@ def plant_feet(ctx: Ctx, draft: Draft) -> None:
     run = ctx.run
     sides = ("l", "r") if ctx.params.get("feet", "both") == "both" else (run.support,)
     targets = {side: _planted_target(ctx, draft, side) for side in sides}
-    anchors = [s for s in sides if s in draft.sites] or list(sides)
+    # the hips hang from the feet that held them when the state began: a foot caught
+    # during the state (a hop's free foot coming down) is not an anchor until the next
+    # state, whose entry key has that leg as solved, or the hips would jump to meet it
+    entry = run.entry_feet[ctx.state]
+    anchors = ([s for s in sides if s in draft.sites and entry[s].planted]
+               or [s for s in sides if s in draft.sites] or list(sides))
     n = len(anchors)
     rx = sum(targets[s][0] - draft.relative(f"ankle_{s}")[0] for s in anchors) / n
     ry = sum(targets[s][1] - draft.relative(f"ankle_{s}")[1] for s in anchors) / n
-    root = clamp_reach(draft, (rx, ry), {s: targets[s] for s in anchors})
+    root = clamp_reach(draft, (rx, ry), targets)    # every foot reached, caught ones too
     for side in ("l", "r"):
         foot = run.entry_feet[ctx.state][side]
         if side not in sides and foot.planted:      # a foot leaving the ground eases off it
@@ -137,7 +150,7 @@ def flight(ctx: Ctx, draft: Draft) -> None:
 
     params: lands_on: both | support — which feet the landing is aimed for (thesis A.1).
     """
-    com = ctx.run.plan.com_at(ctx.t)
+    com = ctx.run.flight.com_at(ctx.t)
     rel = draft.relative_com()
     draft.root = (com[0] - rel[0], com[1] - rel[1])
 
@@ -220,6 +233,10 @@ def slide_foot(ctx: Ctx, draft: Draft) -> None:
     """
     run = ctx.run
     side = run.swing if ctx.params.get("foot", "swing") == "swing" else run.support
-    start = run.entry_feet[ctx.state][side].site
+    foot = run.entry_feet[ctx.state][side]
     ease = EASES[ctx.params.get("ease", "inout")]
-    draft.sites[side] = start + run.span * float(ctx.params.get("share", 1.0)) * ease(ctx.s)
+    site = foot.site + run.span * float(ctx.params.get("share", 1.0)) * ease(ctx.s)
+    if foot.planted:
+        draft.sites[side] = site
+    else:                     # still in the air (a slide's raised foot): it comes down first
+        draft.catch_sites[side] = site

@@ -2,9 +2,9 @@
 
 Issue 3: no joint moves more than 40 px between two frames at 60 fps (2400 px/s). A child
 draws a whole jump in a third of a second; performed literally, the arm swing of the
-keyframes (thesis 4.3.2) would whip the hands 100 px a frame. The timing stays the
-drawing's (thesis 4.3.2: the time taken to draw is the time taken to move); what gives is
-the amplitude. Three rules, each the way an animator shortens a move:
+keyframes (thesis 4.3.2) would whip the hands 100 px a frame. First the timing stays the
+drawing's (thesis 4.3.2: the time taken to draw is the time taken to move) and what gives
+is the amplitude. Three rules, each the way an animator shortens a move:
 
 1. a keyframe is only approached as far as its state's time allows: each channel turns
    at most ROTATION_SHARE of the speed limit at its farthest joint (smaller wind-ups and
@@ -13,6 +13,11 @@ the amplitude. Three rules, each the way an animator shortens a move:
 2. the airborne states of a big or spinning jump borrow time from the ground states, down
    to MIN_GROUND_SHARE of the motion (the crouch and the landing stay visible, just quick);
 3. the CoM's rise and fall, and the flip's spin, are capped in speed (flight.py, plans.py).
+
+What a body still cannot do in the drawn time (a flip, a hop or a slide drawn faster
+than any body moves) is then slowed down, that motion alone and by just enough: the
+speed governor (governor.py, runner.py). The time given up is the least that keeps
+every joint within the limit; a doodle a body can perform keeps its drawn time exactly.
 """
 
 from __future__ import annotations

@@ -53,6 +53,7 @@ class Draft:
     root: tuple[float, float] | None = None
     targets: dict[str, tuple[float, float]] = field(default_factory=dict)
     sites: dict[str, float] = field(default_factory=dict)     # feet planted this frame
+    catch_sites: dict[str, float] = field(default_factory=dict)   # feet coming down, to here
     _rel: np.ndarray | None = None
 
     def relative_joints(self) -> np.ndarray:

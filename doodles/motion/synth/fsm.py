@@ -1,0 +1,271 @@
+"""The controller FSM (thesis 4.3.2, Appendix A): one motion, planned once, posed at any time.
+
+States follow each other in the YAML's order. A state ends when its share of the
+motion's time is used up, or earlier on its event (`until: contact`: the feet touch the
+ground while coming down; `until: loops`: the spin is done); what is left of the motion
+is then shared out among the remaining states, so the motion lasts exactly its time.
+Each state's interpolation starts from the pose the previous state really ended in, so
+nothing pops, within a motion or between motions.
+
+The motion runs on its own clock, tau from 0 to duration_s. Planning walks every state
+once, in order (`planning_steps`, a pose at a time): where each starts and ends, its
+entry pose and feet, its event's time (found by bisection, not by whoever looks when).
+After that the motion is a function of tau alone, so it can be posed at any time, in any
+order, and gives the same pose however often and at whatever rate it is looked at. The
+public `Run` (runner.py) maps playback time onto this clock.
+"""
+
+from __future__ import annotations
+
+import copy
+from bisect import bisect_left
+from collections.abc import Callable, Iterator
+
+import numpy as np
+
+from doodles.character.model import Character
+from doodles.character.skeleton import LINK
+from doodles.motion.synth import planning
+from doodles.motion.synth.behaviours import BEHAVIOURS, Ctx
+from doodles.motion.synth.body import SIDE_NAMES, SIDES, Body, Foot, clearance
+from doodles.motion.synth.contact import clear_arms, clear_floor, touched_down
+from doodles.motion.synth.flight import FlightPlan
+from doodles.motion.synth.ik import site_of
+from doodles.motion.synth.interp import catmull_rom
+from doodles.motion.synth.keyframes import mirrored
+from doodles.motion.synth.pose import Draft, Pose, solve
+from doodles.motion.synth.registry import ControllerSpec
+from doodles.motion.types import Motion
+
+MIN_DURATION_S = 1e-3        # a motion drawn in no time still takes this long
+EVENT_BISECTIONS = 10        # an event is timed to 1/1024 of its state's length
+
+
+class ControllerRun:
+    """One motion performed by its controller from `body`, over duration_s of its own clock."""
+
+    def __init__(self, motion: Motion, spec: ControllerSpec, character: Character,
+                 ground: Callable[[float], float], body: Body, duration_s: float) -> None:
+        self.motion, self.spec, self.ground = motion, spec, ground
+        self.skeleton = character.skeleton
+        self.duration_s = max(duration_s, MIN_DURATION_S)
+        self.span = motion.end[0] - motion.start[0]
+        rightward = motion.direction == "right" if self.span == 0 else self.span > 0
+        self.dir = 1.0 if rightward else -1.0
+        self.swing = self._choose_swing(body)
+        self.support = self.other(self.swing)
+        keys = [spec.keyframes[s.keyframe] for s in spec.states]
+        self.kfs = [mirrored(k) if self.swing == "r" else k for k in keys]   # authored: swing = l
+        count = len(keys)
+        self.limited: set[int] = set()
+        self.bounds: list[tuple[float, float]] = []     # each state's planned span
+        self.ends = [0.0] * count                         # ... and when it really ended
+        self.fractions = planning.state_fractions(self, body)
+        self.bounds = planning.schedule(self, 0, 0.0)
+        # what each state starts from (filled in as planning reaches it)
+        self.entry_keys: list[np.ndarray | None] = [body.pose.key] + [None] * (count - 1)
+        self.entry_feet = [copy.deepcopy(body.feet)] + [None] * (count - 1)
+        self.hold_roots = [body.pose.root] + [None] * (count - 1)
+        self.next_keys: list[np.ndarray | None] = [None] * count   # each one's Catmull p3
+        self.event_at: list[float | None] = [None] * count
+        self.start_root = body.pose.root
+        self.flight = self.arc = self.spin = None      # plans, made on entering a state
+        self.flight_state: int | None = None            # ... the flight's, on entering this
+        self.landing_sites: dict[str, float] = {}
+        self.state = 0                      # the state of the pose last asked for
+        self.last_feet = body.feet
+        self.end_body: Body | None = None
+        self.posed: dict[float, tuple[Pose, Draft, int]] = {}   # poses kept by a trial
+        self._ends: list[float] | None = None
+        self._start_pose = body.pose
+        self._planning: Iterator[None] | None = None
+
+    # --- set-up -----------------------------------------------------------------------
+    @staticmethod
+    def other(side: str) -> str:
+        return "r" if side == "l" else "l"
+
+    def param(self, name: str, default: float) -> float:
+        return float(self.spec.params.get(name, default))
+
+    def _choose_swing(self, body: Body) -> str:
+        """The foot in the air, else the one behind (in the travel direction), else alternate."""
+        feet = body.feet
+        for side in SIDES:
+            if not feet[side].planted:
+                return side
+        gap = (feet["l"].site - feet["r"].site) * self.dir
+        if abs(gap) < 1.0:
+            return self.other(body.last_swing)
+        return "l" if gap < 0 else "r"
+
+    def uses(self, i: int, name: str) -> dict | None:
+        """The parameters state i runs behaviour `name` with, or None if it does not."""
+        for bname, params in self.spec.states[i].behaviours:
+            if bname == name:
+                return params
+        return None
+
+    def run_of(self, i: int, name: str) -> int:
+        """The last state of the consecutive run of states from i that use a behaviour."""
+        j = i
+        while j + 1 < len(self.spec.states) and self.uses(j + 1, name) is not None:
+            j += 1
+        return j
+
+    # --- planning: every state once, in order -------------------------------------------
+    @property
+    def planned(self) -> bool:
+        return self._ends is not None
+
+    def planning_steps(self) -> Iterator[None]:
+        """Plan the motion, yielding after each pose it needs (the app spreads it over
+        frames); a second call goes on where the first left off."""
+        if self._planning is None:
+            self._planning = self._plan()
+        yield from self._planning
+
+    def plan_now(self) -> None:
+        for _ in self.planning_steps():
+            pass
+
+    def _plan(self) -> Iterator[None]:
+        last = len(self.kfs) - 1
+        pose = self._start_pose
+        for i in range(last + 1):
+            yield from self._enter(i, pose)
+            end = self.event_at[i] if self.event_at[i] is not None else self.bounds[i][1]
+            end = self.duration_s if i == last else end
+            pose, draft = self.evaluate(i, end)
+            yield
+            self._exit(i, end, pose, draft)
+        self.end_body = Body(pose, self.last_feet, self.swing)
+        self._ends = self.ends
+
+    def _enter(self, i: int, pose: Pose) -> Iterator[None]:
+        planning.limit_keys(self, i, pose)
+        if self.uses(i, "flight") is not None and self.flight is None:
+            self.flight, self.landing_sites = planning.plan_landing(self, i, pose)
+            self.flight_state = i
+        if self.uses(i, "spin") is not None and self.spin is None:
+            self.spin = planning.plan_spin(self, i)
+        if self.uses(i, "swing_arc") is not None and self.arc is None:
+            self.arc = planning.plan_arc(self, i, pose)
+        self.next_keys[i] = self.kfs[(i + 1) % len(self.kfs)]   # as it is while i plays
+        if self.spec.states[i].until and i < len(self.kfs) - 1:
+            self.event_at[i] = yield from self._event_time(i)
+
+    def _event_time(self, i: int) -> Iterator[None]:
+        """When state i's event first holds within the state (None: not before its end),
+        by bisection over the state's time span; yields after each pose it tries."""
+        lo, hi = self.bounds[i]
+        pose, _ = self.evaluate(i, hi)
+        yield
+        if not self._event(i, hi, pose):
+            return None
+        for _ in range(EVENT_BISECTIONS):
+            mid = 0.5 * (lo + hi)
+            pose, _ = self.evaluate(i, mid)
+            yield
+            if self._event(i, mid, pose):
+                hi = mid
+            else:
+                lo = mid
+        return hi
+
+    def _event(self, i: int, t: float, pose: Pose) -> bool:
+        until = self.spec.states[i].until
+        if until == "contact" and self.flight is not None and self.flight.descending(t):
+            return touched_down(self, pose)
+        if until == "loops" and self.spin is not None:     # the full-rate turns are done
+            done = abs(self.spin.angle_at(self.spin.t_ease or self.spin.t1))
+            return abs(self.spin.angle_at(t)) >= done - 1e-9 and t < self.bounds[i][1] - 1e-9
+        return False
+
+    def _exit(self, i: int, t: float, pose: Pose, draft: Draft) -> None:
+        """Record the feet and pose at the end of state i: what state i + 1 starts from."""
+        feet = {}
+        landing = self.spec.states[i].until == "contact"
+        for side in SIDES:
+            pitch = float(pose.key[LINK[f"heel_{side}"]])
+            ankle = tuple(pose.joint(f"ankle_{side}"))
+            if side in draft.sites:
+                feet[side] = Foot(True, draft.sites[side], ankle, pitch)
+            elif landing and clearance(pose, self.ground, (side,)) < 2.0:
+                site = site_of(self.skeleton, side, tuple(pose.joint(f"heel_{side}")),
+                               tuple(pose.joint(f"toe_{side}")), pitch)
+                feet[side] = Foot(True, site, ankle, pitch)
+            else:
+                feet[side] = Foot(False, ankle[0], ankle, pitch)
+        self.last_feet = feet
+        self.ends[i] = t
+        if i + 1 < len(self.kfs):
+            if t < self.bounds[i][1] - 1e-9:            # ended early on its event: the
+                self.bounds = planning.schedule(self, i + 1, t)   # rest share what is left
+            self.entry_keys[i + 1] = pose.key
+            self.entry_feet[i + 1] = feet
+            self.hold_roots[i + 1] = pose.root
+
+    # --- posing ---------------------------------------------------------------------------
+    def spin_at(self, t: float) -> float:
+        return self.spin.angle_at(t) if self.spin else 0.0
+
+    def landing_site(self, state: int, side: str) -> float | None:
+        """Where a landing planned a foot to come down, for a state after the take-off."""
+        if self.flight_state is None or state < self.flight_state:
+            return None
+        return self.landing_sites.get(side)
+
+    @property
+    def plan(self) -> FlightPlan | None:
+        """The flight plan, once the pose last asked for has taken off (for displays)."""
+        if self.flight_state is None or self.state < self.flight_state:
+            return None
+        return self.flight
+
+    def evaluate(self, i: int, t: float) -> tuple[Pose, Draft]:
+        """The pose of state i at time t: interpolated keyframe, then the behaviours."""
+        start, end = self.bounds[i]
+        s = min(1.0, max(0.0, (t - start) / max(end - start, 1e-9)))
+        p1 = self.entry_keys[i]
+        p0 = p1 if i == 0 else self.entry_keys[i - 1]
+        key = catmull_rom(p0, p1, self.kfs[i], self.next_keys[i], s)
+        draft = Draft(self.skeleton, key)
+        for name, params in self.spec.states[i].behaviours:
+            BEHAVIOURS[name](Ctx(self, i, t, s, params), draft)
+        if draft.root is None:              # a state with no placement holds the hips still
+            draft.root = self.hold_roots[i]
+        pose = solve(draft)
+        free = tuple(side for side in SIDES if side not in draft.sites)
+        if free:                              # feet in the air: never through the floor
+            pose = clear_floor(self, draft, pose, free)
+        return clear_arms(self, pose), draft
+
+    def pose_at_tau(self, tau: float) -> tuple[Pose, Draft]:
+        """The pose at time tau of the motion's own clock (0 .. duration_s)."""
+        if self._ends is None:
+            self.plan_now()
+        tau = min(max(tau, 0.0), self.duration_s)
+        kept = self.posed.get(tau)
+        if kept is not None:
+            self.state = kept[2]
+            return kept[0], kept[1]
+        self.state = min(bisect_left(self._ends, tau), len(self._ends) - 1)
+        return self.evaluate(self.state, tau)
+
+    def state_name(self) -> str:
+        spec = self.spec.states[self.state]
+        side = {"support": self.support, "swing": self.swing}.get(spec.side)
+        return spec.name if side is None else f"{spec.name}_{SIDE_NAMES[side]}"
+
+    def body_after(self) -> Body:
+        """The body as this motion will leave it (the next motion starts exactly here)."""
+        if self._ends is None:
+            self.plan_now()
+        return self.end_body
+
+    def finish(self) -> Body:
+        """The motion played to its end: the body it leaves (its state is the last)."""
+        self.state = len(self.kfs) - 1
+        self.posed.clear()                       # a trial's poses: not wanted any more
+        return self.body_after()

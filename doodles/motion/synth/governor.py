@@ -1,0 +1,133 @@
+"""The speed governor: how much slower than drawn a motion must play for a body to do it.
+
+Issue 3 asks for two things that a doodle drawn faster than a body can move makes
+conflict: the time taken to draw is the time taken to move (thesis 4.3.2), and no joint
+moves more than 40 px between two frames at 60 fps. limits.py first gives up amplitude
+(smaller wind-ups, a spin sized to the tuck) to keep the drawn time; what a body still
+cannot do in that time is slowed down here, by the smallest factor that brings it within
+the limit, and by nothing at all when it already is.
+
+The motion is planned once, on its own clock (fsm.py), and a slowed motion is that same
+plan played slower: only time is scaled, so it lands, peaks and spins exactly as drawn,
+and every joint's speed falls by exactly the factor. A trial, the planned motion sampled
+every 1/TRIAL_HZ s, gives the largest move any joint makes in a 60 fps frame (measured
+at two phases of the frame grid) and the fastest any joint goes; the factor is the larger
+of frame move / TARGET_STEP_PX and speed / SPEED_CAP_PX (the speed bounds what a frame
+of any phase can show, so a burst one grid would split in two is still caught). A motion
+to be slowed is tried once more on its slowed frames (k times finer), and the factor set
+from that trial: a move shorter than a frame does not shrink exactly as 1 / k.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from doodles.motion.synth.limits import MAX_SPEED_PX_S
+
+if TYPE_CHECKING:
+    from doodles.motion.synth.fsm import ControllerRun
+
+STEP_FPS = 60.0                      # issue 3: the limit is per frame at 60 fps
+LIMIT_STEP_PX = MAX_SPEED_PX_S / STEP_FPS       # 40 px
+TARGET_STEP_PX = LIMIT_STEP_PX - 2.0  # a frame's move: aim 2 px under it (other phases)
+SPEED_CAP_PX = LIMIT_STEP_PX - 1.0    # the top speed, 1 px under it (a sampled chord
+                                      # averages a curve's speed down a little)
+TRIAL_HZ = 2 * STEP_FPS              # samples of the trial: two per 60 fps frame
+MAX_STRETCH = 8.0                    # a move never plays more than 8x slower than drawn
+
+
+@dataclass(frozen=True)
+class Moves:
+    """What a trial found: the fastest joint, as a frame shows it and at its fastest."""
+
+    frame_px: float            # the largest move of a joint in a 60 fps frame (2 phases)
+    speed_px: float            # the fastest a joint goes, in px per 1/60 s (1/TRIAL_HZ s)
+
+    @property
+    def need(self) -> float:
+        """How many times too fast: a frame's move over TARGET_STEP_PX, or the top speed
+        over SPEED_CAP_PX (then no frame of any phase moves more than LIMIT_STEP_PX)."""
+        return max(self.frame_px / TARGET_STEP_PX, self.speed_px / SPEED_CAP_PX)
+
+    def slowed(self, factor: float) -> Moves:
+        return Moves(self.frame_px / factor, self.speed_px / factor)
+
+
+@dataclass(frozen=True)
+class Stretch:
+    """The governor's answer for one motion."""
+
+    factor: float              # 1.0: the drawn time; else the motion takes factor x longer
+    literal: Moves             # the trial at the drawn time
+    played: Moves              # ... as played (from the trial at the slowed frames)
+
+    @property
+    def literal_peak_px(self) -> float:
+        return self.literal.frame_px
+
+    @property
+    def peak_px(self) -> float:
+        return self.played.frame_px
+
+
+NOT_MEASURED = Moves(math.nan, math.nan)
+LITERAL = Stretch(1.0, NOT_MEASURED, NOT_MEASURED)     # an ungoverned run
+
+
+def trial_times(duration_s: float, phase_s: float = 0.0, hz: float = TRIAL_HZ) -> list[float]:
+    """The motion's own times the trial samples: 0, its end, and every point of the
+    1/hz s grid of playback time between, for a motion starting at phase_s (so a 60 fps
+    playback of an unslowed motion lands exactly on them)."""
+    first = math.ceil(phase_s * hz - 1e-9)
+    last = math.floor((phase_s + duration_s) * hz + 1e-9)
+    inner = (k / hz - phase_s for k in range(first, last + 1))
+    return [0.0] + [tau for tau in inner if 0.0 < tau < duration_s] + [duration_s]
+
+
+def _largest_move(a: np.ndarray, b: np.ndarray) -> float:
+    step = b - a
+    return float(np.sqrt((step * step).sum(axis=1).max()))
+
+
+def trial(run: ControllerRun, phase_s: float = 0.0, keep: bool = False,
+          hz: float = TRIAL_HZ) -> Iterator[None]:
+    """The planned motion sampled at hz on its own clock (two samples a frame of 2/hz s):
+    its Moves (a generator: yields after each pose, returns the Moves).
+    keep: remember the poses in run.posed, for the playback to find."""
+    if not run.planned:
+        yield from run.planning_steps()
+    frame_px = speed_px = 0.0
+    floor_s = 1.0 / hz                 # a sliver at either end counts as a full sample
+    before = last = None               # (tau, joints) two samples and one sample ago
+    for tau in trial_times(run.duration_s, phase_s, hz):
+        pose, draft = run.pose_at_tau(tau)
+        if keep:
+            run.posed[tau] = (pose, draft, run.state)
+        if last is not None:
+            move = _largest_move(last[1], pose.joints)
+            speed_px = max(speed_px, move * 2.0 * floor_s / max(tau - last[0], floor_s))
+            frame_px = max(frame_px, move)
+        if before is not None:
+            frame_px = max(frame_px, _largest_move(before[1], pose.joints))
+        before, last = last, (tau, pose.joints)
+        yield
+    run.state = 0
+    return Moves(frame_px, speed_px)
+
+
+def first_guess(literal: Moves) -> float:
+    """The factor that would bring the drawn motion within the limit (1.0: it is)."""
+    need = literal.need
+    return 1.0 if not need > 1.0 else min(need, MAX_STRETCH)
+
+
+def settled(literal: Moves, factor: float, slowed: Moves) -> Stretch:
+    """The factor, corrected by a trial of the motion slowed by `factor` on its own frames
+    (a move shorter than a frame does not shrink exactly as 1 / factor)."""
+    final = min(max(1.0, factor * slowed.need), MAX_STRETCH)
+    return Stretch(final, literal, slowed.slowed(final / factor))

@@ -1,0 +1,152 @@
+"""What a controller plans from the doodle: its states' times, the flight, the spin, the
+swing foot's arc, and how far each keyframe can be reached (thesis 4.3.2, Appendix A).
+
+Each function reads the controller being planned (doodles.motion.synth.fsm.ControllerRun)
+and returns a plan; none of them changes the pose. Times are on the motion's own clock,
+0 to its drawing time: a motion the speed governor slows down (runner.py) is this same
+plan played slower, so it lands, peaks and spins exactly as planned here.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from doodles.character.skeleton import LINK
+from doodles.motion.synth.body import SIDES
+from doodles.motion.synth.flight import FlightPlan, plan_flight
+from doodles.motion.synth.ik import planted_ankle, site_of
+from doodles.motion.synth.limits import (
+    MIN_GROUND_SHARE,
+    TUCK_MARGIN,
+    body_radius,
+    limit_key,
+    min_rise_time,
+    min_spin_time,
+)
+from doodles.motion.synth.plans import ArcPlan, SpinPlan
+from doodles.motion.synth.pose import Draft, Pose
+
+if TYPE_CHECKING:
+    from doodles.motion.synth.body import Body
+    from doodles.motion.synth.fsm import ControllerRun
+
+
+def schedule(run: ControllerRun, first: int, t_from: float) -> list[tuple[float, float]]:
+    """State time bounds from `first` on, sharing [t_from, duration_s] by the fractions."""
+    old = run.bounds[:first]
+    fractions = run.fractions[first:]
+    total = sum(fractions) or 1.0
+    out, t = list(old), t_from
+    for f in fractions:
+        dt = (run.duration_s - t_from) * f / total
+        out.append((t, t + dt))
+        t += dt
+    out[-1] = (out[-1][0], run.duration_s)
+    return out
+
+
+def state_fractions(run: ControllerRun, body: Body) -> list[float]:
+    """The states' shares of the motion; a big or spinning jump's airborne states
+    borrow time from its ground states (limits.py rule 2; the total stays the run's)."""
+    out = [s.fraction for s in run.spec.states]
+    air = [i for i in range(len(out)) if run.uses(i, "flight") is not None]
+    planned = sum(out[i] for i in air)
+    if not air or planned >= 1.0:
+        return out
+    need = air_time_needed(run, body, air, out) / run.duration_s
+    share = min(max(planned, need), 1.0 - MIN_GROUND_SHARE)
+    if share <= planned:
+        return out
+    return [f * (share / planned if i in air else (1.0 - share) / (1.0 - planned))
+            for i, f in enumerate(out)]
+
+
+def air_time_needed(run: ControllerRun, body: Body, air: list[int],
+                    fractions: list[float]) -> float:
+    """The shortest flight that keeps the CoM's rise and fall, and the spin, drawable."""
+    m = run.motion
+    com_y = float(body.pose.com[1])
+    land_y = com_y + run.ground(m.end[0]) - run.ground(m.start[0])
+    apex_y = -m.apex[1]
+    ratio = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
+    ratio = min(0.75, max(0.25, ratio))
+    need = max(min_rise_time(apex_y - com_y) / ratio,
+               min_rise_time(apex_y - land_y) / (1 - ratio))
+    spins = [i for i in air if run.uses(i, "spin") is not None]
+    if spins:
+        tuck = max(spins, key=lambda i: fractions[i])
+        draft = Draft(run.skeleton, run.kfs[tuck])
+        radius = TUCK_MARGIN * body_radius(run.skeleton, draft.relative_joints(),
+                                           draft.relative_com())
+        ramped = 0.5 * fractions[spins[0]] + 0.375 * fractions[spins[-1]] \
+            + sum(fractions[i] for i in spins[1:-1])          # the full-rate equivalent
+        need = max(need, min_spin_time(360.0 * max(1, m.loops), radius, run.span,
+                                       ramped / sum(fractions[i] for i in air)))
+    return need
+
+
+def limit_keys(run: ControllerRun, i: int, pose: Pose) -> None:
+    """Approach the keyframes only as far as their time allows (limits.py rule 1); a
+    flight's keyframes all at take-off, since its landing is planned with the last."""
+    if i in run.limited:
+        return
+    last = run.run_of(i, "flight") if run.uses(i, "flight") is not None else i
+    entry = pose.key
+    for j in range(i, last + 1):
+        run.kfs[j] = limit_key(run.skeleton, entry, run.kfs[j],
+                               run.bounds[j][1] - run.bounds[j][0])
+        entry = run.kfs[j]
+        run.limited.add(j)
+
+
+def plan_spin(run: ControllerRun, i: int) -> SpinPlan:
+    """thesis A.2: loops x 360 degrees; the turn ramps up over the first spinning state
+    (the curl) and down over the last (the uncurl), done before its last quarter."""
+    last = run.run_of(i, "spin")
+    sign = 1.0 if run.spec.params.get("spin", "forward") == "forward" else -1.0
+    loops = max(1, run.motion.loops)
+    t0, full = run.bounds[i]
+    ease, t1 = run.bounds[last] if last > i else (full, full)
+    if last == i:
+        full = t0
+    t1 = ease + 0.75 * (t1 - ease)
+    return SpinPlan(t0, t1, sign * 360.0 * loops, loops, full, ease)
+
+
+def plan_arc(run: ControllerRun, i: int, pose: Pose) -> ArcPlan:
+    """thesis A.3, Figure A.6: the drawn arc stretched to start at the swing foot."""
+    last = run.run_of(i, "swing_arc")
+    m, side = run.motion, run.swing
+    site = m.end[0]
+    land = planted_ankle(run.skeleton, side, site, float(run.kfs[last][LINK[f"heel_{side}"]]),
+                         run.ground)
+    lift_px = max(0.0, -m.apex[1] - run.ground(m.apex[0]))
+    cap = run.param("lift_cap_leg_ratio", 0.45) * run.skeleton.leg_length(side)
+    height = min(lift_px * run.param("lift_scale", 1.0), cap)
+    apex_u = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
+    start = tuple(pose.joint(f"ankle_{side}"))
+    return ArcPlan(run.bounds[i][0], run.bounds[last][1], start, land, site, height,
+                   min(0.85, max(0.15, apex_u)))
+
+
+def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, dict[str, float]]:
+    """thesis A.1: CoM from its take-off position, via the apex, to where it must be
+    for the feet to land on the doodle's end point; and where each landing foot lands."""
+    last = run.run_of(i, "flight")
+    lands_on = (run.uses(last, "flight") or {}).get("lands_on", "both")
+    feet = SIDES if lands_on == "both" else (run.support,)
+    key = run.kfs[last]
+    draft = Draft(run.skeleton, key)
+    sites = {s: site_of(run.skeleton, s, tuple(draft.relative(f"heel_{s}")),
+                        tuple(draft.relative(f"toe_{s}")), float(key[LINK[f"heel_{s}"]]))
+             for s in feet}
+    root_x = run.motion.end[0] - sum(sites.values()) / len(sites)
+    root_y = max(planted_ankle(run.skeleton, s, root_x + sites[s],
+                               float(key[LINK[f"heel_{s}"]]), run.ground)[1]
+                 - draft.relative(f"ankle_{s}")[1] for s in feet)
+    com = draft.relative_com()
+    end = (root_x + com[0], root_y + com[1])
+    apex = (run.motion.apex[0], -run.motion.apex[1])
+    plan = plan_flight(run.bounds[i][0], run.bounds[last][1], tuple(pose.com), end, apex,
+                       run.param("apex_margin_px", 8.0))
+    return plan, {s: root_x + sites[s] for s in feet}

@@ -1,0 +1,92 @@
+"""A chain of strokes played by `simulate` and by the app's Performer: the same rule for
+where the character starts (a new stroke far away: it is placed at the stroke's start) and
+the same timing (each run's own end, slowed motions included)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from synth_helpers import ankles_mean_x, chain, planted_drift
+
+from doodles.app.performer import Performer
+from doodles.character.model import character_from_dict, default_character
+from doodles.config import default_config
+from doodles.io.character import load_character
+from doodles.io.session import load_session
+from doodles.motion.simulate import perform, teleport_px
+from doodles.pipeline import analyze
+from doodles.world.build import scene_for
+
+FLIPS = "sessions/flips.yaml"     # stroke 2 starts 200 px from where stroke 1 ends
+
+
+def _session(path: str):
+    session = load_session(path)
+    scene = scene_for(session.level, session.character)
+    character = character_from_dict(load_character(session.character), "default")
+    return analyze(session.strokes, scene).motions, character, scene
+
+
+def test_a_new_stroke_far_from_the_character_starts_where_it_is_drawn():
+    motions, character, scene = _session(FLIPS)
+    frames, timings = perform(motions, character, scene)
+    assert [m.stroke for m in motions] == [0, 0, 1, 1, 2]
+    assert [t.teleported for t in timings] == [False, False, True, False, False]
+    walk = [f for f in frames if f.motion_index == 2]
+    assert motions[2].kind == "walk" and motions[2].start[0] - motions[1].end[0] > 150
+    assert ankles_mean_x(walk[0]) == pytest.approx(motions[2].start[0], abs=6)
+    assert planted_drift(walk, ("walk",)) < 1.0                  # no skating to get there
+    # stroke 3 starts 70 px from where stroke 2 ends: near enough to go on from there
+    assert abs(motions[4].start[0] - motions[3].end[0]) < teleport_px(scene)
+    assert timings[4].t_begin == timings[3].t_end
+
+
+def test_motions_of_one_stroke_never_teleport():
+    far = chain(("walk", 200, 290, 30, 0.6), ("walk", 600, 690, 30, 0.6))   # one stroke
+    _, timings = perform(far, default_character(), scene_for())
+    assert [t.teleported for t in timings] == [False, False]
+
+
+def _perform_in_the_app(motions, character, scene, dt: float = 1 / 60):
+    """Queue the motions as a replay does and play them: each run as it starts, and
+    whether it was planned and timed before its turn came."""
+    performer = Performer(character, scene, default_config().app)
+    performer.rest_at(motions[0].start[0], fresh=True)
+    performer.add(list(motions))
+    runs, ready, first_x = [], [], {}
+    while performer.busy:
+        pending = performer.pending
+        was_ready = pending is not None and pending.run.prepared
+        performer.update(dt)
+        if performer.run is not None and (not runs or performer.run is not runs[-1]):
+            runs.append(performer.run)
+            ready.append(pending is not None and performer.run is pending.run and was_ready)
+            joints = performer.joint_map()
+            first_x[len(runs) - 1] = (joints["ankle_l"][0] + joints["ankle_r"][0]) / 2
+    return runs, ready, first_x
+
+
+def test_the_app_plays_the_same_timeline_as_simulate():
+    motions, character, scene = _session(FLIPS)
+    _, timings = perform(motions, character, scene)
+    runs, ready, first_x = _perform_in_the_app(motions, character, scene)
+    assert [r.motion for r in runs] == list(motions)
+    assert [r.stretch for r in runs] == [t.stretch for t in timings]
+    assert [r.t_begin for r in runs] == [t.t_begin for t in timings]
+    assert [r.t_end for r in runs] == [t.t_end for t in timings]
+    assert ready[1:] == [True] * (len(runs) - 1)   # each next one prepared while one played
+    assert first_x[2] == pytest.approx(motions[2].start[0], abs=8)     # placed, as simulate
+
+
+def test_the_app_slows_a_fast_motion_as_simulate_does():
+    moves = chain(("walk", 200, 290, 30, 0.6), ("front-flip", 290, 520, 200, 0.45, 1),
+                  ("hop", 520, 600, 90, 0.4))
+    character, scene = default_character(), scene_for()
+    frames, timings = perform(moves, character, scene)
+    runs, _, _ = _perform_in_the_app(moves, character, scene)
+    assert [r.stretch for r in runs] == [t.stretch for t in timings]
+    assert runs[1].stretch > 1.5 and runs[2].t_begin == runs[1].t_end
+    assert [r.t_end for r in runs] == [t.t_end for t in timings]
+    last = frames[-1]                               # the same pose at the same time
+    pose = runs[-1].pose_at(last.t)[0].joints * [1.0, -1.0]
+    assert np.abs(pose - np.array(list(last.joints.values()))).max() < 1e-9
