@@ -4,43 +4,21 @@ The CoM leaves the ground where the take-off pose puts it, peaks at the doodle's
 comes down where it must be for the feet to land on the doodle's end point. Horizontal
 motion is uniform (no air drag), so the CoM passes the apex when its x reaches the apex x.
 
-A parabola leaves the ground at twice its mean vertical speed. When a doodle asks for a
-rise too high for its time (limits.py rule 3) the parabola keeps its top but the part near
-the ground becomes a straight, constant-speed launch (and fall) at the speed cap: the apex
-height and the landing time stay literal, the take-off speed stays drawable.
+Both halves are true parabolae, whatever the doodle asks: a rise too high for its time is
+not flattened into a straight launch (that peaks in a point, like a rocket); the speed
+governor (governor.py) slows such a jump down instead, so its apex stays literal and its
+flight a parabola.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from doodles.motion.synth.limits import FLIGHT_SHARE, MAX_SPEED_PX_S
 
-PARABOLA_SLOPE = 2.0            # a parabola's take-off slope over its mean (height/time)
-
-
-def rise(w: float, slope: float) -> float:
-    """Height fraction at time fraction w of a rise ending with zero speed (0 -> 0, 1 -> 1).
-
-    slope >= 2: the half-parabola 1 - (1 - w)^2; 1 <= slope < 2: constant speed `slope`
-    until w0 = 2 / slope - 1, then a parabola to the top (the same speed where they meet).
-    """
+def rise(w: float) -> float:
+    """Height fraction at time fraction w of a half-parabola ending with zero speed."""
     w = min(1.0, max(0.0, w))
-    if slope >= PARABOLA_SLOPE:
-        return 1.0 - (1.0 - w) ** 2
-    slope = max(slope, 1.0)
-    w0 = 2.0 / slope - 1.0
-    if w <= w0:
-        return slope * w
-    return slope * w0 + slope * (w - w0) - 0.5 * slope * (w - w0) ** 2 / (1.0 - w0)
-
-
-def slope_for(height_px: float, time_s: float,
-              max_speed: float = FLIGHT_SHARE * MAX_SPEED_PX_S) -> float:
-    """The take-off slope a rise of height_px in time_s may have (parabola when it can)."""
-    if height_px <= 1e-9:
-        return PARABOLA_SLOPE
-    return min(PARABOLA_SLOPE, max_speed * time_s / height_px)
+    return 1.0 - (1.0 - w) ** 2
 
 
 @dataclass(frozen=True)
@@ -54,8 +32,6 @@ class FlightPlan:
     apex: tuple[float, float]        # CoM at the peak
     end: tuple[float, float]         # CoM at contact
     raised: bool                     # the apex had to be raised above take-off (thesis A.1)
-    rise_slope: float = PARABOLA_SLOPE
-    fall_slope: float = PARABOLA_SLOPE
 
     def com_at(self, t: float) -> tuple[float, float]:
         """CoM at time t: rising half-parabola to the apex, then the falling one."""
@@ -64,9 +40,9 @@ class FlightPlan:
         x = self.start[0] + (self.end[0] - self.start[0]) * u
         if t <= self.t_apex:
             w = (t - self.t0) / max(self.t_apex - self.t0, 1e-9)
-            return x, self.start[1] + (self.apex[1] - self.start[1]) * rise(w, self.rise_slope)
+            return x, self.start[1] + (self.apex[1] - self.start[1]) * rise(w)
         w = (self.t1 - t) / max(self.t1 - self.t_apex, 1e-9)
-        return x, self.end[1] + (self.apex[1] - self.end[1]) * rise(w, self.fall_slope)
+        return x, self.end[1] + (self.apex[1] - self.end[1]) * rise(w)
 
     def descending(self, t: float) -> bool:
         return t > self.t_apex
@@ -89,6 +65,4 @@ def plan_flight(t0: float, t1: float, start: tuple[float, float], end: tuple[flo
     ratio = min(hi, max(lo, ratio))
     apex_x = start[0] + dx * ratio
     t_apex = t0 + (t1 - t0) * ratio
-    return FlightPlan(t0, t1, t_apex, start, (apex_x, apex_y), end, raised,
-                      slope_for(apex_y - start[1], t_apex - t0),
-                      slope_for(apex_y - end[1], t1 - t_apex))
+    return FlightPlan(t0, t1, t_apex, start, (apex_x, apex_y), end, raised)

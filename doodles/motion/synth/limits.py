@@ -12,7 +12,8 @@ is the amplitude. Three rules, each the way an animator shortens a move:
    from there, so nothing pops);
 2. the airborne states of a big or spinning jump borrow time from the ground states, down
    to MIN_GROUND_SHARE of the motion (the crouch and the landing stay visible, just quick);
-3. the CoM's rise and fall, and the flip's spin, are capped in speed (flight.py, plans.py).
+3. the flip's spin is capped in speed (plans.py); the CoM's rise and fall stay parabolae
+   and borrow time from the ground states (min_rise_time); the governor does the rest.
 
 What a body still cannot do in the drawn time (a flip, a hop or a slide drawn faster
 than any body moves) is then slowed down, that motion alone and by just enough: the
