@@ -32,6 +32,14 @@ def without_flat_tail(run: Sequence[Token]) -> list[Token]:
     return out
 
 
+def without_flat_head(run: Sequence[Token]) -> list[Token]:
+    """A climb without the flat stroke along the ground that may lead into it."""
+    out = list(run)
+    while out and out[0].kind == "h":
+        out.pop(0)
+    return out
+
+
 def run_sense(run: Sequence[Token], ctx: Context) -> int:
     turn = ctx.turning(run)
     return 0 if abs(turn) < ctx.params.arc_turn_min_deg else (1 if turn > 0 else -1)
@@ -107,9 +115,17 @@ class UpLoop:
     """A cursive l: up, curl back over the top, down across the up-stroke; l l l = 3 loops."""
 
     @staticmethod
-    def _loop_sense(up: Sequence[Token], down: Sequence[Token], ctx: Context) -> int:
-        """The turning sense of a climb and a fall if together they are one loop, else 0."""
+    def _loop_sense(up: Sequence[Token], down: Sequence[Token], ctx: Context,
+                    inner: bool = False) -> int:
+        """The turning sense of a climb and a fall if together they are one loop, else 0.
+
+        inner: a later loop of an l l l, whose climb may start with the flat stroke along
+        the bottom that joins it to the loop before (cursive writing does)."""
         down = without_flat_tail(down)
+        if inner:
+            up = without_flat_head(up)
+            if not up:
+                return 0
         if not down or not (rises(up[0]) and falls(down[0])) or up[0].kind == "h":
             return 0                               # a loop's climb starts climbing
         if all(t.straight for t in (*up, *down)):
@@ -128,7 +144,7 @@ class UpLoop:
             return 0, 0
         loops = 1
         while 2 * loops + 1 < len(parts) and UpLoop._loop_sense(
-                parts[2 * loops], parts[2 * loops + 1], ctx) == s:
+                parts[2 * loops], parts[2 * loops + 1], ctx, inner=True) == s:
             loops += 1
         return loops, s
 
