@@ -85,9 +85,9 @@ def test_real_touch_gestures():
 
 # Two more hands, each written from SPEC alone by someone who never saw the analyser:
 # tools/othergen (jerk-limited strokes re-timed) and tools/thirdgen (sigma-lognormal pen,
-# four devices). Both are tuned on now, so these guard their figures (92.6-93.0 % and
-# 93.3 % every gesture right) against regressions; the fresh seeds of thirdgen, never
-# tuned on, read 95.7 % and 94.7 % (python tools/thirdgen/score.py --dir DIR).
+# four devices). Both are tuned on now, so these guard their figures (93.0 % and 94.0 %
+# every gesture right) against regressions; fresh seeds of thirdgen, never tuned on, read
+# 93.0-95.7 % (python tools/thirdgen/gen.py --seed N --out DIR, then score.py --dir DIR).
 OTHER_HANDS = {"tools/othergen/out": 0.91, "tools/thirdgen/out": 0.91}
 
 
