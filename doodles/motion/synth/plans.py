@@ -29,9 +29,27 @@ class ArcPlan:
         u = smoothstep((t - self.t0) / max(self.t1 - self.t0, 1e-9))
         a = self.apex_u
         shape = 1.0 - ((a - u) / a) ** 2 if u <= a else 1.0 - ((u - a) / (1.0 - a)) ** 2
-        x = self.start[0] + (self.end[0] - self.start[0]) * u
+        x = self.start[0] + (self.end[0] - self.start[0]) * _lift_and_set(u)
         y = self.start[1] + (self.end[1] - self.start[1]) * u + self.height_px * shape
         return x, y
+
+
+LIFT_ZONE = 0.15     # of a swing, the first and last part where the foot goes up and down
+
+
+def _lift_and_set(u: float) -> float:
+    """How far along the swing foot has gone: as u, except near the ends, where it eases
+    to no forward speed, so a foot leaves and meets the ground going up and down, not
+    skimming along it (issue 3: a foot on the ground moves less than 1 px a frame).
+    f(s) = 2 s^2 - s^3 joins u with the same value and slope at the zone's edge."""
+    d = LIFT_ZONE
+    if u < d:
+        s = u / d
+        return d * (2 * s * s - s * s * s)
+    if u > 1.0 - d:
+        s = (1.0 - u) / d
+        return 1.0 - d * (2 * s * s - s * s * s)
+    return u
 
 
 @dataclass(frozen=True)
