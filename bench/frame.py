@@ -8,7 +8,14 @@ the while. The same loop as `python main.py play FILE --headless --uncapped`, wi
 window and a virtual clock; --cli runs exactly that command on the busy session instead.
 --3d plays the same strokes as a `mode: 3d` session (issue 6): the 3D stage, its ground
 grid, shadow and depth-sorted limbs, each stroke performed in 3D at pen-up.
-Prints one JSON line: {"frames", "frame_ms_p50", "frame_ms_p99", ...}.
+Prints one JSON line: {"frames", "frame_ms_p50", "frame_ms_p99", "frame_ms_p99_9",
+"frame_ms_max", "frames_over_8ms", "frames_over_16ms", ...}: the tail and the count of
+long frames show hitches that a p99 would hide.
+
+--runs N plays the scene N times in-process, a line each, and then one line of the same
+figures for each frame's least time over the N runs (the replay is deterministic, so
+frame k is the same work every time: what a pause of the machine itself added to one
+run, a virtual machine's stolen time, say, is taken out; a hitch of our own stays).
 """
 
 from __future__ import annotations
@@ -26,6 +33,8 @@ sys.path.insert(0, str(ROOT))
 os.environ["SDL_VIDEODRIVER"] = "dummy"
 os.environ["SDL_AUDIODRIVER"] = "dummy"
 os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+
+import numpy as np  # noqa: E402
 
 from doodles.io.session import Session, load_session, save_session  # noqa: E402
 
@@ -46,7 +55,20 @@ def busy_session(repeat: int, three_d: bool = False) -> Session:
     return Session(strokes=tuple(strokes), mode="3d" if three_d else "2d")
 
 
-def run_in_process(session: Session) -> dict:
+def figures(ms: np.ndarray) -> dict:
+    """The frame-time figures of a run (ms per frame): percentiles, max, long frames."""
+    if not len(ms):
+        return {}
+    return {"frame_ms_p50": round(float(np.percentile(ms, 50)), 3),
+            "frame_ms_p99": round(float(np.percentile(ms, 99)), 3),
+            "frame_ms_p99_9": round(float(np.percentile(ms, 99.9)), 3),
+            "frame_ms_max": round(float(ms.max()), 3),
+            "frames_over_8ms": int((ms > 8.0).sum()),
+            "frames_over_16ms": int((ms > 16.0).sum())}
+
+
+def run_in_process(session: Session, times: list | None = None) -> dict:
+    """Play the session headless; its figures (and each frame's ms appended to times)."""
     from doodles.app.app import App, AppOptions
     from doodles.config import default_config
 
@@ -60,17 +82,20 @@ def run_in_process(session: Session) -> dict:
         app.play(session)
         stats = app.run(until=lambda: app.draw_screen.finished)
         work = app.draw_screen.work
+        ms = stats.ms().copy()
         result = {
             "mode": session.mode,
-            **stats.summary(),
+            "frames": int(len(ms)),
+            **figures(ms),
             "strokes": len(work.drawing.strokes),
             "gestures": sum(len(s.plan.mapped.gesture_ends) if session.mode == "3d"
                             else len(s.gestures) for s in work.drawing.strokes),
-            "frame_ms_max": round(float(max(stats.ms(), default=0.0)), 3),
             "motions": len(work.drawing.motions()),
             "size": list(app.size),
         }
         app.close()
+    if times is not None:
+        times.append(ms)
     return result
 
 
@@ -92,10 +117,19 @@ def main() -> None:
     parser.add_argument("--cli", action="store_true", help="run main.py play --headless --uncapped")
     parser.add_argument("--3d", dest="three_d", action="store_true",
                         help="the same strokes as a mode: 3d session")
+    parser.add_argument("--runs", type=int, default=1,
+                        help="play it this many times; then each frame's least time too")
     args = parser.parse_args()
     session = busy_session(args.repeat, args.three_d)
-    result = run_cli(session) if args.cli else run_in_process(session)
-    print(json.dumps({**result, "points": sum(len(s) for s in session.strokes)}), flush=True)
+    points = sum(len(s) for s in session.strokes)
+    times: list[np.ndarray] = []
+    for _ in range(max(1, args.runs)):
+        result = run_cli(session) if args.cli else run_in_process(session, times)
+        print(json.dumps({**result, "points": points}), flush=True)
+    if len(times) > 1 and len({len(t) for t in times}) == 1:
+        least = np.min(np.stack(times), axis=0)
+        print(json.dumps({"mode": session.mode, "frames": int(len(least)),
+                          "least_of_runs": len(times), **figures(least)}), flush=True)
 
 
 if __name__ == "__main__":

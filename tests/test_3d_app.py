@@ -225,7 +225,8 @@ def test_draw3d_sorts_limbs_far_first_and_casts_a_shadow():
 
 
 def test_a_replay_shows_the_frames_simulate_makes():
-    """The app makes its poses as they are shown; they are the CLI's frames exactly."""
+    """The app makes its poses as they are shown; they are the CLI's frames exactly, once
+    the first motion is prepared (a slice a frame, the character standing meanwhile)."""
     from doodles.character.model import load
     from doodles.config import default_config
     from doodles.motion.sim3d import simulate_3d
@@ -241,6 +242,12 @@ def test_a_replay_shows_the_frames_simulate_makes():
             stage.pen_up(*points[-1])
         stage.replay()
         expected = simulate_3d(strokes, character, scene, camera).frames
+        waited = 0
+        while stage.performer.frame.motion is None:      # its first motion being prepared
+            assert stage.performer.frame.t == 0.0
+            stage.update(1 / 60)
+            waited += 1
+        assert 1 <= waited <= 30                          # half a second at the very most
         shown = [stage.performer.frame]
         for _ in range(len(expected) - 1):
             stage.update(1 / 60)

@@ -5,17 +5,24 @@ from the body the one before left. Here the chain is built one motion at a time,
 analyser makes them certain: a motion that arrives while another plays is queued and
 follows it back to back (as in simulate_motions), when the one before really ends: a
 motion too fast for a body is slowed down (runner.py), so it ends later than drawn. One
-that arrives while the character rests starts at once. Playback time only ever moves
-forward, so the character never jumps back when a new motion arrives.
+that arrives while the character rests starts as soon as it is prepared (below). Playback
+time only ever moves forward, so the character never jumps back when a new motion arrives.
 
 Where the character is placed (doodles.motion.simulate.starts_elsewhere, the same rule as
 `simulate`): a motion that begins a new stroke far from the character starts with the
 character standing at the stroke's start; when resting, so does any far one, and the
 first one of all starts where it is drawn.
 
-Cost: a Run is planned and timed before it plays (a trial of the whole motion). The
-next motion's is made while the current one plays, PREPARE_POSES_PER_UPDATE poses a
-frame, so a hand-over costs a frame nothing extra.
+Cost: a Run is planned and timed before it plays (a trial of the whole motion, 10-60 ms
+of work at once), so that work is spread over frames and no frame pays much of it. The
+next motion's is made while the current one plays, at least PREPARE_POSES_PER_UPDATE and
+at most PREPARE_POSES_MAX poses an update, spread to be done half-way through the current
+one, and none in the update a motion arrives (the analysis that found it had that
+frame). A motion that arrives while the character rests is made START_POSES_PER_UPDATE
+poses an update (about 3 ms) and starts when it is ready, a few frames later: meanwhile
+the playback clock waits, so the timeline (every t_begin and t_end) is the one `simulate`
+makes, and a replay is the same whatever the machine. Should a next motion not be ready
+when the current one ends (one drawn just before), the clock waits for it the same way.
 """
 
 from __future__ import annotations
@@ -43,6 +50,9 @@ PARABOLA_SAMPLES = 24
 PREPARE_POSES_PER_UPDATE = 4    # the next motion's planning and trial: poses per frame,
 PREPARE_POSES_GUESS = 40        # ... or more, to be done in time: its planning's poses
 PREPARE_TRIALS_GUESS = 2.5      # ... and its trials' (a slowed one is tried twice)
+PREPARE_POSES_MAX = 24          # ... but never more than this in one update (~3 ms)
+PREPARE_AIM = 0.5               # ... spread over this share of the current one's frames
+START_POSES_PER_UPDATE = 24     # a motion from rest: poses an update (~3 ms), clock waiting
 
 
 @dataclass
@@ -105,6 +115,7 @@ class Performer:
         self.fresh = fresh  # nothing performed yet: the first move may start anywhere
         self.previous: Motion | None = None      # the motion performed last
         self.pending: Pending | None = None
+        self._added = False     # motions came this update: their analysis had its time
         self._trail_clock = 0.0
         self._plan: FlightPlan | None = None
         self.joints = self.body.pose.joints * SCREEN
@@ -112,6 +123,7 @@ class Performer:
 
     def add(self, motions: list[Motion]) -> None:
         self.queue.extend(motions)
+        self._added = self._added or bool(motions)
 
     @property
     def busy(self) -> bool:
@@ -130,25 +142,40 @@ class Performer:
     def update(self, dt: float) -> list[str]:
         """Advance playback by dt seconds; the kinds of the motions that started."""
         started = []
+        added, self._added = self._added, False
         if self.run is None and self.queue:
-            started.append(self._start(self.t, idle=True))
+            budget = 0 if added else START_POSES_PER_UPDATE
+            if not self._ready(self.t, idle=True, budget=budget):
+                self._rest(dt)                  # being prepared: the clock waits
+                return started
+            started.append(self._start())
         self.t += dt
         while self.run is not None and self.t > self.run.t_end:
             t_end = self.run.t_end
             self.body = self.run.finish()
             self.run = None
-            if self.queue:
-                started.append(self._start(t_end, idle=False))
-        if self.run is not None:
-            pose, _ = self.run.pose_at(self.t)
-            self._note_plan()
-        else:
-            pose = self.body.pose
-            self.motion_kind = None
+            if not self.queue:
+                break
+            if not self._ready(t_end, idle=False, budget=PREPARE_POSES_MAX):
+                self.t = t_end                  # not ready in time: the clock waits for it
+                break
+            started.append(self._start())
+        if self.run is None:
+            self._rest(dt)
+            return started
+        pose, _ = self.run.pose_at(self.t)
+        self._note_plan()
         self.joints = pose.joints * SCREEN
         self._update_trail(dt)
-        self._prepare_next(dt)
+        if not added:
+            self._prepare_next(dt)
         return started
+
+    def _rest(self, dt: float) -> None:
+        """Standing as the last motion left the body (or as placed)."""
+        self.joints = self.body.pose.joints * SCREEN
+        self.motion_kind = None
+        self._update_trail(dt)
 
     def _placed(self, body: Body, motion: Motion, idle: bool) -> bool:
         """Does this motion start with the character standing at its start?"""
@@ -156,51 +183,60 @@ class Performer:
             return True
         return starts_elsewhere(body, motion, self.previous, self.far_px)
 
-    def _start(self, t_begin: float, idle: bool) -> str:
+    def _pending_for(self, motion: Motion, body: Body, t_begin: float, idle: bool) -> Pending:
+        """The motion's Run from `body` at t_begin (deferred: prepared a slice at a time)."""
+        placed = self._placed(body, motion, idle)
+        if placed:
+            body = rest_body(self.character, self._ground, motion.start[0], self._stand)
+        spec = controller_for(motion.kind, self.controllers)
+        run = Run(motion, spec, self.character, self._ground, t_begin, body, deferred=True)
+        return Pending(motion, run, placed, run.preparing())
+
+    def _ready(self, t_begin: float, idle: bool, budget: int) -> bool:
+        """Is the first queued motion planned and timed? Its Run is made if need be (from
+        the body now, at t_begin) and prepared by up to `budget` poses first."""
+        motion = self.queue[0]
+        if self.pending is None or self.pending.motion is not motion:
+            self.pending = self._pending_for(motion, self.body, t_begin, idle)
+        self._advance(self.pending, budget)
+        return self.pending.run.prepared
+
+    @staticmethod
+    def _advance(pending: Pending, count: int) -> None:
+        for _ in range(count):
+            if pending.run.prepared:
+                return
+            next(pending.steps, None)
+            pending.done += 1
+
+    def _start(self) -> str:
+        """Play the first queued motion, prepared (self.pending), from its t_begin."""
         motion = self.queue.popleft()
         pending, self.pending = self.pending, None
-        if pending is not None and pending.motion is motion and not idle:
-            placed, run = pending.placed, pending.run
-            run.prepare_now()                   # what was left of its trial, if anything
-        else:
-            placed = self._placed(self.body, motion, idle)
-            run = None
-        if placed:
-            self.body = rest_body(self.character, self._ground, motion.start[0], self._stand)
+        if pending.placed:
             self.trail.clear()
-        if run is None:
-            spec = controller_for(motion.kind, self.controllers)
-            run = Run(motion, spec, self.character, self._ground, t_begin, self.body)
         self.fresh = False
         self.previous = motion
-        self.run = run
+        self.run = pending.run
         self.motion_kind = motion.kind
         return motion.kind
 
     def _prepare_next(self, dt: float) -> None:
         """Plan and time the queued motion a few poses at a time while the current plays,
-        spread over the frames it has left (at least PREPARE_POSES_PER_UPDATE a frame)."""
+        spread over the first half of the frames it has left (PREPARE_POSES_PER_UPDATE to
+        PREPARE_POSES_MAX a frame)."""
         if self.run is None or not self.queue:
             return
         motion = self.queue[0]
         if self.pending is None or self.pending.motion is not motion:
-            body = self.run.body_after()        # where the current one leaves the body
-            placed = starts_elsewhere(body, motion, self.run.motion, self.far_px)
-            if placed:
-                body = rest_body(self.character, self._ground, motion.start[0], self._stand)
-            spec = controller_for(motion.kind, self.controllers)
-            run = Run(motion, spec, self.character, self._ground, self.run.t_end, body,
-                      deferred=True)
-            self.pending = Pending(motion, run, placed, run.preparing())
+            # where the current one leaves the body; a new stroke far away: placed there
+            self.pending = self._pending_for(motion, self.run.body_after(), self.run.t_end,
+                                             idle=False)
         pending = self.pending
-        frames_left = max(1.0, (self.run.t_end - self.t) / max(dt, 1e-3))
-        left = math.ceil((pending.work - pending.done) / frames_left)
-        count = max(PREPARE_POSES_PER_UPDATE, left)
-        for _ in range(count):
-            if pending.run.prepared:
-                break
-            next(pending.steps, None)
-            pending.done += 1
+        frames_left = max(1.0, PREPARE_AIM * (self.run.t_end - self.t) / max(dt, 1e-3))
+        left = pending.work - pending.done      # past the guess (a slowed one): at full rate
+        per_frame = math.ceil(left / frames_left) if left > 0 else PREPARE_POSES_MAX
+        self._advance(pending, min(PREPARE_POSES_MAX, max(PREPARE_POSES_PER_UPDATE, per_frame)))
 
     def _note_plan(self) -> None:
         plan = self.run.plan if self.run is not None else None

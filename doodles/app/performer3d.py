@@ -4,9 +4,12 @@ Like the 2D Performer (doodles/app/performer.py), motions are performed as they 
 stroke's plan is queued at pen-up and its runs are made as the character plays, the next
 motion's planned and timed a few poses a frame while the current one plays
 (Timeline3D.prepare_next), so neither a pen-up nor a hand-over costs a frame the whole
-synthesis of a motion. Frames are
-sampled on the fixed 1/FPS grid of the playback clock, so a replay shows exactly the
-frames `main.py simulate` prints for the session. No pygame here.
+synthesis of a motion. A motion to start from rest (a stroke drawn while the character
+stands, a replay) is prepared a bounded slice a frame while the playback clock waits,
+and starts when it is ready, a few frames later; so does a next motion not ready when
+the current one ends. Frames are sampled on the fixed 1/FPS grid of the playback clock,
+so a replay shows exactly the frames `main.py simulate` prints for the session (after
+the resting frames shown while its first motion is prepared). No pygame here.
 """
 
 from __future__ import annotations
@@ -38,8 +41,9 @@ class Performer3D:
     def _reset_clock(self) -> None:
         self.t = 0.0
         self.k = 0
-        self.frame: Frame3D = self.timeline.frame_at(0.0)
-        self._seen: int | None = None
+        self._added = False      # a stroke came this update: its analysis and plan had it
+        self.frame: Frame3D = self.timeline.resting_frame(0.0)   # its motions start when
+        self._seen: int | None = None                             # prepared (update)
         self._flight = None
         self._trail_clock = 0.0
         self.trail.clear()
@@ -48,6 +52,7 @@ class Performer3D:
     # --- control ------------------------------------------------------------------------
     def add(self, plan: Plan3D) -> None:
         self.timeline.add(plan)
+        self._added = self._added or bool(plan.motions)
 
     def restart(self, plans=()) -> None:
         """Back to where the character first stood; perform `plans` from there."""
@@ -80,24 +85,49 @@ class Performer3D:
 
     # --- stepping -----------------------------------------------------------------------
     def update(self, dt: float) -> list[str]:
-        self.t += dt
         started: list[str] = []
+        timeline = self.timeline
+        added, self._added = self._added, False
+        if self._waiting(dt, prepare=not added):
+            self._update_trail(dt)          # the clock waits while the next is prepared
+            return started
+        if timeline.run is None and timeline.has_next():    # ready: its first frame, now
+            self._show(self.k, started)
+            self._update_trail(dt)
+            return started
+        self.t += dt
         k = int(self.t * FPS + 1e-9)
-        resting = self.timeline.run is None
-        if resting and self.timeline.has_next():     # a new stroke: its first motion is
-            self.timeline.prepare_next(max(k, self.k) / FPS, FPS)   # prepared, then starts
-        if k > self.k or resting and self.timeline.has_next():
-            self.k = max(k, self.k)
-            self.frame = self.timeline.frame_at(self.k / FPS)
-            index = self.frame.motion_index
-            if self.frame.motion is not None and index != self._seen:
-                started.append(self.frame.motion)
-                self._seen = index
-            self._note_flight()
-        if self.timeline.run is not None:
-            self.timeline.prepare_next(self.k / FPS, FPS)   # the next motion, a little a frame
+        if k > self.k:
+            self._show(k, started)
+        if timeline.run is not None and not added:
+            timeline.prepare_next(self.k / FPS, FPS)   # the next motion, a little a frame
         self._update_trail(dt)
         return started
+
+    def _waiting(self, dt: float, prepare: bool = True) -> bool:
+        """Is a motion to start not prepared yet? (Then a slice of it is prepared, unless
+        not `prepare`.) From rest it starts at the frame shown; after the current one only
+        when that ends, and the clock waits there only if the next frame is past its end."""
+        timeline = self.timeline
+        if not timeline.has_next():
+            return False
+        run = timeline.run
+        if run is not None:
+            next_t = int((self.t + dt) * FPS + 1e-9) / FPS
+            if next_t <= run.t_end + 1e-12 or timeline.next_ready():
+                return False
+        if not prepare:
+            return not timeline.next_ready()
+        return not timeline.prepare_next(self.k / FPS, FPS)
+
+    def _show(self, k: int, started: list[str]) -> None:
+        self.k = k
+        self.frame = self.timeline.frame_at(k / FPS)
+        index = self.frame.motion_index
+        if self.frame.motion is not None and index != self._seen:
+            started.append(self.frame.motion)
+            self._seen = index
+        self._note_flight()
 
     def _note_flight(self) -> None:
         run = self.timeline.run

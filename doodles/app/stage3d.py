@@ -116,7 +116,9 @@ class Stage3D(SessionClock):
     def resize(self, window_size: tuple[int, int]) -> None:
         self.view = View((self.scene.width, self.scene.height), window_size)
         self._world: tuple[int, pygame.Surface] | None = None
+        self._ground: tuple[tuple, pygame.Surface] | None = None
         self._background: tuple[tuple, pygame.Surface, list[int]] | None = None
+        self._flight_px: dict[int, tuple[np.ndarray, tuple, draw3d.ScreenPath]] = {}
 
     def orbit(self, yaw_deg: float = 0.0, pitch_deg: float = 0.0) -> None:
         """Walk round the character: the yaw turns about where it stands, so it stays on
@@ -164,8 +166,7 @@ class Stage3D(SessionClock):
         self.drawing.strokes.append(stroke)
         self.drawing.undone.clear()
         self.performer.add(stroke.plan)
-        self.finished.append(stroke)
-        self._background = None
+        self.finished.append(stroke)      # (its path is painted onto the cached background)
 
     def _plan(self, points, camera: Camera, after, heading: float | None,
               gestures=None) -> Stroke3D:
@@ -271,13 +272,13 @@ class Stage3D(SessionClock):
 
     def _background_for(self, size: tuple[int, int]) -> pygame.Surface:
         """Ground, grid and the finished doodles' 3D paths, cached per camera; a new
-        stroke is painted onto it, the rest only on a new camera, undo, redo or clear."""
+        stroke is painted onto it, the rest only on a new camera, undo, redo or clear
+        (from the cached ground and grid, drawn again only for a new camera)."""
         strokes = self.drawing.strokes
         cached = self._background
-        if cached is None or cached[0] != (self.camera, size):
-            surface = pygame.Surface(size)
-            draw3d.draw_ground(surface, self.camera, self.view.scale, sky=self.scene.sky)
-            cached = self._background = ((self.camera, size), surface, [])
+        key = (self.camera, size)
+        if cached is None or cached[0] != key:
+            cached = self._background = (key, self._ground_for(size).copy(), [])
         painted = cached[2]
         if painted != [id(s) for s in strokes[: len(painted)]]:
             self._background = None
@@ -286,6 +287,26 @@ class Stage3D(SessionClock):
             draw3d.draw_path(cached[1], self.camera, s.path, self.view.scale, palette.PEN)
             painted.append(id(s))
         return cached[1]
+
+    def _ground_for(self, size: tuple[int, int]) -> pygame.Surface:
+        key = (self.camera, size, self.view.scale)
+        if self._ground is None or self._ground[0] != key:
+            surface = pygame.Surface(size)
+            draw3d.draw_ground(surface, self.camera, self.view.scale, sky=self.scene.sky)
+            self._ground = (key, surface)
+        return self._ground[1]
+
+    def _flight_path(self, path: np.ndarray) -> draw3d.ScreenPath:
+        """A jump's planned path as the camera sees it (made once per path and camera)."""
+        key = (self.camera, self.view.scale)
+        cached = self._flight_px.get(id(path))
+        if cached is not None and cached[0] is path and cached[1] == key:
+            return cached[2]
+        if len(self._flight_px) > 4 * self.config.app.parabola_count:
+            self._flight_px.clear()
+        screen = draw3d.screen_path(self.camera, path, self.view.scale, 3, dashed=True)
+        self._flight_px[id(path)] = (path, key, screen)
+        return screen
 
     def draw(self, target: pygame.Surface, parabolae: bool = False, trail: bool = False) -> None:
         world = self._world_surface(target)
@@ -299,7 +320,7 @@ class Stage3D(SessionClock):
         scale = self.view.scale
         if parabolae:
             for path in self.performer.flights:
-                draw3d.draw_path(world, self.camera, path, scale, palette.PARABOLA, 3, dashed=True)
+                self._flight_path(path).draw(world, palette.PARABOLA)
         if trail:
             for joints in self.performer.trail:
                 draw3d.draw_character_3d(world, self.camera, joints, self.ghost, scale,

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 import pygame
@@ -118,31 +119,47 @@ def draw_ground(surface: pygame.Surface, camera: Camera, scale: float = 1.0,
         pygame.draw.line(surface, GRID_AXIS if ax else GRID, p, q, 2 * width if ax else width)
 
 
+@dataclass(frozen=True)
+class ScreenPath:
+    """A world polyline as a camera sees it, ready to draw (window px): one polyline when
+    all of it is in front of the eye, else its segments clipped at NEAR_M (dashed: every
+    other one). Only the camera changes it, so a path drawn every frame is made once."""
+
+    polyline: list[list[float]] | None
+    segments: list[tuple[list[float], list[float]]]
+    width: int
+
+    def draw(self, surface: pygame.Surface, colour) -> None:
+        if self.polyline is not None:
+            pygame.draw.lines(surface, colour, False, self.polyline, self.width)
+            return
+        for p, q in self.segments:
+            pygame.draw.line(surface, colour, p, q, self.width)
+
+
+def screen_path(camera: Camera, points: np.ndarray, scale: float = 1.0, width: int = 3,
+                dashed: bool = False) -> ScreenPath:
+    """Project a world polyline (n x 3) for drawing (see ScreenPath)."""
+    pts = np.asarray(points, dtype=float).reshape(-1, 3)
+    w = max(1, int(round(width * scale)))
+    if len(pts) < 2:
+        return ScreenPath(None, [], w)
+    forward = camera.basis()[2]
+    if not dashed and (((pts - np.asarray(camera.eye, dtype=float)) @ forward) > NEAR_M).all():
+        return ScreenPath((project_many(camera, pts)[:, :2] * scale).tolist(), [], w)
+    a, b = (pts[:-1:2], pts[1::2]) if dashed else (pts[:-1], pts[1:])
+    a, b = clip_segments(camera, a, b)
+    if not len(a):
+        return ScreenPath(None, [], w)
+    pa, pb = project_many(camera, a)[:, :2] * scale, project_many(camera, b)[:, :2] * scale
+    return ScreenPath(None, list(zip(pa.tolist(), pb.tolist(), strict=True)), w)
+
+
 def draw_path(surface: pygame.Surface, camera: Camera, points: np.ndarray,
               scale: float = 1.0, colour=PATH, width: int = 3, dashed: bool = False) -> None:
     """A polyline in the world (a doodle mapped into its planes Q); dashed: every other
     segment (a jump's planned path, as the 2D parabolae are drawn)."""
-    pts = np.asarray(points, dtype=float).reshape(-1, 3)
-    if len(pts) < 2:
-        return
-    w = max(1, int(round(width * scale)))
-    forward = camera.basis()[2]
-    if dashed:
-        a, b = clip_segments(camera, pts[:-1:2], pts[1::2])
-        pa, pb = project_many(camera, a)[:, :2] * scale, project_many(camera, b)[:, :2] * scale
-        for p, q in zip(pa.tolist(), pb.tolist(), strict=True):
-            pygame.draw.line(surface, colour, p, q, w)
-        return
-    if (((pts - np.asarray(camera.eye, dtype=float)) @ forward) > NEAR_M).all():
-        pygame.draw.lines(surface, colour, False, (project_many(camera, pts)[:, :2] * scale)
-                          .tolist(), w)               # all in front: one polyline
-        return
-    a, b = clip_segments(camera, pts[:-1], pts[1:])
-    if not len(a):
-        return
-    pa, pb = project_many(camera, a)[:, :2] * scale, project_many(camera, b)[:, :2] * scale
-    for p, q in zip(pa.tolist(), pb.tolist(), strict=True):
-        pygame.draw.line(surface, colour, p, q, w)
+    screen_path(camera, points, scale, width, dashed).draw(surface, colour)
 
 
 def ghost_of(character: Character, colour, far_colour) -> Character:
@@ -152,59 +169,110 @@ def ghost_of(character: Character, colour, far_colour) -> Character:
                                        "far_colour": tuple(far_colour)})
 
 
+@dataclass(frozen=True)
+class _Layout:
+    """Which of a frame's joints the bones join (index arrays), made once per joint set."""
+
+    names: tuple[str, ...]
+    ia: np.ndarray                  # each bone's start and end joint
+    ib: np.ndarray
+    far: dict[str, list[bool]]      # "_l" / "_r": the bones of that side's limbs
+    head: tuple[int, int] | None    # neck and head joints, when both are there
+    hips: tuple[int, int] | None
+
+
+_LAYOUTS: dict[tuple[str, ...], _Layout] = {}
+
+
+def _layout(joints: Mapping[str, Sequence[float]]) -> _Layout:
+    key = tuple(joints)
+    layout = _LAYOUTS.get(key)
+    if layout is None:
+        wanted = {j for bone in BONES_3D for j in bone} | {"head"}
+        names = tuple(n for n in key if n in wanted)
+        index = {n: i for i, n in enumerate(names)}
+        bones = [(index[a], index[b]) for a, b in BONES_3D if a in index and b in index]
+        ends = [names[b] for _, b in bones]
+        layout = _Layout(names, np.array([a for a, _ in bones], dtype=int),
+                         np.array([b for _, b in bones], dtype=int),
+                         {side: [n.endswith(side) for n in ends] for side in ("_l", "_r")},
+                         (index["neck"], index["head"]) if {"neck", "head"} <= index.keys()
+                         else None,
+                         (index["hip_l"], index["hip_r"]) if {"hip_l", "hip_r"} <= index.keys()
+                         else None)
+        _LAYOUTS[key] = layout
+    return layout
+
+
 def draw_character_3d(surface: pygame.Surface, camera: Camera,
                       joints: Mapping[str, Sequence[float]], character: Character,
                       scale: float = 1.0, shadow: bool = True, colour=None) -> None:
-    """Shadow on the ground, then the bones far first (painter's order), then the head."""
+    """Shadow on the ground, then the bones far first (painter's order), then the head.
+    Every point is projected in one step (joints, their shadows, the head's centre)."""
     style = character.drawing
     near_colour = tuple(colour or style["colour"])
     far_colour = tuple(colour or style["far_colour"])
-    names = [n for n in {j for bone in BONES_3D for j in bone} | {"head"} if n in joints]
-    index = {n: i for i, n in enumerate(names)}
-    world = np.array([joints[n] for n in names], dtype=float)
-    bones = [(index[a], index[b]) for a, b in BONES_3D if a in index and b in index]
-    ia = np.array([a for a, _ in bones])
-    ib = np.array([b for _, b in bones])
-    f = camera.focal_px * scale
-    if shadow:
+    layout = _layout(joints)
+    ia, ib = layout.ia, layout.ib
+    world = np.array([joints[n] for n in layout.names], dtype=float)
+    n = len(world)
+    parts = [world]
+    if layout.head is not None:                   # the head's centre
+        parts.append((world[layout.head[0]] + world[layout.head[1]])[None, :] / 2.0)
+    if shadow:                                    # the joints flattened onto the ground
         flat = world.copy()
         flat[:, 1] = 0.0
-        sa, sb = clip_segments(camera, flat[ia], flat[ib])
-        if len(sa):
-            pa = project_many(camera, sa)[:, :2] * scale
-            pb = project_many(camera, sb)[:, :2] * scale
-            mid = project_many(camera, (sa + sb) / 2.0)[:, 2]
-            for p, q, d in zip(pa.tolist(), pb.tolist(), mid.tolist(), strict=True):
-                pygame.draw.line(surface, SHADOW, p, q, max(2, int(f * 0.07 / max(d, NEAR_M))))
-    proj = project_many(camera, world)
-    if (proj[:, 2] <= NEAR_M).any():
+        parts.append(flat)
+    proj = project_many(camera, np.concatenate(parts))
+    f = camera.focal_px * scale
+    if shadow:
+        _draw_shadow(surface, camera, flat, proj[-n:], ia, ib, scale, f)
+    if (proj[:n, 2] <= NEAR_M).any():
         return                                    # the eye is inside the character
-    xy = proj[:, :2] * scale
+    xy = (proj[:n, :2] * scale).tolist()
     depth = (proj[ia, 2] + proj[ib, 2]) / 2.0
-    far_side = _far_side(proj, index)
+    far = layout.far[_far_side(proj, layout.hips)]
     base_w = float(style["width_px"]) / 130.0     # px at 130 px per metre -> metres
-    for k in np.argsort(-depth):                  # far first
-        a, b = ia[k], ib[k]
-        col = far_colour if names[b].endswith(far_side) else near_colour
-        w = max(1, int(round(f * base_w / depth[k])))
-        p, q = xy[a].tolist(), xy[b].tolist()
-        pygame.draw.line(surface, col, p, q, w)
+    widths = np.maximum(1, np.rint(f * base_w / depth)).astype(int).tolist()
+    starts, ends = ia.tolist(), ib.tolist()
+    for k in np.argsort(-depth).tolist():         # far first
+        col = far_colour if far[k] else near_colour
+        w, q = widths[k], xy[ends[k]]
+        pygame.draw.line(surface, col, xy[starts[k]], q, w)
         pygame.draw.circle(surface, col, q, max(1, w // 2))
-    if "head" in index and "neck" in index:
-        neck, crown = world[index["neck"]], world[index["head"]]
-        centre = (neck + crown) / 2.0
-        cx, cy, cd = project_many(camera, centre[None, :])[0]
+    if layout.head is not None:
+        cx, cy, cd = proj[n].tolist()
         radius_m = character.skeleton.length("head") / 130.0 * float(style["head_radius_ratio"])
         pygame.draw.circle(surface, near_colour, (cx * scale, cy * scale),
                            max(2, int(f * radius_m / max(cd, NEAR_M))))
 
 
-def _far_side(proj: np.ndarray, index: Mapping[str, int]) -> str:
+def _draw_shadow(surface: pygame.Surface, camera: Camera, flat: np.ndarray,
+                 proj: np.ndarray, ia: np.ndarray, ib: np.ndarray, scale: float,
+                 f: float) -> None:
+    """The bones flattened onto the ground (proj: the flat joints projected), each as
+    wide as its middle's distance makes it; clipped at NEAR_M if any reach behind it."""
+    if (proj[:, 2] > NEAR_M).all():
+        pa, pb = proj[ia, :2] * scale, proj[ib, :2] * scale
+        mid = (proj[ia, 2] + proj[ib, 2]) / 2.0
+    else:
+        sa, sb = clip_segments(camera, flat[ia], flat[ib])
+        if not len(sa):
+            return
+        pa = project_many(camera, sa)[:, :2] * scale
+        pb = project_many(camera, sb)[:, :2] * scale
+        mid = project_many(camera, (sa + sb) / 2.0)[:, 2]
+    widths = np.maximum(2, (f * 0.07 / np.maximum(mid, NEAR_M)).astype(int)).tolist()
+    for p, q, w in zip(pa.tolist(), pb.tolist(), widths, strict=True):
+        pygame.draw.line(surface, SHADOW, p, q, w)
+
+
+def _far_side(proj: np.ndarray, hips: tuple[int, int] | None) -> str:
     """"_l" or "_r": the side whose hip is farther from the eye. Its limbs are drawn in
     the far colour, the near side's and the body in the near colour, as in 2D."""
-    if "hip_l" not in index or "hip_r" not in index:
+    if hips is None:
         return "_r"
-    return "_l" if proj[index["hip_l"], 2] > proj[index["hip_r"], 2] else "_r"
+    return "_l" if proj[hips[0], 2] > proj[hips[1], 2] else "_r"
 
 
 def orbit(camera: Camera, yaw_deg: float = 0.0, pitch_deg: float = 0.0,

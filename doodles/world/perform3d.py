@@ -25,6 +25,7 @@ import numpy as np
 from doodles.character.model import Character
 from doodles.character.skeleton import JOINT_NAMES
 from doodles.motion.simulate import rest_body
+from doodles.motion.synth.governor import TRIAL_HZ
 from doodles.motion.synth.registry import controller_for, default_controllers
 from doodles.motion.synth.runner import Body, Foot, Run
 from doodles.world.map3d import UNROLL_GROUND_Y, UNROLL_START_X
@@ -33,9 +34,11 @@ from doodles.world.plan3d import Plan3D
 
 PREPARE_POSES_PER_FRAME = 8     # the next motion's planning and trial: poses a frame...
 PREPARE_POSES_GUESS = 40        # ... or more, to be done in time: its planning's poses
-PREPARE_TRIALS_GUESS = 2.5      # ... and its trials' per frame of drawing time
-IDLE_START_S = 0.1              # a stroke drawn while the character rests starts this
-                                # much after pen-up, its first motion prepared meanwhile
+PREPARE_TRIALS_GUESS = 2.5      # ... and its trials' (a slowed one is tried twice)
+PREPARE_POSES_MAX = 24          # ... but never more than this in one frame (~3 ms)
+PREPARE_AIM = 0.5               # ... spread over this share of the current one's frames
+START_POSES_PER_FRAME = 24      # a stroke drawn while the character rests: its first
+                                # motion is prepared this many poses a frame (~3 ms)
 
 
 @dataclass(frozen=True)
@@ -180,31 +183,43 @@ class Timeline3D:
         self.index = index + 1
         self.count += 1
 
-    def prepare_next(self, t: float, fps: float = 60.0) -> None:
-        """Plan and time the next motion a few poses at a time while the current one plays
-        (as the 2D Performer does), spread over the frames it has left; while resting, the
-        next one starts IDLE_START_S from now, prepared until then (frame_at waits)."""
+    def prepare_next(self, t: float, fps: float = 60.0) -> bool:
+        """Plan and time the next motion a few poses at a time (as the 2D Performer does):
+        while the current one plays, spread over the first half of the frames it has left
+        (at most PREPARE_POSES_MAX a frame); while resting, START_POSES_PER_FRAME a frame,
+        to start at t (the caller's clock waits until it is ready). True when ready."""
         following = self._peek()
         if following is None:
-            return
+            return False
         ready, run = self.next, self.run
         if ready is None or (ready.plan, ready.index) != following:
             if run is not None:
                 ready = self._setup(*following, run.t_end, run.body_after(),
                                     run.motion.end[0], self.turn.at(run.t_end), False)
             else:
-                begin = math.ceil((t + IDLE_START_S) * fps - 1e-6) / fps
-                ready = self._setup(*following, begin, self.body, self.body_x, self.heading,
+                ready = self._setup(*following, t, self.body, self.body_x, self.heading,
                                     self.fresh)
             self.next = ready
-        frames_left = max(1.0, (ready.run.t_begin - t) * fps)
-        left = max(0.0, PREPARE_POSES_GUESS + PREPARE_TRIALS_GUESS * fps
-                   * ready.run.drawn_s - ready.done)
-        for _ in range(max(PREPARE_POSES_PER_FRAME, math.ceil(left / frames_left))):
+        if run is None:
+            count = START_POSES_PER_FRAME
+        else:
+            frames_left = max(1.0, PREPARE_AIM * (ready.run.t_begin - t) * fps)
+            left = PREPARE_POSES_GUESS + PREPARE_TRIALS_GUESS * TRIAL_HZ * ready.run.drawn_s \
+                - ready.done                  # past the guess (a slowed one): at full rate
+            per_frame = math.ceil(left / frames_left) if left > 0 else PREPARE_POSES_MAX
+            count = min(PREPARE_POSES_MAX, max(PREPARE_POSES_PER_FRAME, per_frame))
+        for _ in range(count):
             if ready.run.prepared:
-                return
+                break
             next(ready.steps, None)
             ready.done += 1
+        return ready.run.prepared
+
+    def next_ready(self) -> bool:
+        """Is the next motion's Run made and prepared (so starting it costs nothing)?"""
+        ready = self.next
+        return ready is not None and ready.run.prepared and \
+            (ready.plan, ready.index) == self._peek()
 
     def _finish_run(self) -> None:
         run = self.run
@@ -230,17 +245,20 @@ class Timeline3D:
             ready = self.next
             if ready is not None and (ready.plan, ready.index) == self._peek():
                 if t < ready.run.t_begin - 1e-9:       # prepared to start a little later
-                    return self._frame(t, self.body.pose, None, None, ("l", "r"), None,
-                                       self.heading)
+                    return self.resting_frame(t)
                 self._start_next(ready.run.t_begin)
             else:
                 self._start_next(t)
         if self.run is None:
-            return self._frame(t, self.body.pose, None, None, ("l", "r"), None, self.heading)
+            return self.resting_frame(t)
         pose, draft = self.run.pose_at(min(t, self.run.t_end))
         heading = self.turn.at(min(t, self.run.t_end))
         return self._frame(t, pose, self.run.motion.kind, self.run.state_name(),
                            tuple(sorted(draft.sites)), self.motion_index, heading)
+
+    def resting_frame(self, t: float) -> Frame3D:
+        """The character standing as it is (nothing started, whatever is queued)."""
+        return self._frame(t, self.body.pose, None, None, ("l", "r"), None, self.heading)
 
     def _frame(self, t, pose, kind, state, planted, index, heading) -> Frame3D:
         joints = {name: (float(x), -float(y)) for name, (x, y)
