@@ -1,10 +1,10 @@
 # slide: a long line; skating on one foot, the other raised behind (thesis A.5, Table A.5).
 # PREP shifts the weight onto the support foot, PUSH starts the glide as the other leg
-# rises, GLIDE keeps the pose for the rest of the line. The support foot covers the span.
+# rises, GLIDE keeps the pose for the rest of the line. The support foot glides to the line's end.
 motion: slide
 states:
   - {name: PREP, side: support, keyframe: slide_prep, fraction: 0.2, behaviours: [plant_feet]}
   - {name: PUSH, side: support, keyframe: slide_push, fraction: 0.25,
-     behaviours: [{slide_foot: {foot: support, share: 0.3, ease: in}}, {plant_feet: {feet: support}}]}
+     behaviours: [{slide_foot: {foot: support, share: 0.3, ease: in, to_end: true}}, {plant_feet: {feet: support}}]}
   - {name: GLIDE, side: support, keyframe: slide_glide, fraction: 0.55,
-     behaviours: [{slide_foot: {foot: support, share: 0.7, ease: out}}, {plant_feet: {feet: support}}]}
+     behaviours: [{slide_foot: {foot: support, share: 0.7, ease: out, to_end: true}}, {plant_feet: {feet: support}}]}

@@ -229,13 +229,19 @@ def slide_foot(ctx: Ctx, draft: Draft) -> None:
     """A planted foot glides along the ground (moonwalk/shuffle DRAG, slide PUSH/GLIDE).
 
     params: foot: swing | support; share: part of the motion's span covered in this state;
-    ease: linear | in | out | inout. Run before plant_feet, which then holds it there.
+    ease: linear | in | out | inout; to_end: the foot glides from where it stood when the
+    motion began to the doodle's end (a slide after a leap starts with the feet apart: it
+    still stops where the line does), instead of by the span. Run before plant_feet,
+    which then holds it there.
     """
     run = ctx.run
     side = run.swing if ctx.params.get("foot", "swing") == "swing" else run.support
     foot = run.entry_feet[ctx.state][side]
     ease = EASES[ctx.params.get("ease", "inout")]
-    site = foot.site + run.span * float(ctx.params.get("share", 1.0)) * ease(ctx.s)
+    travel = run.span
+    if ctx.params.get("to_end", False):
+        travel = run.motion.end[0] - run.entry_feet[0][side].site
+    site = foot.site + travel * float(ctx.params.get("share", 1.0)) * ease(ctx.s)
     if foot.planted:
         draft.sites[side] = site
     else:                     # still in the air (a slide's raised foot): it comes down first
