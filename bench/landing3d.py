@@ -40,6 +40,7 @@ ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from bench.synthesis_check import SPLITS, session_files  # noqa: E402  (the same corpus)
 from doodles.character.model import Character, character_from_dict  # noqa: E402
 from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
@@ -48,21 +49,10 @@ from doodles.world.build import scene_for  # noqa: E402
 from doodles.world.camera import Camera  # noqa: E402
 from doodles.world.map3d import PX_PER_M  # noqa: E402
 
-SPLITS = ("tuning", "stress", "heldout", "sessions")
 FEET_TOGETHER = ("jump", "leap", "jump-stomp", "front-flip", "back-flip")
 SLIDING = ("shuffle", "slide", "moonwalk")
 LANDING_LEG_RATIO = 0.02
 HEADING_BAR_DEG = 30.0
-
-
-def session_files(splits=SPLITS) -> list[Path]:
-    out: list[Path] = []
-    for split in splits:
-        folder = ROOT / "sessions" if split == "sessions" else ROOT / "tests" / "corpus" / split
-        if split != "sessions":                 # sessions/*.json are the app's autosaves
-            out += sorted(p for p in folder.glob("*.json") if p.name != "labels.json")
-        out += sorted(folder.glob("*.yaml"))
-    return out
 
 
 def landed_point(first, last, kind: str, character: Character) -> np.ndarray:
