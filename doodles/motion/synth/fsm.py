@@ -31,7 +31,7 @@ from doodles.motion.synth.body import SIDE_NAMES, SIDES, Body, Foot, clearance
 from doodles.motion.synth.contact import clear_arms, clear_floor, touched_down
 from doodles.motion.synth.flight import FlightPlan
 from doodles.motion.synth.ik import site_of
-from doodles.motion.synth.interp import catmull_rom
+from doodles.motion.synth.interp import catmull_rom, smoothstep
 from doodles.motion.synth.keyframes import mirrored
 from doodles.motion.synth.pose import Draft, Pose, solve
 from doodles.motion.synth.registry import ControllerSpec
@@ -39,6 +39,7 @@ from doodles.motion.types import Motion
 
 MIN_DURATION_S = 1e-3        # a motion drawn in no time still takes this long
 EVENT_BISECTIONS = 10        # an event is timed to 1/1024 of its state's length
+SEAM_BLEND_S = 0.12          # the hips ease from the last motion into this one over this long
 
 
 class ControllerRun:
@@ -235,6 +236,14 @@ class ControllerRun:
             BEHAVIOURS[name](Ctx(self, i, t, s, params), draft)
         if draft.root is None:              # a state with no placement holds the hips still
             draft.root = self.hold_roots[i]
+        elif i == 0 and SEAM_BLEND_S > 0:
+            # the hips ease from where the last motion left them to where this one wants
+            # them: near a straight leg a 2 px jump of the hips bends the knee 9 px in a
+            # frame (a stiff walk's end into a walk); done by the first state's end
+            w = smoothstep((t - start) / max(min(SEAM_BLEND_S, end - start), 1e-9))
+            r0 = self.hold_roots[0]
+            draft.root = (r0[0] + (draft.root[0] - r0[0]) * w,
+                          r0[1] + (draft.root[1] - r0[1]) * w)
         pose = solve(draft)
         free = tuple(side for side in SIDES if side not in draft.sites)
         if free:                              # feet in the air: never through the floor
