@@ -101,12 +101,20 @@ def test_arrow_keys_and_the_orbit_button_turn_the_camera(app):
     assert moved.eye != first.eye
     dist = lambda c: float(np.linalg.norm(np.subtract(c.eye, c.target)))  # noqa: E731
     assert dist(moved) == pytest.approx(dist(first))
-    # round the character: it stays where it was on the screen, seen from another side
-    pelvis = stage.performer.frame.joints["pelvis"]
-    assert moved.project(pelvis)[:2] == pytest.approx(first.project(pelvis)[:2], abs=1e-6)
-    here = np.array([pelvis[0], 0.0, pelvis[2]])
-    assert np.linalg.norm(np.subtract(moved.eye, here)) == pytest.approx(
-        np.linalg.norm(np.subtract(first.eye, here)))
+    # round the doodles: their middle stays where it was on the screen, seen from
+    # another side, and orbiting back returns the same view
+    middle = stage.orbit_pivot()
+    assert moved.project(middle)[:2] == pytest.approx(first.project(middle)[:2], abs=1e-6)
+    assert np.linalg.norm(np.subtract(moved.eye, middle)) == pytest.approx(
+        np.linalg.norm(np.subtract(first.eye, middle)))
+    settle(app)                                   # the character has moved on meanwhile
+    key(app, pygame.K_RIGHT)
+    key(app, pygame.K_RIGHT)
+    assert stage.camera.eye == pytest.approx(first.eye, abs=1e-9)
+    assert stage.camera.target == pytest.approx(first.target, abs=1e-9)
+    key(app, pygame.K_LEFT)
+    key(app, pygame.K_LEFT)
+    assert stage.camera.eye == pytest.approx(moved.eye, abs=1e-9)
     key(app, pygame.K_UP)
     assert stage.camera.eye[1] > moved.eye[1]
     eye = stage.camera.eye

@@ -9,7 +9,7 @@ the plans one after another, making the poses as they are shown. So unlike 2D th
 character starts moving when the pen lifts, not while drawing.
 
 A finished stroke is kept as its 3D path in the world (metres), so orbiting the camera
-(arrow keys, the orbit button: round the character, Stage3D.orbit) shows the doodle and
+(arrow keys, the orbit button: round the doodles, Stage3D.orbit) shows the doodle and
 the character from the new side.
 The motion trail (ghosts of the last poses) and the jumps' planned centre-of-mass paths
 (the parabolae) are drawn in the world too. A session is saved with mode 3d and the
@@ -121,10 +121,19 @@ class Stage3D(SessionClock):
         self._flight_px: dict[int, tuple[np.ndarray, tuple, draw3d.ScreenPath]] = {}
 
     def orbit(self, yaw_deg: float = 0.0, pitch_deg: float = 0.0) -> None:
-        """Walk round the character: the yaw turns about where it stands, so it stays on
-        the screen, seen from the new side; the pitch tilts about the camera's target."""
-        self.camera = draw3d.orbit(self.camera, yaw_deg, pitch_deg,
-                                   pivot=self.performer.frame.joints["pelvis"])
+        """Walk round the doodles: the yaw turns about the middle of their ground (where
+        the character performs), a point that stays put while nothing new is drawn, so
+        orbiting back returns to the same view and the doodles stay on the screen; with
+        none yet, about the character. The pitch tilts about the camera's target."""
+        self.camera = draw3d.orbit(self.camera, yaw_deg, pitch_deg, pivot=self.orbit_pivot())
+
+    def orbit_pivot(self) -> tuple[float, float, float]:
+        paths = [s.path for s in self.drawing.strokes if len(s.path)]
+        if not paths:
+            return tuple(self.performer.frame.joints["pelvis"])
+        ground = np.concatenate(paths)[:, [0, 2]]
+        x, z = (ground.min(axis=0) + ground.max(axis=0)) / 2.0
+        return (float(x), 0.0, float(z))
 
     # --- the pen --------------------------------------------------------------------------
     def pen_down(self, x: float, y: float, t: float) -> None:
