@@ -22,7 +22,6 @@ flat and bare: a level's props, boxes and goal are 2D only (the sky colour is ke
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 import pygame
@@ -32,15 +31,15 @@ from doodles.character.model import load as load_character
 from doodles.config import Config
 from doodles.io.session import Session
 from doodles.motion.parse import ParseState
-from doodles.motion.types import Motion
 from doodles.render import draw3d
 from doodles.sketch.analyzer import Analyzer
 from doodles.world.build import scene_for
 from doodles.world.camera import Camera
-from doodles.world.plan3d import Plan3D, plan_stroke, unrolled_scene
+from doodles.world.plan3d import plan_stroke, unrolled_scene
 
 from . import palette
 from .canvas import View
+from .drawing3d import Drawing3D, Seen, Stroke3D
 from .performer3d import Performer3D
 from .stage import SessionClock, draw_pencil
 
@@ -48,44 +47,6 @@ FPS = 60.0
 ORBIT_KEY_DEG = 10.0     # one arrow key press left / right
 PITCH_KEY_DEG = 5.0      # one arrow key press up / down
 ORBIT_BUTTON_DEG = 30.0  # one press of the orbit button
-
-
-@dataclass(frozen=True)
-class Stroke3D:
-    """One finished stroke: as drawn (scene px, under `camera`) and in the world."""
-
-    points: tuple[tuple[float, float, float], ...]
-    camera: Camera
-    path: np.ndarray
-    plan: Plan3D
-
-    def point_list(self) -> list[list[float]]:
-        return [list(p) for p in self.points]
-
-
-@dataclass(frozen=True)
-class Seen:
-    points: tuple[tuple[float, float, float], ...]
-
-
-class Drawing3D:
-    """The finished strokes and the redo stack (each stroke one undo step)."""
-
-    def __init__(self) -> None:
-        self.strokes: list[Stroke3D] = []
-        self.undone: list[Stroke3D] = []
-        self.live: list[tuple[float, float, float]] | None = None
-
-    @property
-    def can_undo(self) -> bool:
-        return bool(self.strokes)
-
-    @property
-    def can_redo(self) -> bool:
-        return bool(self.undone)
-
-    def motions(self) -> tuple[Motion, ...]:
-        return tuple(m for s in self.strokes for m in s.plan.motions)
 
 
 class Stage3D(SessionClock):
