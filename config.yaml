@@ -101,6 +101,8 @@ sketch:
   hat_slant_min_deg: 35.0         # ...or, if straight (bowing at most hat_slant_bow_max), this steeply:
   hat_slant_bow_max: 0.05         # a slanted, ruled side (a stomp's gentle climb bows more)
   arc_turn_min_deg: 30.0          # an arc's up-down pair turns at least this much overall            # a hat's flat top must be at least this long
+  arc_flat_climb_min_deg: 12.0    # a flat (h) climb starts an arc with a flat top only if it climbs
+                                  # this steeply (a low step drawn slowly; flatter, it is a line)
   tiny_segment_px: 6.0            # segments shorter than this carry no shape: joined to a neighbour
 
 motion:

@@ -91,6 +91,7 @@ class SketchParams:
     hat_slant_min_deg: float
     hat_slant_bow_max: float
     arc_turn_min_deg: float
+    arc_flat_climb_min_deg: float
     tiny_segment_px: float
 
 

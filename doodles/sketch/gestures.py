@@ -148,6 +148,11 @@ def arc_turn(up: Token, down: Token, path_turn: float) -> float:
     return path_turn
 
 
+def _slope_deg(t: Token) -> float:
+    """How steeply a token climbs (negative: falls), in degrees."""
+    return math.degrees(math.atan2(t.y1 - t.y0, abs(t.x1 - t.x0)))
+
+
 def _high(top: Token, first: Token, peak: float) -> bool:
     """Is a flat token up at an arc's top (not a line along the ground)?"""
     return min(top.y0, top.y1) >= first.y0 + 0.5 * (peak - first.y0)
@@ -182,8 +187,9 @@ class Arc:
             up, down = part[0], part[-1]
             if not up_then_down(up, down, ctx.params) or (tops == 0 and is_spike(up, down, ctx)):
                 continue
-            if tops and (not falls(down) or up.kind == "h"):
-                continue
+            if tops and (not falls(down) or (up.kind == "h" and _slope_deg(up)
+                                             < ctx.params.arc_flat_climb_min_deg)):
+                continue            # a flat climb to a flat top is a line, unless it climbs
             turn = arc_turn(up, down, ctx.turning(part))
             if abs(turn) < ctx.params.arc_turn_min_deg:
                 continue
@@ -203,7 +209,8 @@ class Arc:
         if len(tokens) == 1:
             return True
         # climb, flat top(s) so far: a fall may still come (it cannot raise the peak)
-        return first.kind != "h" and Arc._tops_ok([*tokens, tokens[-1]], ctx)
+        climbs = first.kind != "h" or _slope_deg(first) >= ctx.params.arc_flat_climb_min_deg
+        return climbs and Arc._tops_ok([*tokens, tokens[-1]], ctx)
 
 
 @gesture("spike")
