@@ -263,3 +263,20 @@ def test_a_replay_shows_the_frames_simulate_makes():
         assert [f.to_json() for f in shown] == [f.to_json() for f in expected]
         stage.update(1.0)
         assert not stage.performer.busy
+
+
+def test_the_export_button_makes_a_3d_gif_in_3d(app):
+    from PIL import Image
+
+    tap(app, "3d")
+    draw_stroke(app, STEPS)
+    settle(app)
+    before = set(app.sessions_dir.rglob("*.gif"))
+    tap(app, "export")
+    made = sorted(set(app.sessions_dir.rglob("*.gif")) - before)
+    assert len(made) == 1
+    with Image.open(made[0]) as gif:
+        assert gif.n_frames > 10
+        # the 3D picture: the perspective ground's grid lines cross the frame
+        frame = np.asarray(gif.convert("RGB"), dtype=int)
+    assert len({tuple(c) for c in frame[frame.shape[0] * 3 // 4]}) > 2

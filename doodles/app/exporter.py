@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 import pygame
 
 from doodles.render.export import ExportProblem, export_session
+from doodles.render.gif import render_gif
 
 from . import palette
 
@@ -76,16 +77,24 @@ def export_now(app: App, stage: Stage) -> None:
     gif_path, bvh_path = export_paths(app.sessions_dir)
     bar = WindowBar(app.window)
     session = stage.session()
+    three_d = getattr(session, "mode", "2d") == "3d"
     try:
         gif_path.parent.mkdir(parents=True, exist_ok=True)
-        export_session(session, gif_path, GIF_FPS, GIF_SIZE,
-                       progress=lambda f: bar(f * GIF_SHARE))
-        export_session(session, bvh_path, BVH_FPS,
-                       progress=lambda f: bar(GIF_SHARE + f * (1 - GIF_SHARE)))
+        if three_d:               # the GIF in 3D, through the session's camera (no BVH yet)
+            render_gif(session, gif_path, GIF_FPS, GIF_SIZE, progress=bar)
+        else:
+            export_session(session, gif_path, GIF_FPS, GIF_SIZE,
+                           progress=lambda f: bar(f * GIF_SHARE))
+            export_session(session, bvh_path, BVH_FPS,
+                           progress=lambda f: bar(GIF_SHARE + f * (1 - GIF_SHARE)))
     except (ExportProblem, OSError) as exc:
         app.toast.show("sad", f"Could not export the animation. ({exc})", app.now)
         return
     finally:
         app.now = app.clock.now()
+    if three_d:
+        app.toast.show("happy", f"Made {gif_path.name} to share, in {gif_path.parent.name}/",
+                       app.now)
+        return
     app.toast.show("happy", f"Made {gif_path.name} to share and {bvh_path.name} "
                             f"for animators, in {gif_path.parent.name}/", app.now)

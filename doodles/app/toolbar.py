@@ -36,7 +36,7 @@ def make_toolbar(screen: DrawScreen) -> Toolbar:
         Button("trail", lambda: "trail", lambda: screen.toggle("trail"), is_on=lambda: opts.trail),
         Button("save", lambda: "save", lambda: app.save_now(screen.work)),
         Button("export", lambda: "export", lambda: export_now(app, screen.work),
-               enabled=lambda: bool(work().drawing.strokes) and not screen.is_3d),
+               enabled=lambda: bool(work().drawing.strokes)),
         Button("open", lambda: "open", lambda: app.switch("open")),
         Button("character", lambda: "character", lambda: app.switch("characters")),
         Button("level", lambda: "level", lambda: app.switch("level")),
