@@ -16,6 +16,15 @@ def make_app(tmp_path: Path, **options) -> App:
     return App(default_config(), opts)
 
 
+def tap_tool(app: App, name: str) -> None:
+    """Press and release a toolbar button by name, a frame each."""
+    button = next(b for b in app.draw_screen.toolbar.buttons if b.name == name)
+    post_mouse("down", *button.rect.center)
+    app.frame()
+    post_mouse("up", *button.rect.center)
+    app.frame()
+
+
 def post_mouse(kind: str, x: float, y: float, touch: bool = False) -> None:
     pos = (int(round(x)), int(round(y)))
     if kind == "down":

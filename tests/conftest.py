@@ -19,6 +19,19 @@ if str(REPO_ROOT) not in sys.path:
     sys.path.insert(0, str(REPO_ROOT))
 
 
+import pytest  # noqa: E402
+
+
+@pytest.fixture
+def app(tmp_path):
+    """A headless app on a virtual clock, saving into tmp_path (tests/app_helpers.py);
+    a test module may define its own."""
+    from app_helpers import make_app
+    app = make_app(tmp_path)
+    yield app
+    app.close()
+
+
 def good_session_data(**changes: object) -> dict:
     """A small valid session (one step-sized arc), with some keys changed or removed.
 

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pygame
 import pytest
-from app_helpers import draw_stroke, make_app, post_mouse, settle
+from app_helpers import draw_stroke, settle, tap_tool
 from shapes import arc_chain, screen_arc
 
 from doodles.app.stage import Stage
@@ -24,19 +24,7 @@ STEPS = chain([(420, 600), (500, 596), (580, 600)], 30, 0.4)
 JUMP = chain([(450, 620), (760, 580)], 160, 0.8)
 
 
-@pytest.fixture
-def app(tmp_path):
-    app = make_app(tmp_path)
-    yield app
-    app.close()
-
-
-def tap(app, name: str) -> None:
-    button = next(b for b in app.draw_screen.toolbar.buttons if b.name == name)
-    post_mouse("down", *button.rect.center)
-    app.frame()
-    post_mouse("up", *button.rect.center)
-    app.frame()
+tap = tap_tool
 
 
 def key(app, k: int) -> None:

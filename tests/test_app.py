@@ -26,13 +26,6 @@ STEPS = shapes.stroke(
 )
 
 
-@pytest.fixture
-def app(tmp_path):
-    app = make_app(tmp_path)
-    yield app
-    app.close()
-
-
 def test_stroke_moves_the_character_where_it_says(app, tmp_path):
     draw_stroke(app, STEPS)
     settle(app)

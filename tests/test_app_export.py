@@ -5,8 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import pytest
-from app_helpers import draw_stroke, make_app, post_mouse
+from app_helpers import draw_stroke, tap_tool
 from bvh import Bvh
 from PIL import Image
 
@@ -18,19 +17,7 @@ from doodles.app import exporter  # noqa: E402
 STEPS = shapes.stroke(shapes.arc_path(200, 95, 32), shapes.arc_path(295, 95, 32))
 
 
-@pytest.fixture
-def app(tmp_path):
-    app = make_app(tmp_path)
-    yield app
-    app.close()
-
-
-def press(app, name: str) -> None:
-    button = next(b for b in app.draw_screen.toolbar.buttons if b.name == name)
-    post_mouse("down", *button.rect.center)
-    app.frame()
-    post_mouse("up", *button.rect.center)
-    app.frame()
+press = tap_tool
 
 
 def test_export_button_writes_gif_and_bvh_with_a_bar(app, tmp_path, monkeypatch):
