@@ -27,7 +27,6 @@ when the current one ends (one drawn just before), the clock waits for it the sa
 
 from __future__ import annotations
 
-import math
 from collections import deque
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -38,8 +37,8 @@ from doodles.character.model import Character
 from doodles.character.skeleton import JOINT_NAMES
 from doodles.config import AppParams
 from doodles.motion.simulate import rest_body, starts_elsewhere
+from doodles.motion.synth import pacing
 from doodles.motion.synth.flight import FlightPlan
-from doodles.motion.synth.governor import TRIAL_HZ
 from doodles.motion.synth.registry import controller_for, default_controllers
 from doodles.motion.synth.runner import Body, Run
 from doodles.motion.types import Motion
@@ -47,12 +46,10 @@ from doodles.world.scene import Scene
 
 SCREEN = np.array([1.0, -1.0])  # world (y up) to screen (y down)
 PARABOLA_SAMPLES = 24
-PREPARE_POSES_PER_UPDATE = 4    # the next motion's planning and trial: poses per frame,
-PREPARE_POSES_GUESS = 40        # ... or more, to be done in time: its planning's poses
-PREPARE_TRIALS_GUESS = 2.5      # ... and its trials' (a slowed one is tried twice)
-PREPARE_POSES_MAX = 24          # ... but never more than this in one update (~3 ms)
-PREPARE_AIM = 0.5               # ... spread over this share of the current one's frames
-START_POSES_PER_UPDATE = 24     # a motion from rest: poses an update (~3 ms), clock waiting
+PREPARE_POSES_PER_UPDATE = 4    # the next motion's planning and trial: at least these
+                                # poses an update (the rest of the pacing: synth/pacing.py)
+PREPARE_POSES_MAX = pacing.POSES_MAX
+START_POSES_PER_UPDATE = pacing.START_POSES
 
 
 @dataclass
@@ -64,11 +61,6 @@ class Pending:
     placed: bool                # it starts with the character placed at its start
     steps: Iterator[None]       # the run's preparing()
     done: int = 0               # poses made so far
-
-    @property
-    def work(self) -> float:
-        """About how many poses planning and timing it takes."""
-        return PREPARE_POSES_GUESS + PREPARE_TRIALS_GUESS * TRIAL_HZ * self.run.drawn_s
 
 
 @dataclass(frozen=True)
@@ -233,10 +225,9 @@ class Performer:
             self.pending = self._pending_for(motion, self.run.body_after(), self.run.t_end,
                                              idle=False)
         pending = self.pending
-        frames_left = max(1.0, PREPARE_AIM * (self.run.t_end - self.t) / max(dt, 1e-3))
-        left = pending.work - pending.done      # past the guess (a slowed one): at full rate
-        per_frame = math.ceil(left / frames_left) if left > 0 else PREPARE_POSES_MAX
-        self._advance(pending, min(PREPARE_POSES_MAX, max(PREPARE_POSES_PER_UPDATE, per_frame)))
+        frames_left = (self.run.t_end - self.t) / max(dt, 1e-3)
+        self._advance(pending, pacing.poses_this_frame(pending.done, pending.run.drawn_s,
+                                                       frames_left, PREPARE_POSES_PER_UPDATE))
 
     def _note_plan(self) -> None:
         plan = self.run.plan if self.run is not None else None

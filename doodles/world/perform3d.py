@@ -25,20 +25,17 @@ import numpy as np
 from doodles.character.model import Character
 from doodles.character.skeleton import JOINT_NAMES
 from doodles.motion.simulate import rest_body
-from doodles.motion.synth.governor import TRIAL_HZ
+from doodles.motion.synth import pacing
 from doodles.motion.synth.registry import controller_for, default_controllers
 from doodles.motion.synth.runner import Body, Foot, Run
 from doodles.world.map3d import UNROLL_GROUND_Y, UNROLL_START_X
 from doodles.world.place3d import Placement, Turn, place_joints, side_widths, turn_time_s
 from doodles.world.plan3d import Plan3D
 
-PREPARE_POSES_PER_FRAME = 8     # the next motion's planning and trial: poses a frame...
-PREPARE_POSES_GUESS = 40        # ... or more, to be done in time: its planning's poses
-PREPARE_TRIALS_GUESS = 2.5      # ... and its trials' (a slowed one is tried twice)
-PREPARE_POSES_MAX = 24          # ... but never more than this in one frame (~3 ms)
-PREPARE_AIM = 0.5               # ... spread over this share of the current one's frames
-START_POSES_PER_FRAME = 24      # a stroke drawn while the character rests: its first
-                                # motion is prepared this many poses a frame (~3 ms)
+PREPARE_POSES_PER_FRAME = 8     # the next motion's planning and trial: at least these
+                                # poses a frame (the rest of the pacing: synth/pacing.py)
+PREPARE_POSES_MAX = pacing.POSES_MAX
+START_POSES_PER_FRAME = pacing.START_POSES   # a stroke drawn while the character rests
 
 
 @dataclass(frozen=True)
@@ -203,11 +200,9 @@ class Timeline3D:
         if run is None:
             count = START_POSES_PER_FRAME
         else:
-            frames_left = max(1.0, PREPARE_AIM * (ready.run.t_begin - t) * fps)
-            left = PREPARE_POSES_GUESS + PREPARE_TRIALS_GUESS * TRIAL_HZ * ready.run.drawn_s \
-                - ready.done                  # past the guess (a slowed one): at full rate
-            per_frame = math.ceil(left / frames_left) if left > 0 else PREPARE_POSES_MAX
-            count = min(PREPARE_POSES_MAX, max(PREPARE_POSES_PER_FRAME, per_frame))
+            count = pacing.poses_this_frame(ready.done, ready.run.drawn_s,
+                                            (ready.run.t_begin - t) * fps,
+                                            PREPARE_POSES_PER_FRAME)
         for _ in range(count):
             if ready.run.prepared:
                 break
