@@ -107,7 +107,7 @@ def render_gif(session, out_path: str | Path, fps: float = 25, size: tuple[int, 
     (a `mode: 3d` session in 3D, through its camera: doodles/render/gif3d.py)."""
     if getattr(session, "mode", "2d") == "3d":
         from doodles.render.gif3d import render_gif_3d
-        return render_gif_3d(session, out_path, fps, size, save_gif, _delays_cs, progress)
+        return render_gif_3d(session, out_path, fps, size, progress)
     from doodles.render.export import session_frames
     frames, character, scene = session_frames(session, fps)
     images = gif_images(frames, character, scene, session.strokes, size, progress)

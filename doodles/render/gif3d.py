@@ -14,14 +14,15 @@ from pathlib import Path
 import pygame
 
 from doodles.render import draw3d
+from doodles.render.gif import _delays_cs, save_gif
 from doodles.render.progress import Progress, tracked
 
 GIF_COLOURS = 64          # the first frame's adaptive palette, shared by all the others
 
 
 def render_gif_3d(session, out_path: str | Path, fps: float, size: tuple[int, int],
-                  save, delays, progress: Progress | None = None) -> int:
-    """Simulate the session in 3D and write its GIF with save(images, path, delays(n))."""
+                  progress: Progress | None = None) -> int:
+    """Simulate the session in 3D and write its GIF (as render_gif does the 2D one)."""
     from PIL import Image
 
     from doodles.character.model import load
@@ -49,7 +50,7 @@ def render_gif_3d(session, out_path: str | Path, fps: float, size: tuple[int, in
             images.append(palette)
         else:
             images.append(rgb.quantize(palette=palette, dither=Image.Dither.NONE))
-    count = save(images, out_path, delays(len(images), fps))
+    count = save_gif(images, out_path, _delays_cs(len(images), fps))
     if progress is not None:
         progress(1.0)
     return count
