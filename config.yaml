@@ -27,6 +27,13 @@ sketch:
   corner_speed_window_px: 90.0    # the local mean speed is taken over this much pen path either side
   corner_min_part_px: 6.0         # a corner closer than this to a segment end is ignored (shorter hooks
                                   # are cut off and then dropped by the hook filter below)
+  corner_footfall_min_deg: 20.0   # a footfall: a bend this shallow is a corner where the pen came down to
+                                  # the ground and all but stopped (an arc's gentle fall into a line,
+                                  # thesis Figure 6.16), when the point is no higher than its arms' ends
+  corner_footfall_low_px: 2.0     # ...by more than this (tremor)
+  corner_footfall_drop_px: 12.0   # ...and at least this far below the top the fall began at (a swipe's
+                                  # wobble is no step)
+  corner_footfall_speed_ratio: 0.35  # ...and the pen moved slower than this fraction of the local mean
   hook_max_px: 30.0               # a token shorter than this...
   hook_ratio: 0.25                # ...and than this fraction of its neighbours is a hook (a finger
                                   # landing, a wobble at a spike's tip): dropped

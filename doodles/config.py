@@ -38,6 +38,10 @@ class SketchParams:
     corner_speed_ratio: float
     corner_speed_window_px: float
     corner_min_part_px: float
+    corner_footfall_min_deg: float
+    corner_footfall_speed_ratio: float
+    corner_footfall_low_px: float
+    corner_footfall_drop_px: float
     hook_max_px: float
     hook_ratio: float
     hook_min_px: float

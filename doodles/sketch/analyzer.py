@@ -20,7 +20,7 @@ import numpy as np
 from doodles.config import SketchParams, default_config
 from doodles.sketch import gestures as _register_gestures  # noqa: F401 - fills the registry
 from doodles.sketch.composite import split_composite
-from doodles.sketch.corners import corner_indices
+from doodles.sketch.corners import corner_cuts, footfall_at
 from doodles.sketch.grammar import Context, parse
 from doodles.sketch.rough import RoughSegmenter
 from doodles.sketch.tokens import HookFilter, TokenStream, merge_colinear_pieces
@@ -39,6 +39,9 @@ class StrokeAnalysis:
         return "".join(t.kind for t in self.tokens)
 
 
+JOINT_WINDOW = 64   # samples either side of a segment joint that footfall_at may look at
+
+
 class TokenBuilder:
     """Points to final tokens: the part of the analysis below the grammar."""
 
@@ -49,6 +52,8 @@ class TokenBuilder:
         self.stream = TokenStream(self.track, params)
         self.hooks = HookFilter(params)
         self.seg_start = 0
+        self.prev_start = 0     # the segment before seg_start's, to judge their joint
+        self.prev_prev_start = 0  # ...and the one before that (a fall's climb)
         self.done = False
 
     def add(self, x: float, y: float, t: float) -> list[Token]:
@@ -59,7 +64,8 @@ class TokenBuilder:
             boundary = self.rough.push(i, self.track.ys)
             if boundary is not None and boundary > self.seg_start:
                 out += self._close(self.seg_start, boundary)
-                self.seg_start = boundary
+                self.prev_prev_start, self.prev_start, self.seg_start = \
+                    self.prev_start, self.seg_start, boundary
         return out
 
     def finish(self) -> list[Token]:
@@ -81,13 +87,31 @@ class TokenBuilder:
         x = np.asarray(tr.xs[s:e + 1])
         y = np.asarray(tr.ys[s:e + 1])
         t = np.asarray(tr.ts[s:e + 1])
-        cuts = [s + c for c in corner_indices(x, y, t, lo - s, e - s, self.p)]
+        cuts, feet = corner_cuts(x, y, t, lo - s, e - s, self.p, self._rise(self.prev_start, s))
+        firm = {s + c for c in feet}
+        if s > self.prev_start and self._footfall_joint(s, e):
+            firm.add(s)
         out: list[Token] = []
-        for a, b in merge_colinear_pieces(tr, [s, *cuts, e], self.p):
+        for a, b in merge_colinear_pieces(tr, [s, *(s + c for c in cuts), e], self.p, firm):
             for c, d in split_composite(tr, a, b, self.p):
-                for token in self.stream.push(c, d):
+                for token in self.stream.push(c, d, joinable=c not in firm):
                     out += self.hooks.push(token)
         return out
+
+
+    def _footfall_joint(self, s: int, e: int) -> bool:
+        """Is the joint s of the last two rough segments a footfall (corners.footfall_at)?"""
+        tr = self.track
+        a, b = max(self.prev_start, s - JOINT_WINDOW), min(e, s + JOINT_WINDOW)
+        x = np.asarray(tr.xs[a:b + 1])
+        y = np.asarray(tr.ys[a:b + 1])
+        t = np.asarray(tr.ts[a:b + 1])
+        return footfall_at(x, y, t, s - a, 0, b - a, (tr.ys[self.prev_start], tr.ys[e]),
+                           self._rise(self.prev_prev_start, self.prev_start), self.p)
+
+    def _rise(self, a: int, b: int) -> float:
+        """How far the pen climbed from sample a to sample b (0 when a is b, at the start)."""
+        return self.track.ys[b] - self.track.ys[a] if b > a else 0.0
 
 
 class Analyzer:

@@ -45,17 +45,27 @@ def _bend_deg(x: np.ndarray, y: np.ndarray, lo: int, hi: int, k: int) -> np.ndar
 def corner_indices(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int,
                    params: SketchParams) -> list[int]:
     """Sample indices in (lo, hi) where the segment should be split."""
+    return corner_cuts(x, y, t, lo, hi, params)[0]
+
+
+def corner_cuts(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int,
+                params: SketchParams, rise: float = np.inf) -> tuple[list[int], set[int]]:
+    """The split indices, and which of them are footfalls (cuts that no merge undoes).
+
+    rise: how far the pen climbed to the segment's start (a landing ends a bump's fall,
+    and a bump has a climb too: a step down in a swipe is none)."""
     sp = params.resample_spacing_px
     n = hi - lo + 1
     k_min = max(1, int(round(params.corner_d_min_px / sp)))
     if n < 2 * k_min + 1:
-        return []
+        return [], set()
     seg_len = (n - 1) * sp
     d_max = max(params.corner_d_max_px, params.corner_d_max_ratio * seg_len)
     k_max = max(k_min, int(round(d_max / sp)))
     bend_limit = 180.0 - params.corner_alpha_max_deg    # inscribed angle <= alpha_max
     best = np.zeros(n)
     both = np.zeros(n)
+    foot = np.zeros(n)
     idx = np.arange(lo, hi + 1)
     for k in sorted({int(v) for v in np.geomspace(k_min, k_max, num=4).round()}):
         bend, na, nb = _bend_deg(x, y, lo, hi, k)
@@ -83,33 +93,51 @@ def corner_indices(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int
                  & shaped & (bend >= params.corner_ruled_min_deg))
         best = np.maximum(best, np.where(good | ruled, bend, 0.0))
         both = np.maximum(both, np.where(ruled, bend, 0.0))
-    return _pick(best, both, x, y, t, lo, hi, k_max, params)
+        # a footfall: the pen comes down to the ground and (nearly) stops before it goes
+        # on along it, or stops on the ground before it climbs; the bend may be shallow
+        # (a gentle fall into a line, thesis Figure 6.16) but the stop is unmistakable
+        lands, fall, climb = _lands(x, y, idx, idx - small_back, idx + small_ahead, bend, params)
+        # ...off a bump at least corner_footfall_drop_px tall (the segment's end is its top)
+        drop = params.corner_footfall_drop_px
+        tall = ((fall & (y[lo] - y[idx] >= drop) & (rise >= drop))
+                | (climb & (y[hi] - y[idx] >= drop)))
+        footfall = shaped & (back_straight | ahead_straight) & lands & tall
+        foot = np.maximum(foot, np.where(footfall, bend, 0.0))
+    return _pick(best, both, foot, x, y, t, lo, hi, k_max, params)
 
 
-def _pick(best: np.ndarray, both: np.ndarray, x, y, t, lo: int, hi: int, k_max: int,
-          params: SketchParams) -> list[int]:
+def _pick(best: np.ndarray, both: np.ndarray, foot: np.ndarray, x, y, t, lo: int, hi: int,
+          k_max: int, params: SketchParams) -> tuple[list[int], set[int]]:
     """Strongest candidate per neighbourhood, then the speed and end-distance tests."""
     sp = params.resample_spacing_px
     edge = int(np.ceil(params.corner_min_part_px / sp))
-    order = np.argsort(-best, kind="stable")
+    either = np.maximum(best, foot)
+    order = np.argsort(-either, kind="stable")
     chosen: list[int] = []
+    footfalls: set[int] = set()
     for j in order:
-        if best[j] <= 0:
+        if either[j] <= 0:
             break
         i = lo + int(j)
         if i - lo < edge or hi - i < edge:
             continue
         if any(abs(i - c) <= k_max for c in chosen):
             continue
+        if best[j] <= 0:       # only a footfall: the pen must all but have stopped here
+            if not _stopped(t, i, lo, hi, params):
+                continue
+            chosen.append(i)
+            footfalls.add(i)
+            continue
         sharp = best[j] >= 180.0 - params.corner_sharp_deg or both[j] > 0
-        if not sharp and not _slow(t, i, lo, hi, params):
+        if not sharp and not _slow(t, i, lo, hi, params, params.corner_speed_ratio):
             continue
         chosen.append(i)
-    return sorted(chosen)
+    return sorted(chosen), footfalls
 
 
-def _slow(t: np.ndarray, i: int, lo: int, hi: int, params: SketchParams) -> bool:
-    """Thesis 4.2.3: was the pen slower here than corner_speed_ratio x the local mean?"""
+def _slow(t: np.ndarray, i: int, lo: int, hi: int, params: SketchParams, ratio: float) -> bool:
+    """Thesis 4.2.3: was the pen slower here than ratio x the local mean?"""
     sp = params.resample_spacing_px
     w = max(1, int(round(params.corner_d_min_px / sp)))
     big = max(w + 1, int(round(params.corner_speed_window_px / sp)))
@@ -122,4 +150,55 @@ def _slow(t: np.ndarray, i: int, lo: int, hi: int, params: SketchParams) -> bool
         return False           # drawn "instantly" here: fast
     speed = (b - a) * sp / dt_local
     mean = (B - A) * sp / dt_mean
-    return speed <= params.corner_speed_ratio * mean
+    return speed <= ratio * mean
+
+
+def footfall_at(x: np.ndarray, y: np.ndarray, t: np.ndarray, i: int, lo: int, hi: int,
+                tops: tuple[float, float], rise: float, params: SketchParams) -> bool:
+    """Is the joint i of two rough segments (within [lo, hi]) a footfall (_lands): a landing
+    corner_footfall_drop_px below the top the fall began at, or a take-off as far below the
+    top of the climb (tops: those two heights), the pen all but stopped there? rise: how
+    far the pen climbed to the fall's top (see corner_cuts)."""
+    k = 2 * max(1, int(round(params.corner_d_min_px / params.resample_spacing_px)))
+    kb, ka = min(k, i - lo), min(k, hi - i)
+    if kb < k // 2 or ka < k // 2:
+        return False
+    ax, ay = x[i] - x[i - kb], y[i] - y[i - kb]
+    bx, by = x[i + ka] - x[i], y[i + ka] - y[i]
+    norm = np.hypot(ax, ay) * np.hypot(bx, by)
+    if norm <= 1e-9:
+        return False
+    bend = np.degrees(np.arccos(np.clip((ax * bx + ay * by) / norm, -1.0, 1.0)))
+    lands, fall, climb = _lands(x, y, i, i - kb, i + ka, bend, params)
+    drop = params.corner_footfall_drop_px
+    tall = (fall and tops[0] - y[i] >= drop and rise >= drop) or (climb and tops[1] - y[i] >= drop)
+    return bool(lands and tall and _stopped(t, i, lo, hi, params))
+
+
+def _lands(x, y, i, before, after, bend, params: SketchParams):
+    """The shape of a footfall at i (arrays or scalars): the lowest point around, a bend
+    of corner_footfall_min_deg, and on one side a climb or fall at least half that steep
+    (a landing from a fall, or a take-off into a climb, off a line along the ground)."""
+    near = params.corner_footfall_low_px
+    slope = np.tan(np.radians(params.corner_footfall_min_deg / 2))
+    low = (y[i] <= y[before] + near) & (y[i] <= y[after] + near)
+    fall = (y[before] - y[i] > near) & (y[before] - y[i] >= slope * np.abs(x[i] - x[before]))
+    climb = (y[after] - y[i] > near) & (y[after] - y[i] >= slope * np.abs(x[after] - x[i]))
+    return low & (fall | climb) & (bend >= params.corner_footfall_min_deg), fall, climb
+
+
+def _stopped(t: np.ndarray, i: int, lo: int, hi: int, params: SketchParams) -> bool:
+    """Did the pen all but stop near i: its slowest step within d_min either side slower than
+    corner_footfall_speed_ratio x the local mean? (A stop lasts an instant; a window's mean
+    speed would blur it away.)"""
+    sp = params.resample_spacing_px
+    w = max(1, int(round(params.corner_d_min_px / sp)))
+    big = max(w + 1, int(round(params.corner_speed_window_px / sp)))
+    a, b = max(lo, i - w), min(hi, i + w)
+    A, B = max(lo, i - big), min(hi, i + big)
+    dt_mean = t[B] - t[A]
+    if dt_mean <= 0 or b <= a:
+        return False
+    slowest_dt = float(np.max(np.diff(t[a:b + 1])))
+    mean_dt = dt_mean / (B - A)
+    return slowest_dt * params.corner_footfall_speed_ratio >= mean_dt

@@ -156,17 +156,18 @@ def _colinear(a: Token, b: Token, params: SketchParams) -> bool:
     return dot > 0 and abs(math.degrees(math.atan2(cross, dot))) < params.merge_angle_deg
 
 
-def merge_colinear_pieces(track: PenTrack, bounds: list[int],
-                          params: SketchParams) -> list[tuple[int, int]]:
+def merge_colinear_pieces(track: PenTrack, bounds: list[int], params: SketchParams,
+                          firm: set[int] = frozenset()) -> list[tuple[int, int]]:
     """Join neighbouring pieces of one rough segment that are nearly one straight line.
 
-    A corner test can cut a line at a slight kink; thesis 4.2.3 merges such pieces.
+    A corner test can cut a line at a slight kink; thesis 4.2.3 merges such pieces. A firm
+    cut (a footfall, where the pen stopped on the ground) is never undone.
     """
     pieces: list[tuple[int, int]] = []
     last: Token | None = None
     for a, b in zip(bounds, bounds[1:]):
         token = make_token(track, a, b, params)
-        if last is not None and _colinear(last, token, params):
+        if last is not None and a not in firm and _colinear(last, token, params):
             merged = make_token(track, pieces[-1][0], b, params)
             if merged.straight:
                 pieces[-1] = (pieces[-1][0], b)
@@ -240,9 +241,10 @@ class TokenStream:
         self.p = params
         self.held: Token | None = None       # a straight token that may still merge
 
-    def push(self, s: int, e: int) -> list[Token]:
+    def push(self, s: int, e: int, joinable: bool = True) -> list[Token]:
+        """joinable=False: s is a firm cut (a footfall), the held piece may not merge on."""
         token = make_token(self.track, s, e, self.p)
-        if self.held is not None and _colinear(self.held, token, self.p):
+        if self.held is not None and joinable and _colinear(self.held, token, self.p):
             merged = make_token(self.track, self.held.rs_start, e, self.p,
                                 flat=_both_flat(self.held, token))
             if merged.straight:
