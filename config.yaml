@@ -81,6 +81,12 @@ sketch:
   loop_flat_max: 0.125            # ...and no more than this share of that goes straight back along the
   flat_heading_deg: 18.0          # ground (within this heading): a perfect circle's bottom is already
                                   # 2 x 18 / 360 = 0.1 of it; moonwalks' drags measured 0.142-0.49
+  loop_aloft_min: 0.2             # ...but a flat stretch this far up the fall (of the height from the
+  loop_aloft_flat_max: 0.2        # climb's foot to the top) is a loop's bottom in the air, up to this share
+                                  # (moonwalks' drags lie within 0.16 of the ground; loops' 0.23-0.5)
+  loop_back_min_px: 8.0           # under a down-loop the pen goes back at least this far...
+  loop_back_min_ratio: 0.15       # ...and this share of the fall's height (loops: 0.18 and up; the pen
+                                  # overshooting a footfall between two steep steps: <= 6 px, 0.13)
   cusp_deg: 100.0                 # ...counting no turn sharper than this between two 9 px pieces (a
                                   # reversal, as at a moonwalk's drag; a loop curls, it does not reverse)
   spike_side_bow_max: 0.085       # a spike's sides bow from their chords by at most this fraction

@@ -74,6 +74,10 @@ class SketchParams:
     cusp_deg: float
     loop_curl_min_deg: float
     loop_flat_max: float
+    loop_aloft_min: float
+    loop_aloft_flat_max: float
+    loop_back_min_px: float
+    loop_back_min_ratio: float
     flat_heading_deg: float
     spike_tip_arm_px: float
     spike_tip_arm_ratio: float

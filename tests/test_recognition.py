@@ -83,12 +83,15 @@ def test_real_touch_gestures():
                                f"read right (need {100 * TOUCH_MIN:.0f} %)")
 
 
-# Two more hands, each written from SPEC alone by someone who never saw the analyser:
-# tools/othergen (jerk-limited strokes re-timed) and tools/thirdgen (sigma-lognormal pen,
-# four devices). Both are tuned on now, so these guard their figures (93.0 % and 94.0 %
-# every gesture right) against regressions; fresh seeds of thirdgen, never tuned on, read
-# 93.0-95.7 % (python tools/thirdgen/gen.py --seed N --out DIR, then score.py --dir DIR).
-OTHER_HANDS = {"tools/othergen/out": 0.91, "tools/thirdgen/out": 0.91}
+# Three more hands, each written from SPEC alone by someone who never saw the analyser:
+# tools/othergen (jerk-limited strokes re-timed), tools/thirdgen (sigma-lognormal pen,
+# four devices) and tools/fourthgen (a spring chasing a child's planned path, device event
+# quirks taken from the real touch data). Their out/ folders are tuned on now, so these
+# guard their figures (93.0, 95.0 and 95.3 % every gesture right) against regressions;
+# fresh seeds, never tuned on, read better than 94 % (python tools/thirdgen/gen.py --seed N
+# --out DIR, then score.py --dir DIR; the same for fourthgen).
+OTHER_HANDS = {"tools/othergen/out": 0.91, "tools/thirdgen/out": 0.93,
+               "tools/fourthgen/out": 0.93}
 
 
 @pytest.mark.parametrize("folder", sorted(OTHER_HANDS))

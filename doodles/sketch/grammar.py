@@ -79,21 +79,29 @@ class Context:
         return small, wide
 
 
-    def flat_share(self, tokens: Sequence[Token], heading_deg: float) -> float:
+    def flat_share(self, tokens: Sequence[Token], heading_deg: float) -> tuple[float, float]:
         """The longest stretch going straight along heading_deg (within flat_heading_deg),
-        as a share of the tokens' whole path: a drag along the ground, not a curl."""
+        as a share of the tokens' whole path (a drag along the ground, not a curl), and
+        the stretch's mean height."""
         xs, ys = self.polyline(tokens[0], tokens[-1])
         dx, dy = np.diff(xs), np.diff(ys)
         steps = np.hypot(dx, dy)
         total = float(steps.sum())
         if total == 0:
-            return 0.0
+            return 0.0, float(ys[0]) if len(ys) else 0.0
         off = np.abs((np.degrees(np.arctan2(dy, dx)) - heading_deg + 180.0) % 360.0 - 180.0)
         best = run = 0.0
-        for length, ok in zip(steps, off <= self.params.flat_heading_deg):
-            run = run + length if ok else 0.0
-            best = max(best, run)
-        return best / total
+        start = end = run_start = 0
+        for i, (length, ok) in enumerate(zip(steps, off <= self.params.flat_heading_deg)):
+            if not ok:
+                run = 0.0
+                continue
+            if run == 0.0:
+                run_start = i
+            run += length
+            if run > best:
+                best, start, end = run, run_start, i + 1
+        return best / total, float(np.mean(ys[start:end + 1]))
 
 
 def _bend(track: PenTrack, j: int, k: int, lo: int, hi: int) -> float:

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import numpy as np
+
 from doodles.sketch.gesture_parts import falls, loop_evidence, rises, travel_direction
 from doodles.sketch.grammar import Context, gesture, make
 from doodles.sketch.types import Gesture, Token
@@ -49,6 +51,33 @@ def flatten(parts: Sequence[Sequence[Token]]) -> list[Token]:
     return [t for part in parts for t in part]
 
 
+def _drags(inner: Sequence[Token], climb: Sequence[Token], ctx: Context,
+           backwards: float) -> bool:
+    """Does the pen go straight back along the ground under this would-be loop, as in a
+    moonwalk's drag? A round loop's bottom is flat for a little of its path (flat_share);
+    a loop hanging in the air (its flat stretch well above where its climb began) may be
+    flatter still: a drag is on the ground."""
+    share, height = ctx.flat_share(inner, backwards)
+    p = ctx.params
+    if share <= p.loop_flat_max:
+        return False
+    base, top = climb[0].y0, inner[0].y0
+    aloft = top > base and (height - base) >= p.loop_aloft_min * (top - base)
+    return not (aloft and share <= p.loop_aloft_flat_max)
+
+
+def _goes_back(inner: Sequence[Token], ctx: Context, s: int) -> bool:
+    """Under a loop the pen travels backwards by a good part of the loop: at least
+    loop_back_min_px and loop_back_min_ratio of the fall's height. The pen overshooting
+    a footfall between two steep steps curls back only a few pixels."""
+    xs, ys = ctx.polyline(inner[0], inner[-1])
+    ahead = np.asarray(xs) * -s                  # s < 0: drawn rightwards
+    back = float(np.max(np.maximum.accumulate(ahead) - ahead))
+    height = inner[0].y0 - float(np.min(ys))
+    p = ctx.params
+    return back >= max(p.loop_back_min_px, p.loop_back_min_ratio * height)
+
+
 @gesture("down-loop")
 class DownLoop:
     """a(aa)*a drawn left to right: a wheel rolling forward (SPEC section 4).
@@ -78,11 +107,13 @@ class DownLoop:
                     break                          # under a loop the pen goes backwards
                 inner = [*parts[n - 1], *part]
                 backwards = 180.0 if s < 0 else 0.0        # heading under the loop
-                if ctx.flat_share(inner, backwards) > ctx.params.loop_flat_max:
+                if _drags(inner, parts[n - 2], ctx, backwards):
                     break                          # a drag along the ground: a moonwalk
                 if not (growing and n == len(parts) - 1):
                     if ctx.smooth_turning(inner) * s < ctx.params.loop_curl_min_deg:
                         break
+                    if not _goes_back(inner, ctx, s):
+                        break                      # a curl at a footfall: two steps
             n += 1
         return n
 
