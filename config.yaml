@@ -71,6 +71,8 @@ sketch:
   merge_angle_deg: 20.0           # neighbouring straight segments whose directions differ less are one
   pause_s: 0.18                   # the pen resting (moving < min_point_distance_px) this long is a pause;
                                   # pauses split straight segments (shuffle steps, thesis 6.1.4)
+  rest_radius_px: 3.0             # ...as is the pen staying this close to one spot that long while it
+                                  # still reports (a finger's jitter on glass)
   # --- tokens (thesis 4.2.4, Figure 4.5): undirected slope bins for straight tokens ---
   bin_h_max_deg: 25.0             # theta < this or > 180 - this: h (horizontal)
   bin_g_min_deg: 65.0             # theta in [this, 180 - this]: g (vertical); between h and g: e (/) or f (\)
@@ -97,7 +99,8 @@ sketch:
   spike_tip_arm_px: 9.0           # a spike's tip is judged with arms this long (or spike_tip_arm_ratio
   spike_tip_arm_ratio: 0.04       # of the shorter side) and five times longer:
   spike_tip_min_deg: 75.0         # with the long arms the pen turns at least this much at a tip
-  spike_ruled_tip_min_deg: 60.0   # ...or this much between ruler-straight sides (a wide tent is a spike)
+  spike_ruled_tip_min_deg: 60.0   # ...or this much for a tent: ruler-straight sides, or straight sides
+                                  # not bulging together (spike_flat_bulge_max): a wide tent is a spike
   spike_steep_tip_deg: 100.0      # straight sides meeting at this bend or more: a spike (finger M's:
                                   # 95 % >= 101; corpus arcs with straight halves: median 87)
   spike_tip_share_straight: 0.85  # ...or whose short-arm bend is this share of the long one (a point)

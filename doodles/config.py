@@ -68,6 +68,7 @@ class SketchParams:
     composite_turn_max_deg: float
     composite_line_min_px: float
     pause_s: float
+    rest_radius_px: float
     bin_h_max_deg: float
     bin_g_min_deg: float
     loop_turn_min_deg: float

@@ -39,13 +39,15 @@ def is_spike(up: Token, down: Token, ctx: Context) -> bool:
         return False
     small, wide = ctx.tip(up, down)
     ruled = most <= p.spike_ruled_bow_max
-    if wide < (p.spike_ruled_tip_min_deg if ruled else p.spike_tip_min_deg):
-        return False                   # a wide tent: the pen hardly turned at the top
-    share = small / wide
     # both sides bulging outward, as a dome's do, make an arc unless the top is a clear
     # point; sides that stay straight (or curl in) make a spike with any tip the pen
     # turned at (a finger's M has a rounded tip, its sides never bulge together)
     bulge = (up.bow_left + down.bow_left) * (1.0 if down.x1 > up.x0 else -1.0)
+    # a tent (sides ruler-straight, or straight and not bulging together) may be wider
+    tent = ruled or (most <= p.spike_side_bow_max and bulge <= p.spike_flat_bulge_max)
+    if wide < (p.spike_ruled_tip_min_deg if tent else p.spike_tip_min_deg):
+        return False                   # too wide a tent: the pen hardly turned at the top
+    share = small / wide
     if bulge >= p.spike_dome_bulge_min:
         return share >= p.spike_dome_tip_share
     if bulge <= p.spike_flat_bulge_max and most <= p.spike_side_bow_max:

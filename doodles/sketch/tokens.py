@@ -277,8 +277,28 @@ class TokenStream:
         edge = max(1, int(round(self.p.tiny_segment_px / self.p.resample_spacing_px)))
         cuts = [i for i in range(token.rs_start + edge, token.rs_end - edge + 1)
                 if ts[i] - ts[i - 1] >= self.p.pause_s]
+        if token.kind == "h":          # a shuffle's steps go along the ground
+            cuts = sorted(set(cuts) | set(self._rests(token, edge)))
         cuts = [c for n, c in enumerate(cuts) if n == 0 or c - cuts[n - 1] >= edge]
         if not cuts:
             return [token]
         bounds = [token.rs_start, *cuts, token.rs_end]
         return [make_token(self.track, a, b, self.p) for a, b in zip(bounds, bounds[1:])]
+
+    def _rests(self, token: Token, edge: int) -> list[int]:
+        """Where the pen rested without going silent: a finger on glass keeps reporting
+        a pixel or two of jitter, which the point filter lets through. A rest is a run
+        of samples within rest_radius_px of its first one lasting pause_s or longer;
+        the cut goes where the pen sets off again."""
+        xs, ys, ts = self.track.xs, self.track.ys, self.track.ts
+        radius = self.p.rest_radius_px
+        cuts: list[int] = []
+        anchor = token.rs_start
+        for i in range(token.rs_start + 1, token.rs_end + 1):
+            if math.hypot(xs[i] - xs[anchor], ys[i] - ys[anchor]) <= radius:
+                continue
+            if (ts[i - 1] - ts[anchor] >= self.p.pause_s
+                    and token.rs_start + edge <= i - 1 <= token.rs_end - edge):
+                cuts.append(i - 1)
+            anchor = i
+        return cuts
