@@ -71,7 +71,7 @@ sketch:
   merge_angle_deg: 20.0           # neighbouring straight segments whose directions differ less are one
   pause_s: 0.18                   # the pen resting (moving < min_point_distance_px) this long is a pause;
                                   # pauses split straight segments (shuffle steps, thesis 6.1.4)
-  rest_radius_px: 3.0             # ...as is the pen staying this close to one spot that long while it
+  rest_radius_px: 5.0             # ...as is the pen staying this close to one spot that long while it
                                   # still reports (a finger's jitter on glass)
   # --- tokens (thesis 4.2.4, Figure 4.5): undirected slope bins for straight tokens ---
   bin_h_max_deg: 25.0             # theta < this or > 180 - this: h (horizontal)

@@ -89,12 +89,14 @@ class TokenBuilder:
         t = np.asarray(tr.ts[s:e + 1])
         cuts, feet = corner_cuts(x, y, t, lo - s, e - s, self.p, self._rise(self.prev_start, s))
         firm = {s + c for c in feet}
+        corners = {s + c for c in cuts}
         if s > self.prev_start and self._footfall_joint(s, e):
             firm.add(s)
         out: list[Token] = []
         for a, b in merge_colinear_pieces(tr, [s, *(s + c for c in cuts), e], self.p, firm):
             for c, d in split_composite(tr, a, b, self.p):
-                for token in self.stream.push(c, d, joinable=c not in firm):
+                join = "never" if c in firm else "aligned" if c in corners else "any"
+                for token in self.stream.push(c, d, join):
                     out += self.hooks.push(token)
         return out
 

@@ -144,11 +144,15 @@ def _both_flat(a: Token, b: Token) -> bool:
     return a.kind == "h" and b.kind == "h" and (a.x1 - a.x0) * (b.x1 - b.x0) > 0
 
 
-def _colinear(a: Token, b: Token, params: SketchParams) -> bool:
-    """Thesis 4.2.3: neighbouring straight segments that are nearly one line."""
+def _colinear(a: Token, b: Token, params: SketchParams, cornered: bool = False) -> bool:
+    """Thesis 4.2.3: neighbouring straight segments that are nearly one line.
+
+    cornered: the two were split at a corner the detector found; two flat pieces then
+    merge only if their directions agree too (a shallow climb off a line, 20 deg and more,
+    is a take-off, not tremor)."""
     if not (a.straight and b.straight):
         return False
-    if _both_flat(a, b):
+    if _both_flat(a, b) and not cornered:
         return True
     ax, ay, bx, by = a.x1 - a.x0, a.y1 - a.y0, b.x1 - b.x0, b.y1 - b.y0
     dot = ax * bx + ay * by
@@ -167,7 +171,7 @@ def merge_colinear_pieces(track: PenTrack, bounds: list[int], params: SketchPara
     last: Token | None = None
     for a, b in zip(bounds, bounds[1:]):
         token = make_token(track, a, b, params)
-        if last is not None and a not in firm and _colinear(last, token, params):
+        if last is not None and a not in firm and _colinear(last, token, params, cornered=True):
             merged = make_token(track, pieces[-1][0], b, params)
             if merged.straight:
                 pieces[-1] = (pieces[-1][0], b)
@@ -241,10 +245,12 @@ class TokenStream:
         self.p = params
         self.held: Token | None = None       # a straight token that may still merge
 
-    def push(self, s: int, e: int, joinable: bool = True) -> list[Token]:
-        """joinable=False: s is a firm cut (a footfall), the held piece may not merge on."""
+    def push(self, s: int, e: int, join: str = "any") -> list[Token]:
+        """join: may the held piece merge on at s? "never" at a firm cut (a footfall),
+        "aligned" at a corner (only if the two are nearly one line), "any" elsewhere."""
         token = make_token(self.track, s, e, self.p)
-        if self.held is not None and joinable and _colinear(self.held, token, self.p):
+        if (self.held is not None and join != "never"
+                and _colinear(self.held, token, self.p, cornered=join == "aligned")):
             merged = make_token(self.track, self.held.rs_start, e, self.p,
                                 flat=_both_flat(self.held, token))
             if merged.straight:
@@ -292,13 +298,19 @@ class TokenStream:
         the cut goes where the pen sets off again."""
         xs, ys, ts = self.track.xs, self.track.ys, self.track.ts
         radius = self.p.rest_radius_px
+        s, e = token.rs_start, token.rs_end
+
+        def far(a: int, b: int) -> bool:     # a step's worth of line between a and b
+            return math.hypot(xs[a] - xs[b], ys[a] - ys[b]) >= self.p.tiny_segment_px
+
         cuts: list[int] = []
-        anchor = token.rs_start
-        for i in range(token.rs_start + 1, token.rs_end + 1):
+        anchor = s
+        for i in range(s + 1, e + 1):
             if math.hypot(xs[i] - xs[anchor], ys[i] - ys[anchor]) <= radius:
                 continue
-            if (ts[i - 1] - ts[anchor] >= self.p.pause_s
-                    and token.rs_start + edge <= i - 1 <= token.rs_end - edge):
+            # a rest at either end of the line is a footfall's, not a shuffle step's
+            if (ts[i - 1] - ts[anchor] >= self.p.pause_s and s + edge <= i - 1 <= e - edge
+                    and far(s, anchor) and far(i - 1, e)):
                 cuts.append(i - 1)
             anchor = i
         return cuts
