@@ -68,6 +68,8 @@ sketch:
                                   # flick of the pen at pen-down or pen-up turns it round in a few px
   composite_turn_max_deg: 25.0    # a curved piece turning less than this overall (a curve's half
   composite_line_min_px: 25.0     # turns 45+) is cut at the end of a flat straight end this long
+  composite_head_min_px: 60.0     # a piece that turns more is cut only at a flat straight end this long
+  composite_head_ratio: 0.5       # ...and at least this share of the piece (a line run into an l's climb)
   merge_angle_deg: 20.0           # neighbouring straight segments whose directions differ less are one
   pause_s: 0.18                   # the pen resting (moving < min_point_distance_px) this long is a pause;
                                   # pauses split straight segments (shuffle steps, thesis 6.1.4)

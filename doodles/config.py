@@ -67,6 +67,8 @@ class SketchParams:
     merge_angle_deg: float
     composite_turn_max_deg: float
     composite_line_min_px: float
+    composite_head_min_px: float
+    composite_head_ratio: float
     pause_s: float
     rest_radius_px: float
     bin_h_max_deg: float
