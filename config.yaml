@@ -121,6 +121,10 @@ sketch:
                                   # an arc with a flattened top has gentler sides)...
   hat_slant_min_deg: 35.0         # ...or, if straight (bowing at most hat_slant_bow_max), this steeply:
   hat_slant_bow_max: 0.05         # a slanted, ruled side (a stomp's gentle climb bows more)
+  hat_straight_side_bow: 0.04     # sides bowing more than this must turn at the top's corners...
+  hat_corner_arm_px: 30.0         # ...between arms this long...
+  hat_corner_min_deg: 40.0        # ...by at least this (hats: 99 % >= 40; an arc's curved sides running
+                                  # round into a flat top: median 31)
   arc_turn_min_deg: 30.0          # an arc's up-down pair turns at least this much overall            # a hat's flat top must be at least this long
   arc_flat_climb_min_deg: 12.0    # a flat (h) climb starts an arc with a flat top only if it climbs
                                   # this steeply (a low step drawn slowly; flatter, it is a line)

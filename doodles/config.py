@@ -103,6 +103,9 @@ class SketchParams:
     hat_side_min_deg: float
     hat_slant_min_deg: float
     hat_slant_bow_max: float
+    hat_straight_side_bow: float
+    hat_corner_arm_px: float
+    hat_corner_min_deg: float
     arc_turn_min_deg: float
     arc_flat_climb_min_deg: float
     tiny_segment_px: float

@@ -111,10 +111,23 @@ class Hat:
             for last in (2, 1):
                 side = tokens[n:n + last]
                 if len(side) == last and all(t.kind in SIDES and falls(t) for t in side) \
-                        and _steep_span(side[0], side[-1], ctx):
+                        and _steep_span(side[0], side[-1], ctx) \
+                        and Hat._square(tokens[:n + last], first, n, ctx):
                     dx = sum(t.x1 - t.x0 for t in top)
                     return make("hat", "left" if dx < 0 else "right", tokens[:n + last])
         return None
+
+    @staticmethod
+    def _square(tokens: Sequence[Token], first: int, n: int, ctx: Context) -> bool:
+        """A square bump turns at its two top corners; an arc whose curved sides run
+        round into a flat top does not (straight sides need no corner test)."""
+        p = ctx.params
+        if max(t.bow for t in (*tokens[:first], *tokens[n:])) <= p.hat_straight_side_bow:
+            return True
+        lo, hi = tokens[0].rs_start, tokens[-1].rs_end
+        return min(ctx.corner(tokens[first].rs_start, p.hat_corner_arm_px, lo, hi),
+                   ctx.corner(tokens[n].rs_start, p.hat_corner_arm_px, lo, hi)) \
+            >= p.hat_corner_min_deg
 
     @staticmethod
     def viable(tokens: Sequence[Token], ctx: Context) -> bool:

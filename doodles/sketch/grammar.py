@@ -57,6 +57,11 @@ class Context:
     def crosses(self, tokens: Sequence[Token]) -> bool:
         return self_intersects(*self.polyline(tokens[0], tokens[-1]))
 
+    def corner(self, i: int, arm_px: float, lo: int, hi: int) -> float:
+        """The bend at sample i between arms arm_px long (clamped to [lo, hi])."""
+        k = max(1, int(round(arm_px / self.params.resample_spacing_px)))
+        return _bend(self.track, i, k, lo, hi)
+
     def tip(self, before: Token, after: Token) -> tuple[float, float]:
         """How a climb and a fall meet: (bend within short arms, bend within long arms).
 
