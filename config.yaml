@@ -42,6 +42,8 @@ sketch:
   hook_min_px: 10.0               # a token shorter than this beside any neighbour is a hook too
   hook_top_ratio: 0.1             # a flat piece between a climb and a fall is a hook only when shorter
                                   # than this fraction of both (finger M tips: ~0.05; narrow hat tops 0.15+)
+  hook_side_min_px: 15.0          # a steep token at least this tall beside a flat one is a low hat's side,
+                                  # never a hook, however long the flat top
   lead_min_deg: 55.0              # a line this steep down at pen-down (or up at pen-up) only brings the
                                   # pen to the ground (or away): no move
   line_min_px: 10.0               # a straight token shorter than this makes no line gesture on its own

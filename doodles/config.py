@@ -48,6 +48,7 @@ class SketchParams:
     hook_end_max_px: float
     hook_end_ratio: float
     hook_top_ratio: float
+    hook_side_min_px: float
     line_min_px: float
     sweep_turn_max_deg: float
     sweep_min_px: float

@@ -228,6 +228,11 @@ class HookFilter:
             # a flat piece between a climb and a fall is a narrow top (a hat's, an arc's)
             # unless it is tiny beside both sides, like a finger's flat M tip
             return length < self.p.hook_top_ratio * min(sides)
+        if (len(held) == 1 and before is not None and after is not None
+                and "h" in (before.kind, after.kind) and held[0].kind != "h"
+                and abs(held[0].y1 - held[0].y0) >= self.p.hook_side_min_px
+                and abs(held[0].y1 - held[0].y0) >= abs(held[0].x1 - held[0].x0)):
+            return False       # a low hat's steep side off its long flat top, not a hook
         relative = self.p.hook_ratio * min(sides, default=0.0)
         if before is None or after is None:
             # at pen-down or pen-up a hook is a flick of a few pixels, or tiny beside a
