@@ -107,6 +107,9 @@ sketch:
                                   # not bulging together (spike_flat_bulge_max): a wide tent is a spike
   spike_steep_tip_deg: 100.0      # straight sides meeting at this bend or more: a spike (finger M's:
                                   # 95 % >= 101; corpus arcs with straight halves: median 87)
+  spike_level_ratio: 0.85         # sides rising and falling within this ratio of the same height...
+  spike_lopsided_ratio: 0.6       # ...one shorter than this share of the other: a pointy tiptoe or stomp
+                                  # arc (corpus spikes: 95 % >= 0.76; finger M's differ in height)
   spike_steep_bulge_max: 0.12     # ...unless both sides bow out together more than this (a tall jump's
   spike_steep_side_bow: 0.045     # round top) and neither is straighter than this (finger M's: a side
                                   # is, or the pair bulges less, for 99 % of their steep tips)

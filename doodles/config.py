@@ -90,6 +90,8 @@ class SketchParams:
     spike_tip_share: float
     spike_tip_share_straight: float
     spike_steep_tip_deg: float
+    spike_level_ratio: float
+    spike_lopsided_ratio: float
     spike_steep_bulge_max: float
     spike_steep_side_bow: float
     spike_big_side_px: float

@@ -37,6 +37,14 @@ def is_spike(up: Token, down: Token, ctx: Context) -> bool:
     most = max(up.bow, down.bow)
     if most > p.spike_bowed_side_max:
         return False
+    # sides that climb and fall the same height but one far longer than the other put the
+    # top well off the middle: a tiptoe's or a stomp's arc (SPEC 5), drawn pointy; a
+    # spike's sides match (a finger's M differs in height instead: its middle is high)
+    rise, fall = abs(up.y1 - up.y0), abs(down.y1 - down.y0)
+    if (min(rise, fall) >= p.spike_level_ratio * max(rise, fall)
+            and min(up.length_px, down.length_px)
+            < p.spike_lopsided_ratio * max(up.length_px, down.length_px)):
+        return False
     small, wide = ctx.tip(up, down)
     ruled = most <= p.spike_ruled_bow_max
     # both sides bulging outward, as a dome's do, make an arc unless the top is a clear
