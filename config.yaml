@@ -93,6 +93,9 @@ sketch:
   loop_back_min_px: 8.0           # under a down-loop the pen goes back at least this far...
   loop_back_min_ratio: 0.15       # ...and this share of the fall's height (loops: 0.18 and up; the pen
                                   # overshooting a footfall between two steep steps: <= 6 px, 0.13)
+  loop_entry_slack_px: 2.0        # the climb out of a loop's bottom may start up to this far forwards
+                                  # (a slanted loop's lowest point) if the fall into it went back far
+                                  # enough (loop_back_min_*); a walk's next step is ruled out at once
   cusp_deg: 100.0                 # ...counting no turn sharper than this between two 9 px pieces (a
                                   # reversal, as at a moonwalk's drag; a loop curls, it does not reverse)
   spike_side_bow_max: 0.085       # a spike's sides bow from their chords by at most this fraction

@@ -82,6 +82,7 @@ class SketchParams:
     loop_aloft_flat_max: float
     loop_back_min_px: float
     loop_back_min_ratio: float
+    loop_entry_slack_px: float
     flat_heading_deg: float
     spike_tip_arm_px: float
     spike_tip_arm_ratio: float

@@ -66,6 +66,18 @@ def _drags(inner: Sequence[Token], climb: Sequence[Token], ctx: Context,
     return not (aloft and share <= p.loop_aloft_flat_max)
 
 
+def _sets_off_back(inner: Sequence[Token], climb: Token, ctx: Context, s: int) -> bool:
+    """Under a loop the pen goes backwards: the climb out of its bottom sets off backwards,
+    or, at a slanted loop's lowest point where it hardly goes either way at first (within
+    loop_entry_slack_px), the fall into it went back far enough (_goes_back). A walk's
+    next step goes forwards from its footfall, and is known for one at once."""
+    if climb.entry_dx * s > 0:
+        return True
+    if climb.entry_dx * s <= -ctx.params.loop_entry_slack_px:
+        return False
+    return _goes_back(inner, ctx, s)
+
+
 def _goes_back(inner: Sequence[Token], ctx: Context, s: int) -> bool:
     """Under a loop the pen travels backwards by a good part of the loop: at least
     loop_back_min_px and loop_back_min_ratio of the fall's height. The pen overshooting
@@ -103,9 +115,11 @@ class DownLoop:
             if n % 2 == 0:                         # an inner climb: after a fall
                 fall_sense = run_sense(parts[n - 1], ctx)
                 s = s or fall_sense
-                if s == 0 or fall_sense != s or part[0].entry_dx * s <= 0:
-                    break                          # under a loop the pen goes backwards
+                # under a loop the pen goes backwards (_goes_back below measures how far;
+                # the climb's first few pixels may hardly go either way)
                 inner = [*parts[n - 1], *part]
+                if s == 0 or fall_sense != s or not _sets_off_back(inner, part[0], ctx, s):
+                    break
                 backwards = 180.0 if s < 0 else 0.0        # heading under the loop
                 if _drags(inner, parts[n - 2], ctx, backwards):
                     break                          # a drag along the ground: a moonwalk
