@@ -246,6 +246,10 @@ _CHARACTERS: dict = {}
 
 def check_session(path: Path, fps: float = 60.0) -> Result:
     session = load_session(path)
+    if session.mode == "3d":
+        # a 3D session's strokes are drawn in perspective over a 3D ground: read as a 2D
+        # scene they put steps below the ground line. bench/landing3d.py checks 3D.
+        return Result()
     if session.character not in _CHARACTERS:
         _CHARACTERS[session.character] = character_from_dict(
             load_character(session.character), f"characters/{session.character}.yaml")

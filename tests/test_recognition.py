@@ -2,8 +2,8 @@
 
 - tests/corpus/heldout: synthetic children's doodles (tests/corpus/strokegen.py) drawn with
   other seeds AND other hands/devices than tests/corpus/tuning; every gesture of a doodle
-  must be right (kind, direction, loops) in >= 95 % of them (the bar; asserted: the
-  94 % reached so far), every motion in >= 90 %.
+  must be right (kind, direction, loops) in >= 95 % of them (the bar), every motion in
+  >= 90 %.
 - tests/data/touch-gestures.json: real single-stroke finger gestures (Vatavu et al. 2017
   low-vision set, via Gester): an "M" is two spikes drawn to the right, a swipe is one line
   in its direction, in >= 95 % of the samples (a few real samples are malformed).
@@ -25,10 +25,9 @@ if str(ROOT) not in sys.path:
 from bench.recognition import evaluate, gesture_text, print_report  # noqa: E402
 
 TOUCH = ROOT / "tests" / "data" / "touch-gestures.json"
-# Issue 2's bar is 95 % of held-out doodles with every gesture right; the analyser reaches
-# 94.7 % today (tuning: 99.2 %, stress: 93.9 %), so this guards that figure against
-# regressions rather than claiming the bar: raise it to 0.95 when the analyser gets there.
-GESTURES_MIN = 0.94
+# Issue 2's bar: 95 % of held-out doodles with every gesture right (today 95.9 %; tuning
+# 99.6 %, stress 95.9 %), 90 % with every motion right (95.9 %).
+GESTURES_MIN = 0.95
 MOTIONS_MIN = 0.90
 TOUCH_MIN = 0.95
 EXPECTED_TOUCH = {"letter_M": [("spike", "right", 0), ("spike", "right", 0)],
@@ -87,11 +86,11 @@ def test_real_touch_gestures():
 # tools/othergen (jerk-limited strokes re-timed), tools/thirdgen (sigma-lognormal pen,
 # four devices) and tools/fourthgen (a spring chasing a child's planned path, device event
 # quirks taken from the real touch data). Their out/ folders are tuned on now, so these
-# guard their figures (93.0, 95.0 and 95.3 % every gesture right) against regressions;
-# fresh seeds, never tuned on, read better than 94 % (python tools/thirdgen/gen.py --seed N
+# guard their figures (94.6, 95.7 and 96.3 % every gesture right) against regressions;
+# fresh seeds, never tuned on, read 95.7-98.7 % (python tools/thirdgen/gen.py --seed N
 # --out DIR, then score.py --dir DIR; the same for fourthgen).
-OTHER_HANDS = {"tools/othergen/out": 0.91, "tools/thirdgen/out": 0.93,
-               "tools/fourthgen/out": 0.93}
+OTHER_HANDS = {"tools/othergen/out": 0.92, "tools/thirdgen/out": 0.93,
+               "tools/fourthgen/out": 0.94}
 
 
 @pytest.mark.parametrize("folder", sorted(OTHER_HANDS))
