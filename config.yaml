@@ -46,6 +46,8 @@ sketch:
                                   # never a hook, however long the flat top
   lead_min_deg: 55.0              # a line this steep down at pen-down (or up at pen-up) only brings the
                                   # pen to the ground (or away): no move
+  lead_tail_max_px: 30.0          # a flat tail shorter than this at pen-up after a loop is the pen running
+                                  # out of the loop's fall, not a shuffle step
   line_min_px: 10.0               # a straight token shorter than this makes no line gesture on its own
   sweep_turn_max_deg: 60.0        # a stroke that is one curved token turning no more than this...
   sweep_min_px: 100.0             # ...and at least this long is a line: a swipe (thesis 4.2.5 has no

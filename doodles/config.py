@@ -53,6 +53,7 @@ class SketchParams:
     sweep_turn_max_deg: float
     sweep_min_px: float
     lead_min_deg: float
+    lead_tail_max_px: float
     linear_ratio_max: float
     linear_offset_px: float
     linear_offset_ratio: float

@@ -144,7 +144,8 @@ class Analyzer:
     def _parse(self, new: list[Token], done: bool) -> list[Gesture]:
         self.tokens += new
         found, used = parse(self.tokens[self._used:], self.ctx, done, at_start=self._used == 0,
-                            stroke_tokens=len(self.tokens))
+                            stroke_tokens=len(self.tokens),
+                            previous=self.gestures[-1] if self.gestures else None)
         self._used += used
         self.gestures += found
         return found

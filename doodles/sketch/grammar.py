@@ -146,13 +146,15 @@ def gesture(name: str) -> Callable[[type], type]:
 
 def parse(tokens: Sequence[Token], ctx: Context, done: bool, at_start: bool = True,
           stroke_tokens: int | None = None,
-          rules: Sequence[GestureRule] | None = None) -> tuple[list[Gesture], int]:
+          rules: Sequence[GestureRule] | None = None,
+          previous: Gesture | None = None) -> tuple[list[Gesture], int]:
     """Gestures that are certain from tokens[0:], and how many tokens they used up.
 
     With done=False (the pen is still down) it stops at the first place where a longer
     match might still come; with done=True it reads everything. at_start: tokens[0] is
     the stroke's first token; stroke_tokens: how many tokens the stroke has so far
-    (default: these), which tells a lone line from a line leading in to a doodle.
+    (default: these), which tells a lone line from a line leading in to a doodle;
+    previous: the gesture found just before tokens[0], if any.
     """
     total = len(tokens) if stroke_tokens is None else stroke_tokens
     rules = REGISTRY if rules is None else rules
@@ -167,8 +169,9 @@ def parse(tokens: Sequence[Token], ctx: Context, done: bool, at_start: bool = Tr
             found = rule.match(rest, ctx)
             if found is not None and (best is None or len(found.tokens) > len(best.tokens)):
                 best = found
+        before = out[-1] if out else previous
         lead = best is not None and _lead(best, at_start and pos == 0,
-                                          done and pos == len(tokens) - 1, ctx)
+                                          done and pos == len(tokens) - 1, ctx, before)
         if lead and total == 1:
             if not done:
                 break              # a lead-in, or a stroke that is just this line: wait
@@ -194,13 +197,19 @@ def _sweep(t: Token, ctx: Context) -> bool:
     return t.curved and abs(t.angle_deg) <= p.sweep_turn_max_deg and t.length_px >= p.sweep_min_px
 
 
-def _lead(found: Gesture, first: bool, last: bool, ctx: Context) -> bool:
+def _lead(found: Gesture, first: bool, last: bool, ctx: Context,
+          before: Gesture | None = None) -> bool:
     """A steep line down to the ground at pen-down, or up off it at pen-up, is the pen
     coming and going, not a move: the doodle starts and ends on the ground (SPEC 5).
-    (A stroke that is nothing but a line stays a line.)"""
+    So is a short flat tail at pen-up after a loop: the pen running out of the loop's
+    fall along the ground (a shuffle step is longer). (A stroke that is nothing but a
+    line stays a line.)"""
     t = found.tokens[0]
     if found.kind != "line":
         return False
+    if (last and before is not None and before.kind.endswith("loop")
+            and t.length_px < ctx.params.lead_tail_max_px):
+        return True
     steep = math.degrees(math.atan2(abs(t.y1 - t.y0), abs(t.x1 - t.x0)))
     if steep < ctx.params.lead_min_deg:
         return False
