@@ -11,7 +11,10 @@ failed on quickly drawn hats and moonwalks (6.3):
   most of the bend seen at side 3d, and at least one of the 3d arms is straight; tight
   arcs and loop tops then give no false corners;
 * the thesis's speed test (corners are drawn slowly) drops only gentle candidates; a cusp
-  sharper than corner_sharp_deg is a corner at any speed.
+  sharper than corner_sharp_deg is a corner at any speed;
+* footfalls: where a bump's fall lands on a line along the ground (or a climb leaves it)
+  the bend may be shallow, but the pen all but stops there. Such a cut is firm: no merge
+  of straight pieces undoes it (an arc's fall running into a line, thesis Figure 6.16).
 
 Runs once per rough segment when it closes: amortised O(1) work per sample.
 """
