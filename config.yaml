@@ -118,6 +118,7 @@ sketch:
   spike_steep_bulge_max: 0.12     # ...unless both sides bow out together more than this (a tall jump's
   spike_steep_side_bow: 0.045     # round top) and neither is straighter than this (finger M's: a side
                                   # is, or the pair bulges less, for 99 % of their steep tips)
+  spike_steep_point_share: 0.7    # ...or unless its tip is this pointed (short-arm bend / long-arm bend)
   spike_tip_share_straight: 0.85  # ...or whose short-arm bend is this share of the long one (a point)
   spike_tip_share: 0.6            # bowed sides need this share: a clear point (sides at least
   spike_big_side_px: 120.0        # this long; shorter bowed sides need spike_tip_share_straight)

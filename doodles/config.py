@@ -96,6 +96,7 @@ class SketchParams:
     spike_lopsided_ratio: float
     spike_steep_bulge_max: float
     spike_steep_side_bow: float
+    spike_steep_point_share: float
     spike_big_side_px: float
     spike_dome_bulge_min: float
     spike_dome_tip_share: float

@@ -65,9 +65,11 @@ def is_spike(up: Token, down: Token, ctx: Context) -> bool:
     if most <= p.spike_side_bow_max:
         # two straight sides: a spike if the tip is steep or pointed; a flat, round top
         # on straight halves is a low arc (corpus arcs: tip bend 68-115, share 0.44-0.83)
-        # (steep and domed, both sides bowing out, is a tall jump's round top)
+        # (steep and domed, both sides bowing out, is a tall jump's round top unless its
+        # tip is fairly pointed)
         steep = wide >= p.spike_steep_tip_deg and (
-            bulge <= p.spike_steep_bulge_max or min(up.bow, down.bow) <= p.spike_steep_side_bow)
+            bulge <= p.spike_steep_bulge_max or min(up.bow, down.bow) <= p.spike_steep_side_bow
+            or share >= p.spike_steep_point_share)
         return steep or share >= p.spike_tip_share_straight
     # sides bowed a little more make a spike only with a pointed tip; a big one (a
     # finger's M) may be less pointed than a small bump, where a lopsided, pointy top
