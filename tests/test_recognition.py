@@ -86,7 +86,7 @@ def test_real_touch_gestures():
 # tools/othergen (jerk-limited strokes re-timed), tools/thirdgen (sigma-lognormal pen,
 # four devices) and tools/fourthgen (a spring chasing a child's planned path, device event
 # quirks taken from the real touch data). Their out/ folders are tuned on now, so these
-# guard their figures (94.6, 95.7 and 96.3 % every gesture right) against regressions;
+# guard their figures (95.0, 95.7 and 96.3 % every gesture right) against regressions;
 # fresh seeds, never tuned on, read 95.7-98.7 % (python tools/thirdgen/gen.py --seed N
 # --out DIR, then score.py --dir DIR; the same for fourthgen).
 OTHER_HANDS = {"tools/othergen/out": 0.92, "tools/thirdgen/out": 0.93,
