@@ -28,6 +28,7 @@ os.environ["SDL_VIDEODRIVER"] = "dummy"
 os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
 
 from doodles.io.session import Session, load_session, save_session  # noqa: E402
+from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 from doodles.render.export import export_session, session_frames  # noqa: E402
 
 ANIMATION_S = 10.0
@@ -41,7 +42,7 @@ def cut(session: Session, drawing_s: float) -> Session:
 
 def ten_second_doodle(fps: int) -> Session:
     """moves.yaml cut at the first drawing time whose animation lasts ANIMATION_S."""
-    session = load_session(ROOT / "sessions/moves.yaml")
+    session = load_session(BUNDLED_SESSIONS / "moves.yaml")
     drawing_s = ANIMATION_S
     while True:
         doodle = cut(session, drawing_s)
@@ -86,7 +87,7 @@ def main() -> int:
         print(json.dumps({"doodle": "10 s animation (moves.yaml, cut)", "format": "gif",
                           "command": "main.py export",
                           "wall_s": round(time.perf_counter() - start, 3)}), flush=True)
-        full = load_session(ROOT / "sessions/moves.yaml")
+        full = load_session(BUNDLED_SESSIONS / "moves.yaml")
         print(json.dumps({"doodle": "moves.yaml (whole)",
                           **timed(full, tmp / "full.gif", args.fps, size)}), flush=True)
     return 0

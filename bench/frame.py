@@ -37,6 +37,7 @@ os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
 import numpy as np  # noqa: E402
 
 from doodles.io.session import Session, load_session, save_session  # noqa: E402
+from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 
 SOURCES = ("demo", "moves", "flips", "walk", "example")
 
@@ -46,7 +47,7 @@ def busy_session(repeat: int, three_d: bool = False) -> Session:
     strokes, clock = [], 0.0
     for _ in range(repeat):
         for name in SOURCES:
-            for stroke in load_session(ROOT / "sessions" / f"{name}.yaml").strokes:
+            for stroke in load_session(BUNDLED_SESSIONS / f"{name}.yaml").strokes:
                 if not stroke:
                     continue
                 t0 = stroke[0][2]

@@ -58,6 +58,7 @@ from doodles.io.session import load_session  # noqa: E402
 from doodles.motion.simulate import perform  # noqa: E402
 from doodles.motion.synth.governor import MAX_STRETCH  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
+from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 from doodles.world.build import scene_for  # noqa: E402
 from doodles.world.scene import flat_scene  # noqa: E402
 
@@ -261,7 +262,7 @@ def check_session(path: Path, fps: float = 60.0) -> Result:
 def session_files(splits=SPLITS) -> list[Path]:
     out = []
     for split in splits:
-        folder = ROOT / "sessions" if split == "sessions" else ROOT / "tests" / "corpus" / split
+        folder = BUNDLED_SESSIONS if split == "sessions" else ROOT / "tests" / "corpus" / split
         if split != "sessions":             # sessions/*.json are the app's autosaves
             out += sorted(p for p in folder.glob("*.json") if p.name != "labels.json")
         out += sorted(folder.glob("*.yaml"))

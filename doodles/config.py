@@ -15,9 +15,8 @@ from typing import Any, get_type_hints
 import yaml
 
 from doodles.errors import DataError
+from doodles.places import CONFIG_PATH
 
-ROOT = Path(__file__).resolve().parent.parent
-CONFIG_PATH = ROOT / "config.yaml"
 SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 

@@ -6,13 +6,21 @@ module imports pygame (STYLE: tests run headless).
 
 from __future__ import annotations
 
+import atexit
 import os
+import shutil
 import sys
+import tempfile
 from pathlib import Path
 
 os.environ["SDL_VIDEODRIVER"] = "dummy"
 os.environ["SDL_AUDIODRIVER"] = "dummy"
 os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+# The child's files (doodles/places.py) go to a folder of the test run's own, never to the
+# real home: subprocesses inherit it too.
+TEST_HOME = tempfile.mkdtemp(prefix="doodles-test-home-")
+os.environ["MOTION_DOODLES_HOME"] = TEST_HOME
+atexit.register(shutil.rmtree, TEST_HOME, True)
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 if str(REPO_ROOT) not in sys.path:

@@ -9,6 +9,7 @@ import numpy as np
 from PIL import Image
 
 from doodles.io.session import load_session
+from doodles.places import BUNDLED_SESSIONS
 from doodles.render.gif import render_gif
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -24,7 +25,7 @@ def _frames(path: Path) -> list[np.ndarray]:
 
 
 def test_a_3d_session_renders_in_3d(tmp_path):
-    session = load_session(ROOT / "sessions" / "demo3d.yaml")
+    session = load_session(BUNDLED_SESSIONS / "demo3d.yaml")
     from doodles.character.model import load
     from doodles.motion.sim3d import simulate_3d
     from doodles.world.build import scene_for

@@ -16,6 +16,7 @@ import shapes  # noqa: E402
 from doodles.app import palette  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
+from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 from doodles.render import draw  # noqa: E402
 
 STEPS = shapes.stroke(
@@ -121,7 +122,7 @@ def test_buttons_act_on_press_and_keys_undo_redo(app):
 
 
 def test_replaying_a_saved_session_twice_gives_the_same_poses(tmp_path):
-    session = load_session(Path(__file__).parent.parent / "sessions" / "flips.yaml")
+    session = load_session(BUNDLED_SESSIONS / "flips.yaml")
     runs = []
     for n in range(2):
         app = make_app(tmp_path / str(n))
@@ -171,7 +172,7 @@ def test_child_sized_mistakes_never_break_it(app, name, points):
 
 
 def test_idle_demo_plays_and_a_touch_brings_the_work_back(tmp_path):
-    demo = Path(__file__).parent.parent / "sessions" / "demo.yaml"
+    demo = BUNDLED_SESSIONS / "demo.yaml"
     app = make_app(tmp_path, demo_files=[demo])
     try:
         draw_stroke(app, STEPS)

@@ -13,17 +13,18 @@ from app_helpers import draw_stroke, make_app, pixel, post_mouse, settle
 sys.path.insert(0, str(Path(__file__).parent))
 import figure_strokes  # noqa: E402
 import shapes  # noqa: E402
+from conftest import REPO_ROOT as ROOT  # noqa: E402
 
 from doodles.app.silhouette import PART_COLOURS  # noqa: E402
 from doodles.character.model import load as load_character  # noqa: E402
 from doodles.character.sketch import build_character  # noqa: E402
-from doodles.config import ROOT  # noqa: E402
 from doodles.io.character import load_character as read_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
+from doodles.places import user_characters_dir  # noqa: E402
 from doodles.world.build import scene_for  # noqa: E402
 
-CHARACTERS = ROOT / "characters"
-BOBBLE = load_session(ROOT / "sessions/characters/bobble-drawing.yaml").strokes
+CHARACTERS = ROOT / "doodles" / "data" / "characters"
+BOBBLE = load_session(ROOT / "doodles/data/sessions/characters/bobble-drawing.yaml").strokes
 WALK = shapes.stroke(shapes.arc_path(220, 60, 24), shapes.arc_path(280, 60, 24))
 
 
@@ -93,7 +94,7 @@ def test_seven_parts_in_any_order_then_done_make_the_character(app, tmp_path):
     assert app.current is app.draw_screen
     work = app.draw_screen.work
     name = work.character_name
-    assert name != "default" and (CHARACTERS / f"{name}.yaml").is_file()
+    assert name != "default" and (user_characters_dir() / f"{name}.yaml").is_file()
     saved = read_character(name)["links"]
     assert saved.keys() == expected.keys()
     for link, length in expected.items():

@@ -19,10 +19,11 @@ from doodles.app.player import schedule
 from doodles.config import default_config
 from doodles.io.session import load_session
 from doodles.pipeline import analyze
+from doodles.places import BUNDLED_SESSIONS
 from doodles.world.build import scene_for
 
 ROOT = Path(__file__).resolve().parent.parent
-SESSIONS = ROOT / "sessions"
+SESSIONS = BUNDLED_SESSIONS
 
 
 def run_main(
@@ -39,7 +40,7 @@ def run_main(
 
 
 def test_headless_uncapped_play_prints_one_json_line():
-    done = run_main("play", "sessions/example.yaml", "--headless", "--uncapped")
+    done = run_main("play", "doodles/data/sessions/example.yaml", "--headless", "--uncapped")
     assert done.returncode == 0, done.stderr
     lines = [line for line in done.stdout.splitlines() if line.startswith("{")]
     assert len(lines) == 1
@@ -62,7 +63,7 @@ def test_no_display_says_so_in_one_line():
     assert done.returncode == 1
     ours = [line for line in done.stderr.splitlines() if "Motion Doodles" in line]
     assert len(ours) == 1
-    assert "python main.py render sessions/demo.yaml --out demo.gif" in ours[0]
+    assert "motion-doodles render demo --out demo.gif" in ours[0]
 
 
 SAVER = """
@@ -72,7 +73,7 @@ from pathlib import Path
 import numpy as np
 from doodles.app.live import StrokeRecord
 from doodles.app.store import AutosaveText
-from doodles.io.session import write_atomic
+from doodles.io.atomic import write_atomic
 texts, strokes, path = AutosaveText(), (), Path({path!r})
 for n in range(1, 100000):
     pts = np.column_stack([np.arange(3000.0), np.full(3000, 600.0), np.arange(3000) / 100])

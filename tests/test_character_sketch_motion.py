@@ -33,6 +33,7 @@ from doodles.io.names import CHARACTERS_DIR, known_names
 from doodles.io.session import Session, save_session
 from doodles.motion.simulate import perform, simulate_motions
 from doodles.motion.types import Motion
+from doodles.places import user_characters_dir
 from doodles.render.draw import SKY, draw_character, draw_scene, drawn_link_points
 from doodles.render.gif import render_gif
 from doodles.world.build import scene_for
@@ -136,7 +137,7 @@ def test_cli_character_new(tmp_path, capsys):
     good, six = tmp_path / "seven.yaml", tmp_path / "six.yaml"
     save_session(Session(strokes=tuple(tuple(map(tuple, s)) for s in drawn)), good)
     save_session(Session(strokes=tuple(tuple(map(tuple, s)) for s in drawn[:6])), six)
-    target = CHARACTERS_DIR / f"{name}.yaml"
+    target = user_characters_dir() / f"{name}.yaml"
     try:
         assert main.main(["character", "new", str(good), "--name", name]) == 0
         out = capsys.readouterr().out

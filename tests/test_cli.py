@@ -47,10 +47,9 @@ needs_analyser = pytest.mark.skipif(not analyser_ready(),
 
 
 def load_main():
-    spec = importlib.util.spec_from_file_location("motion_doodles_main", MAIN)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    """The command line's module (main.py only starts doodles.cli), freshly imported."""
+    import doodles.cli
+    return importlib.reload(doodles.cli)
 
 
 def write(path: Path, data: object) -> Path:
@@ -215,7 +214,7 @@ def test_no_command_without_a_display_points_to_render() -> None:
                             text=True, timeout=120, env=env)
     assert result.returncode == 1
     ours = [line for line in result.stderr.splitlines() if "Motion Doodles" in line]
-    assert len(ours) == 1 and "python main.py render sessions/demo.yaml --out demo.gif" in ours[0]
+    assert len(ours) == 1 and "motion-doodles render demo --out demo.gif" in ours[0]
 
 
 def test_importing_main_does_no_work(capsys: pytest.CaptureFixture[str]) -> None:
@@ -353,7 +352,7 @@ def test_analyze_odd_but_valid_strokes(tmp_path: Path) -> None:
 def test_analyze_real_good_and_bad_files(tmp_path: Path) -> None:
     good = write(tmp_path / "good.yaml", good_session_data())
     bad = write(tmp_path / "bad.yaml", good_session_data(level="a/b"))
-    example = REPO_ROOT / "sessions" / "example.yaml"
+    example = REPO_ROOT / "doodles" / "data" / "sessions" / "example.yaml"
     result = run("analyze", "--json", str(good), str(bad), str(example))
     assert result.returncode == 2
     rows = [json.loads(line) for line in result.stdout.splitlines()]

@@ -15,6 +15,7 @@ from conftest import REPO_ROOT
 
 from doodles.character.skeleton import END, JOINT_NAMES, LINK_NAMES, PARENT, START
 from doodles.io.session import load_session
+from doodles.places import BUNDLED_SESSIONS
 from doodles.render.bvh import LEG_CM, REST_DEG, mapping_for, write_bvh
 from doodles.render.bvh_check import bvh_joint_positions, read_bvh
 from doodles.render.export import export_session, session_frames
@@ -25,7 +26,7 @@ FPS = 30
 @pytest.fixture(scope="module")
 def flips(tmp_path_factory):
     """sessions/flips.yaml (walks and three flips, so angles pass 180 degrees) as BVH."""
-    frames, character, scene = session_frames(load_session(REPO_ROOT / "sessions/flips.yaml"), FPS)
+    frames, character, scene = session_frames(load_session(BUNDLED_SESSIONS / "flips.yaml"), FPS)
     mapping = mapping_for(frames, character.skeleton, scene.ground_at)
     path = tmp_path_factory.mktemp("bvh") / "flips.bvh"
     count = write_bvh(frames, character.skeleton, path, FPS, mapping)
@@ -121,7 +122,7 @@ def test_export_session_writes_bvh_without_pygame(tmp_path: Path):
     out = tmp_path / "walk.bvh"
     code = ("import sys; from doodles.io.session import load_session; "
             "from doodles.render.export import export_session; "
-            f"r = export_session(load_session({str(REPO_ROOT / 'sessions/walk.yaml')!r}), "
+            f"r = export_session(load_session({str(BUNDLED_SESSIONS / 'walk.yaml')!r}), "
             f"{str(out)!r}, 60); print(r.frames); assert 'pygame' not in sys.modules")
     result = subprocess.run([sys.executable, "-c", code], cwd=REPO_ROOT, capture_output=True,
                             text=True, timeout=120)
@@ -131,6 +132,6 @@ def test_export_session_writes_bvh_without_pygame(tmp_path: Path):
 
 def test_progress_reaches_one(tmp_path: Path):
     seen: list[float] = []
-    export_session(load_session(REPO_ROOT / "sessions/example.yaml"), tmp_path / "a.bvh",
+    export_session(load_session(BUNDLED_SESSIONS / "example.yaml"), tmp_path / "a.bvh",
                    progress=seen.append)
     assert seen and seen[-1] == 1.0 and seen == sorted(seen)

@@ -14,6 +14,7 @@ from PIL import Image
 
 from doodles.character.model import default_character
 from doodles.io.session import Session, load_session
+from doodles.places import BUNDLED_SESSIONS
 from doodles.render.draw import INK, SKY
 from doodles.render.export import ExportProblem, export_session, session_frames
 from doodles.render.frames import scene_palette
@@ -25,7 +26,7 @@ WALK = Session(strokes=(tuple(tuple(p) for p in good_session_data()["strokes"][0
 
 @pytest.mark.parametrize("fps", [10, 20, 25])
 def test_gif_has_one_frame_per_animation_frame_and_exact_delays(tmp_path: Path, fps: int):
-    session = load_session(REPO_ROOT / "sessions/example.yaml")
+    session = load_session(BUNDLED_SESSIONS / "example.yaml")
     frames = session_frames(session, fps)[0]
     result = export_session(session, tmp_path / "a.gif", fps, SIZE)
     with Image.open(tmp_path / "a.gif") as gif:
@@ -63,7 +64,7 @@ def test_unknown_suffix_names_the_formats(tmp_path: Path):
 def test_mp4_has_one_frame_per_animation_frame(tmp_path: Path, size):
     pytest.importorskip("imageio_ffmpeg", reason="the mp4 extra is not installed")
     from doodles.render.mp4 import mp4_frame_count
-    session = load_session(REPO_ROOT / "sessions/example.yaml")
+    session = load_session(BUNDLED_SESSIONS / "example.yaml")
     result = export_session(session, tmp_path / "a.mp4", 30, size)
     assert result.frames == len(session_frames(session, 30)[0]) > 5
     assert mp4_frame_count(tmp_path / "a.mp4") == result.frames
@@ -114,8 +115,8 @@ def run_main(*args: str, cwd: Path = REPO_ROOT) -> subprocess.CompletedProcess:
 
 def test_cli_export_each_format(tmp_path: Path):
     for name in ("a.gif", "a.bvh"):
-        result = run_main("export", "sessions/example.yaml", "--out", str(tmp_path / name),
-                          "--fps", "20", "--size", "320x180")
+        result = run_main("export", str(BUNDLED_SESSIONS / "example.yaml"),
+                          "--out", str(tmp_path / name), "--fps", "20", "--size", "320x180")
         assert result.returncode == 0, result.stderr
         assert result.stdout.strip().endswith("frames at 20 fps)")
         assert result.stderr == ""              # no bar: stderr is a pipe here
@@ -130,7 +131,7 @@ def test_cli_export_each_format(tmp_path: Path):
 ])
 def test_cli_export_problems_are_one_line(tmp_path: Path, args, message):
     args = [a.replace("OUT", str(tmp_path)) for a in args]
-    result = run_main("export", "sessions/example.yaml", *args)
+    result = run_main("export", str(BUNDLED_SESSIONS / "example.yaml"), *args)
     assert result.returncode == 2
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and message in lines[0] and "Traceback" not in result.stderr

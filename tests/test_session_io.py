@@ -11,6 +11,7 @@ import yaml
 from conftest import good_session_data
 
 from doodles.errors import DataError
+from doodles.io import atomic
 from doodles.io import session as session_io
 from doodles.io.session import Session, load_session, save_session
 
@@ -34,7 +35,7 @@ def test_valid_session_loads_into_a_session(tmp_path: Path, suffix: str) -> None
 
 def test_shipped_example_session_loads() -> None:
     root = Path(__file__).resolve().parent.parent
-    for path in sorted((root / "sessions").glob("*.yaml")):
+    for path in sorted((root / "doodles" / "data" / "sessions").glob("*.yaml")):
         assert load_session(path).strokes
 
 
@@ -254,7 +255,7 @@ def test_failed_save_leaves_old_file_and_no_temp_files(tmp_path: Path, failing: 
     def broken(*args: object, **kwargs: object) -> None:
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(session_io.os, failing.split(".")[1], broken)
+    monkeypatch.setattr(atomic.os, failing.split(".")[1], broken)
     with pytest.raises(DataError) as caught:
         save_session(SESSION, path)
     monkeypatch.undo()

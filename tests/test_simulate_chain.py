@@ -17,7 +17,7 @@ from doodles.motion.simulate import perform, teleport_px
 from doodles.pipeline import analyze
 from doodles.world.build import scene_for
 
-FLIPS = "sessions/flips.yaml"     # stroke 2 starts 200 px from where stroke 1 ends
+FLIPS = "doodles/data/sessions/flips.yaml"     # stroke 2 starts 200 px from where stroke 1 ends
 
 
 def _session(path: str):

@@ -52,13 +52,13 @@ def main() -> None:
     for seed, (name, (title, figure)) in enumerate(EXAMPLES.items()):
         drawn, _ = strokes(figure, seed=seed + 11)
         save_session(Session(strokes=tuple(tuple(map(tuple, s)) for s in drawn)),
-                     ROOT / "sessions" / "characters" / f"{name}-drawing.yaml")
+                     ROOT / "doodles" / "data" / "sessions" / "characters" / f"{name}-drawing.yaml")
         save_character(build_character(drawn, title), new_character_path(name))
         scene = scene_for("default", name)
         doodle = demo_strokes(0.7 * scene.max_step_length, 0.3 * scene.jump_threshold,
                               220.0, min(1.5 * scene.jump_threshold, 300.0))
         save_session(Session(character=name, strokes=tuple(tuple(map(tuple, s)) for s in doodle)),
-                     ROOT / "sessions" / f"{name}-walk-jump.yaml")
+                     ROOT / "doodles" / "data" / "sessions" / f"{name}-walk-jump.yaml")
         print(f"{name}: step {scene.max_step_length:.0f} px, jump threshold "
               f"{scene.jump_threshold:.0f} px")
 

@@ -18,9 +18,10 @@ from pathlib import Path
 
 import pygame
 
-from doodles.config import ROOT, Config
+from doodles.config import Config
 from doodles.errors import DataError
 from doodles.io.session import Session
+from doodles.places import user_sessions_dir
 
 from .character_screen import CharacterScreen
 from .character_sheet import CharacterSheet
@@ -35,7 +36,6 @@ from .stats import FrameStats
 from .store import AUTOSAVE_NAME, Saver, new_save_path, open_session
 from .widgets import Toast
 
-SESSIONS_DIR = ROOT / "sessions"
 TITLE = "Motion Doodles"
 SWITCH_INTERVAL_S = 0.001  # the saver's thread gives the GIL back quickly: frames stay even
 
@@ -45,7 +45,7 @@ class AppOptions:
     headless: bool = False
     uncapped: bool = False
     sound: bool = True
-    sessions_dir: Path = SESSIONS_DIR
+    sessions_dir: Path = field(default_factory=user_sessions_dir)
     demo_files: list[Path] = field(default_factory=list)
     size: tuple[int, int] | None = None
 

@@ -22,7 +22,7 @@ import pygame
 from doodles.character.sketch import SketchProblem, build_character, recognise_parts
 from doodles.errors import DataError
 from doodles.io.character import new_character_path, save_character
-from doodles.io.names import CHARACTERS_DIR
+from doodles.io.names import character_dirs, known_names
 
 from . import palette
 from .canvas import InkLayer, View
@@ -244,7 +244,7 @@ class CharacterScreen(Screen):
 def new_character_name() -> str:
     """drawn-YYYYMMDD-HHMMSS, never the name of a character already there."""
     stamp = time.strftime("%Y%m%d-%H%M%S")
-    name, n = f"drawn-{stamp}", 2
-    while (CHARACTERS_DIR / f"{name}.yaml").exists():
+    name, n, taken = f"drawn-{stamp}", 2, set(known_names(character_dirs()))
+    while name in taken:
         name, n = f"drawn-{stamp}-{n}", n + 1
     return name

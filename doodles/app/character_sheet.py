@@ -10,7 +10,7 @@ import pygame
 
 from doodles.character.model import load as load_character
 from doodles.errors import DataError
-from doodles.io.names import CHARACTERS_DIR, known_names
+from doodles.io.names import character_dirs, known_names
 from doodles.motion.simulate import simulate_motions
 from doodles.render.draw import draw_character
 from doodles.world.build import scene_for
@@ -27,7 +27,7 @@ class CharacterSheet(Sheet):
     columns = 4
 
     def load(self) -> None:
-        self.names = known_names(CHARACTERS_DIR)
+        self.names = known_names(character_dirs())
         self.pictures: list[pygame.Surface | None] = []
         for name in self.names:
             try:

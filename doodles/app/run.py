@@ -17,14 +17,14 @@ EXIT_NO_DISPLAY = 1
 HEADLESS_SLACK_S = 30.0  # a headless replay stops this long after its last stroke at most
 NO_DISPLAY = (
     "Motion Doodles needs a display and found none ({why}); without one, make a GIF: "
-    "python main.py render sessions/demo.yaml --out demo.gif"
+    "motion-doodles render demo --out demo.gif"
 )
 
 
 def demo_files() -> list:
-    from .app import SESSIONS_DIR
+    from doodles.places import BUNDLED_SESSIONS
 
-    return [p for p in (SESSIONS_DIR / f"{n}.yaml" for n in DEMO_NAMES) if p.is_file()]
+    return [p for p in (BUNDLED_SESSIONS / f"{n}.yaml" for n in DEMO_NAMES) if p.is_file()]
 
 
 def display_problem() -> str | None:

@@ -12,7 +12,7 @@ import pygame
 
 from doodles.errors import DataError
 from doodles.io.level import load_level
-from doodles.io.names import LEVELS_DIR, known_names
+from doodles.io.names import known_names, level_dirs
 from doodles.io.session import load_session
 from doodles.render.draw import draw_scene, draw_stroke
 from doodles.world.build import scene_for
@@ -183,7 +183,7 @@ class LevelSheet(Sheet):
     columns = 3
 
     def load(self) -> None:
-        self.levels = known_names(LEVELS_DIR)
+        self.levels = known_names(level_dirs())
         self.pictures = []
         for name in self.levels:
             try:

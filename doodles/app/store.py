@@ -17,7 +17,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from doodles.errors import DataError
-from doodles.io.session import FORMAT, VERSION, Session, load_session, save_session, write_atomic
+from doodles.io.atomic import write_atomic
+from doodles.io.session import FORMAT, VERSION, Session, load_session, save_session
 
 from .live import StrokeRecord
 

@@ -13,14 +13,15 @@ from typing import Any
 from doodles.config import read_yaml
 from doodles.errors import DataError
 from doodles.io.checks import finite_number, mapping, positive_number, require_keys, type_name
-from doodles.io.names import CHARACTERS_DIR, character_file
+from doodles.io.names import BUNDLED_CHARACTERS, Folders, character_file, known_names
+from doodles.places import user_characters_dir
 
 # thesis 3.2: three torso links, head, arm, leg and foot (mirrored left and right)
 REQUIRED_LINKS = ("pelvis", "belly", "chest", "head", "upper_arm", "lower_arm",
                   "thigh", "shin", "heel", "toe")
 
 
-def load_character(name: str = "default", directory: Path = CHARACTERS_DIR) -> dict:
+def load_character(name: str = "default", directory: Folders = None) -> dict:
     """Read and validate characters/<name>.yaml; problems are DataErrors naming the key."""
     path = character_file(name, "character", directory)
     return character_from_data(read_yaml(path), str(path))
@@ -50,16 +51,23 @@ def character_from_data(data: Any, path: str) -> dict:
 
 # --- drawn characters (issue 5, doodles/character/sketch.py) ----------------------------
 
-PROTECTED_CHARACTERS = ("default",)     # shipped characters a drawing must never replace
+def new_character_path(name: Any, directory: Path | None = None, *,
+                       replace: bool = False) -> Path:
+    """Where a drawn character called name is saved (the user's characters folder).
 
-
-def new_character_path(name: Any, directory: Path = CHARACTERS_DIR) -> Path:
-    """Where a drawn character called name is saved; a DataError for a path or 'default'."""
+    A DataError for a path, for a shipped character's name (a drawing never replaces
+    one), and for the name of a drawn character already there unless replace is True.
+    """
     from doodles.io.names import check_plain_name
     name = check_plain_name(name, "character name", "--name")
-    if name in PROTECTED_CHARACTERS:
-        raise DataError("--name", f"{name!r} is the built-in character: choose another name")
-    return directory / f"{name}.yaml"
+    if name in known_names(BUNDLED_CHARACTERS):
+        raise DataError("--name", f"{name!r} is a character that comes with the program: "
+                                  "choose another name")
+    target = (directory or user_characters_dir()) / f"{name}.yaml"
+    if target.exists() and not replace:
+        raise DataError("--name", f"a character called {name!r} is already there "
+                                  f"({target}); choose another name, or add --replace")
+    return target
 
 
 def save_character(mapping: dict, path: Path | str) -> None:
@@ -69,7 +77,7 @@ def save_character(mapping: dict, path: Path | str) -> None:
     import yaml
 
     from doodles.character.model import character_from_dict
-    from doodles.io.session import write_atomic
+    from doodles.io.atomic import write_atomic
     target = Path(path)
     character_from_dict(character_from_data(mapping, str(target)), str(target))
     head = {k: v for k, v in mapping.items() if k != "drawing"}
@@ -83,4 +91,8 @@ def save_character(mapping: dict, path: Path | str) -> None:
         for kind, lines in strokes.items():
             text += f"    {kind}:\n" + "".join(
                 f"    - {json.dumps([[float(a), float(c)] for a, c in line])}\n" for line in lines)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise DataError(str(target), f"cannot be saved ({exc.strerror or exc})") from None
     write_atomic(target, text)

@@ -6,15 +6,13 @@ A session is YAML or JSON (by its suffix when saving; either is read). Loading i
 loading only and every problem is one DataError naming the file and what is wrong. Odd
 strokes are not errors: an empty stroke, one point, a pen held still, timestamps that
 repeat or go backwards, far off-screen points all load as they are; the analyser copes.
-Saving is atomic: the new file is written beside the old one and swapped in with
-os.replace, so a failed save never harms an existing session.
+Saving goes through doodles.io.atomic, the one writer: a failed save never harms an
+existing session.
 """
 
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -23,8 +21,9 @@ import yaml
 
 from doodles.config import read_yaml
 from doodles.errors import DataError
+from doodles.io.atomic import write_atomic
 from doodles.io.checks import finite_number, mapping, require_keys, short_repr, type_name
-from doodles.io.names import CHARACTERS_DIR, LEVELS_DIR, character_file, level_file
+from doodles.io.names import Folders, character_file, level_file
 
 Stroke = tuple[tuple[float, float, float], ...]   # (x, y, t): screen px, y down; seconds
 
@@ -48,16 +47,16 @@ class Session:
     camera: dict | None = None     # 3D mode only (issue 6)
 
 
-def load_session(path: Path | str, *, levels_dir: Path = LEVELS_DIR,
-                 characters_dir: Path = CHARACTERS_DIR) -> Session:
+def load_session(path: Path | str, *, levels_dir: Folders = None,
+                 characters_dir: Folders = None) -> Session:
     """Read and validate one session file; any problem is a DataError naming the file."""
     name = str(path)
     data = _read_json(name) if name.lower().endswith(".json") else _read_yaml(name)
     return session_from_data(data, name, levels_dir=levels_dir, characters_dir=characters_dir)
 
 
-def session_from_data(data: Any, path: str, *, levels_dir: Path = LEVELS_DIR,
-                      characters_dir: Path = CHARACTERS_DIR) -> Session:
+def session_from_data(data: Any, path: str, *, levels_dir: Folders = None,
+                      characters_dir: Folders = None) -> Session:
     """Validate already-parsed session data (a mapping); path is only used in messages."""
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise DataError(path, f"is not a Motion Doodles session (needs format: {FORMAT})")
@@ -174,45 +173,6 @@ def save_session(session: Session, path: Path | str) -> None:
                 + yaml.dump(data, Dumper=SafeDumper, sort_keys=False,
                             default_flow_style=None, width=100))
     write_atomic(Path(name), text)
-
-
-def write_atomic(target: Path, text: str) -> None:
-    """Write text to target via a temporary file in the same folder and os.replace."""
-    directory = target.parent if str(target.parent) else Path(".")
-    tmp_name = None
-    try:
-        with tempfile.NamedTemporaryFile("w", encoding="utf-8", dir=directory,
-                                         prefix=f".{target.name}.", suffix=".tmp",
-                                         delete=False) as tmp:
-            tmp_name = tmp.name
-            tmp.write(text)
-            tmp.flush()
-            os.fsync(tmp.fileno())
-        os.replace(tmp_name, target)
-        tmp_name = None
-    except OSError as exc:
-        raise DataError(str(target), f"cannot be saved ({exc.strerror or exc})") from None
-    finally:
-        if tmp_name is not None:
-            try:
-                os.unlink(tmp_name)
-            except OSError:
-                pass
-    _sync_directory(directory)
-
-
-def _sync_directory(directory: Path) -> None:
-    """Make the rename itself durable where the system allows it (POSIX)."""
-    try:
-        fd = os.open(directory, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        os.fsync(fd)
-    except OSError:
-        pass
-    finally:
-        os.close(fd)
 
 
 def _check_camera(camera: dict, path: str) -> None:
