@@ -20,8 +20,9 @@ import pygame
 
 from doodles.config import Config
 from doodles.errors import DataError
+from doodles.io.atomic import clean_stale_temps
 from doodles.io.session import Session
-from doodles.places import user_sessions_dir
+from doodles.places import user_characters_dir, user_sessions_dir
 
 from .character_screen import CharacterScreen
 from .character_sheet import CharacterSheet
@@ -33,7 +34,7 @@ from .sheets import FileSheet, LevelSheet
 from .sound import Sounds
 from .stage import Stage
 from .stats import FrameStats
-from .store import AUTOSAVE_NAME, Saver, new_save_path, open_session
+from .store import AUTOSAVE_NAME, Saver, autosave_paths, new_save_path, open_session
 from .widgets import Toast
 
 TITLE = "Motion Doodles"
@@ -61,10 +62,16 @@ class App:
         pygame.display.init()
         pygame.font.init()
         self.window = pygame.display.set_mode(size, flags)
+        self.fullscreen = False
+        self.windowed_size = size
+        self.window_flags = flags
         pygame.display.set_caption(TITLE)
         self.clock = VirtualClock(params.fps_cap) if options.uncapped else RealClock(params.fps_cap)
         self.now = self.clock.now()
         self.sessions_dir = options.sessions_dir
+        for folder in (self.sessions_dir, user_characters_dir()):
+            if folder is not None:  # a kill -9 mid-save left a temporary file: ours, gone
+                clean_stale_temps(folder)
         self.demo_files = list(options.demo_files)
         self.sound = Sounds(params.sample_rate_hz, params.volume, enabled=options.sound)
         self.toast = Toast(params.toast_s)
@@ -145,7 +152,7 @@ class App:
             for screen in self.screens.values():
                 screen.resize(self.size)
         elif event.type == pygame.KEYDOWN and event.key == pygame.K_F11:
-            pygame.display.toggle_fullscreen()
+            self.toggle_fullscreen()
         elif (
             event.type == pygame.KEYDOWN
             and self.toast.visible(self.now)
@@ -155,9 +162,28 @@ class App:
         else:
             self.current.handle(event, self.now)
 
+    def toggle_fullscreen(self) -> None:
+        """F11: the same window, fullscreen at the desktop's size, or back to the size it
+        had. set_mode with the flag, deliberately: pygame.display.toggle_fullscreen()
+        re-creates a resizable window that was resized (and crashed in SDL doing so)."""
+        try:
+            if self.fullscreen:
+                window = pygame.display.set_mode(self.windowed_size, self.window_flags)
+            else:
+                self.windowed_size = self.size
+                window = pygame.display.set_mode((0, 0), pygame.FULLSCREEN)
+        except pygame.error as exc:
+            self.toast.show("sad", f"Fullscreen is not possible here. ({exc})", self.now)
+            return
+        self.window, self.fullscreen = window, not self.fullscreen
+        for screen in self.screens.values():
+            screen.resize(self.size)
+
     # --- saving and opening ---------------------------------------------------------------
     def autosave(self, stage: Stage) -> None:
-        if stage.drawing.strokes and self.options.sessions_dir is not None:
+        """The page on screen, as it is now (an empty page too: the autosave is never
+        behind the screen; the older pages are kept by the rotation, doodles/app/store.py)."""
+        if self.options.sessions_dir is not None:
             if getattr(stage, "mode", "2d") == "3d":
                 self.saver.autosave(stage.level, stage.character_name, stage.records(),
                                     self.sessions_dir / AUTOSAVE_NAME, "3d",
@@ -177,17 +203,39 @@ class App:
         self.saver.save_session(stage.session(), new_save_path(self.sessions_dir))
 
     def open_file(self, path: Path) -> None:
-        """Open a session; a file that will not load is a friendly message, work kept."""
+        """Open a session; a file that will not load or play (whatever is wrong in it) is a
+        friendly message, work kept."""
         try:
-            session = open_session(path)
-        except DataError as exc:
-            self.toast.show(
-                "sad",
-                f"That file could not be opened, so your drawing stays. ({exc.problem})",
-                self.now,
-            )
-            return
-        self.draw_screen.open(session)
+            self.draw_screen.open(open_session(path))
+        except Exception as exc:  # noqa: BLE001 - any broken file: a message, the page kept
+            self.say_unusable(exc, "That file could not be opened, so your drawing stays.")
+
+    def say_unusable(self, exc: BaseException, text: str) -> None:
+        """A toast for a file that cannot be used: what happened for the child's parent, and
+        the problem when the file's reader could say it (not a program's insides)."""
+        why = f" ({exc.problem})" if isinstance(exc, DataError) else ""
+        self.toast.show("sad", text + why, self.now)
+
+    def restore_last(self) -> bool:
+        """Put the page the app last closed with back (the newest autosave that opens; a
+        damaged one is passed over, and said so). True when it has strokes."""
+        if self.sessions_dir is None:
+            return False
+        damaged = False
+        for path in autosave_paths(self.sessions_dir):
+            if not path.is_file():
+                continue
+            try:
+                session = open_session(path)
+                self.draw_screen.restore(session)
+            except Exception:  # noqa: BLE001 - a damaged autosave: try the one before it
+                damaged = True
+                continue
+            if damaged:
+                self.toast.show("sad", f"The last drawing was damaged; an older one is back "
+                                       f"({path.name}).", self.now)
+            return bool(session.strokes)
+        return False
 
     def play(self, session: Session) -> None:
         self.draw_screen.play(session)
@@ -199,7 +247,8 @@ class App:
                 self.toast.show("happy", f"Saved! ({path.name})", self.now)
             else:
                 self.toast.show(
-                    "sad", f"Could not save, the old file is safe. ({problem})", self.now
+                    "sad", f"Could not save {path.name}: {problem}. The drawing is still "
+                           "here and the old file is safe.", self.now
                 )
 
     def toggle_mute(self) -> None:
@@ -208,7 +257,7 @@ class App:
     def close(self) -> None:
         """End a stroke in progress, finish the saves, let pygame go."""
         work = self.draw_screen.work
-        if work.drawing_now:
+        if work.drawing_now and self.draw_screen.mode == "drawing":  # a replay is not work
             live = work.drawing.live
             x, y, t = live[-1] if isinstance(live, list) else live.points[-1]
             work.pen_up(x, y, t)

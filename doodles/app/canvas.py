@@ -5,6 +5,10 @@ far); only what moves (the character, the trail, the pen) is drawn on top. A new
 segment is added to the cached surface as it is drawn; a recognised doodle is repainted
 once, in its colour with its marker shape. The cache is rebuilt only on resize, undo,
 clear and open.
+
+The work is bounded by the drawing's points, never by the numbers in them (issue 13): a
+point far away (a stroke through x = 1e9 in a file) is clamped to a band round the window
+before it reaches pygame, and markers are found per point, not per pixel of pen path.
 """
 
 from __future__ import annotations
@@ -22,6 +26,10 @@ from doodles.world.scene import Scene
 from . import palette
 from .live import StrokeRecord
 from .shapes import draw_marker
+
+# Window pixels are clamped to this far outside the window (pygame takes C ints; a segment
+# to a point farther away is drawn towards the clamped point, which is off screen anyway).
+PX_LIMIT = 1 << 20
 
 
 class View:
@@ -45,15 +53,24 @@ class View:
 
     def px(self, x: float, y: float) -> tuple[int, int]:
         return (
-            int(x * self.scale + self.offset[0] + 0.5),
-            int(y * self.scale + self.offset[1] + 0.5),
+            _clamp_px(x * self.scale + self.offset[0] + 0.5),
+            _clamp_px(y * self.scale + self.offset[1] + 0.5),
         )
 
     def px_many(self, points: np.ndarray) -> list[tuple[int, int]]:
         """Many scene points (n x >=2) to window pixels, in one numpy step."""
-        arr = np.asarray(points, dtype=float).reshape(-1, points.shape[-1] if len(points) else 2)
-        xy = np.rint(arr[:, :2] * self.scale + self.offset).astype(int)
+        arr = np.asarray(points, dtype=float)
+        arr = arr.reshape(-1, arr.shape[-1] if len(arr) else 2)
+        with np.errstate(invalid="ignore", over="ignore"):
+            xy = np.nan_to_num(arr[:, :2] * self.scale + self.offset, nan=0.0)
+        xy = np.rint(np.clip(xy, -PX_LIMIT, PX_LIMIT)).astype(int)
         return list(map(tuple, xy.tolist()))
+
+
+def _clamp_px(value: float) -> int:
+    if value != value:  # NaN
+        return 0
+    return int(min(max(value, -PX_LIMIT), PX_LIMIT))
 
 
 class InkLayer:
@@ -129,12 +146,24 @@ class InkLayer:
 
 
 def marker_indices(points: np.ndarray, spacing_px: float) -> list[int]:
-    """Indices of points every spacing_px of pen path, starting half a spacing in."""
+    """Indices of points every spacing_px of pen path, starting half a spacing in.
+
+    Point i carries a marker when a mark (half a spacing in, then every spacing) falls on
+    the pen path between point i-1 and point i: at most one per point, so the work and the
+    memory follow the points, not the path's length (a point at x = 1e9 is one marker, not
+    thirty million).
+    """
     if len(points) < 2:
         return [0] if len(points) else []
-    steps = np.hypot(np.diff(points[:, 0]), np.diff(points[:, 1]))
-    along = np.concatenate(([0.0], np.cumsum(steps)))
-    if along[-1] < spacing_px * 0.5:
-        return [len(points) // 2]
-    marks = np.arange(spacing_px * 0.5, along[-1], spacing_px)
-    return sorted(set(np.searchsorted(along, marks).clip(0, len(points) - 1).tolist()))
+    with np.errstate(invalid="ignore", over="ignore"):
+        steps = np.hypot(np.diff(points[:, 0]), np.diff(points[:, 1]))
+        steps = np.nan_to_num(steps, nan=0.0, posinf=np.inf)
+        along = np.concatenate(([0.0], np.cumsum(steps)))
+        if along[-1] < spacing_px * 0.5:
+            return [len(points) // 2]
+        # marks passed up to each point (a float: the count may exceed any int)
+        passed = np.floor((along - spacing_px * 0.5) / spacing_px) + 1.0
+    passed = np.maximum(passed, 0.0)
+    if np.isfinite(along[-1]) and (along[-1] - spacing_px * 0.5) % spacing_px == 0.0:
+        passed[-1] -= 1.0  # a mark exactly at the end of the path is not drawn
+    return (np.flatnonzero(passed[1:] > passed[:-1]) + 1).tolist()

@@ -20,7 +20,6 @@ import numpy as np
 import pygame
 
 from doodles.character.sketch import SketchProblem, build_character, recognise_parts
-from doodles.errors import DataError
 from doodles.io.character import new_character_path, save_character
 from doodles.io.names import character_dirs, known_names
 
@@ -29,6 +28,7 @@ from .canvas import InkLayer, View
 from .pointer import PenEvent, PointerInput
 from .screen import Screen
 from .silhouette import PART_COLOURS, Silhouette
+from .store import friendly
 from .widgets import FLASH_S, Button, paint_button
 
 Stroke = tuple[tuple[float, float, float], ...]
@@ -182,14 +182,16 @@ class CharacterScreen(Screen):
             mapping = build_character(self.strokes, name)
             path = new_character_path(name)
             save_character(mapping, path)
-            self.app.draw_screen.choose_character(name)
         except SketchProblem as exc:
             self.say(str(exc))
             return
-        except (DataError, OSError) as exc:
-            self.say(f"Your character could not be saved, so your drawing stays. ({exc})")
+        except Exception as exc:  # noqa: BLE001 - a full disk, a read-only folder, anything
+            self.say(f"Your character could not be saved, so your drawing stays. "
+                     f"({friendly(exc)})")
             return
         self.saved_path = path
+        if not self.app.draw_screen.choose_character(name):
+            return  # said why; the strokes stay here to be fixed
         self.app.toast.hide()  # no message over the new character's feet: it is the answer
         self.app.switch("draw")
 

@@ -9,7 +9,6 @@ from __future__ import annotations
 import pygame
 
 from doodles.character.model import load as load_character
-from doodles.errors import DataError
 from doodles.io.names import character_dirs, known_names
 from doodles.motion.simulate import simulate_motions
 from doodles.render.draw import draw_character
@@ -32,8 +31,8 @@ class CharacterSheet(Sheet):
         for name in self.names:
             try:
                 self.pictures.append(standing_picture(name))
-            except (DataError, KeyError, ValueError):
-                self.pictures.append(None)      # a broken file: an empty card, no crash
+            except Exception:  # noqa: BLE001 - a broken file, whatever is wrong: an empty card
+                self.pictures.append(None)
 
     def count(self) -> int:
         return len(self.names) + 1
@@ -42,8 +41,8 @@ class CharacterSheet(Sheet):
         if index == 0:
             self.app.switch("character")
             return
-        self.app.screens["draw"].choose_character(self.names[index - 1])
-        self.app.switch("draw")
+        self.app.switch("draw")   # first: a character that cannot be used says so over the page
+        self.app.draw_screen.choose_character(self.names[index - 1])
 
     def draw_card(self, surface: pygame.Surface, index: int, rect: pygame.Rect) -> None:
         box = rect.inflate(-16, -40).move(0, -10)

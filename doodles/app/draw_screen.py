@@ -4,6 +4,13 @@ Its mode is an explicit state: DRAWING (the child's own work), DEMO (a bundled s
 plays by itself on a separate stage while nobody draws; the child's work waits) or
 PLAYING (a session's strokes are being replayed into the child's stage: `main.py play`).
 Any press ends DEMO and PLAYING and then counts as usual.
+
+The page is never lost (issue 13). Another character, another level or the 3D button
+keeps the drawing: the strokes are performed again by the new character, on the new
+ground, in the new mode (a child who picks the bunny wants to see the bunny do their
+doodle; a parent wants the drawing kept), and undo still takes them back one by one. A
+file, level or character that cannot be used (whatever is wrong in it) is a friendly
+message and the page stays. After every change the autosave is the page on screen.
 """
 
 from __future__ import annotations
@@ -14,7 +21,6 @@ from pathlib import Path
 
 import pygame
 
-from doodles.errors import DataError
 from doodles.io.session import Session, load_session
 from doodles.world.goals import goal_reached
 
@@ -138,7 +144,8 @@ class DrawScreen(Screen):
             self.app.autosave(self.work)
 
     def clear(self) -> None:
-        self.work.clear()
+        if self.work.clear():
+            self.app.autosave(self.work)
 
     def replay(self) -> None:
         self.work.replay()
@@ -153,9 +160,31 @@ class DrawScreen(Screen):
         return kind(self.app.config, self.app.size, level, character)
 
     def toggle_3d(self) -> None:
-        """The 3D button: a fresh stage of the other mode (same level and character)."""
+        """The 3D button: the page in the other mode (same level, character and strokes)."""
         self.wake()
-        self.work = self._stage(self.work.level, self.work.character_name, not self.is_3d)
+        self._switch(self.work.level, self.work.character_name, not self.is_3d)
+
+    def _switch(self, level: str, character: str, three_d: bool) -> bool:
+        """Move the page onto a stage of another level, character or mode: its strokes
+        performed again there. Anything wrong with the level or the character (a broken
+        file, whatever the error) is a message and the page stays as it was."""
+        old = self.work
+        try:
+            new = self._stage(level, character, three_d)
+            strokes = old.session().strokes
+            if isinstance(new, Stage3D):
+                same_view = isinstance(old, Stage3D) and (old.scene.width, old.scene.height) == (
+                    new.scene.width, new.scene.height)
+                new.adopt(strokes, camera=old.session_camera if same_view else None,
+                          view=old.camera if same_view else None)
+            else:
+                new.adopt(strokes)
+        except Exception as exc:  # noqa: BLE001 - any broken file: a message, the page kept
+            self.app.say_unusable(exc, "That one could not be used, so your drawing stays.")
+            return False
+        self.work = new
+        self.app.autosave(new)
+        return True
 
     def orbit(self) -> None:
         if self.is_3d:
@@ -177,25 +206,44 @@ class DrawScreen(Screen):
         self.mode = PLAYING
 
     def open(self, session: Session) -> None:
-        """Show an opened session at once and replay its moves (undo brings back the old)."""
+        """Show an opened session at once and replay its moves (undo brings back the old
+        page when the level, character and mode are the same; the autosave rotation keeps
+        it in any case). Raises whatever building the stage raises, page untouched."""
         self.wake()
         three_d = session.mode == "3d"
-        if (session.level, session.character, three_d) != (
+        if three_d or (session.level, session.character, three_d) != (
             self.work.level, self.work.character_name, self.is_3d
         ):
-            self.work = self._stage(session.level, session.character, three_d)
-        self.work.load(session)
+            stage = self._stage(session.level, session.character, three_d)
+        else:
+            stage = self.work  # a 2D load changes nothing until its strokes are all read
+        stage.load(session)
+        self.work = stage
+        self.app.autosave(stage)
 
-    def choose_level(self, level: str) -> None:
-        self.wake()
-        if level != self.work.level:
-            self.work = self._stage(level, self.work.character_name)
+    def restore(self, session: Session) -> None:
+        """The page as it was when the app last closed (its autosave): the character stands
+        where the strokes leave it; undo takes them back one by one. Raises, page untouched."""
+        stage = self._stage(session.level, session.character, session.mode == "3d")
+        if isinstance(stage, Stage3D):
+            camera = stage.load_camera(session)
+            stage.adopt(session.strokes, replay=False, camera=camera, view=camera)
+        else:
+            stage.adopt(session.strokes, replay=False)
+        self.work = stage
 
-    def choose_character(self, character: str) -> None:
-        """Use another character from now on, standing on the ground: a fresh stage, so
-        max_step_length and jump_threshold follow its legs (doodles.world.build)."""
+    def choose_level(self, level: str) -> bool:
+        """Another level under the same drawing."""
         self.wake()
-        self.work = self._stage(self.work.level, character)
+        if level == self.work.level:
+            return True
+        return self._switch(level, self.work.character_name, self.is_3d)
+
+    def choose_character(self, character: str) -> bool:
+        """Another character for the same drawing: a stage of its own, so max_step_length
+        and jump_threshold follow its legs (doodles.world.build), the strokes read again."""
+        self.wake()
+        return self._switch(self.work.level, character, self.is_3d)
 
     @property
     def finished(self) -> bool:
@@ -268,7 +316,7 @@ class DrawScreen(Screen):
             try:
                 session = load_session(path)
                 stage = Stage(self.app.config, self.app.size, session.level, session.character)
-            except DataError:
+            except Exception:  # noqa: BLE001 - a broken demo is skipped, whatever is wrong
                 continue
             self.demo_stage, self.mode, self.rest_s = stage, DEMO, 0.0
             self.player = StrokePlayer(session.strokes, self.app.config.app)

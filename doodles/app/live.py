@@ -146,6 +146,16 @@ class Drawing:
         self.live = None
         self._change(tuple(records))
 
+    def adopt(self, records: tuple[StrokeRecord, ...]) -> None:
+        """Take over a page drawn elsewhere (another character, level or mode; the page
+        restored at start): undo takes its strokes back one at a time, newest first, as
+        if they had just been drawn here."""
+        self.live = None
+        self.strokes = tuple(records)
+        self._undo = [self.strokes[:n] for n in range(len(self.strokes))]
+        del self._undo[: -self.config.app.undo_levels]
+        self._redo = []
+
     def undo(self) -> bool:
         if self.live is not None:
             self.end()

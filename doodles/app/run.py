@@ -43,7 +43,8 @@ def display_problem() -> str | None:
 
 
 def run_window(config: Config) -> int:
-    """`python main.py`: the window, with the demo playing until someone draws."""
+    """`python main.py`: the window, with the page the app last closed with back on it;
+    the demo plays at once when that page is empty, else after the usual idle time."""
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
     problem = display_problem()
     if problem is not None:
@@ -52,7 +53,8 @@ def run_window(config: Config) -> int:
     from .app import App, AppOptions
 
     app = App(config, AppOptions(demo_files=demo_files()))
-    app.draw_screen.start_demo()
+    if not app.restore_last():
+        app.draw_screen.start_demo()
     try:
         app.run()
     finally:

@@ -10,7 +10,6 @@ from collections.abc import Sequence
 
 import pygame
 
-from doodles.errors import DataError
 from doodles.io.level import load_level
 from doodles.io.names import known_names, level_dirs
 from doodles.io.session import load_session
@@ -151,7 +150,7 @@ class FileSheet(Sheet):
                 self.pictures.append(
                     thumbnail((300, 170), session.level, session.character, session.strokes)
                 )
-            except DataError:
+            except Exception:  # noqa: BLE001 - whatever is wrong in a file: a sad card
                 self.pictures.append(None)
 
     def count(self) -> int:
@@ -190,15 +189,15 @@ class LevelSheet(Sheet):
                 self.pictures.append(
                     (thumbnail((400, 225), name, "default", ()), load_level(name).name)
                 )
-            except DataError:
+            except Exception:  # noqa: BLE001 - whatever is wrong in a file: an empty card
                 self.pictures.append((None, name))
 
     def count(self) -> int:
         return len(self.levels)
 
     def choose(self, index: int) -> None:
-        self.app.screens["draw"].choose_level(self.levels[index])
-        self.app.switch("draw")
+        self.app.switch("draw")   # first: a level that cannot be used says so over the page
+        self.app.draw_screen.choose_level(self.levels[index])
 
     def draw_card(self, surface: pygame.Surface, index: int, rect: pygame.Rect) -> None:
         picture, title = self.pictures[index]

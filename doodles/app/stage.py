@@ -140,15 +140,29 @@ class Stage(SessionClock):
 
     def load(self, session: Session) -> None:
         """Open a session: analyse its strokes as if drawn, show them, replay the moves."""
-        records, feet_apart = [], False
-        for i, points in enumerate(session.strokes):
-            record = record_of(points, i, feet_apart, self.scene, self.config)
-            feet_apart = record.feet_apart_after
-            records.append(record)
-        self.drawing.load(tuple(records))
+        self.drawing.load(self._records(session.strokes))
         self.origin = None
         self._repaint()
         self.replay()
+
+    def adopt(self, strokes, replay: bool = True) -> None:
+        """Take over a page's strokes (from a stage of another character, level or mode,
+        or the page restored at start), analysed for this scene and character as if drawn
+        here; undo takes them back one by one. replay: the character performs them all
+        again (the new character doing the child's doodle), else it stands where they
+        leave it."""
+        self.drawing.adopt(self._records(strokes))
+        self._after(True)
+        if replay:
+            self.replay()
+
+    def _records(self, strokes) -> tuple[StrokeRecord, ...]:
+        records, feet_apart = [], False
+        for i, points in enumerate(strokes):
+            record = record_of(points, i, feet_apart, self.scene, self.config)
+            feet_apart = record.feet_apart_after
+            records.append(record)
+        return tuple(records)
 
     def replay(self) -> None:
         """The character performs every move again, from the first."""

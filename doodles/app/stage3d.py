@@ -185,19 +185,36 @@ class Stage3D(SessionClock):
     def load(self, session: Session) -> None:
         """Open a 3D session: its camera, its strokes mapped through it, the moves replayed."""
         self.camera = self.load_camera(session)
+        self._plan_all(session.strokes)
+        self.origin = None
+        self._background = None
+        self.replay()
+
+    def adopt(self, strokes, replay: bool = True, camera: Camera | None = None,
+              view: Camera | None = None) -> None:
+        """Take over a page's strokes (Stage.adopt): drawn on the screen under `camera`
+        (a 2D page: this stage's own), then seen through `view` (the camera turned as it
+        was); undo takes them back one by one."""
+        if camera is not None:
+            self.camera = camera
+        self._plan_all(strokes)
+        self._rest_after()
+        if view is not None:
+            self.camera = view
+        if replay:
+            self.replay()
+
+    def _plan_all(self, strokes) -> None:
         self.drawing = Drawing3D()
         self.parse_state = ParseState(unrolled_scene(self.scene), self.config.motion)
         after, heading = None, None
-        for points in session.strokes:
+        for points in strokes:
             if len(points) < 2:
                 continue
             stroke = self._plan(tuple(tuple(map(float, p)) for p in points), self.camera,
                                 after, heading)
             self.drawing.strokes.append(stroke)
             after, heading = stroke.plan.end_point, stroke.plan.end_heading
-        self.origin = None
-        self._background = None
-        self.replay()
 
     def replay(self) -> None:
         self.performer.restart([s.plan for s in self.drawing.strokes])
