@@ -14,7 +14,10 @@ checkout; the commands (shown as main.py):
     python main.py character new STROKES_FILE --name NAME   a character from seven strokes
 
 A bad input file is one line on stderr, "FILE: problem", and exit status 2; the other
-files of the same call are still processed. Nothing here runs at import.
+files of the same call are still processed. So is a bad argument (argparse's usage and
+error lines become one), a broken level or character a session names, and an output that
+cannot be written; anything else is still one line ("internal error"), never a traceback.
+Nothing here runs at import.
 """
 
 from __future__ import annotations
@@ -29,6 +32,7 @@ from typing import Any
 from doodles import pipeline
 from doodles.config import Config, default_config
 from doodles.errors import DataError
+from doodles.io.atomic import WriteProblem
 from doodles.io.level import load_level
 from doodles.io.names import PLAIN_NAME
 from doodles.io.session import Session, load_session
@@ -37,6 +41,7 @@ from doodles.world.build import scene_for
 
 EXIT_OK = 0
 EXIT_BAD_INPUT = 2
+EXIT_INTERRUPTED = 130
 
 
 class Problem(Exception):
@@ -44,16 +49,39 @@ class Problem(Exception):
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    # before anything imports pygame, in every command: stdout is for the result alone
+    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+    try:
+        args = build_parser().parse_args(argv)
+    except UsageError as exc:
+        return fail(str(exc))
     try:
         return args.run(args)
     except BrokenPipeError:          # `python main.py analyze ... | head`
         sys.stderr.close()
         return EXIT_OK
+    except KeyboardInterrupt:
+        fail("interrupted")
+        return EXIT_INTERRUPTED
+    except DataError as exc:         # a broken data file met anywhere: one line, exit 2
+        return fail(str(exc))
+    except Exception as exc:  # noqa: BLE001 - a bug must still be one line, not a trace
+        return fail(internal_error(getattr(args, "file", args.run.__name__), exc))
+
+
+class UsageError(Exception):
+    """A bad command line, in one line: "main.py render: --fps: ... (see --help)"."""
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line on stderr and exit 2, like a bad file."""
+
+    def error(self, message: str):
+        raise UsageError(f"{self.prog}: {message} (see {self.prog} --help)")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         description="Motion Doodles: draw a doodle, the character moves.")
     parser.set_defaults(run=run_app)
     sub = parser.add_subparsers(title="commands", metavar="COMMAND")
@@ -86,8 +114,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     render = sub.add_parser("render", help="write an animated GIF of a session")
     render.add_argument("file", metavar="FILE", help="a session file")
-    render.add_argument("--out", required=True, help="the GIF to write")
-    render.add_argument("--fps", type=positive_int, default=25, help="frames per second")
+    render.add_argument("--out", required=True, help="NAME.gif, the GIF to write")
+    render.add_argument("--fps", type=positive_int, default=25,
+                        help="frames per second: 10, 20 or 25 (a GIF's delays are 1/100 s)")
     render.add_argument("--size", type=size_arg, default=(960, 540), help="WIDTHxHEIGHT")
     render.set_defaults(run=cmd_render)
 
@@ -96,7 +125,8 @@ def build_parser() -> argparse.ArgumentParser:
     export.add_argument("--out", required=True,
                         help="NAME.gif, NAME.mp4 or NAME.bvh: the suffix picks the format")
     export.add_argument("--fps", type=positive_int, default=None,
-                        help="frames per second (GIF: 10, 20 or 25; default 25; others 30)")
+                        help="frames per second (GIF: 10, 20 or 25, default 25; MP4 and BVH: "
+                             "default 30)")
     export.add_argument("--size", type=size_arg, default=(960, 540),
                         help="WIDTHxHEIGHT of a GIF or MP4")
     export.set_defaults(run=cmd_export)
@@ -108,6 +138,8 @@ def build_parser() -> argparse.ArgumentParser:
     new.add_argument("file", metavar="STROKES_FILE",
                      help="a session file whose strokes are the seven parts")
     new.add_argument("--name", required=True, help="the new character's plain name")
+    new.add_argument("--replace", action="store_true",
+                     help="replace a drawn character of that name (never a shipped one)")
     new.set_defaults(run=cmd_character_new)
     return parser
 
@@ -142,12 +174,14 @@ def run_app(args: argparse.Namespace) -> int:
 
 def cmd_play(args: argparse.Namespace) -> int:
     """Replay a session's strokes with their timing, in the window or headless."""
+    config = default_config()
     try:
         session = read_session(args.file)
+        check_session_data(args.file, session, config)
     except Problem as exc:
         return fail(str(exc))
     from doodles.app.run import run_play
-    return run_play(default_config(), session, headless=args.headless, uncapped=args.uncapped)
+    return run_play(config, session, headless=args.headless, uncapped=args.uncapped)
 
 
 # --- scene ----------------------------------------------------------------------------
@@ -239,32 +273,40 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def cmd_render(args: argparse.Namespace) -> int:
-    def run(render_gif: Callable[..., Any], session: Session) -> str:
-        try:
-            render_gif(session, args.out, args.fps, size=args.size)
-        except OSError as exc:
-            raise Problem(f"{args.out}: cannot be written ({exc.strerror or exc})") from None
-        return f"wrote {args.out}"
-    return run_optional(args.file, "doodles.render.gif", "render_gif", "render", run)
+    """A GIF only: `render` has always written GIFs, and a name with another suffix (a
+    session's .yaml, a .bvh) is far likelier a slip than a wish to overwrite it; `export`
+    is the command that picks the format by the suffix. Both write GIFs by one path."""
+    return export_command(args, only=".gif", done=lambda result: f"wrote {args.out}")
 
 
 def cmd_export(args: argparse.Namespace) -> int:
     """GIF, MP4 or BVH by the suffix of --out; a text progress bar when stderr is a terminal."""
-    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")   # stdout: the one result line
+    return export_command(args, only=None, done=lambda result: (
+        f"wrote {args.out} ({result.frames} frames at {result.fps:g} fps)"))
+
+
+def export_command(args: argparse.Namespace, only: str | None,
+                   done: Callable[[Any], str]) -> int:
+    """Check everything that can be checked (format, rate, output), then do the work under
+    a bar that covers all of it; a problem is one line on a line of its own."""
     from doodles.render.export import ExportProblem, export_format, export_session
     from doodles.render.progress import terminal_bar
+    bar = None
     try:
-        export_format(args.out)
+        export_format(args.out, only)
         session = read_session(args.file)
-        result = export_session(session, args.out, args.fps, args.size,
-                                progress=terminal_bar(f"exporting {args.out}"))
+        bar = terminal_bar(f"exporting {args.out}")
+        result = export_session(session, args.out, args.fps, args.size, progress=bar,
+                                only=only)
     except (Problem, ExportProblem) as exc:
-        return fail(str(exc))
+        return fail(str(exc), bar)
+    except DataError as exc:            # the output (WriteProblem), or a broken data file
+        return fail(data_problem(args.file, exc), bar)
     except OSError as exc:
-        return fail(f"{args.out}: cannot be written ({exc.strerror or exc})")
+        return fail(f"{args.out}: cannot be written ({exc.strerror or exc})", bar)
     except Exception as exc:  # noqa: BLE001 - a bug must still be one line, not a trace
-        return fail(internal_error(args.file, exc))
-    print(f"wrote {args.out} ({result.frames} frames at {result.fps:g} fps)", flush=True)
+        return fail(internal_error(args.file, exc), bar)
+    print(done(result), flush=True)
     return EXIT_OK
 
 
@@ -277,6 +319,8 @@ def run_optional(file: str, module: str, function: str, command: str,
         text = run(implementation, session)
     except Problem as exc:
         return fail(str(exc))
+    except DataError as exc:          # the session's level or character file is broken
+        return fail(data_problem(file, exc))
     except Exception as exc:  # noqa: BLE001 - a bug must still be one line, not a trace
         return fail(internal_error(file, exc))
     print(text, flush=True)
@@ -304,7 +348,7 @@ def cmd_character_new(args: argparse.Namespace) -> int:
     from doodles.character.sketch import SketchProblem, build_character, recognise_parts
     from doodles.io.character import new_character_path, save_character
     try:
-        target = new_character_path(args.name)
+        target = new_character_path(args.name, replace=args.replace)
         strokes = read_session(args.file).strokes
         mapping = build_character(strokes, args.name)
         save_character(mapping, target)
@@ -338,12 +382,32 @@ def read_session(file: str) -> Session:
         raise Problem(str(exc) if exc.path == file else f"{file}: {exc}") from None
 
 
+def check_session_data(file: str, session: Session, config: Config) -> None:
+    """Problem if the level or the character the session names cannot be used."""
+    from doodles.character.model import load
+    try:
+        scene_for(session.level, session.character, config)
+        load(session.character)
+    except DataError as exc:
+        raise Problem(data_problem(file, exc)) from None
+
+
+def data_problem(file: str, exc: DataError) -> str:
+    """One line: the file at fault first (the output, the session, or "session: data file")."""
+    if isinstance(exc, WriteProblem) or exc.path == file:
+        return str(exc)
+    return f"{file}: {exc}"
+
+
 def internal_error(file: str, exc: BaseException) -> str:
     detail = " ".join(str(exc).split())[:200]
     return f"{file}: internal error (a bug, please report it): {type(exc).__name__}: {detail}"
 
 
-def fail(message: str) -> int:
+def fail(message: str, bar: Any = None) -> int:
+    """Print message as one line on stderr (after ending a progress bar's line); exit 2."""
+    if bar is not None:
+        bar.end()
     print(" ".join(message.split()), file=sys.stderr, flush=True)   # always one line
     return EXIT_BAD_INPUT
 

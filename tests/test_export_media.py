@@ -127,7 +127,7 @@ def test_cli_export_each_format(tmp_path: Path):
 @pytest.mark.parametrize("args,message", [
     (["--out", "OUT/a.gif", "--fps", "30"], "a GIF cannot play 30 fps"),
     (["--out", "OUT/a.webm"], "cannot tell the format"),
-    (["--out", "OUT/missing/a.bvh"], "cannot be written"),
+    (["--out", "OUT/missing/a.bvh"], "missing does not exist"),
 ])
 def test_cli_export_problems_are_one_line(tmp_path: Path, args, message):
     args = [a.replace("OUT", str(tmp_path)) for a in args]

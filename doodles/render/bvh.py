@@ -21,7 +21,6 @@ instead of jumping back. No pygame here.
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -39,6 +38,7 @@ from doodles.character.skeleton import (
     Skeleton,
     joint_positions,
 )
+from doodles.io.atomic import atomic_writer
 from doodles.render.progress import Progress
 
 LEG_CM = 90.0            # the character's leg (thigh + shin) in the BVH, centimetres
@@ -171,14 +171,11 @@ def write_bvh(frames: Sequence, skeleton: Skeleton, out_path: str | Path, fps: f
     if not fps > 0 or not math.isfinite(fps):
         raise ValueError("fps must be a positive number")
     table = channel_table(frames, mapping)
-    out_path = Path(out_path)
-    tmp = out_path.with_name(out_path.name + ".part")
-    with open(tmp, "w", encoding="ascii", newline="\n") as out:
+    with atomic_writer(out_path) as out:         # whole or not at all (doodles/io/atomic.py)
         out.write("\n".join(hierarchy_text(skeleton, mapping.cm_per_px)) + "\n")
         out.write(f"MOTION\nFrames: {len(frames)}\nFrame Time: {1.0 / fps:.{DECIMALS + 2}f}\n")
         for k, row in enumerate(table):
             out.write(" ".join(f"{v:.{DECIMALS}f}" for v in row) + "\n")
             if progress is not None and (k % 16 == 15 or k == len(table) - 1):
                 progress((k + 1) / len(table))
-    os.replace(tmp, out_path)
     return len(frames)

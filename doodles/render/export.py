@@ -1,22 +1,30 @@
-"""`main.py export FILE --out NAME.gif|NAME.mp4|NAME.bvh`: one entry for every format.
+"""`main.py export FILE --out NAME.gif|NAME.mp4|NAME.bvh` and `render`: one entry for all.
 
 The format is the file's suffix. GIF and MP4 are pictures of the scene, the doodle and the
-character (pygame paints them, off screen); BVH is the motion itself for animation tools
-(doodles/render/bvh.py, no pygame: it is imported only for the picture formats). Every
-exporter reports progress(fraction) from 0 to 1 as it goes.
+character (pygame paints them, off screen; a `mode: 3d` session in 3D through its camera,
+doodles/render/pictures.py); BVH is the motion itself for animation tools
+(doodles/render/bvh.py, no pygame: the picture modules are imported only for pictures).
+
+Everything that can be refused is refused before any work (issue 13): the suffix, the
+rate, a missing optional extra, a BVH of a 3D session (issue 14), and an output that
+cannot be written (doodles.io.atomic.check_writable: a folder, a device, a read-only
+file, a missing or read-only folder). The progress callback covers the whole job: 0 at
+once, the analysis and synthesis up to SYNTHESIS_SHARE, then the frames as they are
+written, 1 at the end.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from doodles.render.progress import Progress
+from doodles.io.atomic import check_writable
+from doodles.render.progress import Progress, scaled
 
 FORMATS = (".gif", ".mp4", ".bvh")
 DEFAULT_FPS = {".gif": 25, ".mp4": 30, ".bvh": 30}
 DEFAULT_SIZE = (960, 540)
+SYNTHESIS_SHARE = 0.25     # of the bar: analysis and synthesis (about a quarter of the time)
 
 
 class ExportProblem(Exception):
@@ -31,9 +39,14 @@ class ExportResult:
     fps: float
 
 
-def export_format(out_path: str | Path) -> str:
-    """'.gif', '.mp4' or '.bvh' from the name, or ExportProblem listing them."""
+def export_format(out_path: str | Path, only: str | None = None) -> str:
+    """'.gif', '.mp4' or '.bvh' from the name, or ExportProblem listing them (only: the
+    one suffix a command writes, e.g. `render`'s GIF)."""
     suffix = Path(out_path).suffix.lower()
+    if only is not None and suffix != only:
+        raise ExportProblem(f"{out_path}: this command writes {only[1:].upper()} files only; "
+                            f"name it NAME{only} (`export` writes "
+                            + ", ".join(FORMATS) + ")")
     if suffix not in FORMATS:
         raise ExportProblem(f"{out_path}: cannot tell the format; name it NAME"
                             + ", NAME".join(FORMATS))
@@ -41,7 +54,7 @@ def export_format(out_path: str | Path) -> str:
 
 
 def session_frames(session, fps: float):
-    """The session performed: (frames, character, scene)."""
+    """The 2D session performed: (frames, character, scene)."""
     from doodles.character.model import load
     from doodles.motion.simulate import simulate_motions
     from doodles.pipeline import analyze
@@ -52,24 +65,11 @@ def session_frames(session, fps: float):
     return simulate_motions(motions, character, scene, fps), character, scene
 
 
-def export_frames(frames: Sequence, character, scene, strokes: Sequence, out_path: str | Path,
-                  fps: float, size: tuple[int, int] = DEFAULT_SIZE,
-                  progress: Progress | None = None) -> int:
-    """Write already simulated frames in the format the name asks for; the frame count."""
-    kind = export_format(out_path)
-    if kind == ".bvh":
-        from doodles.render.bvh import mapping_for, write_bvh
-        mapping = mapping_for(frames, character.skeleton, scene.ground_at)
-        return write_bvh(frames, character.skeleton, out_path, fps, mapping, progress)
-    if kind == ".gif":
-        from doodles.render.gif import write_gif_frames
-        return write_gif_frames(frames, character, scene, strokes, out_path, fps, size, progress)
-    from doodles.render.mp4 import write_mp4_frames
-    return write_mp4_frames(frames, character, scene, strokes, out_path, fps, size, progress)
-
-
-def check_before_work(kind: str, fps: float) -> None:
-    """Refuse early what would fail late: a GIF rate, a missing Pillow or MP4 encoder."""
+def check_before_work(session, kind: str, fps: float, out_path: str | Path) -> None:
+    """Refuse early what would fail late; ExportProblem, or WriteProblem for the output."""
+    if kind == ".bvh" and getattr(session, "mode", "2d") == "3d":
+        raise ExportProblem(f"{out_path}: a 3D session cannot be written as BVH yet; "
+                            "export it as NAME.gif or NAME.mp4")
     if kind == ".gif":
         from doodles.render.gif import GifRateProblem, check_gif_fps
         try:
@@ -87,16 +87,39 @@ def check_before_work(kind: str, fps: float) -> None:
             imageio_ffmpeg()
         except Mp4Unavailable as exc:
             raise ExportProblem(str(exc)) from None
+    check_writable(out_path)
 
 
 def export_session(session, out_path: str | Path, fps: float | None = None,
-                   size: tuple[int, int] = DEFAULT_SIZE,
-                   progress: Progress | None = None) -> ExportResult:
-    """Simulate the session and write it; ExportProblem for a user-fixable problem."""
-    kind = export_format(out_path)
+                   size: tuple[int, int] = DEFAULT_SIZE, progress: Progress | None = None,
+                   only: str | None = None) -> ExportResult:
+    """Perform the session and write it; ExportProblem (or WriteProblem, a DataError) for
+    a problem the user can fix, always before the work when it can be known then."""
+    kind = export_format(out_path, only)
     fps = DEFAULT_FPS[kind] if fps is None else fps
-    check_before_work(kind, fps)
-    frames, character, scene = session_frames(session, fps)
-    count = export_frames(frames, character, scene, session.strokes, out_path, fps, size,
-                          progress)
+    check_before_work(session, kind, fps, out_path)
+    report = progress if progress is not None else _ignore
+    report(0.0)
+    writing = scaled(report, SYNTHESIS_SHARE, 1.0)
+    if kind == ".bvh":
+        from doodles.render.bvh import mapping_for, write_bvh
+        frames, character, scene = session_frames(session, fps)
+        report(SYNTHESIS_SHARE)
+        mapping = mapping_for(frames, character.skeleton, scene.ground_at)
+        count = write_bvh(frames, character.skeleton, out_path, fps, mapping, writing)
+    else:
+        from doodles.render.pictures import session_pictures
+        pictures = session_pictures(session, fps, size)
+        report(SYNTHESIS_SHARE)
+        if kind == ".gif":
+            from doodles.render.gif import write_gif
+            count = write_gif(pictures, out_path, fps, writing)
+        else:
+            from doodles.render.mp4 import write_mp4
+            count = write_mp4(pictures, out_path, fps, writing)
+    report(1.0)
     return ExportResult(Path(out_path), kind[1:], count, fps)
+
+
+def _ignore(fraction: float) -> None:
+    """No progress wanted."""

@@ -31,7 +31,7 @@ from doodles.world.scene import Scene
 
 def scene_palette(character: Character, scene: Scene | None = None) -> list[tuple[int, int, int]]:
     """Every colour an export frame can contain, each once (sky, ground, ink, figure, the
-    level's sky, ground and props), then each one's twin (see `twin`)."""
+    level's sky, ground and props)."""
     colours = [SKY, GROUND, GROUND_EDGE, INK,
                tuple(character.drawing["colour"]), tuple(character.drawing["far_colour"]),
                *PROP_COLOURS]
@@ -42,17 +42,7 @@ def scene_palette(character: Character, scene: Scene | None = None) -> list[tupl
         rgb = tuple(int(c) for c in colour[:3])
         if rgb not in unique:
             unique.append(rgb)
-    return unique + [twin(c) for c in unique]
-
-
-def twin(colour: tuple[int, int, int]) -> tuple[int, int, int]:
-    """The colour with its lowest blue bit flipped: a shade no eye tells apart.
-
-    Pillow merges a GIF frame identical to the one before it (adding up their delays). On
-    every other frame the pixel at the hip takes its colour's twin, so the GIF keeps one
-    frame per animation frame (the frame count and delays are the animation's), and the
-    changed area stays around the character (small delta frames)."""
-    return colour[0], colour[1], colour[2] ^ 1
+    return unique
 
 
 class FramePainter:
@@ -69,7 +59,6 @@ class FramePainter:
         for stroke in strokes:
             draw_stroke(self.background, stroke, self.scale)
         self.surface = self._surface(size)
-        self.count = 0
 
     def _surface(self, size: tuple[int, int]) -> pygame.Surface:
         if self.palette is None:
@@ -83,18 +72,7 @@ class FramePainter:
         """The background and the character at these joints (screen px of the scene)."""
         self.surface.blit(self.background, (0, 0))
         draw_character(self.surface, joints, self.character, self.scale)
-        if self.palette is not None and self.count % 2:
-            self._mark(joints["pelvis"])
-        self.count += 1
         return self.surface
-
-    def _mark(self, point) -> None:
-        """Turn the pixel at point (or the nearest on the surface) into its twin."""
-        w, h = self.surface.get_size()
-        x = min(max(int(point[0] * self.scale), 0), w - 1)
-        y = min(max(int(point[1] * self.scale), 0), h - 1)
-        index = self.surface.get_at_mapped((x, y))
-        self.surface.set_at((x, y), twin(self.palette[index]))
 
     def tobytes(self) -> bytes:
         """The current frame's pixels: palette indices (8-bit) or RGB triples."""

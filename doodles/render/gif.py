@@ -1,29 +1,39 @@
-"""Animated GIF export (Pillow) and PNG contact sheets, all without a window.
+"""Animated GIF export, written frame by frame as it is painted, and PNG contact sheets.
 
-GIF frame delays are whole hundredths of a second, so the export offers only the rates
-that divide 100 cs evenly into frames a viewer shows smoothly: 10, 20 and 25 fps
-(`GIF_FPS`). Frames are painted onto 8-bit Surfaces with one fixed palette built from the
-scene's and the character's colours (doodles/render/frames.py): no quantising, no
-dithering, the same palette in every frame. `render_gif` (the older `main.py render`)
-still takes any rate and spreads the rounding error so the GIF lasts as long as the
-animation.
+GIF frame delays are whole hundredths of a second, so a GIF offers only the rates that
+divide 100 cs evenly into frames a viewer shows smoothly: 10, 20 and 25 fps (`GIF_FPS`),
+for `render` and `export` alike (a rate above 50 fps would be played at 2 cs a frame, the
+floor, and last longer than the animation; one that does not divide 100 cs would jitter).
+
+The file is streamed (issue 13): the header and one shared palette first, then each frame
+as soon as it is painted, as the part of the picture that changed since the frame before
+(disposal 1, "leave in place"), with its own graphic control extension; only the frame
+being written and the one before it are in memory, whatever the length and size. Pillow
+is used for its public GIF pieces only (GifImagePlugin.getheader for the header, getdata
+for a frame's extension, descriptor and LZW data). The bytes go through the one atomic
+writer (doodles/io/atomic.py): a failure leaves the old file and no temporary one.
 """
 
 from __future__ import annotations
 
-import os
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from pathlib import Path
+from typing import IO
 
+import numpy as np
 import pygame
 
 from doodles.character.model import Character
+from doodles.io.atomic import atomic_writer
 from doodles.render.draw import draw_character, draw_scene, draw_stroke
-from doodles.render.frames import FramePainter, scene_palette
+from doodles.render.export import export_session
 from doodles.render.progress import Progress, tracked
 from doodles.world.scene import Scene
 
 GIF_FPS = (10, 20, 25)        # 100 cs / fps is a whole number of hundredths
+GIF_SUFFIX = ".gif"
+LOOP_FOREVER = 0              # NETSCAPE2.0 loop count: 0 plays the GIF over and over
+DISPOSAL_KEEP = 1             # each frame stays; the next one draws only what changed
 
 
 class GifRateProblem(ValueError):
@@ -39,82 +49,67 @@ def check_gif_fps(fps: float) -> int:
     return int(fps)
 
 
-def frame_surfaces(frames: Sequence, character: Character, scene: Scene,
-                   strokes: Sequence[Sequence[Sequence[float]]], size: tuple[int, int]):
-    """One Surface per frame: scene, the doodle, the character (the same Surface reused)."""
-    painter = FramePainter(character, scene, strokes, size)
-    for frame in frames:
-        yield painter.paint(frame.joints)
+class GifStream:
+    """Writes P images that share one palette to an open binary file, one at a time."""
+
+    def __init__(self, out: IO[bytes], delay_cs: int) -> None:
+        self.out, self.delay_ms = out, delay_cs * 10
+        self.previous: np.ndarray | None = None
+        self.count = 0
+
+    def add(self, image) -> None:
+        from PIL import GifImagePlugin
+        pixels = np.asarray(image, dtype=np.uint8)
+        if self.previous is None:
+            header, _ = GifImagePlugin.getheader(image, None, {"loop": LOOP_FOREVER,
+                                                               "duration": self.delay_ms})
+            self._write(header)
+            box = (0, 0, image.width, image.height)
+        else:
+            box = changed_box(self.previous, pixels)
+        part = image if box == (0, 0, image.width, image.height) else image.crop(box)
+        self._write(GifImagePlugin.getdata(part, box[:2], duration=self.delay_ms,
+                                           disposal=DISPOSAL_KEEP))
+        self.previous = pixels
+        self.count += 1
+
+    def close(self) -> None:
+        self.out.write(b";")                                # the GIF trailer
+
+    def _write(self, chunks: Iterable[bytes]) -> None:
+        for chunk in chunks:
+            self.out.write(chunk)
 
 
-def _delays_cs(count: int, fps: float) -> list[int]:
-    out, acc = [], 0.0
-    for k in range(count):
-        target = round((k + 1) * 100.0 / fps)
-        out.append(max(2, int(target - acc)))
-        acc = target
-    return out
+def changed_box(before: np.ndarray, after: np.ndarray) -> tuple[int, int, int, int]:
+    """(left, top, right, bottom) around the pixels that differ; one pixel if none do
+    (a frame is still written, so the GIF has one frame per animation frame)."""
+    changed = before != after
+    rows, cols = np.flatnonzero(changed.any(axis=1)), np.flatnonzero(changed.any(axis=0))
+    if rows.size == 0:
+        return 0, 0, 1, 1
+    return int(cols[0]), int(rows[0]), int(cols[-1]) + 1, int(rows[-1]) + 1
 
 
-def gif_images(frames: Sequence, character: Character, scene: Scene, strokes: Sequence,
-               size: tuple[int, int], progress: Progress | None = None) -> list:
-    """The frames as Pillow "P" images sharing the fixed palette (drawing is 0..90 %)."""
-    from PIL import Image
-    palette = scene_palette(character, scene)
-    flat = [c for colour in palette for c in colour]
-    painter = FramePainter(character, scene, strokes, size, palette)
-    images = []
-    for frame in tracked(frames, len(frames), progress, 0.0, 0.9):
-        painter.paint(frame.joints)
-        image = Image.frombytes("P", size, painter.tobytes())
-        image.putpalette(flat)
-        images.append(image)
-    return images
-
-
-def save_gif(images: Sequence, out_path: str | Path, delays_cs: Sequence[int]) -> int:
-    """Save P images as a looping GIF (atomically); returns the number of frames."""
-    if not images:
-        raise ValueError("no frames to write")
-    out_path = Path(out_path)
-    tmp = out_path.with_name(out_path.name + ".part")
-    try:
-        # optimize=False: the palette is already minimal, and Pillow's pass costs ~3 ms a frame
-        images[0].save(tmp, format="GIF", save_all=True, append_images=list(images[1:]),
-                       loop=0, duration=[d * 10 for d in delays_cs], disposal=1,
-                       optimize=False)
-        os.replace(tmp, out_path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return len(images)
-
-
-def write_gif_frames(frames: Sequence, character: Character, scene: Scene, strokes: Sequence,
-                     out_path: str | Path, fps: float, size: tuple[int, int] = (960, 540),
-                     progress: Progress | None = None) -> int:
-    """`main.py export NAME.gif`: fps must be one of GIF_FPS; returns the frame count."""
+def write_gif(pictures, out_path: str | Path, fps: float,
+              progress: Progress | None = None) -> int:
+    """Stream pictures (doodles/render/pictures.py) into a looping GIF; the frame count."""
     fps = check_gif_fps(fps)
-    images = gif_images(frames, character, scene, strokes, size, progress)
-    count = save_gif(images, out_path, [100 // fps] * len(images))
-    if progress is not None:
-        progress(1.0)
-    return count
+    if pictures.count == 0:
+        raise ValueError("no frames to write")
+    with atomic_writer(out_path, binary=True) as out:
+        stream = GifStream(out, 100 // fps)
+        for image in tracked(pictures.indexed(), pictures.count, progress):
+            stream.add(image)
+        stream.close()
+    return stream.count
 
 
 def render_gif(session, out_path: str | Path, fps: float = 25, size: tuple[int, int] = (960, 540),
                progress: Progress | None = None) -> int:
-    """`main.py render`: the session's scene, doodle and character as an animated GIF
-    (a `mode: 3d` session in 3D, through its camera: doodles/render/gif3d.py)."""
-    if getattr(session, "mode", "2d") == "3d":
-        from doodles.render.gif3d import render_gif_3d
-        return render_gif_3d(session, out_path, fps, size, progress)
-    from doodles.render.export import session_frames
-    frames, character, scene = session_frames(session, fps)
-    images = gif_images(frames, character, scene, session.strokes, size, progress)
-    count = save_gif(images, out_path, _delays_cs(len(images), fps))
-    if progress is not None:
-        progress(1.0)
-    return count
+    """The session's scene, doodle and character as an animated GIF (a `mode: 3d` session
+    in 3D, through its camera); the frame count. The same path as `export NAME.gif`."""
+    return export_session(session, out_path, fps, size, progress, only=GIF_SUFFIX).frames
 
 
 def contact_sheet(frames: Sequence, character: Character, scene: Scene, out_path: str | Path,
@@ -134,5 +129,6 @@ def contact_sheet(frames: Sequence, character: Character, scene: Scene, out_path
         cy = int(scene.ground_at(frame.joints["pelvis"][0])) + 30 - h
         sheet.blit(full, (i * w, 0), pygame.Rect(cx, cy, w, h))
         pygame.draw.line(sheet, (0, 0, 0), (i * w, 0), (i * w, h))
-    pygame.image.save(sheet, str(out_path))
+    with atomic_writer(out_path, binary=True) as out:
+        pygame.image.save(sheet, out, "sheet.png")
     return Path(out_path)

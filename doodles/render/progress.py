@@ -3,7 +3,8 @@
 Every exporter takes `progress: Callable[[float], None] | None` and calls it with a
 fraction from 0 to 1 as frames are written (the app draws its own bar from the same
 callback). `terminal_bar()` gives such a callback that draws `[#####.....]  42%` on
-stderr, but only when stderr is a terminal: a pipe or a log file gets nothing.
+stderr, but only when stderr is a terminal: a pipe or a log file gets nothing; `end()`
+finishes its line, so a message printed after it (an error) stands on a line of its own.
 No pygame here.
 """
 
@@ -40,6 +41,13 @@ class TerminalBar:
             self.closed = True
         self.stream.flush()
 
+    def end(self) -> None:
+        """Close the bar's line if it is still open (the job stopped before 100 %)."""
+        if self.shown >= 0 and not self.closed:
+            self.stream.write("\n")
+            self.stream.flush()
+        self.closed = True
+
 
 def terminal_bar(label: str = "exporting", stream: TextIO | None = None) -> Progress | None:
     """A text bar on stderr when it is a terminal, else None (no output at all)."""
@@ -56,3 +64,10 @@ def tracked(items: Iterable[T], count: int, progress: Progress | None,
         yield item
         if progress is not None:
             progress(start + span * min(done / max(count, 1), 1.0))
+
+
+def scaled(progress: Progress, start: float, end: float) -> Progress:
+    """A callback reporting 0..1 of a part of the job as start..end of the whole."""
+    def report(fraction: float) -> None:
+        progress(start + (end - start) * fraction)
+    return report

@@ -1,0 +1,118 @@
+"""A session's animation as pictures, frame after frame, in 2D or in 3D (GIF and MP4).
+
+Both exporters of pictures take a `Pictures`: how many frames, their size, and two ways to
+have them one at a time, never all at once (issue 13: memory stays flat whatever the
+length and size): `indexed()` as Pillow "P" images sharing one palette (GIF), `rgb()` as
+raw RGB bytes (MP4). A `mode: 3d` session is drawn as the 3D stage shows it, through the
+camera its strokes were drawn under (thesis chapter 5); a 2D one as the 2D stage does.
+
+2D frames need no quantising: every colour the painter draws is an entry of a fixed
+palette (doodles/render/frames.py). The 3D picture has the perspective grid's shading and
+the pale far limbs, so each of its frames is quantised by Pillow onto the palette of the
+first one: the same colours in every frame.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+
+import pygame
+
+from doodles.character.model import Character
+from doodles.render import draw3d
+from doodles.render.export import session_frames
+from doodles.render.frames import FramePainter, scene_palette
+from doodles.world.scene import Scene
+
+GIF_COLOURS_3D = 64       # the first 3D frame's adaptive palette, shared by all the others
+
+
+@dataclass
+class Pictures2D:
+    """The 2D scene, the doodle and the character at each of frames."""
+
+    frames: Sequence
+    character: Character
+    scene: Scene
+    strokes: Sequence
+    size: tuple[int, int]
+
+    @property
+    def count(self) -> int:
+        return len(self.frames)
+
+    def indexed(self) -> Iterator:
+        from PIL import Image
+        palette = scene_palette(self.character, self.scene)
+        flat = [c for colour in palette for c in colour]
+        painter = FramePainter(self.character, self.scene, self.strokes, self.size, palette)
+        for frame in self.frames:
+            painter.paint(frame.joints)
+            image = Image.frombytes("P", self.size, painter.tobytes())
+            image.putpalette(flat)
+            yield image
+
+    def rgb(self) -> Iterator[bytes]:
+        painter = FramePainter(self.character, self.scene, self.strokes, self.size)
+        for frame in self.frames:
+            painter.paint(frame.joints)
+            yield painter.tobytes()
+
+
+@dataclass
+class Pictures3D:
+    """The ground in perspective, the doodles in their planes Q, the character over them."""
+
+    result: object            # doodles.motion.sim3d.Result3D
+    character: Character
+    camera: object            # doodles.world.camera.Camera
+    scene: Scene
+    size: tuple[int, int]
+
+    @property
+    def count(self) -> int:
+        return len(self.result.frames)
+
+    def _surfaces(self) -> Iterator[pygame.Surface]:
+        scale = min(self.size[0] / self.scene.width, self.size[1] / self.scene.height)
+        background = pygame.Surface(self.size)
+        draw3d.draw_ground(background, self.camera, scale)
+        for plan in self.result.plans:
+            draw3d.draw_path(background, self.camera, plan.mapped.world_path(), scale)
+        surface = background.copy()
+        for frame in self.result.frames:
+            surface.blit(background, (0, 0))
+            draw3d.draw_character_3d(surface, self.camera, frame.joints, self.character, scale)
+            yield surface
+
+    def indexed(self) -> Iterator:
+        from PIL import Image
+        first = None
+        for rgb in self.rgb():
+            image = Image.frombytes("RGB", self.size, rgb)
+            if first is None:
+                first = image.quantize(GIF_COLOURS_3D, dither=Image.Dither.NONE)
+                yield first
+            else:
+                yield image.quantize(palette=first, dither=Image.Dither.NONE)
+
+    def rgb(self) -> Iterator[bytes]:
+        for surface in self._surfaces():
+            yield pygame.image.tobytes(surface, "RGB")
+
+
+def session_pictures(session, fps: float, size: tuple[int, int]) -> Pictures2D | Pictures3D:
+    """The session performed (analysis and synthesis done here) and ready to be painted."""
+    if getattr(session, "mode", "2d") == "3d":
+        from doodles.character.model import load
+        from doodles.motion.sim3d import simulate_3d
+        from doodles.world.build import scene_for
+        from doodles.world.camera import Camera
+        scene = scene_for(session.level, session.character)
+        character = load(session.character)
+        camera = Camera.from_json(session.camera, scene.width, scene.height)
+        result = simulate_3d(session.strokes, character, scene, camera, fps)
+        return Pictures3D(result, character, camera, scene, size)
+    frames, character, scene = session_frames(session, fps)
+    return Pictures2D(frames, character, scene, session.strokes, size)
