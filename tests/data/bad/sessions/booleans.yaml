@@ -1,0 +1,8 @@
+format: motion-doodles-session
+version: 1
+level: default
+character: default
+mode: 2d
+strokes:
+- - [true, false, 0]
+  - [260, 580, 0.2]

@@ -1,0 +1,7 @@
+format: motion-doodles-session
+version: 1
+level: default
+character: default
+mode: 2d
+strokes:
+- - [200, 620, 0]

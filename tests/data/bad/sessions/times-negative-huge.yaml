@@ -1,0 +1,11 @@
+format: motion-doodles-session
+version: 1
+level: default
+character: default
+mode: 2d
+strokes:
+- - [200.0, 620, -1.0e+300]
+  - [230.0, 590.0, -1.0e+300]
+  - [260.0, 580.0, -1.0e+300]
+  - [290.0, 590.0, -1.0e+300]
+  - [320.0, 620.0, -1.0e+300]
