@@ -164,7 +164,7 @@ def test_goals_are_reached_by_the_right_doodles() -> None:
 GOOD = yaml.safe_load((LEVELS_DIR / "park.yaml").read_text("utf-8"))
 BROKEN = {
     "sky": ({"sky": "blue"}, "sky must be a colour [red, green, blue]"),
-    "sky value": ({"sky": [0, 300, 0]}, "sky[1] must be a whole number 0 to 255"),
+    "sky value": ({"sky": [0, 300, 0]}, "sky[1] must be between 0 and 255, not 300"),
     "ground colour": ({"ground_colour": [1, 2]}, "ground_colour must be a colour"),
     "props": ({"props": {"kind": "tree"}}, "props must be a list"),
     "prop kind": ({"props": [{"kind": "rocket", "x": 5}]}, "props[0].kind must be one of"),
@@ -173,7 +173,7 @@ BROKEN = {
     "prop missing": ({"props": [{"kind": "cloud", "x": 5}]}, "missing key 'props[0].y'"),
     "prop x": ({"props": [{"kind": "flag", "x": 9000}]}, "props[0].x must be between 0"),
     "prop size": ({"props": [{"kind": "tree", "x": 5, "size": -1}]},
-                  "props[0].size must be greater than 0"),
+                  "props[0].size must be between 0.1 and 5, not -1"),
     "box text": ({"props": [{"kind": "box", "x": 5, "width": "big", "height": 5}]},
                  "props[0].width must be a number"),
     "boxes overlap": ({"props": [{"kind": "box", "x": 500, "width": 100, "height": 5},

@@ -1,8 +1,10 @@
 """Levels: levels/NAME.yaml read into a Level (keys documented in levels/README.md).
 
 Screen pixels, y down. Colours, props and the goal are read by doodles/io/level_parts.py.
-Keys this reader does not know are kept in Level.extra, so a level written for a later
-version still loads.
+Every number is checked for its kind and a sane range (LEVEL_LIMITS here, PROP_LIMITS and
+GOAL_LIMITS there; doodles.config.Limits): a level 1e9 px wide or a box 1e9 px tall would
+freeze the app. Keys this reader does not know are kept in Level.extra, so a level
+written for a later version still loads.
 """
 
 from __future__ import annotations
@@ -11,16 +13,25 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from doodles.config import read_yaml
+from doodles.config import Limits, check_colour, check_number, check_text, read_yaml
 from doodles.errors import DataError
 from doodles.io import level_parts
-from doodles.io.checks import finite_number, mapping, positive_int, require_keys, type_name
+from doodles.io.checks import mapping, require_keys, type_name
 from doodles.io.level_parts import GROUND_COLOUR, SKY, Colour, Goal, Prop
 from doodles.io.names import LEVELS_DIR, level_file
 from doodles.world.ground import Profile, with_box
 
 REQUIRED_KEYS = ("width", "height", "ground", "start_x")
 KNOWN_KEYS = ("name", *REQUIRED_KEYS, "sky", "ground_colour", "props", "goal")
+# Each number's kind and range (levels/README.md); "width" and "height" are the level's own.
+LEVEL_LIMITS = {
+    "width": Limits(320, 8000, "px", whole=True),     # a window's width, up to 8K
+    "height": Limits(240, 4000, "px", whole=True),
+    "start_x": Limits(0, "width", "px"),
+    "ground.x": Limits(0, "width", "px"),
+    "ground.y": Limits(0, "height", "px"),
+}
+MAX_GROUND_POINTS = 2000     # a polyline drawn by hand has tens; thousands is a broken file
 
 
 @dataclass(frozen=True)
@@ -57,34 +68,32 @@ def load_level(name: str = "default", directory: Path = LEVELS_DIR) -> Level:
 def level_from_data(data: Any, key: str, path: str) -> Level:
     data = mapping(data, "the level", path)
     require_keys(data, REQUIRED_KEYS, path)
-    title = data.get("name", key)
-    if not isinstance(title, str):
-        raise DataError(path, f"name must be text, not {type_name(title)}")
-    width = positive_int(data["width"], "width", path)
-    height = positive_int(data["height"], "height", path)
-    ground = _ground(data["ground"], path)
-    start_x = finite_number(data["start_x"], "start_x", path)
-    if not 0 <= start_x <= width:
-        raise DataError(path, f"start_x must be between 0 and width ({width}), not {start_x:g}")
-    sky = level_parts.colour(data.get("sky", list(SKY)), "sky", path)
-    ground_colour = level_parts.colour(data.get("ground_colour", list(GROUND_COLOUR)),
-                                       "ground_colour", path)
-    props = level_parts.props(data.get("props", []), width, path)
-    goal = level_parts.goal(data.get("goal"), width, path)
+    title = check_text(data.get("name", key), "name", path)
+    width = check_number(data["width"], LEVEL_LIMITS["width"], "width", path)
+    height = check_number(data["height"], LEVEL_LIMITS["height"], "height", path)
+    size = {"width": width, "height": height}
+    ground = _ground(data["ground"], size, path)
+    start_x = check_number(data["start_x"], LEVEL_LIMITS["start_x"], "start_x", path, size)
+    sky = check_colour(data.get("sky", list(SKY)), "sky", path)
+    ground_colour = check_colour(data.get("ground_colour", list(GROUND_COLOUR)),
+                                 "ground_colour", path)
+    props = level_parts.props(data.get("props", []), size, path)
+    goal = level_parts.goal(data.get("goal"), size, path)
     extra = {k: v for k, v in data.items() if k not in KNOWN_KEYS}
     return Level(key, title, width, height, ground, start_x, sky, ground_colour, props, goal,
                  extra)
 
 
-def _ground(value: Any, path: str) -> tuple[tuple[float, float], ...]:
-    if not isinstance(value, list) or len(value) < 2:
-        raise DataError(path, "ground must be a list of at least two [x, y] points")
+def _ground(value: Any, size: dict[str, int], path: str) -> tuple[tuple[float, float], ...]:
+    if not isinstance(value, list) or not 2 <= len(value) <= MAX_GROUND_POINTS:
+        raise DataError(path, f"ground must be a list of at least two and at most "
+                              f"{MAX_GROUND_POINTS} [x, y] points")
     points = []
     for i, point in enumerate(value):
         if not isinstance(point, list) or len(point) != 2:
             raise DataError(path, f"ground[{i}] must be a point [x, y], not {type_name(point)}")
-        x = finite_number(point[0], f"ground[{i}][0]", path)
-        y = finite_number(point[1], f"ground[{i}][1]", path)
+        x = check_number(point[0], LEVEL_LIMITS["ground.x"], f"ground[{i}][0]", path, size)
+        y = check_number(point[1], LEVEL_LIMITS["ground.y"], f"ground[{i}][1]", path, size)
         if points and x < points[-1][0]:
             raise DataError(path, f"ground[{i}] goes back to x={x:g}: ground x must run "
                                   "left to right")

@@ -1,7 +1,8 @@
 """The optional parts of a level file: colours, props and the goal (levels/README.md).
 
 Each reader raises a DataError naming the file and the key ("props[2].width",
-"goal.kind"), so one line says what to fix.
+"goal.kind"), so one line says what to fix. Every number has a kind and a range
+(PROP_LIMITS, GOAL_LIMITS; levels/README.md): a box 1e9 px tall would freeze the app.
 """
 
 from __future__ import annotations
@@ -9,8 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from doodles.config import Limits, check_colour, check_number
 from doodles.errors import DataError
-from doodles.io.checks import finite_number, mapping, positive_number, short_repr, type_name
+from doodles.io.checks import mapping, short_repr, type_name
 
 Colour = tuple[int, int, int]
 SKY = (236, 244, 252)
@@ -24,6 +26,21 @@ PROP_KEYS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "puddle": (("x", "width"), ()),
     "box": (("x", "width", "height"), ()),
 }
+# each key's kind and range; "width" and "height" are the level's own
+PROP_LIMITS = {
+    "x": Limits(0, "width", "px"),            # a prop's middle is in the scene
+    "y": Limits(0, "height", "px"),           # a cloud's middle
+    "size": Limits(0.1, 5),                   # 1 is the usual size (a tree ~180 px tall)
+    "width": Limits(1, "width", "px"),        # puddle, box
+    "height": Limits(1, 2000, "px"),          # box: a 2000 px crate is already absurd
+}
+GOAL_LIMITS = {
+    "x": Limits(0, "width", "px"),
+    "from_x": Limits(0, "width", "px"),
+    "to_x": Limits(0, "width", "px"),
+    "loops": Limits(1, 10, whole=True),       # spins a flip_onto asks for
+}
+MAX_PROPS = 200                               # the shipped levels have under ten
 GOAL_KEYS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "reach": (("x",), ()),
     "jump_over": (("from_x", "to_x"), ()),
@@ -60,21 +77,15 @@ class Goal:
 
 def colour(value: Any, key: str, path: str) -> Colour:
     """[r, g, b], each a whole number 0-255."""
-    if not isinstance(value, list) or len(value) != 3:
-        raise DataError(path, f"{key} must be a colour [red, green, blue], not "
-                              f"{short_repr(value)}")
-    for i, c in enumerate(value):
-        if isinstance(c, bool) or not isinstance(c, int) or not 0 <= c <= 255:
-            raise DataError(path, f"{key}[{i}] must be a whole number 0 to 255, not "
-                                  f"{short_repr(c)}")
-    return int(value[0]), int(value[1]), int(value[2])
+    return check_colour(value, key, path)
 
 
-def _fields(data: Any, where: str, table: dict, path: str) -> tuple[str, dict[str, float]]:
+def _fields(data: Any, where: str, table: dict, limits: dict[str, Limits],
+            size: dict[str, int], path: str) -> tuple[str, dict[str, Any]]:
     """The kind and the numbers of a prop or goal mapping, checked against table."""
     data = mapping(data, where, path)
     kind = data.get("kind")
-    if kind not in table:
+    if not isinstance(kind, str) or kind not in table:
         raise DataError(path, f"{where}.kind must be one of {', '.join(table)}, not "
                               f"{short_repr(kind)}")
     required, optional = table[kind]
@@ -86,23 +97,19 @@ def _fields(data: Any, where: str, table: dict, path: str) -> tuple[str, dict[st
     for key in required:
         if key not in data:
             raise DataError(path, f"{where} ({kind}) is missing key '{where}.{key}'")
-    return kind, {k: finite_number(v, f"{where}.{k}", path)
+    return kind, {k: check_number(v, limits[k], f"{where}.{k}", path, size)
                   for k, v in data.items() if k != "kind"}
 
 
-def props(value: Any, width: int, path: str) -> tuple[Prop, ...]:
+def props(value: Any, size: dict[str, int], path: str) -> tuple[Prop, ...]:
+    """The props list; size holds the level's width and height (the ranges follow them)."""
     if not isinstance(value, list):
         raise DataError(path, f"props must be a list, not {type_name(value)}")
+    if len(value) > MAX_PROPS:
+        raise DataError(path, f"props must be at most {MAX_PROPS}, not {len(value)}")
     out = []
     for i, item in enumerate(value):
-        where = f"props[{i}]"
-        kind, numbers = _fields(item, where, PROP_KEYS, path)
-        for key in ("size", "width", "height"):
-            if key in numbers:
-                positive_number(numbers[key], f"{where}.{key}", path)
-        if not 0 <= numbers["x"] <= width:
-            raise DataError(path, f"{where}.x must be between 0 and width ({width}), "
-                                  f"not {numbers['x']:g}")
+        kind, numbers = _fields(item, f"props[{i}]", PROP_KEYS, PROP_LIMITS, size, path)
         out.append(Prop(kind, **numbers))
     _boxes_apart([p for p in out if p.kind == "box"], path)
     return tuple(out)
@@ -116,17 +123,10 @@ def _boxes_apart(boxes: list[Prop], path: str) -> None:
                                   "stand apart")
 
 
-def goal(value: Any, width: int, path: str) -> Goal | None:
+def goal(value: Any, size: dict[str, int], path: str) -> Goal | None:
     if value is None:
         return None
-    kind, numbers = _fields(value, "goal", GOAL_KEYS, path)
-    for key in ("x", "from_x", "to_x"):
-        if key in numbers and not 0 <= numbers[key] <= width:
-            raise DataError(path, f"goal.{key} must be between 0 and width ({width}), "
-                                  f"not {numbers[key]:g}")
+    kind, numbers = _fields(value, "goal", GOAL_KEYS, GOAL_LIMITS, size, path)
     if "from_x" in numbers and numbers["from_x"] >= numbers["to_x"]:
         raise DataError(path, "goal.from_x must be less than goal.to_x")
-    loops = numbers.pop("loops", 1.0)
-    if loops != int(loops) or loops < 1:
-        raise DataError(path, f"goal.loops must be a whole number of at least 1, not {loops:g}")
-    return Goal(kind, loops=int(loops), **numbers)
+    return Goal(kind, **numbers)
