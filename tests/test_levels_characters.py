@@ -169,7 +169,10 @@ def test_every_shipped_character_loads() -> None:
 
 
 def test_other_character_keys_pass_through_untouched(tmp_path: Path) -> None:
-    extra = {"masses": {"thigh": 7.5}, "rest_pose": {"knee": [0, 1]}, "drawing": None}
+    # checked when read (issue 13: a broken drawing is refused at load, not at draw time),
+    # but returned exactly as written
+    extra = {"masses": {"thigh": 7.5}, "rest_pose": {"shin_l": 12},
+             "drawing": {"width_px": 3}, "later_key": {"anything": [0, 1]}}
     write_yaml(tmp_path, "kid", {**DEFAULT_CHARACTER, **extra})
     character = load_character("kid", tmp_path)
     for key, value in extra.items():
@@ -188,12 +191,12 @@ BAD_CHARACTERS = {
     "name number": (lambda d: d.update(name=3), "name must be text"),
     "links list": (lambda d: d.update(links=[1, 2]), "links must be a mapping"),
     "no thigh": (lambda d: d["links"].pop("thigh"), "missing key 'links.thigh'"),
-    "zero shin": (lambda d: d["links"].update(shin=0), "links.shin must be greater than 0"),
-    "negative head": (lambda d: d["links"].update(head=-3), "links.head must be greater than 0"),
+    "zero shin": (lambda d: d["links"].update(shin=0), "links.shin must be between 0.5 and 500 px, not 0"),
+    "negative head": (lambda d: d["links"].update(head=-3), "links.head must be between 0.5 and 500 px, not -3"),
     "text toe": (lambda d: d["links"].update(toe="long"), "links.toe must be a number"),
     "nan heel": (lambda d: d["links"].update(heel=float("nan")), "links.heel must be a finite"),
     "negative extra": (lambda d: d["links"].update(hip_offset=-1),
-                       "links.hip_offset must not be negative"),
+                       "links.hip_offset must be between 0 and 500 px, not -1"),
 }
 
 

@@ -1,8 +1,9 @@
 """Characters: characters/NAME.yaml read into a dict (keys in characters/README.md).
 
-This reader checks what the analyser needs, the name and the link lengths; the other
-top-level keys (masses, rest pose, drawing: the synthesis's, issue 3) are passed through
-untouched for doodles.character to read.
+Every key is checked for its kind and range when the file is read: the name and the link
+lengths here, the synthesis's keys (masses, rest pose, drawing; issue 3) by
+doodles.character.model.synthesis_keys. They are returned as read, for doodles.character
+to build from; other top-level keys are passed through untouched.
 """
 
 from __future__ import annotations
@@ -10,9 +11,10 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from doodles.config import read_yaml
+from doodles.character.model import CHARACTER_LIMITS, synthesis_keys
+from doodles.config import check_number, check_text, read_yaml
 from doodles.errors import DataError
-from doodles.io.checks import finite_number, mapping, positive_number, require_keys, type_name
+from doodles.io.checks import mapping, require_keys
 from doodles.io.names import BUNDLED_CHARACTERS, Folders, character_file, known_names
 from doodles.places import user_characters_dir
 
@@ -31,21 +33,17 @@ def character_from_data(data: Any, path: str) -> dict:
     """A validated copy: 'links' as floats; every other key exactly as it was read."""
     data = mapping(data, "the character", path)
     require_keys(data, ("name", "links"), path)
-    if not isinstance(data["name"], str):
-        raise DataError(path, f"name must be text, not {type_name(data['name'])}")
+    check_text(data["name"], "name", path)
     links = mapping(data["links"], "links", path)
     for link in REQUIRED_LINKS:
         if link not in links:
             raise DataError(path, f"missing key 'links.{link}'")
     checked = {}
     for link, length in links.items():
-        where = f"links.{link}"
-        if link in REQUIRED_LINKS:
-            checked[link] = positive_number(length, where, path)
-        else:                          # e.g. the 3D character's zero-length offsets
-            checked[link] = finite_number(length, where, path)
-            if checked[link] < 0:
-                raise DataError(path, f"{where} must not be negative, not {length!r}")
+        # the required links have a length; others are e.g. the 3D character's offsets
+        limits = CHARACTER_LIMITS["links" if link in REQUIRED_LINKS else "links.extra"]
+        checked[link] = check_number(length, limits, f"links.{link}", path)
+    synthesis_keys(data, path)
     return {**data, "links": checked}
 
 
