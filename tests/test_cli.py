@@ -163,14 +163,24 @@ def test_not_yet_written_commands_say_so(tmp_path: Path, command: str, module: s
     assert result.stderr.strip() == f"{command} is not available yet"
 
 
-@pytest.mark.parametrize("args", [["render", "s.yaml", "--out", "a.gif", "--size", "big"],
-                                  ["render", "s.yaml", "--out", "a.gif", "--fps", "0"],
-                                  ["simulate", "s.yaml", "--fps", "fast"],
-                                  ["analyze"], ["render", "s.yaml"]])
-def test_bad_arguments_are_usage_errors(args: list[str]) -> None:
+@pytest.mark.parametrize("args,message", [
+    (["render", "s.yaml", "--out", "a.gif", "--size", "big"],
+     "main.py render: argument --size: 'big' is not WIDTHxHEIGHT, e.g. 960x540"),
+    (["render", "s.yaml", "--out", "a.gif", "--fps", "0"],
+     "main.py render: argument --fps: 0 must be between 1 and 1000"),
+    (["simulate", "s.yaml", "--fps", "fast"],
+     "main.py simulate: argument --fps: 'fast' is not a whole number"),
+    (["analyze"], "main.py analyze: the following arguments are required: FILE"),
+    (["render", "s.yaml"], "main.py render: the following arguments are required: --out"),
+    (["fly"], "main.py: argument COMMAND: invalid choice: 'fly'"),
+])
+def test_bad_arguments_are_one_line_usage_errors(args: list[str], message: str) -> None:
+    """Issue 13: argparse's two lines (usage, then the error) are one, exit 2."""
     result = run(*args)
-    assert result.returncode == 2
-    assert "usage:" in result.stderr and "Traceback" not in result.stderr
+    assert result.returncode == 2 and result.stdout == ""
+    lines = result.stderr.splitlines()
+    assert len(lines) == 1 and lines[0].startswith(message), result.stderr
+    assert lines[0].endswith("--help)")
 
 
 # --- scene and the app ------------------------------------------------------------------

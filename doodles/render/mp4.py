@@ -17,17 +17,25 @@ import contextlib
 import errno
 import os
 import stat
+import subprocess
+import tempfile
+from fractions import Fraction
 from pathlib import Path
 
 from doodles.io.atomic import NEW_FILE_MODE, WriteProblem, check_writable, temp_path_for
 from doodles.render.progress import Progress, tracked
 
 INSTALL_HINT = "MP4 export needs imageio-ffmpeg: python -m pip install -e '.[mp4]'"
-QUALITY = 7                 # imageio-ffmpeg's 0-10 scale; 7 keeps thin lines crisp
+CRF = 15                    # x264's constant rate factor (0-51, lower is better): thin lines
+                            # stay crisp (imageio-ffmpeg's quality 7)
 
 
 class Mp4Unavailable(RuntimeError):
     """imageio-ffmpeg is not installed; the message says how to add it."""
+
+
+class Mp4Problem(RuntimeError):
+    """ffmpeg failed; the text is what it said."""
 
 
 def imageio_ffmpeg():
@@ -42,9 +50,22 @@ def even_size(size: tuple[int, int]) -> tuple[int, int]:
     return size[0] + size[0] % 2, size[1] + size[1] % 2
 
 
+def encoder_command(ffmpeg_exe: str, size: tuple[int, int], fps: float, path: Path) -> list[str]:
+    """ffmpeg reading raw RGB frames on stdin, writing H.264 in yuv420p to path."""
+    return [ffmpeg_exe, "-y", "-f", "rawvideo", "-vcodec", "rawvideo",
+            "-s", f"{size[0]}x{size[1]}", "-pix_fmt", "rgb24",
+            "-r", str(Fraction(fps).limit_denominator()), "-i", "-", "-an",
+            "-vcodec", "libx264", "-pix_fmt", "yuv420p", "-crf", str(CRF),
+            "-v", "error", str(path)]
+
+
 def write_mp4(pictures, out_path: str | Path, fps: float,
               progress: Progress | None = None) -> int:
-    """Encode pictures (doodles/render/pictures.py) as an H.264 MP4; the frame count."""
+    """Encode pictures (doodles/render/pictures.py) as an H.264 MP4; the frame count.
+
+    ffmpeg is run here rather than through imageio-ffmpeg's write_frames, which neither
+    checks ffmpeg's exit status (a full disk gave a torn file and "wrote") nor keeps its
+    messages off the terminal; here they are kept, and the last one becomes the reason."""
     ffmpeg = imageio_ffmpeg()
     if pictures.count == 0:
         raise ValueError("no frames to write")
@@ -52,17 +73,28 @@ def write_mp4(pictures, out_path: str | Path, fps: float,
     pictures.size = even_size(pictures.size)
     temp = temp_path_for(real, ".mp4")                 # ffmpeg picks the muxer by suffix
     try:
-        writer = ffmpeg.write_frames(str(temp), pictures.size, fps=fps, quality=QUALITY,
-                                     codec="libx264", macro_block_size=2,
-                                     ffmpeg_log_level="error")
-        try:
-            writer.send(None)                                   # start ffmpeg
-            for rgb in tracked(pictures.rgb(), pictures.count, progress):
-                writer.send(rgb)
-        finally:
-            writer.close()
+        with tempfile.TemporaryFile() as messages:
+            encoder = subprocess.Popen(
+                encoder_command(ffmpeg.get_ffmpeg_exe(), pictures.size, fps, temp),
+                stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=messages)
+            try:
+                for rgb in tracked(pictures.rgb(), pictures.count, progress):
+                    encoder.stdin.write(rgb)
+                encoder.stdin.close()
+            except BrokenPipeError:
+                pass                                   # ffmpeg stopped: its words say why
+            finally:
+                if not encoder.stdin.closed:           # a failure on either side: stop it
+                    encoder.kill()
+                    with contextlib.suppress(OSError):
+                        encoder.stdin.close()
+                status = encoder.wait()
+            if status != 0:
+                messages.seek(0)
+                words = messages.read().decode("utf-8", "replace")
+                raise Mp4Problem(words or f"ffmpeg exited with status {status}")
         _finish(temp, real)
-    except (OSError, RuntimeError) as exc:
+    except (OSError, Mp4Problem) as exc:
         raise WriteProblem(str(out_path), f"cannot be saved ({_reason(exc, temp, real)})") \
             from None
     finally:
@@ -88,7 +120,7 @@ def _finish(temp: Path, real: Path) -> None:
 
 def _reason(exc: BaseException, temp: Path, real: Path) -> str:
     """ffmpeg's last words in one line, about the target rather than the temporary file."""
-    text = str(exc).replace(str(temp), str(real))
+    text = str(exc).replace(str(temp), str(real)).replace(temp.name, real.name)
     if "No space left" in text or getattr(exc, "errno", None) == errno.ENOSPC:
         return "the disk is full"
     lines = [line.strip() for line in text.splitlines() if line.strip()]
