@@ -24,6 +24,7 @@ class CharacterSheet(Sheet):
     name = "characters"
     icon = "character"
     columns = 4
+    names: list[str] = []  # until first entered (a resize may come before: laid out empty)
 
     def load(self) -> None:
         self.names = known_names(character_dirs())

@@ -159,6 +159,13 @@ class DrawScreen(Screen):
         kind = Stage3D if three_d else Stage
         return kind(self.app.config, self.app.size, level, character)
 
+    def _probe(self, stage) -> None:
+        """Draw a stage once off screen before it replaces the page: a level or character
+        that cannot be drawn (a colour that is not one...) fails here, once, with the page
+        kept, not in every frame after."""
+        stage.draw(pygame.Surface(self.app.size), False, False)
+        stage._world = None  # its cached view of the window, not of the scratch surface
+
     def toggle_3d(self) -> None:
         """The 3D button: the page in the other mode (same level, character and strokes)."""
         self.wake()
@@ -179,6 +186,7 @@ class DrawScreen(Screen):
                           view=old.camera if same_view else None)
             else:
                 new.adopt(strokes)
+            self._probe(new)
         except Exception as exc:  # noqa: BLE001 - any broken file: a message, the page kept
             self.app.say_unusable(exc, "That one could not be used, so your drawing stays.")
             return False
@@ -218,6 +226,7 @@ class DrawScreen(Screen):
         else:
             stage = self.work  # a 2D load changes nothing until its strokes are all read
         stage.load(session)
+        self._probe(stage)
         self.work = stage
         self.app.autosave(stage)
 
@@ -230,6 +239,7 @@ class DrawScreen(Screen):
             stage.adopt(session.strokes, replay=False, camera=camera, view=camera)
         else:
             stage.adopt(session.strokes, replay=False)
+        self._probe(stage)
         self.work = stage
 
     def choose_level(self, level: str) -> bool:

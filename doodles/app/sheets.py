@@ -140,6 +140,7 @@ class FileSheet(Sheet):
 
     icon = "open"
     columns = 4
+    entries: list = []  # until first entered (a resize may come before: laid out empty)
 
     def load(self) -> None:
         self.entries = list_sessions(self.app.sessions_dir, limit=12)
@@ -180,6 +181,7 @@ class LevelSheet(Sheet):
 
     icon = "level"
     columns = 3
+    levels: list[str] = []  # until first entered
 
     def load(self) -> None:
         self.levels = known_names(level_dirs())

@@ -173,6 +173,10 @@ class Saver:
         `.points` rows of x, y, t will do, each stroke's text made once)."""
         self.jobs.put(("autosave", (level, character, strokes, mode, camera), path, True))
 
+    def flush(self) -> None:
+        """Wait until every save asked for so far is done (tests; the app never waits)."""
+        self.jobs.join()
+
     def close(self, timeout_s: float = 5.0) -> None:
         """Finish the saves already asked for, then stop."""
         self.jobs.put(None)
@@ -182,24 +186,30 @@ class Saver:
         while True:
             job = self.jobs.get()
             if job is None:
+                self.jobs.task_done()
                 return
-            kind, payload, path, quiet = job
             try:
-                path.parent.mkdir(parents=True, exist_ok=True)
-                if kind == "session":
-                    save_session(payload, path)
-                else:
-                    self._autosave(payload, path)
-                ok, problem = True, ""
-            except Exception as exc:  # noqa: BLE001 - any failure is a message; the thread lives on
-                ok, problem = False, friendly(exc)
-            if kind == "autosave":
-                if ok or problem == self.autosave_problem:
-                    self.autosave_problem = "" if ok else problem
-                    continue  # an autosave's success is silent, and its failure said once
-                self.autosave_problem = problem
-            if not (ok and quiet):
-                self.report(ok, path, problem)
+                self._do(*job)
+            finally:
+                self.jobs.task_done()
+
+    def _do(self, kind: str, payload, path: Path, quiet: bool) -> None:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            if kind == "session":
+                save_session(payload, path)
+            else:
+                self._autosave(payload, path)
+            ok, problem = True, ""
+        except Exception as exc:  # noqa: BLE001 - any failure is a message; the thread lives on
+            ok, problem = False, friendly(exc)
+        if kind == "autosave":
+            if ok or problem == self.autosave_problem:
+                self.autosave_problem = "" if ok else problem
+                return  # an autosave's success is silent, and its failure said once
+            self.autosave_problem = problem
+        if not (ok and quiet):
+            self.report(ok, path, problem)
 
     def _autosave(self, payload: tuple, path: Path) -> None:
         """Write the page; first keep the old one when this one is not it plus strokes
