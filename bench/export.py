@@ -1,6 +1,7 @@
 """Export times (issue 7: a 10-second doodle exports to GIF in under 10 seconds).
 
     python bench/export.py [--size 960x540] [--fps 25]
+    python bench/export.py --memory [--minutes 1] [--size 960x540]
 
 The 10-second doodle: sessions/moves.yaml (every kind of move) with its stroke cut where
 the animation first lasts 10 s (a move is performed only once its doodle is complete, so
@@ -8,6 +9,12 @@ the cut comes a little after 10 s of drawing). Times the whole in-process export
 (analysis, synthesis, painting, writing) for GIF, MP4 (when imageio-ffmpeg is installed)
 and BVH, then `python main.py export` as a child process (with Python's start-up and
 imports), and the whole 12-second moves.yaml for comparison. One JSON line per run.
+
+--memory (issue 13): the peak resident memory of a GIF export of a long doodle (moves.yaml's
+strokes drawn over and over, each round 20 s later, until the animation lasts --minutes),
+each in a fresh process so that the peak is that export's alone. The frames are streamed
+to the file, so the peak does not grow with the length or the size (before the streaming
+writer: 1559 MB for the 60 s doodle at 960x540, 55 MB after).
 """
 
 from __future__ import annotations
@@ -15,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -60,11 +68,54 @@ def timed(session: Session, out: Path, fps: int, size: tuple[int, int]) -> dict:
             "bytes": out.stat().st_size}
 
 
+ROUND_S = 20.0          # moves.yaml is drawn in about 19 s; each round starts 20 s later
+
+
+def long_doodle(animation_s: float, fps: int) -> Session:
+    """moves.yaml's strokes repeated until the animation lasts at least animation_s."""
+    moves = load_session(BUNDLED_SESSIONS / "moves.yaml")
+    rounds = 1
+    while True:
+        strokes = tuple(tuple((x, y, t + k * ROUND_S) for x, y, t in stroke)
+                        for k in range(rounds) for stroke in moves.strokes)
+        doodle = replace(moves, strokes=strokes)
+        if len(session_frames(doodle, fps)[0]) >= animation_s * fps:
+            return doodle
+        rounds += 1
+
+
+def peak_memory(seconds: float, fps: int, size: str) -> dict:
+    """Export the long doodle's GIF in a child process; its peak resident memory."""
+    code = (f"import sys, time, json, resource; sys.path.insert(0, {str(ROOT)!r}); "
+            "import bench.export as b; from doodles.render.export import export_session; "
+            f"d = b.long_doodle({seconds}, {fps}); "
+            "before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss; "
+            "t = time.perf_counter(); "
+            f"r = export_session(d, sys.argv[1], {fps}, {tuple(int(v) for v in size.split('x'))}); "
+            "print(json.dumps({'frames': r.frames, 'export_s': round(time.perf_counter() - t, 1), "
+            "'rss_before_export_mb': before // 1024}))")
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "long.gif"
+        done = subprocess.run([sys.executable, "-c", code, str(out)], capture_output=True,
+                              text=True, check=True, cwd=ROOT)
+        size_bytes = out.stat().st_size
+    child = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss // 1024   # Linux: KiB
+    return {"doodle": f"moves.yaml repeated, {seconds:g} s animation", "format": "gif",
+            "size": size, "fps": fps, **json.loads(done.stdout), "peak_rss_mb": child,
+            "bytes": size_bytes}
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--size", default="960x540")
     parser.add_argument("--fps", type=int, default=25)
+    parser.add_argument("--memory", action="store_true",
+                        help="peak memory of a GIF export of a long doodle")
+    parser.add_argument("--minutes", type=float, default=1.0)
     args = parser.parse_args()
+    if args.memory:
+        print(json.dumps(peak_memory(args.minutes * 60, args.fps, args.size)), flush=True)
+        return 0
     size = tuple(int(v) for v in args.size.split("x"))
     doodle = ten_second_doodle(args.fps)
     with tempfile.TemporaryDirectory() as tmp:

@@ -193,12 +193,18 @@ def cmd_scene(args: argparse.Namespace) -> int:
     except DataError as exc:       # a bad --level/--character name, or a broken data file
         flag = {"level": "--level", "character": "--character"}.get(exc.path)
         return fail(f"{flag}: {exc.problem}" if flag else str(exc))
+    info = scene.to_json()
+    try:            # Infinity or NaN is not JSON: a value out of range, never printed
+        json.dumps(info, allow_nan=False)
+    except ValueError:
+        return fail(f"--level {args.level}, --character {args.character}: the scene has a "
+                    "number that is not finite (a value in the level or character is out "
+                    "of range)")
     if args.json:   # the 3D mode's default camera too (world metres, y up; issue 6)
         from doodles.world.camera import Camera
         camera = Camera(width=scene.width, height=scene.height).to_json()
-        print(json.dumps({**scene.to_json(), "camera": camera}))
+        print(json.dumps({**info, "camera": camera}, allow_nan=False))
         return EXIT_OK
-    info = scene.to_json()
     print(f"{title} (level {args.level}, character {args.character}): "
           f"{info['width']}x{info['height']} px, ground y {info['ground_y']:g} at start "
           f"x {info['start_x']:g}, jump threshold {info['jump_threshold']:g} px above the "

@@ -372,3 +372,20 @@ def test_character_new_replaces_only_with_replace(tmp_path, capsys):
 def test_export_problems_never_raise_past_the_command(tmp_path, walk_file):
     with pytest.raises(ExportProblem):
         export_session(WALK, tmp_path / "a.png")
+
+
+class InfiniteScene:
+    """A scene from a level whose numbers got through unchecked (1e308 * 2)."""
+
+    def to_json(self) -> dict:
+        return {"width": 1280, "height": 720, "ground_y": float("inf"), "start_x": 200,
+                "jump_threshold": 84, "max_step_length": 128}
+
+
+@pytest.mark.parametrize("flag", [["--json"], []])
+def test_scene_never_prints_infinity(monkeypatch, capsys, flag):
+    monkeypatch.setattr(cli, "scene_for", lambda *args: InfiniteScene())
+    assert cli.main(["scene", *flag]) == 2
+    assert one_line(capsys) == ("--level default, --character default: the scene has a number "
+                                "that is not finite (a value in the level or character is out "
+                                "of range)")
