@@ -128,6 +128,17 @@ def test_clear_and_undo_to_an_empty_page_are_autosaved_and_the_page_is_kept(app)
     assert app.draw_screen.work.drawing.strokes == () and strokes_of(saved(app)) == []
 
 
+def test_in_3d_too_undo_brings_a_cleared_page_back(app):
+    tap_tool(app, "3d")
+    draw_stroke(app, STEPS)
+    drawn = on_screen(app)["strokes"]
+    tap_tool(app, "clear")
+    assert app.draw_screen.work.drawing.strokes == [] and strokes_of(saved(app)) == []
+    tap_tool(app, "undo")
+    assert on_screen(app)["strokes"] == drawn and strokes_of(saved(app)) == drawn
+    assert_autosave_is_screen(app)
+
+
 def test_a_growing_page_is_one_autosave_and_the_rotation_is_bounded(tmp_path):
     app = make_app(tmp_path)
     try:
@@ -329,6 +340,7 @@ def test_any_error_reading_a_session_is_a_message_and_a_sad_card(app, monkeypatc
         raise RecursionError("maximum recursion depth exceeded")
     monkeypatch.setattr("doodles.app.app.open_session", boom)
     monkeypatch.setattr("doodles.app.sheets.load_session", boom)
+    app.saver.flush()                                # the autosave is there to be listed
     tap_tool(app, "open")
     assert app.current is app.screens["open"] and set(app.current.pictures) == {None}
     app.switch("draw")
@@ -374,7 +386,7 @@ def test_a_bad_session_opened_or_dropped_is_a_message_and_the_page_stays(app, tm
     bad.write_bytes(data if isinstance(data, bytes) else data.encode())
     draw_stroke(app, STEPS)
     drawn = on_screen(app)["strokes"]
-    before = saved(app)
+    before = saved(app)                             # (and the saver is done)
     tap_tool(app, "open")                           # the sheet shows it as a sad card
     sheet = app.current
     names = [e.path.name for e in sheet.entries]

@@ -61,7 +61,7 @@ class Stage3D(SessionClock):
         self.character: Character = load_character(character)
         self.ghost = draw3d.ghost_of(self.character, palette.GHOST, palette.GHOST_FAR)
         self.camera = camera or Camera(width=self.scene.width, height=self.scene.height)
-        self.drawing = Drawing3D()
+        self.drawing = Drawing3D(config.app.undo_levels)
         self.origin: float | None = None
         self.started: list[str] = []
         self.finished: list[Stroke3D] = []
@@ -133,8 +133,7 @@ class Stage3D(SessionClock):
         self.analyzer.finish()
         stroke = self._plan(points, self.camera, after, self.performer.final_heading,
                             self.analyzer.gestures)
-        self.drawing.strokes.append(stroke)
-        self.drawing.undone.clear()
+        self.drawing.change(self.drawing.strokes + [stroke])
         self.performer.add(stroke.plan)
         self.finished.append(stroke)      # (its path is painted onto the cached background)
 
@@ -158,24 +157,22 @@ class Stage3D(SessionClock):
         self._background = None
 
     def undo(self) -> bool:
-        if not self.drawing.strokes:
+        if not self.drawing.undo():
             return False
-        self.drawing.undone.append(self.drawing.strokes.pop())
         self._rest_after()
         return True
 
     def redo(self) -> bool:
-        if not self.drawing.undone:
+        if not self.drawing.redo():
             return False
-        self.drawing.strokes.append(self.drawing.undone.pop())
         self._rest_after()
         return True
 
     def clear(self) -> bool:
+        """One undo step, as in 2D: undo brings the page back."""
         if not self.drawing.strokes:
             return False
-        self.drawing.undone = list(reversed(self.drawing.strokes)) + self.drawing.undone
-        self.drawing.strokes = []
+        self.drawing.change([])
         self._rest_after()
         return True
 
@@ -205,16 +202,18 @@ class Stage3D(SessionClock):
             self.replay()
 
     def _plan_all(self, strokes) -> None:
-        self.drawing = Drawing3D()
+        """Plan every stroke under the camera; undo takes them back one by one."""
         self.parse_state = ParseState(unrolled_scene(self.scene), self.config.motion)
-        after, heading = None, None
+        planned, after, heading = [], None, None
         for points in strokes:
             if len(points) < 2:
                 continue
             stroke = self._plan(tuple(tuple(map(float, p)) for p in points), self.camera,
                                 after, heading)
-            self.drawing.strokes.append(stroke)
+            planned.append(stroke)
             after, heading = stroke.plan.end_point, stroke.plan.end_heading
+        self.drawing = Drawing3D(self.config.app.undo_levels)
+        self.drawing.adopt(planned)
 
     def replay(self) -> None:
         self.performer.restart([s.plan for s in self.drawing.strokes])
