@@ -538,10 +538,11 @@ CHECKS: dict[str, Callable[[Row, Outcome], None]] = {
 # --- the table ---------------------------------------------------------------------------
 
 def describe(row: Row, o: Outcome) -> str:
-    first = (o.stderr.strip().splitlines() or [""])[0][:300]
-    return (f"\n  main.py {' '.join(a[:80] for a in row.args)}\n  exit {o.code}, "
-            f"{o.cpu_s:.1f} s CPU, {o.wall_s:.1f} s wall, {o.peak_rss_mb:.0f} MB; "
-            f"stderr: {first!r}")
+    """One line (pytest -rf shows it whole): the answer, then the command."""
+    first = (o.stderr.strip().splitlines() or [""])[0][:240]
+    return (f" | exit {o.code}, {o.cpu_s:.1f} s CPU, {o.wall_s:.1f} s wall, "
+            f"{o.peak_rss_mb:.0f} MB, stderr {first!r} | main.py "
+            f"{' '.join(a[:80] for a in row.args)}")
 
 
 @pytest.mark.parametrize("row", params(ROWS))
