@@ -96,8 +96,12 @@ def test_killing_it_during_a_save_loses_nothing_saved_before(tmp_path):
         if not reported:
             continue
         kills += 1
-        session = load_session(target)  # never a broken or half-written file
-        assert len(session.strokes) >= reported[-1]  # every finished save is there
+        # never a broken or half-written file (read as JSON: the page outgrows what a
+        # session may hold for the commands, doodles/io/session.py MAX_POINTS, within a second)
+        data = json.loads(target.read_text(encoding="utf-8"))
+        assert data["format"] == "motion-doodles-session"
+        assert len(data["strokes"]) >= reported[-1]  # every finished save is there
+        assert all(len(s) == 3000 for s in data["strokes"])
     assert kills >= 2
 
 

@@ -236,7 +236,7 @@ def f11(app) -> None:
 
 
 def test_f11_goes_fullscreen_and_back_to_the_size_it_had_after_a_resize(app):
-    app.window = pygame.display.set_mode((900, 500))          # the window was resized
+    app.window = pygame.display.set_mode((900, 500), pygame.RESIZABLE)   # resized
     app.handle(pygame.event.Event(pygame.WINDOWSIZECHANGED, x=900, y=500))
     draw_stroke(app, STEPS)
     f11(app)

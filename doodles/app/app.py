@@ -13,6 +13,7 @@ import gc
 import queue
 import sys
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -63,8 +64,6 @@ class App:
         pygame.font.init()
         self.window = pygame.display.set_mode(size, flags)
         self.fullscreen = False
-        self.windowed_size = size
-        self.window_flags = flags
         pygame.display.set_caption(TITLE)
         self.clock = VirtualClock(params.fps_cap) if options.uncapped else RealClock(params.fps_cap)
         self.now = self.clock.now()
@@ -164,18 +163,22 @@ class App:
 
     def toggle_fullscreen(self) -> None:
         """F11: the same window, fullscreen at the desktop's size, or back to the size it
-        had. set_mode with the flag, deliberately: pygame.display.toggle_fullscreen()
-        re-creates a resizable window that was resized (and crashed in SDL doing so)."""
+        had. Through SDL's own window call (pygame.Window): pygame.display.toggle_fullscreen()
+        re-creates a resizable window that was resized (and crashed in SDL doing so), and
+        set_mode with FULLSCREEN re-creates the window too."""
         try:
+            with warnings.catch_warnings():  # pygame-ce 2.5 warns that it prefers Window's
+                warnings.simplefilter("ignore", DeprecationWarning)  # own surface; not here
+                window = pygame.Window.from_display_module()
             if self.fullscreen:
-                window = pygame.display.set_mode(self.windowed_size, self.window_flags)
+                window.set_windowed()
             else:
-                self.windowed_size = self.size
-                window = pygame.display.set_mode((0, 0), pygame.FULLSCREEN)
-        except pygame.error as exc:
+                window.set_fullscreen(desktop=True)
+        except (pygame.error, AttributeError) as exc:
             self.toast.show("sad", f"Fullscreen is not possible here. ({exc})", self.now)
             return
-        self.window, self.fullscreen = window, not self.fullscreen
+        self.fullscreen = not self.fullscreen
+        self.window = pygame.display.get_surface()
         for screen in self.screens.values():
             screen.resize(self.size)
 
@@ -221,19 +224,19 @@ class App:
         damaged one is passed over, and said so). True when it has strokes."""
         if self.sessions_dir is None:
             return False
-        damaged = False
+        why = None
         for path in autosave_paths(self.sessions_dir):
             if not path.is_file():
                 continue
             try:
                 session = open_session(path)
                 self.draw_screen.restore(session)
-            except Exception:  # noqa: BLE001 - a damaged autosave: try the one before it
-                damaged = True
+            except Exception as exc:  # noqa: BLE001 - a damaged autosave: the one before it
+                why = why or (exc.problem if isinstance(exc, DataError) else "it is damaged")
                 continue
-            if damaged:
-                self.toast.show("sad", f"The last drawing was damaged; an older one is back "
-                                       f"({path.name}).", self.now)
+            if why is not None:
+                self.toast.show("sad", f"The last drawing could not be opened ({why}); an "
+                                       f"older one is back ({path.name}).", self.now)
             return bool(session.strokes)
         return False
 
