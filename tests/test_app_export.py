@@ -53,3 +53,24 @@ def test_export_names_never_overwrite(tmp_path):
     gif.write_text("x")
     again = exporter.export_paths(tmp_path)
     assert again[0] != gif and again[0].stem == again[1].stem
+
+
+def test_a_full_disk_during_export_is_a_friendly_message_and_the_page_stays(
+        app, tmp_path, monkeypatch):
+    import errno
+    import os
+
+    from doodles.io import atomic
+    draw_stroke(app, STEPS)
+    strokes_before = len(app.draw_screen.work.drawing.strokes)
+
+    def full(fd):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+    monkeypatch.setattr(atomic.os, "fsync", full)
+    press(app, "export")
+    monkeypatch.undo()
+    assert app.toast.icon == "sad" and "the disk is full" in app.toast.text
+    assert "still here" in app.toast.text and "Traceback" not in app.toast.text
+    assert len(app.draw_screen.work.drawing.strokes) == strokes_before
+    assert not [p for p in os.listdir(tmp_path) if p.endswith((".gif", ".bvh", "-tmp"))]
+    app.frame()                                      # and the app goes on

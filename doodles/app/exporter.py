@@ -15,8 +15,8 @@ from typing import TYPE_CHECKING
 
 import pygame
 
+from doodles.errors import DataError
 from doodles.render.export import ExportProblem, export_session
-from doodles.render.gif import render_gif
 
 from . import palette
 
@@ -81,20 +81,35 @@ def export_now(app: App, stage: Stage) -> None:
     try:
         gif_path.parent.mkdir(parents=True, exist_ok=True)
         if three_d:               # the GIF in 3D, through the session's camera (no BVH yet)
-            render_gif(session, gif_path, GIF_FPS, GIF_SIZE, progress=bar)
+            export_session(session, gif_path, GIF_FPS, GIF_SIZE, progress=bar)
         else:
             export_session(session, gif_path, GIF_FPS, GIF_SIZE,
                            progress=lambda f: bar(f * GIF_SHARE))
             export_session(session, bvh_path, BVH_FPS,
                            progress=lambda f: bar(GIF_SHARE + f * (1 - GIF_SHARE)))
-    except (ExportProblem, OSError) as exc:
-        app.toast.show("sad", f"Could not export the animation. ({exc})", app.now)
+    except (ExportProblem, DataError, OSError) as exc:   # a full disk is a WriteProblem
+        why = exc.problem if isinstance(exc, DataError) else str(exc)
+        app.toast.show("sad", f"Could not export the animation: {why}. "
+                              "Your drawing is still here.", app.now)
+        return
+    except Exception as exc:  # noqa: BLE001 - the child's page outlives any export bug
+        app.toast.show("sad", "Could not export the animation (something went wrong "
+                              f"inside: {type(exc).__name__}). Your drawing is still here.",
+                       app.now)
         return
     finally:
         app.now = app.clock.now()
+    folder = shown_folder(gif_path.parent)
     if three_d:
-        app.toast.show("happy", f"Made {gif_path.name} to share, in {gif_path.parent.name}/",
-                       app.now)
+        app.toast.show("happy", f"Made {gif_path.name} to share, in {folder}", app.now)
         return
     app.toast.show("happy", f"Made {gif_path.name} to share and {bvh_path.name} "
-                            f"for animators, in {gif_path.parent.name}/", app.now)
+                            f"for animators, in {folder}", app.now)
+
+
+def shown_folder(folder: Path) -> str:
+    """The folder as a grown-up would type it: the per-user folder is deep (places.py)."""
+    try:
+        return "~/" + str(folder.resolve().relative_to(Path.home().resolve())) + "/"
+    except (ValueError, OSError, RuntimeError):
+        return f"{folder}/"
