@@ -79,6 +79,7 @@ class SketchParams:
     composite_head_ratio: float
     pause_s: float
     rest_radius_px: float
+    rest_max_s: float
     bin_h_max_deg: float
     bin_g_min_deg: float
     loop_turn_min_deg: float

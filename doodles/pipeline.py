@@ -18,6 +18,7 @@ from doodles.motion import controllers as _register_controllers  # noqa: F401 - 
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
 from doodles.sketch.analyzer import analyze_stroke
+from doodles.sketch.clock import session_strokes
 from doodles.sketch.types import Gesture, Token
 from doodles.world.scene import Scene
 
@@ -40,7 +41,8 @@ def analyze(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
     config = config or default_config()
     state = ParseState(scene, config.motion)
     tokens, gestures, motions = [], [], []
-    for n, stroke in enumerate(strokes):
+    # one timeline, long rests bounded (a loaded session already is: this changes nothing)
+    for n, stroke in enumerate(session_strokes(strokes, config.sketch)):
         found = analyze_stroke(stroke, config.sketch)
         tokens.append(found.tokens)
         mine = [dataclasses.replace(g, stroke=n) for g in found.gestures]

@@ -46,10 +46,13 @@ ODD_BUT_VALID = {
     "pen held still": [[[100, 600, i / 100] for i in range(300)]],
     "repeated timestamps": [[[100 + i, 600, 0.5] for i in range(50)]],
     "backwards timestamps": [[[100 + i, 600, 10 - i / 10] for i in range(50)]],
-    "far off screen": [[[-1e9, 1e9, 0], [1e7, -1e7, 1], [123456789, 5, 2]]],
+    "far off screen": [[[-20000, 20000, 0], [1e4, -1e4, 1], [19999.5, 5, 2]]],
     "floats and ints": [[[100.25, 600, 0], [101, 599.5, 0.016]]],
     "several strokes": [[[1, 2, 0]], [], [[3, 4, 1], [5, 6, 2]]],
 }
+# issue 13: times load on one timeline from the first point, never running backwards
+# (doodles/sketch/clock.py); these two start at 0 and stay there
+LOADED_TIMES = {"repeated timestamps": [[0.0] * 50], "backwards timestamps": [[0.0] * 50]}
 
 
 @pytest.mark.parametrize("name", list(ODD_BUT_VALID))
@@ -59,12 +62,16 @@ def test_odd_but_valid_strokes_load(tmp_path: Path, name: str, as_json: bool) ->
     path = write(tmp_path / ("s.json" if as_json else "s.yaml"),
                  good_session_data(strokes=strokes), as_json)
     session = load_session(path)
-    assert [[list(p) for p in s] for s in session.strokes] == strokes
+    assert [[list(p[:2]) for p in s] for s in session.strokes] == \
+        [[p[:2] for p in s] for s in strokes]
+    times = LOADED_TIMES.get(name, [[p[2] for p in s] for s in strokes])
+    assert [[p[2] for p in s] for s in session.strokes] == times
 
 
 @pytest.mark.parametrize("as_json", [False, True])
-def test_fifty_thousand_points_load(tmp_path: Path, as_json: bool) -> None:
-    stroke = [[i % 1280, 600 - (i % 97), i / 200] for i in range(50_000)]
+def test_the_most_points_load(tmp_path: Path, as_json: bool) -> None:
+    # issue 13: MAX_POINTS (12,000: a minute at 200 Hz) is the largest session accepted
+    stroke = [[i % 1280, 600 - (i % 97), i / 200] for i in range(session_io.MAX_POINTS)]
     if as_json:
         path = write(tmp_path / "s.json", good_session_data(strokes=[stroke]), as_json=True)
     else:                       # written by hand: PyYAML's pure-Python dumper is slow
@@ -73,8 +80,9 @@ def test_fifty_thousand_points_load(tmp_path: Path, as_json: bool) -> None:
         path = tmp_path / "s.yaml"
         path.write_text(f"{head}strokes:\n- \n{body}", encoding="utf-8")
     session = load_session(path)
-    assert len(session.strokes[0]) == 50_000
-    assert session.strokes[0][-1] == (49_999 % 1280, 600 - 49_999 % 97, 49_999 / 200)
+    last = session_io.MAX_POINTS - 1
+    assert len(session.strokes[0]) == session_io.MAX_POINTS
+    assert session.strokes[0][-1] == (last % 1280, 600 - last % 97, last / 200)
 
 
 def test_camera_mapping_is_kept(tmp_path: Path) -> None:
@@ -209,8 +217,8 @@ def test_alias_bomb_is_refused_quickly(tmp_path: Path) -> None:
 # --- saving ---------------------------------------------------------------------------
 
 SESSION = Session(level="default", character="default", mode="2d",
-                  strokes=(((200.0, 620.0, 0.0), (230.5, 590.25, 0.016), (1e-05, -3.0, 1e6)),
-                           (), ((5.0, 5.0, 5.0),)))
+                  strokes=(((200.0, 620.0, 0.0), (230.5, 590.25, 0.016), (1e-05, -3.0, 0.5)),
+                           (), ((5.0, 5.0, 5.0),)))   # times as they load (clock.py)
 
 
 @pytest.mark.parametrize("suffix", [".yaml", ".json"])

@@ -79,6 +79,11 @@ sketch:
                                   # pauses split straight segments (shuffle steps, thesis 6.1.4)
   rest_radius_px: 5.0             # ...as is the pen staying this close to one spot that long while it
                                   # still reports (a finger's jitter on glass)
+  rest_max_s: 5.0                 # a stroke's rests (pauses) together last at most this much longer than
+                                  # pause_s each: later rests count as bare pauses, an hour's rest as this
+                                  # (drawing time is motion time, thesis 4.3.2, but an hour with the pen
+                                  # down is no hour of standing still); also the longest wait between
+                                  # two strokes of a session (doodles/sketch/clock.py)
   # --- tokens (thesis 4.2.4, Figure 4.5): undirected slope bins for straight tokens ---
   bin_h_max_deg: 25.0             # theta < this or > 180 - this: h (horizontal)
   bin_g_min_deg: 65.0             # theta in [this, 180 - this]: g (vertical); between h and g: e (/) or f (\)

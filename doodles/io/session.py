@@ -5,7 +5,10 @@ CONTRACT (shared by every module): the Session dataclass below.
 A session is YAML or JSON (by its suffix when saving; either is read). Loading is safe
 loading only and every problem is one DataError naming the file and what is wrong. Odd
 strokes are not errors: an empty stroke, one point, a pen held still, timestamps that
-repeat or go backwards, far off-screen points all load as they are; the analyser copes.
+repeat or go backwards, far off-screen points all load; times are put on one timeline from
+0 with long rests shortened (doodles/sketch/clock.py, as the live pen's are). What no
+drawing can be (a point beyond the drawing range, more than MAX_POINTS points, more than
+MAX_DRAWING_S of drawing) is refused in one line.
 Saving goes through doodles.io.atomic, the one writer: a failed save never harms an
 existing session.
 """
@@ -19,11 +22,12 @@ from typing import Any
 
 import yaml
 
-from doodles.config import read_yaml
+from doodles.config import default_config, read_yaml
 from doodles.errors import DataError
 from doodles.io.atomic import write_atomic
 from doodles.io.checks import finite_number, mapping, require_keys, short_repr, type_name
 from doodles.io.names import Folders, character_file, level_file
+from doodles.sketch.clock import DRAWING_RANGE_PX, session_strokes
 
 Stroke = tuple[tuple[float, float, float], ...]   # (x, y, t): screen px, y down; seconds
 
@@ -31,9 +35,15 @@ FORMAT = "motion-doodles-session"
 VERSION = 1
 MODES = ("2d", "3d")
 REQUIRED_KEYS = ("format", "version", "level", "character", "mode", "strokes")
-# A guard, not a limit a child can reach (a minute of drawing at 200 Hz is 12,000 points):
-# it stops a tiny YAML file full of aliases from expanding into billions of points.
-MAX_POINTS = 2_000_000
+# Guards on the size of the work (issue 13), far above a child's page (a doodle is a few
+# seconds) yet small enough that the largest session they let through is analysed and
+# synthesised in seconds, not minutes (figures: tests/test_absurd_numbers.py). The
+# frames follow the drawing's time, so MAX_DRAWING_S bounds the strokes' own times
+# summed, after the clock has shortened their rests (doodles/sketch/clock.py); MAX_POINTS
+# is that much drawing from a 200 Hz pen, and stops a tiny YAML file full of aliases from
+# expanding into millions of points.
+MAX_DRAWING_S = 60.0
+MAX_POINTS = 12_000
 SafeDumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
 
@@ -89,7 +99,14 @@ def _strokes(value: Any, path: str) -> tuple[Stroke, ...]:
                                   f"not {type_name(stroke)}")
     if sum(len(stroke) for stroke in value) > MAX_POINTS:
         raise DataError(path, f"has more than {MAX_POINTS} points")
-    return tuple(_stroke(stroke, f"strokes[{i}]", path) for i, stroke in enumerate(value))
+    raw = [_stroke(stroke, f"strokes[{i}]", path) for i, stroke in enumerate(value)]
+    # one timeline from 0, rests bounded: the same clock as the live pen's (clock.py)
+    strokes = session_strokes(raw, default_config().sketch)
+    drawing_s = sum(stroke[-1][2] - stroke[0][2] for stroke in strokes if stroke)
+    if drawing_s > MAX_DRAWING_S:
+        raise DataError(path, f"has {drawing_s:.0f} s of drawing even with its rests "
+                              f"shortened; a session holds at most {MAX_DRAWING_S:.0f} s")
+    return strokes
 
 
 def _stroke(points: list, where: str, path: str) -> Stroke:
@@ -98,8 +115,12 @@ def _stroke(points: list, where: str, path: str) -> Stroke:
         if not isinstance(point, list) or len(point) != 3:
             raise DataError(path, f"{where}[{j}] must be a point [x, y, t], "
                                   f"not {short_repr(point)}")
-        out.append(tuple(finite_number(v, f"{where}[{j}][{k}]", path)
-                         for k, v in enumerate(point)))
+        xyt = tuple(finite_number(v, f"{where}[{j}][{k}]", path) for k, v in enumerate(point))
+        for k in (0, 1):    # a drawing, not a number's limits: nothing downstream overflows
+            if abs(xyt[k]) > DRAWING_RANGE_PX:
+                raise DataError(path, f"{where}[{j}][{k}] is {xyt[k]:g} px, outside the "
+                                      f"drawing range ±{DRAWING_RANGE_PX:.0f} px")
+        out.append(xyt)
     return tuple(out)
 
 

@@ -6,10 +6,12 @@ that a 60 Hz mouse and a 200 Hz pen, slow and fast, give the same geometry, and 
 and curvature tests can use index offsets as distances. Screen y (down) becomes viewer y
 (up) here, once, at the edge of the analysis code (SPEC section 3).
 
-Times: backwards or repeated timestamps are clamped to be non-decreasing. Where the pen
-rested (no motion for longer than `pause_s`), the whole rest is placed before the next
-movement, so a pause shows as one time gap between two neighbouring resampled points.
-Each call to add() costs O(1 + distance moved / spacing), at most MAX_SAMPLES_PER_POINT.
+Times go through the pen's clock (clock.py, issue 13): from the stroke's first point,
+never backwards, long rests bounded, as a loaded session's are. Where the pen rested (no
+motion for longer than `pause_s`), the whole rest is placed before the next movement, so a
+pause shows as one time gap between two neighbouring resampled points. A point that is not
+a number or lies beyond clock.DRAWING_RANGE_PX is ignored. Each call to add() costs
+O(1 + distance moved / spacing), at most MAX_SAMPLES_PER_POINT, whatever the input.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from __future__ import annotations
 import math
 
 from doodles.config import SketchParams
+from doodles.sketch.clock import PenClock, within_range
 
 MAX_SAMPLES_PER_POINT = 200   # bounded work per input point, whatever the input
 
@@ -31,7 +34,7 @@ class PenTrack:
         self.gap: list[float] = []     # length of the input step each sample lies on (px):
                                        # where input is sparse, detail finer than this is lost
         self.raw_count = 0
-        self._last_t = -math.inf
+        self.clock = PenClock(params)
         self._kept: tuple[float, float, float, int] | None = None   # last kept point
         self._need = 0.0               # path still to travel before the next sample
         self.finished = False          # pen-up has come
@@ -44,13 +47,9 @@ class PenTrack:
         """Feed one raw point (screen px, y down; seconds). Returns how many samples it made."""
         index = self.raw_count
         self.raw_count += 1
-        if not (math.isfinite(x) and math.isfinite(y)):
+        if not within_range(x, y):     # also NaN and infinities
             return 0
-        t = t if math.isfinite(t) else self._last_t
-        t = max(t, self._last_t) if math.isfinite(self._last_t) else t
-        if not math.isfinite(t):
-            t = 0.0
-        self._last_t = t
+        t = self.clock(t)
         y = -y
         if self._kept is None:
             self._kept = (x, y, t, index)
@@ -88,6 +87,8 @@ class PenTrack:
 
     def _walk(self, ax, ay, at, ai, bx, by, bt, bi, dist) -> int:
         spacing = self.p.resample_spacing_px
+        if not math.isfinite(dist):    # cannot happen within the drawing range; never loop
+            return 0
         if dist > MAX_SAMPLES_PER_POINT * spacing:
             # no hand moves this far between two samples (a glitch, a far-off point):
             # cover the jump with a bounded number of samples so the work stays bounded

@@ -20,6 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 MAX_GROUND_DISTANCE = 60.0        # metres, for rays at or above the horizon
+# A camera's eye, target and up lie within this many metres of the origin (issue 13): the
+# scene is ~10 m across, and 1e308 would overflow the view's arithmetic into "zero length".
+CAMERA_RANGE_M = 1000.0
 _MIN_DOWN = 1e-6
 
 
@@ -44,9 +47,11 @@ class Camera:
         """A camera from a session's / scene's "camera" mapping (missing keys: defaults)."""
         data = dict(data or {})
         base = cls(width=width, height=height)
-        cam = cls(eye=_vec(data.get("eye", base.eye)), target=_vec(data.get("target", base.target)),
-                  up=_vec(data.get("up", base.up)),
-                  fov_y_deg=float(data.get("fov_y_deg", base.fov_y_deg)),
+        cam = cls(eye=_vec(data.get("eye", base.eye), "eye"),
+                  target=_vec(data.get("target", base.target), "target"),
+                  up=_vec(data.get("up", base.up), "up"),
+                  fov_y_deg=_number(data.get("fov_y_deg", base.fov_y_deg), "fov_y_deg",
+                                    180.0, "degrees"),
                   width=width, height=height)
         if not 1.0 <= cam.fov_y_deg <= 170.0:
             raise ValueError("camera: fov_y_deg must be between 1 and 170")
@@ -115,8 +120,20 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
                      a[0] * b[1] - a[1] * b[0]])
 
 
-def _vec(value) -> tuple[float, float, float]:
-    out = tuple(float(v) for v in value)
-    if len(out) != 3 or not all(math.isfinite(v) for v in out):
+def _number(value, where: str, limit: float = CAMERA_RANGE_M, unit: str = "m") -> float:
+    """A finite int or float (not true/false, not text) within ±limit."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"camera: {where} must be a number")
+    try:
+        number = float(value)
+    except OverflowError:          # an integer with hundreds of digits
+        raise ValueError(f"camera: {where} is too large") from None
+    if not abs(number) <= limit:
+        raise ValueError(f"camera: {where} is {number:g}, outside ±{limit:g} {unit}")
+    return number
+
+
+def _vec(value, where: str = "vector") -> tuple[float, float, float]:
+    if not isinstance(value, (list, tuple)) or len(value) != 3:
         raise ValueError("camera: vectors are [x, y, z] finite numbers")
-    return out  # type: ignore[return-value]
+    return tuple(_number(v, f"{where}[{i}]") for i, v in enumerate(value))  # type: ignore
