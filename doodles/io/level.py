@@ -10,7 +10,6 @@ written for a later version still loads.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 from doodles.config import Limits, check_colour, check_number, check_text, read_yaml
@@ -18,7 +17,7 @@ from doodles.errors import DataError
 from doodles.io import level_parts
 from doodles.io.checks import mapping, require_keys, type_name
 from doodles.io.level_parts import GROUND_COLOUR, SKY, Colour, Goal, Prop
-from doodles.io.names import LEVELS_DIR, level_file
+from doodles.io.names import Folders, level_file
 from doodles.world.ground import Profile, with_box
 
 REQUIRED_KEYS = ("width", "height", "ground", "start_x")
@@ -59,8 +58,12 @@ class Level:
         return profile
 
 
-def load_level(name: str = "default", directory: Path = LEVELS_DIR) -> Level:
-    """Read and validate levels/<name>.yaml; problems are DataErrors naming file and key."""
+def load_level(name: str = "default", directory: Folders = None) -> Level:
+    """Read and validate levels/<name>.yaml; problems are DataErrors naming file and key.
+
+    directory None: the shipped levels, then the child's own (names.level_dirs), as the
+    level sheet lists them.
+    """
     path = level_file(name, "level", directory)
     return level_from_data(read_yaml(path), name, str(path))
 
