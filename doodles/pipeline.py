@@ -39,7 +39,7 @@ def analyze(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
             config: Config | None = None) -> Analysis:
     """Analyse each stroke (points [x, y, t], screen px, y down) and parse the motions."""
     config = config or default_config()
-    state = ParseState(scene, config.motion)
+    state = ParseState(scene, config.motion, clock=config.sketch)
     tokens, gestures, motions = [], [], []
     # one timeline, long rests bounded (a loaded session already is: this changes nothing)
     for n, stroke in enumerate(session_strokes(strokes, config.sketch)):

@@ -14,8 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from doodles.config import MotionParams
+from doodles.config import MotionParams, SketchParams, default_config
 from doodles.motion.types import Motion
+from doodles.sketch.clock import DRAWING_RANGE_PX, clocked
 from doodles.sketch.types import Gesture
 from doodles.world.scene import Scene
 
@@ -38,6 +39,7 @@ class ParseState:
     scene: Scene
     params: MotionParams
     feet_apart: bool = False        # after a step the feet are apart: an arc is a leap
+    clock: SketchParams | None = None   # the pen clock's settings (None: config.yaml's)
 
     def step_sized(self, doodles: Sequence[Doodle]) -> bool:
         """Thesis 4.3.1: apex below jump_threshold and span below max_step_length."""
@@ -92,6 +94,9 @@ def doodle_of(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray,
     """
     a, b = g.start, g.end
     seg_x, seg_y = xs[a:b + 1], ys[a:b + 1]
+    drawn = (np.abs(seg_x) <= DRAWING_RANGE_PX) & (np.abs(seg_y) <= DRAWING_RANGE_PX)
+    if not drawn.all():          # points the analyser ignored (clock.py) make no apex
+        seg_x, seg_y = seg_x[drawn], seg_y[drawn]
     lift = np.array([scene.ground_at(float(x)) for x in seg_x]) - seg_y
     top = int(np.argmax(lift))
     height = max(float(lift[top] - lift.min()), 0.0)
@@ -103,7 +108,12 @@ def doodle_of(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray,
 def parse_motions(gestures: Sequence[Gesture], xs: np.ndarray, ys: np.ndarray,
                   ts: np.ndarray, state: ParseState, done: bool = True
                   ) -> tuple[list[Motion], int]:
-    """Motions certain from gestures[0:], and how many gestures they used."""
+    """Motions certain from gestures[0:], and how many gestures they used.
+
+    The times go through the pen's clock (doodles/sketch/clock.py) whoever calls: a motion
+    lasts as long as its doodle took to draw, but never an hour for an hour's rest."""
+    if gestures:
+        ts = np.asarray(clocked(ts, state.clock or default_config().sketch))
     doodles = [doodle_of(g, xs, ys, ts, state.params.apex_band, state.scene) for g in gestures]
     out: list[Motion] = []
     pos = 0

@@ -74,6 +74,13 @@ def stroke_times(times: Sequence[float], params: SketchParams) -> list[float]:
     return [clock(t) for t in times]
 
 
+def clocked(times: Sequence[float], params: SketchParams) -> list[float]:
+    """stroke_times kept at the stroke's own start (its first finite time; 0 if none): for
+    callers whose times are on a session's timeline (the app's strokes)."""
+    first = next((float(t) for t in times if math.isfinite(t)), 0.0)
+    return [first + t for t in stroke_times(times, params)]
+
+
 def session_strokes(strokes: Sequence[Sequence[Sequence[float]]],
                     params: SketchParams) -> tuple[tuple[Point, ...], ...]:
     """Strokes on one timeline from 0: each stroke's own time (stroke_times) after the

@@ -19,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from doodles.sketch.clock import DRAWING_RANGE_PX
+
 MAX_GROUND_DISTANCE = 60.0        # metres, for rays at or above the horizon
 # A camera's eye, target and up lie within this many metres of the origin (issue 13): the
 # scene is ~10 m across, and 1e308 would overflow the view's arithmetic into "zero length".
@@ -94,6 +96,10 @@ class Camera:
     def ray(self, sx: float, sy: float) -> tuple[np.ndarray, np.ndarray]:
         """The ray from the eye through screen point (sx, sy): (origin, unit direction)."""
         right, up, forward = self.basis()
+        # a point beyond the drawing range (one a caller did not check) is taken at the
+        # range's edge: the arithmetic below never overflows (issue 13)
+        sx = min(max(float(sx), -DRAWING_RANGE_PX), DRAWING_RANGE_PX)
+        sy = min(max(float(sy), -DRAWING_RANGE_PX), DRAWING_RANGE_PX)
         direction = (forward * self.focal_px + right * (sx - self.width / 2.0)
                      - up * (sy - self.height / 2.0))
         return np.asarray(self.eye, dtype=float), _unit(direction)

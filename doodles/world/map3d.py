@@ -45,6 +45,7 @@ import numpy as np
 
 from doodles.config import Config, default_config
 from doodles.sketch.analyzer import analyze_stroke
+from doodles.sketch.clock import DRAWING_RANGE_PX
 from doodles.sketch.types import Gesture
 from doodles.world.camera import Camera
 
@@ -173,6 +174,11 @@ def map_strokes(strokes: Sequence[Sequence[Sequence[float]]], camera: Camera,
     for n, stroke in enumerate(strokes):
         pts = [tuple(float(v) for v in p) for p in stroke]
         raw.append(tuple(pts))
+        # a point beyond the drawing range (only a caller that skipped io.session's check
+        # can pass one; the analyser ignores it) is mapped from the range's edge, so the
+        # ray arithmetic never overflows
+        pts = [(min(max(x, -DRAWING_RANGE_PX), DRAWING_RANGE_PX),
+                min(max(y, -DRAWING_RANGE_PX), DRAWING_RANGE_PX), t) for x, y, t in pts]
         if not pts:
             out_strokes.append(())
             found.append(())

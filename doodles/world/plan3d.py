@@ -22,6 +22,7 @@ from doodles.config import Config, default_config
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
 from doodles.pipeline import stroke_arrays
+from doodles.sketch.clock import session_strokes
 from doodles.world.camera import Camera
 from doodles.world.map3d import PX_PER_M, UNROLL_GROUND_Y, UNROLL_START_X, Mapped, map_strokes
 from doodles.world.place3d import Placement, place_motions
@@ -68,7 +69,7 @@ def plan_stroke(points, scene: Scene, camera: Camera, config: Config | None = No
     mapped = map_strokes([points], camera, config, None if gestures is None else [gestures])
     origin = mapped.origin
     teleport = after is None or math.hypot(origin[0] - after[0], origin[2] - after[2]) > far
-    state = state or ParseState(flat, config.motion)
+    state = state or ParseState(flat, config.motion, clock=config.sketch)
     if teleport:
         state.feet_apart = False
     xs, ys, ts = stroke_arrays(mapped.strokes[0])
@@ -92,10 +93,11 @@ def plan_strokes(strokes, scene: Scene, camera: Camera, config: Config | None = 
                  previous_heading: float | None = None) -> list[Plan3D]:
     """Plans of consecutive strokes, each from where the one before leaves the character."""
     config = config or default_config()
-    state = ParseState(unrolled_scene(scene), config.motion)
+    state = ParseState(unrolled_scene(scene), config.motion, clock=config.sketch)
     plans: list[Plan3D] = []
     after, heading = None, previous_heading
-    for points in strokes:
+    # one timeline, long rests bounded, as a loaded session's (a loaded one: no change)
+    for points in session_strokes(strokes, config.sketch):
         if len(points) < 1:
             continue
         plan = plan_stroke(points, scene, camera, config, after, heading, state)

@@ -18,6 +18,7 @@ public `Run` (runner.py) maps playback time onto this clock.
 from __future__ import annotations
 
 import copy
+import math
 from bisect import bisect_left
 from collections.abc import Callable, Iterator
 
@@ -38,6 +39,9 @@ from doodles.motion.synth.registry import ControllerSpec
 from doodles.motion.types import Motion
 
 MIN_DURATION_S = 1e-3        # a motion drawn in no time still takes this long
+MAX_DURATION_S = 120.0       # ...and one "drawn" longer (only a caller that skipped the pen's
+                             # clock, doodles/sketch/clock.py, can pass one) takes this long:
+                             # planning and the governor's trial sample the motion's own time
 EVENT_BISECTIONS = 10        # an event is timed to 1/1024 of its state's length
 SEAM_BLEND_S = 0.12          # the hips ease from the last motion into this one over this long
 
@@ -49,7 +53,8 @@ class ControllerRun:
                  ground: Callable[[float], float], body: Body, duration_s: float) -> None:
         self.motion, self.spec, self.ground = motion, spec, ground
         self.skeleton = character.skeleton
-        self.duration_s = max(duration_s, MIN_DURATION_S)
+        self.duration_s = min(max(duration_s, MIN_DURATION_S), MAX_DURATION_S) \
+            if math.isfinite(duration_s) else MIN_DURATION_S
         self.span = motion.end[0] - motion.start[0]
         rightward = motion.direction == "right" if self.span == 0 else self.span > 0
         self.dir = 1.0 if rightward else -1.0
