@@ -336,9 +336,11 @@ ODD_STROKES = {
     "repeated timestamps": [[[200 + 3 * i, 620 - (i % 7), 1.0] for i in range(80)]],
     "backwards timestamps": [[[200 + 3 * i, 620 - 40 * math.sin(i / 12), 5 - i / 60]
                               for i in range(80)]],
-    "far off screen": [[[-1e7, 1e7, 0], [1e7, -1e7, 0.5], [5e6, 3e6, 1.0]]],
-    "fifty thousand points": [[[200 + (i % 900), 620 - 60 * abs(math.sin(i / 40)), i / 120]
-                               for i in range(50_000)]],
+    # far off screen, up to the drawing range (doodles/sketch/clock.py: beyond it, an error)
+    "far off screen": [[[-2e4, 2e4, 0], [2e4, -2e4, 0.5], [5e3, 3e3, 1.0]]],
+    # as many points as a session may hold (doodles/io/session.py MAX_POINTS)
+    "twelve thousand points": [[[200 + (i % 900), 620 - 60 * abs(math.sin(i / 40)), i / 200]
+                                for i in range(12_000)]],
 }
 
 

@@ -304,3 +304,17 @@ def test_save_refuses_a_session_it_could_not_load(tmp_path: Path, bad: Session) 
 def test_save_into_missing_folder_is_a_data_error(tmp_path: Path) -> None:
     with pytest.raises(DataError, match="cannot be saved"):
         save_session(SESSION, tmp_path / "no" / "such" / "s.yaml")
+
+
+def test_a_json_session_is_read_only_if_it_is_a_regular_file_of_bounded_size(
+        tmp_path: Path) -> None:
+    from doodles.config import MAX_FILE_BYTES
+    fifo = tmp_path / "pipe.json"
+    os.mkfifo(fifo)                                # reading it would block for ever
+    with pytest.raises(DataError, match="not a regular file"):
+        load_session(fifo)
+    huge = tmp_path / "huge.json"
+    with open(huge, "wb") as out:                  # sparse: nothing is written or read
+        out.truncate(MAX_FILE_BYTES + 1)
+    with pytest.raises(DataError, match="too large"):
+        load_session(huge)

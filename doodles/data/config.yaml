@@ -1,7 +1,8 @@
 # Motion Doodles tunables. Every value has a comment saying what it does and where it
 # comes from. Distances are screen pixels, times seconds, angles degrees.
-# Loaded once by doodles/config.py into frozen dataclasses; an unknown or mistyped key
-# is an error naming this file and the key.
+# Loaded once by doodles/config.py into frozen dataclasses; an unknown, mistyped or
+# out-of-range key is an error naming this file and the key (the ranges:
+# doodles/config.py SETTING_LIMITS, mostly from the unit a name ends in).
 
 sketch:
   # --- point filter (thesis 4.2: drop points too close to the previous one) ---

@@ -22,7 +22,7 @@ from typing import Any
 
 import yaml
 
-from doodles.config import default_config, read_yaml
+from doodles.config import default_config, read_data_text, read_yaml
 from doodles.errors import DataError
 from doodles.io.atomic import write_atomic
 from doodles.io.checks import finite_number, mapping, require_keys, short_repr, type_name
@@ -138,16 +138,7 @@ def _refuse_constant(name: str) -> float:
 
 
 def _read_json(path: str) -> Any:
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise DataError(path, "no such file") from None
-    except IsADirectoryError:
-        raise DataError(path, "is a directory, not a file") from None
-    except UnicodeDecodeError:
-        raise DataError(path, "is not UTF-8 text") from None
-    except OSError as exc:
-        raise DataError(path, f"cannot be read ({exc.strerror})") from None
+    text = read_data_text(path)      # a regular file of a bounded size, UTF-8 (config.py)
     try:
         return json.loads(text, parse_constant=_refuse_constant)
     except json.JSONDecodeError as exc:
