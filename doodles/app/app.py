@@ -205,6 +205,12 @@ class App:
             return
         self.saver.save_session(stage.session(), new_save_path(self.sessions_dir))
 
+    def save_quietly(self, stage: Stage) -> None:
+        """Save the page under a new name with no "Saved!" (a failure is still said)."""
+        if stage.drawing.strokes:
+            self.saver.save_session(stage.session(), new_save_path(self.sessions_dir),
+                                    quiet=True)
+
     def open_file(self, path: Path) -> None:
         """Open a session; a file that will not load or play (whatever is wrong in it) is a
         friendly message, work kept."""

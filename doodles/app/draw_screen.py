@@ -25,6 +25,7 @@ from doodles.io.session import Session, load_session
 from doodles.world.goals import goal_reached
 
 from .cheer import Cheer, goal_point
+from .page import PageMeter
 from .pointer import PenEvent, PointerInput
 from .screen import Screen
 from .stage import Stage
@@ -57,6 +58,7 @@ class DrawScreen(Screen):
     def __init__(self, app, level: str = "default") -> None:
         super().__init__(app)
         self.pointer = PointerInput()
+        self.page = PageMeter(app.config.sketch)
         self.options = ViewOptions()
         self.work = Stage(app.config, app.size, level)
         self.demo_stage: Stage | None = None
@@ -119,9 +121,37 @@ class DrawScreen(Screen):
             self.on_button = pen.kind != "up"
             return
         stage = self.work
+        if pen.kind == "down" and not self.page.room_for_a_stroke(stage.drawing.strokes):
+            self.turn_page()
+            stage = self.work
         x, y = stage.view.to_scene(pen.x, pen.y)
         t = stage.session_time(pen.t)
+        if pen.kind == "down":
+            self.page.begin(stage.drawing.strokes, t)
+        elif pen.kind == "move" and stage.drawing_now and not self.page.fits(t):
+            self.page_full(stage)          # the stroke ends here, as if the pen were lifted
+            return
+        elif pen.kind == "up":
+            self.page.end()
         {"down": stage.pen_down, "move": stage.pen_move, "up": stage.pen_up}[pen.kind](x, y, t)
+
+    def page_full(self, stage) -> None:
+        """The page holds no more (doodles/app/page.py): end the stroke at its last point."""
+        live = stage.drawing.live
+        x, y, t = (live.points if hasattr(live, "points") else live)[-1]
+        stage.pen_up(float(x), float(y), float(t))
+        self.page.end()
+        self.app.toast.show("happy", "This page is full! Draw again to start a fresh one: "
+                                     "this one is kept.", self.app.now)
+
+    def turn_page(self) -> None:
+        """A full page is saved under its own name (Open shows it); a fresh one starts."""
+        stage = self.work
+        self.app.save_quietly(stage)
+        stage.clear()
+        self.app.autosave(stage)
+        self.app.toast.show("happy", "A fresh page! The full one is saved: the folder "
+                                     "button opens it again.", self.app.now)
 
     def wake(self) -> None:
         """Someone is here: end the demo or the replay, start the idle count again."""
