@@ -163,10 +163,14 @@ def session_rows(path: str, expect: str, names: tuple[str, ...] = (), *,
     tag = re.sub(r"[^A-Za-z0-9]+", "-", Path(path).stem)[:40]
     rows = []
     for command, args, check, output, slow in session_commands(path, tag):
-        # character new wants seven strokes: a session that works elsewhere may still fail
-        row_expect = "either" if command == "character-new" and expect == "ok" else expect
-        rows.append(Row(f"{command}:{Path(path).name}", args, check, (path, *names),
-                        row_expect, output, slow=slow or all_slow))
+        row_expect = expect
+        if expect == "ok" and (command == "character-new"    # it wants seven strokes
+                               or (check == "bvh" and Path(path).name.startswith("3d-"))):
+            row_expect = "either"        # BVH from 3D is issue 14: a one-line refusal is fine
+        # a refusal of the output (its format, its folder) names the output file
+        rows.append(Row(f"{command}:{Path(path).name}", args, check,
+                        (path, *names, *([output] if output else [])), row_expect, output,
+                        slow=slow or all_slow))
     return rows
 
 
@@ -435,7 +439,8 @@ def strict_json(text: str):
     return json.loads(text, parse_constant=refuse_constant, parse_float=finite_float)
 
 
-NOT_FINITE_WORD = re.compile(r"\b(nan|inf|infinity)\b", re.IGNORECASE)
+# a number printed as nan or inf, not a file name that has the word in it ("ground-nan.yaml")
+NOT_FINITE_WORD = re.compile(r"(?<![\w.-])[-+]?(nan|inf|infinity)(?![\w.-])", re.IGNORECASE)
 
 
 def check_analyze(row: Row, o: Outcome) -> None:
@@ -566,7 +571,8 @@ def test_bad_input_row(row: Row, table: dict[str, Outcome]) -> None:
         try:
             CHECKS[row.check](row, o)
         except (AssertionError, ValueError, KeyError, OSError, IndexError) as exc:
-            raise AssertionError(f"exit 0 but not a valid finite result: {exc}{info}") from None
+            why = (str(exc).splitlines() or [type(exc).__name__])[0]
+            raise AssertionError(f"exit 0 but not a valid finite result: {why}{info}") from None
     assert o.cpu_s < CPU_BOUND_S, f"took more than {CPU_BOUND_S:.0f} s of CPU{info}"
     assert o.peak_rss_mb < RSS_BOUND_MB, f"used more than {RSS_BOUND_MB:.0f} MB{info}"
     left = {p.name: fingerprint(p) for p in o.out.iterdir()}

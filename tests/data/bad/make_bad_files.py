@@ -31,6 +31,16 @@ def session(strokes: object = None, **changes: object) -> dict:
     return {k: v for k, v in data.items() if v is not ...}
 
 
+def edit(text: str, old: str, new: str) -> str:
+    """text with old replaced by new; old must be there (so a file never silently stays good)."""
+    assert old in text, f"{old!r} is not in the text"
+    return text.replace(old, new)
+
+
+def two_points_json() -> str:
+    return json.dumps(session([[[200, 620, 0], [260, 580, 0.2]]]))
+
+
 def dump(data: object) -> str:
     return yaml.safe_dump(data, default_flow_style=None, sort_keys=False, width=100)
 
@@ -63,7 +73,7 @@ def sessions() -> dict[str, str | bytes]:
         "truncated.yaml": good[: good.index("[260")] + "[26",
         "truncated.json": json.dumps(session())[:-25],
         "binary.yaml": bytes(range(256)) * 4 + b"\x00" * 64,
-        "latin1.yaml": (HEAD.replace("level: default", "level: caf\xe9") + "strokes: []\n"
+        "latin1.yaml": (edit(HEAD, "level: default", "level: caf\xe9") + "strokes: []\n"
                         ).encode("latin-1"),
         "utf16.json": json.dumps(session()).encode("utf-16"),
         "empty.yaml": b"",
@@ -96,12 +106,9 @@ def sessions() -> dict[str, str | bytes]:
         "inf.yaml": HEAD + "strokes: [[[.inf, 620, 0], [260, 580, 0.2]]]\n",
         "neg-inf-time.yaml": HEAD + "strokes: [[[200, 620, -.Inf], [260, 580, 0.2]]]\n",
         "float-overflow.yaml": HEAD + "strokes: [[[1e999, 620, 0], [260, 580, 0.2]]]\n",
-        "nan.json": json.dumps(session([[[200, 620, 0], [260, 580, 0.2]]]))
-        .replace("580", "NaN"),
-        "infinity.json": json.dumps(session([[[200, 620, 0], [260, 580, 0.2]]]))
-        .replace("580", "-Infinity"),
-        "float-overflow.json": json.dumps(session([[[200, 620, 0], [260, 580, 0.2]]]))
-        .replace("580", "1e999"),
+        "nan.json": edit(two_points_json(), "580", "NaN"),
+        "infinity.json": edit(two_points_json(), "580", "-Infinity"),
+        "float-overflow.json": edit(two_points_json(), "580", "1e999"),
         "x-1e308.yaml": dump(session([[[1e308, 620, 0], [-1e308, 580, 0.2], [1e308, 620, 0.4]]])),
         "x-1e308-arc.yaml": dump(session([[[p[0] * 1e305, p[1], p[2]] for p in ARC]])),
         "y-1e308.yaml": dump(session([[[200, 620, 0], [260, -1e308, 0.2], [320, 1e308, 0.4]]])),
@@ -112,9 +119,8 @@ def sessions() -> dict[str, str | bytes]:
         "tiny-times.yaml": dump(session([[[p[0], p[1], i * 5e-324] for i, p in enumerate(ARC)]])),
         "bigint-400.yaml": HEAD + f"strokes: [[[{10 ** 400}, 620, 0], [260, 580, 0.2]]]\n",
         "bigint-5000.yaml": HEAD + f"strokes: [[[{BIG_5000}, 620, 0], [260, 580, 0.2]]]\n",
-        "bigint-5000.json": json.dumps(session([[[200, 620, 0], [260, 580, 0.2]]]))
-        .replace("580", BIG_5000),
-        "bigint-version.yaml": HEAD.replace("version: 1", f"version: {BIG_5000}")
+        "bigint-5000.json": edit(two_points_json(), "580", BIG_5000),
+        "bigint-version.yaml": edit(HEAD, "version: 1", f"version: {BIG_5000}")
         + "strokes: []\n",
         "far-point.yaml": dump(session([ARC + [[1e7, 620, 0.5], [1e7, -1e7, 0.6]]])),
         "far-point-1e12.yaml": dump(session([[[200, 620, 0], [1e12, 620, 0.1], [330, 620, 0.2]]])),
@@ -184,7 +190,7 @@ def sessions() -> dict[str, str | bytes]:
         "camera-fov-1e308.yaml": dump(session(mode="3d", camera={**CAMERA, "fov_y_deg": 1e308})),
         "camera-fov-bool.yaml": dump(session(mode="3d", camera={**CAMERA, "fov_y_deg": True})),
         "camera-fov-string.yaml": dump(session(mode="3d", camera={**CAMERA, "fov_y_deg": "40"})),
-        "camera-nan.yaml": HEAD.replace("2d", "3d")
+        "camera-nan.yaml": edit(HEAD, "2d", "3d")
         + "camera: {eye: [.nan, 2.5, 9], target: [0, 0.6, 0], up: [0, 1, 0], fov_y_deg: 40}\n"
         + "strokes: [[[200, 620, 0], [260, 580, 0.2], [320, 620, 0.4]]]\n",
         "camera-eye-is-target.yaml": dump(session(mode="3d", camera={**CAMERA,
@@ -201,7 +207,7 @@ def sessions() -> dict[str, str | bytes]:
         "camera-strings.yaml": dump(session(mode="3d", camera={**CAMERA,
                                                                "eye": ["0", "2.5", "9"]})),
         "camera-string.yaml": dump(session(mode="3d", camera="front")),
-        "camera-bigint.yaml": HEAD.replace("2d", "3d")
+        "camera-bigint.yaml": edit(HEAD, "2d", "3d")
         + f"camera: {{eye: [0, {10 ** 400}, 9], target: [0, 0.6, 0]}}\n"
         + "strokes: [[[200, 620, 0], [260, 580, 0.2], [320, 620, 0.4]]]\n",
     }
@@ -231,20 +237,20 @@ def levels() -> dict[str, str | bytes]:
                                                  for i in range(2000)])),
         "bad-ground-1e308.yaml": dump(level(ground=[[0, 620], [1e308, 620]])),
         "bad-ground-y-1e308.yaml": dump(level(ground=[[0, 620], [600, -1e308], [1280, 620]])),
-        "bad-ground-nan.yaml": LEVEL_TEXT.replace("[[0, 620],", "[[0, .nan],"),
+        "bad-ground-nan.yaml": edit(LEVEL_TEXT, "- [0, 620]", "- [0, .nan]"),
         "bad-ground-one-point.yaml": dump(level(ground=[[0, 620]])),
         "bad-ground-strings.yaml": dump(level(ground=[["0", "620"], ["1280", "620"]])),
         "bad-width-1e9.yaml": dump(level(width=1_000_000_000, height=1_000_000_000)),
         "bad-width-string.yaml": dump(level(width="1280")),
         "bad-width-bool.yaml": dump(level(width=True)),
         "bad-width-float.yaml": dump(level(width=1e308)),
-        "bad-height-bigint.yaml": LEVEL_TEXT.replace("height: 720", f"height: {10 ** 400}"),
-        "bad-height-5000.yaml": LEVEL_TEXT.replace("height: 720", f"height: {BIG_5000}"),
+        "bad-height-bigint.yaml": edit(LEVEL_TEXT, "height: 720", f"height: {10 ** 400}"),
+        "bad-height-5000.yaml": edit(LEVEL_TEXT, "height: 720", f"height: {BIG_5000}"),
         "bad-start-tiny.yaml": dump(level(start_x=5e-324)),
-        "bad-start-inf.yaml": LEVEL_TEXT.replace("start_x: 200", "start_x: .inf"),
+        "bad-start-inf.yaml": edit(LEVEL_TEXT, "start_x: 200", "start_x: .inf"),
         "bad-sky-string.yaml": dump(level(sky="blue")),
         "bad-colour-range.yaml": dump(level(ground_colour=[300, -1, 1e308])),
-        "bad-goal-nan.yaml": LEVEL_TEXT.replace("x: 1100", "x: .nan"),
+        "bad-goal-nan.yaml": edit(LEVEL_TEXT, "x: 1100", "x: .nan"),
         "bad-props-string.yaml": dump(level(props="trees")),
         "bad-level-truncated.yaml": LEVEL_TEXT[: LEVEL_TEXT.index("ground:") + 14],
         "bad-level-binary.yaml": bytes(range(256)),
@@ -253,10 +259,10 @@ def levels() -> dict[str, str | bytes]:
         "bad-level-deep.yaml": "ground: " + "[" * 20000 + "]" * 20000 + "\n",
         "bad-level-alias.yaml": "l0: &l0 [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n"
         + "".join(f"l{i}: &l{i} [" + ", ".join([f"*l{i - 1}"] * 10) + "]\n" for i in range(1, 10))
-        + LEVEL_TEXT.replace("goal:", "notes: *l9\ngoal:"),
+        + edit(LEVEL_TEXT, "goal:", "notes: *l9\ngoal:"),
         "bad-level-alias-ground.yaml": "p: &p [0, 620]\n"
-        + LEVEL_TEXT.replace("ground: [[0, 620], [1280, 620]]",
-                             "ground: [" + ", ".join(["*p"] * 3000) + ", [1280, 620]]"),
+        + edit(LEVEL_TEXT, "ground:\n- [0, 620]\n- [1280, 620]",
+               "ground: [" + ", ".join(["*p"] * 3000) + ", [1280, 620]]"),
     }
 
 
@@ -290,7 +296,7 @@ def characters() -> dict[str, str | bytes]:
         "bad-head-ratio-string.yaml": char_with("drawing.head_radius_ratio", "big"),
         "bad-drawing-list.yaml": char_with("drawing", [1, 2, 3]),
         "bad-strokes-far.yaml": char_with("drawing.strokes", {"head": [[[0, 0], [1e9, 1e9]]]}),
-        "bad-strokes-nan.yaml": text.replace("head_radius_ratio: 0.42",
+        "bad-strokes-nan.yaml": edit(text, "head_radius_ratio: 0.42",
                                              "head_radius_ratio: 0.42, strokes: {head: "
                                              "[[[0, .nan], [1, 0]]]}"),
         "bad-thigh-1e308.yaml": char_with("links.thigh", 1e308),
@@ -298,10 +304,10 @@ def characters() -> dict[str, str | bytes]:
         "bad-thigh-zero.yaml": char_with("links.thigh", 0),
         "bad-thigh-negative.yaml": char_with("links.thigh", -56),
         "bad-thigh-tiny.yaml": char_with("links.thigh", 5e-324),
-        "bad-thigh-nan.yaml": text.replace("thigh: 56", "thigh: .nan"),
+        "bad-thigh-nan.yaml": edit(text, "thigh: 56", "thigh: .nan"),
         "bad-thigh-string.yaml": char_with("links.thigh", "56"),
         "bad-thigh-bool.yaml": char_with("links.thigh", True),
-        "bad-thigh-bigint.yaml": text.replace("thigh: 56", f"thigh: {10 ** 400}"),
+        "bad-thigh-bigint.yaml": edit(text, "thigh: 56", f"thigh: {10 ** 400}"),
         "bad-thigh-missing.yaml": char_with("links.thigh", ...),
         "bad-masses-zero.yaml": char_with("masses", {k: 0 for k in character()["masses"]}),
         "bad-mass-huge.yaml": char_with("masses.head", 1e308),
