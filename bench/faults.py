@@ -52,8 +52,9 @@ TEMP_MARKS = (TEMP_SUFFIX, ".part", ".tmp")     # ours, and the names of older w
 # --- the versions a writer writes: each one whole, each one different -------------------
 
 def version_session(i: int) -> Session:
-    """Version i: a stroke whose length and numbers depend on i (a few KB to ~1 MB)."""
-    n = 200 + (i * 7919) % 30_000
+    """Version i: a stroke whose length and numbers depend on i (a few KB to ~300 KB; within
+    the session guards: under MAX_POINTS points and MAX_DRAWING_S of drawing)."""
+    n = 200 + (i * 7919) % 10_000
     points = tuple((200.0 + k * 0.05, 620.0 - (k * i) % 97, k / 200.0) for k in range(n))
     return Session(strokes=(points, ((float(i), 600.0, 0.0),)))
 
@@ -257,7 +258,7 @@ def mount_tmpfs(folder: Path) -> str:
 
 def try_write(kind: str, target: Path) -> str:
     """Write a version too big for 64 KiB; the one-line problem, or '' if it was written."""
-    big = version_session(29)          # 29 -> ~28,000 points: far more than 64 KiB
+    big = version_session(29)          # 29 -> ~9,900 points, ~250 KB: far more than 64 KiB
     if kind == "gif":
         proc = export_gif(ROOT / "doodles" / "data" / "sessions" / "demo.yaml", target,
                           "960x540")

@@ -16,7 +16,6 @@ import pytest
 from conftest import REPO_ROOT
 
 from doodles.io.atomic import TEMP_SUFFIX, clean_stale_temps
-from doodles.io.session import load_session
 
 
 def load_faults():
@@ -45,7 +44,7 @@ def test_kill_mid_write_keeps_the_old_file_and_its_temp_is_cleaned(tmp_path) -> 
     old = target.read_bytes()
     left = faults.kill_inside_write(target)
     assert target.read_bytes() == old, "the old version survives a kill mid-write"
-    assert load_session(target) == faults.version_session(3)
+    assert faults.version_of(target) == 3
     assert len(left) == 1 and left[0].startswith(".a.yaml.") and TEMP_SUFFIX in left[0]
     assert clean_stale_temps(tmp_path) == 1
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.yaml"]
