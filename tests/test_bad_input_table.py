@@ -15,9 +15,10 @@ are copied into $MOTION_DOODLES_HOME, where plain names are looked up). The big 
 100 MB YAML file, a million points) are made at test time. Rows run two at a time, all
 collected rows at once, the first time any row's result is asked for.
 
-The default run keeps analyze --json, simulate --json and scene of every file; the other
-commands over every file (render, export, play, character new, analyze's table) and the
-big files are `slow` (`python -m pytest -m slow tests/test_bad_input_table.py`).
+The default run keeps analyze --json of every session and scene --json of every level and
+character (the reader and the analysis, ~30 s); the other commands over every file
+(simulate, render, export, play, character new, analyze's table) and the big files are
+`slow` (`python -m pytest -m slow tests/test_bad_input_table.py`, run by .ci/run).
 """
 
 from __future__ import annotations
@@ -146,7 +147,9 @@ def session_commands(path: str, tag: str) -> list[tuple[str, tuple[str, ...], st
     """(command id, args, check, output, slow) for every command that reads a session."""
     return [
         ("analyze-json", ("analyze", "--json", path), "analyze-json", "", False),
-        ("simulate-json", ("simulate", "--json", path), "simulate-json", "", False),
+        # slow too: tests/test_absurd_numbers.py runs simulate (and every other command) over
+        # the absurd clocks and places in the default run; a refusal is analyze's reader's
+        ("simulate-json", ("simulate", "--json", path), "simulate-json", "", True),
         ("analyze", ("analyze", path), "analyze", "", True),
         ("render", ("render", path, "--out", "{out}/a.gif"), "gif", "a.gif", True),
         ("export-gif", ("export", path, "--out", "{out}/a.gif"), "gif", "a.gif", True),
@@ -277,13 +280,37 @@ def limit_memory() -> None:     # runs in the child, before exec
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT_BYTES, MEMORY_LIMIT_BYTES))
 
 
+# The child's peak memory is its own VmHWM, written at exit: wait4's ru_maxrss also counts
+# the pages a forked child inherited from this (large) pytest process before its exec.
+LAUNCH = """
+import atexit, os, runpy, sys
+def _peak():
+    with open("/proc/self/status") as status:
+        kb = next((line.split()[1] for line in status if line.startswith("VmHWM")), "0")
+    with open(os.environ["DOODLES_PEAK_FILE"], "w") as out:
+        out.write(kb)
+if os.path.exists("/proc/self/status"):
+    atexit.register(_peak)
+sys.argv = sys.argv[1:]
+runpy.run_path(sys.argv[0], run_name="__main__")
+"""
+
+
 def start(row: Row, out: Path, env: dict[str, str]):
     args = [a.replace("{out}", str(out)) for a in row.args]
     stdout, stderr = tempfile.TemporaryFile(), tempfile.TemporaryFile()
-    proc = subprocess.Popen([sys.executable, str(MAIN), *args], cwd=REPO_ROOT, env=env,
-                            stdin=subprocess.DEVNULL, stdout=stdout, stderr=stderr,
+    env = {**env, "DOODLES_PEAK_FILE": str(out.with_name(out.name + ".peak"))}
+    proc = subprocess.Popen([sys.executable, "-c", LAUNCH, str(MAIN), *args], cwd=REPO_ROOT,
+                            env=env, stdin=subprocess.DEVNULL, stdout=stdout, stderr=stderr,
                             preexec_fn=limit_memory)
     return proc, stdout, stderr, time.monotonic()
+
+
+def peak_mb(out: Path) -> float:
+    try:
+        return int(out.with_name(out.name + ".peak").read_text()) / 1024.0
+    except (OSError, ValueError):
+        return 0.0          # killed before it could say: the hang or the exit code tells
 
 
 def finish(proc, stdout, stderr, began: float, status: int, usage, killed: bool,
@@ -296,7 +323,7 @@ def finish(proc, stdout, stderr, began: float, status: int, usage, killed: bool,
         handle.close()
     return Outcome(None if killed else proc.returncode, texts[0], texts[1],
                    usage.ru_utime + usage.ru_stime, time.monotonic() - began,
-                   usage.ru_maxrss / 1024.0, out, before)
+                   peak_mb(out), out, before)
 
 
 def run_rows(rows: list[Row], root: Path) -> dict[str, Outcome]:
