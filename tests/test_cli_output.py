@@ -75,8 +75,8 @@ def test_render_and_export_agree_on_gif_rates(tmp_path, walk_file, capsys, no_wo
                                               fps):
     out = tmp_path / "a.gif"
     assert cli.main([command, str(walk_file), "--out", str(out), "--fps", fps]) == 2
-    assert one_line(capsys) == (f"a GIF cannot play {fps} fps: its frame delays are hundredths "
-                                "of a second; use --fps 10, 20 or 25")
+    assert one_line(capsys) == (f"--fps: a GIF cannot play {fps} fps: its frame delays are "
+                                "hundredths of a second; use --fps 10, 20 or 25")
     assert not out.exists()
 
 

@@ -75,7 +75,7 @@ def check_before_work(session, kind: str, fps: float, out_path: str | Path) -> N
         try:
             check_gif_fps(fps)
         except GifRateProblem as exc:
-            raise ExportProblem(str(exc)) from None
+            raise ExportProblem(f"--fps: {exc}") from None
         try:
             import PIL  # noqa: F401
         except ModuleNotFoundError:
@@ -86,7 +86,7 @@ def check_before_work(session, kind: str, fps: float, out_path: str | Path) -> N
         try:
             imageio_ffmpeg()
         except Mp4Unavailable as exc:
-            raise ExportProblem(str(exc)) from None
+            raise ExportProblem(f"--fps: {exc}") from None
     check_writable(out_path)
 
 
