@@ -15,10 +15,11 @@ are copied into $MOTION_DOODLES_HOME, where plain names are looked up). The big 
 100 MB YAML file, a million points) are made at test time. Rows run two at a time, all
 collected rows at once, the first time any row's result is asked for.
 
-The default run keeps analyze --json of every session and scene --json of every level and
-character (the reader and the analysis, ~30 s); the other commands over every file
-(simulate, render, export, play, character new, analyze's table) and the big files are
-`slow` (`python -m pytest -m slow tests/test_bad_input_table.py`, run by .ci/run).
+The default run keeps a sample (SMOKE: one file for each finding the issue names) with
+analyze --json, scene --json of a few broken levels and characters, and the command-line
+and output rows; every file with every command (analyze, simulate, render, export, play,
+character new) and the big files are `slow` (`python -m pytest -m slow
+tests/test_bad_input_table.py`, run by .ci/run: ~7 minutes).
 """
 
 from __future__ import annotations
@@ -105,6 +106,16 @@ MUST_FAIL = {
     "camera-eye-is-target.yaml", "camera-up-along-view.yaml", "camera-up-zero.yaml",
     "camera-short.yaml", "camera-strings.yaml", "camera-string.yaml"}
 assert MUST_WORK | MUST_FAIL <= {Path(p).name for p in SESSIONS}, "a listed file is missing"
+# The default run's sample: one file for each finding the issue names (and a good one);
+# every file, with every command, runs in the slow run (.ci/run).
+SMOKE = {"good.yaml", "one-point.yaml", "x-1e308.yaml", "epoch.yaml", "times-1e300.yaml",
+         "rest-hour.yaml", "rest-month.yaml", "tall-jump-5e9.yaml", "3d-1e308.yaml",
+         "bigint-5000.yaml", "bigint-5000.json", "deep.yaml", "deep.json",
+         "alias-bomb-points.yaml", "binary.yaml", "truncated.yaml", "camera-bigint.yaml",
+         "nan.json"}
+SMOKE_DATA = {"bad-huge-box", "bad-width-1e9", "bad-colour-string", "bad-thigh-1e308",
+              "bad-level-deep", "bad-char-binary"}
+assert SMOKE <= {Path(p).name for p in SESSIONS}, "a smoke file is missing"
 
 
 @dataclass(frozen=True)
@@ -166,6 +177,7 @@ def session_rows(path: str, expect: str, names: tuple[str, ...] = (), *,
     tag = re.sub(r"[^A-Za-z0-9]+", "-", Path(path).stem)[:40]
     rows = []
     for command, args, check, output, slow in session_commands(path, tag):
+        slow = slow or Path(path).name not in SMOKE
         row_expect = expect
         if expect == "ok" and (command == "character-new"    # it wants seven strokes
                                or (check == "bvh" and Path(path).name.startswith("3d-"))):
@@ -183,7 +195,7 @@ def scene_rows() -> list[Row]:
         for name in names:
             where = (name, flag)
             rows.append(Row(f"scene-json:{flag[2:]}:{name}", ("scene", flag, name, "--json"),
-                            "scene-json", where))
+                            "scene-json", where, slow=name not in SMOKE_DATA))
             rows.append(Row(f"scene:{flag[2:]}:{name}", ("scene", flag, name), "scene", where,
                             slow=True))
     for flag, name in (("--level", "../../etc/passwd"), ("--level", "no-such-level"),
