@@ -30,6 +30,7 @@ def load_faults():
 faults = load_faults()
 
 
+@pytest.mark.slow   # ~3 s each (process starts); the mid-write kill below stays in the default run
 @pytest.mark.parametrize("kind", ["session", "autosave"])
 def test_random_kills_leave_one_whole_version(kind: str, tmp_path) -> None:
     stats = faults.kill_writer(kind, tmp_path, kills=5, rng=random.Random(13), max_delay_s=0.25)
