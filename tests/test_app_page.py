@@ -81,3 +81,21 @@ def test_the_real_limits_leave_room_for_a_long_play() -> None:
     """A child's page holds a minute of pure drawing: a few dozen doodles."""
     assert page.MAX_DRAWING_S == session_io.MAX_DRAWING_S >= 60
     assert page.MAX_POINTS == session_io.MAX_POINTS >= 60 * 200
+
+
+def test_in_3d_too_a_full_page_ends_the_stroke_and_the_next_turns_it(
+        app, tmp_path, small_pages) -> None:
+    from app_helpers import tap_tool
+    tap_tool(app, "3d")
+    assert app.draw_screen.is_3d
+    draw_stroke(app, walk(5.0))
+    settle(app)
+    assert len(app.draw_screen.work.drawing.strokes) == 1 and "page is full" in app.toast.text
+    draw_stroke(app, walk(1.0, x0=300))
+    settle(app)
+    assert len(app.draw_screen.work.drawing.strokes) == 1 and "fresh page" in app.toast.text
+    app.saver.close()
+    saved = load_session(tmp_path / "autosave.json")
+    assert saved.mode == "3d" and len(saved.strokes) == 1
+    full = load_session(sorted(tmp_path.glob("doodle-*.yaml"))[0])
+    assert full.mode == "3d" and drawn_seconds(full.strokes[0]) <= LIMIT_S
