@@ -197,6 +197,9 @@ def read_yaml(path: Path | str) -> Any:
     except DataError:
         raise
     except yaml.YAMLError as exc:
+        if "nesting depth" in str(exc):     # newer libyaml builds (PyYAML 6.0.5's wheels)
+            raise DataError(str(path),      # have a limit of their own, met scanning ahead
+                            f"is nested more than {MAX_DEPTH} levels deep") from None
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark is not None else ""
         raise DataError(str(path), f"is not valid YAML/JSON{where}") from None

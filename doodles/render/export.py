@@ -86,7 +86,7 @@ def check_before_work(session, kind: str, fps: float, out_path: str | Path) -> N
         try:
             imageio_ffmpeg()
         except Mp4Unavailable as exc:
-            raise ExportProblem(f"--fps: {exc}") from None
+            raise ExportProblem(str(exc)) from None
     check_writable(out_path)
 
 
