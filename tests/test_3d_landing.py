@@ -17,6 +17,10 @@ from doodles.character.model import character_from_dict
 from doodles.io.character import load_character
 from doodles.world.camera import Camera
 
+# corpus-wide (a sample of every split performed in 3D; ~9 s): run by .ci/run with the
+# slow checks
+pytestmark = pytest.mark.slow
+
 SAMPLE = [p for split in SPLITS for p in session_files((split,))[::23 if split != "sessions"
                                                                  else 1]
           if p.name != "demo.yaml"]

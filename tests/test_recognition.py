@@ -24,6 +24,10 @@ if str(ROOT) not in sys.path:
 
 from bench.recognition import evaluate, gesture_text, print_report  # noqa: E402
 
+# corpus-wide (every held-out doodle, every other hand, every real finger stroke; ~14 s):
+# run by .ci/run with the slow checks
+pytestmark = pytest.mark.slow
+
 TOUCH = ROOT / "tests" / "data" / "touch-gestures.json"
 # Issue 2's bar: 95 % of held-out doodles with every gesture right (today 95.9 %; tuning
 # 99.6 %, stress 95.9 %), 90 % with every motion right (95.9 %).
