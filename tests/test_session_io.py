@@ -318,3 +318,14 @@ def test_a_json_session_is_read_only_if_it_is_a_regular_file_of_bounded_size(
         out.truncate(MAX_FILE_BYTES + 1)
     with pytest.raises(DataError, match="too large"):
         load_session(huge)
+
+
+def test_more_strokes_than_points_a_session_may_hold_is_one_line(tmp_path: Path) -> None:
+    """300,000 empty strokes fit in a 2 MB file and took seconds to analyse for nothing."""
+    from doodles.io.session import MAX_POINTS
+    path = tmp_path / "empty.json"
+    path.write_text(json.dumps(good_session_data(strokes=[[]] * (MAX_POINTS + 1))))
+    with pytest.raises(DataError, match=f"has more than {MAX_POINTS} strokes"):
+        load_session(path)
+    path.write_text(json.dumps(good_session_data(strokes=[[]] * MAX_POINTS)))
+    assert len(load_session(path).strokes) == MAX_POINTS

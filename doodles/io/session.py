@@ -93,6 +93,8 @@ def session_from_data(data: Any, path: str, *, levels_dir: Folders = None,
 def _strokes(value: Any, path: str) -> tuple[Stroke, ...]:
     if not isinstance(value, list):
         raise DataError(path, f"strokes must be a list of strokes, not {type_name(value)}")
+    if len(value) > MAX_POINTS:    # empty strokes cost work too; the app's have a point each
+        raise DataError(path, f"has more than {MAX_POINTS} strokes")
     for i, stroke in enumerate(value):
         if not isinstance(stroke, list):
             raise DataError(path, f"strokes[{i}] must be a list of [x, y, t] points, "
