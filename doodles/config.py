@@ -235,7 +235,7 @@ def read_data_text(path: Path | str, limit: int = MAX_FILE_BYTES) -> str:
     if len(data) > limit:        # it grew after the stat
         raise DataError(name, f"is too large (data files are read up to {limit / 1e6:g} MB)")
     try:
-        return data.decode("utf-8")
+        return data.decode("utf-8-sig")      # a BOM (a Windows editor's) is no error
     except UnicodeDecodeError:
         raise DataError(name, "is not UTF-8 text") from None
 

@@ -329,3 +329,12 @@ def test_more_strokes_than_points_a_session_may_hold_is_one_line(tmp_path: Path)
         load_session(path)
     path.write_text(json.dumps(good_session_data(strokes=[[]] * MAX_POINTS)))
     assert len(load_session(path).strokes) == MAX_POINTS
+
+
+def test_a_session_saved_with_a_byte_order_mark_opens(tmp_path: Path) -> None:
+    """Windows editors write UTF-8 with a BOM; JSON's parser refused it."""
+    for name, text in (("bom.json", json.dumps(good_session_data())),
+                       ("bom.yaml", yaml.safe_dump(good_session_data()))):
+        path = tmp_path / name
+        path.write_bytes(b"\xef\xbb\xbf" + text.encode("utf-8"))
+        assert len(load_session(path).strokes[0]) == 5
