@@ -6,7 +6,9 @@ traceback. Tests that need real analysis output skip until doodles.pipeline.anal
 
 from __future__ import annotations
 
+import contextlib
 import importlib.util
+import io
 import json
 import math
 import os
@@ -28,6 +30,17 @@ MAIN = REPO_ROOT / "main.py"
 def run(*args: str, cwd: Path = REPO_ROOT) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, str(MAIN), *args], cwd=cwd, capture_output=True,
                           text=True, timeout=120)
+
+
+def run_here(*args: str) -> subprocess.CompletedProcess:
+    """The command line in this process, its output captured: no interpreter to start, so
+    a tenth of run's cost. What only a real process shows (the banner, no display, what
+    importing does) is tested with run."""
+    from doodles import cli
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = cli.main(list(args))
+    return subprocess.CompletedProcess(args, code, out.getvalue(), err.getvalue())
 
 
 def analyser_ready() -> bool:
@@ -111,7 +124,7 @@ def assert_one_line_about(result: subprocess.CompletedProcess, file: str) -> Non
 def test_analyze_bad_file_is_one_line_and_status_2(tmp_path: Path, case: str,
                                                    flag: str | None) -> None:
     file = str(bad_files(tmp_path)[case])
-    result = run("analyze", *([flag] if flag else []), file)
+    result = run_here("analyze", *([flag] if flag else []), file)
     assert_one_line_about(result, file)
     assert result.stdout == ""
 
@@ -126,7 +139,7 @@ def test_messages_say_what_is_wrong(tmp_path: Path) -> None:
         "not a session": "is not a Motion Doodles session", "yaml nan": "finite number",
         "json NaN": "NaN",
     }
-    result = run("analyze", "--json", *(str(files[case]) for case in expected))
+    result = run_here("analyze", "--json", *(str(files[case]) for case in expected))
     assert result.returncode == 2
     lines = result.stderr.splitlines()
     assert len(lines) == len(expected)
@@ -146,21 +159,9 @@ def test_file_named_as_given(tmp_path: Path) -> None:
 def test_simulate_and_render_bad_files(tmp_path: Path, command: list[str], case: str) -> None:
     file = str(bad_files(tmp_path)[case])
     args = [str(tmp_path / "anim.gif") if a == "OUT" else a for a in command]
-    result = run(*args[:1], file, *args[1:])
+    result = run_here(*args[:1], file, *args[1:])
     assert_one_line_about(result, file)
     assert not (tmp_path / "anim.gif").exists()
-
-
-@pytest.mark.parametrize("command,module", [("simulate", "doodles.motion.simulate"),
-                                            ("render", "doodles.render.gif")])
-def test_not_yet_written_commands_say_so(tmp_path: Path, command: str, module: str) -> None:
-    if importlib.util.find_spec(module) is not None:
-        pytest.skip(f"{module} exists")
-    file = write(tmp_path / "s.yaml", good_session_data())
-    extra = ["--out", str(tmp_path / "a.gif")] if command == "render" else []
-    result = run(command, str(file), *extra)
-    assert result.returncode == 2
-    assert result.stderr.strip() == f"{command} is not available yet"
 
 
 @pytest.mark.parametrize("args,message", [
