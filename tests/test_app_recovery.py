@@ -249,6 +249,20 @@ def test_f11_goes_fullscreen_and_back_to_the_size_it_had_after_a_resize(app):
     assert len(app.draw_screen.work.drawing.strokes) == 1
 
 
+def test_escape_leaves_fullscreen_on_the_page_and_goes_back_from_a_sheet(app):
+    f11(app)
+    assert app.fullscreen
+    app.switch("help")
+    escape = pygame.event.Event(pygame.KEYDOWN, key=pygame.K_ESCAPE, mod=0, unicode="\x1b",
+                                scancode=0)
+    pygame.event.post(escape)
+    app.frame()
+    assert app.current is app.draw_screen and app.fullscreen      # the sheet closed first
+    pygame.event.post(escape)
+    app.frame()
+    assert not app.fullscreen and not pygame.display.is_fullscreen()
+
+
 # --- no broken file takes the app down -----------------------------------------------------
 
 def copy_with(source: Path, target: Path, old: str, new: str) -> Path:

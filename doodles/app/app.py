@@ -158,6 +158,13 @@ class App:
             and event.key == pygame.K_ESCAPE
         ):
             self.toast.hide()
+        elif (
+            event.type == pygame.KEYDOWN
+            and event.key == pygame.K_ESCAPE
+            and self.fullscreen
+            and self.current is self.draw_screen
+        ):
+            self.toggle_fullscreen()  # the key everyone tries first (on a sheet it goes back)
         else:
             self.current.handle(event, self.now)
 
