@@ -3,7 +3,8 @@
     python bench/analysis.py [--repeat N]
 
 Feeds a long stroke made of the human-like corpus doodles, chained end to end (walks,
-jumps, loops, hats, spikes, lines), point by point into the incremental Analyzer, for
+jumps, loops, hats, spikes, lines; turning round, mirrored, before the pen would leave
+the drawing range), point by point into the incremental Analyzer, for
 10,000 and 100,000 points; prints microseconds per point, and the ratio of the two
 (1.0 means the cost per point does not grow: linear time). A figure, not a test: this
 machine is shared and noisy, so it is printed, never asserted.
@@ -22,34 +23,40 @@ sys.path.insert(0, str(ROOT))
 
 from doodles.sketch.analyzer import Analyzer  # noqa: E402
 
+BAND_PX = (200.0, 15_000.0)   # the pen stays within the drawing range (sketch/clock.py)
 
-def corpus_points() -> list[list[float]]:
-    """All tuning-corpus doodles drawn one after another as one long stroke."""
+
+def corpus_doodles() -> list[list[list[float]]]:
+    """The tuning-corpus doodles, each as points relative to its own first point."""
     folder = ROOT / "tests" / "corpus" / "tuning"
-    out: list[list[float]] = []
-    x_off = t_off = 0.0
+    doodles = []
     for path in sorted(folder.glob("*.json")):
         if path.name == "labels.json":
             continue
-        for x, y, t in json.loads(path.read_text())["strokes"][0]:
-            out.append([x + x_off, y, t + t_off])
-        if out:                       # the next doodle starts where this one ended
-            x_off, t_off = out[-1][0] - 200.0, out[-1][2] + 0.05
-    return out
+        points = json.loads(path.read_text())["strokes"][0]
+        if points:
+            x0, y0, t0 = points[0]
+            doodles.append([[x - x0, y, t - t0] for x, y, t in points])
+    return doodles
 
 
-def stroke_of(n: int, source: list[list[float]]) -> list[list[float]]:
-    """n points: the source repeated, each copy shifted on so the pen keeps going."""
+def stroke_of(n: int, doodles: list[list[list[float]]]) -> list[list[float]]:
+    """n points: the doodles drawn one after another as one stroke, over and over. The
+    pen turns round (the next doodles drawn mirrored, leftwards) before it would leave
+    BAND_PX, so the stroke stays a drawing however long it is (a point beyond the
+    drawing range is ignored by the analyser, which would make the figure meaningless)."""
     out: list[list[float]] = []
-    dx = source[-1][0] - source[0][0] + 10.0
-    dt = source[-1][2] - source[0][2] + 0.05
-    k = 0
+    x, t, heading = BAND_PX[0], 0.0, 1.0
     while len(out) < n:
-        for x, y, t in source:
-            out.append([x + k * dx, y, t + k * dt])
-            if len(out) == n:
-                break
-        k += 1
+        for doodle in doodles:
+            width = max(abs(p[0]) for p in doodle)
+            if not BAND_PX[0] <= x + heading * width <= BAND_PX[1]:
+                heading = -heading          # turn round: the next doodles go the other way
+            for dx, y, dt in doodle:
+                out.append([x + heading * dx, y, t + dt])
+                if len(out) == n:
+                    return out
+            x, t = out[-1][0], out[-1][2] + 0.05
     return out
 
 
@@ -70,7 +77,7 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3, help="best of N runs")
     args = parser.parse_args(argv)
-    source = corpus_points()
+    source = corpus_doodles()
     results = {}
     for n in (10_000, 100_000):
         us, gestures = time_per_point(stroke_of(n, source), args.repeat if n <= 10_000 else 1)
