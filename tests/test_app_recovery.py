@@ -161,11 +161,19 @@ def test_a_growing_page_is_one_autosave_and_the_rotation_is_bounded(tmp_path):
 
 # --- a restart brings the page back --------------------------------------------------------
 
-def test_a_restart_brings_the_page_back_and_the_first_stroke_keeps_the_old_file(tmp_path):
+def drawn_then_closed(tmp_path, three_d: bool = False) -> dict:
+    """An app that drew the steps and closed: what its page was."""
     first = make_app(tmp_path)
+    if three_d:
+        tap_tool(first, "3d")
     draw_stroke(first, STEPS)
     before = on_screen(first)
     first.close()
+    return before
+
+
+def test_a_restart_brings_the_page_back_and_the_first_stroke_keeps_the_old_file(tmp_path):
+    before = drawn_then_closed(tmp_path)
     app = make_app(tmp_path)
     try:
         assert app.restore_last() is True
@@ -180,11 +188,7 @@ def test_a_restart_brings_the_page_back_and_the_first_stroke_keeps_the_old_file(
 
 
 def test_a_restart_in_3d_comes_back_in_3d(tmp_path):
-    first = make_app(tmp_path)
-    tap_tool(first, "3d")
-    draw_stroke(first, STEPS)
-    before = on_screen(first)
-    first.close()
+    before = drawn_then_closed(tmp_path, three_d=True)
     app = make_app(tmp_path)
     try:
         assert app.restore_last() and app.draw_screen.is_3d and on_screen(app) == before
@@ -193,10 +197,7 @@ def test_a_restart_in_3d_comes_back_in_3d(tmp_path):
 
 
 def test_a_damaged_autosave_gives_back_the_one_before(tmp_path):
-    first = make_app(tmp_path)
-    draw_stroke(first, STEPS)
-    before = on_screen(first)
-    first.close()
+    before = drawn_then_closed(tmp_path)
     autosave = tmp_path / "autosave.json"
     autosave.replace(tmp_path / "autosave-1.json")
     autosave.write_bytes(b'{"format": "motion-doodles-session", "strokes": [[[1, 2')   # torn
