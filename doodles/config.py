@@ -133,7 +133,6 @@ class MotionParams:
     apex_band: float
     step_legs_angle_deg: float
     jump_threshold_leg_ratio: float
-    feet_apart_after: tuple[str, ...]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -421,10 +420,6 @@ def setting_limits(name: str, typ: Any) -> Limits:
 def _coerce(value: Any, typ: Any, where: str, path: str) -> Any:
     if typ in (float, int):
         return check_number(value, setting_limits(where.rsplit(".", 1)[-1], typ), where, path)
-    if typ == tuple[str, ...]:
-        if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
-            raise DataError(path, f"{where} must be a list of names")
-        return tuple(value)
     raise TypeError(f"unsupported config type {typ}")  # a programming error, not a data error
 
 

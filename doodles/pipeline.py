@@ -14,7 +14,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from doodles.config import Config, default_config
-from doodles.motion import controllers as _register_controllers  # noqa: F401 - fills registry
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
 from doodles.sketch.analyzer import analyze_stroke

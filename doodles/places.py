@@ -11,6 +11,8 @@ drawn characters) lives in a per-user folder outside the program, so a reinstall
 - macOS: `~/Library/Application Support/Motion Doodles`;
 - Windows: `%APPDATA%\\Motion Doodles`.
 
+In it: `sessions/`, `characters/` and `controllers/` (the child's own motions).
+
 The folders are made when first written to, never at import.
 """
 
@@ -54,3 +56,8 @@ def user_sessions_dir() -> Path:
 def user_characters_dir() -> Path:
     """Characters the child drew."""
     return user_dir() / "characters"
+
+
+def user_controllers_dir() -> Path:
+    """The user's own motions (controller YAML files), read after the built-in ones."""
+    return user_dir() / "controllers"

@@ -18,6 +18,7 @@ from doodles.app.live import record_of
 from doodles.app.player import schedule
 from doodles.config import default_config
 from doodles.io.session import load_session
+from doodles.motion.synth.registry import SOUNDS, default_registry
 from doodles.pipeline import analyze
 from doodles.places import BUNDLED_SESSIONS
 from doodles.world.build import scene_for
@@ -113,7 +114,11 @@ def test_sounds_are_made_with_numpy_and_silence_is_fine():
     silent = sound.Sounds(22050, 0.5, enabled=False)
     silent.play("spring")  # no device: nothing, no error
     assert not silent.available
-    assert set(sound.SOUND_OF_MOTION.values()) == set(sound.SYNTHS)
+    # every sound a controller file may name is made, and every motion names one
+    assert set(SOUNDS) == set(sound.SYNTHS)
+    registry = default_registry()
+    assert {registry.sound_of(kind) for kind in registry.kinds()} == set(sound.SYNTHS)
+    assert registry.sound_of("back-flip") == "whoosh" and registry.sound_of("hop") == "spring"
 
 
 def test_bundled_demo_sessions_show_their_moves():

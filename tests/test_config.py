@@ -53,8 +53,6 @@ def test_every_tunable_has_a_comment() -> None:
     ("sketch", "pause_s", True, "sketch.pause_s must be a number"),
     ("sketch", "corner_d_min_px", float("nan"), "sketch.corner_d_min_px must be a finite"),
     ("motion", "step_legs_angle_deg", float("inf"), "motion.step_legs_angle_deg must be a finite"),
-    ("motion", "feet_apart_after", "walk", "motion.feet_apart_after must be a list of names"),
-    ("motion", "feet_apart_after", [1, 2], "motion.feet_apart_after must be a list of names"),
     ("motion", "no_such_key", 3, "unknown key motion.no_such_key"),
 ])
 def test_config_errors_name_file_and_key(tmp_path: Path, section: str, key: str,

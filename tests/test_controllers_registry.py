@@ -7,7 +7,6 @@ from synth_helpers import motion, run
 
 from doodles.errors import DataError
 from doodles.motion.synth.registry import default_controllers, load_controllers, load_folder
-from doodles.motion.types import MOTION_KINDS
 
 STATES = {
     "jump": ["ANTICIPATE", "LAUNCH", "ASCENT", "DESCENT", "LANDING", "FOLLOWTHROUGH"],
@@ -19,9 +18,14 @@ STATES = {
 }
 
 
+# SPEC section 5's table: every one of its motions has a controller file
+SPEC_MOTIONS = ("walk", "tiptoe", "stomp", "jump", "leap", "moonwalk", "hop", "shuffle",
+                "slide", "front-flip", "back-flip", "jump-stomp", "stiff-walk")
+
+
 def test_one_controller_per_motion_kind():
     controllers = default_controllers()
-    assert set(MOTION_KINDS) <= set(controllers)
+    assert set(SPEC_MOTIONS) <= set(controllers)
     for kind, names in STATES.items():
         assert list(controllers[kind].state_names()) == names
     for spec in controllers.values():
@@ -29,7 +33,7 @@ def test_one_controller_per_motion_kind():
 
 
 def test_every_controller_runs_a_few_frames():
-    for kind in MOTION_KINDS:
+    for kind in default_controllers():
         frames = run([motion(kind, 300, 380 if kind != "moonwalk" else 220, 40, 0.3, loops=1)])
         assert frames[-1].motion == kind and len(frames) >= 18
 
@@ -54,6 +58,7 @@ def test_new_motion_from_a_folder_of_yaml_needs_no_python(tmp_path):
     """A 'squat-jump': new keyframes, existing behaviours, no new code (STYLE habit 3)."""
     (tmp_path / "squat-jump.yaml").write_text("""
 motion: squat-jump
+trigger: {pattern: [spike, spike]}
 keyframes:
   deep_squat: {pelvis: 45, thigh_l: 110, thigh_r: 110, shin_l: 130, shin_r: 130,
                upper_arm_l: 90, upper_arm_r: 90}

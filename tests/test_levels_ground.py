@@ -19,7 +19,7 @@ from doodles.motion.simulate import simulate_motions
 from doodles.motion.synth.ik import flat_offsets
 from doodles.pipeline import analyze
 from doodles.world.build import scene_for
-from doodles.world.goals import AIRBORNE, goal_reached
+from doodles.world.goals import airborne_kinds, goal_reached
 
 CHARACTER = default_character()
 SKELETON = CHARACTER.skeleton
@@ -76,7 +76,7 @@ def landing_errors(motions, frames, scene):
     out = []
     for i, m in enumerate(motions):
         last = [f for f in frames if f.motion_index == i][-1]
-        if m.kind in AIRBORNE:       # both feet land: their middle is the doodle's end
+        if m.kind in airborne_kinds():       # both feet land: their middle is the doodle's end
             sides = ("l", "r")
             land_x = sum(last.joints[f"ankle_{s}"][0] for s in sides) / 2
         else:                        # a step: the swing foot lands, heel first
@@ -152,7 +152,7 @@ def test_goals_are_reached_by_the_right_doodles() -> None:
     double = shapes.stroke(along_ground(shapes.loop_path(600, 2, 58, 120, down=False),
                                         park.ground_at))
     flips = analyze([double], park).motions
-    assert [m.loops for m in flips if m.kind.endswith("flip")] == [2]
+    assert [m.loops for m in flips if m.kind in ("front-flip", "back-flip")] == [2]
     assert goal_reached(park.goal, flips)
     hills = scene_for("hills")
     scene, motions, _ = played("hills")

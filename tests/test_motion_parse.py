@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 from shapes import GROUND, arc_path, loop_path, mirror, polyline_path, stroke
 
-from doodles.motion.parse import CONTROLLERS, controller
+from doodles.errors import DataError
+from doodles.motion.synth.registry import default_registry, load_registry
 from doodles.pipeline import analyze
 from doodles.world.scene import flat_scene
 
@@ -105,7 +107,19 @@ def test_feet_apart_state_carries_across_strokes():
     assert kinds == ["walk", "leap"]
 
 
-def test_controller_registry_refuses_a_second_registration_of_a_name():
-    with pytest.raises(ValueError):
-        controller("arc", ("arc",))(lambda doodles, state: "jump")
-    assert [c.name for c in CONTROLLERS][:2] == ["moonwalk", "arc"]
+def test_a_second_file_for_a_motion_name_is_a_one_line_error(tmp_path):
+    """A user's walk.yaml does not silently replace the built-in walk."""
+    walk = default_registry().controllers["walk"].path
+    (tmp_path / "my-walk.yaml").write_text(Path(walk).read_text())
+    with pytest.raises(DataError) as err:
+        load_registry([tmp_path])
+    message = str(err.value)
+    assert message.startswith(str(tmp_path / "my-walk.yaml") + ": ")
+    assert "motion 'walk' is already defined by" in message and "\n" not in message
+
+
+def test_trigger_order_is_longest_pattern_first_then_priority():
+    table = default_registry().table.triggers
+    assert table[0].motion == "moonwalk" and len(table[0].pattern) == 3
+    singles = [t.motion for t in table if t.pattern == ("arc",)]
+    assert singles == ["walk", "tiptoe", "stomp", "jump", "leap"]

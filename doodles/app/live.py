@@ -15,7 +15,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from doodles.config import Config
-from doodles.motion import controllers as _register_controllers  # noqa: F401 - fills registry
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
 from doodles.sketch.analyzer import Analyzer

@@ -1,8 +1,10 @@
 """The cheat sheet's examples: one clean doodle per move and the move it makes.
 
-Built from parametric paths and hand-made Motions (not through the analyser), so the
-pictures stay right while the analyser is tuned. Local scene pixels (y down, ground at
-GROUND_Y); each sample is timed at a steady pen speed, as a child would draw it.
+Each motion's controller file has its `sample:` (doodles/motion/cards.py): the parts of a
+clean doodle and the moves they make. They are built here from parametric paths and
+hand-made Motions (not through the analyser), so the pictures stay right while the
+analyser is tuned. Local scene pixels (y down, ground at GROUND_Y); each sample is timed at
+a steady pen speed, as a child would draw it. The cards come in the registry's order.
 """
 
 from __future__ import annotations
@@ -13,7 +15,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from doodles.character.model import Character
+from doodles.motion.cards import SamplePart, SampleSpec
 from doodles.motion.simulate import Frame, simulate_motions
+from doodles.motion.synth.registry import Registry, default_registry
 from doodles.motion.types import Motion
 from doodles.world.scene import flat_scene
 
@@ -99,67 +103,40 @@ def motion_of(kind: str, parts: tuple, first: int, last: int, loops: int = 0) ->
     )
 
 
-def _sample(move: str, paths: list, groups: list[tuple], pauses=None) -> Sample:
+SHAPE_OF = {   # gesture kind: its path from a sample part's numbers (doodles/motion/cards.py)
+    "arc": lambda p: arc(p["from"], p["to"], p["height"], p.get("apex", 0.5), p.get("points", 40)),
+    "line": lambda p: line(p["from"], p["to"], p.get("points", 20)),
+    "hat": lambda p: poly(*p["corners"], n=p.get("points", 12)),
+    "spike": lambda p: poly(*p["corners"], n=p.get("points", 12)),
+    "up-loop": lambda p: up_loop(p["from"], p["width"], p["radius"], p.get("points", 90)),
+    "down-loop": lambda p: down_loop(p["from"], p["width"], p["radius"], p.get("points", 120)),
+}
+LOOPED = ("up-loop", "down-loop")
+
+
+def path_of(part: SamplePart) -> np.ndarray:
+    return SHAPE_OF[part.gesture](part.shape)
+
+
+def sample_of(move: str, spec: SampleSpec, registry: Registry) -> Sample:
+    """A controller file's sample, drawn and timed; a flip spins once per loop drawn."""
+    paths = [(p.gesture, path_of(p)) for p in spec.parts]
+    pauses = {i: p.pause_s for i, p in enumerate(spec.parts) if p.pause_s}
     parts = timed(paths, pauses)
-    motions = tuple(motion_of(kind, parts, a, b, *rest) for kind, a, b, *rest in groups)
-    return Sample(move, parts, motions)
+    motions = []
+    for m in spec.moves:
+        flips = m.motion in registry.tagged("flip")
+        loops = sum(p.gesture in LOOPED for p in spec.parts[m.first:m.last + 1]) if flips else 0
+        motions.append(motion_of(m.motion, parts, m.first, m.last, loops))
+    return Sample(move, parts, tuple(motions))
 
 
-def all_samples() -> list[Sample]:
-    """The thirteen moves of SPEC section 5, in the cheat sheet's order."""
-    return [
-        _sample(
-            "walk",
-            [("arc", arc(200, 290, 30)), ("arc", arc(290, 380, 30))],
-            [("walk", 0, 0), ("walk", 1, 1)],
-        ),
-        _sample(
-            "tiptoe",
-            [("arc", arc(200, 270, 32, 0.2)), ("arc", arc(270, 340, 32, 0.2))],
-            [("tiptoe", 0, 0), ("tiptoe", 1, 1)],
-        ),
-        _sample(
-            "stomp",
-            [("arc", arc(200, 280, 40, 0.8)), ("arc", arc(280, 360, 40, 0.8))],
-            [("stomp", 0, 0), ("stomp", 1, 1)],
-        ),
-        _sample("jump", [("arc", arc(200, 400, 160))], [("jump", 0, 0)]),
-        _sample(
-            "leap",
-            [("arc", arc(200, 280, 30)), ("arc", arc(280, 480, 150))],
-            [("walk", 0, 0), ("leap", 1, 1)],
-        ),
-        _sample(
-            "moonwalk",
-            [("arc", arc(420, 360, 22)), ("line", line(360, 390, 8)), ("arc", arc(390, 330, 22))],
-            [("moonwalk", 0, 2)],
-        ),
-        _sample(
-            "hop", [("hat", poly((200, 620), (215, 520), (320, 520), (335, 620)))], [("hop", 0, 0)]
-        ),
-        _sample(
-            "shuffle",
-            [("line", line(200, 260)), ("line", line(260, 320))],
-            [("shuffle", 0, 0), ("shuffle", 1, 1)],
-            pauses={1: 0.25},
-        ),
-        _sample("slide", [("line", line(200, 460, 40))], [("slide", 0, 0)]),
-        _sample("front-flip", [("down-loop", down_loop(200, 200, 75))], [("front-flip", 0, 0, 1)]),
-        _sample("back-flip", [("up-loop", up_loop(220, 200, 80))], [("back-flip", 0, 0, 1)]),
-        _sample(
-            "jump-stomp",
-            [("spike", poly((200, 620), (280, 450), (360, 620)))],
-            [("jump-stomp", 0, 0)],
-        ),
-        _sample(
-            "stiff-walk",
-            [
-                ("spike", poly((200, 620), (240, 590), (280, 620))),
-                ("spike", poly((280, 620), (320, 590), (360, 620))),
-            ],
-            [("stiff-walk", 0, 0), ("stiff-walk", 1, 1)],
-        ),
-    ]
+def all_samples(registry: Registry | None = None) -> list[Sample]:
+    """One card per motion with a sample, in the registry's order (SPEC section 5's table,
+    then any new motions)."""
+    registry = registry or default_registry()
+    return [sample_of(spec.motion, spec.sample, registry) for spec in registry.specs
+            if spec.sample is not None]
 
 
 def frames_of(sample: Sample, character: Character, fps: float) -> list[Frame]:

@@ -11,21 +11,9 @@ from __future__ import annotations
 import numpy as np
 import pygame
 
-SOUND_OF_MOTION = {
-    "jump": "spring",
-    "leap": "spring",
-    "hop": "spring",
-    "jump-stomp": "spring",
-    "front-flip": "whoosh",
-    "back-flip": "whoosh",
-    "walk": "tap",
-    "tiptoe": "tap",
-    "stomp": "tap",
-    "stiff-walk": "tap",
-    "moonwalk": "tap",
-    "shuffle": "swish",
-    "slide": "swish",
-}
+from doodles.motion.synth.registry import Registry, default_registry
+
+# which sound a motion makes is its controller file's `sound:` (registry SOUNDS names them)
 
 
 def _envelope(n: int, attack: float, rate: int) -> np.ndarray:
@@ -80,9 +68,12 @@ SYNTHS = {"spring": spring, "whoosh": whoosh, "tap": tap, "swish": swish}
 class Sounds:
     """The effects, ready to play; silent (and never failing) without an audio device."""
 
-    def __init__(self, rate: int, volume: float, enabled: bool = True) -> None:
+    def __init__(self, rate: int, volume: float, enabled: bool = True,
+                 registry: Registry | None = None) -> None:
         self.sounds: dict[str, pygame.mixer.Sound] = {}
         self.muted = False
+        # read at start-up, so a broken controller file is met before the first stroke
+        self.registry = registry or default_registry()
         if enabled:
             self._load(rate, volume)
 
@@ -113,7 +104,7 @@ class Sounds:
             pass
 
     def for_motion(self, kind: str) -> None:
-        self.play(SOUND_OF_MOTION.get(kind, "tap"))
+        self.play(self.registry.sound_of(kind))
 
     def close(self) -> None:
         self.sounds = {}

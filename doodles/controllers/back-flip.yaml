@@ -3,6 +3,15 @@
 # SPIN share of the drawing time divided by the loops). SPIN lasts until every loop is
 # done; UNCURL ends on ground contact. CURL to UNCURL follow one pair of half-parabolae.
 motion: back-flip
+priority: 110
+trigger:                     # the body turns the way the loop turns (SPEC 5 erratum)
+  - {pattern: [up-loop], when: [rightwards]}
+  - {pattern: [down-loop], when: [leftwards]}
+tags: [airborne, flip]
+sound: whoosh
+sample:
+  parts:
+    - {gesture: up-loop, from: 220, width: 200, radius: 80}
 params:
   spin: backward               # forward: head over the toes (front flip); backward: back flip
   apex_margin_px: 8

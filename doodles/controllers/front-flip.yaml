@@ -3,6 +3,15 @@
 # SPIN share of the drawing time divided by the loops). SPIN lasts until every loop is
 # done; UNCURL ends on ground contact. CURL to UNCURL follow one pair of half-parabolae.
 motion: front-flip
+priority: 100
+trigger:                     # the body turns the way the loop turns (SPEC 5 erratum)
+  - {pattern: [down-loop], when: [rightwards]}
+  - {pattern: [up-loop], when: [leftwards]}
+tags: [airborne, flip]
+sound: whoosh
+sample:
+  parts:
+    - {gesture: down-loop, from: 200, width: 200, radius: 75}
 params:
   spin: forward               # forward: head over the toes (front flip); backward: back flip
   apex_margin_px: 8

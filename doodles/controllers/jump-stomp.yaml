@@ -3,6 +3,13 @@
 # 'fraction' is its share of the gesture's drawing time; DESCENT ends on ground contact
 # (its fraction is the time planned for it). Behaviours: doodles/motion/synth/behaviours.py.
 motion: jump-stomp
+priority: 120
+trigger: {pattern: [spike], when: [jump-sized]}
+tags: [airborne]
+sound: spring
+sample:
+  parts:
+    - {gesture: spike, corners: [[200, 620], [280, 450], [360, 620]]}
 params:
   apex_margin_px: 8        # thesis A.1: a too-low apex is raised this far above take-off
   catch_lift_px: 10        # a foot still in the air comes down on a low arc this high

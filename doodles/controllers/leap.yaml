@@ -3,6 +3,15 @@
 # 'fraction' is its share of the gesture's drawing time; DESCENT ends on ground contact
 # (its fraction is the time planned for it). Behaviours: doodles/motion/synth/behaviours.py.
 motion: leap
+priority: 50
+trigger: {pattern: [arc], when: [jump-sized, feet-apart]}
+tags: [airborne]
+sound: spring
+sample:                      # a step first, so the feet are apart
+  parts:
+    - {gesture: arc, from: 200, to: 280, height: 30}
+    - {gesture: arc, from: 280, to: 480, height: 150}
+  moves: [[walk, 1], [leap, 2]]
 params:
   apex_margin_px: 8        # thesis A.1: a too-low apex is raised this far above take-off
   catch_lift_px: 10        # a foot still in the air comes down on a low arc this high

@@ -3,6 +3,18 @@
 # dragged backwards (kept straight), the other foot fixed; then the same, mirrored.
 # Each foot travels the doodle's span once.
 motion: moonwalk
+priority: 60
+trigger:                     # both arcs step-sized, the line drawn the other way
+  pattern: [arc, line, arc]
+  when: [{step-sized: [1, 3]}, {same-direction: [1, 3]}, {opposite-direction: [1, 2]}]
+tags: [ground]
+sound: tap
+sample:
+  parts:
+    - {gesture: arc, from: 420, to: 360, height: 22}
+    - {gesture: line, from: 360, to: 390, points: 8}
+    - {gesture: arc, from: 390, to: 330, height: 22}
+  moves: [[moonwalk, 1, 3]]
 states:
   - {name: LIFT, side: support, keyframe: moon_lift, fraction: 0.2, behaviours: [plant_feet]}
   - {name: DRAG, side: swing, keyframe: moon_drag, fraction: 0.3,

@@ -2,6 +2,13 @@
 # PREP shifts the weight onto the support foot, PUSH starts the glide as the other leg
 # rises, GLIDE keeps the pose for the rest of the line. The support foot glides to the line's end.
 motion: slide
+priority: 90
+trigger: {pattern: [line], when: [long]}
+tags: [ground]
+sound: swish
+sample:
+  parts:
+    - {gesture: line, from: 200, to: 460, points: 40}
 states:
   - {name: PREP, side: support, keyframe: slide_prep, fraction: 0.2, behaviours: [plant_feet]}
   - {name: PUSH, side: support, keyframe: slide_push, fraction: 0.25,

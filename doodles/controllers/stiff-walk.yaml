@@ -5,6 +5,14 @@
 # ends. State names carry the side: DOWN/PASSING/UP of the support foot, CONTACT of the
 # swing foot, as the thesis names them. Keyframes are authored with the left foot swinging.
 motion: stiff-walk
+priority: 130
+trigger: {pattern: [spike], when: [step-sized]}
+tags: [step, ground]
+sound: tap
+sample:
+  parts:
+    - {gesture: spike, corners: [[200, 620], [240, 590], [280, 620]]}
+    - {gesture: spike, corners: [[280, 620], [320, 590], [360, 620]]}
 params:
   lift_scale: 1.0            # thesis A.3: the arc's height is how high the foot lifts ...
   lift_cap_leg_ratio: 0.45   # ... up to this share of the leg length

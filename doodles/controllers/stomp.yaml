@@ -5,6 +5,14 @@
 # ends. State names carry the side: DOWN/PASSING/UP of the support foot, CONTACT of the
 # swing foot, as the thesis names them. Keyframes are authored with the left foot swinging.
 motion: stomp
+priority: 30
+trigger: {pattern: [arc], when: [step-sized, apex-late]}
+tags: [step, ground]
+sound: tap
+sample:
+  parts:
+    - {gesture: arc, from: 200, to: 280, height: 40, apex: 0.8}
+    - {gesture: arc, from: 280, to: 360, height: 40, apex: 0.8}
 params:
   lift_scale: 1.0            # thesis A.3: the arc's height is how high the foot lifts ...
   lift_cap_leg_ratio: 0.45   # ... up to this share of the leg length

@@ -5,6 +5,14 @@
 # ends. State names carry the side: DOWN/PASSING/UP of the support foot, CONTACT of the
 # swing foot, as the thesis names them. Keyframes are authored with the left foot swinging.
 motion: tiptoe
+priority: 20
+trigger: {pattern: [arc], when: [step-sized, apex-early]}
+tags: [step, ground]
+sound: tap
+sample:
+  parts:
+    - {gesture: arc, from: 200, to: 270, height: 32, apex: 0.2}
+    - {gesture: arc, from: 270, to: 340, height: 32, apex: 0.2}
 params:
   lift_scale: 1.0            # thesis A.3: the arc's height is how high the foot lifts ...
   lift_cap_leg_ratio: 0.45   # ... up to this share of the leg length

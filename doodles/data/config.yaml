@@ -155,7 +155,8 @@ motion:
                                   # (a fraction of the doodle's height): a flat top has no one highest pixel
   step_legs_angle_deg: 70.0       # max_step_length: heel distance with the legs at this angle (thesis 4.3.1)
   jump_threshold_leg_ratio: 0.75  # jump_threshold = this x leg length above the ground (thesis: "arbitrary")
-  feet_apart_after: [walk, tiptoe, stomp, stiff-walk]   # an arc after these starts with feet apart: leap
+  # (which motions leave the feet apart, so that an arc after them is a leap, is the `step` tag
+  # of their controller files: doodles/controllers/README.md)
 
 app:
   # --- the window and the loop (issue 4; STYLE habit 1: fixed timestep, capped catch-up) ---

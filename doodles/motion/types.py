@@ -1,13 +1,14 @@
-"""What motion parsing produces: one Motion per move the character makes (thesis 4.3.1)."""
+"""What motion parsing produces: one Motion per move the character makes (thesis 4.3.1).
+
+The motions there are (their names, tags and sounds) are the controller files'
+(doodles/motion/synth/registry.py default_registry().kinds()), not a list written here.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 from doodles.sketch.types import Gesture
-
-MOTION_KINDS = ("walk", "tiptoe", "stomp", "jump", "leap", "moonwalk", "hop", "shuffle",
-                "slide", "front-flip", "back-flip", "jump-stomp", "stiff-walk")
 
 
 @dataclass(frozen=True)

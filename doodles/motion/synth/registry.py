@@ -1,11 +1,16 @@
 """Controllers as data: doodles/controllers/*.yaml read into ControllerSpecs (STYLE habit 3).
 
-One file per motion (thesis Table 4.3, Appendix A): its states in order, the keyframe each
-ends on, each state's share of the gesture's drawing time and the event that may end it
-(`until: contact` or `until: loops`), and the named behaviours it runs. Keyframes come from
-keyframes.yaml in the same folder and from the file's own `keyframes:` mapping. A new motion
-that reuses existing behaviours needs only a new YAML file. The file format is documented
-in doodles/controllers/README.md.
+One file per motion (thesis Table 4.3, Appendix A): what doodles make it (`trigger:`,
+doodles/motion/triggers.py), its tags, sound and cheat-sheet sample, its states in order,
+the keyframe each ends on, each state's share of the gesture's drawing time and the event
+that may end it (`until: contact` or `until: loops`), and the named behaviours it runs.
+Keyframes come from keyframes.yaml in the same folder and from the file's own `keyframes:`
+mapping. A new motion that reuses existing behaviours needs only a new YAML file, in this
+folder or in the user's (places.user_controllers_dir(), read after it). The file format is
+documented in doodles/controllers/README.md.
+
+Nothing is read at import: load_registry() reads folders, default_registry() the project's
+and the user's (once per process and user folder).
 """
 
 from __future__ import annotations
@@ -20,12 +25,22 @@ import numpy as np
 
 from doodles.config import read_yaml
 from doodles.errors import DataError
+from doodles.motion.cards import SampleSpec, parse_sample
 from doodles.motion.synth.behaviours import BEHAVIOURS
 from doodles.motion.synth.keyframes import parse_keyframes
+from doodles.motion.triggers import Trigger, TriggerTable, parse_triggers
+from doodles.places import CONTROLLERS_DIR, user_controllers_dir
 
-CONTROLLERS_DIR = Path(__file__).resolve().parent.parent.parent / "controllers"
 EVENTS = ("time", "contact", "loops")
 SIDES = ("none", "support", "swing")
+# airborne: both feet leave the ground (a level's jump_over goal); flip: spins once per
+# drawn loop (Motion.loops; a level's flip_onto goal); step: ends with the feet apart, so an
+# arc after it is a leap; ground: a foot stays on the ground throughout
+TAGS = ("airborne", "flip", "step", "ground")
+SOUNDS = ("spring", "whoosh", "tap", "swish")       # doodles/app/sound.py makes each
+TOP_KEYS = ("motion", "trigger", "priority", "tags", "sound", "sample", "params",
+            "keyframes", "states")
+DEFAULT_PRIORITY = 1000          # a file without one comes after every built-in motion
 
 
 @dataclass(frozen=True)
@@ -45,6 +60,11 @@ class ControllerSpec:
     keyframes: dict[str, np.ndarray]
     params: dict[str, Any] = field(default_factory=dict)
     path: str = ""
+    triggers: tuple[Trigger, ...] = ()
+    tags: frozenset[str] = frozenset()
+    sound: str = "tap"
+    sample: SampleSpec | None = None
+    priority: int = DEFAULT_PRIORITY
 
     def state_names(self) -> tuple[str, ...]:
         return tuple(s.name for s in self.states)
@@ -98,6 +118,12 @@ def parse_controller(data: Any, path: str, shared: Mapping[str, np.ndarray]) -> 
     """One controller file, checked; keyframe names resolve against shared + its own."""
     if not isinstance(data, Mapping) or "motion" not in data or "states" not in data:
         raise DataError(path, "a controller needs 'motion' and 'states'")
+    unknown = sorted(set(data) - set(TOP_KEYS))
+    if unknown:
+        raise DataError(path, f"unknown key {unknown[0]!r} (known: {', '.join(TOP_KEYS)})")
+    motion = data["motion"]
+    if not isinstance(motion, str) or not motion.strip():
+        raise DataError(path, "motion must be a name")
     own = parse_keyframes(data.get("keyframes"), path)
     keyframes = {**shared, **own}
     states = data["states"]
@@ -110,9 +136,24 @@ def parse_controller(data: Any, path: str, shared: Mapping[str, np.ndarray]) -> 
     params = data.get("params", {}) or {}
     if not isinstance(params, Mapping):
         raise DataError(path, "params must be a mapping")
+    priority = data.get("priority", DEFAULT_PRIORITY)
+    if isinstance(priority, bool) or not isinstance(priority, int) or not 0 <= priority <= 10**6:
+        raise DataError(path, "priority must be a whole number from 0 to 1000000")
+    if "trigger" not in data:
+        raise DataError(path, "a controller needs a 'trigger' (the doodles that make it, "
+                              "e.g. {pattern: [arc], when: [step-sized]})")
+    triggers = parse_triggers(data["trigger"], motion, priority, path)
+    tags = data.get("tags", []) or []
+    if not isinstance(tags, list) or any(t not in TAGS for t in tags):
+        raise DataError(path, f"tags must be a list of {', '.join(TAGS)}")
+    sound = data.get("sound", "tap")
+    if sound not in SOUNDS:
+        raise DataError(path, f"sound must be one of {', '.join(SOUNDS)}")
+    sample = parse_sample(data["sample"], motion, path) if "sample" in data else None
     used = {s.keyframe for s in specs}
-    return ControllerSpec(str(data["motion"]), specs, {k: keyframes[k] for k in used | {"stand"}
-                                                        if k in keyframes}, dict(params), path)
+    return ControllerSpec(motion, specs, {k: keyframes[k] for k in used | {"stand"}
+                                          if k in keyframes}, dict(params), path,
+                          triggers, frozenset(tags), str(sound), sample, priority)
 
 
 def load_folder(folder: Path, shared: Mapping[str, np.ndarray] | None = None
@@ -122,29 +163,83 @@ def load_folder(folder: Path, shared: Mapping[str, np.ndarray] | None = None
     keyframes = dict(shared or {})
     for path in sorted(folder.glob("keyframes*.yaml")):
         keyframes.update(parse_keyframes(read_yaml(path), str(path)))
-    out = {}
+    out: dict[str, ControllerSpec] = {}
     for path in sorted(folder.glob("*.yaml")):
         if path.name.startswith("keyframes"):
             continue
         spec = parse_controller(read_yaml(path), str(path), keyframes)
+        _refuse_twice(spec, out)
         out[spec.motion] = spec
     return out
 
 
-@lru_cache(maxsize=1)
+def _refuse_twice(spec: ControllerSpec, known: Mapping[str, ControllerSpec]) -> None:
+    if spec.motion in known:
+        raise DataError(spec.path, f"motion {spec.motion!r} is already defined by "
+                                   f"{known[spec.motion].path} (give this one another name)")
+
+
+class Registry:
+    """The motions: controllers by name, their triggers, tags and sounds.
+
+    specs are in the cheat sheet's and the README table's order (priority, then reading
+    order); the trigger table tries longer patterns first (doodles/motion/triggers.py).
+    """
+
+    def __init__(self, specs: Iterable[ControllerSpec]) -> None:
+        listed = list(specs)
+        self.specs = tuple(sorted(listed, key=lambda s: s.priority))    # stable: reading order
+        self.controllers = {s.motion: s for s in self.specs}
+        self.table = TriggerTable(t for s in listed for t in s.triggers)
+
+    def kinds(self) -> tuple[str, ...]:
+        return tuple(s.motion for s in self.specs)
+
+    def tagged(self, tag: str) -> frozenset[str]:
+        return frozenset(s.motion for s in self.specs if tag in s.tags)
+
+    def sound_of(self, kind: str) -> str:
+        spec = self.controllers.get(kind)
+        return spec.sound if spec else "tap"
+
+
+def load_registry(folders: Iterable[Path] = ()) -> Registry:
+    """The project's controllers, then each folder's (which may reuse the project's
+    keyframes); a motion name defined twice or a sample naming an unknown motion is a
+    DataError naming the file."""
+    shared = parse_keyframes(read_yaml(CONTROLLERS_DIR / "keyframes.yaml"),
+                             str(CONTROLLERS_DIR / "keyframes.yaml"))
+    out = dict(load_folder(CONTROLLERS_DIR))
+    for folder in folders:
+        for spec in load_folder(Path(folder), shared).values():
+            _refuse_twice(spec, out)
+            out[spec.motion] = spec
+    for spec in out.values():
+        for move in spec.sample.moves if spec.sample else ():
+            if move.motion not in out:
+                raise DataError(spec.path, f"sample.moves: unknown motion {move.motion!r}")
+    return Registry(out.values())
+
+
+@lru_cache(maxsize=4)
+def _registry_with(user_folder: str) -> Registry:
+    folder = Path(user_folder)
+    return load_registry([folder] if folder.is_dir() else [])
+
+
+def default_registry() -> Registry:
+    """The project's motions and the user's own (read once per process and user folder)."""
+    return _registry_with(str(user_controllers_dir()))
+
+
 def default_controllers() -> dict[str, ControllerSpec]:
-    """The project's controllers, read once per process."""
-    return load_folder(CONTROLLERS_DIR)
+    """The project's and the user's controllers by motion name."""
+    return default_registry().controllers
 
 
 def load_controllers(extra_folders: Iterable[Path] = ()) -> dict[str, ControllerSpec]:
     """The project's controllers plus those of extra folders (which may reuse its keyframes)."""
-    out = dict(default_controllers())
-    shared = parse_keyframes(read_yaml(CONTROLLERS_DIR / "keyframes.yaml"),
-                             str(CONTROLLERS_DIR / "keyframes.yaml"))
-    for folder in extra_folders:
-        out.update(load_folder(Path(folder), shared))
-    return out
+    return load_registry(extra_folders).controllers
 
 
 def controller_for(kind: str, controllers: Mapping[str, ControllerSpec]) -> ControllerSpec:
