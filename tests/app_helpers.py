@@ -16,9 +16,24 @@ def make_app(tmp_path: Path, **options) -> App:
     return App(default_config(), opts)
 
 
+def tool(app: App, name: str):
+    """A toolbar button by name, on screen: the "more" row is opened when it is there."""
+    toolbar = app.draw_screen.toolbar
+    button = next(b for b in toolbar.buttons if b.name == name)
+    if button.more and not toolbar.expanded:
+        more = next(b for b in toolbar.buttons if b.name == "more")
+        post_mouse("down", *more.rect.center)
+        app.frame()
+        post_mouse("up", *more.rect.center)
+        app.frame()
+        assert toolbar.expanded
+    assert button in toolbar.visible(), f"{name} is not on screen"
+    return button
+
+
 def tap_tool(app: App, name: str) -> None:
     """Press and release a toolbar button by name, a frame each."""
-    button = next(b for b in app.draw_screen.toolbar.buttons if b.name == name)
+    button = tool(app, name)
     post_mouse("down", *button.rect.center)
     app.frame()
     post_mouse("up", *button.rect.center)

@@ -113,9 +113,15 @@ def test_arrow_keys_and_the_orbit_button_turn_the_camera(app):
     assert (np.abs(shot2.astype(int) - shot1).sum(axis=2) > 30).mean() > 0.05
 
 
-def test_the_orbit_button_does_nothing_in_2d(app):
-    tap(app, "orbit")
-    assert not app.draw_screen.is_3d
+def test_the_orbit_button_is_hidden_in_2d_and_shown_in_3d(app):
+    toolbar = app.draw_screen.toolbar
+    orbit = next(b for b in toolbar.buttons if b.name == "orbit")
+    tap(app, "more")
+    assert toolbar.expanded and orbit not in toolbar.visible()   # hidden, not greyed
+    assert toolbar.hit(*orbit.rect.center) is not orbit
+    tap(app, "3d")
+    app.frame()
+    assert app.draw_screen.is_3d and orbit in toolbar.visible() and orbit.enabled()
 
 
 def test_a_saved_3d_session_has_mode_3d_and_the_camera(app, tmp_path):

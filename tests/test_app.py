@@ -118,7 +118,7 @@ def test_buttons_act_on_press_and_keys_undo_redo(app):
     )
     app.frame()
     assert screen.work.drawing.strokes == ()
-    assert all(b.rect.w >= 80 and b.rect.h >= 80 for b in screen.toolbar.buttons)
+    assert all(b.rect.w >= 80 and b.rect.h >= 80 for b in screen.toolbar.visible())
 
 
 def test_replaying_a_saved_session_twice_gives_the_same_poses(tmp_path):

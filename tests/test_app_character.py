@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from app_helpers import draw_stroke, make_app, pixel, post_mouse, settle
+from app_helpers import draw_stroke, make_app, pixel, post_mouse, settle, tool
 
 sys.path.insert(0, str(Path(__file__).parent))
 import figure_strokes  # noqa: E402
@@ -46,7 +46,7 @@ def tap(app, rect) -> None:
 
 def open_character_screen(app):
     """The character button opens the character list; its first card, the drawing page."""
-    button = next(b for b in app.draw_screen.toolbar.buttons if b.name == "character")
+    button = tool(app, "character")
     tap(app, button.rect)
     assert app.current.name == "characters"
     tap(app, app.current.cards[0])
@@ -55,7 +55,7 @@ def open_character_screen(app):
 
 
 def test_a_bundled_character_is_picked_from_the_list(app):
-    button = next(b for b in app.draw_screen.toolbar.buttons if b.name == "character")
+    button = tool(app, "character")
     tap(app, button.rect)
     sheet = app.current
     index = sheet.names.index("bobble") + 1

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from app_helpers import draw_stroke, tap_tool
+from app_helpers import draw_stroke, tap_tool, tool
 from bvh import Bvh
 from PIL import Image
 
@@ -42,7 +42,7 @@ def test_export_button_writes_gif_and_bvh_with_a_bar(app, tmp_path, monkeypatch)
 
 
 def test_export_button_waits_for_a_drawing(app, tmp_path):
-    button = next(b for b in app.draw_screen.toolbar.buttons if b.name == "export")
+    button = tool(app, "export")
     assert not button.enabled()
     exporter.export_now(app, app.draw_screen.work)
     assert app.toast.icon == "hourglass" and not list(tmp_path.glob("doodle-*"))

@@ -5,6 +5,12 @@ update steps the elapsed time calls for (at most max_catch_up_steps; the rest of
 is dropped); draw once; flip. Headless runs use the same loop with SDL's dummy video
 driver, and a VirtualClock when uncapped, so they are deterministic and as fast as the
 machine allows. Frame times (events + updates + draw + flip) are kept for the report.
+
+Quiet when idle (issue 17): on the real clock, when the screen says nothing moves
+(Screen.wake_in), the loop sleeps in pygame.event.wait until the next input event or the
+next timer (the idle demo, a message to take away, at most REST_MAX_S), so a window
+left alone costs next to nothing; the event that wakes it is handled in the very next
+frame, stamped when it came. The saver's thread posts WAKE when a save is done.
 """
 
 from __future__ import annotations
@@ -40,6 +46,8 @@ from .widgets import Toast
 
 TITLE = "Motion Doodles"
 SWITCH_INTERVAL_S = 0.001  # the saver's thread gives the GIL back quickly: frames stay even
+REST_MAX_S = 1.0  # a quiet loop looks again at least this often (whatever it missed)
+WAKE = pygame.event.custom_type()  # "a report is waiting" (posted by the saver's thread)
 
 
 @dataclass
@@ -75,7 +83,7 @@ class App:
         self.sound = Sounds(params.sample_rate_hz, params.volume, enabled=options.sound)
         self.toast = Toast(params.toast_s)
         self.reports: queue.SimpleQueue = queue.SimpleQueue()
-        self.saver = Saver(lambda ok, path, problem: self.reports.put((ok, path, problem)))
+        self.saver = Saver(self._report)
         self.stats = FrameStats()
         self.running = True
         self.screens: dict[str, Screen] = {}
@@ -89,6 +97,8 @@ class App:
         self.current.enter()
         self._last = self.clock.now()
         self._lag = 0.0
+        self._held: list[tuple[pygame.event.Event, float]] = []  # woke a rest, stamped
+        self.rests = 0  # how often the loop slept for want of anything to show
         self._old_interval = sys.getswitchinterval()
         sys.setswitchinterval(SWITCH_INTERVAL_S)
         gc.collect()
@@ -112,6 +122,10 @@ class App:
     def frame(self) -> None:
         """One pass of the loop: events, fixed updates, one draw."""
         start = time.perf_counter()
+        held, self._held = self._held, []
+        for event, stamp in held:
+            self.now = stamp
+            self.handle(event)
         for event in pygame.event.get():
             self.now = self.clock.now()
             self.handle(event)
@@ -142,7 +156,38 @@ class App:
             frames += 1
             if until is not None and until():
                 break
+            self.rest()
         return self.stats
+
+    def rest(self) -> float:
+        """Nothing moves: wait for the next event or timer (real clock only; a virtual
+        clock's run is as fast as it can be). Returns the seconds slept."""
+        if not isinstance(self.clock, RealClock) or not self.running:
+            return 0.0
+        timers = [self.current.wake_in(self.now), REST_MAX_S]
+        if self.toast.visible(self.now):
+            timers.append(self.toast.until - self.now)
+        timeout = min(t for t in timers if t is not None)
+        if timeout <= 0.0 or not self.reports.empty():
+            return 0.0
+        before = self.clock.now()
+        event = pygame.event.wait(max(1, int(timeout * 1000.0 + 0.999)))
+        now = self.clock.now()
+        if event.type != pygame.NOEVENT:
+            self._held.append((event, now))
+        self.rests += 1
+        self._last = now      # nothing was moving: no updates to catch up on, but one
+        self._lag = 1.0 / self.config.app.update_hz   # step now (a timer is due)
+        self.clock.restart()  # the frame the event wakes runs now, not a period late
+        return now - before
+
+    def _report(self, ok: bool, path: Path, problem: str | None) -> None:
+        """The saver's thread: a save is done (the loop may be asleep: wake it)."""
+        self.reports.put((ok, path, problem))
+        try:
+            pygame.event.post(pygame.event.Event(WAKE))
+        except pygame.error:  # the display is already gone (closing): nothing to wake
+            pass
 
     def handle(self, event: pygame.event.Event) -> None:
         if event.type == pygame.QUIT:

@@ -37,6 +37,10 @@ class RealClock:
         else:  # running late: do not try to catch up frames
             self._next = time.perf_counter()
 
+    def restart(self) -> None:
+        """After a rest (the loop slept for an event): the next frame's period starts now."""
+        self._next = time.perf_counter()
+
 
 class VirtualClock:
     """Time that moves only when told: one frame of 1/fps seconds per frame_done()."""

@@ -3,7 +3,10 @@
 Its mode is an explicit state: DRAWING (the child's own work), DEMO (a bundled session
 plays by itself on a separate stage while nobody draws; the child's work waits) or
 PLAYING (a session's strokes are being replayed into the child's stage: `main.py play`).
-Any press ends DEMO and PLAYING and then counts as usual.
+Any press ends DEMO and PLAYING. A press that ends PLAYING then counts as usual; the tap
+that ends the DEMO is only that (no dot, no undo step: issue 17), a button it lands on
+still acts. After the demo a hint plays until the child draws: a pencil drawing an arc
+from the character's feet (doodles/app/hint.py).
 
 The page is never lost (issue 13). Another character, another level or the 3D button
 keeps the drawing: the strokes are performed again by the new character, on the new
@@ -25,6 +28,7 @@ from doodles.io.session import Session, load_session
 from doodles.world.goals import goal_reached
 
 from .cheer import Cheer, goal_point
+from .hint import Hint
 from .page import PageMeter
 from .pointer import PenEvent, PointerInput
 from .screen import Screen
@@ -64,8 +68,9 @@ class DrawScreen(Screen):
         self.demo_stage: Stage | None = None
         self.player = None
         self.mode = DRAWING
-        self.idle_s = 0.0
+        self.idle_since = app.now  # the clock's time of the last touch (the idle demo)
         self.rest_s = 0.0
+        self.hint = Hint()
         self.demo_index = 0
         self.on_button = False
         self.toolbar = make_toolbar(self)
@@ -113,10 +118,14 @@ class DrawScreen(Screen):
 
     def pen(self, pen: PenEvent) -> None:
         if pen.kind == "down":
+            was_demo = self.mode == DEMO
             self.wake()
-            self.on_button = self.toolbar.press(pen.x, pen.y, self.app.now)
+            self.on_button = self.toolbar.press(pen.x, pen.y, self.app.now) or was_demo
             if self.on_button or self.app.current is not self:
                 return
+            self.hint.stop()           # the child draws: the hint has done its job
+            if self.toolbar.expanded:  # drawing in the scene folds the second row away
+                self.toolbar.toggle_more()
         if self.on_button:
             self.on_button = pen.kind != "up"
             return
@@ -155,10 +164,11 @@ class DrawScreen(Screen):
 
     def wake(self) -> None:
         """Someone is here: end the demo or the replay, start the idle count again."""
-        self.idle_s = 0.0
+        self.idle_since = self.app.now
         if self.mode == DEMO:
             self.player = None
             self.demo_stage = None
+            self.hint.start(self.app.now)  # "draw here", until the child does
         elif self.mode == PLAYING and self.player is not None:
             self.player.stop(self.work)
             self.player = None
@@ -335,15 +345,37 @@ class DrawScreen(Screen):
             self.cheered = None
 
     def _idle(self, dt: float) -> None:
+        if self.work.drawing_now:
+            self.idle_since = self.app.now
         if self.work.drawing_now or not self.app.demo_files:
             return
-        self.idle_s += dt
-        if self.mode == DRAWING and self.idle_s >= self.app.config.app.idle_demo_s:
+        if self.mode == DRAWING and self.idle_left() <= 0.0:
             self.start_demo()
         elif self.mode == DEMO and self.player is None and not self.stage.performer.busy:
             self.rest_s += dt
             if self.rest_s >= DEMO_REST_S:
                 self.start_demo()
+
+    def idle_left(self) -> float:
+        """Seconds until the idle demo starts (when nobody touches anything)."""
+        return self.app.config.app.idle_demo_s - (self.app.now - self.idle_since)
+
+    def wake_in(self, now: float) -> float | None:
+        """0 while anything moves or is drawn; else the time to the next thing that will
+        change on its own (the flash of a button, the idle demo), None if only a touch
+        will (doodles/app/app.py sleeps until then)."""
+        stage = self.stage
+        if (self.mode != DRAWING or self.player is not None or stage.drawing_now
+                or stage.performer.busy or self.cheer.active or self.hint.on
+                or stage.finished or stage.started
+                or (self.options.trail and stage.performer.trail)):
+            return 0.0
+        flash = self.toolbar.flash_left(now)
+        if flash > 0.0:
+            return flash
+        if not self.app.demo_files:
+            return None
+        return max(0.0, self.idle_left())
 
     def start_demo(self) -> None:
         """Play the next bundled session on a stage of its own."""
@@ -372,6 +404,8 @@ class DrawScreen(Screen):
     def draw(self, surface: pygame.Surface) -> None:
         self.stage.draw(surface, self.options.parabolae, self.options.trail)
         self.cheer.draw(surface, self.stage.view.scale)
+        if self.mode == DRAWING and self.hint.on:
+            self.hint.draw(surface, self.stage, self.app.now)
         self.toolbar.draw(surface, self.app.now)
         if self.mode == DEMO:
             self._demo_badge(surface)

@@ -107,28 +107,46 @@ def trail(surface, rect, ink) -> None:
 
 
 def save(surface, rect, ink) -> None:
-    """An arrow down into a box."""
-    pygame.draw.lines(
-        surface,
-        ink,
-        False,
-        [_u(rect, 0.2, 0.55), _u(rect, 0.2, 0.82), _u(rect, 0.8, 0.82), _u(rect, 0.8, 0.55)],
-        _w(rect),
-    )
-    pygame.draw.line(surface, ink, _u(rect, 0.5, 0.15), _u(rect, 0.5, 0.58), _w(rect))
-    arrow_head(surface, ink, _u(rect, 0.5, 0.68), math.pi / 2, rect.w * 0.2)
+    """Keep it: a drawing (a blue arc on a page) dropping into a drawer."""
+    page = pygame.Rect(*_u(rect, 0.3, 0.08), rect.w * 0.4, rect.h * 0.34)
+    pygame.draw.rect(surface, palette.WHITE, page)
+    pygame.draw.rect(surface, ink, page, _w(rect, 0.04))
+    arc = arc_points(_u(rect, 0.5, 0.36), rect.w * 0.13, math.radians(-180), math.radians(0))
+    pygame.draw.lines(surface, palette.BLUE, False, arc, _w(rect, 0.05))
+    pygame.draw.line(surface, palette.BLUE, _u(rect, 0.5, 0.45), _u(rect, 0.5, 0.6), _w(rect))
+    arrow_head(surface, palette.BLUE, _u(rect, 0.5, 0.68), math.pi / 2, rect.w * 0.18)
+    drawer = [_u(rect, 0.12, 0.6), _u(rect, 0.12, 0.9), _u(rect, 0.88, 0.9), _u(rect, 0.88, 0.6)]
+    pygame.draw.lines(surface, ink, False, drawer, _w(rect))
+    pygame.draw.line(surface, ink, _u(rect, 0.4, 0.78), _u(rect, 0.6, 0.78), _w(rect))
 
 
 def export(surface, rect, ink) -> None:
-    """A film frame with an arrow flying out of it: share the animation."""
-    frame = pygame.Rect(*_u(rect, 0.14, 0.34), rect.w * 0.5, rect.h * 0.46)
-    pygame.draw.rect(surface, ink, frame, _w(rect))
-    for k in range(3):
-        y = frame.y + frame.h * (0.22 + 0.28 * k)
-        pygame.draw.line(surface, ink, (frame.x + rect.w * 0.1, y),
-                         (frame.right - rect.w * 0.1, y), _w(rect, 0.04))
-    pygame.draw.line(surface, palette.ORANGE, _u(rect, 0.5, 0.5), _u(rect, 0.8, 0.2), _w(rect))
-    arrow_head(surface, palette.ORANGE, _u(rect, 0.84, 0.16), -math.pi / 4, rect.w * 0.2)
+    """Share the film: a strip of film (holes along its edges, a figure in its frame)
+    with a big orange arrow flying out to the right."""
+    strip = pygame.Rect(*_u(rect, 0.06, 0.2), rect.w * 0.56, rect.h * 0.62)
+    pygame.draw.rect(surface, ink, strip, border_radius=max(2, rect.w // 20))
+    hole = max(2, int(rect.w * 0.06))
+    for k in range(4):
+        x = strip.x + strip.w * (0.14 + 0.24 * k)
+        for y in (strip.y + strip.h * 0.1, strip.bottom - strip.h * 0.1 - hole):
+            pygame.draw.rect(surface, palette.WHITE, (x, y, hole, hole))
+    frame = strip.inflate(-strip.w * 0.22, -strip.h * 0.5)
+    pygame.draw.rect(surface, palette.WHITE, frame)
+    cx, top, h = frame.centerx, frame.y, frame.h
+    pygame.draw.circle(surface, ink, (cx, top + h * 0.22), max(2, h * 0.16))
+    pygame.draw.line(surface, ink, (cx, top + h * 0.35), (cx, top + h * 0.7), _w(rect, 0.04))
+    for dx in (-0.18, 0.18):
+        pygame.draw.line(surface, ink, (cx, top + h * 0.7), (cx + dx * h, top + h * 0.98),
+                         _w(rect, 0.04))
+    pygame.draw.line(surface, palette.ORANGE, _u(rect, 0.5, 0.52), _u(rect, 0.82, 0.52),
+                     _w(rect, 0.12))
+    arrow_head(surface, palette.ORANGE, _u(rect, 0.96, 0.52), 0.0, rect.w * 0.26)
+
+
+def more(surface, rect, ink) -> None:
+    """More buttons: three big dots in a row."""
+    for x in (0.2, 0.5, 0.8):
+        pygame.draw.circle(surface, ink, _u(rect, x, 0.5), max(3, rect.w * 0.11))
 
 
 def open_file(surface, rect, ink) -> None:
@@ -280,6 +298,7 @@ ICONS: dict[str, Painter] = {
     "trail": trail,
     "save": save,
     "export": export,
+    "more": more,
     "open": open_file,
     "character": character,
     "level": level,

@@ -1,10 +1,19 @@
 """Mouse, touch and pen events to one pen: down, move, up (window pixels, stamped).
 
-A tablet pen reaches SDL 2 as mouse events; a finger as FINGER events with coordinates
-from 0 to 1 across the window. SDL also makes mouse events from touches (event.touch is
-True): those are ignored, or every touch would draw twice. Only one pointer draws at a
-time (the first to go down); a lost button-up (the pointer let go outside the window, the
-window lost focus) ends the stroke rather than leaving the pen stuck down.
+A finger reaches SDL 2 as FINGER events with coordinates from 0 to 1 across the window
+(mapped to window pixels here); each finger is one stroke, named by its touch device and
+finger id. SDL also makes mouse events from touches (event.touch is True, or event.which
+is SDL_TOUCH_MOUSEID): those are dropped, or every touch would draw twice.
+
+Pens: pygame-ce 2.5 is built on SDL 2, which has no pen events (SDL_EVENT_PEN_* are
+SDL 3's): a tablet pen reaches it as mouse events (X11, macOS) or as a finger (Windows
+Ink), and draws as those do; no pressure is read (nothing here uses it).
+
+Only one pointer draws at a time (the first to go down). A second finger put down while
+one draws waits: if it is still down when the first lifts, its stroke starts there and
+then (issue 18 gives it a character of its own). A lost button-up (the pointer let go
+outside the window, the window lost focus) ends the stroke rather than leaving the pen
+stuck down.
 """
 
 from __future__ import annotations
@@ -14,6 +23,7 @@ from dataclasses import dataclass
 import pygame
 
 MOUSE = "mouse"
+TOUCH_MOUSEID = getattr(pygame, "TOUCH_MOUSEID", 0xFFFFFFFF)  # SDL_TOUCH_MOUSEID
 
 
 @dataclass(frozen=True)
@@ -24,12 +34,18 @@ class PenEvent:
     t: float  # the clock's time when the event was read (s)
 
 
+def from_touch(event: pygame.event.Event) -> bool:
+    """Is this mouse event SDL's copy of a touch?"""
+    return bool(getattr(event, "touch", False)) or getattr(event, "which", None) == TOUCH_MOUSEID
+
+
 class PointerInput:
     """Turns pygame events into PenEvents; keeps its own idea of the pen (no polling)."""
 
     def __init__(self) -> None:
-        self.active: str | None = None  # MOUSE or "finger:<id>" while drawing
+        self.active: str | None = None  # MOUSE or "finger:<touch>:<id>" while drawing
         self.last: tuple[float, float] | None = None
+        self.waiting: dict[str, tuple[float, float]] = {}  # other fingers down, in order
 
     @property
     def down(self) -> bool:
@@ -41,12 +57,13 @@ class PointerInput:
         """The pen events one pygame event makes (often none)."""
         kind = event.type
         if kind in (pygame.MOUSEBUTTONDOWN, pygame.MOUSEBUTTONUP, pygame.MOUSEMOTION):
-            if getattr(event, "touch", False):
+            if from_touch(event):
                 return []  # SDL's copy of a touch: the FINGER event counts
             return self._mouse(event, t)
         if kind in (pygame.FINGERDOWN, pygame.FINGERMOTION, pygame.FINGERUP):
             return self._finger(event, t, window)
         if kind in (pygame.WINDOWFOCUSLOST, pygame.WINDOWMINIMIZED):
+            self.waiting.clear()
             return self.cancel(t)
         return []
 
@@ -79,15 +96,27 @@ class PointerInput:
     def _finger(
         self, event: pygame.event.Event, t: float, window: tuple[int, int]
     ) -> list[PenEvent]:
-        name = f"finger:{event.finger_id}"
+        name = f"finger:{getattr(event, 'touch_id', 0)}:{event.finger_id}"
         x, y = float(event.x) * window[0], float(event.y) * window[1]
         if event.type == pygame.FINGERDOWN:
-            return self._start(name, x, y, t) if self.active is None else []
+            if self.active is None:
+                return self._start(name, x, y, t)
+            if name != self.active:
+                self.waiting[name] = (x, y)      # it waits for the drawing finger to lift
+            return []
         if self.active != name:
+            if event.type == pygame.FINGERUP:
+                self.waiting.pop(name, None)
+            elif name in self.waiting:
+                self.waiting[name] = (x, y)
             return []
         if event.type == pygame.FINGERUP:
             self.active = None
-            return [PenEvent("up", x, y, t)]
+            up = [PenEvent("up", x, y, t)]
+            if self.waiting:                      # the finger that waited longest draws now
+                other = next(iter(self.waiting))
+                return up + self._start(other, *self.waiting.pop(other), t)
+            return up
         self.last = (x, y)
         return [PenEvent("move", x, y, t)]
 

@@ -39,3 +39,9 @@ class Screen:
 
     def resize(self, size: tuple[int, int]) -> None:
         """The window changed size."""
+
+    def wake_in(self, now: float) -> float | None:
+        """Seconds until this screen has something new to show with no input: 0 while
+        anything moves (the default: every frame is drawn), None when only input can
+        change it. The loop sleeps that long when it is not 0 (doodles/app/app.py)."""
+        return 0.0

@@ -206,6 +206,18 @@ class Stage(SessionClock):
         if self.pen is not None:
             draw_pencil(target, self.view.px(*self.pen))
 
+    def hint_anchor(self) -> tuple[float, float, float]:
+        """Where the hint's arc starts (window px: the character's feet on the ground) and
+        how long it is (one step of this character, window px)."""
+        joints = self.performer.joint_map()
+        x = (joints["ankle_l"][0] + joints["ankle_r"][0]) / 2.0
+        y = max(joints["toe_l"][1], joints["toe_r"][1], joints["heel_l"][1])
+        step = 0.8 * self.scene.max_step_length
+        if x + step > self.scene.width - 20:      # no room ahead: the arc goes back
+            step = -step
+        px, py = self.view.px(x, y)
+        return float(px), float(py), step * self.view.scale
+
     def _world_surface(self, target: pygame.Surface) -> pygame.Surface:
         if self._world is None or self._world[0] != id(target):
             self._world = (id(target), target.subsurface(self.view.rect))
@@ -232,10 +244,14 @@ class Stage(SessionClock):
         )
 
 
-def draw_pencil(target: pygame.Surface, tip: tuple[int, int]) -> None:
+def draw_pencil(target: pygame.Surface, tip: tuple[int, int], size: float = 1.0) -> None:
     """The replayed pen: a pencil whose tip is where the stroke is being drawn."""
     x, y = tip
-    body = [(x, y), (x + 10, y - 6), (x + 44, y - 40), (x + 36, y - 48), (x + 2, y - 14)]
-    pygame.draw.polygon(target, palette.ORANGE, body[1:] + [(x + 6, y - 10)])
-    pygame.draw.polygon(target, palette.PANEL_EDGE, [(x, y), (x + 10, y - 6), (x + 2, y - 14)])
-    pygame.draw.lines(target, palette.PEN, True, body, 2)
+
+    def at(dx: float, dy: float) -> tuple[float, float]:
+        return x + dx * size, y + dy * size
+
+    body = [at(0, 0), at(10, -6), at(44, -40), at(36, -48), at(2, -14)]
+    pygame.draw.polygon(target, palette.ORANGE, body[1:] + [at(6, -10)])
+    pygame.draw.polygon(target, palette.PANEL_EDGE, [at(0, 0), at(10, -6), at(2, -14)])
+    pygame.draw.lines(target, palette.PEN, True, body, max(2, int(2 * size)))

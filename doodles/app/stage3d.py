@@ -35,6 +35,7 @@ from doodles.render import draw3d
 from doodles.sketch.analyzer import Analyzer
 from doodles.world.build import scene_for
 from doodles.world.camera import Camera
+from doodles.world.map3d import PX_PER_M
 from doodles.world.plan3d import plan_stroke, unrolled_scene
 
 from . import palette
@@ -250,6 +251,21 @@ class Stage3D(SessionClock):
     # --- stepping and drawing -------------------------------------------------------------
     def update(self, dt: float, speed: float = 1.0) -> None:
         self.started += self.performer.update(dt * speed)
+
+    def hint_anchor(self) -> tuple[float, float, float]:
+        """Where the hint's arc starts (window px: the character's feet as the camera sees
+        them) and how long it is on the screen (one step of this character, to the right)."""
+        joints = self.performer.frame.joints
+        feet = (np.asarray(joints["ankle_l"]) + np.asarray(joints["ankle_r"])) / 2.0
+        feet[1] = 0.0
+        right = np.asarray(self.camera.basis()[0], dtype=float)
+        right[1] = 0.0
+        right /= max(float(np.linalg.norm(right)), 1e-9)
+        ahead = feet + right * (0.8 * self.scene.max_step_length / PX_PER_M)
+        x0, y0, _ = self.camera.project(feet)
+        x1, _, _ = self.camera.project(ahead)
+        px, py = self.view.px(x0, y0)
+        return float(px), float(py), float(x1 - x0) * self.view.scale
 
     def _world_surface(self, target: pygame.Surface) -> pygame.Surface:
         if self._world is None or self._world[0] != id(target):

@@ -1,4 +1,10 @@
-"""The drawing screen's buttons: what each one looks like and what it does."""
+"""The drawing screen's buttons: what each one looks like and what it does.
+
+The main row holds what a child uses most, large and first: undo, redo, clear, replay,
+slow motion (and, in 3D, the camera's orbit), then "more". "More" opens a second row with
+the rest: character, level, 3D, jump paths, trail, save, export, open, sound, help. A
+button that does nothing in this mode (the orbit in 2D) is not shown at all.
+"""
 
 from __future__ import annotations
 
@@ -12,42 +18,37 @@ if TYPE_CHECKING:
 
 
 def make_toolbar(screen: DrawScreen) -> Toolbar:
-    """Undo, redo, clear, replay, slow, parabolae, trail, save, export, open, character, level,
-    3D, orbit (3D only), sound, help: big icons, acting on press."""
     app = screen.app
     work = lambda: screen.work  # noqa: E731 - the stage changes when a level is chosen
     opts = screen.options
+    has_strokes = lambda: bool(work().drawing.strokes)  # noqa: E731
+    toolbar: Toolbar | None = None
+
+    def more() -> None:
+        toolbar.toggle_more()
+
     buttons = [
         Button("undo", lambda: "undo", screen.undo, enabled=lambda: work().drawing.can_undo),
         Button("redo", lambda: "redo", screen.redo, enabled=lambda: work().drawing.can_redo),
-        Button(
-            "clear", lambda: "clear", screen.clear, enabled=lambda: bool(work().drawing.strokes)
-        ),
-        Button(
-            "replay", lambda: "replay", screen.replay, enabled=lambda: bool(work().drawing.strokes)
-        ),
+        Button("clear", lambda: "clear", screen.clear, enabled=has_strokes),
+        Button("replay", lambda: "replay", screen.replay, enabled=has_strokes),
         Button("slow", lambda: "slow", lambda: screen.toggle("slow"), is_on=lambda: opts.slow),
-        Button(
-            "parabola",
-            lambda: "parabola",
-            lambda: screen.toggle("parabolae"),
-            is_on=lambda: opts.parabolae,
-        ),
-        Button("trail", lambda: "trail", lambda: screen.toggle("trail"), is_on=lambda: opts.trail),
-        Button("save", lambda: "save", lambda: app.save_now(screen.work)),
+        Button("orbit", lambda: "orbit", screen.orbit, shown=lambda: screen.is_3d),
+        Button("more", lambda: "more", more, is_on=lambda: toolbar.expanded),
+        Button("character", lambda: "character", lambda: app.switch("characters"), more=True),
+        Button("level", lambda: "level", lambda: app.switch("level"), more=True),
+        Button("3d", lambda: "3d", screen.toggle_3d, is_on=lambda: screen.is_3d, more=True),
+        Button("parabola", lambda: "parabola", lambda: screen.toggle("parabolae"),
+               is_on=lambda: opts.parabolae, more=True),
+        Button("trail", lambda: "trail", lambda: screen.toggle("trail"),
+               is_on=lambda: opts.trail, more=True),
+        Button("save", lambda: "save", lambda: app.save_now(screen.work), more=True),
         Button("export", lambda: "export", lambda: export_now(app, screen.work),
-               enabled=lambda: bool(work().drawing.strokes)),
-        Button("open", lambda: "open", lambda: app.switch("open")),
-        Button("character", lambda: "character", lambda: app.switch("characters")),
-        Button("level", lambda: "level", lambda: app.switch("level")),
-        Button("3d", lambda: "3d", screen.toggle_3d, is_on=lambda: screen.is_3d),
-        Button("orbit", lambda: "orbit", screen.orbit, enabled=lambda: screen.is_3d),
-        Button(
-            "sound",
-            lambda: "muted" if app.sound.muted else "sound",
-            app.toggle_mute,
-            is_on=lambda: app.sound.muted,
-        ),
-        Button("help", lambda: "help", lambda: app.switch("help")),
+               enabled=has_strokes, more=True),
+        Button("open", lambda: "open", lambda: app.switch("open"), more=True),
+        Button("sound", lambda: "muted" if app.sound.muted else "sound", app.toggle_mute,
+               is_on=lambda: app.sound.muted, more=True),
+        Button("help", lambda: "help", lambda: app.switch("help"), more=True),
     ]
-    return Toolbar(buttons, app.config.app.button_px, app.config.app.button_gap_px)
+    toolbar = Toolbar(buttons, app.config.app.button_px, app.config.app.button_gap_px)
+    return toolbar

@@ -18,15 +18,31 @@ from .icons import ICONS
 FLASH_S = 0.18
 
 
+REFERENCE_WINDOW = (1280, 720)  # the window the config's sizes are for (button_px...)
+MIN_BUTTON_PX = 64               # a toolbar button is never smaller than this...
+MIN_FIT_PX = 44                  # ...unless a row would not fit the window otherwise
+
+
+def ui_scale(window: tuple[int, int]) -> float:
+    """How much bigger than at 1280x720 the buttons, cards and words are drawn (issue 17:
+    the toolbar and the sheets scale with the window, 800x600 to 3840x2160)."""
+    return max(0.3, min(window[0] / REFERENCE_WINDOW[0], window[1] / REFERENCE_WINDOW[1]))
+
+
 @dataclass
 class Button:
-    """A square icon button. icon may change with state (sound / muted)."""
+    """A square icon button. icon may change with state (sound / muted).
+
+    shown: False hides it (a button that does nothing in this mode is not there, rather
+    than greyed); more: it sits in the second row, shown when the "more" button is on."""
 
     name: str
     icon: Callable[[], str]
     action: Callable[[], None]
     is_on: Callable[[], bool] = lambda: False
     enabled: Callable[[], bool] = lambda: True
+    shown: Callable[[], bool] = lambda: True
+    more: bool = False
     rect: pygame.Rect = field(default_factory=lambda: pygame.Rect(0, 0, 0, 0))
 
     def look(self) -> tuple:
@@ -38,43 +54,85 @@ def paint_button(
 ) -> None:
     """Face, edge and icon of one button (used by the toolbar and the sheets)."""
     face = palette.PRESSED if on else palette.PANEL
-    pygame.draw.rect(surface, (*palette.PANEL_EDGE, 90), rect.move(0, 4), border_radius=16)
-    pygame.draw.rect(surface, face, rect, border_radius=16)
-    pygame.draw.rect(surface, palette.PANEL_EDGE, rect, 3, border_radius=16)
+    radius = max(6, rect.w * 2 // 11)
+    edge = max(2, rect.w // 29)
+    pygame.draw.rect(surface, (*palette.PANEL_EDGE, 90), rect.move(0, max(2, rect.h // 22)),
+                     border_radius=radius)
+    pygame.draw.rect(surface, face, rect, border_radius=radius)
+    pygame.draw.rect(surface, palette.PANEL_EDGE, rect, edge, border_radius=radius)
     ink = palette.INK if enabled else palette.faded(palette.INK, 0.7)
     inner = rect.inflate(-rect.w // 6, -rect.h // 6)
     ICONS[icon](surface, inner, ink)
 
 
+def row_size(count: int, width: int, size: int, gap: int) -> tuple[int, int]:
+    """(button side, buttons per row) for `count` buttons across `width` px: `size` if they
+    fit, else smaller to fit one row, else rows of MIN_FIT_PX (nothing is cut off)."""
+    if count <= 0:
+        return size, 1
+    fit = (width - gap) // count - gap
+    if fit >= size:
+        return size, count
+    if fit >= MIN_FIT_PX:
+        return fit, count
+    return MIN_FIT_PX, max(1, (width - gap) // (MIN_FIT_PX + gap))
+
+
 class Toolbar:
-    """A row (or rows) of buttons along the top of the window."""
+    """The buttons along the top of the window: the main row, and a second row of the
+    buttons marked `more` while the "more" button is on. Sizes follow the window."""
 
     def __init__(self, buttons: Sequence[Button], size_px: int, gap_px: int) -> None:
         self.buttons = list(buttons)
-        self.size, self.gap = size_px, gap_px
+        self.base_size, self.base_gap = size_px, gap_px
+        self.expanded = False
         self.surface: pygame.Surface | None = None
         self._looks: list[tuple] = []
+        self._shown: tuple = ()
         self._flash: tuple[Button, float] | None = None
-        self.layout((size_px * 16, size_px))
+        self.window = (size_px * 16, size_px)
+        self.layout(self.window)
+
+    def toggle_more(self) -> None:
+        self.expanded = not self.expanded
+        self.layout(self.window)
+
+    def visible(self) -> list[Button]:
+        """The buttons on screen now, in order."""
+        return [b for b in self.buttons if b.rect.w and (self.expanded or not b.more)]
 
     def layout(self, window: tuple[int, int]) -> None:
-        """Place the buttons left to right, wrapping when the window is narrow."""
-        step = self.size + self.gap
-        per_row = max(1, (window[0] - self.gap) // step)
-        used = min(per_row, len(self.buttons))
-        left = (window[0] - used * step + self.gap) // 2
-        for i, button in enumerate(self.buttons):
-            row, col = divmod(i, per_row)
-            button.rect = pygame.Rect(
-                left + col * step, self.gap + row * step, self.size, self.size
-            )
-        rows = (len(self.buttons) + per_row - 1) // per_row
-        self.height = self.gap + rows * step
-        self.surface = pygame.Surface((window[0], self.height + 6), pygame.SRCALPHA)
+        """Place the shown buttons: the main row, then the second row below it."""
+        self.window = window
+        scale = ui_scale(window)
+        size = max(MIN_BUTTON_PX, round(self.base_size * scale))
+        self.gap = gap = max(4, round(self.base_gap * scale))
+        self._shown = tuple(b.shown() for b in self.buttons)
+        for button in self.buttons:
+            button.rect = pygame.Rect(0, 0, 0, 0)
+        top = gap
+        self.size = size
+        for more in (False, True):
+            row = [b for b, shown in zip(self.buttons, self._shown) if shown and b.more == more]
+            side, per_row = row_size(len(row), window[0], size, gap)
+            step = side + gap
+            for i, button in enumerate(row):
+                line, col = divmod(i, per_row)
+                used = min(per_row, len(row) - line * per_row)
+                left = (window[0] - used * step + gap) // 2
+                button.rect = pygame.Rect(left + col * step, top + line * step, side, side)
+            lines = (len(row) + per_row - 1) // per_row
+            if not more:
+                self.main_height = top + lines * step
+            top += lines * step
+            if more:
+                self.full_height = top
+        self.height = self.full_height if self.expanded else self.main_height
+        self.surface = pygame.Surface((window[0], self.full_height + 8), pygame.SRCALPHA)
         self._looks = []
 
     def hit(self, x: float, y: float) -> Button | None:
-        for button in self.buttons:
+        for button in self.visible():
             if button.rect.collidepoint(x, y):
                 return button
         return None
@@ -89,8 +147,16 @@ class Toolbar:
             button.action()
         return True
 
+    def flash_left(self, now: float) -> float:
+        """Seconds the pressed button still flashes (0: none)."""
+        if self._flash is None:
+            return 0.0
+        return max(0.0, FLASH_S - (now - self._flash[1]))
+
     def draw(self, target: pygame.Surface, now: float) -> None:
-        looks = [b.look() for b in self.buttons]
+        if tuple(b.shown() for b in self.buttons) != self._shown:
+            self.layout(self.window)     # a button came or went (the 3D-only ones)
+        looks = [b.look() for b in self.buttons] + [self.expanded]
         if looks != self._looks:
             self._paint(looks)
         target.blit(self.surface, (0, 0))
@@ -99,15 +165,17 @@ class Toolbar:
             if now - since > FLASH_S:
                 self._flash = None
             else:
-                pygame.draw.rect(
-                    target, palette.ORANGE, button.rect.inflate(8, 8), 5, border_radius=18
-                )
+                pad = max(4, button.rect.w // 11)
+                pygame.draw.rect(target, palette.ORANGE, button.rect.inflate(pad, pad),
+                                 max(3, button.rect.w // 18),
+                                 border_radius=max(8, button.rect.w // 5))
 
     def _paint(self, looks: list[tuple]) -> None:
         self._looks = looks
         self.surface.fill((0, 0, 0, 0))
         for button, (icon, on, enabled) in zip(self.buttons, looks):
-            paint_button(self.surface, button.rect, icon, on, enabled)
+            if button.rect.w and (self.expanded or not button.more):
+                paint_button(self.surface, button.rect, icon, on, enabled)
 
 
 class Toast:
