@@ -309,3 +309,43 @@ def test_a_second_finger_waits_until_the_first_lifts(app):
     x, y = work.view.to_scene(910, 495)
     assert strokes[1][0][:2] == pytest.approx((x, y), abs=0.01)
     assert strokes[0][-1][0] < strokes[1][0][0]
+
+
+# --- Open: every session, a page at a time ------------------------------------------------
+def test_open_reaches_every_session_newest_first_a_page_at_a_time(app, tmp_path):
+    import os
+
+    from doodles.io.session import Session, save_session
+    for k in range(29):
+        path = tmp_path / f"doodle-{k:02d}.yaml"
+        save_session(Session(strokes=(((100.0 + k, 600.0, 0.0), (160.0 + k, 560.0, 0.2),
+                                       (220.0 + k, 600.0, 0.4)),)), path)
+        os.utime(path, (1_000_000 + k * 60, 1_000_000 + k * 60))   # doodle-28 the newest
+    tap_tool(app, "open")
+    sheet = app.current
+    assert sheet is app.screens["open"] and sheet.count() == 29 and sheet.pages == 3
+    seen = []
+    for page in range(3):
+        assert sheet.page == page
+        shown = [sheet.entries[sheet.first + i].path.name for i in range(len(sheet.cards))
+                 if sheet.first + i < sheet.count()]
+        assert all(sheet.pictures.get(sheet.entries.index(e)) is not None
+                   for e in sheet.entries[sheet.first:sheet.first + len(shown)])
+        seen += shown
+        post_mouse("down", *sheet.next_rect.center)
+        app.frame()
+        post_mouse("up", *sheet.next_rect.center)
+        app.frame()
+    assert seen == [f"doodle-{k:02d}.yaml" for k in range(28, -1, -1)]   # all, newest first
+    assert sheet.page == 2                                # the last page stays the last
+    pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=pygame.K_LEFT, mod=0, unicode=""))
+    app.frame()
+    assert sheet.page == 1
+    card = sheet.cards[0]
+    post_mouse("down", *card.center)                      # a card on page 2 opens its file
+    app.frame()
+    post_mouse("up", *card.center)
+    app.frame()
+    assert app.current is app.draw_screen
+    opened = app.draw_screen.work.session().strokes[0][0][0]
+    assert opened == pytest.approx(100.0 + 28 - 12)

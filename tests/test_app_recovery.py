@@ -357,7 +357,7 @@ def test_any_error_reading_a_session_is_a_message_and_a_sad_card(app, monkeypatc
     monkeypatch.setattr("doodles.app.sheets.load_session", boom)
     app.saver.flush()                                # the autosave is there to be listed
     tap_tool(app, "open")
-    assert app.current is app.screens["open"] and set(app.current.pictures) == {None}
+    assert app.current is app.screens["open"] and set(app.current.pictures.values()) == {None}
     app.switch("draw")
     app.open_file(tmp_path / "autosave.json")
     page_kept(app, drawn)

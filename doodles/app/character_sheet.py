@@ -24,6 +24,7 @@ class CharacterSheet(Sheet):
     name = "characters"
     icon = "character"
     columns = 4
+    animated = False
     names: list[str] = []  # until first entered (a resize may come before: laid out empty)
 
     def load(self) -> None:

@@ -143,6 +143,20 @@ def export(surface, rect, ink) -> None:
     arrow_head(surface, palette.ORANGE, _u(rect, 0.96, 0.52), 0.0, rect.w * 0.26)
 
 
+def page_back(surface, rect, ink) -> None:
+    """The page before: a big arrow pointing left."""
+    pygame.draw.polygon(surface, ink, [_u(rect, 0.2, 0.5), _u(rect, 0.62, 0.18),
+                                       _u(rect, 0.62, 0.82)])
+    pygame.draw.rect(surface, ink, (*_u(rect, 0.6, 0.38), rect.w * 0.22, rect.h * 0.24))
+
+
+def page_on(surface, rect, ink) -> None:
+    """The next page: a big arrow pointing right."""
+    pygame.draw.polygon(surface, ink, [_u(rect, 0.8, 0.5), _u(rect, 0.38, 0.18),
+                                       _u(rect, 0.38, 0.82)])
+    pygame.draw.rect(surface, ink, (*_u(rect, 0.18, 0.38), rect.w * 0.22, rect.h * 0.24))
+
+
 def more(surface, rect, ink) -> None:
     """More buttons: three big dots in a row."""
     for x in (0.2, 0.5, 0.8):
@@ -299,6 +313,8 @@ ICONS: dict[str, Painter] = {
     "save": save,
     "export": export,
     "more": more,
+    "page_back": page_back,
+    "page_on": page_on,
     "open": open_file,
     "character": character,
     "level": level,

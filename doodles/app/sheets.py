@@ -1,7 +1,10 @@
 """Sheets over the drawing: the "?" cheat sheet, the file list and the level list.
 
 Each is a screen that shows a still, dimmed picture of the drawing behind a grid of big
-cards; a press on a card acts at once, the cross (or Escape) goes back.
+cards; a press on a card acts at once, the cross (or Escape) goes back. Buttons, cards and
+words scale with the window (widgets.ui_scale). A paged sheet (Open: every session,
+newest first) shows a page of cards at a time, with big arrows to turn the pages (also
+the Left / Right and Page Up / Page Down keys); its pictures are made a page at a time.
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from . import palette
 from .pointer import PointerInput
 from .screen import Screen
 from .store import list_sessions
-from .widgets import get_font, paint_button
+from .widgets import get_font, paint_button, ui_scale
 
 CARD_GAP = 14
 
@@ -31,6 +34,8 @@ class Sheet(Screen):
     icon = "help"
     columns = 5
     rows = 3
+    paged = False     # True: `columns x rows` cards a page, arrows to turn the pages
+    animated = True   # False: only a touch changes it (the loop may sleep, app.py)
 
     def __init__(self, app) -> None:
         super().__init__(app)
@@ -38,6 +43,35 @@ class Sheet(Screen):
         self.backdrop: pygame.Surface | None = None
         self.cards: list[pygame.Rect] = []
         self.close_rect = pygame.Rect(0, 0, 0, 0)
+        self.prev_rect = pygame.Rect(0, 0, 0, 0)
+        self.next_rect = pygame.Rect(0, 0, 0, 0)
+        self.page = 0
+        self.scale = 1.0
+
+    def wake_in(self, now: float) -> float | None:
+        return 0.0 if self.animated else None
+
+    @property
+    def per_page(self) -> int:
+        return self.columns * self.rows if self.paged else max(1, self.count())
+
+    @property
+    def pages(self) -> int:
+        return max(1, -(-self.count() // self.per_page))
+
+    @property
+    def first(self) -> int:
+        """The index of the first card on the page shown."""
+        return self.page * self.per_page if self.paged else 0
+
+    def turn(self, by: int) -> None:
+        page = max(0, min(self.pages - 1, self.page + by))
+        if page != self.page:
+            self.page = page
+            self.show_page()
+
+    def show_page(self) -> None:
+        """The page changed: make what its cards show (a paged sheet's pictures)."""
 
     def enter(self, **options: object) -> None:
         self.pointer = PointerInput()
@@ -45,8 +79,10 @@ class Sheet(Screen):
         dim = pygame.Surface(self.backdrop.get_size(), pygame.SRCALPHA)
         dim.fill((30, 34, 44, 170))
         self.backdrop.blit(dim, (0, 0))
+        self.page = 0
         self.load()
         self.layout(self.app.size)
+        self.show_page()
 
     def load(self) -> None:
         """Read what the cards show (on entering)."""
@@ -55,18 +91,25 @@ class Sheet(Screen):
         return 0
 
     def layout(self, size: tuple[int, int]) -> None:
-        button = self.app.config.app.button_px
-        self.close_rect = pygame.Rect(size[0] - button - 12, 12, button, button)
-        top = button + 24
-        n = max(1, self.count())
+        self.scale = scale = ui_scale(size)
+        button = max(48, round(self.app.config.app.button_px * scale))
+        margin = max(8, round(12 * scale))
+        gap = max(8, round(CARD_GAP * scale))
+        self.close_rect = pygame.Rect(size[0] - button - margin, margin, button, button)
+        if self.paged and self.pages > 1:
+            self.next_rect = self.close_rect.move(-(button + 3 * margin), 0)
+            self.prev_rect = self.next_rect.move(-(button + margin), 0)
+        else:
+            self.prev_rect = self.next_rect = pygame.Rect(0, 0, 0, 0)
+        top = button + 2 * margin
+        self.page = min(self.page, self.pages - 1)
+        n = max(1, min(self.per_page, self.count() - self.first))
         cols = self.columns
-        rows = max(self.rows, (n + cols - 1) // cols)
-        w = (size[0] - CARD_GAP * (cols + 1)) // cols
-        h = min(int(w * 0.78), (size[1] - top - CARD_GAP * rows) // rows)
+        rows = self.rows if self.paged else max(self.rows, (n + cols - 1) // cols)
+        w = (size[0] - gap * (cols + 1)) // cols
+        h = min(int(w * 0.78), (size[1] - top - gap * rows) // rows)
         self.cards = [
-            pygame.Rect(
-                CARD_GAP + (i % cols) * (w + CARD_GAP), top + (i // cols) * (h + CARD_GAP), w, h
-            )
+            pygame.Rect(gap + (i % cols) * (w + gap), top + (i // cols) * (h + gap), w, h)
             for i in range(n)
         ]
 
@@ -77,15 +120,27 @@ class Sheet(Screen):
         if event.type == pygame.KEYDOWN and event.key in (pygame.K_ESCAPE, pygame.K_F1):
             self.app.switch("draw")
             return
+        if event.type == pygame.KEYDOWN and self.paged:
+            by = {pygame.K_LEFT: -1, pygame.K_PAGEUP: -1,
+                  pygame.K_RIGHT: 1, pygame.K_PAGEDOWN: 1}.get(event.key, 0)
+            if by:
+                self.turn(by)
+                return
         for pen in self.pointer.handle(event, stamp, self.app.size):
             if pen.kind != "down":
                 continue
             if self.close_rect.collidepoint(pen.x, pen.y):
                 self.app.switch("draw")
                 return
+            if self.prev_rect.collidepoint(pen.x, pen.y):
+                self.turn(-1)
+                return
+            if self.next_rect.collidepoint(pen.x, pen.y):
+                self.turn(1)
+                return
             for i, rect in enumerate(self.cards):
-                if rect.collidepoint(pen.x, pen.y):
-                    self.choose(i)
+                if rect.collidepoint(pen.x, pen.y) and self.first + i < self.count():
+                    self.choose(self.first + i)
                     return
 
     def choose(self, index: int) -> None:
@@ -99,27 +154,43 @@ class Sheet(Screen):
         pygame.draw.rect(
             surface, palette.LETTERBOX, (0, 0, surface.get_width(), self.close_rect.bottom + 12)
         )
+        margin = self.close_rect.y
         paint_button(
             surface,
-            pygame.Rect(12, 12, self.close_rect.w, self.close_rect.h),
+            pygame.Rect(margin, margin, self.close_rect.w, self.close_rect.h),
             self.icon,
             True,
             True,
         )
         paint_button(surface, self.close_rect, "close", False, True)
+        if self.prev_rect.w:
+            paint_button(surface, self.prev_rect, "page_back", False, self.page > 0)
+            paint_button(surface, self.next_rect, "page_on", False,
+                         self.page < self.pages - 1)
+            label = get_font(max(14, round(26 * self.scale))).render(
+                f"{self.page + 1} / {self.pages}", True, palette.PANEL)
+            surface.blit(label, label.get_rect(midright=(self.prev_rect.x - margin,
+                                                         self.prev_rect.centery)))
+        radius = max(6, round(14 * self.scale))
+        edge = max(2, round(3 * self.scale))
         for i, rect in enumerate(self.cards):
-            pygame.draw.rect(surface, palette.PANEL, rect, border_radius=14)
-            self.draw_card(surface, i, rect)
-            pygame.draw.rect(surface, palette.PANEL_EDGE, rect, 3, border_radius=14)
+            if self.first + i >= self.count():
+                continue
+            pygame.draw.rect(surface, palette.PANEL, rect, border_radius=radius)
+            self.draw_card(surface, self.first + i, rect)
+            pygame.draw.rect(surface, palette.PANEL_EDGE, rect, edge, border_radius=radius)
 
     def draw_card(self, surface: pygame.Surface, index: int, rect: pygame.Rect) -> None:
         """Paint card `index` inside rect."""
 
 
 def caption(surface: pygame.Surface, rect: pygame.Rect, text: str) -> None:
-    """Small words under a card's picture, for grown-ups."""
-    label = get_font(22).render(text, True, palette.INK)
-    surface.blit(label, label.get_rect(midbottom=(rect.centerx, rect.bottom - 6)))
+    """Small words under a card's picture, for grown-ups (sized to the card)."""
+    size = max(14, min(40, rect.w // 13))
+    label = get_font(size).render(text, True, palette.INK)
+    if label.get_width() > rect.w - 8:
+        label = pygame.transform.smoothscale(label, (rect.w - 8, label.get_height()))
+    surface.blit(label, label.get_rect(midbottom=(rect.centerx, rect.bottom - size // 4)))
 
 
 def thumbnail(
@@ -136,23 +207,30 @@ def thumbnail(
 
 
 class FileSheet(Sheet):
-    """The sessions folder as picture cards; a file that will not load shows a sad face."""
+    """Every session in the sessions folder, newest first, as picture cards a page at a
+    time; a file that will not load shows a sad face."""
 
     icon = "open"
     columns = 4
+    paged = True
+    animated = False
     entries: list = []  # until first entered (a resize may come before: laid out empty)
 
     def load(self) -> None:
-        self.entries = list_sessions(self.app.sessions_dir, limit=12)
-        self.pictures: list[pygame.Surface | None] = []
-        for entry in self.entries:
+        self.entries = list_sessions(self.app.sessions_dir, limit=None)
+        self.pictures: dict[int, pygame.Surface | None] = {}
+
+    def show_page(self) -> None:
+        """The pictures of the page's files (each file read once while the sheet is up)."""
+        for index in range(self.first, min(self.count(), self.first + self.per_page)):
+            if index in self.pictures:
+                continue
             try:
-                session = load_session(entry.path)
-                self.pictures.append(
-                    thumbnail((300, 170), session.level, session.character, session.strokes)
-                )
+                session = load_session(self.entries[index].path)
+                self.pictures[index] = thumbnail(
+                    (300, 170), session.level, session.character, session.strokes)
             except Exception:  # noqa: BLE001 - whatever is wrong in a file: a sad card
-                self.pictures.append(None)
+                self.pictures[index] = None
 
     def count(self) -> int:
         return len(self.entries)
@@ -164,12 +242,12 @@ class FileSheet(Sheet):
     def draw_card(self, surface: pygame.Surface, index: int, rect: pygame.Rect) -> None:
         if not self.entries:
             return
-        picture = self.pictures[index]
-        box = rect.inflate(-16, -40).move(0, -10)
+        picture = self.pictures.get(index)
+        box = rect.inflate(-16, -rect.w // 7).move(0, -rect.w // 28)
         if picture is None:
-            paint_button(
-                surface, pygame.Rect(box.centerx - 44, box.centery - 44, 88, 88), "sad", False, True
-            )
+            side = max(24, min(box.w, box.h, round(88 * self.scale)))
+            paint_button(surface, pygame.Rect(0, 0, side, side).move(
+                box.centerx - side // 2, box.centery - side // 2), "sad", False, True)
         else:
             scaled = pygame.transform.smoothscale(picture, fit(picture.get_size(), box.size))
             surface.blit(scaled, scaled.get_rect(center=box.center))
@@ -181,6 +259,7 @@ class LevelSheet(Sheet):
 
     icon = "level"
     columns = 3
+    animated = False
     levels: list[str] = []  # until first entered
 
     def load(self) -> None:

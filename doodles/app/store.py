@@ -41,8 +41,9 @@ class Entry:
     modified: float
 
 
-def list_sessions(folder: Path, limit: int = 24) -> list[Entry]:
-    """Session files in folder, newest first (autosave included)."""
+def list_sessions(folder: Path, limit: int | None = 24) -> list[Entry]:
+    """Session files in folder, newest first (autosave included); all of them when limit
+    is None."""
     if not folder.is_dir():
         return []
     entries = []
@@ -57,7 +58,7 @@ def list_sessions(folder: Path, limit: int = 24) -> list[Entry]:
             except OSError:
                 continue
     entries.sort(key=lambda e: (-e.modified, e.path.name))
-    return entries[:limit]
+    return entries if limit is None else entries[:limit]
 
 
 def open_session(path: Path) -> Session:

@@ -187,6 +187,7 @@ class Toast:
         self.icon = ""
         self.text = ""
         self.until = 0.0
+        self._scale = 1.0
 
     def show(self, icon: str, text: str, now: float) -> None:
         self.icon, self.text, self.until = icon, text, now + self.duration_s
@@ -201,21 +202,33 @@ class Toast:
     def draw(self, target: pygame.Surface, now: float) -> None:
         if not self.visible(now):
             return
-        if self.surface is None:
-            self.surface = self._paint(min(target.get_width() - 40, 900))
-        rect = self.surface.get_rect(midbottom=(target.get_width() // 2, target.get_height() - 24))
+        scale = ui_scale(target.get_size())
+        if self.surface is None or self._scale != scale:
+            self._scale = scale
+            self.surface = self._paint(min(target.get_width() - 20, round(900 * scale)), scale)
+        rect = self.surface.get_rect(midbottom=(target.get_width() // 2,
+                                                target.get_height() - round(24 * scale)))
         target.blit(self.surface, rect)
 
-    def _paint(self, width: int) -> pygame.Surface:
-        font = get_font(26)
-        lines = wrap(self.text, font, width - 150)
-        height = max(110, 30 + 30 * len(lines))
+    def _paint(self, width: int, scale: float = 1.0) -> pygame.Surface:
+        """The picture first and big (a child reads it), the words beside it."""
+        font = get_font(max(16, round(30 * scale)))
+        line_h = font.get_linesize()
+        picture = max(48, round(110 * scale))
+        pad = max(8, round(16 * scale))
+        lines = wrap(self.text, font, width - picture - 3 * pad)
+        height = max(picture + 2 * pad, 2 * pad + line_h * len(lines))
         surface = pygame.Surface((width, height), pygame.SRCALPHA)
-        pygame.draw.rect(surface, (*palette.PANEL, 245), surface.get_rect(), border_radius=20)
-        pygame.draw.rect(surface, palette.PANEL_EDGE, surface.get_rect(), 3, border_radius=20)
-        ICONS[self.icon](surface, pygame.Rect(15, (height - 90) // 2, 90, 90), palette.INK)
+        radius = max(8, round(20 * scale))
+        pygame.draw.rect(surface, (*palette.PANEL, 245), surface.get_rect(), border_radius=radius)
+        pygame.draw.rect(surface, palette.PANEL_EDGE, surface.get_rect(), max(2, round(3 * scale)),
+                         border_radius=radius)
+        ICONS[self.icon](surface, pygame.Rect(pad, (height - picture) // 2, picture, picture),
+                         palette.INK)
+        top = (height - line_h * len(lines)) // 2
         for i, line in enumerate(lines):
-            surface.blit(font.render(line, True, palette.INK), (125, 18 + 30 * i))
+            surface.blit(font.render(line, True, palette.INK),
+                         (picture + 2 * pad, top + line_h * i))
         return surface
 
 
