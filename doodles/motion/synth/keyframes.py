@@ -61,13 +61,16 @@ def _resolve(name: str, raw: Mapping[str, Any], done: dict[str, np.ndarray],
     return vector
 
 
-def parse_keyframes(raw: Any, path: str) -> dict[str, np.ndarray]:
-    """Every keyframe of a YAML mapping, resolved to a vector in LINK_NAMES order."""
+def parse_keyframes(raw: Any, path: str,
+                    shared: Mapping[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+    """Every keyframe of a YAML mapping, resolved to a vector in LINK_NAMES order; `base:`
+    and `mirror:` may also name the shared ones (keyframes.yaml's), which are not returned."""
     if raw is None:
         return {}
     if not isinstance(raw, Mapping):
         raise DataError(path, "keyframes must be a mapping of name: pose")
-    done: dict[str, np.ndarray] = {}
+    known = {k: v for k, v in (shared or {}).items() if k not in raw}
+    done: dict[str, np.ndarray] = dict(known)
     for name in raw:
         _resolve(str(name), raw, done, path)
-    return done
+    return {k: v for k, v in done.items() if k not in known}

@@ -124,7 +124,7 @@ def parse_controller(data: Any, path: str, shared: Mapping[str, np.ndarray]) -> 
     motion = data["motion"]
     if not isinstance(motion, str) or not motion.strip():
         raise DataError(path, "motion must be a name")
-    own = parse_keyframes(data.get("keyframes"), path)
+    own = parse_keyframes(data.get("keyframes"), path, shared)
     keyframes = {**shared, **own}
     states = data["states"]
     if not isinstance(states, list) or not states:
@@ -203,13 +203,14 @@ class Registry:
         return spec.sound if spec else "tap"
 
 
-def load_registry(folders: Iterable[Path] = ()) -> Registry:
-    """The project's controllers, then each folder's (which may reuse the project's
-    keyframes); a motion name defined twice or a sample naming an unknown motion is a
-    DataError naming the file."""
-    shared = parse_keyframes(read_yaml(CONTROLLERS_DIR / "keyframes.yaml"),
-                             str(CONTROLLERS_DIR / "keyframes.yaml"))
-    out = dict(load_folder(CONTROLLERS_DIR))
+def load_registry(folders: Iterable[Path] = (), builtin: Path = CONTROLLERS_DIR) -> Registry:
+    """The project's controllers (those of `builtin`), then each folder's (which may reuse
+    the project's keyframes); a motion name defined twice or a sample naming an unknown
+    motion is a DataError naming the file."""
+    builtin = Path(builtin)
+    shared = parse_keyframes(read_yaml(builtin / "keyframes.yaml"),
+                             str(builtin / "keyframes.yaml"))
+    out = dict(load_folder(builtin))
     for folder in folders:
         for spec in load_folder(Path(folder), shared).values():
             _refuse_twice(spec, out)

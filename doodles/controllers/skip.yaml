@@ -1,0 +1,38 @@
+# skip: a little hat, then a little spike: a hop on one foot and a step down onto the
+# other, the knee driven high and the opposite arm swung forward, as a child skips. Made
+# of data only (doodles/controllers/README.md, "Adding a motion"): the hop's behaviours,
+# poses of its own. The flight lands the support foot where the spike ends; the other
+# foot steps down beside it in STEP.
+motion: skip
+priority: 140
+trigger:                     # both small: a big hat stays a hop, a big spike a jump-stomp
+  pattern: [hat, spike]
+  when: [{step-sized: [1, 2]}]
+tags: [airborne]
+sound: spring
+sample:
+  parts:
+    - {gesture: hat, corners: [[200, 620], [206, 570], [262, 570], [268, 620]]}
+    - {gesture: spike, corners: [[268, 620], [306, 575], [344, 620]]}
+  moves: [[skip, 1, 2]]
+params:
+  apex_margin_px: 8        # thesis A.1: a too-low apex is raised this far above take-off
+  catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
+  catch_by: 0.6            # ... and is down by this share of the state (then it settles)
+keyframes:
+  skip_gather: {base: hop_anticipate, pelvis: 14, upper_arm_l: -35, upper_arm_r: 45,
+                thigh_l: 30, shin_l: 70}
+  skip_drive: {pelvis: 6, head: -4, upper_arm_l: -40, upper_arm_r: 80, lower_arm_l: 30,
+               lower_arm_r: 70, thigh_r: -4, shin_r: 4, heel_r: 45, thigh_l: 95, shin_l: 95,
+               heel_l: 20}
+  skip_float: {base: skip_drive, thigh_r: 10, shin_r: 25, heel_r: 20}
+  skip_land: {pelvis: 16, upper_arm_l: 10, upper_arm_r: 30, lower_arm_l: 40, lower_arm_r: 50,
+              thigh_r: 35, shin_r: 50, thigh_l: 40, shin_l: 60, heel_l: 10}
+states:
+  - {name: GATHER, keyframe: skip_gather, fraction: 0.16, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: DRIVE, keyframe: skip_drive, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: FLOAT, keyframe: skip_float, fraction: 0.22, behaviours: [flight]}
+  - {name: DESCENT, keyframe: hop_descent, fraction: 0.20, until: contact,
+     behaviours: [{flight: {lands_on: support}}]}
+  - {name: LAND, keyframe: skip_land, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: STEP, keyframe: stand, fraction: 0.18, behaviours: [plant_feet]}
