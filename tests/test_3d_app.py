@@ -8,6 +8,7 @@ import numpy as np
 import pygame
 import pytest
 from app_helpers import draw_stroke, settle, tap_tool
+import shapes
 from shapes import arc_chain, screen_arc
 
 from doodles.app.stage import Stage
@@ -274,3 +275,49 @@ def test_the_export_button_makes_a_3d_gif_in_3d(app):
         # the 3D picture: the perspective ground's grid lines cross the frame
         frame = np.asarray(gif.convert("RGB"), dtype=int)
     assert len({tuple(c) for c in frame[frame.shape[0] * 3 // 4]}) > 2
+
+
+def test_in_3d_the_stroke_is_coloured_and_the_character_moves_before_pen_up(app):
+    """Issue 17: live in 3D as in 2D (each doodle coloured as it is read, each move
+    started as soon as it is certain), and pen-up hands over only what is left."""
+    from app_helpers import post_mouse
+
+    from doodles.app import palette
+    tap(app, "3d")
+    stage = app.draw_screen.work
+    started, colours = [], []
+    original = stage.performer.update
+
+    def spy(dt):
+        kinds = original(dt)
+        if kinds and stage.drawing_now:
+            started.append(kinds)
+        return kinds
+
+    stage.performer.update = spy
+    steps = shapes.stroke(shapes.arc_path(300, 95, 32), shapes.arc_path(395, 95, 32),
+                          shapes.arc_path(490, 95, 32), shapes.arc_path(585, 95, 32))
+    t0 = app.clock.now() - steps[0][2]
+    for i, (x, y, t) in enumerate(steps):
+        while app.clock.now() + app.clock.period_s < t0 + t:
+            app.frame()
+        post_mouse("down" if i == 0 else "move", x, y)
+    for _ in range(20):
+        app.frame()
+    assert stage.drawing_now and stage.live_gestures
+    shot = pygame.surfarray.array3d(app.window)
+    blue = int((shot == palette.BLUE).all(axis=2).sum())
+    assert blue > 100                                  # an arc's colour, before pen-up
+    assert started, "no motion started while the stroke was still being drawn"
+    sent = stage._sent
+    assert sent >= 2
+    post_mouse("up", *steps[-1][:2])
+    app.frame()
+    settle(app)
+    plan = stage.drawing.strokes[-1].plan
+    assert [m.kind for m in plan.motions] == ["walk"] * 4
+    ends = [f for f in stage.performer.timeline.ends]
+    assert len(ends) == 4                              # each move performed once
+    feet = np.array(ends[-1].joints["ankle_l"]), np.array(ends[-1].joints["ankle_r"])
+    end = plan.placements[-1].end
+    assert min(np.hypot(f[0] - end[0], f[2] - end[2]) for f in feet) < 0.15

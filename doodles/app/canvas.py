@@ -87,6 +87,15 @@ class InkLayer:
         draw_scene(self.background.subsurface(view.rect), scene, view.scale)
         self.surface = self.background.copy()
 
+    @classmethod
+    def over(cls, surface: pygame.Surface, view: View, params: AppParams) -> InkLayer:
+        """Ink painted straight onto `surface` (the 3D stage's background, seen through
+        `view`), with no scene of its own behind it."""
+        layer = cls.__new__(cls)
+        layer.scene, layer.view, layer.params = None, view, params
+        layer.background = layer.surface = surface
+        return layer
+
     def width(self, px: float) -> int:
         return max(1, int(round(px * self.view.scale)))
 

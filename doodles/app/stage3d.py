@@ -5,8 +5,15 @@ methods the drawing screen uses. Strokes are still drawn in scene pixels on the 
 at pen-up each stroke is mapped into its vertical planes Q through the camera of the
 moment and planned as motions on the ground (doodles/world/plan3d.py), continuing from
 where the character will stand then; the Performer3D (doodles/app/performer3d.py) plays
-the plans one after another, making the poses as they are shown. So unlike 2D the
-character starts moving when the pen lifts, not while drawing.
+the plans one after another, making the poses as they are shown.
+
+Live, as in 2D (issue 17): while the pen moves, the screen's gestures come out of the
+incremental analyser as soon as it is certain of them; each is coloured at once (its
+colour and marker, painted onto the frame's cached background), and the part of the
+stroke they cover is planned (plan_stroke, done=False: only the motions already certain),
+the new motions handed to the performer as a plan of their own, so the character starts
+each move before pen-up. Pen-up plans the whole stroke (the record undo, replay and the
+session keep) and hands over the motions not yet sent.
 
 A finished stroke is kept as its 3D path in the world (metres), so orbiting the camera
 (arrow keys, the orbit button: round the doodles, Stage3D.orbit) shows the doodle and
@@ -21,6 +28,7 @@ flat and bare: a level's props, boxes and goal are 2D only (the sky colour is ke
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -36,10 +44,10 @@ from doodles.sketch.analyzer import Analyzer
 from doodles.world.build import scene_for
 from doodles.world.camera import Camera
 from doodles.world.map3d import PX_PER_M
-from doodles.world.plan3d import plan_stroke, unrolled_scene
+from doodles.world.plan3d import Plan3D, plan_stroke, unrolled_scene
 
 from . import palette
-from .canvas import View
+from .canvas import InkLayer, View
 from .drawing3d import Drawing3D, Seen, Stroke3D
 from .performer3d import Performer3D
 from .stage import SessionClock, draw_pencil
@@ -67,6 +75,9 @@ class Stage3D(SessionClock):
         self.started: list[str] = []
         self.finished: list[Stroke3D] = []
         self.pen: tuple[float, float] | None = None
+        self.live_gestures: list = []     # the stroke being drawn: its gestures so far,
+        self._start = (None, None, None)  # where and how it starts (after, heading, camera)
+        self._sent = 0                    # and how many of its motions were performed
         self.parse_state = ParseState(unrolled_scene(self.scene), config.motion)
         right = self.camera.basis()[0]      # standing below the camera's target, facing right
         target = self.camera.target
@@ -81,6 +92,7 @@ class Stage3D(SessionClock):
         self._ground: tuple[tuple, pygame.Surface] | None = None
         self._background: tuple[tuple, pygame.Surface, list[int]] | None = None
         self._flight_px: dict[int, tuple[np.ndarray, tuple, draw3d.ScreenPath]] = {}
+        self._live_ink: tuple[pygame.Surface, InkLayer, list[int]] | None = None
 
     def orbit(self, yaw_deg: float = 0.0, pitch_deg: float = 0.0) -> None:
         """Walk round the doodles: the yaw turns about the middle of their ground (where
@@ -102,6 +114,12 @@ class Stage3D(SessionClock):
         if self.drawing.live is not None:
             self._end_stroke()
         self.drawing.live = [(x, y, t)]
+        self.live_gestures: list = []
+        self._live_ink = None
+        first = not self.drawing.strokes and not self.performer.busy
+        self._start = (None if first else self.performer.final_point,
+                       self.performer.final_heading, self.camera)
+        self._sent = 0                                 # motions handed to the performer
         self.analyzer = Analyzer(self.config.sketch)   # the screen's gestures, found as the
         self.analyzer.add(x, y, t)                     # pen moves (pen-up only finishes)
 
@@ -110,7 +128,10 @@ class Stage3D(SessionClock):
         if live is None:
             return
         live.append((x, y, max(t, live[-1][2])))
-        self.analyzer.add(*live[-1])
+        found = self.analyzer.add(*live[-1])
+        if found:
+            self.live_gestures += found
+            self._perform_live()
 
     def pen_up(self, x: float, y: float, t: float) -> None:
         live = self.drawing.live
@@ -124,19 +145,39 @@ class Stage3D(SessionClock):
     def drawing_now(self) -> bool:
         return self.drawing.live is not None
 
+    def _perform_live(self) -> None:
+        """The stroke so far, up to its last certain gesture, planned on the ground: the
+        motions certain now and not yet sent go to the performer (a plan of their own)."""
+        gestures = self.live_gestures
+        points = tuple(self.drawing.live[: gestures[-1].end + 1])
+        if len(points) < 2:
+            return
+        after, heading, camera = self._start
+        plan = plan_stroke(points, self.scene, camera, self.config, after, heading,
+                           dataclasses.replace(self.parse_state), list(gestures), done=False)
+        self._send(plan)
+
+    def _send(self, plan: Plan3D) -> None:
+        """The plan's motions from the first not yet sent on, to the performer."""
+        if len(plan.motions) <= self._sent:
+            return
+        k = self._sent
+        self.performer.add(Plan3D(plan.mapped, plan.motions[k:], plan.placements[k:],
+                                  plan.teleport and k == 0, plan.end_heading))
+        self._sent = len(plan.motions)
+
     def _end_stroke(self) -> None:
         points = tuple(self.drawing.live or ())
         self.drawing.live = None
+        self._live_ink = None
         if len(points) < 2:
             return
-        first = not self.drawing.strokes and not self.performer.busy
-        after = None if first else self.performer.final_point
-        self.analyzer.finish()
-        stroke = self._plan(points, self.camera, after, self.performer.final_heading,
-                            self.analyzer.gestures)
+        after, heading, camera = self._start
+        self.live_gestures += self.analyzer.finish()
+        stroke = self._plan(points, camera, after, heading, self.analyzer.gestures)
         self.drawing.change(self.drawing.strokes + [stroke])
-        self.performer.add(stroke.plan)
-        self.finished.append(stroke)      # (its path is painted onto the cached background)
+        self._send(stroke.plan)           # what pen-up made certain (all of it in one go
+        self.finished.append(stroke)      # if nothing was certain before)
 
     def _plan(self, points, camera: Camera, after, heading: float | None,
               gestures=None) -> Stroke3D:
@@ -290,6 +331,30 @@ class Stage3D(SessionClock):
             painted.append(id(s))
         return cached[1]
 
+    def _live_background(self, background: pygame.Surface) -> pygame.Surface:
+        """The background with the stroke being drawn on it, as in 2D: plain ink, each
+        gesture in its colour and marker as soon as it is found; painted a new piece a
+        frame onto a copy made at pen-down (or when the camera turns)."""
+        cached = self._live_ink
+        if cached is None or cached[0] is not background:
+            view = View((self.scene.width, self.scene.height), background.get_size())
+            cached = self._live_ink = (background, InkLayer.over(background.copy(), view,
+                                                                 self.config.app), [0, 0])
+        _, ink, done = cached
+        live, gestures = self.drawing.live, self.live_gestures
+        if done[0] == 0 and live:
+            ink.add_dot(live[0])
+            done[0] = 1
+        for k in range(done[0], len(live)):
+            ink.add_segment(live[k - 1], live[k])
+        done[0] = len(live)
+        if len(gestures) > done[1]:
+            points = np.asarray(live, dtype=float)
+            for gesture in gestures[done[1]:]:
+                ink.paint_gesture(points, gesture)
+            done[1] = len(gestures)
+        return ink.surface
+
     def _ground_for(self, size: tuple[int, int]) -> pygame.Surface:
         key = (self.camera, size, self.view.scale)
         if self._ground is None or self._ground[0] != key:
@@ -314,11 +379,10 @@ class Stage3D(SessionClock):
         world = self._world_surface(target)
         if self.view.rect.size != target.get_size():
             target.fill(self.scene.sky)
-        world.blit(self._background_for(world.get_size()), (0, 0))
-        live = self.drawing.live
-        if live is not None and len(live) >= 2:
-            pts = self.view.px_many(np.asarray(live, dtype=float))
-            pygame.draw.lines(target, palette.PEN, False, pts, max(2, int(4 * self.view.scale)))
+        background = self._background_for(world.get_size())
+        if self.drawing.live is not None:
+            background = self._live_background(background)
+        world.blit(background, (0, 0))
         scale = self.view.scale
         if parabolae:
             for path in self.performer.flights:

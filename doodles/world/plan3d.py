@@ -56,13 +56,15 @@ def unrolled_scene(scene: Scene) -> Scene:
 
 def plan_stroke(points, scene: Scene, camera: Camera, config: Config | None = None,
                 after=None, heading: float | None = None,
-                state: ParseState | None = None, gestures=None) -> Plan3D:
+                state: ParseState | None = None, gestures=None, done: bool = True) -> Plan3D:
     """A screen stroke ([x, y, t] px) as motions on the ground (module doc).
 
     after: the ground point the character stands on when the stroke starts (None: the
     first stroke); heading: the way it faces then; state: the motion parser's state,
     carried from stroke to stroke (feet apart after a step: an arc is a leap); gestures:
-    the stroke's, if already found on the screen (else it is analysed here)."""
+    the stroke's, if already found on the screen (else it is analysed here); done: False
+    for a stroke still being drawn (only the motions already certain, as the 2D parser
+    gives them while drawing: the app performs them before pen-up)."""
     config = config or default_config()
     flat = unrolled_scene(scene)
     far = config.app.teleport_step_ratio * scene.max_step_length / PX_PER_M
@@ -73,7 +75,7 @@ def plan_stroke(points, scene: Scene, camera: Camera, config: Config | None = No
     if teleport:
         state.feet_apart = False
     xs, ys, ts = stroke_arrays(mapped.strokes[0])
-    motions, _ = parse_motions(mapped.gestures[0], xs, ys, ts, state, done=True)
+    motions, _ = parse_motions(mapped.gestures[0], xs, ys, ts, state, done=done)
     if heading is None:
         heading = _first_heading(mapped, camera)
     placements = place_motions(motions, mapped, heading, None if teleport else after)
