@@ -1,6 +1,7 @@
 """Frame times of the app loop for a busy scene at 1280x720 (issue 4: p99 under 8 ms).
 
-    python bench/frame.py [--repeat 2] [--cli] [--3d]
+    python bench/frame.py [--repeat 2] [--cli] [--3d] [--runs N]
+    python bench/frame.py --idle 30 [--display]
 
 The busy scene: every bundled session's strokes drawn one after another into one stage
 (hundreds of doodles of ink), motion trail and parabolae on, the character performing all
@@ -16,6 +17,15 @@ long frames show hitches that a p99 would hide.
 figures for each frame's least time over the N runs (the replay is deterministic, so
 frame k is the same work every time: what a pause of the machine itself added to one
 run, a virtual machine's stolen time, say, is taken out; a hitch of our own stays).
+Each line also has "drawing": the same figures over only the frames in which a stroke
+is being drawn live (the pen down: its doodles read and coloured, the character starting
+each move as it is certain; issue 17).
+
+--idle S (issue 17): the app on the real clock with a drawn page and nothing moving, for
+S seconds: the process's CPU time over that time, as % of one core ("idle_cpu_pct"), and
+how many frames it drew and how often it slept. With --display it uses the display in
+$DISPLAY (an X server: SDL waits for X events there) instead of SDL's dummy driver (which
+polls its queue every millisecond while waiting).
 """
 
 from __future__ import annotations
@@ -30,9 +40,12 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
-os.environ["SDL_VIDEODRIVER"] = "dummy"
+if "--display" not in sys.argv:
+    os.environ["SDL_VIDEODRIVER"] = "dummy"
 os.environ["SDL_AUDIODRIVER"] = "dummy"
 os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+
+import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
@@ -81,13 +94,21 @@ def run_in_process(session: Session, times: list | None = None) -> dict:
         app.draw_screen.options.trail = True
         app.draw_screen.options.parabolae = True
         app.play(session)
-        stats = app.run(until=lambda: app.draw_screen.finished)
+        drawing: list[bool] = []
+
+        def done() -> bool:
+            drawing.append(app.draw_screen.work.drawing_now)
+            return app.draw_screen.finished
+
+        stats = app.run(until=done)
         work = app.draw_screen.work
         ms = stats.ms().copy()
+        pen_down = np.asarray(drawing, dtype=bool)
         result = {
             "mode": session.mode,
             "frames": int(len(ms)),
             **figures(ms),
+            "drawing": {"frames": int(pen_down.sum()), **figures(ms[pen_down])},
             "strokes": len(work.drawing.strokes),
             "gestures": sum(len(s.plan.mapped.gesture_ends) if session.mode == "3d"
                             else len(s.gestures) for s in work.drawing.strokes),
@@ -97,6 +118,31 @@ def run_in_process(session: Session, times: list | None = None) -> dict:
         app.close()
     if times is not None:
         times.append(ms)
+        masks.append(pen_down)
+    return result
+
+
+masks: list[np.ndarray] = []   # each in-process run's pen-down frames
+
+
+def run_idle(seconds: float) -> dict:
+    """A drawn page, nothing moving, the real clock: CPU time over `seconds`."""
+    from doodles.app.app import App, AppOptions
+    from doodles.config import default_config
+
+    with tempfile.TemporaryDirectory() as folder:
+        app = App(default_config(), AppOptions(headless="--display" not in sys.argv,
+                                               sound=False, sessions_dir=Path(folder)))
+        app.draw_screen.restore(load_session(BUNDLED_SESSIONS / "demo.yaml"))
+        app.run(until=lambda: app.draw_screen.wake_in(app.now) != 0.0, max_frames=600)
+        frames, rests = app.stats.count, app.rests
+        wall0, cpu0 = time.perf_counter(), time.process_time()
+        app.run(until=lambda: time.perf_counter() - wall0 >= seconds)
+        wall, cpu = time.perf_counter() - wall0, time.process_time() - cpu0
+        result = {"idle_s": round(wall, 2), "idle_cpu_pct": round(100.0 * cpu / wall, 2),
+                  "frames": app.stats.count - frames, "rests": app.rests - rests,
+                  "driver": __import__("pygame").display.get_driver()}
+        app.close()
     return result
 
 
@@ -120,7 +166,15 @@ def main() -> None:
                         help="the same strokes as a mode: 3d session")
     parser.add_argument("--runs", type=int, default=1,
                         help="play it this many times; then each frame's least time too")
+    parser.add_argument("--idle", type=float, default=0.0,
+                        help="seconds of a quiet app on the real clock: its CPU use")
+    parser.add_argument("--display", action="store_true",
+                        help="--idle in the window of $DISPLAY, not SDL's dummy driver")
     args = parser.parse_args()
+    if args.idle:
+        for _ in range(max(1, args.runs)):
+            print(json.dumps(run_idle(args.idle)), flush=True)
+        return
     session = busy_session(args.repeat, args.three_d)
     points = sum(len(s) for s in session.strokes)
     times: list[np.ndarray] = []
@@ -129,8 +183,11 @@ def main() -> None:
         print(json.dumps({**result, "points": points}), flush=True)
     if len(times) > 1 and len({len(t) for t in times}) == 1:
         least = np.min(np.stack(times), axis=0)
+        pen_down = np.all(np.stack(masks), axis=0)
         print(json.dumps({"mode": session.mode, "frames": int(len(least)),
-                          "least_of_runs": len(times), **figures(least)}), flush=True)
+                          "least_of_runs": len(times), **figures(least),
+                          "drawing": {"frames": int(pen_down.sum()),
+                                      **figures(least[pen_down])}}), flush=True)
 
 
 if __name__ == "__main__":

@@ -73,6 +73,14 @@ def test_the_tap_that_ends_the_demo_is_no_stroke_and_a_hint_plays_until_the_chil
         feet = np.array(app.draw_screen.work.performer.joints)[[10, 14]].mean(axis=0)
         fx, fy = screen.work.view.px(*feet)
         assert abs(x0 - fx) < 15 and abs(y0 - fy) < 30 and step > 40
+        screen.toggle_3d()                         # in 3D too, from the feet the camera sees
+        app.frame()
+        assert screen.hint.on and orange_pixels(app) > 30
+        x0, y0, step = screen.work.hint_anchor()
+        head = screen.work.view.px(*screen.work.camera.project(
+            screen.work.performer.frame.joints["head"])[:2])
+        assert abs(x0 - head[0]) < 40 and y0 > head[1] + 50 and step > 20
+        screen.toggle_3d()
         draw_stroke(app, STEPS)                    # the child draws: the hint goes
         assert not screen.hint.on and len(screen.work.drawing.strokes) == 1
         settle(app)

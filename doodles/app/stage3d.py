@@ -297,9 +297,9 @@ class Stage3D(SessionClock):
         """Where the hint's arc starts (window px: the character's feet as the camera sees
         them) and how long it is on the screen (one step of this character, to the right)."""
         joints = self.performer.frame.joints
-        feet = (np.asarray(joints["ankle_l"]) + np.asarray(joints["ankle_r"])) / 2.0
+        feet = (np.array(joints["ankle_l"], dtype=float) + joints["ankle_r"]) / 2.0
         feet[1] = 0.0
-        right = np.asarray(self.camera.basis()[0], dtype=float)
+        right = np.array(self.camera.basis()[0], dtype=float)
         right[1] = 0.0
         right /= max(float(np.linalg.norm(right)), 1e-9)
         ahead = feet + right * (0.8 * self.scene.max_step_length / PX_PER_M)
