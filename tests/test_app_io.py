@@ -7,7 +7,6 @@ import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -79,31 +78,40 @@ texts, strokes, path = AutosaveText(), (), Path({path!r})
 for n in range(1, 100000):
     pts = np.column_stack([np.arange(3000.0), np.full(3000, 600.0), np.arange(3000) / 100])
     strokes = strokes + (StrokeRecord(pts, (), (), False),)
-    write_atomic(path, texts.text("default", "default", strokes))   # what the saver thread does
-    print(n, flush=True)
+    text = texts.text("default", "default", strokes)
+    print("saving", n, flush=True)       # the parent kills on this line: during this save
+    write_atomic(path, text)             # what the saver thread does
+    print("saved", n, flush=True)
 """
 
 
 def test_killing_it_during_a_save_loses_nothing_saved_before(tmp_path):
+    """The child says when a save starts; it is killed then, so every kill lands in (or
+    just before) a save of a bigger page, whatever the machine's speed."""
     target = tmp_path / "autosave.json"
     script = SAVER.format(root=str(ROOT), path=str(target))
-    kills = 0
-    for delay in (0.6, 0.8, 1.0, 1.2):
-        proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
-        time.sleep(delay)
-        proc.send_signal(signal.SIGKILL)
-        out, _ = proc.communicate()
-        reported = [int(x) for x in out.split()]
-        if not reported:
-            continue
-        kills += 1
-        # never a broken or half-written file (read as JSON: the page outgrows what a
-        # session may hold for the commands, doodles/io/session.py MAX_POINTS, within a second)
+    for kill_at in (2, 5):
+        target.unlink(missing_ok=True)
+        proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE,
+                                text=True)
+        assert proc.stdout is not None
+        saved = 0
+        for line in proc.stdout:
+            word, n = line.split()
+            if word == "saved":
+                saved = int(n)
+            elif int(n) == kill_at:
+                proc.send_signal(signal.SIGKILL)
+                break
+        proc.communicate()
+        assert saved == kill_at - 1
+        # never a broken or half-written file: the last finished save, or the one killed
+        # (read as JSON: the page outgrows what a session may hold for the commands,
+        # doodles/io/session.py MAX_POINTS, within a few saves)
         data = json.loads(target.read_text(encoding="utf-8"))
         assert data["format"] == "motion-doodles-session"
-        assert len(data["strokes"]) >= reported[-1]  # every finished save is there
+        assert len(data["strokes"]) in (saved, saved + 1)   # every finished save is there
         assert all(len(s) == 3000 for s in data["strokes"])
-    assert kills >= 2
 
 
 def test_sounds_are_made_with_numpy_and_silence_is_fine():

@@ -15,15 +15,16 @@ are copied into $MOTION_DOODLES_HOME, where plain names are looked up). The big 
 100 MB YAML file, a million points) are made at test time. Rows run two at a time, all
 collected rows at once, the first time any row's result is asked for.
 
-The default run keeps a sample (SMOKE: one file for each finding the issue names) with
-analyze --json, scene --json of a few broken levels and characters, and the command-line
-and output rows; every file with every command (analyze, simulate, render, export, play,
-character new) and the big files are `slow` (`python -m pytest -m slow
-tests/test_bad_input_table.py`, run by .ci/run: ~7 minutes).
+The default run keeps a sample (SMOKE: a file for each kind of finding the issue names)
+with analyze --json, scene --json of two broken levels and characters, and a few
+command-line and output rows (SMOKE_MISC); every file with every command (analyze,
+simulate, render, export, play, character new), every row and the big files are `slow`
+(`python -m pytest -m slow tests/test_bad_input_table.py`, run by .ci/run: ~7 minutes).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import math
@@ -106,16 +107,18 @@ MUST_FAIL = {
     "camera-eye-is-target.yaml", "camera-up-along-view.yaml", "camera-up-zero.yaml",
     "camera-short.yaml", "camera-strings.yaml", "camera-string.yaml"}
 assert MUST_WORK | MUST_FAIL <= {Path(p).name for p in SESSIONS}, "a listed file is missing"
-# The default run's sample: one file for each finding the issue names (and a good one);
-# every file, with every command, runs in the slow run (.ci/run).
-SMOKE = {"good.yaml", "one-point.yaml", "x-1e308.yaml", "epoch.yaml", "times-1e300.yaml",
-         "rest-hour.yaml", "rest-month.yaml", "tall-jump-5e9.yaml", "3d-1e308.yaml",
-         "bigint-5000.yaml", "bigint-5000.json", "deep.yaml", "deep.json",
-         "alias-bomb-points.yaml", "binary.yaml", "truncated.yaml", "camera-bigint.yaml",
-         "nan.json"}
-SMOKE_DATA = {"bad-huge-box", "bad-width-1e9", "bad-colour-string", "bad-thigh-1e308",
-              "bad-level-deep", "bad-char-binary"}
+# The default run's sample (issue 15: a suite one runs often): a good file and one file of
+# each kind of finding of issue 13 (absurd places, a clock's epoch and month-long rests,
+# nesting, an alias bomb, binary); the other findings' files (bigints, 1e300 clocks, NaN
+# JSON, truncation, cameras) and every file with every command run in the slow run
+# (.ci/run); tests/test_absurd_numbers.py and test_cli.py run the commands in-process.
+SMOKE = {"good.yaml", "x-1e308.yaml", "epoch.yaml", "rest-month.yaml", "deep.yaml",
+         "alias-bomb-points.yaml", "binary.yaml"}
+SMOKE_DATA = {"bad-width-1e9", "bad-thigh-1e308"}
+SMOKE_MISC = {"scene-json:level:../../etc/passwd", "args:render-fps-0", "args:unknown-command",
+              "character-new:path-name", "render:out-session-yaml", "export:out-read-only"}
 assert SMOKE <= {Path(p).name for p in SESSIONS}, "a smoke file is missing"
+assert SMOKE_DATA <= set(LEVELS) | set(CHARACTERS), "a smoke level or character is missing"
 
 
 @dataclass(frozen=True)
@@ -201,8 +204,9 @@ def scene_rows() -> list[Row]:
     for flag, name in (("--level", "../../etc/passwd"), ("--level", "no-such-level"),
                        ("--character", "/etc/passwd"), ("--character", "no-such-one"),
                        ("--level", "a" * 300)):
-        rows.append(Row(f"scene-json:{flag[2:]}:{name[:20]}", ("scene", flag, name, "--json"),
-                        "scene-json", (name[:64], flag), "bad"))
+        row_id = f"scene-json:{flag[2:]}:{name[:20]}"
+        rows.append(Row(row_id, ("scene", flag, name, "--json"), "scene-json",
+                        (name[:64], flag), "bad", slow=row_id not in SMOKE_MISC))
     return rows
 
 
@@ -217,6 +221,11 @@ def uses_rows() -> list[Row]:
 
 
 def misc_rows() -> list[Row]:
+    """The command line and the output's place; those not in SMOKE_MISC run when slow."""
+    return [dataclasses.replace(row, slow=row.id not in SMOKE_MISC) for row in _misc_rows()]
+
+
+def _misc_rows() -> list[Row]:
     good = relative(BAD / "sessions" / "good.yaml")
     return [
         # argparse: one line too (issue 13: "argparse errors are two lines")
@@ -271,6 +280,7 @@ BIG_DIR = USES_DIR / "big"
 ROWS: list[Row] = ([row for path in SESSIONS for row in session_rows(path, expectation(path))]
                    + scene_rows() + misc_rows() + uses_rows() + big_rows())
 assert len({row.id for row in ROWS}) == len(ROWS), "row ids must be unique"
+assert SMOKE_MISC <= {row.id for row in ROWS}, "a smoke row is missing"
 KEPT = {path: fingerprint(REPO_ROOT / path) for row in ROWS for path in row.keeps}
 
 

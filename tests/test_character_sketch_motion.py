@@ -37,6 +37,7 @@ from doodles.places import user_characters_dir
 from doodles.render.draw import SKY, draw_character, draw_scene, drawn_link_points
 from doodles.render.gif import render_gif
 from doodles.world.build import scene_for
+from doodles.world.goals import airborne_kinds
 
 DRAWN = [n for n in known_names(CHARACTERS_DIR)
          if load_character(n).get("drawing", {}).get("strokes")]
@@ -164,7 +165,7 @@ def _scaled(motions, k: float) -> list[Motion]:
                    m.direction) for m in motions]
 
 
-LANDS = ("jump", "leap", "hop", "jump-stomp", "front-flip", "back-flip")
+LANDS = airborne_kinds()      # both feet come down where the doodle ends
 # every move of the table, back to back (default-character px; _scaled to each character)
 EVERY_MOVE = chain(("walk", 200, 290, 30, 0.6), ("tiptoe", 290, 360, 30, 0.6, 0, 305),
                    ("stomp", 360, 450, 40, 0.6, 0, 435), ("jump", 450, 610, 150, 1.2),
@@ -204,7 +205,12 @@ def _must_shows(character, motions, what: str) -> None:
     assert frames[-1].t == pytest.approx(motions[-1].end_time + late, abs=1 / 60), what
 
 
-@pytest.mark.parametrize("name", ["default", *DRAWN])
+# the default character and one drawn one in the default run; every drawn one when slow
+CHARACTER_PARAMS = ["default", DRAWN[0], *(pytest.param(n, marks=pytest.mark.slow)
+                                           for n in DRAWN[1:])]
+
+
+@pytest.mark.parametrize("name", CHARACTER_PARAMS)
 def test_every_move_keeps_the_synthesis_must_shows(name):
     """Landing, no sinking, no skating, no stretching, timing (issue 3) for every move of
     the table, each alone, for every drawn character (and the default)."""
@@ -217,7 +223,7 @@ def test_every_move_keeps_the_synthesis_must_shows(name):
         _must_shows(character, _scaled(motions, k), f"{name} {move}")
 
 
-@pytest.mark.parametrize("name", ["default", *DRAWN])
+@pytest.mark.parametrize("name", CHARACTER_PARAMS)
 def test_every_move_in_a_mixed_chain(name):
     """The same Must shows with every move of the table in one chain, each starting from
     wherever the one before left the body (a jump right after a walk, a hop after a leap)."""

@@ -17,6 +17,7 @@ FILES = sorted(p for split in ("tuning", "stress") for p in (CORPUS / split).glo
                if p.name != "labels.json")[::4]
 
 
+@pytest.mark.slow   # corpus-wide (~3 s): .ci/run; test_properties.py checks it in the default run
 @pytest.mark.parametrize("path", FILES, ids=lambda p: f"{p.parent.name}/{p.stem}")
 def test_incremental_equals_batch_on_corpus(path):
     points = json.loads(path.read_text())["strokes"][0]

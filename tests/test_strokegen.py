@@ -41,6 +41,7 @@ def sample():
     return out
 
 
+@pytest.mark.slow     # builds a doodle of every scenario (~1-3 s): .ci/run's slow run
 def test_whole_pixels_and_millisecond_stamps(sample):
     for d in sample:
         pts = d.points
@@ -52,6 +53,7 @@ def test_whole_pixels_and_millisecond_stamps(sample):
         assert np.allclose(t * 1000, np.round(t * 1000), atol=1e-6), "stamps in whole ms"
 
 
+@pytest.mark.slow     # builds a doodle of every scenario (~1-3 s): .ci/run's slow run
 def test_device_rates_and_silence(sample):
     for d in sample:
         assert 60 <= d.hand.rate_hz <= 200
@@ -66,6 +68,7 @@ def test_device_rates_and_silence(sample):
             assert np.median(dt) >= 1 / 200 * 0.6
 
 
+@pytest.mark.slow     # builds a doodle of every scenario (~1-3 s): .ci/run's slow run
 def test_pauses_are_still(sample):
     """A paused line holds the pen still for 0.3-0.8 s: a gap (mouse) or repeats (pen)."""
     for d in sample:
@@ -80,6 +83,7 @@ def test_pauses_are_still(sample):
         assert longest >= 0.28, (d.labels["scenario"], longest)
 
 
+@pytest.mark.slow     # builds a doodle of every scenario (~1-3 s): .ci/run's slow run
 def test_loops_really_cross():
     for split in ("tuning", "heldout"):
         for name in ("up-loop-1", "up-loop-2", "up-loop-3", "down-loop-1", "down-loop-3"):

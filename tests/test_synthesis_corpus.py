@@ -16,6 +16,11 @@ from pathlib import Path
 
 import pytest
 
+# corpus-wide (a doodle of every scenario through the analyser and the synthesis, ~4 s):
+# .ci/run's slow run; the default run's synthesis checks are test_synthesis_moves.py and
+# the golden poses (test_golden_poses.py)
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))

@@ -32,6 +32,10 @@ AIRBORNE = {
     "front-flip": chain(("front-flip", 200, 420, 220, 2.0, 1)),
     "back-flip": chain(("back-flip", 600, 380, 240, 2.4, 2)),
     "backwards-jump": chain(("jump", 600, 450, 150, 1.2)),
+    # the two motions that are data alone (issue 15)
+    "skip": chain(("skip", 200, 350, 50, 1.1)),
+    "cartwheel": chain(("cartwheel", 200, 360, 120, 1.9, 1)),
+    "backwards-cartwheel": chain(("cartwheel", 600, 430, 130, 1.9, 1)),
 }
 GROUNDED = {
     "walk": chain(("walk", 200, 290, 30, 0.6), ("walk", 290, 380, 30, 0.6),
