@@ -7,15 +7,22 @@ The samples are simulated once, the first time the sheet opens.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, cast
+
 import numpy as np
 import pygame
 
+from doodles.character.model import Character
+from doodles.motion.simulate import Frame
 from doodles.render.draw import draw_character
 
 from . import palette
-from .samples import GROUND_Y, all_samples, frames_of
+from .samples import GROUND_Y, Sample, all_samples, frames_of
 from .shapes import draw_marker
 from .sheets import Sheet, caption
+
+if TYPE_CHECKING:                 # the drawing page's type, for the checker only
+    from .draw_screen import DrawScreen
 
 HOLD_S = 1.3  # the finished picture stays this long before the card starts again
 FPS = 30.0
@@ -28,16 +35,20 @@ class HelpSheet(Sheet):
 
     def __init__(self, app) -> None:
         super().__init__(app)
-        self.samples = []
-        self.frames = []
+        self.samples: list[Sample] = []
+        self.frames: list[list[Frame]] = []
         self.t = 0.0
 
     def load(self) -> None:
         if not self.samples:
-            character = self.app.screens["draw"].work.character
+            character = self._character()
             self.samples = all_samples()
             self.frames = [frames_of(s, character, FPS) for s in self.samples]
         self.t = 0.0
+
+    def _character(self) -> Character:
+        """The character on the drawing page: the cards show the child's own."""
+        return cast("DrawScreen", self.app.screens["draw"]).work.character
 
     def count(self) -> int:
         return len(self.samples)
@@ -69,9 +80,7 @@ class HelpSheet(Sheet):
         k = min(len(frames) - 1, int(t * FPS))
         dx, dy = (origin[0] - rect.x) / scale, (origin[1] - rect.y) / scale
         joints = {name: (x + dx, y + dy) for name, (x, y) in frames[k].joints.items()}
-        draw_character(
-            surface.subsurface(rect), joints, self.app.screens["draw"].work.character, scale
-        )
+        draw_character(surface.subsurface(rect), joints, self._character(), scale)
         caption(surface, rect, sample.move)
 
     @staticmethod

@@ -85,7 +85,10 @@ class Sounds:
         try:
             if not pygame.mixer.get_init():
                 pygame.mixer.init(frequency=rate, size=-16, channels=2, buffer=512)
-            got_rate, _, channels = pygame.mixer.get_init()
+            got = pygame.mixer.get_init()
+            if got is None:
+                raise pygame.error("no mixer")
+            got_rate, _, channels = got
             for name, synth in SYNTHS.items():
                 wave = np.clip(synth(got_rate) * volume, -1.0, 1.0)
                 pcm = (wave * 32767).astype(np.int16)

@@ -94,6 +94,7 @@ def _step(t: _Tables, role: str, s: int, fit: Fit) -> float:
     """Add part `role` drawn by stroke s to fit (gap and joints); return its cost."""
     box, ends, joints, roles = t.boxes[s], t.ends[s], fit.joints, fit.roles
     if role == "body":
+        assert fit.top is not None          # the search gives a body each of its two tops
         neck, hip = ends[fit.top], ends[1 - fit.top]
         joints.update(neck=neck, pelvis=hip)
         return UPSIDE_DOWN_WEIGHT * max(0.0, neck[1] - hip[1]) / t.scale
@@ -111,6 +112,7 @@ def _step(t: _Tables, role: str, s: int, fit: Fit) -> float:
         name = "shoulder" if role == "upper_arm" else "hip_end"
         distal = "elbow_end" if role == "upper_arm" else "knee_end"
         if "body" in roles:
+            assert fit.top is not None      # set with the body
             gap, end = min((t.to_region(s, e, roles["body"], fit.top, role == "upper_arm"), e)
                            for e in (0, 1))
             joints[name], joints[distal] = ends[end], ends[1 - end]

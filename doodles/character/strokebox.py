@@ -50,7 +50,8 @@ class StrokeBox:
         return float(np.min(np.hypot(*(self.points - point).T)))
 
 
-def resample(points: Sequence[Sequence[float]], count: int = RESAMPLE_POINTS) -> np.ndarray:
+def resample(points: Sequence[Sequence[float]] | np.ndarray,
+             count: int = RESAMPLE_POINTS) -> np.ndarray:
     """count points evenly spaced along the polyline through points' (x, y); a new array."""
     xy = np.asarray([(float(p[0]), float(p[1])) for p in points], dtype=float).reshape(-1, 2)
     if len(xy) == 0:

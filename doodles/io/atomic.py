@@ -25,7 +25,7 @@ import secrets
 import stat
 from collections.abc import Iterator
 from pathlib import Path
-from typing import IO
+from typing import IO, Any
 
 from doodles.errors import DataError
 
@@ -86,8 +86,9 @@ def atomic_writer(target: Path | str, binary: bool = False, *,
         try:
             with contextlib.suppress(OSError):
                 os.chmod(fd, mode)     # the umask does not narrow a replaced file's mode
-            with os.fdopen(fd, "wb" if binary else "w",
-                           **({} if binary else {"encoding": "utf-8", "newline": "\n"})) as out:
+            opened: IO[Any] = (os.fdopen(fd, "wb") if binary
+                               else os.fdopen(fd, "w", encoding="utf-8", newline="\n"))
+            with opened as out:
                 yield out
                 out.flush()
                 os.fsync(out.fileno())

@@ -91,7 +91,7 @@ def _ground(value: Any, size: dict[str, int], path: str) -> tuple[tuple[float, f
     if not isinstance(value, list) or not 2 <= len(value) <= MAX_GROUND_POINTS:
         raise DataError(path, f"ground must be a list of at least two and at most "
                               f"{MAX_GROUND_POINTS} [x, y] points")
-    points = []
+    points: list[tuple[float, float]] = []
     for i, point in enumerate(value):
         if not isinstance(point, list) or len(point) != 2:
             raise DataError(path, f"ground[{i}] must be a point [x, y], not {type_name(point)}")

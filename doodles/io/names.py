@@ -55,7 +55,7 @@ def _folders(directory: Folders, default: tuple[Path, ...]) -> tuple[Path, ...]:
 
 def known_names(directory: Path | tuple[Path, ...]) -> list[str]:
     """The plain names of the data files in the folder (or folders), sorted, once each."""
-    names = set()
+    names: set[str] = set()
     for folder in _folders(directory, ()):
         if folder.is_dir():
             names.update(p.stem for p in folder.glob(f"*{DATA_SUFFIX}")

@@ -112,12 +112,13 @@ def _strokes(value: Any, path: str) -> tuple[Stroke, ...]:
 
 
 def _stroke(points: list, where: str, path: str) -> Stroke:
-    out = []
+    out: list[tuple[float, float, float]] = []
     for j, point in enumerate(points):
         if not isinstance(point, list) or len(point) != 3:
             raise DataError(path, f"{where}[{j}] must be a point [x, y, t], "
                                   f"not {short_repr(point)}")
-        xyt = tuple(finite_number(v, f"{where}[{j}][{k}]", path) for k, v in enumerate(point))
+        x, y, t = (finite_number(v, f"{where}[{j}][{k}]", path) for k, v in enumerate(point))
+        xyt = (x, y, t)
         for k in (0, 1):    # a drawing, not a number's limits: nothing downstream overflows
             if abs(xyt[k]) > DRAWING_RANGE_PX:
                 raise DataError(path, f"{where}[{j}][{k}] is {xyt[k]:g} px, outside the "

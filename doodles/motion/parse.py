@@ -51,7 +51,8 @@ def parse_motions(gestures: Sequence[Gesture], xs: np.ndarray, ys: np.ndarray,
     The times go through the pen's clock (doodles/sketch/clock.py) whoever calls: a motion
     lasts as long as its doodle took to draw, but never an hour for an hour's rest."""
     if gestures:
-        ts = np.asarray(clocked(ts, state.clock or default_config().sketch))
+        ts = np.asarray(clocked(np.asarray(ts, dtype=float).tolist(),
+                                state.clock or default_config().sketch))
     doodles = [doodle_of(g, xs, ys, ts, state.params.apex_band, state.scene) for g in gestures]
     registry = state.registry()
     out: list[Motion] = []

@@ -63,7 +63,8 @@ def simulate_3d(strokes, character: Character, scene: Scene, camera: Camera,
         right = camera.basis()[0]
         point, heading = np.zeros(3), math.atan2(right[2], right[0])
     fresh = previous_heading is None
-    timeline = Timeline3D(character, point, heading if fresh else previous_heading, fresh)
+    start_heading = heading if previous_heading is None else previous_heading
+    timeline = Timeline3D(character, point, start_heading, fresh)
     for plan in plans:
         timeline.add(plan)
     frames = timeline.frames(fps)

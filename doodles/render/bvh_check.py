@@ -40,7 +40,8 @@ class BvhFile:
 def parse_bvh(text: str) -> BvhFile:
     """HIERARCHY and MOTION sections into joints and a (frames, channels) array."""
     tokens = text.split()
-    out, stack, pos, column, in_end = BvhFile(), [], 0, 0, False
+    out, pos, column, in_end = BvhFile(), 0, 0, False
+    stack: list[int] = []
     while tokens[pos] != "MOTION":
         word = tokens[pos]
         if word in ("ROOT", "JOINT"):

@@ -299,5 +299,6 @@ def orbit(camera: Camera, yaw_deg: float = 0.0, pitch_deg: float = 0.0,
     pitch = min(max(pitch, math.radians(min_pitch_deg)), math.radians(max_pitch_deg))
     new = target + dist * np.array([math.cos(pitch) * math.cos(yaw), math.sin(pitch),
                                     math.cos(pitch) * math.sin(yaw)])
-    return replace(camera, eye=tuple(float(v) for v in new),
-                   target=tuple(float(v) for v in target))
+    ex, ey, ez = (float(v) for v in new)
+    tx, ty, tz = (float(v) for v in target)
+    return replace(camera, eye=(ex, ey, ez), target=(tx, ty, tz))

@@ -39,7 +39,8 @@ def scene_palette(character: Character, scene: Scene | None = None) -> list[tupl
         colours += [scene.sky, scene.ground_colour, edge_colour(scene.ground_colour)]
     unique: list[tuple[int, int, int]] = []
     for colour in colours:
-        rgb = tuple(int(c) for c in colour[:3])
+        r, g, b = (int(c) for c in colour[:3])
+        rgb = (r, g, b)
         if rgb not in unique:
             unique.append(rgb)
     return unique

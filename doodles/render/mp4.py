@@ -77,6 +77,7 @@ def write_mp4(pictures, out_path: str | Path, fps: float,
             encoder = subprocess.Popen(
                 encoder_command(ffmpeg.get_ffmpeg_exe(), pictures.size, fps, temp),
                 stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=messages)
+            assert encoder.stdin is not None              # stdin=PIPE
             try:
                 for rgb in tracked(pictures.rgb(), pictures.count, progress):
                     encoder.stdin.write(rgb)

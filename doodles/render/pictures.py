@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import pygame
 
@@ -23,7 +24,11 @@ from doodles.character.model import Character
 from doodles.render import draw3d
 from doodles.render.export import session_frames
 from doodles.render.frames import FramePainter, scene_palette
+from doodles.world.camera import Camera
 from doodles.world.scene import Scene
+
+if TYPE_CHECKING:                # a type only: render takes frames, it does not simulate
+    from doodles.motion.sim3d import Result3D
 
 GIF_COLOURS_3D = 64       # the first 3D frame's adaptive palette, shared by all the others
 
@@ -64,9 +69,9 @@ class Pictures2D:
 class Pictures3D:
     """The ground in perspective, the doodles in their planes Q, the character over them."""
 
-    result: object            # doodles.motion.sim3d.Result3D
+    result: Result3D
     character: Character
-    camera: object            # doodles.world.camera.Camera
+    camera: Camera
     scene: Scene
     size: tuple[int, int]
 

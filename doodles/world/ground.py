@@ -39,7 +39,8 @@ def with_box(profile: Profile, x0: float, x1: float, height_px: float) -> Profil
     top = highest_between(profile, x0, x1) - height_px
     left = [p for p in profile if p[0] < x0]
     right = [p for p in profile if p[0] > x1]
-    edge = ((x0, height_at(profile, x0)), (x0, top), (x1, top), (x1, height_at(profile, x1)))
+    edge: tuple[tuple[float, float], ...] = (
+        (x0, height_at(profile, x0)), (x0, top), (x1, top), (x1, height_at(profile, x1)))
     if not left:
         edge = edge[1:]                 # the box starts at the profile's left end
     if not right:

@@ -165,14 +165,14 @@ def map_strokes(strokes: Sequence[Sequence[Sequence[float]]], camera: Camera,
     segments: list[Segment] = []
     starts: list[tuple[float, float, float]] = []
     ends: list[tuple[float, float, float]] = []
-    out_strokes = []
-    raw = []
-    found = []
+    out_strokes: list[tuple[tuple[float, float, float], ...]] = []
+    raw: list[tuple[tuple[float, float, float], ...]] = []
+    found: list[tuple[Gesture, ...]] = []
     u_end = 0.0
     last_end: np.ndarray | None = None
     last_dir = _ground_dir(camera)
     for n, stroke in enumerate(strokes):
-        pts = [tuple(float(v) for v in p) for p in stroke]
+        pts = [(float(p[0]), float(p[1]), float(p[2])) for p in stroke]
         raw.append(tuple(pts))
         # a point beyond the drawing range (only a caller that skipped io.session's check
         # can pass one; the analyser ignores it) is mapped from the range's edge, so the

@@ -163,7 +163,9 @@ class Timeline3D:
         return Next(plan, index, place, run, previous, body_x, run.preparing())
 
     def _start_next(self, t_begin: float) -> None:
-        plan, index = self._peek()
+        peeked = self._peek()
+        assert peeked is not None         # called only when has_next() or a stroke waits
+        plan, index = peeked
         ready = self.next
         if ready is None or (ready.plan, ready.index) != (plan, index) \
                 or ready.run.t_begin != t_begin:
@@ -218,6 +220,7 @@ class Timeline3D:
 
     def _finish_run(self) -> None:
         run = self.run
+        assert run is not None            # called only while a motion plays
         self.heading = self.turn.at(run.t_end)
         self.body = run.finish()
         self.ends.append(self._frame(run.t_end, self.body.pose, run.motion.kind,

@@ -211,6 +211,7 @@ def stiff_legs(ctx: Ctx, draft: Draft) -> None:
     run = ctx.run
     sup = draft.targets[run.support]
     reach = draft.skeleton.leg_length(run.support) * REACH * 0.999
+    assert draft.root is not None              # hips_over_feet runs first (README order)
     x = draft.root[0]
     dx = x - sup[0]
     y = sup[1] + math.sqrt(max(reach * reach - dx * dx, 0.0))

@@ -35,6 +35,7 @@ def clear_floor(run: ControllerRun, draft: Draft, pose: Pose, free: tuple[str, .
         pose = solve(draft)
         sink = -clearance(pose, run.ground, free)
         if sink > 0 and not draft.sites:
+            assert draft.root is not None          # solve() placed the hips
             draft.root = (draft.root[0], draft.root[1] + sink)
             pose = solve(draft)
         draft.targets = given

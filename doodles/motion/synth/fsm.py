@@ -20,7 +20,7 @@ from __future__ import annotations
 import copy
 import math
 from bisect import bisect_left
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Generator, Iterator
 
 import numpy as np
 
@@ -34,6 +34,7 @@ from doodles.motion.synth.flight import FlightPlan
 from doodles.motion.synth.ik import site_of
 from doodles.motion.synth.interp import catmull_rom, smoothstep
 from doodles.motion.synth.keyframes import mirrored
+from doodles.motion.synth.plans import ArcPlan, SpinPlan
 from doodles.motion.synth.pose import Draft, Pose, solve
 from doodles.motion.synth.registry import ControllerSpec
 from doodles.motion.types import Motion
@@ -75,7 +76,9 @@ class ControllerRun:
         self.next_keys: list[np.ndarray | None] = [None] * count   # each one's Catmull p3
         self.event_at: list[float | None] = [None] * count
         self.start_root = body.pose.root
-        self.flight = self.arc = self.spin = None      # plans, made on entering a state
+        self.flight: FlightPlan | None = None     # plans, made on entering a state
+        self.arc: ArcPlan | None = None
+        self.spin: SpinPlan | None = None
         self.flight_state: int | None = None            # ... the flight's, on entering this
         self.landing_sites: dict[str, float] = {}
         self.state = 0                      # the state of the pose last asked for
@@ -140,7 +143,8 @@ class ControllerRun:
         pose = self._start_pose
         for i in range(last + 1):
             yield from self._enter(i, pose)
-            end = self.event_at[i] if self.event_at[i] is not None else self.bounds[i][1]
+            event = self.event_at[i]
+            end = event if event is not None else self.bounds[i][1]
             end = self.duration_s if i == last else end
             pose, draft = self.evaluate(i, end)
             yield
@@ -148,7 +152,7 @@ class ControllerRun:
         self.end_body = Body(pose, self.last_feet, self.swing)
         self._ends = self.ends
 
-    def _enter(self, i: int, pose: Pose) -> Iterator[None]:
+    def _enter(self, i: int, pose: Pose) -> Generator[None, None, None]:
         planning.limit_keys(self, i, pose)
         if self.uses(i, "flight") is not None and self.flight is None:
             self.flight, self.landing_sites = planning.plan_landing(self, i, pose)
@@ -161,7 +165,7 @@ class ControllerRun:
         if self.spec.states[i].until and i < len(self.kfs) - 1:
             self.event_at[i] = yield from self._event_time(i)
 
-    def _event_time(self, i: int) -> Iterator[None]:
+    def _event_time(self, i: int) -> Generator[None, None, float | None]:
         """When state i's event first holds within the state (None: not before its end),
         by bisection over the state's time span; yields after each pose it tries."""
         lo, hi = self.bounds[i]
@@ -235,7 +239,9 @@ class ControllerRun:
         s = min(1.0, max(0.0, (t - start) / max(end - start, 1e-9)))
         p1 = self.entry_keys[i]
         p0 = p1 if i == 0 else self.entry_keys[i - 1]
-        key = catmull_rom(p0, p1, self.kfs[i], self.next_keys[i], s)
+        p3 = self.next_keys[i]
+        assert p0 is not None and p1 is not None and p3 is not None   # set entering state i
+        key = catmull_rom(p0, p1, self.kfs[i], p3, s)
         draft = Draft(self.skeleton, key)
         for name, params in self.spec.states[i].behaviours:
             BEHAVIOURS[name](Ctx(self, i, t, s, params), draft)
@@ -247,6 +253,7 @@ class ControllerRun:
             # frame (a stiff walk's end into a walk); done by the first state's end
             w = smoothstep((t - start) / max(min(SEAM_BLEND_S, end - start), 1e-9))
             r0 = self.hold_roots[0]
+            assert r0 is not None                    # the body's own, from the start
             draft.root = (r0[0] + (draft.root[0] - r0[0]) * w,
                           r0[1] + (draft.root[1] - r0[1]) * w)
         pose = solve(draft)
@@ -264,7 +271,9 @@ class ControllerRun:
         if kept is not None:
             self.state = kept[2]
             return kept[0], kept[1]
-        self.state = min(bisect_left(self._ends, tau), len(self._ends) - 1)
+        ends = self._ends
+        assert ends is not None                      # planned above
+        self.state = min(bisect_left(ends, tau), len(ends) - 1)
         return self.evaluate(self.state, tau)
 
     def state_name(self) -> str:
@@ -276,6 +285,7 @@ class ControllerRun:
         """The body as this motion will leave it (the next motion starts exactly here)."""
         if self._ends is None:
             self.plan_now()
+        assert self.end_body is not None             # planned above
         return self.end_body
 
     def finish(self) -> Body:

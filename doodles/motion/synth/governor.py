@@ -21,7 +21,7 @@ from that trial: a move shorter than a frame does not shrink exactly as 1 / k.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Generator
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -95,7 +95,7 @@ def _largest_move(a: np.ndarray, b: np.ndarray) -> float:
 
 
 def trial(run: ControllerRun, phase_s: float = 0.0, keep: bool = False,
-          hz: float = TRIAL_HZ) -> Iterator[None]:
+          hz: float = TRIAL_HZ) -> Generator[None, None, Moves]:
     """The planned motion sampled at hz on its own clock (two samples a frame of 2/hz s):
     its Moves (a generator: yields after each pose, returns the Moves).
     keep: remember the poses in run.posed, for the playback to find."""
@@ -103,7 +103,8 @@ def trial(run: ControllerRun, phase_s: float = 0.0, keep: bool = False,
         yield from run.planning_steps()
     frame_px = speed_px = 0.0
     floor_s = 1.0 / hz                 # a sliver at either end counts as a full sample
-    before = last = None               # (tau, joints) two samples and one sample ago
+    before: tuple[float, np.ndarray] | None = None   # (tau, joints) two samples and one ago
+    last: tuple[float, np.ndarray] | None = None
     for tau in trial_times(run.duration_s, phase_s, hz):
         pose, draft = run.pose_at_tau(tau)
         if keep:

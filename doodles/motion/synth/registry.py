@@ -75,7 +75,8 @@ def _behaviours(raw: Any, where: str, path: str) -> tuple[tuple[str, dict], ...]
         raise DataError(path, f"{where}.behaviours must be a list")
     out = []
     for item in raw:
-        name, params = None, None
+        name: Any = None
+        params: Any = None
         if isinstance(item, str):
             name, params = item, {}
         elif isinstance(item, Mapping) and len(item) == 1:

@@ -91,6 +91,7 @@ class Run(ControllerRun):
     def governor(self) -> Stretch:
         if not self.prepared:
             self.prepare_now()
+        assert self._governor is not None          # prepared
         return self._governor
 
     @property
