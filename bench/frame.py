@@ -23,7 +23,8 @@ each move as it is certain; issue 17).
 
 --idle S (issue 17): the app on the real clock with a drawn page and nothing moving, for
 S seconds: the process's CPU time over that time, as % of one core ("idle_cpu_pct"), and
-how many frames it drew and how often it slept. With --display it uses the display in
+how many frames it drew and how often it slept (a page with nothing to move draws no
+frame at all until the event that ends the measurement). With --display it uses the display in
 $DISPLAY (an X server: SDL waits for X events there) instead of SDL's dummy driver (which
 polls its queue every millisecond while waiting).
 """
@@ -136,8 +137,16 @@ def run_idle(seconds: float) -> dict:
         app.draw_screen.restore(load_session(BUNDLED_SESSIONS / "demo.yaml"))
         app.run(until=lambda: app.draw_screen.wake_in(app.now) != 0.0, max_frames=600)
         frames, rests = app.stats.count, app.rests
+        import threading
+
+        import pygame
+
+        from doodles.app.app import WAKE
         wall0, cpu0 = time.perf_counter(), time.process_time()
+        bell = threading.Timer(seconds, lambda: pygame.event.post(pygame.event.Event(WAKE)))
+        bell.start()                        # the quiet loop draws nothing until an event
         app.run(until=lambda: time.perf_counter() - wall0 >= seconds)
+        bell.join()
         wall, cpu = time.perf_counter() - wall0, time.process_time() - cpu0
         result = {"idle_s": round(wall, 2), "idle_cpu_pct": round(100.0 * cpu / wall, 2),
                   "frames": app.stats.count - frames, "rests": app.rests - rests,

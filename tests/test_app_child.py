@@ -237,6 +237,11 @@ def test_a_finished_save_wakes_the_sleeping_loop(tmp_path):
         assert slept < 0.9
         app.frame()
         assert app.toast.visible(app.now) and "Saved" in app.toast.text
+        app.toast.until = app.now + 0.3          # the message ends: one frame takes it away
+        slept = app.rest()
+        assert 0.2 < slept < 0.6
+        app.frame()
+        assert not app.toast.drawn and app._quiet_for(app.now) == float("inf")
     finally:
         app.close()
 

@@ -46,7 +46,7 @@ from .widgets import Toast
 
 TITLE = "Motion Doodles"
 SWITCH_INTERVAL_S = 0.001  # the saver's thread gives the GIL back quickly: frames stay even
-REST_MAX_S = 1.0  # a quiet loop looks again at least this often (whatever it missed)
+REST_MAX_S = 1.0  # a quiet loop asks the screen again this often (draws only if it must)
 WAKE = pygame.event.custom_type()  # "a report is waiting" (posted by the saver's thread)
 
 
@@ -161,25 +161,45 @@ class App:
 
     def rest(self) -> float:
         """Nothing moves: wait for the next event or timer (real clock only; a virtual
-        clock's run is as fast as it can be). Returns the seconds slept."""
+        clock's run is as fast as it can be). No frame is drawn until one comes: every
+        REST_MAX_S the screen is asked again, in case something changed unseen. Returns
+        the seconds slept."""
         if not isinstance(self.clock, RealClock) or not self.running:
             return 0.0
-        timers = [self.current.wake_in(self.now), REST_MAX_S]
-        if self.toast.visible(self.now):
-            timers.append(self.toast.until - self.now)
-        timeout = min(t for t in timers if t is not None)
-        if timeout <= 0.0 or not self.reports.empty():
+        before = now = self.clock.now()
+        while True:
+            timeout = self._quiet_for(now)
+            if timeout is None or timeout <= 0.0:
+                break
+            event = pygame.event.wait(max(1, int(min(timeout, REST_MAX_S) * 1000.0 + 0.999)))
+            now = self.clock.now()
+            self.now = now
+            if event.type != pygame.NOEVENT:
+                self._held.append((event, now))
+                break
+        if now == before:
             return 0.0
-        before = self.clock.now()
-        event = pygame.event.wait(max(1, int(timeout * 1000.0 + 0.999)))
-        now = self.clock.now()
-        if event.type != pygame.NOEVENT:
-            self._held.append((event, now))
         self.rests += 1
         self._last = now      # nothing was moving: no updates to catch up on, but one
         self._lag = 1.0 / self.config.app.update_hz   # step now (a timer is due)
         self.clock.restart()  # the frame the event wakes runs now, not a period late
         return now - before
+
+    def _quiet_for(self, now: float) -> float | None:
+        """Seconds the loop may sleep now: 0 when something moves or waits to be shown
+        (a report), else until the screen's next timer or the message's end (None: no
+        end)."""
+        if not self.reports.empty():
+            return 0.0
+        timers = [self.current.wake_in(now)]
+        if self.toast.visible(now):
+            timers.append(self.toast.until - now)
+        elif self.toast.drawn:
+            return 0.0                       # a message just ended: a frame takes it away
+        if 0.0 in timers:
+            return 0.0
+        known = [t for t in timers if t is not None]
+        return min(known) if known else float("inf")
 
     def _report(self, ok: bool, path: Path, problem: str | None) -> None:
         """The saver's thread: a save is done (the loop may be asleep: wake it)."""

@@ -188,6 +188,7 @@ class Toast:
         self.text = ""
         self.until = 0.0
         self._scale = 1.0
+        self.drawn = False  # on the screen since the last frame
 
     def show(self, icon: str, text: str, now: float) -> None:
         self.icon, self.text, self.until = icon, text, now + self.duration_s
@@ -200,7 +201,8 @@ class Toast:
         return now < self.until
 
     def draw(self, target: pygame.Surface, now: float) -> None:
-        if not self.visible(now):
+        self.drawn = self.visible(now)
+        if not self.drawn:
             return
         scale = ui_scale(target.get_size())
         if self.surface is None or self._scale != scale:
