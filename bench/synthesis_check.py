@@ -60,10 +60,11 @@ from doodles.motion.synth.governor import MAX_STRETCH  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 from doodles.world.build import scene_for  # noqa: E402
+from doodles.world.goals import airborne_kinds  # noqa: E402
 from doodles.world.scene import flat_scene  # noqa: E402
 
 CHECKS = ("landing", "sink", "planted", "bones", "finite", "speed", "apex", "duration", "seams")
-AIRBORNE = ("jump", "leap", "hop", "jump-stomp", "front-flip", "back-flip")
+AIRBORNE = airborne_kinds()      # the controller files' tag: both feet land on the doodle's end
 JUMPS = ("jump", "leap", "hop", "jump-stomp")
 PLANTED_KINDS = ("walk", "tiptoe", "stomp")
 FEET = ("heel_l", "toe_l", "heel_r", "toe_r")
