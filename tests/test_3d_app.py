@@ -321,3 +321,29 @@ def test_in_3d_the_stroke_is_coloured_and_the_character_moves_before_pen_up(app)
     feet = np.array(ends[-1].joints["ankle_l"]), np.array(ends[-1].joints["ankle_r"])
     end = plan.placements[-1].end
     assert min(np.hypot(f[0] - end[0], f[2] - end[2]) for f in feet) < 0.15
+
+
+def test_the_camera_keeps_the_character_and_its_doodles_on_screen(app):
+    """Issue 17: steps drawn to the right edge take the character there; the camera
+    slides after it (never while the pen is down), so it ends wholly on the screen."""
+    from doodles.app.stage3d import KEEP_IN
+    from doodles.render import draw3d
+    tap(app, "3d")
+    stage = app.draw_screen.work
+    start = stage.camera
+    xs = [760, 880, 1000, 1120, 1240]
+    steps = shapes.stroke(*[shapes.arc_path(x, 110, 40) for x in xs[:-1]])
+    draw_stroke(app, steps)
+    assert stage.camera == start or not stage.drawing_now
+    settle(app)
+    for _ in range(120):
+        app.frame()
+    cam = stage.camera
+    assert cam != start and cam.fov_y_deg == start.fov_y_deg
+    assert np.allclose(np.subtract(cam.eye, cam.target), np.subtract(start.eye, start.target))
+    seen = draw3d.project_many(cam, np.array(list(stage.performer.frame.joints.values())))
+    w, h = cam.width, cam.height
+    assert (seen[:, 0] >= KEEP_IN[0] * w - 3).all() and (seen[:, 0] <= KEEP_IN[2] * w + 3).all()
+    assert (seen[:, 1] >= KEEP_IN[1] * h - 3).all() and (seen[:, 1] <= KEEP_IN[3] * h + 3).all()
+    path = draw3d.project_many(cam, stage.drawing.strokes[-1].path[-1:])
+    assert 0 <= path[0, 0] <= w and 0 <= path[0, 1] <= h      # its last doodle too

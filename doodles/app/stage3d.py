@@ -22,7 +22,8 @@ The motion trail (ghosts of the last poses) and the jumps' planned centre-of-mas
 (the parabolae) are drawn in the world too. A session is saved with mode 3d and the
 camera its strokes were drawn under (Stage3D.session_camera), so it replays the same
 moves; a stroke drawn after orbiting is saved as its 3D path seen through that camera
-(the same ground points). The 3D ground is
+(the same ground points). The camera follows the character when it would leave
+the screen (Stage3D.follow), the same way: a new camera, the strokes seen through it. The 3D ground is
 flat and bare: a level's props, boxes and goal are 2D only (the sky colour is kept).
 """
 
@@ -56,6 +57,10 @@ FPS = 60.0
 ORBIT_KEY_DEG = 10.0     # one arrow key press left / right
 PITCH_KEY_DEG = 5.0      # one arrow key press up / down
 ORBIT_BUTTON_DEG = 30.0  # one press of the orbit button
+# The camera follows (issue 17): the character is kept inside this part of the scene
+# (fractions of its width and height: the top margin leaves the toolbar's row clear)...
+KEEP_IN = (0.06, 0.17, 0.94, 0.97)
+FOLLOW_RATE = 5.0        # ...by panning, closing this fraction of the gap per second
 
 
 class Stage3D(SessionClock):
@@ -292,6 +297,42 @@ class Stage3D(SessionClock):
     # --- stepping and drawing -------------------------------------------------------------
     def update(self, dt: float, speed: float = 1.0) -> None:
         self.started += self.performer.update(dt * speed)
+        if self.drawing.live is None:    # never under a pen: the stroke is drawn on screen
+            self.follow(dt)
+
+    def follow(self, dt: float) -> None:
+        """Keep the character on the screen: when any of its joints is outside KEEP_IN,
+        the camera slides along the ground (eye and target together, the view's angle
+        kept) to bring it back, sideways for the sides and backwards for the top and
+        the bottom (a character too near, or jumping out of the top, gets smaller). The
+        doodles it performs are where it is, so they come along."""
+        camera = self.camera
+        joints = np.array(list(self.performer.frame.joints.values()), dtype=float)
+        seen = draw3d.project_many(camera, joints)
+        if (seen[:, 2] <= 0.05).any():
+            over_x, over_y = 0.0, camera.height * 0.25   # behind the eye: step back
+        else:
+            left, top, right, bottom = (KEEP_IN[0] * camera.width, KEEP_IN[1] * camera.height,
+                                        KEEP_IN[2] * camera.width, KEEP_IN[3] * camera.height)
+            lo, hi = seen[:, :2].min(axis=0), seen[:, :2].max(axis=0)
+            over_x = min(0.0, lo[0] - left) + max(0.0, hi[0] - right)
+            over_y = max(0.0, top - lo[1]) + max(0.0, hi[1] - bottom)
+        if abs(over_x) < 0.5 and over_y < 0.5:
+            return
+        _, _, forward = camera.basis()
+        depth = float(np.median(seen[:, 2])) if (seen[:, 2] > 0.05).all() else 1.0
+        metres = depth / camera.focal_px                # one pixel at the character
+        side = np.array(camera.basis()[0], dtype=float)
+        side[1] = 0.0
+        back = -np.array(forward, dtype=float)
+        back[1] = 0.0
+        side /= max(float(np.linalg.norm(side)), 1e-9)
+        back /= max(float(np.linalg.norm(back)), 1e-9)
+        gain = min(1.0, FOLLOW_RATE * dt)
+        shift = (side * over_x + back * over_y * 1.5) * metres * gain
+        self.camera = dataclasses.replace(
+            camera, eye=tuple(float(v) for v in np.add(camera.eye, shift)),
+            target=tuple(float(v) for v in np.add(camera.target, shift)))
 
     def hint_anchor(self) -> tuple[float, float, float]:
         """Where the hint's arc starts (window px: the character's feet as the camera sees
