@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pygame
 import pytest
-from app_helpers import draw_stroke, settle, tap_tool
 import shapes
+from app_helpers import draw_stroke, settle, tap_tool
 from shapes import arc_chain, screen_arc
 
 from doodles.app.stage import Stage
@@ -285,7 +285,7 @@ def test_in_3d_the_stroke_is_coloured_and_the_character_moves_before_pen_up(app)
     from doodles.app import palette
     tap(app, "3d")
     stage = app.draw_screen.work
-    started, colours = [], []
+    started = []
     original = stage.performer.update
 
     def spy(dt):

@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pygame
 import pytest
 import yaml
 from app_helpers import draw_stroke, make_app, pixel, post_mouse, settle, tool
@@ -15,6 +16,7 @@ import figure_strokes  # noqa: E402
 import shapes  # noqa: E402
 from conftest import REPO_ROOT as ROOT  # noqa: E402
 
+from doodles.app import palette  # noqa: E402
 from doodles.app.silhouette import PART_COLOURS  # noqa: E402
 from doodles.character.model import load as load_character  # noqa: E402
 from doodles.character.sketch import build_character  # noqa: E402
@@ -88,6 +90,9 @@ def test_seven_parts_in_any_order_then_done_make_the_character(app, tmp_path):
     x, y, _ = screen.strokes[head][0]  # the head's stroke is tinted in the head's colour
     app.frame()
     assert pixel(app, x, y) == PART_COLOURS["head"]
+    done = button(screen, "done").rect
+    face = pygame.surfarray.array3d(app.window)[done.left:done.right, done.top:done.bottom]
+    assert (face == palette.BLUISH_GREEN).all(axis=2).sum() > 50   # the tick is ready
     expected = build_character(screen.strokes, "same")["links"]
     tap(app, button(screen, "done").rect)
 
@@ -125,6 +130,10 @@ def test_six_strokes_and_done_say_what_is_missing_and_keep_the_strokes(app):
     missing = [i for i, s in enumerate(strokes) if s is BOBBLE[6]][0]  # leave the lower arm out
     draw_all(app, strokes[:missing] + strokes[missing + 1 :])
     assert screen.result.missing == ("lower_arm",)
+    app.frame()
+    done = button(screen, "done").rect
+    face = pygame.surfarray.array3d(app.window)[done.left:done.right, done.top:done.bottom]
+    assert not (face == palette.BLUISH_GREEN).all(axis=2).any()   # the tick is not ready yet
     tap(app, button(screen, "done").rect)
     assert app.current is screen and len(screen.strokes) == 6
     assert app.toast.visible(app.now) and "lower arm" in app.toast.text

@@ -61,7 +61,7 @@ def test_the_tap_that_ends_the_demo_is_no_stroke_and_a_hint_plays_until_the_chil
         assert screen.mode == "drawing"
         assert screen.work.drawing.strokes == () and not screen.work.drawing_now   # no dot
         assert not screen.work.drawing.can_undo                                    # no undo step
-        assert not tool(app, "export").enabled()                                   # nothing to export
+        assert not tool(app, "export").enabled()                     # nothing to export
         assert screen.hint.on
         seen = []
         for _ in range(int(60 * 1.0)):

@@ -60,6 +60,18 @@ class AppOptions:
     size: tuple[int, int] | None = None
 
 
+def fit_desktop(size: tuple[int, int]) -> tuple[int, int]:
+    """The window's first size: the configured one, cut to the desktop when that is
+    smaller (an 800x600 screen gets an 800x600 window, not a 1280x720 one cut off)."""
+    try:
+        desktop = pygame.display.get_desktop_sizes()[0]
+    except (pygame.error, IndexError):
+        return size
+    if desktop[0] <= 0 or desktop[1] <= 0:
+        return size
+    return min(size[0], desktop[0]), min(size[1], desktop[1])
+
+
 class App:
     """The window (or a headless surface), the screens and the loop."""
 
@@ -70,6 +82,8 @@ class App:
         flags = 0 if options.headless else pygame.RESIZABLE
         pygame.display.init()
         pygame.font.init()
+        if not options.headless and options.size is None:
+            size = fit_desktop(size)
         self.window = pygame.display.set_mode(size, flags)
         self.fullscreen = False
         pygame.display.set_caption(TITLE)

@@ -29,7 +29,7 @@ from .pointer import PenEvent, PointerInput
 from .screen import Screen
 from .silhouette import PART_COLOURS, Silhouette
 from .store import friendly
-from .widgets import FLASH_S, Button, paint_button
+from .widgets import FLASH_S, Button, paint_button, ui_scale
 
 Stroke = tuple[tuple[float, float, float], ...]
 HINT_WIDTH_RATIO = 0.22  # the silhouette panel's share of the window's width
@@ -70,7 +70,9 @@ class CharacterScreen(Screen):
         self.scene = self.app.draw_screen.work.scene
         self.view = View((self.scene.width, self.scene.height), size)
         self.layer = InkLayer(self.scene, self.view, self.app.config.app)
-        button, gap = self.app.config.app.button_px, self.app.config.app.button_gap_px
+        scale = ui_scale(size)        # buttons follow the window, as the toolbar's do
+        button = max(56, round(self.app.config.app.button_px * scale))
+        gap = max(4, round(self.app.config.app.button_gap_px * scale))
         undo, clear, back, done = self.buttons
         undo.rect = pygame.Rect(gap + 4, gap + 4, button, button)
         clear.rect = undo.rect.move(button + gap, 0)
@@ -231,9 +233,12 @@ class CharacterScreen(Screen):
             self.polyline(surface, self.live, palette.INK, width)
         now = self.app.now
         self.hint.draw(surface, set(self.result.parts), now)
-        for button in self.buttons:
-            paint_button(surface, button.rect, button.icon(), button.is_on(), button.enabled())
         done = self.buttons[-1]
+        # the tick looks ready only once all seven parts are there (pressed before, it
+        # says what is missing)
+        for button in self.buttons:
+            ready = button.enabled() and (button is not done or self.result.ok)
+            paint_button(surface, button.rect, button.icon(), button.is_on(), ready)
         if self.result.ok:  # ready: the tick invites a press
             grow = int(6 + 6 * (0.5 + 0.5 * math.sin(now * 2 * math.pi)))
             pygame.draw.rect(surface, palette.ORANGE, done.rect.inflate(grow, grow), 5, 22)

@@ -27,15 +27,17 @@ import pygame
 from doodles.io.session import Session, load_session
 from doodles.world.goals import goal_reached
 
+from . import palette
 from .cheer import Cheer, goal_point
 from .hint import Hint
+from .icons import ICONS
 from .page import PageMeter
 from .pointer import PenEvent, PointerInput
 from .screen import Screen
 from .stage import Stage
 from .stage3d import ORBIT_BUTTON_DEG, ORBIT_KEY_DEG, PITCH_KEY_DEG, Stage3D
 from .toolbar import make_toolbar
-from .widgets import get_font
+from .widgets import ui_scale
 
 DRAWING, DEMO, PLAYING = "drawing", "demo", "playing"
 DEMO_REST_S = 2.5  # between two demo sessions
@@ -411,12 +413,16 @@ class DrawScreen(Screen):
             self._demo_badge(surface)
 
     def _demo_badge(self, surface: pygame.Surface) -> None:
-        """A pulsing hand in the corner: touch anywhere to draw."""
-        phase = (self.app.now * 2.0) % 2.0
-        r = int(26 + 6 * abs(1.0 - phase))
-        x, y = surface.get_width() - 70, surface.get_height() - 70
-        pygame.draw.circle(surface, (255, 226, 140), (x, y), r + 10)
-        pygame.draw.circle(surface, (90, 96, 110), (x, y), r + 10, 3)
-        pygame.draw.circle(surface, (60, 60, 72), (x, y), 9)
-        label = get_font(22).render("demo", True, (60, 60, 72))
-        surface.blit(label, label.get_rect(midtop=(x, y + r + 12)))
+        """A pulsing finger in the corner: touch anywhere to draw (a picture, no words)."""
+        scale = ui_scale(surface.get_size())
+        phase = (self.app.now * 1.5) % 1.0
+        r = round(58 * scale)
+        margin = r + round(24 * scale)
+        x, y = surface.get_width() - margin, surface.get_height() - margin
+        ring = round(r * (1.0 + 0.35 * phase))
+        pygame.draw.circle(surface, palette.faded(palette.ORANGE, phase), (x, y), ring,
+                           max(2, round(6 * scale * (1.0 - phase))))
+        pygame.draw.circle(surface, palette.PRESSED, (x, y), r)
+        pygame.draw.circle(surface, palette.PANEL_EDGE, (x, y), r, max(2, round(3 * scale)))
+        ICONS["touch"](surface, pygame.Rect(x - r * 0.7, y - r * 0.72, r * 1.4, r * 1.4),
+                       palette.INK)

@@ -157,6 +157,22 @@ def page_on(surface, rect, ink) -> None:
     pygame.draw.rect(surface, ink, (*_u(rect, 0.18, 0.38), rect.w * 0.22, rect.h * 0.24))
 
 
+def touch(surface, rect, ink) -> None:
+    """A finger touching the screen, with the ripples of the touch: "touch to draw"."""
+    for k, r in enumerate((0.1, 0.18)):
+        pygame.draw.circle(surface, palette.faded(palette.ORANGE, 0.3 * k),
+                           _u(rect, 0.42, 0.2), rect.w * r, _w(rect, 0.05))
+    finger = pygame.Rect(*_u(rect, 0.35, 0.18), rect.w * 0.15, rect.h * 0.46)
+    palm = pygame.Rect(*_u(rect, 0.3, 0.5), rect.w * 0.46, rect.h * 0.4)
+    for part in (finger, palm):
+        pygame.draw.rect(surface, palette.WHITE, part, border_radius=max(2, rect.w // 12))
+        pygame.draw.rect(surface, ink, part, _w(rect, 0.05), border_radius=max(2, rect.w // 12))
+    inside = finger.inflate(-_w(rect, 0.1), 0).move(0, rect.h * 0.1)
+    pygame.draw.rect(surface, palette.WHITE, inside)
+    for x in (0.5, 0.62):
+        pygame.draw.line(surface, ink, _u(rect, x, 0.52), _u(rect, x, 0.64), _w(rect, 0.04))
+
+
 def more(surface, rect, ink) -> None:
     """More buttons: three big dots in a row."""
     for x in (0.2, 0.5, 0.8):
@@ -283,10 +299,11 @@ def sad(surface, rect, ink) -> None:
 
 
 def happy(surface, rect, ink) -> None:
-    """A tick (it worked)."""
+    """A tick (it worked); pale when its button cannot act yet (faded ink)."""
+    green = palette.BLUISH_GREEN if ink == palette.INK else palette.faded(palette.BLUISH_GREEN, 0.7)
     pygame.draw.lines(
         surface,
-        palette.BLUISH_GREEN,
+        green,
         False,
         [_u(rect, 0.2, 0.52), _u(rect, 0.42, 0.74), _u(rect, 0.8, 0.28)],
         _w(rect, 0.12),
@@ -313,6 +330,7 @@ ICONS: dict[str, Painter] = {
     "save": save,
     "export": export,
     "more": more,
+    "touch": touch,
     "page_back": page_back,
     "page_on": page_on,
     "open": open_file,

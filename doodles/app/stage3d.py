@@ -23,8 +23,9 @@ The motion trail (ghosts of the last poses) and the jumps' planned centre-of-mas
 camera its strokes were drawn under (Stage3D.session_camera), so it replays the same
 moves; a stroke drawn after orbiting is saved as its 3D path seen through that camera
 (the same ground points). The camera follows the character when it would leave
-the screen (Stage3D.follow), the same way: a new camera, the strokes seen through it. The 3D ground is
-flat and bare: a level's props, boxes and goal are 2D only (the sky colour is kept).
+the screen (Stage3D.follow), the same way: a new camera, the strokes seen through it.
+The 3D ground is flat and bare: a level's props, boxes and goal are 2D only (the sky
+colour is kept).
 """
 
 from __future__ import annotations
@@ -58,9 +59,12 @@ ORBIT_KEY_DEG = 10.0     # one arrow key press left / right
 PITCH_KEY_DEG = 5.0      # one arrow key press up / down
 ORBIT_BUTTON_DEG = 30.0  # one press of the orbit button
 # The camera follows (issue 17): the character is kept inside this part of the scene
-# (fractions of its width and height: the top margin leaves the toolbar's row clear)...
+# (fractions of its width and height: the top margin leaves the toolbar's row clear);
+# when it leaves it, the camera pans until it is well inside (BRING_TO), and then rests:
+# a pan is a short glide now and then, not a redraw of the ground every frame.
 KEEP_IN = (0.06, 0.17, 0.94, 0.97)
-FOLLOW_RATE = 5.0        # ...by panning, closing this fraction of the gap per second
+BRING_TO = (0.25, 0.22, 0.75, 0.92)
+FOLLOW_RATE = 8.0        # the pan closes this fraction of the gap per second
 
 
 class Stage3D(SessionClock):
@@ -88,6 +92,7 @@ class Stage3D(SessionClock):
         target = self.camera.target
         self.performer = Performer3D(self.character, config.app, (target[0], 0.0, target[2]),
                                      math.atan2(right[2], right[0]))
+        self.panning = False
         self.resize(window_size)
 
     # --- the picture ----------------------------------------------------------------------
@@ -311,13 +316,16 @@ class Stage3D(SessionClock):
         seen = draw3d.project_many(camera, joints)
         if (seen[:, 2] <= 0.05).any():
             over_x, over_y = 0.0, camera.height * 0.25   # behind the eye: step back
+            self.panning = True
         else:
-            left, top, right, bottom = (KEEP_IN[0] * camera.width, KEEP_IN[1] * camera.height,
-                                        KEEP_IN[2] * camera.width, KEEP_IN[3] * camera.height)
             lo, hi = seen[:, :2].min(axis=0), seen[:, :2].max(axis=0)
-            over_x = min(0.0, lo[0] - left) + max(0.0, hi[0] - right)
-            over_y = max(0.0, top - lo[1]) + max(0.0, hi[1] - bottom)
-        if abs(over_x) < 0.5 and over_y < 0.5:
+            if not self.panning:
+                self.panning = _outside(lo, hi, KEEP_IN, camera) != (0.0, 0.0)
+            if not self.panning:
+                return
+            over_x, over_y = _outside(lo, hi, BRING_TO, camera)
+        if abs(over_x) < 1.0 and over_y < 1.0:
+            self.panning = False
             return
         _, _, forward = camera.basis()
         depth = float(np.median(seen[:, 2])) if (seen[:, 2] > 0.05).all() else 1.0
@@ -436,3 +444,13 @@ class Stage3D(SessionClock):
                                  self.character, scale)
         if self.pen is not None:
             draw_pencil(target, self.view.px(*self.pen))
+
+
+def _outside(lo, hi, box, camera: Camera) -> tuple[float, float]:
+    """How far (px) the extent lo..hi sticks out of box (fractions of the scene): x
+    signed (negative: out on the left), y as one amount (either edge: step back)."""
+    left, top, right, bottom = (box[0] * camera.width, box[1] * camera.height,
+                                box[2] * camera.width, box[3] * camera.height)
+    over_x = min(0.0, lo[0] - left) + max(0.0, hi[0] - right)
+    over_y = max(0.0, top - lo[1]) + max(0.0, hi[1] - bottom)
+    return float(over_x), float(over_y)
