@@ -63,8 +63,10 @@ ORBIT_BUTTON_DEG = 30.0  # one press of the orbit button
 # when it leaves it, the camera pans until it is well inside (BRING_TO), and then rests:
 # a pan is a short glide now and then, not a redraw of the ground every frame.
 KEEP_IN = (0.06, 0.17, 0.94, 0.97)
-BRING_TO = (0.25, 0.22, 0.75, 0.92)
-FOLLOW_RATE = 8.0        # the pan closes this fraction of the gap per second
+BRING_TO = (0.3, 0.22, 0.7, 0.92)
+FOLLOW_RATE = 12.0       # the pan closes this fraction of the gap per second...
+FOLLOW_EVERY = 2         # ...moving the camera every this many updates (30 a second: each
+                         # move redraws the ground and every doodle on it)
 
 
 class Stage3D(SessionClock):
@@ -93,6 +95,7 @@ class Stage3D(SessionClock):
         self.performer = Performer3D(self.character, config.app, (target[0], 0.0, target[2]),
                                      math.atan2(right[2], right[0]))
         self.panning = False
+        self._follow_tick = 0
         self.resize(window_size)
 
     # --- the picture ----------------------------------------------------------------------
@@ -327,6 +330,10 @@ class Stage3D(SessionClock):
         if abs(over_x) < 1.0 and over_y < 1.0:
             self.panning = False
             return
+        self._follow_tick += 1
+        if self._follow_tick % FOLLOW_EVERY:
+            return
+        dt *= FOLLOW_EVERY
         _, _, forward = camera.basis()
         depth = float(np.median(seen[:, 2])) if (seen[:, 2] > 0.05).all() else 1.0
         metres = depth / camera.focal_px                # one pixel at the character
