@@ -30,6 +30,21 @@ if str(REPO_ROOT) not in sys.path:
 import pytest  # noqa: E402
 
 
+@pytest.hookimpl(tryfirst=True)
+def pytest_cmdline_main(config: pytest.Config) -> None:
+    """The whole run (`python -m pytest`, no files named) uses every core: pytest-xdist,
+    one test file per worker (module fixtures and the order within a file hold). Named
+    files (`python -m pytest tests/test_x.py`) stay in one process, as does `-n 0`,
+    `-p no:xdist`, `--pdb` and --collect-only."""
+    if (config.pluginmanager.hasplugin("xdist") and not hasattr(config, "workerinput")
+            and "PYTEST_XDIST_WORKER" not in os.environ
+            and config.args_source == pytest.Config.ArgsSource.TESTPATHS
+            and config.getoption("numprocesses", None) is None
+            and not config.getoption("collectonly") and not config.getoption("usepdb")):
+        config.option.numprocesses = "auto"
+        config.option.dist = "loadfile"
+
+
 @pytest.fixture
 def app(tmp_path):
     """A headless app on a virtual clock, saving into tmp_path (tests/app_helpers.py);

@@ -224,10 +224,13 @@ def test_every_command_gives_a_finite_result_quickly(tmp_path: Path, capsys, com
                                                      name: str) -> None:
     strokes, mode = FINITE[name]
     path = session_file(tmp_path, strokes, mode)
-    start = time.perf_counter()
+    # the bound guards the hang and work growing with the numbers (issue 13: minutes), on
+    # this process's own CPU time, which a busy machine (or a parallel test run) does not
+    # inflate the way it does wall time
+    start = time.process_time()
     status = cli.main(COMMANDS[command](str(path), tmp_path))
     captured = capsys.readouterr()
-    assert time.perf_counter() - start < 5.0
+    assert time.process_time() - start < 5.0
     if command == "export" and mode == "3d":     # BVH from 3D is issue 14: one line
         assert status == 2 and captured.err.count("\n") == 1
         return

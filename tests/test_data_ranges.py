@@ -150,10 +150,10 @@ def test_hostile_files_are_refused_quickly_in_one_line(tmp_path: Path, case: str
     text, expected = BAD_FILES[case]
     path = tmp_path / "bad.yaml"
     path.write_bytes(text if isinstance(text, bytes) else text.encode("utf-8"))
-    start = time.perf_counter()
+    start = time.process_time()          # this process's CPU: a busy machine does not count
     message = one_line_error(read_yaml, path)
     assert message == f"{path}: {expected}" or message.startswith(f"{path}: {expected}")
-    assert time.perf_counter() - start < 5.0
+    assert time.process_time() - start < 5.0
 
 
 def test_a_file_over_the_size_limit_is_refused_before_parsing(tmp_path: Path,
