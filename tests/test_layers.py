@@ -38,11 +38,6 @@ KNOWN: dict[tuple[str, str], str] = {
         "a drawn character is checked by the file reader's rules (in a function)",
     ("doodles.character.sketch_links", "doodles.io.character"):
         "a drawn character is checked by the file reader's rules (in a function)",
-    ("doodles.motion.doodle", "doodles.world.scene"):
-        "Scene (the ground and thresholds) is a core type living in world/; moving it "
-        "touches the app, being rebuilt (issue 17)",
-    ("doodles.motion.parse", "doodles.world.scene"): "Scene lives in world/ (as above)",
-    ("doodles.motion.simulate", "doodles.world.scene"): "Scene lives in world/ (as above)",
     ("doodles.motion.simulate", "doodles.io.character"):
         "simulate_session is a service (a session's level and character); it moves out of "
         "motion/ with the one timeline (Deliver 3)",

@@ -8,12 +8,15 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from doodles.sketch.clock import DRAWING_RANGE_PX
 from doodles.sketch.types import Gesture
-from doodles.world.scene import Scene
+
+if TYPE_CHECKING:    # the scene is passed in; world/ is a layer above (tests/test_layers.py)
+    from doodles.world.scene import Scene
 
 
 @dataclass(frozen=True)

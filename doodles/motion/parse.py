@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -20,7 +21,9 @@ from doodles.motion.synth.registry import Registry, default_registry
 from doodles.motion.types import Motion
 from doodles.sketch.clock import clocked
 from doodles.sketch.types import Gesture
-from doodles.world.scene import Scene
+
+if TYPE_CHECKING:    # the scene is passed in; world/ is a layer above (tests/test_layers.py)
+    from doodles.world.scene import Scene
 
 __all__ = ["Doodle", "ParseState", "doodle_of", "make_motion", "parse_motions"]
 

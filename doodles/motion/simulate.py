@@ -17,6 +17,7 @@ import itertools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -30,7 +31,9 @@ from doodles.motion.synth.pose import Draft, solve
 from doodles.motion.synth.registry import ControllerSpec, controller_for, default_controllers
 from doodles.motion.synth.runner import Body, Foot, Run
 from doodles.motion.types import Motion
-from doodles.world.scene import Scene
+
+if TYPE_CHECKING:    # the scene is passed in; world/ is a layer above (tests/test_layers.py)
+    from doodles.world.scene import Scene
 
 OUTPUT_JOINTS = JOINT_NAMES          # head neck pelvis elbows hands knees ankles heels toes + spine
 
