@@ -314,6 +314,9 @@ def test_in_3d_the_stroke_is_coloured_and_the_character_moves_before_pen_up(app)
     post_mouse("up", *steps[-1][:2])
     app.frame()
     settle(app)
+    app.frame()
+    shot = pygame.surfarray.array3d(app.window)
+    assert int((shot == palette.BLUE).all(axis=2).sum()) > 100   # still coloured after
     plan = stage.drawing.strokes[-1].plan
     assert [m.kind for m in plan.motions] == ["walk"] * 4
     ends = [f for f in stage.performer.timeline.ends]

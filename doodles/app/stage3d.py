@@ -49,7 +49,7 @@ from doodles.world.map3d import PX_PER_M
 from doodles.world.plan3d import Plan3D, plan_stroke, unrolled_scene
 
 from . import palette
-from .canvas import InkLayer, View
+from .canvas import InkLayer, View, draw_marker, marker_indices
 from .drawing3d import Drawing3D, Seen, Stroke3D
 from .performer3d import Performer3D
 from .stage import SessionClock, draw_pencil
@@ -375,7 +375,7 @@ class Stage3D(SessionClock):
         (from the cached ground and grid, drawn again only for a new camera)."""
         strokes = self.drawing.strokes
         cached = self._background
-        key = (self.camera, size)
+        key = (self.camera, size, self.panning)   # a glide's frames: no markers (cheaper)
         if cached is None or cached[0] != key:
             cached = self._background = (key, self._ground_for(size).copy(), [])
         painted = cached[2]
@@ -383,9 +383,35 @@ class Stage3D(SessionClock):
             self._background = None
             return self._background_for(size)
         for s in strokes[len(painted):]:
-            draw3d.draw_path(cached[1], self.camera, s.path, self.view.scale, palette.PEN)
+            self._paint_path(cached[1], s, markers=not self.panning)
             painted.append(id(s))
         return cached[1]
+
+    def _paint_path(self, surface: pygame.Surface, stroke: Stroke3D,
+                    markers: bool = True) -> None:
+        """A finished stroke's 3D path, each doodle in its colour and marker as it was
+        while drawn (the pen's ink between them): one projection, a polyline a doodle.
+        While the camera glides the markers wait (they come back when it rests)."""
+        scale = self.view.scale
+        seen = draw3d.screen_path(self.camera, stroke.path, scale, 3)
+        if seen.polyline is None or len(seen.polyline) != len(stroke.path):
+            seen.draw(surface, palette.PEN)          # partly behind the eye: plain ink
+            return
+        seen.draw(surface, palette.PEN)
+        params = self.config.app
+        width = max(3, int(round(params.gesture_width_px * 0.7 * scale)))
+        size = max(2, int(round(params.gesture_width_px * 0.8 * scale)))
+        for gesture in stroke.plan.mapped.gestures[0]:
+            part = seen.polyline[max(0, gesture.start): gesture.end + 1]
+            if len(part) < 2:
+                continue
+            style = palette.style_for(gesture.kind)   # its colour and its shape, as in 2D
+            pygame.draw.lines(surface, style.colour, False, part, width)
+            if not markers:
+                continue
+            for i in marker_indices(np.asarray(part), params.marker_spacing_px * scale):
+                draw_marker(surface, style.marker, tuple(map(int, part[i])), size,
+                            style.colour)
 
     def _live_background(self, background: pygame.Surface) -> pygame.Surface:
         """The background with the stroke being drawn on it, as in 2D: plain ink, each
