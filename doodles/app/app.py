@@ -40,6 +40,7 @@ from .screen import Screen
 from .sheets import FileSheet, LevelSheet
 from .sound import Sounds
 from .stage import Stage
+from .stage3d import Stage3D
 from .stats import FrameStats
 from .store import AUTOSAVE_NAME, Saver, autosave_paths, new_save_path, open_session
 from .widgets import Toast
@@ -264,16 +265,16 @@ class App:
             self.toast.show("sad", f"Fullscreen is not possible here. ({exc})", self.now)
             return
         self.fullscreen = not self.fullscreen
-        self.window = pygame.display.get_surface()
+        self.window = pygame.display.get_surface() or self.window
         for screen in self.screens.values():
             screen.resize(self.size)
 
     # --- saving and opening ---------------------------------------------------------------
-    def autosave(self, stage: Stage) -> None:
+    def autosave(self, stage: Stage | Stage3D) -> None:
         """The page on screen, as it is now (an empty page too: the autosave is never
         behind the screen; the older pages are kept by the rotation, doodles/app/store.py)."""
         if self.options.sessions_dir is not None:
-            if getattr(stage, "mode", "2d") == "3d":
+            if isinstance(stage, Stage3D):
                 self.saver.autosave(stage.level, stage.character_name, stage.records(),
                                     self.sessions_dir / AUTOSAVE_NAME, "3d",
                                     stage.session_camera.to_json())
@@ -285,13 +286,13 @@ class App:
                 self.sessions_dir / AUTOSAVE_NAME,
             )
 
-    def save_now(self, stage: Stage) -> None:
+    def save_now(self, stage: Stage | Stage3D) -> None:
         if not stage.drawing.strokes:
             self.toast.show("hourglass", "Nothing to save yet: draw something first!", self.now)
             return
         self.saver.save_session(stage.session(), new_save_path(self.sessions_dir))
 
-    def save_quietly(self, stage: Stage) -> None:
+    def save_quietly(self, stage: Stage | Stage3D) -> None:
         """Save the page under a new name with no "Saved!" (a failure is still said)."""
         if stage.drawing.strokes:
             self.saver.save_session(stage.session(), new_save_path(self.sessions_dir),
@@ -354,6 +355,7 @@ class App:
         work = self.draw_screen.work
         if work.drawing_now and self.draw_screen.mode == "drawing":  # a replay is not work
             live = work.drawing.live
+            assert live is not None, "drawing_now: a stroke is in progress"
             x, y, t = live[-1] if isinstance(live, list) else live.points[-1]
             work.pen_up(x, y, t)
             self.autosave(work)

@@ -77,7 +77,8 @@ class InkLayer:
     """Background and strokes, cached in one opaque surface the size of the window."""
 
     def __init__(self, scene: Scene, view: View, params: AppParams) -> None:
-        self.scene, self.view, self.params = scene, view, params
+        self.scene: Scene | None = scene
+        self.view, self.params = view, params
         self.background = (
             pygame.Surface(view.window_size).convert()
             if pygame.display.get_surface()

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import time
+from pathlib import Path
 
 import numpy as np
 import pygame
@@ -47,7 +48,7 @@ class CharacterScreen(Screen):
             Button("back", lambda: "close", self.back),
             Button("done", lambda: "happy", self.done, is_on=lambda: self.result.ok),
         ]
-        self.saved_path = None  # the last character file this screen wrote
+        self.saved_path: Path | None = None  # the last character file this screen wrote
         self.reset()
         self.layout(app.size)
 

@@ -60,7 +60,7 @@ class CharacterSheet(Sheet):
                     max(1, int(picture.get_height() * scale)))
             scaled = pygame.transform.smoothscale(picture, size)
             surface.blit(scaled, scaled.get_rect(center=box.center))
-        if self.names[index - 1] == self.app.screens["draw"].work.character_name:
+        if self.names[index - 1] == self.app.draw_screen.work.character_name:
             pygame.draw.rect(surface, (230, 159, 0), rect.inflate(6, 6), 6, border_radius=16)
         caption(surface, rect, self.names[index - 1])
 

@@ -21,6 +21,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pygame
 
@@ -38,6 +39,9 @@ from .stage import Stage
 from .stage3d import ORBIT_BUTTON_DEG, ORBIT_KEY_DEG, PITCH_KEY_DEG, Stage3D
 from .toolbar import make_toolbar
 from .widgets import ui_scale
+
+if TYPE_CHECKING:
+    from .player import StrokePlayer
 
 DRAWING, DEMO, PLAYING = "drawing", "demo", "playing"
 DEMO_REST_S = 2.5  # between two demo sessions
@@ -66,9 +70,9 @@ class DrawScreen(Screen):
         self.pointer = PointerInput()
         self.page = PageMeter(app.config.sketch)
         self.options = ViewOptions()
-        self.work = Stage(app.config, app.size, level)
+        self.work: Stage | Stage3D = Stage(app.config, app.size, level)
         self.demo_stage: Stage | None = None
-        self.player = None
+        self.player: StrokePlayer | None = None
         self.mode = DRAWING
         self.idle_since = app.now  # the clock's time of the last touch (the idle demo)
         self.rest_s = 0.0
@@ -78,10 +82,10 @@ class DrawScreen(Screen):
         self.toolbar = make_toolbar(self)
         self.toolbar.layout(app.size)
         self.cheer = Cheer()
-        self.cheered: Stage | None = None  # the stage whose goal was reached (cheered once)
+        self.cheered: Stage | Stage3D | None = None  # whose goal was reached (cheered once)
 
     @property
-    def stage(self) -> Stage:
+    def stage(self) -> Stage | Stage3D:
         return self.demo_stage if self.mode == DEMO and self.demo_stage else self.work
 
     def enter(self, **options: object) -> None:
@@ -112,7 +116,7 @@ class DrawScreen(Screen):
             self.app.save_now(self.work)
         elif ctrl and event.key == pygame.K_o:
             self.app.switch("open")
-        elif event.key in ORBIT_KEYS and self.is_3d:
+        elif event.key in ORBIT_KEYS and isinstance(self.work, Stage3D):
             self.work.orbit(*ORBIT_KEYS[event.key])
             self.app.autosave(self.work)  # the camera is part of the session
         elif event.key in (pygame.K_F1, pygame.K_QUESTION) or event.unicode == "?":
@@ -196,7 +200,8 @@ class DrawScreen(Screen):
     def is_3d(self) -> bool:
         return isinstance(self.work, Stage3D)
 
-    def _stage(self, level: str, character: str, three_d: bool | None = None):
+    def _stage(self, level: str, character: str,
+               three_d: bool | None = None) -> Stage | Stage3D:
         three_d = self.is_3d if three_d is None else three_d
         kind = Stage3D if three_d else Stage
         return kind(self.app.config, self.app.size, level, character)
@@ -222,10 +227,11 @@ class DrawScreen(Screen):
             new = self._stage(level, character, three_d)
             strokes = old.session().strokes
             if isinstance(new, Stage3D):
-                same_view = isinstance(old, Stage3D) and (old.scene.width, old.scene.height) == (
-                    new.scene.width, new.scene.height)
-                new.adopt(strokes, camera=old.session_camera if same_view else None,
-                          view=old.camera if same_view else None)
+                if isinstance(old, Stage3D) and (old.scene.width, old.scene.height) == (
+                        new.scene.width, new.scene.height):   # the same view: kept
+                    new.adopt(strokes, camera=old.session_camera, view=old.camera)
+                else:
+                    new.adopt(strokes)
             else:
                 new.adopt(strokes)
             self._probe(new)
@@ -237,7 +243,7 @@ class DrawScreen(Screen):
         return True
 
     def orbit(self) -> None:
-        if self.is_3d:
+        if isinstance(self.work, Stage3D):
             self.work.orbit(ORBIT_BUTTON_DEG)
             self.app.autosave(self.work)
 
@@ -249,9 +255,10 @@ class DrawScreen(Screen):
         from .player import StrokePlayer
 
         self.wake()
-        self.work = self._stage(session.level, session.character, session.mode == "3d")
-        if session.mode == "3d":
-            self.work.camera = self.work.load_camera(session)
+        stage = self._stage(session.level, session.character, session.mode == "3d")
+        if isinstance(stage, Stage3D):
+            stage.camera = stage.load_camera(session)
+        self.work = stage
         self.player = StrokePlayer(session.strokes, self.app.config.app)
         self.mode = PLAYING
 
@@ -331,7 +338,8 @@ class DrawScreen(Screen):
         """A motion just begun does what the level asks: burst when it ends (once)."""
         stage = self.stage
         run, goal = stage.performer.run, stage.scene.goal
-        if run is None or self.cheered is stage or not goal_reached(goal, (run.motion,)):
+        if run is None or goal is None or self.cheered is stage or not goal_reached(
+                goal, (run.motion,)):
             return
         self.cheered = stage
         speed = self.app.config.app.slow_motion if self.options.slow else 1.0

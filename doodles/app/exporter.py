@@ -23,6 +23,7 @@ from . import palette
 if TYPE_CHECKING:
     from .app import App
     from .stage import Stage
+    from .stage3d import Stage3D
 
 GIF_FPS = 25
 GIF_SIZE = (960, 540)
@@ -69,7 +70,7 @@ def export_paths(sessions_dir: Path) -> tuple[Path, Path]:
     return base.with_suffix(".gif"), base.with_suffix(".bvh")
 
 
-def export_now(app: App, stage: Stage) -> None:
+def export_now(app: App, stage: Stage | Stage3D) -> None:
     """Write the stage's drawing as GIF and BVH; a toast says where, or what went wrong."""
     if not stage.drawing.strokes:
         app.toast.show("hourglass", "Nothing to share yet: draw something first!", app.now)

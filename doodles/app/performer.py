@@ -133,7 +133,7 @@ class Performer:
     # --- stepping -----------------------------------------------------------------------
     def update(self, dt: float) -> list[str]:
         """Advance playback by dt seconds; the kinds of the motions that started."""
-        started = []
+        started: list[str] = []
         added, self._added = self._added, False
         if self.run is None and self.queue:
             budget = 0 if added else START_POSES_PER_UPDATE
@@ -205,6 +205,7 @@ class Performer:
         """Play the first queued motion, prepared (self.pending), from its t_begin."""
         motion = self.queue.popleft()
         pending, self.pending = self.pending, None
+        assert pending is not None, "a motion starts only once it is prepared"
         if pending.placed:
             self.trail.clear()
         self.fresh = False

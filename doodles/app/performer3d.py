@@ -44,7 +44,7 @@ class Performer3D:
         self._added = False      # a stroke came this update: its analysis and plan had it
         self.frame: Frame3D = self.timeline.resting_frame(0.0)   # its motions start when
         self._seen: int | None = None                             # prepared (update)
-        self._flight = None
+        self._flight: object | None = None   # the plan whose flight was noted last
         self._trail_clock = 0.0
         self.trail.clear()
         self.flights.clear()

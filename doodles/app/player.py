@@ -10,10 +10,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from doodles.config import AppParams
 
-from .stage import Stage
+if TYPE_CHECKING:
+    from .stage import Stage
+    from .stage3d import Stage3D
 
 LEAD_IN_S = 0.4  # a moment to see the scene before the pen moves
 
@@ -68,7 +71,7 @@ class StrokePlayer:
     def done(self) -> bool:
         return self.next >= len(self.steps)
 
-    def update(self, stage: Stage, dt: float) -> None:
+    def update(self, stage: Stage | Stage3D, dt: float) -> None:
         self.elapsed += dt
         feed = {"down": stage.pen_down, "move": stage.pen_move, "up": stage.pen_up}
         while self.next < len(self.steps) and self.steps[self.next].at_s <= self.elapsed:
@@ -77,7 +80,7 @@ class StrokePlayer:
             stage.pen = None if step.kind == "up" else (step.x, step.y)
             self.next += 1
 
-    def stop(self, stage: Stage) -> None:
+    def stop(self, stage: Stage | Stage3D) -> None:
         """Stop feeding; a stroke in progress ends where the pen is."""
         if stage.drawing_now and self.next:
             last = self.steps[self.next - 1]

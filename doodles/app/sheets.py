@@ -264,7 +264,7 @@ class LevelSheet(Sheet):
 
     def load(self) -> None:
         self.levels = known_names(level_dirs())
-        self.pictures = []
+        self.pictures: list[tuple[pygame.Surface | None, str]] = []
         for name in self.levels:
             try:
                 self.pictures.append(
@@ -286,7 +286,7 @@ class LevelSheet(Sheet):
         if picture is not None:
             scaled = pygame.transform.smoothscale(picture, fit(picture.get_size(), box.size))
             surface.blit(scaled, scaled.get_rect(center=box.center))
-        if self.levels[index] == self.app.screens["draw"].work.level:
+        if self.levels[index] == self.app.draw_screen.work.level:
             pygame.draw.rect(surface, palette.ORANGE, rect.inflate(6, 6), 6, border_radius=16)
         caption(surface, rect, title)
 

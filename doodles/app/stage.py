@@ -7,6 +7,7 @@ pixels and clock stamps into those. update() changes state, draw() only reads it
 from __future__ import annotations
 
 import dataclasses
+from typing import Any
 
 import numpy as np
 import pygame
@@ -30,6 +31,7 @@ class SessionClock:
     """Session seconds for a stage (2D or 3D) whose drawing has `strokes` with `points`."""
 
     origin: float | None = None
+    drawing: Any  # the stage's Drawing (2D) or Drawing3D
 
     def session_time(self, stamp: float) -> float:
         """Clock stamp to session seconds; the first stroke starts the session's clock."""

@@ -87,7 +87,8 @@ class Stage3D(SessionClock):
         self.finished: list[Stroke3D] = []
         self.pen: tuple[float, float] | None = None
         self.live_gestures: list = []     # the stroke being drawn: its gestures so far,
-        self._start = (None, None, None)  # where and how it starts (after, heading, camera)
+        self._start: tuple[np.ndarray | None, float | None, Camera] = (None, None, self.camera)
+        # (where and how it starts: after, heading, camera)
         self._sent = 0                    # and how many of its motions were performed
         self.parse_state = ParseState(unrolled_scene(self.scene), config.motion)
         right = self.camera.basis()[0]      # standing below the camera's target, facing right
@@ -117,7 +118,8 @@ class Stage3D(SessionClock):
     def orbit_pivot(self) -> tuple[float, float, float]:
         paths = [s.path for s in self.drawing.strokes if len(s.path)]
         if not paths:
-            return tuple(self.performer.frame.joints["pelvis"])
+            x, y, z = (float(v) for v in self.performer.frame.joints["pelvis"])
+            return (x, y, z)
         ground = np.concatenate(paths)[:, [0, 2]]
         x, z = (ground.min(axis=0) + ground.max(axis=0)) / 2.0
         return (float(x), 0.0, float(z))
@@ -127,7 +129,7 @@ class Stage3D(SessionClock):
         if self.drawing.live is not None:
             self._end_stroke()
         self.drawing.live = [(x, y, t)]
-        self.live_gestures: list = []
+        self.live_gestures = []
         self._live_ink = None
         first = not self.drawing.strokes and not self.performer.busy
         self._start = (None if first else self.performer.final_point,
@@ -161,8 +163,9 @@ class Stage3D(SessionClock):
     def _perform_live(self) -> None:
         """The stroke so far, up to its last certain gesture, planned on the ground: the
         motions certain now and not yet sent go to the performer (a plan of their own)."""
-        gestures = self.live_gestures
-        points = tuple(self.drawing.live[: gestures[-1].end + 1])
+        gestures, live = self.live_gestures, self.drawing.live
+        assert live is not None, "only while a stroke is drawn"
+        points = tuple(live[: gestures[-1].end + 1])
         if len(points) < 2:
             return
         after, heading, camera = self._start
@@ -286,7 +289,7 @@ class Stage3D(SessionClock):
         """The strokes as the session camera sees them (anything with `.points`): a stroke
         drawn under it is itself; one drawn under another is its 3D path projected through
         it (the same ground points, the same planes Q; its moves may differ on opening)."""
-        out = []
+        out: list[Stroke3D | Seen] = []
         camera = self.session_camera
         for s in self.drawing.strokes:
             if s.camera == camera:
@@ -345,9 +348,9 @@ class Stage3D(SessionClock):
         back /= max(float(np.linalg.norm(back)), 1e-9)
         gain = min(1.0, FOLLOW_RATE * dt)
         shift = (side * over_x + back * over_y * 1.5) * metres * gain
-        self.camera = dataclasses.replace(
-            camera, eye=tuple(float(v) for v in np.add(camera.eye, shift)),
-            target=tuple(float(v) for v in np.add(camera.target, shift)))
+        ex, ey, ez = (float(v) for v in np.add(camera.eye, shift))
+        tx, ty, tz = (float(v) for v in np.add(camera.target, shift))
+        self.camera = dataclasses.replace(camera, eye=(ex, ey, ez), target=(tx, ty, tz))
 
     def hint_anchor(self) -> tuple[float, float, float]:
         """Where the hint's arc starts (window px: the character's feet as the camera sees
@@ -359,8 +362,8 @@ class Stage3D(SessionClock):
         right[1] = 0.0
         right /= max(float(np.linalg.norm(right)), 1e-9)
         ahead = feet + right * (0.8 * self.scene.max_step_length / PX_PER_M)
-        x0, y0, _ = self.camera.project(feet)
-        x1, _, _ = self.camera.project(ahead)
+        x0, y0, _ = self.camera.project(feet.tolist())
+        x1, _, _ = self.camera.project(ahead.tolist())
         px, py = self.view.px(x0, y0)
         return float(px), float(py), float(x1 - x0) * self.view.scale
 
@@ -410,7 +413,7 @@ class Stage3D(SessionClock):
             if not markers:
                 continue
             for i in marker_indices(np.asarray(part), params.marker_spacing_px * scale):
-                draw_marker(surface, style.marker, tuple(map(int, part[i])), size,
+                draw_marker(surface, style.marker, (int(part[i][0]), int(part[i][1])), size,
                             style.colour)
 
     def _live_background(self, background: pygame.Surface) -> pygame.Surface:
@@ -424,6 +427,7 @@ class Stage3D(SessionClock):
                                                                  self.config.app), [0, 0])
         _, ink, done = cached
         live, gestures = self.drawing.live, self.live_gestures
+        assert live is not None, "only while a stroke is drawn"
         if done[0] == 0 and live:
             ink.add_dot(live[0])
             done[0] = 1

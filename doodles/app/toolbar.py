@@ -22,10 +22,10 @@ def make_toolbar(screen: DrawScreen) -> Toolbar:
     work = lambda: screen.work  # noqa: E731 - the stage changes when a level is chosen
     opts = screen.options
     has_strokes = lambda: bool(work().drawing.strokes)  # noqa: E731
-    toolbar: Toolbar | None = None
+    made: list[Toolbar] = []        # the toolbar, once made (its "more" button's own)
 
     def more() -> None:
-        toolbar.toggle_more()
+        made[0].toggle_more()
 
     buttons = [
         Button("undo", lambda: "undo", screen.undo, enabled=lambda: work().drawing.can_undo),
@@ -34,7 +34,7 @@ def make_toolbar(screen: DrawScreen) -> Toolbar:
         Button("replay", lambda: "replay", screen.replay, enabled=has_strokes),
         Button("slow", lambda: "slow", lambda: screen.toggle("slow"), is_on=lambda: opts.slow),
         Button("orbit", lambda: "orbit", screen.orbit, shown=lambda: screen.is_3d),
-        Button("more", lambda: "more", more, is_on=lambda: toolbar.expanded),
+        Button("more", lambda: "more", more, is_on=lambda: made[0].expanded),
         Button("character", lambda: "character", lambda: app.switch("characters"), more=True),
         Button("level", lambda: "level", lambda: app.switch("level"), more=True),
         Button("3d", lambda: "3d", screen.toggle_3d, is_on=lambda: screen.is_3d, more=True),
@@ -50,5 +50,5 @@ def make_toolbar(screen: DrawScreen) -> Toolbar:
                is_on=lambda: app.sound.muted, more=True),
         Button("help", lambda: "help", lambda: app.switch("help"), more=True),
     ]
-    toolbar = Toolbar(buttons, app.config.app.button_px, app.config.app.button_gap_px)
-    return toolbar
+    made.append(Toolbar(buttons, app.config.app.button_px, app.config.app.button_gap_px))
+    return made[0]

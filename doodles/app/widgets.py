@@ -86,8 +86,8 @@ class Toolbar:
         self.buttons = list(buttons)
         self.base_size, self.base_gap = size_px, gap_px
         self.expanded = False
-        self.surface: pygame.Surface | None = None
-        self._looks: list[tuple] = []
+        self.surface = pygame.Surface((1, 1), pygame.SRCALPHA)
+        self._looks: list[object] = []
         self._shown: tuple = ()
         self._flash: tuple[Button, float] | None = None
         self.window = (size_px * 16, size_px)
@@ -156,7 +156,8 @@ class Toolbar:
     def draw(self, target: pygame.Surface, now: float) -> None:
         if tuple(b.shown() for b in self.buttons) != self._shown:
             self.layout(self.window)     # a button came or went (the 3D-only ones)
-        looks = [b.look() for b in self.buttons] + [self.expanded]
+        looks: list[object] = [b.look() for b in self.buttons]
+        looks.append(self.expanded)
         if looks != self._looks:
             self._paint(looks)
         target.blit(self.surface, (0, 0))
@@ -170,10 +171,11 @@ class Toolbar:
                                  max(3, button.rect.w // 18),
                                  border_radius=max(8, button.rect.w // 5))
 
-    def _paint(self, looks: list[tuple]) -> None:
+    def _paint(self, looks: list[object]) -> None:
         self._looks = looks
         self.surface.fill((0, 0, 0, 0))
-        for button, (icon, on, enabled) in zip(self.buttons, looks):
+        for button in self.buttons:
+            icon, on, enabled = button.look()
             if button.rect.w and (self.expanded or not button.more):
                 paint_button(self.surface, button.rect, icon, on, enabled)
 
