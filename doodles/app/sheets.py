@@ -186,7 +186,7 @@ class Sheet(Screen):
 
 def caption(surface: pygame.Surface, rect: pygame.Rect, text: str) -> None:
     """Small words under a card's picture, for grown-ups (sized to the card)."""
-    size = max(14, min(40, rect.w // 13))
+    size = max(14, min(90, rect.w // 13))
     label = get_font(size).render(text, True, palette.INK)
     if label.get_width() > rect.w - 8:
         label = pygame.transform.smoothscale(label, (rect.w - 8, label.get_height()))
@@ -220,6 +220,13 @@ class FileSheet(Sheet):
         self.entries = list_sessions(self.app.sessions_dir, limit=None)
         self.pictures: dict[int, pygame.Surface | None] = {}
 
+    def picture_size(self) -> tuple[int, int]:
+        """A card's picture at the size it is shown (sharp on a big window too)."""
+        if not self.cards:
+            return (300, 170)
+        card = self.cards[0]
+        return max(60, card.w - 16), max(40, card.h - card.w // 7)
+
     def show_page(self) -> None:
         """The pictures of the page's files (each file read once while the sheet is up)."""
         for index in range(self.first, min(self.count(), self.first + self.per_page)):
@@ -228,7 +235,7 @@ class FileSheet(Sheet):
             try:
                 session = load_session(self.entries[index].path)
                 self.pictures[index] = thumbnail(
-                    (300, 170), session.level, session.character, session.strokes)
+                    self.picture_size(), session.level, session.character, session.strokes)
             except Exception:  # noqa: BLE001 - whatever is wrong in a file: a sad card
                 self.pictures[index] = None
 
