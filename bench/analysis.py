@@ -1,13 +1,15 @@
 """How much the sketch analyser costs per point, and how that grows with the stroke.
 
-    python bench/analysis.py [--repeat N]
+    python bench/analysis.py [--repeat N] [--analyser rules|parse]
 
 Feeds a long stroke made of the human-like corpus doodles, chained end to end (walks,
 jumps, loops, hats, spikes, lines; turning round, mirrored, before the pen would leave
 the drawing range), point by point into the incremental Analyzer, for
 10,000 and 100,000 points; prints microseconds per point, and the ratio of the two
-(1.0 means the cost per point does not grow: linear time). A figure, not a test: this
-machine is shared and noisy, so it is printed, never asserted.
+(1.0 means the cost per point does not grow: linear time), and the worst single point
+(the longest one add() call took). A scribble (a random walk in whole pixels, the kind of
+stroke that used to cost the rules 70-110 ms for one point) is timed the same way. A
+figure, not a test: this machine is shared and noisy, so it is printed, never asserted.
 """
 
 from __future__ import annotations
@@ -21,6 +23,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+import dataclasses  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from doodles.config import default_config  # noqa: E402
 from doodles.sketch.analyzer import Analyzer  # noqa: E402
 
 BAND_PX = (200.0, 15_000.0)   # the pen stays within the drawing range (sketch/clock.py)
@@ -60,31 +67,61 @@ def stroke_of(n: int, doodles: list[list[list[float]]]) -> list[list[float]]:
     return out
 
 
-def time_per_point(points: list[list[float]], repeat: int) -> tuple[float, int]:
-    best = float("inf")
+def scribble(n: int, seed: int = 14) -> list[list[float]]:
+    """A child's pen wandering: a random walk of whole pixels at 120 Hz, kept on screen."""
+    rng = np.random.default_rng(seed)
+    x, y = 640.0, 400.0
+    out = []
+    for k in range(n):
+        x = min(1200.0, max(80.0, x + rng.normal(0, 9)))
+        y = min(680.0, max(80.0, y + rng.normal(0, 9)))
+        out.append([round(x), round(y), k / 120])
+    return out
+
+
+def time_per_point(points: list[list[float]], repeat: int, sketch) -> tuple[float, float, int]:
+    """Best-of-repeat microseconds per point, the worst single point (ms), gestures."""
+    best, worst = float("inf"), 0.0
     found = 0
+    clock = time.perf_counter
     for _ in range(repeat):
-        analyzer = Analyzer()
-        start = time.perf_counter()
+        analyzer = Analyzer(sketch)
+        start = clock()
+        slowest = 0.0
         for x, y, t in points:
+            before = clock()
             found += len(analyzer.add(x, y, t))
+            slowest = max(slowest, clock() - before)
+        before = clock()
         found += len(analyzer.finish())
-        best = min(best, time.perf_counter() - start)
-    return best / len(points) * 1e6, found // repeat
+        slowest = max(slowest, clock() - before)
+        best = min(best, clock() - start)
+        worst = max(worst, slowest)
+    return best / len(points) * 1e6, worst * 1e3, found // repeat
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3, help="best of N runs")
+    parser.add_argument("--analyser", choices=["rules", "parse"], default=None)
     args = parser.parse_args(argv)
+    sketch = default_config().sketch
+    if args.analyser:
+        sketch = dataclasses.replace(sketch, analyser=args.analyser)
+    print(f"analyser: {sketch.analyser}")
     source = corpus_doodles()
     results = {}
     for n in (10_000, 100_000):
-        us, gestures = time_per_point(stroke_of(n, source), args.repeat if n <= 10_000 else 1)
+        us, worst, gestures = time_per_point(stroke_of(n, source),
+                                             args.repeat if n <= 10_000 else 1, sketch)
         results[n] = us
-        print(f"{n:>7,} points: {us:6.1f} us per point ({gestures} gestures)")
+        print(f"{n:>7,} points: {us:6.1f} us per point, worst point {worst:6.2f} ms "
+              f"({gestures} gestures)")
     print(f"growth 10k -> 100k: {results[100_000] / results[10_000]:.2f}x per point "
           f"(1.00 = linear)")
+    us, worst, gestures = time_per_point(scribble(10_000), args.repeat, sketch)
+    print(f"scribble 10,000 points: {us:6.1f} us per point, worst point {worst:6.2f} ms "
+          f"({gestures} gestures)")
     return 0
 
 

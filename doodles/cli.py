@@ -219,7 +219,7 @@ def cmd_analyze(args: argparse.Namespace) -> int:
     status = EXIT_OK
     for file in args.files:
         try:
-            result = {"file": file, **analyze_file(file, config)}
+            result = {"file": file, **analyze_file(file, config, live=args.json)}
             text = json.dumps(result, allow_nan=False) if args.json else format_table(result)
         except Problem as exc:
             status = fail(str(exc))
@@ -231,12 +231,13 @@ def cmd_analyze(args: argparse.Namespace) -> int:
     return status
 
 
-def analyze_file(file: str, config: Config) -> dict:
-    """The analysis of one session file as JSON-ready data; Problem if it cannot be had."""
+def analyze_file(file: str, config: Config, live: bool = False) -> dict:
+    """The analysis of one session file as JSON-ready data; Problem if it cannot be had.
+    live: each motion also says when the live analyser handed it over (committed_at)."""
     session = read_session(file)
     try:
         scene = scene_for(session.level, session.character, config)
-        analysis = pipeline.analyze(session.strokes, scene, config)
+        analysis = pipeline.analyze(session.strokes, scene, config, live=live)
     except DataError as exc:          # the session's level or character file is broken
         raise Problem(f"{file}: {exc}") from None
     except NotImplementedError as exc:

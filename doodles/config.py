@@ -31,6 +31,8 @@ SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 class SketchParams:
     """Thresholds of the sketch analyser (thesis 4.2); see config.yaml for each."""
 
+    analyser: str                 # "rules" or "parse" (issue 14: see config.yaml)
+    parse_commit_margin: float
     min_point_distance_px: float
     resample_spacing_px: float
     vertical_hysteresis_px: float
@@ -403,7 +405,8 @@ SETTING_LIMITS: dict[str, Limits] = {
     "undo_levels": Limits(1, 1000, whole=True),
     "slow_motion": Limits(0, 1, above_low=True),    # a fraction of real speed
     "volume": Limits(0, 1),
-}
+    "parse_commit_margin": Limits(0, 10_000),       # model score units: 0 commits the best
+}                                                   # reading at once
 FALLBACK = Limits(0, 1_000_000)         # a name no rule knows (tests list them: none)
 # pairs that must keep their order: (section, smaller, larger)
 SETTING_ORDER = (("sketch", "bin_h_max_deg", "bin_g_min_deg"),
@@ -417,7 +420,18 @@ def setting_limits(name: str, typ: Any) -> Limits:
     return dataclasses.replace(limits, whole=True) if typ is int else limits
 
 
+# settings that name one of a few ways of doing something
+SETTING_CHOICES: dict[str, tuple[str, ...]] = {
+    "analyser": ("rules", "parse"),
+}
+
+
 def _coerce(value: Any, typ: Any, where: str, path: str) -> Any:
+    if typ is str:
+        choices = SETTING_CHOICES[where.rsplit(".", 1)[-1]]
+        if value not in choices:
+            raise DataError(path, f"{where} must be one of {', '.join(choices)}, not {value!r}")
+        return value
     if typ in (float, int):
         return check_number(value, setting_limits(where.rsplit(".", 1)[-1], typ), where, path)
     raise TypeError(f"unsupported config type {typ}")  # a programming error, not a data error

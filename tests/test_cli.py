@@ -240,13 +240,14 @@ def test_importing_main_does_no_work(capsys: pytest.CaptureFixture[str]) -> None
 
 # --- analyze output, in-process with a stand-in analyser ---------------------------------
 
-def fake_analysis(strokes, scene, config=None) -> Analysis:
-    """What the analyser would say about a step: one arc, one walk."""
+def fake_analysis(strokes, scene, config=None, live=False) -> Analysis:
+    """What the analyser would say about a step: one arc, one walk (live: handed to the
+    character at 0.5 s)."""
     token = Token("a", -180.0, "up", 0, 4)
     gesture = Gesture("arc", "right", 0, 0, len(strokes[0]) - 1, (token,))
     motion = Motion("walk", 0, 0.0, 0.4, (200.0, 620.0), (320.0, 620.0), (260.0, 580.0),
                     "right", (gesture,))
-    return Analysis(((token,),), (gesture,), (motion,))
+    return Analysis(((token,),), (gesture,), (motion,), (0.5,) if live else ())
 
 
 @pytest.fixture
@@ -269,7 +270,8 @@ def test_analyze_json_lines_with_stand_in(cli, tmp_path: Path, capsys) -> None:
                                      "start": 0, "end": 4}],
                        "motions": [{"kind": "walk", "loops": 0, "start_time": 0.0,
                                     "end_time": 0.4, "start": [200.0, 620.0],
-                                    "end": [320.0, 620.0], "apex": [260.0, 580.0]}]}
+                                    "end": [320.0, 620.0], "apex": [260.0, 580.0],
+                                    "committed_at": 0.5}]}
     assert out.err == ""
 
 
@@ -375,6 +377,8 @@ def test_analyze_real_good_and_bad_files(tmp_path: Path) -> None:
     for row in rows:
         for motion in row["motions"]:
             assert set(motion) == {"kind", "loops", "start_time", "end_time", "start", "end",
-                                   "apex"}
+                                   "apex", "committed_at"}
+            # handed to the character live, never before its doodle was drawn (issue 14)
+            assert motion["committed_at"] >= motion["end_time"] - 1e-6
     table = run("analyze", str(example))
     assert table.returncode == 0 and table.stdout.startswith(str(example))

@@ -9,15 +9,14 @@ scene pixels (y down) and session seconds, exactly as a session file stores them
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from doodles.config import Config
-from doodles.motion.parse import ParseState, parse_motions
+from doodles.motion.parse import ParseState
 from doodles.motion.types import Motion
-from doodles.sketch.analyzer import Analyzer
+from doodles.pipeline import StrokeReader
 from doodles.sketch.types import Gesture
 from doodles.world.scene import Scene
 
@@ -43,48 +42,20 @@ class Found:
     motions: list[Motion] = field(default_factory=list)
 
 
-class LiveStroke:
-    """One stroke in progress."""
+class LiveStroke(StrokeReader):
+    """One stroke in progress: the pipeline's live reading (doodles.pipeline.StrokeReader,
+    the same one `analyze --json` times its motions with), answering in Found."""
 
-    def __init__(self, index: int, state: ParseState, config: Config) -> None:
-        self.index = index
-        self.state = state
-        self.analyzer = Analyzer(config.sketch)
-        self.points: list[tuple[float, float, float]] = []
-        self.gestures: list[Gesture] = []
-        self.motions: list[Motion] = []
-        self._pending: list[Gesture] = []
+    def add(self, x: float, y: float, t: float) -> Found:  # type: ignore[override]
+        return Found(*super().add(x, y, t))
 
-    def add(self, x: float, y: float, t: float) -> Found:
-        if self.points and t < self.points[-1][2]:
-            t = self.points[-1][2]  # a clock never runs backwards inside a stroke
-        self.points.append((x, y, t))
-        return self._take(self.analyzer.add(x, y, t), done=False)
-
-    def finish(self) -> tuple[StrokeRecord, Found]:
-        found = self._take(self.analyzer.finish(), done=True)
+    def finish(self) -> tuple[StrokeRecord, Found]:  # type: ignore[override]
+        found = Found(*super().finish())
         points = np.asarray(self.points, dtype=float).reshape(-1, 3)
         record = StrokeRecord(
             points, tuple(self.gestures), tuple(self.motions), self.state.feet_apart
         )
         return record, found
-
-    def _take(self, new: list[Gesture], done: bool) -> Found:
-        found = Found()
-        if not new and not (done and self._pending):
-            return found
-        mine = [dataclasses.replace(g, stroke=self.index) for g in new]
-        self.gestures += mine
-        found.gestures = mine
-        self._pending += mine
-        arr = np.asarray(self.points, dtype=float).reshape(-1, 3)
-        motions, used = parse_motions(
-            self._pending, arr[:, 0], arr[:, 1], arr[:, 2], self.state, done=done
-        )
-        self._pending = self._pending[used:]
-        self.motions += motions
-        found.motions = motions
-        return found
 
 
 class Drawing:

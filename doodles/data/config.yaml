@@ -5,6 +5,13 @@
 # doodles/config.py SETTING_LIMITS, mostly from the unit a name ends in).
 
 sketch:
+  # --- which analyser reads the strokes (issue 14) ---
+  analyser: rules                 # rules: the thresholds below (thesis 4.2, decision by decision);
+                                  # parse: candidates, scored spans and one best parse of the stroke
+                                  # (doodles/sketch/span_parse.py; weights in analyser-model.yaml)
+  parse_commit_margin: 60.0       # parse: a gesture is handed to the character once every reading
+                                  # scoring within this much of the best agrees on it (larger: later,
+                                  # and fewer early readings that the rest of the stroke would change)
   # --- point filter (thesis 4.2: drop points too close to the previous one) ---
   min_point_distance_px: 2.0      # raw points closer than this to the last kept point are jitter
   resample_spacing_px: 3.0        # geometry is measured on points this far apart along the pen path,

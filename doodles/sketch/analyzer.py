@@ -8,6 +8,9 @@ costs time proportional to its own length, once).
 
 analyze_stroke(points) is the batch form: all the tokens first, then the grammar over all
 of them at once. The property tests check the two agree.
+
+`sketch.analyser` in config.yaml chooses between these rules and the parse analyser of
+issue 14 (span_parse.py); Analyzer() and analyze_stroke() give whichever is chosen.
 """
 
 from __future__ import annotations
@@ -22,7 +25,9 @@ from doodles.sketch import gestures as _register_gestures  # noqa: F401 - fills 
 from doodles.sketch.composite import split_composite
 from doodles.sketch.corners import corner_cuts, footfall_at
 from doodles.sketch.grammar import Context, parse
+from doodles.sketch.model import MODEL_PATH, load_model
 from doodles.sketch.rough import RoughSegmenter
+from doodles.sketch.span_parse import ParseAnalyzer
 from doodles.sketch.tokens import HookFilter, TokenStream, merge_colinear_pieces
 from doodles.sketch.track import PenTrack
 from doodles.sketch.types import Gesture, Token
@@ -116,7 +121,7 @@ class TokenBuilder:
         return self.track.ys[b] - self.track.ys[a] if b > a else 0.0
 
 
-class Analyzer:
+class RulesAnalyzer:
     """Incremental analyser: add() points as they come; it returns newly certain gestures."""
 
     def __init__(self, params: SketchParams | None = None) -> None:
@@ -151,10 +156,32 @@ class Analyzer:
         return found
 
 
+class ParsedStroke(ParseAnalyzer):
+    """The parse analyser with the rules analyser's result(): it has no tokens."""
+
+    def result(self) -> StrokeAnalysis:
+        return StrokeAnalysis((), tuple(self.gestures), self.track)
+
+
+def Analyzer(params: SketchParams | None = None) -> RulesAnalyzer | ParsedStroke:  # noqa: N802
+    """The incremental analyser config.yaml's sketch.analyser names (a factory: callers
+    treat it as the class it returns)."""
+    params = params or default_config().sketch
+    if params.analyser == "parse":
+        return ParsedStroke(params, load_model(MODEL_PATH), params.parse_commit_margin)
+    return RulesAnalyzer(params)
+
+
 def analyze_stroke(points: Iterable[Sequence[float]],
                    params: SketchParams | None = None) -> StrokeAnalysis:
     """Batch analysis of one stroke of [x, y, t] points (screen px, y down; seconds)."""
     params = params or default_config().sketch
+    if params.analyser == "parse":
+        parsed = ParsedStroke(params, load_model(MODEL_PATH), params.parse_commit_margin)
+        for p in points:
+            parsed.add(float(p[0]), float(p[1]), float(p[2]))
+        parsed.finish()
+        return parsed.result()
     builder = TokenBuilder(params)
     tokens: list[Token] = []
     for p in points:

@@ -1,0 +1,79 @@
+"""How long after the pen finishes a doodle its motion reaches the character (issue 14).
+
+    python bench/latency.py [--analyser rules|parse] [--sets tuning,heldout,...]
+
+Each doodle of the sets is read live, point by point, as the app reads it
+(doodles.pipeline.commit_times). For each motion, the delay is the pen time at which it was
+handed over minus the pen time at which its doodle ended (the motion's end_time: both on
+the session's one clock). Prints the median, 95th percentile and worst delay per set and
+over all, and the share of motions only handed over at pen-up.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from bench.recognition import CORPUS, OUTSIDE, with_analyser  # noqa: E402
+
+DEFAULT_SETS = ("tuning", "heldout", *OUTSIDE)
+
+
+def delays(split: str, analyser: str | None) -> tuple[list[float], int]:
+    from doodles.pipeline import commit_times
+    from doodles.world.scene import flat_scene
+
+    scene, config = flat_scene(), with_analyser(analyser)
+    folder = OUTSIDE.get(split, CORPUS / split)
+    labels = json.loads((folder / "labels.json").read_text())
+    out: list[float] = []
+    at_pen_up = 0
+    for name in sorted(labels):
+        if labels[name].get("unlabelled"):
+            continue
+        strokes = json.loads((folder / name).read_text())["strokes"]
+        timed = commit_times(strokes, scene, config)
+        pen_up = max((p[2] for p in strokes[-1]), default=0.0) if strokes else 0.0
+        for motion, t in timed:
+            out.append(max(0.0, t - motion.end_time))
+            at_pen_up += t >= pen_up
+    return out, at_pen_up
+
+
+def line(name: str, values: list[float], at_pen_up: int) -> str:
+    if not values:
+        return f"{name:12s} no motions"
+    v = np.asarray(values)
+    return (f"{name:12s} {len(v):5d} motions  median {np.median(v):.3f} s  "
+            f"p95 {np.percentile(v, 95):.3f} s  worst {v.max():.3f} s  "
+            f"at pen-up {100 * at_pen_up / len(v):4.1f} %")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--analyser", choices=["rules", "parse"], default=None)
+    ap.add_argument("--sets", default=",".join(DEFAULT_SETS))
+    args = ap.parse_args(argv)
+    name = args.analyser or with_analyser(None).sketch.analyser
+    print(f"analyser: {name}")
+    every: list[float] = []
+    every_up = 0
+    for split in args.sets.split(","):
+        values, up = delays(split, args.analyser)
+        print(line(split, values, up), flush=True)
+        every += values
+        every_up += up
+    print(line("all", every, every_up))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

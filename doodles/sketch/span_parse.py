@@ -1,0 +1,642 @@
+"""The parse analyser (issue 14): cut candidates, scored spans, a semi-Markov parse.
+
+Thesis 7.1 names the way forward: segmentation and recognition as one optimisation rather
+than a pile of rules. Here:
+
+1. The front end (PenTrack, RoughSegmenter) is the rules analyser's. `CandidateFinder`
+   proposes where a gesture may begin or end: vertical turns (4.2.2), bends at 9 and 30 px
+   (4.2.3), pen rests and sharp slow-downs (4.2.3's speed cue), each with its features.
+2. Every span between two candidates is measured (spans.span_features) and scored for each
+   class by the learned model (model.py): arc, spike, hat, line, up-loop and down-loop with
+   1..n loops, and "none" (a lead-in, a hook, the pen running out) at the stroke's ends.
+3. A semi-Markov Viterbi finds the best reading of the whole stroke: the sum of its spans'
+   scores and of a score for each boundary between them (learned too: cheap where the pen
+   came down to the ground and stopped, dear in the air).
+4. Live, it is a fixed-lag decoder: a span may reach back at most MAX_SPAN candidates, so
+   the final reading passes through one of the last MAX_SPAN candidates, and a gesture on
+   the best path to every one of them is certain. Those are committed at once; what is
+   committed is never taken back, and the batch reading (the same decoder run to the end)
+   is the same by construction.
+
+Work per point: a new candidate scores at most MAX_SPAN spans, each O(1) from prefix sums
+plus one slice for its apex.
+"""
+
+from __future__ import annotations
+
+import math
+from bisect import bisect_right
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from doodles.config import SketchParams
+from doodles.sketch.model import CLASSES, LOOP_CLASSES, SpanModel
+from doodles.sketch.rough import RoughSegmenter
+from doodles.sketch.spans import (
+    BEND_SCALES,
+    CANDIDATE_BEND_DEG,
+    CHORD,
+    FEATURE_NAMES,
+    Prefix,
+    span_features,
+)
+from doodles.sketch.track import PenTrack
+from doodles.sketch.types import Gesture
+
+MAX_SPAN = 24          # a span reaches over at most this many candidates (3 loops need ~18)
+LAG = 16               # samples after a point before its bend test is complete (30 px arms
+                       # and a local maximum over 5 samples either side)
+NEVER_SILENT_RISE_PX = 20.0   # a stroke this tall is some move (the smallest step is ~20 px)
+END_SLACK = 5          # samples (15 px)
+CORNER_DEG = 60.0      # a bend this sharp at 30 px is a corner (a hat's, a spike's tip)
+SLOW_RATIO = 2.5       # a sample this much slower than its neighbourhood is a candidate
+NONE = CLASSES.index("none")
+LOOP_INDEX = {CLASSES.index(c): k for k, c in enumerate(LOOP_CLASSES)}
+LOW, HIGH, BEND, REST, SLOW, END = 1, 2, 4, 8, 16, 32
+PRIORITY = (LOW, REST, BEND, SLOW)
+MERGE = 3              # samples (9 px): candidates this close are one
+CHECK_EVERY = 8        # samples (24 px) between two looks for what can be committed
+
+
+@dataclass(frozen=True)
+class Candidate:
+    index: int                    # resampled sample
+    flags: int
+    features: tuple[float, ...]   # model.BOUNDARY_FEATURES
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One span of the best path: the class it was read as, over candidates i..j."""
+    i: int
+    j: int
+    cls: int
+    loops: int
+
+
+class CandidateFinder:
+    """Proposes cut candidates over a growing track; each is final once nothing to come can
+    change it (LAG samples later, and not at the rough segmenter's pending extreme)."""
+
+    def __init__(self, params: SketchParams) -> None:
+        self.p = params
+        self.rough = RoughSegmenter(params.vertical_hysteresis_px)
+        self.turns: dict[int, int] = {}       # sample -> LOW / HIGH, from the rough segmenter
+        self.lows: list[int] = []
+        self.highs: list[int] = []
+        self.corners: list[int] = []          # samples bent at least CORNER_DEG (30 px arms)
+        self.pushed = 0
+        self.scanned = 0                      # samples whose candidate test is done
+        self.bs: list[float] = []             # bend at the small and the wide scale
+        self.bw: list[float] = []
+        self.ymin: list[float] = []
+        self.ymax: list[float] = []
+        self.pending: list[tuple[int, int]] = []   # (sample, flags) found, not yet final
+        self.held: Candidate | None = None   # final, but the next may still merge with it
+        self.checkpoints: list[int] = []      # samples where the parse looks again
+        self.next_check = CHECK_EVERY
+        self.emitted = 0
+
+    def update(self, pre: Prefix, finished: bool) -> list[Candidate]:
+        n = pre.n
+        for i in range(self.pushed, n):
+            y = float(pre.y[i])
+            self.ymin.append(min(y, self.ymin[-1]) if self.ymin else y)
+            self.ymax.append(max(y, self.ymax[-1]) if self.ymax else y)
+            b = self.rough.push(i, pre.y)
+            if b is not None:
+                kind = HIGH if self.rough.direction < 0 else LOW
+                self.turns[b] = kind
+                (self.highs if kind == HIGH else self.lows).append(b)
+        self.pushed = n
+        # bends: sample k needs k + BEND_SCALES[1]; its local-maximum test 5 more
+        ready = n if finished else max(0, n - BEND_SCALES[1])
+        for k in range(len(self.bs), ready):
+            self.bs.append(_bend(pre, k, BEND_SCALES[0]))
+            self.bw.append(_bend(pre, k, BEND_SCALES[1]))
+        test_to = n if finished else max(0, n - LAG)
+        for k in range(self.scanned, test_to):
+            flags = self._flags(pre, k, n)
+            if flags:
+                self.pending.append((k, flags))
+        self.scanned = max(self.scanned, test_to)
+        # final: below the horizon, and not where the rough segmenter may still put a turn
+        horizon = n if finished else min(test_to, self._rough_pending())
+        out = []
+        keep = []
+        for k, flags in sorted(self.pending):
+            if k < horizon:
+                out.append(self._candidate(pre, k, flags | self.turns.get(k, 0)))
+            else:
+                keep.append((k, flags))
+        self.pending = keep
+        # rough turns that were not bend/slow/rest candidates themselves
+        for b, kind in sorted(self.turns.items()):
+            if self.emitted <= b < horizon and not any(c.index == b for c in out):
+                out.append(self._candidate(pre, b, kind))
+        # no gesture begins or ends at a top the pen turned at (of 1,750 such candidates in
+        # the training parses one was a boundary): they stay features of the spans
+        # where the parse looks again for what it can commit: at tops, and every
+        # CHECK_EVERY samples (a long line or a pause has no candidates to look at)
+        tops = [c.index for c in out if c.flags & HIGH]
+        regular = list(range(self.next_check, horizon, CHECK_EVERY))
+        if regular:
+            self.next_check = regular[-1] + CHECK_EVERY
+        self.checkpoints += sorted(tops + regular)
+        out = sorted((c for c in out if not c.flags & HIGH), key=lambda c: c.index)
+        # turns already handled: forget the ones below the horizon
+        self.turns = {b: k for b, k in self.turns.items() if b >= horizon}
+        self.emitted = max(self.emitted, horizon)
+        return self._merged(pre, out, horizon, finished)
+
+    def _merged(self, pre: Prefix, out: list[Candidate], horizon: int,
+                finished: bool) -> list[Candidate]:
+        """Candidates within MERGE samples of each other are one: two readings that differ
+        only by which of them a gesture ends at are the same reading (and would never agree
+        to be committed). The one kept is the likeliest boundary (PRIORITY)."""
+        merged = []
+        for c in out:
+            held = self.held
+            if held is not None and c.index - held.index <= MERGE:
+                keep = min((held, c), key=lambda k: (_rank(k.flags), k.index))
+                self.held = self._candidate(pre, keep.index, held.flags | c.flags)
+            else:
+                if held is not None:
+                    merged.append(held)
+                self.held = c
+        if self.held is not None and (finished or horizon - self.held.index > MERGE):
+            merged.append(self.held)
+            self.held = None
+        return merged
+
+    def _rough_pending(self) -> int:
+        """Where the rough segmenter's next turn may still fall: at its running extreme.
+        Before the pen has gone 7 px up or down it might fall anywhere back to the start
+        (a line drawn flat): then it does not hold candidates back, and if it comes it is
+        a feature of the spans (lows), not a candidate."""
+        r = self.rough
+        return r.extreme if r.direction != 0 else self.pushed
+
+    def _flags(self, pre: Prefix, k: int, n: int) -> int:
+        flags = 0
+        bs, bw = self.bs, self.bw
+        if bs[k] >= CANDIDATE_BEND_DEG and bs[k] >= max(bs[max(0, k - 3):k + 4]):
+            flags |= BEND
+        if bw[k] >= CANDIDATE_BEND_DEG and bw[k] >= max(bw[max(0, k - 5):k + 6]):
+            flags |= BEND
+            if bw[k] >= CORNER_DEG:
+                self.corners.append(k)
+        if k + 2 < n and pre.t[k + 2] - pre.t[k] > self.p.pause_s:
+            flags |= REST
+        slow = self._slowness(pre, k, n)
+        if slow >= math.log(SLOW_RATIO) and all(
+                slow >= self._slowness(pre, j, n) for j in range(max(1, k - 3), min(n - 1, k + 4))):
+            flags |= SLOW
+        return flags
+
+    def _slowness(self, pre: Prefix, k: int, n: int) -> float:
+        """log(local mean time per sample / time per sample at k): samples are evenly spaced
+        along the path, so time per sample is 1 / speed."""
+        if k < 1 or k + 1 >= n:
+            return 0.0
+        here = max(float(pre.t[k + 1] - pre.t[k - 1]) / 2, 1e-4)
+        lo, hi = max(0, k - 15), min(n - 1, k + 15)
+        local = max(float(pre.t[hi] - pre.t[lo]) / max(1, hi - lo), 1e-4)
+        return math.log(here / local)
+
+    def _candidate(self, pre: Prefix, k: int, flags: int) -> Candidate:
+        n = pre.n
+        rest = float(pre.t[min(k + 2, n - 1)] - pre.t[k]) if k + 1 < n else 0.0
+        height = (self.ymin[k] if k < len(self.ymin) else 0.0)
+        span = max(self.ymax[k] - self.ymin[k], 20.0)
+        bs = self.bs[k] if k < len(self.bs) else 0.0
+        bw = self.bw[k] if k < len(self.bw) else 0.0
+        feats = (1.0 if flags & LOW else 0.0, 1.0 if flags & HIGH else 0.0,
+                 bs / 180.0, bw / 180.0, min(rest, 1.0), self._slowness(pre, k, n),
+                 (float(pre.y[k]) - height) / span)
+        return Candidate(k, flags, feats)
+
+
+BACK_RUNS = FEATURE_NAMES.index("back_runs")
+
+
+def loop_measures(f: np.ndarray) -> np.ndarray:
+    """What a span's loop count is judged by (model.LOOP_RESIDUALS): winding, back runs."""
+    return np.array([abs(f[1]), f[BACK_RUNS] * 4.0])
+
+
+def loop_count(measured: np.ndarray) -> int:
+    """How many loops a span read as a loop gesture has: one per run backwards (each loop
+    goes back over itself once, thesis 4.2.5), at least one. How well its winding agrees
+    is the loop residual's part of the score."""
+    return max(1, int(round(measured[1])))
+
+
+def _rank(flags: int) -> int:
+    """Which of two merging candidates is kept: a footfall, else a rest, else a bend."""
+    for rank, flag in enumerate(PRIORITY):
+        if flags & flag:
+            return rank
+    return len(PRIORITY)
+
+
+def _bend(pre: Prefix, i: int, k: int) -> float:
+    a, b = max(0, i - k), min(pre.n - 1, i + k)
+    if a == i or b == i:
+        return 0.0
+    ux, uy = pre.x[i] - pre.x[a], pre.y[i] - pre.y[a]
+    vx, vy = pre.x[b] - pre.x[i], pre.y[b] - pre.y[i]
+    nu, nv = math.hypot(ux, uy), math.hypot(vx, vy)
+    if nu < 1e-9 or nv < 1e-9:
+        return 0.0
+    return math.degrees(math.acos(max(-1.0, min(1.0, (ux * vx + uy * vy) / (nu * nv)))))
+
+
+def longest_gap(cands: Sequence[Candidate], i: int, j: int, set_off: list[int],
+                after: int, flag: int = 0) -> int:
+    """Most candidates inside i..j in a row with no backward run setting off between them
+    (set_off: the samples where runs backwards began; only those after `after` count).
+    flag: count only the candidates with this flag (LOW: footfalls in a row), and only
+    those more than END_SLACK samples from the span's ends (a footfall's turn and the
+    corner a gesture starts at may be a few samples apart)."""
+    first = bisect_right(set_off, after)
+    counts: dict[int, int] = {}
+    a, b = cands[i].index + END_SLACK, cands[j].index - END_SLACK if j < len(cands) else math.inf
+    for k in range(i + 1, j):
+        if flag and not (cands[k].flags & flag and a < cands[k].index < b):
+            continue
+        e = bisect_right(set_off, cands[k].index) - first
+        counts[e] = counts.get(e, 0) + 1
+    return max(counts.values(), default=0)
+
+
+def count_inside(cands: Sequence[Candidate], i: int, j: int, flag: int) -> int:
+    """How many candidates with this flag lie inside i..j, more than END_SLACK samples
+    from its ends (REST: the pen rested inside the span; a pause splits a line)."""
+    a, b = cands[i].index + END_SLACK, cands[j].index - END_SLACK if j < len(cands) else math.inf
+    return sum(1 for k in range(i + 1, j) if cands[k].flags & flag and a < cands[k].index < b)
+
+
+LIMIT_NAMES = ("candidates", "gap", "lows_in_a_row", "rests", "back_runs")
+
+
+def span_counts(cands: Sequence[Candidate], pre: Prefix, i: int, j: int, sign: int,
+                growing: bool = False) -> dict[str, int]:
+    """What a class's place in the grammar limits, for the span from candidate i to j
+    (growing: to a candidate still to come, j inside): candidates inside; most of them in
+    a row with no run backwards between; footfalls likewise; pen rests inside; runs
+    backwards (a loop each)."""
+    end = j + 1 if growing else j
+    inside = end - i - 1
+    set_off, after = pre.set_off[-sign], cands[i].index + CHORD
+    last = cands[j].index
+    back = bisect_right(set_off, last) - bisect_right(set_off, after) if last > after else 0
+    if not inside:
+        return {"candidates": 0, "gap": 0, "lows_in_a_row": 0, "rests": 0, "back_runs": back}
+    return {"candidates": inside,
+            "gap": longest_gap(cands, i, end, set_off, after),
+            "lows_in_a_row": longest_gap(cands, i, end, set_off, after, LOW),
+            "rests": count_inside(cands, i, end, REST),
+            "back_runs": back}
+
+
+class SpanParser:
+    """The semi-Markov parse over candidates, fed one final candidate at a time.
+
+    best_g[j]: the best score of a reading of the stroke up to candidate j that ends with
+    a gesture there; best_n[j]: of a reading that is one lead-in of no move up to j. What is
+    committed is fixed: readings start at `floor`, the candidate the committed ones end at.
+    """
+
+    def __init__(self, model: SpanModel, finder: CandidateFinder, pre: Prefix,
+                 margin: float | None) -> None:
+        self.m = model
+        limits = model.limits or {}
+        self.limits = [limits.get(c, {}) for c in CLASSES]
+        self.margin = margin                  # None: exact, commit nothing before the end
+        self.finder = finder
+        self.pre = pre
+        self.cands: list[Candidate] = []
+        self.bound: list[float] = []          # boundary score of each candidate
+        self.best_g: list[float] = []
+        self.best_n: list[float] = []
+        self.back_g: list[Reading | None] = []
+        self.from_n: list[bool] = []          # best_g[j]'s span starts after a lead-in
+        # at the newest candidate j: the score of the best reading up to i plus i's boundary,
+        # per (i, whether the reading before i is the lead-in alone), for spans i..j
+        self.close: dict[tuple[int, bool], float] = {}
+        self.scores: dict[tuple[int, int], tuple[np.ndarray, list[int]]] = {}
+        self.committed: list[Reading] = []
+        self.floor = 0
+
+    def add(self, c: Candidate, at_end: bool = False) -> None:
+        j = len(self.cands)
+        self.cands.append(c)
+        self.bound.append(self.m.boundary_score(self.m.boundary_bins(np.array(c.features))))
+        self.best_g.append(-math.inf)
+        self.best_n.append(0.0 if j == 0 else -math.inf)   # j = 0: the empty reading
+        self.back_g.append(None)
+        self.from_n.append(False)
+        if j > 0:
+            self._relax(j, at_end)
+
+    def _relax(self, j: int, at_end: bool) -> None:
+        best, back, from_n = -math.inf, None, False
+        close: dict[tuple[int, bool], float] = {}
+        for i in range(max(self.floor, j - MAX_SPAN), j):
+            scores, loops = self._scores(i, j, at_end)
+            if i == 0 and self.floor == 0 and j <= MAX_SPAN:
+                self.best_n[j] = scores[NONE]               # a lead-in from the start
+            enter = self.bound[i] if i > 0 else 0.0
+            top, top_cls = -math.inf, 0
+            for cls in range(len(CLASSES)):
+                if cls != NONE and scores[cls] > top:
+                    top, top_cls = scores[cls], cls
+            for base, n_src in ((self.best_g[i], False), (self.best_n[i], True)):
+                s = base + enter + top
+                close[(i, n_src)] = base + enter
+                if s > best:
+                    best, back, from_n = s, Reading(i, j, top_cls, loops[top_cls]), n_src
+        self.best_g[j], self.back_g[j], self.from_n[j] = best, back, from_n
+        self.close = close
+
+    def _scores(self, i: int, j: int, at_end: bool) -> tuple[np.ndarray, list[int]]:
+        key = (i, j)
+        if key not in self.scores or at_end:
+            self.scores[key] = self.span_scores(i, j, at_end)
+        return self.scores[key]
+
+    def allowed(self, i: int, j: int, sign: int, growing: bool = False) -> list[bool]:
+        """Which classes a span i..j drawn this way may be (growing: a span from i to a
+        candidate still to come, with j inside it): its counts within each class's
+        limits (model.SpanModel.limits)."""
+        counts = span_counts(self.cands, self.pre, i, j, sign, growing)
+        return [all(counts[k] <= most.get(k, MAX_SPAN) for k in LIMIT_NAMES)
+                for most in self.limits]
+
+    def alive(self, i: int, j: int) -> bool:
+        """Could a span from candidate i still reach past candidate j?"""
+        return any(any(self.allowed(i, j, sign, growing=True)) for sign in (1, -1))
+
+    def span_scores(self, i: int, j: int, at_end: bool,
+                    end_sample: int | None = None) -> tuple[np.ndarray, list[int]]:
+        """Class scores of the span from candidate i to candidate j (or to end_sample, a
+        sample past j: then the grammar is the caller's to apply)."""
+        a, b = self.cands[i].index, self.cands[j].index if end_sample is None else end_sample
+        f = span_features(self.pre, a, b, self.finder, i == 0, at_end)
+        scores = self.m.class_scores(self.m.span_bins(f))
+        sign = 1 if self.pre.x[b] >= self.pre.x[a] else -1
+        if end_sample is None:
+            for cls, ok in enumerate(self.allowed(i, j, sign)):
+                if not ok:
+                    scores[cls] = -math.inf
+        loops = [0] * len(CLASSES)
+        measured = loop_measures(f)
+        n = loop_count(measured)
+        for cls, k in LOOP_INDEX.items():
+            scores[cls] += self.m.loop_score(k, measured - n)
+            loops[cls] = n
+        return scores, loops
+
+    def _left_the_ground(self) -> bool:
+        """Did the pen rise off the line it was drawn along? Only a stroke that never did
+        (a tap, a pen held still, a flat flick) may be read as no move at all (issue 14)."""
+        n = self.pre.n
+        if n < 2:
+            return False
+        return float(self.finder.ymax[-1] - self.finder.ymin[-1]) >= NEVER_SILENT_RISE_PX
+
+    def path_to(self, j: int, state_n: bool) -> list[Reading]:
+        """The best readings from the floor to candidate j (state n: the lead-in alone)."""
+        out: list[Reading] = []
+        while j > self.floor:
+            if state_n:
+                out.append(Reading(0, j, NONE, 0))
+                break
+            r = self.back_g[j]
+            if r is None:
+                break
+            out.append(r)
+            state_n = self.from_n[j]
+            j = r.i
+        out.reverse()
+        return out
+
+    def certain(self) -> list[Reading]:
+        """Commit what every surviving reading agrees on; return all committed so far.
+
+        The readings alive at the newest candidate j are: a gesture span still open from
+        an earlier boundary i (scored as if it closed at j, among the classes the grammar's
+        limits let grow past j), or a new span starting at j (scored with j's boundary,
+        which is dear in the air). Those within `margin` of the best survive (thesis 4.2.6:
+        a gesture is reported once no other reading could still win); the readings they
+        extend, up to their boundary, must agree for a gesture to be committed."""
+        j = len(self.cands) - 1
+        if self.margin is None or j <= self.floor:
+            return self.committed
+        hyps: list[tuple[float, int, bool]] = []
+        for state_n in (False, True):
+            base = self.best_n[j] if state_n else self.best_g[j]
+            if base > -math.inf:
+                hyps.append((base + self.bound[j], j, state_n))
+        for (i, state_n), base in self.close.items():
+            if base > -math.inf:
+                scores, _ = self._scores(i, j, at_end=False)
+                grow = self._growing(i, j, scores)
+                if grow > -math.inf:
+                    hyps.append((base + grow, i, state_n))
+        self._agree(hyps, j)
+        return self.committed
+
+    def certain_at(self, v: int) -> None:
+        """The same, at sample v past the newest candidate (a top the pen turned at): every
+        reading is a span open from its boundary, scored as if it ended at v."""
+        j = len(self.cands) - 1
+        if self.margin is None or j < self.floor or v <= self.cands[j].index:
+            return
+        hyps: list[tuple[float, int, bool]] = []
+        for i in range(max(self.floor, j + 1 - MAX_SPAN), j + 1):
+            bases = [(b, st) for b, st in ((self.best_g[i], False), (self.best_n[i], True))
+                     if b > -math.inf]
+            if not bases:
+                continue
+            scores, _ = self.span_scores(i, j, at_end=False, end_sample=v)
+            grow = self._growing(i, j, scores)
+            enter = self.bound[i] if i > 0 else 0.0
+            hyps += [(b + enter + grow, i, st) for b, st in bases if grow > -math.inf]
+        self._agree(hyps, j)
+
+    def _agree(self, hyps: list[tuple[float, int, bool]], j: int) -> None:
+        if not hyps:
+            return
+        best = max(h[0] for h in hyps)
+        paths = [self.path_to(i, state_n) for score, i, state_n in hyps
+                 if score >= best - self.margin]
+        common: list[Reading] = []
+        for readings in zip(*paths):
+            if any(r != readings[0] for r in readings):
+                break
+            common.append(readings[0])
+        if common:
+            self._commit(common, j)
+
+    def _growing(self, i: int, j: int, scores: np.ndarray) -> float:
+        """The best of a span's class scores among the classes that may still grow past j."""
+        grow = [a or b for a, b in zip(self.allowed(i, j, 1, growing=True),
+                                       self.allowed(i, j, -1, growing=True))]
+        return max((v for v, ok in zip(scores, grow) if ok), default=-math.inf)
+
+    def _commit(self, readings: list[Reading], newest: int) -> None:
+        """Fix readings: from now on every reading starts where they end."""
+        self.committed += readings
+        last = readings[-1]
+        self.floor = last.j
+        lead_only = last.cls == NONE
+        if lead_only:
+            self.best_g[self.floor] = -math.inf
+        else:
+            self.best_n[self.floor] = -math.inf
+        self.scores = {k: v for k, v in self.scores.items() if k[0] >= self.floor}
+        for k in range(self.floor + 1, newest + 1):   # again, through the floor only
+            self.best_g[k], self.best_n[k] = -math.inf, -math.inf
+            self._relax(k, at_end=False)
+
+    def finish(self) -> list[Reading]:
+        """The best reading of the whole stroke (the last candidate is the pen-up)."""
+        j = len(self.cands) - 1
+        if j <= self.floor:
+            return self.committed
+        options = []
+        if self.best_g[j] > -math.inf:
+            options.append((self.best_g[j], self.path_to(j, False)))
+        if self.best_n[j] > -math.inf and (self.floor > 0 or not self._left_the_ground()):
+            options.append((self.best_n[j], self.path_to(j, True)))
+        for i in range(max(1, self.floor, j - MAX_SPAN), j):         # a tail of no move
+            if self.best_g[i] > -math.inf:
+                scores, _ = self._scores(i, j, True)
+                options.append((self.best_g[i] + self.bound[i] + scores[NONE],
+                                self.path_to(i, False) + [Reading(i, j, NONE, 0)]))
+        rest = max(options, key=lambda o: o[0])[1] if options else []
+        return self.committed + rest
+
+
+NO_FEATURES = (0.0,) * 7     # the stroke's start and end are boundaries of no kind
+
+
+class CandidateStream:
+    """Points in, final candidates out: the track, its prefix sums and the finder, with the
+    stroke's first sample and (at pen-up) its last as candidates."""
+
+    def __init__(self, params: SketchParams) -> None:
+        self.track = PenTrack(params)
+        self.pre = Prefix(params.pause_s)
+        self.finder = CandidateFinder(params)
+        self.started = False
+        self.finished = False
+
+    def add(self, x: float, y: float, t: float) -> list[Candidate]:
+        if self.finished or not self.track.add(x, y, t):
+            return []
+        return self._advance()
+
+    def finish(self) -> list[Candidate]:
+        if self.finished:
+            return []
+        self.finished = True
+        self.track.finish()
+        return self._advance() if self.track.xs else []
+
+    def _advance(self) -> list[Candidate]:
+        self.pre.extend(self.track.xs, self.track.ys, self.track.ts)
+        out = []
+        if not self.started:
+            self.started = True
+            out.append(Candidate(0, END, NO_FEATURES))
+        # a boundary within MERGE of the stroke's own ends is the end itself
+        new = [c for c in self.finder.update(self.pre, self.finished) if c.index > MERGE]
+        last = self.pre.n - 1
+        if self.finished and last > 0:
+            while new and last - new[-1].index <= MERGE:
+                new.pop()
+            new.append(Candidate(last, END, NO_FEATURES))
+        return out + new
+
+
+class ParseAnalyzer:
+    """Incremental analyser with the Analyzer's interface: add() points, get newly
+    committed gestures; finish() at pen-up."""
+
+    def __init__(self, params: SketchParams, model: SpanModel,
+                 margin: float | None) -> None:
+        self.params = params
+        self.stream = CandidateStream(params)
+        self.parser = SpanParser(model, self.stream.finder, self.stream.pre, margin)
+        self.gestures: list[Gesture] = []
+        self.readings: list[Reading] = []
+        self._tops_seen = 0
+
+    @property
+    def track(self) -> PenTrack:
+        return self.stream.track
+
+    def add(self, x: float, y: float, t: float) -> list[Gesture]:
+        new = self.stream.add(x, y, t)
+        if not new and len(self.stream.finder.checkpoints) == self._tops_seen:
+            return []
+        return self._take(new)
+
+    def finish(self) -> list[Gesture]:
+        if self.stream.finished:
+            return []
+        return self._take(self.stream.finish())
+
+    def _take(self, new: list[Candidate]) -> list[Gesture]:
+        last = self.stream.pre.n - 1
+        done = self.stream.finished
+        finder = self.stream.finder
+        tops = finder.checkpoints[self._tops_seen:]
+        self._tops_seen = len(finder.checkpoints)
+        k = 0
+        for c in new:
+            while not done and k < len(tops) and tops[k] < c.index:
+                self._look_at(tops[k])
+                k += 1
+            self.parser.add(c, at_end=done and c.index == last)
+        for v in tops[k:]:
+            if not done:
+                self._look_at(v)
+        found = self.parser.finish() if done else self.parser.certain()
+        fresh = found[len(self.readings):]
+        self.readings += fresh
+        out = [self._gesture(r) for r in fresh if r.cls != NONE]
+        self.gestures += out
+        return out
+
+    def _look_at(self, v: int) -> None:
+        """Commit what the readings agree on at the top v, unless a candidate before v is
+        still held back (it would be a boundary the readings have not seen)."""
+        held = self.stream.finder.held
+        if held is None or held.index > v:
+            self.parser.certain_at(v)
+
+    def _gesture(self, r: Reading) -> Gesture:
+        a = self.parser.cands[r.i].index
+        b = self.parser.cands[r.j].index
+        pre = self.stream.pre
+        direction = "right" if pre.x[b] >= pre.x[a] else "left"
+        raw = self.track.raw
+        return Gesture(CLASSES[r.cls], direction, r.loops if r.cls in LOOP_INDEX else 0,
+                       raw[a], raw[b])
+
+
+def parse_stroke(points: Iterable[Sequence[float]], params: SketchParams,
+                 model: SpanModel, margin: float | None) -> list[Gesture]:
+    """Batch form: the same decoder run over every point, then pen-up (margin None: the
+    exact best reading, committing nothing early)."""
+    an = ParseAnalyzer(params, model, margin)
+    out: list[Gesture] = []
+    for p in points:
+        out += an.add(float(p[0]), float(p[1]), float(p[2]))
+    return out + an.finish()

@@ -1,0 +1,257 @@
+"""Cut candidates and span features for the parse analyser (issue 14; thesis 4.2, 7.1).
+
+The front end (PenTrack: filtered, resampled, y up) is kept. Instead of deciding where the
+stroke is cut, it proposes *candidates*: points where a gesture may begin or end. Those are
+the rough segmentation's vertical turns (thesis 4.2.2), bends at two scales (the inscribed-
+angle idea of 4.2.3, here simply the turn between the arms of 3 and 10 samples either side)
+and pen rests (pauses, which split shuffle steps, thesis 6.1.4). Every stretch of stroke
+between two candidates is a *span*; `SpanFeatures` measures it with a handful of scale-free
+numbers, each O(1) from prefix sums (the apex search is one slice), on the span mirrored to
+left-to-right so a doodle and its mirror image read the same by construction.
+
+All indices here are indices into the resampled track.
+"""
+
+from __future__ import annotations
+
+import math
+from bisect import bisect_left, bisect_right
+from typing import Protocol
+
+import numpy as np
+
+CHORD = 3                      # samples in a heading chord (9 px)
+BEND_SCALES = (3, 10)          # samples either side: 9 px and 30 px at 3 px spacing
+FLAT_HEADING_DEG = 18.0        # a pen moving within this of level is "flat"
+CANDIDATE_BEND_DEG = 35.0      # a local maximum of bend at least this sharp is a candidate
+
+
+class Prefix:
+    """Prefix sums over the resampled track, one sample appended at a time (O(1) each).
+
+    Arrays grow by doubling; `x[:n]` etc. are the samples so far. cum_turn[i] is the
+    turning of the 9 px chords up to the one ending at sample i.
+    """
+
+    FIELDS = ("x", "y", "t", "cum_len", "cum_turn", "cum_abs_turn", "cum_dx_pos",
+              "cum_dx_neg", "cum_flat", "cum_cross", "cum_rest", "cum_enter_left",
+              "cum_enter_right")
+
+    def __init__(self, pause_s: float) -> None:
+        self.pause_s = pause_s
+        self.n = 0
+        self._cap = 0
+        self._heading = 0.0
+        self._way = 0          # which way the 9 px chord runs: -1 left, +1 right, 0 not yet
+        self.set_off: dict[int, list[int]] = {-1: [], 1: []}   # samples where a run began
+        for name in self.FIELDS:
+            setattr(self, name, np.zeros(0))
+
+    def extend(self, xs: list[float], ys: list[float], ts: list[float]) -> None:
+        """Append the track's samples that are new since the last call."""
+        for i in range(self.n, len(xs)):
+            self._append(xs[i], ys[i], ts[i])
+
+    def _append(self, x: float, y: float, t: float) -> None:
+        i = self.n
+        if i >= self._cap:
+            self._cap = max(256, 2 * self._cap)
+            for name in self.FIELDS:
+                old = getattr(self, name)
+                grown = np.zeros(self._cap)
+                grown[:i] = old[:i]
+                setattr(self, name, grown)
+        self.x[i], self.y[i], self.t[i] = x, y, t
+        if i == 0:
+            self.n = 1
+            return
+        px, py, pt = self.x[i - 1], self.y[i - 1], self.t[i - 1]
+        dx, dy = x - px, y - py
+        self.cum_len[i] = self.cum_len[i - 1] + math.hypot(dx, dy)
+        self.cum_dx_pos[i] = self.cum_dx_pos[i - 1] + max(dx, 0.0)
+        self.cum_dx_neg[i] = self.cum_dx_neg[i - 1] + max(-dx, 0.0)
+        self.cum_cross[i] = self.cum_cross[i - 1] + px * y - x * py
+        self.cum_rest[i] = self.cum_rest[i - 1] + (1.0 if t - pt > self.pause_s else 0.0)
+        # headings of 9 px chords (i - 3 -> i): tremor at the 3 px spacing does not turn
+        # them, and a cusp turns them one way in a few steps rather than by an ambiguous 180
+        j = max(0, i - CHORD)
+        heading = math.atan2(y - self.y[j], x - self.x[j])
+        level = abs(math.degrees(heading))
+        flat = level <= FLAT_HEADING_DEG or level >= 180 - FLAT_HEADING_DEG
+        self.cum_flat[i] = self.cum_flat[i - 1] + (1.0 if flat else 0.0)
+        turn = 0.0 if i == 1 else (heading - self._heading + math.pi) % (2 * math.pi) - math.pi
+        self.cum_turn[i] = self.cum_turn[i - 1] + turn
+        self.cum_abs_turn[i] = self.cum_abs_turn[i - 1] + abs(turn)
+        # runs left and right, with hysteresis (the chord must point within 60 degrees of
+        # the way): each loop is one run backwards (thesis 4.2.5: a loop goes back over
+        # itself), however round or slanted
+        cos = math.cos(heading)
+        way = 1 if cos > 0.5 else -1 if cos < -0.5 else self._way
+        left, right = way < 0 <= self._way, way > 0 >= self._way
+        self.cum_enter_left[i] = self.cum_enter_left[i - 1] + (1.0 if left else 0.0)
+        self.cum_enter_right[i] = self.cum_enter_right[i - 1] + (1.0 if right else 0.0)
+        if way != self._way and way != 0:
+            self.set_off[way].append(i)
+        self._way = way
+        self._heading = heading
+        self.n = i + 1
+
+    def turning(self, a: int, b: int) -> tuple[float, float]:
+        """Signed and absolute turning (rad) of the 9 px chords inside a..b."""
+        lo = min(a + CHORD, b)
+        return (float(self.cum_turn[b] - self.cum_turn[lo]),
+                float(self.cum_abs_turn[b] - self.cum_abs_turn[lo]))
+
+
+FEATURE_NAMES = (
+    "log_ratio",        # log(arclength / chord): 0 for a ruled line
+    "turn",             # net turning / 360, signed, on the mirrored span (ccw +)
+    "abs_turn",         # total absolute turning / 360 (wiggle)
+    "rise",             # height of the top above the higher end / scale
+    "dip",              # depth of the bottom below the lower end / scale
+    "aspect",           # box height / box width (log)
+    "apex_pos",         # where the top lies along the box, 0..1 left to right
+    "end_drop",         # (end y - start y) / scale
+    "back",             # backward travel / arclength
+    "flat",             # share of the path moving within 18 deg of level
+    "area",             # signed area between path and chord / chord^2 (bow of the whole)
+    "bow_up",           # the same for the start -> apex side (mirrored: + bulges up-left)
+    "bow_down",         # ... and the apex -> end side
+    "tip_small",        # bend at the apex, 9 px arms (deg / 180)
+    "tip_wide",         # bend at the apex, 30 px arms (deg / 180)
+    "slope",            # chord's angle from level / 90, signed (+ climbing)
+    "size",             # log(arclength / 100 px)
+    "rests",            # number of pen rests strictly inside the span
+    "speed_in",         # pen speed over the first 9 px / the span's mean speed (log)
+    "speed_out",        # ... over the last 9 px
+    "lows",             # rough low turns strictly inside / 4
+    "highs",            # rough high turns strictly inside / 4
+    "back_runs",        # runs backwards (against the chord's way) / 4: one per loop
+    "corners",          # bends of 60 degrees or more at 30 px strictly inside / 4
+    "speed_apex",       # pen speed at the top / the span's mean speed (log): a corner slows it
+    "side_up",          # the start -> top side's farthest stray from its chord / its chord:
+    "side_down",        # ... and the top -> end side's (0: ruled straight, as a spike's)
+    "top_flat",         # share of the path within a sixth of the height of the top (a hat's lid)
+    "at_start",         # the span begins the stroke
+    "at_end",           # the span ends the stroke (known only at pen-up)
+)
+
+
+class Turns(Protocol):
+    """Where the front end saw the pen turn (span_parse.CandidateFinder)."""
+    lows: list[int]       # rough low turns (samples, ascending)
+    highs: list[int]      # rough high turns
+    corners: list[int]    # sharp bends
+
+
+def span_features(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
+                  at_end: bool) -> np.ndarray:
+    """The span a..b measured (FEATURE_NAMES), mirrored so that it runs left to right."""
+    lows, highs = turns.lows, turns.highs
+    x0, y0, x1, y1 = p.x[a], p.y[a], p.x[b], p.y[b]
+    sign = 1.0 if x1 >= x0 else -1.0
+    length = float(p.cum_len[b] - p.cum_len[a])
+    chord = math.hypot(x1 - x0, y1 - y0)
+    ys = p.y[a:b + 1]
+    xs = p.x[a:b + 1] * sign
+    top = int(np.argmax(ys))
+    apex = a + top
+    ymax, ymin = float(ys[top]), float(ys.min())
+    xmin, xmax = float(xs.min()), float(xs.max())
+    width, height = xmax - xmin, ymax - ymin
+    scale = max(chord, height, width, 1.0)
+    turn, abs_turn = p.turning(a, b)
+    back = float(p.cum_dx_neg[b] - p.cum_dx_neg[a]) if sign > 0 else \
+        float(p.cum_dx_pos[b] - p.cum_dx_pos[a])
+    n_seg = max(1, b - a)
+    flat = float(p.cum_flat[b] - p.cum_flat[a]) / n_seg
+
+    def area(i: int, j: int) -> float:
+        # twice the signed area of the polygon path i..j closed by its chord, mirrored
+        if j - i < 2:
+            return 0.0
+        s = float(p.cum_cross[j] - p.cum_cross[i]) + (p.x[j] * p.y[i] - p.x[i] * p.y[j])
+        c2 = max((p.x[j] - p.x[i]) ** 2 + (p.y[j] - p.y[i]) ** 2, 1.0)
+        return 0.5 * s * sign / c2
+
+    dur = max(p.t[b] - p.t[a], 1e-3)
+    mean_v = length / dur
+    k = min(3, max(1, (b - a) // 3))
+
+    def speed(i: int, j: int) -> float:
+        d = float(p.cum_len[j] - p.cum_len[i])
+        return d / max(p.t[j] - p.t[i], 1e-3)
+
+    v_in = speed(a, a + k) / max(mean_v, 1e-6)
+    v_out = speed(b - k, b) / max(mean_v, 1e-6)
+    n_lows = bisect_left(lows, b) - bisect_right(lows, a)
+    n_highs = bisect_left(highs, b) - bisect_right(highs, a)
+    n_corners = bisect_left(turns.corners, b) - bisect_right(turns.corners, a)
+    k_top = max(a + 1, min(b - 1, apex))
+    v_apex = speed(k_top - 1, k_top + 1) / max(mean_v, 1e-6) if b - a >= 2 else 1.0
+    rests = float(p.cum_rest[b] - p.cum_rest[a + 1]) if b > a + 1 else 0.0
+    return np.array([
+        math.log(max(length, 1e-6) / max(chord, 1.0)),
+        sign * turn / (2 * math.pi),
+        abs_turn / (2 * math.pi),
+        (ymax - max(y0, y1)) / scale,
+        (min(y0, y1) - ymin) / scale,
+        math.log(max(height, 1.0) / max(width, 1.0)),
+        (xs[top] - xmin) / max(width, 1.0),
+        (y1 - y0) / scale,
+        back / max(length, 1e-6),
+        flat,
+        area(a, b),
+        area(a, apex),
+        area(apex, b),
+        _bend_at(p, apex, a, b, BEND_SCALES[0]) / 180.0,
+        _bend_at(p, apex, a, b, BEND_SCALES[1]) / 180.0,
+        math.degrees(math.atan2(y1 - y0, abs(x1 - x0))) / 90.0,
+        math.log(max(length, 1.0) / 100.0),
+        rests,
+        math.log(max(v_in, 1e-3)),
+        math.log(max(v_out, 1e-3)),
+        n_lows / 4.0,
+        n_highs / 4.0,
+        back_runs(p, a, b, sign) / 4.0,
+        n_corners / 4.0,
+        math.log(max(v_apex, 1e-3)),
+        _stray(p, a, apex),
+        _stray(p, apex, b),
+        float(np.count_nonzero(ys >= ymax - height / 6.0)) / max(1, len(ys)) if height > 0 else 0.0,
+        1.0 if at_start else 0.0,
+        1.0 if at_end else 0.0,
+    ])
+
+
+def _stray(p: Prefix, i: int, j: int) -> float:
+    """Farthest distance of the path i..j from its chord, over the chord's length."""
+    if j - i < 2:
+        return 0.0
+    dx, dy = p.x[j] - p.x[i], p.y[j] - p.y[i]
+    chord = math.hypot(dx, dy)
+    if chord < 1.0:
+        return 0.0
+    xs, ys = p.x[i:j + 1] - p.x[i], p.y[i:j + 1] - p.y[i]
+    return float(np.abs(xs * dy - ys * dx).max()) / (chord * chord)
+
+
+def back_runs(p: Prefix, a: int, b: int, sign: float) -> float:
+    """How many times the pen set off backwards inside a..b (its first chord excluded)."""
+    lo = min(a + CHORD, b)
+    cum = p.cum_enter_left if sign > 0 else p.cum_enter_right
+    return float(cum[b] - cum[lo])
+
+
+def _bend_at(p: Prefix, i: int, a: int, b: int, k: int) -> float:
+    """Bend at i with arms of k samples, kept inside a..b."""
+    lo, hi = max(a, i - k), min(b, i + k)
+    if lo == i or hi == i:
+        return 0.0
+    ux, uy = p.x[i] - p.x[lo], p.y[i] - p.y[lo]
+    vx, vy = p.x[hi] - p.x[i], p.y[hi] - p.y[i]
+    nu, nv = math.hypot(ux, uy), math.hypot(vx, vy)
+    if nu < 1e-9 or nv < 1e-9:
+        return 0.0
+    c = max(-1.0, min(1.0, (ux * vx + uy * vy) / (nu * nv)))
+    return math.degrees(math.acos(c))

@@ -1,0 +1,180 @@
+"""The parse analyser (issue 14): candidates, scored spans, one best parse, fixed-lag commits.
+
+Every test here runs the parse analyser whatever config.yaml's sketch.analyser says.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from shapes import arc_path, loop_path, mirror, polyline_path, stroke
+
+from doodles.config import default_config
+from doodles.errors import DataError
+from doodles.sketch.analyzer import ParsedStroke, analyze_stroke
+from doodles.sketch.model import MODEL_PATH, SpanModel, load_model
+from doodles.sketch.span_parse import MAX_SPAN, ParseAnalyzer
+from doodles.sketch.spans import Prefix
+
+P = dataclasses.replace(default_config().sketch, analyser="parse")
+MODEL = load_model(MODEL_PATH)
+GROUND = 620
+
+
+def read(points) -> list[tuple[str, str, int]]:
+    return [(g.kind, g.direction, g.loops) for g in analyze_stroke(points, P).gestures]
+
+
+def live(points):
+    """Feed points one at a time; (gestures as committed, index of the point each came at)."""
+    an = ParsedStroke(P, MODEL, P.parse_commit_margin)
+    seen, at = [], []
+    for k, (x, y, t) in enumerate(points):
+        new = an.add(x, y, t)
+        seen += new
+        at += [k] * len(new)
+    tail = an.finish()
+    return seen + tail, at + [len(points)] * len(tail)
+
+
+def test_prefix_sums_measure_a_circle():
+    p = Prefix(0.18)
+    th = [2 * math.pi * k / 200 for k in range(201)]
+    xs = [50 * math.cos(a) for a in th]
+    ys = [50 * math.sin(a) for a in th]
+    ts = [k * 0.01 for k in range(201)]
+    p.extend(xs[:70], ys[:70], ts[:70])          # in two goes, as the live track grows
+    p.extend(xs, ys, ts)
+    turn, _ = p.turning(0, 200)
+    assert turn / (2 * math.pi) == pytest.approx(1.0, abs=0.03)      # one turn anticlockwise
+    assert p.cum_len[200] == pytest.approx(2 * math.pi * 50, rel=1e-3)
+    assert 0.5 * p.cum_cross[200] == pytest.approx(math.pi * 2500, rel=1e-2)   # its area
+
+
+def test_clean_doodles_read_as_drawn_both_ways():
+    chains = {
+        (("arc", 0),) * 3: stroke(arc_path(200, 90, 40), arc_path(290, 90, 40),
+                                  arc_path(380, 90, 40)),
+        (("spike", 0), ("spike", 0)): stroke(
+            polyline_path([(200, GROUND), (250, GROUND - 90), (300, GROUND),
+                           (350, GROUND - 90), (400, GROUND)])),
+        (("down-loop", 2),): stroke(loop_path(300, 2, 40, 60, down=True)),
+        (("up-loop", 1), ("arc", 0)): stroke(loop_path(300, 1, 40, 60, down=False),
+                                             arc_path(360, 90, 40)),
+    }
+    for want, pts in chains.items():
+        assert read(pts) == [(k, "right", n) for k, n in want]
+        assert read(mirror(pts)) == [(k, "left", n) for k, n in want]
+
+
+def test_committed_gestures_are_the_batch_reading_and_come_before_pen_up():
+    pts = stroke(arc_path(200, 90, 40), arc_path(290, 90, 40), arc_path(380, 90, 40),
+                 arc_path(470, 90, 40), polyline_path([(560, GROUND), (660, GROUND)]))
+    seen, at = live(pts)
+    assert [(g.kind, g.direction, g.loops) for g in seen] == read(pts)
+    assert [g.kind for g in seen[:2]] == ["arc", "arc"]
+    assert at[0] < len(pts) // 2            # the first step is handed over mid-stroke
+
+
+scribbles = st.lists(st.tuples(st.floats(-25, 25), st.floats(-25, 25)), min_size=0, max_size=160)
+
+
+@settings(max_examples=80, deadline=None)
+@given(scribbles, st.floats(0.002, 0.05))
+def test_incremental_equals_batch_on_scribbles(steps, dt):
+    x, y = 640.0, 500.0
+    pts = [[x, y, 0.0]]
+    for k, (dx, dy) in enumerate(steps):
+        x, y = x + dx, y + dy
+        pts.append([round(x), round(y), (k + 1) * dt])
+    seen, _ = live(pts)
+    assert tuple(seen) == analyze_stroke(pts, P).gestures
+
+
+def test_the_scribble_the_rules_analyser_commits_early_on():
+    """Issue 13's note: the rules analyser commits arc, arc, line, spike here and then reads
+    the whole as one down-loop; the parse commits only what every reading agrees on."""
+    steps = [(0, 1.5), (1, 2.5), (23, -10), (-4, -5), (-25, 0), (4, -6), (0, 8), (9, 0),
+             (25, 0), (0, 25), (-20, 0), (0, -11), (0, 9)]
+    x, y = 640.0, 500.0
+    pts = [[x, y, 0.0]]
+    for k, (dx, dy) in enumerate(steps):
+        x, y = x + dx, y + dy
+        pts.append([round(x), round(y), (k + 1) * 0.03125])
+    seen, _ = live(pts)
+    assert tuple(seen) == analyze_stroke(pts, P).gestures
+
+
+def arc_with_loop(x0: float, width: float, height: float, radius: float):
+    """An arc with a little loop drawn at its top (forwards, up, back, down, on)."""
+    quarter = [k * math.pi / 80 for k in range(41)]
+    left = [(x0 + width / 2 * (1 - math.cos(a)), GROUND - height * math.sin(a)) for a in quarter]
+    ax, ay = left[-1]
+    loop = [(ax + radius * math.sin(a), ay - radius * (1 - math.cos(a)))
+            for a in (k * math.pi / 20 for k in range(1, 41))]
+    right = [(x0 + width / 2 * (1 + math.sin(a)), GROUND - height * math.cos(a))
+             for a in quarter[1:]]
+    return left + loop + right
+
+
+@pytest.mark.parametrize("radius", [5.0, 8.0, 15.0])
+def test_an_arc_with_a_loop_at_its_top_is_never_read_as_nothing(radius):
+    """Issue 14: the rules read no gesture at all for a small loop at an arc's top. A
+    10 px loop may read as the arc alone; a 30 px one is a flip."""
+    for pts, way in ((stroke(arc_with_loop(300, 160, 90, radius)), "right"),
+                     (mirror(stroke(arc_with_loop(300, 160, 90, radius))), "left")):
+        got = read(pts)
+        assert len(got) == 1 and got[0][1] == way, got
+        assert got[0][0] == ("up-loop" if radius >= 15 else got[0][0])
+        assert got[0][0] in ("arc", "up-loop")
+
+
+def test_two_loops_drawn_almost_on_top_of_each_other():
+    got = read(stroke(loop_path(300, 2, 40, 6, down=False)))
+    assert got == [("up-loop", "right", 2)]
+
+
+def test_double_flip_after_five_steps_in_whole_pixels():
+    """Issue 14's regression case: read as one flip landing in mid-air by the rules, which
+    makes the Park level's goal unreachable."""
+    steps = [arc_path(150 + 80 * k, 80, 35) for k in range(5)]
+    flip = loop_path(550, 2, 40, 60, down=False)
+    pts = [[round(x), round(y), t] for x, y, t in stroke(*steps, flip)]
+    got = read(pts)
+    assert got[:5] == [("arc", "right", 0)] * 5
+    assert got[5:] == [("up-loop", "right", 2)]
+
+
+def test_taps_and_a_pen_held_still_read_as_nothing():
+    assert read([[500, 600, 0.0]]) == []
+    assert read([[500, 600, k * 0.01] for k in range(300)]) == []
+    assert read([]) == []
+
+
+def test_no_span_reaches_further_than_the_limit():
+    pts = stroke(*(arc_path(150 + 60 * k, 60, 25) for k in range(12)))
+    an = ParseAnalyzer(P, MODEL, P.parse_commit_margin)
+    for x, y, t in pts:
+        an.add(x, y, t)
+    an.finish()
+    assert all(r.j - r.i <= MAX_SPAN for r in an.readings)
+    assert len(an.parser.cands) > MAX_SPAN          # the limit mattered
+
+
+def test_a_broken_model_file_is_one_line_naming_it(tmp_path):
+    bad = tmp_path / "model.yaml"
+    bad.write_text("format: motion-doodles-analyser-model\nversion: 1\nbins: 8\n")
+    with pytest.raises(DataError) as err:
+        SpanModel.from_data(__import__("yaml").safe_load(bad.read_text()), str(bad))
+    assert str(bad) in str(err.value) and "\n" not in str(err.value)
+    with pytest.raises(DataError, match="version"):
+        SpanModel.from_data({"format": "motion-doodles-analyser-model", "version": 99}, "m")
+
+
+def test_the_shipped_model_round_trips():
+    again = SpanModel.from_data(MODEL.to_data(), "again")
+    assert again.to_data() == MODEL.to_data()
