@@ -39,7 +39,7 @@ CORPUS = ROOT / "tests" / "corpus"
 SESSION_OF = {("front-flip", "right"): "down-loop-1", ("front-flip", "left"): "up-loop-1",
               ("back-flip", "right"): "up-loop-1", ("back-flip", "left"): "down-loop-1",
               ("leap", "right"): "step-leap", ("leap", "left"): "step-leap"}
-CELL = (240, 300)
+CELL = (240, 380)
 
 
 def session_for(kind: str, direction: str, split: str) -> Path | None:

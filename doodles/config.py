@@ -135,6 +135,7 @@ class MotionParams:
     apex_band: float
     step_legs_angle_deg: float
     jump_threshold_leg_ratio: float
+    jump_apex: str
 
 
 @dataclasses.dataclass(frozen=True)
@@ -423,6 +424,7 @@ def setting_limits(name: str, typ: Any) -> Limits:
 # settings that name one of a few ways of doing something
 SETTING_CHOICES: dict[str, tuple[str, ...]] = {
     "analyser": ("rules", "parse"),
+    "jump_apex": ("feet", "com"),
 }
 
 

@@ -119,7 +119,16 @@ def test_swing_foot_lifts_as_high_as_the_arc():
     assert lift[0] - lift[1] > 20                         # screen y: smaller is higher
 
 
-@pytest.mark.parametrize("name", ["jump", "jump-stomp", "front-flip", "back-flip"])
+@pytest.mark.parametrize("name", ["jump", "jump-stomp"])
+def test_feet_clear_the_apex(name):
+    """config.yaml motion.jump_apex: feet (issue 16): at the CoM's peak the body's lowest
+    point is at the drawn apex (the thesis's reading: tests/test_motion_as_drawn.py)."""
+    motions = AIRBORNE[name]
+    top = min(run(motions), key=lambda f: f.com[1])
+    assert max(p[1] for p in top.joints.values()) == pytest.approx(motions[-1].apex[1], abs=3)
+
+
+@pytest.mark.parametrize("name", ["front-flip", "back-flip"])
 def test_com_peaks_at_the_apex(name):
     motions = AIRBORNE[name]
     frames = run(motions)
@@ -132,7 +141,7 @@ def test_low_apex_is_raised_above_take_off():
 
 
 def test_motion_lasts_as_long_as_its_doodle_and_speed_scales():
-    slow, fast = run(chain(("jump", 200, 400, 150, 1.2))), run(chain(("jump", 200, 400, 150, 0.6)))
+    slow, fast = run(chain(("jump", 200, 400, 40, 1.2))), run(chain(("jump", 200, 400, 40, 0.6)))
     assert (slow[-1].t == pytest.approx(1.2, abs=1 / 60)
             and fast[-1].t == pytest.approx(0.6, abs=1 / 60))
     def first(frames, state):

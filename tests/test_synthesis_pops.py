@@ -9,7 +9,10 @@ the shuffle after it.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
+import pytest
 from synth_helpers import CHARACTER, GROUND_Y, SCENE, chain, joints_array
 from test_synth_governor import FAST_HOP, _corpus
 
@@ -26,7 +29,18 @@ def _rows(frames, index: int) -> np.ndarray:
     return np.arange(max(rows[0] - 1, 0), rows[-1] + 1)
 
 
-def test_the_hips_do_not_jump_when_a_hop_s_free_foot_comes_down():
+@pytest.fixture
+def thesis_apex(monkeypatch):
+    """These played-too-fast corpus jumps keep the thesis's apex (config.yaml motion.jump_apex:
+    com): higher, feet-clearing flights at the drawn time are faster than the seams measured."""
+    from doodles.config import default_config
+    from doodles.motion.synth import planning
+    base = default_config()
+    com = dataclasses.replace(base, motion=dataclasses.replace(base.motion, jump_apex="com"))
+    monkeypatch.setattr(planning, "default_config", lambda: com)
+
+
+def test_the_hips_do_not_jump_when_a_hop_s_free_foot_comes_down(thesis_apex):
     motions, character, scene = _corpus(FAST_HOP)
     frames, _ = perform(motions, character, scene, governed=False)
     pelvis = joints_array(frames)[_rows(frames, 0), PELVIS]
@@ -35,7 +49,7 @@ def test_the_hips_do_not_jump_when_a_hop_s_free_foot_comes_down():
     assert abs(last["heel_l"][1] - GROUND_Y) < 1.0 and abs(last["heel_r"][1] - GROUND_Y) < 1.0
 
 
-def test_a_leap_s_hips_lean_towards_a_trailing_foot_rather_than_squat():
+def test_a_leap_s_hips_lean_towards_a_trailing_foot_rather_than_squat(thesis_apex):
     motions, character, scene = _corpus(LEAP)
     frames, _ = perform(motions, character, scene, governed=False)
     pelvis = joints_array(frames)[_rows(frames, 1), PELVIS]

@@ -100,6 +100,8 @@ def motion_of(kind: str, parts: tuple, first: int, last: int, loops: int = 0) ->
         (x1, GROUND_Y),
         (float(pts[top, 0]), float(pts[top, 1])),
         "right" if x1 >= x0 else "left",
+        parts=tuple((parts[i][0], float(parts[i][1][0, 0]), float(parts[i][1][-1, 0]))
+                    for i in range(first, last + 1)),
     )
 
 

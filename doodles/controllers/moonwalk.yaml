@@ -1,7 +1,8 @@
 # moonwalk: arc-line-arc, travelling backwards (thesis A.4, Table A.4). Steps 1-4 of A.4:
 # LIFT: support heel up on its toe, legs by IK, no foot moves; DRAG: the flat foot is
 # dragged backwards (kept straight), the other foot fixed; then the same, mirrored.
-# Each foot travels the doodle's span once.
+# The drag lines are the travel (A.4: a moonwalk only moves backwards): each arc is a heel
+# lift in place, and each foot is dragged back by the line's length, whatever the arcs.
 motion: moonwalk
 priority: 60
 trigger:                     # both arcs step-sized, the line drawn the other way
@@ -18,7 +19,7 @@ sample:
 states:
   - {name: LIFT, side: support, keyframe: moon_lift, fraction: 0.2, behaviours: [plant_feet]}
   - {name: DRAG, side: swing, keyframe: moon_drag, fraction: 0.3,
-     behaviours: [{slide_foot: {foot: swing}}, plant_feet]}
+     behaviours: [{slide_foot: {foot: swing, by: lines}}, plant_feet]}
   - {name: LIFT, side: swing, keyframe: moon_lift_b, fraction: 0.2, behaviours: [plant_feet]}
   - {name: DRAG, side: support, keyframe: moon_drag_b, fraction: 0.3,
-     behaviours: [{slide_foot: {foot: support}}, plant_feet]}
+     behaviours: [{slide_foot: {foot: support, by: lines}}, plant_feet]}

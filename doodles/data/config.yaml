@@ -162,6 +162,10 @@ motion:
                                   # (a fraction of the doodle's height): a flat top has no one highest pixel
   step_legs_angle_deg: 70.0       # max_step_length: heel distance with the legs at this angle (thesis 4.3.1)
   jump_threshold_leg_ratio: 0.75  # jump_threshold = this x leg length above the ground (thesis: "arbitrary")
+  # --- motion synthesis ---
+  jump_apex: feet                 # a jump's drawn arc is the path its feet clear: at the top the body's
+                                  # lowest point is at the drawn apex (a child draws the arc over the
+                                  # thing to jump); com: the apex is the CoM's peak (thesis A.1)
   # (which motions leave the feet apart, so that an arc after them is a leap, is the `step` tag
   # of their controller files: doodles/controllers/README.md)
 

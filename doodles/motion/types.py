@@ -19,6 +19,8 @@ class Motion:
     ground); apex: the doodle's highest point (screen px), repositioned half-way when it
     does not lie between start and end (thesis A.1). Times are the stroke's own (s).
     direction: "right" or "left": the way the character travels.
+    parts: each doodle's gesture kind and where it starts and ends (x, screen px), in
+    drawing order (a moonwalk travels by its lines: doodles/controllers/moonwalk.yaml).
     """
 
     kind: str
@@ -31,6 +33,13 @@ class Motion:
     direction: str
     gestures: tuple[Gesture, ...] = ()
     stroke: int = 0
+    parts: tuple[tuple[str, float, float], ...] = ()
+
+    def drawn_px(self, gesture: str) -> float | None:
+        """The signed x travel of this motion's doodles of one gesture kind, summed
+        (None: it has none, or its parts were not given)."""
+        spans = [x1 - x0 for kind, x0, x1 in self.parts if kind == gesture]
+        return sum(spans) if spans else None
 
     @property
     def duration_s(self) -> float:

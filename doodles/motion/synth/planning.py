@@ -11,10 +11,14 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from doodles.character.skeleton import LINK
+from doodles.config import default_config
 from doodles.motion.synth.body import SIDES
 from doodles.motion.synth.flight import FlightPlan, plan_flight
 from doodles.motion.synth.ik import planted_ankle, site_of
+from doodles.motion.synth.interp import catmull_rom
 from doodles.motion.synth.limits import (
     MIN_GROUND_SHARE,
     TUCK_MARGIN,
@@ -67,7 +71,7 @@ def air_time_needed(run: ControllerRun, body: Body, air: list[int],
     m = run.motion
     com_y = float(body.pose.com[1])
     land_y = com_y + run.ground(m.end[0]) - run.ground(m.start[0])
-    apex_y = -m.apex[1]
+    apex_y = -m.apex[1] + feet_below_com(run, air[0], run.kfs[air[0]])
     ratio = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
     ratio = min(0.75, max(0.25, ratio))
     need = max(min_rise_time(apex_y - com_y) / ratio,
@@ -147,6 +151,39 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
     com = draft.relative_com()
     end = (root_x + com[0], root_y + com[1])
     apex = (run.motion.apex[0], -run.motion.apex[1])
-    plan = plan_flight(run.bounds[i][0], run.bounds[last][1], tuple(pose.com), end, apex,
-                       run.param("apex_margin_px", 8.0))
+    t0, t1, margin = run.bounds[i][0], run.bounds[last][1], run.param("apex_margin_px", 8.0)
+    plan = plan_flight(t0, t1, tuple(pose.com), end, apex, margin)
+    if feet_clear_apex(run, i):    # the CoM that far above the drawn apex as the body at
+        key = key_at(run, i, last, plan.t_apex, pose.key)      # the top is tall below it
+        lifted = (apex[0], apex[1] + feet_below_com(run, i, key))
+        plan = plan_flight(t0, t1, tuple(pose.com), end, lifted, margin)
     return plan, {s: root_x + sites[s] for s in feet}
+
+
+def feet_clear_apex(run: ControllerRun, i: int) -> bool:
+    """Is the drawn apex the path the feet clear (config.yaml motion.jump_apex: feet), not
+    the CoM's peak (jump_apex: com, thesis A.1)? A spinning flight (a flip, a cartwheel)
+    is placed by its loops instead."""
+    spins = any(run.uses(j, "spin") is not None for j in range(i, run.run_of(i, "flight") + 1))
+    return not spins and default_config().motion.jump_apex == "feet"
+
+
+def feet_below_com(run: ControllerRun, i: int, key: np.ndarray) -> float:
+    """How far the body posed as `key` reaches below its CoM (px; 0 in thesis mode)."""
+    if not feet_clear_apex(run, i):
+        return 0.0
+    draft = Draft(run.skeleton, key)
+    return float(draft.relative_com()[1] - draft.relative_joints()[:, 1].min())
+
+
+def key_at(run: ControllerRun, first: int, last: int, t: float, entry: np.ndarray) -> np.ndarray:
+    """The keyed pose at time t of a flight (states first..last, keyframes limited at
+    take-off, entered from `entry`), as fsm.evaluate interpolates it."""
+    j = next((k for k in range(first, last + 1) if t <= run.bounds[k][1]), last)
+    start, end = run.bounds[j]
+    s = min(1.0, max(0.0, (t - start) / max(end - start, 1e-9)))
+    p1 = entry if j == first else run.kfs[j - 1]
+    p0 = (run.entry_keys[first - 1] if first > 0 and run.entry_keys[first - 1] is not None
+          else entry) if j == first else (entry if j == first + 1 else run.kfs[j - 2])
+    p3 = run.kfs[(j + 1) % len(run.kfs)]
+    return catmull_rom(p0, p1, run.kfs[j], p3, s)
