@@ -11,6 +11,7 @@ checkout; the commands (shown as main.py):
     python main.py simulate FILE        the character's frames, as JSON
     python main.py render FILE --out anim.gif
     python main.py export FILE --out NAME.gif|NAME.mp4|NAME.bvh [--fps N] [--size WxH]
+                          [--skeleton mixamo|native]
     python main.py character new STROKES_FILE --name NAME   a character from seven strokes
 
 A bad input file is one line on stderr, "FILE: problem", and exit status 2; the other
@@ -129,6 +130,9 @@ def build_parser() -> argparse.ArgumentParser:
                              "default 30)")
     export.add_argument("--size", type=size_arg, default=(960, 540),
                         help="WIDTHxHEIGHT of a GIF or MP4")
+    export.add_argument("--skeleton", choices=("mixamo", "native"), default="mixamo",
+                        help="BVH joint names: mixamo (default; Mixamo/HumanIK names, T-pose "
+                             "frame 0, Y up, facing +Z, cm) or native (our 16 links, 2D only)")
     export.set_defaults(run=cmd_export)
 
     character = sub.add_parser("character", help="characters drawn in seven strokes")
@@ -289,7 +293,8 @@ def cmd_render(args: argparse.Namespace) -> int:
 def cmd_export(args: argparse.Namespace) -> int:
     """GIF, MP4 or BVH by the suffix of --out; a text progress bar when stderr is a terminal."""
     return export_command(args, only=None, done=lambda result: (
-        f"wrote {args.out} ({result.frames} frames at {result.fps:g} fps)"))
+        f"wrote {args.out} ({result.frames} frames at {result.fps:g} fps"
+        + (", after a T-pose frame 0)" if result.tpose_frame else ")")))
 
 
 def export_command(args: argparse.Namespace, only: str | None,
@@ -304,7 +309,7 @@ def export_command(args: argparse.Namespace, only: str | None,
         session = read_session(args.file)
         bar = terminal_bar(f"exporting {args.out}")
         result = export_session(session, args.out, args.fps, args.size, progress=bar,
-                                only=only)
+                                only=only, skeleton=getattr(args, "skeleton", "mixamo"))
     except (Problem, ExportProblem) as exc:
         return fail(str(exc), bar)
     except DataError as exc:            # the output (WriteProblem), or a broken data file

@@ -142,11 +142,13 @@ def test_a_3d_session_exports_in_3d(tmp_path):
     assert np.abs(middle - as_2d).sum(axis=2).astype(bool).mean() > 0.2
 
 
-def test_a_3d_session_as_bvh_is_refused_in_one_line(tmp_path, capsys, no_work):
+def test_a_3d_session_as_native_bvh_is_refused_in_one_line(tmp_path, capsys, no_work):
+    """A 3D session's BVH is the Mixamo skeleton (tests/test_bvh_mixamo.py); our native
+    16-link skeleton is 2D only, refused before any work."""
     out = tmp_path / "a.bvh"
-    assert cli.main(["export", "demo3d", "--out", str(out)]) == 2
-    assert one_line(capsys) == (f"{out}: a 3D session cannot be written as BVH yet; "
-                                "export it as NAME.gif or NAME.mp4")
+    assert cli.main(["export", "demo3d", "--out", str(out), "--skeleton", "native"]) == 2
+    assert one_line(capsys) == (f"{out}: the native skeleton is 2D only; a 3D session's "
+                                "BVH uses --skeleton mixamo (the default)")
     assert not out.exists()
 
 

@@ -1,5 +1,6 @@
-"""BVH export (issue 7): read back by an independent parser (the `bvh` package) and by our
-own reader, posed by forward kinematics, it reproduces the simulated animation."""
+"""BVH export (issue 7), the native skeleton (`export --skeleton native`): read back by an
+independent parser (the `bvh` package) and by our own reader, posed by forward kinematics,
+it reproduces the simulated animation. The Mixamo-named default: tests/test_bvh_mixamo.py."""
 
 from __future__ import annotations
 
@@ -118,16 +119,19 @@ def test_forward_kinematics_of_the_file_reproduces_the_animation(flips):
     assert worst < 1e-3            # screen px; the file keeps 6 decimals
 
 
-def test_export_session_writes_bvh_without_pygame(tmp_path: Path):
-    out = tmp_path / "walk.bvh"
+@pytest.mark.parametrize(("name", "skeleton", "extra"), [
+    ("walk.yaml", "native", 0), ("walk.yaml", "mixamo", 1), ("demo3d.yaml", "mixamo", 1)])
+def test_export_session_writes_bvh_without_pygame(tmp_path: Path, name, skeleton, extra):
+    out = tmp_path / "out.bvh"
     code = ("import sys; from doodles.io.session import load_session; "
             "from doodles.render.export import export_session; "
-            f"r = export_session(load_session({str(BUNDLED_SESSIONS / 'walk.yaml')!r}), "
-            f"{str(out)!r}, 60); print(r.frames); assert 'pygame' not in sys.modules")
+            f"r = export_session(load_session({str(BUNDLED_SESSIONS / name)!r}), "
+            f"{str(out)!r}, 60, skeleton={skeleton!r}); print(r.frames); "
+            "assert 'pygame' not in sys.modules")
     result = subprocess.run([sys.executable, "-c", code], cwd=REPO_ROOT, capture_output=True,
                             text=True, timeout=120)
     assert result.returncode == 0, result.stderr
-    assert Bvh(out.read_text()).nframes == int(result.stdout) > 100
+    assert Bvh(out.read_text()).nframes == int(result.stdout) + extra > 100
 
 
 def test_progress_reaches_one(tmp_path: Path):

@@ -168,14 +168,21 @@ def write_bvh(frames: Sequence, skeleton: Skeleton, out_path: str | Path, fps: f
     """Write the frames as a BVH file (atomically); returns the number of frames."""
     if not frames:
         raise ValueError("no frames to write")
+    write_channel_rows(hierarchy_text(skeleton, mapping.cm_per_px),
+                       channel_table(frames, mapping), out_path, fps, progress)
+    return len(frames)
+
+
+def write_channel_rows(hierarchy: Sequence[str], table: np.ndarray, out_path: str | Path,
+                       fps: float, progress: Progress | None = None) -> None:
+    """A HIERARCHY section and its MOTION rows into one file, whole or not at all
+    (doodles/io/atomic.py); shared by both skeletons (bvh_mixamo.py)."""
     if not fps > 0 or not math.isfinite(fps):
         raise ValueError("fps must be a positive number")
-    table = channel_table(frames, mapping)
-    with atomic_writer(out_path) as out:         # whole or not at all (doodles/io/atomic.py)
-        out.write("\n".join(hierarchy_text(skeleton, mapping.cm_per_px)) + "\n")
-        out.write(f"MOTION\nFrames: {len(frames)}\nFrame Time: {1.0 / fps:.{DECIMALS + 2}f}\n")
+    with atomic_writer(out_path) as out:
+        out.write("\n".join(hierarchy) + "\n")
+        out.write(f"MOTION\nFrames: {len(table)}\nFrame Time: {1.0 / fps:.{DECIMALS + 2}f}\n")
         for k, row in enumerate(table):
             out.write(" ".join(f"{v:.{DECIMALS}f}" for v in row) + "\n")
             if progress is not None and (k % 16 == 15 or k == len(table) - 1):
                 progress((k + 1) / len(table))
-    return len(frames)

@@ -3,7 +3,8 @@
 A small, general reader (any channel order, 3D rotations, End Sites), independent of the
 writer in bvh.py: it knows nothing of the 2D skeleton. `bvh_joint_positions` maps its
 result back onto the skeleton's joints (screen px), so a test or tool can compare an
-exported file with the frames it came from. No pygame here.
+exported file with the frames it came from; `mixamo_joint_positions` does the same for the
+Mixamo-named skeleton (bvh_mixamo.py). No pygame here.
 """
 
 from __future__ import annotations
@@ -129,4 +130,18 @@ def bvh_joint_positions(bvh: BvhFile, frame: int, mapping) -> dict[str, tuple[fl
         joints[JOINT_NAMES[START[i]]] = mapping.to_screen(world[link][:2])
         if link + ".end" in world:
             joints[JOINT_NAMES[END[i]]] = mapping.to_screen(world[link + ".end"][:2])
+    return joints
+
+
+def mixamo_joint_positions(bvh: BvhFile, frame: int) -> dict[str, np.ndarray]:
+    """Our joints (BVH cm; hip_l/r and shoulder_l/r too) posed by a Mixamo-named file
+    (doodles/render/bvh_mixamo.py): each BVH joint's head is one of our joints, an End
+    Site another. Where several BVH joints share a head (the neck) the first names it."""
+    from doodles.render.bvh_mixamo import MIXAMO_JOINTS
+    world = world_positions(bvh, frame)
+    joints: dict[str, np.ndarray] = {}
+    for joint in MIXAMO_JOINTS:
+        joints.setdefault(joint.head, world[joint.name])
+        if joint.end is not None:
+            joints.setdefault(joint.end, world[joint.name + ".end"])
     return joints

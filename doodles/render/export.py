@@ -6,11 +6,15 @@ doodles/render/pictures.py); BVH is the motion itself for animation tools
 (doodles/render/bvh.py, no pygame: the picture modules are imported only for pictures).
 
 Everything that can be refused is refused before any work (issue 13): the suffix, the
-rate, a missing optional extra, a BVH of a 3D session (issue 14), and an output that
-cannot be written (doodles.io.atomic.check_writable: a folder, a device, a read-only
-file, a missing or read-only folder). The progress callback covers the whole job: 0 at
-once, the analysis and synthesis up to SYNTHESIS_SHARE, then the frames as they are
-written, 1 at the end.
+rate, a missing optional extra, an unknown BVH skeleton or a native-skeleton BVH of a
+3D session, and an output that cannot be written (doodles.io.atomic.check_writable: a
+folder, a device, a read-only file, a missing or read-only folder). The progress callback
+covers the whole job: 0 at once, the analysis and synthesis up to SYNTHESIS_SHARE, then
+the frames as they are written, 1 at the end.
+
+BVH (issue 18): `skeleton="mixamo"` (the default) writes the Mixamo / HumanIK named
+skeleton of doodles/render/bvh_mixamo.py, of a 2D or a 3D session; `"native"` our own
+16 links (doodles/render/bvh.py, 2D only).
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ from doodles.render.progress import Progress, scaled
 FORMATS = (".gif", ".mp4", ".bvh")
 DEFAULT_FPS = {".gif": 25, ".mp4": 30, ".bvh": 30}
 DEFAULT_SIZE = (960, 540)
+SKELETONS = ("mixamo", "native")      # BVH joint names: retarget-ready, or our links
 SYNTHESIS_SHARE = 0.25     # of the bar: analysis and synthesis (about a quarter of the time)
 
 
@@ -37,6 +42,7 @@ class ExportResult:
     format: str
     frames: int
     fps: float
+    tpose_frame: bool = False     # a Mixamo BVH: one more frame, the T-pose, before them
 
 
 def export_format(out_path: str | Path, only: str | None = None) -> str:
@@ -65,11 +71,28 @@ def session_frames(session, fps: float):
     return simulate_motions(motions, character, scene, fps), character, scene
 
 
-def check_before_work(session, kind: str, fps: float, out_path: str | Path) -> None:
+def session_frames_3d(session, fps: float):
+    """The 3D session performed: (Frame3Ds in world metres, character)."""
+    from doodles.character.model import character_from_dict
+    from doodles.io.character import load_character
+    from doodles.motion.sim3d import simulate_3d
+    from doodles.world.build import scene_for
+    from doodles.world.camera import Camera
+    scene = scene_for(session.level, session.character)
+    character = character_from_dict(load_character(session.character),
+                                    f"characters/{session.character}.yaml")
+    camera = Camera.from_json(session.camera, scene.width, scene.height)
+    return simulate_3d(session.strokes, character, scene, camera, fps).frames, character
+
+
+def check_before_work(session, kind: str, fps: float, out_path: str | Path,
+                      skeleton: str = "mixamo") -> None:
     """Refuse early what would fail late; ExportProblem, or WriteProblem for the output."""
-    if kind == ".bvh" and getattr(session, "mode", "2d") == "3d":
-        raise ExportProblem(f"{out_path}: a 3D session cannot be written as BVH yet; "
-                            "export it as NAME.gif or NAME.mp4")
+    if kind == ".bvh" and skeleton not in SKELETONS:
+        raise ExportProblem(f"--skeleton: {skeleton!r} is not one of " + ", ".join(SKELETONS))
+    if kind == ".bvh" and skeleton == "native" and getattr(session, "mode", "2d") == "3d":
+        raise ExportProblem(f"{out_path}: the native skeleton is 2D only; a 3D session's "
+                            "BVH uses --skeleton mixamo (the default)")
     if kind == ".gif":
         from doodles.render.gif import GifRateProblem, check_gif_fps
         try:
@@ -92,21 +115,19 @@ def check_before_work(session, kind: str, fps: float, out_path: str | Path) -> N
 
 def export_session(session, out_path: str | Path, fps: float | None = None,
                    size: tuple[int, int] = DEFAULT_SIZE, progress: Progress | None = None,
-                   only: str | None = None) -> ExportResult:
+                   only: str | None = None, skeleton: str = "mixamo") -> ExportResult:
     """Perform the session and write it; ExportProblem (or WriteProblem, a DataError) for
     a problem the user can fix, always before the work when it can be known then."""
     kind = export_format(out_path, only)
     fps = DEFAULT_FPS[kind] if fps is None else fps
-    check_before_work(session, kind, fps, out_path)
+    check_before_work(session, kind, fps, out_path, skeleton)
     report = progress if progress is not None else _ignore
     report(0.0)
     writing = scaled(report, SYNTHESIS_SHARE, 1.0)
     if kind == ".bvh":
-        from doodles.render.bvh import mapping_for, write_bvh
-        frames, character, scene = session_frames(session, fps)
-        report(SYNTHESIS_SHARE)
-        mapping = mapping_for(frames, character.skeleton, scene.ground_at)
-        count = write_bvh(frames, character.skeleton, out_path, fps, mapping, writing)
+        count = _write_bvh(session, out_path, fps, skeleton, report, writing)
+        report(1.0)
+        return ExportResult(Path(out_path), "bvh", count, fps, skeleton == "mixamo")
     else:
         from doodles.render.pictures import session_pictures
         pictures = session_pictures(session, fps, size)
@@ -119,6 +140,29 @@ def export_session(session, out_path: str | Path, fps: float | None = None,
             count = write_mp4(pictures, out_path, fps, writing)
     report(1.0)
     return ExportResult(Path(out_path), kind[1:], count, fps)
+
+
+def _write_bvh(session, out_path, fps: float, skeleton: str, report: Progress,
+               writing: Progress) -> int:
+    from doodles.render.bvh import mapping_for, write_bvh
+    from doodles.render.bvh_mixamo import pose_2d, pose_3d, write_mixamo_bvh
+    if getattr(session, "mode", "2d") == "3d":
+        from doodles.world.map3d import PX_PER_M
+        from doodles.world.place3d import side_widths
+        frames3d, character = session_frames_3d(session, fps)
+        report(SYNTHESIS_SHARE)
+        bones = character.skeleton
+        widths = side_widths(bones.length("pelvis"), bones.length("chest"))
+        return write_mixamo_bvh([pose_3d(f.joints, f.heading_deg) for f in frames3d], bones,
+                                100.0 / PX_PER_M, (widths[0] * 100.0, widths[1] * 100.0),
+                                out_path, fps, writing)
+    frames, character, scene = session_frames(session, fps)
+    report(SYNTHESIS_SHARE)
+    mapping = mapping_for(frames, character.skeleton, scene.ground_at)
+    if skeleton == "native":
+        return write_bvh(frames, character.skeleton, out_path, fps, mapping, writing)
+    return write_mixamo_bvh([pose_2d(f.joints, mapping) for f in frames], character.skeleton,
+                            mapping.cm_per_px, (0.0, 0.0), out_path, fps, writing)
 
 
 def _ignore(fraction: float) -> None:
