@@ -13,6 +13,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 import shapes  # noqa: E402
 
 from doodles.app import exporter  # noqa: E402
+from doodles.render.bvh_mixamo import MIXAMO_NAMES  # noqa: E402
 
 STEPS = shapes.stroke(shapes.arc_path(200, 95, 32), shapes.arc_path(295, 95, 32))
 
@@ -36,9 +37,22 @@ def test_export_button_writes_gif_and_bvh_with_a_bar(app, tmp_path, monkeypatch)
         assert gif.size == exporter.GIF_SIZE and gif.n_frames > 5
         assert gif.info["duration"] == 1000 // exporter.GIF_FPS
     doc = Bvh(bvhs[0].read_text())
-    assert doc.nframes > 5 and len(doc.get_joints_names()) == 16
+    assert doc.nframes > 5 and tuple(doc.get_joints_names()) == MIXAMO_NAMES
     assert fractions and fractions == sorted(fractions) and fractions[-1] == 1.0
     assert app.toast.visible(app.now) and gifs[0].name in app.toast.text
+
+
+def test_export_button_in_3d_writes_the_3d_bvh_too(app, tmp_path):
+    """Issue 18: in 3D the button's BVH is the 3D motion (the root's Yrotation turning
+    with the heading), not refused."""
+    tap_tool(app, "3d")
+    draw_stroke(app, STEPS)
+    press(app, "export")
+    bvhs = sorted(tmp_path.glob("doodle-*.bvh"))
+    assert len(bvhs) == 1 and len(sorted(tmp_path.glob("doodle-*.gif"))) == 1
+    doc = Bvh(bvhs[0].read_text())
+    assert doc.nframes > 5 and tuple(doc.get_joints_names()) == MIXAMO_NAMES
+    assert bvhs[0].name in app.toast.text
 
 
 def test_export_button_waits_for_a_drawing(app, tmp_path):

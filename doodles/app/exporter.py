@@ -78,16 +78,13 @@ def export_now(app: App, stage: Stage | Stage3D) -> None:
     gif_path, bvh_path = export_paths(app.sessions_dir)
     bar = WindowBar(app.window)
     session = stage.session()
-    three_d = getattr(session, "mode", "2d") == "3d"
     try:
         gif_path.parent.mkdir(parents=True, exist_ok=True)
-        if three_d:               # the GIF in 3D, through the session's camera (no BVH yet)
-            export_session(session, gif_path, GIF_FPS, GIF_SIZE, progress=bar)
-        else:
-            export_session(session, gif_path, GIF_FPS, GIF_SIZE,
-                           progress=lambda f: bar(f * GIF_SHARE))
-            export_session(session, bvh_path, BVH_FPS,
-                           progress=lambda f: bar(GIF_SHARE + f * (1 - GIF_SHARE)))
+        # in 3D the GIF through the session's camera, the BVH with its heading (issue 18)
+        export_session(session, gif_path, GIF_FPS, GIF_SIZE,
+                       progress=lambda f: bar(f * GIF_SHARE))
+        export_session(session, bvh_path, BVH_FPS,
+                       progress=lambda f: bar(GIF_SHARE + f * (1 - GIF_SHARE)))
     except (ExportProblem, DataError, OSError) as exc:   # a full disk is a WriteProblem
         why = exc.problem if isinstance(exc, DataError) else str(exc)
         app.toast.show("sad", f"Could not export the animation: {why}. "
@@ -101,9 +98,6 @@ def export_now(app: App, stage: Stage | Stage3D) -> None:
     finally:
         app.now = app.clock.now()
     folder = shown_folder(gif_path.parent)
-    if three_d:
-        app.toast.show("happy", f"Made {gif_path.name} to share, in {folder}", app.now)
-        return
     app.toast.show("happy", f"Made {gif_path.name} to share and {bvh_path.name} "
                             f"for animators, in {folder}", app.now)
 
