@@ -293,8 +293,8 @@ def cmd_render(args: argparse.Namespace) -> int:
 def cmd_export(args: argparse.Namespace) -> int:
     """GIF, MP4 or BVH by the suffix of --out; a text progress bar when stderr is a terminal."""
     return export_command(args, only=None, done=lambda result: (
-        f"wrote {args.out} ({result.frames} frames at {result.fps:g} fps"
-        + (", after a T-pose frame 0)" if result.tpose_frame else ")")))
+        f"wrote {args.out} ({'a T-pose and ' if result.tpose_frame else ''}"
+        f"{result.frames} frames at {result.fps:g} fps)"))
 
 
 def export_command(args: argparse.Namespace, only: str | None,

@@ -231,10 +231,10 @@ def test_every_command_gives_a_finite_result_quickly(tmp_path: Path, capsys, com
     status = cli.main(COMMANDS[command](str(path), tmp_path))
     captured = capsys.readouterr()
     assert time.process_time() - start < 5.0
-    if command == "export" and mode == "3d":     # BVH from 3D is issue 14: one line
-        assert status == 2 and captured.err.count("\n") == 1
-        return
     assert status == 0, captured.err
+    if command == "export":                      # a BVH, 2D or 3D (issue 18): finite
+        text = (tmp_path / "a.bvh").read_text(encoding="ascii")
+        assert all(math.isfinite(float(v)) for v in text.partition("Frame Time:")[2].split())
     if command in ("analyze", "simulate", "play"):
         result = json.loads(captured.out.splitlines()[-1])   # strict JSON: no Infinity
         assert result

@@ -182,9 +182,8 @@ def session_rows(path: str, expect: str, names: tuple[str, ...] = (), *,
     for command, args, check, output, slow in session_commands(path, tag):
         slow = slow or Path(path).name not in SMOKE
         row_expect = expect
-        if expect == "ok" and (command == "character-new"    # it wants seven strokes
-                               or (check == "bvh" and Path(path).name.startswith("3d-"))):
-            row_expect = "either"        # BVH from 3D is issue 14: a one-line refusal is fine
+        if expect == "ok" and command == "character-new":    # it wants seven strokes
+            row_expect = "either"
         # a refusal of the output (its format, its folder) names the output file
         rows.append(Row(f"{command}:{Path(path).name}", args, check,
                         (path, *names, *([output] if output else [])), row_expect, output,

@@ -209,7 +209,7 @@ def test_continuous_euler_turns_past_the_middle_angles_limit():
 def test_cli_writes_mixamo_by_default_and_native_on_request(tmp_path, capsys):
     walk = str(BUNDLED_SESSIONS / "walk.yaml")
     assert cli.main(["export", walk, "--out", str(tmp_path / "m.bvh")]) == 0
-    assert "after a T-pose frame 0" in capsys.readouterr().out
+    assert "(a T-pose and " in capsys.readouterr().out
     assert cli.main(["export", walk, "--out", str(tmp_path / "n.bvh"),
                      "--skeleton", "native"]) == 0
     mixamo, native = Bvh((tmp_path / "m.bvh").read_text()), Bvh((tmp_path / "n.bvh").read_text())
