@@ -90,7 +90,7 @@ def from_card(kind: str, direction: str):
 
 def sheet(source, out: Path, count: int) -> Path:
     strokes, scene, character, motions = source
-    frames, timings = perform(motions, character, scene)
+    frames, timings = perform(motions, character, scene, recover=True)
     picks = key_frames(frames, timings, count)
     w, h = CELL
     font = pygame.font.Font(None, 18)

@@ -23,6 +23,16 @@ Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
              it too fast, and at its stretch the trial of its own frames finds it exactly
              at the limit (doodles/motion/synth/governor.py: a frame's largest move at
              38 px, or the top speed at 39 px per 1/60 s, whichever is reached first)
+- clearance: (config.yaml motion.jump_apex: feet, issue 16) at a jump's top (the frame
+             its CoM peaks) the body's lowest point is within 3 px of the drawn apex (in
+             thesis mode, jump_apex: com, this is the `apex` check instead)
+- skate:     the foot-skate ratio as the motion-synthesis literature measures it: the
+             share of frames in which a heel or toe below 5 cm moves faster than 0.5 m/s
+             along the ground, at the character's scale (its leg = 90 cm); states that
+             glide a foot on purpose (slide_foot: moonwalk, shuffle, slide) are not counted
+- rest:      after the last move of each stroke the character recovers: within 1 s every
+             joint is within 2 px of the standing pose at its feet, nothing moving more
+             than 40 px a frame on the way (doodles/motion/synth/recover.py)
 - seams:     between two motions no pop (a step more than 3x its neighbours' + 3 px) and
              no frozen stretch (0.2 s with no joint moving 0.05 px); a new stroke that
              starts far from the character places it there (the app's rule), which is
@@ -55,7 +65,10 @@ from doodles.character.model import character_from_dict  # noqa: E402
 from doodles.character.skeleton import END, JOINT_NAMES, START  # noqa: E402
 from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
-from doodles.motion.simulate import perform  # noqa: E402
+from doodles.config import default_config  # noqa: E402
+from doodles.motion.simulate import perform, rest_body  # noqa: E402
+from doodles.motion.synth.recover import last_of_stroke  # noqa: E402
+from doodles.motion.synth.registry import default_controllers  # noqa: E402
 from doodles.motion.synth.governor import MAX_STRETCH  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
@@ -63,7 +76,8 @@ from doodles.world.build import scene_for  # noqa: E402
 from doodles.world.goals import airborne_kinds  # noqa: E402
 from doodles.world.scene import flat_scene  # noqa: E402
 
-CHECKS = ("landing", "sink", "planted", "bones", "finite", "speed", "apex", "duration", "seams")
+CHECKS = ("landing", "sink", "planted", "bones", "finite", "speed", "apex", "clearance",
+          "duration", "rest", "seams")
 AIRBORNE = airborne_kinds()      # the controller files' tag: both feet land on the doodle's end
 JUMPS = ("jump", "leap", "hop", "jump-stomp")
 PLANTED_KINDS = ("walk", "tiptoe", "stomp")
@@ -73,6 +87,18 @@ APEX_MARGIN_PX = 8.0         # the controllers' apex_margin_px: how far a low ap
 ON_GROUND_PX = 0.5
 FROZEN_S, FROZEN_PX = 0.2, 0.05
 SPLITS = ("tuning", "stress", "heldout", "sessions")
+LEG_CM, SKATE_CM, SKATE_M_S = 90.0, 5.0, 0.5      # foot skate: leg = 90 cm, below 5 cm, > 0.5 m/s
+CLEARANCE_PX, REST_S, REST_PX = 3.0, 1.0, 2.0
+FEET_CLEAR_APEX = default_config().motion.jump_apex == "feet"
+
+
+def _gliding() -> frozenset:
+    """(motion, state) pairs that glide a foot on purpose (their slide_foot behaviour)."""
+    return frozenset((spec.motion, st.name) for spec in default_controllers().values()
+                     for st in spec.states if any(b == "slide_foot" for b, _ in st.behaviours))
+
+
+GLIDING = _gliding()
 
 
 @dataclass
@@ -86,6 +112,9 @@ class Result:
     errors: list = field(default_factory=list)
     stretches: list = field(default_factory=list)      # every motion's stretch (1.0: literal)
     teleports: int = 0
+    skate_frames: int = 0          # frames with a skating foot (the foot-skate ratio's top)
+    skate_of: int = 0              # ... of this many frames
+    skate_worst: list = field(default_factory=list)
 
     def add(self, check: str, ok: bool, text: str) -> None:
         self.tried[check] += 1
@@ -101,6 +130,9 @@ class Result:
         self.errors.extend(other.errors)
         self.stretches.extend(other.stretches)
         self.teleports += other.teleports
+        self.skate_frames += other.skate_frames
+        self.skate_of += other.skate_of
+        self.skate_worst.extend(other.skate_worst)
 
     def rate(self, check: str) -> float:
         n = self.tried[check]
@@ -206,11 +238,73 @@ def check_frames(name: str, motions, frames, scene, character, fps: float,
                             + pts[rows[-1], JOINT_NAMES.index("ankle_r"), 0])
             res.add("landing", abs(ankles - m.end[0]) <= LANDING_PX,
                     f"{tag}: ankles at x {ankles:.1f}, doodle ends at {m.end[0]:.1f}")
-        if m.kind in JUMPS:
+        if m.kind in JUMPS and FEET_CLEAR_APEX:
+            _clearance_check(res, tag, m, rows, pts, com)
+        elif m.kind in JUMPS:
             _apex_check(res, tag, m, frames, rows, com)
     jumps = {i for i, t in enumerate(timings or ()) if t.teleported}
     _seam_checks(res, name, motions, pts, index, fps, jumps)
+    _skate(res, name, frames, pts, index, scene, character, fps, jumps)
+    _rest_checks(res, name, motions, frames, pts, index, scene, character, timings, step_scale)
     return res
+
+
+def _clearance_check(res: Result, tag: str, m, rows, pts, com) -> None:
+    top = rows[int(np.argmin(com[rows, 1]))]
+    lowest = pts[top, :, 1].max()
+    res.add("clearance", abs(lowest - m.apex[1]) <= CLEARANCE_PX,
+            f"{tag}: lowest point {lowest:.1f} at the top vs apex {m.apex[1]:.1f}")
+
+
+def _skate(res: Result, name: str, frames, pts, index, scene, character, fps: float,
+           teleported=frozenset()) -> None:
+    """The foot-skate ratio's counts over one chain (every frame, recoveries too)."""
+    px_cm = character.skeleton.leg_length("l") / LEG_CM
+    feet = pts[:, [JOINT_NAMES.index(n) for n in FEET]]
+    height = _ground(scene, feet[..., 0]) - feet[..., 1]
+    speed = np.abs(np.diff(feet[..., 0], axis=0)) * fps / (100.0 * px_cm)       # m/s
+    low = (height[1:] < SKATE_CM * px_cm) & (height[:-1] < SKATE_CM * px_cm)
+    skating = (low & (speed > SKATE_M_S)).any(axis=1)
+    for k in np.flatnonzero(skating):
+        f = frames[k + 1]
+        base = (f.state or "").rsplit("_", 1)[0] if (f.state or "").endswith(("_LEFT", "_RIGHT")) \
+            else (f.state or "")
+        starts = index[k + 1] != index[k]
+        if (f.motion, base) in GLIDING or (starts and index[k + 1] in teleported):
+            skating[k] = False
+    res.skate_of += len(skating)
+    res.skate_frames += int(skating.sum())
+    for k in np.flatnonzero(skating)[:3]:
+        f = frames[k + 1]
+        res.skate_worst.append(f"{name} t={f.t:.2f} {f.motion or 'rest'} {f.state}: "
+                               f"{speed[k].max():.2f} m/s")
+
+
+def _rest_checks(res: Result, name: str, motions, frames, pts, index, scene, character,
+                 timings, step_scale: float) -> None:
+    """After each stroke's last move: back at the standing pose within REST_S."""
+    if timings is None:
+        return
+    stand = next(iter(default_controllers().values())).keyframes["stand"]
+    for i, m in enumerate(motions):
+        if not last_of_stroke(motions, i):
+            continue
+        end = timings[i].t_end
+        rows = [k for k, f in enumerate(frames) if f.motion_index is None and end < f.t <= end + REST_S
+                and (k == 0 or index[k - 1] == i or frames[k - 1].motion_index is None)]
+        tag = f"{name} #{i} {m.kind}"
+        if not rows:
+            res.add("rest", False, f"{tag}: no recovery after the stroke")
+            continue
+        last = pts[rows[-1]]
+        x = 0.5 * (last[JOINT_NAMES.index("ankle_l"), 0] + last[JOINT_NAMES.index("ankle_r"), 0])
+        body = rest_body(character, lambda u: -scene.ground_at(u), x, stand)
+        want = body.pose.joints * np.array([1.0, -1.0])
+        err = np.hypot(*(last - want).T).max()
+        seg = pts[rows[0] - 1:rows[-1] + 1]
+        step = np.hypot(*(seg[1:] - seg[:-1]).transpose(2, 0, 1)).max() * step_scale
+        res.add("rest", err <= REST_PX and step <= STEP_PX,
+                f"{tag}: {err:.1f} px from standing {REST_S:.0f} s on, steps up to {step:.1f} px")
 
 
 def _seam_checks(res: Result, name: str, motions, pts, index, fps: float,
@@ -236,7 +330,7 @@ def check_strokes(name: str, strokes, scene, character, fps: float = 60.0) -> Re
     """Analyse, simulate (timed) and check one doodle."""
     motions = analyze(strokes, scene).motions
     t0 = time.perf_counter()
-    frames, timings = perform(motions, character, scene, fps)
+    frames, timings = perform(motions, character, scene, fps, recover=True)
     synth = time.perf_counter() - t0
     res = check_frames(name, motions, frames, scene, character, fps, timings)
     res.animated_s, res.synth_s = frames[-1].t, synth
@@ -309,6 +403,11 @@ def print_report(res: Result, show: int) -> None:
           f"({n - len(stretched)}/{n}); {len(stretched)} slowed to be within the speed limit"
           + (f", by x{np.median(stretched):.3f} median, x{stretched[-1]:.3f} at most"
              if stretched else ""))
+    ratio = res.skate_frames / max(res.skate_of, 1)
+    print(f"skate     ratio {ratio:.4f} ({res.skate_frames}/{res.skate_of} frames with a foot "
+          f"below {SKATE_CM:.0f} cm moving over {SKATE_M_S} m/s, gliding states not counted)")
+    for line in res.skate_worst[:show]:
+        print(f"  skate: {line}")
     print(f"teleports {res.teleports} (a new stroke far from the character: placed at its start)")
     speed = res.animated_s / max(res.synth_s, 1e-9)
     print(f"{res.animated_s:.1f} s of animation synthesised in {res.synth_s:.1f} s: "

@@ -93,3 +93,15 @@ def planted_drift(frames, kinds: tuple[str, ...]) -> float:
 
 
 
+
+
+def use_thesis_apex(monkeypatch) -> None:
+    """config.yaml motion.jump_apex: com for one test (thesis A.1: the apex is the CoM's
+    peak), for checks whose doodles were drawn for that reading."""
+    import dataclasses
+
+    from doodles.config import default_config
+    from doodles.motion.synth import planning
+    base = default_config()
+    com = dataclasses.replace(base, motion=dataclasses.replace(base.motion, jump_apex="com"))
+    monkeypatch.setattr(planning, "default_config", lambda: com)

@@ -76,7 +76,8 @@ states:
     assert states[0] == "SQUAT" and states[-1] == "SETTLE" and "DOWN" in states
     end = frames[-1]
     assert (end.joints["ankle_l"][0] + end.joints["ankle_r"][0]) / 2 == pytest.approx(330, abs=3)
-    assert min(f.com[1] for f in frames) == pytest.approx(620 - 150, abs=5)
+    top = min(frames, key=lambda f: f.com[1])        # its feet clear the drawn apex
+    assert max(p[1] for p in top.joints.values()) == pytest.approx(620 - 150, abs=3)
 
 
 def test_folder_without_keyframes_file_reuses_the_project_ones(tmp_path):

@@ -3,12 +3,17 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import pytest
 
 from doodles.config import default_config
+from doodles.motion.simulate import _frame, perform, rest_body
 from doodles.motion.synth import planning
-from tests.synth_helpers import GROUND_Y, motion, run
+from doodles.motion.synth.registry import default_controllers
+from tests.synth_helpers import CHARACTER, GROUND_Y, SCENE, chain, max_step, motion, run
+
+STAND = default_controllers()["walk"].keyframes["stand"]
 
 
 def _top(frames, index: int = 0):
@@ -73,3 +78,44 @@ def test_the_moonwalk_travels_back_by_its_line(a0, a1, l1, a2):
     for f in frames:
         for side in ("l", "r"):
             assert (f.joints[f"toe_{side}"][0] - start) * back >= -3.0
+
+
+def _standing_error(frame, stand) -> float:
+    """The largest distance of a joint from the standing pose at the same feet (px)."""
+    return max(math.dist(frame.joints[n], stand.joints[n]) for n in stand.joints)
+
+
+@pytest.mark.parametrize("moves", [
+    (("walk", 200, 290, 30, 0.6), ("walk", 290, 380, 30, 0.6)),
+    (("walk", 200, 290, 30, 0.6), ("leap", 290, 520, 150, 1.6)),
+    (("slide", 200, 450, 0, 1.2),),
+    (("slide", 600, 350, 0, 1.2),),
+    (("moonwalk", 500, 420, 20, 1.2),),
+    (("stiff-walk", 200, 290, 30, 0.6),),
+    (("jump", 300, 460, 120, 0.9),),
+    (("back-flip", 600, 380, 240, 2.4, 2),),
+])
+def test_after_a_stroke_the_character_stands_within_a_second(moves):
+    """Thesis Figure A.6: it ends at rest; within 1 s of the last move every joint is within
+    2 px of the standing pose at the feet's place, and nothing moves over 40 px a frame."""
+    motions = chain(*moves)
+    frames, timings = perform(motions, CHARACTER, SCENE, recover=True)
+    end = timings[-1].t_end
+    after = [f for f in frames if end < f.t <= end + 1.0]
+    assert after and all(f.motion is None for f in after)
+    last = after[-1]
+    x = (last.joints["ankle_l"][0] + last.joints["ankle_r"][0]) / 2
+    stand = _frame(0.0, rest_body(CHARACTER, lambda _: -GROUND_Y, x, STAND).pose, None, None,
+                   (), None)
+    assert _standing_error(last, stand) <= 2.0
+    assert max_step(frames) <= 40.0
+
+
+def test_the_next_stroke_starts_from_standing_without_a_snap():
+    """Two strokes: the first ends in a lunge, the second starts near it; the seam is
+    within the joint-speed limit (it snapped 174 px in one frame before)."""
+    first = chain(("walk", 200, 290, 30, 0.6), ("leap", 290, 520, 150, 1.6))
+    second = [dataclasses.replace(m, stroke=1) for m in chain(("walk", 520, 610, 30, 0.6))]
+    frames, timings = perform(first + second, CHARACTER, SCENE, recover=True)
+    assert not timings[-1].teleported
+    assert max_step(frames) <= 40.0

@@ -33,7 +33,8 @@ def test_render_gif_writes_timed_frames(tmp_path):
     out = tmp_path / "anim.gif"
     count = render_gif(Session(strokes=(STROKE,)), out, fps=25, size=(320, 180))
     with Image.open(out) as gif:
-        assert gif.size == (320, 180) and gif.n_frames == count == 11   # 0.4 s at 25 fps
+        # 0.4 s of walk and the 0.5 s recovery to standing after the stroke, at 25 fps
+        assert gif.size == (320, 180) and gif.n_frames == count == 23
         assert gif.info["duration"] == 40                                  # 4 cs per frame
 
 
@@ -48,7 +49,8 @@ def test_simulate_session_json_shape_and_determinism():
     a, b = simulate_session(session, fps=30), simulate_session(session, fps=30)
     assert a == b and a["fps"] == 30
     assert [m["kind"] for m in a["motions"]] == ["walk"]
-    assert len(a["frames"]) == 13 and a["frames"][0]["motion"] == "walk"
+    assert len(a["frames"]) == 28 and a["frames"][0]["motion"] == "walk"   # (0.4 + 0.5) s
+    assert a["frames"][-1]["motion"] is None and a["frames"][-1]["state"] == "SETTLE"
     need = ("head neck pelvis elbow_l elbow_r hand_l hand_r knee_l knee_r ankle_l ankle_r "
             "heel_l heel_r toe_l toe_r")
     assert set(need.split()) <= set(a["frames"][0]["joints"])

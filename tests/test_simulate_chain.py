@@ -14,6 +14,7 @@ from doodles.config import default_config
 from doodles.io.character import load_character
 from doodles.io.session import load_session
 from doodles.motion.simulate import perform, teleport_px
+from doodles.motion.synth.recover import rest_controllers
 from doodles.pipeline import analyze
 from doodles.world.build import scene_for
 
@@ -67,10 +68,16 @@ def _perform_in_the_app(motions, character, scene, dt: float = 1 / 60):
 
 
 def test_the_app_plays_the_same_timeline_as_simulate():
+    """The moves and, after each stroke's last, the recovery to standing (issue 16)."""
     motions, character, scene = _session(FLIPS)
-    _, timings = perform(motions, character, scene)
+    _, timings = perform(motions, character, scene, recover=True)
     runs, ready, first_x = _perform_in_the_app(motions, character, scene)
+    rests = [r for r in runs if r.motion.kind in rest_controllers()]
+    ready = [ok for r, ok in zip(runs, ready, strict=True) if r not in rests]
+    first_x = [first_x[k] for k, r in enumerate(runs) if r not in rests]
+    runs = [r for r in runs if r not in rests]
     assert [r.motion for r in runs] == list(motions)
+    assert [r.motion.stroke for r in rests] == [0, 1, 2]
     assert [r.stretch for r in runs] == [t.stretch for t in timings]
     assert [r.t_begin for r in runs] == [t.t_begin for t in timings]
     assert [r.t_end for r in runs] == [t.t_end for t in timings]
@@ -82,11 +89,13 @@ def test_the_app_slows_a_fast_motion_as_simulate_does():
     moves = chain(("walk", 200, 290, 30, 0.6), ("front-flip", 290, 520, 200, 0.45, 1),
                   ("hop", 520, 600, 90, 0.4))
     character, scene = default_character(), scene_for()
-    frames, timings = perform(moves, character, scene)
+    frames, timings = perform(moves, character, scene, recover=True)
     runs, _, _ = _perform_in_the_app(moves, character, scene)
+    rest = runs.pop()                                # one stroke: one recovery, at its end
+    assert rest.motion.kind in rest_controllers() and rest.t_begin == runs[-1].t_end
     assert [r.stretch for r in runs] == [t.stretch for t in timings]
     assert runs[1].stretch > 1.5 and runs[2].t_begin == runs[1].t_end
     assert [r.t_end for r in runs] == [t.t_end for t in timings]
     last = frames[-1]                               # the same pose at the same time
-    pose = runs[-1].pose_at(last.t)[0].joints * [1.0, -1.0]
+    pose = rest.pose_at(last.t)[0].joints * [1.0, -1.0]
     assert np.abs(pose - np.array(list(last.joints.values()))).max() < 1e-9

@@ -9,7 +9,8 @@ import math
 
 import numpy as np
 import pytest
-from synth_helpers import CHARACTER, SCENE, ankles_mean_x, chain, joints_array, last_frame_of
+from synth_helpers import (CHARACTER, SCENE, ankles_mean_x, chain, joints_array, last_frame_of,
+                           use_thesis_apex)
 
 from doodles.character.model import character_from_dict
 from doodles.io.character import load_character
@@ -117,7 +118,8 @@ def test_a_slowed_motion_still_lands_where_drawn_and_peaks_as_high(path):
         assert abs(slowed) == pytest.approx(2 * math.pi * m.loops, abs=0.7)   # (+ lean)
 
 
-def test_a_doodle_drawn_at_a_body_s_speed_keeps_its_exact_timing():
+def test_a_doodle_drawn_at_a_body_s_speed_keeps_its_exact_timing(monkeypatch):
+    use_thesis_apex(monkeypatch)       # drawn at a body's speed for the CoM reading of its leap
     motions, character, scene = _corpus(NORMAL)
     frames, timings = perform(motions, character, scene)
     assert len(motions) == 5 and {m.kind for m in motions} >= {"walk", "leap", "hop"}

@@ -9,11 +9,9 @@ the shuffle after it.
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 import pytest
-from synth_helpers import CHARACTER, GROUND_Y, SCENE, chain, joints_array
+from synth_helpers import CHARACTER, GROUND_Y, SCENE, chain, joints_array, use_thesis_apex
 from test_synth_governor import FAST_HOP, _corpus
 
 from doodles.character.skeleton import JOINT_NAMES
@@ -33,11 +31,7 @@ def _rows(frames, index: int) -> np.ndarray:
 def thesis_apex(monkeypatch):
     """These played-too-fast corpus jumps keep the thesis's apex (config.yaml motion.jump_apex:
     com): higher, feet-clearing flights at the drawn time are faster than the seams measured."""
-    from doodles.config import default_config
-    from doodles.motion.synth import planning
-    base = default_config()
-    com = dataclasses.replace(base, motion=dataclasses.replace(base.motion, jump_apex="com"))
-    monkeypatch.setattr(planning, "default_config", lambda: com)
+    use_thesis_apex(monkeypatch)
 
 
 def test_the_hips_do_not_jump_when_a_hop_s_free_foot_comes_down(thesis_apex):

@@ -39,6 +39,7 @@ from doodles.config import AppParams
 from doodles.motion.simulate import rest_body, starts_elsewhere
 from doodles.motion.synth import pacing
 from doodles.motion.synth.flight import FlightPlan
+from doodles.motion.synth.recover import recovery
 from doodles.motion.synth.registry import controller_for, default_controllers
 from doodles.motion.synth.runner import Body, Run
 from doodles.motion.types import Motion
@@ -107,6 +108,8 @@ class Performer:
         self.fresh = fresh  # nothing performed yet: the first move may start anywhere
         self.previous: Motion | None = None      # the motion performed last
         self.pending: Pending | None = None
+        self.recovering: tuple[Run, Pending] | None = None  # a move, the recovery after it
+        self.resting: Run | None = None          # the recovery playing (none after it)
         self._added = False     # motions came this update: their analysis had its time
         self._trail_clock = 0.0
         self._plan: FlightPlan | None = None
@@ -145,7 +148,15 @@ class Performer:
         while self.run is not None and self.t > self.run.t_end:
             t_end = self.run.t_end
             self.body = self.run.finish()
+            ended = self.run
             self.run = None
+            if self._stroke_ends(ended):         # its stroke's last move: back to standing
+                rest = self._recovery_after(ended)
+                self._advance(rest, 10**6)        # what is left (spread over the move)
+                self.run = self.resting = rest.run
+                self.recovering = None
+                self.motion_kind = None
+                continue
             if not self.queue:
                 break
             if not self._ready(t_end, idle=False, budget=PREPARE_POSES_MAX):
@@ -217,8 +228,17 @@ class Performer:
     def _prepare_next(self, dt: float) -> None:
         """Plan and time the queued motion a few poses at a time while the current plays,
         spread over the first half of the frames it has left (PREPARE_POSES_PER_UPDATE to
-        PREPARE_POSES_MAX a frame)."""
-        if self.run is None or not self.queue:
+        PREPARE_POSES_MAX a frame); with none queued, the recovery to standing that
+        follows the current move (doodles/motion/synth/recover.py)."""
+        if self.run is None:
+            return
+        if self._stroke_ends(self.run):
+            rest = self._recovery_after(self.run)
+            frames_left = (self.run.t_end - self.t) / max(dt, 1e-3)
+            self._advance(rest, pacing.poses_this_frame(rest.done, rest.run.drawn_s,
+                                                        frames_left, PREPARE_POSES_PER_UPDATE))
+            return
+        if not self.queue:
             return
         motion = self.queue[0]
         if self.pending is None or self.pending.motion is not motion:
@@ -229,6 +249,23 @@ class Performer:
         frames_left = (self.run.t_end - self.t) / max(dt, 1e-3)
         self._advance(pending, pacing.poses_this_frame(pending.done, pending.run.drawn_s,
                                                        frames_left, PREPARE_POSES_PER_UPDATE))
+
+    def _stroke_ends(self, run: Run) -> bool:
+        """Is this move the last of its stroke so far (nothing queued, or the next move
+        begins another stroke)? Then the recovery to standing follows it, as in simulate."""
+        if run is self.resting:
+            return False
+        return not self.queue or self.queue[0].stroke != run.motion.stroke
+
+    def _recovery_after(self, run: Run) -> Pending:
+        """The recovery to standing after this move (doodles/motion/synth/recover.py),
+        made once and prepared a slice at a time like a next move."""
+        if self.recovering is None or self.recovering[0] is not run:
+            motion, spec = recovery(run.motion, run.body_after(), self._ground)
+            rest = Run(motion, spec, self.character, self._ground, run.t_end,
+                       run.body_after(), deferred=True)
+            self.recovering = (run, Pending(motion, rest, False, rest.preparing()))
+        return self.recovering[1]
 
     def _note_plan(self) -> None:
         plan = self.run.plan if self.run is not None else None

@@ -28,6 +28,7 @@ from doodles.motion.synth.behaviours import clamp_reach
 from doodles.motion.synth.governor import Moves
 from doodles.motion.synth.ik import planted_ankle
 from doodles.motion.synth.pose import Draft, solve
+from doodles.motion.synth.recover import last_of_stroke, recovery
 from doodles.motion.synth.registry import ControllerSpec, controller_for, default_controllers
 from doodles.motion.synth.runner import Body, Foot, Run
 from doodles.motion.types import Motion
@@ -107,11 +108,15 @@ def starts_elsewhere(body: Body, motion: Motion, previous: Motion | None, far_px
 
 def perform(motions: Sequence[Motion], character: Character, scene: Scene, fps: float = 60.0,
             controllers: Mapping[str, ControllerSpec] | None = None,
-            far_px: float | None = None, governed: bool = True) -> tuple[list[Frame], list[Timing]]:
+            far_px: float | None = None, governed: bool = True,
+            recover: bool = False) -> tuple[list[Frame], list[Timing]]:
     """Perform the motions back to back: frames every 1/fps s from 0 to the last run's end,
     and how each motion was timed (each run's own end: slowed motions end later).
     far_px: the teleport distance (teleport_px); governed=False: every motion at its drawn
-    time, however fast (for comparisons)."""
+    time, however fast (for comparisons). recover: after the last move of each stroke the
+    character recovers to its standing pose, as in the app (doodles/motion/synth/recover.py;
+    its frames have no motion, the state is the recovery's, and the next stroke starts
+    after it); without it the motions' own frames, for looking at one motion alone."""
     if not fps > 0 or not math.isfinite(fps):
         raise ValueError("fps must be a positive number")
     controllers = controllers if controllers is not None else default_controllers()
@@ -127,12 +132,21 @@ def perform(motions: Sequence[Motion], character: Character, scene: Scene, fps: 
     if not motions:
         return [_frame(0.0, body.pose, None, None, ("l", "r"), None)], []
     run = Run(motions[0], specs[0], character, ground, 0.0, body, governed)
-    frames, timings, index, jump = [], [], 0, False
+    frames, timings, index, jump, resting = [], [], 0, False, False
     for k in itertools.count():
         t = k / fps
-        while t > run.t_end and index + 1 < len(motions):
-            timings.append(_timing(run, jump))
+        while t > run.t_end:
+            if not resting and len(timings) == index:
+                timings.append(_timing(run, jump))
             body = run.finish()
+            if recover and not resting and last_of_stroke(motions, index):
+                resting = True
+                rest, spec = recovery(motions[index], body, ground)
+                run = Run(rest, spec, character, ground, run.t_end, body, governed)
+                continue
+            if index + 1 >= len(motions):
+                break
+            resting = False
             index += 1
             jump = starts_elsewhere(body, motions[index], motions[index - 1], far_px)
             if jump:
@@ -141,8 +155,13 @@ def perform(motions: Sequence[Motion], character: Character, scene: Scene, fps: 
         if k > run.t_end * fps + 1e-9:
             break
         pose, draft = run.pose_at(min(t, run.t_end))
-        frames.append(_frame(t, pose, motions[index].kind, run.state_name(), draft.sites, index))
-    timings.append(_timing(run, jump))
+        if resting:
+            frames.append(_frame(t, pose, None, run.state_name(), draft.sites, None))
+        else:
+            frames.append(_frame(t, pose, motions[index].kind, run.state_name(), draft.sites,
+                                 index))
+    if len(timings) == index:                 # the last motion's, if not taken yet
+        timings.append(_timing(run, jump))
     return frames, timings
 
 
@@ -154,9 +173,11 @@ def _timing(run: Run, teleported: bool) -> Timing:
 
 def simulate_motions(motions: Sequence[Motion], character: Character, scene: Scene,
                      fps: float = 60.0,
-                     controllers: Mapping[str, ControllerSpec] | None = None) -> list[Frame]:
-    """Perform the motions back to back; frames every 1/fps s from 0 to the last end."""
-    return perform(motions, character, scene, fps, controllers)[0]
+                     controllers: Mapping[str, ControllerSpec] | None = None,
+                     recover: bool = False) -> list[Frame]:
+    """Perform the motions back to back; frames every 1/fps s from 0 to the last end
+    (recover: and after each stroke's last move the recovery to standing, perform's)."""
+    return perform(motions, character, scene, fps, controllers, recover=recover)[0]
 
 
 def simulate_session(session, fps: float = 60.0) -> dict:
@@ -174,6 +195,6 @@ def simulate_session(session, fps: float = 60.0) -> dict:
     character = character_from_dict(load_character(session.character),
                                     f"characters/{session.character}.yaml")
     analysis = analyze(session.strokes, scene)
-    frames = simulate_motions(analysis.motions, character, scene, fps)
+    frames = simulate_motions(analysis.motions, character, scene, fps, recover=True)
     return {"fps": fps, "motions": [m.to_json() for m in analysis.motions],
             "frames": [f.to_json() for f in frames]}

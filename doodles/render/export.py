@@ -68,7 +68,7 @@ def session_frames(session, fps: float):
     scene = scene_for(session.level, session.character)
     character = load(session.character)
     motions = analyze(session.strokes, scene).motions
-    return simulate_motions(motions, character, scene, fps), character, scene
+    return simulate_motions(motions, character, scene, fps, recover=True), character, scene
 
 
 def session_frames_3d(session, fps: float):

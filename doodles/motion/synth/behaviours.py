@@ -23,6 +23,11 @@ from doodles.motion.synth.pose import Draft, foot_points
 
 MAX_LEG_LEAN_DEG = 60.0      # a leg reaching farther out than this pulls the hips sideways
 LEAN_SIN = math.sin(math.radians(MAX_LEG_LEAN_DEG))
+LEAVE_UP = 0.3              # a foot leaving the ground rises over this share of the state ...
+LEAVE_LIFT = 0.12            # ... this share of the leg above where the keyframe puts it (a
+                             # toe pointed down still clears 5 cm at leg = 90 cm), then across
+CATCH_ARC = 0.33             # a foot coming down from the air rises a third of its way,
+CATCH_ARC_LEG = 0.2          # at most this share of the leg
 BEHAVIOURS: dict[str, Callable[[Ctx, Draft], None]] = {}
 EASES: dict[str, Callable[[float], float]] = {
     "linear": lambda u: u, "inout": smoothstep,
@@ -71,7 +76,11 @@ def _planted_target(ctx: Ctx, draft: Draft, side: str) -> tuple[float, float]:
         site = other.site if other.planted else foot.ankle[0]
     land = planted_ankle(run.skeleton, side, site, _pitch(draft, side), run.ground)
     u = min(1.0, ctx.s / run.param("catch_by", 1.0))   # down early: the rest is settling
-    lift = run.param("catch_lift_px", 10.0) * math.sin(math.pi * u)
+    # the foot travels off the ground, not skating along it (issue 16): on an arc as high
+    # as a third of the way it goes (at most a fifth of the leg), at least catch_lift_px
+    way = abs(land[0] - foot.ankle[0])
+    arc = min(CATCH_ARC * way, CATCH_ARC_LEG * run.skeleton.leg_length(side))
+    lift = max(run.param("catch_lift_px", 10.0), arc) * math.sin(math.pi * u)
     x, y = _lerp(foot.ankle, land, smoothstep(u))
     if u >= 1.0:
         draft.sites[side] = site
@@ -114,6 +123,17 @@ def clamp_reach(draft: Draft, root: tuple[float, float],
     return x, y
 
 
+def _leave(start: tuple[float, float], end: tuple[float, float], s: float,
+           lift_px: float) -> tuple[float, float]:
+    """A foot leaving the ground: up first, then along (issue 16: it does not skate). It
+    rises lift_px over the first LEAVE_UP of the state, and only then goes across; the
+    lift stays, so the state ends with the foot clear of the ground."""
+    across = smoothstep((s - LEAVE_UP) / (1.0 - LEAVE_UP))
+    up = smoothstep(s / LEAVE_UP)
+    return (start[0] + (end[0] - start[0]) * across,
+            start[1] + (end[1] - start[1]) * smoothstep(s) + lift_px * up)
+
+
 @behaviour("plant_feet")
 def plant_feet(ctx: Ctx, draft: Draft) -> None:
     """Feet on the ground, legs by IK, hips where the keyframe puts them over the feet.
@@ -138,7 +158,8 @@ def plant_feet(ctx: Ctx, draft: Draft) -> None:
         if side not in sides and foot.planted:      # a foot leaving the ground eases off it
             start = planted_ankle(run.skeleton, side, foot.site, foot.pitch, run.ground)
             rel = draft.relative(f"ankle_{side}")
-            eased = _lerp(start, (root[0] + rel[0], root[1] + rel[1]), smoothstep(ctx.s))
+            eased = _leave(start, (root[0] + rel[0], root[1] + rel[1]), ctx.s,
+                           LEAVE_LIFT * run.skeleton.leg_length(side))
             targets[side] = _lift_clear(ctx, draft, side, eased)   # any proportions: never sinks
     draft.root = root
     draft.targets.update(targets)

@@ -115,8 +115,11 @@ def _state(raw: Any, index: int, keyframes: Mapping[str, np.ndarray], path: str)
                      _behaviours(raw["behaviours"], where, path))
 
 
-def parse_controller(data: Any, path: str, shared: Mapping[str, np.ndarray]) -> ControllerSpec:
-    """One controller file, checked; keyframe names resolve against shared + its own."""
+def parse_controller(data: Any, path: str, shared: Mapping[str, np.ndarray],
+                     triggered: bool = True) -> ControllerSpec:
+    """One controller file, checked; keyframe names resolve against shared + its own.
+    triggered=False: a move no doodle makes (doodles/controllers/rest/: the recovery to
+    standing after a stroke), which has no trigger."""
     if not isinstance(data, Mapping) or "motion" not in data or "states" not in data:
         raise DataError(path, "a controller needs 'motion' and 'states'")
     unknown = sorted(set(data) - set(TOP_KEYS))
@@ -140,10 +143,10 @@ def parse_controller(data: Any, path: str, shared: Mapping[str, np.ndarray]) -> 
     priority = data.get("priority", DEFAULT_PRIORITY)
     if isinstance(priority, bool) or not isinstance(priority, int) or not 0 <= priority <= 10**6:
         raise DataError(path, "priority must be a whole number from 0 to 1000000")
-    if "trigger" not in data:
+    if "trigger" not in data and triggered:
         raise DataError(path, "a controller needs a 'trigger' (the doodles that make it, "
                               "e.g. {pattern: [arc], when: [step-sized]})")
-    triggers = parse_triggers(data["trigger"], motion, priority, path)
+    triggers = parse_triggers(data["trigger"], motion, priority, path) if triggered else ()
     tags = data.get("tags", []) or []
     if not isinstance(tags, list) or any(t not in TAGS for t in tags):
         raise DataError(path, f"tags must be a list of {', '.join(TAGS)}")

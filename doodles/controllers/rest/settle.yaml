@@ -1,0 +1,6 @@
+# settle: after the last move of a stroke, with the feet together (a jump's follow-through,
+# a moonwalk's raised heel), the body eases into its standing pose: heels down, knees and
+# arms as `stand` (thesis Figure A.6: it ends at rest). No doodle makes it (no trigger).
+motion: settle
+states:
+  - {name: SETTLE, keyframe: stand, fraction: 1.0, behaviours: [plant_feet]}

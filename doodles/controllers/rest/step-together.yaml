@@ -1,0 +1,15 @@
+# step-together: after the last move of a stroke, with the feet apart (a walk's heel strike,
+# a leap's lunge, a slide's arabesque), the character recovers to its standing pose (thesis
+# Figure A.6: it starts at rest and ends at rest). The foot behind lifts and comes down
+# beside the other (plant_feet's catch, thesis A.5 PREP), then the body settles into `stand`.
+# No doodle makes it (no trigger): doodles/motion/synth/recover.py plays it after a stroke.
+motion: step-together
+params:
+  catch_lift_px: 14        # the stepping foot comes down on an arc this high
+  catch_by: 0.8            # ... and is down by this share of SETTLE (then it settles)
+keyframes:
+  recover_lift: {base: stand, pelvis: 4, thigh_l: 30, shin_l: 45, heel_l: 15}
+states:
+  - {name: GATHER, side: swing, keyframe: recover_lift, fraction: 0.35,
+     behaviours: [{plant_feet: {feet: support}}]}
+  - {name: SETTLE, keyframe: stand, fraction: 0.65, behaviours: [plant_feet]}
