@@ -119,3 +119,25 @@ def test_the_next_stroke_starts_from_standing_without_a_snap():
     frames, timings = perform(first + second, CHARACTER, SCENE, recover=True)
     assert not timings[-1].teleported
     assert max_step(frames) <= 40.0
+
+
+@pytest.mark.parametrize("kind,x0,x1,loops", [("front-flip", 300, 520, 1),
+                                               ("back-flip", 620, 380, 2)])
+def test_a_flip_spins_where_its_loops_are_drawn(kind, x0, x1, loops):
+    """The CoM passes within 5 px of the loops' centre, mid-spin (not at the loop's top)."""
+    centre = ((x0 + x1) / 2, GROUND_Y - 170)
+    m = dataclasses.replace(motion(kind, x0, x1, 250, 2.2, loops), centre=centre)
+    frames = [f for f in run([m]) if f.motion_index == 0]
+    near = min(frames, key=lambda f: math.dist(f.com, centre))
+    assert math.dist(near.com, centre) <= 5.0
+    assert near.state.startswith("SPIN")
+
+
+def test_a_small_loop_spins_as_low_as_the_tucked_body_can():
+    """Loops drawn lower than a body can spin: the CoM peaks no higher than it must."""
+    m = dataclasses.replace(motion("front-flip", 300, 500, 200, 2.0, 1),
+                            centre=(400, GROUND_Y - 40))
+    frames = run([m])
+    high = dataclasses.replace(m, centre=None)            # the loop's top, as before
+    assert min(f.com[1] for f in frames) > min(f.com[1] for f in run([high])) + 10
+    assert all(max(p[1] for p in f.joints.values()) <= GROUND_Y + 1 for f in frames)

@@ -30,6 +30,7 @@ class Doodle:
     apex_y: float
     t0: float
     t1: float
+    centre: tuple[float, float] = (0.0, 0.0)    # the middle of its drawn points' box (a loop's)
 
 
 def highest(doodles: Sequence[Doodle], scene: Scene) -> Doodle:
@@ -82,5 +83,6 @@ def doodle_of(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray,
     top = int(np.argmax(lift))
     height = max(float(lift[top] - lift.min()), 0.0)
     near = seg_x[lift >= lift[top] - max(1.0, apex_band * height)]
+    centre = (0.5 * float(seg_x.min() + seg_x.max()), 0.5 * float(seg_y.min() + seg_y.max()))
     return Doodle(g, float(xs[a]), float(xs[b]), float(near.mean()), float(seg_y[top]),
-                  float(ts[a]), float(ts[b]))
+                  float(ts[a]), float(ts[b]), centre)

@@ -87,6 +87,11 @@ def make_motion(kind: str, doodles: Sequence[Doodle], scene: Scene,
     if not lo <= apex_x <= hi:
         apex_x = (first.x0 + last.x1) / 2          # thesis A.1: repositioned half-way
     loops = sum(d.gesture.loops for d in doodles) if counts_loops else 0
+    looped = [d for d in doodles if d.gesture.loops] if counts_loops else []
+    centre = None
+    if looped:                       # the box of every loop doodle: where the body spins
+        box = [(d.centre[0], d.centre[1]) for d in looped]
+        centre = (sum(c[0] for c in box) / len(box), sum(c[1] for c in box) / len(box))
     travel = "left" if last.x1 < first.x0 else "right"
     if len(doodles) == 1:
         travel = first.gesture.direction
@@ -95,4 +100,4 @@ def make_motion(kind: str, doodles: Sequence[Doodle], scene: Scene,
                   end=(last.x1, scene.ground_at(last.x1)), apex=(apex_x, apex_y),
                   direction=travel, gestures=tuple(d.gesture for d in doodles),
                   stroke=first.gesture.stroke,
-                  parts=tuple((d.gesture.kind, d.x0, d.x1) for d in doodles))
+                  parts=tuple((d.gesture.kind, d.x0, d.x1) for d in doodles), centre=centre)

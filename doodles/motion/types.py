@@ -21,6 +21,7 @@ class Motion:
     direction: "right" or "left": the way the character travels.
     parts: each doodle's gesture kind and where it starts and ends (x, screen px), in
     drawing order (a moonwalk travels by its lines: doodles/controllers/moonwalk.yaml).
+    centre: where a flip's loops were drawn (screen px): the body spins there (issue 16).
     """
 
     kind: str
@@ -34,6 +35,7 @@ class Motion:
     gestures: tuple[Gesture, ...] = ()
     stroke: int = 0
     parts: tuple[tuple[str, float, float], ...] = ()
+    centre: tuple[float, float] | None = None     # a flip's loops: the middle of their box
 
     def drawn_px(self, gesture: str) -> float | None:
         """The signed x travel of this motion's doodles of one gesture kind, summed

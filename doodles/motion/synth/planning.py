@@ -71,7 +71,7 @@ def air_time_needed(run: ControllerRun, body: Body, air: list[int],
     m = run.motion
     com_y = float(body.pose.com[1])
     land_y = com_y + run.ground(m.end[0]) - run.ground(m.start[0])
-    apex_y = -m.apex[1] + feet_below_com(run, air[0], run.kfs[air[0]])
+    apex_y = flight_apex(run, air[0])[1] + feet_below_com(run, air[0], run.kfs[air[0]])
     ratio = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
     ratio = min(0.75, max(0.25, ratio))
     need = max(min_rise_time(apex_y - com_y) / ratio,
@@ -150,7 +150,7 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
                  - draft.relative(f"ankle_{s}")[1] for s in feet)
     com = draft.relative_com()
     end = (root_x + com[0], root_y + com[1])
-    apex = (run.motion.apex[0], -run.motion.apex[1])
+    apex = flight_apex(run, i)
     t0, t1, margin = run.bounds[i][0], run.bounds[last][1], run.param("apex_margin_px", 8.0)
     plan = plan_flight(t0, t1, tuple(pose.com), end, apex, margin)
     if feet_clear_apex(run, i):    # the CoM that far above the drawn apex as the body at
@@ -158,6 +158,24 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
         lifted = (apex[0], apex[1] + feet_below_com(run, i, key))
         plan = plan_flight(t0, t1, tuple(pose.com), end, lifted, margin)
     return plan, {s: root_x + sites[s] for s in feet}
+
+
+def flight_apex(run: ControllerRun, i: int) -> tuple[float, float]:
+    """Where the flight from state i peaks (world, y up), before thesis A.1's raise: the
+    doodle's apex; for a spin with its loops' centre known, that centre (issue 16: the
+    body spins where the loops are drawn), but never so low that the tucked body would
+    touch the ground."""
+    m = run.motion
+    last = run.run_of(i, "flight")
+    spins = [j for j in range(i, last + 1) if run.uses(j, "spin") is not None]
+    if not spins or m.centre is None:
+        return m.apex[0], -m.apex[1]
+    tuck = max(spins, key=lambda j: run.spec.states[j].fraction)
+    draft = Draft(run.skeleton, run.kfs[tuck])
+    radius = TUCK_MARGIN * body_radius(run.skeleton, draft.relative_joints(),
+                                       draft.relative_com())
+    cx, cy = m.centre
+    return cx, max(-cy, run.ground(cx) + radius + run.param("apex_margin_px", 8.0))
 
 
 def feet_clear_apex(run: ControllerRun, i: int) -> bool:
