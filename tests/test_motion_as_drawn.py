@@ -141,3 +141,18 @@ def test_a_small_loop_spins_as_low_as_the_tucked_body_can():
     high = dataclasses.replace(m, centre=None)            # the loop's top, as before
     assert min(f.com[1] for f in frames) > min(f.com[1] for f in run([high])) + 10
     assert all(max(p[1] for p in f.joints.values()) <= GROUND_Y + 1 for f in frames)
+
+
+@pytest.mark.parametrize("spec", [("jump", 300, 460, 100, 0.9), ("jump", 460, 300, 100, 0.9),
+                                  ("front-flip", 300, 520, 220, 2.0, 1),
+                                  ("back-flip", 600, 380, 240, 2.4, 2), ("hop", 300, 380, 60, 0.8)])
+def test_a_landing_keeps_its_contact_velocity(spec):
+    """Thesis A.1 LANDING: the hips go on at the speed they touched down with and slow
+    down over the landing; they do not stop dead in a frame or two (13-22 px a frame to 0
+    before): the first frame on the ground keeps 60 % of it, each next one 40 % of the last."""
+    frames = run([motion(*spec)])
+    pelvis = [f.joints["pelvis"] for f in frames]
+    k = next(j for j, f in enumerate(frames) if f.state.startswith("LANDING"))
+    speeds = [math.dist(pelvis[j], pelvis[j - 1]) for j in range(k - 1, k + 3)]
+    assert speeds[1] >= 0.6 * speeds[0]
+    assert all(b >= 0.4 * a for a, b in zip(speeds[1:], speeds[2:]))

@@ -27,7 +27,7 @@ import numpy as np
 from doodles.character.model import Character
 from doodles.character.skeleton import LINK
 from doodles.motion.synth import planning
-from doodles.motion.synth.behaviours import BEHAVIOURS, Ctx
+from doodles.motion.synth.behaviours import BEHAVIOURS, Ctx, clamp_reach
 from doodles.motion.synth.body import SIDE_NAMES, SIDES, Body, Foot, clearance
 from doodles.motion.synth.contact import clear_arms, clear_floor, touched_down
 from doodles.motion.synth.flight import FlightPlan
@@ -45,6 +45,8 @@ MAX_DURATION_S = 120.0       # ...and one "drawn" longer (only a caller that ski
                              # planning and the governor's trial sample the motion's own time
 EVENT_BISECTIONS = 10        # an event is timed to 1/1024 of its state's length
 SEAM_BLEND_S = 0.12          # the hips ease from the last motion into this one over this long
+LANDING_CARRY_S = 0.25       # after touch-down the hips keep the contact velocity, absorbed
+                             # over this long (thesis A.1 LANDING; issue 16: no stop dead)
 
 
 class ControllerRun:
@@ -256,11 +258,31 @@ class ControllerRun:
             assert r0 is not None                    # the body's own, from the start
             draft.root = (r0[0] + (draft.root[0] - r0[0]) * w,
                           r0[1] + (draft.root[1] - r0[1]) * w)
+        if i > 0 and self.spec.states[i - 1].until == "contact" and draft.sites:
+            draft.root = self._carried(i, t, draft)
         pose = solve(draft)
         free = tuple(side for side in SIDES if side not in draft.sites)
         if free:                              # feet in the air: never through the floor
             pose = clear_floor(self, draft, pose, free)
         return clear_arms(self, pose), draft
+
+    def _carried(self, i: int, t: float, draft: Draft) -> tuple[float, float]:
+        """The hips after touch-down (state i follows the landing): where the behaviours
+        put them, plus the flight's velocity at contact carried on and absorbed, the
+        offset v * tau * (1 - tau / T)^2 (its speed is v at contact and 0 at T)."""
+        assert draft.root is not None                # the behaviours placed the hips
+        if self.flight is None:
+            return draft.root
+        t_c = self.ends[i - 1]
+        span = min(LANDING_CARRY_S, self.bounds[i][1] - t_c)
+        tau = t - t_c
+        if span <= 0 or not 0.0 < tau < span:
+            return draft.root
+        h = 1e-3
+        a, b = self.flight.com_at(t_c - h), self.flight.com_at(t_c)
+        g = tau * (1.0 - tau / span) ** 2
+        root = (draft.root[0] + (b[0] - a[0]) / h * g, draft.root[1] + (b[1] - a[1]) / h * g)
+        return clamp_reach(draft, root, draft.targets)
 
     def pose_at_tau(self, tau: float) -> tuple[Pose, Draft]:
         """The pose at time tau of the motion's own clock (0 .. duration_s)."""
