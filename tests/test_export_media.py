@@ -35,7 +35,8 @@ def test_gif_has_one_frame_per_animation_frame_and_exact_delays(tmp_path: Path, 
         for k in range(gif.n_frames):
             gif.seek(k)
             delays.append(gif.info["duration"])
-    assert delays == [1000 // fps] * len(frames)       # ms; hundredths of a second exactly
+    # ms; hundredths of a second exactly, the last frame held a second before the loop
+    assert delays == [1000 // fps] * (len(frames) - 1) + [1000]
 
 
 def test_gif_uses_the_fixed_scene_palette_without_dithering(tmp_path: Path):

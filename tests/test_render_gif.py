@@ -36,6 +36,8 @@ def test_render_gif_writes_timed_frames(tmp_path):
         # 0.4 s of walk and the 0.5 s recovery to standing after the stroke, at 25 fps
         assert gif.size == (320, 180) and gif.n_frames == count == 23
         assert gif.info["duration"] == 40                                  # 4 cs per frame
+        gif.seek(count - 1)                     # ... and the last held a second before the loop
+        assert gif.info["duration"] == 1000
 
 
 def test_contact_sheet(tmp_path):

@@ -7,8 +7,9 @@ floor, and last longer than the animation; one that does not divide 100 cs would
 
 The file is streamed (issue 13): the header and one shared palette first, then each frame
 as soon as it is painted, as the part of the picture that changed since the frame before
-(disposal 1, "leave in place"), with its own graphic control extension; only the frame
-being written and the one before it are in memory, whatever the length and size. Pillow
+(disposal 1, "leave in place"), with its own graphic control extension (the last one
+held LAST_HOLD_MS before the loop starts again); only the frame being written and the
+one before it are in memory, whatever the length and size. Pillow
 is used for its public GIF pieces only (GifImagePlugin.getheader for the header, getdata
 for a frame's extension, descriptor and LZW data). The bytes go through the one atomic
 writer (doodles/io/atomic.py): a failure leaves the old file and no temporary one.
@@ -34,6 +35,7 @@ GIF_FPS = (10, 20, 25)        # 100 cs / fps is a whole number of hundredths
 GIF_SUFFIX = ".gif"
 LOOP_FOREVER = 0              # NETSCAPE2.0 loop count: 0 plays the GIF over and over
 DISPOSAL_KEEP = 1             # each frame stays; the next one draws only what changed
+LAST_HOLD_MS = 1000           # the last frame stays about a second before the GIF loops
 
 
 class GifRateProblem(ValueError):
@@ -55,6 +57,7 @@ class GifStream:
     def __init__(self, out: IO[bytes], delay_cs: int) -> None:
         self.out, self.delay_ms = out, delay_cs * 10
         self.previous: np.ndarray | None = None
+        self.pending = None            # the frame painted last, written when the next comes
         self.count = 0
 
     def add(self, image) -> None:
@@ -68,12 +71,22 @@ class GifStream:
         else:
             box = changed_box(self.previous, pixels)
         part = image if box == (0, 0, image.width, image.height) else image.crop(box)
-        self._write(GifImagePlugin.getdata(part, box[:2], duration=self.delay_ms,
-                                           disposal=DISPOSAL_KEEP))
+        self._flush(self.delay_ms)
+        self.pending = (part, box)
         self.previous = pixels
         self.count += 1
 
-    def close(self) -> None:
+    def _flush(self, duration_ms: int) -> None:
+        from PIL import GifImagePlugin
+        if self.pending is not None:
+            part, box = self.pending
+            self._write(GifImagePlugin.getdata(part, box[:2], duration=duration_ms,
+                                               disposal=DISPOSAL_KEEP))
+            self.pending = None
+
+    def close(self, hold_ms: int | None = None) -> None:
+        """The last frame (shown hold_ms before the GIF loops), then the trailer."""
+        self._flush(self.delay_ms if hold_ms is None else max(hold_ms, self.delay_ms))
         self.out.write(b";")                                # the GIF trailer
 
     def _write(self, chunks: Iterable[bytes]) -> None:
@@ -101,7 +114,7 @@ def write_gif(pictures, out_path: str | Path, fps: float,
         stream = GifStream(out, 100 // fps)
         for image in tracked(pictures.indexed(), pictures.count, progress):
             stream.add(image)
-        stream.close()
+        stream.close(LAST_HOLD_MS)
     return stream.count
 
 
