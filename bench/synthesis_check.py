@@ -6,8 +6,9 @@
 Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
 (doodles.pipeline.analyze) and simulated at `fps`; each motion is checked, frame by frame:
 
-- landing:   after a jump, leap, hop, jump-stomp or flip the ankles' mean x is within
-             3 px of the motion's end x (thesis A.1: the feet land on the doodle's end)
+- landing:   after a jump, hop, jump-stomp or flip the ankles' mean x is within 3 px of
+             the motion's end x (thesis A.1: the feet land on the doodle's end); after a
+             leap (lands_on: lead) the ankle of the foot that came down first
 - sink:      no toe or heel more than 1 px below the ground
 - planted:   in walk, tiptoe and stomp a heel or toe on the ground (within 0.5 px) in two
              frames in a row moves < 1 px between them (thesis A.3: the support foot does
@@ -80,6 +81,9 @@ CHECKS = ("landing", "sink", "planted", "bones", "finite", "speed", "apex", "cle
           "duration", "rest", "seams")
 AIRBORNE = airborne_kinds()      # the controller files' tag: both feet land on the doodle's end
 JUMPS = ("jump", "leap", "hop", "jump-stomp")
+LEAD_FIRST = frozenset(spec.motion for spec in default_controllers().values()
+                       if any(dict(st.behaviours).get("flight", {}).get("lands_on") == "lead"
+                              for st in spec.states))
 PLANTED_KINDS = ("walk", "tiptoe", "stomp")
 FEET = ("heel_l", "toe_l", "heel_r", "toe_r")
 LANDING_PX, SINK_PX, PLANTED_PX, BONE_RATIO, STEP_PX, APEX_PX = 3.0, 1.0, 1.0, 0.01, 40.0, 5.0
@@ -236,6 +240,8 @@ def check_frames(name: str, motions, frames, scene, character, fps: float,
         if m.kind in AIRBORNE:
             ankles = 0.5 * (pts[rows[-1], JOINT_NAMES.index("ankle_l"), 0]
                             + pts[rows[-1], JOINT_NAMES.index("ankle_r"), 0])
+            if m.kind in LEAD_FIRST:         # the foot down first lands on the end
+                ankles = pts[rows[-1], JOINT_NAMES.index(f"ankle_{_first_down(frames, rows)}"), 0]
             res.add("landing", abs(ankles - m.end[0]) <= LANDING_PX,
                     f"{tag}: ankles at x {ankles:.1f}, doodle ends at {m.end[0]:.1f}")
         if m.kind in JUMPS and FEET_CLEAR_APEX:
@@ -247,6 +253,14 @@ def check_frames(name: str, motions, frames, scene, character, fps: float,
     _skate(res, name, frames, pts, index, scene, character, fps, jumps)
     _rest_checks(res, name, motions, frames, pts, index, scene, character, timings, step_scale)
     return res
+
+
+def _first_down(frames, rows) -> str:
+    """The foot a landing puts on the ground first ("l" or "r")."""
+    for r in rows:
+        if (frames[r].state or "").startswith("LANDING") and frames[r].planted:
+            return frames[r].planted[0]
+    return "l"
 
 
 def _clearance_check(res: Result, tag: str, m, rows, pts, com) -> None:

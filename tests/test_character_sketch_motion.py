@@ -200,6 +200,9 @@ def _must_shows(character, motions, what: str) -> None:
         assert played == pytest.approx(m.duration_s) or timings[i].literal.need > 1.0
         if m.kind in LANDS:                                           # lands on the doodle's end
             landed = ankles_mean_x(frames[rows[-1]])
+            if m.kind == "leap":              # ... the foot down first (issue 16)
+                down = next(frames[r] for r in rows if frames[r].state.startswith("LANDING"))
+                landed = frames[rows[-1]].joints[f"ankle_{down.planted[0]}"][0]
             assert landed == pytest.approx(m.end[0], abs=3), f"{what} #{i} {m.kind}"
     late = sum(t.t_end - t.t_begin - m.duration_s for t, m in zip(timings, motions, strict=True))
     assert frames[-1].t == pytest.approx(motions[-1].end_time + late, abs=1 / 60), what

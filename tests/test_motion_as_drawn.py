@@ -156,3 +156,15 @@ def test_a_landing_keeps_its_contact_velocity(spec):
     speeds = [math.dist(pelvis[j], pelvis[j - 1]) for j in range(k - 1, k + 3)]
     assert speeds[1] >= 0.6 * speeds[0]
     assert all(b >= 0.4 * a for a, b in zip(speeds[1:], speeds[2:]))
+
+
+@pytest.mark.parametrize("moves", [(("walk", 200, 290, 30, 0.6), ("leap", 290, 520, 150, 1.6)),
+                                   (("walk", 600, 510, 30, 0.6), ("leap", 510, 300, 150, 1.6))])
+def test_a_leap_s_first_foot_down_lands_on_the_end(moves):
+    """It landed 68 px past the end before (the end midway between the feet)."""
+    motions = chain(*moves)
+    rows = [f for f in run(motions) if f.motion_index == 1]
+    down = next(f for f in rows if f.state.startswith("LANDING"))
+    (side,) = down.planted                           # one foot down first ...
+    assert down.joints[f"ankle_{side}"][0] == pytest.approx(motions[1].end[0], abs=2.0)
+    assert rows[-1].joints[f"ankle_{side}"][0] == pytest.approx(motions[1].end[0], abs=2.0)

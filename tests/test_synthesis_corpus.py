@@ -33,7 +33,7 @@ from bench.synthesis_check import (  # noqa: E402
     touch_ms,
 )
 
-EXACT = ("sink", "bones", "finite", "speed", "duration", "apex", "seams")
+EXACT = ("sink", "bones", "finite", "speed", "duration", "clearance", "rest", "seams")
 # known shortfalls on this sample (see the report of bench/synthesis_check.py): a leap's
 # trailing foot landing out of the legs' reach behind (stress); a stomp's planted heel
 # creeping 1.1 px in one frame.
@@ -106,6 +106,8 @@ def test_touch_ms_must_shows(touch, check):
 
 
 def test_touch_ms_apex_and_slowed_spikes(touch):
-    """Real M's are tall, quick spikes: the apex holds; most are slowed to be performable."""
-    assert touch.rate("apex") >= 0.9, touch.failures["apex"]
+    """Real M's are tall, quick spikes: the feet clear the apex; most are slowed to be
+    performable."""
+    assert touch.tried["clearance"] > 0
+    assert touch.rate("clearance") >= 0.9, touch.failures["clearance"]
     assert sum(k > 1.0 for k in touch.stretches) >= len(touch.stretches) // 2

@@ -60,6 +60,8 @@ ALL = {**AIRBORNE, **GROUNDED, "mixed": MIXED}
 def test_feet_land_where_the_doodle_ends(name):
     frames = run(AIRBORNE[name])
     for i, m in enumerate(AIRBORNE[name]):
+        if m.kind == "leap":                  # the foot down first: tests/test_motion_as_drawn
+            continue
         if m.kind not in ("walk",):
             assert ankles_mean_x(last_frame_of(frames, i)) == pytest.approx(m.end[0], abs=3)
 

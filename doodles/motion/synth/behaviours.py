@@ -169,7 +169,8 @@ def plant_feet(ctx: Ctx, draft: Draft) -> None:
 def flight(ctx: Ctx, draft: Draft) -> None:
     """The CoM on the two half-parabolae (thesis 4.3.2, Figure 4.9); legs keyframed.
 
-    params: lands_on: both | support — which feet the landing is aimed for (thesis A.1).
+    params: lands_on: both | lead | support — which feet the landing is aimed for (thesis
+    A.1): both midway on the doodle's end, the lead (first down) foot on it, or one foot.
     """
     com = ctx.run.flight.com_at(ctx.t)
     rel = draft.relative_com()

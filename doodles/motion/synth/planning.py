@@ -135,16 +135,22 @@ def plan_arc(run: ControllerRun, i: int, pose: Pose) -> ArcPlan:
 
 def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, dict[str, float]]:
     """thesis A.1: CoM from its take-off position, via the apex, to where it must be
-    for the feet to land on the doodle's end point; and where each landing foot lands."""
+    for the feet to land on the doodle's end point (both: midway between them; lead: the
+    foot that lands first, the lower one, on it; support: the one foot on it); and where
+    each landing foot lands."""
     last = run.run_of(i, "flight")
     lands_on = (run.uses(last, "flight") or {}).get("lands_on", "both")
-    feet = SIDES if lands_on == "both" else (run.support,)
+    feet = (run.support,) if lands_on == "support" else SIDES
     key = run.kfs[last]
     draft = Draft(run.skeleton, key)
     sites = {s: site_of(run.skeleton, s, tuple(draft.relative(f"heel_{s}")),
                         tuple(draft.relative(f"toe_{s}")), float(key[LINK[f"heel_{s}"]]))
              for s in feet}
     root_x = run.motion.end[0] - sum(sites.values()) / len(sites)
+    if lands_on == "lead":          # the foot that lands first (the lower one) on the end
+        lead = min(feet, key=lambda s: min(draft.relative(f"heel_{s}")[1],
+                                           draft.relative(f"toe_{s}")[1]))
+        root_x = run.motion.end[0] - sites[lead]
     root_y = max(planted_ankle(run.skeleton, s, root_x + sites[s],
                                float(key[LINK[f"heel_{s}"]]), run.ground)[1]
                  - draft.relative(f"ankle_{s}")[1] for s in feet)
