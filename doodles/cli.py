@@ -292,9 +292,15 @@ def cmd_render(args: argparse.Namespace) -> int:
 
 def cmd_export(args: argparse.Namespace) -> int:
     """GIF, MP4 or BVH by the suffix of --out; a text progress bar when stderr is a terminal."""
-    return export_command(args, only=None, done=lambda result: (
-        f"wrote {args.out} ({'a T-pose and ' if result.tpose_frame else ''}"
-        f"{result.frames} frames at {result.fps:g} fps)"))
+    return export_command(args, only=None, done=lambda result: exported_line(args.out, result))
+
+
+def exported_line(out: str, result: Any) -> str:
+    """'wrote NAME (N frames at F fps)'; every file of a scene of several characters."""
+    several = len(result.paths) > 1
+    names = ", ".join(str(p) for p in result.paths) if several else out
+    return (f"wrote {names} ({'a T-pose and ' if result.tpose_frame else ''}"
+            f"{'up to ' if several else ''}{result.frames} frames at {result.fps:g} fps)")
 
 
 def export_command(args: argparse.Namespace, only: str | None,

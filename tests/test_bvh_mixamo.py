@@ -231,3 +231,36 @@ def test_the_2d_mapping_is_the_one_simulated_cm_2d_assumes(flips):
     assert mapping.origin_px[0] == pytest.approx(simulated["frames"][0]["joints"]["pelvis"][0],
                                                  abs=1e-3)
     assert mapping.cm_per_px == pytest.approx(LEG_CM / character.skeleton.leg_length("l"))
+
+
+def test_a_scene_of_two_characters_writes_one_bvh_each(tmp_path, capsys):
+    """Session version 2 (issue 18): NAME-1.bvh and NAME-2.bvh, each character with the
+    strokes that drive it (as its own one-character session exports), on its own
+    skeleton; its GIF is refused in one line before any work."""
+    from doodles.io.session import Session, character_session, save_session
+    walk = load_session(BUNDLED_SESSIONS / "walk.yaml").strokes
+    jump = load_session(BUNDLED_SESSIONS / "example.yaml").strokes
+    scene = Session(strokes=walk + jump, characters=("default", "stilts"),
+                    drives=(0,) * len(walk) + (1,) * len(jump))
+    path = tmp_path / "two.yaml"
+    save_session(scene, path)
+    assert cli.main(["export", str(path), "--out", str(tmp_path / "two.bvh")]) == 0
+    line = capsys.readouterr().out
+    first, second = tmp_path / "two-1.bvh", tmp_path / "two-2.bvh"
+    assert f"wrote {first}, {second} (a T-pose and up to " in line
+    assert not (tmp_path / "two.bvh").exists()
+    for i, made in enumerate((first, second)):
+        alone = tmp_path / f"alone-{i}.bvh"
+        export_session(character_session(load_session(path), i), alone, FPS)
+        assert made.read_text() == alone.read_text()
+    from doodles.character.model import load
+    for made, name in ((first, "default"), (second, "stilts")):     # each its own skeleton
+        bones, bvh = load(name).skeleton, read_bvh(made)
+        spine = np.linalg.norm(bvh.joints[bvh.index("Spine")].offset)
+        assert spine == pytest.approx(bones.length("pelvis") * LEG_CM / bones.leg_length(),
+                                      abs=1e-5)
+    assert cli.main(["export", str(path), "--out", str(tmp_path / "two.gif")]) == 2
+    assert capsys.readouterr().err == (f"{tmp_path / 'two.gif'}: this scene has 2 characters; "
+                                       "it exports as NAME.bvh only so far (one file per "
+                                       "character)\n")
+    assert not (tmp_path / "two.gif").exists()

@@ -133,7 +133,7 @@ def test_messages_say_what_is_wrong(tmp_path: Path) -> None:
     files = bad_files(tmp_path)
     expected = {
         "missing": "no such file", "directory": "is a directory", "not utf-8": "not UTF-8",
-        "version 7": "version 7 is not supported (this program reads version 1)",
+        "version 7": "version 7 is not supported (this program reads versions 1 and 2)",
         "unknown level": "unknown level 'moon' (known: default",
         "level path": "level '../levels/default' must be a plain name, not a path",
         "not a session": "is not a Motion Doodles session", "yaml nan": "finite number",

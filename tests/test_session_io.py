@@ -97,7 +97,7 @@ BAD_DATA = {
     "no format": (good_session_data(format=None), "is not a Motion Doodles session"),
     "other format": (good_session_data(format="svg"), "is not a Motion Doodles session"),
     "version 7": (good_session_data(version=7),
-                  "version 7 is not supported (this program reads version 1)"),
+                  "version 7 is not supported (this program reads versions 1 and 2)"),
     "version text": (good_session_data(version="1"), "version must be a whole number"),
     "version bool": (good_session_data(version=True), "version must be a whole number"),
     "no version": (good_session_data(version=None), "missing key 'version'"),
@@ -197,10 +197,10 @@ def test_missing_file_and_directory(tmp_path: Path) -> None:
 
 def test_file_is_named_as_given(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(tmp_path)
-    write(tmp_path / "v.yaml", good_session_data(version=2))
+    write(tmp_path / "v.yaml", good_session_data(version=9))
     with pytest.raises(DataError) as caught:
         load_session("./v.yaml")
-    assert str(caught.value).startswith("./v.yaml: version 2 is not supported")
+    assert str(caught.value).startswith("./v.yaml: version 9 is not supported")
 
 
 def test_alias_bomb_is_refused_quickly(tmp_path: Path) -> None:

@@ -1,4 +1,4 @@
-"""Session files: format motion-doodles-session, version 1 (SPEC; issue 2).
+"""Session files: format motion-doodles-session, versions 1 and 2 (SPEC; issues 2, 18).
 
 CONTRACT (shared by every module): the Session dataclass below.
 
@@ -11,6 +11,14 @@ drawing can be (a point beyond the drawing range, more than MAX_POINTS points, m
 MAX_DRAWING_S of drawing) is refused in one line.
 Saving goes through doodles.io.atomic, the one writer: a failed save never harms an
 existing session.
+
+Version 2 (issue 18, several characters): `characters:` lists up to MAX_CHARACTERS
+character names instead of the one `character:`, and `drives:` says, per stroke, which of
+them it drives (0-based, one entry per stroke). A session with one character is saved as
+version 1, exactly as before; a version 1 file opens as one character driven by every
+stroke. Session.character is always the first character, so a reader that knows only one
+character reads a version 2 file as its first character's; `character_session(session, i)`
+is character i alone with its own strokes (a version 1 session).
 """
 
 from __future__ import annotations
@@ -32,9 +40,13 @@ from doodles.sketch.clock import DRAWING_RANGE_PX, session_strokes
 Stroke = tuple[tuple[float, float, float], ...]   # (x, y, t): screen px, y down; seconds
 
 FORMAT = "motion-doodles-session"
-VERSION = 1
+VERSION = 1                # one character (the version every one-character save writes)
+VERSION_CAST = 2           # several characters: `characters:` and `drives:` (issue 18)
+VERSIONS = (VERSION, VERSION_CAST)
+MAX_CHARACTERS = 4
 MODES = ("2d", "3d")
 REQUIRED_KEYS = ("format", "version", "level", "character", "mode", "strokes")
+REQUIRED_KEYS_CAST = ("format", "version", "level", "characters", "drives", "mode", "strokes")
 # Guards on the size of the work (issue 13), far above a child's page (a doodle is a few
 # seconds) yet small enough that the largest session they let through is analysed and
 # synthesised in seconds, not minutes (figures: tests/test_absurd_numbers.py). The
@@ -55,6 +67,27 @@ class Session:
     strokes: tuple[Stroke, ...] = ()
     version: int = 1
     camera: dict | None = None     # 3D mode only (issue 6)
+    # several characters (version 2, issue 18): all of them, `character` first, and per
+    # stroke the index of the one it drives; () for one character driven by every stroke
+    characters: tuple[str, ...] = ()
+    drives: tuple[int, ...] = ()
+
+    @property
+    def cast(self) -> tuple[str, ...]:
+        """Every character of the session, the first one `character`."""
+        return self.characters or (self.character,)
+
+    def driver_of(self, stroke: int) -> int:
+        """The index (into cast) of the character stroke number `stroke` drives."""
+        return self.drives[stroke] if self.drives else 0
+
+
+def character_session(session: Session, index: int) -> Session:
+    """Character `index` of the session alone, with the strokes that drive it (in order,
+    times as they are): a one-character session, as version 1 holds."""
+    strokes = tuple(s for i, s in enumerate(session.strokes) if session.driver_of(i) == index)
+    return Session(level=session.level, character=session.cast[index], mode=session.mode,
+                   strokes=strokes, camera=session.camera)
 
 
 def load_session(path: Path | str, *, levels_dir: Folders = None,
@@ -70,15 +103,19 @@ def session_from_data(data: Any, path: str, *, levels_dir: Folders = None,
     """Validate already-parsed session data (a mapping); path is only used in messages."""
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise DataError(path, f"is not a Motion Doodles session (needs format: {FORMAT})")
-    require_keys(data, REQUIRED_KEYS, path)
+    require_keys(data, ("version",), path)
     version = data["version"]
     if isinstance(version, bool) or not isinstance(version, int):
         raise DataError(path, f"version must be a whole number, not {short_repr(version)}")
-    if version != VERSION:
+    if version not in VERSIONS:
         raise DataError(path, f"version {version} is not supported "
-                              f"(this program reads version {VERSION})")
+                              f"(this program reads versions {VERSION} and {VERSION_CAST})")
+    require_keys(data, REQUIRED_KEYS_CAST if version == VERSION_CAST else REQUIRED_KEYS, path)
+    if version == VERSION_CAST:
+        cast = _characters(data["characters"], path, characters_dir)
+    else:
+        cast = (character_file(data["character"], path, characters_dir).stem,)
     level = level_file(data["level"], path, levels_dir).stem
-    character = character_file(data["character"], path, characters_dir).stem
     mode = data["mode"]
     if mode not in MODES:
         raise DataError(path, f"mode must be one of {', '.join(MODES)}, not {short_repr(mode)}")
@@ -86,8 +123,34 @@ def session_from_data(data: Any, path: str, *, levels_dir: Folders = None,
     if camera is not None:
         camera = dict(mapping(camera, "camera", path))
         _check_camera(camera, path)
-    return Session(level=level, character=character, mode=mode,
-                   strokes=_strokes(data["strokes"], path), version=version, camera=camera)
+    strokes = _strokes(data["strokes"], path)
+    drives = _drives(data["drives"], len(strokes), len(cast), path) \
+        if version == VERSION_CAST else ()
+    return Session(level=level, character=cast[0], mode=mode, strokes=strokes,
+                   version=version, camera=camera,
+                   characters=cast if version == VERSION_CAST else (), drives=drives)
+
+
+def _characters(value: Any, path: str, characters_dir: Folders) -> tuple[str, ...]:
+    if not isinstance(value, list) or not value:
+        raise DataError(path, "characters must be a list of 1 to "
+                              f"{MAX_CHARACTERS} character names, not {short_repr(value)}")
+    if len(value) > MAX_CHARACTERS:
+        raise DataError(path, f"has {len(value)} characters; a scene holds at most "
+                              f"{MAX_CHARACTERS}")
+    return tuple(character_file(name, path, characters_dir).stem for name in value)
+
+
+def _drives(value: Any, strokes: int, characters: int, path: str) -> tuple[int, ...]:
+    if not isinstance(value, list) or len(value) != strokes:
+        raise DataError(path, f"drives must list one character number per stroke "
+                              f"({strokes}), not {short_repr(value)}")
+    for i, number in enumerate(value):
+        if isinstance(number, bool) or not isinstance(number, int) \
+                or not 0 <= number < characters:
+            raise DataError(path, f"drives[{i}] must be a character number from 0 to "
+                                  f"{characters - 1}, not {short_repr(number)}")
+    return tuple(value)
 
 
 def _strokes(value: Any, path: str) -> tuple[Stroke, ...]:
@@ -154,10 +217,15 @@ def _read_json(path: str) -> Any:
 
 def session_to_data(session: Session, path: str = "session") -> dict:
     """The mapping a session file holds; checks the session so it will load again."""
-    data = {"format": FORMAT, "version": VERSION, "level": session.level,
-            "character": session.character, "mode": session.mode,
+    several = len(session.cast) > 1
+    who: dict[str, Any] = {"characters": list(session.cast)} if several \
+        else {"character": session.character}
+    data = {"format": FORMAT, "version": VERSION_CAST if several else VERSION,
+            "level": session.level, **who, "mode": session.mode,
             "strokes": [[[_plain_number(v) for v in point] for point in stroke]
                         for stroke in session.strokes]}
+    if several:
+        data["drives"] = [session.driver_of(i) for i in range(len(session.strokes))]
     if session.camera is not None:
         data["camera"] = dict(session.camera)
     as_lists = json.loads(json.dumps(data))   # tuples → lists, as a loaded file would have

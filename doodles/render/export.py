@@ -43,6 +43,7 @@ class ExportResult:
     frames: int
     fps: float
     tpose_frame: bool = False     # a Mixamo BVH: one more frame, the T-pose, before them
+    paths: tuple[Path, ...] = ()  # several characters: every file written (path is the first)
 
 
 def export_format(out_path: str | Path, only: str | None = None) -> str:
@@ -117,29 +118,53 @@ def export_session(session, out_path: str | Path, fps: float | None = None,
                    size: tuple[int, int] = DEFAULT_SIZE, progress: Progress | None = None,
                    only: str | None = None, skeleton: str = "mixamo") -> ExportResult:
     """Perform the session and write it; ExportProblem (or WriteProblem, a DataError) for
-    a problem the user can fix, always before the work when it can be known then."""
+    a problem the user can fix, always before the work when it can be known then.
+
+    A session of several characters (session version 2) writes one BVH per character,
+    NAME-1.bvh, NAME-2.bvh, ... (character_paths); its GIF or MP4 is refused in one line
+    (the pictures draw one character so far)."""
     kind = export_format(out_path, only)
     fps = DEFAULT_FPS[kind] if fps is None else fps
-    check_before_work(session, kind, fps, out_path, skeleton)
+    cast = len(getattr(session, "cast", ("",)))
+    if cast > 1 and kind != ".bvh":
+        raise ExportProblem(f"{out_path}: this scene has {cast} characters; it exports as "
+                            "NAME.bvh only so far (one file per character)")
+    paths = character_paths(out_path, cast)
+    for path in paths:
+        check_before_work(session, kind, fps, path, skeleton)
     report = progress if progress is not None else _ignore
     report(0.0)
-    writing = scaled(report, SYNTHESIS_SHARE, 1.0)
     if kind == ".bvh":
-        count = _write_bvh(session, out_path, fps, skeleton, report, writing)
+        from doodles.io.session import character_session
+        counts = []
+        for i, path in enumerate(paths):
+            part = scaled(report, i / cast, (i + 1) / cast)
+            alone = character_session(session, i) if cast > 1 else session
+            counts.append(_write_bvh(alone, path, fps, skeleton, part,
+                                     scaled(part, SYNTHESIS_SHARE, 1.0)))
         report(1.0)
-        return ExportResult(Path(out_path), "bvh", count, fps, skeleton == "mixamo")
+        return ExportResult(paths[0], "bvh", max(counts), fps, skeleton == "mixamo", paths)
+    from doodles.render.pictures import session_pictures
+    writing = scaled(report, SYNTHESIS_SHARE, 1.0)
+    pictures = session_pictures(session, fps, size)
+    report(SYNTHESIS_SHARE)
+    if kind == ".gif":
+        from doodles.render.gif import write_gif
+        count = write_gif(pictures, out_path, fps, writing)
     else:
-        from doodles.render.pictures import session_pictures
-        pictures = session_pictures(session, fps, size)
-        report(SYNTHESIS_SHARE)
-        if kind == ".gif":
-            from doodles.render.gif import write_gif
-            count = write_gif(pictures, out_path, fps, writing)
-        else:
-            from doodles.render.mp4 import write_mp4
-            count = write_mp4(pictures, out_path, fps, writing)
+        from doodles.render.mp4 import write_mp4
+        count = write_mp4(pictures, out_path, fps, writing)
     report(1.0)
     return ExportResult(Path(out_path), kind[1:], count, fps)
+
+
+def character_paths(out_path: str | Path, characters: int) -> tuple[Path, ...]:
+    """NAME.bvh for one character; NAME-1.bvh .. NAME-N.bvh for several (issue 18)."""
+    path = Path(out_path)
+    if characters <= 1:
+        return (path,)
+    return tuple(path.with_name(f"{path.stem}-{i}{path.suffix}")
+                 for i in range(1, characters + 1))
 
 
 def _write_bvh(session, out_path, fps: float, skeleton: str, report: Progress,
