@@ -37,7 +37,8 @@ Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
 - seams:     between two motions no pop (a step more than 3x its neighbours' + 3 px) and
              no frozen stretch (0.2 s with no joint moving 0.05 px); a new stroke that
              starts far from the character places it there (the app's rule), which is
-             counted as a teleport, not a seam
+             counted as a teleport, not a seam; a new stroke after the recovery to
+             standing starts from rest, so only its pops count there
 
 It prints each check's pass rate (over the motions, or the seams, it applies to), the
 failures, how many motions kept their drawn timing and how much the others were slowed
@@ -335,6 +336,8 @@ def _seam_checks(res: Result, name: str, motions, pts, index, fps: float,
         lo, hi = max(k - still, 0), min(k + still, len(steps))
         window = steps[lo:hi] < FROZEN_PX * fps / 60.0
         frozen = any(window[j:j + still].all() for j in range(0, max(len(window) - still + 1, 0)))
+        if index[k] < 0:                # a new stroke after the recovery: at rest, by design
+            frozen = False
         res.add("seams", steps[k] <= limit and not frozen,
                 f"{name} #{i - 1}->{i} {motions[i - 1].kind}->{motions[i].kind}: "
                 + ("frozen" if frozen else f"pop of {steps[k]:.1f} px (neighbours {limit:.1f})"))

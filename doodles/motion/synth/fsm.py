@@ -46,7 +46,8 @@ MAX_DURATION_S = 120.0       # ...and one "drawn" longer (only a caller that ski
 EVENT_BISECTIONS = 10        # an event is timed to 1/1024 of its state's length
 SEAM_BLEND_S = 0.12          # the hips ease from the last motion into this one over this long
 LANDING_CARRY_S = 0.25       # after touch-down the hips keep the contact velocity, absorbed
-                             # over this long (thesis A.1 LANDING; issue 16: no stop dead)
+                             # over this long (thesis A.1 LANDING; issue 16: no stop dead),
+LANDING_CARRY_LEG = 0.25     # the hips carried at most this share of the leg past the keyframe
 
 
 class ControllerRun:
@@ -281,7 +282,10 @@ class ControllerRun:
         h = 1e-3
         a, b = self.flight.com_at(t_c - h), self.flight.com_at(t_c)
         g = tau * (1.0 - tau / span) ** 2
-        root = (draft.root[0] + (b[0] - a[0]) / h * g, draft.root[1] + (b[1] - a[1]) / h * g)
+        dx, dy = (b[0] - a[0]) / h * g, (b[1] - a[1]) / h * g
+        cap = LANDING_CARRY_LEG * self.skeleton.leg_length(self.support)
+        scale = min(1.0, cap / max(math.hypot(dx, dy), 1e-9))   # a crash-landing is absorbed
+        root = (draft.root[0] + dx * scale, draft.root[1] + dy * scale)       # by the legs
         return clamp_reach(draft, root, draft.targets)
 
     def pose_at_tau(self, tau: float) -> tuple[Pose, Draft]:

@@ -23,7 +23,7 @@ from doodles.places import CONTROLLERS_DIR
 
 REST_DIR = CONTROLLERS_DIR / "rest"
 RECOVER_S = 0.5              # a recovery's time (slowed, like any move, only if it must be)
-TOGETHER_PX = 4.0            # feet this close (their sites): no step, only a settle
+TOGETHER_PX = 1.0            # feet this close (their sites): no step, only a settle
 
 
 @lru_cache(maxsize=1)
