@@ -168,3 +168,22 @@ def test_a_leap_s_first_foot_down_lands_on_the_end(moves):
     (side,) = down.planted                           # one foot down first ...
     assert down.joints[f"ankle_{side}"][0] == pytest.approx(motions[1].end[0], abs=2.0)
     assert rows[-1].joints[f"ankle_{side}"][0] == pytest.approx(motions[1].end[0], abs=2.0)
+
+
+@pytest.mark.parametrize("x0,x1", [(200, 290), (500, 410)])
+def test_a_stiff_walk_clears_the_ground(x0, x1):
+    """The swing foot cleared it by 2-5 px and its toes dragged 12-18 px: now it is above
+    5 cm (leg = 90 cm) mid-swing, and near the ground it travels at most 6 px."""
+    frames = run([motion("stiff-walk", x0, x1, 30, 0.6)])
+    leg = CHARACTER.skeleton.leg_length("l")
+    swing = [f for f in frames if f.state.startswith("PASSING") or f.state.startswith("UP")]
+    side = "l" if "l" not in swing[len(swing) // 2].planted else "r"
+    mid = swing[len(swing) // 2]
+    assert GROUND_Y - max(mid.joints[f"heel_{side}"][1], mid.joints[f"toe_{side}"][1]) \
+        >= 5.0 * leg / 90.0
+    for p in ("heel", "toe"):               # no dragging: near the ground it hardly travels
+        drag = sum(abs(b.joints[f"{p}_{side}"][0] - a.joints[f"{p}_{side}"][0])
+                   for a, b in zip(swing, swing[1:])
+                   if min(GROUND_Y - a.joints[f"{p}_{side}"][1],
+                          GROUND_Y - b.joints[f"{p}_{side}"][1]) < 5.0 * leg / 90.0)
+        assert drag <= 6.0

@@ -207,11 +207,13 @@ def test_walk_styles_differ_visibly():
 
 
 def test_stiff_walk_keeps_legs_straight():
+    """Straight, or nearly: the support leg straight, the swing leg giving at most a tenth
+    of its length at the knee so its foot clears the ground (issue 16)."""
     frames = run(GROUNDED["stiff-walk"])
     for f in frames[10:]:
         for side in "lr":
             hip_ankle = math.dist(f.joints["pelvis"], f.joints[f"ankle_{side}"])
-            assert hip_ankle > 0.97 * 112
+            assert hip_ankle > (0.97 if side in f.planted else 0.89) * 112
 
 
 def test_moonwalk_lifts_a_heel_and_drags_backwards():

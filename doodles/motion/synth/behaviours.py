@@ -26,6 +26,7 @@ LEAN_SIN = math.sin(math.radians(MAX_LEG_LEAN_DEG))
 LEAVE_UP = 0.3              # a foot leaving the ground rises over this share of the state ...
 LEAVE_LIFT = 0.12            # ... this share of the leg above where the keyframe puts it (a
                              # toe pointed down still clears 5 cm at leg = 90 cm), then across
+STIFF_GIVE = 0.1             # a stiff walk's swing leg shortens by at most this share
 CATCH_ARC = 0.33             # a foot coming down from the air rises a third of its way,
 CATCH_ARC_LEG = 0.2          # at most this share of the leg
 BEHAVIOURS: dict[str, Callable[[Ctx, Draft], None]] = {}
@@ -243,7 +244,11 @@ def stiff_legs(ctx: Ctx, draft: Draft) -> None:
     if run.swing not in draft.sites:
         wx, wy = draft.targets[run.swing]
         dist = math.hypot(wx - x, wy - y) or 1.0
-        ray = (x + (wx - x) * reach / dist, y + (wy - y) * reach / dist)
+        # straight, or nearly: a swing foot the arc lifts keeps most of that lift (the knee
+        # gives at most STIFF_GIVE of the leg) rather than being pushed back to the ground
+        # at full reach, where it scuffed (issue 16)
+        length = min(reach, max(dist, (1.0 - STIFF_GIVE) * reach))
+        ray = (x + (wx - x) * length / dist, y + (wy - y) * length / dist)
         draft.targets[run.swing] = _lift_clear(ctx, draft, run.swing, ray)
 
 
