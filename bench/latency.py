@@ -6,7 +6,9 @@ Each doodle of the sets is read live, point by point, as the app reads it
 (doodles.pipeline.commit_times). For each motion, the delay is the pen time at which it was
 handed over minus the pen time at which its doodle ended (the motion's end_time: both on
 the session's one clock). Prints the median, 95th percentile and worst delay per set and
-over all, and the share of motions only handed over at pen-up.
+over all, and the share of motions only handed over at pen-up. For the parse analyser it
+also prints how many doodles the live reading (committing early) reads otherwise than the
+exact best parse of the whole stroke would (the price of committing early).
 """
 
 from __future__ import annotations
@@ -27,15 +29,20 @@ from bench.recognition import CORPUS, OUTSIDE, with_analyser  # noqa: E402
 DEFAULT_SETS = ("tuning", "heldout", *OUTSIDE)
 
 
-def delays(split: str, analyser: str | None) -> tuple[list[float], int]:
+def delays(split: str, analyser: str | None) -> tuple[list[float], int, int, int]:
+    """Delays (s), how many at pen-up, doodles, doodles the live parse reads otherwise
+    than the exact parse."""
     from doodles.pipeline import commit_times
+    from doodles.sketch.clock import session_strokes
+    from doodles.sketch.model import MODEL_PATH, load_model
+    from doodles.sketch.span_parse import parse_stroke
     from doodles.world.scene import flat_scene
 
     scene, config = flat_scene(), with_analyser(analyser)
     folder = OUTSIDE.get(split, CORPUS / split)
     labels = json.loads((folder / "labels.json").read_text())
     out: list[float] = []
-    at_pen_up = 0
+    at_pen_up = doodles = differ = 0
     for name in sorted(labels):
         if labels[name].get("unlabelled"):
             continue
@@ -45,7 +52,17 @@ def delays(split: str, analyser: str | None) -> tuple[list[float], int]:
         for motion, t in timed:
             out.append(max(0.0, t - motion.end_time))
             at_pen_up += t >= pen_up
-    return out, at_pen_up
+        doodles += 1
+        if config.sketch.analyser == "parse":
+            model = load_model(MODEL_PATH)
+            for stroke in session_strokes(strokes, config.sketch):
+                live = parse_stroke(stroke, config.sketch, model, config.sketch.parse_commit_margin)
+                exact = parse_stroke(stroke, config.sketch, model, None)
+                if [(g.kind, g.direction, g.loops) for g in live] != \
+                        [(g.kind, g.direction, g.loops) for g in exact]:
+                    differ += 1
+                    break
+    return out, at_pen_up, doodles, differ
 
 
 def line(name: str, values: list[float], at_pen_up: int) -> str:
@@ -65,13 +82,17 @@ def main(argv=None) -> int:
     name = args.analyser or with_analyser(None).sketch.analyser
     print(f"analyser: {name}")
     every: list[float] = []
-    every_up = 0
+    every_up = every_n = every_differ = 0
     for split in args.sets.split(","):
-        values, up = delays(split, args.analyser)
-        print(line(split, values, up), flush=True)
+        values, up, n, differ = delays(split, args.analyser)
+        extra = f"  live != exact: {differ} of {n} doodles" if name == "parse" else ""
+        print(line(split, values, up) + extra, flush=True)
         every += values
         every_up += up
-    print(line("all", every, every_up))
+        every_n += n
+        every_differ += differ
+    extra = f"  live != exact: {every_differ} of {every_n} doodles" if name == "parse" else ""
+    print(line("all", every, every_up) + extra)
     return 0
 
 

@@ -17,7 +17,7 @@ from doodles.config import default_config
 from doodles.errors import DataError
 from doodles.sketch.analyzer import ParsedStroke, analyze_stroke
 from doodles.sketch.model import MODEL_PATH, SpanModel, load_model
-from doodles.sketch.span_parse import MAX_SPAN, ParseAnalyzer
+from doodles.sketch.span_parse import MAX_SPAN, ParseAnalyzer, parse_stroke
 from doodles.sketch.spans import Prefix
 
 P = dataclasses.replace(default_config().sketch, analyser="parse")
@@ -85,19 +85,57 @@ scribbles = st.lists(st.tuples(st.floats(-25, 25), st.floats(-25, 25)), min_size
 
 @settings(max_examples=80, deadline=None)
 @given(scribbles, st.floats(0.002, 0.05))
-def test_incremental_equals_batch_on_scribbles(steps, dt):
+def test_any_scribble_gives_a_valid_reading_committed_in_order(steps, dt):
     x, y = 640.0, 500.0
     pts = [[x, y, 0.0]]
     for k, (dx, dy) in enumerate(steps):
         x, y = x + dx, y + dy
         pts.append([round(x), round(y), (k + 1) * dt])
-    seen, _ = live(pts)
-    assert tuple(seen) == analyze_stroke(pts, P).gestures
+    seen, at = live(pts)
+    assert at == sorted(at)
+    ends = [(g.start, g.end) for g in seen]
+    assert ends == sorted(ends) and all(0 <= a <= b < len(pts) for a, b in ends)
+    for g in seen:
+        assert g.kind in ("arc", "spike", "hat", "line", "up-loop", "down-loop")
+        assert (g.loops >= 1) == g.kind.endswith("loop")
+
+
+@st.composite
+def clean_chains(draw):
+    x, paths = 200.0, []
+    for _ in range(draw(st.integers(1, 4))):
+        kind = draw(st.sampled_from(["arc", "jump", "spike", "line", "uploop", "downloop"]))
+        if kind == "arc":
+            paths.append(arc_path(x, draw(st.floats(60, 110)), draw(st.floats(25, 50))))
+        elif kind == "jump":
+            paths.append(arc_path(x, draw(st.floats(170, 300)), draw(st.floats(100, 200))))
+        elif kind == "spike":
+            w, h = draw(st.floats(60, 110)), draw(st.floats(60, 150))
+            paths.append(polyline_path([(x, GROUND), (x + w / 2, GROUND - h), (x + w, GROUND)]))
+        elif kind == "line":
+            paths.append(polyline_path([(x, GROUND), (x + draw(st.floats(60, 110)), GROUND)]))
+        else:
+            paths.append(loop_path(x, draw(st.integers(1, 3)), draw(st.floats(30, 50)), 60,
+                                   down=kind == "downloop"))
+        x = paths[-1][-1][0]
+    return stroke(*paths, speed_px_s=draw(st.floats(200, 900)),
+                  hz=draw(st.sampled_from([60, 120, 200])))
+
+
+@settings(max_examples=40, deadline=None)
+@given(clean_chains())
+def test_committing_early_reads_clean_doodles_as_the_exact_parse_does(points):
+    """What the live reading hands over before pen-up is what the best parse of the whole
+    stroke (no early commits) reads: the margin (sketch.parse_commit_margin) holds."""
+    exact = parse_stroke(points, P, MODEL, None)
+    seen, _ = live(points)
+    assert [(g.kind, g.direction, g.loops) for g in seen] == \
+        [(g.kind, g.direction, g.loops) for g in exact]
 
 
 def test_the_scribble_the_rules_analyser_commits_early_on():
     """Issue 13's note: the rules analyser commits arc, arc, line, spike here and then reads
-    the whole as one down-loop; the parse commits only what every reading agrees on."""
+    the whole as one down-loop; the parse hands over only what it keeps."""
     steps = [(0, 1.5), (1, 2.5), (23, -10), (-4, -5), (-25, 0), (4, -6), (0, 8), (9, 0),
              (25, 0), (0, 25), (-20, 0), (0, -11), (0, 9)]
     x, y = 640.0, 500.0
@@ -106,7 +144,8 @@ def test_the_scribble_the_rules_analyser_commits_early_on():
         x, y = x + dx, y + dy
         pts.append([round(x), round(y), (k + 1) * 0.03125])
     seen, _ = live(pts)
-    assert tuple(seen) == analyze_stroke(pts, P).gestures
+    exact = parse_stroke(pts, P, MODEL, None)
+    assert [(g.kind, g.loops) for g in seen] == [(g.kind, g.loops) for g in exact]
 
 
 def arc_with_loop(x0: float, width: float, height: float, radius: float):

@@ -48,6 +48,7 @@ from doodles.sketch.types import Gesture
 MAX_SPAN = 24          # a span reaches over at most this many candidates (3 loops need ~18)
 LAG = 16               # samples after a point before its bend test is complete (30 px arms
                        # and a local maximum over 5 samples either side)
+UNREADABLE = -1e4      # the score of a stretch no gesture of the grammar can read
 NEVER_SILENT_RISE_PX = 20.0   # a stroke this tall is some move (the smallest step is ~20 px)
 END_SLACK = 5          # samples (15 px)
 CORNER_DEG = 60.0      # a bend this sharp at 30 px is a corner (a hat's, a spike's tip)
@@ -254,29 +255,28 @@ def _bend(pre: Prefix, i: int, k: int) -> float:
     return math.degrees(math.acos(max(-1.0, min(1.0, (ux * vx + uy * vy) / (nu * nv)))))
 
 
-def longest_gap(cands: Sequence[Candidate], i: int, j: int, set_off: list[int],
-                after: int, flag: int = 0) -> int:
-    """Most candidates inside i..j in a row with no backward run setting off between them
+def longest_gap(cands: Sequence[Candidate], i: int, end: int, set_off: list[int],
+                after: int, flag: int = 0, lo: float = 0.0, hi: float = 0.0) -> int:
+    """Most candidates i+1..end-1 in a row with no backward run setting off between them
     (set_off: the samples where runs backwards began; only those after `after` count).
-    flag: count only the candidates with this flag (LOW: footfalls in a row), and only
-    those more than END_SLACK samples from the span's ends (a footfall's turn and the
-    corner a gesture starts at may be a few samples apart)."""
+    flag: count only the candidates with this flag that lie strictly between samples lo
+    and hi (LOW: footfalls in a row, away from the span's ends)."""
     first = bisect_right(set_off, after)
     counts: dict[int, int] = {}
-    a, b = cands[i].index + END_SLACK, cands[j].index - END_SLACK if j < len(cands) else math.inf
-    for k in range(i + 1, j):
-        if flag and not (cands[k].flags & flag and a < cands[k].index < b):
+    for k in range(i + 1, end):
+        c = cands[k]
+        if flag and not (c.flags & flag and lo < c.index < hi):
             continue
-        e = bisect_right(set_off, cands[k].index) - first
+        e = bisect_right(set_off, c.index) - first
         counts[e] = counts.get(e, 0) + 1
     return max(counts.values(), default=0)
 
 
-def count_inside(cands: Sequence[Candidate], i: int, j: int, flag: int) -> int:
-    """How many candidates with this flag lie inside i..j, more than END_SLACK samples
-    from its ends (REST: the pen rested inside the span; a pause splits a line)."""
-    a, b = cands[i].index + END_SLACK, cands[j].index - END_SLACK if j < len(cands) else math.inf
-    return sum(1 for k in range(i + 1, j) if cands[k].flags & flag and a < cands[k].index < b)
+def count_inside(cands: Sequence[Candidate], i: int, end: int, flag: int, lo: float,
+                 hi: float) -> int:
+    """How many of candidates i+1..end-1 have this flag and lie strictly between samples
+    lo and hi (REST: the pen rested inside the span; a pause splits a line)."""
+    return sum(1 for k in range(i + 1, end) if cands[k].flags & flag and lo < cands[k].index < hi)
 
 
 LIMIT_NAMES = ("candidates", "gap", "lows_in_a_row", "rests", "back_runs")
@@ -287,7 +287,10 @@ def span_counts(cands: Sequence[Candidate], pre: Prefix, i: int, j: int, sign: i
     """What a class's place in the grammar limits, for the span from candidate i to j
     (growing: to a candidate still to come, j inside): candidates inside; most of them in
     a row with no run backwards between; footfalls likewise; pen rests inside; runs
-    backwards (a loop each)."""
+    backwards (a loop each). Footfalls and rests count only more than END_SLACK samples
+    from the span's ends (a footfall's turn and the corner a gesture starts at may be a
+    few samples apart); a span still growing ends at least MERGE + 1 samples past j, so
+    what it counts now it counts at any later end too."""
     end = j + 1 if growing else j
     inside = end - i - 1
     set_off, after = pre.set_off[-sign], cands[i].index + CHORD
@@ -295,10 +298,12 @@ def span_counts(cands: Sequence[Candidate], pre: Prefix, i: int, j: int, sign: i
     back = bisect_right(set_off, last) - bisect_right(set_off, after) if last > after else 0
     if not inside:
         return {"candidates": 0, "gap": 0, "lows_in_a_row": 0, "rests": 0, "back_runs": back}
+    lo = cands[i].index + END_SLACK
+    hi = last + (MERGE + 1 if growing else 0) - END_SLACK
     return {"candidates": inside,
             "gap": longest_gap(cands, i, end, set_off, after),
-            "lows_in_a_row": longest_gap(cands, i, end, set_off, after, LOW),
-            "rests": count_inside(cands, i, end, REST),
+            "lows_in_a_row": longest_gap(cands, i, end, set_off, after, LOW, lo, hi),
+            "rests": count_inside(cands, i, end, REST, lo, hi),
             "back_runs": back}
 
 
@@ -330,6 +335,11 @@ class SpanParser:
         self.scores: dict[tuple[int, int], tuple[np.ndarray, list[int]]] = {}
         self.committed: list[Reading] = []
         self.floor = 0
+        # candidates no span can grow from past a candidate (the grammar's limits only
+        # tighten as a span grows): i -> the last candidate a span from i may end at;
+        # skipped beyond it, which changes no reading, only the work
+        self.dead: dict[int, int] = {}
+        self._allowed: dict[tuple[int, int, int, bool], list[bool]] = {}
 
     def add(self, c: Candidate, at_end: bool = False) -> None:
         j = len(self.cands)
@@ -346,6 +356,8 @@ class SpanParser:
         best, back, from_n = -math.inf, None, False
         close: dict[tuple[int, bool], float] = {}
         for i in range(max(self.floor, j - MAX_SPAN), j):
+            if j > self.dead.get(i, j):
+                continue
             scores, loops = self._scores(i, j, at_end)
             if i == 0 and self.floor == 0 and j <= MAX_SPAN:
                 self.best_n[j] = scores[NONE]               # a lead-in from the start
@@ -359,8 +371,19 @@ class SpanParser:
                 close[(i, n_src)] = base + enter
                 if s > best:
                     best, back, from_n = s, Reading(i, j, top_cls, loops[top_cls]), n_src
+        if best == -math.inf:
+            # no gesture of the grammar reads the stroke up to j (a scribble no limit lets
+            # through): the stretch since the last readable candidate is no move, at a
+            # price no reading pays otherwise, so the parse always goes on (issue 14: never
+            # silent for the rest of a stroke)
+            for i in range(j - 1, max(self.floor, j - MAX_SPAN) - 1, -1):
+                base = max(self.best_g[i], self.best_n[i])
+                if base > -math.inf:
+                    best = base + UNREADABLE
+                    back, from_n = Reading(i, j, NONE, 0), self.best_g[i] < self.best_n[i]
+                    break
         self.best_g[j], self.back_g[j], self.from_n[j] = best, back, from_n
-        self.close = close
+        self.close = {k: v for k, v in close.items() if self.alive(k[0], j)}
 
     def _scores(self, i: int, j: int, at_end: bool) -> tuple[np.ndarray, list[int]]:
         key = (i, j)
@@ -372,13 +395,22 @@ class SpanParser:
         """Which classes a span i..j drawn this way may be (growing: a span from i to a
         candidate still to come, with j inside it): its counts within each class's
         limits (model.SpanModel.limits)."""
-        counts = span_counts(self.cands, self.pre, i, j, sign, growing)
-        return [all(counts[k] <= most.get(k, MAX_SPAN) for k in LIMIT_NAMES)
-                for most in self.limits]
+        key = (i, j, sign, growing)
+        if key not in self._allowed:
+            counts = span_counts(self.cands, self.pre, i, j, sign, growing)
+            self._allowed[key] = [all(counts[k] <= most.get(k, MAX_SPAN) for k in LIMIT_NAMES)
+                                  for most in self.limits]
+        return self._allowed[key]
 
     def alive(self, i: int, j: int) -> bool:
-        """Could a span from candidate i still reach past candidate j?"""
-        return any(any(self.allowed(i, j, sign, growing=True)) for sign in (1, -1))
+        """Could a span from candidate i still reach past candidate j? (If not, it never
+        can: i is dead.)"""
+        if j >= self.dead.get(i, j + 1):
+            return False
+        if any(any(self.allowed(i, j, sign, growing=True)) for sign in (1, -1)):
+            return True
+        self.dead[i] = j
+        return False
 
     def span_scores(self, i: int, j: int, at_end: bool,
                     end_sample: int | None = None) -> tuple[np.ndarray, list[int]]:
@@ -447,8 +479,24 @@ class SpanParser:
                 grow = self._growing(i, j, scores)
                 if grow > -math.inf:
                     hyps.append((base + grow, i, state_n))
-        self._agree(hyps, j)
+        self._agree(hyps, j, self._looping(j))
         return self.committed
+
+    def _looping(self, j: int) -> set[int]:
+        """Boundaries whose span has looped and may loop again: a loop gesture in progress,
+        whose reading so far (one loop fewer than will be drawn) no score can judge yet.
+        They survive whatever their score."""
+        out = set()
+        for i in range(max(self.floor, j + 1 - MAX_SPAN), j):
+            if not self.alive(i, j):
+                continue
+            a, b = self.cands[i].index, self.cands[j].index
+            sign = 1 if self.pre.x[b] >= self.pre.x[a] else -1     # the way it runs so far
+            grow = self.allowed(i, j, sign, growing=True)
+            if any(grow[c] for c in LOOP_INDEX) and \
+                    span_counts(self.cands, self.pre, i, j, sign)["back_runs"] > 0:
+                out.add(i)
+        return out
 
     def certain_at(self, v: int) -> None:
         """The same, at sample v past the newest candidate (a top the pen turned at): every
@@ -460,20 +508,20 @@ class SpanParser:
         for i in range(max(self.floor, j + 1 - MAX_SPAN), j + 1):
             bases = [(b, st) for b, st in ((self.best_g[i], False), (self.best_n[i], True))
                      if b > -math.inf]
-            if not bases:
+            if not bases or not self.alive(i, j):
                 continue
             scores, _ = self.span_scores(i, j, at_end=False, end_sample=v)
             grow = self._growing(i, j, scores)
             enter = self.bound[i] if i > 0 else 0.0
             hyps += [(b + enter + grow, i, st) for b, st in bases if grow > -math.inf]
-        self._agree(hyps, j)
+        self._agree(hyps, j, self._looping(j))
 
-    def _agree(self, hyps: list[tuple[float, int, bool]], j: int) -> None:
-        if not hyps:
+    def _agree(self, hyps: list[tuple[float, int, bool]], j: int, keep: set[int]) -> None:
+        if not hyps or self.margin is None:
             return
         best = max(h[0] for h in hyps)
         paths = [self.path_to(i, state_n) for score, i, state_n in hyps
-                 if score >= best - self.margin]
+                 if score >= best - self.margin or i in keep]
         common: list[Reading] = []
         for readings in zip(*paths):
             if any(r != readings[0] for r in readings):

@@ -21,6 +21,7 @@ from typing import Protocol
 import numpy as np
 
 CHORD = 3                      # samples in a heading chord (9 px)
+BACK_CHORD = 5                 # samples in the chord that tells which way the pen runs (15 px)
 BEND_SCALES = (3, 10)          # samples either side: 9 px and 30 px at 3 px spacing
 FLAT_HEADING_DEG = 18.0        # a pen moving within this of level is "flat"
 CANDIDATE_BEND_DEG = 35.0      # a local maximum of bend at least this sharp is a candidate
@@ -82,10 +83,13 @@ class Prefix:
         turn = 0.0 if i == 1 else (heading - self._heading + math.pi) % (2 * math.pi) - math.pi
         self.cum_turn[i] = self.cum_turn[i - 1] + turn
         self.cum_abs_turn[i] = self.cum_abs_turn[i - 1] + abs(turn)
-        # runs left and right, with hysteresis (the chord must point within 60 degrees of
-        # the way): each loop is one run backwards (thesis 4.2.5: a loop goes back over
-        # itself), however round or slanted
-        cos = math.cos(heading)
+        # runs left and right, with hysteresis (a 15 px chord must point within 60 degrees
+        # of the way): each loop is one run backwards (thesis 4.2.5: a loop goes back over
+        # itself), however round or slanted; a slow, trembling pen turns a 9 px chord
+        # back and forth where a 15 px one holds its way
+        k = max(0, i - BACK_CHORD)
+        dx_back, dy_back = x - self.x[k], y - self.y[k]
+        cos = dx_back / max(math.hypot(dx_back, dy_back), 1e-9)
         way = 1 if cos > 0.5 else -1 if cos < -0.5 else self._way
         left, right = way < 0 <= self._way, way > 0 >= self._way
         self.cum_enter_left[i] = self.cum_enter_left[i - 1] + (1.0 if left else 0.0)
