@@ -7,6 +7,12 @@ sample: the running extreme and the opposite extreme since then are all that is 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
+import numpy as np
+
+Ys = Sequence[float] | np.ndarray   # the samples' heights, a list or an array
+
 
 class RoughSegmenter:
     def __init__(self, hysteresis_px: float) -> None:
@@ -17,7 +23,7 @@ class RoughSegmenter:
         self.lo = 0                 # before a direction is known: lowest and highest so far
         self.hi = 0
 
-    def push(self, i: int, ys: list[float]) -> int | None:
+    def push(self, i: int, ys: Ys) -> int | None:
         """Sample i has arrived; return a new boundary index if a turn is now certain."""
         y = ys[i]
         if self.direction == 0:
@@ -45,7 +51,7 @@ class RoughSegmenter:
             return boundary
         return None
 
-    def _start(self, direction: int, first_turn: int, i: int, ys: list[float]) -> int | None:
+    def _start(self, direction: int, first_turn: int, i: int, ys: Ys) -> int | None:
         self.direction = direction
         self.extreme = self.opposite = i
         return first_turn if first_turn > 0 else None

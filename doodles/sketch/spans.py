@@ -43,10 +43,13 @@ class Prefix:
         self.n = 0
         self._cap = 0
         self._heading = 0.0
-        self._way = 0          # which way the 9 px chord runs: -1 left, +1 right, 0 not yet
+        self._way = 0          # which way the pen runs (BACK_CHORD): -1 left, +1 right, 0 not yet
         self.set_off: dict[int, list[int]] = {-1: [], 1: []}   # samples where a run began
-        for name in self.FIELDS:
-            setattr(self, name, np.zeros(0))
+        empty = np.zeros(0)
+        self.x, self.y, self.t, self.cum_len = empty, empty, empty, empty
+        self.cum_turn, self.cum_abs_turn, self.cum_dx_pos, self.cum_dx_neg = (empty,) * 4
+        self.cum_flat, self.cum_cross, self.cum_rest = empty, empty, empty
+        self.cum_enter_left, self.cum_enter_right = empty, empty
 
     def extend(self, xs: list[float], ys: list[float], ts: list[float]) -> None:
         """Append the track's samples that are new since the last call."""
