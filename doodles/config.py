@@ -268,7 +268,7 @@ def _check_shape(text: str, path: str) -> None:
             if event.anchor is not None:
                 sizes[event.anchor] = 1
         elif isinstance(event, yaml.AliasEvent):
-            values += sizes.get(event.anchor, 1)
+            values += sizes.get(event.anchor or "", 1)
         if values > MAX_VALUES:
             raise DataError(path, f"holds more than {MAX_VALUES:,} values (aliases expanded)")
 
@@ -453,7 +453,7 @@ def build_dataclass(cls: type, data: Any, where: str, path: str) -> Any:
         if name not in data:
             raise DataError(path, f"missing key {where}.{name}")
         typ = hints[name]
-        if dataclasses.is_dataclass(typ):
+        if isinstance(typ, type) and dataclasses.is_dataclass(typ):
             values[name] = build_dataclass(typ, data[name], f"{where}.{name}", path)
         else:
             values[name] = _coerce(data[name], typ, f"{where}.{name}", path)
