@@ -54,8 +54,9 @@ jumpstomp_landing: {pelvis: 20, head: -10, upper_arm_l: -20, upper_arm_r: -20, l
 # --- flips (thesis A.2, [Muy1955]) ---
 flip_crouch: {base: jump_anticipate, upper_arm_l: -50, upper_arm_r: -50}
 flip_launch: {base: jump_launch, upper_arm_l: 120, upper_arm_r: 120}
-flip_ascent: {pelvis: 5, upper_arm_l: 175, upper_arm_r: 175, thigh_l: 20, thigh_r: 20, shin_l: 20, shin_r: 20,
-              heel_l: 30, heel_r: 30}
+# the knees come up as the feet leave (issue 16: they skated 33-90 px on their toes before)
+flip_ascent: {pelvis: 5, upper_arm_l: 175, upper_arm_r: 175, thigh_l: 95, thigh_r: 95, shin_l: 115, shin_r: 115,
+              heel_l: 20, heel_r: 20}
 flip_curl: {pelvis: 35, belly: 25, chest: 20, head: 25, upper_arm_l: 70, upper_arm_r: 70, lower_arm_l: 100,
             lower_arm_r: 100, thigh_l: 135, thigh_r: 135, shin_l: 150, shin_r: 150, heel_l: 20, heel_r: 20}
 flip_spin: {base: flip_curl}
