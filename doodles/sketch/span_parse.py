@@ -40,6 +40,7 @@ from doodles.sketch.spans import (
     CHORD,
     FEATURE_NAMES,
     Prefix,
+    bend_at,
     span_features,
 )
 from doodles.sketch.track import PenTrack
@@ -115,8 +116,8 @@ class CandidateFinder:
         # bends: sample k needs k + BEND_SCALES[1]; its local-maximum test 5 more
         ready = n if finished else max(0, n - BEND_SCALES[1])
         for k in range(len(self.bs), ready):
-            self.bs.append(_bend(pre, k, BEND_SCALES[0]))
-            self.bw.append(_bend(pre, k, BEND_SCALES[1]))
+            self.bs.append(bend_at(pre, k, 0, pre.n - 1, BEND_SCALES[0]))
+            self.bw.append(bend_at(pre, k, 0, pre.n - 1, BEND_SCALES[1]))
         test_to = n if finished else max(0, n - LAG)
         for k in range(self.scanned, test_to):
             flags = self._flags(pre, k, n)
@@ -241,18 +242,6 @@ def _rank(flags: int) -> int:
         if flags & flag:
             return rank
     return len(PRIORITY)
-
-
-def _bend(pre: Prefix, i: int, k: int) -> float:
-    a, b = max(0, i - k), min(pre.n - 1, i + k)
-    if a == i or b == i:
-        return 0.0
-    ux, uy = pre.x[i] - pre.x[a], pre.y[i] - pre.y[a]
-    vx, vy = pre.x[b] - pre.x[i], pre.y[b] - pre.y[i]
-    nu, nv = math.hypot(ux, uy), math.hypot(vx, vy)
-    if nu < 1e-9 or nv < 1e-9:
-        return 0.0
-    return math.degrees(math.acos(max(-1.0, min(1.0, (ux * vx + uy * vy) / (nu * nv)))))
 
 
 def longest_gap(cands: Sequence[Candidate], i: int, end: int, set_off: list[int],

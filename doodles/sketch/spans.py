@@ -211,8 +211,8 @@ def span_features(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
         area(a, b),
         area(a, apex),
         area(apex, b),
-        _bend_at(p, apex, a, b, BEND_SCALES[0]) / 180.0,
-        _bend_at(p, apex, a, b, BEND_SCALES[1]) / 180.0,
+        bend_at(p, apex, a, b, BEND_SCALES[0]) / 180.0,
+        bend_at(p, apex, a, b, BEND_SCALES[1]) / 180.0,
         math.degrees(math.atan2(y1 - y0, abs(x1 - x0))) / 90.0,
         math.log(max(length, 1.0) / 100.0),
         rests,
@@ -250,8 +250,8 @@ def back_runs(p: Prefix, a: int, b: int, sign: float) -> float:
     return float(cum[b] - cum[lo])
 
 
-def _bend_at(p: Prefix, i: int, a: int, b: int, k: int) -> float:
-    """Bend at i with arms of k samples, kept inside a..b."""
+def bend_at(p: Prefix, i: int, a: int, b: int, k: int) -> float:
+    """Bend (degrees, 0..180) at sample i between arms of k samples, kept inside a..b."""
     lo, hi = max(a, i - k), min(b, i + k)
     if lo == i or hi == i:
         return 0.0
