@@ -329,6 +329,7 @@ class SpanParser:
         # skipped beyond it, which changes no reading, only the work
         self.dead: dict[int, int] = {}
         self._allowed: dict[tuple[int, int, int, bool], list[bool]] = {}
+        self._looping_at: tuple[tuple[int, int], set[int]] = ((-1, -1), set())
 
     def add(self, c: Candidate, at_end: bool = False) -> None:
         j = len(self.cands)
@@ -475,24 +476,29 @@ class SpanParser:
         """Boundaries whose span has looped and may loop again: a loop gesture in progress,
         whose reading so far (one loop fewer than will be drawn) no score can judge yet.
         They survive whatever their score."""
+        if self._looping_at[0] == (j, self.floor):
+            return self._looping_at[1]
         out = set()
         for i in range(max(self.floor, j + 1 - MAX_SPAN), j):
             if not self.alive(i, j):
                 continue
             a, b = self.cands[i].index, self.cands[j].index
             sign = 1 if self.pre.x[b] >= self.pre.x[a] else -1     # the way it runs so far
+            set_off = self.pre.set_off[-sign]
+            if bisect_right(set_off, b) - bisect_right(set_off, a + CHORD) <= 0:
+                continue                                            # no loop yet
             grow = self.allowed(i, j, sign, growing=True)
-            if any(grow[c] for c in LOOP_INDEX) and \
-                    span_counts(self.cands, self.pre, i, j, sign)["back_runs"] > 0:
+            if any(grow[c] for c in LOOP_INDEX):
                 out.add(i)
+        self._looping_at = ((j, self.floor), out)
         return out
 
     def certain_at(self, v: int) -> None:
         """The same, at sample v past the newest candidate (a top the pen turned at): every
         reading is a span open from its boundary, scored as if it ended at v."""
         j = len(self.cands) - 1
-        if self.margin is None or j < self.floor or v <= self.cands[j].index:
-            return
+        if self.margin is None or j <= self.floor or v <= self.cands[j].index:
+            return              # (at the floor itself every reading is the committed one)
         hyps: list[tuple[float, int, bool]] = []
         for i in range(max(self.floor, j + 1 - MAX_SPAN), j + 1):
             bases = [(b, st) for b, st in ((self.best_g[i], False), (self.best_n[i], True))
