@@ -22,7 +22,7 @@ arc, chain = screen_arc, arc_chain
 
 # screen strokes below the horizon of the default camera: two steps, then a jump
 STEPS = chain([(420, 600), (500, 596), (580, 600)], 30, 0.4)
-JUMP = chain([(450, 620), (760, 580)], 160, 0.8)
+JUMP = chain([(450, 620), (760, 580)], 110, 0.8)   # low enough that the camera stays put
 
 
 tap = tap_tool

@@ -171,8 +171,8 @@ def test_streamed_gif_frames_are_the_painted_frames(tmp_path):
     with Image.open(tmp_path / "a.gif") as gif:
         assert gif.n_frames == len(painted) and gif.info["loop"] == 0
         for k in range(gif.n_frames):
-            gif.seek(k)
-            assert gif.info["duration"] == 50
+            gif.seek(k)              # 5 cs a frame, the last held a second before the loop
+            assert gif.info["duration"] == (1000 if k == gif.n_frames - 1 else 50)
             assert np.array_equal(np.asarray(gif.convert("RGB")), painted[k]), k
 
 
@@ -202,8 +202,10 @@ def test_gif_writer_holds_no_more_than_the_frame_before(tmp_path):
     assert pictures.alive_max <= 1          # only the frame being written is referenced
     with Image.open(tmp_path / "long.gif") as gif:
         assert gif.n_frames == 300
-        gif.seek(299)
+        gif.seek(298)
         assert gif.info["duration"] == 40
+        gif.seek(299)                             # the last held a second before the loop
+        assert gif.info["duration"] == 1000
 
 
 def test_an_unchanged_frame_is_still_a_frame(tmp_path):

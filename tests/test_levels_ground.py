@@ -76,7 +76,12 @@ def landing_errors(motions, frames, scene):
     out = []
     for i, m in enumerate(motions):
         last = [f for f in frames if f.motion_index == i][-1]
-        if m.kind in airborne_kinds():       # both feet land: their middle is the doodle's end
+        if m.kind == "leap":                 # the foot down first lands on the end (issue 16)
+            down = next(f for f in frames if f.motion_index == i
+                        and f.state.startswith("LANDING"))
+            sides = down.planted[:1]
+            land_x = last.joints[f"ankle_{sides[0]}"][0]
+        elif m.kind in airborne_kinds():     # both feet land: their middle is the doodle's end
             sides = ("l", "r")
             land_x = sum(last.joints[f"ankle_{s}"][0] for s in sides) / 2
         else:                        # a step: the swing foot lands, heel first

@@ -35,6 +35,7 @@ GIF_FPS = (10, 20, 25)        # 100 cs / fps is a whole number of hundredths
 GIF_SUFFIX = ".gif"
 LOOP_FOREVER = 0              # NETSCAPE2.0 loop count: 0 plays the GIF over and over
 DISPOSAL_KEEP = 1             # each frame stays; the next one draws only what changed
+GCE = b"\x21\xf9\x04"         # a graphic control extension: 4 bytes, the delay at 2..3
 LAST_HOLD_MS = 1000           # the last frame stays about a second before the GIF loops
 
 
@@ -72,17 +73,24 @@ class GifStream:
             box = changed_box(self.previous, pixels)
         part = image if box == (0, 0, image.width, image.height) else image.crop(box)
         self._flush(self.delay_ms)
-        self.pending = (part, box)
-        self.previous = pixels
+        self.pending = [bytes(chunk) for chunk in GifImagePlugin.getdata(
+            part, box[:2], duration=self.delay_ms, disposal=DISPOSAL_KEEP)]   # bytes only:
+        self.previous = pixels                                 # no image is kept alive
         self.count += 1
 
     def _flush(self, duration_ms: int) -> None:
-        from PIL import GifImagePlugin
-        if self.pending is not None:
-            part, box = self.pending
-            self._write(GifImagePlugin.getdata(part, box[:2], duration=duration_ms,
-                                               disposal=DISPOSAL_KEEP))
-            self.pending = None
+        """Write the pending frame, shown duration_ms (its graphic control extension's delay)."""
+        if self.pending is None:
+            return
+        chunks, self.pending = self.pending, None
+        if duration_ms != self.delay_ms:
+            for k, chunk in enumerate(chunks):
+                at = chunk.find(GCE)
+                if at >= 0:
+                    delay = (max(duration_ms, 10) // 10).to_bytes(2, "little")
+                    chunks[k] = chunk[:at + 4] + delay + chunk[at + 6:]
+                    break
+        self._write(chunks)
 
     def close(self, hold_ms: int | None = None) -> None:
         """The last frame (shown hold_ms before the GIF loops), then the trailer."""

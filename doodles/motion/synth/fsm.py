@@ -199,12 +199,16 @@ class ControllerRun:
         """Record the feet and pose at the end of state i: what state i + 1 starts from."""
         feet = {}
         landing = self.spec.states[i].until == "contact"
+        # a leap (lands_on: lead) plants only its lead foot; the other, even brushing the
+        # ground (a gap's rim), comes down beside it after
+        lead_only = (self.uses(i, "flight") or {}).get("lands_on") == "lead"
         for side in SIDES:
             pitch = float(pose.key[LINK[f"heel_{side}"]])
             ankle = tuple(pose.joint(f"ankle_{side}"))
             if side in draft.sites:
                 feet[side] = Foot(True, draft.sites[side], ankle, pitch)
-            elif landing and clearance(pose, self.ground, (side,)) < 2.0:
+            elif (landing and clearance(pose, self.ground, (side,)) < 2.0
+                  and not (lead_only and side not in self.landing_sites)):
                 site = site_of(self.skeleton, side, tuple(pose.joint(f"heel_{side}")),
                                tuple(pose.joint(f"toe_{side}")), pitch)
                 feet[side] = Foot(True, site, ankle, pitch)

@@ -136,8 +136,8 @@ def plan_arc(run: ControllerRun, i: int, pose: Pose) -> ArcPlan:
 def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, dict[str, float]]:
     """thesis A.1: CoM from its take-off position, via the apex, to where it must be
     for the feet to land on the doodle's end point (both: midway between them; lead: the
-    foot that lands first, the lower one, on it; support: the one foot on it); and where
-    each landing foot lands."""
+    foot that lands first, the lower one, on it, the other then coming down beside it;
+    support: the one foot on it); and where each landing foot lands."""
     last = run.run_of(i, "flight")
     lands_on = (run.uses(last, "flight") or {}).get("lands_on", "both")
     feet = (run.support,) if lands_on == "support" else SIDES
@@ -151,6 +151,7 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
         lead = min(feet, key=lambda s: min(draft.relative(f"heel_{s}")[1],
                                            draft.relative(f"toe_{s}")[1]))
         root_x = run.motion.end[0] - sites[lead]
+        feet = (lead,)              # ... and the other comes down beside it (plant_feet)
     root_y = max(planted_ankle(run.skeleton, s, root_x + sites[s],
                                float(key[LINK[f"heel_{s}"]]), run.ground)[1]
                  - draft.relative(f"ankle_{s}")[1] for s in feet)
