@@ -407,13 +407,14 @@ class SpanParser:
         """Class scores of the span from candidate i to candidate j (or to end_sample, a
         sample past j: then the grammar is the caller's to apply)."""
         a, b = self.cands[i].index, self.cands[j].index if end_sample is None else end_sample
+        sign = 1 if self.pre.x[b] >= self.pre.x[a] else -1
+        ok = self.allowed(i, j, sign) if end_sample is None else None
+        if ok is not None and not any(ok):        # no class may be it: nothing to measure
+            return np.full(len(CLASSES), -math.inf), [0] * len(CLASSES)
         f = span_features(self.pre, a, b, self.finder, i == 0, at_end)
         scores = self.m.class_scores(self.m.span_bins(f))
-        sign = 1 if self.pre.x[b] >= self.pre.x[a] else -1
-        if end_sample is None:
-            for cls, ok in enumerate(self.allowed(i, j, sign)):
-                if not ok:
-                    scores[cls] = -math.inf
+        if ok is not None:
+            scores[[not k for k in ok]] = -math.inf
         loops = [0] * len(CLASSES)
         measured = loop_measures(f)
         n = loop_count(measured)
@@ -499,17 +500,33 @@ class SpanParser:
         j = len(self.cands) - 1
         if self.margin is None or j <= self.floor or v <= self.cands[j].index:
             return              # (at the floor itself every reading is the committed one)
+        # the newest boundary's reading and the floor's first: while the floor's (nothing
+        # committed beyond it) stays within the margin of the newest's, no look can commit
+        # anything, and the rest are not scored (this only ever waits, never misreads)
+        order = [j, self.floor] + list(range(j - 1, max(self.floor, j + 1 - MAX_SPAN) - 1, -1))
         hyps: list[tuple[float, int, bool]] = []
-        for i in range(max(self.floor, j + 1 - MAX_SPAN), j + 1):
-            bases = [(b, st) for b, st in ((self.best_g[i], False), (self.best_n[i], True))
-                     if b > -math.inf]
-            if not bases or not self.alive(i, j):
+        seen: set[int] = set()
+        for n, i in enumerate(order):
+            if i in seen:
                 continue
-            scores, _ = self.span_scores(i, j, at_end=False, end_sample=v)
-            grow = self._growing(i, j, scores)
-            enter = self.bound[i] if i > 0 else 0.0
-            hyps += [(b + enter + grow, i, st) for b, st in bases if grow > -math.inf]
+            seen.add(i)
+            hyps += self._open_at(i, j, v)
+            if n == 1 and hyps and any(h[1] == self.floor for h in hyps) and \
+                    max(h[0] for h in hyps if h[1] == self.floor) >= \
+                    max(h[0] for h in hyps) - self.margin:
+                return
         self._agree(hyps, j, self._looping(j))
+
+    def _open_at(self, i: int, j: int, v: int) -> list[tuple[float, int, bool]]:
+        """The readings with a span open from candidate i, scored as if it ended at v."""
+        bases = [(b, st) for b, st in ((self.best_g[i], False), (self.best_n[i], True))
+                 if b > -math.inf]
+        if not bases or not self.alive(i, j) or not any(self._grow_mask(i, j)):
+            return []
+        scores, _ = self.span_scores(i, j, at_end=False, end_sample=v)
+        grow = self._growing(i, j, scores)
+        enter = self.bound[i] if i > 0 else 0.0
+        return [(b + enter + grow, i, st) for b, st in bases if grow > -math.inf]
 
     def _agree(self, hyps: list[tuple[float, int, bool]], j: int, keep: set[int]) -> None:
         if not hyps or self.margin is None:
@@ -525,11 +542,14 @@ class SpanParser:
         if common:
             self._commit(common, j)
 
+    def _grow_mask(self, i: int, j: int) -> list[bool]:
+        """The classes a span from i may still be once it grows past j (either way)."""
+        return [a or b for a, b in zip(self.allowed(i, j, 1, growing=True),
+                                       self.allowed(i, j, -1, growing=True))]
+
     def _growing(self, i: int, j: int, scores: np.ndarray) -> float:
         """The best of a span's class scores among the classes that may still grow past j."""
-        grow = [a or b for a, b in zip(self.allowed(i, j, 1, growing=True),
-                                       self.allowed(i, j, -1, growing=True))]
-        return max((v for v, ok in zip(scores, grow) if ok), default=-math.inf)
+        return max((v for v, ok in zip(scores, self._grow_mask(i, j)) if ok), default=-math.inf)
 
     def _commit(self, readings: list[Reading], newest: int) -> None:
         """Fix readings: from now on every reading starts where they end."""
