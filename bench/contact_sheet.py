@@ -4,12 +4,13 @@
 
 For every motion the controllers know, the first corpus session (tests/corpus/<split>/)
 named after it, drawn each way (NNN_<kind>_right_0.json, NNN_<kind>_left_0.json; a flip
-is its up-loop-1 / down-loop-1 session, the leap step-leap), is analysed and performed as the app would; its
-key frames (N, evenly spaced over the performance, plus the end of every motion and one
-second after the last) are put side by side, each cropped around the character, with the
-doodle behind it. A motion with no corpus session (skip, cartwheel) is drawn from its
-cheat-sheet card (the controller file's sample:, mirrored for leftwards). Under each frame: its time, motion and state. The sheets are for
-people to look at; the figures are bench/synthesis_check.py's.
+is its up-loop-1 / down-loop-1 session, the leap step-leap), is analysed and performed as
+the app would, the recovery to standing after each stroke included; its key frames (N,
+evenly spaced over the performance, plus the end of every motion) are put side by side,
+each cropped around the character, with the doodle behind it. A motion with no corpus
+session (skip, cartwheel) is drawn from its cheat-sheet card (the controller file's
+sample:, mirrored for leftwards). Under each frame: its time, motion and state. The
+sheets are for people to look at; the figures are bench/synthesis_check.py's.
 """
 
 from __future__ import annotations

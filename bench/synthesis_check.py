@@ -65,13 +65,13 @@ if str(ROOT) not in sys.path:
 
 from doodles.character.model import character_from_dict  # noqa: E402
 from doodles.character.skeleton import END, JOINT_NAMES, START  # noqa: E402
+from doodles.config import default_config  # noqa: E402
 from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
-from doodles.config import default_config  # noqa: E402
 from doodles.motion.simulate import perform, rest_body  # noqa: E402
+from doodles.motion.synth.governor import MAX_STRETCH  # noqa: E402
 from doodles.motion.synth.recover import last_of_stroke  # noqa: E402
 from doodles.motion.synth.registry import default_controllers  # noqa: E402
-from doodles.motion.synth.governor import MAX_STRETCH  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 from doodles.world.build import scene_for  # noqa: E402
@@ -305,7 +305,8 @@ def _rest_checks(res: Result, name: str, motions, frames, pts, index, scene, cha
         if not last_of_stroke(motions, i):
             continue
         end = timings[i].t_end
-        rows = [k for k, f in enumerate(frames) if f.motion_index is None and end < f.t <= end + REST_S
+        rows = [k for k, f in enumerate(frames)
+                if f.motion_index is None and end < f.t <= end + REST_S
                 and (k == 0 or index[k - 1] == i or frames[k - 1].motion_index is None)]
         tag = f"{name} #{i} {m.kind}"
         if not rows:

@@ -33,6 +33,7 @@ from doodles.errors import DataError
 from doodles.io import session as session_io
 from doodles.io.session import load_session, session_from_data
 from doodles.motion.simulate import simulate_session
+from doodles.motion.synth.recover import RECOVER_S
 from doodles.pipeline import analyze
 from doodles.places import BUNDLED_SESSIONS
 from doodles.sketch.clock import DRAWING_RANGE_PX, PenClock, session_strokes, stroke_times
@@ -176,7 +177,9 @@ def test_an_hours_rest_plays_like_the_longest_rest_there_is(tmp_path: Path) -> N
     hour = simulate_session(load_session(session_file(tmp_path, [rested(3600)], "2d")))
     capped = simulate_session(session_from_data(
         good_session_data(strokes=[rested(PAUSE + REST)]), "s"))
-    assert len(hour["frames"]) == len(capped["frames"]) < 60 * (STROKE[-1][2] + PAUSE + REST + 1)
+    # (+ the recovery to standing after the stroke, doodles/motion/synth/recover.py)
+    assert len(hour["frames"]) == len(capped["frames"]) \
+        < 60 * (STROKE[-1][2] + PAUSE + REST + 1 + RECOVER_S)
 
 
 # --- loading and every command ----------------------------------------------------------

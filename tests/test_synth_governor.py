@@ -9,8 +9,15 @@ import math
 
 import numpy as np
 import pytest
-from synth_helpers import (CHARACTER, SCENE, ankles_mean_x, chain, joints_array, last_frame_of,
-                           use_thesis_apex)
+from synth_helpers import (
+    CHARACTER,
+    SCENE,
+    ankles_mean_x,
+    chain,
+    joints_array,
+    last_frame_of,
+    use_thesis_apex,
+)
 
 from doodles.character.model import character_from_dict
 from doodles.io.character import load_character

@@ -15,7 +15,8 @@ sample:                      # a step first, so the feet are apart
 params:
   apex_margin_px: 8        # thesis A.1: a too-low apex is raised this far above take-off
   catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
-  catch_by: 0.6            # ... and is down by this share of the state (then it settles)
+  catch_by: 1.0            # ... over the whole landing: the trailing foot swings through to
+                           # the lead foot, which landed on the end
 states:
   - {name: ANTICIPATE, keyframe: leap_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
   - {name: LAUNCH, keyframe: leap_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}

@@ -132,7 +132,9 @@ def perform(motions: Sequence[Motion], character: Character, scene: Scene, fps: 
     if not motions:
         return [_frame(0.0, body.pose, None, None, ("l", "r"), None)], []
     run = Run(motions[0], specs[0], character, ground, 0.0, body, governed)
-    frames, timings, index, jump, resting = [], [], 0, False, False
+    frames: list[Frame] = []
+    timings: list[Timing] = []
+    index, jump, resting = 0, False, False
     for k in itertools.count():
         t = k / fps
         while t > run.t_end:

@@ -58,7 +58,8 @@ class GifStream:
     def __init__(self, out: IO[bytes], delay_cs: int) -> None:
         self.out, self.delay_ms = out, delay_cs * 10
         self.previous: np.ndarray | None = None
-        self.pending = None            # the frame painted last, written when the next comes
+        self.pending: list[bytes] | None = None   # the last frame's bytes, written when the
+                                                  # next comes (or at close, held longer)
         self.count = 0
 
     def add(self, image) -> None:

@@ -208,7 +208,8 @@ def key_at(run: ControllerRun, first: int, last: int, t: float, entry: np.ndarra
     start, end = run.bounds[j]
     s = min(1.0, max(0.0, (t - start) / max(end - start, 1e-9)))
     p1 = entry if j == first else run.kfs[j - 1]
-    p0 = (run.entry_keys[first - 1] if first > 0 and run.entry_keys[first - 1] is not None
-          else entry) if j == first else (entry if j == first + 1 else run.kfs[j - 2])
+    before = run.entry_keys[first - 1] if first > 0 else None
+    p0 = (entry if before is None else before) if j == first \
+        else (entry if j == first + 1 else run.kfs[j - 2])
     p3 = run.kfs[(j + 1) % len(run.kfs)]
     return catmull_rom(p0, p1, run.kfs[j], p3, s)
