@@ -39,7 +39,7 @@ from doodles.world.build import scene_for
 
 CORPUS = "tests/corpus/tuning/"
 FAST_FLIP = CORPUS + "038_up-loop-3_right_2.json"     # a triple back flip drawn too fast
-FAST_HOP = CORPUS + "072_hop_right_0.json"            # a hop drawn in 0.45 s
+FAST_HOP = CORPUS + "076_hop_left_1.json"             # a hop drawn in 0.6 s, too fast
 NORMAL = CORPUS + "199_fig6.18-step-leap-flip-shuffle-hop_right_1.json"   # five moves
 
 

@@ -13,7 +13,8 @@ sample:
 params:
   apex_margin_px: 8        # thesis A.1: a too-low apex is raised this far above take-off
   catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
-  catch_by: 0.6            # ... and is down by this share of the state (then it settles)
+  catch_by: 0.9            # ... and is down by this share of the state (then it settles): a
+                           # short follow-through does not snap the free foot down
 states:
   - {name: ANTICIPATE, keyframe: hop_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: support}}]}
   - {name: LAUNCH, keyframe: hop_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: support}}]}
