@@ -12,13 +12,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from synth_helpers import CHARACTER, GROUND_Y, SCENE, chain, joints_array, use_thesis_apex
-from test_synth_governor import FAST_HOP, _corpus
+from test_synth_governor import CORPUS, _corpus
 
 from doodles.character.skeleton import JOINT_NAMES
 from doodles.motion.simulate import perform
 
 PELVIS = JOINT_NAMES.index("pelvis")
 LEAP = "tests/corpus/tuning/150_step-leap_right_0.json"      # a step, then a long leap
+FAST_HOP = CORPUS + "072_hop_right_0.json"                   # a hop drawn in 0.45 s
 
 
 def _rows(frames, index: int) -> np.ndarray:
@@ -39,8 +40,10 @@ def test_the_hips_do_not_jump_when_a_hop_s_free_foot_comes_down(thesis_apex):
     frames, _ = perform(motions, character, scene, governed=False)
     pelvis = joints_array(frames)[_rows(frames, 0), PELVIS]
     assert np.hypot(*(pelvis[1:] - pelvis[:-1]).T).max() < 20.0
-    last = frames[-1].joints                                # both feet down by the end
-    assert abs(last["heel_l"][1] - GROUND_Y) < 1.0 and abs(last["heel_r"][1] - GROUND_Y) < 1.0
+    # both feet down by the end (at its end time: the last 60 fps frame may fall just before)
+    rest, _ = perform(motions, character, scene, governed=False, recover=True)
+    end = next(f for f in rest if f.motion_index is None).joints
+    assert abs(end["heel_l"][1] - GROUND_Y) < 1.0 and abs(end["heel_r"][1] - GROUND_Y) < 1.0
 
 
 def test_a_leap_s_hips_lean_towards_a_trailing_foot_rather_than_squat(thesis_apex):
