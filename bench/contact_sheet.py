@@ -33,7 +33,7 @@ from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
 from doodles.motion.simulate import perform  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
-from doodles.render.draw import draw_character, draw_scene, draw_stroke  # noqa: E402
+from doodles.render.gif import paste_cell  # noqa: E402
 from doodles.world.build import scene_for  # noqa: E402
 
 CORPUS = ROOT / "tests" / "corpus"
@@ -99,14 +99,7 @@ def sheet(source, out: Path, count: int) -> Path:
     board.fill((255, 255, 255))
     full = pygame.Surface((scene.width, scene.height))
     for i, frame in enumerate(picks):
-        draw_scene(full, scene)
-        for stroke in strokes:
-            draw_stroke(full, stroke)
-        draw_character(full, frame.joints, character)
-        cx = int(frame.joints["pelvis"][0]) - w // 2
-        cy = int(scene.ground_at(frame.joints["pelvis"][0])) + 30 - h
-        board.blit(full, (i * w, 0), pygame.Rect(cx, cy, w, h))
-        pygame.draw.line(board, (0, 0, 0), (i * w, 0), (i * w, h + 34))
+        paste_cell(board, full, i, CELL, frame, character, scene, strokes)
         label = f"{frame.t:.2f}s {frame.motion or 'rest'}"
         board.blit(font.render(label, True, (0, 0, 0)), (i * w + 4, h + 2))
         board.blit(font.render(frame.state or "", True, (60, 60, 60)), (i * w + 4, h + 18))

@@ -6,9 +6,18 @@ from pathlib import Path
 
 import numpy as np
 import pygame
+import shapes
 
 from doodles.app.app import App, AppOptions
 from doodles.config import default_config
+
+# three steps and a leap, the stroke most app tests draw
+STEPS = shapes.stroke(
+    shapes.arc_path(200, 95, 32),
+    shapes.arc_path(295, 95, 32),
+    shapes.arc_path(390, 95, 32),
+    shapes.arc_path(485, 220, 160),
+)
 
 
 def make_app(tmp_path: Path, **options) -> App:

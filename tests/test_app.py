@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pygame
 import pytest
-from app_helpers import draw_stroke, joints_now, make_app, pixel, post_mouse, settle
+from app_helpers import STEPS, draw_stroke, joints_now, make_app, pixel, post_mouse, settle
 
 sys.path.insert(0, str(Path(__file__).parent))
 import shapes  # noqa: E402
@@ -18,13 +18,6 @@ from doodles.io.session import load_session  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 from doodles.render import draw  # noqa: E402
-
-STEPS = shapes.stroke(
-    shapes.arc_path(200, 95, 32),
-    shapes.arc_path(295, 95, 32),
-    shapes.arc_path(390, 95, 32),
-    shapes.arc_path(485, 220, 160),
-)
 
 
 def test_stroke_moves_the_character_where_it_says(app, tmp_path):

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pygame
 import pytest
-from app_helpers import draw_stroke, make_app, post_mouse, settle, tap_tool, tool
+from app_helpers import STEPS, draw_stroke, make_app, post_mouse, settle, tap_tool, tool
 
 sys.path.insert(0, str(Path(__file__).parent))
 import shapes  # noqa: E402
@@ -21,13 +21,6 @@ from doodles.app.app import App, AppOptions  # noqa: E402
 from doodles.app.pointer import TOUCH_MOUSEID  # noqa: E402
 from doodles.config import default_config  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
-
-STEPS = shapes.stroke(
-    shapes.arc_path(200, 95, 32),
-    shapes.arc_path(295, 95, 32),
-    shapes.arc_path(390, 95, 32),
-    shapes.arc_path(485, 220, 160),
-)
 
 
 def orange_pixels(app) -> int:

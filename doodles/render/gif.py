@@ -134,6 +134,21 @@ def render_gif(session, out_path: str | Path, fps: float = 25, size: tuple[int, 
     return export_session(session, out_path, fps, size, progress, only=GIF_SUFFIX).frames
 
 
+def paste_cell(sheet: pygame.Surface, full: pygame.Surface, i: int, size: tuple[int, int],
+               frame, character: Character, scene: Scene, strokes: Sequence) -> None:
+    """Paint one frame on `full` (the scene's size) and paste the part around the
+    character into cell i of a contact sheet, with a line at the cell's left edge."""
+    w, h = size
+    draw_scene(full, scene)
+    for stroke in strokes:
+        draw_stroke(full, stroke)
+    draw_character(full, frame.joints, character)
+    cx = int(frame.joints["pelvis"][0]) - w // 2
+    cy = int(scene.ground_at(frame.joints["pelvis"][0])) + 30 - h
+    sheet.blit(full, (i * w, 0), pygame.Rect(cx, cy, w, h))
+    pygame.draw.line(sheet, (0, 0, 0), (i * w, 0), (i * w, sheet.get_height()))
+
+
 def contact_sheet(frames: Sequence, character: Character, scene: Scene, out_path: str | Path,
                   count: int = 10, size: tuple[int, int] = (260, 330),
                   strokes: Sequence = ()) -> Path:
@@ -143,14 +158,7 @@ def contact_sheet(frames: Sequence, character: Character, scene: Scene, out_path
     sheet = pygame.Surface((w * len(picks), h))
     full = pygame.Surface((scene.width, scene.height))
     for i, frame in enumerate(picks):
-        draw_scene(full, scene)
-        for stroke in strokes:
-            draw_stroke(full, stroke)
-        draw_character(full, frame.joints, character)
-        cx = int(frame.joints["pelvis"][0]) - w // 2
-        cy = int(scene.ground_at(frame.joints["pelvis"][0])) + 30 - h
-        sheet.blit(full, (i * w, 0), pygame.Rect(cx, cy, w, h))
-        pygame.draw.line(sheet, (0, 0, 0), (i * w, 0), (i * w, h))
+        paste_cell(sheet, full, i, size, frame, character, scene, strokes)
     with atomic_writer(out_path, binary=True) as out:
         pygame.image.save(sheet, out, "sheet.png")
     return Path(out_path)
