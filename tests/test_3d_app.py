@@ -350,3 +350,24 @@ def test_the_camera_keeps_the_character_and_its_doodles_on_screen(app):
     assert (seen[:, 1] >= KEEP_IN[1] * h - 3).all() and (seen[:, 1] <= KEEP_IN[3] * h + 3).all()
     path = draw3d.project_many(cam, stage.drawing.strokes[-1].path[-1:])
     assert 0 <= path[0, 0] <= w and 0 <= path[0, 1] <= h      # its last doodle too
+
+
+def test_a_camera_looking_up_never_slides_out_of_the_world(capsys):
+    """A session's camera tilted up at the sky (tests/data/bad/sessions/camera-looking-up
+    .yaml): the character is 'out of the top' however far the camera slides back, so the
+    follow slid on until eye and target were one point ('internal error' from `play`).
+    It stays where it is instead, and the session plays."""
+    from pathlib import Path
+
+    from doodles.cli import main
+    bad = Path(__file__).parent / "data" / "bad" / "sessions" / "camera-looking-up.yaml"
+    assert main(["play", "--headless", "--uncapped", str(bad)]) == 0
+    assert capsys.readouterr().err == ""
+
+
+def test_a_usable_camera_is_in_range_and_not_looking_along_its_up():
+    from doodles.world.camera import CAMERA_RANGE_M, camera_usable
+    assert camera_usable(Camera())
+    assert not camera_usable(Camera(eye=(0.0, 0.0, 0.0), target=(0.0, 5.0, 0.0)))
+    far = (0.0, 1.0, 2 * CAMERA_RANGE_M)
+    assert not camera_usable(Camera(eye=far, target=(0.0, 0.0, 2 * CAMERA_RANGE_M - 9)))

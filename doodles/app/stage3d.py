@@ -44,7 +44,7 @@ from doodles.motion.parse import ParseState
 from doodles.render import draw3d
 from doodles.sketch.analyzer import Analyzer
 from doodles.world.build import scene_for
-from doodles.world.camera import Camera
+from doodles.world.camera import Camera, camera_usable
 from doodles.world.map3d import PX_PER_M
 from doodles.world.plan3d import Plan3D, plan_stroke, unrolled_scene
 
@@ -350,7 +350,14 @@ class Stage3D(SessionClock):
         shift = (side * over_x + back * over_y * 1.5) * metres * gain
         ex, ey, ez = (float(v) for v in np.add(camera.eye, shift))
         tx, ty, tz = (float(v) for v in np.add(camera.target, shift))
-        self.camera = dataclasses.replace(camera, eye=(ex, ey, ez), target=(tx, ty, tz))
+        moved = dataclasses.replace(camera, eye=(ex, ey, ez), target=(tx, ty, tz))
+        if not camera_usable(moved):
+            # a camera looking (nearly) straight up sees the character out of the top
+            # however far it slides: it would slide out of the world (issue 13's range)
+            # until eye and target are one point; stay where it is instead
+            self.panning = False
+            return
+        self.camera = moved
 
     def hint_anchor(self) -> tuple[float, float, float]:
         """Where the hint's arc starts (window px: the character's feet as the camera sees

@@ -35,6 +35,20 @@ def _unit(v: np.ndarray) -> np.ndarray:
     return v / n
 
 
+def camera_usable(camera: Camera) -> bool:
+    """Is this camera (one made at run time, say) within CAMERA_RANGE_M and not looking
+    along its up vector? Session cameras are checked at load (Camera.from_json)."""
+    points = (camera.eye, camera.target)
+    if not all(np.isfinite(p).all() and float(np.linalg.norm(p)) <= CAMERA_RANGE_M
+               for p in points):
+        return False
+    try:
+        camera.basis()
+    except ValueError:
+        return False
+    return True
+
+
 @dataclass(frozen=True)
 class Camera:
     eye: tuple[float, float, float] = (0.0, 2.5, 9.0)
