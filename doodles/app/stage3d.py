@@ -112,8 +112,11 @@ class Stage3D(SessionClock):
         """Walk round the doodles: the yaw turns about the middle of their ground (where
         the character performs), a point that stays put while nothing new is drawn, so
         orbiting back returns to the same view and the doodles stay on the screen; with
-        none yet, about the character. The pitch tilts about the camera's target."""
-        self.camera = draw3d.orbit(self.camera, yaw_deg, pitch_deg, pivot=self.orbit_pivot())
+        none yet, about the character. The pitch tilts about the camera's target. A turn
+        that would leave no usable camera (out of the world's range) is not taken."""
+        turned = draw3d.orbit(self.camera, yaw_deg, pitch_deg, pivot=self.orbit_pivot())
+        if camera_usable(turned):
+            self.camera = turned
 
     def orbit_pivot(self) -> tuple[float, float, float]:
         paths = [s.path for s in self.drawing.strokes if len(s.path)]
