@@ -148,17 +148,12 @@ def evaluate(split: str, corpus: Path = CORPUS, analyser: str | None = None) -> 
     return report
 
 
-TOUCH = ROOT / "tests" / "data" / "touch-gestures.json"
-TOUCH_EXPECTED = {"letter_M": [("spike", "right", 0), ("spike", "right", 0)],
-                  "left": [("line", "left", 0)], "right": [("line", "right", 0)]}
-
-
 def evaluate_touch(group: str, analyser: str | None = None) -> Report:
     """The real finger strokes of one participant group ("train" or "test", split by
     tools/train_analyser.test_participant), scored as gestures (they have no motions)."""
     from doodles.pipeline import analyze
     from doodles.world.scene import flat_scene
-    from tools.train_analyser import test_participant
+    from tools.train_analyser import TOUCH, TOUCH_EXPECTED, test_participant
 
     scene, config = flat_scene(), with_analyser(analyser)
     report = Report(f"touch-{group}")
