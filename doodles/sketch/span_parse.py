@@ -662,6 +662,7 @@ class ParseAnalyzer:
         tops = finder.checkpoints[self._tops_seen:]
         self._tops_seen = len(finder.checkpoints)
         k = 0
+        before = len(self.parser.committed)
         for c in new:
             while not done and k < len(tops) and tops[k] < c.index:
                 self._look_at(tops[k])
@@ -670,7 +671,12 @@ class ParseAnalyzer:
         for v in tops[k:]:
             if not done:
                 self._look_at(v)
-        found = self.parser.finish() if done else self.parser.certain()
+        if done:
+            found = self.parser.finish()
+        elif new or len(self.parser.committed) > before:
+            found = self.parser.certain()         # (the same state again would agree alike)
+        else:
+            found = self.parser.committed
         fresh = found[len(self.readings):]
         self.readings += fresh
         out = [self._gesture(r) for r in fresh if r.cls != NONE]
