@@ -284,6 +284,8 @@ class App:
                 stage.character_name,
                 stage.drawing.strokes,
                 self.sessions_dir / AUTOSAVE_NAME,
+                cast=stage.cast if stage.several else (),
+                drives=stage.drawing.drives if stage.several else (),
             )
 
     def save_now(self, stage: Stage | Stage3D) -> None:
@@ -353,7 +355,14 @@ class App:
     def close(self) -> None:
         """End a stroke in progress, finish the saves, let pygame go."""
         work = self.draw_screen.work
-        if work.drawing_now and self.draw_screen.mode == "drawing":  # a replay is not work
+        if isinstance(work, Stage) and work.drawing_now and self.draw_screen.mode == "drawing":
+            for pointer in list(work.pointers):   # every stroke in progress, each kept
+                live = work.live_of(pointer)
+                if live is not None:
+                    x, y, t = live.points[-1]
+                    work.pen_up(float(x), float(y), float(t), pointer)
+            self.autosave(work)
+        elif work.drawing_now and self.draw_screen.mode == "drawing":  # a replay is not work
             live = work.drawing.live
             assert live is not None, "drawing_now: a stroke is in progress"
             x, y, t = live[-1] if isinstance(live, list) else live.points[-1]

@@ -130,6 +130,13 @@ class InkLayer:
         w = self.width(self.params.ink_width_px)
         pygame.draw.circle(self.surface, palette.INK, self.view.px(a[0], a[1]), max(1, w // 2))
 
+    def mark_start(self, a: Sequence[float], colour) -> None:
+        """Where a stroke began, ringed in the colour of the character it drives (a scene of
+        several characters, issue 18)."""
+        w = self.width(self.params.gesture_width_px)
+        pygame.draw.circle(self.surface, colour, self.view.px(a[0], a[1]), 2 * w,
+                           max(2, w // 2))
+
     def paint_gesture(self, points: np.ndarray, gesture: Gesture) -> None:
         """A recognised doodle: thick line in its colour, its marker shape along it."""
         lo, hi = max(0, gesture.start), min(len(points) - 1, gesture.end)

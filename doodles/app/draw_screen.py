@@ -14,6 +14,13 @@ ground, in the new mode (a child who picks the bunny wants to see the bunny do t
 doodle; a parent wants the drawing kept), and undo still takes them back one by one. A
 file, level or character that cannot be used (whatever is wrong in it) is a friendly
 message and the page stays. After every change the autosave is the page on screen.
+
+Several characters (issue 18, 2D): "add" on the character sheet puts another character in
+the scene (up to four); a stroke drives the one whose feet are nearest its start
+(doodles/app/cast.py), and as many fingers as there are characters draw at once, each
+its own stroke driving its own character. "Replace" swaps the character the newest
+stroke drove. In 3D the first character performs every stroke (the 3D stage has one);
+back in 2D the scene has its characters again, each with the strokes it had.
 """
 
 from __future__ import annotations
@@ -25,7 +32,7 @@ from typing import TYPE_CHECKING
 
 import pygame
 
-from doodles.io.session import Session, load_session
+from doodles.io.session import MAX_CHARACTERS, Session, load_session
 from doodles.world.goals import goal_reached
 
 from . import palette
@@ -69,6 +76,9 @@ class DrawScreen(Screen):
         super().__init__(app)
         self.pointer = PointerInput()
         self.page = PageMeter(app.config.sketch)
+        self.pages: dict[str, PageMeter] = {}   # a meter per pen drawing now (2D)
+        self.pressing: set[str] = set()         # pens down on a button (2D)
+        self.cast_2d: tuple[tuple[str, ...], tuple, tuple[int, ...]] | None = None
         self.options = ViewOptions()
         self.work: Stage | Stage3D = Stage(app.config, app.size, level)
         self.demo_stage: Stage | None = None
@@ -90,10 +100,15 @@ class DrawScreen(Screen):
 
     def enter(self, **options: object) -> None:
         """Back from another screen: the press that left was seen there, not here."""
-        self.pointer = PointerInput()
+        self.pointer = PointerInput(self.pens())
         self.on_button = False
+        self.pressing = set()
 
     # --- input ----------------------------------------------------------------------------
+    def pens(self) -> int:
+        """How many pens may draw at once: one per character (one in 3D)."""
+        return len(self.work.actors) if isinstance(self.work, Stage) else 1
+
     def handle(self, event: pygame.event.Event, stamp: float) -> None:
         if event.type == pygame.KEYDOWN:
             self.key(event)
@@ -101,6 +116,7 @@ class DrawScreen(Screen):
         if event.type == pygame.DROPFILE:
             self.app.open_file(Path(event.file))
             return
+        self.pointer.limit = self.pens()
         for pen in self.pointer.handle(event, stamp, self.app.size):
             self.pen(pen)
 
@@ -123,15 +139,11 @@ class DrawScreen(Screen):
             self.app.switch("help")
 
     def pen(self, pen: PenEvent) -> None:
-        if pen.kind == "down":
-            was_demo = self.mode == DEMO
-            self.wake()
-            self.on_button = self.toolbar.press(pen.x, pen.y, self.app.now) or was_demo
-            if self.on_button or self.app.current is not self:
-                return
-            self.hint.stop()           # the child draws: the hint has done its job
-            if self.toolbar.expanded:  # drawing in the scene folds the second row away
-                self.toolbar.toggle_more()
+        if isinstance(self.work, Stage):
+            self._pen_2d(pen)
+            return
+        if pen.kind == "down" and self._pressed(pen):
+            return
         if self.on_button:
             self.on_button = pen.kind != "up"
             return
@@ -150,12 +162,71 @@ class DrawScreen(Screen):
             self.page.end()
         {"down": stage.pen_down, "move": stage.pen_move, "up": stage.pen_up}[pen.kind](x, y, t)
 
-    def page_full(self, stage) -> None:
+    def _pressed(self, pen: PenEvent) -> bool:
+        """A pen went down: wake, and was it on a button (or the tap ending the demo)?"""
+        was_demo = self.mode == DEMO
+        self.wake()
+        pressed = self.toolbar.press(pen.x, pen.y, self.app.now) or was_demo
+        self.on_button = pressed
+        if pressed or self.app.current is not self:
+            return True
+        self.hint.stop()           # the child draws: the hint has done its job
+        if self.toolbar.expanded:  # drawing in the scene folds the second row away
+            self.toolbar.toggle_more()
+        return False
+
+    def _pen_2d(self, pen: PenEvent) -> None:
+        """A 2D stage: each pen its own stroke (its own page meter), driving its own
+        character; a pen that went down on a button only presses it."""
+        name = pen.pointer
+        if pen.kind == "down":
+            if self._pressed(pen):
+                self.pages.pop(name, None)
+                if self.on_button:
+                    self.pressing.add(name)
+                return
+        if name in self.pressing:
+            if pen.kind == "up":
+                self.pressing.discard(name)
+                self.on_button = bool(self.pressing)
+            return
+        stage = self.work
+        assert isinstance(stage, Stage)
+        if pen.kind == "down":
+            if not stage.drawing_now and not self.page.room_for_a_stroke(stage.drawing.strokes):
+                self.turn_page()
+                stage = self.work
+                assert isinstance(stage, Stage)
+        elif name not in stage.pointers:
+            return                          # its stroke was ended (undo, a full page...)
+        x, y = stage.view.to_scene(pen.x, pen.y)
+        t = stage.session_time(pen.t)
+        if pen.kind == "down":
+            others = tuple(stage.drawing.lives)   # strokes drawn at the same time count too
+            if stage.pen_down(x, y, t, name) is None:
+                return                      # every character is drawing: this pen draws not
+            self.pages[name] = PageMeter(self.app.config.sketch)
+            self.pages[name].begin(stage.drawing.strokes + others, t)
+        elif pen.kind == "move":
+            live_meter = self.pages.get(name)
+            if live_meter is not None and not live_meter.fits(t):
+                self.page_full(stage, name)  # the stroke ends here, as if the pen lifted
+                return
+            stage.pen_move(x, y, t, name)
+        else:
+            self.pages.pop(name, None)
+            stage.pen_up(x, y, t, name)
+
+    def page_full(self, stage, pointer: str = "pen") -> None:
         """The page holds no more (doodles/app/page.py): end the stroke at its last point."""
-        live = stage.drawing.live
+        live = stage.live_of(pointer) if isinstance(stage, Stage) else stage.drawing.live
         x, y, t = (live.points if hasattr(live, "points") else live)[-1]
-        stage.pen_up(float(x), float(y), float(t))
-        self.page.end()
+        if isinstance(stage, Stage):
+            stage.pen_up(float(x), float(y), float(t), pointer)
+            self.pages.pop(pointer, None)
+        else:
+            stage.pen_up(float(x), float(y), float(t))
+            self.page.end()
         self.app.toast.show("happy", "This page is full! Draw again to start a fresh one: "
                                      "this one is kept.", self.app.now)
 
@@ -200,11 +271,13 @@ class DrawScreen(Screen):
     def is_3d(self) -> bool:
         return isinstance(self.work, Stage3D)
 
-    def _stage(self, level: str, character: str,
-               three_d: bool | None = None) -> Stage | Stage3D:
+    def _stage(self, level: str, character: str, three_d: bool | None = None,
+               cast: Sequence[str] = ()) -> Stage | Stage3D:
         three_d = self.is_3d if three_d is None else three_d
-        kind = Stage3D if three_d else Stage
-        return kind(self.app.config, self.app.size, level, character)
+        if three_d:     # the 3D stage has one character: the first
+            return Stage3D(self.app.config, self.app.size, level, character)
+        return Stage(self.app.config, self.app.size, level, character,
+                     cast=tuple(cast) or None)
 
     def _probe(self, stage) -> None:
         """Draw a stage once off screen before it replaces the page: a level or character
@@ -214,31 +287,60 @@ class DrawScreen(Screen):
         stage._world = None  # its cached view of the window, not of the scratch surface
 
     def toggle_3d(self) -> None:
-        """The 3D button: the page in the other mode (same level, character and strokes)."""
+        """The 3D button: the page in the other mode (same level, character and strokes;
+        back in 2D the characters the scene had, each with its strokes)."""
         self.wake()
-        self._switch(self.work.level, self.work.character_name, not self.is_3d)
+        old = self.work
+        cast: tuple[str, ...] = ()
+        if isinstance(old, Stage) and old.several:
+            session = old.session()
+            self.cast_2d = (old.cast, session.strokes, session.drives)
+        elif isinstance(old, Stage3D) and self.cast_2d is not None:
+            cast = self.cast_2d[0]
+        self._switch(old.level, old.character_name, not self.is_3d, cast)
 
-    def _switch(self, level: str, character: str, three_d: bool) -> bool:
-        """Move the page onto a stage of another level, character or mode: its strokes
-        performed again there. Anything wrong with the level or the character (a broken
-        file, whatever the error) is a message and the page stays as it was."""
+    def _cast_drives(self, new, strokes) -> tuple[int, ...]:
+        """Who drives each stroke on a 2D stage made from a 3D one: the strokes the scene
+        had before 3D keep their characters, the ones drawn in 3D drive the first."""
+        if self.cast_2d is None or not isinstance(new, Stage) or not new.several:
+            return ()
+        _, before, drives = self.cast_2d
+        kept = 0
+        while kept < min(len(before), len(strokes)) and tuple(before[kept]) == tuple(
+                strokes[kept]):
+            kept += 1
+        return tuple(drives[:kept]) + (0,) * (len(strokes) - kept)
+
+    def _switch(self, level: str, character: str, three_d: bool,
+                cast: Sequence[str] = ()) -> bool:
+        """Move the page onto a stage of another level, character(s) or mode: its strokes
+        performed again there (by the characters they drove). Anything wrong with the
+        level or a character (a broken file, whatever the error) is a message and the
+        page stays as it was."""
         old = self.work
         try:
-            new = self._stage(level, character, three_d)
-            strokes = old.session().strokes
+            new = self._stage(level, character, three_d, cast)
+            session = old.session()
+            strokes = session.strokes
             if isinstance(new, Stage3D):
                 if isinstance(old, Stage3D) and (old.scene.width, old.scene.height) == (
                         new.scene.width, new.scene.height):   # the same view: kept
                     new.adopt(strokes, camera=old.session_camera, view=old.camera)
                 else:
                     new.adopt(strokes)
+            elif isinstance(old, Stage3D):
+                new.adopt(strokes, drives=self._cast_drives(new, strokes))
             else:
-                new.adopt(strokes)
+                new.adopt(strokes, drives=session.drives)
             self._probe(new)
         except Exception as exc:  # noqa: BLE001 - any broken file: a message, the page kept
             self.app.say_unusable(exc, "That one could not be used, so your drawing stays.")
             return False
         self.work = new
+        self.pages.clear()
+        self.pointer.limit = self.pens()
+        if isinstance(new, Stage):
+            self.cast_2d = None
         self.app.autosave(new)
         return True
 
@@ -255,11 +357,13 @@ class DrawScreen(Screen):
         from .player import StrokePlayer
 
         self.wake()
-        stage = self._stage(session.level, session.character, session.mode == "3d")
+        stage = self._stage(session.level, session.character, session.mode == "3d",
+                            session.cast)
         if isinstance(stage, Stage3D):
             stage.camera = stage.load_camera(session)
         self.work = stage
-        self.player = StrokePlayer(session.strokes, self.app.config.app)
+        drives = session.drives if isinstance(stage, Stage) and stage.several else ()
+        self.player = StrokePlayer(session.strokes, self.app.config.app, drives=drives)
         self.mode = PLAYING
 
     def open(self, session: Session) -> None:
@@ -268,10 +372,10 @@ class DrawScreen(Screen):
         it in any case). Raises whatever building the stage raises, page untouched."""
         self.wake()
         three_d = session.mode == "3d"
-        if three_d or (session.level, session.character, three_d) != (
-            self.work.level, self.work.character_name, self.is_3d
+        if three_d or (session.level, session.cast, three_d) != (
+            self.work.level, self._cast_of(self.work), self.is_3d
         ):
-            stage = self._stage(session.level, session.character, three_d)
+            stage = self._stage(session.level, session.character, three_d, session.cast)
         else:
             stage = self.work  # a 2D load changes nothing until its strokes are all read
         stage.load(session)
@@ -282,32 +386,71 @@ class DrawScreen(Screen):
     def restore(self, session: Session) -> None:
         """The page as it was when the app last closed (its autosave): the character stands
         where the strokes leave it; undo takes them back one by one. Raises, page untouched."""
-        stage = self._stage(session.level, session.character, session.mode == "3d")
+        stage = self._stage(session.level, session.character, session.mode == "3d",
+                            session.cast)
         if isinstance(stage, Stage3D):
             camera = stage.load_camera(session)
             stage.adopt(session.strokes, replay=False, camera=camera, view=camera)
         else:
-            stage.adopt(session.strokes, replay=False)
+            stage.adopt(session.strokes, replay=False, drives=session.drives)
         self._probe(stage)
         self.work = stage
+        self.pointer.limit = self.pens()
+
+    @staticmethod
+    def _cast_of(stage) -> tuple[str, ...]:
+        return stage.cast if isinstance(stage, Stage) else (stage.character_name,)
 
     def choose_level(self, level: str) -> bool:
         """Another level under the same drawing."""
         self.wake()
         if level == self.work.level:
             return True
-        return self._switch(level, self.work.character_name, self.is_3d)
+        return self._switch(level, self.work.character_name, self.is_3d,
+                            self._cast_of(self.work) if isinstance(self.work, Stage) else ())
 
     def choose_character(self, character: str) -> bool:
-        """Another character for the same drawing: a stage of its own, so max_step_length
-        and jump_threshold follow its legs (doodles.world.build), the strokes read again."""
+        """Another character for the same drawing ("replace"): a stage of its own, so
+        max_step_length and jump_threshold follow its legs (doodles.world.build), the
+        strokes read again. In a scene of several it replaces the character the newest
+        stroke drove."""
         self.wake()
-        return self._switch(self.work.level, character, self.is_3d)
+        work = self.work
+        if isinstance(work, Stage) and work.several:
+            cast = list(work.cast)
+            cast[work.last_driven] = character
+            return self._switch(work.level, cast[0], False, cast)
+        return self._switch(work.level, character, self.is_3d)
+
+    def can_add(self) -> bool:
+        """Is there room for one more character ("add": 2D, up to four)?"""
+        return isinstance(self.work, Stage) and len(self.work.actors) < MAX_CHARACTERS
+
+    def add_character(self, character: str) -> bool:
+        """"Add": one more character in the scene, standing at its own start; the strokes
+        drawn so far keep their characters, and the next stroke from its feet drives it."""
+        self.wake()
+        work = self.work
+        if not self.can_add():
+            self.app.toast.show("sad", f"A scene holds {MAX_CHARACTERS} characters at most, "
+                                       "in 2D.", self.app.now)
+            return False
+        assert isinstance(work, Stage)
+        cast = (*work.cast, character)
+        if not self._switch(work.level, cast[0], False, cast):
+            return False
+        assert isinstance(self.work, Stage)
+        self.work.last_driven = len(cast) - 1
+        return True
 
     @property
     def finished(self) -> bool:
         """Nothing left to replay or perform (headless `play` stops here)."""
-        return self.mode != PLAYING and not self.work.performer.busy and not self.work.drawing_now
+        return self.mode != PLAYING and not self._busy(self.work) and not self.work.drawing_now
+
+    @staticmethod
+    def _busy(stage) -> bool:
+        return stage.busy if isinstance(stage, Stage) else stage.performer.busy
 
     # --- stepping -------------------------------------------------------------------------
     def update(self, dt: float) -> None:
@@ -335,16 +478,21 @@ class DrawScreen(Screen):
         self._idle(dt)
 
     def _check_goal(self) -> None:
-        """A motion just begun does what the level asks: burst when it ends (once)."""
+        """A motion just begun does what the level asks: burst when it ends (once; by any
+        of the scene's characters)."""
         stage = self.stage
-        run, goal = stage.performer.run, stage.scene.goal
-        if run is None or goal is None or self.cheered is stage or not goal_reached(
-                goal, (run.motion,)):
+        goal = stage.scene.goal
+        if goal is None or self.cheered is stage or not isinstance(stage, Stage):
             return
-        self.cheered = stage
-        speed = self.app.config.app.slow_motion if self.options.slow else 1.0
-        left_s = max(0.0, run.t_end - stage.performer.t) / max(speed, 1e-3)
-        self.cheer.burst(stage.view.px(*goal_point(goal, stage.scene)), left_s)
+        for performer in stage.performers:
+            run = performer.run
+            if run is None or not goal_reached(goal, (run.motion,)):
+                continue
+            self.cheered = stage
+            speed = self.app.config.app.slow_motion if self.options.slow else 1.0
+            left_s = max(0.0, run.t_end - performer.t) / max(speed, 1e-3)
+            self.cheer.burst(stage.view.px(*goal_point(goal, stage.scene)), left_s)
+            return
 
     def _uncheer(self) -> None:
         """Undone or cleared: the goal can be reached, and cheered, again."""
@@ -361,7 +509,7 @@ class DrawScreen(Screen):
             return
         if self.mode == DRAWING and self.idle_left() <= 0.0:
             self.start_demo()
-        elif self.mode == DEMO and self.player is None and not self.stage.performer.busy:
+        elif self.mode == DEMO and self.player is None and not self._busy(self.stage):
             self.rest_s += dt
             if self.rest_s >= DEMO_REST_S:
                 self.start_demo()
@@ -376,9 +524,10 @@ class DrawScreen(Screen):
         will (doodles/app/app.py sleeps until then)."""
         stage = self.stage
         if (self.mode != DRAWING or self.player is not None or stage.drawing_now
-                or stage.performer.busy or self.cheer.active or self.hint.on
+                or self._busy(stage) or self.cheer.active or self.hint.on
                 or stage.finished or stage.started
-                or (self.options.trail and stage.performer.trail)):
+                or (self.options.trail and any(
+                    p.trail for p in getattr(stage, "performers", [stage.performer])))):
             return 0.0
         flash = self.toolbar.flash_left(now)
         if flash > 0.0:
@@ -397,11 +546,13 @@ class DrawScreen(Screen):
             self.demo_index += 1
             try:
                 session = load_session(path)
-                stage = Stage(self.app.config, self.app.size, session.level, session.character)
+                stage = Stage(self.app.config, self.app.size, session.level, session.character,
+                              cast=session.cast)
             except Exception:  # noqa: BLE001 - a broken demo is skipped, whatever is wrong
                 continue
             self.demo_stage, self.mode, self.rest_s = stage, DEMO, 0.0
-            self.player = StrokePlayer(session.strokes, self.app.config.app)
+            self.player = StrokePlayer(session.strokes, self.app.config.app,
+                                       drives=session.drives if stage.several else ())
             return
 
     def resize(self, size: tuple[int, int]) -> None:

@@ -9,11 +9,13 @@ Pens: pygame-ce 2.5 is built on SDL 2, which has no pen events (SDL_EVENT_PEN_* 
 SDL 3's): a tablet pen reaches it as mouse events (X11, macOS) or as a finger (Windows
 Ink), and draws as those do; no pressure is read (nothing here uses it).
 
-Only one pointer draws at a time (the first to go down). A second finger put down while
-one draws waits: if it is still down when the first lifts, its stroke starts there and
-then (issue 18 gives it a character of its own). A lost button-up (the pointer let go
-outside the window, the window lost focus) ends the stroke rather than leaving the pen
-stuck down.
+Several pointers draw at once (issue 18: two children, two fingers): up to `limit` of
+them (the screen sets it to the scene's number of characters; 1 in 3D), each its own
+stroke, every PenEvent naming its pointer, so the strokes are read apart and nothing of
+one gets into the other. A finger put down while `limit` pointers draw waits: if it is
+still down when one lifts, its stroke starts there and then. A lost button-up (the
+pointer let go outside the window, the window lost focus) ends the strokes rather than
+leaving a pen stuck down.
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ class PenEvent:
     x: float  # window pixels
     y: float
     t: float  # the clock's time when the event was read (s)
+    pointer: str = MOUSE  # who draws it: MOUSE or "finger:<touch>:<id>"
 
 
 def from_touch(event: pygame.event.Event) -> bool:
@@ -40,16 +43,21 @@ def from_touch(event: pygame.event.Event) -> bool:
 
 
 class PointerInput:
-    """Turns pygame events into PenEvents; keeps its own idea of the pen (no polling)."""
+    """Turns pygame events into PenEvents; keeps its own idea of the pens (no polling)."""
 
-    def __init__(self) -> None:
-        self.active: str | None = None  # MOUSE or "finger:<touch>:<id>" while drawing
-        self.last: tuple[float, float] | None = None
+    def __init__(self, limit: int = 1) -> None:
+        self.limit = max(1, limit)   # pointers that may draw at the same time
+        self.drawing: dict[str, tuple[float, float]] = {}  # pointer -> where last seen
         self.waiting: dict[str, tuple[float, float]] = {}  # other fingers down, in order
 
     @property
     def down(self) -> bool:
-        return self.active is not None
+        return bool(self.drawing)
+
+    @property
+    def active(self) -> str | None:
+        """The first pointer drawing now (None: none is)."""
+        return next(iter(self.drawing), None)
 
     def handle(
         self, event: pygame.event.Event, t: float, window: tuple[int, int]
@@ -68,30 +76,29 @@ class PointerInput:
         return []
 
     def cancel(self, t: float) -> list[PenEvent]:
-        """End a stroke in progress where the pen was last seen."""
-        if self.active is None or self.last is None:
-            self.active = None
-            return []
-        self.active = None
-        return [PenEvent("up", self.last[0], self.last[1], t)]
+        """End every stroke in progress where its pen was last seen."""
+        ups = [PenEvent("up", x, y, t, name) for name, (x, y) in self.drawing.items()]
+        self.drawing.clear()
+        return ups
 
     def _mouse(self, event: pygame.event.Event, t: float) -> list[PenEvent]:
         x, y = float(event.pos[0]), float(event.pos[1])
         if event.type == pygame.MOUSEBUTTONDOWN:
-            if event.button != 1 or self.active is not None:
+            if event.button != 1 or MOUSE in self.drawing or len(self.drawing) >= self.limit:
                 return []
             return self._start(MOUSE, x, y, t)
-        if self.active != MOUSE:
+        if MOUSE not in self.drawing:
             return []
         if event.type == pygame.MOUSEBUTTONUP:
             if event.button != 1:
                 return []
-            self.active = None
-            return [PenEvent("up", x, y, t)]
+            del self.drawing[MOUSE]
+            return [PenEvent("up", x, y, t, MOUSE)] + self._next_waiting(t)
         if not event.buttons[0]:  # the button went up where we could not see it
-            return self.cancel(t)
-        self.last = (x, y)
-        return [PenEvent("move", x, y, t)]
+            bx, by = self.drawing.pop(MOUSE)
+            return [PenEvent("up", bx, by, t, MOUSE)] + self._next_waiting(t)
+        self.drawing[MOUSE] = (x, y)
+        return [PenEvent("move", x, y, t, MOUSE)]
 
     def _finger(
         self, event: pygame.event.Event, t: float, window: tuple[int, int]
@@ -99,28 +106,31 @@ class PointerInput:
         name = f"finger:{getattr(event, 'touch_id', 0)}:{event.finger_id}"
         x, y = float(event.x) * window[0], float(event.y) * window[1]
         if event.type == pygame.FINGERDOWN:
-            if self.active is None:
+            if name in self.drawing:
+                return []
+            if len(self.drawing) < self.limit:
                 return self._start(name, x, y, t)
-            if name != self.active:
-                self.waiting[name] = (x, y)      # it waits for the drawing finger to lift
+            self.waiting[name] = (x, y)      # it waits for a drawing finger to lift
             return []
-        if self.active != name:
+        if name not in self.drawing:
             if event.type == pygame.FINGERUP:
                 self.waiting.pop(name, None)
             elif name in self.waiting:
                 self.waiting[name] = (x, y)
             return []
         if event.type == pygame.FINGERUP:
-            self.active = None
-            up = [PenEvent("up", x, y, t)]
-            if self.waiting:                      # the finger that waited longest draws now
-                other = next(iter(self.waiting))
-                return up + self._start(other, *self.waiting.pop(other), t)
-            return up
-        self.last = (x, y)
-        return [PenEvent("move", x, y, t)]
+            del self.drawing[name]
+            return [PenEvent("up", x, y, t, name)] + self._next_waiting(t)
+        self.drawing[name] = (x, y)
+        return [PenEvent("move", x, y, t, name)]
+
+    def _next_waiting(self, t: float) -> list[PenEvent]:
+        """A pointer lifted: the finger that waited longest draws now."""
+        if not self.waiting or len(self.drawing) >= self.limit:
+            return []
+        other = next(iter(self.waiting))
+        return self._start(other, *self.waiting.pop(other), t)
 
     def _start(self, name: str, x: float, y: float, t: float) -> list[PenEvent]:
-        self.active = name
-        self.last = (x, y)
-        return [PenEvent("down", x, y, t)]
+        self.drawing[name] = (x, y)
+        return [PenEvent("down", x, y, t, name)]

@@ -7,6 +7,7 @@ pixels and clock stamps into those. update() changes state, draw() only reads it
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -15,14 +16,17 @@ import pygame
 from doodles.character.model import Character
 from doodles.character.model import load as load_character
 from doodles.config import Config
-from doodles.io.session import Session
+from doodles.io.level import load_level
+from doodles.io.session import MAX_CHARACTERS, Session
 from doodles.render.draw import draw_character
 from doodles.world.build import scene_for
 
 from . import palette
 from .canvas import InkLayer, View
+from .cast import CAST_COLOURS, Actor, CastDrawing, nearest_free
 from .live import Drawing, Found, StrokeRecord, record_of
 from .performer import Parabola, Performer
+from .widgets import get_font
 
 RESUME_GAP_S = 1.0  # a stroke drawn after a loaded session starts this long after it
 
@@ -48,7 +52,9 @@ class SessionClock:
 
 
 class Stage(SessionClock):
-    """One session being drawn and performed."""
+    """One session being drawn and performed, by one character or several (issue 18:
+    doodles/app/cast.py). `performer`, `character` and `character_name` are the first
+    character's; `drawing` is all of theirs as one (its strokes, undo and redo)."""
 
     def __init__(
         self,
@@ -56,25 +62,70 @@ class Stage(SessionClock):
         window_size: tuple[int, int],
         level: str = "default",
         character: str = "default",
+        cast: Sequence[str] | None = None,
     ) -> None:
-        self.config, self.level, self.character_name = config, level, character
-        self.scene = scene_for(level, character, config)
-        self.character: Character = load_character(character)
-        self.ghost = dataclasses.replace(
-            self.character,
-            drawing={
-                **self.character.drawing,
-                "colour": palette.GHOST,
-                "far_colour": palette.GHOST_FAR,
-            },
-        )
-        self.drawing = Drawing(self.scene, config)
-        self.performer = Performer(self.character, self.scene, config.app)
+        names = tuple(cast) if cast else (character,)
+        if len(names) > MAX_CHARACTERS:
+            raise ValueError(f"a scene holds at most {MAX_CHARACTERS} characters")
+        self.config, self.level = config, level
+        starts = load_level(level).cast_starts(len(names))
+        self.actors: list[Actor] = [self._actor(name, i, x)
+                                    for i, (name, x) in enumerate(zip(names, starts))]
+        self.scene = self.actors[0].scene
+        self.drawing = CastDrawing([a.drawing for a in self.actors], config.app.undo_levels)
+        self.pointers: dict[str, int] = {}  # a pen drawing now -> the actor it drives
+        self.last_driven = 0                # the actor the newest stroke drove
         self.origin: float | None = None
         self.started: list[str] = []  # motions begun since the screen last looked
         self.finished: list[StrokeRecord] = []  # strokes ended since the screen last looked
         self.pen: tuple[float, float] | None = None  # a replayed pen, drawn as a pencil
         self.resize(window_size)
+
+    def _actor(self, name: str, index: int, start_x: float) -> Actor:
+        scene = scene_for(self.level, name, self.config)
+        if start_x != scene.start_x:
+            scene = dataclasses.replace(scene, start_x=start_x)
+        character: Character = load_character(name)
+        ghost = dataclasses.replace(
+            character,
+            drawing={**character.drawing, "colour": palette.GHOST, "far_colour": palette.GHOST_FAR},
+        )
+        return Actor(name, character, ghost, scene, Drawing(scene, self.config),
+                     Performer(character, scene, self.config.app),
+                     CAST_COLOURS[index % len(CAST_COLOURS)])
+
+    # --- the first character (what a one-character reader sees) --------------------------
+    @property
+    def cast(self) -> tuple[str, ...]:
+        return tuple(actor.name for actor in self.actors)
+
+    @property
+    def several(self) -> bool:
+        return len(self.actors) > 1
+
+    @property
+    def character_name(self) -> str:
+        return self.actors[0].name
+
+    @property
+    def character(self) -> Character:
+        return self.actors[0].character
+
+    @property
+    def ghost(self) -> Character:
+        return self.actors[0].ghost
+
+    @property
+    def performer(self) -> Performer:
+        return self.actors[0].performer
+
+    @property
+    def performers(self) -> list[Performer]:
+        return [actor.performer for actor in self.actors]
+
+    @property
+    def busy(self) -> bool:
+        return any(p.busy for p in self.performers)
 
     # --- the picture ----------------------------------------------------------------------
     def resize(self, window_size: tuple[int, int]) -> None:
@@ -85,135 +136,232 @@ class Stage(SessionClock):
         self._repaint()
 
     def _repaint(self) -> None:
-        live = self.drawing.live
-        self.ink.rebuild(
-            self.drawing.strokes, live.points if live else (), live.gestures if live else ()
-        )
+        self.ink.rebuild(self.drawing.strokes)
+        for actor in self.actors:
+            live = actor.drawing.live
+            if live is not None:
+                self.ink.paint_stroke(np.asarray(live.points, dtype=float).reshape(-1, 3),
+                                      live.gestures)
+        if self.several:     # who drives what: a ring in its character's colour at its start
+            for record, who in self.drawing.ordered():
+                if len(record.points):
+                    self.ink.mark_start(record.points[0], self.actors[who].colour)
+            for actor in self.actors:
+                if actor.drawing.live is not None:
+                    self.ink.mark_start(actor.drawing.live.points[0], actor.colour)
 
     # --- the pen --------------------------------------------------------------------------
-    def pen_down(self, x: float, y: float, t: float) -> None:
-        self._take(self.drawing.begin(x, y, t))
+    def pen_down(self, x: float, y: float, t: float, pointer: str = "pen",
+                 who: int | None = None) -> int | None:
+        """A stroke begins (pointer: which pen, finger or mouse draws it). It drives actor
+        `who`, or the nearest one not drawing (None: all are, and it draws nothing)."""
+        if pointer in self.pointers:
+            self._end_pointer(pointer)
+        if who is None:
+            who = nearest_free(self.actors, x, y)
+        elif not 0 <= who < len(self.actors):
+            who = 0
+        if who is None:
+            return None
+        if self.actors[who].drawing.live is not None:   # a replay's stroke drawn over
+            self._end_actor(who)
+        self.pointers[pointer] = who
+        self.last_driven = who
+        actor = self.actors[who]
+        self._take(actor, actor.drawing.begin(x, y, t))
         self.ink.add_dot((x, y))
+        if self.several:
+            self.ink.mark_start((x, y), actor.colour)
+        return who
 
-    def pen_move(self, x: float, y: float, t: float) -> None:
-        live = self.drawing.live
+    def pen_move(self, x: float, y: float, t: float, pointer: str = "pen") -> None:
+        who = self.pointers.get(pointer)
+        if who is None:
+            return
+        actor = self.actors[who]
+        live = actor.drawing.live
         if live is None:
             return
         before = live.points[-1]
-        self._take(self.drawing.add(x, y, t))
+        self._take(actor, actor.drawing.add(x, y, t))
         self.ink.add_segment(before, (x, y))
 
-    def pen_up(self, x: float, y: float, t: float) -> None:
-        live = self.drawing.live
-        if live is None:
+    def pen_up(self, x: float, y: float, t: float, pointer: str = "pen") -> None:
+        who = self.pointers.get(pointer)
+        if who is None:
             return
-        if (x, y) != live.points[-1][:2]:
-            self.pen_move(x, y, t)
-        self._take(self.drawing.end())
-        self.finished.append(self.drawing.strokes[-1])
+        live = self.actors[who].drawing.live
+        if live is not None and (x, y) != live.points[-1][:2]:
+            self.pen_move(x, y, t, pointer)
+        self._end_actor(who)
+
+    def _end_pointer(self, pointer: str) -> None:
+        who = self.pointers.get(pointer)
+        live = self.actors[who].drawing.live if who is not None else None
+        if live is not None:
+            px, py, pt = live.points[-1]
+            self.pen_up(float(px), float(py), float(pt), pointer)
+        self.pointers.pop(pointer, None)
+
+    def _end_actor(self, who: int) -> None:
+        actor = self.actors[who]
+        if actor.drawing.live is not None:
+            self._take(actor, self.drawing.end(who), finished=True)
+            self.finished.append(actor.drawing.strokes[-1])
+        for name in [n for n, w in self.pointers.items() if w == who]:
+            del self.pointers[name]
+
+    def live_of(self, pointer: str = "pen"):
+        """The stroke pointer is drawing (a LiveStroke), or None."""
+        who = self.pointers.get(pointer)
+        return self.actors[who].drawing.live if who is not None else None
 
     @property
     def drawing_now(self) -> bool:
-        return self.drawing.live is not None
+        return any(actor.drawing.live is not None for actor in self.actors)
 
-    def _take(self, found: Found) -> None:
-        live = self.drawing.live
-        if found.gestures and live is not None:
+    def _take(self, actor: Actor, found: Found | None, finished: bool = False) -> None:
+        if found is None:
+            return
+        live = actor.drawing.live
+        if found.gestures and live is not None and not finished:
             points = np.asarray(live.points, dtype=float).reshape(-1, 3)
             for gesture in found.gestures:
                 self.ink.paint_gesture(points, gesture)
         elif found.gestures:  # found at pen-up: the record holds the points
-            points = self.drawing.strokes[-1].points
+            points = actor.drawing.strokes[-1].points
             for gesture in found.gestures:
                 self.ink.paint_gesture(points, gesture)
-        self.performer.add(found.motions)
+        actor.performer.add(found.motions)
 
     # --- whole-drawing actions ------------------------------------------------------------
     def undo(self) -> bool:
-        return self._after(self.drawing.undo())
+        return self._after(self._changing(self.drawing.undo))
 
     def redo(self) -> bool:
-        return self._after(self.drawing.redo())
+        return self._after(self._changing(self.drawing.redo))
 
     def clear(self) -> bool:
-        done = self._after(self.drawing.clear())
+        done = self._after(self._changing(self.drawing.clear))
         self.origin = None
         return done
 
+    def _changing(self, action) -> tuple[bool, list[int]]:
+        """Do a whole-drawing action; (changed, the actors whose strokes it changed)."""
+        before = [actor.drawing.strokes for actor in self.actors]
+        changed = action()
+        self.pointers.clear()            # strokes in progress were ended by it
+        return changed, [i for i, actor in enumerate(self.actors)
+                         if actor.drawing.strokes is not before[i]]
+
     def load(self, session: Session) -> None:
         """Open a session: analyse its strokes as if drawn, show them, replay the moves."""
-        self.drawing.load(self._records(session.strokes))
+        self.pointers.clear()
+        self.drawing.load(self._records(session.strokes, self._drives_of(session)))
         self.origin = None
         self._repaint()
         self.replay()
 
-    def adopt(self, strokes, replay: bool = True) -> None:
+    def adopt(self, strokes, replay: bool = True, drives: Sequence[int] = ()) -> None:
         """Take over a page's strokes (from a stage of another character, level or mode,
-        or the page restored at start), analysed for this scene and character as if drawn
-        here; undo takes them back one by one. replay: the character performs them all
-        again (the new character doing the child's doodle), else it stands where they
-        leave it."""
-        self.drawing.adopt(self._records(strokes))
-        self._after(True)
+        or the page restored at start), analysed for this scene and its characters as if
+        drawn here (drives: who each stroke drives; none given: the first character);
+        undo takes them back one by one. replay: the characters perform them all again
+        (the new character doing the child's doodle), else they stand where they leave
+        them."""
+        drives = self._fit_drives(drives, len(strokes))
+        self.pointers.clear()
+        self.drawing.adopt(self._records(strokes, drives), drives)
+        self._after((True, list(range(len(self.actors)))))
         if replay:
             self.replay()
 
-    def _records(self, strokes) -> tuple[StrokeRecord, ...]:
-        records, feet_apart = [], False
-        for i, points in enumerate(strokes):
-            record = record_of(points, i, feet_apart, self.scene, self.config)
-            feet_apart = record.feet_apart_after
-            records.append(record)
-        return tuple(records)
+    def _drives_of(self, session: Session) -> tuple[int, ...]:
+        return self._fit_drives([session.driver_of(i) for i in range(len(session.strokes))],
+                                len(session.strokes))
+
+    def _fit_drives(self, drives: Sequence[int], count: int) -> tuple[int, ...]:
+        """One actor per stroke: as given where that actor is here, else the first."""
+        given = list(drives)[:count]
+        given += [0] * (count - len(given))
+        return tuple(d if 0 <= d < len(self.actors) else 0 for d in given)
+
+    def _records(self, strokes, drives: Sequence[int]) -> list[tuple[StrokeRecord, ...]]:
+        """Each actor's strokes analysed in its own scene, in order (its own stroke
+        numbers and feet)."""
+        records: list[list[StrokeRecord]] = [[] for _ in self.actors]
+        feet_apart = [False] * len(self.actors)
+        for points, who in zip(strokes, drives, strict=True):
+            actor = self.actors[who]
+            record = record_of(points, len(records[who]), feet_apart[who], actor.scene,
+                               self.config)
+            feet_apart[who] = record.feet_apart_after
+            records[who].append(record)
+        return [tuple(mine) for mine in records]
 
     def replay(self) -> None:
-        """The character performs every move again, from the first."""
-        motions = self.drawing.motions()
-        start = motions[0].start[0] if motions else self.scene.start_x
-        self.performer.rest_at(start, fresh=True)
-        self.performer.add(motions)
+        """Every character performs its moves again, from the first, all at once."""
+        for actor in self.actors:
+            motions = actor.drawing.motions()
+            start = motions[0].start[0] if motions else actor.scene.start_x
+            actor.performer.rest_at(start, fresh=True)
+            actor.performer.add(motions)
 
-    def _after(self, changed: bool) -> bool:
+    def _after(self, change: tuple[bool, list[int]]) -> bool:
+        changed, actors = change
         if changed:
             self._repaint()
-            motions = self.drawing.motions()
-            x = motions[-1].end[0] if motions else self.scene.start_x
-            self.performer.rest_at(x, fresh=not motions)
+            for i in actors:
+                actor = self.actors[i]
+                motions = actor.drawing.motions()
+                x = motions[-1].end[0] if motions else actor.scene.start_x
+                actor.performer.rest_at(x, fresh=not motions)
             self.origin = None
         return changed
 
     def session(self) -> Session:
+        ordered = self.drawing.ordered()
+        several = self.several
         return Session(
             level=self.level,
             character=self.character_name,
             mode="2d",
-            strokes=tuple(r.point_list() for r in self.drawing.strokes),
+            strokes=tuple(r.point_list() for r, _ in ordered),
+            characters=self.cast if several else (),
+            drives=tuple(who for _, who in ordered) if several else (),
         )
 
     # --- stepping and drawing -------------------------------------------------------------
     def update(self, dt: float, speed: float = 1.0) -> None:
-        self.started += self.performer.update(dt * speed)
+        for performer in self.performers:
+            self.started += performer.update(dt * speed)
 
     def draw(self, target: pygame.Surface, parabolae: bool, trail: bool) -> None:
         target.blit(self.ink.surface, (0, 0))
         world = self._world_surface(target)
         scale = self.view.scale
         if parabolae:
-            for parabola in self.performer.parabolae:
-                self._draw_parabola(target, parabola)
-        if trail:
-            for joints in self.performer.trail:
-                draw_character(world, self.performer.joint_map(joints), self.ghost, scale)
-        draw_character(world, self.performer.joint_map(), self.character, scale)
+            for performer in self.performers:
+                for parabola in performer.parabolae:
+                    self._draw_parabola(target, parabola)
+        for actor in self.actors:
+            performer = actor.performer
+            if self.several:
+                draw_ring(world, actor.feet(), actor.colour, scale)
+            if trail:
+                for joints in performer.trail:
+                    draw_character(world, performer.joint_map(joints), actor.ghost, scale)
+            draw_character(world, performer.joint_map(), actor.character, scale)
+        if self.several:
+            for i, actor in enumerate(self.actors):
+                draw_tag(world, actor, i, scale)
         if self.pen is not None:
             draw_pencil(target, self.view.px(*self.pen))
 
     def hint_anchor(self) -> tuple[float, float, float]:
         """Where the hint's arc starts (window px: the character's feet on the ground) and
         how long it is (one step of this character, window px)."""
-        joints = self.performer.joint_map()
-        x = (joints["ankle_l"][0] + joints["ankle_r"][0]) / 2.0
-        y = max(joints["toe_l"][1], joints["toe_r"][1], joints["heel_l"][1])
+        x, y = self.actors[0].feet()
         step = 0.8 * self.scene.max_step_length
         if x + step > self.scene.width - 20:      # no room ahead: the arc goes back
             step = -step
@@ -244,6 +392,30 @@ class Stage(SessionClock):
             max(3, int(7 * self.view.scale)),
             width,
         )
+
+
+def draw_ring(world: pygame.Surface, feet: tuple[float, float], colour, scale: float) -> None:
+    """A flat ring on the ground round a character's feet, in its colour (who is who)."""
+    w, h = 70.0 * scale, 18.0 * scale
+    rect = pygame.Rect(0, 0, max(4, round(w)), max(2, round(h)))
+    rect.center = (round(feet[0] * scale), round(feet[1] * scale))
+    pygame.draw.ellipse(world, colour, rect, max(2, round(4 * scale)))
+
+
+def draw_tag(world: pygame.Surface, actor: Actor, index: int, scale: float) -> None:
+    """A name tag over the character's head: its number and name on its colour."""
+    joints = actor.performer.joint_map()
+    top = min(p[1] for p in joints.values())
+    x = sum(p[0] for p in joints.values()) / len(joints)
+    font = get_font(max(12, round(26 * scale)))
+    label = font.render(f"{index + 1} {actor.name}", True, palette.WHITE)
+    pad = max(3, round(6 * scale))
+    rect = label.get_rect().inflate(2 * pad, pad)
+    rect.midbottom = (round(x * scale), round((top - 46) * scale))
+    pygame.draw.rect(world, actor.colour, rect, border_radius=max(3, rect.h // 3))
+    pygame.draw.rect(world, palette.PANEL_EDGE, rect, max(1, round(2 * scale)),
+                     border_radius=max(3, rect.h // 3))
+    world.blit(label, label.get_rect(center=rect.center))
 
 
 def draw_pencil(target: pygame.Surface, tip: tuple[int, int], size: float = 1.0) -> None:

@@ -26,7 +26,7 @@ from pathlib import Path
 
 from doodles.errors import DataError
 from doodles.io.atomic import WriteProblem, write_atomic
-from doodles.io.session import FORMAT, VERSION, Session, load_session, save_session
+from doodles.io.session import FORMAT, VERSION, VERSION_CAST, Session, load_session, save_session
 
 from .live import StrokeRecord
 
@@ -105,12 +105,15 @@ class AutosaveText:
         self._cache: dict[int, tuple[StrokeRecord, str]] = {}
 
     def text(self, level: str, character: str, strokes: tuple[StrokeRecord, ...],
-             mode: str = "2d", camera: dict | None = None) -> str:
-        return joined(*self.page(level, character, strokes, mode, camera))
+             mode: str = "2d", camera: dict | None = None, cast: tuple[str, ...] = (),
+             drives: tuple[int, ...] = ()) -> str:
+        return joined(*self.page(level, character, strokes, mode, camera, cast, drives))
 
     def page(self, level: str, character: str, strokes: tuple[StrokeRecord, ...],
-             mode: str = "2d", camera: dict | None = None) -> tuple[str, tuple[str, ...]]:
-        """The file's head (everything but the strokes) and each stroke's text."""
+             mode: str = "2d", camera: dict | None = None, cast: tuple[str, ...] = (),
+             drives: tuple[int, ...] = ()) -> tuple[str, tuple]:
+        """The file's head (everything but the strokes) and each stroke's text; with a cast
+        of several characters (version 2), each stroke's (text, character it drives)."""
         parts, keep = [], {}
         for record in strokes:
             cached = self._cache.get(id(record))
@@ -120,20 +123,28 @@ class AutosaveText:
             keep[id(record)] = cached
             parts.append(cached[1])
         self._cache = keep
+        who = {"version": VERSION_CAST, "level": level, "characters": list(cast)} \
+            if len(cast) > 1 else {"version": VERSION, "level": level, "character": character}
         head = json.dumps(
             {
                 "format": FORMAT,
-                "version": VERSION,
-                "level": level,
-                "character": character,
+                **who,
                 "mode": mode,
                 **({"camera": camera} if camera is not None else {}),
             }
         )
+        if len(cast) > 1:
+            return head, tuple(zip(parts, drives, strict=True))
         return head, tuple(parts)
 
 
-def joined(head: str, parts: tuple[str, ...]) -> str:
+def joined(head: str, parts: tuple) -> str:
+    if parts and isinstance(parts[0], tuple):      # several characters: who drives each
+        texts = ",".join(text for text, _ in parts)
+        drives = ",".join(str(int(who)) for _, who in parts)
+        return head[:-1] + ', "strokes": [' + texts + '], "drives": [' + drives + "]}\n"
+    if head.find('"characters"') >= 0:
+        return head[:-1] + ', "strokes": [], "drives": []}\n'
     return head[:-1] + ', "strokes": [' + ",".join(parts) + "]}\n"
 
 
@@ -169,10 +180,14 @@ class Saver:
         path: Path,
         mode: str = "2d",
         camera: dict | None = None,
+        cast: tuple[str, ...] = (),
+        drives: tuple[int, ...] = (),
     ) -> None:
         """Quietly write the strokes (the text is made on the saver's thread; anything with
-        `.points` rows of x, y, t will do, each stroke's text made once)."""
-        self.jobs.put(("autosave", (level, character, strokes, mode, camera), path, True))
+        `.points` rows of x, y, t will do, each stroke's text made once). cast and drives:
+        a scene of several characters (session version 2)."""
+        self.jobs.put(("autosave", (level, character, strokes, mode, camera, cast, drives),
+                       path, True))
 
     def flush(self) -> None:
         """Wait until every save asked for so far is done (tests; the app never waits)."""

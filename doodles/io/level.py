@@ -21,7 +21,12 @@ from doodles.io.names import Folders, level_file
 from doodles.world.ground import Profile, with_box
 
 REQUIRED_KEYS = ("width", "height", "ground", "start_x")
-KNOWN_KEYS = ("name", *REQUIRED_KEYS, "sky", "ground_colour", "props", "goal")
+KNOWN_KEYS = ("name", *REQUIRED_KEYS, "starts", "sky", "ground_colour", "props", "goal")
+MAX_STARTS = 4           # a scene's characters (doodles.io.session.MAX_CHARACTERS)
+START_GAP_RATIO = 0.2    # characters a level gives no start of their own: this much of its
+                         # width apart (at least START_GAP_MIN_PX), beside the first
+START_GAP_MIN_PX = 160.0
+START_MARGIN_PX = 60.0
 # Each number's kind and range (levels/README.md); "width" and "height" are the level's own.
 LEVEL_LIMITS = {
     "width": Limits(320, 8000, "px", whole=True),     # a window's width, up to 8K
@@ -48,6 +53,25 @@ class Level:
     props: tuple[Prop, ...] = ()
     goal: Goal | None = None
     extra: dict = field(default_factory=dict, compare=False)   # keys for later issues
+    starts: tuple[float, ...] = ()            # where a scene's 2nd, 3rd, 4th... character
+                                              # stands (issue 18); start_x is the first's
+
+    def cast_starts(self, count: int) -> tuple[float, ...]:
+        """Where each of `count` characters stands at first: start_x, then the level's
+        `starts`, then places START_GAP_RATIO of the width apart that are on the level
+        (right of the first, then left of it) and not taken."""
+        xs = [self.start_x, *self.starts][:count]
+        gap = max(START_GAP_MIN_PX, START_GAP_RATIO * self.width)
+        k = 1
+        while len(xs) < count and k <= 4 * MAX_STARTS:
+            for x in (self.start_x + k * gap, self.start_x - k * gap):
+                inside = START_MARGIN_PX <= x <= self.width - START_MARGIN_PX
+                if len(xs) < count and inside and all(abs(x - o) >= gap / 2 for o in xs):
+                    xs.append(x)
+            k += 1
+        while len(xs) < count:    # a level too narrow for them apart: side by side
+            xs.append(min(self.width - START_MARGIN_PX, xs[-1] + START_MARGIN_PX))
+        return tuple(xs)
 
     @property
     def solid_ground(self) -> Profile:
@@ -82,9 +106,19 @@ def level_from_data(data: Any, key: str, path: str) -> Level:
                                  "ground_colour", path)
     props = level_parts.props(data.get("props", []), size, path)
     goal = level_parts.goal(data.get("goal"), size, path)
+    starts = _starts(data.get("starts", []), size, path)
     extra = {k: v for k, v in data.items() if k not in KNOWN_KEYS}
     return Level(key, title, width, height, ground, start_x, sky, ground_colour, props, goal,
-                 extra)
+                 extra, starts)
+
+
+def _starts(value: Any, size: dict[str, int], path: str) -> tuple[float, ...]:
+    """`starts: [x, ...]`: the other characters' places, at most MAX_STARTS - 1."""
+    if not isinstance(value, list) or len(value) > MAX_STARTS - 1:
+        raise DataError(path, f"starts must be a list of at most {MAX_STARTS - 1} x "
+                              "positions (the characters after the first)")
+    return tuple(check_number(x, LEVEL_LIMITS["start_x"], f"starts[{i}]", path, size)
+                 for i, x in enumerate(value))
 
 
 def _ground(value: Any, size: dict[str, int], path: str) -> tuple[tuple[float, float], ...]:

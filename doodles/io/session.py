@@ -19,11 +19,15 @@ version 1, exactly as before; a version 1 file opens as one character driven by 
 stroke. Session.character is always the first character, so a reader that knows only one
 character reads a version 2 file as its first character's; `character_session(session, i)`
 is character i alone with its own strokes (a version 1 session).
+Two children draw at once (issue 18), so in version 2 strokes may overlap in time: a
+stroke that starts while an earlier one is still being drawn keeps its place beside it
+(cast_timeline); version 1 puts every stroke after the one before, as always.
 """
 
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -35,7 +39,7 @@ from doodles.errors import DataError
 from doodles.io.atomic import write_atomic
 from doodles.io.checks import finite_number, mapping, require_keys, short_repr, type_name
 from doodles.io.names import Folders, character_file, level_file
-from doodles.sketch.clock import DRAWING_RANGE_PX, session_strokes
+from doodles.sketch.clock import DRAWING_RANGE_PX, session_strokes, stroke_times
 
 Stroke = tuple[tuple[float, float, float], ...]   # (x, y, t): screen px, y down; seconds
 
@@ -123,7 +127,7 @@ def session_from_data(data: Any, path: str, *, levels_dir: Folders = None,
     if camera is not None:
         camera = dict(mapping(camera, "camera", path))
         _check_camera(camera, path)
-    strokes = _strokes(data["strokes"], path)
+    strokes = _strokes(data["strokes"], path, overlap=version == VERSION_CAST)
     drives = _drives(data["drives"], len(strokes), len(cast), path) \
         if version == VERSION_CAST else ()
     return Session(level=level, character=cast[0], mode=mode, strokes=strokes,
@@ -153,7 +157,7 @@ def _drives(value: Any, strokes: int, characters: int, path: str) -> tuple[int, 
     return tuple(value)
 
 
-def _strokes(value: Any, path: str) -> tuple[Stroke, ...]:
+def _strokes(value: Any, path: str, overlap: bool = False) -> tuple[Stroke, ...]:
     if not isinstance(value, list):
         raise DataError(path, f"strokes must be a list of strokes, not {type_name(value)}")
     if len(value) > MAX_POINTS:    # empty strokes cost work too; the app's have a point each
@@ -166,12 +170,48 @@ def _strokes(value: Any, path: str) -> tuple[Stroke, ...]:
         raise DataError(path, f"has more than {MAX_POINTS} points")
     raw = [_stroke(stroke, f"strokes[{i}]", path) for i, stroke in enumerate(value)]
     # one timeline from 0, rests bounded: the same clock as the live pen's (clock.py)
-    strokes = session_strokes(raw, default_config().sketch)
+    params = default_config().sketch
+    strokes = cast_timeline(raw, params) if overlap else session_strokes(raw, params)
     drawing_s = sum(stroke[-1][2] - stroke[0][2] for stroke in strokes if stroke)
     if drawing_s > MAX_DRAWING_S:
         raise DataError(path, f"has {drawing_s:.0f} s of drawing even with its rests "
                               f"shortened; a session holds at most {MAX_DRAWING_S:.0f} s")
     return strokes
+
+
+def cast_timeline(strokes, params) -> tuple[Stroke, ...]:
+    """Strokes of several characters on one timeline from 0 (version 2): as session_strokes
+    (each stroke's rests shortened, the wait before a stroke that starts after every
+    earlier one has ended at most rest_max_s), except that a stroke begun while another was
+    still being drawn (two children at once) keeps its start beside the stroke before it
+    (no earlier than that one's start, no later than the latest end so far). Strokes that
+    never overlap get exactly session_strokes' times; applying it again changes nothing."""
+    out: list[Stroke] = []
+    busy_end = 0.0                    # the latest end so far, on the new timeline
+    raw_busy_end: float | None = None  # ...and in the file's times
+    previous: tuple[float, float] | None = None   # the stroke before: (raw start, start)
+    for stroke in strokes:
+        raw = [float(p[2]) for p in stroke]
+        first = next((t for t in raw if math.isfinite(t)), None)
+        if not stroke or first is None:
+            out.append(tuple(stroke) if not stroke else
+                       tuple((float(p[0]), float(p[1]), busy_end) for p in stroke))
+            continue
+        if raw_busy_end is None:
+            start = 0.0
+        elif first >= raw_busy_end:
+            start = busy_end + min(first - raw_busy_end, params.rest_max_s)
+        else:                         # begun while another stroke was being drawn
+            assert previous is not None
+            start = min(max(previous[1] + (first - previous[0]), previous[1]), busy_end)
+        times = stroke_times(raw, params)
+        out.append(tuple((float(p[0]), float(p[1]), start + t)
+                         for p, t in zip(stroke, times, strict=True)))
+        previous = (first, start)
+        busy_end = max(busy_end, start + times[-1])
+        last = max(t for t in raw if math.isfinite(t))
+        raw_busy_end = last if raw_busy_end is None else max(raw_busy_end, last)
+    return tuple(out)
 
 
 def _stroke(points: list, where: str, path: str) -> Stroke:
