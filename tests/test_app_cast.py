@@ -262,3 +262,38 @@ def test_the_autosave_of_two_characters_opens_as_them(tmp_path):
     assert saved.cast == CAST and saved.drives == (1,)
     assert np.allclose(np.array(saved.strokes[0]), np.array(work.session().strokes[0]))
     app.close()
+
+
+def tap(app, rect) -> None:
+    post_mouse("down", *rect.center)
+    app.frame()
+    post_mouse("up", *rect.center)
+    app.frame()
+
+
+def test_the_character_sheet_adds_beside_replacing(tmp_path):
+    app = make_app(tmp_path)
+    sheet = app.screens["characters"]
+    app.switch("characters")
+    app.frame()
+    tap(app, sheet.add_rect)
+    assert sheet.mode == "add"
+    tap(app, sheet.cards[sheet.names.index("stilts") + 1])
+    assert app.current is app.draw_screen and app.draw_screen.work.cast == CAST
+    work = app.draw_screen.work
+    points = hop_from(feet_x(work)[1])         # the new one drives the next stroke
+    work.pen_down(*points[0])
+    work.pen_up(*points[-1])
+    app.switch("characters")
+    app.frame()
+    assert sheet.mode == "replace"             # each visit starts at "replace"
+    tap(app, sheet.cards[sheet.names.index("reach") + 1])
+    assert app.draw_screen.work.cast == ("default", "reach")   # the one last driven
+    for name in ("thighs", "bobble"):
+        assert app.draw_screen.add_character(name)
+    assert not app.draw_screen.can_add()
+    app.switch("characters")
+    app.frame()
+    tap(app, sheet.add_rect)
+    assert sheet.mode == "replace" and app.toast.visible(app.now)   # four at most
+    app.close()

@@ -193,7 +193,10 @@ class CharacterScreen(Screen):
                      f"({friendly(exc)})")
             return
         self.saved_path = path
-        if not self.app.draw_screen.choose_character(name):
+        screen = self.app.draw_screen
+        adding = getattr(self.app.screens.get("characters"), "mode", "") == "add"
+        if not (screen.add_character(name) if adding and screen.can_add()
+                else screen.choose_character(name)):
             return  # said why; the strokes stay here to be fixed
         self.app.toast.hide()  # no message over the new character's feet: it is the answer
         self.app.switch("draw")

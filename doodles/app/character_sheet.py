@@ -2,6 +2,11 @@
 
 The first card (a figure and a pencil) opens the character screen; every other card shows
 that character standing, drawn as it will move (its own strokes for a drawn one).
+
+Two buttons beside the sheet's own say what a card does (issue 18): "replace" (two
+arrows round a figure: the character on the page, or in a scene of several the one the
+newest stroke drove, becomes this one) and "add" (a second figure and a plus: this one
+joins the scene, up to four, in 2D). A drawn new character is added too in "add".
 """
 
 from __future__ import annotations
@@ -17,6 +22,9 @@ from doodles.world.build import scene_for
 from .sheets import Sheet, caption
 from .widgets import paint_button
 
+REPLACE, ADD = "replace", "add"
+NO_ROOM = "A scene holds four characters at most, in 2D."
+
 
 class CharacterSheet(Sheet):
     """Card 0: draw a new character; then one card per character file."""
@@ -26,6 +34,36 @@ class CharacterSheet(Sheet):
     columns = 4
     animated = False
     names: list[str] = []  # until first entered (a resize may come before: laid out empty)
+    mode = REPLACE         # what a card does; "add" only while there is room (2D, < 4)
+
+    def layout(self, size: tuple[int, int]) -> None:
+        super().layout(size)
+        side, margin = self.close_rect.w, self.close_rect.y
+        self.replace_rect = pygame.Rect(margin + side + 3 * margin, margin, side, side)
+        self.add_rect = self.replace_rect.move(side + margin, 0)
+
+    def enter(self, **options: object) -> None:
+        self.mode = REPLACE
+        super().enter(**options)
+
+    def handle(self, event: pygame.event.Event, stamp: float) -> None:
+        if event.type in (pygame.MOUSEBUTTONDOWN, pygame.FINGERDOWN):
+            x, y = self._where(event)
+            if self.replace_rect.collidepoint(x, y):
+                self.mode = REPLACE
+                return
+            if self.add_rect.collidepoint(x, y):
+                if self.app.draw_screen.can_add():
+                    self.mode = ADD
+                else:
+                    self.app.toast.show("sad", NO_ROOM, self.app.now)
+                return
+        super().handle(event, stamp)
+
+    def _where(self, event: pygame.event.Event) -> tuple[float, float]:
+        if event.type == pygame.FINGERDOWN:
+            return event.x * self.app.size[0], event.y * self.app.size[1]
+        return event.pos
 
     def load(self) -> None:
         self.names = known_names(character_dirs())
@@ -44,7 +82,16 @@ class CharacterSheet(Sheet):
             self.app.switch("character")
             return
         self.app.switch("draw")   # first: a character that cannot be used says so over the page
-        self.app.draw_screen.choose_character(self.names[index - 1])
+        if self.mode == ADD:
+            self.app.draw_screen.add_character(self.names[index - 1])
+        else:
+            self.app.draw_screen.choose_character(self.names[index - 1])
+
+    def draw(self, surface: pygame.Surface) -> None:
+        super().draw(surface)
+        room = self.app.draw_screen.can_add()
+        paint_button(surface, self.replace_rect, "replace_character", self.mode == REPLACE, True)
+        paint_button(surface, self.add_rect, "add_character", self.mode == ADD, room)
 
     def draw_card(self, surface: pygame.Surface, index: int, rect: pygame.Rect) -> None:
         box = rect.inflate(-16, -40).move(0, -10)
@@ -60,7 +107,8 @@ class CharacterSheet(Sheet):
                     max(1, int(picture.get_height() * scale)))
             scaled = pygame.transform.smoothscale(picture, size)
             surface.blit(scaled, scaled.get_rect(center=box.center))
-        if self.names[index - 1] == self.app.draw_screen.work.character_name:
+        if self.names[index - 1] in getattr(self.app.draw_screen.work, "cast",
+                                            (self.app.draw_screen.work.character_name,)):
             pygame.draw.rect(surface, (230, 159, 0), rect.inflate(6, 6), 6, border_radius=16)
         caption(surface, rect, self.names[index - 1])
 

@@ -433,7 +433,7 @@ class DrawScreen(Screen):
         work = self.work
         if not self.can_add():
             self.app.toast.show("sad", f"A scene holds {MAX_CHARACTERS} characters at most, "
-                                       "in 2D.", self.app.now)
+                                       "in 2D.", self.app.now)   # the sheet's NO_ROOM
             return False
         assert isinstance(work, Stage)
         cast = (*work.cast, character)

@@ -201,6 +201,22 @@ def character(surface, rect, ink) -> None:
     pygame.draw.circle(surface, ink, tip, _w(rect, 0.05))
 
 
+def swap_character(surface, rect, ink) -> None:
+    """Replace the character: a figure, and two arrows going round (one for another)."""
+    _figure(surface, rect, ink, 0.5, _w(rect, 0.06))
+    curved_arrow(surface, rect.inflate(rect.w // 8, rect.h // 8), palette.BLUE, False)
+
+
+def add_character(surface, rect, ink) -> None:
+    """Add a character: a figure, a second one beside it and a big plus."""
+    _figure(surface, rect, ink, 0.3, _w(rect, 0.06))
+    _figure(surface, rect, palette.faded(ink, 0.45), 0.56, _w(rect, 0.06))
+    w = _w(rect, 0.09)
+    pygame.draw.line(surface, palette.BLUISH_GREEN, _u(rect, 0.8, 0.1), _u(rect, 0.8, 0.44), w)
+    pygame.draw.line(surface, palette.BLUISH_GREEN, _u(rect, 0.63, 0.27), _u(rect, 0.97, 0.27),
+                     w)
+
+
 def level(surface, rect, ink) -> None:
     """Hills and a sun."""
     pygame.draw.circle(surface, palette.ORANGE, _u(rect, 0.72, 0.28), int(rect.w * 0.1))
@@ -335,6 +351,8 @@ ICONS: dict[str, Painter] = {
     "page_on": page_on,
     "open": open_file,
     "character": character,
+    "replace_character": swap_character,
+    "add_character": add_character,
     "level": level,
     "3d": three_d,
     "orbit": orbit,

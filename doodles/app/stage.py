@@ -411,7 +411,7 @@ def draw_tag(world: pygame.Surface, actor: Actor, index: int, scale: float) -> N
     label = font.render(f"{index + 1} {actor.name}", True, palette.WHITE)
     pad = max(3, round(6 * scale))
     rect = label.get_rect().inflate(2 * pad, pad)
-    rect.midbottom = (round(x * scale), round((top - 46) * scale))
+    rect.midbottom = (round(x * scale), round((top - 34) * scale))
     pygame.draw.rect(world, actor.colour, rect, border_radius=max(3, rect.h // 3))
     pygame.draw.rect(world, palette.PANEL_EDGE, rect, max(1, round(2 * scale)),
                      border_radius=max(3, rect.h // 3))
