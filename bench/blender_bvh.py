@@ -32,11 +32,11 @@ sys.path.insert(0, str(ROOT))
 
 from doodles.character.model import load  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
-from doodles.motion.simulate import simulate_session  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 from doodles.render.bvh import LEG_CM, BvhMapping  # noqa: E402
 from doodles.render.bvh_mixamo import MIXAMO_JOINTS, MIXAMO_NAMES, pose_2d, pose_3d  # noqa: E402
 from doodles.render.export import export_session  # noqa: E402
+from doodles.services.simulate import simulate_session  # noqa: E402
 from doodles.world.build import scene_for  # noqa: E402
 
 FPS = 30

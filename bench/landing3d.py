@@ -4,7 +4,7 @@
                               [--worst N] [--sample K]
 
 Every session (tests/corpus/<split>/*.json, sessions/*.yaml) is performed as `mode: 3d`
-through the default camera (doodles.motion.sim3d.simulate_3d: one stroke after another,
+through the default camera (doodles.world.perform3d.simulate_3d: one stroke after another,
 as the app does). For each motion:
 
 - landing: where its feet land against where its last gesture's END RAY meets the ground
@@ -44,10 +44,10 @@ from bench.synthesis_check import SPLITS, session_files  # noqa: E402  (the same
 from doodles.character.model import Character, character_from_dict  # noqa: E402
 from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
-from doodles.motion.sim3d import Result3D, foot_site, simulate_3d  # noqa: E402
 from doodles.world.build import scene_for  # noqa: E402
 from doodles.world.camera import Camera  # noqa: E402
 from doodles.world.map3d import PX_PER_M  # noqa: E402
+from doodles.world.perform3d import Result3D, foot_site, simulate_3d  # noqa: E402
 
 FEET_TOGETHER = ("jump", "leap", "jump-stomp", "front-flip", "back-flip")
 SLIDING = ("shuffle", "slide", "moonwalk")

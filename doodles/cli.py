@@ -271,15 +271,23 @@ def point(xy: Sequence[float]) -> str:
 # --- simulate and render (issue 3) ----------------------------------------------------
 
 def cmd_simulate(args: argparse.Namespace) -> int:
+    """The frames of the session (doodles/services/simulate.py); several characters
+    (a version 2 session): one line, or one JSON entry, per character."""
     def run(simulate_session: Callable[..., dict], session: Session) -> str:
         result = simulate_session(session, args.fps)
         if args.json:
             return json.dumps(result, allow_nan=False)
-        frames = result.get("frames", [])
-        kinds = " ".join(m["kind"] for m in result.get("motions", [])) or "(no motions)"
-        return (f"{args.file}: {len(frames)} frames at {result.get('fps', args.fps)} fps; "
-                f"motions: {kinds}")
-    return run_optional(args.file, "doodles.motion.simulate", "simulate_session",
+
+        def line(part: dict, who: str) -> str:
+            frames = part.get("frames", [])
+            kinds = " ".join(m["kind"] for m in part.get("motions", [])) or "(no motions)"
+            return (f"{args.file}{who}: {len(frames)} frames at "
+                    f"{part.get('fps', args.fps)} fps; motions: {kinds}")
+        if "characters" in result:
+            return "\n".join(line(part, f" [{part['character']}]")
+                             for part in result["characters"])
+        return line(result, "")
+    return run_optional(args.file, "doodles.services.simulate", "simulate_session",
                         "simulate", run)
 
 

@@ -15,11 +15,11 @@ from bench.landing3d import FEET_TOGETHER, measure
 from doodles.character.model import character_from_dict
 from doodles.io.character import load_character
 from doodles.io.session import Session, save_session
-from doodles.motion.sim3d import foot_site, simulate_3d
-from doodles.motion.simulate import simulate_session
+from doodles.services.simulate import simulate_session
 from doodles.world.build import scene_for
 from doodles.world.camera import Camera
 from doodles.world.map3d import PX_PER_M, map_strokes
+from doodles.world.perform3d import foot_site, simulate_3d
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -211,8 +211,8 @@ def test_a_draw3d_frame_shows_the_grid():
 
 def test_draw3d_sorts_limbs_far_first_and_casts_a_shadow():
     from doodles.character.model import load
-    from doodles.motion.sim3d import simulate_3d
     from doodles.world.build import scene_for
+    from doodles.world.perform3d import simulate_3d
 
     character, scene, camera = load("default"), scene_for(), Camera()
     frame = simulate_3d([JUMP], character, scene, camera).frames[0]
@@ -232,8 +232,8 @@ def test_a_replay_shows_the_frames_simulate_makes():
     the first motion is prepared (a slice a frame, the character standing meanwhile)."""
     from doodles.character.model import load
     from doodles.config import default_config
-    from doodles.motion.sim3d import simulate_3d
     from doodles.world.build import scene_for
+    from doodles.world.perform3d import simulate_3d
 
     character, scene, camera = load("default"), scene_for(), Camera()
     for strokes in ([STEPS], [JUMP], [STEPS, JUMP]):
@@ -319,7 +319,7 @@ def test_in_3d_the_stroke_is_coloured_and_the_character_moves_before_pen_up(app)
     assert int((shot == palette.BLUE).all(axis=2).sum()) > 100   # still coloured after
     plan = stage.drawing.strokes[-1].plan
     assert [m.kind for m in plan.motions] == ["walk"] * 4
-    ends = [f for f in stage.performer.timeline.ends]
+    ends = stage.performer.ends
     assert len(ends) == 4                              # each move performed once
     feet = np.array(ends[-1].joints["ankle_l"]), np.array(ends[-1].joints["ankle_r"])
     end = plan.placements[-1].end

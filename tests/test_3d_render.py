@@ -27,9 +27,9 @@ def _frames(path: Path) -> list[np.ndarray]:
 def test_a_3d_session_renders_in_3d(tmp_path):
     session = load_session(BUNDLED_SESSIONS / "demo3d.yaml")
     from doodles.character.model import load
-    from doodles.motion.sim3d import simulate_3d
     from doodles.world.build import scene_for
     from doodles.world.camera import Camera
+    from doodles.world.perform3d import simulate_3d
     scene = scene_for(session.level, session.character)
     camera = Camera.from_json(session.camera, scene.width, scene.height)
     expected = len(simulate_3d(session.strokes, load(session.character), scene, camera,

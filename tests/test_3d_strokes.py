@@ -11,9 +11,9 @@ from shapes import arc_chain
 from bench.landing3d import measure
 from doodles.character.model import character_from_dict
 from doodles.io.character import load_character
-from doodles.motion.sim3d import simulate_3d
 from doodles.world.build import scene_for
 from doodles.world.camera import Camera
+from doodles.world.perform3d import simulate_3d
 from doodles.world.place3d import MAX_TURN_DEG_PER_S, TURN_MAX_SHARE
 
 # steps zig-zagging across the screen in perspective: near, far, near, far
@@ -66,11 +66,14 @@ def test_a_stroke_far_away_starts_there_and_one_nearby_carries_on(character):
     near = simulate_3d([ZIGZAG, NEAR_START], character, scene, cam)
     assert [p.teleport for p in near.plans] == [True, False]
     end = near.ends[3]                                          # where the zig-zag left it
-    begin = [f for f in near.frames if f.motion_index == 4][0]
+    k = next(i for i, f in enumerate(near.frames) if f.motion_index == 4)
+    begin, rested = near.frames[k], near.frames[k - 1]
+    assert rested.motion is None and rested.state is not None   # the recovery (issue 16)
     stance = [np.linalg.norm(np.subtract(f.joints["ankle_l"], f.joints["ankle_r"]))
-              for f in (end, begin)]
-    assert stance[0] > 0.2 and stance[1] == pytest.approx(stance[0], abs=0.03)   # no pop:
-    assert np.linalg.norm(np.subtract(begin.joints["pelvis"], end.joints["pelvis"])) < 0.05
+              for f in (end, rested, begin)]
+    assert stance[0] > 0.2 and stance[1] < 0.2              # landed apart, then stood up
+    assert stance[2] == pytest.approx(stance[1], abs=0.03)   # and goes on from there: no pop
+    assert np.linalg.norm(np.subtract(begin.joints["pelvis"], rested.joints["pelvis"])) < 0.05
     assert near.placements[4].start == pytest.approx(near.placements[3].end)
     got = measure(near, character, 60)
     assert max(e for e, _, _ in got["landing"]) <= 0.02 and got["heading_deg"] <= 30.0

@@ -15,7 +15,6 @@ from bvh import Bvh
 from doodles import cli
 from doodles.character.skeleton import LINK_NAMES
 from doodles.io.session import load_session
-from doodles.motion.simulate import simulate_session
 from doodles.places import BUNDLED_SESSIONS
 from doodles.render.bvh import LEG_CM, mapping_for
 from doodles.render.bvh_check import mixamo_joint_positions, read_bvh, world_positions
@@ -27,6 +26,7 @@ from doodles.render.bvh_mixamo import (
     euler_of,
 )
 from doodles.render.export import export_session, session_frames
+from doodles.services.simulate import simulate_session
 from doodles.world.build import scene_for
 
 FPS = 30

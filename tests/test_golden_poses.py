@@ -26,7 +26,7 @@ if str(ROOT) not in sys.path:
 import pytest  # noqa: E402
 
 from doodles.io.session import load_session  # noqa: E402
-from doodles.motion.simulate import simulate_session  # noqa: E402
+from doodles.services.simulate import simulate_session  # noqa: E402
 
 GOLDEN = ROOT / "tests" / "data" / "golden_poses.json"
 FPS = 30.0

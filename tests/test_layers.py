@@ -23,7 +23,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("motion", ("doodles.motion",)),
     ("3D", ("doodles.world",)),
     ("io", ("doodles.io",)),
-    ("services", ("doodles.pipeline",)),
+    ("services", ("doodles.pipeline", "doodles.services")),
     ("render", ("doodles.render",)),
     ("app", ("doodles.app",)),
     ("command line", ("doodles.cli", "main")),
@@ -38,21 +38,6 @@ KNOWN: dict[tuple[str, str], str] = {
         "a drawn character is checked by the file reader's rules (in a function)",
     ("doodles.character.sketch_links", "doodles.io.character"):
         "a drawn character is checked by the file reader's rules (in a function)",
-    ("doodles.motion.simulate", "doodles.io.character"):
-        "simulate_session is a service (a session's level and character); it moves out of "
-        "motion/ with the one timeline (Deliver 3)",
-    ("doodles.motion.simulate", "doodles.pipeline"): "simulate_session (as above)",
-    ("doodles.motion.simulate", "doodles.world.build"): "simulate_session (as above)",
-    ("doodles.motion.sim3d", "doodles.world.camera"):
-        "the 3D timeline lives in motion/; it belongs to world/ (Deliver 3: one timeline "
-        "plus a placement)",
-    ("doodles.motion.sim3d", "doodles.world.map3d"): "the 3D timeline (as above)",
-    ("doodles.motion.sim3d", "doodles.world.perform3d"): "the 3D timeline (as above)",
-    ("doodles.motion.sim3d", "doodles.world.place3d"): "the 3D timeline (as above)",
-    ("doodles.motion.sim3d", "doodles.world.plan3d"): "the 3D timeline (as above)",
-    ("doodles.motion.sim3d", "doodles.world.scene"): "the 3D timeline (as above)",
-    ("doodles.motion.sim3d", "doodles.world.build"): "the 3D timeline's session (as above)",
-    ("doodles.motion.sim3d", "doodles.io.character"): "the 3D timeline's session (as above)",
     ("doodles.world.build", "doodles.io.character"):
         "building a scene from a level and a character file is a service",
     ("doodles.world.build", "doodles.io.level"): "building a scene from files (as above)",

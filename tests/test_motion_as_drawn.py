@@ -8,9 +8,10 @@ import math
 import pytest
 
 from doodles.config import default_config
-from doodles.motion.simulate import _frame, perform, rest_body
+from doodles.motion.simulate import frame_of, perform, rest_body
 from doodles.motion.synth import planning
 from doodles.motion.synth.registry import default_controllers
+from doodles.motion.timeline import Shown
 from tests.synth_helpers import CHARACTER, GROUND_Y, SCENE, chain, max_step, motion, run
 
 STAND = default_controllers()["walk"].keyframes["stand"]
@@ -105,8 +106,8 @@ def test_after_a_stroke_the_character_stands_within_a_second(moves):
     assert after and all(f.motion is None for f in after)
     last = after[-1]
     x = (last.joints["ankle_l"][0] + last.joints["ankle_r"][0]) / 2
-    stand = _frame(0.0, rest_body(CHARACTER, lambda _: -GROUND_Y, x, STAND).pose, None, None,
-                   (), None)
+    stand = frame_of(Shown(0.0, rest_body(CHARACTER, lambda _: -GROUND_Y, x, STAND).pose,
+                           None, None, (), None, None, None))
     assert _standing_error(last, stand) <= 2.0
     assert max_step(frames) <= 40.0
 

@@ -56,7 +56,7 @@ def _perform_in_the_app(motions, character, scene, dt: float = 1 / 60):
     performer.add(list(motions))
     runs, ready, first_x = [], [], {}
     while performer.busy:
-        pending = performer.pending
+        pending = performer.timeline.next
         was_ready = pending is not None and pending.run.prepared
         performer.update(dt)
         if performer.run is not None and (not runs or performer.run is not runs[-1]):

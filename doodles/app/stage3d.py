@@ -90,6 +90,7 @@ class Stage3D(SessionClock):
         self._start: tuple[np.ndarray | None, float | None, Camera] = (None, None, self.camera)
         # (where and how it starts: after, heading, camera)
         self._sent = 0                    # and how many of its motions were performed
+        self._strokes_begun = 0           # the stroke drawn now: its pieces share this key
         self.parse_state = ParseState(unrolled_scene(self.scene), config.motion)
         right = self.camera.basis()[0]      # standing below the camera's target, facing right
         target = self.camera.target
@@ -138,6 +139,7 @@ class Stage3D(SessionClock):
         self._start = (None if first else self.performer.final_point,
                        self.performer.final_heading, self.camera)
         self._sent = 0                                 # motions handed to the performer
+        self._strokes_begun += 1
         self.analyzer = Analyzer(self.config.sketch)   # the screen's gestures, found as the
         self.analyzer.add(x, y, t)                     # pen moves (pen-up only finishes)
 
@@ -182,7 +184,8 @@ class Stage3D(SessionClock):
             return
         k = self._sent
         self.performer.add(Plan3D(plan.mapped, plan.motions[k:], plan.placements[k:],
-                                  plan.teleport and k == 0, plan.end_heading))
+                                  plan.teleport and k == 0, plan.end_heading),
+                           stroke=self._strokes_begun)     # one stroke: one recovery
         self._sent = len(plan.motions)
 
     def _end_stroke(self) -> None:

@@ -61,24 +61,71 @@ def export_format(out_path: str | Path, only: str | None = None) -> str:
 
 
 def session_frames(session, fps: float):
-    """The 2D session performed: (frames, character, scene)."""
+    """The 2D session performed: (frames, character, scene); a scene of several
+    characters: its first, with the strokes that drive it."""
+    part = cast_frames(session, fps)[0]
+    return part.frames, part.character, part.scene
+
+
+@dataclass(frozen=True)
+class CastPart:
+    """One character of a 2D session performed alone with the strokes that drive it."""
+
+    name: str
+    frames: list
+    character: Any
+    scene: Any
+    strokes: tuple[int, ...]      # the session's indices of its strokes
+    gestures: tuple               # its doodles (Gesture.stroke: its own stroke numbers)
+
+
+def cast_frames(session, fps: float) -> list[CastPart]:
+    """Every character of a 2D session performed (one for a version 1 session), each
+    alone with the strokes that drive it (character_session) and from its own start (the
+    level's cast_starts, as the app places them)."""
+    from dataclasses import replace
+
     from doodles.character.model import load
+    from doodles.io.level import load_level
+    from doodles.io.session import character_session
     from doodles.motion.simulate import simulate_motions
     from doodles.pipeline import analyze
     from doodles.world.build import scene_for
-    scene = scene_for(session.level, session.character)
-    character = load(session.character)
-    motions = analyze(session.strokes, scene).motions
-    return simulate_motions(motions, character, scene, fps, recover=True), character, scene
+    cast = tuple(getattr(session, "cast", (session.character,)))
+    starts = load_level(session.level).cast_starts(len(cast))
+    parts = []
+    for i, start in enumerate(starts):
+        alone = character_session(session, i) if len(cast) > 1 else session
+        scene = scene_for(session.level, alone.character)
+        if start != scene.start_x:
+            scene = replace(scene, start_x=start)
+        character = load(alone.character)
+        analysis = analyze(alone.strokes, scene)
+        frames = simulate_motions(analysis.motions, character, scene, fps, recover=True)
+        mine = tuple(k for k in range(len(session.strokes))
+                     if (session.driver_of(k) if len(cast) > 1 else 0) == i)
+        parts.append(CastPart(alone.character, frames, character, scene, mine,
+                              tuple(analysis.gestures)))
+    return parts
+
+
+def stroke_gestures(parts: list[CastPart], strokes: int) -> list[list]:
+    """Per stroke of the session, its doodles (each character's, put back in place)."""
+    out: list[list] = [[] for _ in range(strokes)]
+    for part in parts:
+        for gesture in part.gestures:
+            if 0 <= gesture.stroke < len(part.strokes):
+                out[part.strokes[gesture.stroke]].append(gesture)
+    return out
 
 
 def session_frames_3d(session, fps: float):
     """The 3D session performed: (Frame3Ds in world metres, character)."""
     from doodles.character.model import character_from_dict
     from doodles.io.character import load_character
-    from doodles.motion.sim3d import simulate_3d
     from doodles.world.build import scene_for
     from doodles.world.camera import Camera
+    from doodles.world.perform3d import simulate_3d
     scene = scene_for(session.level, session.character)
     character = character_from_dict(load_character(session.character),
                                     f"characters/{session.character}.yaml")
@@ -126,10 +173,11 @@ def export_session(session, out_path: str | Path, fps: float | None = None,
     kind = export_format(out_path, only)
     fps = DEFAULT_FPS[kind] if fps is None else fps
     cast = len(getattr(session, "cast", ("",)))
-    if cast > 1 and kind != ".bvh":
-        raise ExportProblem(f"{out_path}: this scene has {cast} characters; it exports as "
-                            "NAME.bvh only so far (one file per character)")
-    paths = character_paths(out_path, cast)
+    if kind != ".bvh" or getattr(session, "mode", "2d") == "3d":
+        cast_paths = 1      # one film with every character (3D: its first, as the app)
+    else:
+        cast_paths = cast   # one BVH per character
+    paths = character_paths(out_path, cast_paths)
     for path in paths:
         check_before_work(session, kind, fps, path, skeleton)
     report = progress if progress is not None else _ignore

@@ -4,7 +4,10 @@ Both exporters of pictures take a `Pictures`: how many frames, their size, and t
 have them one at a time, never all at once (issue 13: memory stays flat whatever the
 length and size): `indexed()` as Pillow "P" images sharing one palette (GIF), `rgb()` as
 raw RGB bytes (MP4). A `mode: 3d` session is drawn as the 3D stage shows it, through the
-camera its strokes were drawn under (thesis chapter 5); a 2D one as the 2D stage does.
+camera its strokes were drawn under (thesis chapter 5); a 2D one as the 2D stage does:
+the doodle in the app's colours and markers, and every character of the scene (issue 18),
+each performing the strokes that drive it, with its ring and tag. (A 3D session plays
+its first character, as the 3D stage does.)
 
 2D frames need no quantising: every colour the painter draws is an entry of a fixed
 palette (doodles/render/frames.py). The 3D picture has the perspective grid's shading and
@@ -22,46 +25,60 @@ import pygame
 
 from doodles.character.model import Character
 from doodles.render import draw3d
-from doodles.render.export import session_frames
+from doodles.render.export import cast_frames, stroke_gestures
 from doodles.render.frames import FramePainter, scene_palette
 from doodles.world.camera import Camera
 from doodles.world.scene import Scene
 
 if TYPE_CHECKING:                # a type only: render takes frames, it does not simulate
-    from doodles.motion.sim3d import Result3D
+    from doodles.world.perform3d import Result3D
 
 GIF_COLOURS_3D = 64       # the first 3D frame's adaptive palette, shared by all the others
 
 
 @dataclass
 class Pictures2D:
-    """The 2D scene, the doodle and the character at each of frames."""
+    """The 2D scene, the doodle and the characters at each of their frames (one list of
+    frames per character; one that ends first stands as it ended)."""
 
-    frames: Sequence
+    frames: Sequence                 # the first character's
     character: Character
     scene: Scene
     strokes: Sequence
     size: tuple[int, int]
+    gestures: Sequence[Sequence] = ()            # per stroke: its doodles, the app's colours
+    others: Sequence[tuple[Sequence, Character]] = ()   # the 2nd, 3rd... characters' frames
+    names: Sequence[str] = ()
 
     @property
     def count(self) -> int:
-        return len(self.frames)
+        return max([len(self.frames), *(len(frames) for frames, _ in self.others)])
+
+    def _painter(self, palette=None) -> FramePainter:
+        return FramePainter([self.character, *(c for _, c in self.others)], self.scene,
+                            self.strokes, self.size, palette, self.gestures, self.names)
+
+    def _joints(self) -> Iterator:
+        casts = [self.frames, *(frames for frames, _ in self.others)]
+        for k in range(self.count):
+            joints = [frames[min(k, len(frames) - 1)].joints for frames in casts]
+            yield joints[0] if len(joints) == 1 else joints
 
     def indexed(self) -> Iterator:
         from PIL import Image
-        palette = scene_palette(self.character, self.scene)
+        palette = scene_palette([self.character, *(c for _, c in self.others)], self.scene)
         flat = [c for colour in palette for c in colour]
-        painter = FramePainter(self.character, self.scene, self.strokes, self.size, palette)
-        for frame in self.frames:
-            painter.paint(frame.joints)
+        painter = self._painter(palette)
+        for joints in self._joints():
+            painter.paint(joints)
             image = Image.frombytes("P", self.size, painter.tobytes())
             image.putpalette(flat)
             yield image
 
     def rgb(self) -> Iterator[bytes]:
-        painter = FramePainter(self.character, self.scene, self.strokes, self.size)
-        for frame in self.frames:
-            painter.paint(frame.joints)
+        painter = self._painter()
+        for joints in self._joints():
+            painter.paint(joints)
             yield painter.tobytes()
 
 
@@ -111,13 +128,17 @@ def session_pictures(session, fps: float, size: tuple[int, int]) -> Pictures2D |
     """The session performed (analysis and synthesis done here) and ready to be painted."""
     if getattr(session, "mode", "2d") == "3d":
         from doodles.character.model import load
-        from doodles.motion.sim3d import simulate_3d
         from doodles.world.build import scene_for
         from doodles.world.camera import Camera
+        from doodles.world.perform3d import simulate_3d
         scene = scene_for(session.level, session.character)
         character = load(session.character)
         camera = Camera.from_json(session.camera, scene.width, scene.height)
         result = simulate_3d(session.strokes, character, scene, camera, fps)
         return Pictures3D(result, character, camera, scene, size)
-    frames, character, scene = session_frames(session, fps)
-    return Pictures2D(frames, character, scene, session.strokes, size)
+    parts = cast_frames(session, fps)
+    first = parts[0]
+    return Pictures2D(first.frames, first.character, first.scene, session.strokes, size,
+                      stroke_gestures(parts, len(session.strokes)),
+                      [(part.frames, part.character) for part in parts[1:]],
+                      [part.name for part in parts])

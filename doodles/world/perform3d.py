@@ -1,13 +1,15 @@
-"""Performing 3D plans: the 2D controllers' poses placed in the world (thesis 5.2).
+"""Performing 3D plans: the one timeline placed on the ground planes (thesis 5.2).
 
-A Timeline3D performs Plan3Ds (doodles/world/plan3d.py) one after another with the
-unchanged 2D controllers: one Run per motion (doodles/motion/synth/runner.py), each
-starting from the body the one before left, every pose placed on the ground with the
-motion's placement and heading (doodles/world/place3d.py), turning on the heel. A motion
-that starts where the body does not stand (a stroke continued from the character's feet,
-points between gestures that belong to none) has the body moved there along the unrolled
-axis first; a stroke that starts afresh starts it standing. The heading always carries
-over. A motion too quick for its turn is slowed down (place3d.turn_time_s).
+The motions of Plan3Ds (doodles/world/plan3d.py) are performed by the same timeline as in
+2D (doodles/motion/timeline.py: chaining, the speed governor, preparation, the recovery to
+standing after each stroke), on the unrolled doodle's flat ground; Ground3D is its Placer:
+every pose is placed on the ground with its motion's placement and heading
+(doodles/world/place3d.py), turning on the heel. A motion that starts where the body does
+not stand (a stroke continued from the character's feet, points between gestures that
+belong to none) has the body moved there along the unrolled axis first; a stroke that
+starts afresh (Plan3D.teleport) starts it standing. The heading always carries over. A
+motion too quick for its turn is slowed down (place3d.turn_time_s). A recovery stays where
+its move left the character, facing the way it ended.
 
 Runs end when they say (Run.t_end: the 2D speed governor may slow a motion down), so
 nothing here assumes a motion lasts as drawn. Frames are in metres, y up (Frame3D).
@@ -16,26 +18,29 @@ nothing here assumes a motion lasts as drawn. Frames are in metres, y up (Frame3
 from __future__ import annotations
 
 import math
-from collections import deque
-from collections.abc import Iterator
+from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from doodles.character.model import Character
 from doodles.character.skeleton import JOINT_NAMES
-from doodles.motion.simulate import rest_body
-from doodles.motion.synth import pacing
-from doodles.motion.synth.registry import controller_for, default_controllers
-from doodles.motion.synth.runner import Body, Foot, Run
-from doodles.world.map3d import UNROLL_GROUND_Y, UNROLL_START_X
-from doodles.world.place3d import Placement, Turn, place_joints, side_widths, turn_time_s
-from doodles.world.plan3d import Plan3D
-
-PREPARE_POSES_PER_FRAME = 8     # the next motion's planning and trial: at least these
-                                # poses a frame (the rest of the pacing: synth/pacing.py)
-PREPARE_POSES_MAX = pacing.POSES_MAX
-START_POSES_PER_FRAME = pacing.START_POSES   # a stroke drawn while the character rests
+from doodles.motion.synth.runner import Body, Foot
+from doodles.motion.timeline import Act, Cue, Shown, Timeline
+from doodles.motion.types import Motion
+from doodles.world.camera import Camera
+from doodles.world.map3d import PX_PER_M, UNROLL_GROUND_Y, UNROLL_START_X, Mapped
+from doodles.world.place3d import (
+    HIP_HALF_WIDTH_RATIO,
+    Placement,
+    Turn,
+    left_of,
+    place_joints,
+    side_widths,
+    turn_time_s,
+)
+from doodles.world.plan3d import Plan3D, plan_strokes
+from doodles.world.scene import Scene
 
 
 @dataclass(frozen=True)
@@ -69,223 +74,200 @@ def shift_body(body: Body, dx: float) -> Body:
 
 
 @dataclass
-class Next:
-    """The next motion's Run, being planned and timed while the current one plays."""
+class Where3D:
+    """Where one run of the timeline is on the ground: its placement, the heading it turns
+    from (and to the placement's, turning: a move) or holds (not turning: rest, recovery),
+    and the unrolled x the body stands on after it (the next motion is moved from there)."""
 
-    plan: Plan3D
-    index: int
     place: Placement
-    run: Run
-    previous: float                 # the heading it turns from
+    previous: float
     body_x: float
-    steps: Iterator[None]           # the run's preparing()
-    done: int = 0
+    plan: Plan3D | None = None
+    turning: bool = False
+    _turn: Turn | None = None
+
+    def heading_at(self, t: float, act: Act | None) -> float:
+        if not self.turning or act is None:
+            return self.previous
+        if self._turn is None:
+            run = act.run
+            self._turn = Turn.over(run.t_begin, run.t_end, self.previous, self.place.heading)
+        return self._turn.at(t)
+
+    def after(self, act: Act | None) -> float:
+        """The heading when the run ends."""
+        return self.heading_at(act.run.t_end, act) if act is not None else self.previous
 
 
-class Timeline3D:
-    """Plans performed back to back; frame_at(t) (t never decreasing) makes the runs.
+def resting(point, heading: float) -> Where3D:
+    p = np.array([point[0], 0.0, point[2]], dtype=float)
+    return Where3D(Placement(p, p, heading, UNROLL_START_X), heading, UNROLL_START_X)
 
-    prepare_next(t) (the app, once a frame) readies the next motion's Run while the
-    current one plays; without it each Run is made when its motion begins. Either way
-    the same Runs and the same frames."""
 
-    def __init__(self, character: Character, point=(0.0, 0.0, 0.0), heading: float = 0.0,
-                 fresh: bool = True) -> None:
-        self.character = character
-        self.controllers = default_controllers()
-        self.stand = next(iter(self.controllers.values())).keyframes["stand"]
-        skel = character.skeleton
-        self.widths = side_widths(skel.length("pelvis"), skel.length("chest"))
-        self.pending: deque[Plan3D] = deque()
-        self.count = 0
-        self.ends: list[Frame3D] = []      # each motion exactly as it ends (t = its run's end)
-        self.rest_at(point, heading, fresh)
+def cues_of(plan: Plan3D, stroke=None) -> list[Cue]:
+    """A plan's motions to queue; stroke: the key its stroke's motions share (default:
+    the plan is a stroke of its own)."""
+    key = ("plan", id(plan)) if stroke is None else ("stroke", stroke)
+    return [Cue(m, key, (plan, i)) for i, m in enumerate(plan.motions)]
 
-    def _ground(self, x: float) -> float:
-        return -UNROLL_GROUND_Y
 
-    def rest_at(self, point, heading: float, fresh: bool = False) -> None:
-        """Stand still at a ground point facing `heading`, forgetting what was queued."""
-        self.body = rest_body(self.character, self._ground, UNROLL_START_X, self.stand)
-        self.point = np.array([point[0], 0.0, point[2]], dtype=float)
-        self.body_x, self.heading, self.fresh = UNROLL_START_X, heading, fresh
-        self.place = Placement(self.point, self.point, heading, UNROLL_START_X)
-        self.pending.clear()
-        self.plan: Plan3D | None = None
-        self.index = 0
-        self.run: Run | None = None
-        self.next: Next | None = None
-        self.turn = Turn(0.0, heading, heading, 0.0)
+class Ground3D:
+    """The timeline's Placer in 3D (module doc)."""
 
-    def add(self, plan: Plan3D) -> None:
-        self.pending.append(plan)
-
-    @property
-    def final_point(self) -> np.ndarray:
-        """Where the character stands when everything queued is done."""
-        if self.pending:
-            return self.pending[-1].end_point
-        if self.plan is not None and self.index < len(self.plan.motions):
-            return self.plan.end_point
-        return self.point
-
-    def has_next(self) -> bool:
-        plan_left = self.plan is not None and self.index < len(self.plan.motions)
-        return plan_left or any(p.motions for p in self.pending)
-
-    @property
-    def busy(self) -> bool:
-        return self.run is not None or self.has_next()
-
-    def _peek(self) -> tuple[Plan3D, int] | None:
-        """The plan and index of the next motion to perform (nothing is taken)."""
-        if self.plan is not None and self.index < len(self.plan.motions):
-            return self.plan, self.index
-        return next(((p, 0) for p in self.pending if p.motions), None)
-
-    def _setup(self, plan: Plan3D, index: int, t_begin: float, body: Body, body_x: float,
-               heading: float, fresh: bool) -> Next:
-        """The next motion's Run (not yet prepared), from `body` standing at body_x."""
-        if plan is not self.plan and plan.teleport:
-            body = rest_body(self.character, self._ground, UNROLL_START_X, self.stand)
-            body_x = UNROLL_START_X
-        motion, place = plan.motions[index], plan.placements[index]
+    def begin(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
+              ) -> tuple[Body, Motion, bool, Where3D]:
+        plan, index = cue.place
+        was: Where3D = before.where if before is not None else timeline.where
+        body_x, heading = was.body_x, was.after(before)
+        placed = index == 0 and plan.teleport
+        if placed:
+            body, body_x = timeline.rest_body(UNROLL_START_X), UNROLL_START_X
+        motion, place = cue.motion, plan.placements[index]
         if abs(place.x_from - body_x) > 1e-9:         # it starts where the body stands
             body, body_x = shift_body(body, place.x_from - body_x), place.x_from
         if abs(motion.start[0] - place.x_from) > 1e-6:    # ... and goes from there to its end
             motion = replace(motion, start=(place.x_from, motion.start[1]))
-        previous = place.heading if fresh else heading
+        previous = place.heading if timeline.fresh else heading
         need = turn_time_s(previous, place.heading)
         if motion.duration_s < need:                   # too quick for its turn: slowed down
             motion = replace(motion, end_time=motion.start_time + need)
-        spec = controller_for(motion.kind, self.controllers)
-        run = Run(motion, spec, self.character, self._ground, t_begin, body, deferred=True)
-        return Next(plan, index, place, run, previous, body_x, run.preparing())
+        return body, motion, placed, Where3D(place, previous, motion.end[0], plan, True)
 
-    def _start_next(self, t_begin: float) -> None:
-        peeked = self._peek()
-        assert peeked is not None         # called only when has_next() or a stroke waits
-        plan, index = peeked
-        ready = self.next
-        if ready is None or (ready.plan, ready.index) != (plan, index) \
-                or ready.run.t_begin != t_begin:
-            ready = self._setup(plan, index, t_begin, self.body, self.body_x, self.heading,
-                                self.fresh)
-        self.next = None
-        while self.plan is not plan:
-            self.plan = self.pending.popleft()
-        ready.run.prepare_now()                        # what is left of its planning
-        self.run, self.place, self.body_x = ready.run, ready.place, ready.body_x
-        self.turn = Turn.over(t_begin, self.run.t_end, ready.previous, self.place.heading)
-        self.fresh = False
-        self.motion_index = self.count
-        self.index = index + 1
-        self.count += 1
+    def held(self, act: Act) -> Where3D:
+        was: Where3D = act.where
+        return Where3D(was.place, was.after(act), was.body_x, was.plan)
 
-    def prepare_next(self, t: float, fps: float = 60.0) -> bool:
-        """Plan and time the next motion a few poses at a time (as the 2D Performer does):
-        while the current one plays, spread over the first half of the frames it has left
-        (at most PREPARE_POSES_MAX a frame); while resting, START_POSES_PER_FRAME a frame,
-        to start at t (the caller's clock waits until it is ready). True when ready."""
-        following = self._peek()
-        if following is None:
-            return False
-        ready, run = self.next, self.run
-        if ready is None or (ready.plan, ready.index) != following:
-            if run is not None:
-                ready = self._setup(*following, run.t_end, run.body_after(),
-                                    run.motion.end[0], self.turn.at(run.t_end), False)
-            else:
-                ready = self._setup(*following, t, self.body, self.body_x, self.heading,
-                                    self.fresh)
-            self.next = ready
-        if run is None:
-            count = START_POSES_PER_FRAME
-        else:
-            count = pacing.poses_this_frame(ready.done, ready.run.drawn_s,
-                                            (ready.run.t_begin - t) * fps,
-                                            PREPARE_POSES_PER_FRAME)
-        for _ in range(count):
-            if ready.run.prepared:
-                break
-            next(ready.steps, None)
-            ready.done += 1
-        return ready.run.prepared
 
-    def next_ready(self) -> bool:
-        """Is the next motion's Run made and prepared (so starting it costs nothing)?"""
-        ready = self.next
-        return ready is not None and ready.run.prepared and \
-            (ready.plan, ready.index) == self._peek()
+def timeline_3d(character: Character, point=(0.0, 0.0, 0.0), heading: float = 0.0,
+                fresh: bool = True, recover: bool = True) -> Timeline:
+    """The timeline on the unrolled flat ground, the character standing at a ground point
+    facing `heading` (fresh: its first move turns from its own heading, not this one)."""
+    def ground(x: float) -> float:
+        return -UNROLL_GROUND_Y
 
-    def _finish_run(self) -> None:
-        run = self.run
-        assert run is not None            # called only while a motion plays
-        self.heading = self.turn.at(run.t_end)
-        self.body = run.finish()
-        self.ends.append(self._frame(run.t_end, self.body.pose, run.motion.kind,
-                                     run.state_name(), tuple(sorted(
-                                         s for s, f in self.body.feet.items() if f.planted)),
-                                     self.motion_index, self.heading))
-        self.point, self.body_x = self.place.end, run.motion.end[0]
-        self.run = None
+    return Timeline(character, ground, Ground3D(), UNROLL_START_X, fresh=fresh,
+                    recover=recover, where=resting(point, heading))
 
-    def frame_at(self, t: float) -> Frame3D:
-        """The character at time t: the current run's pose, or resting."""
-        while self.run is not None and t > self.run.t_end + 1e-12:
-            t_end = self.run.t_end
-            if not self.has_next():
-                self._finish_run()
-                break
-            self._finish_run()
-            self._start_next(t_end)
-        if self.run is None and self.has_next():
-            ready = self.next
-            if ready is not None and (ready.plan, ready.index) == self._peek():
-                if t < ready.run.t_begin - 1e-9:       # prepared to start a little later
-                    return self.resting_frame(t)
-                self._start_next(ready.run.t_begin)
-            else:
-                self._start_next(t)
-        if self.run is None:
-            return self.resting_frame(t)
-        pose, draft = self.run.pose_at(min(t, self.run.t_end))
-        heading = self.turn.at(min(t, self.run.t_end))
-        return self._frame(t, pose, self.run.motion.kind, self.run.state_name(),
-                           tuple(sorted(draft.sites)), self.motion_index, heading)
 
-    def resting_frame(self, t: float) -> Frame3D:
-        """The character standing as it is (nothing started, whatever is queued)."""
-        return self._frame(t, self.body.pose, None, None, ("l", "r"), None, self.heading)
+def rest_3d(timeline: Timeline, point, heading: float) -> None:
+    """Stand still at a ground point facing `heading`, forgetting what was queued."""
+    timeline.rest_at(UNROLL_START_X, False, resting(point, heading))
 
-    def _frame(self, t, pose, kind, state, planted, index, heading) -> Frame3D:
-        joints = {name: (float(x), -float(y)) for name, (x, y)
-                  in zip(JOINT_NAMES, pose.joints.tolist(), strict=True)}
-        world, com = place_joints(joints, (float(pose.com[0]), -float(pose.com[1])),
-                                  self.place, heading, self.widths)
-        return Frame3D(t, kind, state, math.degrees(heading), com, world, planted, index)
 
-    def frames(self, fps: float) -> list[Frame3D]:
-        """Every frame from t = 0 at fps until the last queued motion ends (as 2D)."""
-        out, k = [], 0
-        while True:
-            out.append(self.frame_at(k / fps))
-            k += 1
-            run = self.run
-            if not self.has_next() and (run is None or k / fps > run.t_end + 1e-9 / fps):
-                if run is not None:
-                    self._finish_run()              # the last motion's end frame too
-                return out
+def widths_of(character: Character) -> tuple[float, float]:
+    skel = character.skeleton
+    return side_widths(skel.length("pelvis"), skel.length("chest"))
 
-    def flight_path(self, samples: int = 24) -> np.ndarray | None:
-        """The current jump's planned centre-of-mass path in the world (n x 3), if any."""
-        run = self.run
-        plan = None if run is None else run.plan
-        if plan is None:
-            return None
-        pts = []
-        for k in range(samples + 1):
-            x, y = plan.com_at(plan.t0 + (plan.t1 - plan.t0) * k / samples)
-            pts.append(place_joints({"pelvis": (x, -y), "neck": (x, -y)}, (x, -y), self.place,
-                                    self.place.heading, (0.0, 0.0))[1])
-        return np.asarray(pts, dtype=float)
+
+def frame_3d(shown: Shown, widths: tuple[float, float]) -> Frame3D:
+    """The timeline's pose placed in the world (metres, y up)."""
+    where: Where3D = shown.where
+    act = shown.act
+    heading = where.heading_at(shown.t if act is None else min(shown.t, act.run.t_end), act)
+    pose = shown.pose
+    joints = {name: (float(x), -float(y)) for name, (x, y)
+              in zip(JOINT_NAMES, pose.joints.tolist(), strict=True)}
+    world, com = place_joints(joints, (float(pose.com[0]), -float(pose.com[1])),
+                              where.place, heading, widths)
+    return Frame3D(shown.t, shown.kind, shown.state, math.degrees(heading), com, world,
+                   shown.planted, shown.index)
+
+
+def final_point(timeline: Timeline) -> np.ndarray:
+    """Where the character stands when everything queued is done."""
+    if timeline.queue:
+        plan, index = timeline.queue[-1].place
+        return plan.placements[index].end
+    act = timeline.current
+    where: Where3D = act.where if act is not None else timeline.where
+    return where.place.end
+
+
+def final_heading(timeline: Timeline) -> float:
+    """The way it faces then."""
+    if timeline.queue:
+        return timeline.queue[-1].place[0].end_heading
+    act = timeline.current
+    if act is not None:
+        return act.where.place.heading if act.where.turning else act.where.previous
+    return timeline.where.previous
+
+
+def flight_path(timeline: Timeline, samples: int = 24) -> np.ndarray | None:
+    """The current jump's planned centre-of-mass path in the world (n x 3), if any."""
+    act = timeline.current
+    plan = None if act is None else act.run.plan
+    if plan is None or act is None:
+        return None
+    place = act.where.place
+    pts = []
+    for k in range(samples + 1):
+        x, y = plan.com_at(plan.t0 + (plan.t1 - plan.t0) * k / samples)
+        pts.append(place_joints({"pelvis": (x, -y), "neck": (x, -y)}, (x, -y), place,
+                                place.heading, (0.0, 0.0))[1])
+    return np.asarray(pts, dtype=float)
+
+
+@dataclass(frozen=True)
+class Result3D:
+    plans: tuple[Plan3D, ...]
+    motions: tuple[Motion, ...]
+    placements: tuple[Placement, ...]
+    frames: list[Frame3D]
+    ends: tuple[Frame3D, ...] = ()     # per motion: the character as it ends (feet down)
+
+    @property
+    def mapped(self) -> Mapped:
+        return self.plans[0].mapped
+
+
+def perform_plans(character: Character, plans: Iterable[Plan3D], point, heading: float,
+                  fps: float, fresh: bool = True, recover: bool = True
+                  ) -> tuple[list[Frame3D], list[Frame3D]]:
+    """The plans performed back to back: (frames every 1/fps s, each move as it ends)."""
+    timeline = timeline_3d(character, point, heading, fresh, recover)
+    for plan in plans:
+        timeline.add(cues_of(plan))
+    widths = widths_of(character)
+    frames = [frame_3d(s, widths) for s in timeline.run_to_end(fps)]
+    return frames, [frame_3d(s, widths) for s in timeline.ended]
+
+
+def simulate_3d(strokes, character: Character, scene: Scene, camera: Camera,
+                fps: float = 60.0, config=None, previous_heading: float | None = None,
+                recover: bool = True) -> Result3D:
+    """Screen strokes -> 3D frames (metres, y up) seen through camera, every 1/fps s.
+
+    previous_heading (radians): the heading the character already has; its first motion
+    then turns from it on its heel (else it starts facing its first motion). recover:
+    after each stroke's last move the recovery to standing, as in the app."""
+    plans = plan_strokes(strokes, scene, camera, config, previous_heading)
+    if plans:
+        point, heading = plans[0].mapped.origin, plans[0].placements[0].heading \
+            if plans[0].placements else plans[0].end_heading
+    else:
+        right = camera.basis()[0]
+        point, heading = np.zeros(3), math.atan2(right[2], right[0])
+    fresh = previous_heading is None
+    start_heading = heading if previous_heading is None else previous_heading
+    frames, ends = perform_plans(character, plans, point, start_heading, fps, fresh, recover)
+    return Result3D(tuple(plans), tuple(m for p in plans for m in p.motions),
+                    tuple(q for p in plans for q in p.placements), frames, tuple(ends))
+
+
+def foot_site(frame: Frame3D, side: str, character: Character) -> np.ndarray:
+    """Where a foot stands on the ground, on the plane Q (its side offset taken off).
+
+    The flat-ankle point, as the 2D synthesis places feet (doodles/motion/synth/ik.py):
+    from the heel when the heel is the lower end, else from the toe. For checks and tests.
+    """
+    from doodles.motion.synth.ik import flat_offsets
+    heel_dx, toe_dx, _ = flat_offsets(character.skeleton, side)
+    heading = math.radians(frame.heading_deg)
+    fwd = np.array([math.cos(heading), 0.0, math.sin(heading)])
+    hip = HIP_HALF_WIDTH_RATIO * character.skeleton.length("pelvis") / PX_PER_M
+    shift = (hip if side == "l" else -hip) * left_of(heading)
+    heel = np.asarray(frame.joints[f"heel_{side}"]) - shift
+    toe = np.asarray(frame.joints[f"toe_{side}"]) - shift
+    site = heel - heel_dx / PX_PER_M * fwd if heel[1] <= toe[1] else toe - toe_dx / PX_PER_M * fwd
+    return np.array([site[0], 0.0, site[2]])

@@ -3,7 +3,7 @@
 plan_stroke maps a screen stroke into its vertical planes Q and unrolls it
 (doodles/world/map3d.py), parses the SCREEN's gestures (all forward) into motions on the
 unrolled doodle with the unchanged motion table (doodles/motion/parse.py), and places each
-motion on the ground (doodles/world/place3d.py). doodles/motion/sim3d.py performs plans.
+motion on the ground (doodles/world/place3d.py). doodles/world/perform3d.py performs plans.
 
 Strokes (thesis 5.1.2, resolved as the 2D app does): a stroke that starts within
 teleport_step_ratio x max_step_length of where the character stands continues from there

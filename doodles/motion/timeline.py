@@ -1,0 +1,369 @@
+"""The one timeline: motions in, the character's pose at any time out (thesis 4.3.2).
+
+Everything that plays motions plays them here: `simulate` (the timeline run to its end,
+doodles/motion/simulate.py), the app (the same timeline fed as the analyser finds motions,
+doodles/app/performer.py) and 3D (the same timeline with a placement on the ground planes,
+doodles/world/perform3d.py). No pygame, no world: where a motion happens is a Placer's.
+
+The chain: each motion is a controller Run (doodles/motion/synth/runner.py) starting from
+the body the one before left, back to back, when the one before really ends (a motion too
+fast for a body is slowed down, so it ends later than drawn). After the last move of a
+stroke (nothing queued, or the next move begins another stroke) the character recovers to
+standing (doodles/motion/synth/recover.py; its frames have no motion), and the next stroke
+starts after it.
+
+Placement (Placer.begin): in 2D (Flat, the app's rule) a motion that begins a new stroke
+farther than far_px from where the character stands starts with the character standing at
+the stroke's start; from rest, so does any far one, and the very first one of a fresh
+timeline starts where it is drawn. 3D places each motion on the ground instead.
+
+Preparation: a Run is planned and timed before it plays (a trial of the whole motion,
+10-60 ms of work at once). `prepare(budget)` does up to `budget` poses of that work for
+whatever follows (the next move, or the recovery), so a live caller spreads it over
+frames (doodles/motion/synth/pacing.py); `play(t, budget)` hands over runs that end before
+t, each prepared by up to `budget` poses first (None: all of it); one not ready then stops
+the clock at the end of the run before it (the caller's clock waits). Either way the same
+Runs: the result is the same whatever the budget, so the app shows what `simulate` prints.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections import deque
+from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+from doodles.character.model import Character
+from doodles.character.skeleton import LINK
+from doodles.motion.synth.behaviours import clamp_reach
+from doodles.motion.synth.governor import Moves
+from doodles.motion.synth.ik import planted_ankle
+from doodles.motion.synth.pose import Draft, Pose, solve
+from doodles.motion.synth.recover import recovery
+from doodles.motion.synth.registry import ControllerSpec, controller_for, default_controllers
+from doodles.motion.synth.runner import Body, Foot, Run
+from doodles.motion.types import Motion
+
+Ground = Callable[[float], float]        # world height (y up) of the ground at x
+
+
+def rest_body(character: Character, ground: Ground, x: float, stand: np.ndarray) -> Body:
+    """Standing still, feet together with their ankles at x (thesis A.3: starts at rest)."""
+    key = stand.copy()
+    for link, value in character.rest_pose.items():
+        key[LINK[link]] = value
+    draft = Draft(character.skeleton, key)
+    targets = {s: planted_ankle(character.skeleton, s, x, 0.0, ground) for s in ("l", "r")}
+    rx = sum(targets[s][0] - draft.relative(f"ankle_{s}")[0] for s in targets) / 2
+    ry = sum(targets[s][1] - draft.relative(f"ankle_{s}")[1] for s in targets) / 2
+    draft.root = clamp_reach(draft, (rx, ry), targets)
+    draft.targets = targets
+    pose = solve(draft)
+    feet = {s: Foot(True, x, tuple(pose.joint(f"ankle_{s}")), 0.0) for s in ("l", "r")}
+    return Body(pose, feet)
+
+
+@dataclass(frozen=True)
+class Cue:
+    """A motion to perform. stroke: the motions of one stroke share it (a recovery follows
+    the last of them); place: what a Placer needs to place it (3D), else None."""
+
+    motion: Motion
+    stroke: Hashable
+    place: Any = None
+
+
+@dataclass
+class Act:
+    """One Run of the timeline: a cue's move, or the recovery after one (cue: that move's)."""
+
+    cue: Cue
+    run: Run
+    recovery: bool
+    placed: bool                    # the character was placed at the move's start first
+    where: Any                      # the Placer's: where on the ground this run is
+    base: Act | None                # the act it follows (None: it starts from rest)
+    steps: Iterator[None] = field(repr=False)
+    done: int = 0                   # poses of its preparation made so far
+    index: int | None = None        # moves performed before it (its motion_index)
+
+    def advance(self, count: int | None) -> bool:
+        """Prepare up to `count` more poses (None: all); is it ready to play?"""
+        if count is None:
+            self.run.prepare_now()
+            return True
+        for _ in range(count):
+            if self.run.prepared:
+                break
+            next(self.steps, None)
+            self.done += 1
+        return self.run.prepared
+
+
+@dataclass(frozen=True)
+class Timing:
+    """How one motion was played: when, for how long, and whether it had to be slowed."""
+
+    t_begin: float             # playback time (s)
+    t_end: float
+    drawn_s: float             # how long its doodle took to draw
+    stretch: float             # t_end - t_begin = drawn_s x stretch (runner.py)
+    literal: Moves             # the governor's trial at the drawn time
+    played: Moves              # ... and as played (NaN: not governed)
+    teleported: bool           # a new stroke far away: the character was placed there first
+
+
+@dataclass(frozen=True)
+class Shown:
+    """The character at one time: its pose, and what it is doing (kind None: resting or
+    recovering, state None: resting)."""
+
+    t: float
+    pose: Pose
+    kind: str | None
+    state: str | None
+    planted: tuple[str, ...]
+    index: int | None
+    act: Act | None             # the run it comes from (None: standing at rest)
+    where: Any                  # the Placer's: where on the ground
+
+
+class Placer(Protocol):
+    def begin(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
+              ) -> tuple[Body, Motion, bool, Any]:
+        """The body `cue`'s motion starts from (given the body it would), the motion as it
+        is performed, whether the character was placed at its start, and where it is."""
+        ...
+
+    def held(self, act: Act) -> Any:
+        """Where a recovery after `act` is (it stays where the move left the character)."""
+        ...
+
+
+class Flat:
+    """2D: the unrolled ground is the scene's own (module doc: placing a far stroke)."""
+
+    def __init__(self, far_px: float) -> None:
+        self.far_px = far_px
+
+    def begin(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
+              ) -> tuple[Body, Motion, bool, Any]:
+        motion, previous = cue.motion, timeline.previous
+        far = abs(body.feet_x - motion.start[0]) > self.far_px
+        if before is None:                       # from rest
+            placed = timeline.fresh or far
+        else:
+            placed = (previous is None or previous.stroke != cue.stroke) and far
+        if placed:
+            body = timeline.rest_body(motion.start[0])
+        return body, motion, placed, None
+
+    def held(self, act: Act) -> Any:
+        return None
+
+
+class Timeline:
+    """Motions queued (add), prepared (prepare), played (play), shown (shown)."""
+
+    def __init__(self, character: Character, ground: Ground, placer: Placer, x: float,
+                 fresh: bool = True, governed: bool = True, recover: bool = True,
+                 controllers: Mapping[str, ControllerSpec] | None = None,
+                 where: Any = None) -> None:
+        self.character, self.ground, self.placer = character, ground, placer
+        self.governed, self.recover = governed, recover
+        self.controllers = dict(controllers) if controllers is not None \
+            else default_controllers()
+        self.stand = next(iter(self.controllers.values())).keyframes["stand"]
+        self.queue: deque[Cue] = deque()
+        self.timings: list[Timing] = []
+        self.ended: list[Shown] = []       # each move exactly as it ends (t: its run's end)
+        self.rest_at(x, fresh, where)
+
+    def rest_body(self, x: float) -> Body:
+        return rest_body(self.character, self.ground, x, self.stand)
+
+    # --- control ------------------------------------------------------------------------
+    def rest_at(self, x: float, fresh: bool = False, where: Any = None) -> None:
+        """Stand still at x, forgetting everything queued (clear, undo, a new session)."""
+        self.body: Body = self.rest_body(x)
+        self.where = where
+        self.queue.clear()
+        self.t = 0.0
+        self.fresh = fresh          # nothing performed yet: the first move may start anywhere
+        self.previous: Cue | None = None    # the move performed last
+        self.current: Act | None = None     # the run playing
+        self.next: Act | None = None        # what follows it, being prepared
+        self.count = 0
+
+    def add(self, cues: Iterable[Cue | Motion]) -> None:
+        """Queue motions (a Motion alone: a cue of its own stroke number)."""
+        self.queue.extend(c if isinstance(c, Cue) else Cue(c, c.stroke) for c in cues)
+
+    @property
+    def run(self) -> Run | None:
+        return None if self.current is None else self.current.run
+
+    @property
+    def busy(self) -> bool:
+        return self.current is not None or bool(self.queue)
+
+    # --- what follows -------------------------------------------------------------------
+    def _stroke_ends(self, act: Act) -> bool:
+        """Is this move the last of its stroke so far? Then the recovery follows it."""
+        return not act.recovery and (not self.queue or self.queue[0].stroke != act.cue.stroke)
+
+    def following(self) -> Act | None:
+        """What starts when the current run ends (at rest: now), made if need be (not
+        prepared); None when nothing does."""
+        now = self.current
+        if now is not None and self.recover and self._stroke_ends(now):
+            if self.next is None or not self.next.recovery or self.next.base is not now:
+                self.next = self._recovery_after(now)
+            return self.next
+        if not self.queue:
+            return None
+        cue = self.queue[0]
+        ready = self.next
+        if ready is None or ready.recovery or ready.cue is not cue or ready.base is not now \
+                or (now is None and ready.run.t_begin != self.t):
+            ready = self.next = self._move(cue, now)
+        return ready
+
+    def _move(self, cue: Cue, before: Act | None) -> Act:
+        if before is None:
+            body, t_begin = self.body, self.t
+        else:
+            body, t_begin = before.run.body_after(), before.run.t_end
+        body, motion, placed, where = self.placer.begin(self, cue, body, before)
+        spec = controller_for(motion.kind, self.controllers)
+        run = Run(motion, spec, self.character, self.ground, t_begin, body, self.governed,
+                  deferred=True)
+        return Act(cue, run, False, placed, where, before, run.preparing())
+
+    def _recovery_after(self, act: Act) -> Act:
+        body = act.run.body_after()
+        motion, spec = recovery(act.run.motion, body, self.ground)
+        run = Run(motion, spec, self.character, self.ground, act.run.t_end, body,
+                  self.governed, deferred=True)
+        return Act(act.cue, run, True, False, self.placer.held(act), act, run.preparing())
+
+    def prepare(self, budget: int | None) -> bool:
+        """Prepare what follows by up to `budget` poses (None: all); is it ready?"""
+        ready = self.following()
+        return ready is not None and ready.advance(budget)
+
+    def next_ready(self) -> bool:
+        """Is what follows made and prepared (so starting it costs nothing)?"""
+        ready = self.next
+        return ready is not None and ready is self.following() and ready.run.prepared
+
+    # --- playing ------------------------------------------------------------------------
+    def _start(self, act: Act) -> None:
+        self.next = None
+        if not act.recovery:
+            popped = self.queue.popleft()
+            assert popped is act.cue, "a move starts in the order it was queued"
+            self.previous = act.cue
+            self.fresh = False
+            act.index = self.count
+            self.count += 1
+        self.current = act
+        self.where = act.where
+
+    def start(self, budget: int | None = None) -> str | None:
+        """At rest: start what is queued, once prepared (up to `budget` poses more now);
+        its kind, or None when it is not ready (the caller's clock waits)."""
+        assert self.current is None, "start() is for a character at rest"
+        if not self.queue or not self.prepare(budget):
+            return None
+        act = self.next
+        assert act is not None
+        self._start(act)
+        return act.cue.motion.kind
+
+    def _finish(self, act: Act) -> None:
+        self.body = act.run.finish()
+        self.where = self.placer.held(act)          # at rest, it stays there
+        if not act.recovery:
+            run = act.run
+            self.timings.append(Timing(run.t_begin, run.t_end, run.drawn_s, run.stretch,
+                                       run.governor.literal, run.governor.played,
+                                       act.placed and (act.base is not None or
+                                                       act.index != 0)))
+            planted = tuple(sorted(s for s, f in self.body.feet.items() if f.planted))
+            self.ended.append(Shown(run.t_end, self.body.pose, act.cue.motion.kind,
+                                    run.state_name(), planted, act.index, act, act.where))
+
+    def play(self, t: float, budget: int | None = None) -> tuple[float, list[str]]:
+        """Move the clock to t (never back): runs that end before t hand over to what
+        follows, each prepared by up to `budget` more poses (None: all); one not ready
+        stops the clock at the end of the run before it. (clock, kinds of moves begun)."""
+        started: list[str] = []
+        while self.current is not None and t > self.current.run.t_end:
+            ending = self.current
+            ready = self.following()   # a recovery: all that is left (spread over the move)
+            if ready is not None and not ready.advance(None if ready.recovery else budget):
+                self.t = ending.run.t_end            # not ready in time: the clock waits
+                return self.t, started
+            self._finish(ending)
+            self.current = None
+            if ready is None:
+                break
+            self._start(ready)
+            if not ready.recovery:
+                started.append(ready.cue.motion.kind)
+        self.t = max(self.t, t)
+        return self.t, started
+
+    def shown(self, t: float | None = None) -> Shown:
+        """The character at t (default: the clock): the current run's pose, or resting."""
+        t = self.t if t is None else t
+        act = self.current
+        if act is None:
+            return Shown(t, self.body.pose, None, None, ("l", "r"), None, None, self.where)
+        pose, draft = act.run.pose_at(min(t, act.run.t_end))
+        kind = None if act.recovery else act.cue.motion.kind
+        return Shown(t, pose, kind, act.run.state_name(), tuple(sorted(draft.sites)),
+                     None if act.recovery else act.index, act, act.where)
+
+    def prepare_ahead(self, frames_left: float, minimum: int) -> None:
+        """While a run plays: prepare what follows it a few poses (pacing.py), spread over
+        part of the frames the current run has left."""
+        from doodles.motion.synth import pacing
+        ready = self.following() if self.current is not None else None
+        if ready is not None:
+            ready.advance(pacing.poses_this_frame(ready.done, ready.run.drawn_s,
+                                                  frames_left, minimum))
+
+    def run_to_end(self, fps: float) -> list[Shown]:
+        """Every pose from t = 0 every 1/fps s to the end of the last run, everything
+        queued performed back to back (what `simulate` prints)."""
+        if not fps > 0 or not math.isfinite(fps):
+            raise ValueError("fps must be a positive number")
+        if not self.queue:
+            return [self.shown(0.0)]
+        self.start(None)
+        out: list[Shown] = []
+        for k in itertools.count():
+            t = k / fps
+            last = self.current
+            assert last is not None
+            if t > last.run.t_end and self.following() is None:    # past the last run
+                if k > last.run.t_end * fps + 1e-9:
+                    break
+                out.append(self.shown(t))              # (within rounding of its end)
+                continue
+            self.play(t)
+            out.append(self.shown(t))
+        self.end()
+        return out
+
+    def end(self) -> None:
+        """The run playing ends now, nothing after it (its Timing and end pose kept)."""
+        if self.current is not None:
+            self._finish(self.current)
+            self.current = None

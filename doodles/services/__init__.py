@@ -1,0 +1,5 @@
+"""Services (tests/test_layers.py): whole jobs on a session, above io and 3D, below render.
+
+doodles/services/simulate.py performs a session (one character or several) and gives its
+frames; the analysis of strokes is doodles/pipeline.py (the same layer).
+"""
