@@ -431,7 +431,9 @@ def test_a_point_far_away_costs_what_its_points_cost(monkeypatch):
     from doodles.world.build import scene_for
     layer = InkLayer(scene_for(), view, default_config().app)
     drawn = []
-    monkeypatch.setattr(canvas, "draw_marker", lambda *a: drawn.append(a))
+    from doodles.render import doodle  # the app's doodles are painted by render's
+
+    monkeypatch.setattr(doodle, "draw_marker", lambda *a: drawn.append(a))
     gesture = Gesture(kind="line", direction="right", loops=0, start=0, end=len(points) - 1)
     layer.paint_gesture(points, gesture)
     assert 0 < len(drawn) <= len(points)

@@ -15,7 +15,8 @@ from PIL import Image
 from doodles.character.model import default_character
 from doodles.io.session import Session, load_session
 from doodles.places import BUNDLED_SESSIONS
-from doodles.render.draw import INK, SKY
+from doodles.render.doodle import WHITE, style_for
+from doodles.render.draw import SKY
 from doodles.render.export import ExportProblem, export_session, session_frames
 from doodles.render.frames import scene_palette
 from doodles.render.progress import TerminalBar, terminal_bar
@@ -46,7 +47,9 @@ def test_gif_uses_the_fixed_scene_palette_without_dithering(tmp_path: Path):
         for k in (0, gif.n_frames // 2, gif.n_frames - 1):
             gif.seek(k)
             colours = {c for _, c in gif.convert("RGB").getcolors(64)}
-            assert SKY in colours and INK in colours and colours <= palette
+            # the doodle as the app draws it: the walk's arcs in their colour, white markers
+            arc = style_for("arc").colour
+            assert SKY in colours and arc in colours and WHITE in colours and colours <= palette
 
 
 @pytest.mark.parametrize("fps", [15, 24, 30, 60])

@@ -19,13 +19,15 @@ import numpy as np
 import pygame
 
 from doodles.config import AppParams
+from doodles.render.doodle import draw_marker, marker_indices, paint_gesture, polyline
 from doodles.render.draw import draw_scene
 from doodles.sketch.types import Gesture
 from doodles.world.scene import Scene
 
 from . import palette
 from .live import StrokeRecord
-from .shapes import draw_marker
+
+__all__ = ["InkLayer", "View", "draw_marker", "marker_indices"]  # the 3D stage uses them
 
 # Window pixels are clamped to this far outside the window (pygame takes C ints; a segment
 # to a point farther away is drawn towards the clamped point, which is off screen anyway).
@@ -143,44 +145,8 @@ class InkLayer:
         if hi <= lo:
             return
         part = np.asarray(points[lo : hi + 1], dtype=float)
-        style = palette.style_for(gesture.kind)
-        pts = self.view.px_many(part)
-        self._polyline(pts, style.colour, self.width(self.params.gesture_width_px))
-        size = self.width(self.params.gesture_width_px * 0.95)
-        for i in marker_indices(part, self.params.marker_spacing_px):
-            draw_marker(self.surface, style.marker, pts[i], size, style.colour)
+        paint_gesture(self.surface, self.view.px_many(part), part, gesture.kind,
+                      self.width(self.params.gesture_width_px), self.params.marker_spacing_px)
 
     def _polyline(self, pts: list[tuple[int, int]], colour, width: int) -> None:
-        if len(pts) == 1:
-            pygame.draw.circle(self.surface, colour, pts[0], max(1, width // 2))
-            return
-        if len(pts) >= 2:
-            pygame.draw.lines(self.surface, colour, False, pts, width)
-            radius = max(1, width // 2)
-            for p in pts[::2]:  # round joins: lines() leaves notches
-                pygame.draw.circle(self.surface, colour, p, radius)
-            pygame.draw.circle(self.surface, colour, pts[-1], radius)
-
-
-def marker_indices(points: np.ndarray, spacing_px: float) -> list[int]:
-    """Indices of points every spacing_px of pen path, starting half a spacing in.
-
-    Point i carries a marker when a mark (half a spacing in, then every spacing) falls on
-    the pen path between point i-1 and point i: at most one per point, so the work and the
-    memory follow the points, not the path's length (a point at x = 1e9 is one marker, not
-    thirty million).
-    """
-    if len(points) < 2:
-        return [0] if len(points) else []
-    with np.errstate(invalid="ignore", over="ignore"):
-        steps = np.hypot(np.diff(points[:, 0]), np.diff(points[:, 1]))
-        steps = np.nan_to_num(steps, nan=0.0, posinf=np.inf)
-        along = np.concatenate(([0.0], np.cumsum(steps)))
-        if along[-1] < spacing_px * 0.5:
-            return [len(points) // 2]
-        # marks passed up to each point (a float: the count may exceed any int)
-        passed = np.floor((along - spacing_px * 0.5) / spacing_px) + 1.0
-    passed = np.maximum(passed, 0.0)
-    if np.isfinite(along[-1]) and (along[-1] - spacing_px * 0.5) % spacing_px == 0.0:
-        passed[-1] -= 1.0  # a mark exactly at the end of the path is not drawn
-    return (np.flatnonzero(passed[1:] > passed[:-1]) + 1).tolist()
+        polyline(self.surface, pts, colour, width)

@@ -19,16 +19,18 @@ from dataclasses import dataclass
 
 from doodles.character.model import Character
 from doodles.motion.types import Motion
+from doodles.render.doodle import CAST_COLOURS, feet_of
 from doodles.world.scene import Scene
 
 from . import palette
 from .live import Drawing, StrokeRecord
 from .performer import Performer
 
-# Who is who: a ring at the feet and a tag with the name, in these colours (Okabe-Ito;
-# the tag's letter says it again for anyone who cannot tell the colours apart).
-CAST_COLOURS: tuple[palette.Colour, ...] = (
-    palette.ORANGE, palette.SKY_BLUE, palette.BLUISH_GREEN, palette.REDDISH_PURPLE)
+
+def cast_colour(index: int) -> palette.Colour:
+    """Who is who: the ring and the tag of character `index` (Okabe-Ito; the tag's number
+    says it again for anyone who cannot tell the colours apart)."""
+    return CAST_COLOURS[index % len(CAST_COLOURS)]
 
 
 @dataclass
@@ -45,10 +47,7 @@ class Actor:
 
     def feet(self) -> tuple[float, float]:
         """Where its feet are now (scene px, y down)."""
-        joints = self.performer.joint_map()
-        x = (joints["ankle_l"][0] + joints["ankle_r"][0]) / 2.0
-        y = max(joints["toe_l"][1], joints["toe_r"][1], joints["heel_l"][1])
-        return float(x), float(y)
+        return feet_of(self.performer.joint_map())
 
     def places(self) -> list[tuple[float, float]]:
         """Where a stroke for it would start: its feet now, and where its moves end."""

@@ -6,45 +6,9 @@ import math
 
 import pygame
 
-from . import palette
+from doodles.render.doodle import draw_marker, marker_points  # the doodles' markers: render's
 
-
-def marker_points(shape: str, centre: tuple[int, int], size: float) -> list[tuple[float, float]]:
-    """Corners of a polygon marker (triangle, triangle_down, diamond, square) of radius size."""
-    cx, cy = centre
-    r = float(size)
-    if shape == "triangle":
-        return [(cx, cy - r), (cx + r * 0.95, cy + r * 0.7), (cx - r * 0.95, cy + r * 0.7)]
-    if shape == "triangle_down":
-        return [(cx, cy + r), (cx + r * 0.95, cy - r * 0.7), (cx - r * 0.95, cy - r * 0.7)]
-    if shape == "diamond":
-        return [(cx, cy - r * 1.1), (cx + r * 0.8, cy), (cx, cy + r * 1.1), (cx - r * 0.8, cy)]
-    q = r * 0.8
-    return [(cx - q, cy - q), (cx + q, cy - q), (cx + q, cy + q), (cx - q, cy + q)]
-
-
-def draw_marker(
-    surface: pygame.Surface,
-    shape: str,
-    centre: tuple[int, int],
-    size: float,
-    colour: palette.Colour,
-) -> None:
-    """A white marker outlined in the doodle's colour, so the shape reads on the line."""
-    edge = max(2, int(size * 0.35))
-    if shape == "circle":
-        pygame.draw.circle(surface, palette.WHITE, centre, int(size))
-        pygame.draw.circle(surface, colour, centre, int(size), edge)
-        return
-    if shape == "bar":
-        rect = pygame.Rect(0, 0, int(size * 2.2), int(size * 1.1))
-        rect.center = centre
-        pygame.draw.rect(surface, palette.WHITE, rect, border_radius=2)
-        pygame.draw.rect(surface, colour, rect, edge, border_radius=2)
-        return
-    pts = marker_points(shape, centre, size * 1.15)
-    pygame.draw.polygon(surface, palette.WHITE, pts)
-    pygame.draw.polygon(surface, colour, pts, edge)
+__all__ = ["arc_points", "arrow_head", "draw_marker", "marker_points"]
 
 
 def arrow_head(

@@ -18,12 +18,13 @@ from doodles.character.model import load as load_character
 from doodles.config import Config
 from doodles.io.level import load_level
 from doodles.io.session import MAX_CHARACTERS, Session
+from doodles.render.doodle import draw_ring, draw_tag, feet_of
 from doodles.render.draw import draw_character
 from doodles.world.build import scene_for
 
 from . import palette
 from .canvas import InkLayer, View
-from .cast import CAST_COLOURS, Actor, CastDrawing, nearest_free
+from .cast import Actor, CastDrawing, cast_colour, nearest_free
 from .live import Drawing, Found, StrokeRecord, record_of
 from .performer import Parabola, Performer
 from .widgets import get_font
@@ -91,8 +92,7 @@ class Stage(SessionClock):
             drawing={**character.drawing, "colour": palette.GHOST, "far_colour": palette.GHOST_FAR},
         )
         return Actor(name, character, ghost, scene, Drawing(scene, self.config),
-                     Performer(character, scene, self.config.app),
-                     CAST_COLOURS[index % len(CAST_COLOURS)])
+                     Performer(character, scene, self.config.app), cast_colour(index))
 
     # --- the first character (what a one-character reader sees) --------------------------
     @property
@@ -347,14 +347,16 @@ class Stage(SessionClock):
         for actor in self.actors:
             performer = actor.performer
             if self.several:
-                draw_ring(world, actor.feet(), actor.colour, scale)
+                draw_ring(world, feet_of(performer.joint_map()), actor.colour, scale)
             if trail:
                 for joints in performer.trail:
                     draw_character(world, performer.joint_map(joints), actor.ghost, scale)
             draw_character(world, performer.joint_map(), actor.character, scale)
         if self.several:
+            font = get_font(max(12, round(26 * scale)))
             for i, actor in enumerate(self.actors):
-                draw_tag(world, actor, i, scale)
+                draw_tag(world, actor.performer.joint_map(), f"{i + 1} {actor.name}",
+                         actor.colour, scale, font)
         if self.pen is not None:
             draw_pencil(target, self.view.px(*self.pen))
 
@@ -392,30 +394,6 @@ class Stage(SessionClock):
             max(3, int(7 * self.view.scale)),
             width,
         )
-
-
-def draw_ring(world: pygame.Surface, feet: tuple[float, float], colour, scale: float) -> None:
-    """A flat ring on the ground round a character's feet, in its colour (who is who)."""
-    w, h = 70.0 * scale, 18.0 * scale
-    rect = pygame.Rect(0, 0, max(4, round(w)), max(2, round(h)))
-    rect.center = (round(feet[0] * scale), round(feet[1] * scale))
-    pygame.draw.ellipse(world, colour, rect, max(2, round(4 * scale)))
-
-
-def draw_tag(world: pygame.Surface, actor: Actor, index: int, scale: float) -> None:
-    """A name tag over the character's head: its number and name on its colour."""
-    joints = actor.performer.joint_map()
-    top = min(p[1] for p in joints.values())
-    x = sum(p[0] for p in joints.values()) / len(joints)
-    font = get_font(max(12, round(26 * scale)))
-    label = font.render(f"{index + 1} {actor.name}", True, palette.WHITE)
-    pad = max(3, round(6 * scale))
-    rect = label.get_rect().inflate(2 * pad, pad)
-    rect.midbottom = (round(x * scale), round((top - 34) * scale))
-    pygame.draw.rect(world, actor.colour, rect, border_radius=max(3, rect.h // 3))
-    pygame.draw.rect(world, palette.PANEL_EDGE, rect, max(1, round(2 * scale)),
-                     border_radius=max(3, rect.h // 3))
-    world.blit(label, label.get_rect(center=rect.center))
 
 
 def draw_pencil(target: pygame.Surface, tip: tuple[int, int], size: float = 1.0) -> None:

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from doodles.io.atomic import check_writable
 from doodles.render.progress import Progress, scaled
@@ -168,16 +169,13 @@ def export_session(session, out_path: str | Path, fps: float | None = None,
     a problem the user can fix, always before the work when it can be known then.
 
     A session of several characters (session version 2) writes one BVH per character,
-    NAME-1.bvh, NAME-2.bvh, ... (character_paths); its GIF or MP4 is refused in one line
-    (the pictures draw one character so far)."""
+    NAME-1.bvh, NAME-2.bvh, ... (character_paths), and one GIF or MP4 with all of them
+    (a 3D one: its first character doing every stroke, as the 3D stage plays it)."""
     kind = export_format(out_path, only)
     fps = DEFAULT_FPS[kind] if fps is None else fps
     cast = len(getattr(session, "cast", ("",)))
-    if kind != ".bvh" or getattr(session, "mode", "2d") == "3d":
-        cast_paths = 1      # one film with every character (3D: its first, as the app)
-    else:
-        cast_paths = cast   # one BVH per character
-    paths = character_paths(out_path, cast_paths)
+    # one BVH per character; one film with every character (3D: its first, as the app)
+    paths = character_paths(out_path, cast if kind == ".bvh" else 1)
     for path in paths:
         check_before_work(session, kind, fps, path, skeleton)
     report = progress if progress is not None else _ignore

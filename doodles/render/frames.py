@@ -10,31 +10,45 @@ needed and every frame shares one palette.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import pygame
 
 from doodles.character.model import Character
+from doodles.render.doodle import (
+    CAST_COLOURS,
+    doodle_colours,
+    draw_doodle,
+    draw_ring,
+    draw_tag,
+    feet_of,
+)
 from doodles.render.draw import (
     GROUND,
     GROUND_EDGE,
-    INK,
     SKY,
     draw_character,
     draw_scene,
-    draw_stroke,
     edge_colour,
 )
 from doodles.render.props import PROP_COLOURS
 from doodles.world.scene import Scene
 
+Joints = Mapping[str, Sequence[float]]
 
-def scene_palette(character: Character, scene: Scene | None = None) -> list[tuple[int, int, int]]:
-    """Every colour an export frame can contain, each once (sky, ground, ink, figure, the
-    level's sky, ground and props)."""
-    colours = [SKY, GROUND, GROUND_EDGE, INK,
-               tuple(character.drawing["colour"]), tuple(character.drawing["far_colour"]),
-               *PROP_COLOURS]
+
+def _cast(characters: Character | Sequence[Character]) -> list[Character]:
+    return [characters] if isinstance(characters, Character) else list(characters)
+
+
+def scene_palette(characters: Character | Sequence[Character],
+                  scene: Scene | None = None) -> list[tuple[int, int, int]]:
+    """Every colour an export frame can contain, each once (sky, ground, the doodle's ink
+    and gesture colours, each figure's, the rings and tags, the level's sky, ground and
+    props)."""
+    colours = [SKY, GROUND, GROUND_EDGE, *doodle_colours(), *PROP_COLOURS]
+    for character in _cast(characters):
+        colours += [tuple(character.drawing["colour"]), tuple(character.drawing["far_colour"])]
     if scene is not None:
         colours += [scene.sky, scene.ground_colour, edge_colour(scene.ground_colour)]
     unique: list[tuple[int, int, int]] = []
@@ -47,18 +61,31 @@ def scene_palette(character: Character, scene: Scene | None = None) -> list[tupl
 
 
 class FramePainter:
-    """Draws frame after frame onto one Surface (8-bit with `palette`, else 24-bit RGB)."""
+    """Draws frame after frame onto one Surface (8-bit with `palette`, else 24-bit RGB).
 
-    def __init__(self, character: Character, scene: Scene,
+    The doodle is drawn as the app shows it (doodles/render/doodle.py: each gesture in its
+    colour with its marker; gestures[i] are stroke i's). Several characters (issue 18):
+    each is drawn every frame, with its ring and name tag in its colour."""
+
+    def __init__(self, characters: Character | Sequence[Character], scene: Scene,
                  strokes: Sequence[Sequence[Sequence[float]]], size: tuple[int, int],
-                 palette: Sequence[tuple[int, int, int]] | None = None) -> None:
-        self.character = character
+                 palette: Sequence[tuple[int, int, int]] | None = None,
+                 gestures: Sequence[Sequence] = (), names: Sequence[str] = ()) -> None:
+        self.characters = _cast(characters)
+        self.character = self.characters[0]
+        self.names = list(names)
         self.scale = min(size[0] / scene.width, size[1] / scene.height)
         self.palette = list(palette) if palette is not None else None
         self.background = self._surface(size)
         draw_scene(self.background, scene, self.scale)
-        for stroke in strokes:
-            draw_stroke(self.background, stroke, self.scale)
+        for i, stroke in enumerate(strokes):
+            draw_doodle(self.background, stroke, gestures[i] if i < len(gestures) else (),
+                        self.scale)
+        self.font = None
+        if len(self.characters) > 1:
+            if not pygame.font.get_init():
+                pygame.font.init()
+            self.font = pygame.font.Font(None, max(12, round(26 * self.scale)))
         self.surface = self._surface(size)
 
     def _surface(self, size: tuple[int, int]) -> pygame.Surface:
@@ -69,10 +96,21 @@ class FramePainter:
         surface.set_palette(self.palette + [self.palette[0]] * (256 - len(self.palette)))
         return surface
 
-    def paint(self, joints) -> pygame.Surface:
-        """The background and the character at these joints (screen px of the scene)."""
+    def paint(self, joints: Joints | Sequence[Joints]) -> pygame.Surface:
+        """The background and the characters at these joints (screen px of the scene): one
+        mapping for one character, or one per character."""
+        cast = [joints] if isinstance(joints, Mapping) else list(joints)
         self.surface.blit(self.background, (0, 0))
-        draw_character(self.surface, joints, self.character, self.scale)
+        several = self.font is not None
+        for i, (these, character) in enumerate(zip(cast, self.characters)):
+            if several:
+                draw_ring(self.surface, feet_of(these), CAST_COLOURS[i % 4], self.scale)
+            draw_character(self.surface, these, character, self.scale)
+        if self.font is not None:
+            for i, these in enumerate(cast):
+                name = self.names[i] if i < len(self.names) else ""
+                draw_tag(self.surface, these, f"{i + 1} {name}".strip(), CAST_COLOURS[i % 4],
+                         self.scale, self.font, smooth=self.palette is None)
         return self.surface
 
     def tobytes(self) -> bytes:
