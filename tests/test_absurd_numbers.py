@@ -220,9 +220,17 @@ def test_every_command_refuses_in_one_line(tmp_path: Path, capsys, command: str,
     assert captured.err == f"{path}: {problem}\n" and captured.out == ""
 
 
-@pytest.mark.parametrize("command", ["analyze", "simulate", "render", "export", "play"])
-@pytest.mark.parametrize("name", ["clock reaching 1e300", "a month's rest",
-                                  "3d month's rest", "3d at the drawing range's corners"])
+# The 1e300 clock through the picture and replay commands is the slowest of these (4-6 s
+# each): it runs with the long checks (-m slow); analyze and simulate of it stay here.
+FINITE_SLOW = {("clock reaching 1e300", c) for c in ("render", "export", "play")}
+
+
+@pytest.mark.parametrize("name,command", [
+    pytest.param(name, command, id=f"{name}-{command}",
+                 marks=[pytest.mark.slow] if (name, command) in FINITE_SLOW else [])
+    for name in ["clock reaching 1e300", "a month's rest", "3d month's rest",
+                 "3d at the drawing range's corners"]
+    for command in ["analyze", "simulate", "render", "export", "play"]])
 def test_every_command_gives_a_finite_result_quickly(tmp_path: Path, capsys, command: str,
                                                      name: str) -> None:
     strokes, mode = FINITE[name]

@@ -144,12 +144,13 @@ def test_a_file_that_will_not_load_keeps_the_work(app, tmp_path):
     "name,points",
     [
         ("tap", [[400, 300, 0.0]]),
-        (
-            "scribble",
+        pytest.param(            # the live analyser on 400 points of scribble: ~10 s,
+            "scribble",          # so with the long checks (-m slow)
             [
                 [640 + 200 * np.sin(i * 1.7), 360 + 150 * np.cos(i * 2.3), i * 0.01]
                 for i in range(400)
             ],
+            marks=pytest.mark.slow,
         ),
         ("off the edge", [[1100 + 4 * i, 600 - 3 * i, i * 0.01] for i in range(200)]),
         ("far off screen", [[-5000 + 100 * i, -3000 + 50 * i, i * 0.01] for i in range(100)]),

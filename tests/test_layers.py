@@ -13,6 +13,7 @@ listed one is gone, so the list only shrinks.
 from __future__ import annotations
 
 import ast
+from functools import lru_cache
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -69,6 +70,7 @@ def _is_type_checking(node: ast.If) -> bool:
     return "TYPE_CHECKING" in ast.unparse(node.test)
 
 
+@lru_cache(maxsize=None)        # every test reads the same files: each is parsed once
 def imports_of(path: Path) -> list[tuple[str, int, bool]]:
     """(imported module, line, inside a function) for every import that can run."""
     module = module_name(path)
@@ -106,6 +108,7 @@ def sources() -> list[Path]:
     return sorted(PACKAGE.rglob("*.py")) + [ROOT / "main.py"]
 
 
+@lru_cache(maxsize=1)
 def against_the_layers() -> dict[tuple[str, str], str]:
     """(importer, imported) -> 'file:line' of every import that runs upwards."""
     found: dict[tuple[str, str], str] = {}

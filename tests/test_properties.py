@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from shapes import arc_path, fed, loop_path, mirror, polyline_path, stroke
@@ -62,6 +63,7 @@ def test_any_scribble_gives_a_valid_result(steps, dt):
 _incremental = fed
 
 
+@pytest.mark.slow          # 5-8 s: with the long checks (-m slow)
 @settings(max_examples=150, deadline=None)
 @given(scribbles, st.floats(0.002, 0.05))
 def test_incremental_equals_batch_on_scribbles(steps, dt):
@@ -105,6 +107,7 @@ SWAP = {"front-flip": "back-flip", "back-flip": "front-flip"}
 OTHER = {"left": "right", "right": "left"}
 
 
+@pytest.mark.slow          # 5-8 s: with the long checks (-m slow)
 @settings(max_examples=60, deadline=None)
 @given(doodle_chains())
 def test_mirroring_mirrors_every_direction_and_swaps_flips(points):
