@@ -13,7 +13,7 @@ gesture end ray meets the ground. d = (x - x_from) / PX_PER_M is the distance al
 unrolled axis from x_from = end_x - |end - start| * PX_PER_M, h the height. Within one
 stroke the planes Q are laid end to end, so x_from is the motion's own start; when the
 character stands somewhere else (a stroke continued from where it stands, points between
-two gestures that belong to neither) the body is moved to x_from first (sim3d), as a 2D
+two gestures that belong to neither) the body is moved to x_from first (perform3d), as a 2D
 motion starts from wherever the feet are. Nothing is ever scaled: the body keeps its shape.
 `side` is the 3D character's extra zero-length links (SPEC section 6): the legs a hip
 offset HIP_HALF_WIDTH_RATIO x pelvis link either side of Q, the arms a shoulder offset
