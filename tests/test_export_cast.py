@@ -7,7 +7,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pygame
 import pytest
 from PIL import Image
 
@@ -146,5 +145,15 @@ def test_the_3d_film_of_a_scene_of_several_plays_its_first_character(tmp_path: P
                       strokes=two_of_them().strokes, version=2,
                       characters=("default", "stilts"), drives=(0, 1))
     pictures = session_pictures(session, 10, (320, 180))
-    assert pictures.count > 5 and pictures.character.skeleton is not None
-    pygame.init()
+    assert pictures.count > 5
+    assert len(pictures.result.plans) == 2      # both strokes, by the one 3D character
+
+
+
+def test_a_character_with_no_stroke_stands_at_its_own_start():
+    session = Session(strokes=(steps_from(STARTS[0], 0.0),), version=2,
+                      characters=("default", "stilts"), drives=(0,))
+    parts = cast_frames(session, 25)
+    joints = parts[1].frames[0].joints
+    assert len(parts[1].frames) == 1
+    assert (joints["ankle_l"][0] + joints["ankle_r"][0]) / 2 == pytest.approx(STARTS[1], abs=2)

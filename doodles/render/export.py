@@ -82,31 +82,31 @@ class CastPart:
 
 def cast_frames(session, fps: float) -> list[CastPart]:
     """Every character of a 2D session performed (one for a version 1 session), each
-    alone with the strokes that drive it (character_session) and from its own start (the
-    level's cast_starts, as the app places them)."""
+    alone with the strokes that drive it (the service, doodles/services/simulate.py, as
+    `simulate --json` gives them), and its doodles for the picture. One with no stroke
+    stands at its own start (the level's cast_starts, where the app puts it)."""
     from dataclasses import replace
 
-    from doodles.character.model import load
     from doodles.io.level import load_level
     from doodles.io.session import character_session
     from doodles.motion.simulate import simulate_motions
     from doodles.pipeline import analyze
-    from doodles.world.build import scene_for
+    from doodles.services.simulate import perform_session
     cast = tuple(getattr(session, "cast", (session.character,)))
     starts = load_level(session.level).cast_starts(len(cast))
     parts = []
     for i, start in enumerate(starts):
         alone = character_session(session, i) if len(cast) > 1 else session
-        scene = scene_for(session.level, alone.character)
-        if start != scene.start_x:
-            scene = replace(scene, start_x=start)
-        character = load(alone.character)
-        analysis = analyze(alone.strokes, scene)
-        frames = simulate_motions(analysis.motions, character, scene, fps, recover=True)
+        performed = perform_session(alone, fps)
+        frames = performed.frames
+        if not performed.motions and start != performed.scene.start_x:
+            frames = simulate_motions([], performed.character,
+                                      replace(performed.scene, start_x=start), fps)
+        gestures = analyze(alone.strokes, performed.scene).gestures if alone.strokes else ()
         mine = tuple(k for k in range(len(session.strokes))
                      if (session.driver_of(k) if len(cast) > 1 else 0) == i)
-        parts.append(CastPart(alone.character, frames, character, scene, mine,
-                              tuple(analysis.gestures)))
+        parts.append(CastPart(alone.character, list(frames), performed.character,
+                              performed.scene, mine, tuple(gestures)))
     return parts
 
 
