@@ -297,3 +297,47 @@ def test_the_character_sheet_adds_beside_replacing(tmp_path):
     tap(app, sheet.add_rect)
     assert sheet.mode == "replace" and app.toast.visible(app.now)   # four at most
     app.close()
+
+
+GOLDEN = Path(__file__).parent / "data" / "two-characters.yaml"   # drawn at once, 2 fingers
+GOLDEN_KINDS = [["walk", "walk", "walk"], ["jump", "walk", "walk"]]
+GOLDEN_FEET = [470.0, 816.0]
+
+
+def test_golden_two_characters_play_and_open_the_same(tmp_path):
+    """The committed scene of two (default walks three steps while stilts jumps and walks
+    two, drawn at the same time): played stroke by stroke as drawn, and opened at once,
+    each character does the same moves and ends in the same pose; saved again it is the
+    same file."""
+    session = load_session(GOLDEN)
+    assert session.version == 2 and session.cast == CAST and session.drives == (0, 1)
+    assert session.strokes[1][0][2] < session.strokes[0][-1][2]      # drawn at once
+    app = make_app(tmp_path / "play")
+    app.play(session)
+    both = 0
+    while not app.draw_screen.finished:
+        app.frame()
+        work = app.draw_screen.work
+        both += all(p.busy for p in work.performers)
+    played = app.draw_screen.work
+    assert both > 10                            # they moved at the same time, as drawn
+    kinds = [[m.kind for m in a.drawing.motions()] for a in played.actors]
+    poses = [np.array(a.performer.joints) for a in played.actors]
+    assert kinds == GOLDEN_KINDS
+    assert feet_x(played) == pytest.approx(GOLDEN_FEET, abs=3.0)
+    again = tmp_path / "again.yaml"
+    app.saver.save_session(played.session(), again)
+    app.saver.flush()
+    app.close()
+    resaved = load_session(again)
+    assert (resaved.cast, resaved.drives) == (session.cast, session.drives)
+    for mine, theirs in zip(resaved.strokes, session.strokes, strict=True):
+        assert np.allclose(np.array(mine), np.array(theirs), atol=1e-9)   # replay's clock
+    opened = make_app(tmp_path / "open")
+    opened.open_file(GOLDEN)
+    settle_all(opened)
+    work = opened.draw_screen.work
+    assert [[m.kind for m in a.drawing.motions()] for a in work.actors] == kinds
+    for pose, actor in zip(poses, work.actors):
+        assert np.allclose(np.array(actor.performer.joints), pose, atol=1e-6)
+    opened.close()
