@@ -21,7 +21,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 from doodles.io.atomic import check_writable
 from doodles.render.progress import Progress, scaled
@@ -68,49 +67,16 @@ def session_frames(session, fps: float):
     return part.frames, part.character, part.scene
 
 
-@dataclass(frozen=True)
-class CastPart:
-    """One character of a 2D session performed alone with the strokes that drive it."""
-
-    name: str
-    frames: list
-    character: Any
-    scene: Any
-    strokes: tuple[int, ...]      # the session's indices of its strokes
-    gestures: tuple               # its doodles (Gesture.stroke: its own stroke numbers)
-
-
-def cast_frames(session, fps: float) -> list[CastPart]:
+def cast_frames(session, fps: float) -> list:
     """Every character of a 2D session performed (one for a version 1 session), each
-    alone with the strokes that drive it (the service, doodles/services/simulate.py, as
-    `simulate --json` gives them), and its doodles for the picture. One with no stroke
-    stands at its own start (the level's cast_starts, where the app puts it)."""
-    from dataclasses import replace
-
-    from doodles.io.level import load_level
-    from doodles.io.session import character_session
-    from doodles.motion.simulate import simulate_motions
-    from doodles.pipeline import analyze
-    from doodles.services.simulate import perform_session
-    cast = tuple(getattr(session, "cast", (session.character,)))
-    starts = load_level(session.level).cast_starts(len(cast))
-    parts = []
-    for i, start in enumerate(starts):
-        alone = character_session(session, i) if len(cast) > 1 else session
-        performed = perform_session(alone, fps)
-        frames = performed.frames
-        if not performed.motions and start != performed.scene.start_x:
-            frames = simulate_motions([], performed.character,
-                                      replace(performed.scene, start_x=start), fps)
-        gestures = analyze(alone.strokes, performed.scene).gestures if alone.strokes else ()
-        mine = tuple(k for k in range(len(session.strokes))
-                     if (session.driver_of(k) if len(cast) > 1 else 0) == i)
-        parts.append(CastPart(alone.character, list(frames), performed.character,
-                              performed.scene, mine, tuple(gestures)))
-    return parts
+    alone with the strokes that drive it and from its own start: the simulate service's
+    Performances (doodles/services/simulate.py perform_cast, what `simulate --json`
+    gives), with their doodles for the picture."""
+    from doodles.services.simulate import perform_cast
+    return perform_cast(session, fps)
 
 
-def stroke_gestures(parts: list[CastPart], strokes: int) -> list[list]:
+def stroke_gestures(parts: list, strokes: int) -> list[list]:
     """Per stroke of the session, its doodles (each character's, put back in place)."""
     out: list[list] = [[] for _ in range(strokes)]
     for part in parts:
