@@ -88,3 +88,24 @@ def test_a_full_disk_during_export_is_a_friendly_message_and_the_page_stays(
     assert len(app.draw_screen.work.drawing.strokes) == strokes_before
     assert not [p for p in os.listdir(tmp_path) if p.endswith((".gif", ".bvh", "-tmp"))]
     app.frame()                                      # and the app goes on
+
+
+def test_export_button_of_two_characters_writes_one_film_and_a_bvh_each(app, tmp_path):
+    """Issue 18: a scene of two: one GIF with both, doodle-...-1.bvh and -2.bvh."""
+    assert app.draw_screen.add_character("stilts")
+    work = app.draw_screen.work
+    for actor in work.actors:
+        x = actor.feet()[0]
+        points = shapes.stroke(shapes.arc_path(x, 95, 32))
+        work.pen_down(*points[0])
+        for p in points[1:]:
+            work.pen_move(*p)
+        work.pen_up(*points[-1])
+    press(app, "export")
+    gifs, bvhs = sorted(tmp_path.glob("doodle-*.gif")), sorted(tmp_path.glob("doodle-*.bvh"))
+    assert len(gifs) == 1 and [b.stem for b in bvhs] == [gifs[0].stem + "-1",
+                                                          gifs[0].stem + "-2"]
+    assert all(b.name in app.toast.text for b in bvhs)
+    taken = exporter.export_paths(tmp_path, 2)[0]
+    gifs[0].unlink()                                   # its -1.bvh still takes the name
+    assert exporter.export_paths(tmp_path, 2)[0] != gifs[0] and taken != gifs[0]

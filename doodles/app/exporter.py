@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 import pygame
 
 from doodles.errors import DataError
-from doodles.render.export import ExportProblem, export_session
+from doodles.render.export import ExportProblem, character_paths, export_session
 
 from . import palette
 
@@ -61,11 +61,17 @@ class WindowBar:
         pygame.display.flip()
 
 
-def export_paths(sessions_dir: Path) -> tuple[Path, Path]:
-    """doodle-DATE-TIME.gif and .bvh beside the saves, names no file has yet."""
+def export_paths(sessions_dir: Path, characters: int = 1) -> tuple[Path, Path]:
+    """doodle-DATE-TIME.gif and .bvh beside the saves, names no file has yet (a scene of
+    several characters: no doodle-DATE-TIME-1.bvh ... either)."""
     stamp = time.strftime("%Y%m%d-%H%M%S")
     base, n = sessions_dir / f"doodle-{stamp}", 2
-    while base.with_suffix(".gif").exists() or base.with_suffix(".bvh").exists():
+
+    def taken(base: Path) -> bool:
+        bvhs = character_paths(base.with_suffix(".bvh"), characters)
+        return base.with_suffix(".gif").exists() or any(p.exists() for p in bvhs)
+
+    while taken(base):
         base, n = sessions_dir / f"doodle-{stamp}-{n}", n + 1
     return base.with_suffix(".gif"), base.with_suffix(".bvh")
 
@@ -75,16 +81,16 @@ def export_now(app: App, stage: Stage | Stage3D) -> None:
     if not stage.drawing.strokes:
         app.toast.show("hourglass", "Nothing to share yet: draw something first!", app.now)
         return
-    gif_path, bvh_path = export_paths(app.sessions_dir)
-    bar = WindowBar(app.window)
     session = stage.session()
+    gif_path, bvh_path = export_paths(app.sessions_dir, len(session.cast))
+    bar = WindowBar(app.window)
     try:
         gif_path.parent.mkdir(parents=True, exist_ok=True)
         # in 3D the GIF through the session's camera, the BVH with its heading (issue 18)
         export_session(session, gif_path, GIF_FPS, GIF_SIZE,
                        progress=lambda f: bar(f * GIF_SHARE))
-        export_session(session, bvh_path, BVH_FPS,
-                       progress=lambda f: bar(GIF_SHARE + f * (1 - GIF_SHARE)))
+        bvh = export_session(session, bvh_path, BVH_FPS,
+                             progress=lambda f: bar(GIF_SHARE + f * (1 - GIF_SHARE)))
     except (ExportProblem, DataError, OSError) as exc:   # a full disk is a WriteProblem
         why = exc.problem if isinstance(exc, DataError) else str(exc)
         app.toast.show("sad", f"Could not export the animation: {why}. "
@@ -98,7 +104,8 @@ def export_now(app: App, stage: Stage | Stage3D) -> None:
     finally:
         app.now = app.clock.now()
     folder = shown_folder(gif_path.parent)
-    app.toast.show("happy", f"Made {gif_path.name} to share and {bvh_path.name} "
+    bvhs = " ".join(p.name for p in bvh.paths) or bvh_path.name   # one per character
+    app.toast.show("happy", f"Made {gif_path.name} to share and {bvhs} "
                             f"for animators, in {folder}", app.now)
 
 
