@@ -22,6 +22,7 @@ from doodles.render.export import (  # noqa: E402
     export_session,
     session_frames,
 )
+from doodles.render.frames import scene_palette  # noqa: E402
 from doodles.render.pictures import session_pictures  # noqa: E402
 
 SIZE = (640, 360)          # half the default level's 1280 x 720
@@ -80,6 +81,9 @@ def test_the_gif_draws_every_character_with_its_ring(tmp_path: Path):
     assert result.frames == max(len(p.frames) for p in parts)
     frames = rgb_frames(tmp_path / "two.gif")
     assert len(frames) == result.frames
+    palette = {tuple(c) for c in scene_palette([p.character for p in parts], parts[0].scene)}
+    for frame in (frames[0], frames[-1]):       # the rings, tags and both figures: exact
+        assert {tuple(c) for c in np.unique(frame.reshape(-1, 3), axis=0)} <= palette
     for k in (0, len(frames) - 1):
         for i, part in enumerate(parts):
             joints = part.frames[min(k, len(part.frames) - 1)].joints

@@ -106,3 +106,25 @@ def test_a_version_2_file_needs_its_characters_and_drives():
         del data[key]
         with pytest.raises(DataError, match=f"missing key '{key}'"):
             session_from_data(data, "cast.yaml")
+
+
+def test_strokes_drawn_at_once_keep_their_overlap_and_one_after_another_as_version_1():
+    from doodles.config import default_config
+    from doodles.io.session import cast_timeline
+    from doodles.sketch.clock import session_strokes
+    params = default_config().sketch
+    apart = (A, B, C)                      # one after another: the version 1 timeline
+    assert cast_timeline(apart, params) == session_strokes(apart, params)
+    late = ((100.0, 620.0, 1000.0), (120.0, 610.0, 1000.5))   # a long wait: shortened
+    both = (((100.0, 620.0, 10.0), (150.0, 600.0, 11.0), (200.0, 620.0, 12.0)),
+            ((600.0, 620.0, 10.5), (650.0, 600.0, 11.5)), late)
+    timed = cast_timeline(both, params)
+    assert [p[2] for p in timed[0]] == [0.0, 1.0, 2.0]
+    assert [p[2] for p in timed[1]] == [0.5, 1.5]                # beside the first
+    assert timed[2][0][2] == pytest.approx(2.0 + params.rest_max_s)
+    assert cast_timeline(timed, params) == timed                  # again: unchanged
+    data = cast_data(strokes=[[list(p) for p in s] for s in both], drives=[0, 1, 0])
+    loaded = session_from_data(data, "two.yaml")
+    assert loaded.strokes == timed
+    version_1 = session_from_data({**data, "version": 1, "character": "default"}, "one.yaml")
+    assert version_1.strokes[1][0][2] == pytest.approx(2.0)      # after the first, as ever
