@@ -409,11 +409,13 @@ def read_session(file: str) -> Session:
 
 
 def check_session_data(file: str, session: Session, config: Config) -> None:
-    """Problem if the level or the character the session names cannot be used."""
+    """Problem if the level or a character the session names cannot be used (every
+    character of a scene of several)."""
     from doodles.character.model import load
     try:
-        scene_for(session.level, session.character, config)
-        load(session.character)
+        for name in session.cast:
+            scene_for(session.level, name, config)
+            load(name)
     except DataError as exc:
         raise Problem(data_problem(file, exc)) from None
 

@@ -341,3 +341,34 @@ def test_golden_two_characters_play_and_open_the_same(tmp_path):
     for pose, actor in zip(poses, work.actors):
         assert np.allclose(np.array(actor.performer.joints), pose, atol=1e-6)
     opened.close()
+
+
+def test_a_scene_whose_second_character_is_broken_is_one_line_or_a_message(tmp_path):
+    """Every character of a scene is checked: `play` says what is wrong in one line
+    (exit 2) and the app keeps the page with a message."""
+    import subprocess
+
+    import yaml
+
+    from doodles.places import user_characters_dir
+    folder = user_characters_dir()
+    folder.mkdir(parents=True, exist_ok=True)
+    broken = folder / "brokenlegs.yaml"
+    broken.write_text("name: Broken\nlinks: 5\n")
+    try:
+        data = yaml.safe_load(GOLDEN.read_text())
+        data["characters"] = ["default", "brokenlegs"]
+        path = tmp_path / "two.yaml"
+        path.write_text(yaml.safe_dump(data))
+        done = subprocess.run([sys.executable, str(Path(__file__).parent.parent / "main.py"),
+                               "play", str(path), "--headless", "--uncapped"],
+                              capture_output=True, text=True, timeout=120)
+        assert done.returncode == 2 and "brokenlegs.yaml" in done.stderr
+        assert len(done.stderr.strip().splitlines()) == 1
+        app = make_app(tmp_path / "app")
+        before = app.draw_screen.work
+        app.open_file(path)
+        assert app.draw_screen.work is before and app.toast.visible(app.now)
+        app.close()
+    finally:
+        broken.unlink()
