@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +11,7 @@ from shapes import arc_chain, screen_arc
 
 from bench.landing3d import FEET_TOGETHER, measure
 from doodles.character.model import character_from_dict
+from doodles.cli import main
 from doodles.io.character import load_character
 from doodles.io.session import Session, save_session
 from doodles.services.simulate import simulate_session
@@ -108,20 +107,18 @@ def test_feet_either_side_of_q(character) -> None:
     assert set(frame.joints) >= {"ankle_l", "ankle_r", "shoulder_l", "head"}
 
 
-def test_simulate_cli_3d_and_2d(tmp_path) -> None:
+def test_simulate_cli_3d_and_2d(tmp_path, capsys) -> None:
     strokes = (tuple(JUMPS),)
     path3, path2 = tmp_path / "s3.yaml", tmp_path / "s2.yaml"
     save_session(Session(mode="3d", strokes=strokes,
                          camera={"eye": [0, 3, 9], "target": [0, 0.5, 0]}), path3)
     save_session(Session(mode="2d", strokes=strokes), path2)
-    out = subprocess.run([sys.executable, "main.py", "simulate", str(path3), "--json"],
-                         cwd=ROOT, capture_output=True, text=True, timeout=60)
-    assert out.returncode == 0, out.stderr
-    data = json.loads(out.stdout)
+    assert main(["simulate", str(path3), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
     assert data["camera"]["eye"] == [0, 3, 9]
     assert all(len(v) == 3 for v in data["frames"][0]["joints"].values())
     two = simulate_session(Session(mode="2d", strokes=strokes), 60)
     assert "camera" not in two and all(len(v) == 2 for v in two["frames"][0]["joints"].values())
-    out2 = subprocess.run([sys.executable, "main.py", "simulate", str(path2), "--json"],
-                          cwd=ROOT, capture_output=True, text=True, timeout=60)
-    assert json.loads(out2.stdout) == json.loads(json.dumps(two))
+    assert main(["simulate", str(path2), "--json"]) == 0
+    out2 = capsys.readouterr()
+    assert json.loads(out2.out) == json.loads(json.dumps(two))

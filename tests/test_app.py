@@ -165,6 +165,7 @@ def test_child_sized_mistakes_never_break_it(app, name, points):
     assert app.draw_screen.work.drawing.motions()[-1].kind == "leap"
 
 
+@pytest.mark.slow      # ~6 s of demo frames: with the long checks (-m slow)
 def test_idle_demo_plays_and_a_touch_brings_the_work_back(tmp_path):
     demo = BUNDLED_SESSIONS / "demo.yaml"
     app = make_app(tmp_path, demo_files=[demo])

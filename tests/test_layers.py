@@ -13,7 +13,7 @@ listed one is gone, so the list only shrinks.
 from __future__ import annotations
 
 import ast
-from functools import lru_cache
+from functools import cache, lru_cache
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -70,7 +70,7 @@ def _is_type_checking(node: ast.If) -> bool:
     return "TYPE_CHECKING" in ast.unparse(node.test)
 
 
-@lru_cache(maxsize=None)        # every test reads the same files: each is parsed once
+@cache        # every test reads the same files: each is parsed once
 def imports_of(path: Path) -> list[tuple[str, int, bool]]:
     """(imported module, line, inside a function) for every import that can run."""
     module = module_name(path)

@@ -45,6 +45,7 @@ def _check_valid(points) -> None:
     assert ends == sorted(ends)
 
 
+@pytest.mark.slow          # 8-15 s: with the long checks (-m slow)
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(raw_points)
 def test_any_points_give_a_valid_result(points):
