@@ -236,7 +236,7 @@ def test_the_2d_mapping_is_the_one_simulated_cm_2d_assumes(flips):
 def test_a_scene_of_two_characters_writes_one_bvh_each(tmp_path, capsys):
     """Session version 2 (issue 18): NAME-1.bvh and NAME-2.bvh, each character with the
     strokes that drive it (as its own one-character session exports), on its own
-    skeleton; its GIF is refused in one line before any work."""
+    skeleton; its GIF is one film with both."""
     from doodles.io.session import Session, character_session, save_session
     walk = load_session(BUNDLED_SESSIONS / "walk.yaml").strokes
     jump = load_session(BUNDLED_SESSIONS / "example.yaml").strokes
@@ -259,8 +259,6 @@ def test_a_scene_of_two_characters_writes_one_bvh_each(tmp_path, capsys):
         spine = np.linalg.norm(bvh.joints[bvh.index("Spine")].offset)
         assert spine == pytest.approx(bones.length("pelvis") * LEG_CM / bones.leg_length(),
                                       abs=1e-5)
-    assert cli.main(["export", str(path), "--out", str(tmp_path / "two.gif")]) == 2
-    assert capsys.readouterr().err == (f"{tmp_path / 'two.gif'}: this scene has 2 characters; "
-                                       "it exports as NAME.bvh only so far (one file per "
-                                       "character)\n")
-    assert not (tmp_path / "two.gif").exists()
+    # its GIF is one film with both (tests/test_export_cast.py checks what it shows)
+    assert cli.main(["export", str(path), "--out", str(tmp_path / "two.gif")]) == 0
+    assert (tmp_path / "two.gif").exists() and not (tmp_path / "two-1.gif").exists()
