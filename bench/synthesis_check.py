@@ -120,6 +120,7 @@ class Result:
     skate_frames: int = 0          # frames with a skating foot (the foot-skate ratio's top)
     skate_of: int = 0              # ... of this many frames
     skate_worst: list = field(default_factory=list)
+    skate_by: dict = field(default_factory=lambda: defaultdict(int))   # (motion, state): frames
 
     def add(self, check: str, ok: bool, text: str) -> None:
         self.tried[check] += 1
@@ -138,6 +139,8 @@ class Result:
         self.skate_frames += other.skate_frames
         self.skate_of += other.skate_of
         self.skate_worst.extend(other.skate_worst)
+        for k, v in other.skate_by.items():
+            self.skate_by[k] += v
 
     def rate(self, check: str) -> float:
         n = self.tried[check]
@@ -271,6 +274,13 @@ def _clearance_check(res: Result, tag: str, m, rows, pts, com) -> None:
             f"{tag}: lowest point {lowest:.1f} at the top vs apex {m.apex[1]:.1f}")
 
 
+def _state_of(frame) -> tuple[str, str]:
+    """(motion, state without its side): a frame's place in its controller."""
+    state = frame.state or ""
+    base = state.rsplit("_", 1)[0] if state.endswith(("_LEFT", "_RIGHT")) else state
+    return frame.motion or "rest", base
+
+
 def _skate(res: Result, name: str, frames, pts, index, scene, character, fps: float,
            teleported=frozenset()) -> None:
     """The foot-skate ratio's counts over one chain (every frame, recoveries too)."""
@@ -281,14 +291,15 @@ def _skate(res: Result, name: str, frames, pts, index, scene, character, fps: fl
     low = (height[1:] < SKATE_CM * px_cm) & (height[:-1] < SKATE_CM * px_cm)
     skating = (low & (speed > SKATE_M_S)).any(axis=1)
     for k in np.flatnonzero(skating):
-        f = frames[k + 1]
-        base = (f.state or "").rsplit("_", 1)[0] if (f.state or "").endswith(("_LEFT", "_RIGHT")) \
-            else (f.state or "")
         starts = index[k + 1] != index[k]
-        if (f.motion, base) in GLIDING or (starts and index[k + 1] in teleported):
+        # a glide's last step ends in the next frame, which is in the next state
+        if (_state_of(frames[k + 1]) in GLIDING or _state_of(frames[k]) in GLIDING
+                or (starts and index[k + 1] in teleported)):
             skating[k] = False
     res.skate_of += len(skating)
     res.skate_frames += int(skating.sum())
+    for k in np.flatnonzero(skating):
+        res.skate_by[_state_of(frames[k + 1])] += 1
     for k in np.flatnonzero(skating)[:3]:
         f = frames[k + 1]
         res.skate_worst.append(f"{name} t={f.t:.2f} {f.motion or 'rest'} {f.state}: "
@@ -424,6 +435,9 @@ def print_report(res: Result, show: int) -> None:
     ratio = res.skate_frames / max(res.skate_of, 1)
     print(f"skate     ratio {ratio:.4f} ({res.skate_frames}/{res.skate_of} frames with a foot "
           f"below {SKATE_CM:.0f} cm moving over {SKATE_M_S} m/s, gliding states not counted)")
+    if res.skate_by:
+        print("  skating frames by motion and state: " + ", ".join(
+            f"{m} {st} {n}" for (m, st), n in sorted(res.skate_by.items(), key=lambda kv: -kv[1])))
     for line in res.skate_worst[:show]:
         print(f"  skate: {line}")
     print(f"teleports {res.teleports} (a new stroke far from the character: placed at its start)")

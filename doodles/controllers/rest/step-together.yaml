@@ -5,6 +5,7 @@
 # No doodle makes it (no trigger): doodles/motion/synth/recover.py plays it after a stroke.
 motion: step-together
 params:
+  end_still: 1             # the body comes to rest, not to its pose at speed
   catch_lift_px: 14        # the stepping foot comes down on an arc this high
   catch_by: 0.8            # ... and is down by this share of SETTLE (then it settles)
 keyframes:

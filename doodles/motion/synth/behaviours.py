@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from doodles.character.skeleton import LINK
+from doodles.motion.synth.contact import hold_low_feet
 from doodles.motion.synth.ik import REACH, planted_ankle
 from doodles.motion.synth.interp import smoothstep
 from doodles.motion.synth.pose import Draft, foot_points
@@ -28,7 +29,9 @@ LEAVE_LIFT = 0.12            # ... this share of the leg above where the keyfram
                              # toe pointed down still clears 5 cm at leg = 90 cm), then across
 STIFF_GIVE = 0.1             # a stiff walk's swing leg shortens by at most this share
 CATCH_ARC = 0.33             # a foot coming down from the air rises a third of its way,
-CATCH_ARC_LEG = 0.2          # at most this share of the leg
+CATCH_ARC_LEG = 0.2          # at most this share of the leg, but a step of more than
+STEP_CLEAR_MIN_PX = 2.0      # this many px lifts the foot at least this share of the leg
+STEP_CLEAR_LEG = 0.17        # (above contact.py's hold band: it goes across clear of the ground)
 BEHAVIOURS: dict[str, Callable[[Ctx, Draft], None]] = {}
 EASES: dict[str, Callable[[float], float]] = {
     "linear": lambda u: u, "inout": smoothstep,
@@ -81,8 +84,14 @@ def _planted_target(ctx: Ctx, draft: Draft, side: str) -> tuple[float, float]:
     # as a third of the way it goes (at most a fifth of the leg), at least catch_lift_px
     way = abs(land[0] - foot.ankle[0])
     arc = min(CATCH_ARC * way, CATCH_ARC_LEG * run.skeleton.leg_length(side))
-    lift = max(run.param("catch_lift_px", 10.0), arc) * math.sin(math.pi * u)
+    # a step across the ground clears it (issue 16: foot skate; contact.hold_low_feet)
+    # (what a foot already up there has of it need not be added: it only comes down)
+    above = max(foot.ankle[1] - land[1], 0.0)
+    clear = max(STEP_CLEAR_LEG * run.skeleton.leg_length(side) - above, 0.0) \
+        if way > STEP_CLEAR_MIN_PX else 0.0
+    lift = max(run.param("catch_lift_px", 10.0), arc, clear) * math.sin(math.pi * u)
     x, y = _lerp(foot.ankle, land, smoothstep(u))
+    draft.guided[side] = (foot.ankle[0], foot.pitch, land[0], _pitch(draft, side), u)
     if u >= 1.0:
         draft.sites[side] = site
     return x, y + lift
@@ -210,6 +219,9 @@ def swing_arc(ctx: Ctx, draft: Draft) -> None:
     arc = run.arc
     ankle = _lift_clear(ctx, draft, run.swing, arc.ankle_at(ctx.t))
     draft.targets[run.swing] = ankle
+    draft.guided[run.swing] = (arc.start[0], arc.start_pitch, arc.end[0], arc.end_pitch,
+                               arc.progress(ctx.t))
+    hold_low_feet(run, ctx.state, ctx.t, draft, (run.swing,))   # before the hips go over it
     if ctx.t >= arc.t1 - 1e-9:
         draft.sites[run.swing] = arc.site
 

@@ -6,12 +6,14 @@ ever goes through the floor (issue 3: no toe or heel more than 1 px below the gr
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING
 
 from doodles.character.skeleton import LINK, centre_of_mass, joint_positions, relative_angles
 from doodles.motion.synth.body import SIDES, clearance
-from doodles.motion.synth.ik import site_of, two_link_ik
-from doodles.motion.synth.pose import Draft, Pose, solve
+from doodles.motion.synth.ik import REACH, planted_ankle, site_of, two_link_ik
+from doodles.motion.synth.interp import smoothstep
+from doodles.motion.synth.pose import Draft, Pose, foot_points, solve
 
 if TYPE_CHECKING:
     from doodles.motion.synth.fsm import ControllerRun
@@ -19,6 +21,17 @@ if TYPE_CHECKING:
 CONTACT_TOL_PX = 0.5
 LANDING_TOL_PX = 2.0         # a landing foot this close to its planned site has landed
 ARM_CLEAR_PX = 0.5           # a hand stays this far above the ground
+HOLD_FROM_LEG = 0.06         # a free foot lower than this share of the leg (5.4 cm at leg =
+                             # 90 cm) does not travel along the ground (issue 16: foot skate)
+HOLD_BAND_LEG = 0.15          # ... and catches up with where it is keyed over this much more
+HOLD_SPIN_DEG = 20.0         # ... unless the body has turned this far (a flip's spin)
+HOLD_LAG_LEG = 0.15          # a held foot lags its keyed place by at most this share of the
+                             # leg (a body leaving faster than its legs reach drags it)
+LOW_BLEND_PX = 6.0           # a foot's lower point: heel or toe, blended over this height
+PEEL = 1.0                   # ... rising this many px per px pulled beyond it
+FLIGHT_SWITCH = (0.25, 0.75)  # a flight's low feet are held at take-off, let go by the middle
+                             # of these shares of the airborne time, held at the landing site
+                             # again from its end
 
 
 def clear_floor(run: ControllerRun, draft: Draft, pose: Pose, free: tuple[str, ...]) -> Pose:
@@ -84,3 +97,107 @@ def touched_down(run: ControllerRun, pose: Pose) -> bool:
         if abs(got - site) > LANDING_TOL_PX:
             return False
     return True
+
+
+def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
+                  sides: tuple[str, ...] = SIDES) -> None:
+    """A free foot near the ground stays over the place it left (or is about to land on):
+    it moves along the ground only as it rises clear of it (issue 16: the foot-skate ratio,
+    a foot below 5 cm moving faster than 0.5 m/s, is 0). Feet on a planned path (the
+    swing arc, a catch) and planted feet are left as they are. Runs on the draft, so the
+    legs' IK reaches for the held feet (a take-off pushes off, a landing reaches ahead)."""
+    leg = run.skeleton.leg_length
+    for side in sides:
+        if side in draft.sites or side in draft.held:
+            continue
+        draft.held.add(side)
+        ankle = draft.targets.get(side)
+        if ankle is None:
+            assert draft.root is not None          # the behaviours placed the hips
+            rel = draft.relative(f"ankle_{side}")
+            ankle = (draft.root[0] + float(rel[0]), draft.root[1] + float(rel[1]))
+        pitch = float(draft.key[LINK[f"heel_{side}"]])
+        heel, toe = foot_points(run.skeleton, side, ankle, pitch, draft.spin)
+        height = min(heel[1] - run.ground(heel[0]), toe[1] - run.ground(toe[0]))
+        g = smoothstep((height - HOLD_FROM_LEG * leg(side)) / (HOLD_BAND_LEG * leg(side)))
+        # a turning body lets go (the leg IK bends the knee towards +x, not the body's front)
+        turned = abs((draft.spin + 180.0) % 360.0 - 180.0)
+        g = max(g, smoothstep(turned / HOLD_SPIN_DEG))
+        if g >= 1.0:
+            continue
+        anchor: float | None
+        if side in draft.guided:
+            anchor = _guided_anchor(run, side, draft.guided[side], pitch, draft.spin)
+        else:
+            anchor, release = _anchor(run, i, t, side, pitch, draft.spin)
+            g = max(g, release)
+        if anchor is not None:
+            # a foot the body pulls away from peels off the ground: it lags at most
+            # HOLD_LAG_LEG of the leg and rises as it is pulled beyond that
+            lag = HOLD_LAG_LEG * leg(side)
+            held = min(max(anchor, ankle[0] - lag), ankle[0] + lag)
+            peel = min(PEEL * abs(anchor - held), (HOLD_FROM_LEG + HOLD_BAND_LEG) * leg(side)) \
+                * (1.0 - g)
+            x, y = held + (ankle[0] - held) * g, ankle[1] + peel
+            # out of the leg's reach the foot rises straight up onto it (pointing the leg
+            # at a target out of reach would drag the foot along the ground)
+            reach = REACH * 0.999 * (run.skeleton.length(f"thigh_{side}")
+                                     + run.skeleton.length(f"shin_{side}"))
+            if draft.root is not None:             # (a swing arc's: before the hips)
+                rx, ry = draft.root
+                dx = min(max(x - rx, -0.99 * reach), 0.99 * reach)
+                x, y = rx + dx, max(y, ry - math.sqrt(reach * reach - dx * dx))
+            draft.targets[side] = (x, y)
+
+
+def _low_offset(run: ControllerRun, side: str, pitch: float, spin: float,
+                then_pitch: float) -> float:
+    """How far the ankle must move for the foot's lower point (heel or toe) at `pitch` to
+    stand where it stood at `then_pitch` (a foot pitching as it lifts does not drag it)."""
+    now = foot_points(run.skeleton, side, (0.0, 0.0), pitch, spin)
+    then = foot_points(run.skeleton, side, (0.0, 0.0), then_pitch)
+    # the lower of the two, blended over LOW_BLEND_PX of height (a foot pitching through
+    # flat hands over from heel to toe without a jump)
+    heel = smoothstep(0.5 + (now[1][1] - now[0][1]) / LOW_BLEND_PX)
+    return heel * (then[0][0] - now[0][0]) + (1.0 - heel) * (then[1][0] - now[1][0])
+
+
+def _guided_anchor(run: ControllerRun, side: str, path: tuple[float, float, float, float, float],
+                   pitch: float, spin: float) -> float:
+    """A planned path's low foot is held where it left, then (between FLIGHT_SWITCH of
+    its progress) where it will land."""
+    x0, p0, x1, p1, u = path
+    w = smoothstep((u - FLIGHT_SWITCH[0]) / (FLIGHT_SWITCH[1] - FLIGHT_SWITCH[0]))
+    a = x0 + _low_offset(run, side, pitch, spin, p0)
+    b = x1 + _low_offset(run, side, pitch, spin, p1)
+    return a + (b - a) * w
+
+
+def _anchor(run: ControllerRun, i: int, t: float, side: str, pitch: float,
+            spin: float) -> tuple[float | None, float]:
+    """The ankle x a low free foot is held at (None: as keyed), and how far it is let go
+    to where it is keyed (0 held .. 1 free): its lower point (heel or toe) where it was
+    last planted; in a flight, handed over from there to its landing site around the top,
+    or, with no landing site (a leap's trailing foot), let go there."""
+    lifted = None
+    for k in range(i, -1, -1):
+        feet = run.entry_feet[k]
+        foot = None if feet is None else feet[side]
+        if foot is not None and foot.planted:
+            lifted = foot.ankle[0] + _low_offset(run, side, pitch, spin, foot.pitch)
+            break
+    if run.flight is None or run.flight_state is None or i < run.flight_state:
+        return lifted, 0.0
+    fl = run.flight
+    site = run.landing_sites.get(side)
+    land = None if site is None else planted_ankle(run.skeleton, side, site, pitch, run.ground)[0]
+    if i > run.run_of(run.flight_state, "flight"):
+        return land, 0.0
+    u = (t - fl.t0) / max(fl.t1 - fl.t0, 1e-9)
+    lo, hi = FLIGHT_SWITCH
+    mid = 0.5 * (lo + hi)
+    if u <= mid:                  # let go of the take-off by the middle of the flight ...
+        return lifted, smoothstep((u - lo) / (mid - lo))
+    if land is None:              # ... a foot with no landing site stays let go ...
+        return None, 1.0
+    return land, 1.0 - smoothstep((u - mid) / (hi - mid))     # ... and the others land

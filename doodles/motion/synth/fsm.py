@@ -29,7 +29,7 @@ from doodles.character.skeleton import LINK
 from doodles.motion.synth import planning
 from doodles.motion.synth.behaviours import BEHAVIOURS, Ctx, clamp_reach
 from doodles.motion.synth.body import SIDE_NAMES, SIDES, Body, Foot, clearance
-from doodles.motion.synth.contact import clear_arms, clear_floor, touched_down
+from doodles.motion.synth.contact import clear_arms, clear_floor, hold_low_feet, touched_down
 from doodles.motion.synth.flight import FlightPlan
 from doodles.motion.synth.ik import site_of
 from doodles.motion.synth.interp import catmull_rom, smoothstep
@@ -165,6 +165,8 @@ class ControllerRun:
         if self.uses(i, "swing_arc") is not None and self.arc is None:
             self.arc = planning.plan_arc(self, i, pose)
         self.next_keys[i] = self.kfs[(i + 1) % len(self.kfs)]   # as it is while i plays
+        if i == len(self.kfs) - 1 and self.param("end_still", 0.0):
+            self.next_keys[i] = self.entry_keys[i]   # Catmull-Rom: arrives with no speed
         if self.spec.states[i].until and i < len(self.kfs) - 1:
             self.event_at[i] = yield from self._event_time(i)
 
@@ -265,6 +267,7 @@ class ControllerRun:
                           r0[1] + (draft.root[1] - r0[1]) * w)
         if i > 0 and self.spec.states[i - 1].until == "contact" and draft.sites:
             draft.root = self._carried(i, t, draft)
+        hold_low_feet(self, i, t, draft)
         pose = solve(draft)
         free = tuple(side for side in SIDES if side not in draft.sites)
         if free:                              # feet in the air: never through the floor

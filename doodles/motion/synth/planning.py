@@ -130,7 +130,8 @@ def plan_arc(run: ControllerRun, i: int, pose: Pose) -> ArcPlan:
     apex_u = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
     start = tuple(pose.joint(f"ankle_{side}"))
     return ArcPlan(run.bounds[i][0], run.bounds[last][1], start, land, site, height,
-                   min(0.85, max(0.15, apex_u)))
+                   min(0.85, max(0.15, apex_u)), float(pose.key[LINK[f"heel_{side}"]]),
+                   float(run.kfs[last][LINK[f"heel_{side}"]]))
 
 
 def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, dict[str, float]]:

@@ -24,12 +24,17 @@ class ArcPlan:
     site: float
     height_px: float
     apex_u: float
+    start_pitch: float = 0.0         # the foot's pitch as it leaves and as it lands
+    end_pitch: float = 0.0
+
+    def progress(self, t: float) -> float:
+        return smoothstep((t - self.t0) / max(self.t1 - self.t0, 1e-9))
 
     def ankle_at(self, t: float) -> tuple[float, float]:
-        u = smoothstep((t - self.t0) / max(self.t1 - self.t0, 1e-9))
+        u = self.progress(t)
         a = self.apex_u
         shape = 1.0 - ((a - u) / a) ** 2 if u <= a else 1.0 - ((u - a) / (1.0 - a)) ** 2
-        x = self.start[0] + (self.end[0] - self.start[0]) * _lift_and_set(u)
+        x = self.start[0] + (self.end[0] - self.start[0]) * lift_and_set(u)
         y = self.start[1] + (self.end[1] - self.start[1]) * u + self.height_px * shape
         return x, y
 
@@ -37,18 +42,20 @@ class ArcPlan:
 LIFT_ZONE = 0.15     # of a swing, the first and last part where the foot goes up and down
 
 
-def _lift_and_set(u: float) -> float:
+def lift_and_set(u: float) -> float:
     """How far along the swing foot has gone: as u, except near the ends, where it eases
     to no forward speed, so a foot leaves and meets the ground going up and down, not
     skimming along it (issue 3: a foot on the ground moves less than 1 px a frame).
-    f(s) = 2 s^2 - s^3 joins u with the same value and slope at the zone's edge."""
+    f(s) = 3 s^3 - 2 s^4 joins u with the same value and slope at the zone's edge; its
+    speed grows as s^2 while the foot rises as s, so the foot is clear of the ground before
+    it goes along it (issue 16: foot skate; it was 2 s^2 - s^3)."""
     d = LIFT_ZONE
     if u < d:
         s = u / d
-        return d * (2 * s * s - s * s * s)
+        return d * (3 * s ** 3 - 2 * s ** 4)
     if u > 1.0 - d:
         s = (1.0 - u) / d
-        return 1.0 - d * (2 * s * s - s * s * s)
+        return 1.0 - d * (3 * s ** 3 - 2 * s ** 4)
     return u
 
 

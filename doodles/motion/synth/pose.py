@@ -54,6 +54,10 @@ class Draft:
     targets: dict[str, tuple[float, float]] = field(default_factory=dict)
     sites: dict[str, float] = field(default_factory=dict)     # feet planted this frame
     catch_sites: dict[str, float] = field(default_factory=dict)   # feet coming down, to here
+    # free feet on a planned path from the ground to the ground (an arc, a catch): side ->
+    # (from ankle x, its pitch, to ankle x, its pitch, progress 0..1), see contact.hold_low_feet
+    guided: dict[str, tuple[float, float, float, float, float]] = field(default_factory=dict)
+    held: set[str] = field(default_factory=set)     # free feet contact.hold_low_feet has seen
     _rel: np.ndarray | None = None
 
     def relative_joints(self) -> np.ndarray:

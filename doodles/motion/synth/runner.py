@@ -26,6 +26,7 @@ from doodles.motion.synth.body import Body, Foot, clearance
 from doodles.motion.synth.fsm import ControllerRun
 from doodles.motion.synth.governor import (
     LITERAL,
+    MAX_STRETCH,
     TRIAL_HZ,
     Stretch,
     first_guess,
@@ -37,6 +38,9 @@ from doodles.motion.synth.registry import ControllerSpec
 from doodles.motion.types import Motion
 
 __all__ = ["Body", "Foot", "Run", "clearance"]
+
+RETRIALS = 3      # trials of a slowed motion at most (a short burst its first slowed
+                  # frames straddled is found faster at finer ones: issue 16's fast catches)
 
 
 class Run(ControllerRun):
@@ -78,8 +82,12 @@ class Run(ControllerRun):
             stretch = Stretch(1.0, literal, literal)
             if factor > 1.0:                       # slowed: its frames fall elsewhere, and
                 self.posed.clear()                 # it is tried again at its own frames
-                slowed = yield from trial(self, hz=TRIAL_HZ * factor)
-                stretch = settled(literal, factor, slowed)
+                for _ in range(RETRIALS):          # ... again while the finer frames find
+                    slowed = yield from trial(self, hz=TRIAL_HZ * factor)   # it faster
+                    stretch = settled(literal, factor, slowed)   # than the factor allows
+                    if stretch.factor <= factor * (1.0 + 1e-6) or stretch.factor >= MAX_STRETCH:
+                        break
+                    factor = stretch.factor
             self._governor = stretch
 
     @property

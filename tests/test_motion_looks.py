@@ -1,0 +1,69 @@
+"""Issue 16, the moves still flawed: each is measured on hand-made Motions, both ways.
+
+The foot-skate ratio (bench/synthesis_check.py: a heel or toe below 5 cm moving faster
+than 0.5 m/s along the ground, at leg = 90 cm) is 0 for every move, drawn rightwards and
+leftwards, recoveries and seams included; the other checks of the bench hold on them too.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from bench.synthesis_check import check_frames  # noqa: E402
+from doodles.motion.simulate import perform  # noqa: E402
+from tests.synth_helpers import CHARACTER, SCENE, chain  # noqa: E402
+
+MIRROR_X = 1000.0            # a rightwards chain mirrored about x = 500 goes leftwards
+
+MOVES = {
+    "walk": (("walk", 200, 290, 30, 0.6), ("walk", 290, 380, 30, 0.6)),
+    "tiptoe": (("tiptoe", 200, 260, 25, 0.5, 0, 215), ("tiptoe", 260, 320, 25, 0.5, 0, 275)),
+    "stomp": (("stomp", 200, 280, 40, 0.6, 0, 265), ("stomp", 280, 360, 40, 0.6, 0, 345)),
+    "stiff-walk": (("stiff-walk", 200, 290, 30, 0.6), ("stiff-walk", 290, 380, 30, 0.6)),
+    "jump": (("jump", 300, 460, 120, 0.9),),
+    "jump-stomp": (("jump-stomp", 300, 420, 200, 0.9),),
+    "hop": (("hop", 300, 380, 60, 0.8), ("hop", 380, 460, 60, 0.8)),
+    "leap": (("walk", 200, 290, 30, 0.6), ("leap", 290, 520, 150, 1.6)),
+    "slide": (("walk", 200, 290, 30, 0.6), ("slide", 290, 520, 0, 1.2)),
+    "shuffle": (("shuffle", 300, 360, 0, 0.6), ("shuffle", 360, 420, 0, 0.6)),
+    "front-flip": (("front-flip", 300, 520, 220, 2.0, 1),),
+    "back-flip": (("back-flip", 300, 520, 240, 2.4, 1),),
+    "double-back-flip": (("back-flip", 300, 560, 260, 3.0, 2),),
+}
+
+
+def _mirrored(spec: tuple) -> tuple:
+    out = list(spec)
+    out[1], out[2] = MIRROR_X - spec[1], MIRROR_X - spec[2]
+    if len(spec) > 6:
+        out[6] = MIRROR_X - spec[6]
+    return tuple(out)
+
+
+def moves(name: str, direction: str):
+    specs = MOVES[name]
+    return chain(*(specs if direction == "right" else [_mirrored(s) for s in specs]))
+
+
+def checked(name: str, direction: str):
+    motions = moves(name, direction)
+    frames, timings = perform(motions, CHARACTER, SCENE, recover=True)
+    return check_frames(f"{name} {direction}", motions, frames, SCENE, CHARACTER, 60.0,
+                        timings), frames
+
+
+@pytest.mark.parametrize("direction", ["right", "left"])
+@pytest.mark.parametrize("name", sorted(MOVES))
+def test_no_foot_skates_and_the_bench_checks_hold(name, direction):
+    res, _ = checked(name, direction)
+    assert res.skate_of > 0
+    assert res.skate_frames == 0, "\n".join(res.skate_worst)
+    for check in ("sink", "bones", "finite", "speed", "rest", "seams", "landing"):
+        assert not res.failures[check], "\n".join(res.failures[check])
