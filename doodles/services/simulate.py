@@ -125,7 +125,3 @@ def simulate_session(session: Session, fps: float = 60.0) -> dict[str, Any]:
             **performance_json(part, fps)} for part in perform_cast(session, fps)]
     return {"fps": fps, "version": 2, "characters": out}
 
-
-def simulate_session_3d(session: Session, fps: float = 60.0) -> dict[str, Any]:
-    """A `mode: 3d` session's JSON (simulate_session of it)."""
-    return simulate_session(session, fps)
