@@ -7,6 +7,7 @@ leftwards, recoveries and seams included; the other checks of the bench hold on 
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
@@ -67,3 +68,48 @@ def test_no_foot_skates_and_the_bench_checks_hold(name, direction):
     assert res.skate_frames == 0, "\n".join(res.skate_worst)
     for check in ("sink", "bones", "finite", "speed", "rest", "seams", "landing"):
         assert not res.failures[check], "\n".join(res.failures[check])
+
+
+FLIPS = [("front-flip", 300, 520, 220, 2.0, 1), ("front-flip", 700, 480, 220, 2.0, 1),
+         ("back-flip", 300, 520, 240, 2.4, 1), ("back-flip", 700, 480, 240, 2.4, 1),
+         ("back-flip", 300, 560, 260, 3.0, 2)]
+
+
+def _flip_frames(spec):
+    from tests.synth_helpers import motion, run
+    return [f for f in run([motion(*spec)]) if f.motion_index == 0]
+
+
+def _lean_deg(frame) -> float:
+    """The trunk's lean from upright, + towards the way the character faces (+x)."""
+    (px, py), (nx, ny) = frame.joints["pelvis"], frame.joints["neck"]
+    return math.degrees(math.atan2(nx - px, py - ny))
+
+
+@pytest.mark.parametrize("spec", FLIPS)
+def test_the_spin_is_a_tucked_ball(spec):
+    """Thesis A.2: the spin is done tucked. Mid-spin no tip (head, hands, toes) is farther
+    than 0.58 of a leg from the CoM (0.63-0.71 before: the tuck swung open mid-spin and
+    its keyframe was a jackknife)."""
+    spin = [f for f in _flip_frames(spec) if f.state.startswith("SPIN")]
+    leg = CHARACTER.skeleton.leg_length("l")
+    middle = spin[len(spin) // 4: 3 * len(spin) // 4]
+    assert middle
+    for f in middle:
+        assert max(math.dist(f.joints[j], f.com) for j in ("head", "hand_l", "hand_r", "toe_l",
+                                                           "toe_r")) <= 0.58 * leg, f.t
+
+
+@pytest.mark.parametrize("spec", [s for s in FLIPS if s[0] == "back-flip"][:2])
+def test_the_back_flip_is_a_back_tuck(spec):
+    """Not the front flip's diving crouch (trunk 44 degrees forward): it sits back with
+    the chest up (under 20 degrees), and swings its arms up over its head (the hands at
+    least 40 px above the head as it leaves the ground; 13 px before, reaching forward)."""
+    frames = _flip_frames(spec)
+    crouch = [f for f in frames if f.state.startswith("CROUCH")][-1]
+    launch = [f for f in frames if f.state.startswith("LAUNCH")][-1]
+    front = [f for f in _flip_frames(FLIPS[0]) if f.state.startswith("CROUCH")][-1]
+    assert _lean_deg(crouch) < 20.0 < _lean_deg(front)
+    assert crouch.joints["hand_l"][0] < crouch.joints["neck"][0]      # arms swung back
+    for side in ("l", "r"):
+        assert launch.joints[f"hand_{side}"][1] <= launch.joints["head"][1] - 40.0

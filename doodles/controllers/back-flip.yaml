@@ -17,10 +17,22 @@ params:
   apex_margin_px: 8
   catch_lift_px: 10
   catch_by: 0.6            # a foot still in the air is down by this share of the state
+# a back tuck (issue 16: it used the front flip's diving crouch): it sits back with the
+# chest up and the arms swung down behind, swings the arms up over the head as it
+# stands up onto its toes, leaning back, and drives the knees up into the tucked ball
+keyframes:
+  backflip_crouch: {pelvis: 12, belly: 0, chest: -4, head: -10, upper_arm_l: -60, upper_arm_r: -60,
+                    lower_arm_l: 10, lower_arm_r: 10, thigh_l: 75, thigh_r: 75, shin_l: 100, shin_r: 100}
+  backflip_launch: {pelvis: -10, belly: -6, chest: -6, head: -18, upper_arm_l: 175, upper_arm_r: 175,
+                    lower_arm_l: 5, lower_arm_r: 5, thigh_l: -8, thigh_r: -8, shin_l: 2, shin_r: 2,
+                    heel_l: 50, heel_r: 50}
+  backflip_ascent: {pelvis: -12, head: -15, upper_arm_l: 180, upper_arm_r: 180, lower_arm_l: 10,
+                    lower_arm_r: 10, thigh_l: 100, thigh_r: 100, shin_l: 115, shin_r: 115,
+                    heel_l: 20, heel_r: 20}
 states:
-  - {name: CROUCH, keyframe: flip_crouch, fraction: 0.15, behaviours: [plant_feet]}
-  - {name: LAUNCH, keyframe: flip_launch, fraction: 0.10, behaviours: [plant_feet]}
-  - {name: ASCENT, keyframe: flip_ascent, fraction: 0.08, behaviours: [flight]}
+  - {name: CROUCH, keyframe: backflip_crouch, fraction: 0.15, behaviours: [plant_feet]}
+  - {name: LAUNCH, keyframe: backflip_launch, fraction: 0.10, behaviours: [plant_feet]}
+  - {name: ASCENT, keyframe: backflip_ascent, fraction: 0.08, behaviours: [flight]}
   - {name: CURL, keyframe: flip_curl, fraction: 0.10, behaviours: [spin, flight]}
   - {name: SPIN, keyframe: flip_spin, fraction: 0.26, until: loops, behaviours: [spin, flight]}
   - {name: UNCURL, keyframe: flip_uncurl, fraction: 0.09, until: contact, behaviours: [spin, flight]}

@@ -57,8 +57,10 @@ flip_launch: {base: jump_launch, upper_arm_l: 120, upper_arm_r: 120}
 # the knees come up as the feet leave (issue 16: they skated 33-90 px on their toes before)
 flip_ascent: {pelvis: 5, upper_arm_l: 175, upper_arm_r: 175, thigh_l: 95, thigh_r: 95, shin_l: 115, shin_r: 115,
               heel_l: 20, heel_r: 20}
-flip_curl: {pelvis: 35, belly: 25, chest: 20, head: 25, upper_arm_l: 70, upper_arm_r: 70, lower_arm_l: 100,
-            lower_arm_r: 100, thigh_l: 135, thigh_r: 135, shin_l: 150, shin_r: 150, heel_l: 20, heel_r: 20}
+# the tucked ball of thesis A.2 (issue 16: it was a loose sprawl): the back rounded, the
+# knees pulled up to the chest, the heels to the seat, the hands holding the shins
+flip_curl: {pelvis: 10, belly: 30, chest: 30, head: 35, upper_arm_l: 40, upper_arm_r: 40, lower_arm_l: 35,
+            lower_arm_r: 35, thigh_l: 155, thigh_r: 155, shin_l: 155, shin_r: 155, heel_l: 20, heel_r: 20}
 flip_spin: {base: flip_curl}
 flip_uncurl: {pelvis: 8, upper_arm_l: 120, upper_arm_r: 120, lower_arm_l: 20, lower_arm_r: 20,
               thigh_l: 35, thigh_r: 35, shin_l: 40, shin_r: 40}

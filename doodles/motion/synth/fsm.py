@@ -251,6 +251,10 @@ class ControllerRun:
         p3 = self.next_keys[i]
         assert p0 is not None and p1 is not None and p3 is not None   # set entering state i
         key = catmull_rom(p0, p1, self.kfs[i], p3, s)
+        # ... never past either end: a state holding its entry pose (a flip's SPIN holds
+        # the tuck CURL reached) would otherwise swing through and back (issue 16: the
+        # tucked ball opened into a sprawl mid-spin)
+        key = np.clip(key, np.minimum(p1, self.kfs[i]), np.maximum(p1, self.kfs[i]))
         draft = Draft(self.skeleton, key)
         for name, params in self.spec.states[i].behaviours:
             BEHAVIOURS[name](Ctx(self, i, t, s, params), draft)
