@@ -7,9 +7,13 @@ jumps, loops, hats, spikes, lines; turning round, mirrored, before the pen would
 the drawing range), point by point into the incremental Analyzer, for
 10,000 and 100,000 points; prints microseconds per point, and the ratio of the two
 (1.0 means the cost per point does not grow: linear time), and the worst single point
-(the longest one add() call took). A scribble (a random walk in whole pixels, the kind of
-stroke that used to cost the rules 70-110 ms for one point) is timed the same way. A
-figure, not a test: this machine is shared and noisy, so it is printed, never asserted.
+(the longest one add() call took, each point timed as the best of its runs: this machine
+is shared, and a point another program interrupted once says nothing of the analyser),
+and for the parse analyser the most span measurements one point made (its unit of work,
+bounded by span_parse.ParseAnalyzer.WORK_PER_POINT plus one event's). A scribble (a
+random walk in whole pixels, the kind of stroke that used to cost the rules 70-110 ms
+for one point) is timed the same way. A figure, not a test: this machine is shared and
+noisy, so it is printed, never asserted.
 """
 
 from __future__ import annotations
@@ -79,25 +83,39 @@ def scribble(n: int, seed: int = 14) -> list[list[float]]:
     return out
 
 
-def time_per_point(points: list[list[float]], repeat: int, sketch) -> tuple[float, float, int]:
-    """Best-of-repeat microseconds per point, the worst single point (ms), gestures."""
-    best, worst = float("inf"), 0.0
+def time_per_point(points: list[list[float]], repeat: int, sketch) -> tuple[float, float, int, int]:
+    """Best-of-repeat microseconds per point; the worst single point (ms), each point
+    timed as the best of its repeat runs (a point another program's work interrupted
+    once is not the analyser's worst; one that is slow every time is); gestures; the most
+    span measurements one point made (the parse analyser's unit of work, a count that no
+    other program can disturb; 0 for the rules)."""
+    best = float("inf")
     found = 0
     clock = time.perf_counter
+    each = np.full(len(points) + 1, np.inf)
+    most_work = 0
     for _ in range(repeat):
         analyzer = Analyzer(sketch)
+        parser = getattr(analyzer, "parser", None)
         start = clock()
-        slowest = 0.0
-        for x, y, t in points:
+        times = np.empty(len(points) + 1)
+        for k, (x, y, t) in enumerate(points):
             before = clock()
+            work = parser.work if parser is not None else 0
             found += len(analyzer.add(x, y, t))
-            slowest = max(slowest, clock() - before)
+            times[k] = clock() - before
+            if parser is not None:
+                most_work = max(most_work, parser.work - work)
         before = clock()
         found += len(analyzer.finish())
-        slowest = max(slowest, clock() - before)
+        times[-1] = clock() - before
         best = min(best, clock() - start)
-        worst = max(worst, slowest)
-    return best / len(points) * 1e6, worst * 1e3, found // repeat
+        each = np.minimum(each, times)
+    return best / len(points) * 1e6, float(each.max()) * 1e3, found // repeat, most_work
+
+
+def work_text(work: int) -> str:
+    return f", most span measurements in one point {work}" if work else ""
 
 
 def main(argv=None) -> int:
@@ -112,16 +130,16 @@ def main(argv=None) -> int:
     source = corpus_doodles()
     results = {}
     for n in (10_000, 100_000):
-        us, worst, gestures = time_per_point(stroke_of(n, source),
-                                             args.repeat if n <= 10_000 else 1, sketch)
+        us, worst, gestures, work = time_per_point(stroke_of(n, source),
+                                                   args.repeat if n <= 10_000 else 2, sketch)
         results[n] = us
         print(f"{n:>7,} points: {us:6.1f} us per point, worst point {worst:6.2f} ms "
-              f"({gestures} gestures)")
+              f"({gestures} gestures{work_text(work)})")
     print(f"growth 10k -> 100k: {results[100_000] / results[10_000]:.2f}x per point "
           f"(1.00 = linear)")
-    us, worst, gestures = time_per_point(scribble(10_000), args.repeat, sketch)
+    us, worst, gestures, work = time_per_point(scribble(10_000), args.repeat, sketch)
     print(f"scribble 10,000 points: {us:6.1f} us per point, worst point {worst:6.2f} ms "
-          f"({gestures} gestures)")
+          f"({gestures} gestures{work_text(work)})")
     return 0
 
 

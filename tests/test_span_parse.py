@@ -219,3 +219,66 @@ def test_a_broken_model_file_is_one_line_naming_it(tmp_path):
 def test_the_shipped_model_round_trips():
     again = SpanModel.from_data(MODEL.to_data(), "again")
     assert again.to_data() == MODEL.to_data()
+
+
+def climb_then_fall():
+    """A pen that climbs, then zigzags along just below its top for a long while, then
+    comes down: every bend after the top waits behind the rough segmenter's running top
+    (the pen has not come 7 px down from it yet), and the fall releases them at once."""
+    pts, x, y, t = [], 300.0, float(GROUND), 0.0
+    for _ in range(60):                                  # up 120 px
+        x, y, t = x + 1.0, y - 2.0, t + 1 / 120
+        pts.append([round(x), round(y), t])
+    top = y
+    for k in range(360):                                 # zigzag within 4 px of the top
+        x += 3.0 if (k // 12) % 2 == 0 else -2.0
+        y = top + 4.0 * ((k // 6) % 2)
+        t += 1 / 120
+        pts.append([round(x), round(y), t])
+    for _ in range(60):                                  # and down
+        x, y, t = x + 2.0, y + 3.0, t + 1 / 120
+        pts.append([round(x), round(y), t])
+    return pts
+
+
+def whole_pixel_scribble(n: int, seed: int = 5):
+    rng = __import__("numpy").random.default_rng(seed)
+    x, y, out = 640.0, 400.0, []
+    for k in range(n):
+        x = min(1200.0, max(80.0, x + rng.normal(0, 9)))
+        y = min(680.0, max(80.0, y + rng.normal(0, 9)))
+        out.append([round(x), round(y), k / 120])
+    return out
+
+
+@pytest.mark.parametrize("shape", ["climb", "scribble"])
+def test_every_point_does_bounded_work(shape):
+    # issue 14, Deliver 6: a burst of candidates (or a scribble's every-sample bends) is
+    # spread over the next points; one point measures at most the budget plus what one
+    # queued event needs (a candidate's spans, or one look's)
+    pts = climb_then_fall() if shape == "climb" else whole_pixel_scribble(3000)
+    an = ParseAnalyzer(P, MODEL, P.parse_commit_margin)
+    most_work = most_new = 0
+    for x, y, t in pts:
+        work, cands = an.parser.work, len(an.queue) + len(an.parser.cands)
+        an.add(x, y, t)
+        most_work = max(most_work, an.parser.work - work)
+        most_new = max(most_new, len(an.queue) + len(an.parser.cands) - cands)
+    an.finish()
+    assert most_work <= ParseAnalyzer.WORK_PER_POINT + 2 * MAX_SPAN
+    if shape == "climb":
+        assert most_new >= 10          # the burst this guards against did come
+    assert not an.queue
+
+
+def test_a_long_scribble_keeps_its_caches_small():
+    # the parse's caches hold spans of the last MAX_SPAN candidates only: a long stroke's
+    # memory (and the garbage collector's work on it) does not grow with the stroke
+    an = ParseAnalyzer(P, MODEL, P.parse_commit_margin)
+    sizes = []
+    for k, (x, y, t) in enumerate(whole_pixel_scribble(6000)):
+        an.add(x, y, t)
+        if k % 500 == 499:
+            sizes.append(len(an.parser._allowed) + len(an.parser.scores) + len(an.parser.dead))
+    assert len(an.parser.cands) > 20 * MAX_SPAN                     # many candidates came
+    assert max(sizes) <= 8 * MAX_SPAN * MAX_SPAN                    # ... their caches did not

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 from bisect import bisect_right
+from collections import deque
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -330,6 +331,7 @@ class SpanParser:
         self.dead: dict[int, int] = {}
         self._allowed: dict[tuple[int, int, int, bool], list[bool]] = {}
         self._looping_at: tuple[tuple[int, int], set[int]] = ((-1, -1), set())
+        self.work = 0                         # span measurements so far (the unit of cost)
 
     def add(self, c: Candidate, at_end: bool = False) -> None:
         j = len(self.cands)
@@ -341,6 +343,19 @@ class SpanParser:
         self.from_n.append(False)
         if j > 0:
             self._relax(j, at_end)
+        if j % MAX_SPAN == 0:
+            self._forget(j - MAX_SPAN)
+
+    def _forget(self, low: int) -> None:
+        """Drop what is known of spans from candidates before `low` (the floor's kept):
+        no reading reaches back that far again. These are caches (what they hold is worked
+        out again alike when asked), so this only bounds the memory: a long stroke's
+        caches no longer grow, nor does the time the garbage collector spends on them."""
+        def keep(i: int) -> bool:
+            return i >= min(low, self.floor)
+        self.scores = {k: v for k, v in self.scores.items() if keep(k[0])}
+        self._allowed = {k: v for k, v in self._allowed.items() if keep(k[0])}
+        self.dead = {i: v for i, v in self.dead.items() if keep(i)}
 
     def _relax(self, j: int, at_end: bool) -> None:
         best, back, from_n = -math.inf, None, False
@@ -411,6 +426,7 @@ class SpanParser:
         ok = self.allowed(i, j, sign) if end_sample is None else None
         if ok is not None and not any(ok):        # no class may be it: nothing to measure
             return np.full(len(CLASSES), -math.inf), [0] * len(CLASSES)
+        self.work += 1
         f = span_features(self.pre, a, b, self.finder, i == 0, at_end)
         scores = self.m.class_scores(self.m.span_bins(f))
         if ok is not None:
@@ -629,7 +645,19 @@ class CandidateStream:
 
 class ParseAnalyzer:
     """Incremental analyser with the Analyzer's interface: add() points, get newly
-    committed gestures; finish() at pen-up."""
+    committed gestures; finish() at pen-up.
+
+    Bounded work per point (issue 14, Deliver 6): what the stream brings (final candidates,
+    and places to look again for what can be committed) waits in a queue, and one point
+    spends at most WORK_PER_POINT span measurements on it; what is left waits for the next
+    points (pen-up takes it all). A point that releases a burst of candidates (the pen
+    turned after a long climb) therefore costs what one look costs, and the queue drains
+    within a few points: events come far less often than one per point. A look that a later
+    look in the queue would repeat with nothing new in between is dropped. The queue is a
+    function of the points alone, so a saved stroke read again reads exactly as it did live.
+    """
+
+    WORK_PER_POINT = 24     # span measurements (about MAX_SPAN: one candidate's worth)
 
     def __init__(self, params: SketchParams, model: SpanModel,
                  margin: float | None) -> None:
@@ -639,6 +667,8 @@ class ParseAnalyzer:
         self.gestures: list[Gesture] = []
         self.readings: list[Reading] = []
         self._tops_seen = 0
+        # (candidate, at_end) to add, or (None, sample) to look at, in stroke order
+        self.queue: deque[tuple[Candidate | None, int | bool]] = deque()
 
     @property
     def track(self) -> PenTrack:
@@ -646,49 +676,65 @@ class ParseAnalyzer:
 
     def add(self, x: float, y: float, t: float) -> list[Gesture]:
         new = self.stream.add(x, y, t)
-        if not new and len(self.stream.finder.checkpoints) == self._tops_seen:
+        if not new and len(self.stream.finder.checkpoints) == self._tops_seen \
+                and not self.queue:
             return []
-        return self._take(new)
+        self._enqueue(new, done=False)
+        return self._work(done=False)
 
     def finish(self) -> list[Gesture]:
         if self.stream.finished:
             return []
-        return self._take(self.stream.finish())
+        self._enqueue(self.stream.finish(), done=True)
+        return self._work(done=True)
 
-    def _take(self, new: list[Candidate]) -> list[Gesture]:
+    def _enqueue(self, new: list[Candidate], done: bool) -> None:
+        """Queue the new candidates and, before each, the looks at tops and checkpoints
+        that come before it (a look only where no candidate before it is still held back:
+        there a boundary would be missing from the readings)."""
         last = self.stream.pre.n - 1
-        done = self.stream.finished
         finder = self.stream.finder
         tops = finder.checkpoints[self._tops_seen:]
         self._tops_seen = len(finder.checkpoints)
+        held = finder.held
+        looks = [] if done else [v for v in tops if held is None or held.index > v]
         k = 0
-        before = len(self.parser.committed)
         for c in new:
-            while not done and k < len(tops) and tops[k] < c.index:
-                self._look_at(tops[k])
+            while k < len(looks) and looks[k] < c.index:
+                self._look_later(looks[k])
                 k += 1
-            self.parser.add(c, at_end=done and c.index == last)
-        for v in tops[k:]:
-            if not done:
-                self._look_at(v)
+            self.queue.append((c, done and c.index == last))
+        for v in looks[k:]:
+            self._look_later(v)
+
+    def _look_later(self, v: int) -> None:
+        if self.queue and self.queue[-1][0] is None:
+            self.queue.pop()          # the later look sees all the earlier one would have
+        self.queue.append((None, v))
+
+    def _work(self, done: bool) -> list[Gesture]:
+        parser = self.parser
+        before = len(parser.committed)
+        start = parser.work
+        added = False
+        while self.queue and (done or parser.work - start < self.WORK_PER_POINT):
+            c, arg = self.queue.popleft()
+            if c is None:
+                parser.certain_at(int(arg))
+            else:
+                parser.add(c, at_end=bool(arg))
+                added = True
         if done:
-            found = self.parser.finish()
-        elif new or len(self.parser.committed) > before:
-            found = self.parser.certain()         # (the same state again would agree alike)
+            found = parser.finish()
+        elif added or len(parser.committed) > before:
+            found = parser.certain()         # (the same state again would agree alike)
         else:
-            found = self.parser.committed
+            found = parser.committed
         fresh = found[len(self.readings):]
         self.readings += fresh
         out = [self._gesture(r) for r in fresh if r.cls != NONE]
         self.gestures += out
         return out
-
-    def _look_at(self, v: int) -> None:
-        """Commit what the readings agree on at the top v, unless a candidate before v is
-        still held back (it would be a boundary the readings have not seen)."""
-        held = self.stream.finder.held
-        if held is None or held.index > v:
-            self.parser.certain_at(v)
 
     def _gesture(self, r: Reading) -> Gesture:
         a = self.parser.cands[r.i].index
