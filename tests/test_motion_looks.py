@@ -113,3 +113,40 @@ def test_the_back_flip_is_a_back_tuck(spec):
     assert crouch.joints["hand_l"][0] < crouch.joints["neck"][0]      # arms swung back
     for side in ("l", "r"):
         assert launch.joints[f"hand_{side}"][1] <= launch.joints["head"][1] - 40.0
+
+
+def _pelvis_heights(kind: str, index: int = 1) -> list[float]:
+    from tests.synth_helpers import GROUND_Y, run
+    steps = chain((kind, 200, 280, 40, 0.6, 0, 265), (kind, 280, 360, 40, 0.6, 0, 345),
+                  (kind, 360, 440, 40, 0.6, 0, 425))
+    return [GROUND_Y - f.joints["pelvis"][1] for f in run(steps) if f.motion_index == index]
+
+
+def test_a_stomp_is_heavy():
+    """The body drops into each footfall and holds there a moment (it rose straight away
+    before, like the walk's): after the foot lands the hips go down 8 px or more, and stay
+    within 3 px of their lowest for 4 frames or more (1/15 s) before they rise again."""
+    for kind, heavy in (("stomp", True), ("walk", False)):
+        ys = _pelvis_heights(kind)
+        low = min(ys[: len(ys) // 2])
+        drop = ys[0] - low
+        held = sum(1 for y in ys[: len(ys) // 2] if y <= low + 3.0)
+        assert (drop >= 8.0 and held >= 4) == heavy, (kind, drop, held)
+
+
+def test_a_jump_stomp_is_angry():
+    """Thesis Figure 6.3: it lands with the arms driven down and forward (the hands 50 px
+    or more below the shoulders, in front of them; the jump's are up at them), the feet
+    flat on the ground, the body slammed low (the hips under 88 px, 93 before)."""
+    from tests.synth_helpers import GROUND_Y, motion, run
+    frames = [f for f in run([motion("jump-stomp", 300, 420, 200, 0.9)]) if f.motion_index == 0]
+    landing = [f for f in frames if f.state.startswith("LANDING")]
+    down = landing[0]
+    for side in ("l", "r"):
+        hand = down.joints[f"hand_{side}"]
+        assert hand[1] >= down.joints["neck"][1] + 50.0 and hand[0] > down.joints["neck"][0]
+        for p in ("heel", "toe"):
+            assert abs(down.joints[f"{p}_{side}"][1] - GROUND_Y) <= 1.0
+    assert min(GROUND_Y - f.joints["pelvis"][1] for f in landing) <= 88.0
+    jump = [f for f in run([motion("jump", 300, 420, 200, 0.9)]) if f.state.startswith("LANDING")]
+    assert jump[0].joints["hand_l"][1] < jump[0].joints["neck"][1] + 50.0    # not the jump's

@@ -197,8 +197,10 @@ def test_flip_tucks_and_jump_crouches():
 def test_walk_styles_differ_visibly():
     keys = default_controllers()
     for a, b in (("walk", "tiptoe"), ("walk", "stomp"), ("tiptoe", "stomp")):
-        ka = np.array([keys[a].keyframes[s.keyframe] for s in keys[a].states])
-        kb = np.array([keys[b].keyframes[s.keyframe] for s in keys[b].states])
+        names = [s.name for s in keys[a].states if s.name in {t.name for t in keys[b].states}]
+        ka = np.array([keys[a].keyframes[s.keyframe] for s in keys[a].states if s.name in names])
+        kb = np.array([keys[b].keyframes[s.keyframe] for s in keys[b].states if s.name in names])
+        assert len(names) == 4                       # DOWN, PASSING, UP, CONTACT
         assert np.abs(ka - kb).max() > 20
     tiptoe = run(GROUNDED["tiptoe"])
     heels_up = [f.joints["heel_r"][1] < GROUND_Y - 4 or f.joints["heel_l"][1] < GROUND_Y - 4

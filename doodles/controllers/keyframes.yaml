@@ -42,14 +42,20 @@ hop_ascent: {base: hop_launch, thigh_r: 35, shin_r: 55, heel_r: 25}
 hop_descent: {base: hop_launch, upper_arm_l: 80, upper_arm_r: 70, thigh_r: 25, shin_r: 30, heel_r: 0}
 hop_landing: {base: hop_anticipate, thigh_l: 10, shin_l: 90}
 
-jumpstomp_anticipate: {base: jump_anticipate, upper_arm_l: -50, upper_arm_r: -50}
-jumpstomp_launch: {base: jump_launch}
-jumpstomp_ascent: {pelvis: 5, upper_arm_l: 175, upper_arm_r: 175, lower_arm_l: 60, lower_arm_r: 60,
-                   thigh_l: 105, thigh_r: 105, shin_l: 120, shin_r: 120}
-jumpstomp_descent: {pelvis: 5, upper_arm_l: 20, upper_arm_r: 20, lower_arm_l: 90, lower_arm_r: 90,
-                    thigh_l: 12, thigh_r: 12, shin_l: 8, shin_r: 8}
-jumpstomp_landing: {pelvis: 20, head: -10, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 100,
-                    lower_arm_r: 100, thigh_l: 70, thigh_r: 70, shin_l: 85, shin_r: 85}
+# angry (thesis Figure 6.3; issue 16: it read as a happy jump): the head down, fists
+# pulled up to the chest on the way up (not arms flung up), then arms driven down and
+# forward, legs stamped straight down and the feet slammed flat, the body dropping low
+jumpstomp_anticipate: {base: jump_anticipate, head: -5, upper_arm_l: 30, upper_arm_r: 30,
+                       lower_arm_l: 110, lower_arm_r: 110}
+jumpstomp_launch: {base: jump_launch, head: 10, upper_arm_l: 70, upper_arm_r: 70, lower_arm_l: 120,
+                   lower_arm_r: 120}
+jumpstomp_ascent: {pelvis: 12, head: 15, upper_arm_l: 60, upper_arm_r: 60, lower_arm_l: 125,
+                   lower_arm_r: 125, thigh_l: 105, thigh_r: 105, shin_l: 120, shin_r: 120}
+jumpstomp_descent: {pelvis: 15, head: 15, upper_arm_l: 40, upper_arm_r: 40, lower_arm_l: 15,
+                    lower_arm_r: 15, thigh_l: 10, thigh_r: 10, shin_l: 5, shin_r: 5, heel_l: 0, heel_r: 0}
+jumpstomp_landing: {pelvis: 30, belly: 6, head: 15, upper_arm_l: 35, upper_arm_r: 35, lower_arm_l: 10,
+                    lower_arm_r: 10, thigh_l: 85, thigh_r: 85, shin_l: 100, shin_r: 100, heel_l: 0,
+                    heel_r: 0}
 
 # --- flips (thesis A.2, [Muy1955]) ---
 flip_crouch: {base: jump_anticipate, upper_arm_l: -50, upper_arm_r: -50}
@@ -85,8 +91,9 @@ tiptoe_up: {base: tiptoe_down, thigh_r: -5, shin_r: 15, heel_r: 50, thigh_l: 45,
 tiptoe_contact: {base: tiptoe_down, thigh_r: -12, shin_r: 25, heel_r: 50, thigh_l: 30, shin_l: 35, heel_l: 40,
                  upper_arm_l: 35, upper_arm_r: 45}
 
-stomp_down: {pelvis: 18, belly: 5, head: -5, upper_arm_l: 40, upper_arm_r: -30, lower_arm_l: 90,
-             lower_arm_r: 90, thigh_r: 40, shin_r: 50, heel_r: 0, thigh_l: -15, shin_l: 35, heel_l: 30}
+stomp_impact: {pelvis: 26, belly: 8, head: 10, upper_arm_l: 20, upper_arm_r: -12, lower_arm_l: 50,
+               lower_arm_r: 50, thigh_r: 75, shin_r: 105, heel_r: 0, thigh_l: -18, shin_l: 30, heel_l: 12}
+stomp_down: {base: stomp_impact, heel_l: 30, shin_l: 35, thigh_l: -15}
 stomp_passing: {base: stomp_down, thigh_r: 20, shin_r: 25, thigh_l: 85, shin_l: 90, heel_l: 0,
                 upper_arm_l: 10, upper_arm_r: 0}
 stomp_up: {base: stomp_down, thigh_r: 5, shin_r: 10, heel_r: 15, thigh_l: 80, shin_l: 60, heel_l: 0,

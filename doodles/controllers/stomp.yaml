@@ -16,8 +16,13 @@ sample:
 params:
   lift_scale: 1.0            # thesis A.3: the arc's height is how high the foot lifts ...
   lift_cap_leg_ratio: 0.45   # ... up to this share of the leg length
+# heavy (issue 16: it read as a brisk march): the body drops into the footfall (IMPACT:
+# the knee gives, the trunk and head sag, the arms hang), holds there a moment (DOWN keeps
+# the drop while the other foot rolls onto its toes), then hauls the knee up high
 states:
-  - {name: DOWN, side: support, keyframe: stomp_down, fraction: 0.22,
+  - {name: IMPACT, side: support, keyframe: stomp_impact, fraction: 0.10,
+     behaviours: [support_leg, swing_planted, hips_over_feet]}
+  - {name: DOWN, side: support, keyframe: stomp_down, fraction: 0.12,
      behaviours: [support_leg, swing_planted, hips_over_feet]}
   - {name: PASSING, side: support, keyframe: stomp_passing, fraction: 0.26,
      behaviours: [support_leg, swing_arc, hips_over_feet]}
