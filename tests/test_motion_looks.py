@@ -150,3 +150,50 @@ def test_a_jump_stomp_is_angry():
     assert min(GROUND_Y - f.joints["pelvis"][1] for f in landing) <= 88.0
     jump = [f for f in run([motion("jump", 300, 420, 200, 0.9)]) if f.state.startswith("LANDING")]
     assert jump[0].joints["hand_l"][1] < jump[0].joints["neck"][1] + 50.0    # not the jump's
+
+
+def _run_moves(name: str, direction: str):
+    return perform(moves(name, direction), CHARACTER, SCENE)[0]
+
+
+@pytest.mark.parametrize("direction", ["right", "left"])
+def test_walking_backwards_looks_backwards(direction):
+    """The character faces right, so walking leftwards is walking backwards (issue 16: it
+    was the forward cycle reversed): the trunk leans into the travel (weight back) and
+    the foot reaching back lands toe first; forwards it lands heel first."""
+    frames = [f for f in _run_moves("walk", direction) if f.motion_index == 1]
+    sign = 1.0 if direction == "right" else -1.0
+    leans = [_lean_deg(f) for f in frames]
+    assert sign * sum(leans) / len(leans) > 1.0
+    contact = [f for f in frames if f.state.startswith("CONTACT")]
+    side = "l" if contact[0].state.endswith("LEFT") else "r"
+    before = contact[len(contact) // 2]          # coming down, before it touches
+    heel_up = before.joints[f"toe_{side}"][1] - before.joints[f"heel_{side}"][1]  # screen y
+    assert (heel_up > 3.0) if direction == "left" else (heel_up < -3.0)
+
+
+@pytest.mark.parametrize("direction", ["right", "left"])
+def test_sliding_backwards_sits_back(direction):
+    """Sliding leftwards (backwards) the trunk leans into the travel and the free leg is
+    raised in front; forwards it leans into the travel with the leg raised behind."""
+    frames = [f for f in _run_moves("slide", direction) if f.motion_index == 1
+              and f.state.startswith("GLIDE")]
+    sign = 1.0 if direction == "right" else -1.0
+    f = frames[len(frames) // 2]
+    assert sign * _lean_deg(f) > 5.0
+    (support,) = f.planted
+    free = "l" if support == "r" else "r"
+    assert sign * (f.joints[f"ankle_{free}"][0] - f.joints[f"ankle_{support}"][0]) < -20.0
+
+
+@pytest.mark.parametrize("spec", [("back-flip", 700, 480, 240, 2.4, 1),
+                                  ("front-flip", 700, 480, 220, 2.0, 1)])
+def test_a_backwards_flip_lands_without_lurching_forward(spec):
+    """Landing while travelling backwards the trunk settles back over the heels: it never
+    pitches further forward during the landing (the forward landing crouch, reused, threw
+    it 30-40 degrees forward against the travel) and is at most 16 degrees forward."""
+    leans = [_lean_deg(f) for f in _flip_frames(spec) if f.state.startswith("LANDING")]
+    assert max(leans) <= 16.0
+    assert all(b <= a + 0.5 for a, b in zip(leans, leans[1:]))
+    forward = [f for f in _flip_frames(FLIPS[0]) if f.state.startswith("LANDING")]
+    assert max(_lean_deg(f) for f in forward) > 25.0

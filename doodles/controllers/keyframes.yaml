@@ -71,6 +71,10 @@ flip_spin: {base: flip_curl}
 flip_uncurl: {pelvis: 8, upper_arm_l: 120, upper_arm_r: 120, lower_arm_l: 20, lower_arm_r: 20,
               thigh_l: 35, thigh_r: 35, shin_l: 40, shin_r: 40}
 flip_landing: {base: jump_landing}
+# landing travelling backwards: weight back, the trunk upright over the heels, arms
+# forward for balance (issue 16: the forward lean lurched it the wrong way)
+flip_back_landing: {base: jump_landing, pelvis: 6, belly: 0, head: -8, upper_arm_l: 75, upper_arm_r: 75,
+                    lower_arm_l: 20, lower_arm_r: 20, thigh_l: 75, thigh_r: 75, shin_l: 95, shin_r: 95}
 
 # --- walk, tiptoe, stomp, stiff-walk (thesis A.3, [Wil2001]); swing foot = left ---
 walk_down: {pelvis: 6, upper_arm_l: 28, upper_arm_r: -28, lower_arm_l: 25, lower_arm_r: 15,
@@ -81,6 +85,13 @@ walk_up: {pelvis: 5, upper_arm_l: -22, upper_arm_r: 22, lower_arm_l: 10, lower_a
           thigh_r: -18, shin_r: 6, heel_r: 25, thigh_l: 42, shin_l: 30, heel_l: 0}
 walk_contact: {pelvis: 5, upper_arm_l: -30, upper_arm_r: 30, lower_arm_l: 10, lower_arm_r: 28,
                thigh_r: -24, shin_r: 10, heel_r: 18, thigh_l: 28, shin_l: 3, heel_l: -15}
+# walking backwards (travelling leftwards; the character faces right; issue 16: not the
+# forward cycle reversed): weight back (the trunk leans into the travel), the foot reaching
+# back lands toe first, then the heel; the one in front leaves heel last, toes up
+walk_back_down: {base: walk_down, pelvis: -5, head: -3, heel_l: -15, heel_r: 0}
+walk_back_passing: {base: walk_passing, pelvis: -6, head: -3, heel_l: 15}
+walk_back_up: {base: walk_up, pelvis: -6, head: -3, heel_l: 25, heel_r: -8}
+walk_back_contact: {base: walk_contact, pelvis: -5, head: -3, heel_l: 28, heel_r: -12}
 
 tiptoe_down: {pelvis: 16, head: 10, upper_arm_l: 45, upper_arm_r: 35, lower_arm_l: 95, lower_arm_r: 95,
               thigh_r: 30, shin_r: 40, heel_r: 40, thigh_l: -15, shin_l: 45, heel_l: 55}
@@ -123,3 +134,10 @@ slide_prep: {pelvis: 22, upper_arm_l: 40, upper_arm_r: -30, lower_arm_l: 30, low
 slide_push: {pelvis: 30, head: -10, upper_arm_l: 95, upper_arm_r: -50, lower_arm_l: 15, lower_arm_r: 15,
              thigh_r: 45, shin_r: 50, thigh_l: -45, shin_l: 55, heel_l: 40}
 slide_glide: {base: slide_push, upper_arm_l: 100, upper_arm_r: -55}
+# sliding backwards: sitting back into the travel, the free leg raised in front, toes
+# pointed, arms forward for balance (issue 16: it leaned away from the travel)
+slide_back_prep: {pelvis: -4, upper_arm_l: 40, upper_arm_r: 30, lower_arm_l: 30, lower_arm_r: 30,
+                  thigh_r: 50, shin_r: 60, thigh_l: 25, shin_l: 35, heel_l: 15}
+slide_back_push: {pelvis: -10, head: 5, upper_arm_l: 80, upper_arm_r: 70, lower_arm_l: 15, lower_arm_r: 15,
+                  thigh_r: 45, shin_r: 55, thigh_l: 60, shin_l: 15, heel_l: 35}
+slide_back_glide: {base: slide_back_push, upper_arm_l: 85, upper_arm_r: 75}

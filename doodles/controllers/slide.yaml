@@ -10,8 +10,8 @@ sample:
   parts:
     - {gesture: line, from: 200, to: 460, points: 40}
 states:
-  - {name: PREP, side: support, keyframe: slide_prep, fraction: 0.2, behaviours: [plant_feet]}
-  - {name: PUSH, side: support, keyframe: slide_push, fraction: 0.25,
+  - {name: PREP, side: support, keyframe: slide_prep, backward: slide_back_prep, fraction: 0.2, behaviours: [plant_feet]}
+  - {name: PUSH, side: support, keyframe: slide_push, backward: slide_back_push, fraction: 0.25,
      behaviours: [{slide_foot: {foot: support, share: 0.3, ease: in, to_end: true}}, {plant_feet: {feet: support}}]}
-  - {name: GLIDE, side: support, keyframe: slide_glide, fraction: 0.55,
+  - {name: GLIDE, side: support, keyframe: slide_glide, backward: slide_back_glide, fraction: 0.55,
      behaviours: [{slide_foot: {foot: support, share: 0.7, ease: out, to_end: true}}, {plant_feet: {feet: support}}]}

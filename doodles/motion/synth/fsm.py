@@ -64,7 +64,10 @@ class ControllerRun:
         self.dir = 1.0 if rightward else -1.0
         self.swing = self._choose_swing(body)
         self.support = self.other(self.swing)
-        keys = [spec.keyframes[s.keyframe] for s in spec.states]
+        # travelling leftwards the character (facing right) goes backwards: a state may
+        # name its own keyframe for that (issue 16: not the forward cycle reversed)
+        keys = [spec.keyframes[s.backward if self.dir < 0 and s.backward else s.keyframe]
+                for s in spec.states]
         self.kfs = [mirrored(k) if self.swing == "r" else k for k in keys]   # authored: swing = l
         count = len(keys)
         self.limited: set[int] = set()

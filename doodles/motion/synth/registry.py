@@ -51,6 +51,8 @@ class StateSpec:
     until: str                           # time | contact | loops
     side: str                            # none | support | swing: suffix _LEFT/_RIGHT
     behaviours: tuple[tuple[str, dict], ...]
+    backward: str = ""                   # the keyframe travelling leftwards, if another:
+                                         # the character faces right, so it goes backwards
 
 
 @dataclass(frozen=True)
@@ -98,11 +100,15 @@ def _state(raw: Any, index: int, keyframes: Mapping[str, np.ndarray], path: str)
     for key in ("name", "keyframe", "fraction", "behaviours"):
         if key not in raw:
             raise DataError(path, f"missing key {where}.{key}")
-    unknown = sorted(set(raw) - {"name", "keyframe", "fraction", "until", "side", "behaviours"})
+    unknown = sorted(set(raw) - {"name", "keyframe", "fraction", "until", "side", "behaviours",
+                                 "backward"})
     if unknown:
         raise DataError(path, f"unknown key {where}.{unknown[0]}")
     if raw["keyframe"] not in keyframes:
         raise DataError(path, f"{where}: unknown keyframe {raw['keyframe']!r}")
+    backward = raw.get("backward", "")
+    if backward and backward not in keyframes:
+        raise DataError(path, f"{where}: unknown backward keyframe {backward!r}")
     fraction = raw["fraction"]
     if isinstance(fraction, bool) or not isinstance(fraction, (int, float)) or not fraction > 0:
         raise DataError(path, f"{where}.fraction must be a number > 0")
@@ -112,7 +118,7 @@ def _state(raw: Any, index: int, keyframes: Mapping[str, np.ndarray], path: str)
     if side not in SIDES:
         raise DataError(path, f"{where}.side must be one of {', '.join(SIDES)}")
     return StateSpec(str(raw["name"]), str(raw["keyframe"]), float(fraction), until, side,
-                     _behaviours(raw["behaviours"], where, path))
+                     _behaviours(raw["behaviours"], where, path), str(backward))
 
 
 def parse_controller(data: Any, path: str, shared: Mapping[str, np.ndarray],
@@ -135,8 +141,8 @@ def parse_controller(data: Any, path: str, shared: Mapping[str, np.ndarray],
         raise DataError(path, "states must be a non-empty list")
     specs = tuple(_state(s, i, keyframes, path) for i, s in enumerate(states))
     total = sum(s.fraction for s in specs)
-    specs = tuple(StateSpec(s.name, s.keyframe, s.fraction / total, s.until, s.side, s.behaviours)
-                  for s in specs)
+    specs = tuple(StateSpec(s.name, s.keyframe, s.fraction / total, s.until, s.side, s.behaviours,
+                            s.backward) for s in specs)
     params = data.get("params", {}) or {}
     if not isinstance(params, Mapping):
         raise DataError(path, "params must be a mapping")
@@ -154,7 +160,7 @@ def parse_controller(data: Any, path: str, shared: Mapping[str, np.ndarray],
     if sound not in SOUNDS:
         raise DataError(path, f"sound must be one of {', '.join(SOUNDS)}")
     sample = parse_sample(data["sample"], motion, path) if "sample" in data else None
-    used = {s.keyframe for s in specs}
+    used = {s.keyframe for s in specs} | {s.backward for s in specs if s.backward}
     return ControllerSpec(motion, specs, {k: keyframes[k] for k in used | {"stand"}
                                           if k in keyframes}, dict(params), path,
                           triggers, frozenset(tags), str(sound), sample, priority)
