@@ -197,3 +197,19 @@ def test_a_backwards_flip_lands_without_lurching_forward(spec):
     assert all(b <= a + 0.5 for a, b in zip(leans, leans[1:]))
     forward = [f for f in _flip_frames(FLIPS[0]) if f.state.startswith("LANDING")]
     assert max(_lean_deg(f) for f in forward) > 25.0
+
+
+@pytest.mark.parametrize("direction", ["right", "left"])
+def test_a_leap_s_trailing_foot_trails_either_way(direction):
+    """The foot down first lands on the end and the other is behind it in the travel,
+    then comes down beside it (leftwards the character faces right and leaps backwards:
+    the trailing foot was thrown 130 px past the end, in front of the travel)."""
+    frames = [f for f in _run_moves("leap", direction) if f.motion_index == 1]
+    end = moves("leap", direction)[1].end[0]
+    down = next(f for f in frames if f.state.startswith("LANDING"))
+    (lead,) = down.planted
+    trail = "l" if lead == "r" else "r"
+    sign = 1.0 if direction == "right" else -1.0
+    assert abs(down.joints[f"ankle_{lead}"][0] - end) <= 2.0
+    assert sign * (down.joints[f"ankle_{trail}"][0] - end) < -30.0
+    assert abs(frames[-1].joints[f"ankle_{trail}"][0] - end) <= 2.0

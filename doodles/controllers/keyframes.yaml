@@ -33,6 +33,15 @@ leap_descent: {pelvis: 10, upper_arm_l: -20, upper_arm_r: 90, lower_arm_l: 20, l
                thigh_l: 45, shin_l: 15, heel_l: 0, thigh_r: -20, shin_r: 35, heel_r: 30}
 leap_landing: {pelvis: 25, upper_arm_l: 10, upper_arm_r: 50, lower_arm_l: 30, lower_arm_r: 30,
                thigh_l: 70, shin_l: 75, thigh_r: 0, shin_r: 60, heel_r: 35}
+# leaping backwards (leftwards; the character faces right; issue 16: it landed on its
+# front leg with the other thrown past the end): the leg reaching back, into the travel,
+# leads and lands first, on the end; the front leg trails, knee bent, and comes down after
+leap_back_ascent: {pelvis: -6, upper_arm_l: 120, upper_arm_r: 40, lower_arm_l: 20, lower_arm_r: 20,
+                   thigh_l: -35, shin_l: 20, heel_l: 25, thigh_r: 60, shin_r: 80, heel_r: 20}
+leap_back_descent: {pelvis: -4, upper_arm_l: 80, upper_arm_r: 50, lower_arm_l: 20, lower_arm_r: 20,
+                    thigh_l: -25, shin_l: 8, heel_l: 4, thigh_r: 45, shin_r: 60, heel_r: 15}
+leap_back_landing: {pelvis: 4, upper_arm_l: 60, upper_arm_r: 45, lower_arm_l: 30, lower_arm_r: 30,
+                    thigh_l: 20, shin_l: 55, heel_l: 0, thigh_r: 45, shin_r: 50, heel_r: 10}
 
 hop_anticipate: {pelvis: 25, head: -12, upper_arm_l: 40, upper_arm_r: -40, lower_arm_l: 40, lower_arm_r: 30,
                  thigh_r: 60, shin_r: 75, thigh_l: 5, shin_l: 95, heel_l: 30}

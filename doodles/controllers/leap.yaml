@@ -20,8 +20,8 @@ params:
 states:
   - {name: ANTICIPATE, keyframe: leap_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
   - {name: LAUNCH, keyframe: leap_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: ASCENT, keyframe: leap_ascent, fraction: 0.21, behaviours: [flight]}
-  - {name: DESCENT, keyframe: leap_descent, fraction: 0.21, until: contact,
+  - {name: ASCENT, keyframe: leap_ascent, backward: leap_back_ascent, fraction: 0.21, behaviours: [flight]}
+  - {name: DESCENT, keyframe: leap_descent, backward: leap_back_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: lead}}]}   # the foot down first lands on the end
-  - {name: LANDING, keyframe: leap_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LANDING, keyframe: leap_landing, backward: leap_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: both}}]}
   - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.12, behaviours: [plant_feet]}
