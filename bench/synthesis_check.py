@@ -268,8 +268,19 @@ def _first_down(frames, rows) -> str:
 
 
 def _clearance_check(res: Result, tag: str, m, rows, pts, com) -> None:
-    top = rows[int(np.argmin(com[rows, 1]))]
+    """The body's lowest point when the CoM peaks: between frames, the peak's time from a
+    parabola through the CoM of the top frame and its neighbours, the lowest point
+    interpolated to it (a leg swinging at the top moves 6 px a frame: the nearest frame
+    alone can miss the drawn apex by that much when the plan meets it exactly)."""
+    k = int(np.argmin(com[rows, 1]))
+    top = rows[k]
     lowest = pts[top, :, 1].max()
+    if 0 < k < len(rows) - 1:
+        a, b, c = com[rows[k - 1], 1], com[top, 1], com[rows[k + 1], 1]
+        bend = a - 2.0 * b + c
+        shift = 0.0 if bend <= 1e-9 else min(0.5, max(-0.5, 0.5 * (a - c) / bend))
+        other = pts[rows[k + 1] if shift > 0 else rows[k - 1], :, 1].max()
+        lowest += abs(shift) * (other - lowest)
     res.add("clearance", abs(lowest - m.apex[1]) <= CLEARANCE_PX,
             f"{tag}: lowest point {lowest:.1f} at the top vs apex {m.apex[1]:.1f}")
 

@@ -32,7 +32,7 @@ from doodles.motion.synth.body import SIDE_NAMES, SIDES, Body, Foot, clearance
 from doodles.motion.synth.contact import clear_arms, clear_floor, hold_low_feet, touched_down
 from doodles.motion.synth.flight import FlightPlan
 from doodles.motion.synth.ik import site_of
-from doodles.motion.synth.interp import catmull_rom, smoothstep
+from doodles.motion.synth.interp import keyed_between, smoothstep
 from doodles.motion.synth.keyframes import mirrored
 from doodles.motion.synth.plans import ArcPlan, SpinPlan
 from doodles.motion.synth.pose import Draft, Pose, solve
@@ -253,11 +253,7 @@ class ControllerRun:
         p0 = p1 if i == 0 else self.entry_keys[i - 1]
         p3 = self.next_keys[i]
         assert p0 is not None and p1 is not None and p3 is not None   # set entering state i
-        key = catmull_rom(p0, p1, self.kfs[i], p3, s)
-        # ... never past either end: a state holding its entry pose (a flip's SPIN holds
-        # the tuck CURL reached) would otherwise swing through and back (issue 16: the
-        # tucked ball opened into a sprawl mid-spin)
-        key = np.clip(key, np.minimum(p1, self.kfs[i]), np.maximum(p1, self.kfs[i]))
+        key = keyed_between(p0, p1, self.kfs[i], p3, s)
         draft = Draft(self.skeleton, key)
         for name, params in self.spec.states[i].behaviours:
             BEHAVIOURS[name](Ctx(self, i, t, s, params), draft)

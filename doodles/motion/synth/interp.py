@@ -14,6 +14,15 @@ def catmull_rom(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray,
                   + (3.0 * (p1 - p2) + p3 - p0) * s3)
 
 
+def keyed_between(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray,
+                  s: float) -> np.ndarray:
+    """A state's keyed pose: the Catmull-Rom spline from p1 to p2, never past either end
+    (a state holding its entry pose, a flip's SPIN holding the tuck CURL reached, would
+    otherwise swing through and back; issue 16: the tucked ball opened into a sprawl)."""
+    key = catmull_rom(p0, p1, p2, p3, s)
+    return np.clip(key, np.minimum(p1, p2), np.maximum(p1, p2))
+
+
 def smoothstep(u: float) -> float:
     """0 -> 0, 1 -> 1 with zero slope at both ends (clamped)."""
     u = min(1.0, max(0.0, u))

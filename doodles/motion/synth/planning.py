@@ -18,7 +18,7 @@ from doodles.config import default_config
 from doodles.motion.synth.body import SIDES
 from doodles.motion.synth.flight import FlightPlan, plan_flight
 from doodles.motion.synth.ik import planted_ankle, site_of
-from doodles.motion.synth.interp import catmull_rom
+from doodles.motion.synth.interp import keyed_between
 from doodles.motion.synth.limits import (
     MIN_GROUND_SHARE,
     TUCK_MARGIN,
@@ -213,4 +213,4 @@ def key_at(run: ControllerRun, first: int, last: int, t: float, entry: np.ndarra
     p0 = (entry if before is None else before) if j == first \
         else (entry if j == first + 1 else run.kfs[j - 2])
     p3 = run.kfs[(j + 1) % len(run.kfs)]
-    return catmull_rom(p0, p1, run.kfs[j], p3, s)
+    return keyed_between(p0, p1, run.kfs[j], p3, s)
