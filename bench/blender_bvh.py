@@ -30,7 +30,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from doodles.character.model import load  # noqa: E402
+from doodles.io.character import read_character as load  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 from doodles.render.bvh import LEG_CM, BvhMapping  # noqa: E402

@@ -15,7 +15,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from doodles.character.model import default_character  # noqa: E402
+from doodles.io.character import default_character  # noqa: E402
 from doodles.motion.simulate import simulate_motions  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
 from doodles.world.build import scene_for  # noqa: E402

@@ -411,7 +411,7 @@ def read_session(file: str) -> Session:
 def check_session_data(file: str, session: Session, config: Config) -> None:
     """Problem if the level or a character the session names cannot be used (every
     character of a scene of several)."""
-    from doodles.character.model import load
+    from doodles.io.character import read_character as load
     try:
         for name in session.cast:
             scene_for(session.level, name, config)

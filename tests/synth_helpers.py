@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 
-from doodles.character.model import default_character
 from doodles.character.skeleton import END, JOINT_NAMES, START
+from doodles.io.character import default_character
 from doodles.motion.simulate import simulate_motions
 from doodles.motion.types import Motion
 from doodles.world.scene import flat_scene

@@ -210,7 +210,7 @@ def test_a_draw3d_frame_shows_the_grid():
 
 
 def test_draw3d_sorts_limbs_far_first_and_casts_a_shadow():
-    from doodles.character.model import load
+    from doodles.io.character import read_character as load
     from doodles.world.build import scene_for
     from doodles.world.perform3d import simulate_3d
 
@@ -230,8 +230,8 @@ def test_draw3d_sorts_limbs_far_first_and_casts_a_shadow():
 def test_a_replay_shows_the_frames_simulate_makes():
     """The app makes its poses as they are shown; they are the CLI's frames exactly, once
     the first motion is prepared (a slice a frame, the character standing meanwhile)."""
-    from doodles.character.model import load
     from doodles.config import default_config
+    from doodles.io.character import read_character as load
     from doodles.world.build import scene_for
     from doodles.world.perform3d import simulate_3d
 

@@ -18,9 +18,9 @@ from conftest import REPO_ROOT as ROOT  # noqa: E402
 
 from doodles.app import palette  # noqa: E402
 from doodles.app.silhouette import PART_COLOURS  # noqa: E402
-from doodles.character.model import load as load_character  # noqa: E402
 from doodles.character.sketch import build_character  # noqa: E402
 from doodles.io.character import load_character as read_character  # noqa: E402
+from doodles.io.character import read_character as load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
 from doodles.places import user_characters_dir  # noqa: E402
 from doodles.world.build import scene_for  # noqa: E402

@@ -253,7 +253,7 @@ def test_a_scene_of_two_characters_writes_one_bvh_each(tmp_path, capsys):
         alone = tmp_path / f"alone-{i}.bvh"
         export_session(character_session(load_session(path), i), alone, FPS)
         assert made.read_text() == alone.read_text()
-    from doodles.character.model import load
+    from doodles.io.character import read_character as load
     for made, name in ((first, "default"), (second, "stilts")):     # each its own skeleton
         bones, bvh = load(name).skeleton, read_bvh(made)
         spine = np.linalg.norm(bvh.joints[bvh.index("Spine")].offset)

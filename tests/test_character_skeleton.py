@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from doodles.character import proportions
-from doodles.character.model import character_from_dict, default_character
+from doodles.character.model import character_from_dict
 from doodles.character.skeleton import (
     JOINT,
     LINK_NAMES,
@@ -20,7 +20,7 @@ from doodles.character.skeleton import (
     relative_angles,
 )
 from doodles.errors import DataError
-from doodles.io.character import load_character
+from doodles.io.character import default_character, load_character
 from doodles.motion.synth.ik import planted_ankle, two_link_ik
 
 

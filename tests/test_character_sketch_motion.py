@@ -24,11 +24,11 @@ from synth_helpers import (
 
 import main
 from doodles.character import proportions
-from doodles.character.model import load
 from doodles.character.skeleton import END, JOINT_NAMES, START
 from doodles.character.sketch import recognise_parts
 from doodles.character.sketch_links import full_joints
 from doodles.io.character import load_character
+from doodles.io.character import read_character as load
 from doodles.io.names import CHARACTERS_DIR, known_names
 from doodles.io.session import Session, save_session
 from doodles.motion.simulate import perform, simulate_motions

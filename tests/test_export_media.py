@@ -12,7 +12,7 @@ import pytest
 from conftest import REPO_ROOT, good_session_data
 from PIL import Image
 
-from doodles.character.model import default_character
+from doodles.io.character import default_character
 from doodles.io.session import Session, load_session
 from doodles.places import BUNDLED_SESSIONS
 from doodles.render.doodle import WHITE, style_for

@@ -33,12 +33,6 @@ NO_PYGAME = ("doodles.sketch", "doodles.character", "doodles.motion")
 
 # (importing module, imported module): why it is still so
 KNOWN: dict[tuple[str, str], str] = {
-    ("doodles.character.model", "doodles.io.character"):
-        "loading a character by name reads its file: a service, kept beside the model",
-    ("doodles.character.sketch", "doodles.io.character"):
-        "a drawn character is checked by the file reader's rules (in a function)",
-    ("doodles.character.sketch_links", "doodles.io.character"):
-        "a drawn character is checked by the file reader's rules (in a function)",
     ("doodles.world.build", "doodles.io.character"):
         "building a scene from a level and a character file is a service",
     ("doodles.world.build", "doodles.io.level"): "building a scene from files (as above)",
@@ -181,7 +175,7 @@ def test_the_reader_sees_what_it_must():
     assert not any(i.startswith("doodles.io") for i, _ in found)     # TYPE_CHECKING only
     cheat = {i for i, _, _ in imports_of(PACKAGE / "app" / "cheat.py")}
     assert "doodles.app.samples" in cheat and "doodles.app.draw_screen" not in cheat
-    model = [(i, inside) for i, _, inside in imports_of(PACKAGE / "character" / "model.py")]
-    assert ("doodles.io.character", True) in model
+    sketch = [(i, inside) for i, _, inside in imports_of(PACKAGE / "character" / "sketch.py")]
+    assert ("doodles.character.sketch_links", True) in sketch
     assert layer_of("doodles.world.goals") == 3 and layer_of("doodles") == 0
     assert layer_of("doodles.app.cheat") == 7 and layer_of("numpy") is None

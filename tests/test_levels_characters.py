@@ -9,9 +9,10 @@ from pathlib import Path
 import pytest
 import yaml
 
+from doodles.character.model import REQUIRED_LINKS
 from doodles.config import default_config
 from doodles.errors import DataError
-from doodles.io.character import REQUIRED_LINKS, load_character
+from doodles.io.character import load_character
 from doodles.io.level import Level, load_level
 from doodles.io.names import (
     CHARACTERS_DIR,

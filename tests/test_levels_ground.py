@@ -11,8 +11,8 @@ import pytest
 import shapes
 import yaml
 
-from doodles.character.model import default_character
 from doodles.errors import DataError
+from doodles.io.character import default_character
 from doodles.io.level import load_level
 from doodles.io.names import LEVELS_DIR, known_names
 from doodles.motion.simulate import simulate_motions

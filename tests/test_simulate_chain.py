@@ -9,9 +9,9 @@ import pytest
 from synth_helpers import ankles_mean_x, chain, planted_drift
 
 from doodles.app.performer import Performer
-from doodles.character.model import character_from_dict, default_character
+from doodles.character.model import character_from_dict
 from doodles.config import default_config
-from doodles.io.character import load_character
+from doodles.io.character import default_character, load_character
 from doodles.io.session import load_session
 from doodles.motion.simulate import perform, teleport_px
 from doodles.motion.synth.recover import rest_controllers

@@ -59,7 +59,7 @@ def sample() -> Result:
 
 @pytest.fixture(scope="module")
 def touch() -> Result:
-    from doodles.character.model import default_character
+    from doodles.io.character import default_character
     from doodles.world.scene import flat_scene
     total = Result()
     for i, points in enumerate(touch_ms(6)):

@@ -11,7 +11,7 @@ import numpy as np
 from shapes import arc_chain
 from synth_helpers import CHARACTER, SCENE, chain
 
-from doodles.character.model import load
+from doodles.io.character import read_character as load
 from doodles.motion.simulate import frame_of, perform, timeline_2d
 from doodles.motion.synth.recover import rest_controllers
 from doodles.world.build import scene_for

@@ -20,8 +20,8 @@ sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
 from figure_strokes import posed, strokes  # noqa: E402
 from shapes import arc_path, stroke  # noqa: E402
 
-from doodles.character.sketch import build_character, save_character  # noqa: E402
-from doodles.io.character import new_character_path  # noqa: E402
+from doodles.character.sketch import build_character  # noqa: E402
+from doodles.io.character import new_character_path, save_character  # noqa: E402
 from doodles.io.session import Session, save_session  # noqa: E402
 from doodles.world.build import scene_for  # noqa: E402
 

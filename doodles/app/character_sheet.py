@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import pygame
 
-from doodles.character.model import load as load_character
+from doodles.io.character import read_character as load_character
 from doodles.io.names import character_dirs, known_names
 from doodles.motion.simulate import simulate_motions
 from doodles.render.draw import draw_character

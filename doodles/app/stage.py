@@ -14,8 +14,8 @@ import numpy as np
 import pygame
 
 from doodles.character.model import Character
-from doodles.character.model import load as load_character
 from doodles.config import Config
+from doodles.io.character import read_character as load_character
 from doodles.io.level import load_level
 from doodles.io.session import MAX_CHARACTERS, Session
 from doodles.render.doodle import draw_ring, draw_tag, feet_of

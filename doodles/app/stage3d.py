@@ -37,8 +37,8 @@ import numpy as np
 import pygame
 
 from doodles.character.model import Character
-from doodles.character.model import load as load_character
 from doodles.config import Config
+from doodles.io.character import read_character as load_character
 from doodles.io.session import Session
 from doodles.motion.parse import ParseState
 from doodles.render import draw3d

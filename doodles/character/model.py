@@ -1,7 +1,8 @@
 """A character as the synthesis uses it: skeleton, rest pose and drawing (thesis 3.2).
 
-Built from the dict doodles.io.character.load_character returns. Keys beyond `name` and
-`links` are optional and documented in characters/README.md ("Keys of the motion
+Built from a character mapping (doodles.io.character reads one from characters/NAME.yaml
+and builds it; doodles.character.sketch_links makes one from a drawing). Keys beyond
+`name` and `links` are optional and documented in characters/README.md ("Keys of the motion
 synthesis"): masses, rest_pose, drawing.
 """
 
@@ -12,9 +13,12 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from doodles.character.skeleton import DEFAULT_MASSES, LINK_NAMES, Skeleton
-from doodles.config import Limits, check_colour, check_number
+from doodles.config import Limits, check_colour, check_number, check_text
 from doodles.errors import DataError
 
+# thesis 3.2: three torso links, head, arm, leg and foot (mirrored left and right)
+REQUIRED_LINKS = ("pelvis", "belly", "chest", "head", "upper_arm", "lower_arm",
+                  "thigh", "shin", "heel", "toe")
 DEFAULT_DRAWING = {"colour": [40, 40, 60], "far_colour": [120, 120, 150],
                    "width_px": 5, "head_radius_ratio": 0.42}
 MAX_DRAWN_RATIO = 100.0     # a drawn point this many link lengths from its bone is a broken file
@@ -106,20 +110,26 @@ def synthesis_keys(data: Mapping[str, Any], path: str) -> tuple[dict, dict, dict
     return masses, rest, drawing
 
 
+def checked_character(data: Mapping[str, Any], path: str) -> dict:
+    """A character mapping checked by the character's rules: 'links' as floats, every other
+    key exactly as it was given. Its shape (a mapping with a name and a links mapping) is
+    the reader's to check first (doodles.io.character.character_from_data)."""
+    check_text(data["name"], "name", path)
+    links = data["links"]
+    for link in REQUIRED_LINKS:
+        if link not in links:
+            raise DataError(path, f"missing key 'links.{link}'")
+    checked = {}
+    for link, length in links.items():
+        # the required links have a length; others are e.g. the 3D character's offsets
+        limits = CHARACTER_LIMITS["links" if link in REQUIRED_LINKS else "links.extra"]
+        checked[link] = check_number(length, limits, f"links.{link}", path)
+    synthesis_keys(data, path)
+    return {**data, "links": checked}
+
+
 def character_from_dict(data: Mapping[str, Any], path: str = "<character>") -> Character:
     """Check the synthesis's keys and build the Character (links already validated)."""
     masses, rest, drawing = synthesis_keys(data, path)
     skeleton = Skeleton.from_links(data["links"], masses)
     return Character(str(data.get("name", "character")), skeleton, rest, drawing)
-
-
-def default_character() -> Character:
-    """characters/default.yaml, read through the io loader."""
-    from doodles.io.character import load_character
-    return character_from_dict(load_character("default"), "characters/default.yaml")
-
-
-def load(name: str) -> Character:
-    """characters/<name>.yaml as a Character (DataError when it cannot be used)."""
-    from doodles.io.character import load_character
-    return character_from_dict(load_character(name), f"characters/{name}.yaml")

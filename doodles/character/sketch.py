@@ -8,7 +8,7 @@ the front end's analysis, without pygame:
     result = recognise_parts(strokes)     # which stroke is which part, what is missing,
     result.ok, result.problems            # and friendly problems (the app shows them)
     mapping = build_character(strokes, "Zed")   # the validated character file's mapping
-    save_character(mapping, path)                # atomic (doodles.io.character)
+    doodles.io.character.save_character(mapping, path)   # atomic
 
 Strokes are sequences of (x, y[, t]) points in screen pixels, y down (Session.strokes).
 Joints come from the major axes of the strokes' oriented bounding boxes (strokebox.py);
@@ -158,8 +158,3 @@ def build_character(strokes: Strokes, name: str) -> dict:
         raise SketchProblem(result.problems[0] if result.problems else "the drawing is incomplete")
     return character_mapping(strokes, result, name)
 
-
-def save_character(mapping: dict, path) -> None:
-    """Write a character mapping to path atomically (see doodles.io.character)."""
-    from doodles.io.character import save_character as save
-    save(mapping, path)

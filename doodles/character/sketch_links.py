@@ -156,9 +156,8 @@ def character_mapping(strokes: Sequence, result, name: str) -> dict:
     masses = {k: round(DEFAULT_MASSES[k] * links[k] / REFERENCE_LINKS[k], 3) for k in links}
     mapping = {"name": name, "links": links, "masses": masses, "rest_pose": {},
                "drawing": {**DRAWING_STYLE, "strokes": link_drawings(spaced, joints)}}
-    from doodles.character.model import character_from_dict
-    from doodles.io.character import character_from_data
-    character_from_dict(character_from_data(mapping, f"character {name!r}"), name)
+    from doodles.character.model import character_from_dict, checked_character
+    character_from_dict(checked_character(mapping, f"character {name!r}"), name)
     return mapping
 
 

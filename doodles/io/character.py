@@ -1,9 +1,10 @@
 """Characters: characters/NAME.yaml read into a dict (keys in characters/README.md).
 
-Every key is checked for its kind and range when the file is read: the name and the link
-lengths here, the synthesis's keys (masses, rest pose, drawing; issue 3) by
-doodles.character.model.synthesis_keys. They are returned as read, for doodles.character
-to build from; other top-level keys are passed through untouched.
+The file's shape is checked here; every key's kind and range by the character's own rules
+(doodles.character.model.checked_character: the name, the link lengths and the synthesis's
+keys: masses, rest pose, drawing; issue 3). They are returned as read, for
+doodles.character to build from; other top-level keys are passed through untouched.
+read_character and default_character give the built Character.
 """
 
 from __future__ import annotations
@@ -11,16 +12,12 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from doodles.character.model import CHARACTER_LIMITS, synthesis_keys
-from doodles.config import check_number, check_text, read_yaml
+from doodles.character.model import Character, character_from_dict, checked_character
+from doodles.config import read_yaml
 from doodles.errors import DataError
 from doodles.io.checks import mapping, require_keys
 from doodles.io.names import BUNDLED_CHARACTERS, Folders, character_file, known_names
 from doodles.places import user_characters_dir
-
-# thesis 3.2: three torso links, head, arm, leg and foot (mirrored left and right)
-REQUIRED_LINKS = ("pelvis", "belly", "chest", "head", "upper_arm", "lower_arm",
-                  "thigh", "shin", "heel", "toe")
 
 
 def load_character(name: str = "default", directory: Folders = None) -> dict:
@@ -33,18 +30,18 @@ def character_from_data(data: Any, path: str) -> dict:
     """A validated copy: 'links' as floats; every other key exactly as it was read."""
     data = mapping(data, "the character", path)
     require_keys(data, ("name", "links"), path)
-    check_text(data["name"], "name", path)
-    links = mapping(data["links"], "links", path)
-    for link in REQUIRED_LINKS:
-        if link not in links:
-            raise DataError(path, f"missing key 'links.{link}'")
-    checked = {}
-    for link, length in links.items():
-        # the required links have a length; others are e.g. the 3D character's offsets
-        limits = CHARACTER_LIMITS["links" if link in REQUIRED_LINKS else "links.extra"]
-        checked[link] = check_number(length, limits, f"links.{link}", path)
-    synthesis_keys(data, path)
-    return {**data, "links": checked}
+    mapping(data["links"], "links", path)
+    return checked_character(data, path)
+
+
+def read_character(name: str) -> Character:
+    """characters/<name>.yaml as a Character (DataError when it cannot be used)."""
+    return character_from_dict(load_character(name), f"characters/{name}.yaml")
+
+
+def default_character() -> Character:
+    """characters/default.yaml as a Character."""
+    return read_character("default")
 
 
 # --- drawn characters (issue 5, doodles/character/sketch.py) ----------------------------
@@ -74,7 +71,6 @@ def save_character(mapping: dict, path: Path | str) -> None:
 
     import yaml
 
-    from doodles.character.model import character_from_dict
     from doodles.io.atomic import write_atomic
     target = Path(path)
     character_from_dict(character_from_data(mapping, str(target)), str(target))

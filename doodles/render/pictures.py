@@ -127,7 +127,7 @@ class Pictures3D:
 def session_pictures(session, fps: float, size: tuple[int, int]) -> Pictures2D | Pictures3D:
     """The session performed (analysis and synthesis done here) and ready to be painted."""
     if getattr(session, "mode", "2d") == "3d":
-        from doodles.character.model import load
+        from doodles.io.character import read_character as load
         from doodles.world.build import scene_for
         from doodles.world.camera import Camera
         from doodles.world.perform3d import simulate_3d
