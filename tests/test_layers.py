@@ -36,9 +36,6 @@ KNOWN: dict[tuple[str, str], str] = {
     ("doodles.world.build", "doodles.io.character"):
         "building a scene from a level and a character file is a service",
     ("doodles.world.build", "doodles.io.level"): "building a scene from files (as above)",
-    ("doodles.world.scene", "doodles.io.level_parts"):
-        "the level's parts (goal, props, colours) are types io/ reads; they belong below "
-        "the scene (the app imports them too, issue 17)",
     ("doodles.world.plan3d", "doodles.pipeline"):
         "stroke_arrays lives in pipeline.py (being edited for issue 17's live analysis)",
 }
@@ -170,9 +167,9 @@ def test_sketch_character_and_motion_never_import_pygame():
 
 def test_the_reader_sees_what_it_must():
     """The checker itself: a relative import, one in a function, one under TYPE_CHECKING."""
-    found = {(i, inside) for i, _, inside in imports_of(PACKAGE / "world" / "goals.py")}
-    assert ("doodles.motion.synth.registry", False) in found
-    assert not any(i.startswith("doodles.io") for i, _ in found)     # TYPE_CHECKING only
+    found = {(i, inside) for i, _, inside in imports_of(PACKAGE / "motion" / "simulate.py")}
+    assert ("doodles.motion.types", False) in found
+    assert not any(i.startswith("doodles.world") for i, _ in found)  # TYPE_CHECKING only
     cheat = {i for i, _, _ in imports_of(PACKAGE / "app" / "cheat.py")}
     assert "doodles.app.samples" in cheat and "doodles.app.draw_screen" not in cheat
     sketch = [(i, inside) for i, _, inside in imports_of(PACKAGE / "character" / "sketch.py")]

@@ -11,7 +11,7 @@ import random
 
 import pygame
 
-from doodles.io.level_parts import Goal
+from doodles.world.parts import Goal
 from doodles.world.scene import Scene
 
 COLOURS = ((255, 200, 40), (240, 80, 110), (80, 170, 250), (120, 210, 90), (190, 110, 230))

@@ -16,9 +16,9 @@ from doodles.config import Limits, check_colour, check_number, check_text, read_
 from doodles.errors import DataError
 from doodles.io import level_parts
 from doodles.io.checks import mapping, require_keys, type_name
-from doodles.io.level_parts import GROUND_COLOUR, SKY, Colour, Goal, Prop
 from doodles.io.names import Folders, level_file
 from doodles.world.ground import Profile, with_box
+from doodles.world.parts import GROUND_COLOUR, SKY, Colour, Goal, Prop
 
 REQUIRED_KEYS = ("width", "height", "ground", "start_x")
 KNOWN_KEYS = ("name", *REQUIRED_KEYS, "starts", "sky", "ground_colour", "props", "goal")

@@ -1,4 +1,5 @@
-"""The optional parts of a level file: colours, props and the goal (levels/README.md).
+"""The optional parts of a level file: colours, props and the goal (levels/README.md),
+read into the types of doodles/world/parts.py.
 
 Each reader raises a DataError naming the file and the key ("props[2].width",
 "goal.kind"), so one line says what to fix. Every number has a kind and a range
@@ -7,16 +8,12 @@ Each reader raises a DataError naming the file and the key ("props[2].width",
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 from doodles.config import Limits, check_colour, check_number
 from doodles.errors import DataError
 from doodles.io.checks import mapping, short_repr, type_name
-
-Colour = tuple[int, int, int]
-SKY = (236, 244, 252)
-GROUND_COLOUR = (120, 170, 90)
+from doodles.world.parts import Colour, Goal, Prop
 
 # what each prop kind may have; the first tuple is required, the second optional
 PROP_KEYS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
@@ -46,33 +43,6 @@ GOAL_KEYS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "jump_over": (("from_x", "to_x"), ()),
     "flip_onto": (("from_x", "to_x"), ("loops",)),
 }
-
-
-@dataclass(frozen=True)
-class Prop:
-    """A thing drawn in the scene. x is its middle; a box is also solid ground."""
-
-    kind: str
-    x: float
-    y: float = 0.0          # clouds only: the middle's height (screen px)
-    size: float = 1.0       # tree, cloud, flag: 1 is the usual size
-    width: float = 0.0      # puddle, box (px)
-    height: float = 0.0     # box (px)
-
-    @property
-    def span(self) -> tuple[float, float]:
-        return self.x - self.width / 2, self.x + self.width / 2
-
-
-@dataclass(frozen=True)
-class Goal:
-    """What to do in the level: reach x, jump over from_x..to_x, flip onto from_x..to_x."""
-
-    kind: str
-    x: float = 0.0
-    from_x: float = 0.0
-    to_x: float = 0.0
-    loops: int = 1
 
 
 def colour(value: Any, key: str, path: str) -> Colour:

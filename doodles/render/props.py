@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import pygame
 
-from doodles.io.level_parts import Prop
+from doodles.world.parts import Prop
 from doodles.world.scene import Scene
 
 TRUNK = (120, 84, 52)

@@ -8,13 +8,10 @@ Which motions jump and which flip is their controller files' tags (airborne, fli
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
 
 from doodles.motion.synth.registry import Registry, default_registry
 from doodles.motion.types import Motion
-
-if TYPE_CHECKING:             # the level file's goal, read by io/ (a layer above): a type only
-    from doodles.io.level_parts import Goal
+from doodles.world.parts import Goal
 
 REACH_TOL_PX = 30.0       # a motion ending this close to the flag has reached it
 

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from doodles.io.level_parts import GROUND_COLOUR, SKY, Colour, Goal, Prop
 from doodles.world.ground import height_at
+from doodles.world.parts import GROUND_COLOUR, SKY, Colour, Goal, Prop
 
 
 @dataclass(frozen=True)
