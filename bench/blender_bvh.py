@@ -36,8 +36,8 @@ from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 from doodles.render.bvh import LEG_CM, BvhMapping  # noqa: E402
 from doodles.render.bvh_mixamo import MIXAMO_JOINTS, MIXAMO_NAMES, pose_2d, pose_3d  # noqa: E402
 from doodles.render.export import export_session  # noqa: E402
+from doodles.services.scene import scene_for  # noqa: E402
 from doodles.services.simulate import simulate_session  # noqa: E402
-from doodles.world.build import scene_for  # noqa: E402
 
 FPS = 30
 CM_BAR = 1.0

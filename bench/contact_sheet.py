@@ -34,7 +34,7 @@ from doodles.io.session import load_session  # noqa: E402
 from doodles.motion.simulate import perform  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
 from doodles.render.gif import paste_cell  # noqa: E402
-from doodles.world.build import scene_for  # noqa: E402
+from doodles.services.scene import scene_for  # noqa: E402
 
 CORPUS = ROOT / "tests" / "corpus"
 SESSION_OF = {("front-flip", "right"): "down-loop-1", ("front-flip", "left"): "up-loop-1",

@@ -44,7 +44,7 @@ from bench.synthesis_check import SPLITS, session_files  # noqa: E402  (the same
 from doodles.character.model import Character, character_from_dict  # noqa: E402
 from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
-from doodles.world.build import scene_for  # noqa: E402
+from doodles.services.scene import scene_for  # noqa: E402
 from doodles.world.camera import Camera  # noqa: E402
 from doodles.world.map3d import PX_PER_M  # noqa: E402
 from doodles.world.perform3d import Result3D, foot_site, simulate_3d  # noqa: E402

@@ -18,7 +18,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from doodles.io.character import default_character  # noqa: E402
 from doodles.motion.simulate import simulate_motions  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
-from doodles.world.build import scene_for  # noqa: E402
+from doodles.services.scene import scene_for  # noqa: E402
 
 
 def doodle(points: int, hz: float = 100.0) -> list[tuple[float, float, float]]:

@@ -74,7 +74,7 @@ from doodles.motion.synth.recover import last_of_stroke  # noqa: E402
 from doodles.motion.synth.registry import default_controllers  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
-from doodles.world.build import scene_for  # noqa: E402
+from doodles.services.scene import scene_for  # noqa: E402
 from doodles.world.goals import airborne_kinds  # noqa: E402
 from doodles.world.scene import flat_scene  # noqa: E402
 

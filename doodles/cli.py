@@ -38,7 +38,7 @@ from doodles.io.level import load_level
 from doodles.io.names import PLAIN_NAME
 from doodles.io.session import Session, load_session
 from doodles.places import BUNDLED_SESSIONS
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 
 EXIT_OK = 0
 EXIT_BAD_INPUT = 2

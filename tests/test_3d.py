@@ -14,8 +14,8 @@ from doodles.character.model import character_from_dict
 from doodles.cli import main
 from doodles.io.character import load_character
 from doodles.io.session import Session, save_session
+from doodles.services.scene import scene_for
 from doodles.services.simulate import simulate_session
-from doodles.world.build import scene_for
 from doodles.world.camera import Camera
 from doodles.world.map3d import PX_PER_M, map_strokes
 from doodles.world.perform3d import foot_site, simulate_3d

@@ -211,7 +211,7 @@ def test_a_draw3d_frame_shows_the_grid():
 
 def test_draw3d_sorts_limbs_far_first_and_casts_a_shadow():
     from doodles.io.character import read_character as load
-    from doodles.world.build import scene_for
+    from doodles.services.scene import scene_for
     from doodles.world.perform3d import simulate_3d
 
     character, scene, camera = load("default"), scene_for(), Camera()
@@ -232,7 +232,7 @@ def test_a_replay_shows_the_frames_simulate_makes():
     the first motion is prepared (a slice a frame, the character standing meanwhile)."""
     from doodles.config import default_config
     from doodles.io.character import read_character as load
-    from doodles.world.build import scene_for
+    from doodles.services.scene import scene_for
     from doodles.world.perform3d import simulate_3d
 
     character, scene, camera = load("default"), scene_for(), Camera()

@@ -27,7 +27,7 @@ def _frames(path: Path) -> list[np.ndarray]:
 def test_a_3d_session_renders_in_3d(tmp_path):
     session = load_session(BUNDLED_SESSIONS / "demo3d.yaml")
     from doodles.io.character import read_character as load
-    from doodles.world.build import scene_for
+    from doodles.services.scene import scene_for
     from doodles.world.camera import Camera
     from doodles.world.perform3d import simulate_3d
     scene = scene_for(session.level, session.character)

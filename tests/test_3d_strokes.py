@@ -11,7 +11,7 @@ from shapes import arc_chain
 from bench.landing3d import measure
 from doodles.character.model import character_from_dict
 from doodles.io.character import load_character
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 from doodles.world.camera import Camera
 from doodles.world.perform3d import simulate_3d
 from doodles.world.place3d import MAX_TURN_DEG_PER_S, TURN_MAX_SHARE

@@ -35,10 +35,10 @@ from doodles.io.session import load_session, session_from_data
 from doodles.motion.synth.recover import RECOVER_S
 from doodles.pipeline import analyze
 from doodles.places import BUNDLED_SESSIONS
+from doodles.services.scene import scene_for
 from doodles.services.simulate import simulate_session
 from doodles.sketch.clock import DRAWING_RANGE_PX, PenClock, session_strokes, stroke_times
 from doodles.sketch.track import MAX_SAMPLES_PER_POINT, PenTrack
-from doodles.world.build import scene_for
 
 SKETCH = default_config().sketch
 PAUSE, REST = SKETCH.pause_s, SKETCH.rest_max_s

@@ -7,8 +7,8 @@ import pytest
 from shapes import GROUND, arc_path, fed, loop_path, polyline_path, stroke
 
 from doodles.pipeline import analyze
+from doodles.services.scene import scene_for
 from doodles.sketch.analyzer import analyze_stroke
-from doodles.world.build import scene_for
 
 
 def on_ground(points, scene):

@@ -23,7 +23,7 @@ from doodles.io.character import load_character as read_character  # noqa: E402
 from doodles.io.character import read_character as load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
 from doodles.places import user_characters_dir  # noqa: E402
-from doodles.world.build import scene_for  # noqa: E402
+from doodles.services.scene import scene_for  # noqa: E402
 
 CHARACTERS = ROOT / "doodles" / "data" / "characters"
 BOBBLE = load_session(ROOT / "doodles/data/sessions/characters/bobble-drawing.yaml").strokes

@@ -20,7 +20,7 @@ from doodles.io.session import load_session
 from doodles.motion.synth.registry import SOUNDS, default_registry
 from doodles.pipeline import analyze
 from doodles.places import BUNDLED_SESSIONS
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 
 ROOT = Path(__file__).resolve().parent.parent
 SESSIONS = BUNDLED_SESSIONS

@@ -20,7 +20,7 @@ from app_helpers import draw_stroke, make_app, post_mouse, settle, tap_tool
 sys.path.insert(0, str(Path(__file__).parent))
 import shapes  # noqa: E402
 
-import doodles.world.build as build  # noqa: E402
+import doodles.services.scene as build  # noqa: E402
 from doodles.app import canvas  # noqa: E402
 from doodles.app.canvas import View, marker_indices  # noqa: E402
 from doodles.app.stage3d import Stage3D  # noqa: E402
@@ -428,7 +428,7 @@ def test_a_point_far_away_costs_what_its_points_cost(monkeypatch):
     pygame.display.init()
     from doodles.app.canvas import InkLayer
     from doodles.config import default_config
-    from doodles.world.build import scene_for
+    from doodles.services.scene import scene_for
     layer = InkLayer(scene_for(), view, default_config().app)
     drawn = []
     from doodles.render import doodle  # the app's doodles are painted by render's

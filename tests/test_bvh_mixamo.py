@@ -26,8 +26,8 @@ from doodles.render.bvh_mixamo import (
     euler_of,
 )
 from doodles.render.export import export_session, session_frames
+from doodles.services.scene import scene_for
 from doodles.services.simulate import simulate_session
-from doodles.world.build import scene_for
 
 FPS = 30
 CONVENTION = {   # Mixamo / HumanIK: joint -> parent

@@ -36,7 +36,7 @@ from doodles.motion.types import Motion
 from doodles.places import user_characters_dir
 from doodles.render.draw import SKY, draw_character, draw_scene, drawn_link_points
 from doodles.render.gif import render_gif
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 from doodles.world.goals import airborne_kinds
 
 DRAWN = [n for n in known_names(CHARACTERS_DIR)

@@ -33,9 +33,6 @@ NO_PYGAME = ("doodles.sketch", "doodles.character", "doodles.motion")
 
 # (importing module, imported module): why it is still so
 KNOWN: dict[tuple[str, str], str] = {
-    ("doodles.world.build", "doodles.io.character"):
-        "building a scene from a level and a character file is a service",
-    ("doodles.world.build", "doodles.io.level"): "building a scene from files (as above)",
     ("doodles.world.plan3d", "doodles.pipeline"):
         "stroke_arrays lives in pipeline.py (being edited for issue 17's live analysis)",
 }

@@ -21,7 +21,7 @@ from doodles.io.names import (
     known_names,
     level_file,
 )
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 
 DEFAULT_LEVEL = {"name": "Meadow", "width": 1280, "height": 720,
                  "ground": [[0, 620], [1280, 620]], "start_x": 200}

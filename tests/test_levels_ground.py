@@ -18,7 +18,7 @@ from doodles.io.names import LEVELS_DIR, known_names
 from doodles.motion.simulate import simulate_motions
 from doodles.motion.synth.ik import flat_offsets
 from doodles.pipeline import analyze
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 from doodles.world.goals import airborne_kinds, goal_reached
 
 CHARACTER = default_character()

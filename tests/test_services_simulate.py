@@ -14,8 +14,8 @@ from doodles.io.level import load_level
 from doodles.io.session import Session, character_session, load_session
 from doodles.motion.simulate import simulate_motions
 from doodles.pipeline import analyze
+from doodles.services.scene import scene_for
 from doodles.services.simulate import character_of, perform_cast, simulate_session
-from doodles.world.build import scene_for
 
 ROOT = Path(__file__).resolve().parent.parent
 STEP = ((100.0, 620.0, 0.0), (140.0, 600.0, 0.2), (180.0, 620.0, 0.4))

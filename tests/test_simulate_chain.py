@@ -16,7 +16,7 @@ from doodles.io.session import load_session
 from doodles.motion.simulate import perform, teleport_px
 from doodles.motion.synth.recover import rest_controllers
 from doodles.pipeline import analyze
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 
 FLIPS = "doodles/data/sessions/flips.yaml"     # stroke 2 starts 200 px from where stroke 1 ends
 

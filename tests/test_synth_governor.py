@@ -35,7 +35,7 @@ from doodles.motion.synth.governor import (
 from doodles.motion.synth.registry import controller_for, default_controllers
 from doodles.motion.synth.runner import Run
 from doodles.pipeline import analyze
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 
 CORPUS = "tests/corpus/tuning/"
 FAST_FLIP = CORPUS + "038_up-loop-3_right_2.json"     # a triple back flip drawn too fast

@@ -14,7 +14,7 @@ from synth_helpers import CHARACTER, SCENE, chain
 from doodles.io.character import read_character as load
 from doodles.motion.simulate import frame_of, perform, timeline_2d
 from doodles.motion.synth.recover import rest_controllers
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 from doodles.world.camera import Camera
 from doodles.world.perform3d import foot_site, simulate_3d
 

@@ -23,7 +23,7 @@ from shapes import arc_path, stroke  # noqa: E402
 from doodles.character.sketch import build_character  # noqa: E402
 from doodles.io.character import new_character_path, save_character  # noqa: E402
 from doodles.io.session import Session, save_session  # noqa: E402
-from doodles.world.build import scene_for  # noqa: E402
+from doodles.services.scene import scene_for  # noqa: E402
 
 # name -> (display name, the drawn figure); very different proportions on purpose
 EXAMPLES = {

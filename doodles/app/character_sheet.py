@@ -17,7 +17,7 @@ from doodles.io.character import read_character as load_character
 from doodles.io.names import character_dirs, known_names
 from doodles.motion.simulate import simulate_motions
 from doodles.render.draw import draw_character
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 
 from .sheets import Sheet, caption
 from .widgets import paint_button

@@ -17,7 +17,7 @@ from doodles.io.level import load_level
 from doodles.io.names import known_names, level_dirs
 from doodles.io.session import load_session
 from doodles.render.draw import draw_scene, draw_stroke
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 
 from . import palette
 from .pointer import PointerInput

@@ -20,7 +20,7 @@ from doodles.io.level import load_level
 from doodles.io.session import MAX_CHARACTERS, Session
 from doodles.render.doodle import draw_ring, draw_tag, feet_of
 from doodles.render.draw import draw_character
-from doodles.world.build import scene_for
+from doodles.services.scene import scene_for
 
 from . import palette
 from .canvas import InkLayer, View

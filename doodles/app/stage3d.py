@@ -42,8 +42,8 @@ from doodles.io.character import read_character as load_character
 from doodles.io.session import Session
 from doodles.motion.parse import ParseState
 from doodles.render import draw3d
+from doodles.services.scene import scene_for
 from doodles.sketch.analyzer import Analyzer
-from doodles.world.build import scene_for
 from doodles.world.camera import Camera, camera_usable
 from doodles.world.map3d import PX_PER_M
 from doodles.world.plan3d import Plan3D, plan_stroke, unrolled_scene

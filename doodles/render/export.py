@@ -90,7 +90,7 @@ def session_frames_3d(session, fps: float):
     """The 3D session performed: (Frame3Ds in world metres, character)."""
     from doodles.character.model import character_from_dict
     from doodles.io.character import load_character
-    from doodles.world.build import scene_for
+    from doodles.services.scene import scene_for
     from doodles.world.camera import Camera
     from doodles.world.perform3d import simulate_3d
     scene = scene_for(session.level, session.character)

@@ -128,7 +128,7 @@ def session_pictures(session, fps: float, size: tuple[int, int]) -> Pictures2D |
     """The session performed (analysis and synthesis done here) and ready to be painted."""
     if getattr(session, "mode", "2d") == "3d":
         from doodles.io.character import read_character as load
-        from doodles.world.build import scene_for
+        from doodles.services.scene import scene_for
         from doodles.world.camera import Camera
         from doodles.world.perform3d import simulate_3d
         scene = scene_for(session.level, session.character)

@@ -24,8 +24,8 @@ from doodles.io.session import Session, character_session
 from doodles.motion.simulate import Frame, simulate_motions
 from doodles.motion.types import Motion
 from doodles.pipeline import analyze
+from doodles.services.scene import scene_for
 from doodles.sketch.types import Gesture
-from doodles.world.build import scene_for
 from doodles.world.camera import Camera
 from doodles.world.perform3d import Frame3D, Result3D, simulate_3d
 from doodles.world.scene import Scene

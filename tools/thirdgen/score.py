@@ -16,7 +16,7 @@ sys.path.insert(0, ROOT)
 from doodles import pipeline  # noqa: E402
 from doodles.config import default_config  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
-from doodles.world.build import scene_for  # noqa: E402
+from doodles.services.scene import scene_for  # noqa: E402
 
 
 def g_str(g):

@@ -1,5 +1,8 @@
 """The Scene for a level and a character: the ground from one, the thresholds from the other.
 
+A service (tests/test_layers.py): it reads the two files (doodles/io/) and builds the 3D
+layer's Scene (doodles/world/scene.py) from them.
+
 jump_threshold and max_step_length follow the character's legs (thesis 4.3.1, Figure
 4.7), with the two factors from config.yaml's motion section.
 """
