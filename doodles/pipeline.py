@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from doodles.config import Config, default_config
+from doodles.motion.doodle import stroke_arrays
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
 from doodles.sketch.analyzer import Analyzer, analyze_stroke
@@ -118,16 +119,3 @@ def analyze(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
         committed = [timed[k][1] if k < len(timed) and timed[k][0] == m else None
                      for k, m in enumerate(motions)]
     return Analysis(tuple(tokens), tuple(gestures), tuple(motions), tuple(committed))
-
-
-def stroke_arrays(stroke: Sequence[Sequence[float]]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """x, y and non-decreasing t of a stroke as float arrays (odd clocks clamped)."""
-    if len(stroke) == 0:
-        empty = np.zeros(0)
-        return empty, empty, empty
-    arr = np.asarray(stroke, dtype=float).reshape(-1, 3)
-    ts = arr[:, 2].copy()
-    ts[~np.isfinite(ts)] = -np.inf
-    ts = np.maximum.accumulate(ts)
-    ts[~np.isfinite(ts)] = 0.0
-    return arr[:, 0], arr[:, 1], ts

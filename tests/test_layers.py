@@ -6,8 +6,8 @@ main.py. A module may import its own layer and the ones below it, never one abov
 the runtime imports between modules have no cycle. Imports inside functions count (they
 run too); imports under `if TYPE_CHECKING:` do not (they never run).
 
-Today's violations are listed in KNOWN, each with its reason; the test also fails when a
-listed one is gone, so the list only shrinks.
+An exception would be listed in KNOWN with its reason (there are none left); the test
+also fails when a listed one is gone, so the list only shrinks.
 """
 
 from __future__ import annotations
@@ -31,11 +31,9 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
 )
 NO_PYGAME = ("doodles.sketch", "doodles.character", "doodles.motion")
 
-# (importing module, imported module): why it is still so
-KNOWN: dict[tuple[str, str], str] = {
-    ("doodles.world.plan3d", "doodles.pipeline"):
-        "stroke_arrays lives in pipeline.py (being edited for issue 17's live analysis)",
-}
+# (importing module, imported module): why it is still so. Empty since issue 15: an
+# entry is a debt with its reason, never a way to let a new upward import in.
+KNOWN: dict[tuple[str, str], str] = {}
 
 
 def layer_of(module: str) -> int | None:

@@ -15,10 +15,11 @@ from synth_helpers import CHARACTER, SCENE, ankles_mean_x, bone_errors, max_sink
 
 from doodles.config import default_config
 from doodles.errors import DataError
+from doodles.motion.doodle import stroke_arrays
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.simulate import simulate_motions
 from doodles.motion.synth.registry import default_registry, load_registry
-from doodles.pipeline import analyze, stroke_arrays
+from doodles.pipeline import analyze
 from doodles.places import CONTROLLERS_DIR
 from doodles.sketch.analyzer import analyze_stroke
 

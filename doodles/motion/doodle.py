@@ -86,3 +86,16 @@ def doodle_of(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray,
     centre = (0.5 * float(seg_x.min() + seg_x.max()), 0.5 * float(seg_y.min() + seg_y.max()))
     return Doodle(g, float(xs[a]), float(xs[b]), float(near.mean()), float(seg_y[top]),
                   float(ts[a]), float(ts[b]), centre)
+
+
+def stroke_arrays(stroke: Sequence[Sequence[float]]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """x, y and non-decreasing t of a stroke as float arrays (odd clocks clamped)."""
+    if len(stroke) == 0:
+        empty = np.zeros(0)
+        return empty, empty, empty
+    arr = np.asarray(stroke, dtype=float).reshape(-1, 3)
+    ts = arr[:, 2].copy()
+    ts[~np.isfinite(ts)] = -np.inf
+    ts = np.maximum.accumulate(ts)
+    ts[~np.isfinite(ts)] = 0.0
+    return arr[:, 0], arr[:, 1], ts

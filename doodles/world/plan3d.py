@@ -19,9 +19,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from doodles.config import Config, default_config
+from doodles.motion.doodle import stroke_arrays
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
-from doodles.pipeline import stroke_arrays
 from doodles.sketch.clock import session_strokes
 from doodles.world.camera import Camera
 from doodles.world.map3d import PX_PER_M, UNROLL_GROUND_Y, UNROLL_START_X, Mapped, map_strokes
