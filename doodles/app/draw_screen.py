@@ -411,7 +411,7 @@ class DrawScreen(Screen):
 
     def choose_character(self, character: str) -> bool:
         """Another character for the same drawing ("replace"): a stage of its own, so
-        max_step_length and jump_threshold follow its legs (doodles.world.build), the
+        max_step_length and jump_threshold follow its legs (doodles.services.scene), the
         strokes read again. In a scene of several it replaces the character the newest
         stroke drove."""
         self.wake()
