@@ -213,3 +213,23 @@ def test_a_leap_s_trailing_foot_trails_either_way(direction):
     assert abs(down.joints[f"ankle_{lead}"][0] - end) <= 2.0
     assert sign * (down.joints[f"ankle_{trail}"][0] - end) < -30.0
     assert abs(frames[-1].joints[f"ankle_{trail}"][0] - end) <= 2.0
+
+
+@pytest.mark.parametrize("kind", ["walk", "tiptoe", "stomp", "stiff-walk"])
+@pytest.mark.parametrize("x1", [1163.0, 1037.0])
+def test_a_flat_slow_step_lifts_its_foot(kind, x1):
+    """A step drawn nearly flat and slowly, either way (tests/corpus/stress 094: a 127 px
+    backward walk over 3.5 s with its apex at the ground) still lifts the swing foot: its
+    lowest point clears 5 cm at leg = 90 cm (the swing toe dragged 3.5 px a frame along
+    the ground), no planted foot moves, and no foot skates."""
+    from tests.synth_helpers import GROUND_Y, motion
+    motions = [motion(kind, 1100.0, x1, 0.0, 3.5)]
+    frames, timings = perform(motions, CHARACTER, SCENE, recover=True)
+    res = check_frames(f"flat {kind}", motions, frames, SCENE, CHARACTER, 60.0, timings)
+    assert res.skate_frames == 0, "\n".join(res.skate_worst)
+    for check in ("planted", "sink", "bones", "speed", "rest"):
+        assert not res.failures[check], "\n".join(res.failures[check])
+    swing = "l" if frames[0].state.endswith("RIGHT") else "r"
+    lowest = max(min(GROUND_Y - f.joints[f"heel_{swing}"][1], GROUND_Y - f.joints[f"toe_{swing}"][1])
+                 for f in frames if f.motion_index == 0)
+    assert lowest >= 5.0 * CHARACTER.skeleton.leg_length(swing) / 90.0

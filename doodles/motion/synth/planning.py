@@ -34,6 +34,8 @@ if TYPE_CHECKING:
     from doodles.motion.synth.body import Body
     from doodles.motion.synth.fsm import ControllerRun
 
+LIFT_MIN_LEG = 0.12          # a step's swing arc is at least this share of the leg high
+
 
 def schedule(run: ControllerRun, first: int, t_from: float) -> list[tuple[float, float]]:
     """State time bounds from `first` on, sharing [t_from, duration_s] by the fractions."""
@@ -125,8 +127,12 @@ def plan_arc(run: ControllerRun, i: int, pose: Pose) -> ArcPlan:
     land = planted_ankle(run.skeleton, side, site, float(run.kfs[last][LINK[f"heel_{side}"]]),
                          run.ground)
     lift_px = max(0.0, -m.apex[1] - run.ground(m.apex[0]))
-    cap = run.param("lift_cap_leg_ratio", 0.45) * run.skeleton.leg_length(side)
-    height = min(lift_px * run.param("lift_scale", 1.0), cap)
+    leg = run.skeleton.leg_length(side)
+    cap = run.param("lift_cap_leg_ratio", 0.45) * leg
+    # a step lifts the foot clear of the ground however flat its arc was drawn (a nearly
+    # flat arc dragged the swing toe along the ground: issue 16, planted feet and skate)
+    low = run.param("lift_min_leg_ratio", LIFT_MIN_LEG) * leg
+    height = min(max(lift_px * run.param("lift_scale", 1.0), low), cap)
     apex_u = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
     start = tuple(pose.joint(f"ankle_{side}"))
     return ArcPlan(run.bounds[i][0], run.bounds[last][1], start, land, site, height,
