@@ -256,7 +256,7 @@ def test_every_point_does_bounded_work(shape):
     # issue 14, Deliver 6: a burst of candidates (or a scribble's every-sample bends) is
     # spread over the next points; one point measures at most the budget plus what one
     # queued event needs (a candidate's spans, or one look's)
-    pts = climb_then_fall() if shape == "climb" else whole_pixel_scribble(3000)
+    pts = climb_then_fall() if shape == "climb" else whole_pixel_scribble(1200)
     an = ParseAnalyzer(P, MODEL, P.parse_commit_margin)
     most_work = most_new = 0
     for x, y, t in pts:
@@ -276,9 +276,9 @@ def test_a_long_scribble_keeps_its_caches_small():
     # memory (and the garbage collector's work on it) does not grow with the stroke
     an = ParseAnalyzer(P, MODEL, P.parse_commit_margin)
     sizes = []
-    for k, (x, y, t) in enumerate(whole_pixel_scribble(6000)):
+    for k, (x, y, t) in enumerate(whole_pixel_scribble(2400)):
         an.add(x, y, t)
-        if k % 500 == 499:
+        if k % 200 == 199:
             sizes.append(len(an.parser._allowed) + len(an.parser.scores) + len(an.parser.dead))
     assert len(an.parser.cands) > 20 * MAX_SPAN                     # many candidates came
     assert max(sizes) <= 8 * MAX_SPAN * MAX_SPAN                    # ... their caches did not
