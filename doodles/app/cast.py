@@ -23,7 +23,7 @@ from doodles.render.doodle import CAST_COLOURS, feet_of
 from doodles.world.scene import Scene
 
 from . import palette
-from .live import Drawing, StrokeRecord
+from .live import Drawing, StrokeRecord, Undoable
 from .performer import Performer
 
 
@@ -70,7 +70,7 @@ def nearest_free(actors: Sequence[Actor], x: float, y: float) -> int | None:
     return min(free, key=lambda i: (actors[i].distance(x, y), i))
 
 
-class CastDrawing:
+class CastDrawing(Undoable):
     """The drawings of all the actors as one: strokes in the order they were begun, and one
     undo history (each entry: the actors whose drawings one step changed)."""
 
@@ -110,14 +110,6 @@ class CastDrawing:
     @property
     def lives(self) -> list:
         return [d.live for d in self.drawings if d.live is not None]
-
-    @property
-    def can_undo(self) -> bool:
-        return bool(self._undo) or self.live is not None
-
-    @property
-    def can_redo(self) -> bool:
-        return bool(self._redo) and self.live is None
 
     def motions(self) -> list[Motion]:
         return [m for d in self.drawings for m in d.motions()]

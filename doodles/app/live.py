@@ -58,7 +58,25 @@ class LiveStroke(StrokeReader):
         return record, found
 
 
-class Drawing:
+class Undoable:
+    """What undo and redo may do, for a history kept as `_undo` and `_redo` stacks beside a
+    stroke in progress (`live`): undo takes back the live stroke or the newest change;
+    redo waits until no stroke is being drawn."""
+
+    _undo: list
+    _redo: list
+    live: LiveStroke | None
+
+    @property
+    def can_undo(self) -> bool:
+        return bool(self._undo) or self.live is not None
+
+    @property
+    def can_redo(self) -> bool:
+        return bool(self._redo) and self.live is None
+
+
+class Drawing(Undoable):
     """All strokes of a session, the one being drawn, and undo/redo as snapshots."""
 
     def __init__(self, scene: Scene, config: Config) -> None:
@@ -68,14 +86,6 @@ class Drawing:
         self.live: LiveStroke | None = None
         self._undo: list[tuple[StrokeRecord, ...]] = []
         self._redo: list[tuple[StrokeRecord, ...]] = []
-
-    @property
-    def can_undo(self) -> bool:
-        return bool(self._undo) or self.live is not None
-
-    @property
-    def can_redo(self) -> bool:
-        return bool(self._redo) and self.live is None
 
     @property
     def feet_apart(self) -> bool:
