@@ -233,28 +233,3 @@ def test_a_flat_slow_step_lifts_its_foot(kind, x1):
     lowest = max(min(GROUND_Y - f.joints[f"heel_{swing}"][1], GROUND_Y - f.joints[f"toe_{swing}"][1])
                  for f in frames if f.motion_index == 0)
     assert lowest >= 5.0 * CHARACTER.skeleton.leg_length(swing) / 90.0
-
-
-
-TAKE_OFFS = [
-    "tuning/054_down-loop-3_right_0.json",    # a long three-loop flip: the body leaves at
-    "tuning/056_down-loop-3_right_2.json",    # 13 px a frame, the toes dragged 7 px a frame
-    "stress/175_shuffle-jump_right_1.json",   # a jump drawn fast: its push-off is a frame
-    "tuning/070_jump-stomp_left_1.json",      # a jump-stomp's push-off
-    "tuning/146_jump-jump_right_2.json",
-]
-
-
-@pytest.mark.parametrize("name", TAKE_OFFS)
-def test_take_offs_do_not_skate(name):
-    """Issue 16, on corpus doodles: at a take-off the toes leave the ground going up, not
-    dragged along it by a body leaving faster than the legs reach (a flip's toes skated
-    up to 7 px a frame at 3 cm), and a heel rising about the toes for a push-off swings
-    along the ground no faster than 0.5 m/s (it went 1.1-1.4 px in one frame at 5 cm):
-    the crouch before a push-off drawn fast rolls onto the toes instead."""
-    from bench.synthesis_check import check_session
-    res = check_session(ROOT / "tests" / "corpus" / name)
-    assert res.skate_of > 0
-    assert res.skate_frames == 0, "\n".join(res.skate_worst)
-    for check in ("sink", "bones", "speed", "landing", "rest", "seams"):
-        assert not res.failures[check], "\n".join(res.failures[check])

@@ -17,8 +17,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from doodles.character.skeleton import LINK
-from doodles.motion.synth.contact import HOLD_FROM_LEG, hold_low_feet
-from doodles.motion.synth.ik import REACH, flat_offsets, planted_ankle
+from doodles.motion.synth.contact import hold_low_feet
+from doodles.motion.synth.ik import REACH, planted_ankle
 from doodles.motion.synth.interp import smoothstep
 from doodles.motion.synth.pose import Draft, foot_points
 
@@ -32,10 +32,6 @@ CATCH_ARC = 0.33             # a foot coming down from the air rises a third of 
 CATCH_ARC_LEG = 0.2          # at most this share of the leg, but a step of more than
 STEP_CLEAR_MIN_PX = 2.0      # this many px lifts the foot at least this share of the leg
 STEP_CLEAR_LEG = 0.17        # (above contact.py's hold band: it goes across clear of the ground)
-ROLL_SPEED_LEG = 0.44        # a heel rising about its planted toe moves along the ground
-                             # at most this many legs a second while below HOLD_FROM_LEG
-                             # (0.4 m/s at leg = 90 cm: under the foot-skate bar's 0.5)
-ROLL_SAMPLES = 24            # ... judged on the state's keyed pitch at this many times
 BEHAVIOURS: dict[str, Callable[[Ctx, Draft], None]] = {}
 EASES: dict[str, Callable[[float], float]] = {
     "linear": lambda u: u, "inout": smoothstep,
@@ -76,8 +72,6 @@ def _planted_target(ctx: Ctx, draft: Draft, side: str) -> tuple[float, float]:
     if foot.planted or side in draft.sites:
         site = draft.sites.get(side, foot.site)
         draft.sites[side] = site
-        if foot.planted:
-            draft.key[LINK[f"heel_{side}"]] = _rolled_pitch(ctx, side, _pitch(draft, side))
         return planted_ankle(run.skeleton, side, site, _pitch(draft, side), run.ground)
     # thesis A.5 PREP: an airborne foot comes down beside the other one during this state
     other = run.entry_feet[ctx.state][run.other(side)]
@@ -101,44 +95,6 @@ def _planted_target(ctx: Ctx, draft: Draft, side: str) -> tuple[float, float]:
     if u >= 1.0:
         draft.sites[side] = site
     return x, y + lift
-
-
-def _rolled_pitch(ctx: Ctx, side: str, pitch: float) -> float:
-    """A planted foot's pitch, its heel rising about the toe no faster along the ground
-    than ROLL_SPEED_LEG while it is low (issue 16: foot skate; a push-off keyed over a
-    few frames swung the heel 1.2 px in one frame at 5 cm): where the keyed pitch rises
-    faster the heel starts rising earlier, in this state for what it keys and the next
-    one plans (a jump's push-off drawn fast is a frame or two long: the crouch before it
-    rolls onto the toes), never later, and from where the state starts (too little time
-    for that speed: it rolls as fast as it must)."""
-    run = ctx.run
-    start, end = run.bounds[ctx.state]
-    if end <= start:
-        return pitch
-    heel_dx, toe_dx, _ = flat_offsets(run.skeleton, side)
-    length = toe_dx - heel_dx
-    leg = run.skeleton.leg_length(side)
-    band = math.asin(min(1.0, HOLD_FROM_LEG * leg / length))
-    link = LINK[f"heel_{side}"]
-
-    def travel(deg: float) -> float:          # the heel's way along the ground, capped
-        return length * (1.0 - math.cos(min(max(math.radians(deg), 0.0), band)))
-
-    now = travel(pitch)
-    if now >= travel(math.degrees(band)) - 1e-9:
-        return pitch
-    ahead = [(k / ROLL_SAMPLES, travel(run.keyed_link(ctx.state, link, k / ROLL_SAMPLES)))
-             for k in range(1, ROLL_SAMPLES + 1)]
-    ahead += [(1.0 + (t - end) / (end - start), travel(angle))      # the next state's
-              for t, angle in run.keyed_next(ctx.state, link, ROLL_SAMPLES)]   # as planned
-    first = travel(run.keyed_link(ctx.state, link, 0.0))
-    # the heel's way per unit of the state's progress: the speed limit, or as fast as
-    # it must go to be where it is keyed at each time from where it starts
-    rate = max([ROLL_SPEED_LEG * leg * (end - start)] + [(way - first) / u for u, way in ahead])
-    need = max([now] + [way - rate * (u - ctx.s) for u, way in ahead if u > ctx.s])
-    if need <= now:
-        return pitch
-    return math.degrees(math.acos(1.0 - need / length))
 
 
 def clamp_reach(draft: Draft, root: tuple[float, float],

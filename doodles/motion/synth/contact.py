@@ -28,9 +28,7 @@ HOLD_SPIN_DEG = 20.0         # ... unless the body has turned this far (a flip's
 HOLD_LAG_LEG = 0.15          # a held foot lags its keyed place by at most this share of the
                              # leg (a body leaving faster than its legs reach drags it)
 LOW_BLEND_PX = 6.0           # a foot's lower point: heel or toe, blended over this height
-PEEL = 1.0                   # ... rising this many px per px pulled beyond it, from the
-                             # ground (8, clear before a skating frame's way, slowed 78 more
-                             # of the corpus's 2514 motions: their take-offs too fast)
+PEEL = 1.0                   # ... rising this many px per px pulled beyond it
 FLIGHT_SWITCH = (0.25, 0.75)  # a flight's low feet are held at take-off, let go by the middle
                              # of these shares of the airborne time, held at the landing site
                              # again from its end
@@ -138,10 +136,9 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
             # HOLD_LAG_LEG of the leg and rises as it is pulled beyond that
             lag = HOLD_LAG_LEG * leg(side)
             held = min(max(anchor, ankle[0] - lag), ankle[0] + lag)
-            peel = min(PEEL * abs(anchor - held), (HOLD_FROM_LEG + HOLD_BAND_LEG) * leg(side))
-            if peel > 0.0:       # ... from the ground, where the keyed foot would sink into it
-                peel += max(-height, 0.0)
-            x, y = held + (ankle[0] - held) * g, ankle[1] + peel * (1.0 - g)
+            peel = min(PEEL * abs(anchor - held), (HOLD_FROM_LEG + HOLD_BAND_LEG) * leg(side)) \
+                * (1.0 - g)
+            x, y = held + (ankle[0] - held) * g, ankle[1] + peel
             # out of the leg's reach the foot rises straight up onto it (pointing the leg
             # at a target out of reach would drag the foot along the ground)
             reach = REACH * 0.999 * (run.skeleton.length(f"thigh_{side}")

@@ -245,42 +245,16 @@ class ControllerRun:
             return None
         return self.flight
 
-    def keyed(self, i: int, s: float) -> np.ndarray:
-        """State i's interpolated keyframe at its progress s (0..1)."""
-        p1 = self.entry_keys[i]
-        p0 = p1 if i == 0 else self.entry_keys[i - 1]
-        p3 = self.next_keys[i]
-        assert p0 is not None and p1 is not None and p3 is not None   # set entering state i
-        return keyed_between(p0, p1, self.kfs[i], p3, s)
-
-    def keyed_link(self, i: int, link: int, s: float) -> float:
-        """One link's angle of state i's interpolated keyframe at its progress s (what
-        keyed() gives that link, without the rest)."""
-        p1 = self.entry_keys[i]
-        p0 = p1 if i == 0 else self.entry_keys[i - 1]
-        p3 = self.next_keys[i]
-        assert p0 is not None and p1 is not None and p3 is not None   # set entering state i
-        return _between(float(p0[link]), float(p1[link]), float(self.kfs[i][link]),
-                        float(p3[link]), s)
-
-    def keyed_next(self, i: int, link: int, count: int) -> list[tuple[float, float]]:
-        """(time, angle) of one link at `count` times over state i + 1 as it is planned
-        now (it starts where state i ends, its keys may yet be limited on entry): what a
-        behaviour may anticipate, never what it is placed by."""
-        j = i + 1
-        if j >= len(self.kfs) or self.entry_keys[i] is None:
-            return []
-        p0, p1, p2 = (float(k[link]) for k in (self.entry_keys[i], self.kfs[i], self.kfs[j]))
-        p3 = float(self.kfs[j + 1][link]) if j + 1 < len(self.kfs) else p2
-        t0, t1 = self.bounds[j]
-        return [(t0 + (t1 - t0) * k / count, _between(p0, p1, p2, p3, k / count))
-                for k in range(1, count + 1)]
-
     def evaluate(self, i: int, t: float) -> tuple[Pose, Draft]:
         """The pose of state i at time t: interpolated keyframe, then the behaviours."""
         start, end = self.bounds[i]
         s = min(1.0, max(0.0, (t - start) / max(end - start, 1e-9)))
-        draft = Draft(self.skeleton, self.keyed(i, s))
+        p1 = self.entry_keys[i]
+        p0 = p1 if i == 0 else self.entry_keys[i - 1]
+        p3 = self.next_keys[i]
+        assert p0 is not None and p1 is not None and p3 is not None   # set entering state i
+        key = keyed_between(p0, p1, self.kfs[i], p3, s)
+        draft = Draft(self.skeleton, key)
         for name, params in self.spec.states[i].behaviours:
             BEHAVIOURS[name](Ctx(self, i, t, s, params), draft)
         if draft.root is None:              # a state with no placement holds the hips still
@@ -355,11 +329,3 @@ class ControllerRun:
         self.state = len(self.kfs) - 1
         self.posed.clear()                       # a trial's poses: not wanted any more
         return self.body_after()
-
-
-def _between(p0: float, p1: float, p2: float, p3: float, s: float) -> float:
-    """interp.keyed_between for one angle: the Catmull-Rom spline from p1 to p2, clipped."""
-    s2 = s * s
-    a = 0.5 * (2.0 * p1 + (p2 - p0) * s + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * s2
-               + (3.0 * (p1 - p2) + p3 - p0) * s2 * s)
-    return min(max(a, min(p1, p2)), max(p1, p2))
