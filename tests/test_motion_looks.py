@@ -230,6 +230,7 @@ def test_a_flat_slow_step_lifts_its_foot(kind, x1):
     for check in ("planted", "sink", "bones", "speed", "rest"):
         assert not res.failures[check], "\n".join(res.failures[check])
     swing = "l" if frames[0].state.endswith("RIGHT") else "r"
-    lowest = max(min(GROUND_Y - f.joints[f"heel_{swing}"][1], GROUND_Y - f.joints[f"toe_{swing}"][1])
+    lowest = max(min(GROUND_Y - f.joints[f"heel_{swing}"][1],
+                     GROUND_Y - f.joints[f"toe_{swing}"][1])
                  for f in frames if f.motion_index == 0)
     assert lowest >= 5.0 * CHARACTER.skeleton.leg_length(swing) / 90.0
