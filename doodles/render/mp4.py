@@ -28,6 +28,9 @@ from doodles.render.progress import Progress, tracked
 INSTALL_HINT = "MP4 export needs imageio-ffmpeg: python -m pip install -e '.[mp4]'"
 CRF = 15                    # x264's constant rate factor (0-51, lower is better): thin lines
                             # stay crisp (imageio-ffmpeg's quality 7)
+PRESET = "veryfast"         # x264's speed: flat colours and thin lines compress well anyway;
+                            # the default ("medium") cost 2-3x the CPU for a smaller file,
+                            # and a 3D export's encoding went past the 5 s a bad file may take
 
 
 class Mp4Unavailable(RuntimeError):
@@ -55,7 +58,7 @@ def encoder_command(ffmpeg_exe: str, size: tuple[int, int], fps: float, path: Pa
     return [ffmpeg_exe, "-y", "-f", "rawvideo", "-vcodec", "rawvideo",
             "-s", f"{size[0]}x{size[1]}", "-pix_fmt", "rgb24",
             "-r", str(Fraction(fps).limit_denominator()), "-i", "-", "-an",
-            "-vcodec", "libx264", "-pix_fmt", "yuv420p", "-crf", str(CRF),
+            "-vcodec", "libx264", "-preset", PRESET, "-pix_fmt", "yuv420p", "-crf", str(CRF),
             "-v", "error", str(path)]
 
 
