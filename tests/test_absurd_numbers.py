@@ -136,6 +136,38 @@ def test_one_timeline_for_a_session_and_it_is_idempotent() -> None:
     assert session_strokes(once, SKETCH) == once
 
 
+def test_a_clock_counting_milli_micro_or_nanoseconds_is_read_in_its_unit() -> None:
+    plain = session_strokes([STROKE], SKETCH)
+    for ticks_per_s, origin in ((1e3, 1.7e12), (1e6, 0.0), (1e9, 1.7e18)):
+        strokes = [with_times([origin + ticks_per_s * t for _, _, t in STROKE])]
+        times = [p[2] for p in session_strokes(strokes, SKETCH)[0]]
+        assert times == pytest.approx([p[2] for p in plain[0]], abs=1e-3)
+
+
+def test_a_clock_run_on_to_1e300_keeps_the_rhythm_at_a_pens_rate() -> None:
+    """Read as seconds, each of its steps was a pause: the 1.8 s stroke lasted 26 s."""
+    strokes = [with_times([t * 1e300 / STROKE[-1][2] for _, _, t in STROKE])]
+    times = [p[2] for p in session_strokes(strokes, SKETCH)[0]]
+    steps = sorted(b - a for a, b in zip(times, times[1:], strict=False))
+    assert steps[(len(steps) - 1) // 2] == pytest.approx(1 / 60)
+    plain = [t for _, _, t in STROKE]
+    ratio = times[-1] / plain[-1]
+    assert times == pytest.approx([ratio * t for t in plain], rel=1e-9, abs=1e-9)
+
+
+def test_strokes_of_few_points_rests_and_the_live_pen_keep_seconds() -> None:
+    # two points an hour apart: an hour's rest, whatever the other strokes
+    few = session_strokes([[[0, 0, 0.0], [5, 0, 3600.0]]] * 3, SKETCH)
+    assert [p[2] for p in few[0]] == pytest.approx([0.0, PAUSE + REST])
+    # a drawn stroke with one long rest is in seconds
+    assert session_strokes([rested(30.0)], SKETCH)[0][-1][2] == pytest.approx(
+        STROKE[-1][2] - (STROKE[HALF][2] - STROKE[HALF - 1][2]) + PAUSE + REST)
+    live = PenTrack(SKETCH)          # the app's own pen: seconds, even at 1 px per 0.3 s
+    for i in range(10):
+        live.add(300 + 3 * i, 600, 0.3 * i)
+    assert live.ts[-1] == pytest.approx(2.7, abs=0.05)
+
+
 def test_the_live_pen_and_a_replay_see_the_same_times() -> None:
     raw = rested(3600)
     live = PenTrack(SKETCH)
@@ -220,14 +252,15 @@ def test_every_command_refuses_in_one_line(tmp_path: Path, capsys, command: str,
     assert captured.err == f"{path}: {problem}\n" and captured.out == ""
 
 
-# The 1e300 clock through the picture and replay commands is the slowest of these (4-6 s
-# each): it runs with the long checks (-m slow); analyze and simulate of it stay here.
-FINITE_SLOW = {("clock reaching 1e300", c) for c in ("render", "export", "play")}
+# The picture and replay commands (0.5-2 s each) run with the long checks (-m slow);
+# analyze and simulate of each stay here. (The 1e300 clock, read as seconds, played 26 s:
+# 4-6 s of CPU, near the bound; read as a clock in no unit, doodles/sketch/clock.py, 0.9 s.)
+FINITE_SLOW = {"render", "export", "play"}
 
 
 @pytest.mark.parametrize("name,command", [
     pytest.param(name, command, id=f"{name}-{command}",
-                 marks=[pytest.mark.slow] if (name, command) in FINITE_SLOW else [])
+                 marks=[pytest.mark.slow] if command in FINITE_SLOW else [])
     for name in ["clock reaching 1e300", "a month's rest", "3d month's rest",
                  "3d at the drawing range's corners"]
     for command in ["analyze", "simulate", "render", "export", "play"]])
@@ -251,7 +284,13 @@ def test_every_command_gives_a_finite_result_quickly(tmp_path: Path, capsys, com
         assert result
 
 
-@pytest.mark.parametrize("name", list(FINITE))
+# four in the default run (an epoch, a clock in no unit, a rest, 3D), all with the long checks
+FINITE_HERE = {"epoch clock", "clock reaching 1e300", "a month's rest", "3d month's rest"}
+
+
+@pytest.mark.parametrize("name", [
+    pytest.param(name, marks=[] if name in FINITE_HERE else [pytest.mark.slow])
+    for name in FINITE])
 def test_absurd_clocks_and_far_points_load_and_simulate_finitely(tmp_path: Path,
                                                                  name: str) -> None:
     strokes, mode = FINITE[name]

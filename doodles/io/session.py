@@ -39,7 +39,13 @@ from doodles.errors import DataError
 from doodles.io.atomic import write_atomic
 from doodles.io.checks import finite_number, mapping, require_keys, short_repr, type_name
 from doodles.io.names import Folders, character_file, level_file
-from doodles.sketch.clock import DRAWING_RANGE_PX, session_strokes, stroke_times
+from doodles.sketch.clock import (
+    DRAWING_RANGE_PX,
+    in_seconds,
+    session_clock,
+    session_strokes,
+    stroke_times,
+)
 
 Stroke = tuple[tuple[float, float, float], ...]   # (x, y, t): screen px, y down; seconds
 
@@ -190,8 +196,9 @@ def cast_timeline(strokes, params) -> tuple[Stroke, ...]:
     busy_end = 0.0                    # the latest end so far, on the new timeline
     raw_busy_end: float | None = None  # ...and in the file's times
     previous: tuple[float, float] | None = None   # the stroke before: (raw start, start)
+    scale, origin = session_clock(strokes, params)
     for stroke in strokes:
-        raw = [float(p[2]) for p in stroke]
+        raw = in_seconds([p[2] for p in stroke], scale, origin)
         first = next((t for t in raw if math.isfinite(t)), None)
         if not stroke or first is None:
             out.append(tuple(stroke) if not stroke else

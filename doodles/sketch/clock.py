@@ -16,9 +16,11 @@ absurd is cut):
     (at least pause_s, so it still splits a line into shuffle steps, thesis 6.1.4), but a
     stroke's rests together add at most rest_max_s beyond that: one long rest counts up to
     pause_s + rest_max_s, later ones as bare pauses. An hour with the pen down is not an
-    hour of standing still, and a clock that jumps at every point (to 1e300, milliseconds
-    written as seconds) cannot make a stroke last longer than
-    rest_max_s + (points x pause_s);
+    hour of standing still;
+  * a session whose steps are mostly rests was not timed in seconds (milliseconds written
+    as seconds, a clock run on to 1e300): it is read in its unit, or at a pen's sample
+    rate (seconds_per_tick), so it plays for as long as it was drawn, not a pause per
+    point. The app's own pen counts seconds, so its live clock (PenClock) never scales;
   * in a session, the wait between two strokes counts at most rest_max_s (the app's replay
     waits less still, app.stroke_gap_max_s).
 Places: a point farther than DRAWING_RANGE_PX from the origin on either axis is no
@@ -68,8 +70,50 @@ class PenClock:
         return self.now
 
 
+# A session's clock counting something other than seconds (seconds_per_tick): a drawn stroke
+# has dozens of steps; one with fewer says nothing of the clock (two points an hour apart
+# are a real rest).
+UNITS_MIN_STEPS = 4
+UNITS = (1e3, 1e6, 1e9)              # milliseconds, microseconds, nanoseconds
+NOMINAL_STEP_S = 1.0 / 60.0          # the slowest pens' sample period (60 Hz)
+
+
+def seconds_per_tick(strokes: Sequence[Sequence[float]], params: SketchParams) -> float:
+    """Seconds per tick of the clock that timed these strokes' points (each a list of raw
+    times): 1, unless most of the steps are rests. No pen rests at most of its samples (one
+    that reports only as it moves still reports every few px), so such a clock does not
+    count seconds: it counts milliseconds, micro- or nanoseconds when dividing by one of
+    UNITS brings its median step under pause_s (the smallest such unit); any other (a clock
+    run on to 1e300) is scaled so its median step is NOMINAL_STEP_S. Its rhythm is kept
+    either way, pauses included (thesis 4.3.2: drawing time is motion time); read as
+    seconds, every step was a pause and a 2 s stroke played for 26 s."""
+    steps: list[float] = []
+    for times in strokes:
+        finite = [float(t) for t in times if math.isfinite(t)]
+        stroke = [b - a for a, b in zip(finite, finite[1:], strict=False) if b > a]
+        if len(stroke) >= UNITS_MIN_STEPS:
+            steps += stroke
+    if not steps:
+        return 1.0
+    steps.sort()
+    median = steps[(len(steps) - 1) // 2]          # the lower median: a step there was
+    if median <= params.pause_s or not math.isfinite(median):
+        return 1.0
+    for unit in UNITS:
+        if median / unit <= params.pause_s:
+            return 1.0 / unit
+    return NOMINAL_STEP_S / median
+
+
+def in_seconds(times: Sequence[float], scale: float, origin: float) -> list[float]:
+    """Raw times as seconds since origin (a raw time), at `scale` seconds per tick."""
+    if scale == 1.0:
+        return [float(t) for t in times]
+    return [(float(t) - origin) * scale for t in times]
+
+
 def stroke_times(times: Sequence[float], params: SketchParams) -> list[float]:
-    """A stroke's raw times as stroke times (PenClock over all of them)."""
+    """A stroke's raw times, in seconds, as stroke times (PenClock over all of them)."""
     clock = PenClock(params)
     return [clock(t) for t in times]
 
@@ -89,11 +133,12 @@ def session_strokes(strokes: Sequence[Sequence[Sequence[float]]],
     out: list[tuple[Point, ...]] = []
     offset = 0.0
     previous_raw_end: float | None = None
+    scale, origin = session_clock(strokes, params)
     for stroke in strokes:
         if not len(stroke):
             out.append(())
             continue
-        raw = [float(p[2]) for p in stroke]
+        raw = in_seconds([p[2] for p in stroke], scale, origin)
         first = next((t for t in raw if math.isfinite(t)), None)
         if previous_raw_end is not None and first is not None:
             gap = first - previous_raw_end
@@ -106,6 +151,14 @@ def session_strokes(strokes: Sequence[Sequence[Sequence[float]]],
         if ends:
             previous_raw_end = max(ends)
     return tuple(out)
+
+
+def session_clock(strokes: Sequence[Sequence[Sequence[float]]],
+                  params: SketchParams) -> tuple[float, float]:
+    """(seconds per tick, the first finite raw time) of a session's strokes' clock."""
+    scale = seconds_per_tick([[p[2] for p in s] for s in strokes], params)
+    origin = next((float(p[2]) for s in strokes for p in s if math.isfinite(p[2])), 0.0)
+    return scale, origin
 
 
 def within_range(x: float, y: float) -> bool:
