@@ -17,6 +17,9 @@ from doodles.io.session import load_session
 from doodles.render import draw3d
 from doodles.world.camera import Camera
 
+# starts the app's loop: with the long checks (.ci/run; alone: python -m pytest -m app)
+pytestmark = pytest.mark.app
+
 arc, chain = screen_arc, arc_chain
 
 

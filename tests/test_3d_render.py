@@ -6,6 +6,7 @@ import dataclasses
 from pathlib import Path
 
 import numpy as np
+import pytest
 from PIL import Image
 
 from doodles.io.session import load_session
@@ -24,6 +25,7 @@ def _frames(path: Path) -> list[np.ndarray]:
     return out
 
 
+@pytest.mark.slow    # with the long checks: a sibling runs in the default one
 def test_a_3d_session_renders_in_3d(tmp_path):
     session = load_session(BUNDLED_SESSIONS / "demo3d.yaml")
     from doodles.io.character import read_character as load

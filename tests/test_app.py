@@ -19,6 +19,9 @@ from doodles.pipeline import analyze  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 from doodles.render import draw  # noqa: E402
 
+# starts the app's loop: with the long checks (.ci/run; alone: python -m pytest -m app)
+pytestmark = pytest.mark.app
+
 
 def test_stroke_moves_the_character_where_it_says(app, tmp_path):
     draw_stroke(app, STEPS)

@@ -22,6 +22,9 @@ from doodles.config import default_config  # noqa: E402
 from doodles.io.level import level_from_data, load_level  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
 
+# starts the app's loop: with the long checks (.ci/run; alone: python -m pytest -m app)
+pytestmark = pytest.mark.app
+
 CAST = ("default", "stilts")
 
 

@@ -25,6 +25,9 @@ from doodles.io.session import load_session  # noqa: E402
 from doodles.places import user_characters_dir  # noqa: E402
 from doodles.services.scene import scene_for  # noqa: E402
 
+# starts the app's loop: with the long checks (.ci/run; alone: python -m pytest -m app)
+pytestmark = pytest.mark.app
+
 CHARACTERS = ROOT / "doodles" / "data" / "characters"
 BOBBLE = load_session(ROOT / "doodles/data/sessions/characters/bobble-drawing.yaml").strokes
 WALK = shapes.stroke(shapes.arc_path(220, 60, 24), shapes.arc_path(280, 60, 24))

@@ -22,6 +22,9 @@ from doodles.app.pointer import TOUCH_MOUSEID  # noqa: E402
 from doodles.config import default_config  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
 
+# starts the app's loop: with the long checks (.ci/run; alone: python -m pytest -m app)
+pytestmark = pytest.mark.app
+
 
 def orange_pixels(app) -> int:
     shot = pygame.surfarray.array3d(app.window)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+import pytest
 from app_helpers import draw_stroke, tap_tool, tool
 from bvh import Bvh
 from PIL import Image
@@ -14,6 +15,9 @@ import shapes  # noqa: E402
 
 from doodles.app import exporter  # noqa: E402
 from doodles.render.bvh_mixamo import MIXAMO_NAMES  # noqa: E402
+
+# starts the app's loop: with the long checks (.ci/run; alone: python -m pytest -m app)
+pytestmark = pytest.mark.app
 
 STEPS = shapes.stroke(shapes.arc_path(200, 95, 32), shapes.arc_path(295, 95, 32))
 

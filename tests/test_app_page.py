@@ -16,6 +16,9 @@ from doodles.app import page
 from doodles.io import session as session_io
 from doodles.io.session import load_session
 
+# starts the app's loop: with the long checks (.ci/run; alone: python -m pytest -m app)
+pytestmark = pytest.mark.app
+
 LIMIT_S = 3.0
 
 

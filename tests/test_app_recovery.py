@@ -35,6 +35,9 @@ from doodles.places import (  # noqa: E402
 )
 from doodles.sketch.types import Gesture  # noqa: E402
 
+# starts the app's loop: with the long checks (.ci/run; alone: python -m pytest -m app)
+pytestmark = pytest.mark.app
+
 STEPS = shapes.stroke(shapes.arc_path(200, 95, 32), shapes.arc_path(295, 95, 32))
 HOP = shapes.stroke(shapes.arc_path(420, 95, 32))
 

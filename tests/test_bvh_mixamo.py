@@ -89,7 +89,7 @@ def worst_gap(path, expected: list[dict[str, np.ndarray]]) -> float:
     return worst
 
 
-@pytest.mark.parametrize("which", ["flips", "demo3d"])
+@pytest.mark.parametrize("which", [pytest.param("flips", marks=pytest.mark.slow), "demo3d"])
 def test_joints_are_named_and_linked_as_mixamo_names_them(which, request):
     _, path, result, simulated = request.getfixturevalue(which)
     doc = Bvh(path.read_text())
@@ -233,6 +233,7 @@ def test_the_2d_mapping_is_the_one_simulated_cm_2d_assumes(flips):
     assert mapping.cm_per_px == pytest.approx(LEG_CM / character.skeleton.leg_length("l"))
 
 
+@pytest.mark.slow    # with the long checks: a sibling runs in the default one
 def test_a_scene_of_two_characters_writes_one_bvh_each(tmp_path, capsys):
     """Session version 2 (issue 18): NAME-1.bvh and NAME-2.bvh, each character with the
     strokes that drive it (as its own one-character session exports), on its own

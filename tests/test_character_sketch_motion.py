@@ -208,9 +208,9 @@ def _must_shows(character, motions, what: str) -> None:
     assert frames[-1].t == pytest.approx(motions[-1].end_time + late, abs=1 / 60), what
 
 
-# the default character and one drawn one in the default run; every drawn one when slow
-CHARACTER_PARAMS = ["default", DRAWN[0], *(pytest.param(n, marks=pytest.mark.slow)
-                                           for n in DRAWN[1:])]
+# the default character in the default run; every drawn one with the long checks (the
+# drawn ones' walks and jumps on the ground run in the default one, below)
+CHARACTER_PARAMS = ["default", *(pytest.param(n, marks=pytest.mark.slow) for n in DRAWN)]
 
 
 @pytest.mark.parametrize("name", CHARACTER_PARAMS)

@@ -38,8 +38,12 @@ def run_here(*args: str) -> subprocess.CompletedProcess:
     importing does) is tested with run."""
     from doodles import cli
     out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        code = cli.main(list(args))
+    argv, sys.argv = sys.argv, [str(MAIN), *args]      # the usage line names main.py
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            code = cli.main(list(args))
+    finally:
+        sys.argv = argv
     return subprocess.CompletedProcess(args, code, out.getvalue(), err.getvalue())
 
 
@@ -176,8 +180,9 @@ def test_simulate_and_render_bad_files(tmp_path: Path, command: list[str], case:
     (["fly"], "main.py: argument COMMAND: invalid choice: 'fly'"),
 ])
 def test_bad_arguments_are_one_line_usage_errors(args: list[str], message: str) -> None:
-    """Issue 13: argparse's two lines (usage, then the error) are one, exit 2."""
-    result = run(*args)
+    """Issue 13: argparse's two lines (usage, then the error) are one, exit 2 (in a real
+    process for one of them: argparse's exit is the process's)."""
+    result = run(*args) if args == ["fly"] else run_here(*args)
     assert result.returncode == 2 and result.stdout == ""
     lines = result.stderr.splitlines()
     assert len(lines) == 1 and lines[0].startswith(message), result.stderr
@@ -187,7 +192,7 @@ def test_bad_arguments_are_one_line_usage_errors(args: list[str], message: str) 
 # --- scene and the app ------------------------------------------------------------------
 
 def test_scene_json() -> None:
-    result = run("scene", "--json")
+    result = run_here("scene", "--json")
     assert result.returncode == 0, result.stderr
     scene = json.loads(result.stdout)
     assert scene == {"width": 1280, "height": 720, "ground_y": 620, "start_x": 200,
@@ -200,7 +205,7 @@ def test_scene_json() -> None:
 
 
 def test_scene_with_names_and_readable_line() -> None:
-    result = run("scene", "--level", "default", "--character", "default")
+    result = run_here("scene", "--level", "default", "--character", "default")
     assert result.returncode == 0
     assert len(result.stdout.splitlines()) == 1
     assert "Meadow" in result.stdout and "128.481" in result.stdout and "84" in result.stdout
@@ -212,7 +217,7 @@ def test_scene_with_names_and_readable_line() -> None:
     (["--character", "../x"], "--character: character '../x' must be a plain name"),
 ])
 def test_scene_bad_names(args: list[str], expected: str) -> None:
-    result = run("scene", "--json", *args)
+    result = run_here("scene", "--json", *args)
     assert result.returncode == 2
     assert result.stderr.startswith(expected) and len(result.stderr.splitlines()) == 1
 
@@ -347,6 +352,7 @@ ODD_STROKES = {
 }
 
 
+@pytest.mark.slow    # 12,000 points among them; tests/test_properties.py's raw points run here
 @needs_analyser
 def test_analyze_odd_but_valid_strokes(tmp_path: Path) -> None:
     files = []
@@ -354,7 +360,7 @@ def test_analyze_odd_but_valid_strokes(tmp_path: Path) -> None:
         path = tmp_path / f"odd{i}.json"
         path.write_text(json.dumps(good_session_data(strokes=strokes)), encoding="utf-8")
         files.append(str(path))
-    result = run("analyze", "--json", *files)
+    result = run_here("analyze", "--json", *files)
     assert result.returncode == 0, result.stderr
     rows = [json.loads(line) for line in result.stdout.splitlines()]
     assert [row["file"] for row in rows] == files
@@ -368,7 +374,7 @@ def test_analyze_real_good_and_bad_files(tmp_path: Path) -> None:
     good = write(tmp_path / "good.yaml", good_session_data())
     bad = write(tmp_path / "bad.yaml", good_session_data(level="a/b"))
     example = REPO_ROOT / "doodles" / "data" / "sessions" / "example.yaml"
-    result = run("analyze", "--json", str(good), str(bad), str(example))
+    result = run_here("analyze", "--json", str(good), str(bad), str(example))
     assert result.returncode == 2
     rows = [json.loads(line) for line in result.stdout.splitlines()]
     assert [row["file"] for row in rows] == [str(good), str(example)]
@@ -380,5 +386,5 @@ def test_analyze_real_good_and_bad_files(tmp_path: Path) -> None:
                                    "apex", "committed_at"}
             # handed to the character live, never before its doodle was drawn (issue 14)
             assert motion["committed_at"] >= motion["end_time"] - 1e-6
-    table = run("analyze", str(example))
+    table = run_here("analyze", str(example))
     assert table.returncode == 0 and table.stdout.startswith(str(example))

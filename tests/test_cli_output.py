@@ -152,6 +152,7 @@ def test_a_3d_session_as_native_bvh_is_refused_in_one_line(tmp_path, capsys, no_
     assert not out.exists()
 
 
+@pytest.mark.slow    # with the long checks: a sibling runs in the default one
 def test_a_3d_session_exports_as_mp4_in_3d(tmp_path):
     pytest.importorskip("imageio_ffmpeg", reason="the mp4 extra is not installed")
     from doodles.render.mp4 import mp4_frame_count

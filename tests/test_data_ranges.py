@@ -308,6 +308,7 @@ def run_scene(home: Path, *args: str) -> subprocess.CompletedProcess:
                           capture_output=True, text=True, env=env, timeout=60, cwd=home)
 
 
+@pytest.mark.slow    # with the long checks: a sibling runs in the default one
 def test_scene_over_broken_files_is_one_line_and_exit_2(tmp_path: Path) -> None:
     (tmp_path / "levels").mkdir()
     (tmp_path / "characters").mkdir()

@@ -119,6 +119,7 @@ def test_forward_kinematics_of_the_file_reproduces_the_animation(flips):
     assert worst < 1e-3            # screen px; the file keeps 6 decimals
 
 
+@pytest.mark.slow    # with the long checks: a sibling runs in the default one
 @pytest.mark.parametrize(("name", "skeleton", "extra"), [
     ("walk.yaml", "native", 0), ("walk.yaml", "mixamo", 1), ("demo3d.yaml", "mixamo", 1)])
 def test_export_session_writes_bvh_without_pygame(tmp_path: Path, name, skeleton, extra):

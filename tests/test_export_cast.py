@@ -74,6 +74,7 @@ def test_each_character_performs_its_own_strokes_from_its_own_start():
     assert [f.joints for f in alone] == [f.joints for f in parts[1].frames]
 
 
+@pytest.mark.slow    # with the long checks: a sibling runs in the default one
 def test_the_gif_draws_every_character_with_its_ring(tmp_path: Path):
     session = two_of_them()
     result = export_session(session, tmp_path / "two.gif", 25, SIZE)
@@ -135,6 +136,7 @@ def test_one_bvh_per_character(tmp_path: Path):
         assert "Hips" in text and "LeftUpLeg" in text
 
 
+@pytest.mark.slow    # with the long checks: a sibling runs in the default one
 def test_the_mp4_of_two_has_every_frame(tmp_path: Path):
     pytest.importorskip("imageio_ffmpeg", reason="the mp4 extra is not installed")
     from doodles.render.mp4 import mp4_frame_count

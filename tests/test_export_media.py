@@ -64,6 +64,7 @@ def test_unknown_suffix_names_the_formats(tmp_path: Path):
         export_session(WALK, tmp_path / "a.png")
 
 
+@pytest.mark.slow    # with the long checks: a sibling runs in the default one
 @pytest.mark.parametrize("size", [(320, 180), (321, 181)])
 def test_mp4_has_one_frame_per_animation_frame(tmp_path: Path, size):
     pytest.importorskip("imageio_ffmpeg", reason="the mp4 extra is not installed")
@@ -128,6 +129,7 @@ def test_cli_export_each_format(tmp_path: Path):
         assert gif.n_frames > 5 and gif.info["duration"] == 50
 
 
+@pytest.mark.slow    # with the long checks: a sibling runs in the default one
 @pytest.mark.parametrize("args,message", [
     (["--out", "OUT/a.gif", "--fps", "30"], "a GIF cannot play 30 fps"),
     (["--out", "OUT/a.webm"], "cannot tell the format"),

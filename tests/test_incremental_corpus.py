@@ -25,6 +25,7 @@ def test_incremental_equals_batch_on_corpus(path):
     assert tuple(seen) == analyze_stroke(points).gestures
 
 
+@pytest.mark.slow    # with the long checks: a sibling runs in the default one
 def test_chains_are_reported_while_drawing():
     """In a chain of doodles every gesture but the last few is out before pen-up."""
     early = total = 0

@@ -100,7 +100,12 @@ def test_every_level_has_a_plan(level: str) -> None:
     assert level in PLANS, f"add a walk, a jump and a flip along levels/{level}.yaml's ground"
 
 
-@pytest.mark.parametrize("level", sorted(PLANS))
+# the default level in the default run, every level with the long checks
+LEVEL_PARAMS = [pytest.param(name, marks=[pytest.mark.slow] if name != "default" else [])
+                for name in sorted(PLANS)]
+
+
+@pytest.mark.parametrize("level", LEVEL_PARAMS)
 def test_every_level_plays_a_walk_a_jump_and_a_flip_on_its_ground(level: str) -> None:
     scene, motions, frames = played(level)
     kinds = {m.kind for m in motions}
@@ -110,7 +115,7 @@ def test_every_level_plays_a_walk_a_jump_and_a_flip_on_its_ground(level: str) ->
     assert sink(frames, scene) <= 1.0
 
 
-@pytest.mark.parametrize("level", sorted(PLANS))
+@pytest.mark.parametrize("level", LEVEL_PARAMS)
 def test_every_landing_is_on_the_local_ground_where_the_doodle_ends(level: str) -> None:
     scene, motions, frames = played(level)
     for kind, dx, gap in landing_errors(motions, frames, scene):

@@ -53,6 +53,7 @@ def test_any_points_give_a_valid_result(points):
     analyze([[list(p) for p in points]], flat_scene())
 
 
+@pytest.mark.slow    # with the long checks: a sibling runs in the default one
 @settings(max_examples=150, deadline=None)
 @given(scribbles, st.floats(0.002, 0.05))
 def test_any_scribble_gives_a_valid_result(steps, dt):

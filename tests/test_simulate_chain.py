@@ -67,6 +67,7 @@ def _perform_in_the_app(motions, character, scene, dt: float = 1 / 60):
     return runs, ready, first_x
 
 
+@pytest.mark.app    # starts the app's loop: with the long checks
 def test_the_app_plays_the_same_timeline_as_simulate():
     """The moves and, after each stroke's last, the recovery to standing (issue 16)."""
     motions, character, scene = _session(FLIPS)

@@ -124,6 +124,7 @@ def clean_chains(draw):
 
 # derandomized: the same 40 chains every run (a margin is a trade, not a proof: a rare
 # chain may read otherwise, bench/latency.py counts how often on the corpus)
+@pytest.mark.slow                     # 40 chains, 3 s: with the long checks
 @settings(max_examples=40, deadline=None, derandomize=True)
 @given(clean_chains())
 def test_committing_early_reads_clean_doodles_as_the_exact_parse_does(points):
@@ -251,7 +252,8 @@ def whole_pixel_scribble(n: int, seed: int = 5):
     return out
 
 
-@pytest.mark.parametrize("shape", ["climb", "scribble"])
+# the long scribbles (1200 and 2400 points, 3-10 s) run with the long checks (-m slow)
+@pytest.mark.parametrize("shape", ["climb", pytest.param("scribble", marks=pytest.mark.slow)])
 def test_every_point_does_bounded_work(shape):
     # issue 14, Deliver 6: a burst of candidates (or a scribble's every-sample bends) is
     # spread over the next points; one point measures at most the budget plus what one
@@ -271,6 +273,7 @@ def test_every_point_does_bounded_work(shape):
     assert not an.queue
 
 
+@pytest.mark.slow
 def test_a_long_scribble_keeps_its_caches_small():
     # the parse's caches hold spans of the last MAX_SPAN candidates only: a long stroke's
     # memory (and the garbage collector's work on it) does not grow with the stroke
