@@ -1,6 +1,7 @@
 """Contact sheets for looking at the motions: one PNG per motion and direction.
 
     python bench/contact_sheet.py [--out DIR] [--frames N] [--split tuning] [--only KIND ...]
+                                  [--landing]
 
 For every motion the controllers know, the first corpus session (tests/corpus/<split>/)
 named after it, drawn each way (NNN_<kind>_right_0.json, NNN_<kind>_left_0.json; a flip
@@ -9,8 +10,11 @@ the app would, the recovery to standing after each stroke included; its key fram
 evenly spaced over the performance, plus the end of every motion) are put side by side,
 each cropped around the character, with the doodle behind it. A motion with no corpus
 session (skip, cartwheel) is drawn from its cheat-sheet card (the controller file's
-sample:, mirrored for leftwards). Under each frame: its time, motion and state. The
-sheets are for people to look at; the figures are bench/synthesis_check.py's.
+sample:, mirrored for leftwards). Under each frame: its time, motion and state, and the
+x of the centre of mass and of the hips. --landing: the N frames are spread from just
+before the first touch-down of a flight to the end of the recovery after it (does the
+landing go on, slow down and stop, or spring back?). The sheets are for people to look
+at; the figures are bench/synthesis_check.py's and bench/landing_check.py's.
 """
 
 from __future__ import annotations
@@ -58,6 +62,23 @@ def key_frames(frames, timings, count: int) -> list:
     return [frames[k] for k in sorted(picks)]
 
 
+def landing_frames(frames, count: int) -> list:
+    """count frames from the last one in the air before the first touch-down of a flight
+    to the end of the recovery after it (all frames evenly, if nothing lands)."""
+    from bench.landing_check import touchdown_states
+    into = touchdown_states()
+    down = next((k for k, f in enumerate(frames)
+                 if f.motion in into and (f.state or "").startswith(into[f.motion])), None)
+    if down is None:
+        return key_frames(frames, [], count)
+    first, last = max(down - 1, 0), down
+    while last + 1 < len(frames) and (frames[last + 1].motion_index == frames[down].motion_index
+                                      or frames[last + 1].motion_index is None):
+        last += 1
+    picks = {first + round(i * (last - first) / max(count - 1, 1)) for i in range(count)}
+    return [frames[k] for k in sorted(picks)]
+
+
 def from_session(path: Path):
     """(strokes, scene, character, motions) of a corpus session, analysed."""
     session = load_session(path)
@@ -89,13 +110,13 @@ def from_card(kind: str, direction: str):
     return strokes, samples.SCENE, character, motions
 
 
-def sheet(source, out: Path, count: int) -> Path:
+def sheet(source, out: Path, count: int, landing: bool = False) -> Path:
     strokes, scene, character, motions = source
     frames, timings = perform(motions, character, scene, recover=True)
-    picks = key_frames(frames, timings, count)
+    picks = landing_frames(frames, count) if landing else key_frames(frames, timings, count)
     w, h = CELL
     font = pygame.font.Font(None, 18)
-    board = pygame.Surface((w * len(picks), h + 34))
+    board = pygame.Surface((w * len(picks), h + 50))
     board.fill((255, 255, 255))
     full = pygame.Surface((scene.width, scene.height))
     for i, frame in enumerate(picks):
@@ -103,6 +124,8 @@ def sheet(source, out: Path, count: int) -> Path:
         label = f"{frame.t:.2f}s {frame.motion or 'rest'}"
         board.blit(font.render(label, True, (0, 0, 0)), (i * w + 4, h + 2))
         board.blit(font.render(frame.state or "", True, (60, 60, 60)), (i * w + 4, h + 18))
+        where = f"CoM x {frame.com[0]:.0f}  hips x {frame.joints['pelvis'][0]:.0f}"
+        board.blit(font.render(where, True, (60, 60, 60)), (i * w + 4, h + 34))
     with atomic_writer(out, binary=True) as stream:
         pygame.image.save(board, stream, "sheet.png")
     return out
@@ -114,6 +137,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--frames", type=int, default=10)
     ap.add_argument("--split", default="tuning")
     ap.add_argument("--only", nargs="*", default=None)
+    ap.add_argument("--landing", action="store_true",
+                    help="frames from the first touch-down to standing")
     args = ap.parse_args(argv)
     pygame.font.init()
     from doodles.motion.synth.registry import default_registry
@@ -126,7 +151,7 @@ def main(argv: list[str] | None = None) -> int:
         for direction in ("right", "left"):
             path = session_for(kind, direction, args.split)
             source = from_session(path) if path is not None else from_card(kind, direction)
-            made = sheet(source, out / f"{kind}_{direction}.png", args.frames)
+            made = sheet(source, out / f"{kind}_{direction}.png", args.frames, args.landing)
             print(f"{kind} {direction}: {path.name if path else 'card'} -> {made}")
     return 0
 

@@ -1,0 +1,253 @@
+"""Landings (issue 16): after touch-down does the body keep going, slow down and stop, or
+does it stop dead and spring back against the travel?
+
+    python bench/landing_check.py [--split tuning stress heldout sessions] [--before REV]
+                                  [--hand] [--worst N]
+
+Every corpus session (tests/corpus/<split>/*.json, the bundled sessions) is analysed and
+performed as the app does (recovery to standing after each stroke, doodles/motion/synth/
+recover.py); --hand adds hand-made moves of every airborne kind in both directions. For
+each motion with a flight and a landing (its state after the `until: contact` one), from
+the last airborne frame to the end of the motion, and on through the recovery to standing
+when the stroke ends there, the horizontal speed of the centre of mass and of the pelvis,
+signed along the travel (+: the way the doodle goes), px per 60 fps frame:
+
+- back/frame: the worst single-frame speed against the travel (0: never goes back)
+- back px:    the most the body goes back against the travel in all (the largest fall of
+              its position along the travel below the farthest it had got)
+- kept 1, 2:  the speed in the first and second frame on the ground as a share of the
+              speed in the last frame in the air (1: keeps it; 0: stops dead)
+- drop px:    how far the body still travels after touch-down (the landing's stopping
+              distance)
+
+per motion kind and direction: how many, the worst (max) and the median. --before REV
+runs the same check on the synthesis of git revision REV (its doodles/ package, exported
+with `git archive` into a temporary folder) on the same data, in the same run, and prints
+both. A benchmark prints figures; tests/test_landing.py asserts the bound on drawn strokes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from collections import defaultdict
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+if "--root" in sys.argv:                       # a revision's doodles/ package (--before)
+    sys.path.insert(0, sys.argv[sys.argv.index("--root") + 1])
+elif str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+import numpy as np  # noqa: E402
+
+BACK_PX = 1.0                  # a landing going back more than this in all is counted
+HAND = [                       # (kind, x0, x1, apex height, seconds, loops): both ways
+    ("jump", 300, 460, 100, 0.9, 0), ("jump", 300, 560, 160, 0.9, 0),
+    ("jump-stomp", 300, 420, 200, 0.9, 0), ("hop", 300, 380, 60, 0.8, 0),
+    ("leap", 300, 520, 150, 1.2, 0), ("front-flip", 300, 520, 220, 2.0, 1),
+    ("back-flip", 380, 600, 240, 2.4, 2), ("cartwheel", 300, 520, 200, 2.0, 1),
+    ("skip", 300, 400, 60, 0.8, 0)]
+
+
+def touchdown_states() -> dict[str, str]:
+    """motion kind -> the name of the state its flight touches down into (the state after
+    its `until: contact` one, in a controller with a flight)."""
+    from doodles.motion.synth.registry import default_controllers
+    out = {}
+    for spec in default_controllers().values():
+        names = [s.name for s in spec.states]
+        flies = any(b == "flight" for s in spec.states for b, _ in s.behaviours)
+        for k, st in enumerate(spec.states[:-1]):
+            if flies and st.until == "contact":
+                out[spec.motion] = names[k + 1]
+    return out
+
+
+def measure(motions, frames, timings) -> list[dict]:
+    """One row per landing in a performed chain (see the module doc)."""
+    states = touchdown_states()
+    com = np.array([f.com[0] for f in frames])
+    pelvis = np.array([f.joints["pelvis"][0] for f in frames])
+    index = np.array([-1 if f.motion_index is None else f.motion_index for f in frames])
+    rows = []
+    for i, m in enumerate(motions):
+        name = states.get(m.kind)
+        own = np.flatnonzero(index == i)
+        if name is None or own.size == 0:
+            continue
+        down = [k for k in own if (frames[k].state or "").startswith(name)]
+        if not down or down[0] < 2:
+            continue
+        k = down[0]
+        end = int(own[-1])
+        while end + 1 < len(frames) and index[end + 1] == -1:   # ... and its recovery
+            end += 1
+        sign = 1.0 if m.end[0] >= m.start[0] else -1.0
+        row = {"kind": m.kind, "dir": "right" if sign > 0 else "left"}
+        for what, x in (("com", com), ("pelvis", pelvis)):
+            along = sign * x[k - 1:end + 1]
+            v = np.diff(along)
+            v_in = sign * (x[k - 1] - x[k - 2])
+            row[what] = {
+                "back_frame": float(max(0.0, -v.min())) if v.size else 0.0,
+                "back_px": float((np.maximum.accumulate(along) - along).max()),
+                "kept1": float(v[0] / v_in) if abs(v_in) > 0.5 and v.size > 0 else None,
+                "kept2": float(v[1] / v_in) if abs(v_in) > 0.5 and v.size > 1 else None,
+                "drop_px": float(along.max() - along[0]),
+                "v_in": float(v_in)}
+        rows.append(row)
+    return rows
+
+
+def corpus_rows(splits, hand: bool) -> tuple[list[dict], list[str]]:
+    from bench.synthesis_check import _CHARACTERS, session_files
+    from doodles.character.model import character_from_dict
+    from doodles.io.character import load_character
+    from doodles.io.session import load_session
+    from doodles.motion.simulate import perform
+    from doodles.pipeline import analyze
+    from doodles.services.scene import scene_for
+    rows, errors = [], []
+    for path in session_files(splits):
+        try:
+            session = load_session(path)
+            if session.mode == "3d":
+                continue
+            if session.character not in _CHARACTERS:
+                _CHARACTERS[session.character] = character_from_dict(
+                    load_character(session.character), f"characters/{session.character}.yaml")
+            scene = scene_for(session.level, session.character)
+            character = _CHARACTERS[session.character]
+            motions = analyze(session.strokes, scene).motions
+            if not motions:
+                continue
+            frames, timings = perform(motions, character, scene, 60.0, recover=True)
+            for row in measure(motions, frames, timings):
+                row["where"] = path.name
+                rows.append(row)
+        except Exception as exc:              # a crash is a failure to report, not to hide
+            errors.append(f"{path.name}: {type(exc).__name__}: {exc}")
+    if hand:
+        rows += hand_rows()
+    return rows, errors
+
+
+def hand_rows() -> list[dict]:
+    """The HAND moves, each alone as a stroke of its own, both ways."""
+    from doodles.io.character import default_character
+    from doodles.motion.simulate import perform
+    from doodles.motion.types import Motion
+    from doodles.world.scene import flat_scene
+    ground = 620.0
+    scene, character = flat_scene(ground_y=ground), default_character()
+    rows = []
+    for kind, x0, x1, h, secs, loops in HAND:
+        for a, b in ((x0, x1), (x1, x0)):
+            m = Motion(kind, loops, 0.0, secs, (a, ground), (b, ground),
+                       ((a + b) / 2, ground - h), "right" if b >= a else "left")
+            frames, timings = perform([m], character, scene, 60.0, recover=True)
+            for row in measure([m], frames, timings):
+                row["where"] = f"hand {kind} {a}->{b}"
+                rows.append(row)
+    return rows
+
+
+def summary(rows: list[dict]) -> dict:
+    """(kind dir) -> figures, and 'all'."""
+    groups: dict = defaultdict(list)
+    for r in rows:
+        groups[f"{r['kind']} {r['dir']}"].append(r)
+        groups["all"].append(r)
+    out = {}
+    for key, rs in sorted(groups.items()):
+        fig: dict = {"n": len(rs)}
+        for what in ("com", "pelvis"):
+            back_f = [r[what]["back_frame"] for r in rs]
+            back = [r[what]["back_px"] for r in rs]
+            worst = max(rs, key=lambda r: r[what]["back_px"])
+            fig[what] = {
+                "back_frame_max": max(back_f), "back_px_max": max(back),
+                "back_px_median": float(np.median(back)),
+                "going_back": sum(b > BACK_PX for b in back),
+                "kept1": _median([r[what]["kept1"] for r in rs]),
+                "kept2": _median([r[what]["kept2"] for r in rs]),
+                "drop_px": float(np.median([r[what]["drop_px"] for r in rs])),
+                "worst": worst["where"]}
+        out[key] = fig
+    return out
+
+
+def _median(xs) -> float | None:
+    xs = [x for x in xs if x is not None]
+    return float(np.median(xs)) if xs else None
+
+
+def _fmt(x) -> str:
+    return "   -" if x is None else f"{x:4.2f}"
+
+
+def print_table(title: str, fig: dict) -> None:
+    print(title)
+    print(f"  {'motion dir':18s} {'n':>4s} | {'CoM: back/frame':>15s} {'back px':>8s} "
+          f"{'(median)':>8s} {'>1px':>5s} {'kept 1, 2':>10s} {'drop px':>7s} | "
+          f"{'pelvis: back/fr':>15s} {'back px':>8s} {'>1px':>5s} {'kept 1, 2':>10s}")
+    for key, f in fig.items():
+        c, p = f["com"], f["pelvis"]
+        print(f"  {key:18s} {f['n']:4d} | {c['back_frame_max']:15.2f} {c['back_px_max']:8.1f} "
+              f"{c['back_px_median']:8.1f} {c['going_back']:5d} "
+              f"{_fmt(c['kept1'])}, {_fmt(c['kept2'])} {c['drop_px']:7.1f} | "
+              f"{p['back_frame_max']:15.2f} {p['back_px_max']:8.1f} {p['going_back']:5d} "
+              f"{_fmt(p['kept1'])}, {_fmt(p['kept2'])}")
+
+
+def before(rev: str, args) -> dict:
+    """The same check on revision `rev`'s synthesis (its doodles/ and bench/), same data."""
+    with tempfile.TemporaryDirectory(prefix="landing-before-") as tmp:
+        archive = subprocess.run(["git", "-C", str(ROOT), "archive", rev, "doodles", "bench"],
+                                 check=True, capture_output=True).stdout
+        subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)
+        (Path(tmp) / "tests").symlink_to(ROOT / "tests")       # the same data
+        cmd = [sys.executable, str(Path(__file__).resolve()), "--root", tmp, "--json",
+               "--split", *args.split] + (["--hand"] if args.hand else [])
+        env = dict(os.environ, PYTHONPATH=tmp)
+        out = subprocess.run(cmd, check=True, capture_output=True, text=True, env=env,
+                             cwd=tmp).stdout
+    return json.loads(out)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--split", nargs="*", default=["tuning", "stress", "heldout", "sessions"],
+                        choices=["tuning", "stress", "heldout", "sessions"])
+    parser.add_argument("--hand", action="store_true", help="and hand-made moves both ways")
+    parser.add_argument("--before", metavar="REV", help="also the synthesis of git REV")
+    parser.add_argument("--worst", type=int, default=0, help="list the N worst landings")
+    parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
+    parser.add_argument("--root", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    rows, errors = corpus_rows(args.split, args.hand)
+    if args.json:
+        print(json.dumps({"summary": summary(rows), "errors": errors}))
+        return
+    if args.before:
+        old = before(args.before, args)
+        print_table(f"before ({args.before}):", old["summary"])
+        for line in old["errors"]:
+            print("  CRASH", line)
+    print_table("now:", summary(rows))
+    for line in errors:
+        print("  CRASH", line)
+    for r in sorted(rows, key=lambda r: -r["com"]["back_px"])[:args.worst]:
+        com, pelvis = r["com"], r["pelvis"]
+        print(f"  {r['where']} {r['kind']} {r['dir']}: CoM back {com['back_px']:.1f} px "
+              f"(worst frame {com['back_frame']:.2f}), pelvis back {pelvis['back_px']:.1f}"
+              f" px, v in {com['v_in']:.2f} px/frame")
+
+
+if __name__ == "__main__":
+    main()
