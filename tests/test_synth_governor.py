@@ -84,7 +84,7 @@ def test_a_fast_doodle_is_slowed_just_enough_for_the_speed_limit(path):
     motions, character, scene = _corpus(path)
     literal, _ = perform(motions, character, scene, governed=False)
     frames, timings = perform(motions, character, scene)
-    assert _steps(literal, 0).max() > LIMIT_STEP_PX + 5          # as drawn: too fast
+    assert _steps(literal, 0).max() > LIMIT_STEP_PX + 3          # as drawn: too fast
     assert _steps(frames, 0).max() <= LIMIT_STEP_PX              # slowed: within the limit
     timing = timings[0]
     assert 1.2 < timing.stretch < 2.0

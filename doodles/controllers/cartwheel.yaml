@@ -34,5 +34,5 @@ states:
   - {name: RISE, keyframe: cart_star, fraction: 0.10, behaviours: [flight]}
   - {name: WHEEL, keyframe: cart_star, fraction: 0.34, until: loops, behaviours: [spin, flight]}
   - {name: OPEN, keyframe: cart_open, fraction: 0.10, until: contact, behaviours: [spin, flight]}
-  - {name: LANDING, keyframe: flip_landing, fraction: 0.12, behaviours: [plant_feet]}
+  - {name: LANDING, keyframe: flip_landing, backward: flip_back_landing, fraction: 0.12, behaviours: [plant_feet]}
   - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.10, behaviours: [plant_feet]}

@@ -21,5 +21,5 @@ states:
   - {name: ASCENT, keyframe: hop_ascent, fraction: 0.21, behaviours: [flight]}
   - {name: DESCENT, keyframe: hop_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: support}}]}
-  - {name: LANDING, keyframe: hop_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: LANDING, keyframe: hop_landing, backward: hop_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
   - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.12, behaviours: [plant_feet]}

@@ -20,5 +20,5 @@ states:
   - {name: ASCENT, keyframe: jumpstomp_ascent, fraction: 0.21, behaviours: [flight]}
   - {name: DESCENT, keyframe: jumpstomp_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: both}}]}
-  - {name: LANDING, keyframe: jumpstomp_landing, fraction: 0.18, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LANDING, keyframe: jumpstomp_landing, backward: jumpstomp_back_landing, fraction: 0.18, behaviours: [{plant_feet: {feet: both}}]}
   - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.06, behaviours: [plant_feet]}

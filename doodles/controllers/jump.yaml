@@ -20,5 +20,5 @@ states:
   - {name: ASCENT, keyframe: jump_ascent, fraction: 0.21, behaviours: [flight]}
   - {name: DESCENT, keyframe: jump_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: both}}]}
-  - {name: LANDING, keyframe: jump_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LANDING, keyframe: jump_landing, backward: jump_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: both}}]}
   - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.12, behaviours: [plant_feet]}

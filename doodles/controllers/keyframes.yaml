@@ -22,6 +22,12 @@ jump_descent: {pelvis: 10, upper_arm_l: 100, upper_arm_r: 100, lower_arm_l: 30, 
                thigh_l: 32, thigh_r: 32, shin_l: 38, shin_r: 38}
 jump_landing: {pelvis: 34, belly: 6, head: -18, upper_arm_l: 45, upper_arm_r: 45, lower_arm_l: 35,
                lower_arm_r: 35, thigh_l: 80, thigh_r: 80, shin_l: 100, shin_r: 100}
+# landing travelling backwards (leftwards; the character faces right): weight back, the
+# trunk upright and the hips straight over the heels, knees forward (thigh half the knee
+# bend), arms forward for balance (issue 16: the forward lean lurched it the wrong way, and
+# rising from a crouch with the hips behind the feet they sprang back 20-30 px)
+jump_back_landing: {base: jump_landing, pelvis: -8, belly: 0, head: -8, upper_arm_l: 45, upper_arm_r: 45,
+                    lower_arm_l: 20, lower_arm_r: 20, thigh_l: 50, thigh_r: 50, shin_l: 100, shin_r: 100}
 
 leap_anticipate: {base: jump_anticipate, thigh_l: 40, shin_l: 90, heel_l: 30, thigh_r: 80, shin_r: 80,
                   upper_arm_l: 40, upper_arm_r: -60}
@@ -40,7 +46,7 @@ leap_back_ascent: {pelvis: -6, upper_arm_l: 120, upper_arm_r: 40, lower_arm_l: 2
                    thigh_l: -35, shin_l: 20, heel_l: 25, thigh_r: 60, shin_r: 80, heel_r: 20}
 leap_back_descent: {pelvis: -4, upper_arm_l: 80, upper_arm_r: 50, lower_arm_l: 20, lower_arm_r: 20,
                     thigh_l: -25, shin_l: 8, heel_l: 4, thigh_r: 45, shin_r: 60, heel_r: 15}
-leap_back_landing: {pelvis: 4, upper_arm_l: 60, upper_arm_r: 45, lower_arm_l: 30, lower_arm_r: 30,
+leap_back_landing: {pelvis: -6, upper_arm_l: 60, upper_arm_r: 45, lower_arm_l: 30, lower_arm_r: 30,
                     thigh_l: 20, shin_l: 55, heel_l: 0, thigh_r: 45, shin_r: 50, heel_r: 10}
 
 hop_anticipate: {pelvis: 25, head: -12, upper_arm_l: 40, upper_arm_r: -40, lower_arm_l: 40, lower_arm_r: 30,
@@ -50,6 +56,8 @@ hop_launch: {pelvis: 8, upper_arm_l: 120, upper_arm_r: 100, lower_arm_l: 20, low
 hop_ascent: {base: hop_launch, thigh_r: 35, shin_r: 55, heel_r: 25}
 hop_descent: {base: hop_launch, upper_arm_l: 80, upper_arm_r: 70, thigh_r: 25, shin_r: 30, heel_r: 0}
 hop_landing: {base: hop_anticipate, thigh_l: 10, shin_l: 90}
+hop_back_landing: {base: hop_landing, pelvis: -6, head: -4, upper_arm_l: 40, upper_arm_r: 20,   # backwards:
+                   thigh_r: 40, shin_r: 80}                   # upright, the hips over the heel
 
 # angry (thesis Figure 6.3; issue 16: it read as a happy jump): the head down, fists
 # pulled up to the chest on the way up (not arms flung up), then arms driven down and
@@ -65,6 +73,8 @@ jumpstomp_descent: {pelvis: 15, head: 15, upper_arm_l: 40, upper_arm_r: 40, lowe
 jumpstomp_landing: {pelvis: 30, belly: 6, head: 15, upper_arm_l: 35, upper_arm_r: 35, lower_arm_l: 10,
                     lower_arm_r: 10, thigh_l: 85, thigh_r: 85, shin_l: 100, shin_r: 100, heel_l: 0,
                     heel_r: 0}
+# ... travelling backwards the trunk stays over the heels (see jump_back_landing), still angry
+jumpstomp_back_landing: {base: jumpstomp_landing, pelvis: -6, belly: 0, head: 12, thigh_l: 50, thigh_r: 50}
 
 # --- flips (thesis A.2, [Muy1955]) ---
 flip_crouch: {base: jump_anticipate, upper_arm_l: -50, upper_arm_r: -50}
@@ -80,10 +90,7 @@ flip_spin: {base: flip_curl}
 flip_uncurl: {pelvis: 8, upper_arm_l: 120, upper_arm_r: 120, lower_arm_l: 20, lower_arm_r: 20,
               thigh_l: 35, thigh_r: 35, shin_l: 40, shin_r: 40}
 flip_landing: {base: jump_landing}
-# landing travelling backwards: weight back, the trunk upright over the heels, arms
-# forward for balance (issue 16: the forward lean lurched it the wrong way)
-flip_back_landing: {base: jump_landing, pelvis: 6, belly: 0, head: -8, upper_arm_l: 75, upper_arm_r: 75,
-                    lower_arm_l: 20, lower_arm_r: 20, thigh_l: 75, thigh_r: 75, shin_l: 95, shin_r: 95}
+flip_back_landing: {base: jump_back_landing}     # travelling backwards (see jump_back_landing)
 
 # --- walk, tiptoe, stomp, stiff-walk (thesis A.3, [Wil2001]); swing foot = left ---
 walk_down: {pelvis: 6, upper_arm_l: 28, upper_arm_r: -28, lower_arm_l: 25, lower_arm_r: 15,

@@ -28,11 +28,13 @@ keyframes:
   skip_float: {base: skip_drive, thigh_r: 10, shin_r: 25, heel_r: 20}
   skip_land: {pelvis: 16, upper_arm_l: 10, upper_arm_r: 30, lower_arm_l: 40, lower_arm_r: 50,
               thigh_r: 35, shin_r: 50, thigh_l: 40, shin_l: 60, heel_l: 10}
+  # skipping backwards (leftwards, facing right): the trunk upright, the hips over the heel
+  skip_back_land: {base: skip_land, pelvis: -4, upper_arm_l: 20, upper_arm_r: 10, thigh_r: 25, shin_r: 50}
 states:
   - {name: GATHER, keyframe: skip_gather, fraction: 0.16, behaviours: [{plant_feet: {feet: support}}]}
   - {name: DRIVE, keyframe: skip_drive, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
   - {name: FLOAT, keyframe: skip_float, fraction: 0.22, behaviours: [flight]}
   - {name: DESCENT, keyframe: hop_descent, fraction: 0.20, until: contact,
      behaviours: [{flight: {lands_on: support}}]}
-  - {name: LAND, keyframe: skip_land, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: LAND, keyframe: skip_land, backward: skip_back_land, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
   - {name: STEP, keyframe: stand, fraction: 0.18, behaviours: [plant_feet]}

@@ -9,7 +9,9 @@ params:
   catch_lift_px: 14        # the stepping foot comes down on an arc this high
   catch_by: 0.8            # ... and is down by this share of SETTLE (then it settles)
 keyframes:
-  recover_lift: {base: stand, pelvis: 4, thigh_l: 30, shin_l: 45, heel_l: 15}
+  # the knee lifted high enough that the stepping foot rises clear of the ground at once
+  # (lifted less, it was held low and then whipped across: a recovery slowed past 1 s)
+  recover_lift: {base: stand, pelvis: 4, thigh_l: 45, shin_l: 70, heel_l: 15}
 states:
   - {name: GATHER, side: swing, keyframe: recover_lift, fraction: 0.35,
      behaviours: [{plant_feet: {feet: support}}]}

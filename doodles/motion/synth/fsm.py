@@ -45,9 +45,12 @@ MAX_DURATION_S = 120.0       # ...and one "drawn" longer (only a caller that ski
                              # planning and the governor's trial sample the motion's own time
 EVENT_BISECTIONS = 10        # an event is timed to 1/1024 of its state's length
 SEAM_BLEND_S = 0.12          # the hips ease from the last motion into this one over this long
-LANDING_CARRY_S = 0.25       # after touch-down the hips keep the contact velocity, absorbed
+LANDING_CARRY_S = 0.25       # after touch-down the hips keep the contact's fall, absorbed
                              # over this long (thesis A.1 LANDING; issue 16: no stop dead),
-LANDING_CARRY_LEG = 0.25     # the hips carried at most this share of the leg past the keyframe
+LANDING_CARRY_LEG = 0.25     # the hips carried at most this share of the leg below the keyframe
+LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the CoM on its way
+LANDING_FIT_PX = 0.05        # ... until it is this close
+LANDING_MAX_POWER = 4.0      # the CoM slows as (1 - u)^p after touch-down, p at most this
 
 
 class ControllerRun:
@@ -87,6 +90,8 @@ class ControllerRun:
         self.spin: SpinPlan | None = None
         self.flight_state: int | None = None            # ... the flight's, on entering this
         self.landing_sites: dict[str, float] = {}
+        # after the flight touches down: (its state, when, the CoM's x then, where it rests)
+        self.touchdown: tuple[int, float, float, float] | None = None
         self.state = 0                      # the state of the pose last asked for
         self.last_feet = body.feet
         self.end_body: Body | None = None
@@ -221,6 +226,11 @@ class ControllerRun:
                 feet[side] = Foot(False, ankle[0], ankle, pitch)
         self.last_feet = feet
         self.ends[i] = t
+        if landing and self.flight is not None and self.touchdown is None:
+            sides = tuple(self.landing_sites) or SIDES
+            rest = (sum(self.landing_sites.get(s, feet[s].site) for s in sides) / len(sides)
+                    + planning.rest_offset(self, self.kfs[-1], sides))
+            self.touchdown = (i, t, float(pose.com[0]), rest)
         if i + 1 < len(self.kfs):
             if t < self.bounds[i][1] - 1e-9:            # ended early on its event: the
                 self.bounds = planning.schedule(self, i + 1, t)   # rest share what is left
@@ -270,6 +280,8 @@ class ControllerRun:
                           r0[1] + (draft.root[1] - r0[1]) * w)
         if i > 0 and self.spec.states[i - 1].until == "contact" and draft.sites:
             draft.root = self._carried(i, t, draft)
+        if self.touchdown is not None and i > self.touchdown[0] and draft.sites:
+            draft.root = self._com_at(self.landing_x(t), draft)
         hold_low_feet(self, i, t, draft)
         pose = solve(draft)
         free = tuple(side for side in SIDES if side not in draft.sites)
@@ -279,24 +291,65 @@ class ControllerRun:
 
     def _carried(self, i: int, t: float, draft: Draft) -> tuple[float, float]:
         """The hips after touch-down (state i follows the landing): where the behaviours
-        put them, plus the flight's velocity at contact carried on and absorbed, the
-        offset v * tau * (1 - tau / T)^2 (its speed is v at contact and 0 at T)."""
+        put them, plus the flight's fall at contact carried on and absorbed, the offset
+        v * tau * (1 - tau / T)^2 (its speed is v at contact and 0 at T). A fall that would
+        carry the hips more than LANDING_CARRY_LEG of the leg down is absorbed sooner (T
+        shorter, the same speed at contact), not cut off there. Along the ground the CoM
+        is on its own way (landing_x)."""
         assert draft.root is not None                # the behaviours placed the hips
         if self.flight is None:
             return draft.root
         t_c = self.ends[i - 1]
-        span = min(LANDING_CARRY_S, self.bounds[i][1] - t_c)
+        h = 1e-3
+        a, b = self.flight.com_at(t_c - h), self.flight.com_at(t_c)
+        fall = (b[1] - a[1]) / h
+        cap = LANDING_CARRY_LEG * self.skeleton.leg_length(self.support)
+        # the offset peaks at tau = T / 3, at 4 / 27 v T
+        span = min(LANDING_CARRY_S, self.bounds[i][1] - t_c,
+                   27.0 * cap / (4.0 * max(abs(fall), 1e-9)))
         tau = t - t_c
         if span <= 0 or not 0.0 < tau < span:
             return draft.root
-        h = 1e-3
-        a, b = self.flight.com_at(t_c - h), self.flight.com_at(t_c)
-        g = tau * (1.0 - tau / span) ** 2
-        dx, dy = (b[0] - a[0]) / h * g, (b[1] - a[1]) / h * g
-        cap = LANDING_CARRY_LEG * self.skeleton.leg_length(self.support)
-        scale = min(1.0, cap / max(math.hypot(dx, dy), 1e-9))   # a crash-landing is absorbed
-        root = (draft.root[0] + dx * scale, draft.root[1] + dy * scale)       # by the legs
-        return clamp_reach(draft, root, draft.targets)
+        dy = fall * tau * (1.0 - tau / span) ** 2
+        return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
+
+    def landing_x(self, t: float) -> float:
+        """Where the CoM is along the ground at time t after touch-down (thesis A.1 LANDING
+        keeps the ground-contact velocity and absorbs it; Figure A.6 ends at rest; issue
+        16: landings stopped dead and sprang back). It goes on the way it flew at the
+        flight's speed, slows without turning back and comes to rest over the feet by the
+        motion's end: the cubic from the contact (that speed) to the rest (none), or, when
+        the legs could not reach far enough ahead for it to slow that gently
+        (planning.reach_for_landing), (1 - u)^p, slowing faster from as near that speed as
+        p <= LANDING_MAX_POWER allows. Landing already past its rest (no lead), it eases
+        back by the least it must."""
+        assert self.touchdown is not None and self.flight is not None
+        _, t_c, x_c, rest = self.touchdown
+        span = max(self.duration_s - t_c, 1e-9)
+        u = min(1.0, max(0.0, (t - t_c) / span))
+        fl = self.flight
+        speed = max(0.0, self.dir * (fl.end[0] - fl.start[0]) / max(fl.t1 - fl.t0, 1e-9))
+        lead = self.dir * (rest - x_c)
+        if lead <= 1e-6:
+            return x_c + (rest - x_c) * smoothstep(u)
+        m = speed * span / lead                 # the contact speed in lead per motion time
+        if m >= 2.0:
+            return rest - self.dir * lead * (1.0 - u) ** min(m, LANDING_MAX_POWER)
+        way = 3.0 * u * u - 2.0 * u ** 3 + m * (u - 2.0 * u * u + u ** 3)   # 0 .. 1, rising
+        return x_c + self.dir * lead * way
+
+    def _com_at(self, want: float, draft: Draft) -> tuple[float, float]:
+        """The hips moved along the ground so that the solved body's CoM is at x `want`:
+        the keyframes pose the body, the legs (IK, feet planted) take up the difference."""
+        assert draft.root is not None                # the behaviours placed the hips
+        root = draft.root
+        for _ in range(LANDING_FIT_STEPS):
+            miss = want - float(solve(draft).com[0])
+            if abs(miss) < LANDING_FIT_PX:
+                break
+            root = clamp_reach(draft, (root[0] + miss, root[1]), draft.targets)
+            draft.root = root
+        return root
 
     def pose_at_tau(self, tau: float) -> tuple[Pose, Draft]:
         """The pose at time tau of the motion's own clock (0 .. duration_s)."""

@@ -13,11 +13,11 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from doodles.character.skeleton import LINK
+from doodles.character.skeleton import LINK, relative_angles
 from doodles.config import default_config
 from doodles.motion.synth.body import SIDES
 from doodles.motion.synth.flight import FlightPlan, plan_flight
-from doodles.motion.synth.ik import planted_ankle, site_of
+from doodles.motion.synth.ik import planted_ankle, site_of, two_link_ik
 from doodles.motion.synth.interp import keyed_between
 from doodles.motion.synth.limits import (
     MIN_GROUND_SHARE,
@@ -28,13 +28,15 @@ from doodles.motion.synth.limits import (
     min_spin_time,
 )
 from doodles.motion.synth.plans import ArcPlan, SpinPlan
-from doodles.motion.synth.pose import Draft, Pose
+from doodles.motion.synth.pose import Draft, Pose, keyed_absolute
 
 if TYPE_CHECKING:
     from doodles.motion.synth.body import Body
     from doodles.motion.synth.fsm import ControllerRun
 
 LIFT_MIN_LEG = 0.12          # a step's swing arc is at least this share of the leg high
+LANDING_LEAD_LEG = 0.3       # a landing's feet reach at most this share of the leg ahead
+                             # of where the body comes to rest over them (issue 16)
 
 
 def schedule(run: ControllerRun, first: int, t_from: float) -> list[tuple[float, float]]:
@@ -148,15 +150,16 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
     last = run.run_of(i, "flight")
     lands_on = (run.uses(last, "flight") or {}).get("lands_on", "both")
     feet = (run.support,) if lands_on == "support" else SIDES
-    key = run.kfs[last]
+    keyed = run.kfs[last]
+    down = (lowest_foot(run, keyed, feet),) if lands_on == "lead" else feet
+    key = run.kfs[last] = reach_for_landing(run, i, last, pose, down)
     draft = Draft(run.skeleton, key)
     sites = {s: site_of(run.skeleton, s, tuple(draft.relative(f"heel_{s}")),
                         tuple(draft.relative(f"toe_{s}")), float(key[LINK[f"heel_{s}"]]))
              for s in feet}
     root_x = run.motion.end[0] - sum(sites.values()) / len(sites)
     if lands_on == "lead":          # the foot that lands first (the lower one) on the end
-        lead = min(feet, key=lambda s: min(draft.relative(f"heel_{s}")[1],
-                                           draft.relative(f"toe_{s}")[1]))
+        lead = lowest_foot(run, key, feet)
         root_x = run.motion.end[0] - sites[lead]
         feet = (lead,)              # ... and the other comes down beside it (plant_feet)
     root_y = max(planted_ankle(run.skeleton, s, root_x + sites[s],
@@ -165,6 +168,12 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
     com = draft.relative_com()
     end = (root_x + com[0], root_y + com[1])
     apex = flight_apex(run, i)
+    # the CoM lands short of where the keyframe put it (the feet reach ahead): the flight
+    # keeps its shape, peaking as far through it as it did (so it falls as fast)
+    was = end[0] - rest_offset(run, key, down) + rest_offset(run, keyed, down)
+    if abs(was - pose.com[0]) > 1e-6:
+        apex = (pose.com[0] + (apex[0] - pose.com[0]) * (end[0] - pose.com[0])
+                / (was - pose.com[0]), apex[1])
     t0, t1, margin = run.bounds[i][0], run.bounds[last][1], run.param("apex_margin_px", 8.0)
     plan = plan_flight(t0, t1, tuple(pose.com), end, apex, margin)
     if feet_clear_apex(run, i):    # the CoM that far above the drawn apex as the body at
@@ -172,6 +181,81 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
         lifted = (apex[0], apex[1] + feet_below_com(run, i, key))
         plan = plan_flight(t0, t1, tuple(pose.com), end, lifted, margin)
     return plan, {s: root_x + sites[s] for s in feet}
+
+
+def lowest_foot(run: ControllerRun, key: np.ndarray, feet: tuple[str, ...]) -> str:
+    """The foot of `key` whose heel or toe is lowest (the one a leap lands on first)."""
+    draft = Draft(run.skeleton, key)
+    return min(feet, key=lambda s: min(draft.relative(f"heel_{s}")[1],
+                                       draft.relative(f"toe_{s}")[1]))
+
+
+def rest_offset(run: ControllerRun, key: np.ndarray, feet: tuple[str, ...]) -> float:
+    """The body posed as `key` with its feet planted: its CoM's x from their sites' mean."""
+    draft = Draft(run.skeleton, key)
+    sites = [site_of(run.skeleton, s, tuple(draft.relative(f"heel_{s}")),
+                     tuple(draft.relative(f"toe_{s}")), float(key[LINK[f"heel_{s}"]]))
+             for s in feet]
+    return float(draft.relative_com()[0]) - sum(sites) / len(sites)
+
+
+def landing_lead(run: ControllerRun, i: int, last: int, pose: Pose) -> float:
+    """How far (px, along the travel) the CoM goes on after touch-down, slowing to rest over
+    the feet (thesis A.1 LANDING keeps the ground-contact velocity and absorbs it): at the
+    flight's speed slowing evenly to 0 by the motion's end, at most LANDING_LEAD_LEG."""
+    t0, t1 = run.bounds[i][0], run.bounds[last][1]
+    speed = run.dir * (run.motion.end[0] - float(pose.com[0])) / max(t1 - t0, 1e-9)
+    after = max(run.duration_s - t1, 0.0)
+    return min(max(speed, 0.0) * after / 2.0,
+               LANDING_LEAD_LEG * run.skeleton.leg_length(run.support))
+
+
+def reach_for_landing(run: ControllerRun, i: int, last: int, pose: Pose,
+                      feet: tuple[str, ...]) -> np.ndarray:
+    """The flight's last keyframe with its landing feet's ankles moved along the ground's
+    direction (alike, as high under the hips as keyed; the legs by IK) so that at touch-down
+    the feet are landing_lead() ahead of where the body will stand over them: the CoM then
+    goes on the way it flew and comes to rest over the feet, instead of stopping dead and
+    springing back (issue 16: a jump landed with its CoM 12 px past its feet, a flip's
+    crouch put it 35 px past, and both went back against the travel as they stood up). The
+    hips are as high at touch-down as the keyframe has them, so the fall is absorbed as
+    before. Leftwards the body, facing right, reaches back."""
+    key = run.kfs[last]
+    want = rest_offset(run, run.kfs[-1], feet) - run.dir * landing_lead(run, i, last, pose)
+    draft = Draft(run.skeleton, key)
+    ankles = {s: tuple(draft.relative(f"ankle_{s}")) for s in feet}
+
+    def reached(shift: float) -> np.ndarray:          # the landing legs only (a leap's
+        absolute = keyed_absolute(key, 0.0)           # trailing one keeps its keyframe)
+        for s in feet:
+            thigh, shin = two_link_ik((0.0, 0.0), (ankles[s][0] + shift, ankles[s][1]),
+                                      run.skeleton.length(f"thigh_{s}"),
+                                      run.skeleton.length(f"shin_{s}"))
+            absolute[LINK[f"thigh_{s}"]], absolute[LINK[f"shin_{s}"]] = thigh, shin
+        rel, out = relative_angles(absolute), key.copy()
+        for s in feet:
+            for link in (LINK[f"thigh_{s}"], LINK[f"shin_{s}"]):
+                out[link] += (rel[link] - out[link] + 180.0) % 360.0 - 180.0
+        return out
+
+    def miss(shift: float) -> float:
+        return rest_offset(run, reached(shift), feet) - want
+
+    if abs(miss(0.0)) < 0.05:
+        return key
+    far = run.skeleton.leg_length(run.support)
+    lo, hi = -far, far
+    m_lo, m_hi = miss(lo), miss(hi)
+    if m_lo * m_hi > 0:                     # out of reach: as near as the legs allow
+        return reached(lo if abs(m_lo) < abs(m_hi) else hi)
+    for _ in range(24):
+        mid = 0.5 * (lo + hi)
+        m_mid = miss(mid)
+        if (m_mid > 0) == (m_lo > 0):
+            lo, m_lo = mid, m_mid
+        else:
+            hi = mid
+    return reached(0.5 * (lo + hi))
 
 
 def flight_apex(run: ControllerRun, i: int) -> tuple[float, float]:
