@@ -70,7 +70,7 @@ from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
 from doodles.motion.simulate import perform, rest_body  # noqa: E402
 from doodles.motion.synth.governor import MAX_STRETCH  # noqa: E402
-from doodles.motion.synth.recover import last_of_stroke  # noqa: E402
+from doodles.motion.synth.recover import last_of_stroke, rest_controllers  # noqa: E402
 from doodles.motion.synth.registry import default_controllers  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
@@ -117,6 +117,7 @@ class Result:
     errors: list = field(default_factory=list)
     stretches: list = field(default_factory=list)      # every motion's stretch (1.0: literal)
     teleports: int = 0
+    travels: int = 0
     skate_frames: int = 0          # frames with a skating foot (the foot-skate ratio's top)
     skate_of: int = 0              # ... of this many frames
     skate_worst: list = field(default_factory=list)
@@ -136,6 +137,7 @@ class Result:
         self.errors.extend(other.errors)
         self.stretches.extend(other.stretches)
         self.teleports += other.teleports
+        self.travels += other.travels
         self.skate_frames += other.skate_frames
         self.skate_of += other.skate_of
         self.skate_worst.extend(other.skate_worst)
@@ -230,6 +232,7 @@ def check_frames(name: str, motions, frames, scene, character, fps: float,
     if timings is not None:
         res.stretches = [t.stretch for t in timings]
         res.teleports = sum(t.teleported for t in timings)
+        res.travels = sum(t.travelled for t in timings)
     for i, m in enumerate(motions):
         rows = np.flatnonzero(index == i)
         tag = f"{name} #{i} {m.kind}"
@@ -323,13 +326,23 @@ def _rest_checks(res: Result, name: str, motions, frames, pts, index, scene, cha
     if timings is None:
         return
     stand = next(iter(default_controllers().values())).keyframes["stand"]
+    names = {s.name for spec in rest_controllers().values() for s in spec.states}
+
+    def recovering(state: str | None) -> bool:   # or at rest; not the jump to a far
+        return state is None or any(state == n or state.startswith(n + "_")   # stroke
+                                    for n in names)
+
     for i, m in enumerate(motions):
         if not last_of_stroke(motions, i):
             continue
         end = timings[i].t_end
-        rows = [k for k, f in enumerate(frames)
-                if f.motion_index is None and end < f.t <= end + REST_S
-                and (k == 0 or index[k - 1] == i or frames[k - 1].motion_index is None)]
+        rows = []
+        for k, f in enumerate(frames):
+            if f.motion_index is None and end < f.t <= end + REST_S \
+                    and (k == 0 or index[k - 1] == i or frames[k - 1].motion_index is None):
+                if not recovering(f.state) and rows:
+                    break                            # the recovery is over: what follows
+                rows.append(k)
         tag = f"{name} #{i} {m.kind}"
         if not rows:
             res.add("rest", False, f"{tag}: no recovery after the stroke")
@@ -451,7 +464,8 @@ def print_report(res: Result, show: int) -> None:
             f"{m} {st} {n}" for (m, st), n in sorted(res.skate_by.items(), key=lambda kv: -kv[1])))
     for line in res.skate_worst[:show]:
         print(f"  skate: {line}")
-    print(f"teleports {res.teleports} (a new stroke far from the character: placed at its start)")
+    print(f"teleports {res.teleports} (placed at a far stroke's start in one frame), travels "
+          f"{res.travels} (jumped there first; their frames count in speed and seams)")
     speed = res.animated_s / max(res.synth_s, 1e-9)
     print(f"{res.animated_s:.1f} s of animation synthesised in {res.synth_s:.1f} s: "
           f"{speed:.0f}x real time")

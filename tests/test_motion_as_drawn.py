@@ -118,7 +118,7 @@ def test_the_next_stroke_starts_from_standing_without_a_snap():
     first = chain(("walk", 200, 290, 30, 0.6), ("leap", 290, 520, 150, 1.6))
     second = [dataclasses.replace(m, stroke=1) for m in chain(("walk", 520, 610, 30, 0.6))]
     frames, timings = perform(first + second, CHARACTER, SCENE, recover=True)
-    assert not timings[-1].teleported
+    assert not timings[-1].teleported and not timings[-1].travelled
     assert max_step(frames) <= 40.0
 
 

@@ -1,12 +1,12 @@
 """A chain of strokes played by `simulate` and by the app's Performer: the same rule for
-where the character starts (a new stroke far away: it is placed at the stroke's start) and
-the same timing (each run's own end, slowed motions included)."""
+where the character starts (a new stroke far away: it jumps to the stroke's start first)
+and the same timing (each run's own end, slowed motions included)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-from synth_helpers import ankles_mean_x, chain, planted_drift
+from synth_helpers import ankles_mean_x, chain, max_step, planted_drift
 
 from doodles.app.performer import Performer
 from doodles.character.model import character_from_dict
@@ -32,11 +32,18 @@ def test_a_new_stroke_far_from_the_character_starts_where_it_is_drawn():
     motions, character, scene = _session(FLIPS)
     frames, timings = perform(motions, character, scene)
     assert [m.stroke for m in motions] == [0, 0, 1, 1, 2]
-    assert [t.teleported for t in timings] == [False, False, True, False, False]
+    assert [t.travelled for t in timings] == [False, False, True, False, False]
+    assert not any(t.teleported for t in timings)
     walk = [f for f in frames if f.motion_index == 2]
     assert motions[2].kind == "walk" and motions[2].start[0] - motions[1].end[0] > 150
     assert ankles_mean_x(walk[0]) == pytest.approx(motions[2].start[0], abs=6)
     assert planted_drift(walk, ("walk",)) < 1.0                  # no skating to get there
+    # it got there by a jump (no motion of the doodle's: like the recovery), not a pop
+    between = [f for f in frames if timings[1].t_end < f.t < timings[2].t_begin]
+    assert all(f.motion is None for f in between)
+    assert max(ankles_mean_x(f) for f in between) - min(ankles_mean_x(f) for f in between) \
+        == pytest.approx(motions[2].start[0] - motions[1].end[0], abs=8)
+    assert max_step(frames) <= 40.0                             # seams and all
     # stroke 3 starts 70 px from where stroke 2 ends: near enough to go on from there
     assert abs(motions[4].start[0] - motions[3].end[0]) < teleport_px(scene)
     assert timings[4].t_begin == timings[3].t_end
@@ -46,6 +53,10 @@ def test_motions_of_one_stroke_never_teleport():
     far = chain(("walk", 200, 290, 30, 0.6), ("walk", 600, 690, 30, 0.6))   # one stroke
     _, timings = perform(far, default_character(), scene_for())
     assert [t.teleported for t in timings] == [False, False]
+    assert [t.travelled for t in timings] == [False, False]
+
+
+travels: list = []        # the runs of the last _perform_in_the_app that were jumps afar
 
 
 def _perform_in_the_app(motions, character, scene, dt: float = 1 / 60):
@@ -55,12 +66,15 @@ def _perform_in_the_app(motions, character, scene, dt: float = 1 / 60):
     performer.rest_at(motions[0].start[0], fresh=True)
     performer.add(list(motions))
     runs, ready, first_x = [], [], {}
+    travels.clear()
     while performer.busy:
         pending = performer.timeline.next
         was_ready = pending is not None and pending.run.prepared
         performer.update(dt)
         if performer.run is not None and (not runs or performer.run is not runs[-1]):
             runs.append(performer.run)
+            if performer.timeline.current.travel:
+                travels.append(performer.run)
             ready.append(pending is not None and performer.run is pending.run and was_ready)
             joints = performer.joint_map()
             first_x[len(runs) - 1] = (joints["ankle_l"][0] + joints["ankle_r"][0]) / 2
@@ -74,16 +88,18 @@ def test_the_app_plays_the_same_timeline_as_simulate():
     _, timings = perform(motions, character, scene, recover=True)
     runs, ready, first_x = _perform_in_the_app(motions, character, scene)
     rests = [r for r in runs if r.motion.kind in rest_controllers()]
-    ready = [ok for r, ok in zip(runs, ready, strict=True) if r not in rests]
-    first_x = [first_x[k] for k, r in enumerate(runs) if r not in rests]
-    runs = [r for r in runs if r not in rests]
+    jumps = list(travels)
+    ready = [ok for r, ok in zip(runs, ready, strict=True) if r not in rests + jumps]
+    first_x = [first_x[k] for k, r in enumerate(runs) if r not in rests + jumps]
+    runs = [r for r in runs if r not in rests + jumps]
     assert [r.motion for r in runs] == list(motions)
     assert [r.motion.stroke for r in rests] == [0, 1, 2]
+    assert [r.motion.stroke for r in jumps] == [1]         # to the far stroke, as simulate
     assert [r.stretch for r in runs] == [t.stretch for t in timings]
     assert [r.t_begin for r in runs] == [t.t_begin for t in timings]
     assert [r.t_end for r in runs] == [t.t_end for t in timings]
     assert ready[1:] == [True] * (len(runs) - 1)   # each next one prepared while one played
-    assert first_x[2] == pytest.approx(motions[2].start[0], abs=8)     # placed, as simulate
+    assert first_x[2] == pytest.approx(motions[2].start[0], abs=8)     # there, as simulate
 
 
 def test_the_app_slows_a_fast_motion_as_simulate_does():

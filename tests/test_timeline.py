@@ -14,6 +14,7 @@ from synth_helpers import CHARACTER, SCENE, chain
 from doodles.io.character import read_character as load
 from doodles.motion.simulate import frame_of, perform, timeline_2d
 from doodles.motion.synth.recover import rest_controllers
+from doodles.motion.synth.registry import controller_for, default_controllers
 from doodles.services.scene import scene_for
 from doodles.world.camera import Camera
 from doodles.world.perform3d import foot_site, simulate_3d
@@ -31,7 +32,7 @@ def test_the_poses_do_not_depend_on_the_preparation_budget():
     """Three poses of preparation a frame, the clock waiting for what is not ready: the
     same frames as `simulate` (all of it at once), only later on the wall clock."""
     want, timings = perform(STROKES, CHARACTER, SCENE, recover=True)
-    assert any(t.stretch > 1.5 for t in timings) and timings[-1].teleported
+    assert any(t.stretch > 1.5 for t in timings) and timings[-1].travelled
     timeline = timeline_2d(CHARACTER, SCENE, STROKES[0].start[0])
     timeline.add(STROKES)
     waited = 0
@@ -51,14 +52,24 @@ def test_the_poses_do_not_depend_on_the_preparation_budget():
     assert timeline.timings == timings
 
 
+def _of(states, names) -> bool:
+    return all(any(s == n or s.startswith(n + "_") for n in names) for s in states)
+
+
 def test_each_stroke_ends_in_a_recovery_to_standing():
     frames, timings = perform(STROKES, CHARACTER, SCENE, recover=True)
     names = {state.name for spec in rest_controllers().values() for state in spec.states}
-    rests = {f.state for f in frames if f.motion is None}
-    assert rests and all(any(s == n or s.startswith(n + "_") for n in names) for s in rests)
     between = [f for f in frames if timings[2].t_end < f.t < timings[3].t_begin]
     assert between and all(f.motion is None for f in between)
-    assert timings[3].t_begin > timings[2].t_end + 0.4      # the recovery's half second
+    # the recovery's half second, then (the next stroke is far) the jump to its start
+    recovering = {f.state for f in between if f.t < timings[2].t_end + 0.45}
+    assert recovering and _of(recovering, names)
+    jumping = {f.state for f in between if f.t > timings[2].t_end + 0.55}
+    jump = {state.name for state in controller_for("jump", default_controllers()).states}
+    assert jumping and _of(jumping, jump) and not _of(jumping, names)
+    assert timings[3].travelled and timings[3].t_begin > timings[2].t_end + 0.9
+    after = {f.state for f in frames if f.t > timings[3].t_end and f.motion is None}
+    assert after and _of(after, names)                      # the last stroke's recovery
 
 
 def test_3d_gets_the_recovery_to_standing_too():

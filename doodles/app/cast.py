@@ -7,7 +7,7 @@ them: every finished stroke is one undo step, whoever it drove, taken back newes
 clear is one step for everyone. A stroke goes to the character whose feet are nearest
 where it starts (where the character stands now, or where its moves so far will leave
 it): at or near the feet it is that character's, and one far from every character drives
-the nearest, who is then placed at the stroke's start as today (the Performer's rule). A
+the nearest, who then jumps to the stroke's start first (the Performer's rule). A
 character already drawing (a second child's finger) is not taken by another stroke.
 """
 

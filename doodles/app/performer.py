@@ -109,7 +109,7 @@ class Performer:
 
     @property
     def far_px(self) -> float:
-        """A stroke starting farther than this from the character: it is placed there."""
+        """A stroke starting farther than this from the character: it jumps there first."""
         return self.params.teleport_step_ratio * self.scene.max_step_length
 
     # --- stepping -----------------------------------------------------------------------
@@ -123,14 +123,15 @@ class Performer:
             if kind is None:
                 self._rest(dt)                  # being prepared: the clock waits
                 return started
-            started.append(kind)
+            if kind:                            # (not the jump to a far stroke's start)
+                started.append(kind)
         started += timeline.play(timeline.t + dt, PREPARE_POSES_MAX)[1]
         act = timeline.current
         if act is None:
             self._rest(dt)
             return started
         if act is not self._act and act.placed:
-            self.trail.clear()                  # placed at a far stroke: no ghosts from here
+            self.trail.clear()                  # placed afresh: no ghosts from here
         self._act = act
         shown = timeline.shown()
         self._note_plan()

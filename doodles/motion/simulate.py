@@ -5,8 +5,8 @@ play back to back from t = 0 (no frozen gaps). Each lasts exactly as long as its
 took to draw, unless a body could not do it that fast: then it is slowed down just enough
 (doodles/motion/synth/runner.py) and the ones after it start that much later, so frames'
 t runs longer than the drawing while the Motions keep the drawing's times. A motion that
-begins a new stroke far from where the character stands starts with the character placed
-at the stroke's start, as in the app (timeline.Flat). Frames are sampled at a fixed rate;
+begins a new stroke far from where the character stands is reached by a jump to the
+stroke's start first, as in the app (timeline.Flat.travel). Frames are sampled at a fixed rate;
 everything is deterministic, so the same input gives bit-identical frames. Output is in
 screen pixels (y down); the synthesis works in world coordinates (y up) and converts
 here, once.
@@ -62,7 +62,7 @@ def frame_of(shown: Shown) -> Frame:
 
 
 def teleport_px(scene: Scene) -> float:
-    """How far a new stroke may start from the character before it is placed there
+    """How far a new stroke may start from the character before it jumps there first
     (config.yaml app.teleport_step_ratio x max_step_length, as the app does)."""
     return default_config().app.teleport_step_ratio * scene.max_step_length
 

@@ -12,10 +12,13 @@ stroke (nothing queued, or the next move begins another stroke) the character re
 standing (doodles/motion/synth/recover.py; its frames have no motion), and the next stroke
 starts after it.
 
-Placement (Placer.begin): in 2D (Flat, the app's rule) a motion that begins a new stroke
-farther than far_px from where the character stands starts with the character standing at
-the stroke's start; from rest, so does any far one, and the very first one of a fresh
-timeline starts where it is drawn. 3D places each motion on the ground instead.
+Placement (Placer.begin): in 2D (Flat, the app's rule) the very first motion of a fresh
+timeline starts where it is drawn. One that begins a new stroke farther than far_px from
+where the character stands (from rest: any far one) is reached by a jump first (Placer.
+travel: a run with no motion, like a recovery, from standing to standing at the stroke's
+start, as high as a fifth of the way and governed like any move): placed there in one
+frame, the whole body popped hundreds of px, where between strokes nothing may move more
+than a frame's joint-speed limit (issue 16). 3D places each motion on the ground instead.
 
 Preparation: a Run is planned and timed before it plays (a trial of the whole motion,
 10-60 ms of work at once). `prepare(budget)` does up to `budget` poses of that work for
@@ -83,13 +86,14 @@ class Act:
 
     cue: Cue
     run: Run
-    recovery: bool
+    recovery: bool                  # a run with no motion: a recovery, or a travel
     placed: bool                    # the character was placed at the move's start first
     where: Any                      # the Placer's: where on the ground this run is
     base: Act | None                # the act it follows (None: it starts from rest)
     steps: Iterator[None] = field(repr=False)
     done: int = 0                   # poses of its preparation made so far
     index: int | None = None        # moves performed before it (its motion_index)
+    travel: bool = False            # the jump to a far stroke's start, before its move
 
     def advance(self, count: int | None) -> bool:
         """Prepare up to `count` more poses (None: all); is it ready to play?"""
@@ -114,7 +118,8 @@ class Timing:
     stretch: float             # t_end - t_begin = drawn_s x stretch (runner.py)
     literal: Moves             # the governor's trial at the drawn time
     played: Moves              # ... and as played (NaN: not governed)
-    teleported: bool           # a new stroke far away: the character was placed there first
+    teleported: bool           # placed at its start in one frame (3D: a plan afresh)
+    travelled: bool = False    # a new stroke far away: the character jumped there first
 
 
 @dataclass(frozen=True)
@@ -143,6 +148,20 @@ class Placer(Protocol):
         """Where a recovery after `act` is (it stays where the move left the character)."""
         ...
 
+    def travel(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
+               ) -> Motion | None:
+        """The motion that takes the character from `body` to where `cue` starts, played
+        before it (None: it starts from `body`, or is placed by begin)."""
+        ...
+
+
+# The jump to a far stroke's start (Flat.travel): its drawn time and height for a distance
+# d px, like a child's bound across the page (the governor slows it if a body cannot).
+TRAVEL_PX_S = 800.0                 # d / this s, within:
+TRAVEL_S = (0.5, 1.4)
+TRAVEL_HEIGHT = 0.2                 # the feet clear a fifth of d above the higher end ...
+TRAVEL_HEIGHT_PX = (40.0, 150.0)    # ... within these (px)
+
 
 class Flat:
     """2D: the unrolled ground is the scene's own (module doc: placing a far stroke)."""
@@ -164,6 +183,29 @@ class Flat:
 
     def held(self, act: Act) -> Any:
         return None
+
+    def travel(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
+               ) -> Motion | None:
+        motion, previous = cue.motion, timeline.previous
+        if before is not None and before.travel:
+            return None                          # it has just jumped there
+        if before is None and timeline.fresh:
+            return None                          # the first move: starts where drawn
+        if before is not None and previous is not None and previous.stroke == cue.stroke:
+            return None                          # its stroke goes on from the body
+        x0, x1 = body.feet_x, motion.start[0]
+        distance = abs(x1 - x0)
+        if not distance > self.far_px:
+            return None
+        ground = timeline.ground
+        y0, y1 = -ground(x0), -ground(x1)        # screen y (down) of the ground at both ends
+        lo, hi = TRAVEL_HEIGHT_PX
+        height = min(max(TRAVEL_HEIGHT * distance, lo), hi)
+        seconds = min(max(distance / TRAVEL_PX_S, TRAVEL_S[0]), TRAVEL_S[1])
+        t0 = motion.start_time                   # (a run's own clock: only its length counts)
+        return Motion("jump", 0, t0, t0 + seconds, (x0, y0), (x1, y1),
+                      ((x0 + x1) / 2, min(y0, y1) - height),
+                      "right" if x1 >= x0 else "left", stroke=motion.stroke)
 
 
 class Timeline:
@@ -228,8 +270,8 @@ class Timeline:
             return None
         cue = self.queue[0]
         ready = self.next
-        if ready is None or ready.recovery or ready.cue is not cue or ready.base is not now \
-                or (now is None and ready.run.t_begin != self.t):
+        if ready is None or (ready.recovery and not ready.travel) or ready.cue is not cue \
+                or ready.base is not now or (now is None and ready.run.t_begin != self.t):
             ready = self.next = self._move(cue, now)
         return ready
 
@@ -238,6 +280,13 @@ class Timeline:
             body, t_begin = self.body, self.t
         else:
             body, t_begin = before.run.body_after(), before.run.t_end
+        hop = self.placer.travel(self, cue, body, before)
+        if hop is not None:                      # a far stroke: jump to its start first
+            spec = controller_for(hop.kind, self.controllers)
+            run = Run(hop, spec, self.character, self.ground, t_begin, body, self.governed,
+                      deferred=True)
+            return Act(cue, run, True, False, self.placer.held(before) if before else
+                       self.where, before, run.preparing(), travel=True)
         body, motion, placed, where = self.placer.begin(self, cue, body, before)
         spec = controller_for(motion.kind, self.controllers)
         run = Run(motion, spec, self.character, self.ground, t_begin, body, self.governed,
@@ -276,14 +325,15 @@ class Timeline:
 
     def start(self, budget: int | None = None) -> str | None:
         """At rest: start what is queued, once prepared (up to `budget` poses more now);
-        its kind, or None when it is not ready (the caller's clock waits)."""
+        the kind of the move begun ("" for the jump to a far stroke's start: its move
+        begins later, in play), or None when it is not ready (the caller's clock waits)."""
         assert self.current is None, "start() is for a character at rest"
         if not self.queue or not self.prepare(budget):
             return None
         act = self.next
         assert act is not None
         self._start(act)
-        return act.cue.motion.kind
+        return "" if act.travel else act.cue.motion.kind
 
     def _finish(self, act: Act) -> None:
         self.body = act.run.finish()
@@ -293,7 +343,8 @@ class Timeline:
             self.timings.append(Timing(run.t_begin, run.t_end, run.drawn_s, run.stretch,
                                        run.governor.literal, run.governor.played,
                                        act.placed and (act.base is not None or
-                                                       act.index != 0)))
+                                                       act.index != 0),
+                                       act.base is not None and act.base.travel))
             planted = tuple(sorted(s for s, f in self.body.feet.items() if f.planted))
             self.ended.append(Shown(run.t_end, self.body.pose, act.cue.motion.kind,
                                     run.state_name(), planted, act.index, act, act.where))

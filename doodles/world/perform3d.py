@@ -137,6 +137,10 @@ class Ground3D:
         was: Where3D = act.where
         return Where3D(was.place, was.after(act), was.body_x, was.plan)
 
+    def travel(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
+               ) -> None:
+        return None            # a plan that starts afresh starts standing (Plan3D.teleport)
+
 
 def timeline_3d(character: Character, point=(0.0, 0.0, 0.0), heading: float = 0.0,
                 fresh: bool = True, recover: bool = True) -> Timeline:
