@@ -1,7 +1,7 @@
 """Contact sheets for looking at the motions: one PNG per motion and direction.
 
     python bench/contact_sheet.py [--out DIR] [--frames N] [--split tuning] [--only KIND ...]
-                                  [--landing]
+                                  [--landing | --takeoff]
 
 For every motion the controllers know, the first corpus session (tests/corpus/<split>/)
 named after it, drawn each way (NNN_<kind>_right_0.json, NNN_<kind>_left_0.json; a flip
@@ -13,7 +13,9 @@ session (skip, cartwheel) is drawn from its cheat-sheet card (the controller fil
 sample:, mirrored for leftwards). Under each frame: its time, motion and state, and the
 x of the centre of mass and of the hips. --landing: the N frames are spread from just
 before the first touch-down of a flight to the end of the recovery after it (does the
-landing go on, slow down and stop, or spring back?). The sheets are for people to look
+landing go on, slow down and stop, or spring back?); --takeoff: from the start of the
+first airborne motion to its first frame in the air (does the wind-up lurch against the
+travel?). The sheets are for people to look
 at; the figures are bench/synthesis_check.py's and bench/landing_check.py's.
 """
 
@@ -79,6 +81,20 @@ def landing_frames(frames, count: int) -> list:
     return [frames[k] for k in sorted(picks)]
 
 
+def takeoff_frames(frames, count: int) -> list:
+    """count frames from the first frame of the first airborne motion to its first frame
+    with no foot planted (all frames evenly, if nothing takes off)."""
+    from bench.landing_check import AIRBORNE_KINDS
+    first = next((k for k, f in enumerate(frames) if f.motion in AIRBORNE_KINDS), None)
+    if first is None:
+        return key_frames(frames, [], count)
+    own = frames[first].motion_index
+    last = next((k for k in range(first, len(frames))
+                 if frames[k].motion_index == own and not frames[k].planted), first)
+    picks = {first + round(i * (last - first) / max(count - 1, 1)) for i in range(count)}
+    return [frames[k] for k in sorted(picks)]
+
+
 def from_session(path: Path):
     """(strokes, scene, character, motions) of a corpus session, analysed."""
     session = load_session(path)
@@ -110,10 +126,11 @@ def from_card(kind: str, direction: str):
     return strokes, samples.SCENE, character, motions
 
 
-def sheet(source, out: Path, count: int, landing: bool = False) -> Path:
+def sheet(source, out: Path, count: int, landing: bool = False, takeoff: bool = False) -> Path:
     strokes, scene, character, motions = source
     frames, timings = perform(motions, character, scene, recover=True)
-    picks = landing_frames(frames, count) if landing else key_frames(frames, timings, count)
+    picks = (landing_frames(frames, count) if landing else takeoff_frames(frames, count)
+             if takeoff else key_frames(frames, timings, count))
     w, h = CELL
     font = pygame.font.Font(None, 18)
     board = pygame.Surface((w * len(picks), h + 50))
@@ -139,6 +156,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--only", nargs="*", default=None)
     ap.add_argument("--landing", action="store_true",
                     help="frames from the first touch-down to standing")
+    ap.add_argument("--takeoff", action="store_true",
+                    help="frames from the first airborne motion's start to its take-off")
     args = ap.parse_args(argv)
     pygame.font.init()
     from doodles.motion.synth.registry import default_registry
@@ -151,7 +170,8 @@ def main(argv: list[str] | None = None) -> int:
         for direction in ("right", "left"):
             path = session_for(kind, direction, args.split)
             source = from_session(path) if path is not None else from_card(kind, direction)
-            made = sheet(source, out / f"{kind}_{direction}.png", args.frames, args.landing)
+            made = sheet(source, out / f"{kind}_{direction}.png", args.frames, args.landing,
+                         args.takeoff)
             print(f"{kind} {direction}: {path.name if path else 'card'} -> {made}")
     return 0
 

@@ -46,6 +46,7 @@ elif str(ROOT) not in sys.path:
 import numpy as np  # noqa: E402
 
 BACK_PX = 1.0                  # a landing going back more than this in all is counted
+TAKEOFF_BACK_PX = 5.0          # a take-off's wind-up going back more than this is counted
 HAND = [                       # (kind, x0, x1, apex height, seconds, loops): both ways
     ("jump", 300, 460, 100, 0.9, 0), ("jump", 300, 560, 160, 0.9, 0),
     ("jump-stomp", 300, 420, 200, 0.9, 0), ("hop", 300, 380, 60, 0.8, 0),
@@ -104,7 +105,38 @@ def measure(motions, frames, timings) -> list[dict]:
     return rows
 
 
-def corpus_rows(splits, hand: bool) -> tuple[list[dict], list[str]]:
+def measure_takeoff(motions, frames, timings) -> list[dict]:
+    """One row per take-off in a performed chain: from the motion's first frame to its
+    take-off (the last frame with a foot planted before the first with none), the most
+    the CoM and the pelvis go against the travel (the largest fall of their position along
+    the travel below the farthest they had got, the start included), px."""
+    com = np.array([f.com[0] for f in frames])
+    pelvis = np.array([f.joints["pelvis"][0] for f in frames])
+    index = np.array([-1 if f.motion_index is None else f.motion_index for f in frames])
+    rows = []
+    for i, m in enumerate(motions):
+        if m.kind not in AIRBORNE_KINDS:
+            continue
+        own = np.flatnonzero(index == i)
+        air = [k for k in own if not frames[k].planted]
+        if not air or air[0] <= own[0]:
+            continue
+        start, off = int(own[0]), int(air[0]) - 1
+        sign = 1.0 if m.end[0] >= m.start[0] else -1.0
+        row = {"kind": m.kind, "dir": "right" if sign > 0 else "left", "frames": off - start}
+        for what, x in (("com", com), ("pelvis", pelvis)):
+            along = sign * x[start:off + 1]
+            row[what] = {"back_px": float((np.maximum.accumulate(along) - along).max()),
+                         "behind_start_px": float(max(0.0, along[0] - along.min()))}
+        rows.append(row)
+    return rows
+
+
+AIRBORNE_KINDS = ("jump", "jump-stomp", "hop", "leap", "skip", "cartwheel", "front-flip",
+                  "back-flip")
+
+
+def corpus_rows(splits, hand: bool, takeoff: bool = False) -> tuple[list[dict], list[str]]:
     from bench.synthesis_check import _CHARACTERS, session_files
     from doodles.character.model import character_from_dict
     from doodles.io.character import load_character
@@ -127,17 +159,17 @@ def corpus_rows(splits, hand: bool) -> tuple[list[dict], list[str]]:
             if not motions:
                 continue
             frames, timings = perform(motions, character, scene, 60.0, recover=True)
-            for row in measure(motions, frames, timings):
+            for row in (measure_takeoff if takeoff else measure)(motions, frames, timings):
                 row["where"] = path.name
                 rows.append(row)
         except Exception as exc:              # a crash is a failure to report, not to hide
             errors.append(f"{path.name}: {type(exc).__name__}: {exc}")
     if hand:
-        rows += hand_rows()
+        rows += hand_rows(takeoff)
     return rows, errors
 
 
-def hand_rows() -> list[dict]:
+def hand_rows(takeoff: bool = False) -> list[dict]:
     """The HAND moves, each alone as a stroke of its own, both ways."""
     from doodles.io.character import default_character
     from doodles.motion.simulate import perform
@@ -151,7 +183,7 @@ def hand_rows() -> list[dict]:
             m = Motion(kind, loops, 0.0, secs, (a, ground), (b, ground),
                        ((a + b) / 2, ground - h), "right" if b >= a else "left")
             frames, timings = perform([m], character, scene, 60.0, recover=True)
-            for row in measure([m], frames, timings):
+            for row in (measure_takeoff if takeoff else measure)([m], frames, timings):
                 row["where"] = f"hand {kind} {a}->{b}"
                 rows.append(row)
     return rows
@@ -180,6 +212,35 @@ def summary(rows: list[dict]) -> dict:
                 "worst": worst["where"]}
         out[key] = fig
     return out
+
+
+def summary_takeoff(rows: list[dict]) -> dict:
+    """(kind dir) -> take-off figures, and 'all'."""
+    groups: dict = defaultdict(list)
+    for r in rows:
+        groups[f"{r['kind']} {r['dir']}"].append(r)
+        groups["all"].append(r)
+    out = {}
+    for key, rs in sorted(groups.items()):
+        fig: dict = {"n": len(rs)}
+        for what in ("com", "pelvis"):
+            back = [r[what]["back_px"] for r in rs]
+            fig[what] = {"back_px_max": max(back), "back_px_median": float(np.median(back)),
+                         "going_back": sum(b > TAKEOFF_BACK_PX for b in back),
+                         "worst": max(rs, key=lambda r: r[what]["back_px"])["where"]}
+        out[key] = fig
+    return out
+
+
+def print_takeoff(title: str, fig: dict) -> None:
+    print(title)
+    print(f"  {'motion dir':18s} {'n':>4s} | {'CoM back px: max':>16s} {'median':>7s} "
+          f"{'>5px':>5s} | {'pelvis back px: max':>19s} {'median':>7s} {'>5px':>5s} | worst CoM")
+    for key, f in fig.items():
+        c, p = f["com"], f["pelvis"]
+        print(f"  {key:18s} {f['n']:4d} | {c['back_px_max']:16.1f} {c['back_px_median']:7.1f} "
+              f"{c['going_back']:5d} | {p['back_px_max']:19.1f} {p['back_px_median']:7.1f} "
+              f"{p['going_back']:5d} | {c['worst']}")
 
 
 def _median(xs) -> float | None:
@@ -213,7 +274,8 @@ def before(rev: str, args) -> dict:
         subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)
         (Path(tmp) / "tests").symlink_to(ROOT / "tests")       # the same data
         cmd = [sys.executable, str(Path(__file__).resolve()), "--root", tmp, "--json",
-               "--split", *args.split] + (["--hand"] if args.hand else [])
+               "--split", *args.split] + (["--hand"] if args.hand else []) \
+            + (["--takeoff"] if args.takeoff else [])
         env = dict(os.environ, PYTHONPATH=tmp)
         out = subprocess.run(cmd, check=True, capture_output=True, text=True, env=env,
                              cwd=tmp).stdout
@@ -227,23 +289,30 @@ def main() -> None:
     parser.add_argument("--hand", action="store_true", help="and hand-made moves both ways")
     parser.add_argument("--before", metavar="REV", help="also the synthesis of git REV")
     parser.add_argument("--worst", type=int, default=0, help="list the N worst landings")
+    parser.add_argument("--takeoff", action="store_true",
+                        help="the take-offs instead: how far the wind-up goes against the travel")
     parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--root", help=argparse.SUPPRESS)
     args = parser.parse_args()
-    rows, errors = corpus_rows(args.split, args.hand)
+    rows, errors = corpus_rows(args.split, args.hand, args.takeoff)
+    summarise, table = (summary_takeoff, print_takeoff) if args.takeoff else (summary, print_table)
     if args.json:
-        print(json.dumps({"summary": summary(rows), "errors": errors}))
+        print(json.dumps({"summary": summarise(rows), "errors": errors}))
         return
     if args.before:
         old = before(args.before, args)
-        print_table(f"before ({args.before}):", old["summary"])
+        table(f"before ({args.before}):", old["summary"])
         for line in old["errors"]:
             print("  CRASH", line)
-    print_table("now:", summary(rows))
+    table("now:", summarise(rows))
     for line in errors:
         print("  CRASH", line)
     for r in sorted(rows, key=lambda r: -r["com"]["back_px"])[:args.worst]:
         com, pelvis = r["com"], r["pelvis"]
+        if args.takeoff:
+            print(f"  {r['where']} {r['kind']} {r['dir']}: CoM back {com['back_px']:.1f} px, "
+                  f"pelvis back {pelvis['back_px']:.1f} px over {r['frames']} frames")
+            continue
         print(f"  {r['where']} {r['kind']} {r['dir']}: CoM back {com['back_px']:.1f} px "
               f"(worst frame {com['back_frame']:.2f}), pelvis back {pelvis['back_px']:.1f}"
               f" px, v in {com['v_in']:.2f} px/frame")
