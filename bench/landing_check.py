@@ -1,8 +1,9 @@
 """Landings (issue 16): after touch-down does the body keep going, slow down and stop, or
-does it stop dead and spring back against the travel?
+does it stop dead and spring back against the travel? And (--takeoff) before a take-off,
+does the wind-up lurch against the travel?
 
     python bench/landing_check.py [--split tuning stress heldout sessions] [--before REV]
-                                  [--hand] [--worst N]
+                                  [--hand] [--worst N] [--takeoff]
 
 Every corpus session (tests/corpus/<split>/*.json, the bundled sessions) is analysed and
 performed as the app does (recovery to standing after each stroke, doodles/motion/synth/
@@ -24,6 +25,13 @@ per motion kind and direction: how many, the worst (max) and the median. --befor
 runs the same check on the synthesis of git revision REV (its doodles/ package, exported
 with `git archive` into a temporary folder) on the same data, in the same run, and prints
 both. A benchmark prints figures; tests/test_landing.py asserts the bound on drawn strokes.
+
+--takeoff: for each airborne motion (AIRBORNE_KINDS), from its first frame to its take-off
+(the last frame with a foot planted before the first with none), the most the CoM and the
+pelvis go back against the travel (the largest fall of their position along the travel
+below the farthest they had got, the start included), px; per kind and direction the
+worst, the median and how many go back more than TAKEOFF_BACK_PX. tests/test_takeoff.py
+asserts the bound.
 """
 
 from __future__ import annotations
