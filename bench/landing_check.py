@@ -79,6 +79,11 @@ def touchdown_states() -> dict[str, str]:
 
 def measure(motions, frames, timings) -> list[dict]:
     """One row per landing in a performed chain (see the module doc)."""
+    try:
+        from doodles.motion.synth.recover import resting
+    except ImportError:            # a revision (--before) from before the jump to a far
+        def resting(state):        # stroke: every frame with no motion is a recovery's
+            return True
     states = touchdown_states()
     com = np.array([f.com[0] for f in frames])
     pelvis = np.array([f.joints["pelvis"][0] for f in frames])
@@ -94,7 +99,8 @@ def measure(motions, frames, timings) -> list[dict]:
             continue
         k = down[0]
         end = int(own[-1])
-        while end + 1 < len(frames) and index[end + 1] == -1:   # ... and its recovery
+        while end + 1 < len(frames) and index[end + 1] == -1 \
+                and resting(frames[end + 1].state):           # ... and its recovery
             end += 1
         sign = 1.0 if m.end[0] >= m.start[0] else -1.0
         row = {"kind": m.kind, "dir": "right" if sign > 0 else "left"}
@@ -197,47 +203,45 @@ def hand_rows(takeoff: bool = False) -> list[dict]:
     return rows
 
 
-def summary(rows: list[dict]) -> dict:
-    """(kind dir) -> figures, and 'all'."""
+def _grouped(rows: list[dict]) -> list[tuple[str, list[dict]]]:
+    """The rows by "kind dir", and all of them as "all"."""
     groups: dict = defaultdict(list)
     for r in rows:
         groups[f"{r['kind']} {r['dir']}"].append(r)
         groups["all"].append(r)
+    return sorted(groups.items())
+
+
+def _backs(rs: list[dict], what: str, bound: float) -> dict:
+    """How far `what` (com, pelvis) went back: the most, the median, how many past bound,
+    and where the most was."""
+    back = [r[what]["back_px"] for r in rs]
+    return {"back_px_max": max(back), "back_px_median": float(np.median(back)),
+            "going_back": sum(b > bound for b in back),
+            "worst": max(rs, key=lambda r: r[what]["back_px"])["where"]}
+
+
+def summary(rows: list[dict]) -> dict:
+    """(kind dir) -> figures, and 'all'."""
     out = {}
-    for key, rs in sorted(groups.items()):
+    for key, rs in _grouped(rows):
         fig: dict = {"n": len(rs)}
         for what in ("com", "pelvis"):
-            back_f = [r[what]["back_frame"] for r in rs]
-            back = [r[what]["back_px"] for r in rs]
-            worst = max(rs, key=lambda r: r[what]["back_px"])
             fig[what] = {
-                "back_frame_max": max(back_f), "back_px_max": max(back),
-                "back_px_median": float(np.median(back)),
-                "going_back": sum(b > BACK_PX for b in back),
+                **_backs(rs, what, BACK_PX),
+                "back_frame_max": max(r[what]["back_frame"] for r in rs),
                 "kept1": _median([r[what]["kept1"] for r in rs]),
                 "kept2": _median([r[what]["kept2"] for r in rs]),
-                "drop_px": float(np.median([r[what]["drop_px"] for r in rs])),
-                "worst": worst["where"]}
+                "drop_px": float(np.median([r[what]["drop_px"] for r in rs]))}
         out[key] = fig
     return out
 
 
 def summary_takeoff(rows: list[dict]) -> dict:
     """(kind dir) -> take-off figures, and 'all'."""
-    groups: dict = defaultdict(list)
-    for r in rows:
-        groups[f"{r['kind']} {r['dir']}"].append(r)
-        groups["all"].append(r)
-    out = {}
-    for key, rs in sorted(groups.items()):
-        fig: dict = {"n": len(rs)}
-        for what in ("com", "pelvis"):
-            back = [r[what]["back_px"] for r in rs]
-            fig[what] = {"back_px_max": max(back), "back_px_median": float(np.median(back)),
-                         "going_back": sum(b > TAKEOFF_BACK_PX for b in back),
-                         "worst": max(rs, key=lambda r: r[what]["back_px"])["where"]}
-        out[key] = fig
-    return out
+    return {key: {"n": len(rs), **{what: _backs(rs, what, TAKEOFF_BACK_PX)
+                                   for what in ("com", "pelvis")}}
+            for key, rs in _grouped(rows)}
 
 
 def print_takeoff(title: str, fig: dict) -> None:

@@ -70,7 +70,7 @@ from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
 from doodles.motion.simulate import perform, rest_body  # noqa: E402
 from doodles.motion.synth.governor import MAX_STRETCH  # noqa: E402
-from doodles.motion.synth.recover import last_of_stroke, rest_controllers  # noqa: E402
+from doodles.motion.synth.recover import last_of_stroke, resting  # noqa: E402
 from doodles.motion.synth.registry import default_controllers  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
@@ -326,12 +326,6 @@ def _rest_checks(res: Result, name: str, motions, frames, pts, index, scene, cha
     if timings is None:
         return
     stand = next(iter(default_controllers().values())).keyframes["stand"]
-    names = {s.name for spec in rest_controllers().values() for s in spec.states}
-
-    def recovering(state: str | None) -> bool:   # or at rest; not the jump to a far
-        return state is None or any(state == n or state.startswith(n + "_")   # stroke
-                                    for n in names)
-
     for i, m in enumerate(motions):
         if not last_of_stroke(motions, i):
             continue
@@ -340,7 +334,7 @@ def _rest_checks(res: Result, name: str, motions, frames, pts, index, scene, cha
         for k, f in enumerate(frames):
             if f.motion_index is None and end < f.t <= end + REST_S \
                     and (k == 0 or index[k - 1] == i or frames[k - 1].motion_index is None):
-                if not recovering(f.state) and rows:
+                if not resting(f.state) and rows:
                     break                            # the recovery is over: what follows
                 rows.append(k)
         tag = f"{name} #{i} {m.kind}"
