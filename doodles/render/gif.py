@@ -37,6 +37,7 @@ LOOP_FOREVER = 0              # NETSCAPE2.0 loop count: 0 plays the GIF over and
 DISPOSAL_KEEP = 1             # each frame stays; the next one draws only what changed
 GCE = b"\x21\xf9\x04"         # a graphic control extension: 4 bytes, the delay at 2..3
 LAST_HOLD_MS = 1000           # the last frame stays about a second before the GIF loops
+HEAD_MARGIN_PX = 50           # a contact sheet's cell keeps this much above the top joint
 
 
 class GifRateProblem(ValueError):
@@ -144,7 +145,10 @@ def paste_cell(sheet: pygame.Surface, full: pygame.Surface, i: int, size: tuple[
         draw_stroke(full, stroke)
     draw_character(full, frame.joints, character)
     cx = int(frame.joints["pelvis"][0]) - w // 2
-    cy = int(scene.ground_at(frame.joints["pelvis"][0])) + 30 - h
+    # the ground near the cell's foot, unless the character flies higher than the cell
+    # reaches: then the cell follows it up (its head and a margin in view)
+    top = min(y for _, y in frame.joints.values()) - HEAD_MARGIN_PX
+    cy = int(min(scene.ground_at(frame.joints["pelvis"][0]) + 30 - h, top))
     sheet.blit(full, (i * w, 0), pygame.Rect(cx, cy, w, h))
     pygame.draw.line(sheet, (0, 0, 0), (i * w, 0), (i * w, sheet.get_height()))
 
