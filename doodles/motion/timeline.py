@@ -171,12 +171,9 @@ class Flat:
 
     def begin(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
               ) -> tuple[Body, Motion, bool, Any]:
-        motion, previous = cue.motion, timeline.previous
-        far = abs(body.feet_x - motion.start[0]) > self.far_px
-        if before is None:                       # from rest
-            placed = timeline.fresh or far
-        else:
-            placed = (previous is None or previous.stroke != cue.stroke) and far
+        motion = cue.motion
+        # the very first move starts where drawn; any other far one was jumped to (travel)
+        placed = before is None and timeline.fresh
         if placed:
             body = timeline.rest_body(motion.start[0])
         return body, motion, placed, None
