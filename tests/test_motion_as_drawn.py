@@ -64,21 +64,23 @@ def _moonwalk(a0, a1, l1, a2, duration=1.4):
 
 @pytest.mark.parametrize("a0,a1,l1,a2", [
     (200, 290, 259, 328),          # the corpus's: arcs outweigh the line, net forward
-    (1094, 1004, 1040, 950),       # the same drawn leftwards
+    (1094, 1004, 1040, 950),       # drawn leftwards: its line points forwards
     (400, 440, 330, 360),          # net backward, a long drag
+    (900, 860, 960, 930),          # drawn leftwards, a long forward-pointing line
 ])
 def test_the_moonwalk_travels_back_by_its_line(a0, a1, l1, a2):
-    """Thesis A.4: each arc a heel lift in place, the line a drag back by its length."""
+    """Thesis A.4: each arc a heel lift in place, the line a drag BACK by its length. The
+    character faces right, so back is leftwards however the doodle was drawn (a leftward
+    moonwalk glided forwards before: issue 16's outside review)."""
     m = _moonwalk(a0, a1, l1, a2)
     frames = run([m])
     start = (frames[0].joints["toe_l"][0] + frames[0].joints["toe_r"][0]) / 2
     end = (frames[-1].joints["toe_l"][0] + frames[-1].joints["toe_r"][0]) / 2
-    assert end - start == pytest.approx(l1 - a1, abs=3.0)
-    # never forward of the start (against the drag)
-    back = 1.0 if l1 > a1 else -1.0
+    assert end - start == pytest.approx(-abs(l1 - a1), abs=3.0)
+    # never forward of the start: a moonwalk only goes back
     for f in frames:
         for side in ("l", "r"):
-            assert (f.joints[f"toe_{side}"][0] - start) * back >= -3.0
+            assert f.joints[f"toe_{side}"][0] - start <= 3.0
 
 
 def _standing_error(frame, stand) -> float:

@@ -272,8 +272,11 @@ def slide_foot(ctx: Ctx, draft: Draft) -> None:
     ease: linear | in | out | inout; to_end: the foot glides from where it stood when the
     motion began to the doodle's end (a slide after a leap starts with the feet apart: it
     still stops where the line does), instead of by the span. Run before plant_feet,
-    which then holds it there; by: lines: the foot glides by the doodle's lines instead
-    (their signed length: a moonwalk drags back by its line, whatever its arcs, thesis A.4).
+    which then holds it there; by: lines: the foot glides BACKWARDS by the length of the
+    doodle's lines instead (thesis A.4: a moonwalk is only done moving backwards; the 2D
+    character faces right, so back is leftwards whichever way the line was drawn, and
+    whatever the arcs: drawn leftwards, its line points forwards and the character still
+    slides back, as a moonwalk does).
     """
     run = ctx.run
     side = run.swing if ctx.params.get("foot", "swing") == "swing" else run.support
@@ -282,7 +285,7 @@ def slide_foot(ctx: Ctx, draft: Draft) -> None:
     travel = run.span
     if ctx.params.get("by") == "lines":
         drawn = run.motion.drawn_px("line")
-        travel = run.span if drawn is None else drawn
+        travel = run.span if drawn is None else -abs(drawn)
     elif ctx.params.get("to_end", False):
         travel = run.motion.end[0] - run.entry_feet[0][side].site
     site = foot.site + travel * float(ctx.params.get("share", 1.0)) * ease(ctx.s)
