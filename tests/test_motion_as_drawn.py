@@ -114,6 +114,29 @@ def test_after_a_stroke_the_character_stands_within_a_second(moves):
     assert max_step(frames) <= 40.0
 
 
+@pytest.mark.parametrize("move", [
+    ("walk", 200, 290, 30, 0.6), ("walk", 290, 200, 30, 0.6),
+    ("stomp", 200, 290, 30, 0.6), ("stomp", 290, 200, 30, 0.6),
+    ("slide", 600, 350, 0, 1.2), ("slide", 200, 450, 0, 1.2),
+])
+def test_the_recovery_steps_up_beside_the_foot_without_overshooting(move):
+    """The foot behind steps up BESIDE the other and the hips come to rest over the feet,
+    neither passing its resting place and coming back (outside review of issue 16: the
+    walk's recovery overshot about 10 px: the stepping foot 16 px past the other, the hips
+    9 px past the feet). A joint that ends the move already past its resting place (a
+    slide leftwards sits back into the travel) may only come back. Bound: 5 px, a sway of
+    3 % of the character's height, not a step."""
+    frames, _ = perform(chain(move), CHARACTER, SCENE, recover=True)
+    rest = [f for f in frames if f.motion is None]
+    assert rest
+    way = 1.0 if move[2] >= move[1] else -1.0
+    final = rest[-1].joints
+    for name in ("pelvis", "ankle_l", "ankle_r", "toe_l", "toe_r"):
+        ahead = [(f.joints[name][0] - final[name][0]) * way for f in rest]
+        past = max(ahead) - max(ahead[0], 0.0)
+        assert past <= 5.0, (name, past)
+
+
 def test_the_next_stroke_starts_from_standing_without_a_snap():
     """Two strokes: the first ends in a lunge, the second starts near it; the seam is
     within the joint-speed limit (it snapped 174 px in one frame before)."""

@@ -10,8 +10,12 @@ params:
   catch_by: 0.8            # ... and is down by this share of SETTLE (then it settles)
 keyframes:
   # the knee lifted high enough that the stepping foot rises clear of the ground at once
-  # (lifted less, it was held low and then whipped across: a recovery slowed past 1 s)
-  recover_lift: {base: stand, pelvis: 4, thigh_l: 45, shin_l: 70, heel_l: 15}
+  # (lifted less, it was held low and then whipped across: a recovery slowed past 1 s);
+  # the shin folded back so the lifted foot hangs under the hips, and the pelvis level:
+  # the foot then comes down beside the other, not past it, and the hips stop over the
+  # feet (with thigh 45, shin 70 and the pelvis tilted 4 degrees the foot swung 16 px past
+  # the other and the hips 9 px past the feet, then came back: issue 16's outside review)
+  recover_lift: {base: stand, pelvis: 0, thigh_l: 40, shin_l: 80, heel_l: 15}
 states:
   - {name: GATHER, side: swing, keyframe: recover_lift, fraction: 0.35,
      behaviours: [{plant_feet: {feet: support}}]}
