@@ -13,6 +13,7 @@ from doodles.character.model import character_from_dict
 from doodles.io.character import load_character
 from doodles.services.scene import scene_for
 from doodles.world.camera import Camera
+from doodles.world.map3d import PX_PER_M
 from doodles.world.perform3d import simulate_3d
 from doodles.world.place3d import MAX_TURN_DEG_PER_S, TURN_MAX_SHARE
 
@@ -55,6 +56,33 @@ def test_a_zigzag_turns_at_every_gesture(character):
     got = measure(result, character, 60)
     assert max(e for e, _, _ in got["landing"]) <= 0.02
     assert got["heading_deg"] <= 30.0
+
+
+def _max_joint_step_px(frames) -> float:
+    """The most any joint moves from one frame to the next, in screen px (PX_PER_M)."""
+    names = list(frames[0].joints)
+    pts = np.array([[f.joints[n] for n in names] for f in frames])
+    return float(np.linalg.norm(np.diff(pts, axis=0), axis=2).max()) * PX_PER_M
+
+
+@pytest.mark.parametrize("strokes", [(ZIGZAG, FAR_START), (FAR_START, ZIGZAG)],
+                         ids=["far ahead", "far behind"])
+def test_a_stroke_far_away_is_jumped_to_not_popped(character, strokes):
+    """Issue 16: between strokes nothing moves more than the joint-speed limit (40 px in a
+    60 fps frame). A 3D stroke far from the character placed it at its start in one frame
+    (298 and 599 px); it jumps there, turning towards it, and its move starts where drawn."""
+    cam = Camera()
+    result = simulate_3d(list(strokes), character, scene_for(), cam)
+    assert [p.teleport for p in result.plans] == [True, True]
+    assert _max_joint_step_px(result.frames) <= 40.0
+    k = len(result.plans[0].motions)
+    first = next(f for f in result.frames if f.motion_index == k)
+    assert np.linalg.norm(_feet(first) - cam.ground_point(*strokes[1][0][:2])) < 0.05
+    jumped = [f for f in result.frames if f.motion is None and f.state is not None
+              and f.state.startswith(("ASCENT", "DESCENT"))]
+    assert jumped                                   # it got there through the air
+    assert max(f.com[1] for f in jumped) > max(f.com[1] for f in result.frames
+                                                if f.motion == "walk")
 
 
 def test_a_stroke_far_away_starts_there_and_one_nearby_carries_on(character):

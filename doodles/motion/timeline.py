@@ -18,7 +18,9 @@ where the character stands (from rest: any far one) is reached by a jump first (
 travel: a run with no motion, like a recovery, from standing to standing at the stroke's
 start, as high as a fifth of the way and governed like any move): placed there in one
 frame, the whole body popped hundreds of px, where between strokes nothing may move more
-than a frame's joint-speed limit (issue 16). 3D places each motion on the ground instead.
+than a frame's joint-speed limit (issue 16). 3D places each motion on the ground, and a
+stroke begun afresh far away is jumped to the same way, turning towards it
+(doodles/world/perform3d.py, Ground3D.travel).
 
 Preparation: a Run is planned and timed before it plays (a trial of the whole motion,
 10-60 ms of work at once). `prepare(budget)` does up to `budget` poses of that work for
@@ -149,9 +151,10 @@ class Placer(Protocol):
         ...
 
     def travel(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
-               ) -> Motion | None:
+               ) -> tuple[Motion, Any] | None:
         """The motion that takes the character from `body` to where `cue` starts, played
-        before it (None: it starts from `body`, or is placed by begin)."""
+        before it, and where it is played (None: it starts from `body`, or is placed by
+        begin)."""
         ...
 
 
@@ -161,6 +164,19 @@ TRAVEL_PX_S = 800.0                 # d / this s, within:
 TRAVEL_S = (0.5, 1.4)
 TRAVEL_HEIGHT = 0.2                 # the feet clear a fifth of d above the higher end ...
 TRAVEL_HEIGHT_PX = (40.0, 150.0)    # ... within these (px)
+
+
+def travel_jump(x0: float, y0: float, x1: float, y1: float, t0: float, stroke: int
+                ) -> Motion:
+    """The jump to a far stroke's start: from (x0, y0) to (x1, y1) (screen px, y down),
+    drawn from t0 (a run's own clock: only its length counts)."""
+    distance = abs(x1 - x0)
+    lo, hi = TRAVEL_HEIGHT_PX
+    height = min(max(TRAVEL_HEIGHT * distance, lo), hi)
+    seconds = min(max(distance / TRAVEL_PX_S, TRAVEL_S[0]), TRAVEL_S[1])
+    return Motion("jump", 0, t0, t0 + seconds, (x0, y0), (x1, y1),
+                  ((x0 + x1) / 2, min(y0, y1) - height),
+                  "right" if x1 >= x0 else "left", stroke=stroke)
 
 
 class Flat:
@@ -182,7 +198,7 @@ class Flat:
         return None
 
     def travel(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
-               ) -> Motion | None:
+               ) -> tuple[Motion, Any] | None:
         motion, previous = cue.motion, timeline.previous
         if before is not None and before.travel:
             return None                          # it has just jumped there
@@ -191,18 +207,11 @@ class Flat:
         if before is not None and previous is not None and previous.stroke == cue.stroke:
             return None                          # its stroke goes on from the body
         x0, x1 = body.feet_x, motion.start[0]
-        distance = abs(x1 - x0)
-        if not distance > self.far_px:
+        if not abs(x1 - x0) > self.far_px:
             return None
-        ground = timeline.ground
-        y0, y1 = -ground(x0), -ground(x1)        # screen y (down) of the ground at both ends
-        lo, hi = TRAVEL_HEIGHT_PX
-        height = min(max(TRAVEL_HEIGHT * distance, lo), hi)
-        seconds = min(max(distance / TRAVEL_PX_S, TRAVEL_S[0]), TRAVEL_S[1])
-        t0 = motion.start_time                   # (a run's own clock: only its length counts)
-        return Motion("jump", 0, t0, t0 + seconds, (x0, y0), (x1, y1),
-                      ((x0 + x1) / 2, min(y0, y1) - height),
-                      "right" if x1 >= x0 else "left", stroke=motion.stroke)
+        ground = timeline.ground                 # screen y (down) of the ground at both ends
+        hop = travel_jump(x0, -ground(x0), x1, -ground(x1), motion.start_time, motion.stroke)
+        return hop, self.held(before) if before is not None else timeline.where
 
 
 class Timeline:
@@ -277,13 +286,13 @@ class Timeline:
             body, t_begin = self.body, self.t
         else:
             body, t_begin = before.run.body_after(), before.run.t_end
-        hop = self.placer.travel(self, cue, body, before)
-        if hop is not None:                      # a far stroke: jump to its start first
+        travel = self.placer.travel(self, cue, body, before)
+        if travel is not None:                   # a far stroke: jump to its start first
+            hop, where = travel
             spec = controller_for(hop.kind, self.controllers)
             run = Run(hop, spec, self.character, self.ground, t_begin, body, self.governed,
                       deferred=True)
-            return Act(cue, run, True, False, self.placer.held(before) if before else
-                       self.where, before, run.preparing(), travel=True)
+            return Act(cue, run, True, False, where, before, run.preparing(), travel=True)
         body, motion, placed, where = self.placer.begin(self, cue, body, before)
         spec = controller_for(motion.kind, self.controllers)
         run = Run(motion, spec, self.character, self.ground, t_begin, body, self.governed,

@@ -7,7 +7,11 @@ every pose is placed on the ground with its motion's placement and heading
 (doodles/world/place3d.py), turning on the heel. A motion that starts where the body does
 not stand (a stroke continued from the character's feet, points between gestures that
 belong to none) has the body moved there along the unrolled axis first; a stroke that
-starts afresh (Plan3D.teleport) starts it standing. The heading always carries over. A
+starts afresh (Plan3D.teleport: far from where the character stands) is reached by a jump
+to its start, turning towards it on the heel as it goes (Ground3D.travel, the same jump as
+2D's: it popped there in one frame; issue 16, nothing moves more than a frame's joint-speed
+limit between strokes). Only the very first move of a fresh timeline starts standing where
+it is drawn. The heading always carries over. A
 motion too quick for its turn is slowed down (place3d.turn_time_s). A recovery stays where
 its move left the character, facing the way it ended.
 
@@ -26,7 +30,7 @@ import numpy as np
 from doodles.character.model import Character
 from doodles.character.skeleton import JOINT_NAMES
 from doodles.motion.synth.runner import Body, Foot
-from doodles.motion.timeline import Act, Cue, Shown, Timeline
+from doodles.motion.timeline import Act, Cue, Shown, Timeline, travel_jump
 from doodles.motion.types import Motion
 from doodles.world.camera import Camera
 from doodles.world.map3d import PX_PER_M, UNROLL_GROUND_Y, UNROLL_START_X, Mapped
@@ -34,6 +38,7 @@ from doodles.world.place3d import (
     HIP_HALF_WIDTH_RATIO,
     Placement,
     Turn,
+    forward_of,
     left_of,
     place_joints,
     side_widths,
@@ -119,7 +124,7 @@ class Ground3D:
         plan, index = cue.place
         was: Where3D = before.where if before is not None else timeline.where
         body_x, heading = was.body_x, was.after(before)
-        placed = index == 0 and plan.teleport
+        placed = index == 0 and plan.teleport and not (before is not None and before.travel)
         if placed:
             body, body_x = timeline.rest_body(UNROLL_START_X), UNROLL_START_X
         motion, place = cue.motion, plan.placements[index]
@@ -138,8 +143,32 @@ class Ground3D:
         return Where3D(was.place, was.after(act), was.body_x, was.plan)
 
     def travel(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
-               ) -> None:
-        return None            # a plan that starts afresh starts standing (Plan3D.teleport)
+               ) -> tuple[Motion, Where3D] | None:
+        plan, index = cue.place
+        if index != 0 or not plan.teleport:
+            return None                          # it goes on from where the body stands
+        if before is None and timeline.fresh:
+            return None                          # the very first move: starts where drawn
+        if before is not None and before.travel:
+            return None                          # it has just jumped there
+        was: Where3D = before.where if before is not None else timeline.where
+        heading = was.after(before)
+        x0 = body.feet_x                         # the body's ground point, as placed
+        here = was.place.start + (x0 - was.place.x_from) / PX_PER_M * forward_of(heading)
+        there = plan.placements[0].start
+        way = np.array([there[0] - here[0], 0.0, there[2] - here[2]])
+        metres = float(np.hypot(way[0], way[2]))
+        if metres * PX_PER_M < 1.0:
+            return None                          # it stands there already
+        toward = math.atan2(way[2], way[0])
+        hop = travel_jump(x0, UNROLL_GROUND_Y, x0 + metres * PX_PER_M, UNROLL_GROUND_Y,
+                          cue.motion.start_time, cue.motion.stroke)
+        need = turn_time_s(heading, toward)
+        if hop.duration_s < need:                # too quick for its turn: slowed down
+            hop = replace(hop, end_time=hop.start_time + need)
+        start = np.array([here[0], 0.0, here[2]])
+        place = Placement(start, np.array([there[0], 0.0, there[2]]), toward, x0)
+        return hop, Where3D(place, heading, hop.end[0], plan, True)
 
 
 def timeline_3d(character: Character, point=(0.0, 0.0, 0.0), heading: float = 0.0,
