@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -112,21 +113,40 @@ def relative_angles(absolute: Sequence[float]) -> list[float]:
 def joint_positions(skeleton: Skeleton, root: tuple[float, float],
                     absolute: Sequence[float]) -> np.ndarray:
     """Forward kinematics: the 17 joint positions (JOINT_NAMES order), world px, y up."""
-    pts = [(0.0, 0.0)] * len(JOINT_NAMES)
-    pts[0] = (float(root[0]), float(root[1]))
+    xs = [0.0] * len(JOINT_NAMES)
+    ys = [0.0] * len(JOINT_NAMES)
+    xs[0], ys[0] = float(root[0]), float(root[1])
+    sin, cos, lengths = math.sin, math.cos, skeleton.lengths
     for i, ang in enumerate(absolute):
-        rad = math.radians(ang)
-        sx, sy = pts[START[i]]
-        length = skeleton.lengths[i]
-        pts[END[i]] = (sx + length * math.sin(rad), sy + length * math.cos(rad))
-    return np.array(pts, dtype=float)
+        rad = ang * _DEG            # math.radians' own factor: the same floats, fewer calls
+        start, end, length = START[i], END[i], lengths[i]
+        xs[end] = xs[start] + length * sin(rad)
+        ys[end] = ys[start] + length * cos(rad)
+    out = np.empty((len(JOINT_NAMES), 2))
+    out[:, 0] = xs
+    out[:, 1] = ys
+    return out
+
+
+_DEG = math.pi / 180.0
+
+
+@lru_cache(maxsize=64)
+def _joint_weights(masses: tuple[float, ...]) -> np.ndarray:
+    """Each joint's share of the mass: half of every link's that starts or ends there."""
+    total = sum(masses)
+    weights = np.zeros(len(JOINT_NAMES))
+    for i, mass in enumerate(masses):
+        weights[START[i]] += 0.5 * mass / total
+        weights[END[i]] += 0.5 * mass / total
+    weights.setflags(write=False)
+    return weights
 
 
 def centre_of_mass(skeleton: Skeleton, joints: np.ndarray) -> np.ndarray:
-    """Mass-weighted mean of the link midpoints (each link's mass sits at its middle)."""
-    mid = 0.5 * (joints[list(START)] + joints[list(END)])
-    mass = np.asarray(skeleton.masses)
-    return (mid * mass[:, None]).sum(axis=0) / mass.sum()
+    """Mass-weighted mean of the link midpoints (each link's mass sits at its middle),
+    as one weighted sum of the joints (the synthesis asks for it ~10 times a frame)."""
+    return _joint_weights(skeleton.masses) @ np.asarray(joints, dtype=float)
 
 
 def bone_lengths(joints: np.ndarray) -> np.ndarray:
