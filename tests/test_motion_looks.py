@@ -115,11 +115,20 @@ def test_the_back_flip_is_a_back_tuck(spec):
         assert launch.joints[f"hand_{side}"][1] <= launch.joints["head"][1] - 40.0
 
 
-def _pelvis_heights(kind: str, index: int = 1) -> list[float]:
+def _after_footfall(kind: str, index: int = 1, window_s: float = 0.3) -> list[float]:
+    """The hips' heights from the moment step `index`'s swing foot lands, for window_s."""
     from tests.synth_helpers import GROUND_Y, run
     steps = chain((kind, 200, 280, 40, 0.6, 0, 265), (kind, 280, 360, 40, 0.6, 0, 345),
                   (kind, 360, 440, 40, 0.6, 0, 425))
-    return [GROUND_Y - f.joints["pelvis"][1] for f in run(steps) if f.motion_index == index]
+    frames = run(steps)
+    passing = next(f for f in frames if f.motion_index == index
+                   and f.state.startswith("PASSING"))
+    (support,) = passing.planted
+    swing = "l" if support == "r" else "r"
+    k = next(k for k, f in enumerate(frames) if f.motion_index == index
+             and f.t > passing.t and swing in f.planted)
+    return [GROUND_Y - f.joints["pelvis"][1] for f in frames[k:]
+            if f.t <= frames[k].t + window_s]
 
 
 def test_a_stomp_is_heavy():
@@ -127,10 +136,10 @@ def test_a_stomp_is_heavy():
     before, like the walk's): after the foot lands the hips go down 8 px or more, and stay
     within 3 px of their lowest for 4 frames or more (1/15 s) before they rise again."""
     for kind, heavy in (("stomp", True), ("walk", False)):
-        ys = _pelvis_heights(kind)
-        low = min(ys[: len(ys) // 2])
+        ys = _after_footfall(kind)
+        low = min(ys)
         drop = ys[0] - low
-        held = sum(1 for y in ys[: len(ys) // 2] if y <= low + 3.0)
+        held = sum(1 for y in ys if y <= low + 3.0)
         assert (drop >= 8.0 and held >= 4) == heavy, (kind, drop, held)
 
 

@@ -41,11 +41,13 @@ leap_landing: {pelvis: 25, upper_arm_l: 10, upper_arm_r: 50, lower_arm_l: 30, lo
                thigh_l: 70, shin_l: 75, thigh_r: 0, shin_r: 60, heel_r: 35}
 # leaping backwards (leftwards; the character faces right; issue 16: it landed on its
 # front leg with the other thrown past the end): the leg reaching back, into the travel,
-# leads and lands first, on the end; the front leg trails, knee bent, and comes down after
-leap_back_ascent: {pelvis: -6, upper_arm_l: 120, upper_arm_r: 40, lower_arm_l: 20, lower_arm_r: 20,
-                   thigh_l: -35, shin_l: 20, heel_l: 25, thigh_r: 60, shin_r: 80, heel_r: 20}
+# leads and lands first, on the end; the front leg trails and comes down after. The legs
+# open in the air as wide as the forward leap's (issue 16: they barely parted): the lead
+# leg stretched back, toes pointed, the other stretched forward
+leap_back_ascent: {pelvis: -4, upper_arm_l: 120, upper_arm_r: 40, lower_arm_l: 20, lower_arm_r: 20,
+                   thigh_l: -60, shin_l: 8, heel_l: 30, thigh_r: 75, shin_r: 25, heel_r: 20}
 leap_back_descent: {pelvis: -4, upper_arm_l: 80, upper_arm_r: 50, lower_arm_l: 20, lower_arm_r: 20,
-                    thigh_l: -25, shin_l: 8, heel_l: 4, thigh_r: 45, shin_r: 60, heel_r: 15}
+                    thigh_l: -40, shin_l: 5, heel_l: 4, thigh_r: 55, shin_r: 40, heel_r: 15}
 leap_back_landing: {pelvis: -6, upper_arm_l: 60, upper_arm_r: 45, lower_arm_l: 30, lower_arm_r: 30,
                     thigh_l: 20, shin_l: 55, heel_l: 0, thigh_r: 45, shin_r: 50, heel_r: 10}
 
@@ -109,29 +111,60 @@ walk_back_passing: {base: walk_passing, pelvis: -6, head: -3, heel_l: 15}
 walk_back_up: {base: walk_up, pelvis: -6, head: -3, heel_l: 25, heel_r: -8}
 walk_back_contact: {base: walk_contact, pelvis: -5, head: -3, heel_l: 28, heel_r: -12}
 
-tiptoe_down: {pelvis: 16, head: 10, upper_arm_l: 45, upper_arm_r: 35, lower_arm_l: 95, lower_arm_r: 95,
-              thigh_r: 30, shin_r: 40, heel_r: 40, thigh_l: -15, shin_l: 45, heel_l: 55}
-tiptoe_passing: {base: tiptoe_down, thigh_r: 15, shin_r: 25, heel_r: 45, thigh_l: 45, shin_l: 85, heel_l: 55,
-                 upper_arm_l: 40, upper_arm_r: 40}
-tiptoe_up: {base: tiptoe_down, thigh_r: -5, shin_r: 15, heel_r: 50, thigh_l: 45, shin_l: 50, heel_l: 50,
-            upper_arm_l: 35, upper_arm_r: 45}
-tiptoe_contact: {base: tiptoe_down, thigh_r: -12, shin_r: 25, heel_r: 50, thigh_l: 30, shin_l: 35, heel_l: 40,
-                 upper_arm_l: 35, upper_arm_r: 45}
+# an airy tiptoe (issue 16: it read as a crouched sneak): up on the toes, the trunk
+# upright and the chest lifted, the knees only soft, the hands floating in front
+tiptoe_down: {pelvis: 2, chest: -3, head: -5, upper_arm_l: 25, upper_arm_r: 15, lower_arm_l: 105,
+              lower_arm_r: 105, thigh_r: 10, shin_r: 14, heel_r: 50, thigh_l: -14, shin_l: 22, heel_l: 60}
+tiptoe_passing: {base: tiptoe_down, thigh_r: 4, shin_r: 6, heel_r: 55, thigh_l: 30, shin_l: 55, heel_l: 45,
+                 upper_arm_l: 20, upper_arm_r: 20}
+tiptoe_up: {base: tiptoe_down, thigh_r: -6, shin_r: 6, heel_r: 55, thigh_l: 35, shin_l: 30, heel_l: 45,
+            upper_arm_l: 15, upper_arm_r: 25}
+tiptoe_contact: {base: tiptoe_down, thigh_r: -12, shin_r: 12, heel_r: 55, thigh_l: 22, shin_l: 12, heel_l: 40,
+                 upper_arm_l: 15, upper_arm_r: 25}
+# tiptoeing backwards (leftwards, facing right): the weight back (the trunk leans into the
+# travel), the support leg straighter, the foot reaching back lands on its toes
+tiptoe_back_down: {base: tiptoe_down, pelvis: -4, chest: -2, head: -4, thigh_r: 6, shin_r: 8}
+tiptoe_back_passing: {base: tiptoe_passing, pelvis: -5, chest: -2, head: -4, thigh_r: 2, shin_r: 3}
+tiptoe_back_up: {base: tiptoe_up, pelvis: -5, chest: -2, head: -4, thigh_r: -2, shin_r: 3, heel_l: 55}
+tiptoe_back_contact: {base: tiptoe_contact, pelvis: -4, chest: -2, head: -4, thigh_r: -6, shin_r: 8, heel_l: 55}
 
-stomp_impact: {pelvis: 26, belly: 8, head: 10, upper_arm_l: 20, upper_arm_r: -12, lower_arm_l: 50,
-               lower_arm_r: 50, thigh_r: 75, shin_r: 105, heel_r: 0, thigh_l: -18, shin_l: 30, heel_l: 12}
-stomp_down: {base: stomp_impact, heel_l: 30, shin_l: 35, thigh_l: -15}
-stomp_passing: {base: stomp_down, thigh_r: 20, shin_r: 25, thigh_l: 85, shin_l: 90, heel_l: 0,
+# a heavy stomp (issue 16): the body rises as the knee is hauled up high (DOWN, PASSING,
+# UP: no squat before the lift), the foot is slammed down flat (CONTACT) and the body
+# drops INTO the footfall (IMPACT: the knees give, the trunk and head sag, the arms hang),
+# held there a moment (HOLD) before the next step rises out of it
+stomp_down: {pelvis: 14, belly: 4, head: 6, upper_arm_l: 20, upper_arm_r: -12, lower_arm_l: 40,
+             lower_arm_r: 40, thigh_r: 20, shin_r: 26, heel_r: 0, thigh_l: -20, shin_l: 34, heel_l: 30}
+stomp_passing: {base: stomp_down, pelvis: 10, thigh_r: 4, shin_r: 8, thigh_l: 85, shin_l: 90, heel_l: 0,
                 upper_arm_l: 10, upper_arm_r: 0}
-stomp_up: {base: stomp_down, thigh_r: 5, shin_r: 10, heel_r: 15, thigh_l: 80, shin_l: 60, heel_l: 0,
+stomp_up: {base: stomp_down, pelvis: 8, thigh_r: 0, shin_r: 4, heel_r: 12, thigh_l: 80, shin_l: 60, heel_l: 0,
            upper_arm_l: -30, upper_arm_r: 40}
-stomp_contact: {base: stomp_down, thigh_r: -10, shin_r: 20, heel_r: 20, thigh_l: 35, shin_l: 30, heel_l: 0,
-                upper_arm_l: -40, upper_arm_r: 45}
+stomp_contact: {base: stomp_down, pelvis: 14, thigh_r: -2, shin_r: 22, heel_r: 20, thigh_l: 35, shin_l: 30,
+                heel_l: 0, upper_arm_l: -40, upper_arm_r: 45}
+stomp_impact: {pelvis: 24, belly: 8, head: 12, upper_arm_l: -15, upper_arm_r: 20, lower_arm_l: 45,
+               lower_arm_r: 45, thigh_r: 6, shin_r: 37, heel_r: 30, thigh_l: 50, shin_l: 60, heel_l: 0}
+stomp_hold: {base: stomp_impact, head: 14, upper_arm_l: -10, upper_arm_r: 15}
+# stomping backwards (leftwards, facing right): the weight back (the trunk upright, leaning
+# into the travel), the foot reaching back pointed down, toe first, then slammed flat; the
+# drop sags the chest and head, not the hips forward
+stomp_back_down: {base: stomp_down, pelvis: -6, belly: 2, head: 4, heel_l: -10, thigh_r: 14, shin_r: 18}
+stomp_back_passing: {base: stomp_passing, pelvis: -8, belly: 2, head: 4, heel_l: 20}
+stomp_back_up: {base: stomp_up, pelvis: -8, belly: 2, head: 4, heel_l: 30}
+stomp_back_contact: {base: stomp_contact, pelvis: -8, belly: 2, head: 4, heel_l: 12, heel_r: 0,
+                     thigh_r: 16, shin_r: 22, upper_arm_l: 30, upper_arm_r: 10}
+stomp_back_impact: {base: stomp_impact, pelvis: -8, belly: 14, chest: 8, head: 12, thigh_r: 34, shin_r: 70,
+                    heel_r: 0, upper_arm_l: 25, upper_arm_r: 10}
+stomp_back_hold: {base: stomp_back_impact, head: 14}
 
-stiff_down: {pelvis: 0, upper_arm_l: 40, upper_arm_r: -40, thigh_r: 15, thigh_l: -15, heel_l: 20}
-stiff_passing: {pelvis: 0, upper_arm_l: 5, upper_arm_r: -5, heel_r: 10}
-stiff_up: {pelvis: 0, upper_arm_l: -35, upper_arm_r: 35, thigh_r: -15, thigh_l: 25, heel_r: 20}
+stiff_down: {pelvis: 0, upper_arm_l: 40, upper_arm_r: -40, thigh_r: 15, thigh_l: -15, heel_l: 8}
+stiff_passing: {pelvis: 0, upper_arm_l: 5, upper_arm_r: -5, heel_r: 35}
+stiff_up: {pelvis: 0, upper_arm_l: -35, upper_arm_r: 35, thigh_r: -15, thigh_l: 25, heel_r: 35}
 stiff_contact: {pelvis: 0, upper_arm_l: -45, upper_arm_r: 45, thigh_r: -18, thigh_l: 18, heel_r: 15, heel_l: -10}
+# stiff-walking backwards (leftwards, facing right): the weight a little back, the foot in
+# front rocks back onto its heel as the body leaves it, the one reaching back lands toe first
+stiff_back_down: {base: stiff_down, pelvis: -3, heel_l: -8}
+stiff_back_passing: {base: stiff_passing, pelvis: -3}
+stiff_back_up: {base: stiff_up, pelvis: -3}
+stiff_back_contact: {base: stiff_contact, pelvis: -3, heel_l: 8}
 
 # --- moonwalk and shuffle (thesis A.4); the first dragged foot = left ---
 moon_lift: {pelvis: -4, head: 5, upper_arm_l: 15, upper_arm_r: -10, lower_arm_l: 45, lower_arm_r: 30,

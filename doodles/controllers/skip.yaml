@@ -28,13 +28,25 @@ keyframes:
   skip_float: {base: skip_drive, thigh_r: 10, shin_r: 25, heel_r: 20}
   skip_land: {pelvis: 16, upper_arm_l: 10, upper_arm_r: 30, lower_arm_l: 40, lower_arm_r: 50,
               thigh_r: 35, shin_r: 50, thigh_l: 40, shin_l: 60, heel_l: 10}
-  # skipping backwards (leftwards, facing right): the trunk upright, the hips over the heel
+  # skipping backwards (leftwards, facing right; issue 16: the forward skip reversed threw
+  # the knee forward while the body went back): the weight back (the trunk upright, a
+  # little into the travel), the free knee lifted only a little, its foot tucked up behind
+  # under the seat, toes pointed; the support foot reaches back and lands toe first, the
+  # hips over the heel
+  skip_back_gather: {base: skip_gather, pelvis: -2, head: -4, thigh_r: 38, shin_r: 75, thigh_l: 0,
+                     shin_l: 80, heel_l: 30, upper_arm_l: -25, upper_arm_r: 35}
+  skip_back_drive: {base: skip_drive, pelvis: -5, head: -6, upper_arm_l: -20, upper_arm_r: 55,
+                    lower_arm_r: 60, thigh_r: -2, shin_r: 4, heel_r: 45, thigh_l: 25, shin_l: 110,
+                    heel_l: 30}
+  skip_back_float: {base: skip_back_drive, thigh_r: 12, shin_r: 25, heel_r: 25}
+  skip_back_descent: {base: hop_descent, pelvis: -4, head: -4, upper_arm_l: 10, upper_arm_r: 45,
+                      thigh_r: -10, shin_r: 12, heel_r: 25, thigh_l: 15, shin_l: 100, heel_l: 25}
   skip_back_land: {base: skip_land, pelvis: -4, upper_arm_l: 20, upper_arm_r: 10, thigh_r: 25, shin_r: 50}
 states:
-  - {name: GATHER, keyframe: skip_gather, fraction: 0.16, behaviours: [{plant_feet: {feet: support}}]}
-  - {name: DRIVE, keyframe: skip_drive, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
-  - {name: FLOAT, keyframe: skip_float, fraction: 0.22, behaviours: [flight]}
-  - {name: DESCENT, keyframe: hop_descent, fraction: 0.20, until: contact,
+  - {name: GATHER, keyframe: skip_gather, backward: skip_back_gather, fraction: 0.16, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: DRIVE, keyframe: skip_drive, backward: skip_back_drive, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: FLOAT, keyframe: skip_float, backward: skip_back_float, fraction: 0.22, behaviours: [flight]}
+  - {name: DESCENT, keyframe: hop_descent, backward: skip_back_descent, fraction: 0.20, until: contact,
      behaviours: [{flight: {lands_on: support}}]}
   - {name: LAND, keyframe: skip_land, backward: skip_back_land, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
   - {name: STEP, keyframe: stand, fraction: 0.18, behaviours: [plant_feet]}

@@ -17,11 +17,11 @@ params:
   lift_scale: 1.0            # thesis A.3: the arc's height is how high the foot lifts ...
   lift_cap_leg_ratio: 0.45   # ... up to this share of the leg length
 states:
-  - {name: DOWN, side: support, keyframe: stiff_down, fraction: 0.22,
+  - {name: DOWN, side: support, keyframe: stiff_down, backward: stiff_back_down, fraction: 0.22,
      behaviours: [support_leg, swing_planted, hips_over_feet, stiff_legs]}
-  - {name: PASSING, side: support, keyframe: stiff_passing, fraction: 0.26,
+  - {name: PASSING, side: support, keyframe: stiff_passing, backward: stiff_back_passing, fraction: 0.26,
      behaviours: [support_leg, swing_arc, hips_over_feet, stiff_legs]}
-  - {name: UP, side: support, keyframe: stiff_up, fraction: 0.26,
+  - {name: UP, side: support, keyframe: stiff_up, backward: stiff_back_up, fraction: 0.26,
      behaviours: [support_leg, swing_arc, hips_over_feet, stiff_legs]}
-  - {name: CONTACT, side: swing, keyframe: stiff_contact, fraction: 0.26, until: contact,
+  - {name: CONTACT, side: swing, keyframe: stiff_contact, backward: stiff_back_contact, fraction: 0.26, until: contact,
      behaviours: [support_leg, swing_arc, hips_over_feet, stiff_legs]}

@@ -16,17 +16,21 @@ sample:
 params:
   lift_scale: 1.0            # thesis A.3: the arc's height is how high the foot lifts ...
   lift_cap_leg_ratio: 0.45   # ... up to this share of the leg length
-# heavy (issue 16: it read as a brisk march): the body drops into the footfall (IMPACT:
-# the knee gives, the trunk and head sag, the arms hang), holds there a moment (DOWN keeps
-# the drop while the other foot rolls onto its toes), then hauls the knee up high
+# heavy (issue 16: it read as a brisk march, then squatted before its first lift): the
+# body rises as the knee is hauled up high (DOWN, PASSING, UP), the foot is slammed down
+# (CONTACT, where the arc ends) and the body drops into the footfall (IMPACT: the knees
+# give, the trunk and head sag, the arms hang) and holds there a moment (HOLD); the next
+# step rises out of it. The last step's drop is in the stroke too, before the recovery
 states:
-  - {name: IMPACT, side: support, keyframe: stomp_impact, fraction: 0.10,
+  - {name: DOWN, side: support, keyframe: stomp_down, backward: stomp_back_down, fraction: 0.12,
      behaviours: [support_leg, swing_planted, hips_over_feet]}
-  - {name: DOWN, side: support, keyframe: stomp_down, fraction: 0.12,
+  - {name: PASSING, side: support, keyframe: stomp_passing, backward: stomp_back_passing, fraction: 0.20,
+     behaviours: [support_leg, swing_arc, hips_over_feet]}
+  - {name: UP, side: support, keyframe: stomp_up, backward: stomp_back_up, fraction: 0.20,
+     behaviours: [support_leg, swing_arc, hips_over_feet]}
+  - {name: CONTACT, side: swing, keyframe: stomp_contact, backward: stomp_back_contact, fraction: 0.22,
+     until: contact, behaviours: [support_leg, swing_arc, hips_over_feet]}
+  - {name: IMPACT, side: swing, keyframe: stomp_impact, backward: stomp_back_impact, fraction: 0.12,
      behaviours: [support_leg, swing_planted, hips_over_feet]}
-  - {name: PASSING, side: support, keyframe: stomp_passing, fraction: 0.26,
-     behaviours: [support_leg, swing_arc, hips_over_feet]}
-  - {name: UP, side: support, keyframe: stomp_up, fraction: 0.26,
-     behaviours: [support_leg, swing_arc, hips_over_feet]}
-  - {name: CONTACT, side: swing, keyframe: stomp_contact, fraction: 0.26, until: contact,
-     behaviours: [support_leg, swing_arc, hips_over_feet]}
+  - {name: HOLD, side: swing, keyframe: stomp_hold, backward: stomp_back_hold, fraction: 0.14,
+     behaviours: [support_leg, swing_planted, hips_over_feet]}

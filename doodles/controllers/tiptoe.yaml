@@ -17,11 +17,11 @@ params:
   lift_scale: 1.0            # thesis A.3: the arc's height is how high the foot lifts ...
   lift_cap_leg_ratio: 0.45   # ... up to this share of the leg length
 states:
-  - {name: DOWN, side: support, keyframe: tiptoe_down, fraction: 0.22,
+  - {name: DOWN, side: support, keyframe: tiptoe_down, backward: tiptoe_back_down, fraction: 0.22,
      behaviours: [support_leg, swing_planted, hips_over_feet]}
-  - {name: PASSING, side: support, keyframe: tiptoe_passing, fraction: 0.26,
+  - {name: PASSING, side: support, keyframe: tiptoe_passing, backward: tiptoe_back_passing, fraction: 0.26,
      behaviours: [support_leg, swing_arc, hips_over_feet]}
-  - {name: UP, side: support, keyframe: tiptoe_up, fraction: 0.26,
+  - {name: UP, side: support, keyframe: tiptoe_up, backward: tiptoe_back_up, fraction: 0.26,
      behaviours: [support_leg, swing_arc, hips_over_feet]}
-  - {name: CONTACT, side: swing, keyframe: tiptoe_contact, fraction: 0.26, until: contact,
+  - {name: CONTACT, side: swing, keyframe: tiptoe_contact, backward: tiptoe_back_contact, fraction: 0.26, until: contact,
      behaviours: [support_leg, swing_arc, hips_over_feet]}
