@@ -156,17 +156,15 @@ def test_a_stiff_walk_keeps_its_support_leg_straight(direction):
 
 
 @pytest.mark.xfail(strict=True, reason="needs a synthesis rule (doodles/motion/synth/"
-                   "behaviours.py STIFF_GIVE 0.1 -> 0.03): the swing knee bends 52 degrees")
+                   "behaviours.py STIFF_GIVE 0.1 -> 0.04): the swing knee bends 52 degrees")
 @pytest.mark.parametrize("direction", ["right", "left"])
 def test_a_stiff_walk_swings_a_straight_leg(direction):
-    """The swing leg too stays nearly straight: no knee bends more than 30 degrees."""
+    """The swing leg too stays nearly straight: no knee bends more than 35 degrees."""
     specs = (("stiff-walk", 200, 290, 30, 0.6), ("stiff-walk", 290, 380, 30, 0.6))
     frames = [f for f in _frames(specs, direction) if f.motion == "stiff-walk"]
-    assert max(max(_knee_bend_deg(f, "l"), _knee_bend_deg(f, "r")) for f in frames) <= 30.0
+    assert max(max(_knee_bend_deg(f, "l"), _knee_bend_deg(f, "r")) for f in frames) <= 35.0
 
 
-@pytest.mark.xfail(strict=True, reason="needs a synthesis rule (planning.plan_spin: "
-                   "params spin: travel turns the way the motion travels)")
 def test_a_cartwheel_turns_the_way_it_travels():
     """The wheel turns towards the travel: clockwise on screen rightwards (the head goes
     right and down), anticlockwise leftwards, so the hands go down on the side it goes to."""

@@ -15,7 +15,9 @@ sample:
     - {gesture: hat, corners: [[242, 620], [252, 500], [352, 500], [362, 620]]}
   moves: [[cartwheel, 1, 2]]
 params:
-  spin: forward               # the wheel turns the way the character travels
+  spin: travel                # the wheel turns the way the character travels: clockwise on
+                              # screen rightwards, anticlockwise leftwards (hands down on the
+                              # side it goes to; it turned clockwise both ways before)
   apex_margin_px: 8
   catch_lift_px: 10
   catch_by: 0.6

@@ -111,7 +111,11 @@ def plan_spin(run: ControllerRun, i: int) -> SpinPlan:
     """thesis A.2: loops x 360 degrees; the turn ramps up over the first spinning state
     (the curl) and down over the last (the uncurl), done before its last quarter."""
     last = run.run_of(i, "spin")
-    sign = 1.0 if run.spec.params.get("spin", "forward") == "forward" else -1.0
+    turn = run.spec.params.get("spin", "forward")
+    if turn == "travel":      # a wheel turns towards where it goes (a cartwheel leftwards
+        sign = 1.0 if run.motion.end[0] >= run.motion.start[0] else -1.0  # goes anticlockwise)
+    else:                     # a flip turns by its kind (the loop's turn), whichever way it goes
+        sign = 1.0 if turn == "forward" else -1.0
     loops = max(1, run.motion.loops)
     t0, full = run.bounds[i]
     ease, t1 = run.bounds[last] if last > i else (full, full)
