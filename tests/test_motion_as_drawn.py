@@ -213,3 +213,18 @@ def test_a_stiff_walk_clears_the_ground(x0, x1):
                    if min(GROUND_Y - a.joints[f"{p}_{side}"][1],
                           GROUND_Y - b.joints[f"{p}_{side}"][1]) < 5.0 * leg / 90.0)
         assert drag <= 6.0
+
+
+@pytest.mark.parametrize("duration", [1.2, 2.0])
+@pytest.mark.parametrize("x0,x1", [(300, 460), (700, 540)], ids=["right", "left"])
+def test_a_cartwheel_leans_into_its_travel(x0, x1, duration):
+    """As its arms go up to go over, a cartwheel leans the way it will turn: leftwards the
+    trunk leans back into the travel (the character faces right). It leaned forwards,
+    against the travel, both ways (17 px: issue 16's outside review, the forward reach
+    reused). The neck at least 10 px past the hips into the travel when it pushes off."""
+    way = 1.0 if x1 > x0 else -1.0
+    frames = [f for f in run([motion("cartwheel", x0, x1, 120, duration, 1)])
+              if f.motion_index == 0 and f.state == "PUSH"]
+    assert frames
+    last = frames[-1].joints
+    assert (last["neck"][0] - last["pelvis"][0]) * way >= 10.0

@@ -26,13 +26,17 @@ keyframes:
                lower_arm_l: 5, lower_arm_r: 5}
   cart_push: {base: jump_launch, upper_arm_l: 170, upper_arm_r: 170, lower_arm_l: 0,
               lower_arm_r: 0, thigh_l: 30, shin_l: 10}
+  # leftwards it leans back into the travel as the arms go up (the character faces right)
+  cart_back_reach: {base: cart_reach, pelvis: -12, belly: -6, chest: -6, head: 12,
+                    thigh_l: 55, thigh_r: 55, shin_l: 100, shin_r: 100}
+  cart_back_push: {base: cart_push, pelvis: -14, head: 8}
   cart_star: {pelvis: 0, upper_arm_l: 150, upper_arm_r: 210, lower_arm_l: 0, lower_arm_r: 0,
               thigh_l: 50, thigh_r: -50, shin_l: 0, shin_r: 0, heel_l: 10, heel_r: 10}
   cart_open: {pelvis: 6, upper_arm_l: 140, upper_arm_r: 140, lower_arm_l: 10, lower_arm_r: 10,
               thigh_l: 25, thigh_r: 25, shin_l: 30, shin_r: 30}
 states:
-  - {name: REACH, keyframe: cart_reach, fraction: 0.14, behaviours: [plant_feet]}
-  - {name: PUSH, keyframe: cart_push, fraction: 0.10, behaviours: [plant_feet]}
+  - {name: REACH, keyframe: cart_reach, backward: cart_back_reach, fraction: 0.14, behaviours: [plant_feet]}
+  - {name: PUSH, keyframe: cart_push, backward: cart_back_push, fraction: 0.10, behaviours: [plant_feet]}
   - {name: RISE, keyframe: cart_star, fraction: 0.10, behaviours: [flight]}
   - {name: WHEEL, keyframe: cart_star, fraction: 0.34, until: loops, behaviours: [spin, flight]}
   - {name: OPEN, keyframe: cart_open, fraction: 0.10, until: contact, behaviours: [spin, flight]}
