@@ -51,6 +51,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from collections import defaultdict
@@ -271,21 +272,43 @@ def _first_down(frames, rows) -> str:
 
 
 def _clearance_check(res: Result, tag: str, m, rows, pts, com) -> None:
-    """The body's lowest point when the CoM peaks: between frames, the peak's time from a
-    parabola through the CoM of the top frame and its neighbours, the lowest point
-    interpolated to it (a leg swinging at the top moves 6 px a frame: the nearest frame
-    alone can miss the drawn apex by that much when the plan meets it exactly)."""
+    """The body's lowest point when the CoM peaks: between frames, the peak's time from
+    the two half-parabolae through the CoM of the top frame and two on either side
+    (_peak_shift), the lowest point interpolated to it (a leg swinging at the top moves
+    6 px a frame: the nearest frame alone can miss the drawn apex by that much when the
+    plan meets it exactly)."""
     k = int(np.argmin(com[rows, 1]))
     top = rows[k]
     lowest = pts[top, :, 1].max()
     if 0 < k < len(rows) - 1:
-        a, b, c = com[rows[k - 1], 1], com[top, 1], com[rows[k + 1], 1]
-        bend = a - 2.0 * b + c
-        shift = 0.0 if bend <= 1e-9 else min(0.5, max(-0.5, 0.5 * (a - c) / bend))
+        shift = _peak_shift(com[rows[max(0, k - 2):k + 3], 1], min(k, 2))
         other = pts[rows[k + 1] if shift > 0 else rows[k - 1], :, 1].max()
         lowest += abs(shift) * (other - lowest)
     res.add("clearance", abs(lowest - m.apex[1]) <= CLEARANCE_PX,
             f"{tag}: lowest point {lowest:.1f} at the top vs apex {m.apex[1]:.1f}")
+
+
+def _peak_shift(y: np.ndarray, k: int, grid: int = 100) -> float:
+    """When (in frames from frame k, the highest, within a frame) the CoM heights y
+    (screen, down) of the frames around the top peak: thesis A.1's flight is two
+    half-parabolae that meet level at the top, each with its own curvature (the rise and
+    the fall take different times), fitted by least squares for each candidate time. A
+    single parabola through three frames puts an uneven top up to half a frame late or
+    early, and when the rise is much steeper than the fall (its apex early in the
+    flight) the highest frame can be most of a frame after the peak: at a jump-stomp's
+    top, its legs tucking up 4-6 px a frame, that read its feet 3.2 px high (tuning 068)
+    where the plan has them at the apex."""
+    t = np.arange(len(y), dtype=float) - k
+    best, shift = math.inf, 0.0
+    for s in np.linspace(-1.0, 1.0, 2 * grid + 1):
+        d = t - s
+        basis = np.stack([np.ones_like(d), np.where(d < 0, d * d, 0.0),
+                          np.where(d >= 0, d * d, 0.0)], axis=1)
+        coef, *_ = np.linalg.lstsq(basis, y, rcond=None)
+        err = float(((basis @ coef - y) ** 2).sum())
+        if err < best - 1e-12:
+            best, shift = err, float(s)
+    return shift
 
 
 def _state_of(frame) -> tuple[str, str]:
