@@ -47,7 +47,7 @@ leap_landing: {pelvis: 25, upper_arm_l: 10, upper_arm_r: 50, lower_arm_l: 30, lo
 leap_back_ascent: {pelvis: -4, upper_arm_l: 120, upper_arm_r: 40, lower_arm_l: 20, lower_arm_r: 20,
                    thigh_l: -60, shin_l: 8, heel_l: 30, thigh_r: 75, shin_r: 25, heel_r: 20}
 leap_back_descent: {pelvis: -4, upper_arm_l: 80, upper_arm_r: 50, lower_arm_l: 20, lower_arm_r: 20,
-                    thigh_l: -40, shin_l: 5, heel_l: 4, thigh_r: 55, shin_r: 40, heel_r: 15}
+                    thigh_l: -25, shin_l: 8, heel_l: 4, thigh_r: 45, shin_r: 60, heel_r: 15}
 leap_back_landing: {pelvis: -6, upper_arm_l: 60, upper_arm_r: 45, lower_arm_l: 30, lower_arm_r: 30,
                     thigh_l: 20, shin_l: 55, heel_l: 0, thigh_r: 45, shin_r: 50, heel_r: 10}
 
@@ -114,7 +114,7 @@ walk_back_contact: {base: walk_contact, pelvis: -5, head: -3, heel_l: 28, heel_r
 # an airy tiptoe (issue 16: it read as a crouched sneak): up on the toes, the trunk
 # upright and the chest lifted, the knees only soft, the hands floating in front
 tiptoe_down: {pelvis: 2, chest: -3, head: -5, upper_arm_l: 25, upper_arm_r: 15, lower_arm_l: 105,
-              lower_arm_r: 105, thigh_r: 10, shin_r: 14, heel_r: 50, thigh_l: -14, shin_l: 22, heel_l: 60}
+              lower_arm_r: 105, thigh_r: 10, shin_r: 14, heel_r: 40, thigh_l: -14, shin_l: 22, heel_l: 55}
 tiptoe_passing: {base: tiptoe_down, thigh_r: 4, shin_r: 6, heel_r: 55, thigh_l: 30, shin_l: 55, heel_l: 45,
                  upper_arm_l: 20, upper_arm_r: 20}
 tiptoe_up: {base: tiptoe_down, thigh_r: -6, shin_r: 6, heel_r: 55, thigh_l: 35, shin_l: 30, heel_l: 45,
@@ -133,7 +133,7 @@ tiptoe_back_contact: {base: tiptoe_contact, pelvis: -4, chest: -2, head: -4, thi
 # drops INTO the footfall (IMPACT: the knees give, the trunk and head sag, the arms hang),
 # held there a moment (HOLD) before the next step rises out of it
 stomp_down: {pelvis: 14, belly: 4, head: 6, upper_arm_l: 20, upper_arm_r: -12, lower_arm_l: 40,
-             lower_arm_r: 40, thigh_r: 20, shin_r: 26, heel_r: 0, thigh_l: -20, shin_l: 34, heel_l: 30}
+             lower_arm_r: 40, thigh_r: 20, shin_r: 26, heel_r: 0, thigh_l: -20, shin_l: 34, heel_l: 15}
 stomp_passing: {base: stomp_down, pelvis: 10, thigh_r: 4, shin_r: 8, thigh_l: 85, shin_l: 90, heel_l: 0,
                 upper_arm_l: 10, upper_arm_r: 0}
 stomp_up: {base: stomp_down, pelvis: 8, thigh_r: 0, shin_r: 4, heel_r: 12, thigh_l: 80, shin_l: 60, heel_l: 0,
