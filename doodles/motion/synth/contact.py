@@ -29,6 +29,10 @@ HOLD_LAG_LEG = 0.15          # a held foot lags its keyed place by at most this 
                              # leg (a body leaving faster than its legs reach drags it)
 LOW_BLEND_PX = 6.0           # a foot's lower point: heel or toe, blended over this height
 PEEL = 1.0                   # ... rising this many px per px pulled beyond it
+RISE = 1.2 * HOLD_FROM_LEG / HOLD_LAG_LEG   # ... and, held, this many px per px the body
+                             # pulls away (or is still to come): clear of the ground before
+                             # it is dragged (a take-off) or over its place before it comes
+                             # down onto it (a landing) (issue 16: foot skate)
 FLIGHT_SWITCH = (0.25, 0.75)  # a flight's low feet are held at take-off, let go by the middle
                              # of these shares of the airborne time, held at the landing site
                              # again from its end
@@ -136,9 +140,14 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
             # HOLD_LAG_LEG of the leg and rises as it is pulled beyond that
             lag = HOLD_LAG_LEG * leg(side)
             held = min(max(anchor, ankle[0] - lag), ankle[0] + lag)
-            peel = min(PEEL * abs(anchor - held), (HOLD_FROM_LEG + HOLD_BAND_LEG) * leg(side)) \
-                * (1.0 - g)
-            x, y = held + (ankle[0] - held) * g, ankle[1] + peel
+            top = (HOLD_FROM_LEG + HOLD_BAND_LEG) * leg(side)
+            peel = min(PEEL * abs(anchor - held), top)
+            # a foot held while the body pulls away from it rises off the ground as it is
+            # pulled (from the ground, where the keyed foot would sink into it), so it
+            # is clear before the leg drags it; one still short of where it lands is as
+            # high above the ground as it has to go
+            rise = min(RISE * abs(anchor - ankle[0]), top) - height
+            x, y = held + (ankle[0] - held) * g, ankle[1] + max(peel, rise) * (1.0 - g)
             # out of the leg's reach the foot rises straight up onto it (pointing the leg
             # at a target out of reach would drag the foot along the ground)
             reach = REACH * 0.999 * (run.skeleton.length(f"thigh_{side}")

@@ -1,0 +1,89 @@
+"""Issue 16, Must show: foot-skate ratio 0. No heel or toe below 5 cm moves along the
+ground faster than 0.5 m/s (at the character's scale: leg = 90 cm), measured as
+bench/synthesis_check.py measures it over the corpus, on hand-made moves of every kind,
+each rightwards and leftwards, with the recovery to standing after the stroke; states that
+glide a foot on purpose (slide_foot: moonwalk, shuffle, slide) are not counted.
+
+The classes it caught (bench/synthesis_check.py, tuning + sessions): a flip's or a jump's
+toes held at take-off then dragged along the ground as the body left (ASCENT), a foot
+coming down to land still travelling when within 5 cm of the ground (a back flip's
+UNCURL): contact.hold_low_feet lifts a held foot as the body pulls away from it and keeps
+a landing foot up until it is over its place.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from bench.synthesis_check import FEET, GLIDING, LEG_CM, SKATE_CM, SKATE_M_S, _state_of
+from doodles.character.skeleton import JOINT_NAMES
+from doodles.motion.simulate import perform
+from doodles.pipeline import analyze
+from tests.shapes import mirror
+from tests.synth_helpers import CHARACTER, GROUND_Y, SCENE, chain
+from tests.test_landing import STROKES
+
+FPS = 60.0
+MIRROR_X = 900.0          # a hand-made move leftwards: its x mirrored about x = 450
+
+GROUND_MOVES = {          # hand-made chains (synth_helpers.chain), drawn rightwards
+    "walk": (("walk", 300, 380, 30, 0.5), ("walk", 380, 460, 30, 0.5)),
+    "slow flat walk": (("walk", 300, 340, 4, 1.0), ("walk", 340, 380, 4, 1.0)),
+    "tiptoe": (("tiptoe", 300, 350, 25, 0.4), ("tiptoe", 350, 400, 25, 0.4)),
+    "stomp": (("stomp", 300, 370, 30, 0.5), ("stomp", 370, 440, 30, 0.5)),
+    "stiff walk": (("stiff-walk", 300, 370, 20, 0.5), ("stiff-walk", 370, 440, 20, 0.5)),
+    "jump after a walk": (("walk", 300, 380, 30, 0.5), ("jump", 380, 560, 140, 0.8)),
+    "double flip": (("back-flip", 300, 560, 230, 1.6, 2),),
+}
+
+
+def skate_frames(frames) -> list[tuple[str, str]]:
+    """(motion, state) of each frame in which a heel or toe below SKATE_CM moved along the
+    ground faster than SKATE_M_S since the frame before (both frames low), gliding states
+    left out: bench/synthesis_check.py's foot-skate count."""
+    px_cm = CHARACTER.skeleton.leg_length("l") / LEG_CM
+    pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames])
+    feet = pts[:, [JOINT_NAMES.index(n) for n in FEET]]
+    height = GROUND_Y - feet[..., 1]
+    speed = np.abs(np.diff(feet[..., 0], axis=0)) * FPS / (100.0 * px_cm)
+    low = (height[1:] < SKATE_CM * px_cm) & (height[:-1] < SKATE_CM * px_cm)
+    skating = (low & (speed > SKATE_M_S)).any(axis=1)
+    return [_state_of(frames[k + 1]) for k in np.flatnonzero(skating)
+            if _state_of(frames[k + 1]) not in GLIDING and _state_of(frames[k]) not in GLIDING]
+
+
+def _mirrored(spec: tuple) -> tuple:
+    return (spec[0], MIRROR_X - spec[1], MIRROR_X - spec[2], *spec[3:])
+
+
+@pytest.mark.parametrize("way", ["right", "left"])
+@pytest.mark.parametrize("name", sorted(STROKES))
+def test_a_drawn_move_never_skates(name, way):
+    """Every airborne move as drawn and analysed (tests/test_landing.py's strokes)."""
+    points = STROKES[name] if way == "right" else mirror(STROKES[name])
+    motions = analyze([points], SCENE).motions
+    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    assert frames and skate_frames(frames) == []
+
+
+@pytest.mark.parametrize("way", ["right", "left"])
+@pytest.mark.parametrize("name", sorted(GROUND_MOVES))
+def test_a_hand_made_move_never_skates(name, way):
+    specs = GROUND_MOVES[name] if way == "right" else tuple(map(_mirrored, GROUND_MOVES[name]))
+    frames, _ = perform(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
+    assert frames and skate_frames(frames) == []
+
+
+def test_the_count_finds_a_skating_foot():
+    """The measure itself: a toe slid along the ground 2 px a frame (1.6 m/s) 1 px above
+    it is counted in every frame it slides; a standing walk's frames are not."""
+    frames, _ = perform(chain(("walk", 300, 380, 30, 0.5)), CHARACTER, SCENE, FPS,
+                        recover=True)
+    assert skate_frames(frames) == []
+    slid = [dataclasses.replace(f, joints={**f.joints, "toe_l": (300.0 + 2.0 * k,
+                                                                 GROUND_Y - 1.0)})
+            for k, f in enumerate(frames[:10])]
+    assert len(skate_frames(slid)) == 9
