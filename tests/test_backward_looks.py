@@ -155,8 +155,6 @@ def test_a_stiff_walk_keeps_its_support_leg_straight(direction):
         assert max(_knee_bend_deg(f, swing) for f in down) <= 20.0
 
 
-@pytest.mark.xfail(strict=True, reason="needs a synthesis rule (doodles/motion/synth/"
-                   "behaviours.py STIFF_GIVE 0.1 -> 0.04): the swing knee bends 52 degrees")
 @pytest.mark.parametrize("direction", ["right", "left"])
 def test_a_stiff_walk_swings_a_straight_leg(direction):
     """The swing leg too stays nearly straight: no knee bends more than 35 degrees."""
