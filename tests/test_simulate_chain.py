@@ -57,6 +57,7 @@ def test_motions_of_one_stroke_never_teleport():
 
 
 travels: list = []        # the runs of the last _perform_in_the_app that were jumps afar
+holds: list = []          # ... and the clock's times where it waited while a run played
 
 
 def _perform_in_the_app(motions, character, scene, dt: float = 1 / 60):
@@ -67,10 +68,14 @@ def _perform_in_the_app(motions, character, scene, dt: float = 1 / 60):
     performer.add(list(motions))
     runs, ready, first_x = [], [], {}
     travels.clear()
+    holds.clear()
     while performer.busy:
         pending = performer.timeline.next
         was_ready = pending is not None and pending.run.prepared
+        playing, clock = performer.timeline.current is not None, performer.timeline.t
         performer.update(dt)
+        if playing and performer.timeline.t < clock + 0.5 * dt:  # what follows not ready:
+            holds.append(clock)                                   # the clock waited
         if performer.run is not None and (not runs or performer.run is not runs[-1]):
             runs.append(performer.run)
             if performer.timeline.current.travel:
@@ -99,6 +104,7 @@ def test_the_app_plays_the_same_timeline_as_simulate():
     assert [r.t_begin for r in runs] == [t.t_begin for t in timings]
     assert [r.t_end for r in runs] == [t.t_end for t in timings]
     assert ready[1:] == [True] * (len(runs) - 1)   # each next one prepared while one played
+    assert holds == []                   # ... in time: the clock never waited for one
     assert first_x[2] == pytest.approx(motions[2].start[0], abs=8)     # there, as simulate
 
 

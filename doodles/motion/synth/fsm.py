@@ -50,6 +50,7 @@ LANDING_CARRY_S = 0.25       # after touch-down the hips keep the contact's fall
 LANDING_CARRY_LEG = 0.25     # the hips carried at most this share of the leg below the keyframe
 LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the CoM on its way
 LANDING_FIT_PX = 0.05        # ... until it is this close
+WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
 LANDING_MAX_POWER = 4.0      # the CoM slows as (1 - u)^p after touch-down, p at most this
 
 
@@ -85,6 +86,9 @@ class ControllerRun:
         self.next_keys: list[np.ndarray | None] = [None] * count   # each one's Catmull p3
         self.event_at: list[float | None] = [None] * count
         self.start_root = body.pose.root
+        # the wind-up: the states before the first flight (none in a motion that never flies)
+        self.wind_up = next((j for j in range(count) if self.uses(j, "flight") is not None), 0)
+        self._wind_grids: dict[int, tuple[list[float], np.ndarray]] = {}
         self.flight: FlightPlan | None = None     # plans, made on entering a state
         self.arc: ArcPlan | None = None
         self.spin: SpinPlan | None = None
@@ -175,6 +179,8 @@ class ControllerRun:
         self.next_keys[i] = self.kfs[(i + 1) % len(self.kfs)]   # as it is while i plays
         if i == len(self.kfs) - 1 and self.param("end_still", 0.0):
             self.next_keys[i] = self.entry_keys[i]   # Catmull-Rom: arrives with no speed
+        if i < self.wind_up:                 # a wind-up: where its CoM goes, unheld
+            yield from self._wind_grid_steps(i)
         if self.spec.states[i].until and i < len(self.kfs) - 1:
             self.event_at[i] = yield from self._event_time(i)
 
@@ -255,8 +261,9 @@ class ControllerRun:
             return None
         return self.flight
 
-    def evaluate(self, i: int, t: float) -> tuple[Pose, Draft]:
-        """The pose of state i at time t: interpolated keyframe, then the behaviours."""
+    def evaluate(self, i: int, t: float, wind: bool = True) -> tuple[Pose, Draft]:
+        """The pose of state i at time t: interpolated keyframe, then the behaviours
+        (wind=False: a wind-up's hips as the behaviours put them, see _toward_travel)."""
         start, end = self.bounds[i]
         s = min(1.0, max(0.0, (t - start) / max(end - start, 1e-9)))
         p1 = self.entry_keys[i]
@@ -278,6 +285,8 @@ class ControllerRun:
             assert r0 is not None                    # the body's own, from the start
             draft.root = (r0[0] + (draft.root[0] - r0[0]) * w,
                           r0[1] + (draft.root[1] - r0[1]) * w)
+        if wind and i < self.wind_up and draft.sites:
+            draft.root = self._toward_travel(i, t, draft)
         if i > 0 and self.spec.states[i - 1].until == "contact" and draft.sites:
             draft.root = self._carried(i, t, draft)
         if self.touchdown is not None and i > self.touchdown[0] and draft.sites:
@@ -288,6 +297,60 @@ class ControllerRun:
         if free:                              # feet in the air: never through the floor
             pose = clear_floor(self, draft, pose, free)
         return clear_arms(self, pose), draft
+
+    def _toward_travel(self, i: int, t: float, draft: Draft) -> tuple[float, float]:
+        """The hips of a wind-up (a state before the flight) moved so that the body's
+        weight never goes back against the travel (issue 16): along the travel the CoM is
+        never behind the farthest it has been since the motion began (its start
+        included). The keyframes are drawn facing right, travelling right; leftwards (the
+        character still facing right) their forward crouch, the push-off's lean and the
+        heels rising about the toes lurched the CoM 20-60 px the wrong way before the
+        flight, and a flip's arms swinging up drew it back 8-10 px either way. Where the
+        solved CoM would be behind, the hips take it up to there: the legs (IK, feet
+        planted) lean the way the body will fly, the keyframes pose the rest."""
+        assert draft.root is not None                # the behaviours placed the hips
+        floor = self._wind_up_floor(i, t)
+        if float(solve(draft).com[0]) * self.dir >= floor:
+            return draft.root
+        return self._com_at(floor * self.dir, draft)
+
+    def _wind_up_floor(self, i: int, t: float) -> float:
+        """The farthest along the travel (dir * x) the wind-up's CoM gets, as the
+        behaviours place the hips, from the motion's start to time t of state i: sampled
+        every WIND_UP_GRID_S of each wind-up state (planned once a state is entered)."""
+        best = float(self._start_pose.com[0]) * self.dir
+        for j in range(i + 1):
+            times, most = self._wind_grid(j)
+            if j < i:
+                best = max(best, float(most[-1]))
+                continue
+            k = bisect_left(times, t + 1e-12) - 1
+            if k >= 0:
+                best = max(best, float(most[k]))
+        return best
+
+    def _wind_grid(self, j: int) -> tuple[list[float], np.ndarray]:
+        """State j's grid: its times and the farthest along the travel by each."""
+        kept = self._wind_grids.get(j)
+        if kept is None:                      # (planning makes it on entering state j)
+            for _ in self._wind_grid_steps(j):
+                pass
+            kept = self._wind_grids[j]
+        return kept
+
+    def _wind_grid_steps(self, j: int) -> Generator[None, None, None]:
+        """Plan state j's grid (the wind-up's CoM as the behaviours place the hips, every
+        WIND_UP_GRID_S), yielding after each pose like the rest of the planning, so the
+        app spreads it over frames with the rest (it was a burst of 13-57 poses, up to
+        16 ms, inside one planning step)."""
+        start, end = self.bounds[j]
+        n = max(2, math.ceil((end - start) / WIND_UP_GRID_S) + 1)
+        times = [float(x) for x in np.linspace(start, end, n)]
+        along = []
+        for x in times:
+            along.append(float(self.evaluate(j, x, wind=False)[0].com[0]) * self.dir)
+            yield
+        self._wind_grids[j] = (times, np.maximum.accumulate(np.array(along)))
 
     def _carried(self, i: int, t: float, draft: Draft) -> tuple[float, float]:
         """The hips after touch-down (state i follows the landing): where the behaviours
