@@ -20,6 +20,7 @@ import pytest
 
 from bench.synthesis_check import FEET, GLIDING, LEG_CM, SKATE_CM, SKATE_M_S, _state_of
 from doodles.character.skeleton import JOINT_NAMES
+from doodles.io.session import load_session
 from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
 from tests.shapes import mirror
@@ -74,6 +75,19 @@ def test_a_drawn_move_never_skates(name, way):
 def test_a_hand_made_move_never_skates(name, way):
     specs = GROUND_MOVES[name] if way == "right" else tuple(map(_mirrored, GROUND_MOVES[name]))
     frames, _ = perform(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
+    assert frames and skate_frames(frames) == []
+
+
+@pytest.mark.parametrize("name", [
+    "070_jump-stomp_left_1", "027_up-loop-1_left_0", "035_up-loop-2_left_2",
+    "211_jump-flip-steps_right_1", "259_odd-zigzag_1"])
+def test_a_push_off_heel_does_not_slide(name):
+    """Drawn take-offs whose push-off was keyed to snap the heels up 20-25 degrees in a
+    frame: each heel, turning up about its toe, slid 1.1-1.4 px along the ground 4-6 px
+    above it (jump-stomp, front flip, jump LAUNCH; tests/corpus/tuning)."""
+    session = load_session(f"tests/corpus/tuning/{name}.json")
+    motions = analyze(session.strokes, SCENE).motions
+    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
     assert frames and skate_frames(frames) == []
 
 

@@ -16,10 +16,12 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from doodles.character.skeleton import LINK
-from doodles.motion.synth.contact import hold_low_feet
-from doodles.motion.synth.ik import REACH, planted_ankle
-from doodles.motion.synth.interp import smoothstep
+from doodles.motion.synth.contact import HOLD_FROM_LEG, hold_low_feet
+from doodles.motion.synth.ik import REACH, flat_offsets, planted_ankle
+from doodles.motion.synth.interp import keyed_between, smoothstep
 from doodles.motion.synth.pose import Draft, foot_points
 
 MAX_LEG_LEAN_DEG = 60.0      # a leg reaching farther out than this pulls the hips sideways
@@ -27,6 +29,11 @@ LEAN_SIN = math.sin(math.radians(MAX_LEG_LEAN_DEG))
 LEAVE_UP = 0.3              # a foot leaving the ground rises over this share of the state ...
 LEAVE_LIFT = 0.12            # ... this share of the leg above where the keyframe puts it (a
                              # toe pointed down still clears 5 cm at leg = 90 cm), then across
+HEEL_SLIDE_LEG_S = 0.4 / 0.9  # a heel turning up about its planted toe moves along the
+                             # ground at most this many legs a second (0.4 m/s at leg 90 cm,
+                             # under the foot-skate bound 0.5) while it is low ...
+HEEL_CATCH = 4.0             # ... and then this many times as fast, catching the keyframe up
+HEEL_GRID_S = 1.0 / 240.0    # the keyed heel followed at this step
 STIFF_GIVE = 0.04            # a stiff walk's swing leg shortens by at most this share
 CATCH_ARC = 0.33             # a foot coming down from the air rises a third of its way,
 CATCH_ARC_LEG = 0.2          # at most this share of the leg, but a step of more than
@@ -65,6 +72,54 @@ def _lerp(a: tuple[float, float], b: tuple[float, float], u: float) -> tuple[flo
     return a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u
 
 
+def _heel_eased(ctx: Ctx, draft: Draft, side: str, foot: Any) -> float:
+    """The keyed pitch of a planted foot, its heel turning up about the toe tip (so along
+    the ground by length x (1 - cos pitch)) no faster than HEEL_SLIDE_LEG_S along it
+    while below contact.HOLD_FROM_LEG and HEEL_CATCH times that above: the highest such
+    heel under the keyed one over the state so far (the keyed heel's times sampled every
+    HEEL_GRID_S), so it lags the keyframe only while the keyframe is too fast, and catches
+    up. A push-off keyed to snap the heel up 20-25 degrees in a frame slid it 1.1-1.4 px
+    along the ground 4-6 px above it (jump, jump-stomp, hop, flip LAUNCH: issue 16's
+    foot-skate count). The key is set to it, so the foot is drawn as placed."""
+    pitch = _pitch(draft, side)
+    if pitch <= 0.0:
+        return pitch
+    run, i = ctx.run, ctx.state
+    heel_dx, toe_dx, _ = flat_offsets(run.skeleton, side)
+    length = toe_dx - heel_dx                       # heel to toe tip, flat
+    leg = run.skeleton.leg_length(side)
+    low = min(HOLD_FROM_LEG * leg, length)
+    slid_low = length - math.sqrt(length * length - low * low)   # its slide 5 cm up
+    speed = HEEL_SLIDE_LEG_S * leg
+
+    def cost(deg: np.ndarray) -> np.ndarray:       # the least time to turn up this far
+        slid = length * (1.0 - np.cos(np.radians(np.clip(deg, 0.0, 90.0))))
+        return (np.minimum(slid, slid_low) + np.maximum(slid - slid_low, 0.0) / HEEL_CATCH) \
+            / speed
+
+    start, end = run.bounds[i]
+    link = LINK[f"heel_{side}"]
+    p1 = run.entry_keys[i]
+    p0 = p1 if i == 0 else run.entry_keys[i - 1]
+    a, b, c, d = (k[link:link + 1] for k in (p0, p1, run.kfs[i], run.next_keys[i]))
+    taus = start + HEEL_GRID_S * np.arange(int(max(ctx.t - start, 0.0) / HEEL_GRID_S) + 1)
+    keyed = keyed_between(a, b, c, d, np.clip((taus - start) / max(end - start, 1e-9), 0, 1))
+    # (the foot as it came into the state, then the keyed heel so far)
+    most = min(float(cost(np.float64(foot.pitch))) - start,
+               float((cost(keyed) - taus).min())) + ctx.t   # the time it may have had
+    if float(cost(np.float64(pitch))) <= most:
+        return pitch
+    if most <= slid_low / speed:
+        slid = most * speed
+    else:
+        slid = slid_low + (most * speed - slid_low) * HEEL_CATCH
+    eased = math.degrees(math.acos(max(1.0 - min(slid, length) / length, 0.0)))
+    draft.key = draft.key.copy()
+    draft.key[link] = eased
+    draft._rel = None
+    return eased
+
+
 def _planted_target(ctx: Ctx, draft: Draft, side: str) -> tuple[float, float]:
     """Ankle target of a foot that stays planted (or one coming down to be planted)."""
     run = ctx.run
@@ -72,7 +127,8 @@ def _planted_target(ctx: Ctx, draft: Draft, side: str) -> tuple[float, float]:
     if foot.planted or side in draft.sites:
         site = draft.sites.get(side, foot.site)
         draft.sites[side] = site
-        return planted_ankle(run.skeleton, side, site, _pitch(draft, side), run.ground)
+        return planted_ankle(run.skeleton, side, site, _heel_eased(ctx, draft, side, foot),
+                             run.ground)
     # thesis A.5 PREP: an airborne foot comes down beside the other one during this state
     other = run.entry_feet[ctx.state][run.other(side)]
     site = draft.catch_sites.get(side, run.landing_site(ctx.state, side))  # a glide's, a landing's

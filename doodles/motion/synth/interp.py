@@ -6,7 +6,7 @@ import numpy as np
 
 
 def catmull_rom(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray,
-                s: float) -> np.ndarray:
+                s: float | np.ndarray) -> np.ndarray:
     """The uniform Catmull-Rom spline from p1 (s=0) to p2 (s=1), p0 and p3 its neighbours."""
     s2 = s * s
     s3 = s2 * s
@@ -15,7 +15,7 @@ def catmull_rom(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray,
 
 
 def keyed_between(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray,
-                  s: float) -> np.ndarray:
+                  s: float | np.ndarray) -> np.ndarray:
     """A state's keyed pose: the Catmull-Rom spline from p1 to p2, never past either end
     (a state holding its entry pose, a flip's SPIN holding the tuck CURL reached, would
     otherwise swing through and back; issue 16: the tucked ball opened into a sprawl)."""
