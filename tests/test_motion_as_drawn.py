@@ -33,12 +33,12 @@ def _lowest(frame) -> float:
     ("jump-stomp", 300, 420, 200)])
 def test_the_feet_clear_the_drawn_apex(kind, x0, x1, height):
     """At the top of the jump the body's lowest point is at the drawn apex (within 3 px).
-    The top is read at 600 frames a second: at 60 the frame nearest the CoM's peak can be
+    The top is read at 240 frames a second: at 60 the frame nearest the CoM's peak can be
     most of a frame after it when the rise is much steeper than the fall, and a jump-stomp's
     legs tuck 4-6 px a frame there (bench/synthesis_check.py reads it by fitting the
     flight's two half-parabolae instead)."""
     m = motion(kind, x0, x1, height, 0.9)
-    top = _top(run([m], fps=600.0))
+    top = _top(run([m], fps=240.0))
     assert abs(_lowest(top) - (GROUND_Y - height)) <= 3.0
 
 
