@@ -11,6 +11,8 @@ feet and pulled it back as it stood up (bench/landing_check.py prints these figu
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import pytest
 
@@ -56,11 +58,21 @@ AIRBORNE = ("jump", "leap", "hop", "jump-stomp", "front-flip", "back-flip", "ski
 TOUCHDOWN = touchdown_states()    # kind -> the state its flight touches down into
 
 
-def _landings(points):
+@functools.cache
+def drawn(name: str, way: str):
+    """STROKES[name] drawn `way` (leftwards: mirrored), analysed as the app does and
+    performed at 60 fps with its recoveries: (motions, frames, timings). Shared by the
+    landing, take-off and skate tests, so a test process synthesises each stroke once."""
+    points = STROKES[name] if way == "right" else mirror(STROKES[name])
+    motions = analyze([points], SCENE).motions
+    frames, timings = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
+    return motions, frames, timings
+
+
+def _landings(name: str, way: str):
     """Each airborne move of the stroke: (motion, frames from the last one in the air to
     the end of the move and of the recovery after it), and all frames."""
-    motions = analyze([points], SCENE).motions
-    frames, _ = perform(motions, CHARACTER, SCENE, recover=True)
+    motions, frames, _ = drawn(name, way)
     index = [f.motion_index for f in frames]
     out = []
     for i, m in enumerate(motions):
@@ -80,8 +92,7 @@ CASES = [(name, way) for name in STROKES for way in ("right", "left")]
 
 @pytest.fixture(scope="module")
 def performed():
-    return {(name, way): _landings(STROKES[name] if way == "right" else mirror(STROKES[name]))
-            for name, way in CASES}
+    return {(name, way): _landings(name, way) for name, way in CASES}
 
 
 def test_every_airborne_move_is_drawn_both_ways(performed):

@@ -19,10 +19,8 @@ import pytest
 
 from bench.landing_check import AIRBORNE_KINDS, HAND, measure_takeoff
 from doodles.motion.simulate import perform
-from doodles.pipeline import analyze
-from tests.shapes import mirror
 from tests.synth_helpers import CHARACTER, SCENE, chain, max_step
-from tests.test_landing import STROKES
+from tests.test_landing import STROKES, drawn
 
 BACK_PX = 5.0            # before take-off the CoM goes back against the travel at most this far
 STEP_PX = 40.0           # what must hold with it: no joint moves more than this a frame
@@ -63,9 +61,7 @@ def test_every_airborne_kind_both_ways_is_checked():
 
 @pytest.mark.parametrize("name,way", [(n, w) for n in STROKES for w in ("right", "left")])
 def test_a_drawn_take_off_never_lurches_against_the_travel(name, way):
-    points = STROKES[name] if way == "right" else mirror(STROKES[name])
-    motions = analyze([points], SCENE).motions
-    frames, timings = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
+    motions, frames, timings = drawn(name, way)
     rows = measure_takeoff(motions, frames, timings)
     assert rows, f"{name} {way}: no take-off"
     for row in rows:
