@@ -91,6 +91,23 @@ def test_a_push_off_heel_does_not_slide(name):
     assert frames and skate_frames(frames) == []
 
 
+@pytest.mark.parametrize("path", [
+    "stress/136_walk-styles_left_1", "stress/219_backflip2-jump-steps-leap_left_0",
+    "stress/195_fig6.17-stiff-step_left_0", "stress/207_fig6.19-steps-moonwalk-flip_left_0",
+    "heldout/206_fig6.19-steps-moonwalk-flip_right_2", "heldout/223_random-chain_left_01"])
+def test_a_raised_heel_comes_down_without_sliding(path):
+    """Drawn chains whose feet, up on their toes (a tiptoe's or a walk's contact, a
+    moonwalk's lifted heel), were keyed to put the heel down 5-11 px in a frame or two:
+    each heel, turning down about its toe, slid back 1.1-1.2 px a frame (0.51-0.99 m/s)
+    within 5 cm of the ground (walk and stiff-walk DOWN, front- and back-flip CROUCH,
+    stomp PASSING; tests/corpus/stress, heldout). It comes down no faster than a push-off
+    heel may go up (behaviours._heel_eased)."""
+    session = load_session(f"tests/corpus/{path}.json")
+    motions = analyze(session.strokes, SCENE).motions
+    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    assert frames and skate_frames(frames) == []
+
+
 def test_the_count_finds_a_skating_foot():
     """The measure itself: a toe slid along the ground 2 px a frame (1.6 m/s) 1 px above
     it is counted in every frame it slides; a standing walk's frames are not."""

@@ -82,7 +82,8 @@ def _heel_eased(ctx: Ctx, draft: Draft, side: str, foot: Any) -> float:
     along the ground 4-6 px above it (jump, jump-stomp, hop, flip LAUNCH: issue 16's
     foot-skate count). The key is set to it, so the foot is drawn as placed."""
     pitch = _pitch(draft, side)
-    if pitch <= 0.0:
+    entry = max(float(foot.pitch), 0.0)
+    if pitch <= 0.0 and entry <= 0.0:
         return pitch
     run, i = ctx.run, ctx.state
     heel_dx, toe_dx, _ = flat_offsets(run.skeleton, side)
@@ -97,23 +98,36 @@ def _heel_eased(ctx: Ctx, draft: Draft, side: str, foot: Any) -> float:
         return (np.minimum(slid, slid_low) + np.maximum(slid - slid_low, 0.0) / HEEL_CATCH) \
             / speed
 
+    def pitch_of(when: float) -> float:            # the pitch that took this long
+        if when <= slid_low / speed:
+            slid = max(when, 0.0) * speed
+        else:
+            slid = slid_low + (when * speed - slid_low) * HEEL_CATCH
+        return math.degrees(math.acos(max(1.0 - min(slid, length) / length, 0.0)))
+
     start, end = run.bounds[i]
     link = LINK[f"heel_{side}"]
-    p1 = run.entry_keys[i]
-    p0 = p1 if i == 0 else run.entry_keys[i - 1]
-    a, b, c, d = (k[link:link + 1] for k in (p0, p1, run.kfs[i], run.next_keys[i]))
-    taus = start + HEEL_GRID_S * np.arange(int(max(ctx.t - start, 0.0) / HEEL_GRID_S) + 1)
-    keyed = keyed_between(a, b, c, d, np.clip((taus - start) / max(end - start, 1e-9), 0, 1))
-    # (the foot as it came into the state, then the keyed heel so far)
-    most = min(float(cost(np.float64(foot.pitch))) - start,
-               float((cost(keyed) - taus).min())) + ctx.t   # the time it may have had
-    if float(cost(np.float64(pitch))) <= most:
+    keyed_cost = float(cost(np.float64(max(pitch, 0.0))))
+    eased = pitch
+    if pitch > 0.0:
+        p1 = run.entry_keys[i]
+        p0 = p1 if i == 0 else run.entry_keys[i - 1]
+        a, b, c, d = (k[link:link + 1] for k in (p0, p1, run.kfs[i], run.next_keys[i]))
+        taus = start + HEEL_GRID_S * np.arange(int(max(ctx.t - start, 0.0) / HEEL_GRID_S) + 1)
+        keyed = keyed_between(a, b, c, d, np.clip((taus - start) / max(end - start, 1e-9),
+                                                  0, 1))
+        # (the foot as it came into the state, then the keyed heel so far)
+        most = min(float(cost(np.float64(entry))) - start,
+                   float((cost(keyed) - taus).min())) + ctx.t   # the time it may have had
+        if keyed_cost > most:
+            eased, keyed_cost = pitch_of(most), most
+    # a raised heel coming down onto the ground (a tiptoe into a walk) slides back along
+    # it as it turns down about the toe: no faster than it may turn up
+    least = float(cost(np.float64(entry))) - max(ctx.t - start, 0.0)
+    if keyed_cost < least:
+        eased = pitch_of(least)
+    if eased == pitch:
         return pitch
-    if most <= slid_low / speed:
-        slid = most * speed
-    else:
-        slid = slid_low + (most * speed - slid_low) * HEEL_CATCH
-    eased = math.degrees(math.acos(max(1.0 - min(slid, length) / length, 0.0)))
     draft.key = draft.key.copy()
     draft.key[link] = eased
     draft._rel = None
