@@ -23,9 +23,8 @@ from doodles.character.skeleton import JOINT_NAMES
 from doodles.io.session import load_session
 from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
-from tests.shapes import mirror
 from tests.synth_helpers import CHARACTER, GROUND_Y, SCENE, chain
-from tests.test_landing import STROKES
+from tests.test_landing import STROKES, drawn
 
 FPS = 60.0
 MIRROR_X = 900.0          # a hand-made move leftwards: its x mirrored about x = 450
@@ -64,9 +63,7 @@ def _mirrored(spec: tuple) -> tuple:
 @pytest.mark.parametrize("name", sorted(STROKES))
 def test_a_drawn_move_never_skates(name, way):
     """Every airborne move as drawn and analysed (tests/test_landing.py's strokes)."""
-    points = STROKES[name] if way == "right" else mirror(STROKES[name])
-    motions = analyze([points], SCENE).motions
-    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    _, frames, _ = drawn(name, way)             # as the landing tests have it (60 fps)
     assert frames and skate_frames(frames) == []
 
 

@@ -41,7 +41,10 @@ HAND_CASES = [(kind, a, b, h, secs, loops, walk)
               for walk in (False, True)]
 
 
-@pytest.mark.parametrize("kind,x0,x1,h,secs,loops,walk", HAND_CASES)
+# after a walk: in the long checks (`-m slow`); each kind alone, both ways, and the drawn
+# strokes (steps before flights among them) stay in the default run (issue 15: under 90 s)
+@pytest.mark.parametrize("kind,x0,x1,h,secs,loops,walk", [
+    pytest.param(*case, marks=[pytest.mark.slow] if case[-1] else []) for case in HAND_CASES])
 def test_a_hand_made_take_off_never_lurches_against_the_travel(kind, x0, x1, h, secs,
                                                                loops, walk):
     motions, frames, timings = _hand(kind, x0, x1, h, secs, loops, walk)
