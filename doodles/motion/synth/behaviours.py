@@ -128,9 +128,7 @@ def _heel_eased(ctx: Ctx, draft: Draft, side: str, foot: Any) -> float:
         eased = pitch_of(least)
     if eased == pitch:
         return pitch
-    draft.key = draft.key.copy()
-    draft.key[link] = eased
-    draft._rel = None
+    draft.set_key(link, eased)
     return eased
 
 

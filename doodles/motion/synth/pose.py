@@ -67,6 +67,13 @@ class Draft:
                                         keyed_absolute(self.key, self.spin))
         return self._rel
 
+    def set_key(self, link: int, value: float) -> None:
+        """One keyed angle changed (a behaviour easing it): the key is copied, not shared,
+        and the keyed pose is worked out again."""
+        self.key = self.key.copy()
+        self.key[link] = value
+        self._rel = None
+
     def relative_com(self) -> np.ndarray:
         return centre_of_mass(self.skeleton, self.relative_joints())
 
