@@ -75,9 +75,14 @@ def test_a_hand_made_move_never_skates(name, way):
     assert frames and skate_frames(frames) == []
 
 
+SLOW = pytest.mark.slow     # whole drawn sessions: the first of each list stays in the
+                            # default run, the rest in the long checks (issue 15: under 90 s)
+
+
 @pytest.mark.parametrize("name", [
-    "070_jump-stomp_left_1", "027_up-loop-1_left_0", "035_up-loop-2_left_2",
-    "211_jump-flip-steps_right_1", "259_odd-zigzag_1"])
+    "070_jump-stomp_left_1", *(pytest.param(n, marks=SLOW) for n in (
+        "027_up-loop-1_left_0", "035_up-loop-2_left_2", "211_jump-flip-steps_right_1",
+        "259_odd-zigzag_1"))])
 def test_a_push_off_heel_does_not_slide(name):
     """Drawn take-offs whose push-off was keyed to snap the heels up 20-25 degrees in a
     frame: each heel, turning up about its toe, slid 1.1-1.4 px along the ground 4-6 px
@@ -89,9 +94,11 @@ def test_a_push_off_heel_does_not_slide(name):
 
 
 @pytest.mark.parametrize("path", [
-    "stress/136_walk-styles_left_1", "stress/219_backflip2-jump-steps-leap_left_0",
-    "stress/195_fig6.17-stiff-step_left_0", "stress/207_fig6.19-steps-moonwalk-flip_left_0",
-    "heldout/206_fig6.19-steps-moonwalk-flip_right_2", "heldout/223_random-chain_left_01"])
+    "stress/136_walk-styles_left_1", *(pytest.param(n, marks=SLOW) for n in (
+        "stress/219_backflip2-jump-steps-leap_left_0", "stress/195_fig6.17-stiff-step_left_0",
+        "stress/207_fig6.19-steps-moonwalk-flip_left_0",
+        "heldout/206_fig6.19-steps-moonwalk-flip_right_2",
+        "heldout/223_random-chain_left_01"))])
 def test_a_raised_heel_comes_down_without_sliding(path):
     """Drawn chains whose feet, up on their toes (a tiptoe's or a walk's contact, a
     moonwalk's lifted heel), were keyed to put the heel down 5-11 px in a frame or two:

@@ -190,7 +190,7 @@ app:
   trail_length: 8                 # ...and this many ghosts
   parabola_count: 6               # the fitted half-parabolae of the last this-many jumps are shown
   teleport_step_ratio: 0.75       # a stroke starting farther than this x max_step_length from the
-                                  # character: it jumps to the stroke's start first (2D; no pop, issue 16)
+                                  # character: it jumps to the stroke's start first (2D and 3D; no pop, issue 16)
   stroke_gap_max_s: 1.5           # playing a session: the longest wait between two strokes...
   stroke_gap_default_s: 0.8       # ...and the wait when a file's strokes all start at t = 0
   undo_levels: 50                 # undo remembers this many steps (memory stays bounded)
