@@ -6,7 +6,9 @@ Each doodle of the sets is read live, point by point, as the app reads it
 (doodles.pipeline.commit_times). For each motion, the delay is the pen time at which it was
 handed over minus the pen time at which its doodle ended (the motion's end_time: both on
 the session's one clock). Prints the median, 95th percentile and worst delay per set and
-over all, and the share of motions only handed over at pen-up. For the parse analyser it
+over all, and the share of motions only handed over at pen-up. It counts the doodles whose
+motions, handed over live, differ from the batch reading of the whole session
+(pipeline.analyze): that must stay 0, and each one is named. For the parse analyser it
 also prints how many doodles the live reading (committing early) reads otherwise than the
 exact best parse of the whole stroke would (the price of committing early).
 """
@@ -29,10 +31,10 @@ from bench.recognition import CORPUS, OUTSIDE, with_analyser  # noqa: E402
 DEFAULT_SETS = ("tuning", "heldout", *OUTSIDE)
 
 
-def delays(split: str, analyser: str | None) -> tuple[list[float], int, int, int]:
+def delays(split: str, analyser: str | None) -> tuple[list[float], int, int, int, list[str]]:
     """Delays (s), how many at pen-up, doodles, doodles the live parse reads otherwise
-    than the exact parse."""
-    from doodles.pipeline import commit_times
+    than the exact parse, and the doodles whose live motions are not the batch ones."""
+    from doodles.pipeline import analyze, commit_times
     from doodles.sketch.clock import session_strokes
     from doodles.sketch.model import MODEL_PATH, load_model
     from doodles.sketch.span_parse import parse_stroke
@@ -43,6 +45,7 @@ def delays(split: str, analyser: str | None) -> tuple[list[float], int, int, int
     labels = json.loads((folder / "labels.json").read_text())
     out: list[float] = []
     at_pen_up = doodles = differ = 0
+    not_batch: list[str] = []
     for name in sorted(labels):
         if labels[name].get("unlabelled"):
             continue
@@ -53,6 +56,8 @@ def delays(split: str, analyser: str | None) -> tuple[list[float], int, int, int
             out.append(max(0.0, t - motion.end_time))
             at_pen_up += t >= pen_up
         doodles += 1
+        if [m for m, _ in timed] != list(analyze(strokes, scene, config).motions):
+            not_batch.append(name)
         if config.sketch.analyser == "parse":
             model = load_model(MODEL_PATH)
             for stroke in session_strokes(strokes, config.sketch):
@@ -62,7 +67,7 @@ def delays(split: str, analyser: str | None) -> tuple[list[float], int, int, int
                         [(g.kind, g.direction, g.loops) for g in exact]:
                     differ += 1
                     break
-    return out, at_pen_up, doodles, differ
+    return out, at_pen_up, doodles, differ, not_batch
 
 
 def line(name: str, values: list[float], at_pen_up: int) -> str:
@@ -82,17 +87,21 @@ def main(argv=None) -> int:
     name = args.analyser or with_analyser(None).sketch.analyser
     print(f"analyser: {name}")
     every: list[float] = []
-    every_up = every_n = every_differ = 0
+    every_up = every_n = every_differ = every_not_batch = 0
     for split in args.sets.split(","):
-        values, up, n, differ = delays(split, args.analyser)
+        values, up, n, differ, not_batch = delays(split, args.analyser)
         extra = f"  live != exact: {differ} of {n} doodles" if name == "parse" else ""
-        print(line(split, values, up) + extra, flush=True)
+        print(line(split, values, up) + f"  live != batch: {len(not_batch)}" + extra,
+              flush=True)
+        for doodle in not_batch:
+            print(f"  live != batch: {split}/{doodle}")
+        every_not_batch += len(not_batch)
         every += values
         every_up += up
         every_n += n
         every_differ += differ
     extra = f"  live != exact: {every_differ} of {every_n} doodles" if name == "parse" else ""
-    print(line("all", every, every_up) + extra)
+    print(line("all", every, every_up) + f"  live != batch: {every_not_batch}" + extra)
     return 0
 
 

@@ -19,6 +19,7 @@ from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
 from doodles.sketch.analyzer import Analyzer, analyze_stroke
 from doodles.sketch.clock import session_strokes
+from doodles.sketch.grammar import Next
 from doodles.sketch.types import Gesture, Token
 from doodles.world.scene import Scene
 
@@ -44,7 +45,9 @@ class Analysis:
 class StrokeReader:
     """One stroke read live, point by point, as the app reads it: gestures from the
     incremental analyser as soon as they are certain, parsed into motions at once with the
-    batch pipeline's hold-back rules (parse_motions with done=False)."""
+    batch pipeline's hold-back rules (parse_motions with done=False), told what the next
+    gesture can still be (the rules analyser's next_gestures) so a step need not wait for a
+    moonwalk's line that can no longer come."""
 
     def __init__(self, index: int, state: ParseState, config: Config) -> None:
         self.index = index
@@ -54,25 +57,34 @@ class StrokeReader:
         self.gestures: list[Gesture] = []
         self.motions: list[Motion] = []
         self._pending: list[Gesture] = []
+        self._next: Next | None = None
 
     def add(self, x: float, y: float, t: float) -> tuple[list[Gesture], list[Motion]]:
         if self.points and t < self.points[-1][2]:
             t = self.points[-1][2]  # a clock never runs backwards inside a stroke
         self.points.append((x, y, t))
-        return self._take(self.analyzer.add(x, y, t), done=False)
+        new = self.analyzer.add(x, y, t)
+        # what the next gesture can still be (the rules analyser says; None: anything):
+        # when it narrows, a motion waiting for a longer pattern may be certain now
+        ahead = getattr(self.analyzer, "next_gestures", None)
+        narrowed, self._next = ahead != self._next, ahead
+        return self._take(new, done=False, again=narrowed)
 
     def finish(self) -> tuple[list[Gesture], list[Motion]]:
+        self._next = None
         return self._take(self.analyzer.finish(), done=True)
 
-    def _take(self, new: list[Gesture], done: bool) -> tuple[list[Gesture], list[Motion]]:
-        if not new and not (done and self._pending):
+    def _take(self, new: list[Gesture], done: bool,
+              again: bool = False) -> tuple[list[Gesture], list[Motion]]:
+        if not new and not ((done or again) and self._pending):
             return [], []
         mine = [dataclasses.replace(g, stroke=self.index) for g in new]
         self.gestures += mine
         self._pending += mine
         arr = np.asarray(self.points, dtype=float).reshape(-1, 3)
         motions, used = parse_motions(
-            self._pending, arr[:, 0], arr[:, 1], arr[:, 2], self.state, done=done
+            self._pending, arr[:, 0], arr[:, 1], arr[:, 2], self.state, done=done,
+            ahead=self._next,
         )
         self._pending = self._pending[used:]
         self.motions += motions

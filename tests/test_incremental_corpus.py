@@ -38,3 +38,36 @@ def test_chains_are_reported_while_drawing():
             early += before_up
             total += before_up + after
     assert total > 0 and early / total > 0.5
+
+
+# chains where a step waits for a moonwalk that may follow (issue 14): walks, a moonwalk
+# among steps and a flip, a shuffle between steps, a stiff step, a random chain
+MOTION_FILES = [CORPUS / "tuning" / name for name in (
+    "114_walks_right_0.json", "207_fig6.19-steps-moonwalk-flip_left_0.json",
+    "186_fig6.16-step-shuffle_right_0.json", "193_fig6.17-stiff-step_right_1.json",
+    "223_random-chain_left_01.json")]
+
+
+def _live_motions_equal_batch(path):
+    from doodles.config import default_config
+    from doodles.pipeline import analyze, commit_times
+    from doodles.world.scene import flat_scene
+
+    strokes = json.loads(path.read_text())["strokes"]
+    scene, config = flat_scene(), default_config()
+    timed = commit_times(strokes, scene, config)
+    batch = analyze(strokes, scene, config).motions
+    assert [m for m, _ in timed] == list(batch)
+    return timed
+
+
+@pytest.mark.parametrize("path", MOTION_FILES, ids=lambda p: p.stem)
+def test_motions_handed_over_live_equal_batch(path):
+    timed = _live_motions_equal_batch(path)
+    assert timed
+
+
+@pytest.mark.slow   # corpus-wide: bench/latency.py counts it over every set
+@pytest.mark.parametrize("path", FILES, ids=lambda p: f"{p.parent.name}/{p.stem}")
+def test_motions_handed_over_live_equal_batch_on_corpus(path):
+    _live_motions_equal_batch(path)

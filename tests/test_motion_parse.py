@@ -123,3 +123,33 @@ def test_trigger_order_is_longest_pattern_first_then_priority():
     assert table[0].motion == "moonwalk" and len(table[0].pattern) == 3
     singles = [t.motion for t in table if t.pattern == ("arc",)]
     assert singles == ["walk", "tiptoe", "stomp", "jump", "leap"]
+
+
+def test_a_step_waits_for_a_moonwalk_only_while_its_line_can_still_come():
+    """parse_motions(done=False) holds a step back while the next doodle may be a line
+    drawn back (ahead=None: anything); told what the next gesture can still be (issue 14,
+    the live analyser's next_gestures), it hands the step over when that is no such line."""
+    import dataclasses
+
+    from doodles.config import default_config
+    from doodles.motion.doodle import stroke_arrays
+    from doodles.motion.parse import ParseState, parse_motions
+    from doodles.sketch.analyzer import analyze_stroke
+
+    config = default_config()
+    rules = dataclasses.replace(config.sketch, analyser="rules")
+    points = stroke(step(200), step(290))
+    first = list(analyze_stroke(points, rules).gestures[:1])
+    assert [g.kind for g in first] == ["arc"]
+    xs, ys, ts = stroke_arrays(points)
+
+    def parsed(ahead):
+        state = ParseState(SCENE, config.motion, clock=rules)
+        return [m.kind for m in parse_motions(first, xs, ys, ts, state, done=False,
+                                              ahead=ahead)[0]]
+
+    assert parsed(None) == []                                  # a moonwalk may follow
+    assert parsed(frozenset({("line", "left")})) == []         # its line drawn back may
+    assert parsed(frozenset({("line", None)})) == []
+    assert parsed(frozenset({("line", "right"), ("arc", None)})) == ["walk"]
+    assert parsed(frozenset({("arc", None), ("up-loop", None)})) == ["walk"]

@@ -9,7 +9,7 @@ The controllers come from the ParseState (default_registry() when it names none)
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -47,9 +47,14 @@ class ParseState:
 
 
 def parse_motions(gestures: Sequence[Gesture], xs: np.ndarray, ys: np.ndarray,
-                  ts: np.ndarray, state: ParseState, done: bool = True
+                  ts: np.ndarray, state: ParseState, done: bool = True,
+                  ahead: Collection[tuple[str, str | None]] | None = None
                   ) -> tuple[list[Motion], int]:
     """Motions certain from gestures[0:], and how many gestures they used.
+
+    ahead (with done=False): what the gesture after these can still be, (kind, direction
+    or None for either) pairs (the live analyser knows; None: anything); a longer pattern
+    whose next doodle can be none of them cannot grow, so nothing waits for it.
 
     The times go through the pen's clock (doodles/sketch/clock.py) whoever calls: a motion
     lasts as long as its doodle took to draw, but never an hour for an hour's rest."""
@@ -62,7 +67,7 @@ def parse_motions(gestures: Sequence[Gesture], xs: np.ndarray, ys: np.ndarray,
     pos = 0
     while pos < len(doodles):
         rest = doodles[pos:]
-        if not done and registry.table.waits(rest, state):
+        if not done and registry.table.waits(rest, state, ahead):
             break
         chosen = registry.table.choose(rest, state)
         if chosen is None:

@@ -14,12 +14,13 @@ vocabulary (doodles/controllers/README.md lists it):
 
 The parser tries longer patterns first, then lower `priority:` numbers, then the reading
 order of the files (TriggerTable); like the gesture grammar it commits only what is certain,
-so a doodle that could still start a longer pattern waits (could_grow).
+so a doodle that could still start a longer pattern waits (could_grow), unless the live
+analyser says the next doodle can no longer be that pattern's (could_grow's ahead).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -104,12 +105,34 @@ class Trigger:
             return False
         return all(c.holds(rest[:n], state) for c in self.conditions)
 
-    def could_grow(self, rest: Sequence[Doodle], state: ParseState) -> bool:
-        """All of rest could be the start of this pattern: wait for more before deciding."""
+    def could_grow(self, rest: Sequence[Doodle], state: ParseState,
+                   ahead: Collection[tuple[str, str | None]] | None = None) -> bool:
+        """All of rest could be the start of this pattern: wait for more before deciding.
+
+        ahead: what the doodle after rest can still be, as (kind, direction or None for
+        either way) pairs (None: anything); the pattern grows only with one of them."""
         n = len(rest)
         if n >= len(self.pattern) or tuple(d.gesture.kind for d in rest) != self.pattern[:n]:
             return False
-        return all(c.holds(rest, state) for c in self.conditions if c.judged_by(n))
+        if not all(c.holds(rest, state) for c in self.conditions if c.judged_by(n)):
+            return False
+        return ahead is None or any(self._goes_on(rest, kind, way) for kind, way in ahead)
+
+    def _goes_on(self, rest: Sequence[Doodle], kind: str, way: str | None) -> bool:
+        """Could a next doodle of this kind, drawn this way (None: either), be the
+        pattern's next? Its kind must be the pattern's, and its direction must keep every
+        comparison that it completes (the other doodles it names are drawn)."""
+        n = len(rest)
+        if kind != self.pattern[n]:
+            return False
+        for c in self.conditions:
+            if way is None or c.name not in PAIR_CONDITIONS or c.on is None \
+                    or n not in c.on or max(c.on) != n:
+                continue
+            dirs = [rest[i].gesture.direction if i < n else way for i in c.on]
+            if not all(PAIR_CONDITIONS[c.name](dirs[0], d) for d in dirs[1:]):
+                return False
+        return True
 
     def describe(self) -> str:
         """The pattern and conditions as the README's table of motions writes them."""
@@ -135,9 +158,11 @@ class TriggerTable:
         """The first trigger the doodles at the start of rest make, if any."""
         return next((t for t in self.triggers if t.matches(rest, state)), None)
 
-    def waits(self, rest: Sequence[Doodle], state: ParseState) -> bool:
-        """Some longer pattern could still begin with all of rest."""
-        return any(t.could_grow(rest, state) for t in self.triggers)
+    def waits(self, rest: Sequence[Doodle], state: ParseState,
+              ahead: Collection[tuple[str, str | None]] | None = None) -> bool:
+        """Some longer pattern could still begin with all of rest (and go on with what
+        the next doodle can still be, when the live analyser knows: ahead)."""
+        return any(t.could_grow(rest, state, ahead) for t in self.triggers)
 
 
 def _condition(raw: Any, size: int, where: str, path: str) -> Condition:

@@ -24,7 +24,7 @@ from doodles.config import SketchParams, default_config
 from doodles.sketch import gestures as _register_gestures  # noqa: F401 - fills the registry
 from doodles.sketch.composite import split_composite
 from doodles.sketch.corners import corner_cuts, footfall_at
-from doodles.sketch.grammar import Context, parse
+from doodles.sketch.grammar import Context, Next, next_gestures, parse
 from doodles.sketch.model import MODEL_PATH, load_model
 from doodles.sketch.rough import RoughSegmenter
 from doodles.sketch.span_parse import ParseAnalyzer
@@ -131,6 +131,9 @@ class RulesAnalyzer:
         self.tokens: list[Token] = []
         self.gestures: list[Gesture] = []
         self._used = 0
+        # what the next gesture can still be (grammar.next_gestures; None: anything): the
+        # motion parser need not wait for a moonwalk's line once it cannot come
+        self.next_gestures: Next | None = None
 
     @property
     def track(self) -> PenTrack:
@@ -153,6 +156,8 @@ class RulesAnalyzer:
                             previous=self.gestures[-1] if self.gestures else None)
         self._used += used
         self.gestures += found
+        self.next_gestures = None if done else next_gestures(self.tokens[self._used:],
+                                                             self.ctx)
         return found
 
 

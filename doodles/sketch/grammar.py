@@ -190,6 +190,41 @@ def parse(tokens: Sequence[Token], ctx: Context, done: bool, at_start: bool = Tr
     return out, pos
 
 
+# Gestures whose match on some tokens stays a match when more tokens follow (each reads
+# a fixed prefix: an arc its climb, flat tops and fall; a spike two tokens; a hat its
+# sides and top). A loop's runs may still grow, so a loop match now is no such promise.
+SETTLED = ("arc", "spike", "hat")
+
+# What the next gesture can still be: (kind, direction), direction None for either way.
+Next = frozenset[tuple[str, "str | None"]]
+
+
+def next_gestures(rest: Sequence[Token], ctx: Context,
+                  rules: Sequence[GestureRule] | None = None) -> Next | None:
+    """What the next gesture can still be while the pen is down, rest being the tokens the
+    parse has not used yet (issue 14: the motion parser need not wait for a moonwalk's
+    line once the next gesture cannot be one); None when it may be anything.
+
+    The parse takes the longest match at rest[0]. Once an arc, spike or hat matches rest,
+    the gesture there is certain to use at least two tokens: it is no line, and nothing
+    is skipped before it (which kind it becomes may still change: an arc may grow into a
+    loop). A straight token long enough for a line is never skipped while the pen is down
+    either: it is that line, drawn its way, or the start of a longer gesture. Anything
+    else may yet be skipped, and a line come after it.
+    """
+    rules = REGISTRY if rules is None else rules
+    if not rest:
+        return None
+    others = frozenset((rule.name, None) for rule in rules if rule.name != "line")
+    if any(rule.name in SETTLED and rule.match(rest, ctx) is not None for rule in rules):
+        return others
+    line = next((found for rule in rules if rule.name == "line"
+                 for found in [rule.match(rest, ctx)] if found is not None), None)
+    if line is not None and len(line.tokens) == 1:
+        return others | {("line", line.direction)}
+    return None
+
+
 def _sweep(t: Token, ctx: Context) -> bool:
     """A whole stroke that is one long, gently curving token is a swipe: a line (the real
     finger swipes of shared/data sweep corner to corner in a curve of 40-60 degrees)."""
