@@ -70,14 +70,40 @@ class SpanModel:
     def span_bins(self, values: np.ndarray) -> np.ndarray:
         return (values[:, None] > self.edges).sum(axis=1)
 
+    def span_bins_many(self, values: np.ndarray) -> np.ndarray:
+        """span_bins of each row."""
+        return (values[:, :, None] > self.edges[None]).sum(axis=2)
+
     def class_scores(self, bins: np.ndarray) -> np.ndarray:
         """Score of each class (CLASSES order) for a span whose feature bins are given."""
         f = np.arange(len(bins))
         return self.weights[:, f, bins].sum(axis=1) + self.bias
 
-    def loop_score(self, loop_class: int, residuals: np.ndarray) -> float:
-        bins = (residuals[:, None] > self.loop_edges).sum(axis=1)
-        return float(self.loop_weights[loop_class, np.arange(len(bins)), bins].sum())
+    def class_scores_many(self, bins: np.ndarray) -> np.ndarray:
+        """class_scores of each row of bins: (rows, classes)."""
+        f = np.arange(bins.shape[1])
+        return (self.weights[:, f[None, :], bins].sum(axis=2) + self.bias[:, None]).T.copy()
+
+    def loop_score(self, loop_class: int, residuals) -> float:
+        """The loop class's term for how far a span is from its loop count (residuals:
+        one per LOOP_RESIDUALS). Plain floats: two numbers, looked up per span."""
+        table = self._loop_table
+        total = 0.0
+        for q, r in enumerate(residuals):
+            edges, weights = table[q]
+            total += weights[loop_class][sum(1 for e in edges if r > e)]
+        return total
+
+    @property
+    def _loop_table(self) -> list[tuple[list[float], list[list[float]]]]:
+        table = self.__dict__.get("_loop_lists")
+        if table is None:
+            table = [([float(e) for e in self.loop_edges[q]],
+                      [[float(w) for w in self.loop_weights[k, q]]
+                       for k in range(len(LOOP_CLASSES))])
+                     for q in range(len(LOOP_RESIDUALS))]
+            self.__dict__["_loop_lists"] = table
+        return table
 
     def boundary_bins(self, values: np.ndarray) -> np.ndarray:
         return (values[:, None] > self.boundary_edges).sum(axis=1)

@@ -18,8 +18,9 @@ than a pile of rules. Here:
    committed is never taken back, and the batch reading (the same decoder run to the end)
    is the same by construction.
 
-Work per point: a new candidate scores at most MAX_SPAN spans, each O(1) from prefix sums
-plus one slice for its apex.
+Work per point: a new candidate scores at most MAX_SPAN spans, measured together (the
+prefix sums for most measures, a few array operations over the spans' common window for
+the rest: spans.spans_to).
 """
 
 from __future__ import annotations
@@ -42,7 +43,7 @@ from doodles.sketch.spans import (
     FEATURE_NAMES,
     Prefix,
     bend_at,
-    span_features,
+    spans_to,
 )
 from doodles.sketch.track import PenTrack
 from doodles.sketch.types import Gesture
@@ -101,6 +102,7 @@ class CandidateFinder:
         self.checkpoints: list[int] = []      # samples where the parse looks again
         self.next_check = CHECK_EVERY
         self.emitted = 0
+        self._slow: dict[int, float] = {}     # sample -> its final slowness
 
     def update(self, pre: Prefix, finished: bool) -> list[Candidate]:
         n = pre.n
@@ -204,10 +206,15 @@ class CandidateFinder:
         along the path, so time per sample is 1 / speed."""
         if k < 1 or k + 1 >= n:
             return 0.0
+        if k + 15 < n and k in self._slow:
+            return self._slow[k]
         here = max(float(pre.t[k + 1] - pre.t[k - 1]) / 2, 1e-4)
         lo, hi = max(0, k - 15), min(n - 1, k + 15)
         local = max(float(pre.t[hi] - pre.t[lo]) / max(1, hi - lo), 1e-4)
-        return math.log(here / local)
+        slow = math.log(here / local)
+        if hi == k + 15:                      # final: every sample it reads has come
+            self._slow[k] = slow
+        return slow
 
     def _candidate(self, pre: Prefix, k: int, flags: int) -> Candidate:
         n = pre.n
@@ -357,13 +364,14 @@ class SpanParser:
         self._allowed = {k: v for k, v in self._allowed.items() if keep(k[0])}
         self.dead = {i: v for i, v in self.dead.items() if keep(i)}
 
-    def _relax(self, j: int, at_end: bool) -> None:
+    def _relax(self, j: int, at_end: bool, keep_close: bool = True) -> None:
         best, back, from_n = -math.inf, None, False
         close: dict[tuple[int, bool], float] = {}
-        for i in range(max(self.floor, j - MAX_SPAN), j):
-            if j > self.dead.get(i, j):
-                continue
-            scores, loops = self._scores(i, j, at_end)
+        starts = [i for i in range(max(self.floor, j - MAX_SPAN), j)
+                  if j <= self.dead.get(i, j)]
+        self._measure_to(starts, j, at_end)
+        for i in starts:
+            scores, loops = self.scores[(i, j)]
             if i == 0 and self.floor == 0 and j <= MAX_SPAN:
                 self.best_n[j] = scores[NONE]               # a lead-in from the start
             enter = self.bound[i] if i > 0 else 0.0
@@ -388,13 +396,31 @@ class SpanParser:
                     back, from_n = Reading(i, j, NONE, 0), self.best_g[i] < self.best_n[i]
                     break
         self.best_g[j], self.back_g[j], self.from_n[j] = best, back, from_n
-        self.close = {k: v for k, v in close.items() if self.alive(k[0], j)}
+        if keep_close:
+            self.close = {k: v for k, v in close.items() if self.alive(k[0], j)}
+
+    def _measure_to(self, starts: list[int], j: int, at_end: bool) -> None:
+        """Score the spans from `starts` to candidate j that are not known yet (at the
+        stroke's end, all of them again: a span's at_end feature is set), together."""
+        todo = [i for i in starts if at_end or (i, j) not in self.scores]
+        if not todo:
+            return
+        b = self.cands[j].index
+        measure, oks = [], {}
+        for i in todo:
+            a = self.cands[i].index
+            ok = self.allowed(i, j, 1 if self.pre.x[b] >= self.pre.x[a] else -1)
+            if any(ok):                    # no class may be it: nothing to measure
+                measure.append(i)
+                oks[i] = ok
+            else:
+                self.scores[(i, j)] = (np.full(len(CLASSES), -math.inf), [0] * len(CLASSES))
+        for i, scored in zip(measure, self.spans_scores(measure, b, at_end, oks)):
+            self.scores[(i, j)] = scored
 
     def _scores(self, i: int, j: int, at_end: bool) -> tuple[np.ndarray, list[int]]:
-        key = (i, j)
-        if key not in self.scores or at_end:
-            self.scores[key] = self.span_scores(i, j, at_end)
-        return self.scores[key]
+        self._measure_to([i], j, at_end)
+        return self.scores[(i, j)]
 
     def allowed(self, i: int, j: int, sign: int, growing: bool = False) -> list[bool]:
         """Which classes a span i..j drawn this way may be (growing: a span from i to a
@@ -421,23 +447,37 @@ class SpanParser:
                     end_sample: int | None = None) -> tuple[np.ndarray, list[int]]:
         """Class scores of the span from candidate i to candidate j (or to end_sample, a
         sample past j: then the grammar is the caller's to apply)."""
-        a, b = self.cands[i].index, self.cands[j].index if end_sample is None else end_sample
-        sign = 1 if self.pre.x[b] >= self.pre.x[a] else -1
-        ok = self.allowed(i, j, sign) if end_sample is None else None
-        if ok is not None and not any(ok):        # no class may be it: nothing to measure
-            return np.full(len(CLASSES), -math.inf), [0] * len(CLASSES)
-        self.work += 1
-        f = span_features(self.pre, a, b, self.finder, i == 0, at_end)
-        scores = self.m.class_scores(self.m.span_bins(f))
-        if ok is not None:
-            scores[[not k for k in ok]] = -math.inf
-        loops = [0] * len(CLASSES)
-        measured = loop_measures(f)
-        n = loop_count(measured)
-        for cls, k in LOOP_INDEX.items():
-            scores[cls] += self.m.loop_score(k, measured - n)
-            loops[cls] = n
-        return scores, loops
+        if end_sample is None:
+            return self._scores(i, j, at_end)
+        return self.spans_scores([i], end_sample, at_end)[0]
+
+    def spans_scores(self, starts: list[int], b: int, at_end: bool,
+                     oks: dict[int, list[bool]] | None = None
+                     ) -> list[tuple[np.ndarray, list[int]]]:
+        """Class scores and loop counts of the spans from candidates `starts` to sample b,
+        measured together (spans.spans_to); oks: the classes the grammar lets each be
+        (others score -inf)."""
+        if not starts:
+            return []
+        self.work += len(starts)
+        feats = spans_to(self.pre, [self.cands[i].index for i in starts], b, self.finder,
+                         [i == 0 for i in starts], at_end)
+        every = self.m.class_scores_many(self.m.span_bins_many(feats))
+        out = []
+        for r, i in enumerate(starts):
+            f = feats[r]
+            scores = every[r]
+            ok = oks.get(i) if oks is not None else None
+            if ok is not None:
+                scores[[not k for k in ok]] = -math.inf
+            loops = [0] * len(CLASSES)
+            winding, runs = abs(float(f[1])), float(f[BACK_RUNS]) * 4.0   # loop_measures(f)
+            n = max(1, int(round(runs)))                                   # loop_count
+            for cls, k in LOOP_INDEX.items():
+                scores[cls] += self.m.loop_score(k, (winding - n, runs - n))
+                loops[cls] = n
+            out.append((scores, loops))
+        return out
 
     def _left_the_ground(self) -> bool:
         """Did the pen rise off the line it was drawn along? Only a stroke that never did
@@ -519,30 +559,32 @@ class SpanParser:
         # the newest boundary's reading and the floor's first: while the floor's (nothing
         # committed beyond it) stays within the margin of the newest's, no look can commit
         # anything, and the rest are not scored (this only ever waits, never misreads)
-        order = [j, self.floor] + list(range(j - 1, max(self.floor, j + 1 - MAX_SPAN) - 1, -1))
-        hyps: list[tuple[float, int, bool]] = []
-        seen: set[int] = set()
-        for n, i in enumerate(order):
-            if i in seen:
-                continue
-            seen.add(i)
-            hyps += self._open_at(i, j, v)
-            if n == 1 and hyps and any(h[1] == self.floor for h in hyps) and \
-                    max(h[0] for h in hyps if h[1] == self.floor) >= \
-                    max(h[0] for h in hyps) - self.margin:
-                return
+        hyps = self._open_at([j, self.floor], j, v)
+        if any(h[1] == self.floor for h in hyps) and \
+                max(h[0] for h in hyps if h[1] == self.floor) >= \
+                max(h[0] for h in hyps) - self.margin:
+            return
+        rest = [i for i in range(j - 1, max(self.floor, j + 1 - MAX_SPAN) - 1, -1)
+                if i != self.floor]
+        hyps += self._open_at(rest, j, v)
         self._agree(hyps, j, self._looping(j))
 
-    def _open_at(self, i: int, j: int, v: int) -> list[tuple[float, int, bool]]:
-        """The readings with a span open from candidate i, scored as if it ended at v."""
-        bases = [(b, st) for b, st in ((self.best_g[i], False), (self.best_n[i], True))
-                 if b > -math.inf]
-        if not bases or not self.alive(i, j) or not any(self._grow_mask(i, j)):
-            return []
-        scores, _ = self.span_scores(i, j, at_end=False, end_sample=v)
-        grow = self._growing(i, j, scores)
-        enter = self.bound[i] if i > 0 else 0.0
-        return [(b + enter + grow, i, st) for b, st in bases if grow > -math.inf]
+    def _open_at(self, starts: list[int], j: int, v: int) -> list[tuple[float, int, bool]]:
+        """The readings with a span open from one of candidates `starts`, scored as if it
+        ended at v (the spans measured together)."""
+        open_from = []
+        for i in starts:
+            bases = [(b, st) for b, st in ((self.best_g[i], False), (self.best_n[i], True))
+                     if b > -math.inf]
+            if bases and self.alive(i, j) and any(self._grow_mask(i, j)):
+                open_from.append((i, bases))
+        out = []
+        measured = self.spans_scores([i for i, _ in open_from], v, at_end=False)
+        for (i, bases), (scores, _) in zip(open_from, measured):
+            grow = self._growing(i, j, scores)
+            enter = self.bound[i] if i > 0 else 0.0
+            out += [(b + enter + grow, i, st) for b, st in bases if grow > -math.inf]
+        return out
 
     def _agree(self, hyps: list[tuple[float, int, bool]], j: int, keep: set[int]) -> None:
         if not hyps or self.margin is None:
@@ -580,7 +622,7 @@ class SpanParser:
         self.scores = {k: v for k, v in self.scores.items() if k[0] >= self.floor}
         for k in range(self.floor + 1, newest + 1):   # again, through the floor only
             self.best_g[k], self.best_n[k] = -math.inf, -math.inf
-            self._relax(k, at_end=False)
+            self._relax(k, at_end=False, keep_close=k == newest)   # (close: newest's only)
 
     def finish(self) -> list[Reading]:
         """The best reading of the whole stroke (the last candidate is the pen-up)."""
