@@ -92,17 +92,27 @@ class StrokeReader:
 
 
 def commit_times(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
-                 config: Config) -> list[tuple[Motion, float]]:
+                 config: Config, gestures: dict[tuple[int, int, int], float] | None = None
+                 ) -> list[tuple[Motion, float]]:
     """Each motion the live reading gives, with the pen time it was handed over at (the
-    time of the point that made it certain; pen-up's for those certain only then)."""
+    time of the point that made it certain; pen-up's for those certain only then).
+
+    gestures: if given, filled with the pen time at which the analyser handed over each
+    gesture, by (stroke, start, end) (bench/latency.py: how much of a motion's delay is
+    the analyser's and how much the motion parser's)."""
     state = ParseState(scene, config.motion, clock=config.sketch)
     out: list[tuple[Motion, float]] = []
+    seen = {} if gestures is None else gestures
     for n, stroke in enumerate(session_strokes(strokes, config.sketch)):
         reader = StrokeReader(n, state, config)
         t = 0.0
         for x, y, t in stroke:
-            out += [(m, t) for m in reader.add(x, y, t)[1]]
-        out += [(m, t) for m in reader.finish()[1]]
+            found, made = reader.add(x, y, t)
+            seen.update(((g.stroke, g.start, g.end), t) for g in found)
+            out += [(m, t) for m in made]
+        found, made = reader.finish()
+        seen.update(((g.stroke, g.start, g.end), t) for g in found)
+        out += [(m, t) for m in made]
     return out
 
 
