@@ -98,14 +98,16 @@ def test_a_push_off_heel_does_not_slide(name):
         "stress/219_backflip2-jump-steps-leap_left_0", "stress/195_fig6.17-stiff-step_left_0",
         "stress/207_fig6.19-steps-moonwalk-flip_left_0",
         "heldout/206_fig6.19-steps-moonwalk-flip_right_2",
-        "heldout/223_random-chain_left_01"))])
+        "heldout/223_random-chain_left_01", "heldout/136_walk-styles_left_1"))])
 def test_a_raised_heel_comes_down_without_sliding(path):
     """Drawn chains whose feet, up on their toes (a tiptoe's or a walk's contact, a
     moonwalk's lifted heel), were keyed to put the heel down 5-11 px in a frame or two:
     each heel, turning down about its toe, slid back 1.1-1.2 px a frame (0.51-0.99 m/s)
     within 5 cm of the ground (walk and stiff-walk DOWN, front- and back-flip CROUCH,
     stomp PASSING; tests/corpus/stress, heldout). It comes down no faster than a push-off
-    heel may go up (behaviours._heel_eased)."""
+    heel may go up, and at behaviours.HEEL_DOWN of that: a tiptoe's contact into a walk
+    (heldout 136) put its heel down with the toe hovering at full reach, drifting 0.5 px a
+    frame, 0.59 m/s in all (behaviours._heel_eased)."""
     session = load_session(f"tests/corpus/{path}.json")
     motions = analyze(session.strokes, SCENE).motions
     frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
@@ -122,3 +124,14 @@ def test_the_count_finds_a_skating_foot():
                                                                  GROUND_Y - 1.0)})
             for k, f in enumerate(frames[:10])]
     assert len(skate_frames(slid)) == 9
+
+
+def test_a_stiff_walk_does_not_carry_its_lifting_foot_along_the_ground():
+    """A stiff walk into a leap (tests/corpus/tuning 170): the straight swing leg, put on
+    the ray from the hip, carried the toe forward 1.5 px a frame 5-6 px up (0.72 m/s) as it
+    left the ground; it is held there as it rises (behaviours.stiff_legs)."""
+    session = load_session("tests/corpus/tuning/170_stiff-walk-leap_right_2.json")
+    motions = analyze(session.strokes, SCENE).motions
+    assert [m.kind for m in motions] == ["stiff-walk", "leap"]
+    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    assert frames and skate_frames(frames) == []

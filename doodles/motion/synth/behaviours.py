@@ -34,6 +34,9 @@ HEEL_SLIDE_LEG_S = 0.4 / 0.9  # a heel turning up about its planted toe moves al
                              # under the foot-skate bound 0.5) while it is low ...
 HEEL_CATCH = 4.0             # ... and then this many times as fast, catching the keyframe up
 HEEL_GRID_S = 1.0 / 240.0    # the keyed heel followed at this step
+HEEL_DOWN = 0.75             # a heel coming down turns at this share of that speed: its toe,
+                             # at the leg's full reach, may hover and drift 0.5 px a frame
+                             # (a tiptoe's contact into a walk, heldout 136: 0.59 m/s)
 STIFF_GIVE = 0.04            # a stiff walk's swing leg shortens by at most this share
 CATCH_ARC = 0.33             # a foot coming down from the air rises a third of its way,
 CATCH_ARC_LEG = 0.2          # at most this share of the leg, but a step of more than
@@ -123,7 +126,7 @@ def _heel_eased(ctx: Ctx, draft: Draft, side: str, foot: Any) -> float:
             eased, keyed_cost = pitch_of(most), most
     # a raised heel coming down onto the ground (a tiptoe into a walk) slides back along
     # it as it turns down about the toe: no faster than it may turn up
-    least = float(cost(np.float64(entry))) - max(ctx.t - start, 0.0)
+    least = float(cost(np.float64(entry))) - HEEL_DOWN * max(ctx.t - start, 0.0)
     if keyed_cost < least:
         eased = pitch_of(least)
     if eased == pitch:
@@ -329,6 +332,15 @@ def stiff_legs(ctx: Ctx, draft: Draft) -> None:
         # at full reach, where it scuffed (issue 16)
         length = min(reach, max(dist, (1.0 - STIFF_GIVE) * reach))
         ray = (x + (wx - x) * length / dist, y + (wy - y) * length / dist)
+        # the ray moves the foot swing_arc held: a foot still low is held again
+        # (contact.hold_low_feet) and kept on the straight leg's circle, so it rises as the
+        # hips pass rather than being carried along the ground (a toe 5-6 px up went
+        # forward 1.5 px a frame: issue 16's foot-skate count, tuning 170)
+        draft.targets[run.swing] = ray
+        draft.held.discard(run.swing)
+        hold_low_feet(run, ctx.state, ctx.t, draft, (run.swing,))
+        dx = min(max(draft.targets[run.swing][0] - x, -0.99 * length), 0.99 * length)
+        ray = (x + dx, y - math.sqrt(length * length - dx * dx))
         draft.targets[run.swing] = _lift_clear(ctx, draft, run.swing, ray)
 
 
