@@ -329,14 +329,15 @@ class SpanParser:
         # at the newest candidate j: the score of the best reading up to i plus i's boundary,
         # per (i, whether the reading before i is the lead-in alone), for spans i..j
         self.close: dict[tuple[int, bool], float] = {}
-        self.scores: dict[tuple[int, int], tuple[np.ndarray, list[int]]] = {}
+        # caches, per span's first candidate i (so forgetting is per candidate, not per span)
+        self.scores: dict[int, dict[int, tuple[np.ndarray, list[int]]]] = {}
         self.committed: list[Reading] = []
         self.floor = 0
         # candidates no span can grow from past a candidate (the grammar's limits only
         # tighten as a span grows): i -> the last candidate a span from i may end at;
         # skipped beyond it, which changes no reading, only the work
         self.dead: dict[int, int] = {}
-        self._allowed: dict[tuple[int, int, int, bool], list[bool]] = {}
+        self._allowed: dict[int, dict[tuple[int, int, bool], list[bool]]] = {}
         self._looping_at: tuple[tuple[int, int], set[int]] = ((-1, -1), set())
         self.work = 0                         # span measurements so far (the unit of cost)
 
@@ -358,11 +359,10 @@ class SpanParser:
         no reading reaches back that far again. These are caches (what they hold is worked
         out again alike when asked), so this only bounds the memory: a long stroke's
         caches no longer grow, nor does the time the garbage collector spends on them."""
-        def keep(i: int) -> bool:
-            return i >= min(low, self.floor)
-        self.scores = {k: v for k, v in self.scores.items() if keep(k[0])}
-        self._allowed = {k: v for k, v in self._allowed.items() if keep(k[0])}
-        self.dead = {i: v for i, v in self.dead.items() if keep(i)}
+        low = min(low, self.floor)
+        for cache in (self.scores, self._allowed, self.dead):
+            for i in [i for i in cache if i < low]:
+                del cache[i]
 
     def _relax(self, j: int, at_end: bool, keep_close: bool = True) -> None:
         best, back, from_n = -math.inf, None, False
@@ -371,7 +371,7 @@ class SpanParser:
                   if j <= self.dead.get(i, j)]
         self._measure_to(starts, j, at_end)
         for i in starts:
-            scores, loops = self.scores[(i, j)]
+            scores, loops = self.scores[i][j]
             if i == 0 and self.floor == 0 and j <= MAX_SPAN:
                 self.best_n[j] = scores[NONE]               # a lead-in from the start
             enter = self.bound[i] if i > 0 else 0.0
@@ -402,7 +402,7 @@ class SpanParser:
     def _measure_to(self, starts: list[int], j: int, at_end: bool) -> None:
         """Score the spans from `starts` to candidate j that are not known yet (at the
         stroke's end, all of them again: a span's at_end feature is set), together."""
-        todo = [i for i in starts if at_end or (i, j) not in self.scores]
+        todo = [i for i in starts if at_end or j not in self.scores.get(i, ())]
         if not todo:
             return
         b = self.cands[j].index
@@ -414,24 +414,26 @@ class SpanParser:
                 measure.append(i)
                 oks[i] = ok
             else:
-                self.scores[(i, j)] = (np.full(len(CLASSES), -math.inf), [0] * len(CLASSES))
+                self.scores.setdefault(i, {})[j] = (np.full(len(CLASSES), -math.inf),
+                                                    [0] * len(CLASSES))
         for i, scored in zip(measure, self.spans_scores(measure, b, at_end, oks)):
-            self.scores[(i, j)] = scored
+            self.scores.setdefault(i, {})[j] = scored
 
     def _scores(self, i: int, j: int, at_end: bool) -> tuple[np.ndarray, list[int]]:
         self._measure_to([i], j, at_end)
-        return self.scores[(i, j)]
+        return self.scores[i][j]
 
     def allowed(self, i: int, j: int, sign: int, growing: bool = False) -> list[bool]:
         """Which classes a span i..j drawn this way may be (growing: a span from i to a
         candidate still to come, with j inside it): its counts within each class's
         limits (model.SpanModel.limits)."""
-        key = (i, j, sign, growing)
-        if key not in self._allowed:
+        known = self._allowed.setdefault(i, {})
+        key = (j, sign, growing)
+        if key not in known:
             counts = span_counts(self.cands, self.pre, i, j, sign, growing)
-            self._allowed[key] = [all(counts[k] <= most.get(k, MAX_SPAN) for k in LIMIT_NAMES)
-                                  for most in self.limits]
-        return self._allowed[key]
+            known[key] = [all(counts[k] <= most.get(k, MAX_SPAN) for k in LIMIT_NAMES)
+                          for most in self.limits]
+        return known[key]
 
     def alive(self, i: int, j: int) -> bool:
         """Could a span from candidate i still reach past candidate j? (If not, it never
@@ -619,7 +621,8 @@ class SpanParser:
             self.best_g[self.floor] = -math.inf
         else:
             self.best_n[self.floor] = -math.inf
-        self.scores = {k: v for k, v in self.scores.items() if k[0] >= self.floor}
+        for i in [i for i in self.scores if i < self.floor]:
+            del self.scores[i]
         for k in range(self.floor + 1, newest + 1):   # again, through the floor only
             self.best_g[k], self.best_n[k] = -math.inf, -math.inf
             self._relax(k, at_end=False, keep_close=k == newest)   # (close: newest's only)
