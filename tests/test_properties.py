@@ -10,6 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from shapes import arc_path, fed, loop_path, mirror, polyline_path, stroke
 
+from doodles.config import default_config
 from doodles.pipeline import analyze
 from doodles.sketch.analyzer import Analyzer, analyze_stroke
 from doodles.sketch.types import GESTURE_KINDS, TOKEN_KINDS
@@ -147,3 +148,50 @@ def test_a_walk_step_is_reported_before_the_pen_is_lifted():
         early += analyzer.add(x, y, t)
     assert [g.kind for g in early][:2] == ["arc", "arc"]
     assert early[0].end < len(pts) // 2
+
+
+# steps with what may follow them: the moonwalk's line drawn back, a line forwards, a
+# stiff step, a little hat, a loop (issue 14: a step is handed over early only once the
+# next gesture can no longer be that line)
+@st.composite
+def step_chains(draw):
+    x = 300.0
+    paths = []
+    for _ in range(draw(st.integers(2, 5))):
+        kind = draw(st.sampled_from(["arc", "arc", "back", "moon", "line", "spike", "hat",
+                                     "uploop"]))
+        w = draw(st.floats(50, 100))
+        if kind == "moon":          # a moonwalk: step, drag back, step
+            back = draw(st.floats(30, 120))
+            paths += [arc_path(x, w, 30), polyline_path([(x + w, 620), (x + w - back, 620)]),
+                      arc_path(x + w - back, w, 30)]
+        elif kind == "arc":
+            paths.append(arc_path(x, w, draw(st.floats(20, 45)), apex=draw(st.floats(0.3, 0.7))))
+        elif kind == "back":
+            paths.append(polyline_path([(x, 620), (x - 1.5 * w, 620)]))
+        elif kind == "line":
+            paths.append(polyline_path([(x, 620), (x + w, 620)]))
+        elif kind == "spike":
+            h = draw(st.floats(20, 60))
+            paths.append(polyline_path([(x, 620), (x + w / 2, 620 - h), (x + w, 620)]))
+        elif kind == "hat":
+            h = draw(st.floats(20, 60))
+            paths.append(polyline_path([(x, 620), (x, 620 - h), (x + w / 2, 620 - h),
+                                        (x + w / 2, 620)]))
+        else:
+            paths.append(loop_path(x, 1, draw(st.floats(20, 40)), 40, down=False))
+        x = paths[-1][-1][0]
+    return stroke(*paths, speed_px_s=draw(st.floats(200, 900)),
+                  hz=draw(st.sampled_from([60, 120, 200])))
+
+
+@settings(max_examples=25, deadline=None)
+@given(step_chains(), st.booleans())
+def test_motions_handed_over_live_equal_batch_on_step_chains(points, flip):
+    from doodles.pipeline import commit_times
+
+    points = mirror(points) if flip else points
+    scene = flat_scene()
+    config = default_config()
+    timed = commit_times([points], scene, config)
+    assert [m for m, _ in timed] == list(analyze([points], scene, config).motions)
