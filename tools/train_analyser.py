@@ -60,7 +60,7 @@ from doodles.sketch.span_parse import (  # noqa: E402
     loop_measures,
     span_counts,
 )
-from doodles.sketch.spans import FEATURE_NAMES, span_features  # noqa: E402
+from doodles.sketch.spans import FEATURE_NAMES, spans_to  # noqa: E402
 
 TOUCH = ROOT / "tests" / "data" / "touch-gestures.json"
 GENERATORS = ("strokegen", "othergen", "thirdgen", "fourthgen")
@@ -170,11 +170,14 @@ def measure(points: list, params) -> Table:
     starts, ends, values, right, limited = [], [], [], [], []
     last = len(cands) - 1
     for j in range(1, len(cands)):
-        for i in range(max(0, j - MAX_SPAN), j):
-            a, b = cands[i].index, cands[j].index
+        first = range(max(0, j - MAX_SPAN), j)
+        b = cands[j].index
+        values += list(spans_to(pre, [cands[i].index for i in first], b, finder,
+                                [i == 0 for i in first], j == last))
+        for i in first:
+            a = cands[i].index
             starts.append(i)
             ends.append(j)
-            values.append(span_features(pre, a, b, finder, i == 0, j == last))
             right.append(pre.x[b] >= pre.x[a])
             counts = span_counts(cands, pre, i, j, 1 if right[-1] else -1)
             limited.append([counts[k] for k in LIMIT_NAMES])

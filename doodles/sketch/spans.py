@@ -205,8 +205,10 @@ def spans_to(p: Prefix, starts: Sequence[int], b: int, turns: Turns,
     height = ymax - ymin
     inside = cols[None, :] >= off[:, None]
     flat_top = np.count_nonzero(inside & (Y[None, :] >= (ymax - height / 6.0)[:, None]), axis=1)
-    stray_up = _strays(X, Y, off, top, cols)
-    stray_down = _strays(X, Y, top, np.full(rows, width_w - 1), cols)
+    # each side's stray (start -> top, top -> end), both sides of every span at once
+    strays = _strays(X, Y, np.concatenate((off, top)),
+                     np.concatenate((top, np.full(rows, width_w - 1))), cols)
+    stray_up, stray_down = strays[:rows], strays[rows:]
     out = np.empty((rows, len(FEATURE_NAMES)))
     for r in range(rows):
         o, t = int(off[r]), int(top[r])
