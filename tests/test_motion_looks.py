@@ -243,3 +243,27 @@ def test_a_flat_slow_step_lifts_its_foot(kind, x1):
                      GROUND_Y - f.joints[f"toe_{swing}"][1])
                  for f in frames if f.motion_index == 0)
     assert lowest >= 5.0 * CHARACTER.skeleton.leg_length(swing) / 90.0
+
+
+@pytest.mark.parametrize("name", ["120_tiptoes_right_0", "121_tiptoes_right_1"])
+def test_a_tiptoe_chain_never_stands_still_while_the_pen_moves(name):
+    """A tiptoe's DOWN after a tiptoe (the double support, feet a step apart) had the hips
+    at the legs' reach and the arms keyed exactly as the step before left them: nothing
+    moved for 7-10 frames of every step (tests/corpus/tuning), 0.75 s in a 3.5 s step
+    (stress 120). The hands float on (keyframes.yaml tiptoe_down): no 0.1 s of a motion
+    in which no joint moves synthesis_check's FROZEN_PX a frame."""
+    from bench.synthesis_check import FROZEN_PX
+    from doodles.character.skeleton import JOINT_NAMES
+    from doodles.io.session import load_session
+    from doodles.pipeline import analyze
+    session = load_session(f"tests/corpus/tuning/{name}.json")
+    motions = analyze(session.strokes, SCENE).motions
+    assert [m.kind for m in motions] == ["tiptoe"] * len(motions) and len(motions) >= 2
+    frames, _ = perform(motions, CHARACTER, SCENE, 60.0)
+    pts = [[f.joints[n] for n in JOINT_NAMES] for f in frames]
+    still = run = 0
+    for k in range(1, len(frames)):
+        moved = max(math.hypot(a[0] - b[0], a[1] - b[1]) for a, b in zip(pts[k], pts[k - 1]))
+        run = run + 1 if moved < FROZEN_PX and frames[k].motion_index >= 0 else 0
+        still = max(still, run)
+    assert still < 6, still

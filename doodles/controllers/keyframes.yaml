@@ -113,7 +113,7 @@ walk_back_contact: {base: walk_contact, pelvis: -5, head: -3, heel_l: 28, heel_r
 
 # an airy tiptoe (issue 16: it read as a crouched sneak): up on the toes, the trunk
 # upright and the chest lifted, the knees only soft, the hands floating in front
-tiptoe_down: {pelvis: 2, chest: -3, head: -5, upper_arm_l: 25, upper_arm_r: 15, lower_arm_l: 105,
+tiptoe_down: {pelvis: 2, chest: -3, head: -5, upper_arm_l: 32, upper_arm_r: 10, lower_arm_l: 112,
               lower_arm_r: 105, thigh_r: 10, shin_r: 14, heel_r: 40, thigh_l: -14, shin_l: 22, heel_l: 55}
 tiptoe_passing: {base: tiptoe_down, thigh_r: 4, shin_r: 6, heel_r: 55, thigh_l: 30, shin_l: 55, heel_l: 45,
                  upper_arm_l: 20, upper_arm_r: 20}
