@@ -252,30 +252,6 @@ def _rank(flags: int) -> int:
     return len(PRIORITY)
 
 
-def longest_gap(cands: Sequence[Candidate], i: int, end: int, set_off: list[int],
-                after: int, flag: int = 0, lo: float = 0.0, hi: float = 0.0) -> int:
-    """Most candidates i+1..end-1 in a row with no backward run setting off between them
-    (set_off: the samples where runs backwards began; only those after `after` count).
-    flag: count only the candidates with this flag that lie strictly between samples lo
-    and hi (LOW: footfalls in a row, away from the span's ends)."""
-    first = bisect_right(set_off, after)
-    counts: dict[int, int] = {}
-    for k in range(i + 1, end):
-        c = cands[k]
-        if flag and not (c.flags & flag and lo < c.index < hi):
-            continue
-        e = bisect_right(set_off, c.index) - first
-        counts[e] = counts.get(e, 0) + 1
-    return max(counts.values(), default=0)
-
-
-def count_inside(cands: Sequence[Candidate], i: int, end: int, flag: int, lo: float,
-                 hi: float) -> int:
-    """How many of candidates i+1..end-1 have this flag and lie strictly between samples
-    lo and hi (REST: the pen rested inside the span; a pause splits a line)."""
-    return sum(1 for k in range(i + 1, end) if cands[k].flags & flag and lo < cands[k].index < hi)
-
-
 LIMIT_NAMES = ("candidates", "gap", "lows_in_a_row", "rests", "back_runs")
 
 
@@ -297,10 +273,26 @@ def span_counts(cands: Sequence[Candidate], pre: Prefix, i: int, j: int, sign: i
         return {"candidates": 0, "gap": 0, "lows_in_a_row": 0, "rests": 0, "back_runs": back}
     lo = cands[i].index + END_SLACK
     hi = last + (MERGE + 1 if growing else 0) - END_SLACK
+    # one pass over the candidates inside: which stretch between two runs backwards
+    # setting off (only those after `after` count) each lies in, and whether it is a
+    # footfall or a rest away from the span's ends
+    first = bisect_right(set_off, after)
+    in_a_row: dict[int, int] = {}
+    lows_in_a_row: dict[int, int] = {}
+    rests = 0
+    for k in range(i + 1, end):
+        c = cands[k]
+        e = bisect_right(set_off, c.index) - first
+        in_a_row[e] = in_a_row.get(e, 0) + 1
+        if lo < c.index < hi:
+            if c.flags & LOW:
+                lows_in_a_row[e] = lows_in_a_row.get(e, 0) + 1
+            if c.flags & REST:
+                rests += 1
     return {"candidates": inside,
-            "gap": longest_gap(cands, i, end, set_off, after),
-            "lows_in_a_row": longest_gap(cands, i, end, set_off, after, LOW, lo, hi),
-            "rests": count_inside(cands, i, end, REST, lo, hi),
+            "gap": max(in_a_row.values(), default=0),
+            "lows_in_a_row": max(lows_in_a_row.values(), default=0),
+            "rests": rests,
             "back_runs": back}
 
 
@@ -317,6 +309,8 @@ class SpanParser:
         self.m = model
         limits = model.limits or {}
         self.limits = [limits.get(c, {}) for c in CLASSES]
+        # per class, its limits in LIMIT_NAMES order
+        self.most = [[most.get(k, MAX_SPAN) for k in LIMIT_NAMES] for most in self.limits]
         self.margin = margin                  # None: exact, commit nothing before the end
         self.finder = finder
         self.pre = pre
@@ -431,8 +425,9 @@ class SpanParser:
         key = (j, sign, growing)
         if key not in known:
             counts = span_counts(self.cands, self.pre, i, j, sign, growing)
-            known[key] = [all(counts[k] <= most.get(k, MAX_SPAN) for k in LIMIT_NAMES)
-                          for most in self.limits]
+            c = [counts[k] for k in LIMIT_NAMES]
+            known[key] = [c[0] <= most[0] and c[1] <= most[1] and c[2] <= most[2]
+                          and c[3] <= most[3] and c[4] <= most[4] for most in self.most]
         return known[key]
 
     def alive(self, i: int, j: int) -> bool:
