@@ -141,6 +141,27 @@ def test_the_recovery_steps_up_beside_the_foot_without_overshooting(move):
         assert past <= 5.0, (name, past)
 
 
+@pytest.mark.parametrize("move", [
+    ("walk", 200, 290, 30, 0.6), ("walk", 290, 200, 30, 0.6),
+    ("stomp", 200, 290, 30, 0.6), ("stiff-walk", 290, 200, 30, 0.6),
+])
+def test_the_recovery_is_a_step_not_a_knee_raise(move):
+    """Second outside review of issue 16: every stroke that ended with the feet apart
+    finished on one leg, the foot behind hung under the hips 40 px up for 0.25 s, then
+    dropped straight down (rest/step-together.yaml). The stepping foot now rises at most a
+    quarter of the leg above where it stands and is back on the ground within 0.5 s of the
+    move's end, the rest of the second being the body settling."""
+    frames, timings = perform(chain(move), CHARACTER, SCENE, recover=True)
+    rest = [f for f in frames if f.motion is None]
+    final = rest[-1].joints
+    leg = CHARACTER.skeleton.leg_length("l")
+    lift = max(final[f"ankle_{s}"][1] - f.joints[f"ankle_{s}"][1] for f in rest for s in "lr")
+    assert lift <= 0.25 * leg, lift
+    down = [f.t for f in rest
+            if any(final[f"ankle_{s}"][1] - f.joints[f"ankle_{s}"][1] > 1.0 for s in "lr")]
+    assert down and max(down) - timings[-1].t_end <= 0.5, max(down) - timings[-1].t_end
+
+
 def test_the_next_stroke_starts_from_standing_without_a_snap():
     """Two strokes: the first ends in a lunge, the second starts near it; the seam is
     within the joint-speed limit (it snapped 174 px in one frame before)."""

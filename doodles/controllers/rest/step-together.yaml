@@ -6,16 +6,20 @@
 motion: step-together
 params:
   end_still: 1             # the body comes to rest, not to its pose at speed
-  catch_lift_px: 14        # the stepping foot comes down on an arc this high
-  catch_by: 0.8            # ... and is down by this share of SETTLE (then it settles)
+  catch_lift_px: 8         # the stepping foot comes down on an arc this high
+  catch_by: 0.45           # ... and is down by this share of SETTLE (then it settles): it
+                           # was 14 px and 0.8, so the foot hung 40 px up under the hips
+                           # for 0.25 s and then dropped straight down, the character
+                           # ending every walk on one leg (issue 16's second outside review)
 keyframes:
   # the knee lifted high enough that the stepping foot rises clear of the ground at once
   # (lifted less, it was held low and then whipped across: a recovery slowed past 1 s);
   # the shin folded back so the lifted foot hangs under the hips, and the pelvis level:
   # the foot then comes down beside the other, not past it, and the hips stop over the
   # feet (with thigh 45, shin 70 and the pelvis tilted 4 degrees the foot swung 16 px past
-  # the other and the hips 9 px past the feet, then came back: issue 16's outside review)
-  recover_lift: {base: stand, pelvis: 0, thigh_l: 40, shin_l: 80, heel_l: 15}
+  # the other and the hips 9 px past the feet, then came back: issue 16's outside review);
+  # a step, not a knee raise (thigh 40, shin 80 lifted the ankle 40 px: the second review)
+  recover_lift: {base: stand, pelvis: 0, thigh_l: 25, shin_l: 45, heel_l: 15}
 states:
   - {name: GATHER, side: swing, keyframe: recover_lift, fraction: 0.35,
      behaviours: [{plant_feet: {feet: support}}]}
