@@ -172,3 +172,110 @@ def test_a_cartwheel_turns_the_way_it_travels():
         leans = [_lean_deg(f) for f in frames]
         turned = sum((b - a + 180.0) % 360.0 - 180.0 for a, b in zip(leans, leans[1:]))
         assert sign * turned > 180.0, (x0, x1, turned)
+
+
+JUMPS = ("jump", "leap", "hop", "jump-stomp")
+
+
+def _jump_frames(kind: str, direction: str):
+    """The frames of the jump-like move of test_motion_looks' chain (a leap after a walk)."""
+    from tests.test_motion_looks import moves
+    motions = moves(kind, direction)
+    index = next(i for i, m in enumerate(motions) if m.kind == kind)
+    return [f for f in run(motions) if f.motion_index == index]
+
+
+def _states(frames, *names: str) -> list:
+    return [f for f in frames if f.state.startswith(names)]
+
+
+def _hands_along(frame, sign: float) -> float:
+    """The hands' mean x from the shoulders along the travel (px, + the way it goes)."""
+    j = frame.joints
+    return sign * (0.5 * (j["hand_l"][0] + j["hand_r"][0]) - j["neck"][0])
+
+
+@pytest.mark.parametrize("kind", JUMPS)
+@pytest.mark.parametrize("direction", ["right", "left"])
+def test_jumping_backwards_leans_into_the_travel(kind, direction):
+    """Leftwards the character (facing right) jumps backwards (outside review: the forward
+    jump's upper body, the trunk 18-30 degrees away from the travel at take-off and in
+    the air; the leap 27, the hop 21, the jump-stomp 25-27): from the wind-up to the
+    touch-down the trunk never leans more than 2 degrees away from the travel, and it
+    leans 3 degrees or more into it on average as it pushes off. Forwards the jump is as
+    it was: the push-off leans 20 degrees or more forward on average."""
+    frames = _jump_frames(kind, direction)
+    sign = 1.0 if direction == "right" else -1.0
+    launch = [sign * _lean_deg(f) for f in _states(frames, "LAUNCH")]
+    if direction == "right":
+        assert sum(launch) / len(launch) >= 20.0, launch
+        return
+    air = _states(frames, "ANTICIPATE", "LAUNCH", "ASCENT", "DESCENT")
+    assert min(sign * _lean_deg(f) for f in air) >= -2.0
+    assert sum(launch) / len(launch) >= 3.0, launch
+
+
+@pytest.mark.parametrize("kind", ["jump", "leap", "hop"])
+@pytest.mark.parametrize("direction", ["right", "left"])
+def test_jumping_backwards_swings_the_arms_the_way_it_goes(kind, direction):
+    """A person jumping backwards reaches forward in the crouch and swings the arms back,
+    the way the body goes (outside review: leftwards the arms went back in the crouch,
+    then 73-80 px forward, away from the travel, in the air): going up, the hands are on
+    average at or past the shoulders along the travel, and in the air they are never more
+    than 30 px behind them (against the travel). Forwards the arms swing up ahead as
+    before (40 px or more ahead on average going up). The jump-stomp keeps its fists at
+    the chest both ways (thesis Figure 6.3), so it is not in this check."""
+    frames = _jump_frames(kind, direction)
+    sign = 1.0 if direction == "right" else -1.0
+    ascent = [_hands_along(f, sign) for f in _states(frames, "ASCENT")]
+    mean = sum(ascent) / len(ascent)
+    if direction == "right":
+        assert mean >= 40.0, mean
+        return
+    assert mean >= 0.0, mean
+    air = [_hands_along(f, sign) for f in _states(frames, "ASCENT", "DESCENT")]
+    assert min(air) >= -30.0, min(air)
+
+
+def _still_s(frames, fps: float = 60.0) -> float:
+    """The longest time the CoM moves less than 0.1 px along the ground from frame to frame."""
+    run_, best = 0, 0
+    for a, b in zip(frames, frames[1:]):
+        run_ = run_ + 1 if abs(b.com[0] - a.com[0]) < 0.1 else 0
+        best = max(best, run_)
+    return best / fps
+
+
+@pytest.mark.parametrize("kind", JUMPS)
+def test_a_backward_wind_up_keeps_moving(kind):
+    """The synthesis keeps a wind-up's CoM from going back against the travel
+    (fsm._toward_travel); the forward crouch, played leftwards, would have, so the CoM was
+    held standing still (outside review: the leap's 0.42 s). The backward wind-up sits
+    back into the travel and pushes off leaning into it, so its CoM never stands still
+    0.1 s from the start of the crouch to the take-off, and never goes back against the
+    travel by more than 0.5 px."""
+    frames = _states(_jump_frames(kind, "left"), "ANTICIPATE", "LAUNCH")
+    assert _still_s(frames) <= 0.1, _still_s(frames)
+    x0 = frames[0].com[0]
+    assert max(f.com[0] - x0 for f in frames) <= 0.5
+
+
+@pytest.mark.parametrize("direction", ["right", "left"])
+def test_a_tiptoe_from_standing_does_not_lurch_against_the_travel(direction):
+    """The first tiptoe from standing rolls both feet onto their toes, and the hips follow
+    the ankles forward (the way the character faces): leftwards, against the travel
+    (outside review: 14-15 px in the first 0.08 s, up to 7 px a frame). The backward DOWN
+    keeps the foot in front (about to reach back) low on its toes, so in the first 0.08 s
+    the CoM and the hips go at most 3 px against the travel, and no frame of the chain
+    moves the CoM more than 2 px against it; forwards they never go back at all."""
+    frames = _frames(STEPS["tiptoe"], direction)
+    sign = 1.0 if direction == "right" else -1.0
+    first = frames[0]
+    early = [f for f in frames if f.t <= first.t + 0.08 + 1e-9]
+    com = max(-sign * (f.com[0] - first.com[0]) for f in early)
+    hips = max(-sign * (f.joints["pelvis"][0] - first.joints["pelvis"][0]) for f in early)
+    worst = max(-sign * (b.com[0] - a.com[0]) for a, b in zip(frames, frames[1:])
+                if b.motion == "tiptoe")
+    bound = 0.1 if direction == "right" else 3.0
+    assert com <= bound and hips <= bound, (com, hips)
+    assert worst <= (1.0 if direction == "right" else 2.0), worst

@@ -16,10 +16,10 @@ params:
   catch_by: 0.9            # ... and is down by this share of the state (then it settles): a
                            # short follow-through does not snap the free foot down
 states:
-  - {name: ANTICIPATE, keyframe: hop_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: support}}]}
-  - {name: LAUNCH, keyframe: hop_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: support}}]}
-  - {name: ASCENT, keyframe: hop_ascent, fraction: 0.21, behaviours: [flight]}
-  - {name: DESCENT, keyframe: hop_descent, fraction: 0.21, until: contact,
+  - {name: ANTICIPATE, keyframe: hop_anticipate, backward: hop_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: LAUNCH, keyframe: hop_launch, backward: hop_back_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: ASCENT, keyframe: hop_ascent, backward: hop_back_ascent, fraction: 0.21, behaviours: [flight]}
+  - {name: DESCENT, keyframe: hop_descent, backward: hop_back_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: support}}]}
   - {name: LANDING, keyframe: hop_landing, backward: hop_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
   - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.12, behaviours: [plant_feet]}

@@ -22,6 +22,20 @@ jump_descent: {pelvis: 10, upper_arm_l: 100, upper_arm_r: 100, lower_arm_l: 30, 
                thigh_l: 32, thigh_r: 32, shin_l: 38, shin_r: 38}
 jump_landing: {pelvis: 34, belly: 6, head: -18, upper_arm_l: 45, upper_arm_r: 45, lower_arm_l: 35,
                lower_arm_r: 35, thigh_l: 80, thigh_r: 80, shin_l: 100, shin_r: 100}
+# jumping backwards (leftwards; the character faces right; issue 16: it took off with the
+# forward jump's upper body, leaning 18-30 degrees away from the travel, arms flung 79 px
+# forward): the wind-up sits back with the trunk upright, the hips over the heels and the
+# arms reaching forward (the counter-swing); the push-off leans the whole body into the
+# travel as the arms swing down and back the way it goes; the flight keeps the trunk
+# upright with the arms behind, and the legs reach back for the ground
+jump_back_anticipate: {pelvis: -4, belly: 2, chest: 2, head: -8, upper_arm_l: 45, upper_arm_r: 45,
+                       lower_arm_l: 30, lower_arm_r: 30, thigh_l: 74, thigh_r: 74, shin_l: 105, shin_r: 105}
+jump_back_launch: {pelvis: -14, head: -4, upper_arm_l: -40, upper_arm_r: -40, lower_arm_l: 20,
+                   lower_arm_r: 20, thigh_l: 6, thigh_r: 6, shin_l: 2, shin_r: 2, heel_l: 50, heel_r: 50}
+jump_back_ascent: {pelvis: -8, head: -4, upper_arm_l: -45, upper_arm_r: -45, lower_arm_l: 25, lower_arm_r: 25,
+                   thigh_l: 62, thigh_r: 62, shin_l: 100, shin_r: 100, heel_l: 25, heel_r: 25}
+jump_back_descent: {pelvis: -5, head: -4, upper_arm_l: 0, upper_arm_r: 0, lower_arm_l: 25, lower_arm_r: 25,
+                    thigh_l: 8, thigh_r: 8, shin_l: 35, shin_r: 35}
 # landing travelling backwards (leftwards; the character faces right): weight back, the
 # trunk upright and the hips straight over the heels, knees forward (thigh half the knee
 # bend), arms forward for balance (issue 16: the forward lean lurched it the wrong way, and
@@ -44,9 +58,18 @@ leap_landing: {pelvis: 25, upper_arm_l: 10, upper_arm_r: 50, lower_arm_l: 30, lo
 # leads and lands first, on the end; the front leg trails and comes down after. The legs
 # open in the air as wide as the forward leap's (issue 16: they barely parted): the lead
 # leg stretched back, toes pointed, the other stretched forward
-leap_back_ascent: {pelvis: -4, upper_arm_l: 120, upper_arm_r: 40, lower_arm_l: 20, lower_arm_r: 20,
+# ... and its wind-up (issue 16: it crouched into the forward lunge, the trunk 27 degrees
+# away from the travel, and the CoM stood still 0.42 s): the weight sits back onto the
+# leg behind, the trunk upright, the arms reaching forward; the push-off leans the body
+# into the travel as the arms swing back; in the air the arm on the lead leg's side
+# stays forward, the other swings back the way it goes (the arms oppose the legs)
+leap_back_anticipate: {pelvis: -4, head: -6, upper_arm_l: 30, upper_arm_r: 35, lower_arm_l: 30, lower_arm_r: 30,
+                       thigh_r: 50, shin_r: 95, heel_r: 0, thigh_l: 20, shin_l: 40, heel_l: 15}
+leap_back_launch: {pelvis: -12, head: -4, upper_arm_l: 10, upper_arm_r: -40, lower_arm_l: 20, lower_arm_r: 20,
+                   thigh_r: 14, shin_r: 20, heel_r: 40, thigh_l: 10, shin_l: 5, heel_l: 30}
+leap_back_ascent: {pelvis: -4, upper_arm_l: 10, upper_arm_r: -55, lower_arm_l: 20, lower_arm_r: 20,
                    thigh_l: -60, shin_l: 8, heel_l: 30, thigh_r: 75, shin_r: 25, heel_r: 20}
-leap_back_descent: {pelvis: -4, upper_arm_l: 80, upper_arm_r: 50, lower_arm_l: 20, lower_arm_r: 20,
+leap_back_descent: {pelvis: -4, upper_arm_l: 15, upper_arm_r: -30, lower_arm_l: 20, lower_arm_r: 20,
                     thigh_l: -25, shin_l: 8, heel_l: 4, thigh_r: 45, shin_r: 60, heel_r: 15}
 leap_back_landing: {pelvis: -6, upper_arm_l: 60, upper_arm_r: 45, lower_arm_l: 30, lower_arm_r: 30,
                     thigh_l: 20, shin_l: 55, heel_l: 0, thigh_r: 45, shin_r: 50, heel_r: 10}
@@ -58,6 +81,16 @@ hop_launch: {pelvis: 8, upper_arm_l: 120, upper_arm_r: 100, lower_arm_l: 20, low
 hop_ascent: {base: hop_launch, thigh_r: 35, shin_r: 55, heel_r: 25}
 hop_descent: {base: hop_launch, upper_arm_l: 80, upper_arm_r: 70, thigh_r: 25, shin_r: 30, heel_r: 0}
 hop_landing: {base: hop_anticipate, thigh_l: 10, shin_l: 90}
+# hopping backwards (issue 16: the forward hop's lean, 21 degrees away from the travel,
+# and arms 75-80 px forward): the trunk upright, the hips over the heel, the arms reach
+# forward in the wind-up and swing back the way it goes; the free foot tucked up behind
+hop_back_anticipate: {pelvis: -2, head: -4, upper_arm_l: 15, upper_arm_r: 10, lower_arm_l: 35, lower_arm_r: 30,
+                      thigh_r: 50, shin_r: 80, thigh_l: 10, shin_l: 90, heel_l: 30}
+hop_back_launch: {pelvis: -10, head: -4, upper_arm_l: -30, upper_arm_r: -20, lower_arm_l: 20, lower_arm_r: 20,
+                  thigh_r: 10, shin_r: 3, heel_r: 50, thigh_l: 20, shin_l: 95, heel_l: 35}
+hop_back_ascent: {base: hop_back_launch, pelvis: -8, thigh_r: 30, shin_r: 50, heel_r: 25}
+hop_back_descent: {base: hop_back_launch, pelvis: -6, upper_arm_l: 5, upper_arm_r: 5, thigh_r: 8, shin_r: 30,
+                   heel_r: 0}
 hop_back_landing: {base: hop_landing, pelvis: -6, head: -4, upper_arm_l: 40, upper_arm_r: 20,   # backwards:
                    thigh_r: 40, shin_r: 80}                   # upright, the hips over the heel
 
@@ -75,7 +108,18 @@ jumpstomp_descent: {pelvis: 15, head: 15, upper_arm_l: 40, upper_arm_r: 40, lowe
 jumpstomp_landing: {pelvis: 30, belly: 6, head: 15, upper_arm_l: 35, upper_arm_r: 35, lower_arm_l: 10,
                     lower_arm_r: 10, thigh_l: 85, thigh_r: 85, shin_l: 100, shin_r: 100, heel_l: 0,
                     heel_r: 0}
-# ... travelling backwards the trunk stays over the heels (see jump_back_landing), still angry
+# ... jump-stomping backwards (issue 16: the forward lean, 25-27 degrees away from the
+# travel): still angry (head down, fists to the chest, legs stamped straight down), the
+# wind-up sitting back and the push-off leaning into the travel (see jump_back_launch)
+jumpstomp_back_anticipate: {base: jump_back_anticipate, head: 2, upper_arm_l: 30, upper_arm_r: 30,
+                            lower_arm_l: 110, lower_arm_r: 110}
+jumpstomp_back_launch: {base: jump_back_launch, head: 10, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 120,
+                        lower_arm_r: 120}
+jumpstomp_back_ascent: {pelvis: -6, head: 15, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 125,
+                        lower_arm_r: 125, thigh_l: 94, thigh_r: 94, shin_l: 120, shin_r: 120}
+jumpstomp_back_descent: {pelvis: -4, head: 15, upper_arm_l: 10, upper_arm_r: 10, lower_arm_l: 15,
+                         lower_arm_r: 15, thigh_l: 4, thigh_r: 4, shin_l: 5, shin_r: 5, heel_l: 0, heel_r: 0}
+# ... landing backwards the trunk stays over the heels (see jump_back_landing), still angry
 jumpstomp_back_landing: {base: jumpstomp_landing, pelvis: -6, belly: 0, head: 12, thigh_l: 50, thigh_r: 50}
 
 # --- flips (thesis A.2, [Muy1955]) ---
@@ -123,7 +167,7 @@ tiptoe_contact: {base: tiptoe_down, thigh_r: -12, shin_r: 12, heel_r: 55, thigh_
                  upper_arm_l: 15, upper_arm_r: 25}
 # tiptoeing backwards (leftwards, facing right): the weight back (the trunk leans into the
 # travel), the support leg straighter, the foot reaching back lands on its toes
-tiptoe_back_down: {base: tiptoe_down, pelvis: -4, chest: -2, head: -4, thigh_r: 6, shin_r: 8}
+tiptoe_back_down: {base: tiptoe_down, pelvis: -4, chest: -2, head: -4, thigh_r: 6, shin_r: 8, heel_l: 10}
 tiptoe_back_passing: {base: tiptoe_passing, pelvis: -5, chest: -2, head: -4, thigh_r: 2, shin_r: 3}
 tiptoe_back_up: {base: tiptoe_up, pelvis: -5, chest: -2, head: -4, thigh_r: -2, shin_r: 3, heel_l: 55}
 tiptoe_back_contact: {base: tiptoe_contact, pelvis: -4, chest: -2, head: -4, thigh_r: -6, shin_r: 8, heel_l: 55}

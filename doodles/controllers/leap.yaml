@@ -18,8 +18,8 @@ params:
   catch_by: 1.0            # ... over the whole landing: the trailing foot swings through to
                            # the lead foot, which landed on the end
 states:
-  - {name: ANTICIPATE, keyframe: leap_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: LAUNCH, keyframe: leap_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: ANTICIPATE, keyframe: leap_anticipate, backward: leap_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LAUNCH, keyframe: leap_launch, backward: leap_back_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}
   - {name: ASCENT, keyframe: leap_ascent, backward: leap_back_ascent, fraction: 0.21, behaviours: [flight]}
   - {name: DESCENT, keyframe: leap_descent, backward: leap_back_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: lead}}]}   # the foot down first lands on the end
