@@ -8,6 +8,7 @@ from __future__ import annotations
 import dataclasses
 import math
 
+import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -53,6 +54,67 @@ def test_prefix_sums_measure_a_circle():
     assert turn / (2 * math.pi) == pytest.approx(1.0, abs=0.03)      # one turn anticlockwise
     assert p.cum_len[200] == pytest.approx(2 * math.pi * 50, rel=1e-3)
     assert 0.5 * p.cum_cross[200] == pytest.approx(math.pi * 2500, rel=1e-2)   # its area
+
+
+def _stray(xs, ys, u: int, v: int) -> float:
+    """Farthest distance of samples u..v from their chord / the chord's length, plainly."""
+    dx, dy = xs[v] - xs[u], ys[v] - ys[u]
+    c = math.hypot(dx, dy)
+    if v - u < 2 or c < 1.0:
+        return 0.0
+    return float(np.abs((xs[u:v + 1] - xs[u]) * dy - (ys[u:v + 1] - ys[u]) * dx).max()) / c / c
+
+
+def test_spans_measured_together_read_as_each_measured_alone():
+    """The live parse measures all the spans to one candidate at once (spans.spans_to);
+    each row must be the very numbers span_features gives that span alone (the model was
+    trained on them), whichever other spans share the window."""
+    from doodles.sketch.span_parse import CandidateStream
+    from doodles.sketch.spans import FEATURE_NAMES, span_features, spans_to
+    pts = stroke(arc_path(200, 90, 40), loop_path(290, 2, 40, 60, down=False),
+                 polyline_path([(400, GROUND), (470, GROUND - 120), (540, GROUND)]),
+                 arc_path(540, 60, 30))
+    s = CandidateStream(P)
+    cands = []
+    for x, y, t in pts:
+        cands += s.add(x, y, t)
+    cands += s.finish()
+    assert len(cands) > 8
+    rows = 0
+    for j in range(1, len(cands)):
+        first = list(range(max(0, j - MAX_SPAN), j))
+        b = cands[j].index
+        together = spans_to(s.pre, [cands[i].index for i in first], b, s.finder,
+                            [i == 0 for i in first], j == len(cands) - 1)
+        for r, i in enumerate(first):
+            alone = span_features(s.pre, cands[i].index, b, s.finder, i == 0,
+                                  j == len(cands) - 1)
+            assert together[r].tolist() == alone.tolist(), (i, j)
+            rows += 1
+    assert rows > 30
+    # and the scanned measures are what a plain scan of the span gives
+    names = list(FEATURE_NAMES)
+    pre, checked = s.pre, 0
+    for j in range(1, len(cands)):
+        for i in range(max(0, j - MAX_SPAN), j):
+            a, b = cands[i].index, cands[j].index
+            f = span_features(pre, a, b, s.finder, i == 0, False)
+            xs, ys = np.array(pre.x[a:b + 1]), np.array(pre.y[a:b + 1])
+            top = int(np.argmax(ys))
+            sign = 1.0 if xs[-1] >= xs[0] else -1.0
+            mx = xs * sign
+            width, height = mx.max() - mx.min(), ys.max() - ys.min()
+            scale = max(math.hypot(xs[-1] - xs[0], ys[-1] - ys[0]), height, width, 1.0)
+            rise = (ys[top] - max(ys[0], ys[-1])) / scale
+            assert f[names.index("rise")] == pytest.approx(rise)
+            apex_pos = (mx[top] - mx.min()) / max(width, 1.0)
+            assert f[names.index("apex_pos")] == pytest.approx(apex_pos)
+            assert f[names.index("side_up")] == pytest.approx(_stray(xs, ys, 0, top))
+            assert f[names.index("side_down")] == pytest.approx(_stray(xs, ys, top, len(xs) - 1))
+            lid = np.count_nonzero(ys >= ys.max() - height / 6) / len(ys) if height > 0 else 0.0
+            assert f[names.index("top_flat")] == pytest.approx(lid)
+            checked += 1
+    assert checked == rows
 
 
 def test_clean_doodles_read_as_drawn_both_ways():
