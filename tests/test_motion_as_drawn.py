@@ -162,6 +162,20 @@ def test_the_recovery_is_a_step_not_a_knee_raise(move):
     assert down and max(down) - timings[-1].t_end <= 0.5, max(down) - timings[-1].t_end
 
 
+@pytest.mark.parametrize("move", [("slide", 200, 450, 0, 1.2), ("slide", 600, 350, 0, 1.2)])
+def test_a_slide_comes_to_rest_where_it_ends_without_bouncing_back(move):
+    """Second outside review of issue 16: the glide's pose put the centre of mass 27 px
+    (rightwards) or 33 px (leftwards) past the gliding foot, off its only support, and the
+    recovery pulled it back as far (keyframes.yaml slide_push, slide_back_push). The CoM
+    now ends the glide over the foot: it never gets more than 5 px further along the travel
+    than where it comes to rest, and the recovery steps up beside it."""
+    frames, _ = perform(chain(move), CHARACTER, SCENE, recover=True)
+    way = 1.0 if move[2] >= move[1] else -1.0
+    rest = frames[-1].com[0]
+    assert max((f.com[0] - rest) * way for f in frames) <= 5.0
+    assert frames[-1].joints["ankle_r"][0] == pytest.approx(move[2], abs=2.0)
+
+
 def test_the_next_stroke_starts_from_standing_without_a_snap():
     """Two strokes: the first ends in a lunge, the second starts near it; the seam is
     within the joint-speed limit (it snapped 174 px in one frame before)."""

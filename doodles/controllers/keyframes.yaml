@@ -224,13 +224,16 @@ shuffle_drag: {mirror: shuffle_lift}
 # --- slide (thesis A.5): support = right, the left leg rises behind ---
 slide_prep: {pelvis: 22, upper_arm_l: 40, upper_arm_r: -30, lower_arm_l: 30, lower_arm_r: 30,
              thigh_r: 45, shin_r: 55, thigh_l: 10, shin_l: 40, heel_l: 25}
-slide_push: {pelvis: 30, head: -10, upper_arm_l: 95, upper_arm_r: -50, lower_arm_l: 15, lower_arm_r: 15,
-             thigh_r: 45, shin_r: 50, thigh_l: -45, shin_l: 55, heel_l: 40}
+# the glide balances over its one foot: the CoM ends over the gliding foot (a trunk leaned
+# 30 degrees put it 27 px past, and the recovery pulled it back: issue 16's second review)
+slide_push: {pelvis: 10, head: -10, upper_arm_l: 95, upper_arm_r: -50, lower_arm_l: 15, lower_arm_r: 15,
+             thigh_r: 45, shin_r: 70, thigh_l: -45, shin_l: 55, heel_l: 40}
 slide_glide: {base: slide_push, upper_arm_l: 100, upper_arm_r: -55}
 # sliding backwards: sitting back into the travel, the free leg raised in front, toes
 # pointed, arms forward for balance (issue 16: it leaned away from the travel)
 slide_back_prep: {pelvis: -4, upper_arm_l: 40, upper_arm_r: 30, lower_arm_l: 30, lower_arm_r: 30,
                   thigh_r: 50, shin_r: 60, thigh_l: 25, shin_l: 35, heel_l: 15}
+# (its support leg more upright: the CoM 33 px past the foot came back as far after it)
 slide_back_push: {pelvis: -10, head: 5, upper_arm_l: 80, upper_arm_r: 70, lower_arm_l: 15, lower_arm_r: 15,
-                  thigh_r: 45, shin_r: 55, thigh_l: 60, shin_l: 15, heel_l: 35}
+                  thigh_r: 25, shin_r: 55, thigh_l: 60, shin_l: 15, heel_l: 35}
 slide_back_glide: {base: slide_back_push, upper_arm_l: 85, upper_arm_r: 75}
