@@ -67,7 +67,7 @@ leap_back_anticipate: {pelvis: -4, head: -6, upper_arm_l: 30, upper_arm_r: 35, l
                        thigh_r: 50, shin_r: 95, heel_r: 0, thigh_l: 20, shin_l: 40, heel_l: 15}
 leap_back_launch: {pelvis: -12, head: -4, upper_arm_l: 10, upper_arm_r: -40, lower_arm_l: 20, lower_arm_r: 20,
                    thigh_r: 14, shin_r: 20, heel_r: 40, thigh_l: 10, shin_l: 5, heel_l: 30}
-leap_back_ascent: {pelvis: -4, upper_arm_l: 10, upper_arm_r: -55, lower_arm_l: 20, lower_arm_r: 20,
+leap_back_ascent: {pelvis: -4, upper_arm_l: 0, upper_arm_r: -60, lower_arm_l: 20, lower_arm_r: 20,
                    thigh_l: -60, shin_l: 8, heel_l: 30, thigh_r: 75, shin_r: 25, heel_r: 20}
 leap_back_descent: {pelvis: -4, upper_arm_l: 15, upper_arm_r: -30, lower_arm_l: 20, lower_arm_r: 20,
                     thigh_l: -25, shin_l: 8, heel_l: 4, thigh_r: 45, shin_r: 60, heel_r: 15}
