@@ -166,8 +166,12 @@ tiptoe_up: {base: tiptoe_down, thigh_r: -6, shin_r: 6, heel_r: 55, thigh_l: 35, 
 tiptoe_contact: {base: tiptoe_down, thigh_r: -12, shin_r: 12, heel_r: 55, thigh_l: 22, shin_l: 12, heel_l: 40,
                  upper_arm_l: 15, upper_arm_r: 25}
 # tiptoeing backwards (leftwards, facing right): the weight back (the trunk leans into the
-# travel), the support leg straighter, the foot reaching back lands on its toes
-tiptoe_back_down: {base: tiptoe_down, pelvis: -4, chest: -2, head: -4, thigh_r: 6, shin_r: 8, heel_l: 10}
+# travel), the support leg straighter, the foot reaching back lands on its toes. In DOWN
+# the foot in front, about to reach back, stays flat and the support foot rolls up a
+# little less (issue 16: rising onto the toes carries the ankles, and the hips over them,
+# forwards, which leftwards is against the travel: the first step from standing lurched
+# that way 8-12 px in 0.08 s; now 1-5)
+tiptoe_back_down: {base: tiptoe_down, pelvis: -4, chest: -2, head: -4, thigh_r: 6, shin_r: 8, heel_r: 35, heel_l: 0}
 tiptoe_back_passing: {base: tiptoe_passing, pelvis: -5, chest: -2, head: -4, thigh_r: 2, shin_r: 3}
 tiptoe_back_up: {base: tiptoe_up, pelvis: -5, chest: -2, head: -4, thigh_r: -2, shin_r: 3, heel_l: 55}
 tiptoe_back_contact: {base: tiptoe_contact, pelvis: -4, chest: -2, head: -4, thigh_r: -6, shin_r: 8, heel_l: 55}
