@@ -323,13 +323,16 @@ def back_runs(p: Prefix, a: int, b: int, sign: float) -> float:
 
 def bend_at(p: Prefix, i: int, a: int, b: int, k: int) -> float:
     """Bend (degrees, 0..180) at sample i between arms of k samples, kept inside a..b."""
-    lo, hi = max(a, i - k), min(b, i + k)
+    lo = i - k if i - k > a else a
+    hi = i + k if i + k < b else b
     if lo == i or hi == i:
         return 0.0
-    ux, uy = p.x[i] - p.x[lo], p.y[i] - p.y[lo]
-    vx, vy = p.x[hi] - p.x[i], p.y[hi] - p.y[i]
+    X, Y = p.x, p.y
+    xi, yi = X[i], Y[i]
+    ux, uy = xi - X[lo], yi - Y[lo]
+    vx, vy = X[hi] - xi, Y[hi] - yi
     nu, nv = math.hypot(ux, uy), math.hypot(vx, vy)
     if nu < 1e-9 or nv < 1e-9:
         return 0.0
-    c = max(-1.0, min(1.0, (ux * vx + uy * vy) / (nu * nv)))
-    return math.degrees(math.acos(c))
+    c = (ux * vx + uy * vy) / (nu * nv)
+    return math.degrees(math.acos(1.0 if c > 1.0 else -1.0 if c < -1.0 else c))
