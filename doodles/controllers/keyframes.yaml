@@ -231,7 +231,7 @@ slide_prep: {pelvis: 22, upper_arm_l: 40, upper_arm_r: -30, lower_arm_l: 30, low
 # the glide balances over its one foot: the CoM ends over the gliding foot (a trunk leaned
 # 30 degrees put it 27 px past, and the recovery pulled it back: issue 16's second review)
 slide_push: {pelvis: 10, head: -10, upper_arm_l: 95, upper_arm_r: -50, lower_arm_l: 15, lower_arm_r: 15,
-             thigh_r: 45, shin_r: 70, thigh_l: -45, shin_l: 55, heel_l: 40}
+             thigh_r: 45, shin_r: 70, thigh_l: -50, shin_l: 60, heel_l: 40}
 slide_glide: {base: slide_push, upper_arm_l: 100, upper_arm_r: -55}
 # sliding backwards: sitting back into the travel, the free leg raised in front, toes
 # pointed, arms forward for balance (issue 16: it leaned away from the travel)

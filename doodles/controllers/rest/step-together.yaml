@@ -18,8 +18,9 @@ keyframes:
   # the foot then comes down beside the other, not past it, and the hips stop over the
   # feet (with thigh 45, shin 70 and the pelvis tilted 4 degrees the foot swung 16 px past
   # the other and the hips 9 px past the feet, then came back: issue 16's outside review);
-  # a step, not a knee raise (thigh 40, shin 80 lifted the ankle 40 px: the second review)
-  recover_lift: {base: stand, pelvis: 0, thigh_l: 25, shin_l: 45, heel_l: 15}
+  # a step, not a knee raise (thigh 40, shin 80 lifted the ankle 40 px: the second review;
+  # lower than this a foot swung down from a slide skims the ground at 5 cm, tuning 089)
+  recover_lift: {base: stand, pelvis: 0, thigh_l: 27, shin_l: 53, heel_l: 15}
 states:
   - {name: GATHER, side: swing, keyframe: recover_lift, fraction: 0.35,
      behaviours: [{plant_feet: {feet: support}}]}
