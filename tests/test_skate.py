@@ -135,3 +135,16 @@ def test_a_stiff_walk_does_not_carry_its_lifting_foot_along_the_ground():
     assert [m.kind for m in motions] == ["stiff-walk", "leap"]
     frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
     assert frames and skate_frames(frames) == []
+
+
+@pytest.mark.parametrize("path", [
+    "stress/077_hop_left_2", pytest.param("heldout/183_hops_left_0", marks=SLOW)])
+def test_a_backward_hop_lands_with_its_free_foot_clear(path):
+    """Hopping backwards the free foot is tucked up behind; landing, the body crouched and
+    took it down to 4 px above the ground, still travelling 0.65-0.90 m/s (hop LANDING:
+    keyframes.yaml hop_back_landing keeps it tucked up)."""
+    session = load_session(f"tests/corpus/{path}.json")
+    motions = analyze(session.strokes, SCENE).motions
+    assert motions and all(m.kind == "hop" for m in motions)
+    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    assert frames and skate_frames(frames) == []

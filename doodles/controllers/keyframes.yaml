@@ -92,7 +92,8 @@ hop_back_ascent: {base: hop_back_launch, pelvis: -8, thigh_r: 30, shin_r: 50, he
 hop_back_descent: {base: hop_back_launch, pelvis: -6, upper_arm_l: 5, upper_arm_r: 5, thigh_r: 8, shin_r: 30,
                    heel_r: 0}
 hop_back_landing: {base: hop_landing, pelvis: -6, head: -4, upper_arm_l: 40, upper_arm_r: 20,   # backwards:
-                   thigh_r: 40, shin_r: 80}                   # upright, the hips over the heel
+                   thigh_r: 40, shin_r: 80, thigh_l: 25, shin_l: 100}  # upright, the hips over
+                   # the heel, the free foot tucked up clear of the ground as it crouches
 
 # angry (thesis Figure 6.3; issue 16: it read as a happy jump): the head down, fists
 # pulled up to the chest on the way up (not arms flung up), then arms driven down and
