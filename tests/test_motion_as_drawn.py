@@ -267,3 +267,25 @@ def test_a_cartwheel_leans_into_its_travel(x0, x1, duration):
     assert frames
     last = frames[-1].joints
     assert (last["neck"][0] - last["pelvis"][0]) * way >= 10.0
+
+
+def _knee_included_deg(frame, side: str) -> float:
+    """The angle at the knee between thigh and shin (180: a straight leg)."""
+    h, k, a = (frame.joints[n] for n in ("pelvis", f"knee_{side}", f"ankle_{side}"))
+    u, v = (h[0] - k[0], h[1] - k[1]), (a[0] - k[0], a[1] - k[1])
+    cos = (u[0] * v[0] + u[1] * v[1]) / (math.hypot(*u) * math.hypot(*v))
+    return math.degrees(math.acos(max(-1.0, min(1.0, cos))))
+
+
+@pytest.mark.parametrize("kind,x0,x1", [("back-flip", 300, 350), ("front-flip", 350, 300),
+                                        ("front-flip", 300, 350), ("back-flip", 350, 300)])
+def test_a_flip_drawn_fast_still_spins_as_a_tucked_ball(kind, x0, x1):
+    """Second outside review of issue 16: a flip drawn in 0.24 s (heldout 024) was slowed
+    x3.6 by the governor but kept the small tuck limits.py rule 1 had allowed its drawn
+    time: it spun with its knees open at 62-120 degrees. Slowed anyway, it is posed again
+    with its whole tuck (runner.Run._prepare): every spinning frame has the knees folded
+    (45 degrees or less between thigh and shin; the tuck's key is 25)."""
+    frames = [f for f in run([motion(kind, x0, x1, 80, 0.24, 1)]) if f.motion_index == 0]
+    spin = [f for f in frames if f.state.startswith("SPIN")]
+    assert spin
+    assert max(min(_knee_included_deg(f, "l"), _knee_included_deg(f, "r")) for f in spin) <= 45.0

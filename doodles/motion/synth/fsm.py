@@ -58,7 +58,8 @@ class ControllerRun:
     """One motion performed by its controller from `body`, over duration_s of its own clock."""
 
     def __init__(self, motion: Motion, spec: ControllerSpec, character: Character,
-                 ground: Callable[[float], float], body: Body, duration_s: float) -> None:
+                 ground: Callable[[float], float], body: Body, duration_s: float,
+                 whole_spin: bool = False) -> None:
         self.motion, self.spec, self.ground = motion, spec, ground
         self.skeleton = character.skeleton
         self.duration_s = min(max(duration_s, MIN_DURATION_S), MAX_DURATION_S) \
@@ -75,6 +76,9 @@ class ControllerRun:
         self.kfs = [mirrored(k) if self.swing == "r" else k for k in keys]   # authored: swing = l
         count = len(keys)
         self.limited: set[int] = set()
+        # the spinning states' keys whole (limits.py rule 1 not applied to them): a motion
+        # the governor slows anyway is re-posed with its whole tuck (runner.Run._prepare)
+        self.whole_spin = whole_spin
         self.bounds: list[tuple[float, float]] = []     # each state's planned span
         self.ends = [0.0] * count                         # ... and when it really ended
         self.fractions = planning.state_fractions(self, body)

@@ -95,14 +95,16 @@ def air_time_needed(run: ControllerRun, body: Body, air: list[int],
 
 def limit_keys(run: ControllerRun, i: int, pose: Pose) -> None:
     """Approach the keyframes only as far as their time allows (limits.py rule 1); a
-    flight's keyframes all at take-off, since its landing is planned with the last."""
+    flight's keyframes all at take-off, since its landing is planned with the last. A run
+    with whole_spin keeps its spinning states' keys whole (the tuck of thesis A.2)."""
     if i in run.limited:
         return
     last = run.run_of(i, "flight") if run.uses(i, "flight") is not None else i
     entry = pose.key
     for j in range(i, last + 1):
-        run.kfs[j] = limit_key(run.skeleton, entry, run.kfs[j],
-                               run.bounds[j][1] - run.bounds[j][0])
+        if not (run.whole_spin and run.uses(j, "spin") is not None):
+            run.kfs[j] = limit_key(run.skeleton, entry, run.kfs[j],
+                                   run.bounds[j][1] - run.bounds[j][0])
         entry = run.kfs[j]
         run.limited.add(j)
 
