@@ -282,9 +282,10 @@ def _knee_included_deg(frame, side: str) -> float:
 def test_a_flip_drawn_fast_still_spins_as_a_tucked_ball(kind, x0, x1):
     """Second outside review of issue 16: a flip drawn in 0.24 s (heldout 024) was slowed
     x3.6 by the governor but kept the small tuck limits.py rule 1 had allowed its drawn
-    time: it spun with its knees open at 62-120 degrees. Slowed anyway, it is posed again
-    with its whole tuck (runner.Run._prepare): every spinning frame has the knees folded
-    (45 degrees or less between thigh and shin; the tuck's key is 25)."""
+    time: it spun with its knees open at 62-120 degrees. Its spin cannot fit the drawn
+    time, so the governor slows it anyway, and it keeps its whole tuck
+    (planning.spin_outruns_drawing): every spinning frame has the knees folded (45 degrees
+    or less between thigh and shin; the tuck's key is 25)."""
     frames = [f for f in run([motion(kind, x0, x1, 80, 0.24, 1)]) if f.motion_index == 0]
     spin = [f for f in frames if f.state.startswith("SPIN")]
     assert spin

@@ -20,7 +20,6 @@ from synth_helpers import (
 )
 
 from doodles.character.model import character_from_dict
-from doodles.character.skeleton import JOINT_NAMES
 from doodles.io.character import load_character
 from doodles.io.session import load_session
 from doodles.motion.simulate import perform, rest_body
@@ -98,16 +97,13 @@ def test_a_fast_doodle_is_slowed_just_enough_for_the_speed_limit(path):
 
 def test_a_slowed_motion_is_the_same_motion_played_slower():
     """Only time is scaled: the stretched pose at t_begin + k tau is the drawn pose at tau,
-    bit for bit, so it lands, peaks and spins exactly as drawn. A flip the governor slows
-    is first posed again with its whole tuck (limits.py rule 1 had shrunk it for a time it
-    will not have: runner.Run._prepare), so the drawn motion it is played slower than is
-    that one (whole_spin)."""
+    bit for bit, so it lands, peaks and spins exactly as drawn. (A flip whose spin cannot
+    fit its drawn time keeps its whole tuck, planning.spin_outruns_drawing, played or not.)"""
     motions, character, scene = _corpus(FAST_FLIP)
     spec, ground, body = _start(motions[0], character, scene)
     slowed = Run(motions[0], spec, character, ground, 0.0, body)
-    assert slowed.whole_spin                      # a fast flip: re-posed, then slowed
-    drawn = Run(motions[0], spec, character, ground, 0.0, body, governed=False,
-                whole_spin=True)
+    drawn = Run(motions[0], spec, character, ground, 0.0, body, governed=False)
+    assert drawn.whole_spin == slowed.whole_spin
     k = slowed.stretch
     assert k > 1.2 and drawn.stretch == 1.0 and drawn.t_end == pytest.approx(slowed.t_end / k)
     for tau in np.linspace(0.0, drawn.t_end, 23):
@@ -127,16 +123,7 @@ def test_a_slowed_motion_still_lands_where_drawn_and_peaks_as_high(path):
     peak = min(f.com[1] for f in frames)
     assert peak == pytest.approx(min(f.com[1] for f in literal), abs=1.0)   # same apex height
     if "flip" in m.kind:                                       # as many turns as drawn
-        # (as the drawn flip re-posed with its whole tuck turns: the one it is played
-        # slower than, test above)
-        spec, ground, body = _start(m, character, scene)
-        drawn_run = Run(m, spec, character, ground, 0.0, body, governed=False, whole_spin=True)
-        taus = [*np.arange(0.0, drawn_run.t_end, 1 / 60), drawn_run.t_end]
-        poses = [drawn_run.pose_at(t)[0] for t in taus]
-        neck, pelvis = JOINT_NAMES.index("neck"), JOINT_NAMES.index("pelvis")
-        angles = np.unwrap([math.atan2(p.joints[neck][0] - p.joints[pelvis][0],   # (y up)
-                                       p.joints[neck][1] - p.joints[pelvis][1]) for p in poses])
-        slowed, drawn = _turn([f for f in frames if f.motion_index == 0]), angles[-1] - angles[0]
+        slowed, drawn = _turn(frames), _turn(literal)
         assert slowed == pytest.approx(drawn, abs=0.05)
         assert abs(slowed) == pytest.approx(2 * math.pi * m.loops, abs=0.7)   # (+ lean)
 

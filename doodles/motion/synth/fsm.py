@@ -76,12 +76,13 @@ class ControllerRun:
         self.kfs = [mirrored(k) if self.swing == "r" else k for k in keys]   # authored: swing = l
         count = len(keys)
         self.limited: set[int] = set()
-        # the spinning states' keys whole (limits.py rule 1 not applied to them): a motion
-        # the governor slows anyway is re-posed with its whole tuck (runner.Run._prepare)
+        # the spinning states' keys whole (limits.py rule 1 not applied to them): a flip
+        # the governor will slow anyway keeps its whole tuck (planning.spin_outruns_drawing)
         self.whole_spin = whole_spin
         self.bounds: list[tuple[float, float]] = []     # each state's planned span
         self.ends = [0.0] * count                         # ... and when it really ended
         self.fractions = planning.state_fractions(self, body)
+        self.whole_spin = whole_spin or planning.spin_outruns_drawing(self, body)
         self.bounds = planning.schedule(self, 0, 0.0)
         # what each state starts from (filled in as planning reaches it)
         self.entry_keys: list[np.ndarray | None] = [body.pose.key] + [None] * (count - 1)

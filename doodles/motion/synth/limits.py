@@ -19,9 +19,9 @@ What a body still cannot do in the drawn time (a flip, a hop or a slide drawn fa
 than any body moves) is then slowed down, that motion alone and by just enough: the
 speed governor (governor.py, runner.py). The time given up is the least that keeps
 every joint within the limit; a doodle a body can perform keeps its drawn time exactly.
-A flip it slows anyway is first posed again with its spinning states' keys whole, rule 1
-not applied to them (runner.Run._prepare): its tuck is not shrunk for a time it will not
-have (issue 16).
+A flip whose spin cannot fit its drawn time (rules 2 and 3), which the governor will slow
+anyway, keeps its spinning states' keys whole, rule 1 not applied to them
+(planning.spin_outruns_drawing): its tuck is not shrunk for a time it will not have.
 """
 
 from __future__ import annotations

@@ -69,6 +69,20 @@ def state_fractions(run: ControllerRun, body: Body) -> list[float]:
             for i, f in enumerate(out)]
 
 
+def spin_outruns_drawing(run: ControllerRun, body: Body) -> bool:
+    """A spinning flight that cannot fit the drawn time even with all the time its ground
+    states may lend it (rules 2 and 3): the governor will slow the motion anyway, so its
+    tuck is not shrunk for the drawn time (limit_keys keeps the spinning keys whole). A
+    flip drawn in 0.24 s (heldout 024), slowed x3.6, spun with its knees open at 62-120
+    degrees (issue 16's second outside review)."""
+    air = [i for i in range(len(run.spec.states)) if run.uses(i, "flight") is not None]
+    if not air or not any(run.uses(i, "spin") is not None for i in air):
+        return False
+    fractions = [s.fraction for s in run.spec.states]
+    need = air_time_needed(run, body, air, fractions) / run.duration_s
+    return need > 1.0 - MIN_GROUND_SHARE
+
+
 def air_time_needed(run: ControllerRun, body: Body, air: list[int],
                     fractions: list[float]) -> float:
     """The shortest flight that keeps the CoM's rise and fall, and the spin, drawable."""

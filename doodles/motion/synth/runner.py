@@ -54,7 +54,6 @@ class Run(ControllerRun):
     def __init__(self, motion: Motion, spec: ControllerSpec, character: Character,
                  ground: Callable[[float], float], t_begin: float, body: Body,
                  governed: bool = True, deferred: bool = False, whole_spin: bool = False) -> None:
-        self._made_of = (character, body)          # to plan again (re-posed: _prepare)
         super().__init__(motion, spec, character, ground, body, motion.duration_s, whole_spin)
         self.drawn_s = self.duration_s
         self.t_begin = t_begin
@@ -80,17 +79,6 @@ class Run(ControllerRun):
         if self._governor is None:                 # a 60 fps playback from t_begin keeps
             literal = yield from trial(self, self.t_begin, keep=True)   # the poses it hits
             factor = first_guess(literal)
-            if factor > 1.0 and not self.whole_spin and self._spins():
-                # slowed anyway: a flip is not also shrunk for a time it will not have. It
-                # is planned again with its whole tuck (rule 1 had shrunk it for the drawn
-                # time: a flip drawn in 0.24 s spun with its knees at 62-120 degrees) and
-                # timed again from there (issue 16's second outside review)
-                character, body = self._made_of
-                ControllerRun.__init__(self, self.motion, self.spec, character, self.ground,
-                                       body, self.drawn_s, whole_spin=True)
-                yield from self.planning_steps()
-                literal = yield from trial(self, self.t_begin, keep=True)
-                factor = first_guess(literal)
             stretch = Stretch(1.0, literal, literal)
             if factor > 1.0:                       # slowed: its frames fall elsewhere, and
                 self.posed.clear()                 # it is tried again at its own frames
@@ -101,9 +89,6 @@ class Run(ControllerRun):
                         break
                     factor = stretch.factor
             self._governor = stretch
-
-    def _spins(self) -> bool:
-        return any(self.uses(j, "spin") is not None for j in range(len(self.spec.states)))
 
     @property
     def prepared(self) -> bool:
