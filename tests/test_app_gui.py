@@ -10,6 +10,7 @@ xdotool and ImageMagick's import (apt-get install -y xvfb xdotool imagemagick).
 from __future__ import annotations
 
 import os
+import select
 import shutil
 import subprocess
 import sys
@@ -25,7 +26,6 @@ from doodles.app import palette
 
 ROOT = Path(__file__).resolve().parent.parent
 TOOLS = ("Xvfb", "xdotool", "import")
-DISPLAYS = range(72, 80)     # this test's X displays (issue 17's own range)
 pytestmark = [pytest.mark.slow, pytest.mark.skipif(
     any(shutil.which(t) is None for t in TOOLS), reason="needs Xvfb, xdotool and import")]
 
@@ -35,28 +35,49 @@ class Screen:
 
     def __init__(self, size: tuple[int, int], home: Path) -> None:
         self.size = size
-        self.display = next(f":{n}" for n in DISPLAYS if not Path(f"/tmp/.X{n}-lock").exists())
-        self.xvfb = subprocess.Popen(["Xvfb", self.display, "-screen", "0",
+        self.app = None
+        self.window = ""
+        # Xvfb picks a free display itself and says which (-displayfd): two test workers
+        # that chose the same free-looking number raced, and one drove the other's app
+        # (its window then vanished under it: BadWindow, CI at 5071850).
+        read, write = os.pipe()
+        self.xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0",
                                       f"{size[0]}x{size[1]}x24", "-nolisten", "tcp"],
-                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                     pass_fds=(write,))
+        os.close(write)
+        self.told = read  # open while it runs: it writes the number again on each reset
+        ready, _, _ = select.select([read], [], [], 30)
+        number = os.read(read, 16).decode().strip() if ready else ""
+        assert number.isdigit(), f"Xvfb gave no display ({number!r})"
+        self.display = f":{number}"
         env = {k: v for k, v in os.environ.items() if k != "SDL_VIDEODRIVER"}
         env.update(DISPLAY=self.display, SDL_AUDIODRIVER="dummy", MOTION_DOODLES_HOME=str(home))
         self.env = env
-        self.app = None
-        for _ in range(100):
+        for _ in range(200):  # the number comes a moment before the server takes clients
             if self.x("xdotool", "getdisplaygeometry", check=False).returncode == 0:
                 break
             time.sleep(0.05)
         self.app = subprocess.Popen([sys.executable, str(ROOT / "main.py")], env=env,
                                     stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-        found = self.x("xdotool", "search", "--sync", "--onlyvisible", "--class",
-                       "main.py", timeout=60)
-        self.window = found.stdout.split()[0]
+        self.window = self.find_window()
         time.sleep(1.0)
+
+    def find_window(self) -> str:
+        """The app's own window (by its process, never another's on the display)."""
+        found = self.x("xdotool", "search", "--sync", "--onlyvisible", "--pid",
+                       str(self.app.pid), timeout=60)
+        return found.stdout.split()[-1]
 
     def x(self, *cmd: str, check: bool = True, timeout: float = 20):
         done = subprocess.run(cmd, env=self.env, capture_output=True, text=True,
                               timeout=timeout)
+        if "BadWindow" in done.stderr and self.window in cmd:
+            # the window we knew was replaced (CI at 5071850 once): ask for it again
+            old, self.window = self.window, self.find_window()
+            cmd = tuple(self.window if c == old else c for c in cmd)
+            done = subprocess.run(cmd, env=self.env, capture_output=True, text=True,
+                                  timeout=timeout)
         if check and done.returncode:
             alive = self.app is None or self.app.poll() is None
             why = "" if alive else self.app.stderr.read().decode(errors="replace")[-2000:]
@@ -97,6 +118,7 @@ class Screen:
         if getattr(self, "xvfb", None) is not None:
             self.xvfb.terminate()
             self.xvfb.wait(timeout=10)
+            os.close(self.told)
 
 
 def layout(tmp_path: Path, size: tuple[int, int], three_d: bool = False) -> dict:

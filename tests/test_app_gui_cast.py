@@ -1,5 +1,5 @@
-"""Issue 18 through a real X server (Xvfb on :63) and real pointer input: two characters in
-the scene ("add" on the character sheet), a stroke drawn from each one's feet by
+"""Issue 18 through a real X server (Xvfb, on a display it picks) and real pointer input:
+two characters in the scene ("add" on the character sheet), a stroke drawn from each one's feet by
 /work/shared/tools/xdraw.py's way of drawing (xdotool, each point at its time), both move;
 the scene is saved (Ctrl+S, session version 2), the app is closed and started again, the
 page is back, and the replay button plays it the same: each character ends where it did.
@@ -26,7 +26,6 @@ from doodles.io.session import load_session
 from doodles.render.doodle import CAST_COLOURS
 
 pytestmark = gui.pytestmark
-DISPLAY = 63          # this test's X display (the brief's); others of issue 17's if taken
 SIZE = (1280, 720)    # the default level's own size: window px are scene px
 STARTS = load_level("default").cast_starts(2)
 STEP = 90.0
@@ -81,11 +80,6 @@ def settled(s: Screen, name: str, keep: Path, wait_s: float = 8.0) -> np.ndarray
     return last
 
 
-@pytest.fixture
-def displays(monkeypatch):
-    monkeypatch.setattr(gui, "DISPLAYS", [DISPLAY, *gui.DISPLAYS])
-
-
 def sheet_rects(tmp_path: Path) -> tuple:
     """Where the character sheet puts its "add" button and the stilts card (headless)."""
     app = make_app(tmp_path / "sheet", size=SIZE)
@@ -98,7 +92,7 @@ def sheet_rects(tmp_path: Path) -> tuple:
         app.close()
 
 
-def test_two_characters_drawn_saved_reopened_and_replayed_the_same(displays, tmp_path):
+def test_two_characters_drawn_saved_reopened_and_replayed_the_same(tmp_path):
     home = tmp_path / "home"
     rects = layout(tmp_path, SIZE)
     add, stilts = sheet_rects(tmp_path)
