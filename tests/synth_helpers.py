@@ -69,6 +69,14 @@ def max_step(frames) -> float:
     return float(np.max(np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1))))
 
 
+def knee_bend_deg(frame, side: str) -> float:
+    """How far the knee is bent: the angle between thigh and shin (0: a straight leg)."""
+    h, k, a = (frame.joints[n] for n in ("pelvis", f"knee_{side}", f"ankle_{side}"))
+    thigh = math.atan2(k[0] - h[0], k[1] - h[1])
+    shin = math.atan2(a[0] - k[0], a[1] - k[1])
+    return abs(math.degrees((thigh - shin + math.pi) % (2 * math.pi) - math.pi))
+
+
 def ankles_mean_x(frame) -> float:
     return (frame.joints["ankle_l"][0] + frame.joints["ankle_r"][0]) / 2
 

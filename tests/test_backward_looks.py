@@ -8,11 +8,9 @@ hips, in screen px (y down) at the default character (leg 112 px).
 
 from __future__ import annotations
 
-import math
-
 import pytest
 
-from tests.synth_helpers import GROUND_Y, chain, motion, run
+from tests.synth_helpers import GROUND_Y, chain, knee_bend_deg, motion, run
 from tests.test_motion_looks import _lean_deg, _mirrored  # the trunk's lean; leftwards
 
 STEPS = {
@@ -26,14 +24,6 @@ STEPS = {
 
 def _frames(specs, direction: str):
     return run(chain(*(specs if direction == "right" else [_mirrored(s) for s in specs])))
-
-
-def _knee_bend_deg(frame, side: str) -> float:
-    """The angle between thigh and shin (0: a straight leg)."""
-    h, k, a = (frame.joints[n] for n in ("pelvis", f"knee_{side}", f"ankle_{side}"))
-    thigh = math.atan2(k[0] - h[0], k[1] - h[1])
-    shin = math.atan2(a[0] - k[0], a[1] - k[1])
-    return abs(math.degrees((thigh - shin + math.pi) % (2 * math.pi) - math.pi))
 
 
 def _hips(frame) -> float:
@@ -150,9 +140,9 @@ def test_a_stiff_walk_keeps_its_support_leg_straight(direction):
     for index in (0, 1):
         support, swing = _sides(frames, index)
         step = [f for f in frames if f.motion_index == index]
-        assert max(_knee_bend_deg(f, support) for f in step) <= 8.0
+        assert max(knee_bend_deg(f, support) for f in step) <= 8.0
         down = [f for f in step if f.state.startswith("DOWN")]
-        assert max(_knee_bend_deg(f, swing) for f in down) <= 20.0
+        assert max(knee_bend_deg(f, swing) for f in down) <= 20.0
 
 
 @pytest.mark.parametrize("direction", ["right", "left"])
@@ -160,7 +150,7 @@ def test_a_stiff_walk_swings_a_straight_leg(direction):
     """The swing leg too stays nearly straight: no knee bends more than 35 degrees."""
     specs = (("stiff-walk", 200, 290, 30, 0.6), ("stiff-walk", 290, 380, 30, 0.6))
     frames = [f for f in _frames(specs, direction) if f.motion == "stiff-walk"]
-    assert max(max(_knee_bend_deg(f, "l"), _knee_bend_deg(f, "r")) for f in frames) <= 35.0
+    assert max(max(knee_bend_deg(f, "l"), knee_bend_deg(f, "r")) for f in frames) <= 35.0
 
 
 def test_a_cartwheel_turns_the_way_it_travels():

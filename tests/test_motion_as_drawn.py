@@ -12,7 +12,16 @@ from doodles.motion.simulate import frame_of, perform, rest_body
 from doodles.motion.synth import planning
 from doodles.motion.synth.registry import default_controllers
 from doodles.motion.timeline import Shown
-from tests.synth_helpers import CHARACTER, GROUND_Y, SCENE, chain, max_step, motion, run
+from tests.synth_helpers import (
+    CHARACTER,
+    GROUND_Y,
+    SCENE,
+    chain,
+    knee_bend_deg,
+    max_step,
+    motion,
+    run,
+)
 
 STAND = default_controllers()["walk"].keyframes["stand"]
 
@@ -269,14 +278,6 @@ def test_a_cartwheel_leans_into_its_travel(x0, x1, duration):
     assert (last["neck"][0] - last["pelvis"][0]) * way >= 10.0
 
 
-def _knee_included_deg(frame, side: str) -> float:
-    """The angle at the knee between thigh and shin (180: a straight leg)."""
-    h, k, a = (frame.joints[n] for n in ("pelvis", f"knee_{side}", f"ankle_{side}"))
-    u, v = (h[0] - k[0], h[1] - k[1]), (a[0] - k[0], a[1] - k[1])
-    cos = (u[0] * v[0] + u[1] * v[1]) / (math.hypot(*u) * math.hypot(*v))
-    return math.degrees(math.acos(max(-1.0, min(1.0, cos))))
-
-
 @pytest.mark.parametrize("kind,x0,x1", [("back-flip", 300, 350), ("front-flip", 350, 300),
                                         ("front-flip", 300, 350), ("back-flip", 350, 300)])
 def test_a_flip_drawn_fast_still_spins_as_a_tucked_ball(kind, x0, x1):
@@ -289,4 +290,5 @@ def test_a_flip_drawn_fast_still_spins_as_a_tucked_ball(kind, x0, x1):
     frames = [f for f in run([motion(kind, x0, x1, 80, 0.24, 1)]) if f.motion_index == 0]
     spin = [f for f in frames if f.state.startswith("SPIN")]
     assert spin
-    assert max(min(_knee_included_deg(f, "l"), _knee_included_deg(f, "r")) for f in spin) <= 45.0
+    folded = [180.0 - max(knee_bend_deg(f, "l"), knee_bend_deg(f, "r")) for f in spin]
+    assert max(folded) <= 45.0   # the angle between thigh and shin

@@ -81,8 +81,9 @@ class ControllerRun:
         self.whole_spin = whole_spin
         self.bounds: list[tuple[float, float]] = []     # each state's planned span
         self.ends = [0.0] * count                         # ... and when it really ended
-        self.fractions = planning.state_fractions(self, body)
-        self.whole_spin = whole_spin or planning.spin_outruns_drawing(self, body)
+        need = planning.flight_share_needed(self, body)
+        self.fractions = planning.state_fractions(self, need)
+        self.whole_spin = whole_spin or planning.spin_outruns_drawing(self, need)
         self.bounds = planning.schedule(self, 0, 0.0)
         # what each state starts from (filled in as planning reaches it)
         self.entry_keys: list[np.ndarray | None] = [body.pose.key] + [None] * (count - 1)

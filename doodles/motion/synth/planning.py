@@ -53,15 +53,26 @@ def schedule(run: ControllerRun, first: int, t_from: float) -> list[tuple[float,
     return out
 
 
-def state_fractions(run: ControllerRun, body: Body) -> list[float]:
+def flight_share_needed(run: ControllerRun, body: Body) -> float | None:
+    """The share of the motion's time its flight needs (air_time_needed, with the
+    authored state shares), or None for a motion that never flies. Worked out once per
+    run: state_fractions and spin_outruns_drawing both read it."""
+    fractions = [s.fraction for s in run.spec.states]
+    air = [i for i in range(len(fractions)) if run.uses(i, "flight") is not None]
+    if not air:
+        return None
+    return air_time_needed(run, body, air, fractions) / run.duration_s
+
+
+def state_fractions(run: ControllerRun, need: float | None) -> list[float]:
     """The states' shares of the motion; a big or spinning jump's airborne states
-    borrow time from its ground states (limits.py rule 2; the total stays the run's)."""
+    borrow time from its ground states (limits.py rule 2; the total stays the run's).
+    `need` is flight_share_needed's."""
     out = [s.fraction for s in run.spec.states]
     air = [i for i in range(len(out)) if run.uses(i, "flight") is not None]
     planned = sum(out[i] for i in air)
-    if not air or planned >= 1.0:
+    if need is None or planned >= 1.0:
         return out
-    need = air_time_needed(run, body, air, out) / run.duration_s
     share = min(max(planned, need), 1.0 - MIN_GROUND_SHARE)
     if share <= planned:
         return out
@@ -69,17 +80,17 @@ def state_fractions(run: ControllerRun, body: Body) -> list[float]:
             for i, f in enumerate(out)]
 
 
-def spin_outruns_drawing(run: ControllerRun, body: Body) -> bool:
+def spin_outruns_drawing(run: ControllerRun, need: float | None) -> bool:
     """A spinning flight that cannot fit the drawn time even with all the time its ground
     states may lend it (rules 2 and 3): the governor will slow the motion anyway, so its
     tuck is not shrunk for the drawn time (limit_keys keeps the spinning keys whole). A
     flip drawn in 0.24 s (heldout 024), slowed x3.6, spun with its knees open at 62-120
-    degrees (issue 16's second outside review)."""
-    air = [i for i in range(len(run.spec.states)) if run.uses(i, "flight") is not None]
-    if not air or not any(run.uses(i, "spin") is not None for i in air):
+    degrees (issue 16's second outside review). `need` is flight_share_needed's."""
+    if need is None:
         return False
-    fractions = [s.fraction for s in run.spec.states]
-    need = air_time_needed(run, body, air, fractions) / run.duration_s
+    air = [i for i in range(len(run.spec.states)) if run.uses(i, "flight") is not None]
+    if not any(run.uses(i, "spin") is not None for i in air):
+        return False
     return need > 1.0 - MIN_GROUND_SHARE
 
 
