@@ -77,13 +77,21 @@ def touchdown_states() -> dict[str, str]:
     return out
 
 
-def measure(motions, frames, timings) -> list[dict]:
-    """One row per landing in a performed chain (see the module doc)."""
+def at_rest(frame) -> bool:
+    """Is a frame with no motion a recovery's (or standing), not the jump to a far
+    stroke's start? A revision (--before) from before Frame.at_rest: its recover.resting
+    read the state's name; one from before the jump to a far stroke: every such frame."""
+    if hasattr(frame, "at_rest"):
+        return frame.at_rest
     try:
         from doodles.motion.synth.recover import resting
-    except ImportError:            # a revision (--before) from before the jump to a far
-        def resting(state):        # stroke: every frame with no motion is a recovery's
-            return True
+    except ImportError:
+        return True
+    return resting(frame.state)
+
+
+def measure(motions, frames, timings) -> list[dict]:
+    """One row per landing in a performed chain (see the module doc)."""
     states = touchdown_states()
     com = np.array([f.com[0] for f in frames])
     pelvis = np.array([f.joints["pelvis"][0] for f in frames])
@@ -100,7 +108,7 @@ def measure(motions, frames, timings) -> list[dict]:
         k = down[0]
         end = int(own[-1])
         while end + 1 < len(frames) and index[end + 1] == -1 \
-                and resting(frames[end + 1].state):           # ... and its recovery
+                and at_rest(frames[end + 1]):                 # ... and its recovery
             end += 1
         sign = 1.0 if m.end[0] >= m.start[0] else -1.0
         row = {"kind": m.kind, "dir": "right" if sign > 0 else "left"}

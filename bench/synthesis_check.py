@@ -71,7 +71,7 @@ from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
 from doodles.motion.simulate import perform, rest_body  # noqa: E402
 from doodles.motion.synth.governor import MAX_STRETCH  # noqa: E402
-from doodles.motion.synth.recover import last_of_stroke, resting  # noqa: E402
+from doodles.motion.synth.recover import last_of_stroke  # noqa: E402
 from doodles.motion.synth.registry import default_controllers  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
 from doodles.places import BUNDLED_SESSIONS  # noqa: E402
@@ -357,7 +357,7 @@ def _rest_checks(res: Result, name: str, motions, frames, pts, index, scene, cha
         for k, f in enumerate(frames):
             if f.motion_index is None and end < f.t <= end + REST_S \
                     and (k == 0 or index[k - 1] == i or frames[k - 1].motion_index is None):
-                if not resting(f.state) and rows:
+                if not f.at_rest and rows:
                     break                            # the recovery is over: what follows
                 rows.append(k)
         tag = f"{name} #{i} {m.kind}"

@@ -44,9 +44,28 @@ def test_a_new_stroke_far_from_the_character_starts_where_it_is_drawn():
     assert max(ankles_mean_x(f) for f in between) - min(ankles_mean_x(f) for f in between) \
         == pytest.approx(motions[2].start[0] - motions[1].end[0], abs=8)
     assert max_step(frames) <= 40.0                             # seams and all
+    assert not any(f.at_rest for f in between)         # a jump, not standing (Frame.at_rest)
     # stroke 3 starts 70 px from where stroke 2 ends: near enough to go on from there
     assert abs(motions[4].start[0] - motions[3].end[0]) < teleport_px(scene)
     assert timings[4].t_begin == timings[3].t_end
+
+
+def test_frames_say_which_are_at_rest_and_which_jump_to_a_far_stroke():
+    """With recoveries (as in the app) the end of stroke 1 settles, then the character
+    jumps to stroke 2's start: the benches tell the two apart by Frame.at_rest (they read
+    the states' names before), and no frame of a move is at rest."""
+    motions, character, scene = _session(FLIPS)
+    frames, timings = perform(motions, character, scene, recover=True)
+    assert timings[2].travelled
+    between = [f for f in frames if timings[1].t_end < f.t < timings[2].t_begin]
+    settle = [f for f in between if f.at_rest]
+    jump = [f for f in between if not f.at_rest]
+    assert settle and jump and settle[-1].t < jump[0].t      # first settles, then jumps
+    assert max(ankles_mean_x(f) for f in settle) - min(ankles_mean_x(f) for f in settle) < 20
+    assert ankles_mean_x(jump[-1]) - ankles_mean_x(jump[0]) > 150   # ... there
+    after = [f for f in frames if f.t > timings[-1].t_end]
+    assert after and all(f.at_rest for f in after)
+    assert not any(f.at_rest for f in frames if f.motion is not None)
 
 
 def test_motions_of_one_stroke_never_teleport():

@@ -45,6 +45,8 @@ class Frame:
     joints: dict[str, tuple[float, float]]
     planted: tuple[str, ...] = ()          # feet on the ground and held there ("l", "r")
     motion_index: int | None = None
+    # no motion, and not the jump to a far stroke's start: standing, or recovering to it
+    at_rest: bool = False
 
     def to_json(self) -> dict:
         return {"t": round(self.t, 6), "motion": self.motion, "state": self.state,
@@ -57,8 +59,9 @@ def frame_of(shown: Shown) -> Frame:
     pose = shown.pose
     joints = {name: (float(p[0]), -float(p[1]))
               for name, p in zip(JOINT_NAMES, pose.joints, strict=True)}
+    at_rest = shown.act is None or (shown.act.recovery and not shown.act.travel)
     return Frame(shown.t, shown.kind, shown.state, (float(pose.com[0]), -float(pose.com[1])),
-                 joints, shown.planted, shown.index)
+                 joints, shown.planted, shown.index, at_rest)
 
 
 def teleport_px(scene: Scene) -> float:

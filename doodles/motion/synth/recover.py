@@ -36,15 +36,6 @@ def rest_controllers() -> dict[str, ControllerSpec]:
     return {s.motion: s for s in specs}
 
 
-def resting(state: str | None) -> bool:
-    """Is a frame with no motion in a recovery (or at rest: state None), not in the jump
-    to a far stroke's start (doodles/motion/timeline.py, Flat.travel)?"""
-    if state is None:
-        return True
-    names = {s.name for spec in rest_controllers().values() for s in spec.states}
-    return any(state == n or state.startswith(n + "_") for n in names)
-
-
 def last_of_stroke(motions, index: int) -> bool:
     """Is motions[index] the last move of its stroke?"""
     return index + 1 >= len(motions) or motions[index + 1].stroke != motions[index].stroke
