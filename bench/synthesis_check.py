@@ -70,7 +70,7 @@ from doodles.config import default_config  # noqa: E402
 from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
 from doodles.motion.simulate import perform, rest_body  # noqa: E402
-from doodles.motion.synth.governor import MAX_STRETCH  # noqa: E402
+from doodles.motion.synth.governor import stretch_cap  # noqa: E402
 from doodles.motion.synth.recover import last_of_stroke  # noqa: E402
 from doodles.motion.synth.registry import default_controllers  # noqa: E402
 from doodles.pipeline import analyze  # noqa: E402
@@ -219,7 +219,8 @@ def _duration_check(res: Result, tag: str, m, shown: float, timing, fps: float) 
            f"stretched x{k:.3f} though its drawn moves were within the limit"
            if not timing.literal.need > 1.0 else
            f"stretched x{k:.3f} to {need:.3f} x the limit, not exactly to it"
-           if abs(need - 1.0) > 1e-9 and not (k == MAX_STRETCH and need > 1.0) else "")
+           if abs(need - 1.0) > 1e-9 and not (k == stretch_cap(timing.drawn_s) and need > 1.0)
+           else "")
     res.add("duration", not why, f"{tag}: {why}")
 
 

@@ -16,6 +16,7 @@ from synth_helpers import (
     chain,
     joints_array,
     last_frame_of,
+    max_step,
     use_thesis_apex,
 )
 
@@ -30,6 +31,7 @@ from doodles.motion.synth.governor import (
     Moves,
     first_guess,
     settled,
+    stretch_cap,
     trial_times,
 )
 from doodles.motion.synth.registry import controller_for, default_controllers
@@ -93,6 +95,29 @@ def test_a_fast_doodle_is_slowed_just_enough_for_the_speed_limit(path):
     assert _played_s(frames, 0) == pytest.approx(motions[0].duration_s * timing.stretch,
                                                  abs=1 / 60 + 1e-9)
     assert timing.t_end - timing.t_begin == pytest.approx(timing.drawn_s * timing.stretch)
+
+
+@pytest.mark.parametrize("kind,loops", [("back-flip", 1), ("back-flip", 2), ("front-flip", 1)])
+@pytest.mark.parametrize("way", [1, -1])
+def test_a_flip_flicked_in_a_tenth_of_a_second_keeps_the_speed_limit(kind, loops, way):
+    """The third outside review of issue 16: a flip drawn in 0.10-0.12 s hit the 8x cap
+    (0.80 s) and a hand moved 51-58 px in a frame as the tuck opened. It now plays as long
+    as its body needs (stretch_cap: up to MAX_SLOWED_S), the double flip longer than the
+    single, and no joint moves more than 40 px a frame."""
+    for drawn in (0.10, 0.12):
+        x0 = 400.0 if way > 0 else 700.0
+        frames, timings = perform(chain((kind, x0, x0 + way * 120, 160, drawn, loops)),
+                                  CHARACTER, SCENE)
+        assert max_step(frames) <= LIMIT_STEP_PX, (drawn, max_step(frames))
+        assert timings[0].played.need <= 1.0 + 1e-9
+
+
+def test_a_double_flip_flicked_fast_plays_longer_than_a_single():
+    """Both hit the old 8x cap and played in the same 0.80 s."""
+    played = [perform(chain(("back-flip", 400, 520, 160, 0.10, n)), CHARACTER, SCENE)[1][0]
+              for n in (1, 2)]
+    assert all(t.stretch > MAX_STRETCH for t in played)
+    assert played[1].t_end - played[1].t_begin > played[0].t_end - played[0].t_begin + 0.1
 
 
 def test_a_slowed_motion_is_the_same_motion_played_slower():
@@ -198,6 +223,8 @@ def test_the_factor_rules():
     assert first_guess(Moves(76.0, 60.0)) == pytest.approx(2.0)
     assert first_guess(Moves(30.0, 78.0)) == pytest.approx(2.0)
     assert first_guess(Moves(1e4, 1e4)) == MAX_STRETCH
+    assert stretch_cap(1.0) == MAX_STRETCH and stretch_cap(0.1) == pytest.approx(40.0)
+    assert first_guess(Moves(1e4, 1e4), stretch_cap(0.1)) == pytest.approx(40.0)
     fine = settled(Moves(76.0, 60.0), 2.0, Moves(41.8, 30.0))    # a burst: a little more
     assert fine.factor == pytest.approx(2.2) and fine.played.need == pytest.approx(1.0)
     less = settled(Moves(76.0, 60.0), 2.0, Moves(34.2, 30.0))    # ... or a little less

@@ -38,7 +38,11 @@ TARGET_STEP_PX = LIMIT_STEP_PX - 2.0  # a frame's move: aim 2 px under it (other
 SPEED_CAP_PX = LIMIT_STEP_PX - 1.0    # the top speed, 1 px under it (a sampled chord
                                       # averages a curve's speed down a little)
 TRIAL_HZ = 2 * STEP_FPS              # samples of the trial: two per 60 fps frame
-MAX_STRETCH = 8.0                    # a move never plays more than 8x slower than drawn
+MAX_STRETCH = 8.0                    # a move plays at most 8x slower than drawn ...
+MAX_SLOWED_S = 4.0                   # ... or, when it must, up to this long: a back flip
+                                     # flicked in 0.1 s needs 1.1-1.3 s, and the 8x cap alone
+                                     # played it in 0.8 s with a hand moving 51-58 px a frame
+                                     # (issue 16's third outside review)
 
 
 @dataclass(frozen=True)
@@ -121,14 +125,22 @@ def trial(run: ControllerRun, phase_s: float = 0.0, keep: bool = False,
     return Moves(frame_px, speed_px)
 
 
-def first_guess(literal: Moves) -> float:
-    """The factor that would bring the drawn motion within the limit (1.0: it is)."""
+def stretch_cap(drawn_s: float) -> float:
+    """The most a motion drawn in drawn_s may be slowed: MAX_STRETCH, or as much as takes
+    it to MAX_SLOWED_S. Every move a body can do fits in that, so the cap never lets the
+    joint-speed limit break; it only bounds a plan that no slowing brings within it."""
+    return max(MAX_STRETCH, MAX_SLOWED_S / max(drawn_s, 1e-3))
+
+
+def first_guess(literal: Moves, cap: float = MAX_STRETCH) -> float:
+    """The factor that would bring the drawn motion within the limit (1.0: it is), at
+    most `cap` (stretch_cap)."""
     need = literal.need
-    return 1.0 if not need > 1.0 else min(need, MAX_STRETCH)
+    return 1.0 if not need > 1.0 else min(need, cap)
 
 
-def settled(literal: Moves, factor: float, slowed: Moves) -> Stretch:
+def settled(literal: Moves, factor: float, slowed: Moves, cap: float = MAX_STRETCH) -> Stretch:
     """The factor, corrected by a trial of the motion slowed by `factor` on its own frames
-    (a move shorter than a frame does not shrink exactly as 1 / factor)."""
-    final = min(max(1.0, factor * slowed.need), MAX_STRETCH)
+    (a move shorter than a frame does not shrink exactly as 1 / factor), at most `cap`."""
+    final = min(max(1.0, factor * slowed.need), cap)
     return Stretch(final, literal, slowed.slowed(final / factor))

@@ -26,11 +26,11 @@ from doodles.motion.synth.body import Body, Foot, clearance
 from doodles.motion.synth.fsm import ControllerRun
 from doodles.motion.synth.governor import (
     LITERAL,
-    MAX_STRETCH,
     TRIAL_HZ,
     Stretch,
     first_guess,
     settled,
+    stretch_cap,
     trial,
 )
 from doodles.motion.synth.pose import Draft, Pose
@@ -78,14 +78,15 @@ class Run(ControllerRun):
         yield from self.planning_steps()
         if self._governor is None:                 # a 60 fps playback from t_begin keeps
             literal = yield from trial(self, self.t_begin, keep=True)   # the poses it hits
-            factor = first_guess(literal)
+            cap = stretch_cap(self.drawn_s)
+            factor = first_guess(literal, cap)
             stretch = Stretch(1.0, literal, literal)
             if factor > 1.0:                       # slowed: its frames fall elsewhere, and
                 self.posed.clear()                 # it is tried again at its own frames
                 for _ in range(RETRIALS):          # ... again while the finer frames find
                     slowed = yield from trial(self, hz=TRIAL_HZ * factor)   # it faster
-                    stretch = settled(literal, factor, slowed)   # than the factor allows
-                    if stretch.factor <= factor * (1.0 + 1e-6) or stretch.factor >= MAX_STRETCH:
+                    stretch = settled(literal, factor, slowed, cap)   # than it allows
+                    if stretch.factor <= factor * (1.0 + 1e-6) or stretch.factor >= cap:
                         break
                     factor = stretch.factor
             self._governor = stretch
