@@ -278,6 +278,35 @@ def test_a_cartwheel_leans_into_its_travel(x0, x1, duration):
     assert (last["neck"][0] - last["pelvis"][0]) * way >= 10.0
 
 
+def _hand_to_shin(frame) -> float:
+    """How far the nearer hand is from the nearer shin (px)."""
+    def gap(p, a, b):
+        ab = (b[0] - a[0], b[1] - a[1])
+        u = ((p[0] - a[0]) * ab[0] + (p[1] - a[1]) * ab[1]) / max(ab[0] ** 2 + ab[1] ** 2, 1e-9)
+        u = min(1.0, max(0.0, u))
+        return math.dist(p, (a[0] + u * ab[0], a[1] + u * ab[1]))
+    j = frame.joints
+    return min(gap(j[h], j[f"knee_{s}"], j[f"ankle_{s}"]) for h in ("hand_l", "hand_r")
+               for s in "lr")
+
+
+@pytest.mark.parametrize("kind", ["back-flip", "front-flip"])
+@pytest.mark.parametrize("drawn", [1.0, 1.5])
+@pytest.mark.parametrize("way", [1, -1])
+def test_a_flip_drawn_at_a_usual_speed_spins_holding_its_shins(kind, drawn, way):
+    """Third outside review of issue 16: drawn in 1-1.5 s (a usual loop), a flip's CURL was
+    too short to bring the hands from overhead to the shins, rule 1 shrank its key, and
+    SPIN only reached the tuck as it ended: the hands were 36-55 px off the shins (85 at
+    most), an arm overhead. CURL now takes the time the tuck needs from SPIN, which holds
+    the same key (planning.lend_to_reach): through SPIN the hands hold the shins (the
+    tuck's key puts them 14 px off the shin line), and the flip plays as long as before."""
+    x0 = 400.0 if way > 0 else 700.0
+    frames = [f for f in run([motion(kind, x0, x0 + way * 120, 160, drawn, 1)])
+              if f.motion_index == 0]
+    spin = [f for f in frames if f.state.startswith("SPIN")]
+    assert spin and max(_hand_to_shin(f) for f in spin) <= 20.0
+
+
 @pytest.mark.parametrize("kind,x0,x1", [("back-flip", 300, 350), ("front-flip", 350, 300),
                                         ("front-flip", 300, 350), ("back-flip", 350, 300)])
 def test_a_flip_drawn_fast_still_spins_as_a_tucked_ball(kind, x0, x1):

@@ -81,6 +81,15 @@ def limit_key(skeleton: Skeleton, entry: np.ndarray, target: np.ndarray, duratio
     return entry + (target - entry) * scale
 
 
+def reach_time(skeleton: Skeleton, entry: np.ndarray, target: np.ndarray,
+               share: float = ROTATION_SHARE) -> float:
+    """The shortest time in which limit_key reaches `target` whole from `entry` (rule 1)."""
+    a = joint_positions(skeleton, (0.0, 0.0), keyed_absolute(entry, 0.0))
+    b = joint_positions(skeleton, (0.0, 0.0), keyed_absolute(target, 0.0))
+    travel = max(float(np.hypot(*(b[t] - a[t]))) for t in TIPS)
+    return travel * CATMULL_PEAK / (MAX_SPEED_PX_S * share)
+
+
 def body_radius(skeleton: Skeleton, joints: np.ndarray, com: np.ndarray) -> float:
     """How far the head, hands and toes reach from the CoM in a pose (the spin's radius)."""
     return float(max(np.hypot(*(joints[t] - com)) for t in TIPS))

@@ -26,6 +26,7 @@ from doodles.motion.synth.limits import (
     limit_key,
     min_rise_time,
     min_spin_time,
+    reach_time,
 )
 from doodles.motion.synth.plans import ArcPlan, SpinPlan
 from doodles.motion.synth.pose import Draft, Pose, keyed_absolute
@@ -35,6 +36,8 @@ if TYPE_CHECKING:
     from doodles.motion.synth.fsm import ControllerRun
 
 LIFT_MIN_LEG = 0.12          # a step's swing arc is at least this share of the leg high
+HOLD_LEND = 0.6              # a state holding the key before lends at most this share
+                             # of its time for that key to be reached whole (limit_keys)
 LANDING_LEAD_LEG = 0.3       # a landing's feet reach at most this share of the leg ahead
                              # of where the body comes to rest over them (issue 16)
 
@@ -128,10 +131,29 @@ def limit_keys(run: ControllerRun, i: int, pose: Pose) -> None:
     entry = pose.key
     for j in range(i, last + 1):
         if not (run.whole_spin and run.uses(j, "spin") is not None):
+            lend_to_reach(run, j, last, entry)
             run.kfs[j] = limit_key(run.skeleton, entry, run.kfs[j],
                                    run.bounds[j][1] - run.bounds[j][0])
         entry = run.kfs[j]
         run.limited.add(j)
+
+
+def lend_to_reach(run: ControllerRun, j: int, last: int, entry: np.ndarray) -> None:
+    """A keyframe the next state only holds (a flip's CURL before SPIN: the same tuck) is
+    reached whole, its state taking the time that needs from the holding state (up to
+    HOLD_LEND of it), rather than shrunk by rule 1 and reached only as the hold ends. Drawn
+    in 1-1.5 s, a flip's hands were 36-55 px off the shins through SPIN, an arm still
+    overhead (issue 16, third outside review). The two states' span is unchanged, so the
+    flight is too; the spin ramps up over the longer curl, as a body tucking spins faster."""
+    k = j + 1
+    if k > last or not np.array_equal(run.kfs[k], run.kfs[j]):
+        return
+    (a, b), (_, c) = run.bounds[j], run.bounds[k]
+    need = reach_time(run.skeleton, entry, run.kfs[j])
+    if need <= b - a:
+        return
+    moved = min(need - (b - a), HOLD_LEND * (c - b))
+    run.bounds[j], run.bounds[k] = (a, b + moved), (b + moved, c)
 
 
 def plan_spin(run: ControllerRun, i: int) -> SpinPlan:
