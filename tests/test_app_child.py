@@ -321,6 +321,39 @@ def test_a_second_finger_waits_until_the_first_lifts(app):
 
 
 # --- Open: every session, a page at a time ------------------------------------------------
+def test_open_cards_show_who_is_on_the_page_and_a_3d_badge(app, tmp_path):
+    """Pages that differ only by their character or their mode looked the same on the open
+    sheet (the third outside review: six autosaves, all alike). Each card now shows the
+    page's characters standing where they start, and a 3D page a badge."""
+    from doodles.app.sheets import thumbnail
+
+    strokes = (((300.0, 620.0, 0.0), (360.0, 580.0, 0.2), (420.0, 620.0, 0.4)),)
+    size = (320, 180)
+
+    def picture(cast=("default",), three_d=False):
+        return pygame.surfarray.array3d(thumbnail(size, "default", cast[0], strokes, cast,
+                                                  three_d))
+
+    plain = pygame.surfarray.array3d(thumbnail(size, "default", "default", strokes))
+    default, bobble = picture(), picture(("bobble",))
+    two, flat_3d = picture(("default", "stilts")), picture(three_d=True)
+    ink = (default != plain).any(axis=2)
+    assert ink.sum() > 40                                  # the figure is drawn
+    xs = np.flatnonzero(ink.any(axis=1))
+    from doodles.services.scene import scene_for
+    scene = scene_for("default", "default")
+    start = scene.start_x * size[0] / scene.width          # the level's start, scaled
+    assert abs(np.median(xs) - start) < 12                 # ... where it stands
+    assert (bobble != default).any(axis=2).sum() > 40      # another character
+    assert (two != default).any(axis=2).sum() > 40         # a second one beside it
+    badge = (flat_3d != default).any(axis=2)
+    assert badge.sum() > 40 and np.flatnonzero(badge.any(axis=0)).max() < size[1] // 2
+    # a second character that cannot be read: the page is still pictured, without it
+    missing = pygame.surfarray.array3d(thumbnail(size, "default", "default", strokes,
+                                                 ("default", "no-such-character")))
+    assert (missing == default).all()
+
+
 def test_open_reaches_every_session_newest_first_a_page_at_a_time(app, tmp_path):
     import os
 

@@ -9,15 +9,21 @@ the Left / Right and Page Up / Page Down keys); its pictures are made a page at 
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 
 import pygame
 
+from doodles.character.model import Character
+from doodles.errors import DataError
+from doodles.io.character import read_character
 from doodles.io.level import load_level
 from doodles.io.names import known_names, level_dirs
 from doodles.io.session import load_session
-from doodles.render.draw import draw_scene, draw_stroke
+from doodles.motion.simulate import simulate_motions
+from doodles.render.draw import draw_character, draw_scene, draw_stroke
 from doodles.services.scene import scene_for
+from doodles.world.scene import Scene
 
 from . import palette
 from .pointer import PointerInput
@@ -194,16 +200,52 @@ def caption(surface: pygame.Surface, rect: pygame.Rect, text: str) -> None:
 
 
 def thumbnail(
-    size: tuple[int, int], level: str, character: str, strokes: Sequence[Sequence[Sequence[float]]]
+    size: tuple[int, int],
+    level: str,
+    character: str,
+    strokes: Sequence[Sequence[Sequence[float]]],
+    cast: Sequence[str] = (),
+    three_d: bool = False,
+    standing: dict | None = None,
 ) -> pygame.Surface:
-    """A small picture of a level with strokes on it."""
+    """A small picture of a level with strokes on it; with `cast`, those characters standing
+    where the page starts them, and a "3D" badge for a 3D page. Pages that differ only by
+    their character or their mode looked the same on the open sheet (issue 16's third
+    outside review: six autosaves, all alike). `standing` keeps the figures worked out
+    (a sheet's page of cards: each character read and stood once)."""
     scene = scene_for(level, character)
     scale = min(size[0] / scene.width, size[1] / scene.height)
     surface = pygame.Surface((max(1, int(scene.width * scale)), max(1, int(scene.height * scale))))
     draw_scene(surface, scene, scale)
+    if cast:
+        starts = load_level(level).cast_starts(len(cast))
+        for name, x in zip(cast, starts, strict=False):
+            key = (name, level, x)
+            figures = {} if standing is None else standing
+            if key not in figures:
+                figures[key] = stood(name, dataclasses.replace(scene, start_x=x))
+            if figures[key] is not None:
+                figure, joints = figures[key]
+                draw_character(surface, joints, figure, scale)
     for stroke in strokes:
         draw_stroke(surface, stroke, scale, palette.INK, 6)
+    if three_d:
+        badge = get_font(max(12, surface.get_height() // 5)).render("3D", True, palette.PANEL)
+        box = badge.get_rect(topright=(surface.get_width() - 6, 6)).inflate(10, 2)
+        pygame.draw.rect(surface, palette.INK, box, border_radius=box.h // 3)
+        surface.blit(badge, badge.get_rect(center=box.center))
     return surface
+
+
+def stood(name: str, scene: Scene) -> tuple[Character, dict] | None:
+    """Character `name` and its joints standing at the scene's start (None when it cannot
+    be read: the picture still shows the page)."""
+    try:
+        character = read_character(name)
+    except DataError:
+        return None
+    (frame,) = simulate_motions([], character, scene)
+    return character, frame.joints
 
 
 class FileSheet(Sheet):
@@ -219,6 +261,7 @@ class FileSheet(Sheet):
     def load(self) -> None:
         self.entries = list_sessions(self.app.sessions_dir, limit=None)
         self.pictures: dict[int, pygame.Surface | None] = {}
+        self.standing: dict = {}   # the figures on the cards, read once while it is up
 
     def picture_size(self) -> tuple[int, int]:
         """A card's picture at the size it is shown (sharp on a big window too)."""
@@ -235,7 +278,8 @@ class FileSheet(Sheet):
             try:
                 session = load_session(self.entries[index].path)
                 self.pictures[index] = thumbnail(
-                    self.picture_size(), session.level, session.character, session.strokes)
+                    self.picture_size(), session.level, session.character, session.strokes,
+                    session.cast, session.mode == "3d", self.standing)
             except Exception:  # noqa: BLE001 - whatever is wrong in a file: a sad card
                 self.pictures[index] = None
 
