@@ -24,6 +24,10 @@ ARM_CLEAR_PX = 0.5           # a hand stays this far above the ground
 HOLD_FROM_LEG = 0.06         # a free foot lower than this share of the leg (5.4 cm at leg =
                              # 90 cm) does not travel along the ground (issue 16: foot skate)
 HOLD_BAND_LEG = 0.15          # ... and catches up with where it is keyed over this much more
+HOLD_BAND_BACK_LEG = 0.03    # ... a step backwards' swing foot over this much (it goes
+                             # back under the body just clear of the ground: planning.
+                             # BackArcPlan; held up to the wider band it rose in front of
+                             # the hips, the knee thrown forwards: issue 16)
 HOLD_SPIN_DEG = 20.0         # ... unless the body has turned this far (a flip's spin)
 HOLD_LAG_LEG = 0.15          # a held foot lags its keyed place by at most this share of the
                              # leg (a body leaving faster than its legs reach drags it)
@@ -123,7 +127,8 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
         pitch = float(draft.key[LINK[f"heel_{side}"]])
         heel, toe = foot_points(run.skeleton, side, ankle, pitch, draft.spin)
         height = min(heel[1] - run.ground(heel[0]), toe[1] - run.ground(toe[0]))
-        g = smoothstep((height - HOLD_FROM_LEG * leg(side)) / (HOLD_BAND_LEG * leg(side)))
+        band = _hold_band(run, i, side)
+        g = smoothstep((height - HOLD_FROM_LEG * leg(side)) / (band * leg(side)))
         # a turning body lets go (the leg IK bends the knee towards +x, not the body's front)
         turned = abs((draft.spin + 180.0) % 360.0 - 180.0)
         g = max(g, smoothstep(turned / HOLD_SPIN_DEG))
@@ -140,7 +145,7 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
             # HOLD_LAG_LEG of the leg and rises as it is pulled beyond that
             lag = HOLD_LAG_LEG * leg(side)
             held = min(max(anchor, ankle[0] - lag), ankle[0] + lag)
-            top = (HOLD_FROM_LEG + HOLD_BAND_LEG) * leg(side)
+            top = (HOLD_FROM_LEG + band) * leg(side)
             peel = min(PEEL * abs(anchor - held), top)
             # a foot held while the body pulls away from it rises off the ground as it is
             # pulled (from the ground, where the keyed foot would sink into it), so it
@@ -157,6 +162,14 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
                 dx = min(max(x - rx, -0.99 * reach), 0.99 * reach)
                 x, y = rx + dx, max(y, ry - math.sqrt(reach * reach - dx * dx))
             draft.targets[side] = (x, y)
+
+
+def _hold_band(run: ControllerRun, i: int, side: str) -> float:
+    """The share of the leg over which a low free foot is let go (HOLD_BAND_LEG; a step
+    backwards' swing foot, on its arc, HOLD_BAND_BACK_LEG)."""
+    if run.dir < 0 and side == run.swing and run.uses(i, "swing_arc") is not None:
+        return HOLD_BAND_BACK_LEG
+    return HOLD_BAND_LEG
 
 
 def _low_offset(run: ControllerRun, side: str, pitch: float, spin: float,

@@ -9,6 +9,7 @@ plan played slower, so it lands, peaks and spins exactly as planned here.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -16,9 +17,10 @@ import numpy as np
 from doodles.character.skeleton import LINK, relative_angles
 from doodles.config import default_config
 from doodles.motion.synth.body import SIDES
+from doodles.motion.synth.contact import HOLD_BAND_BACK_LEG, HOLD_FROM_LEG
 from doodles.motion.synth.flight import FlightPlan, plan_flight
 from doodles.motion.synth.ik import planted_ankle, site_of, two_link_ik
-from doodles.motion.synth.interp import keyed_between
+from doodles.motion.synth.interp import keyed_between, smoothstep
 from doodles.motion.synth.limits import (
     MIN_GROUND_SHARE,
     TUCK_MARGIN,
@@ -27,14 +29,18 @@ from doodles.motion.synth.limits import (
     min_rise_time,
     min_spin_time,
 )
-from doodles.motion.synth.plans import ArcPlan, SpinPlan
-from doodles.motion.synth.pose import Draft, Pose, keyed_absolute
+from doodles.motion.synth.plans import ArcPlan, SpinPlan, lift_and_set
+from doodles.motion.synth.pose import Draft, Pose, foot_points, keyed_absolute
 
 if TYPE_CHECKING:
     from doodles.motion.synth.body import Body
     from doodles.motion.synth.fsm import ControllerRun
 
 LIFT_MIN_LEG = 0.12          # a step's swing arc is at least this share of the leg high
+BACK_APEX_U = 0.95           # a step backwards peaks this far through its swing ...
+BACK_RISE_U = 0.3            # ... rising over at least this much of it ...
+BACK_THIGH_DEG = 8.0         # ... no higher than a thigh this far forward of upright lifts it
+BACK_UP_T = 0.25             # ... and off the ground over this share of its time first
 LANDING_LEAD_LEG = 0.3       # a landing's feet reach at most this share of the leg ahead
                              # of where the body comes to rest over them (issue 16)
 
@@ -153,7 +159,8 @@ def plan_spin(run: ControllerRun, i: int) -> SpinPlan:
 
 
 def plan_arc(run: ControllerRun, i: int, pose: Pose) -> ArcPlan:
-    """thesis A.3, Figure A.6: the drawn arc stretched to start at the swing foot."""
+    """thesis A.3, Figure A.6: the drawn arc stretched to start at the swing foot; a step
+    backwards (leftwards: the character faces right) reaches back instead (BackArcPlan)."""
     last = run.run_of(i, "swing_arc")
     m, side = run.motion, run.swing
     site = m.end[0]
@@ -167,10 +174,80 @@ def plan_arc(run: ControllerRun, i: int, pose: Pose) -> ArcPlan:
     low = run.param("lift_min_leg_ratio", LIFT_MIN_LEG) * leg
     height = min(max(lift_px * run.param("lift_scale", 1.0), low), cap)
     apex_u = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
+    apex_u = min(0.85, max(0.15, apex_u))
     start = tuple(pose.joint(f"ankle_{side}"))
+    pitches = (float(pose.key[LINK[f"heel_{side}"]]), float(run.kfs[last][LINK[f"heel_{side}"]]))
+    if run.dir < 0:               # stepping backwards: the foot reaches back
+        # going back just clear of the ground (the lower of heel and toe, at the swing keys'
+        # pitches, above contact.py's hold band, so it is not held in front and lifted
+        # there), at its top no higher than back_lift_px (nor lower than that clearance)
+        hang = max(_ankle_over_low(run, side, float(run.kfs[j][LINK[f"heel_{side}"]]))
+                   for j in range(i, last + 1)) \
+            - 0.5 * sum(_ankle_over_low(run, side, p) for p in pitches)
+        clear = (HOLD_FROM_LEG + HOLD_BAND_BACK_LEG) * leg + max(hang, 0.0)
+        top = min(height, max(back_lift_px(run, last, pose, start, land, BACK_APEX_U), clear))
+        # where (in the arc's progress) it passes the support foot: it rises from there
+        support = float(pose.joint(f"ankle_{run.support}")[0])
+        way = land[0] - start[0]
+        passing = 0.0 if abs(way) < 1e-6 else min(max((support - start[0]) / way, 0.0), 1.0)
+        return BackArcPlan(run.bounds[i][0], run.bounds[last][1], start, land, site, top,
+                           BACK_APEX_U, *pitches, clear_px=min(clear, top),
+                           passing_u=min(passing, BACK_APEX_U - BACK_RISE_U))
     return ArcPlan(run.bounds[i][0], run.bounds[last][1], start, land, site, height,
-                   min(0.85, max(0.15, apex_u)), float(pose.key[LINK[f"heel_{side}"]]),
-                   float(run.kfs[last][LINK[f"heel_{side}"]]))
+                   apex_u, *pitches)
+
+
+@dataclass(frozen=True)
+class BackArcPlan(ArcPlan):
+    """A step backwards (travelling leftwards: the character faces right): the foot leaves
+    the ground in front, goes back under the body just clear of the ground (clear_px),
+    rises behind it, from where it passes the support foot (passing_u), to its top late in
+    the swing (apex_u), and reaches down from there, toes first. A forward step's arc
+    played backwards lifted the foot highest under the body, the knee thrown 22-48 px out
+    in front of the hips at the swing's top while the foot went back (issue 16)."""
+
+    clear_px: float = 0.0
+    passing_u: float = 0.0
+
+    def ankle_at(self, t: float) -> tuple[float, float]:
+        u, a = self.progress(t), self.apex_u
+        x = self.start[0] + (self.end[0] - self.start[0]) * lift_and_set(u)
+        y = self.start[1] + (self.end[1] - self.start[1]) * u
+        if u > a:                 # from the top down onto the ground
+            return x, y + self.height_px * (1.0 - ((u - a) / (1.0 - a)) ** 2)
+        # up off the ground at once (over the first BACK_UP_T of the time), then rising
+        # from where the foot passes the support foot to the top
+        up = smoothstep((t - self.t0) / (BACK_UP_T * max(self.t1 - self.t0, 1e-9)))
+        late = smoothstep((u - self.passing_u) / max(a - self.passing_u, 1e-9))
+        return x, y + self.clear_px * up * (1.0 - late) + self.height_px * late
+
+
+def _ankle_over_low(run: ControllerRun, side: str, pitch: float) -> float:
+    """How far the ankle is above the lower of its heel and toe at this pitch."""
+    heel, toe = foot_points(run.skeleton, side, (0.0, 0.0), pitch)
+    return -min(heel[1], toe[1])
+
+
+def back_lift_px(run: ControllerRun, last: int, pose: Pose, start: tuple[float, float],
+                 land: tuple[float, float], apex_u: float) -> float:
+    """How high a step backwards may lift its foot at its top (px above the swing's line):
+    as high as the shin folds up behind a thigh BACK_THIGH_DEG forward of upright, the foot
+    where the arc has it then (behind the hips, which stand over the feet's midpoint:
+    behaviours.hips_over_feet, at the height the last swing state's keyframe holds them).
+    The leg IK bends the knee forwards, and a foot raised higher there pushes the knee out in
+    front of the hips: a forward step played backwards (issue 16)."""
+    side, skel = run.swing, run.skeleton
+    thigh, shin = skel.length(f"thigh_{side}"), skel.length(f"shin_{side}")
+    x = start[0] + (land[0] - start[0]) * lift_and_set(apex_u)
+    support = pose.joint(f"ankle_{run.support}")
+    hip_x = 0.5 * (float(support[0]) + x)
+    hip_y = float(support[1]) - float(Draft(skel, run.kfs[last]).relative(
+        f"ankle_{run.support}")[1])
+    lean = np.radians(BACK_THIGH_DEG)
+    knee = (hip_x + thigh * np.sin(lean), hip_y - thigh * np.cos(lean))
+    dx = min(abs(x - knee[0]), shin)
+    ankle_y = knee[1] - np.sqrt(shin * shin - dx * dx)
+    return float(ankle_y - (start[1] + (land[1] - start[1]) * apex_u))
 
 
 def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, dict[str, float]]:
