@@ -213,7 +213,7 @@ stiff_contact: {pelvis: 0, upper_arm_l: -45, upper_arm_r: 45, thigh_r: -18, thig
 stiff_back_down: {base: stiff_down, pelvis: -3, heel_l: -8}
 stiff_back_passing: {base: stiff_passing, pelvis: -3}
 stiff_back_up: {base: stiff_up, pelvis: -3}
-stiff_back_contact: {base: stiff_contact, pelvis: -3, heel_l: 15}
+stiff_back_contact: {base: stiff_contact, pelvis: -3, heel_l: 12}
 
 # --- moonwalk and shuffle (thesis A.4); the first dragged foot = left ---
 moon_lift: {pelvis: -4, head: 5, upper_arm_l: 15, upper_arm_r: -10, lower_arm_l: 45, lower_arm_r: 30,
