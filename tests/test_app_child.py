@@ -320,6 +320,31 @@ def test_a_second_finger_waits_until_the_first_lifts(app):
     assert strokes[0][-1][0] < strokes[1][0][0]
 
 
+@pytest.mark.parametrize("name", ["default", "bobble", "stilts"])
+def test_every_help_card_shows_its_whole_character(tmp_path, name):
+    """The third outside review: on the help sheet the big-headed bobble's head went off
+    the card (the leap's top, the front flip's right edge, the back flip's left). Every
+    card now fits its character in every frame: each joint, a head's circle around it."""
+    app = make_app(tmp_path, size=(1280, 720))
+    try:
+        assert app.draw_screen.choose_character(name)
+        app.switch("help")
+        app.frame()
+        sheet = app.current
+        character = sheet._character()
+        head = character.skeleton.length("head") * float(character.drawing["head_radius_ratio"])
+        for index, rect in enumerate(sheet.cards[:sheet.count()]):
+            scale, origin = sheet.placement(index, rect)
+            pts = np.array([[p for p in f.joints.values()] for f in sheet.frames[index]])
+            x = origin[0] + pts[..., 0] * scale
+            y = origin[1] + pts[..., 1] * scale
+            reach = 2 * head * scale
+            assert x.min() - reach >= rect.left and x.max() + reach <= rect.right, index
+            assert y.min() - reach >= rect.top, (index, sheet.samples[index].move)
+    finally:
+        app.close()
+
+
 # --- Open: every session, a page at a time ------------------------------------------------
 def test_open_cards_show_who_is_on_the_page_and_a_3d_badge(app, tmp_path):
     """Pages that differ only by their character or their mode looked the same on the open

@@ -44,7 +44,35 @@ class HelpSheet(Sheet):
             character = self._character()
             self.samples = all_samples()
             self.frames = [frames_of(s, character, FPS) for s in self.samples]
+            self.reach = [self._reach(s, f, character) for s, f in zip(self.samples, self.frames)]
         self.t = 0.0
+
+    @staticmethod
+    def _reach(sample: Sample, frames: list[Frame], character: Character
+               ) -> tuple[float, float, float, float]:
+        """The doodle's middle x, and how far the doodle and the character (its head's
+        circle and a line's width around every joint, in every frame) reach left and right
+        of it and above the ground (local px)."""
+        xs = np.concatenate([p[1][:, 0] for p in sample.parts])
+        mid_x = (float(xs.min()) + float(xs.max())) / 2
+        pts = np.array([[p for p in f.joints.values()] for f in frames]).reshape(-1, 2)
+        head = character.skeleton.length("head") * float(character.drawing["head_radius_ratio"])
+        edge = 2.0 * head + float(character.drawing["width_px"])
+        left = max(mid_x - float(xs.min()), mid_x - float(pts[:, 0].min()) + edge)
+        right = max(float(xs.max()) - mid_x, float(pts[:, 0].max()) - mid_x + edge)
+        ys = np.concatenate([p[1][:, 1] for p in sample.parts])
+        up = max(GROUND_Y - float(ys.min()), GROUND_Y - float(pts[:, 1].min()) + edge)
+        return mid_x, left, right, up
+
+    def placement(self, index: int, rect: pygame.Rect) -> tuple[float, tuple[float, float]]:
+        """A card's scale and where its local (0, 0) goes: CARD_SPAN around the doodle,
+        more when the character reaches past it (a big-headed or tall one leaping or
+        flipping went off the card's top and sides)."""
+        mid_x, left, right, up = self.reach[index]
+        width = max(CARD_SPAN[0], 2.0 * max(left, right))
+        height = max(CARD_SPAN[1], up + 40.0)
+        scale = min(rect.w / width, (rect.h - 24) / height)
+        return scale, (rect.centerx - mid_x * scale, rect.y + 8 - (GROUND_Y - height + 20) * scale)
 
     def _character(self) -> Character:
         """The character on the drawing page: the cards show the child's own."""
@@ -61,10 +89,7 @@ class HelpSheet(Sheet):
 
     def draw_card(self, surface: pygame.Surface, index: int, rect: pygame.Rect) -> None:
         sample, frames = self.samples[index], self.frames[index]
-        xs = np.concatenate([p[1][:, 0] for p in sample.parts])
-        mid_x = (float(xs.min()) + float(xs.max())) / 2
-        scale = min(rect.w / CARD_SPAN[0], (rect.h - 24) / CARD_SPAN[1])
-        origin = (rect.centerx - mid_x * scale, rect.y + 8 - (GROUND_Y - CARD_SPAN[1] + 20) * scale)
+        scale, origin = self.placement(index, rect)
 
         def px(x: float, y: float) -> tuple[int, int]:
             return int(origin[0] + x * scale), int(origin[1] + y * scale)
