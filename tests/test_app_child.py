@@ -242,6 +242,22 @@ def test_a_finished_save_wakes_the_sleeping_loop(tmp_path):
         app.close()
 
 
+def test_a_message_on_the_page_shows_in_the_sky_not_over_the_feet(app):
+    """The third outside review of issue 16: "Saved!" covered the character's feet and the
+    ground line for 1.5 s. On the drawing page a message now sits under the toolbar;
+    the ground band and the character are left as they were."""
+    app.frame()
+    before = pygame.surfarray.array3d(app.window).copy()
+    app.toast.show("happy", "Saved! (doodle-x.yaml)", app.now)
+    app.frame()
+    after = pygame.surfarray.array3d(app.window)
+    changed = np.flatnonzero((after != before).any(axis=2).any(axis=0))
+    toolbar = app.draw_screen.toolbar
+    ground = app.draw_screen.stage.view.px(0, app.draw_screen.stage.scene.ground_at(0))[1]
+    assert changed.size and changed.min() >= toolbar.height
+    assert changed.max() < ground - 150          # well above the ground and the feet
+
+
 # --- fingers -------------------------------------------------------------------------------
 def finger_poster(app, fid=3, touch_id=1, emulated=True):
     w, h = app.size

@@ -157,7 +157,7 @@ class App:
             self._lag = min(self._lag, dt)  # drop the rest of a stall
         self._reports()
         self.current.draw(self.window)
-        self.toast.draw(self.window, self.now)
+        self.toast.draw(self.window, self.now, self.current.message_top())
         pygame.display.flip()
         spent = time.perf_counter() - start
         self.stats.add(spent)

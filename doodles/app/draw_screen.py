@@ -561,6 +561,12 @@ class DrawScreen(Screen):
             if stage is not None:
                 stage.resize(size)
 
+    def message_top(self) -> int | None:
+        """Messages under the toolbar, in the sky: near the bottom they covered the
+        character's feet and the ground line where the child draws (the third outside
+        review of issue 16: "Saved!" for 1.5 s)."""
+        return self.toolbar.height + self.toolbar.gap
+
     # --- drawing --------------------------------------------------------------------------
     def draw(self, surface: pygame.Surface) -> None:
         self.stage.draw(surface, self.options.parabolae, self.options.trail)

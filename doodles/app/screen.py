@@ -40,6 +40,10 @@ class Screen:
     def resize(self, size: tuple[int, int]) -> None:
         """The window changed size."""
 
+    def message_top(self) -> int | None:
+        """Where a message's top goes on this screen (None: near the window's bottom)."""
+        return None
+
     def wake_in(self, now: float) -> float | None:
         """Seconds until this screen has something new to show with no input: 0 while
         anything moves (the default: every frame is drawn), None when only input can

@@ -181,7 +181,8 @@ class Toolbar:
 
 
 class Toast:
-    """One message at a time near the bottom: an icon a child understands, words for adults."""
+    """One message at a time (near the bottom, or where the screen says): an icon a child
+    understands, words for adults."""
 
     def __init__(self, duration_s: float) -> None:
         self.duration_s = duration_s
@@ -202,7 +203,9 @@ class Toast:
     def visible(self, now: float) -> bool:
         return now < self.until
 
-    def draw(self, target: pygame.Surface, now: float) -> None:
+    def draw(self, target: pygame.Surface, now: float, top: int | None = None) -> None:
+        """Near the bottom, or with its top at `top` (the drawing page: under the toolbar,
+        where it covered the character's feet and the ground line before)."""
         self.drawn = self.visible(now)
         if not self.drawn:
             return
@@ -210,8 +213,11 @@ class Toast:
         if self.surface is None or self._scale != scale:
             self._scale = scale
             self.surface = self._paint(min(target.get_width() - 20, round(900 * scale)), scale)
-        rect = self.surface.get_rect(midbottom=(target.get_width() // 2,
-                                                target.get_height() - round(24 * scale)))
+        if top is None:
+            rect = self.surface.get_rect(midbottom=(target.get_width() // 2,
+                                                    target.get_height() - round(24 * scale)))
+        else:
+            rect = self.surface.get_rect(midtop=(target.get_width() // 2, top))
         target.blit(self.surface, rect)
 
     def _paint(self, width: int, scale: float = 1.0) -> pygame.Surface:
