@@ -224,6 +224,7 @@ def test_the_factor_rules():
     assert first_guess(Moves(30.0, 78.0)) == pytest.approx(2.0)
     assert first_guess(Moves(1e4, 1e4)) == MAX_STRETCH
     assert stretch_cap(1.0) == MAX_STRETCH and stretch_cap(0.1) == pytest.approx(40.0)
+    assert stretch_cap(0.02) == MAX_STRETCH          # a scribble's fragment
     assert first_guess(Moves(1e4, 1e4), stretch_cap(0.1)) == pytest.approx(40.0)
     fine = settled(Moves(76.0, 60.0), 2.0, Moves(41.8, 30.0))    # a burst: a little more
     assert fine.factor == pytest.approx(2.2) and fine.played.need == pytest.approx(1.0)

@@ -42,7 +42,10 @@ MAX_STRETCH = 8.0                    # a move plays at most 8x slower than drawn
 MAX_SLOWED_S = 4.0                   # ... or, when it must, up to this long: a back flip
                                      # flicked in 0.1 s needs 1.1-1.3 s, and the 8x cap alone
                                      # played it in 0.8 s with a hand moving 51-58 px a frame
-                                     # (issue 16's third outside review)
+                                     # (issue 16's third outside review) ...
+FASTEST_DRAWN_S = 0.08               # ... when drawn in at least this long: a scribble's
+                                     # fragments (179 "moves" of 0.01-0.03 s from 4 s of
+                                     # scribble) keep the 8x cap, else they played 192 s
 
 
 @dataclass(frozen=True)
@@ -127,9 +130,14 @@ def trial(run: ControllerRun, phase_s: float = 0.0, keep: bool = False,
 
 def stretch_cap(drawn_s: float) -> float:
     """The most a motion drawn in drawn_s may be slowed: MAX_STRETCH, or as much as takes
-    it to MAX_SLOWED_S. Every move a body can do fits in that, so the cap never lets the
-    joint-speed limit break; it only bounds a plan that no slowing brings within it."""
-    return max(MAX_STRETCH, MAX_SLOWED_S / max(drawn_s, 1e-3))
+    it to MAX_SLOWED_S. Every move a body can do fits in that, so the cap does not let the
+    joint-speed limit break for a doodle a hand draws; it bounds a plan no slowing brings
+    within it, and the fragments of a scribble, drawn faster than any hand draws a doodle
+    (FASTEST_DRAWN_S; the fastest motions of the corpus's fast hands and of the real
+    finger strokes need at most x7.6), stay within 8x their drawn time."""
+    if drawn_s < FASTEST_DRAWN_S:
+        return MAX_STRETCH
+    return max(MAX_STRETCH, MAX_SLOWED_S / drawn_s)
 
 
 def first_guess(literal: Moves, cap: float = MAX_STRETCH) -> float:
