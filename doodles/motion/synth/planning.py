@@ -152,8 +152,8 @@ def lend_to_reach(run: ControllerRun, j: int, last: int, entry: np.ndarray) -> N
     overhead (issue 16, third outside review). The two states' span is unchanged, so the
     flight is too; the spin ramps up over the longer curl, as a body tucking spins faster."""
     k = j + 1
-    if k > last or not np.array_equal(run.kfs[k], run.kfs[j]):
-        return
+    if k > last or run.uses(j, "spin") is None or not np.array_equal(run.kfs[k], run.kfs[j]):
+        return                     # (a spin's curl only: a wheel's RISE keeps its time)
     (a, b), (_, c) = run.bounds[j], run.bounds[k]
     need = reach_time(run.skeleton, entry, run.kfs[j])
     if need <= b - a:
