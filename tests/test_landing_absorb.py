@@ -34,7 +34,7 @@ FAST_ABSORB_MIN_S = 0.08  # ... a 0.45 s jump: its flight keeps its drawn time, 
 FAST_RISE_MIN_S = 0.15    # gets what the wind-up may lend
 EVEN = (0.6, 1.8)        # the absorb's time is within this of 2d/v (it slows from v evenly,
                          # not stopping dead, not sinking on after the fall is spent)
-HOLD_PX = 2.0            # low: the CoM within this of its lowest ...
+HOLD_PX = 2.0            # low: the CoM within this of its lowest
 HIPS_WINDOW_S = 0.1      # a flip's hips move at most HIPS_PX along the ground in any 0.1 s
 HIPS_PX = 10.0           # after touch-down (they slid 25-40 px over the feet as it stood)
 HIPS_TOTAL_PX = 30.0     # ... and at most this in all (the CoM's own way on included)
@@ -58,6 +58,8 @@ def absorb_figures(motions, frames) -> list[dict]:
     index = [f.motion_index for f in frames]
     out = []
     for i, m in enumerate(motions):
+        if m.kind not in TOUCHDOWN:
+            continue
         own = [k for k, j in enumerate(index) if j == i]
         k = next(k for k in own if frames[k].state.startswith(TOUCHDOWN[m.kind])) - 1
         end = own[-1]
@@ -68,16 +70,20 @@ def absorb_figures(motions, frames) -> list[dict]:
         hips = sign * np.array([f.joints["pelvis"][0] for f in frames[k:end + 1]])
         v = (y[0] - frames[k - 1].com[1]) * 60.0
         low = int(np.argmax(y))
+        held = [low, *_consecutive(np.flatnonzero(y >= y[low] - HOLD_PX), low)]
+        first, last = min(held), max(held)
         depth = float(y[low] - y[0])
         drop = float(y[low] - y[-1])
         done = max(1.0, RISE_DONE * drop)
-        risen = next(j for j in range(low, len(y)) if y[j] - y[-1] <= done)
-        hold = 1 + sum(1 for _ in _consecutive(np.flatnonzero(y >= y[low] - 1.0), low))
+        risen = next(j for j in range(last, len(y)) if y[j] - y[-1] <= done)
         w = max(1, round(HIPS_WINDOW_S * 60.0))
+        com = sign * np.array([f.com[0] for f in frames[k:end + 1]])
         out.append({"kind": m.kind, "v": float(v), "depth": depth, "drop": drop,
-                    "absorb_s": low / 60.0, "even_s": 2.0 * depth / max(v, 1e-9),
-                    "hold_frames": hold, "rise_s": (risen - low) / 60.0,
-                    "rise_speeds": -np.diff(y[low:risen + 1]),
+                    "absorb_s": first / 60.0, "even_s": 2.0 * depth / max(v, 1e-9),
+                    "hold_frames": len(held), "low_s": last / 60.0,
+                    "rise_s": (risen - last) / 60.0,
+                    "rise_speeds": -np.diff(y[last:risen + 1]),
+                    "com_total_px": float(com.max() - com.min()),
                     "hips_window_px": float(np.abs(hips[w:] - hips[:-w]).max()),
                     "hips_total_px": float(hips.max() - hips.min())})
     return out

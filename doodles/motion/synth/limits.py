@@ -19,8 +19,8 @@ is the amplitude. Three rules, each the way an animator shortens a move:
    and rise in 0.2-0.4 s; drawn as fast as a child draws (the corpus's median jump takes
    0.57 s, its landing states 0.24 of that: 0.07 s each) a landing crouched and stood up
    again in four frames each, a spring. So the states after the flight get at least
-   landing_times() (the low end of real jumps, less for a smaller fall: the contact speed
-   grows as the root of the fall), lent by the wind-up (the states before the flight),
+   landing_times() (the low end of real jumps; less for a smaller fall or a shallower
+   crouch), lent by the wind-up (the states before the flight),
    which keeps at least WIND_UP_KEEP of its time: the take-off's crouch and push stay,
    quicker (a spring is what a take-off is). The motion keeps its drawn time.
 
@@ -60,7 +60,9 @@ MIN_GROUND_SHARE = 0.3       # ground states keep at least this share of a jump'
 ABSORB_S = 0.12              # rule 4: a landing from a full fall absorbs at least this long
 RISE_S = 0.24                # ... and rises at least this long (real: 0.1-0.2 s, 0.2-0.4 s)
 FULL_FALL_LEG = 1.0          # a fall of this many leg lengths (CoM apex to standing) is full
-WIND_UP_KEEP = 0.5           # the wind-up lends the landing at most 1 - this of its time
+FULL_CROUCH_LEG = 0.3        # ... and a landing crouch this deep (CoM below standing)
+WIND_UP_KEEP = 0.75          # the wind-up before the push-off keeps this of its time, and
+FLIGHT_KEEP = 0.8            # ... the flight this and its need (rule 2), lending the landing
 FOOT_CHANNELS = [LINK_NAMES.index(n) for n in ("heel_l", "heel_r", "toe_l", "toe_r")]
 TIPS = tuple(JOINT_NAMES.index(n) for n in ("head", "hand_l", "hand_r", "toe_l", "toe_r"))
 
@@ -113,11 +115,13 @@ def min_spin_time(total_deg: float, radius_px: float, travel_px: float, spin_sha
     return (turn + abs(travel_px)) / (SPIN_SHARE * max_speed)
 
 
-def landing_times(fall_px: float, leg_px: float) -> tuple[float, float]:
-    """The least time a landing absorbs in and rises in after a fall of fall_px (the CoM's
-    apex above its standing height), rule 4: ABSORB_S and RISE_S for a fall of
-    FULL_FALL_LEG legs or more, less for a smaller one, as the root of the fall (the
-    contact speed, which the legs slow: a hop a few px high lands in a frame or two)."""
-    full = FULL_FALL_LEG * max(leg_px, 1e-9)
-    scale = math.sqrt(min(1.0, max(fall_px, 0.0) / full))
-    return ABSORB_S * scale, RISE_S * scale
+def landing_times(fall_px: float, crouch_px: float, leg_px: float) -> tuple[float, float]:
+    """The least time a landing absorbs in and rises in (rule 4): ABSORB_S after a fall of
+    fall_px (the CoM's apex above its standing height) of FULL_FALL_LEG legs or more, less
+    for a smaller one as the root of the fall (the contact speed the legs slow: a low hop
+    lands in a frame or two); RISE_S out of a landing crouch crouch_px deep (its CoM below
+    standing) of FULL_CROUCH_LEG legs or more, less for a shallower one, likewise."""
+    leg = max(leg_px, 1e-9)
+    fall = math.sqrt(min(1.0, max(fall_px, 0.0) / (FULL_FALL_LEG * leg)))
+    crouch = math.sqrt(min(1.0, max(crouch_px, 0.0) / (FULL_CROUCH_LEG * leg)))
+    return ABSORB_S * fall, RISE_S * crouch

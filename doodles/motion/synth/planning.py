@@ -20,6 +20,7 @@ from doodles.motion.synth.flight import FlightPlan, plan_flight
 from doodles.motion.synth.ik import planted_ankle, site_of, two_link_ik
 from doodles.motion.synth.interp import keyed_between
 from doodles.motion.synth.limits import (
+    FLIGHT_KEEP,
     MIN_GROUND_SHARE,
     TUCK_MARGIN,
     WIND_UP_KEEP,
@@ -80,19 +81,25 @@ def state_fractions(run: ControllerRun, need: float | None) -> list[float]:
     if share > planned:
         out = [f * (share / planned if i in air else (1.0 - share) / (1.0 - planned))
                for i, f in enumerate(out)]
-    return landing_lend(run, out, air)
+    return landing_lend(run, out, air, need)
 
 
-def landing_lend(run: ControllerRun, out: list[float], air: list[int]) -> list[float]:
+def landing_lend(run: ControllerRun, out: list[float], air: list[int],
+                 need: float) -> list[float]:
     """Rule 4 (limits.py): the states after the flight, the first absorbing (LANDING) and
     the rest rising (FOLLOWTHROUGH), get at least landing_times() of the motion's time,
-    lent by the states before it (the wind-up) in proportion, which keep WIND_UP_KEEP."""
+    lent first by the wind-up before the push-off, which keeps WIND_UP_KEEP of its time,
+    then by the flight, which keeps FLIGHT_KEEP of its share and what it needs (`need`,
+    rule 2); each lender's states in proportion."""
     after = list(range(air[-1] + 1, len(out)))
-    before = list(range(air[0]))
-    if not after or not before:
+    before = list(range(air[0] - 1))           # the push-off (the state before the
+                                               # flight) keeps its time
+    if not after or not before or any(run.uses(i, "spin") is not None for i in air):
         return out
     total = sum(out)
     absorb_s, rise_s = landing_times(landing_fall_px(run, air[0]),
+                                     standing_height(run, run.kfs[-1])
+                                     - standing_height(run, run.kfs[after[0]]),
                                      run.skeleton.leg_length(run.support))
     unit = total / run.duration_s                     # a second, in shares
     first, rest = after[0], after[1:]
@@ -100,7 +107,11 @@ def landing_lend(run: ControllerRun, out: list[float], air: list[int]) -> list[f
              max(0.0, (absorb_s + rise_s) * unit - out[first]),
              max(0.0, rise_s * unit - sum(out[j] for j in rest)) if rest else 0.0]
     wind = sum(out[j] for j in before)
-    lend = min(sum(short), (1.0 - WIND_UP_KEEP) * wind)
+    flying = sum(out[j] for j in air)
+    from_wind = min(sum(short), (1.0 - WIND_UP_KEEP) * wind)
+    from_air = min(sum(short) - from_wind,
+                   max(0.0, flying - max(need * total, FLIGHT_KEEP * flying)))
+    lend = from_wind + from_air
     if lend <= 0.0:
         return out
     out = list(out)
@@ -109,19 +120,24 @@ def landing_lend(run: ControllerRun, out: list[float], air: list[int]) -> list[f
     grown = sum(out[j] for j in rest)
     for j in rest:
         out[j] += got[1] * out[j] / grown
-    for j in before:
-        out[j] *= (wind - lend) / wind
+    for lenders, part, had in ((before, from_wind, wind), (air, from_air, flying)):
+        for j in lenders:
+            out[j] *= (had - part) / had
     return out
 
 
 def landing_fall_px(run: ControllerRun, i: int) -> float:
     """How far the CoM falls from the flight's apex (state i takes off) to its standing
-    height over the end (the last keyframe, feet on the ground)."""
+    height over the end (the last keyframe)."""
     m = run.motion
-    stand = Draft(run.skeleton, run.kfs[-1])
-    standing = float(stand.relative_com()[1] - stand.relative_joints()[:, 1].min())
     apex_y = flight_apex(run, i)[1] + feet_below_com(run, i, run.kfs[i])
-    return apex_y - (run.ground(m.end[0]) + standing)
+    return apex_y - (run.ground(m.end[0]) + standing_height(run, run.kfs[-1]))
+
+
+def standing_height(run: ControllerRun, key: np.ndarray) -> float:
+    """How high the CoM of the body posed as `key` is above its lowest point (its feet)."""
+    draft = Draft(run.skeleton, key)
+    return float(draft.relative_com()[1] - draft.relative_joints()[:, 1].min())
 
 
 def spin_outruns_drawing(run: ControllerRun, need: float | None) -> bool:
