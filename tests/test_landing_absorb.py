@@ -81,7 +81,7 @@ def absorb_figures(motions, frames) -> list[dict]:
         out.append({"kind": m.kind, "v": float(v), "depth": depth, "drop": drop,
                     "absorb_s": first / 60.0, "even_s": 2.0 * depth / max(v, 1e-9),
                     "hold_frames": len(held), "low_s": last / 60.0,
-                    "rise_s": (risen - last) / 60.0,
+                    "rise_s": (risen - last) / 60.0, "landing_s": risen / 60.0,
                     "rise_speeds": -np.diff(y[last:risen + 1]),
                     "com_total_px": float(com.max() - com.min()),
                     "hips_window_px": float(np.abs(hips[w:] - hips[:-w]).max()),

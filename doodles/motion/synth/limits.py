@@ -61,8 +61,7 @@ ABSORB_S = 0.12              # rule 4: a landing from a full fall absorbs at lea
 RISE_S = 0.24                # ... and rises at least this long (real: 0.1-0.2 s, 0.2-0.4 s)
 FULL_FALL_LEG = 1.0          # a fall of this many leg lengths (CoM apex to standing) is full
 FULL_CROUCH_LEG = 0.3        # ... and a landing crouch this deep (CoM below standing)
-WIND_UP_KEEP = 0.75          # the wind-up before the push-off keeps this of its time, and
-FLIGHT_KEEP = 0.8            # ... the flight this and its need (rule 2), lending the landing
+WIND_UP_KEEP = 0.75          # the wind-up before the push-off keeps this of its time
 FOOT_CHANNELS = [LINK_NAMES.index(n) for n in ("heel_l", "heel_r", "toe_l", "toe_r")]
 TIPS = tuple(JOINT_NAMES.index(n) for n in ("head", "hand_l", "hand_r", "toe_l", "toe_r"))
 

@@ -20,7 +20,6 @@ from doodles.motion.synth.flight import FlightPlan, plan_flight
 from doodles.motion.synth.ik import planted_ankle, site_of, two_link_ik
 from doodles.motion.synth.interp import keyed_between
 from doodles.motion.synth.limits import (
-    FLIGHT_KEEP,
     MIN_GROUND_SHARE,
     TUCK_MARGIN,
     WIND_UP_KEEP,
@@ -81,16 +80,18 @@ def state_fractions(run: ControllerRun, need: float | None) -> list[float]:
     if share > planned:
         out = [f * (share / planned if i in air else (1.0 - share) / (1.0 - planned))
                for i, f in enumerate(out)]
-    return landing_lend(run, out, air, need)
+    return landing_lend(run, out, air)
 
 
-def landing_lend(run: ControllerRun, out: list[float], air: list[int],
-                 need: float) -> list[float]:
+def landing_lend(run: ControllerRun, out: list[float], air: list[int]) -> list[float]:
     """Rule 4 (limits.py): the states after the flight, the first absorbing (LANDING) and
     the rest rising (FOLLOWTHROUGH), get at least landing_times() of the motion's time,
-    lent first by the wind-up before the push-off, which keeps WIND_UP_KEEP of its time,
-    then by the flight, which keeps FLIGHT_KEEP of its share and what it needs (`need`,
-    rule 2); each lender's states in proportion."""
+    lent by the wind-up before the push-off (its states in proportion), which keeps
+    WIND_UP_KEEP of its time. Not the flight: it is what a fast jump's speed limit
+    binds (lent, its arc went faster and the governor slowed the whole jump more); not
+    the push-off, whose shrunk key popped the legs at take-off; not a spinning flight's
+    landing (test_landing: a flip's CoM surges 2 px past its flight in its last frames
+    in the air, contact.py, and the longer landing's even slowing made that a speed-up)."""
     after = list(range(air[-1] + 1, len(out)))
     before = list(range(air[0] - 1))           # the push-off (the state before the
                                                # flight) keeps its time
@@ -107,11 +108,7 @@ def landing_lend(run: ControllerRun, out: list[float], air: list[int],
              max(0.0, (absorb_s + rise_s) * unit - out[first]),
              max(0.0, rise_s * unit - sum(out[j] for j in rest)) if rest else 0.0]
     wind = sum(out[j] for j in before)
-    flying = sum(out[j] for j in air)
-    from_wind = min(sum(short), (1.0 - WIND_UP_KEEP) * wind)
-    from_air = min(sum(short) - from_wind,
-                   max(0.0, flying - max(need * total, FLIGHT_KEEP * flying)))
-    lend = from_wind + from_air
+    lend = min(sum(short), (1.0 - WIND_UP_KEEP) * wind)
     if lend <= 0.0:
         return out
     out = list(out)
@@ -120,9 +117,8 @@ def landing_lend(run: ControllerRun, out: list[float], air: list[int],
     grown = sum(out[j] for j in rest)
     for j in rest:
         out[j] += got[1] * out[j] / grown
-    for lenders, part, had in ((before, from_wind, wind), (air, from_air, flying)):
-        for j in lenders:
-            out[j] *= (had - part) / had
+    for j in before:
+        out[j] *= (wind - lend) / wind
     return out
 
 
