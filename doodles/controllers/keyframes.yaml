@@ -42,6 +42,13 @@ jump_back_descent: {pelvis: -5, head: -4, upper_arm_l: 0, upper_arm_r: 0, lower_
 # rising from a crouch with the hips behind the feet they sprang back 20-30 px)
 jump_back_landing: {base: jump_landing, pelvis: -8, belly: 0, head: -8, upper_arm_l: 45, upper_arm_r: 45,
                     lower_arm_l: 20, lower_arm_r: 20, thigh_l: 50, thigh_r: 50, shin_l: 100, shin_r: 100}
+# rising out of the landing (FOLLOWTHROUGH's end; issue 16: it stood straight up out of
+# the crouch in 0.07 s, a spring): the knees still half bent, the CoM 14 px below standing
+# and, as standing, over the feet (so nothing goes back as it straightens); the rest of the
+# rise is the next move's, or after a stroke's last move the recovery's (rest/settle.yaml,
+# 0.5 s): the body straightens slowly, as after a real landing. Both ways (trunk upright)
+jump_landing_rise: {head: -4, upper_arm_l: 25, upper_arm_r: 25, lower_arm_l: 25, lower_arm_r: 25,
+                    thigh_l: 38, thigh_r: 38, shin_l: 65, shin_r: 65}
 
 leap_anticipate: {base: jump_anticipate, thigh_l: 40, shin_l: 90, heel_l: 30, thigh_r: 80, shin_r: 80,
                   upper_arm_l: 40, upper_arm_r: -60}

@@ -13,16 +13,7 @@ is the amplitude. Three rules, each the way an animator shortens a move:
 2. the airborne states of a big or spinning jump borrow time from the ground states, down
    to MIN_GROUND_SHARE of the motion (the crouch and the landing stay visible, just quick);
 3. the flip's spin is capped in speed (plans.py); the CoM's rise and fall stay parabolae
-   and borrow time from the ground states (min_rise_time); the governor does the rest;
-4. a landing absorbs (thesis A.1 LANDING; issue 16): from touch-down the knees bend as the
-   CoM slows from its contact speed, then the body rises. Real jumps absorb in 0.1-0.2 s
-   and rise in 0.2-0.4 s; drawn as fast as a child draws (the corpus's median jump takes
-   0.57 s, its landing states 0.24 of that: 0.07 s each) a landing crouched and stood up
-   again in four frames each, a spring. So the states after the flight get at least
-   landing_times() (the low end of real jumps; less for a smaller fall or a shallower
-   crouch), lent by the wind-up (the states before the flight),
-   which keeps at least WIND_UP_KEEP of its time: the take-off's crouch and push stay,
-   quicker (a spring is what a take-off is). The motion keeps its drawn time.
+   and borrow time from the ground states (min_rise_time); the governor does the rest.
 
 What a body still cannot do in the drawn time (a flip, a hop or a slide drawn faster
 than any body moves) is then slowed down, that motion alone and by just enough: the
@@ -57,11 +48,6 @@ CATMULL_PEAK = 1.5           # a Catmull-Rom segment's peak speed over its mean 
 SPIN_SHARE = 0.85           # of the cap, what a flip's tips may use turning and travelling
 TUCK_MARGIN = 1.35           # the tips are this much farther out than in the full tuck
 MIN_GROUND_SHARE = 0.3       # ground states keep at least this share of a jump's time
-ABSORB_S = 0.12              # rule 4: a landing from a full fall absorbs at least this long
-RISE_S = 0.24                # ... and rises at least this long (real: 0.1-0.2 s, 0.2-0.4 s)
-FULL_FALL_LEG = 1.0          # a fall of this many leg lengths (CoM apex to standing) is full
-FULL_CROUCH_LEG = 0.3        # ... and a landing crouch this deep (CoM below standing)
-WIND_UP_KEEP = 0.75          # the wind-up before the push-off keeps this of its time
 FOOT_CHANNELS = [LINK_NAMES.index(n) for n in ("heel_l", "heel_r", "toe_l", "toe_r")]
 TIPS = tuple(JOINT_NAMES.index(n) for n in ("head", "hand_l", "hand_r", "toe_l", "toe_r"))
 
@@ -112,15 +98,3 @@ def min_spin_time(total_deg: float, radius_px: float, travel_px: float, spin_sha
     tip speed = turn rate x radius + travel speed <= SPIN_SHARE x the cap."""
     turn = math.radians(abs(total_deg)) * radius_px / max(spin_share, 1e-6)
     return (turn + abs(travel_px)) / (SPIN_SHARE * max_speed)
-
-
-def landing_times(fall_px: float, crouch_px: float, leg_px: float) -> tuple[float, float]:
-    """The least time a landing absorbs in and rises in (rule 4): ABSORB_S after a fall of
-    fall_px (the CoM's apex above its standing height) of FULL_FALL_LEG legs or more, less
-    for a smaller one as the root of the fall (the contact speed the legs slow: a low hop
-    lands in a frame or two); RISE_S out of a landing crouch crouch_px deep (its CoM below
-    standing) of FULL_CROUCH_LEG legs or more, less for a shallower one, likewise."""
-    leg = max(leg_px, 1e-9)
-    fall = math.sqrt(min(1.0, max(fall_px, 0.0) / (FULL_FALL_LEG * leg)))
-    crouch = math.sqrt(min(1.0, max(crouch_px, 0.0) / (FULL_CROUCH_LEG * leg)))
-    return ABSORB_S * fall, RISE_S * crouch

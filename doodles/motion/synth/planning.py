@@ -22,9 +22,7 @@ from doodles.motion.synth.interp import keyed_between
 from doodles.motion.synth.limits import (
     MIN_GROUND_SHARE,
     TUCK_MARGIN,
-    WIND_UP_KEEP,
     body_radius,
-    landing_times,
     limit_key,
     min_rise_time,
     min_spin_time,
@@ -68,72 +66,18 @@ def flight_share_needed(run: ControllerRun, body: Body) -> float | None:
 
 def state_fractions(run: ControllerRun, need: float | None) -> list[float]:
     """The states' shares of the motion; a big or spinning jump's airborne states
-    borrow time from its ground states (limits.py rule 2), then its landing from its
-    wind-up (rule 4, landing_lend); the total stays the run's. `need` is
-    flight_share_needed's."""
+    borrow time from its ground states (limits.py rule 2; the total stays the run's).
+    `need` is flight_share_needed's."""
     out = [s.fraction for s in run.spec.states]
     air = [i for i in range(len(out)) if run.uses(i, "flight") is not None]
     planned = sum(out[i] for i in air)
     if need is None or planned >= 1.0:
         return out
     share = min(max(planned, need), 1.0 - MIN_GROUND_SHARE)
-    if share > planned:
-        out = [f * (share / planned if i in air else (1.0 - share) / (1.0 - planned))
-               for i, f in enumerate(out)]
-    return landing_lend(run, out, air)
-
-
-def landing_lend(run: ControllerRun, out: list[float], air: list[int]) -> list[float]:
-    """Rule 4 (limits.py): the states after the flight, the first absorbing (LANDING) and
-    the rest rising (FOLLOWTHROUGH), get at least landing_times() of the motion's time,
-    lent by the wind-up before the push-off (its states in proportion), which keeps
-    WIND_UP_KEEP of its time. Not the flight: it is what a fast jump's speed limit
-    binds (lent, its arc went faster and the governor slowed the whole jump more); not
-    the push-off, whose shrunk key popped the legs at take-off; not a spinning flight's
-    landing (test_landing: a flip's CoM surges 2 px past its flight in its last frames
-    in the air, contact.py, and the longer landing's even slowing made that a speed-up)."""
-    after = list(range(air[-1] + 1, len(out)))
-    before = list(range(air[0] - 1))           # the push-off (the state before the
-                                               # flight) keeps its time
-    if not after or not before or any(run.uses(i, "spin") is not None for i in air):
+    if share <= planned:
         return out
-    total = sum(out)
-    absorb_s, rise_s = landing_times(landing_fall_px(run, air[0]),
-                                     standing_height(run, run.kfs[-1])
-                                     - standing_height(run, run.kfs[after[0]]),
-                                     run.skeleton.leg_length(run.support))
-    unit = total / run.duration_s                     # a second, in shares
-    first, rest = after[0], after[1:]
-    short = [max(0.0, absorb_s * unit - out[first]) if rest else
-             max(0.0, (absorb_s + rise_s) * unit - out[first]),
-             max(0.0, rise_s * unit - sum(out[j] for j in rest)) if rest else 0.0]
-    wind = sum(out[j] for j in before)
-    lend = min(sum(short), (1.0 - WIND_UP_KEEP) * wind)
-    if lend <= 0.0:
-        return out
-    out = list(out)
-    got = [lend * k / sum(short) for k in short]
-    out[first] += got[0]
-    grown = sum(out[j] for j in rest)
-    for j in rest:
-        out[j] += got[1] * out[j] / grown
-    for j in before:
-        out[j] *= (wind - lend) / wind
-    return out
-
-
-def landing_fall_px(run: ControllerRun, i: int) -> float:
-    """How far the CoM falls from the flight's apex (state i takes off) to its standing
-    height over the end (the last keyframe)."""
-    m = run.motion
-    apex_y = flight_apex(run, i)[1] + feet_below_com(run, i, run.kfs[i])
-    return apex_y - (run.ground(m.end[0]) + standing_height(run, run.kfs[-1]))
-
-
-def standing_height(run: ControllerRun, key: np.ndarray) -> float:
-    """How high the CoM of the body posed as `key` is above its lowest point (its feet)."""
-    draft = Draft(run.skeleton, key)
-    return float(draft.relative_com()[1] - draft.relative_joints()[:, 1].min())
+    return [f * (share / planned if i in air else (1.0 - share) / (1.0 - planned))
+            for i, f in enumerate(out)]
 
 
 def spin_outruns_drawing(run: ControllerRun, need: float | None) -> bool:
