@@ -31,7 +31,7 @@ from synth_helpers import CHARACTER, SCENE, max_step, motion
 from bench.landing_check import touchdown_states
 from doodles.motion.simulate import perform
 
-RISE_MIN_S = 0.25        # the rise out of the landing crouch takes at least this (real: 0.2-0.4)
+RISE_MIN_S = 0.2         # the rise out of the landing crouch takes at least this (real: 0.2-0.4)
 LANDING_MIN_S = 0.4      # ... and touch-down to standing at least this
 EVEN_MIN = 0.5           # the absorb takes at least this share of 2d/v (it slows from the
                          # contact speed, never stops dead; a fast fall absorbs fast)

@@ -37,4 +37,4 @@ states:
   - {name: SPIN, keyframe: flip_spin, fraction: 0.26, until: loops, behaviours: [spin, flight]}
   - {name: UNCURL, keyframe: flip_uncurl, fraction: 0.09, until: contact, behaviours: [spin, flight]}
   - {name: LANDING, keyframe: flip_landing, backward: flip_back_landing, fraction: 0.12, behaviours: [plant_feet]}
-  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, fraction: 0.10, behaviours: [plant_feet]}
+  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.10, behaviours: [plant_feet]}

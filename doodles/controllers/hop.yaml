@@ -22,4 +22,4 @@ states:
   - {name: DESCENT, keyframe: hop_descent, backward: hop_back_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: support}}]}
   - {name: LANDING, keyframe: hop_landing, backward: hop_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
-  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, fraction: 0.12, behaviours: [plant_feet]}
+  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.12, behaviours: [plant_feet]}

@@ -21,4 +21,4 @@ states:
   - {name: DESCENT, keyframe: jumpstomp_descent, backward: jumpstomp_back_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: both}}]}
   - {name: LANDING, keyframe: jumpstomp_landing, backward: jumpstomp_back_landing, fraction: 0.18, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, fraction: 0.06, behaviours: [plant_feet]}
+  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.06, behaviours: [plant_feet]}

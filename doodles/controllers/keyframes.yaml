@@ -46,9 +46,15 @@ jump_back_landing: {base: jump_landing, pelvis: -8, belly: 0, head: -8, upper_ar
 # the crouch in 0.07 s, a spring): the knees still half bent, the CoM 14 px below standing
 # and, as standing, over the feet (so nothing goes back as it straightens); the rest of the
 # rise is the next move's, or after a stroke's last move the recovery's (rest/settle.yaml,
-# 0.5 s): the body straightens slowly, as after a real landing. Both ways (trunk upright)
+# 0.5 s): the body straightens slowly, as after a real landing. Its hips are near over
+# the CoM too, so the straightening hardly moves them along the ground; travelling backwards
+# (leftwards, facing right) the weight is back, the trunk leaning into the travel, the
+# knees less forward (the forward one's hips, 9 px behind the CoM, crept 8 px back
+# against the travel as the body straightened)
 jump_landing_rise: {head: -4, upper_arm_l: 25, upper_arm_r: 25, lower_arm_l: 25, lower_arm_r: 25,
                     thigh_l: 38, thigh_r: 38, shin_l: 65, shin_r: 65}
+jump_back_landing_rise: {pelvis: -12, head: -1, upper_arm_l: 45, upper_arm_r: 45, lower_arm_l: 25,
+                         lower_arm_r: 25, thigh_l: 21, thigh_r: 21, shin_l: 65, shin_r: 65}
 
 leap_anticipate: {base: jump_anticipate, thigh_l: 40, shin_l: 90, heel_l: 30, thigh_r: 80, shin_r: 80,
                   upper_arm_l: 40, upper_arm_r: -60}
