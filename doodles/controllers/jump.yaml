@@ -2,6 +2,10 @@
 # States, keyframes and timing from thesis Table A.1. Each state ends on its keyframe;
 # 'fraction' is its share of the gesture's drawing time; DESCENT ends on ground contact
 # (its fraction is the time planned for it). Behaviours: doodles/motion/synth/behaviours.py.
+# FOLLOWTHROUGH rises only to half-bent knees (jump_landing_rise, keyframes.yaml): the next
+# move, or the recovery after a stroke's last move, straightens the body, so a landing
+# absorbs, holds low and rises over 0.3-0.5 s instead of springing up in 0.07 s (issue 16);
+# leap, hop, jump-stomp and the flips end their landings the same way.
 motion: jump
 priority: 40
 trigger: {pattern: [arc], when: [jump-sized, feet-together]}
