@@ -69,6 +69,19 @@ def max_step(frames) -> float:
     return float(np.max(np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1))))
 
 
+def touchdown_and_rest(frames, index: int, touchdown_state: str) -> tuple[int, int]:
+    """Motion `index`'s first frame in its touch-down state, and the last frame of the
+    recovery after it (the frames at rest that follow the move; a jump to a far stroke's
+    start is not at rest)."""
+    own = [k for k, f in enumerate(frames) if f.motion_index == index]
+    touch = next(k for k in own if frames[k].state.startswith(touchdown_state))
+    end = own[-1]
+    while end + 1 < len(frames) and frames[end + 1].motion_index is None \
+            and frames[end + 1].at_rest:
+        end += 1
+    return touch, end
+
+
 def knee_bend_deg(frame, side: str) -> float:
     """How far the knee is bent: the angle between thigh and shin (0: a straight leg)."""
     h, k, a = (frame.joints[n] for n in ("pelvis", f"knee_{side}", f"ankle_{side}"))

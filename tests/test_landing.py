@@ -20,7 +20,7 @@ from bench.landing_check import touchdown_states
 from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
 from tests.shapes import GROUND, arc_path, loop_path, mirror, polyline_path, stroke
-from tests.synth_helpers import CHARACTER, SCENE, max_step
+from tests.synth_helpers import CHARACTER, SCENE, max_step, touchdown_and_rest
 
 BACK_PX = 1.0            # the CoM goes back against the travel at most this far in all ...
 BACK_FRAME_PX = 0.3      # ... and at most this fast (px per 60 fps frame)
@@ -73,17 +73,13 @@ def _landings(name: str, way: str):
     """Each airborne move of the stroke: (motion, frames from the last one in the air to
     the end of the move and of the recovery after it), and all frames."""
     motions, frames, _ = drawn(name, way)
-    index = [f.motion_index for f in frames]
     out = []
     for i, m in enumerate(motions):
         if m.kind not in TOUCHDOWN:
             continue
-        own = [k for k, j in enumerate(index) if j == i]
-        k = next(k for k in own if frames[k].state.startswith(TOUCHDOWN[m.kind]))
-        end = own[-1]
-        while end + 1 < len(frames) and index[end + 1] is None:
-            end += 1
-        out.append((m, frames[k - 2:end + 1], own[-1] - (k - 2)))
+        k, end = touchdown_and_rest(frames, i, TOUCHDOWN[m.kind])
+        last = max(j for j, f in enumerate(frames) if f.motion_index == i)
+        out.append((m, frames[k - 2:end + 1], last - (k - 2)))
     return out, frames
 
 

@@ -26,7 +26,7 @@ import functools
 
 import numpy as np
 import pytest
-from synth_helpers import CHARACTER, SCENE, max_step, motion
+from synth_helpers import CHARACTER, SCENE, max_step, motion, touchdown_and_rest
 
 from bench.landing_check import touchdown_states
 from doodles.motion.simulate import perform
@@ -56,16 +56,12 @@ def absorb_figures(motions, frames) -> list[dict]:
     low_s, rise_s, landing_s, rise_speeds (px a frame, up), and along the ground the CoM's
     travel (com_total_px) and the hips' most in any HIPS_WINDOW_S (hips_window_px) and in
     all (hips_total_px)."""
-    index = [f.motion_index for f in frames]
     out = []
     for i, m in enumerate(motions):
         if m.kind not in TOUCHDOWN:
             continue
-        own = [k for k, j in enumerate(index) if j == i]
-        k = next(k for k in own if frames[k].state.startswith(TOUCHDOWN[m.kind])) - 1
-        end = own[-1]
-        while end + 1 < len(frames) and index[end + 1] is None:
-            end += 1
+        k, end = touchdown_and_rest(frames, i, TOUCHDOWN[m.kind])
+        k -= 1
         y = np.array([f.com[1] for f in frames[k:end + 1]])     # screen: + down
         sign = 1.0 if m.end[0] > m.start[0] else -1.0
         hips = sign * np.array([f.joints["pelvis"][0] for f in frames[k:end + 1]])
