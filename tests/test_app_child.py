@@ -361,6 +361,29 @@ def test_every_help_card_shows_its_whole_character(tmp_path, name):
         app.close()
 
 
+def test_the_help_cards_are_posed_again_for_a_new_character(tmp_path):
+    """The help sheet posed its cards once, with the character on the page when it first
+    opened: after a change to stilts, stilts' drawing went on the default's poses."""
+    import math
+
+    app = make_app(tmp_path, size=(1280, 720))
+    try:
+        app.switch("help")
+        app.frame()
+        app.switch("draw")
+        assert app.draw_screen.choose_character("stilts")
+        app.switch("help")
+        app.frame()
+        sheet = app.current
+        stilts = sheet._character().skeleton
+        for frames in sheet.frames:
+            j = frames[0].joints
+            assert math.dist(j["pelvis"], j["knee_l"]) == pytest.approx(stilts.length("thigh_l"),
+                                                                        abs=0.5)
+    finally:
+        app.close()
+
+
 # --- Open: every session, a page at a time ------------------------------------------------
 def test_open_cards_show_who_is_on_the_page_and_a_3d_badge(app, tmp_path):
     """Pages that differ only by their character or their mode looked the same on the open

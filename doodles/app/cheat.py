@@ -37,11 +37,15 @@ class HelpSheet(Sheet):
         super().__init__(app)
         self.samples: list[Sample] = []
         self.frames: list[list[Frame]] = []
+        self.posed_for: Character | None = None     # the character the frames are of
         self.t = 0.0
 
     def load(self) -> None:
-        if not self.samples:
-            character = self._character()
+        character = self._character()
+        if not self.samples or character is not self.posed_for:
+            # posed again for another character: its own bones, not the last one's poses
+            # drawn with its strokes
+            self.posed_for = character
             self.samples = all_samples()
             self.frames = [frames_of(s, character, FPS) for s in self.samples]
             self.reach = [self._reach(s, f, character) for s, f in zip(self.samples, self.frames)]
