@@ -272,3 +272,31 @@ def test_reaching_the_goal_bursts_stars_once(app) -> None:
     screen.replay()
     settle(app)
     assert screen.cheer.count == 1              # once per drawing, not per replay
+
+
+def test_a_stroke_that_ends_in_the_pit_says_how_to_get_out(app) -> None:
+    """The third outside review of issue 16: a leap that ended in the gap left the
+    character in the pit with no word. A stroke ending there says how to get out; one
+    that clears the gap, or ends before it, says nothing of the kind."""
+    from app_helpers import draw_stroke, settle
+
+    from doodles.app.draw_screen import PIT_HINT
+    screen = app.draw_screen
+    screen.choose_level("gap")
+    app.toast.hide()
+    draw_stroke(app, one_stroke("gap", [("arc", 300, 390, 30), ("arc", 390, 480, 30)]))
+    settle(app)
+    assert not (app.toast.visible(app.now) and app.toast.text == PIT_HINT)   # before it
+    draw_stroke(app, one_stroke("gap", [("arc", 480, 640, 60)]))             # into it
+    for _ in range(300):                  # said as that move begins, seen as it lands
+        app.frame()
+        if app.toast.visible(app.now) and app.toast.text == PIT_HINT:
+            break
+    assert app.toast.text == PIT_HINT and app.draw_screen.work.performer.busy
+    settle(app)
+    assert app.toast.visible(app.now) and app.toast.text == PIT_HINT     # still, in the pit
+    app.toast.hide()
+    screen.choose_level("gap")                                   # a fresh page: over it
+    draw_stroke(app, one_stroke("gap", [("arc", 300, 800, 170)]))
+    app.frame()
+    assert not (app.toast.visible(app.now) and app.toast.text == PIT_HINT)

@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING
 import pygame
 
 from doodles.io.session import MAX_CHARACTERS, Session, load_session
+from doodles.motion.types import Motion
 from doodles.world.goals import goal_reached
 
 from . import palette
@@ -52,6 +53,7 @@ if TYPE_CHECKING:
 
 DRAWING, DEMO, PLAYING = "drawing", "demo", "playing"
 DEMO_REST_S = 2.5  # between two demo sessions
+PIT_HINT = "In the pit! Draw a big jump to get out, or one jump from cliff to cliff."
 ORBIT_KEYS = {  # arrow keys orbit the 3D camera: (yaw, pitch) degrees per press
     pygame.K_LEFT: (-ORBIT_KEY_DEG, 0.0),
     pygame.K_RIGHT: (ORBIT_KEY_DEG, 0.0),
@@ -93,6 +95,7 @@ class DrawScreen(Screen):
         self.toolbar.layout(app.size)
         self.cheer = Cheer()
         self.cheered: Stage | Stage3D | None = None  # whose goal was reached (cheered once)
+        self.into_pit: Motion | None = None  # a stroke's last move, ending in the level's gap
 
     @property
     def stage(self) -> Stage | Stage3D:
@@ -467,11 +470,15 @@ class DrawScreen(Screen):
             self.app.sound.for_motion(kind)
         if self.stage.started and not isinstance(self.stage, Stage3D):
             self._check_goal()
+            if self.stage is self.work:
+                self._pit_hint_now()
         self.stage.started.clear()
         self._uncheer()
         if self.cheer.update(dt):
             self.app.sound.play("spring")
         if self.work.finished:
+            if not replaying and isinstance(self.work, Stage):
+                self._pit_hint(self.work.finished)
             self.work.finished.clear()
             if not replaying:  # a replay is not new work
                 self.app.autosave(self.work)
@@ -493,6 +500,27 @@ class DrawScreen(Screen):
             left_s = max(0.0, run.t_end - performer.t) / max(speed, 1e-3)
             self.cheer.burst(stage.view.px(*goal_point(goal, stage.scene)), left_s)
             return
+
+    def _pit_hint(self, strokes) -> None:
+        """A stroke that ends in the gap of a jump-over level: say how to get out, as its
+        last move begins (the third outside review of issue 16: the character was left in
+        the pit, no word)."""
+        goal = self.work.scene.goal
+        if goal is None or goal.kind != "jump_over" or self.cheered is self.work:
+            return
+        for record in strokes:
+            if record.motions and goal.from_x < record.motions[-1].end[0] < goal.to_x:
+                self.into_pit = record.motions[-1]
+
+    def _pit_hint_now(self) -> None:
+        """The move that ends in the pit has begun: the hint shows while it lands."""
+        if self.into_pit is None or self.cheered is self.work or not isinstance(self.work, Stage):
+            return
+        for performer in self.work.performers:
+            if performer.run is not None and performer.run.motion == self.into_pit:
+                self.into_pit = None
+                self.app.toast.show("parabola", PIT_HINT, self.app.now)
+                return
 
     def _uncheer(self) -> None:
         """Undone or cleared: the goal can be reached, and cheered, again."""
