@@ -219,9 +219,9 @@ def thumbnail(
     draw_scene(surface, scene, scale)
     if cast:
         starts = load_level(level).cast_starts(len(cast))
+        figures = {} if standing is None else standing
         for name, x in zip(cast, starts, strict=False):
             key = (name, level, x)
-            figures = {} if standing is None else standing
             if key not in figures:
                 figures[key] = stood(name, dataclasses.replace(scene, start_x=x))
             if figures[key] is not None:

@@ -25,7 +25,7 @@ HOLD_FROM_LEG = 0.06         # a free foot lower than this share of the leg (5.4
                              # 90 cm) does not travel along the ground (issue 16: foot skate)
 HOLD_BAND_LEG = 0.15          # ... and catches up with where it is keyed over this much more
 HOLD_BAND_BACK_LEG = 0.03    # ... a step backwards' swing foot over this much (it goes
-                             # back under the body just clear of the ground: planning.
+                             # back under the body just clear of the ground: plans.
                              # BackArcPlan; held up to the wider band it rose in front of
                              # the hips, the knee thrown forwards: issue 16)
 HOLD_SPIN_DEG = 20.0         # ... unless the body has turned this far (a flip's spin)

@@ -72,9 +72,7 @@ def limit_key(skeleton: Skeleton, entry: np.ndarray, target: np.ndarray, duratio
     peak); a channel goes the fraction of the way the slowest tip below it allows.
     """
     budget = MAX_SPEED_PX_S * share * max(duration_s, 0.0) / CATMULL_PEAK
-    a = joint_positions(skeleton, (0.0, 0.0), keyed_absolute(entry, 0.0))
-    b = joint_positions(skeleton, (0.0, 0.0), keyed_absolute(target, 0.0))
-    travel = np.hypot(*(b - a).T)
+    travel = _travel(skeleton, entry, target)
     factor = {tip: min(1.0, budget / travel[tip]) if travel[tip] > 1e-9 else 1.0 for tip in TIPS}
     scale = np.array([min((factor[t] for t in tips), default=1.0) for tips in _tips_below()])
     scale[FOOT_CHANNELS] = 1.0        # the feet's pitch: small, and where a foot lands
@@ -84,10 +82,15 @@ def limit_key(skeleton: Skeleton, entry: np.ndarray, target: np.ndarray, duratio
 def reach_time(skeleton: Skeleton, entry: np.ndarray, target: np.ndarray,
                share: float = ROTATION_SHARE) -> float:
     """The shortest time in which limit_key reaches `target` whole from `entry` (rule 1)."""
+    travel = _travel(skeleton, entry, target)
+    return max(float(travel[t]) for t in TIPS) * CATMULL_PEAK / (MAX_SPEED_PX_S * share)
+
+
+def _travel(skeleton: Skeleton, entry: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """How far each joint goes, relative to the root, from one keyframe to the other."""
     a = joint_positions(skeleton, (0.0, 0.0), keyed_absolute(entry, 0.0))
     b = joint_positions(skeleton, (0.0, 0.0), keyed_absolute(target, 0.0))
-    travel = max(float(np.hypot(*(b[t] - a[t]))) for t in TIPS)
-    return travel * CATMULL_PEAK / (MAX_SPEED_PX_S * share)
+    return np.hypot(*(b - a).T)
 
 
 def body_radius(skeleton: Skeleton, joints: np.ndarray, com: np.ndarray) -> float:

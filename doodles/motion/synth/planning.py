@@ -9,7 +9,6 @@ plan played slower, so it lands, peaks and spins exactly as planned here.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -20,7 +19,7 @@ from doodles.motion.synth.body import SIDES
 from doodles.motion.synth.contact import HOLD_BAND_BACK_LEG, HOLD_FROM_LEG
 from doodles.motion.synth.flight import FlightPlan, plan_flight
 from doodles.motion.synth.ik import planted_ankle, site_of, two_link_ik
-from doodles.motion.synth.interp import keyed_between, smoothstep
+from doodles.motion.synth.interp import keyed_between
 from doodles.motion.synth.limits import (
     MIN_GROUND_SHARE,
     TUCK_MARGIN,
@@ -30,7 +29,7 @@ from doodles.motion.synth.limits import (
     min_spin_time,
     reach_time,
 )
-from doodles.motion.synth.plans import ArcPlan, SpinPlan, lift_and_set
+from doodles.motion.synth.plans import ArcPlan, BackArcPlan, SpinPlan, lift_and_set
 from doodles.motion.synth.pose import Draft, Pose, foot_points, keyed_absolute
 
 if TYPE_CHECKING:
@@ -43,7 +42,6 @@ HOLD_LEND = 0.6              # a state holding the key before lends at most this
 BACK_APEX_U = 0.95           # a step backwards peaks this far through its swing ...
 BACK_RISE_U = 0.3            # ... rising over at least this much of it ...
 BACK_THIGH_DEG = 8.0         # ... no higher than a thigh this far forward of upright lifts it
-BACK_UP_T = 0.25             # ... and off the ground over this share of its time first
 LANDING_LEAD_LEG = 0.3       # a landing's feet reach at most this share of the leg ahead
                              # of where the body comes to rest over them (issue 16)
 
@@ -217,31 +215,6 @@ def plan_arc(run: ControllerRun, i: int, pose: Pose) -> ArcPlan:
                            passing_u=min(passing, BACK_APEX_U - BACK_RISE_U))
     return ArcPlan(run.bounds[i][0], run.bounds[last][1], start, land, site, height,
                    apex_u, *pitches)
-
-
-@dataclass(frozen=True)
-class BackArcPlan(ArcPlan):
-    """A step backwards (travelling leftwards: the character faces right): the foot leaves
-    the ground in front, goes back under the body just clear of the ground (clear_px),
-    rises behind it, from where it passes the support foot (passing_u), to its top late in
-    the swing (apex_u), and reaches down from there, toes first. A forward step's arc
-    played backwards lifted the foot highest under the body, the knee thrown 22-48 px out
-    in front of the hips at the swing's top while the foot went back (issue 16)."""
-
-    clear_px: float = 0.0
-    passing_u: float = 0.0
-
-    def ankle_at(self, t: float) -> tuple[float, float]:
-        u, a = self.progress(t), self.apex_u
-        x = self.start[0] + (self.end[0] - self.start[0]) * lift_and_set(u)
-        y = self.start[1] + (self.end[1] - self.start[1]) * u
-        if u > a:                 # from the top down onto the ground
-            return x, y + self.height_px * (1.0 - ((u - a) / (1.0 - a)) ** 2)
-        # up off the ground at once (over the first BACK_UP_T of the time), then rising
-        # from where the foot passes the support foot to the top
-        up = smoothstep((t - self.t0) / (BACK_UP_T * max(self.t1 - self.t0, 1e-9)))
-        late = smoothstep((u - self.passing_u) / max(a - self.passing_u, 1e-9))
-        return x, y + self.clear_px * up * (1.0 - late) + self.height_px * late
 
 
 def _ankle_over_low(run: ControllerRun, side: str, pitch: float) -> float:

@@ -39,6 +39,34 @@ class ArcPlan:
         return x, y
 
 
+BACK_UP_T = 0.25     # a step backwards' foot leaves the ground over this share of its time
+
+
+@dataclass(frozen=True)
+class BackArcPlan(ArcPlan):
+    """A step backwards (travelling leftwards: the character faces right): the foot leaves
+    the ground in front, goes back under the body just clear of the ground (clear_px),
+    rises behind it, from where it passes the support foot (passing_u), to its top late in
+    the swing (apex_u), and reaches down from there, toes first. A forward step's arc
+    played backwards lifted the foot highest under the body, the knee thrown 22-48 px out
+    in front of the hips at the swing's top while the foot went back (issue 16)."""
+
+    clear_px: float = 0.0
+    passing_u: float = 0.0
+
+    def ankle_at(self, t: float) -> tuple[float, float]:
+        u, a = self.progress(t), self.apex_u
+        x = self.start[0] + (self.end[0] - self.start[0]) * lift_and_set(u)
+        y = self.start[1] + (self.end[1] - self.start[1]) * u
+        if u > a:                 # from the top down onto the ground
+            return x, y + self.height_px * (1.0 - ((u - a) / (1.0 - a)) ** 2)
+        # up off the ground at once (over the first BACK_UP_T of the time), then rising
+        # from where the foot passes the support foot to the top
+        up = smoothstep((t - self.t0) / (BACK_UP_T * max(self.t1 - self.t0, 1e-9)))
+        late = smoothstep((u - self.passing_u) / max(a - self.passing_u, 1e-9))
+        return x, y + self.clear_px * up * (1.0 - late) + self.height_px * late
+
+
 LIFT_ZONE = 0.15     # of a swing, the first and last part where the foot goes up and down
 
 
