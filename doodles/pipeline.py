@@ -52,6 +52,7 @@ class StrokeReader:
     def __init__(self, index: int, state: ParseState, config: Config) -> None:
         self.index = index
         self.state = state
+        state.new_stroke()
         self.analyzer = Analyzer(config.sketch)
         self.points: list[tuple[float, float, float]] = []
         self.gestures: list[Gesture] = []
@@ -133,6 +134,7 @@ def analyze(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
         mine = [dataclasses.replace(g, stroke=n) for g in found.gestures]
         gestures += mine
         xs, ys, ts = stroke_arrays(stroke)
+        state.new_stroke()
         made, _ = parse_motions(mine, xs, ys, ts, state, done=True)
         motions += made
     committed: list[float | None] = []

@@ -77,7 +77,7 @@ from doodles.io.atomic import write_atomic
 texts, strokes, path = AutosaveText(), (), Path({path!r})
 for n in range(1, 100000):
     pts = np.column_stack([np.arange(3000.0), np.full(3000, 600.0), np.arange(3000) / 100])
-    strokes = strokes + (StrokeRecord(pts, (), (), False),)
+    strokes = strokes + (StrokeRecord(pts, (), ()),)
     text = texts.text("default", "default", strokes)
     print("saving", n, flush=True)       # the parent kills on this line: during this save
     write_atomic(path, text)             # what the saver thread does
@@ -161,11 +161,9 @@ def test_live_analysis_matches_the_batch_pipeline():
     config, scene = default_config(), scene_for()
     for name in ("demo", "moves"):
         session = load_session(SESSIONS / f"{name}.yaml")
-        live, feet_apart = [], False
+        live = []
         for i, stroke in enumerate(session.strokes):
-            record = record_of(stroke, i, feet_apart, scene, config)
-            feet_apart = record.feet_apart_after
-            live += [m.to_json() for m in record.motions]
+            live += [m.to_json() for m in record_of(stroke, i, scene, config).motions]
         assert live == [m.to_json() for m in analyze(session.strokes, scene, config).motions]
 
 

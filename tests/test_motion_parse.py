@@ -100,11 +100,15 @@ def test_motion_carries_where_and_when():
     assert m.start_time == points[0][2] and m.end_time == points[-1][2]
 
 
-def test_feet_apart_state_carries_across_strokes():
+def test_every_stroke_starts_with_the_feet_together():
+    """After a step the feet are apart, so an arc in the same stroke is a leap; but after
+    each stroke the character recovers to standing (issue 16), so an arc drawn as the
+    next stroke is a jump (it was read as a leap, taking off from feet together)."""
     first = stroke(step(200))
     second = [[x, y, t + 5] for x, y, t in stroke(arc_path(290, 240, 150))]
-    kinds = [m.kind for m in analyze([first, second], SCENE).motions]
-    assert kinds == ["walk", "leap"]
+    assert [m.kind for m in analyze([first, second], SCENE).motions] == ["walk", "jump"]
+    together = stroke(step(200), arc_path(290, 240, 150))
+    assert [m.kind for m in analyze([together], SCENE).motions] == ["walk", "leap"]
 
 
 def test_a_second_file_for_a_motion_name_is_a_one_line_error(tmp_path):

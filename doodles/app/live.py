@@ -28,7 +28,6 @@ class StrokeRecord:
     points: np.ndarray
     gestures: tuple[Gesture, ...]
     motions: tuple[Motion, ...]
-    feet_apart_after: bool
 
     def point_list(self) -> tuple[tuple[float, float, float], ...]:
         return tuple((float(x), float(y), float(t)) for x, y, t in self.points)
@@ -52,9 +51,7 @@ class LiveStroke(StrokeReader):
     def finish(self) -> tuple[StrokeRecord, Found]:  # type: ignore[override]
         found = Found(*super().finish())
         points = np.asarray(self.points, dtype=float).reshape(-1, 3)
-        record = StrokeRecord(
-            points, tuple(self.gestures), tuple(self.motions), self.state.feet_apart
-        )
+        record = StrokeRecord(points, tuple(self.gestures), tuple(self.motions))
         return record, found
 
 
@@ -87,17 +84,13 @@ class Drawing(Undoable):
         self._undo: list[tuple[StrokeRecord, ...]] = []
         self._redo: list[tuple[StrokeRecord, ...]] = []
 
-    @property
-    def feet_apart(self) -> bool:
-        return self.strokes[-1].feet_apart_after if self.strokes else False
-
     def motions(self) -> list[Motion]:
         return [m for s in self.strokes for m in s.motions]
 
     def begin(self, x: float, y: float, t: float) -> Found:
         if self.live is not None:
             self.end()
-        state = ParseState(self.scene, self.config.motion, feet_apart=self.feet_apart)
+        state = ParseState(self.scene, self.config.motion)
         self.live = LiveStroke(len(self.strokes), state, self.config)
         return self.live.add(x, y, t)
 
@@ -159,9 +152,9 @@ class Drawing(Undoable):
         self.strokes = strokes
 
 
-def record_of(points, index: int, feet_apart: bool, scene: Scene, config: Config) -> StrokeRecord:
+def record_of(points, index: int, scene: Scene, config: Config) -> StrokeRecord:
     """Analyse a stroke from a file point by point, exactly as if it were drawn live."""
-    live = LiveStroke(index, ParseState(scene, config.motion, feet_apart=feet_apart), config)
+    live = LiveStroke(index, ParseState(scene, config.motion), config)
     for x, y, t in points:
         live.add(float(x), float(y), float(t))
     return live.finish()[0]

@@ -288,15 +288,11 @@ class Stage(SessionClock):
 
     def _records(self, strokes, drives: Sequence[int]) -> list[tuple[StrokeRecord, ...]]:
         """Each actor's strokes analysed in its own scene, in order (its own stroke
-        numbers and feet)."""
+        numbers)."""
         records: list[list[StrokeRecord]] = [[] for _ in self.actors]
-        feet_apart = [False] * len(self.actors)
         for points, who in zip(strokes, drives, strict=True):
             actor = self.actors[who]
-            record = record_of(points, len(records[who]), feet_apart[who], actor.scene,
-                               self.config)
-            feet_apart[who] = record.feet_apart_after
-            records[who].append(record)
+            records[who].append(record_of(points, len(records[who]), actor.scene, self.config))
         return [tuple(mine) for mine in records]
 
     def replay(self) -> None:

@@ -211,7 +211,6 @@ class Stage3D(SessionClock):
     def _rest_after(self) -> None:
         """Undone, redone or cleared: the character stands where the strokes left it."""
         strokes = self.drawing.strokes
-        self.parse_state.feet_apart = False          # it stands with its feet together
         if strokes:
             plan = strokes[-1].plan
             self.performer.rest_at(plan.end_point, plan.end_heading)

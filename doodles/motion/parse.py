@@ -32,9 +32,16 @@ __all__ = ["Doodle", "ParseState", "doodle_of", "make_motion", "parse_motions"]
 class ParseState:
     scene: Scene
     params: MotionParams
-    feet_apart: bool = False        # after a step the feet are apart: an arc is a leap
+    # after a step the feet are apart: an arc is a leap. Every stroke starts with them
+    # together (new_stroke): after each stroke's last move the character recovers to
+    # standing (issue 16), so an arc drawn next is a jump, not a leap from feet together
+    feet_apart: bool = False
     clock: SketchParams | None = None   # the pen clock's settings (None: config.yaml's)
     motions: Registry | None = None     # the controllers (None: default_registry())
+
+    def new_stroke(self) -> None:
+        """A stroke begins: the character stands, its feet together."""
+        self.feet_apart = False
 
     def step_sized(self, doodles: Sequence[Doodle]) -> bool:
         """Thesis 4.3.1: apex below jump_threshold and span below max_step_length."""

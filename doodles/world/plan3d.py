@@ -61,7 +61,7 @@ def plan_stroke(points, scene: Scene, camera: Camera, config: Config | None = No
 
     after: the ground point the character stands on when the stroke starts (None: the
     first stroke); heading: the way it faces then; state: the motion parser's state,
-    carried from stroke to stroke (feet apart after a step: an arc is a leap); gestures:
+    carried from stroke to stroke (its registry; every stroke starts feet together); gestures:
     the stroke's, if already found on the screen (else it is analysed here); done: False
     for a stroke still being drawn (only the motions already certain, as the 2D parser
     gives them while drawing: the app performs them before pen-up)."""
@@ -72,8 +72,7 @@ def plan_stroke(points, scene: Scene, camera: Camera, config: Config | None = No
     origin = mapped.origin
     teleport = after is None or math.hypot(origin[0] - after[0], origin[2] - after[2]) > far
     state = state or ParseState(flat, config.motion, clock=config.sketch)
-    if teleport:
-        state.feet_apart = False
+    state.new_stroke()
     xs, ys, ts = stroke_arrays(mapped.strokes[0])
     motions, _ = parse_motions(mapped.gestures[0], xs, ys, ts, state, done=done)
     if heading is None:
