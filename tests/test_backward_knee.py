@@ -32,13 +32,27 @@ STEPS = {
                    ("stiff-walk", 380, 470, 30, 0.6)),
 }
 KNEE_BACK_PX = 10.0          # stepping back: the knee at most this far in front at the top
+KNEE_SWING_PX = 25.0         # ... and at most this much farther in front than a straight leg
+                             # to the foot puts it, all through the swing (it was 25-46)
 REACH_BACK_PX = 20.0         # ... the foot at least this far behind the hips
 KNEE_FORWARD_PX = 25.0       # stepping forwards the knee leads by at least this much
 
 
-def _swings(name: str, direction: str):
+# (kind, arc height, apex along the step): three steps of each length
+SHAPES = {"walk": (30, 0.5), "stomp": (40, 0.8), "tiptoe": (25, 0.25), "stiff-walk": (30, 0.5)}
+LENGTHS = {"short": (40, 55), "long": (90, 120)}
+
+
+def _steps(kind: str, length: float) -> tuple:
+    height, apex = SHAPES[kind]
+    duration = 0.5 if kind == "tiptoe" else 0.6
+    return tuple((kind, 200 + k * length, 200 + (k + 1) * length, height, duration, 0,
+                  200 + (k + apex) * length) for k in range(3))
+
+
+def _swings(name, direction: str):
     """Per step: (swing side, the frames its foot is off the ground, the frame it lands)."""
-    specs = STEPS[name]
+    specs = STEPS[name] if isinstance(name, str) else name
     frames = run(chain(*(specs if direction == "right" else [_mirrored(s) for s in specs])))
     out = []
     for index in range(len(specs)):
@@ -97,3 +111,39 @@ def test_stepping_forwards_the_knee_still_leads(name):
     for side, air, _ in _swings(name, "right"):
         top = _top(side, air)
         assert _ahead(top, f"knee_{side}") >= KNEE_FORWARD_PX, (top.t, top.state)
+
+
+def _beyond_straight(frame, side: str) -> float:
+    """How far the knee is in front of the hips beyond where a straight leg to the foot
+    would put it (a foot in front of the hips carries a straight leg's knee half as far)."""
+    ankle = _ahead(frame, f"ankle_{side}")
+    return _ahead(frame, f"knee_{side}") - 0.5 * max(ankle, 0.0)
+
+
+@pytest.mark.parametrize("kind", sorted(SHAPES))
+@pytest.mark.parametrize("size", sorted(LENGTHS))
+def test_stepping_backwards_the_knee_is_not_thrown_forward_all_through_the_swing(kind, size):
+    """All through a backward swing, from the frame the foot leaves the ground to the frame
+    before it lands, the knee is at most 25 px farther in front of the hips than a straight
+    leg to the foot would put it, for steps of 40 to 120 px. The foreward cycle reversed,
+    with the hips low over the feet's midpoint, had it 25-46 px there, most as the foot
+    passed under the hips or rose in front of them. (The floor: a foot passing under the
+    hips with its sole clear of the ground's 5 cm band, the hips as high as the straight
+    support leg holds them, bends a 56 + 56 px leg's knee 23 px forward.)"""
+    for length in LENGTHS[size]:
+        for side, air, _ in _swings(_steps(kind, length), "left"):
+            worst = max(air, key=lambda f: _beyond_straight(f, side))
+            assert _beyond_straight(worst, side) <= KNEE_SWING_PX, \
+                (length, worst.t, worst.state, _beyond_straight(worst, side))
+
+
+@pytest.mark.parametrize("kind", ["walk", "stomp", "tiptoe"])
+def test_stepping_forwards_the_knee_leads_beyond_a_straight_leg(kind):
+    """The same measure on forward steps (drawn rightwards): at the top of the swing the knee
+    leads the straight leg's by at least 25 px, for short steps and long (the forward swing
+    is unchanged: tests/test_golden_poses.py)."""
+    for size in LENGTHS:
+        for length in LENGTHS[size]:
+            for side, air, _ in _swings(_steps(kind, length), "right"):
+                top = _top(side, air)
+                assert _beyond_straight(top, side) >= KNEE_FORWARD_PX, (length, top.t)

@@ -22,6 +22,8 @@ from doodles.character.skeleton import LINK
 from doodles.motion.synth.contact import HOLD_FROM_LEG, hold_low_feet
 from doodles.motion.synth.ik import REACH, flat_offsets, planted_ankle
 from doodles.motion.synth.interp import keyed_between, smoothstep
+from doodles.motion.synth.planning import BACK_THIGH_DEG
+from doodles.motion.synth.plans import BackArcPlan
 from doodles.motion.synth.pose import Draft, foot_points
 
 MAX_LEG_LEAN_DEG = 60.0      # a leg reaching farther out than this pulls the hips sideways
@@ -288,6 +290,8 @@ def swing_arc(ctx: Ctx, draft: Draft) -> None:
     """The swing foot on the drawn arc stretched to start at the foot (thesis A.3, Fig. A.6)."""
     run = ctx.run
     arc = run.arc
+    if isinstance(arc, BackArcPlan):      # it turns as planned: its clearance is planned
+        draft.set_key(LINK[f"heel_{run.swing}"], arc.pitch_at(ctx.t))
     ankle = _lift_clear(ctx, draft, run.swing, arc.ankle_at(ctx.t))
     draft.targets[run.swing] = ankle
     draft.guided[run.swing] = (arc.start[0], arc.start_pitch, arc.end[0], arc.end_pitch,
@@ -308,7 +312,31 @@ def hips_over_feet(ctx: Ctx, draft: Draft) -> None:
         u = smoothstep(ctx.s)
         x = run.start_root[0] + (x - run.start_root[0]) * u
         y = run.start_root[1] + (y - run.start_root[1]) * u
+    if run.dir < 0 and run.swing not in draft.sites and isinstance(run.arc, BackArcPlan):
+        y = _back_swing_hips(ctx, draft, x, y)
     draft.root = clamp_reach(draft, (x, y), {run.support: sup, run.swing: swg})
+
+
+def _back_swing_hips(ctx: Ctx, draft: Draft, x: float, y: float) -> float:
+    """The hips' height in a step backwards with the swing foot in the air: as keyed, or
+    higher, up to as high as the support leg reaches, so that the swing leg need not bend
+    its knee farther forward than a thigh planning.BACK_THIGH_DEG forward of upright (or,
+    with the foot in front, than a straight leg to it puts the knee). The leg IK shortens a
+    leg by bending the knee forwards: a foot passing under low hips threw the knee 25-40 px
+    out in front of them (issue 16's outside review); the body rises over the support leg
+    instead, as a walk's does over its straight support leg."""
+    run, skel = ctx.run, draft.skeleton
+    sup, swg = draft.targets[run.support], draft.targets[run.swing]
+    thigh, shin = skel.length(f"thigh_{run.swing}"), skel.length(f"shin_{run.swing}")
+    ahead = swg[0] - x
+    knee = thigh * math.sin(math.radians(BACK_THIGH_DEG)) \
+        + max(ahead, 0.0) * thigh / (thigh + shin)
+    drop = BackArcPlan.leg_drop(thigh, shin, ahead, min(knee, thigh))
+    if drop is None:
+        return y
+    reach = skel.leg_length(run.support) * REACH * 0.999
+    top = sup[1] + math.sqrt(max(reach * reach - (x - sup[0]) ** 2, 0.0))
+    return max(y, min(swg[1] + drop, top))
 
 
 @behaviour("stiff_legs")

@@ -18,7 +18,7 @@ from doodles.config import default_config
 from doodles.motion.synth.body import SIDES
 from doodles.motion.synth.contact import HOLD_BAND_BACK_LEG, HOLD_FROM_LEG
 from doodles.motion.synth.flight import FlightPlan, plan_flight
-from doodles.motion.synth.ik import planted_ankle, site_of, two_link_ik
+from doodles.motion.synth.ik import REACH, planted_ankle, site_of, two_link_ik
 from doodles.motion.synth.interp import keyed_between
 from doodles.motion.synth.limits import (
     MIN_GROUND_SHARE,
@@ -29,7 +29,7 @@ from doodles.motion.synth.limits import (
     min_spin_time,
     reach_time,
 )
-from doodles.motion.synth.plans import ArcPlan, BackArcPlan, SpinPlan, lift_and_set
+from doodles.motion.synth.plans import LIFT_ZONE, ArcPlan, BackArcPlan, SpinPlan, lift_and_set
 from doodles.motion.synth.pose import Draft, Pose, foot_points, keyed_absolute
 
 if TYPE_CHECKING:
@@ -198,21 +198,29 @@ def plan_arc(run: ControllerRun, i: int, pose: Pose) -> ArcPlan:
     start = tuple(pose.joint(f"ankle_{side}"))
     pitches = (float(pose.key[LINK[f"heel_{side}"]]), float(run.kfs[last][LINK[f"heel_{side}"]]))
     if run.dir < 0:               # stepping backwards: the foot reaches back
-        # going back just clear of the ground (the lower of heel and toe, at the swing keys'
-        # pitches, above contact.py's hold band, so it is not held in front and lifted
-        # there), at its top no higher than back_lift_px (nor lower than that clearance)
-        hang = max(_ankle_over_low(run, side, float(run.kfs[j][LINK[f"heel_{side}"]]))
-                   for j in range(i, last + 1)) \
-            - 0.5 * sum(_ankle_over_low(run, side, p) for p in pitches)
-        clear = (HOLD_FROM_LEG + HOLD_BAND_BACK_LEG) * leg + max(hang, 0.0)
-        top = min(height, max(back_lift_px(run, last, pose, start, land, BACK_APEX_U), clear))
+        # going back with its lower point just clear of the ground (above contact.py's hold
+        # band, so it is not held in front and lifted there), turning steadily from its
+        # pitch as it leaves to its pitch as it lands; at its top no higher than
+        # back_lift_px (nor lower than that clearance)
+        n = BackArcPlan.SAMPLES
+        reach = max([float(run.kfs[j][LINK[f"heel_{side}"]]) for j in range(i, last + 1)]
+                    + [pitches[1]])     # (toes down as far as the swing's keyframes point them)
+        lows = tuple(_ankle_over_low(run, side, BackArcPlan.pitch_between(
+            pitches[0], reach, pitches[1], k / n)) for k in range(n + 1))
+        plan = BackArcPlan(run.bounds[i][0], run.bounds[last][1], start, land, site, height,
+                           BACK_APEX_U, *pitches, clear_px=(HOLD_FROM_LEG + HOLD_BAND_BACK_LEG)
+                           * leg, reach_pitch=reach, lows=lows)
         # where (in the arc's progress) it passes the support foot: it rises from there
         support = float(pose.joint(f"ankle_{run.support}")[0])
         way = land[0] - start[0]
         passing = 0.0 if abs(way) < 1e-6 else min(max((support - start[0]) / way, 0.0), 1.0)
-        return BackArcPlan(run.bounds[i][0], run.bounds[last][1], start, land, site, top,
-                           BACK_APEX_U, *pitches, clear_px=min(clear, top),
-                           passing_u=min(passing, BACK_APEX_U - BACK_RISE_U))
+        passing = min(passing, BACK_APEX_U - BACK_RISE_U)
+        # its top, behind the body, no lower than it goes clear of the ground under it
+        # (the ends of the swing ease to no speed along the ground: no need there)
+        least = max(plan.clear_over_line(k / n) for k in range(n + 1)
+                    if LIFT_ZONE <= k / n <= 1.0 - LIFT_ZONE)
+        top = min(height, back_lift_px(run, last, pose, start, land, BACK_APEX_U))
+        return plan.shaped(max(top, least), passing)
     return ArcPlan(run.bounds[i][0], run.bounds[last][1], start, land, site, height,
                    apex_u, *pitches)
 
@@ -227,8 +235,9 @@ def back_lift_px(run: ControllerRun, last: int, pose: Pose, start: tuple[float, 
                  land: tuple[float, float], apex_u: float) -> float:
     """How high a step backwards may lift its foot at its top (px above the swing's line):
     as high as the shin folds up behind a thigh BACK_THIGH_DEG forward of upright, the foot
-    where the arc has it then (behind the hips, which stand over the feet's midpoint:
-    behaviours.hips_over_feet, at the height the last swing state's keyframe holds them).
+    where the arc has it then (behind the hips, which stand over the feet's midpoint, at
+    the height the last swing state's keyframe holds them or, as high as the support leg
+    reaches, raised so the knee need not go farther forward: behaviours.hips_over_feet).
     The leg IK bends the knee forwards, and a foot raised higher there pushes the knee out in
     front of the hips: a forward step played backwards (issue 16)."""
     side, skel = run.swing, run.skeleton
@@ -238,11 +247,12 @@ def back_lift_px(run: ControllerRun, last: int, pose: Pose, start: tuple[float, 
     hip_x = 0.5 * (float(support[0]) + x)
     hip_y = float(support[1]) - float(Draft(skel, run.kfs[last]).relative(
         f"ankle_{run.support}")[1])
-    lean = np.radians(BACK_THIGH_DEG)
-    knee = (hip_x + thigh * np.sin(lean), hip_y - thigh * np.cos(lean))
-    dx = min(abs(x - knee[0]), shin)
-    ankle_y = knee[1] - np.sqrt(shin * shin - dx * dx)
-    return float(ankle_y - (start[1] + (land[1] - start[1]) * apex_u))
+    reach = 0.999 * REACH * skel.leg_length(run.support)
+    hip_y = max(hip_y, float(support[1]) + np.sqrt(max(reach * reach
+                                                        - (hip_x - float(support[0])) ** 2, 0.0)))
+    knee = thigh * np.sin(np.radians(BACK_THIGH_DEG))
+    drop = BackArcPlan.leg_drop(thigh, shin, min(max(x - hip_x, knee - shin), knee + shin), knee)
+    return float(hip_y - drop - (start[1] + (land[1] - start[1]) * apex_u))
 
 
 def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, dict[str, float]]:

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, replace
+from typing import ClassVar
 
 from doodles.motion.synth.interp import smoothstep
 
@@ -40,31 +42,97 @@ class ArcPlan:
 
 
 BACK_UP_T = 0.25     # a step backwards' foot leaves the ground over this share of its time
+BACK_BLEND_PX = 2.0  # ... its path the higher of just clear and its arc, blended over this
+BACK_FLAT_U = (0.3, 0.7, 0.92)   # ... flat between the first two shares of its
+                                # progress, toes down by the third
 
 
 @dataclass(frozen=True)
 class BackArcPlan(ArcPlan):
     """A step backwards (travelling leftwards: the character faces right): the foot leaves
-    the ground in front, goes back under the body just clear of the ground (clear_px),
-    rises behind it, from where it passes the support foot (passing_u), to its top late in
-    the swing (apex_u), and reaches down from there, toes first. A forward step's arc
-    played backwards lifted the foot highest under the body, the knee thrown 22-48 px out
-    in front of the hips at the swing's top while the foot went back (issue 16)."""
+    the ground in front, goes back under the body with its lower point (heel or toe) just
+    clear of the ground (clear_px above it), rises behind it, from where it passes the
+    support foot (passing_u), to its top late in the swing (apex_u), and reaches down from
+    there, toes first. A forward step's arc played backwards lifted the foot highest under
+    the body, the knee thrown 22-48 px out in front of the hips at the swing's top while
+    the foot went back (issue 16).
+
+    The foot turns from its pitch as it leaves to its pitch as it lands steadily (pitch_at),
+    passing under the body about flat: its ankle as low as it can be with the foot clear.
+    `lows` is how far the ankle is above the foot's lower point at that pitch, sampled
+    evenly over the swing's progress (planning.plan_arc works it out from the foot). A foot
+    passing under the hips higher than it must bends the knee forwards: with the hips over
+    the support foot the leg IK has no other way to shorten the leg (issue 16's outside
+    review: 25-40 px in front of the hips there).
+    """
 
     clear_px: float = 0.0
     passing_u: float = 0.0
+    reach_pitch: float = 0.0         # the pitch its toes point down to as it reaches back
+    lows: tuple[float, ...] = (0.0,)
+    SAMPLES: ClassVar[int] = 32      # lows has SAMPLES + 1 values, u = 0 .. 1
+
+    @staticmethod
+    def pitch_between(start: float, reach: float, end: float, u: float) -> float:
+        """The foot's pitch at progress u of a swing leaving at `start` and landing at
+        `end`: it turns flat as it leaves (by BACK_FLAT_U[0] of the swing), points its toes
+        down to `reach` as it reaches back (from BACK_FLAT_U[1] to BACK_FLAT_U[2]) and
+        turns to `end` as it lands, so it passes under the body flat."""
+        a, b, c = BACK_FLAT_U
+        toe = reach + (end - reach) * smoothstep((u - c) / (1.0 - c))
+        return start * (1.0 - smoothstep(u / a)) + toe * smoothstep((u - b) / (c - b))
+
+    def pitch_at(self, t: float) -> float:
+        return self.pitch_between(self.start_pitch, self.reach_pitch, self.end_pitch,
+                                  self.progress(t))
+
+    @staticmethod
+    def leg_drop(thigh: float, shin: float, ahead: float, knee: float) -> float | None:
+        """How far below the hip the ankle is with the ankle `ahead` px and the knee `knee`
+        px in front of it (a leg bent knee forwards, as the leg IK bends it), or None if no
+        such leg reaches there. The same leg with the hip higher has its knee farther back."""
+        if abs(knee) > thigh or abs(ahead - knee) > shin:
+            return None
+        return math.sqrt(thigh * thigh - knee * knee) + math.sqrt(
+            shin * shin - (ahead - knee) ** 2)
+
+    def shaped(self, height_px: float, passing_u: float) -> BackArcPlan:
+        """This plan with its top's height and the progress it rises from."""
+        return replace(self, height_px=height_px, passing_u=passing_u)
+
+    def low_at(self, u: float) -> float:
+        """The ankle's height above the foot's lower point at progress u."""
+        k = u * (len(self.lows) - 1)
+        j = min(int(k), len(self.lows) - 2) if len(self.lows) > 1 else 0
+        if len(self.lows) == 1:
+            return self.lows[0]
+        return self.lows[j] + (self.lows[j + 1] - self.lows[j]) * (k - j)
+
+    def clear_over_line(self, u: float) -> float:
+        """How far above the straight line from start to end the ankle is with the foot's
+        lower point clear_px above the ground (the line joins the planted ankles, each its
+        lower point on the ground)."""
+        ground = (1.0 - u) * self.lows[0] + u * self.lows[-1]
+        return self.low_at(u) - ground + self.clear_px
 
     def ankle_at(self, t: float) -> tuple[float, float]:
         u, a = self.progress(t), self.apex_u
         x = self.start[0] + (self.end[0] - self.start[0]) * lift_and_set(u)
         y = self.start[1] + (self.end[1] - self.start[1]) * u
-        if u > a:                 # from the top down onto the ground
-            return x, y + self.height_px * (1.0 - ((u - a) / (1.0 - a)) ** 2)
-        # up off the ground at once (over the first BACK_UP_T of the time), then rising
-        # from where the foot passes the support foot to the top
+        # just clear of the ground: up off it at once (over the first BACK_UP_T of the
+        # time), down onto it where it no longer goes along it (the last LIFT_ZONE) ...
         up = smoothstep((t - self.t0) / (BACK_UP_T * max(self.t1 - self.t0, 1e-9)))
-        late = smoothstep((u - self.passing_u) / max(a - self.passing_u, 1e-9))
-        return x, y + self.clear_px * up * (1.0 - late) + self.height_px * late
+        clear = self.clear_over_line(u) * up * smoothstep((1.0 - u) / LIFT_ZONE)
+        # ... or higher: rising from where the foot passes the support foot to the top,
+        # then down onto the ground
+        if u > a:
+            lift = self.height_px * (1.0 - ((u - a) / (1.0 - a)) ** 2)
+        else:
+            lift = self.height_px * smoothstep((u - self.passing_u)
+                                               / max(a - self.passing_u, 1e-9))
+        # the higher of the two, smoothly (BACK_BLEND_PX): 0 where both are
+        blend = math.hypot(clear - lift, BACK_BLEND_PX)
+        return x, y + 0.5 * (clear + lift + blend - BACK_BLEND_PX)
 
 
 LIFT_ZONE = 0.15     # of a swing, the first and last part where the foot goes up and down
