@@ -303,7 +303,9 @@ def swing_arc(ctx: Ctx, draft: Draft) -> None:
 
 @behaviour("hips_over_feet")
 def hips_over_feet(ctx: Ctx, draft: Draft) -> None:
-    """Hips above the feet's midpoint, height from the support leg's keyframe (thesis A.3)."""
+    """Hips above the feet's midpoint, height from the support leg's keyframe (thesis A.3);
+    stepping backwards, raised on the support leg as the swing foot passes under them
+    (_back_swing_hips)."""
     run = ctx.run
     sup, swg = draft.targets[run.support], draft.targets[run.swing]
     x = 0.5 * (sup[0] + swg[0])

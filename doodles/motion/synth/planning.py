@@ -199,9 +199,9 @@ def plan_arc(run: ControllerRun, i: int, pose: Pose) -> ArcPlan:
     pitches = (float(pose.key[LINK[f"heel_{side}"]]), float(run.kfs[last][LINK[f"heel_{side}"]]))
     if run.dir < 0:               # stepping backwards: the foot reaches back
         # going back with its lower point just clear of the ground (above contact.py's hold
-        # band, so it is not held in front and lifted there), turning steadily from its
-        # pitch as it leaves to its pitch as it lands; at its top no higher than
-        # back_lift_px (nor lower than that clearance)
+        # band, so it is not held in front and lifted there), flat under the body, its
+        # toes down as it reaches back; at its top no higher than back_lift_px (nor lower
+        # than that clearance)
         n = BackArcPlan.SAMPLES
         reach = max([float(run.kfs[j][LINK[f"heel_{side}"]]) for j in range(i, last + 1)]
                     + [pitches[1]])     # (toes down as far as the swing's keyframes point them)

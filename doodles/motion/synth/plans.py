@@ -57,19 +57,20 @@ class BackArcPlan(ArcPlan):
     the body, the knee thrown 22-48 px out in front of the hips at the swing's top while
     the foot went back (issue 16).
 
-    The foot turns from its pitch as it leaves to its pitch as it lands steadily (pitch_at),
-    passing under the body about flat: its ankle as low as it can be with the foot clear.
-    `lows` is how far the ankle is above the foot's lower point at that pitch, sampled
-    evenly over the swing's progress (planning.plan_arc works it out from the foot). A foot
-    passing under the hips higher than it must bends the knee forwards: with the hips over
-    the support foot the leg IK has no other way to shorten the leg (issue 16's outside
-    review: 25-40 px in front of the hips there).
+    Its pitch is planned too (pitch_at): it turns flat as it leaves, passes under the body
+    flat (its ankle as low as it can be with the foot clear of the ground) and points its
+    toes down only as it reaches back. `lows` is how far the ankle is above the foot's
+    lower point at that pitch, sampled evenly over the swing's progress (planning.plan_arc
+    works it out from the foot). A foot passing under the hips higher than it must bends
+    the knee forwards: with the hips over the support foot the leg IK has no other way to
+    shorten the leg (issue 16's outside review: 25-40 px in front of the hips there; now
+    23-24 for a walk, the least with the sole 10 px up and the support leg straight).
     """
 
     clear_px: float = 0.0
     passing_u: float = 0.0
     reach_pitch: float = 0.0         # the pitch its toes point down to as it reaches back
-    lows: tuple[float, ...] = (0.0,)
+    lows: tuple[float, ...] = (0.0, 0.0)
     SAMPLES: ClassVar[int] = 32      # lows has SAMPLES + 1 values, u = 0 .. 1
 
     @staticmethod
@@ -101,11 +102,9 @@ class BackArcPlan(ArcPlan):
         return replace(self, height_px=height_px, passing_u=passing_u)
 
     def low_at(self, u: float) -> float:
-        """The ankle's height above the foot's lower point at progress u."""
-        k = u * (len(self.lows) - 1)
-        j = min(int(k), len(self.lows) - 2) if len(self.lows) > 1 else 0
-        if len(self.lows) == 1:
-            return self.lows[0]
+        """The ankle's height above the foot's lower point at progress u (0..1)."""
+        k = min(max(u, 0.0), 1.0) * (len(self.lows) - 1)
+        j = min(int(k), len(self.lows) - 2)
         return self.lows[j] + (self.lows[j + 1] - self.lows[j]) * (k - j)
 
     def clear_over_line(self, u: float) -> float:
