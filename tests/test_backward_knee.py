@@ -33,7 +33,8 @@ STEPS = {
 }
 KNEE_BACK_PX = 10.0          # stepping back: the knee at most this far in front at the top
 KNEE_SWING_PX = 25.0         # ... and at most this much farther in front than a straight leg
-                             # to the foot puts it, all through the swing (it was 25-46)
+                             # to the foot puts it, all through the swing (walk 29-30, stomp
+                             # 26-27 before; now 23-24)
 REACH_BACK_PX = 20.0         # ... the foot at least this far behind the hips
 KNEE_FORWARD_PX = 25.0       # stepping forwards the knee leads by at least this much
 
@@ -125,11 +126,12 @@ def _beyond_straight(frame, side: str) -> float:
 def test_stepping_backwards_the_knee_is_not_thrown_forward_all_through_the_swing(kind, size):
     """All through a backward swing, from the frame the foot leaves the ground to the frame
     before it lands, the knee is at most 25 px farther in front of the hips than a straight
-    leg to the foot would put it, for steps of 40 to 120 px. The foreward cycle reversed,
-    with the hips low over the feet's midpoint, had it 25-46 px there, most as the foot
-    passed under the hips or rose in front of them. (The floor: a foot passing under the
-    hips with its sole clear of the ground's 5 cm band, the hips as high as the straight
-    support leg holds them, bends a 56 + 56 px leg's knee 23 px forward.)"""
+    leg to the foot would put it, for steps of 40 to 120 px. With the hips as low as keyed
+    and the foot passing under them toes down, 10-13 px up, a walk had it 29-30 px there,
+    a stomp 26-27, a tiptoe 24-25 (now 23-24, 23-24, 17-20; a stiff walk's swing leg, kept
+    straight, 16 both). The floor: a foot passing under the hips with its sole clear of
+    the ground's 5 cm band (10 px) and the hips as high as the straight support leg holds
+    them bends a 56 + 56 px leg's knee 23 px forward."""
     for length in LENGTHS[size]:
         for side, air, _ in _swings(_steps(kind, length), "left"):
             worst = max(air, key=lambda f: _beyond_straight(f, side))
