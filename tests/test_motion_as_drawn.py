@@ -51,6 +51,20 @@ def test_the_feet_clear_the_drawn_apex(kind, x0, x1, height):
     assert abs(_lowest(top) - (GROUND_Y - height)) <= 3.0
 
 
+@pytest.mark.parametrize("x0,x1,secs", [(300, 420, 0.5), (300, 420, 0.8), (300, 460, 0.9),
+                                         (300, 420, 1.0), (600, 480, 0.5), (600, 440, 0.9)])
+def test_a_jump_drawn_at_a_child_s_speed_plays_at_it(x0, x1, secs):
+    """A 100 px arc drawn in 0.5-1 s plays in its drawn time, its flight peaking about
+    midway. Forwards it was slowed x1.1-x1.35 (a reviewer's x2.2): the wind-up carries the
+    CoM 55 px ahead of the feet, so peaking at the apex's own x put the peak at a quarter
+    of the flight, the hips rising 40 px in a frame."""
+    frames, timings = perform([motion("jump", x0, x1, 100, secs)], CHARACTER, SCENE)
+    assert timings[0].stretch == 1.0
+    air = [j for j, f in enumerate(frames) if f.state in ("ASCENT", "DESCENT")]
+    top = min(air, key=lambda j: frames[j].com[1])
+    assert 0.35 <= (top - air[0]) / (air[-1] - air[0]) <= 0.65
+
+
 def test_a_higher_arc_is_a_higher_jump():
     """Every apex between the jump threshold and the standing CoM height no longer
     gives the same small hop: 100 px and 140 px arcs lift the feet 100 and 140 px."""
@@ -218,6 +232,7 @@ def test_a_small_loop_spins_as_low_as_the_tucked_body_can():
 
 
 @pytest.mark.parametrize("spec", [("jump", 300, 460, 100, 0.9), ("jump", 460, 300, 100, 0.9),
+                                  ("jump", 300, 420, 100, 0.5),
                                   ("front-flip", 300, 520, 220, 2.0, 1),
                                   ("back-flip", 600, 380, 240, 2.4, 2), ("hop", 300, 380, 60, 0.8)])
 def test_a_landing_keeps_its_contact_velocity(spec):

@@ -4,5 +4,6 @@
 motion: settle
 params:
   end_still: 1             # the body comes to rest, not to its pose at speed
+  settle_weight: 1         # its CoM goes straight to over the feet, never back and forth
 states:
   - {name: SETTLE, keyframe: stand, fraction: 1.0, behaviours: [plant_feet]}

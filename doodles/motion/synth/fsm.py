@@ -45,9 +45,11 @@ MAX_DURATION_S = 120.0       # ...and one "drawn" longer (only a caller that ski
                              # planning and the governor's trial sample the motion's own time
 EVENT_BISECTIONS = 10        # an event is timed to 1/1024 of its state's length
 SEAM_BLEND_S = 0.12          # the hips ease from the last motion into this one over this long
-LANDING_CARRY_S = 0.25       # after touch-down the hips keep the contact's fall, absorbed
-                             # over this long (thesis A.1 LANDING; issue 16: no stop dead),
-LANDING_CARRY_LEG = 0.25     # the hips carried at most this share of the leg below the keyframe
+# after touch-down the hips keep the contact's fall and absorb it (_carried; thesis A.1
+# LANDING; issue 16: no stop dead)
+LANDING_STOP_S = 0.03        # on both feet the fall slows by e every this long,
+LANDING_CARRY_LEG = 0.25     # the hips going on at most this share of the leg below the keys
+LANDING_CARRY_S = 0.25       # on one foot, over at most this long (and within LANDING)
 LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the CoM on its way
 LANDING_FIT_PX = 0.05        # ... until it is this close
 WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
@@ -109,6 +111,15 @@ class ControllerRun:
         self._ends: list[float] | None = None
         self._start_pose = body.pose
         self._planning: Iterator[None] | None = None
+        # a settle (param settle_weight): the CoM goes straight from where the last move left
+        # it to over the feet as the body stands, never back and forth (issue 16: rising out
+        # of a deep landing crouch, the trunk coming upright drew it 2-5 px back)
+        planted = tuple(s for s in SIDES if body.feet[s].planted)
+        self._settle_x: tuple[float, float] | None = None
+        if self.param("settle_weight", 0.0) and planted:
+            sites = sum(body.feet[s].site for s in planted) / len(planted)
+            stand = planning.rest_offset(self, self.kfs[-1], planted)
+            self._settle_x = (float(body.pose.com[0]), sites + stand)
 
     # --- set-up -----------------------------------------------------------------------
     @staticmethod
@@ -246,7 +257,10 @@ class ControllerRun:
         if i + 1 < len(self.kfs):
             if t < self.bounds[i][1] - 1e-9:            # ended early on its event: the
                 self.bounds = planning.schedule(self, i + 1, t)   # rest share what is left
-            self.entry_keys[i + 1] = pose.key
+            # the next state starts from this one's keyed legs, not from the fall carried
+            # on below them (which goes on over it, _carried: else counted twice)
+            self.entry_keys[i + 1] = (self.evaluate(i, t, carry=False)[0].key
+                                      if self._carrying(i, t) else pose.key)
             self.entry_feet[i + 1] = feet
             self.hold_roots[i + 1] = pose.root
 
@@ -267,9 +281,11 @@ class ControllerRun:
             return None
         return self.flight
 
-    def evaluate(self, i: int, t: float, wind: bool = True) -> tuple[Pose, Draft]:
+    def evaluate(self, i: int, t: float, wind: bool = True,
+                 carry: bool = True) -> tuple[Pose, Draft]:
         """The pose of state i at time t: interpolated keyframe, then the behaviours
-        (wind=False: a wind-up's hips as the behaviours put them, see _toward_travel)."""
+        (wind=False: a wind-up's hips as the behaviours put them, see _toward_travel;
+        carry=False: a landing's hips without the fall carried on, see _carried)."""
         start, end = self.bounds[i]
         s = min(1.0, max(0.0, (t - start) / max(end - start, 1e-9)))
         p1 = self.entry_keys[i]
@@ -293,10 +309,14 @@ class ControllerRun:
                           r0[1] + (draft.root[1] - r0[1]) * w)
         if wind and i < self.wind_up and draft.sites:
             draft.root = self._toward_travel(i, t, draft)
-        if i > 0 and self.spec.states[i - 1].until == "contact" and draft.sites:
-            draft.root = self._carried(i, t, draft)
+        if carry and self.touchdown is not None and i > self.touchdown[0] and draft.sites:
+            draft.root = self._carried(t, draft)
         if self.touchdown is not None and i > self.touchdown[0] and draft.sites:
             draft.root = self._com_at(self.landing_x(t), draft)
+        if self._settle_x is not None and draft.sites:
+            x0, x1 = self._settle_x
+            w = smoothstep(t / max(self.duration_s, 1e-9))
+            draft.root = self._com_at(x0 + (x1 - x0) * w, draft)
         hold_low_feet(self, i, t, draft)
         pose = solve(draft)
         free = tuple(side for side in SIDES if side not in draft.sites)
@@ -358,28 +378,53 @@ class ControllerRun:
             yield
         self._wind_grids[j] = (times, np.maximum.accumulate(np.array(along)))
 
-    def _carried(self, i: int, t: float, draft: Draft) -> tuple[float, float]:
-        """The hips after touch-down (state i follows the landing): where the behaviours
-        put them, plus the flight's fall at contact carried on and absorbed, the offset
-        v * tau * (1 - tau / T)^2 (its speed is v at contact and 0 at T). A fall that would
-        carry the hips more than LANDING_CARRY_LEG of the leg down is absorbed sooner (T
-        shorter, the same speed at contact), not cut off there. Along the ground the CoM
-        is on its own way (landing_x)."""
-        assert draft.root is not None                # the behaviours placed the hips
-        if self.flight is None:
-            return draft.root
-        t_c = self.ends[i - 1]
-        h = 1e-3
+    def _carrying(self, i: int, t: float) -> bool:
+        """Does state i, at time t, carry the landing's fall on (_carried)?"""
+        return (self.touchdown is not None and i > self.touchdown[0]
+                and 0.0 < t - self.touchdown[1] < self._carry()[1])
+
+    def _carry(self) -> tuple[float, float]:
+        """The fall carried on after touch-down: its speed v at contact (px/s, + down on
+        screen) and how long it lasts, T (inf: to the motion's end; 0: none)."""
+        if self.flight is None or self.touchdown is None:
+            return 0.0, 0.0
+        t_c, h = self.touchdown[1], 1e-3
         a, b = self.flight.com_at(t_c - h), self.flight.com_at(t_c)
         fall = (b[1] - a[1]) / h
+        if len(self.landing_sites) == len(SIDES):
+            return fall, math.inf
         cap = LANDING_CARRY_LEG * self.skeleton.leg_length(self.support)
-        # the offset peaks at tau = T / 3, at 4 / 27 v T
-        span = min(LANDING_CARRY_S, self.bounds[i][1] - t_c,
-                   27.0 * cap / (4.0 * max(abs(fall), 1e-9)))
-        tau = t - t_c
+        landing = min(self.touchdown[0] + 1, len(self.bounds) - 1)
+        return fall, min(LANDING_CARRY_S, self.bounds[landing][1] - t_c,
+                         27.0 * cap / (4.0 * max(abs(fall), 1e-9)))
+
+    def _carried(self, t: float, draft: Draft) -> tuple[float, float]:
+        """The hips after touch-down: where the behaviours put them, plus the flight's
+        fall at contact carried on and absorbed (thesis A.1 LANDING keeps the
+        ground-contact velocity). Along the ground the CoM is on its own way (landing_x).
+
+        On both feet the knees give as deep as the fall needs, and stay bent: the hips go
+        on d (1 - exp(-tau / s)) below where the keyframes put them, s = LANDING_STOP_S,
+        d = v s (at most LANDING_CARRY_LEG of the leg, stopping sooner), so they leave
+        the ground at its speed and slow by the same share every frame; the next move, or
+        the recovery to standing, rises out of it (issue 16: a fast jump's landing lost
+        75 % of its speed in a frame, and carried on into the rise it sprang back up).
+        On one foot (a leap, a hop) the other leg, still in the air, would go through the
+        ground: the fall is absorbed within the landing state and gone by its end, the
+        offset v tau (1 - tau / T)^2 (v at contact, 0 at T, at most LANDING_CARRY_LEG of
+        the leg down: T shorter), the free foot's way down left to the next state."""
+        assert draft.root is not None                # the behaviours placed the hips
+        fall, span = self._carry()
+        tau = t - self.touchdown[1] if self.touchdown is not None else 0.0
         if span <= 0 or not 0.0 < tau < span:
             return draft.root
-        dy = fall * tau * (1.0 - tau / span) ** 2
+        if math.isinf(span):
+            deep = LANDING_CARRY_LEG * self.skeleton.leg_length(self.support)
+            depth = max(-deep, min(deep, fall * LANDING_STOP_S))
+            stop = depth / fall if abs(fall) > 1e-9 else LANDING_STOP_S
+            dy = depth * (1.0 - math.exp(-tau / max(stop, 1e-9)))
+        else:
+            dy = fall * tau * (1.0 - tau / span) ** 2
         return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
 
     def landing_x(self, t: float) -> float:

@@ -281,12 +281,20 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
     com = draft.relative_com()
     end = (root_x + com[0], root_y + com[1])
     apex = flight_apex(run, i)
-    # the CoM lands short of where the keyframe put it (the feet reach ahead): the flight
-    # keeps its shape, peaking as far through it as it did (so it falls as fast)
-    was = end[0] - rest_offset(run, key, down) + rest_offset(run, keyed, down)
-    if abs(was - pose.com[0]) > 1e-6:
-        apex = (pose.com[0] + (apex[0] - pose.com[0]) * (end[0] - pose.com[0])
-                / (was - pose.com[0]), apex[1])
+    if feet_clear_apex(run, i) and abs(run.span) > 1e-6:
+        # the flight peaks as far through it as the drawn apex is through the doodle: the
+        # wind-up carries the CoM ahead of the feet (54 px of a 120 px jump), and peaking
+        # at the apex's own x peaked it at the clamp, a quarter of the way, the hips
+        # rising 72 px in a frame and the governor slowing the whole jump x2.2 (issue 16)
+        u = (run.motion.apex[0] - run.motion.start[0]) / run.span
+        apex = (float(pose.com[0]) + u * (end[0] - float(pose.com[0])), apex[1])
+    else:
+        # the CoM lands short of where the keyframe put it (the feet reach ahead): the
+        # flight keeps its shape, peaking as far through it as it did (so it falls as fast)
+        was = end[0] - rest_offset(run, key, down) + rest_offset(run, keyed, down)
+        if abs(was - pose.com[0]) > 1e-6:
+            apex = (pose.com[0] + (apex[0] - pose.com[0]) * (end[0] - pose.com[0])
+                    / (was - pose.com[0]), apex[1])
     t0, t1, margin = run.bounds[i][0], run.bounds[last][1], run.param("apex_margin_px", 8.0)
     plan = plan_flight(t0, t1, tuple(pose.com), end, apex, margin)
     if feet_clear_apex(run, i):    # the CoM that far above the drawn apex as the body at
