@@ -5,7 +5,7 @@ The hop: drawn in 0.45 s (tuning 072) its free foot came down from tucked behind
 the other at 19, 36 and 38 px a frame in FOLLOWTHROUGH's three frames: it was still 80 px
 behind and 40 px up when the landing ended. Now the free knee swings forward on the way
 down, the foot lands near under the hips, held clear of the ground in the crouch, and
-only steps down (keyframes.yaml hop_descent, hop_landing and the backward ones). Measured
+only steps down (keyframes.yaml hop_coming_down, hop_landing and the backward ones). Measured
 here: the free foot's largest move in a 60 fps frame as it comes down after the landing
 (into FOLLOWTHROUGH, through it and onto the ground), as a share of the leg.
 

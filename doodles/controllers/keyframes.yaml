@@ -92,14 +92,15 @@ hop_anticipate: {pelvis: 25, head: -12, upper_arm_l: 40, upper_arm_r: -40, lower
 hop_launch: {pelvis: 8, upper_arm_l: 120, upper_arm_r: 100, lower_arm_l: 20, lower_arm_r: 20,
              thigh_r: 0, shin_r: 3, heel_r: 50, thigh_l: 20, shin_l: 95, heel_l: 35}
 hop_ascent: {base: hop_launch, thigh_r: 35, shin_r: 55, heel_r: 25}
-# ... coming down the free knee swings forward, the foot from tucked behind to under the
-# hips, so that it lands already near beside the other and only steps down in
-# FOLLOWTHROUGH (issue 16: left tucked 80 px behind and 40 px up, it came down in the
-# follow-through's three frames at 19-38 px a frame); in the landing's crouch it is held
-# clear of the ground (the absorb carries the hips 20-30 px lower than keyed: a foot
-# under 5 cm moving with them skates), knee up, toes not pointed down
-hop_descent: {base: hop_launch, upper_arm_l: 80, upper_arm_r: 70, thigh_r: 25, shin_r: 30, heel_r: 0,
-              thigh_l: 55, shin_l: 100, heel_l: 20}
+hop_descent: {base: hop_launch, upper_arm_l: 80, upper_arm_r: 70, thigh_r: 25, shin_r: 30, heel_r: 0}
+# the hop's DESCENT (hop_descent, the free foot still tucked behind, is the skip's): coming
+# down the free knee swings forward, the foot from tucked behind to under the hips, so that
+# it lands already near beside the other and only steps down in FOLLOWTHROUGH (issue 16:
+# left tucked 80 px behind and 40 px up, it came down in the follow-through's three frames
+# at 19-38 px a frame); in the landing's crouch it is held clear of the ground (the absorb
+# carries the hips 20-30 px lower than keyed: a foot under 5 cm moving with them skates),
+# knee up, toes not pointed down
+hop_coming_down: {base: hop_descent, thigh_l: 55, shin_l: 100, heel_l: 20}
 hop_landing: {base: hop_anticipate, thigh_l: 75, shin_l: 110, heel_l: 10}
 # hopping backwards (issue 16: the forward hop's lean, 21 degrees away from the travel,
 # and arms 75-80 px forward): the trunk upright, the hips over the heel, the arms reach
