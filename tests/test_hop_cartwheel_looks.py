@@ -108,10 +108,6 @@ def _cartwheel_skate(character, x0: float, x1: float, hat: float, loop_centre: b
     return check_frames("cartwheel", [m], frames, SCENE, character, FPS, timings).skate_frames
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "needs doodles/motion/synth/planning.py flight_apex (the lead's file this session): a "
-    "spinning flight with no loop centre (a help card's, a hand-made Motion) keeps the drawn "
-    "apex with no floor, so the star turns into the ground; the patch is in issue 16's note"))
 @pytest.mark.parametrize("name", CHARACTERS)
 def test_a_low_cartwheel_never_sweeps_a_foot_along_the_ground(name):
     """Every bundled character, each way, hats from 100 to 200 px (the cheat sheet's card is

@@ -29,7 +29,13 @@ from doodles.character.skeleton import LINK
 from doodles.motion.synth import planning
 from doodles.motion.synth.behaviours import BEHAVIOURS, Ctx, clamp_reach
 from doodles.motion.synth.body import SIDE_NAMES, SIDES, Body, Foot, clearance
-from doodles.motion.synth.contact import clear_arms, clear_floor, hold_low_feet, touched_down
+from doodles.motion.synth.contact import (
+    HOLD_FROM_LEG,
+    clear_arms,
+    clear_floor,
+    hold_low_feet,
+    touched_down,
+)
 from doodles.motion.synth.flight import FlightPlan
 from doodles.motion.synth.ik import site_of
 from doodles.motion.synth.interp import keyed_between, smoothstep
@@ -425,7 +431,25 @@ class ControllerRun:
             dy = depth * (1.0 - math.exp(-tau / max(stop, 1e-9)))
         else:
             dy = fall * tau * (1.0 - tau / span) ** 2
+            # ... and never carries the free foot down into the ground's HOLD_FROM_LEG band
+            # (a 150 px hop's free toe dipped to 4.7 px above the ground at 2 m/s)
+            dy = max(dy, -max(self._free_foot_room(draft), 0.0))
         return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
+
+    def _free_foot_room(self, draft: Draft) -> float:
+        """How far the hips can go down before a foot in the air, posed as keyed, comes
+        within HOLD_FROM_LEG of the leg of the ground (inf: no foot in the air)."""
+        assert draft.root is not None
+        room = math.inf
+        for side in SIDES:
+            if side in draft.sites:
+                continue
+            band = HOLD_FROM_LEG * self.skeleton.leg_length(side)
+            for joint in (f"heel_{side}", f"toe_{side}"):
+                rel = draft.relative(joint)
+                x = draft.root[0] + float(rel[0])
+                room = min(room, draft.root[1] + float(rel[1]) - self.ground(x) - band)
+        return room
 
     def landing_x(self, t: float) -> float:
         """Where the CoM is along the ground at time t after touch-down (thesis A.1 LANDING

@@ -381,19 +381,20 @@ def reach_for_landing(run: ControllerRun, i: int, last: int, pose: Pose,
 
 def flight_apex(run: ControllerRun, i: int) -> tuple[float, float]:
     """Where the flight from state i peaks (world, y up), before thesis A.1's raise: the
-    doodle's apex; for a spin with its loops' centre known, that centre (issue 16: the
-    body spins where the loops are drawn), but never so low that the tucked body would
-    touch the ground."""
+    doodle's apex; for a spin, its loops' centre if known (issue 16: the body spins where
+    the loops are drawn), else the apex, but never so low that the tucked body (or the
+    star) would touch the ground (a hand-made or help-card cartwheel, which has no loop
+    centre, turned its star into the ground under a hat lower than about 170 px)."""
     m = run.motion
     last = run.run_of(i, "flight")
     spins = [j for j in range(i, last + 1) if run.uses(j, "spin") is not None]
-    if not spins or m.centre is None:
+    if not spins:
         return m.apex[0], -m.apex[1]
     tuck = max(spins, key=lambda j: run.spec.states[j].fraction)
     draft = Draft(run.skeleton, run.kfs[tuck])
     radius = TUCK_MARGIN * body_radius(run.skeleton, draft.relative_joints(),
                                        draft.relative_com())
-    cx, cy = m.centre
+    cx, cy = m.apex if m.centre is None else m.centre
     return cx, max(-cy, run.ground(cx) + radius + run.param("apex_margin_px", 8.0))
 
 
