@@ -7,15 +7,16 @@ import math
 import numpy as np
 
 
-def decimate(start: int, end: int, step: int) -> np.ndarray:
+def decimate(start: int, end: int, step: int) -> list[int]:
     """Indices start, start+step, ..., always ending exactly at end."""
     if end <= start:
-        return np.array([start], dtype=np.int64)
+        return [start]
     step = max(1, step)
-    idx = np.arange(start, end, step, dtype=np.int64)
+    idx = list(range(start, end, step))
     if len(idx) > 1 and end - idx[-1] < step / 2:
-        idx = idx[:-1]             # no stub at the end: its direction would be noise
-    return np.append(idx, end)
+        idx.pop()                  # no stub at the end: its direction would be noise
+    idx.append(end)
+    return idx
 
 
 def path_length(xs: np.ndarray, ys: np.ndarray) -> float:
@@ -43,18 +44,34 @@ def undirected_angle_deg(dx: float, dy: float) -> float:
     return math.degrees(math.atan2(dy, dx)) % 180.0
 
 
-def self_intersects(xs: np.ndarray, ys: np.ndarray) -> bool:
-    """True if two non-neighbouring pieces of the polyline cross (proper crossings only)."""
+MAX_PAIRS = 4_000_000   # a pathological scribble: only this many pairs are looked at
+ALL_PAIRS_UP_TO = 64     # segments: fewer, and every pair is tested as it comes
+
+
+def self_intersects(xs: np.ndarray, ys: np.ndarray, max_pairs: int = MAX_PAIRS) -> bool:
+    """True if two non-neighbouring pieces of the polyline cross (proper crossings only).
+
+    Two pieces cross only where their bounding boxes meet, so on a long polyline only
+    those pairs are tested (found by a sweep along x): the same test on the same pairs,
+    without the n^2 / 2 pairs of the whole triangle (a loop's 270 points were 36,000
+    pairs and 3 ms, a point's worst). Beyond max_pairs pairs the answer has always been
+    read from an even sample of the pairs (in the triangle's order); that stays so.
+    """
     n = len(xs) - 1
     if n < 3:
         return False
+    xs, ys = np.asarray(xs, dtype=float), np.asarray(ys, dtype=float)
+    i, j = np.triu_indices(n, k=2) if n <= ALL_PAIRS_UP_TO else _candidates(xs, ys)
+    crossing = _cross(xs, ys, i, j)
+    pairs = (n - 1) * (n - 2) // 2                 # the triangle's pairs, j >= i + 2
+    if pairs <= max_pairs:
+        return bool(crossing.any())
+    return _sampled(i[crossing], j[crossing], n, pairs, max_pairs)
+
+
+def _cross(xs: np.ndarray, ys: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """For each pair of pieces (i, j), i < j: do they cross properly?"""
     ax, ay, bx, by = xs[:-1], ys[:-1], xs[1:], ys[1:]
-    i, j = np.triu_indices(n, k=2)
-    if len(i) == 0:
-        return False
-    if len(i) > 4_000_000:  # a pathological scribble: sample the pairs rather than stall
-        pick = np.linspace(0, len(i) - 1, 4_000_000).astype(np.int64)
-        i, j = i[pick], j[pick]
 
     def orient(px, py, qx, qy, rx, ry):
         return (qx - px) * (ry - py) - (qy - py) * (rx - px)
@@ -63,4 +80,108 @@ def self_intersects(xs: np.ndarray, ys: np.ndarray) -> bool:
     d2 = orient(ax[i], ay[i], bx[i], by[i], bx[j], by[j])
     d3 = orient(ax[j], ay[j], bx[j], by[j], ax[i], ay[i])
     d4 = orient(ax[j], ay[j], bx[j], by[j], bx[i], by[i])
-    return bool(np.any((d1 * d2 < 0) & (d3 * d4 < 0)))
+    return (d1 * d2 < 0) & (d3 * d4 < 0)
+
+
+BOX_MARGIN_PX = 1e-6     # boxes this close count as meeting (rounding: see _candidates)
+LINE_BIN_RAD = 1e-7      # pieces on one line to this much (direction)...
+LINE_BIN_PX = 1e-3       # ...and this much (offset) are tested together, boxes or not
+
+
+def _candidates(xs: np.ndarray, ys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The pairs of non-neighbouring pieces (i < j - 1) the crossing test can say yes to.
+
+    Exactly two kinds: pieces whose bounding boxes meet (a crossing lies in both), and
+    pieces on one straight line (samples of one input step lie on one line, to the last
+    bit: their orientations are rounding noise, which the test has always read, and may
+    read as a crossing wherever along the line the two pieces lie). For any other pair at
+    least one side test is certain (far from zero against its rounding error) and says
+    no. The pairs come sorted and without repeats.
+    """
+    n = len(xs) - 1
+    i1, j1 = _boxes_meet(xs, ys)
+    i2, j2 = _same_line(xs, ys)
+    code = np.unique(np.concatenate([i1 * n + j1, i2 * n + j2]))
+    return code // n, code % n
+
+
+def _pairs_within(keys: np.ndarray, lo: np.ndarray, hi: np.ndarray, order: np.ndarray
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """For each item p (keys sorted; order maps back), every item whose sorted position
+    is in [lo[p], hi[p]): the pairs (order[p], order[q]) as (smaller, larger)."""
+    counts = np.maximum(hi - lo, 0)
+    total = int(counts.sum())
+    first = np.repeat(np.arange(len(keys)), counts)
+    offsets = np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
+    a, b = order[first], order[np.repeat(lo, counts) + offsets]
+    return np.minimum(a, b), np.maximum(a, b)
+
+
+def _boxes_meet(xs: np.ndarray, ys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs of non-neighbouring pieces whose bounding boxes (grown by BOX_MARGIN_PX)
+    meet, by a sweep along x."""
+    x_lo = np.minimum(xs[:-1], xs[1:]) - BOX_MARGIN_PX
+    x_hi = np.maximum(xs[:-1], xs[1:]) + BOX_MARGIN_PX
+    y_lo = np.minimum(ys[:-1], ys[1:]) - BOX_MARGIN_PX
+    y_hi = np.maximum(ys[:-1], ys[1:]) + BOX_MARGIN_PX
+    order = np.argsort(x_lo, kind="stable")
+    starts = x_lo[order]
+    # each piece, in order of where it starts, against the later-starting pieces that
+    # start before it ends
+    pos = np.arange(len(order))
+    i, j = _pairs_within(starts, pos + 1, np.searchsorted(starts, x_hi[order], side="right"),
+                         order)
+    keep = (j - i >= 2) & (y_lo[i] <= y_hi[j]) & (y_lo[j] <= y_hi[i])
+    return i[keep], j[keep]
+
+
+def _same_line(xs: np.ndarray, ys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs of non-neighbouring pieces on (nearly) one straight line: binned by
+    direction (mod 180 degrees) and offset, neighbouring bins included."""
+    dx, dy = np.diff(xs), np.diff(ys)
+    length = np.hypot(dx, dy)
+    real = np.flatnonzero(length > 0)          # a piece of no length never crosses
+    theta = np.arctan2(dy[real], dx[real]) % np.pi
+    offset = (ys[:-1][real] * np.cos(theta) - xs[:-1][real] * np.sin(theta))
+    # a line at almost 180 degrees is also one at almost 0, its offset negated
+    wrap = (theta < 2 * LINE_BIN_RAD) | (theta > np.pi - 2 * LINE_BIN_RAD)
+    seg = np.concatenate([real, real[wrap]])
+    theta = np.concatenate([theta, np.where(theta[wrap] > 1.0, theta[wrap] - np.pi,
+                                            theta[wrap] + np.pi)])
+    offset = np.concatenate([offset, -offset[wrap]])
+    tb = np.floor(theta / LINE_BIN_RAD).astype(np.int64)
+    cb = np.floor(offset / LINE_BIN_PX).astype(np.int64)
+    span = int(cb.max() - cb.min()) + 3 if len(cb) else 3
+    key = (tb - (tb.min() if len(tb) else 0)) * span + (cb - (cb.min() if len(cb) else 0))
+    order = np.argsort(key, kind="stable")
+    keys = key[order]
+    i_all, j_all = [], []
+    for dt in (-1, 0, 1):
+        for dc in (-1, 0, 1):
+            want = keys + dt * span + dc
+            lo = np.searchsorted(keys, want, side="left")
+            hi = np.searchsorted(keys, want, side="right")
+            i, j = _pairs_within(keys, lo, hi, order)
+            i_all.append(seg[i])
+            j_all.append(seg[j])
+    i, j = np.concatenate(i_all), np.concatenate(j_all)
+    i, j = np.minimum(i, j), np.maximum(i, j)
+    keep = j - i >= 2
+    return i[keep], j[keep]
+
+
+def _sampled(i: np.ndarray, j: np.ndarray, n: int, pairs: int, max_pairs: int) -> bool:
+    """Is any of the pairs (i, j) among the even sample of the triangle's pairs that
+    np.linspace(0, pairs - 1, max_pairs).astype(int) picks?"""
+    if len(i) == 0:
+        return False
+    # position of (i, j) in np.triu_indices(n, k=2)'s order
+    pos = i * (n - 2) - i * (i - 1) // 2 + (j - i - 2)
+    step = (pairs - 1) / (max_pairs - 1)
+    guess = np.floor(pos / step).astype(np.int64)
+    for shift in (-1, 0, 1, 2):
+        k = np.clip(guess + shift, 0, max_pairs - 1)
+        picked = np.where(k == max_pairs - 1, pairs - 1, (k.astype(float) * step).astype(np.int64))
+        if np.any(picked == pos):
+            return True
+    return False

@@ -38,24 +38,51 @@ class Context:
         trim: leave out end_trim_px at the stroke's own ends, where a flick of the pen can
         turn the path round in a few pixels (3 px going back would add 100 degrees).
         """
-        sp = self.params.resample_spacing_px
         lo, hi = first.rs_start, last.rs_end
         if trim:
             lo, hi = self.track.trimmed(lo, hi, self.params)
+        return self._remember(("path", lo, hi), self._path, lo, hi)
+
+    def _path(self, lo: int, hi: int) -> tuple[np.ndarray, np.ndarray]:
+        sp = self.params.resample_spacing_px
         idx = decimate(lo, hi, max(1, int(round(self.params.linearity_step_px / sp))))
         xs, ys = self.track.xs, self.track.ys
-        return np.asarray([xs[i] for i in idx]), np.asarray([ys[i] for i in idx])
+        out = np.asarray([xs[i] for i in idx]), np.asarray([ys[i] for i in idx])
+        for a in out:
+            a.setflags(write=False)
+        return out
+
+    def _remember(self, key: tuple, compute: Callable, *args):
+        """compute(*args), kept by key: the parse asks about the same tokens again each
+        time a token comes (and the pen's samples never change once written; the
+        stroke's trimmed ends are in the key, see polyline). The oldest answers go."""
+        cache = self.track.geo_cache
+        if key in cache:
+            return cache[key]
+        value = cache[key] = compute(*args)
+        if len(cache) > GEO_CACHE:
+            del cache[next(iter(cache))]
+        return value
+
+    def _span(self, tokens: Sequence[Token], trim: bool) -> tuple[int, int]:
+        lo, hi = tokens[0].rs_start, tokens[-1].rs_end
+        return self.track.trimmed(lo, hi, self.params) if trim else (lo, hi)
 
     def turning(self, tokens: Sequence[Token]) -> float:
-        return signed_turning_deg(*self.polyline(tokens[0], tokens[-1], trim=True))
+        lo, hi = self._span(tokens, trim=True)
+        return self._remember(("turn", lo, hi), lambda: signed_turning_deg(
+            *self.polyline(tokens[0], tokens[-1], trim=True)))
 
     def smooth_turning(self, tokens: Sequence[Token]) -> float:
         """Turning without cusps: how far the path curls, not how often it reverses."""
-        return signed_turning_deg(*self.polyline(tokens[0], tokens[-1], trim=True),
-                                  cusp_deg=self.params.cusp_deg)
+        lo, hi = self._span(tokens, trim=True)
+        return self._remember(("smooth", lo, hi), lambda: signed_turning_deg(
+            *self.polyline(tokens[0], tokens[-1], trim=True), cusp_deg=self.params.cusp_deg))
 
     def crosses(self, tokens: Sequence[Token]) -> bool:
-        return self_intersects(*self.polyline(tokens[0], tokens[-1]))
+        lo, hi = self._span(tokens, trim=False)
+        return self._remember(("cross", lo, hi), lambda: self_intersects(
+            *self.polyline(tokens[0], tokens[-1])))
 
     def corner(self, i: int, arm_px: float, lo: int, hi: int) -> float:
         """The bend at sample i between arms arm_px long (clamped to [lo, hi])."""
@@ -88,6 +115,11 @@ class Context:
         """The longest stretch going straight along heading_deg (within flat_heading_deg),
         as a share of the tokens' whole path (a drag along the ground, not a curl), and
         the stretch's mean height."""
+        lo, hi = self._span(tokens, trim=False)
+        return self._remember(("flat", lo, hi, heading_deg), self._flat_share, tokens,
+                              heading_deg)
+
+    def _flat_share(self, tokens: Sequence[Token], heading_deg: float) -> tuple[float, float]:
         xs, ys = self.polyline(tokens[0], tokens[-1])
         dx, dy = np.diff(xs), np.diff(ys)
         steps = np.hypot(dx, dy)
@@ -119,6 +151,8 @@ def _bend(track: PenTrack, j: int, k: int, lo: int, hi: int) -> float:
     cos = max(-1.0, min(1.0, (ax * bx + ay * by) / (na * nb)))
     return math.degrees(math.acos(cos))
 
+
+GEO_CACHE = 256   # answers Context keeps (a few doodles' worth of token spans)
 
 Matcher = Callable[[Sequence[Token], Context], "Gesture | None"]
 Viable = Callable[[Sequence[Token], Context], bool]

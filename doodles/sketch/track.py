@@ -39,6 +39,7 @@ class PenTrack:
         self._need = 0.0               # path still to travel before the next sample
         self.finished = False          # pen-up has come
         self.token_cache: dict = {}    # tokens.make_token's last answers
+        self.geo_cache: dict = {}      # grammar.Context's last answers (turning, crossings...)
 
     def __len__(self) -> int:
         return len(self.xs)
