@@ -31,8 +31,23 @@ VERY_STRAIGHT = 0.97  # ...and this much: a ruler line
 CUSP_GROWTH = 1.2     # a cusp's bend hardly grows with wider arms (a curl's keeps growing)
 
 
-def _bend_deg(x: np.ndarray, y: np.ndarray, lo: int, hi: int, k: int) -> np.ndarray:
-    """Bend at every index of [lo, hi] with arms k samples long, clamped to the segment."""
+_SCALES: dict[tuple[int, int], np.ndarray] = {}
+
+
+def _scales(k_min: int, k_max: int) -> np.ndarray:
+    """The arm lengths (samples) a segment is searched at: four, evenly on a log scale."""
+    key = (k_min, k_max)
+    if key not in _SCALES:
+        if len(_SCALES) > 4096:
+            _SCALES.clear()
+        _SCALES[key] = np.array(sorted({int(v) for v in
+                                        np.geomspace(k_min, k_max, num=4).round()}))
+    return _SCALES[key]
+
+
+def _bend_deg(x: np.ndarray, y: np.ndarray, lo: int, hi: int, k) -> np.ndarray:
+    """Bend at every index of [lo, hi] with arms k samples long, clamped to the segment
+    (k: one length, or a column of them, one row of answers each)."""
     idx = np.arange(lo, hi + 1)
     back = np.maximum(idx - k, lo)
     ahead = np.minimum(idx + k, hi)
@@ -66,46 +81,46 @@ def corner_cuts(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int,
     d_max = max(params.corner_d_max_px, params.corner_d_max_ratio * seg_len)
     k_max = max(k_min, int(round(d_max / sp)))
     bend_limit = 180.0 - params.corner_alpha_max_deg    # inscribed angle <= alpha_max
-    best = np.zeros(n)
-    both = np.zeros(n)
-    foot = np.zeros(n)
+    ks = _scales(k_min, k_max)
     idx = np.arange(lo, hi + 1)
-    for k in sorted({int(v) for v in np.geomspace(k_min, k_max, num=4).round()}):
-        bend, na, nb = _bend_deg(x, y, lo, hi, k)
-        wide, wa, wb = _bend_deg(x, y, lo, hi, 3 * k)
-        real = (na >= k_min * sp * 0.8) & (nb >= k_min * sp * 0.8)
-        # path lengths of the arms, which the segment's ends may cut short
-        small_back, small_ahead = idx - np.maximum(idx - k, lo), np.minimum(idx + k, hi) - idx
-        wide_back, wide_ahead = idx - np.maximum(idx - 3 * k, lo), np.minimum(idx + 3 * k, hi) - idx
-        # a smooth curve bends in proportion to the path it spans, a corner does not:
-        # allow the wide bend only part of the growth a curve would show
-        growth = (wide_back + wide_ahead) / np.maximum(small_back + small_ahead, 1)
-        concentrated = wide <= bend * (1.0 + (growth - 1.0) * (1.0 - CONCENTRATION))
-        # a corner joins at least one straight arm; a tight curl (loop top) has none
-        back_straight = wa >= STRAIGHT_ARM * wide_back * sp
-        ahead_straight = wb >= STRAIGHT_ARM * wide_ahead * sp
-        shaped = real & concentrated
-        # a reversal that wider arms see no more of is a cusp, even between wobbly arms
-        cusp = shaped & (bend >= params.corner_cusp_deg) & (wide <= CUSP_GROWTH * bend)
-        good = (shaped & (back_straight | ahead_straight) & (bend >= bend_limit)) | cusp
-        # two ruler-straight arms meeting: a corner however fast it was drawn and however
-        # shallow (a line along the ground meeting a step's climb, a hat's corner); the
-        # speed test and alpha_max are for corners on curves
-        ruled = ((wa >= VERY_STRAIGHT * wide_back * sp) & (wb >= VERY_STRAIGHT * wide_ahead * sp)
-                 & (wide_back >= 2 * k) & (wide_ahead >= 2 * k)
-                 & shaped & (bend >= params.corner_ruled_min_deg))
-        best = np.maximum(best, np.where(good | ruled, bend, 0.0))
-        both = np.maximum(both, np.where(ruled, bend, 0.0))
-        # a footfall: the pen comes down to the ground and (nearly) stops before it goes
-        # on along it, or stops on the ground before it climbs; the bend may be shallow
-        # (a gentle fall into a line, thesis Figure 6.16) but the stop is unmistakable
-        lands, fall, climb = _lands(x, y, idx, idx - small_back, idx + small_ahead, bend, params)
-        # ...off a bump at least corner_footfall_drop_px tall (the segment's end is its top)
-        drop = params.corner_footfall_drop_px
-        tall = ((fall & (y[lo] - y[idx] >= drop) & (rise >= drop))
-                | (climb & (y[hi] - y[idx] >= drop)))
-        footfall = shaped & (back_straight | ahead_straight) & lands & tall
-        foot = np.maximum(foot, np.where(footfall, bend, 0.0))
+    # every scale at once, one row each (the same arithmetic, element by element, as one
+    # scale at a time): arms k and 3k
+    k = ks[:, None]
+    bend, na, nb = _bend_deg(x, y, lo, hi, k)
+    wide, wa, wb = _bend_deg(x, y, lo, hi, 3 * k)
+    real = (na >= k_min * sp * 0.8) & (nb >= k_min * sp * 0.8)
+    # path lengths of the arms, which the segment's ends may cut short
+    small_back, small_ahead = idx - np.maximum(idx - k, lo), np.minimum(idx + k, hi) - idx
+    wide_back, wide_ahead = idx - np.maximum(idx - 3 * k, lo), np.minimum(idx + 3 * k, hi) - idx
+    # a smooth curve bends in proportion to the path it spans, a corner does not:
+    # allow the wide bend only part of the growth a curve would show
+    growth = (wide_back + wide_ahead) / np.maximum(small_back + small_ahead, 1)
+    concentrated = wide <= bend * (1.0 + (growth - 1.0) * (1.0 - CONCENTRATION))
+    # a corner joins at least one straight arm; a tight curl (loop top) has none
+    back_straight = wa >= STRAIGHT_ARM * wide_back * sp
+    ahead_straight = wb >= STRAIGHT_ARM * wide_ahead * sp
+    shaped = real & concentrated
+    # a reversal that wider arms see no more of is a cusp, even between wobbly arms
+    cusp = shaped & (bend >= params.corner_cusp_deg) & (wide <= CUSP_GROWTH * bend)
+    good = (shaped & (back_straight | ahead_straight) & (bend >= bend_limit)) | cusp
+    # two ruler-straight arms meeting: a corner however fast it was drawn and however
+    # shallow (a line along the ground meeting a step's climb, a hat's corner); the
+    # speed test and alpha_max are for corners on curves
+    ruled = ((wa >= VERY_STRAIGHT * wide_back * sp) & (wb >= VERY_STRAIGHT * wide_ahead * sp)
+             & (wide_back >= 2 * k) & (wide_ahead >= 2 * k)
+             & shaped & (bend >= params.corner_ruled_min_deg))
+    best = np.maximum(0.0, np.where(good | ruled, bend, 0.0).max(axis=0))
+    both = np.maximum(0.0, np.where(ruled, bend, 0.0).max(axis=0))
+    # a footfall: the pen comes down to the ground and (nearly) stops before it goes
+    # on along it, or stops on the ground before it climbs; the bend may be shallow
+    # (a gentle fall into a line, thesis Figure 6.16) but the stop is unmistakable
+    lands, fall, climb = _lands(x, y, idx, idx - small_back, idx + small_ahead, bend, params)
+    # ...off a bump at least corner_footfall_drop_px tall (the segment's end is its top)
+    drop = params.corner_footfall_drop_px
+    tall = ((fall & (y[lo] - y[idx] >= drop) & (rise >= drop))
+            | (climb & (y[hi] - y[idx] >= drop)))
+    footfall = shaped & (back_straight | ahead_straight) & lands & tall
+    foot = np.maximum(0.0, np.where(footfall, bend, 0.0).max(axis=0))
     return _pick(best, both, foot, x, y, t, lo, hi, k_max, params)
 
 
