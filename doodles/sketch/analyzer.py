@@ -88,6 +88,7 @@ class TokenBuilder:
 
     def _close(self, s: int, e: int) -> list[Token]:
         tr = self.track
+        tr.work += e - s + 1
         lo = max(s, e - 100_000)   # guard: corner search on one huge segment stays linear
         x = np.asarray(tr.xs[s:e + 1])
         y = np.asarray(tr.ys[s:e + 1])

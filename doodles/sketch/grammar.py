@@ -55,11 +55,15 @@ class Context:
     def _remember(self, key: tuple, compute: Callable, *args):
         """compute(*args), kept by key: the parse asks about the same tokens again each
         time a token comes (and the pen's samples never change once written; the
-        stroke's trimmed ends are in the key, see polyline). The oldest answers go."""
+        stroke's trimmed ends are in the key, see polyline). The least recently used
+        answers go."""
         cache = self.track.geo_cache
         if key in cache:
-            return cache[key]
+            value = cache[key] = cache.pop(key)      # the most recently used go last
+            return value
         value = cache[key] = compute(*args)
+        self.track.measures += 1
+        self.track.work += key[2] - key[1] + 1
         if len(cache) > GEO_CACHE:
             del cache[next(iter(cache))]
         return value
@@ -152,7 +156,7 @@ def _bend(track: PenTrack, j: int, k: int, lo: int, hi: int) -> float:
     return math.degrees(math.acos(cos))
 
 
-GEO_CACHE = 256   # answers Context keeps (a few doodles' worth of token spans)
+GEO_CACHE = 4096  # answers Context keeps: a 60-loop doodle's parts, a few of each
 
 Matcher = Callable[[Sequence[Token], Context], "Gesture | None"]
 Viable = Callable[[Sequence[Token], Context], bool]

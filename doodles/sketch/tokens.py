@@ -40,6 +40,8 @@ def make_token(track: PenTrack, s: int, e: int, params: SketchParams,
     if key in cache:
         return cache[key]
     token = _label(track, s, e, params, flat)
+    track.measures += 1
+    track.work += e - s + 1
     cache[key] = token
     if len(cache) > 64:
         del cache[next(iter(cache))]

@@ -40,6 +40,12 @@ class PenTrack:
         self.finished = False          # pen-up has come
         self.token_cache: dict = {}    # tokens.make_token's last answers
         self.geo_cache: dict = {}      # grammar.Context's last answers (turning, crossings...)
+        # the rules analyser's work, a count no other program can disturb (bench/analysis.py,
+        # tests/test_rules_cost.py): samples measured (a closing segment's corner search and
+        # pieces, each token labelled, each grammar measurement of a token span), and how
+        # many measurements (labels and grammar answers) were made rather than remembered
+        self.work = 0
+        self.measures = 0
 
     def __len__(self) -> int:
         return len(self.xs)
