@@ -9,8 +9,11 @@ the drawing range), point by point into the incremental Analyzer, for
 (1.0 means the cost per point does not grow: linear time), and the worst single point
 (the longest one add() call took, each point timed as the best of its runs: this machine
 is shared, and a point another program interrupted once says nothing of the analyser),
-and for the parse analyser the most span measurements one point made (its unit of work,
-bounded by span_parse.ParseAnalyzer.WORK_PER_POINT plus one event's). A scribble (a
+and the most work one point made, in the analyser's own units (the parse analyser's span
+measurements, bounded by span_parse.ParseAnalyzer.WORK_PER_POINT plus one event's; the
+rules analyser's samples measured and measurements made). Each figure is given in wall
+time and in CPU time (time.process_time: what the shared cores' other programs took
+is not in it). A scribble (a
 random walk in whole pixels, the kind of stroke that used to cost the rules 70-110 ms
 for one point) is timed the same way. A figure, not a test: this machine is shared and
 noisy, so it is printed, never asserted.
@@ -28,6 +31,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 import dataclasses  # noqa: E402
+from dataclasses import dataclass  # noqa: E402
 
 import numpy as np  # noqa: E402
 
@@ -83,39 +87,72 @@ def scribble(n: int, seed: int = 14) -> list[list[float]]:
     return out
 
 
-def time_per_point(points: list[list[float]], repeat: int, sketch) -> tuple[float, float, int, int]:
-    """Best-of-repeat microseconds per point; the worst single point (ms), each point
-    timed as the best of its repeat runs (a point another program's work interrupted
-    once is not the analyser's worst; one that is slow every time is); gestures; the most
-    span measurements one point made (the parse analyser's unit of work, a count that no
-    other program can disturb; 0 for the rules)."""
-    best = float("inf")
+@dataclass
+class Timing:
+    us: float            # best-of-repeat wall time per point (us)
+    cpu_us: float        # ...and CPU time (time.process_time: what another program's
+                         # turn on the shared cores does not add)
+    worst_ms: float      # the worst single point, each timed as the best of its runs
+    worst_cpu_ms: float  # ...in CPU time
+    gestures: int
+    work: str            # the most work one point made, in the analyser's own units
+
+
+def time_per_point(points: list[list[float]], repeat: int, sketch) -> Timing:
+    """Best-of-repeat microseconds per point, wall and CPU; the worst single point (ms),
+    each point timed as the best of its repeat runs (a point another program's work
+    interrupted once is not the analyser's worst; one that is slow every time is);
+    gestures; the most work one point made (a count no other program can disturb: the
+    parse analyser's span measurements, the rules analyser's samples measured and
+    measurements made, PenTrack.work and .measures)."""
+    best = best_cpu = float("inf")
     found = 0
-    clock = time.perf_counter
+    wall, cpu = time.perf_counter, time.process_time
     each = np.full(len(points) + 1, np.inf)
-    most_work = 0
+    each_cpu = np.full(len(points) + 1, np.inf)
+    most_spans = most_samples = most_measures = 0
     for _ in range(repeat):
         analyzer = Analyzer(sketch)
         parser = getattr(analyzer, "parser", None)
-        start = clock()
+        track = analyzer.track
+        start, start_cpu = wall(), cpu()
         times = np.empty(len(points) + 1)
+        times_cpu = np.empty(len(points) + 1)
         for k, (x, y, t) in enumerate(points):
-            before = clock()
-            work = parser.work if parser is not None else 0
+            spans = parser.work if parser is not None else 0
+            samples, measures = getattr(track, "work", 0), getattr(track, "measures", 0)
+            before, before_cpu = wall(), cpu()
             found += len(analyzer.add(x, y, t))
-            times[k] = clock() - before
+            times_cpu[k] = cpu() - before_cpu
+            times[k] = wall() - before
             if parser is not None:
-                most_work = max(most_work, parser.work - work)
-        before = clock()
+                most_spans = max(most_spans, parser.work - spans)
+            most_samples = max(most_samples, getattr(track, "work", 0) - samples)
+            most_measures = max(most_measures, getattr(track, "measures", 0) - measures)
+        before, before_cpu = wall(), cpu()
         found += len(analyzer.finish())
-        times[-1] = clock() - before
-        best = min(best, clock() - start)
+        times_cpu[-1] = cpu() - before_cpu
+        times[-1] = wall() - before
+        best = min(best, wall() - start)
+        best_cpu = min(best_cpu, cpu() - start_cpu)
         each = np.minimum(each, times)
-    return best / len(points) * 1e6, float(each.max()) * 1e3, found // repeat, most_work
+        each_cpu = np.minimum(each_cpu, times_cpu)
+    if parser is not None:
+        work = f"most span measurements in one point {most_spans}"
+    elif most_samples:
+        work = (f"most work in one point: {most_samples} samples measured, "
+                f"{most_measures} measurements")
+    else:
+        work = ""
+    return Timing(best / len(points) * 1e6, best_cpu / len(points) * 1e6,
+                  float(each.max()) * 1e3, float(each_cpu.max()) * 1e3, found // repeat, work)
 
 
-def work_text(work: int) -> str:
-    return f", most span measurements in one point {work}" if work else ""
+def timing_text(label: str, timing: Timing) -> str:
+    work = f"; {timing.work}" if timing.work else ""
+    return (f"{label}: {timing.us:6.1f} us per point (CPU {timing.cpu_us:6.1f}), worst point "
+            f"{timing.worst_ms:6.2f} ms (CPU {timing.worst_cpu_ms:5.2f}) "
+            f"({timing.gestures} gestures{work})")
 
 
 def main(argv=None) -> int:
@@ -130,16 +167,13 @@ def main(argv=None) -> int:
     source = corpus_doodles()
     results = {}
     for n in (10_000, 100_000):
-        us, worst, gestures, work = time_per_point(stroke_of(n, source),
-                                                   args.repeat if n <= 10_000 else 2, sketch)
-        results[n] = us
-        print(f"{n:>7,} points: {us:6.1f} us per point, worst point {worst:6.2f} ms "
-              f"({gestures} gestures{work_text(work)})")
-    print(f"growth 10k -> 100k: {results[100_000] / results[10_000]:.2f}x per point "
-          f"(1.00 = linear)")
-    us, worst, gestures, work = time_per_point(scribble(10_000), args.repeat, sketch)
-    print(f"scribble 10,000 points: {us:6.1f} us per point, worst point {worst:6.2f} ms "
-          f"({gestures} gestures{work_text(work)})")
+        timing = time_per_point(stroke_of(n, source), args.repeat if n <= 10_000 else 2, sketch)
+        results[n] = timing
+        print(timing_text(f"{n:>7,} points", timing))
+    print(f"growth 10k -> 100k: {results[100_000].us / results[10_000].us:.2f}x per point "
+          f"(CPU {results[100_000].cpu_us / results[10_000].cpu_us:.2f}x; 1.00 = linear)")
+    print(timing_text("scribble 10,000 points", time_per_point(scribble(10_000), args.repeat,
+                                                                sketch)))
     return 0
 
 

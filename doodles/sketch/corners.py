@@ -84,10 +84,12 @@ def corner_cuts(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int,
     ks = _scales(k_min, k_max)
     idx = np.arange(lo, hi + 1)
     # every scale at once, one row each (the same arithmetic, element by element, as one
-    # scale at a time): arms k and 3k
+    # scale at a time): arms k, and 3k below them
     k = ks[:, None]
-    bend, na, nb = _bend_deg(x, y, lo, hi, k)
-    wide, wa, wb = _bend_deg(x, y, lo, hi, 3 * k)
+    rows = len(ks)
+    bends, arms_back, arms_ahead = _bend_deg(x, y, lo, hi, np.concatenate([k, 3 * k]))
+    bend, na, nb = bends[:rows], arms_back[:rows], arms_ahead[:rows]
+    wide, wa, wb = bends[rows:], arms_back[rows:], arms_ahead[rows:]
     real = (na >= k_min * sp * 0.8) & (nb >= k_min * sp * 0.8)
     # path lengths of the arms, which the segment's ends may cut short
     small_back, small_ahead = idx - np.maximum(idx - k, lo), np.minimum(idx + k, hi) - idx

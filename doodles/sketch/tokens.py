@@ -61,6 +61,7 @@ def _label(track: PenTrack, s: int, e: int, params: SketchParams, flat: bool) ->
     dx, dy = x[e] - x[s], y[e] - y[s]
     chord = math.hypot(dx, dy)
     length = path_length(xs, ys)
+    offset = _max_offset(track, s, e)
     lo, hi = track.trimmed(s, e, params)   # a flick at pen-down or pen-up turns nothing
     if (lo, hi) != (s, e):
         trimmed = decimate(lo, hi, step)
@@ -70,22 +71,22 @@ def _label(track: PenTrack, s: int, e: int, params: SketchParams, flat: bool) ->
         turning = signed_turning_deg(xs, ys)
     straight = chord > 0 and (
         length / chord <= params.linear_ratio_max
-        or _max_offset(track, s, e) <= max(params.linear_offset_px,
+        or offset <= max(params.linear_offset_px,
                                            params.linear_offset_ratio * chord))
     if not straight and chord > 0 and abs(turning) <= params.straight_turn_max_deg:
         # a wobbly line is long and never quite straight, but it does not turn: a curve's
         # half turns 45 degrees or more
-        straight = _max_offset(track, s, e) <= params.straight_turn_offset_ratio * chord
+        straight = offset <= params.straight_turn_offset_ratio * chord
     if not straight and chord > 0 and _slope_bin(undirected_angle_deg(dx, dy), params) == "h":
         # a flat piece that stays near its chord is a line along the ground, however it
         # wobbles (a low arc's half strays 13 % or more)
-        straight = _max_offset(track, s, e) <= max(params.flat_offset_px,
+        straight = offset <= max(params.flat_offset_px,
                                                    params.flat_offset_ratio * chord)
     if flat and chord > 0:
         # flat pieces merged back: one line however the tremor lengthened it, unless they
         # bulge away from their common chord (a low, long arc's two halves)
         straight = _slope_bin(undirected_angle_deg(dx, dy), params) == "h" and (
-            _max_offset(track, s, e) <= max(params.flat_merge_offset_px,
+            offset <= max(params.flat_merge_offset_px,
                                             params.flat_merge_offset_ratio * chord))
     if straight:
         theta = undirected_angle_deg(dx, dy)
@@ -100,7 +101,7 @@ def _label(track: PenTrack, s: int, e: int, params: SketchParams, flat: bool) ->
                  start=track.raw[s], end=track.raw[e], x0=x[s], y0=y[s], x1=x[e], y1=y[e],
                  length_px=length, entry_dx=x[lead] - x[s],
                  ratio=length / chord if chord > 0 else float("inf"),
-                 offset_px=_max_offset(track, s, e), bow=abs(bow), bow_left=bow,
+                 offset_px=offset, bow=abs(bow), bow_left=bow,
                  rs_start=s, rs_end=e)
 
 

@@ -105,10 +105,14 @@ class PenTrack:
         rested = dt > self.p.pause_s   # the pen sat at a, then moved: the rest goes first
         made = 0
         along = self._need
+        xs, ys, ts, raw, gap = self.xs, self.ys, self.ts, self.raw, self.gap   # as _emit
         while along <= dist:
             f = along / dist
-            t = bt if rested else at + f * dt
-            self._emit(ax + f * (bx - ax), ay + f * (by - ay), t, ai if f < 0.5 else bi, dist)
+            xs.append(ax + f * (bx - ax))
+            ys.append(ay + f * (by - ay))
+            ts.append(bt if rested else at + f * dt)
+            raw.append(ai if f < 0.5 else bi)
+            gap.append(dist)
             made += 1
             along += spacing
         self._need = min(along - dist, self.p.resample_spacing_px)
