@@ -49,8 +49,13 @@ def _bend_deg(x: np.ndarray, y: np.ndarray, lo: int, hi: int, k) -> np.ndarray:
     """Bend at every index of [lo, hi] with arms k samples long, clamped to the segment
     (k: one length, or a column of them, one row of answers each)."""
     idx = np.arange(lo, hi + 1)
-    back = np.maximum(idx - k, lo)
-    ahead = np.minimum(idx + k, hi)
+    return _bend_at(x, y, idx, np.maximum(idx - k, lo), np.minimum(idx + k, hi))
+
+
+def _bend_at(x: np.ndarray, y: np.ndarray, idx: np.ndarray, back: np.ndarray,
+             ahead: np.ndarray) -> np.ndarray:
+    """Bend at the samples idx between the arms to back and to ahead (and the arms'
+    lengths)."""
     ax, ay = x[idx] - x[back], y[idx] - y[back]
     bx, by = x[ahead] - x[idx], y[ahead] - y[idx]
     na, nb = np.hypot(ax, ay), np.hypot(bx, by)
@@ -58,6 +63,48 @@ def _bend_deg(x: np.ndarray, y: np.ndarray, lo: int, hi: int, k) -> np.ndarray:
     cos = np.where(ok, (ax * bx + ay * by) / np.where(ok, na * nb, 1.0), 1.0)
     bend = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
     return np.where(ok, bend, 0.0), na, nb
+
+
+class _Frame:
+    """What corner_cuts measures against that depends only on the segment's extent and
+    arm lengths, not on its samples: the arms' indices and path lengths, clamped to the
+    segment, and the limits made from them. Segments of the same length share one."""
+
+    def __init__(self, lo: int, hi: int, ks: np.ndarray, sp: float) -> None:
+        idx = np.arange(lo, hi + 1)
+        k = ks[:, None]
+        both = np.concatenate([k, 3 * k])       # arms k, and 3k below them
+        self.idx = idx
+        self.back, self.ahead = np.maximum(idx - both, lo), np.minimum(idx + both, hi)
+        # path lengths of the arms, which the segment's ends may cut short
+        small_back, small_ahead = idx - np.maximum(idx - k, lo), np.minimum(idx + k, hi) - idx
+        wide_back = idx - np.maximum(idx - 3 * k, lo)
+        wide_ahead = np.minimum(idx + 3 * k, hi) - idx
+        # a smooth curve bends in proportion to the path it spans, a corner does not:
+        # allow the wide bend only part of the growth a curve would show
+        growth = (wide_back + wide_ahead) / np.maximum(small_back + small_ahead, 1)
+        self.allowed_growth = 1.0 + (growth - 1.0) * (1.0 - CONCENTRATION)
+        self.straight_back = STRAIGHT_ARM * wide_back * sp
+        self.straight_ahead = STRAIGHT_ARM * wide_ahead * sp
+        self.ruler_back = VERY_STRAIGHT * wide_back * sp
+        self.ruler_ahead = VERY_STRAIGHT * wide_ahead * sp
+        self.long_arms = (wide_back >= 2 * k) & (wide_ahead >= 2 * k)
+        self.before, self.after = idx - small_back, idx + small_ahead
+        for value in vars(self).values():
+            value.setflags(write=False)
+
+
+_FRAMES: dict[tuple, _Frame] = {}
+
+
+def _frame(lo: int, hi: int, ks: np.ndarray, sp: float) -> _Frame:
+    key = (lo, hi, tuple(ks.tolist()), sp)
+    frame = _FRAMES.get(key)
+    if frame is None:
+        if len(_FRAMES) >= 512:
+            del _FRAMES[next(iter(_FRAMES))]
+        frame = _FRAMES[key] = _Frame(lo, hi, ks, sp)
+    return frame
 
 
 def corner_indices(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int,
@@ -82,25 +129,19 @@ def corner_cuts(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int,
     k_max = max(k_min, int(round(d_max / sp)))
     bend_limit = 180.0 - params.corner_alpha_max_deg    # inscribed angle <= alpha_max
     ks = _scales(k_min, k_max)
-    idx = np.arange(lo, hi + 1)
+    f = _frame(lo, hi, ks, sp)
+    idx = f.idx
     # every scale at once, one row each (the same arithmetic, element by element, as one
     # scale at a time): arms k, and 3k below them
-    k = ks[:, None]
     rows = len(ks)
-    bends, arms_back, arms_ahead = _bend_deg(x, y, lo, hi, np.concatenate([k, 3 * k]))
+    bends, arms_back, arms_ahead = _bend_at(x, y, idx, f.back, f.ahead)
     bend, na, nb = bends[:rows], arms_back[:rows], arms_ahead[:rows]
     wide, wa, wb = bends[rows:], arms_back[rows:], arms_ahead[rows:]
     real = (na >= k_min * sp * 0.8) & (nb >= k_min * sp * 0.8)
-    # path lengths of the arms, which the segment's ends may cut short
-    small_back, small_ahead = idx - np.maximum(idx - k, lo), np.minimum(idx + k, hi) - idx
-    wide_back, wide_ahead = idx - np.maximum(idx - 3 * k, lo), np.minimum(idx + 3 * k, hi) - idx
-    # a smooth curve bends in proportion to the path it spans, a corner does not:
-    # allow the wide bend only part of the growth a curve would show
-    growth = (wide_back + wide_ahead) / np.maximum(small_back + small_ahead, 1)
-    concentrated = wide <= bend * (1.0 + (growth - 1.0) * (1.0 - CONCENTRATION))
+    concentrated = wide <= bend * f.allowed_growth
     # a corner joins at least one straight arm; a tight curl (loop top) has none
-    back_straight = wa >= STRAIGHT_ARM * wide_back * sp
-    ahead_straight = wb >= STRAIGHT_ARM * wide_ahead * sp
+    back_straight = wa >= f.straight_back
+    ahead_straight = wb >= f.straight_ahead
     shaped = real & concentrated
     # a reversal that wider arms see no more of is a cusp, even between wobbly arms
     cusp = shaped & (bend >= params.corner_cusp_deg) & (wide <= CUSP_GROWTH * bend)
@@ -108,15 +149,14 @@ def corner_cuts(x: np.ndarray, y: np.ndarray, t: np.ndarray, lo: int, hi: int,
     # two ruler-straight arms meeting: a corner however fast it was drawn and however
     # shallow (a line along the ground meeting a step's climb, a hat's corner); the
     # speed test and alpha_max are for corners on curves
-    ruled = ((wa >= VERY_STRAIGHT * wide_back * sp) & (wb >= VERY_STRAIGHT * wide_ahead * sp)
-             & (wide_back >= 2 * k) & (wide_ahead >= 2 * k)
+    ruled = ((wa >= f.ruler_back) & (wb >= f.ruler_ahead) & f.long_arms
              & shaped & (bend >= params.corner_ruled_min_deg))
     best = np.maximum(0.0, np.where(good | ruled, bend, 0.0).max(axis=0))
     both = np.maximum(0.0, np.where(ruled, bend, 0.0).max(axis=0))
     # a footfall: the pen comes down to the ground and (nearly) stops before it goes
     # on along it, or stops on the ground before it climbs; the bend may be shallow
     # (a gentle fall into a line, thesis Figure 6.16) but the stop is unmistakable
-    lands, fall, climb = _lands(x, y, idx, idx - small_back, idx + small_ahead, bend, params)
+    lands, fall, climb = _lands(x, y, idx, f.before, f.after, bend, params)
     # ...off a bump at least corner_footfall_drop_px tall (the segment's end is its top)
     drop = params.corner_footfall_drop_px
     tall = ((fall & (y[lo] - y[idx] >= drop) & (rise >= drop))
@@ -132,13 +172,14 @@ def _pick(best: np.ndarray, both: np.ndarray, foot: np.ndarray, x, y, t, lo: int
     sp = params.resample_spacing_px
     edge = int(np.ceil(params.corner_min_part_px / sp))
     either = np.maximum(best, foot)
-    order = np.argsort(-either, kind="stable")
+    order = np.argsort(-either, kind="stable").tolist()
+    either, best, both = either.tolist(), best.tolist(), both.tolist()   # plain floats: quicker
     chosen: list[int] = []
     footfalls: set[int] = set()
     for j in order:
         if either[j] <= 0:
             break
-        i = lo + int(j)
+        i = lo + j
         if i - lo < edge or hi - i < edge:
             continue
         if any(abs(i - c) <= k_max for c in chosen):
