@@ -20,7 +20,12 @@ def decimate(start: int, end: int, step: int) -> list[int]:
 
 
 def path_length(xs: np.ndarray, ys: np.ndarray) -> float:
-    return float(np.hypot(np.diff(xs), np.diff(ys)).sum()) if len(xs) > 1 else 0.0
+    return float(np.hypot(_steps(xs), _steps(ys)).sum()) if len(xs) > 1 else 0.0
+
+
+def _steps(a: np.ndarray) -> np.ndarray:
+    """np.diff(a) for a 1-D array (the same subtraction, without np.diff's own checks)."""
+    return a[1:] - a[:-1]
 
 
 def signed_turning_deg(xs: np.ndarray, ys: np.ndarray, cusp_deg: float = 180.0) -> float:
@@ -28,7 +33,7 @@ def signed_turning_deg(xs: np.ndarray, ys: np.ndarray, cusp_deg: float = 180.0) 
 
     Turns sharper than cusp_deg at one vertex (the pen reversing) are left out.
     """
-    dx, dy = np.diff(xs), np.diff(ys)
+    dx, dy = _steps(xs), _steps(ys)
     keep = (dx != 0) | (dy != 0)
     dx, dy = dx[keep], dy[keep]
     if len(dx) < 2:

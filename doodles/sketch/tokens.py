@@ -61,7 +61,7 @@ def _label(track: PenTrack, s: int, e: int, params: SketchParams, flat: bool) ->
     dx, dy = x[e] - x[s], y[e] - y[s]
     chord = math.hypot(dx, dy)
     length = path_length(xs, ys)
-    offset = _max_offset(track, s, e)
+    offset, bow = _offset_and_bow(track, s, e)
     lo, hi = track.trimmed(s, e, params)   # a flick at pen-down or pen-up turns nothing
     if (lo, hi) != (s, e):
         trimmed = decimate(lo, hi, step)
@@ -71,8 +71,7 @@ def _label(track: PenTrack, s: int, e: int, params: SketchParams, flat: bool) ->
         turning = signed_turning_deg(xs, ys)
     straight = chord > 0 and (
         length / chord <= params.linear_ratio_max
-        or offset <= max(params.linear_offset_px,
-                                           params.linear_offset_ratio * chord))
+        or offset <= max(params.linear_offset_px, params.linear_offset_ratio * chord))
     if not straight and chord > 0 and abs(turning) <= params.straight_turn_max_deg:
         # a wobbly line is long and never quite straight, but it does not turn: a curve's
         # half turns 45 degrees or more
@@ -80,14 +79,12 @@ def _label(track: PenTrack, s: int, e: int, params: SketchParams, flat: bool) ->
     if not straight and chord > 0 and _slope_bin(undirected_angle_deg(dx, dy), params) == "h":
         # a flat piece that stays near its chord is a line along the ground, however it
         # wobbles (a low arc's half strays 13 % or more)
-        straight = offset <= max(params.flat_offset_px,
-                                                   params.flat_offset_ratio * chord)
+        straight = offset <= max(params.flat_offset_px, params.flat_offset_ratio * chord)
     if flat and chord > 0:
         # flat pieces merged back: one line however the tremor lengthened it, unless they
         # bulge away from their common chord (a low, long arc's two halves)
         straight = _slope_bin(undirected_angle_deg(dx, dy), params) == "h" and (
-            offset <= max(params.flat_merge_offset_px,
-                                            params.flat_merge_offset_ratio * chord))
+            offset <= max(params.flat_merge_offset_px, params.flat_merge_offset_ratio * chord))
     if straight:
         theta = undirected_angle_deg(dx, dy)
         kind = _slope_bin(theta, params)
@@ -95,7 +92,6 @@ def _label(track: PenTrack, s: int, e: int, params: SketchParams, flat: bool) ->
     else:
         kind = "b" if turning > 0 else "a"
         angle = turning
-    bow = _bow(track, s, e)
     lead = min(e, s + max(1, int(round(params.corner_d_min_px / params.resample_spacing_px))))
     return Token(kind=kind, angle_deg=angle, vdir="up" if dy > 0 else "down",
                  start=track.raw[s], end=track.raw[e], x0=x[s], y0=y[s], x1=x[e], y1=y[e],
@@ -105,33 +101,27 @@ def _label(track: PenTrack, s: int, e: int, params: SketchParams, flat: bool) ->
                  rs_start=s, rs_end=e)
 
 
-def _max_offset(track: PenTrack, s: int, e: int) -> float:
-    """Farthest distance of the samples s..e from their chord."""
-    x = np.asarray(track.xs[s:e + 1])
-    y = np.asarray(track.ys[s:e + 1])
-    dx, dy = x[-1] - x[0], y[-1] - y[0]
-    chord = math.hypot(dx, dy)
-    if chord == 0:
-        return 0.0
-    return float(np.abs((x - x[0]) * dy - (y - y[0]) * dx).max() / chord)
+def _offset_and_bow(track: PenTrack, s: int, e: int) -> tuple[float, float]:
+    """The farthest distance of the samples s..e from their chord, and how far the piece
+    bows from its chord, as a fraction of the chord (> 0 to the left).
 
-
-def _bow(track: PenTrack, s: int, e: int) -> float:
-    """How far the piece bows from its chord, as a fraction of the chord; > 0 to the left.
-
-    A least-squares fit of a parabola v = 4 b u (1 - u) in the chord's frame: tremor
-    averages out, where the farthest single sample would count it in full.
+    The bow is a least-squares fit of a parabola v = 4 b u (1 - u) in the chord's frame:
+    tremor averages out, where the farthest single sample would count it in full.
     """
     x = np.asarray(track.xs[s:e + 1])
     y = np.asarray(track.ys[s:e + 1])
     dx, dy = x[-1] - x[0], y[-1] - y[0]
+    chord = math.hypot(dx, dy)
     chord2 = dx * dx + dy * dy
+    rx, ry = x - x[0], y - y[0]
+    across = rx * dy - ry * dx           # the chord's length times each sample's offset
+    offset = 0.0 if chord == 0 else float(np.abs(across).max() / chord)
     if chord2 == 0:
-        return 0.0
-    u = ((x - x[0]) * dx + (y - y[0]) * dy) / chord2
-    v = ((x - x[0]) * dy - (y - y[0]) * dx) / chord2
+        return offset, 0.0
+    u = (rx * dx + ry * dy) / chord2
+    v = across / chord2
     w = 4.0 * u * (1.0 - u)
-    return -float((v * w).sum() / max(float((w * w).sum()), 1e-12))
+    return offset, -float((v * w).sum() / max(float((w * w).sum()), 1e-12))
 
 
 def _slope_bin(theta: float, params: SketchParams) -> str:
@@ -289,8 +279,9 @@ class TokenStream:
         """Thesis 4.2.3: a straight segment is cut where the pen came to a stop."""
         ts = self.track.ts
         edge = max(1, int(round(self.p.tiny_segment_px / self.p.resample_spacing_px)))
+        pause = self.p.pause_s
         cuts = [i for i in range(token.rs_start + edge, token.rs_end - edge + 1)
-                if ts[i] - ts[i - 1] >= self.p.pause_s]
+                if ts[i] - ts[i - 1] >= pause]
         if token.kind == "h":          # a shuffle's steps go along the ground
             cuts = sorted(set(cuts) | set(self._rests(token, edge)))
         cuts = [c for n, c in enumerate(cuts) if n == 0 or c - cuts[n - 1] >= edge]
