@@ -102,10 +102,22 @@ def test_crossing_test_pairs_grow_linearly_with_a_loop():
     for n in (150, 600, 2400):
         th = np.linspace(0, 9, n)
         xs, ys = 150 * np.cos(th) + 20 * th, 150 * np.sin(th)
-        i, j = _candidates(xs, ys)
+        i, j = _candidates(xs, ys, n * n)
         assert len(i) <= 8 * n, (n, len(i))
         assert bool(np.all(j - i >= 2))
         assert self_intersects(xs, ys) == every_pair(xs, ys)
+
+
+def test_a_ruler_line_and_a_loop_read_as_they_always_were():
+    """A long ruler-straight line (its pieces all on one line: every pair of them is a
+    candidate) then a loop: every pair is tested, as before."""
+    f = np.linspace(0, 1, 400)
+    a = np.linspace(0, 6.5, 40)
+    xs = np.concatenate([200 + 3000 * f, 3200 + 80 * np.sin(a)])
+    ys = np.concatenate([600 - 400 * f, 200 + 80 * (1 - np.cos(a))])
+    assert _candidates(xs, ys, len(xs) ** 2 // 8) is None
+    assert self_intersects(xs, ys) == every_pair(xs, ys)
+    assert self_intersects(xs, ys, 5000) == every_pair(xs, ys, 5000)
 
 
 def most_work(points) -> tuple[int, int, list]:

@@ -66,9 +66,16 @@ def self_intersects(xs: np.ndarray, ys: np.ndarray, max_pairs: int = MAX_PAIRS) 
     if n < 3:
         return False
     xs, ys = np.asarray(xs, dtype=float), np.asarray(ys, dtype=float)
-    i, j = np.triu_indices(n, k=2) if n <= ALL_PAIRS_UP_TO else _candidates(xs, ys)
-    crossing = _cross(xs, ys, i, j)
     pairs = (n - 1) * (n - 2) // 2                 # the triangle's pairs, j >= i + 2
+    some = None if n <= ALL_PAIRS_UP_TO else _candidates(xs, ys, pairs // 4)
+    if some is None:                               # every pair, as it always was
+        i, j = np.triu_indices(n, k=2)
+        if pairs > max_pairs:
+            pick = np.linspace(0, pairs - 1, max_pairs).astype(np.int64)
+            i, j = i[pick], j[pick]
+        return bool(_cross(xs, ys, i, j).any())
+    i, j = some
+    crossing = _cross(xs, ys, i, j)
     if pairs <= max_pairs:
         return bool(crossing.any())
     return _sampled(i[crossing], j[crossing], n, pairs, max_pairs)
@@ -93,82 +100,101 @@ LINE_BIN_RAD = 1e-7      # pieces on one line to this much (direction)...
 LINE_BIN_PX = 1e-3       # ...and this much (offset) are tested together, boxes or not
 
 
-def _candidates(xs: np.ndarray, ys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The pairs of non-neighbouring pieces (i < j - 1) the crossing test can say yes to.
+def _candidates(xs: np.ndarray, ys: np.ndarray, most: int
+                ) -> tuple[np.ndarray, np.ndarray] | None:
+    """The pairs of non-neighbouring pieces (i < j - 1) the crossing test can say yes to,
+    sorted, without repeats; None where they would be more than `most` (a ruler-straight
+    line: then every pair is tested, which costs no more).
 
     Exactly two kinds: pieces whose bounding boxes meet (a crossing lies in both), and
     pieces on one straight line (samples of one input step lie on one line, to the last
-    bit: their orientations are rounding noise, which the test has always read, and may
+    bit: their side tests are rounding noise, which the test has always read, and may
     read as a crossing wherever along the line the two pieces lie). For any other pair at
     least one side test is certain (far from zero against its rounding error) and says
-    no. The pairs come sorted and without repeats.
+    no.
     """
     n = len(xs) - 1
-    i1, j1 = _boxes_meet(xs, ys)
-    i2, j2 = _same_line(xs, ys)
-    code = np.unique(np.concatenate([i1 * n + j1, i2 * n + j2]))
+    boxes = _boxes_meet(xs, ys, most)
+    if boxes is None:
+        return None
+    line = _same_line(xs, ys, most - len(boxes[0]))
+    if line is None:
+        return None
+    code = np.unique(np.concatenate([boxes[0] * n + boxes[1], line[0] * n + line[1]]))
     return code // n, code % n
 
 
-def _pairs_within(keys: np.ndarray, lo: np.ndarray, hi: np.ndarray, order: np.ndarray
-                  ) -> tuple[np.ndarray, np.ndarray]:
-    """For each item p (keys sorted; order maps back), every item whose sorted position
-    is in [lo[p], hi[p]): the pairs (order[p], order[q]) as (smaller, larger)."""
+def _pairs_within(lo: np.ndarray, hi: np.ndarray, order: np.ndarray, most: int
+                  ) -> tuple[np.ndarray, np.ndarray] | None:
+    """For each item p of a sorted order, the items at sorted positions [lo[p], hi[p]):
+    the pairs (order[p], order[q]) as (smaller, larger); None if more than `most`."""
     counts = np.maximum(hi - lo, 0)
     total = int(counts.sum())
-    first = np.repeat(np.arange(len(keys)), counts)
+    if total > most:
+        return None
+    first = np.repeat(np.arange(len(order)), counts)
     offsets = np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
     a, b = order[first], order[np.repeat(lo, counts) + offsets]
     return np.minimum(a, b), np.maximum(a, b)
 
 
-def _boxes_meet(xs: np.ndarray, ys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _boxes_meet(xs: np.ndarray, ys: np.ndarray, most: int
+                ) -> tuple[np.ndarray, np.ndarray] | None:
     """Pairs of non-neighbouring pieces whose bounding boxes (grown by BOX_MARGIN_PX)
-    meet, by a sweep along x."""
-    x_lo = np.minimum(xs[:-1], xs[1:]) - BOX_MARGIN_PX
-    x_hi = np.maximum(xs[:-1], xs[1:]) + BOX_MARGIN_PX
-    y_lo = np.minimum(ys[:-1], ys[1:]) - BOX_MARGIN_PX
-    y_hi = np.maximum(ys[:-1], ys[1:]) + BOX_MARGIN_PX
-    order = np.argsort(x_lo, kind="stable")
-    starts = x_lo[order]
+    meet, by a sweep along the polyline's longer side (None: more than `most` to test)."""
+    lo_x = np.minimum(xs[:-1], xs[1:]) - BOX_MARGIN_PX
+    hi_x = np.maximum(xs[:-1], xs[1:]) + BOX_MARGIN_PX
+    lo_y = np.minimum(ys[:-1], ys[1:]) - BOX_MARGIN_PX
+    hi_y = np.maximum(ys[:-1], ys[1:]) + BOX_MARGIN_PX
+    if np.ptp(ys) > np.ptp(xs):
+        lo_x, hi_x, lo_y, hi_y = lo_y, hi_y, lo_x, hi_x
+    order = np.argsort(lo_x, kind="stable")
+    starts = lo_x[order]
     # each piece, in order of where it starts, against the later-starting pieces that
     # start before it ends
-    pos = np.arange(len(order))
-    i, j = _pairs_within(starts, pos + 1, np.searchsorted(starts, x_hi[order], side="right"),
-                         order)
-    keep = (j - i >= 2) & (y_lo[i] <= y_hi[j]) & (y_lo[j] <= y_hi[i])
+    found = _pairs_within(np.arange(1, len(order) + 1),
+                          np.searchsorted(starts, hi_x[order], side="right"), order, most)
+    if found is None:
+        return None
+    i, j = found
+    keep = (j - i >= 2) & (lo_y[i] <= hi_y[j]) & (lo_y[j] <= hi_y[i])
     return i[keep], j[keep]
 
 
-def _same_line(xs: np.ndarray, ys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _same_line(xs: np.ndarray, ys: np.ndarray, most: int
+               ) -> tuple[np.ndarray, np.ndarray] | None:
     """Pairs of non-neighbouring pieces on (nearly) one straight line: binned by
-    direction (mod 180 degrees) and offset, neighbouring bins included."""
-    dx, dy = np.diff(xs), np.diff(ys)
-    length = np.hypot(dx, dy)
-    real = np.flatnonzero(length > 0)          # a piece of no length never crosses
+    direction (mod 180 degrees) and offset, neighbouring bins included (None: more than
+    `most`)."""
+    dx, dy = xs[1:] - xs[:-1], ys[1:] - ys[:-1]
+    real = np.flatnonzero(np.hypot(dx, dy) > 0)   # a piece of no length never crosses
     theta = np.arctan2(dy[real], dx[real]) % np.pi
-    offset = (ys[:-1][real] * np.cos(theta) - xs[:-1][real] * np.sin(theta))
+    offset = ys[:-1][real] * np.cos(theta) - xs[:-1][real] * np.sin(theta)
     # a line at almost 180 degrees is also one at almost 0, its offset negated
     wrap = (theta < 2 * LINE_BIN_RAD) | (theta > np.pi - 2 * LINE_BIN_RAD)
     seg = np.concatenate([real, real[wrap]])
     theta = np.concatenate([theta, np.where(theta[wrap] > 1.0, theta[wrap] - np.pi,
                                             theta[wrap] + np.pi)])
     offset = np.concatenate([offset, -offset[wrap]])
+    if len(seg) == 0:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
     tb = np.floor(theta / LINE_BIN_RAD).astype(np.int64)
     cb = np.floor(offset / LINE_BIN_PX).astype(np.int64)
-    span = int(cb.max() - cb.min()) + 3 if len(cb) else 3
-    key = (tb - (tb.min() if len(tb) else 0)) * span + (cb - (cb.min() if len(cb) else 0))
+    span = int(cb.max() - cb.min()) + 3
+    key = (tb - tb.min()) * span + (cb - cb.min())
     order = np.argsort(key, kind="stable")
     keys = key[order]
+    bins = [(keys + dt * span + dc) for dt in (-1, 0, 1) for dc in (-1, 0, 1)]
+    bounds = [(np.searchsorted(keys, want, side="left"), np.searchsorted(keys, want, side="right"))
+              for want in bins]
+    if sum(int(np.maximum(hi - lo, 0).sum()) for lo, hi in bounds) > 2 * most:
+        return None                       # each pair is found from both its pieces
     i_all, j_all = [], []
-    for dt in (-1, 0, 1):
-        for dc in (-1, 0, 1):
-            want = keys + dt * span + dc
-            lo = np.searchsorted(keys, want, side="left")
-            hi = np.searchsorted(keys, want, side="right")
-            i, j = _pairs_within(keys, lo, hi, order)
-            i_all.append(seg[i])
-            j_all.append(seg[j])
+    for lo, hi in bounds:
+        found = _pairs_within(lo, hi, order, len(order) ** 2)
+        assert found is not None
+        i_all.append(seg[found[0]])
+        j_all.append(seg[found[1]])
     i, j = np.concatenate(i_all), np.concatenate(j_all)
     i, j = np.minimum(i, j), np.maximum(i, j)
     keep = j - i >= 2
