@@ -145,7 +145,9 @@ class RulesAnalyzer:
         return self._parse(new, done=False) if new else []
 
     def finish(self) -> list[Gesture]:
-        return self._parse(self.builder.finish(), done=True)
+        found = self._parse(self.builder.finish(), done=True)
+        self.track.geo_cache.clear()    # no more questions: a kept stroke keeps no answers
+        return found
 
     def result(self) -> StrokeAnalysis:
         return StrokeAnalysis(tuple(self.tokens), tuple(self.gestures), self.track)
@@ -194,4 +196,5 @@ def analyze_stroke(points: Iterable[Sequence[float]],
         tokens += builder.add(float(p[0]), float(p[1]), float(p[2]))
     tokens += builder.finish()
     found, _ = parse(tokens, Context(builder.track, params), done=True)
+    builder.track.geo_cache.clear()
     return StrokeAnalysis(tuple(tokens), tuple(found), builder.track)
