@@ -88,6 +88,7 @@ class TokenBuilder:
 
     def _close(self, s: int, e: int) -> list[Token]:
         tr = self.track
+        tr.work += e - s + 1
         lo = max(s, e - 100_000)   # guard: corner search on one huge segment stays linear
         x = np.asarray(tr.xs[s:e + 1])
         y = np.asarray(tr.ys[s:e + 1])
@@ -144,7 +145,9 @@ class RulesAnalyzer:
         return self._parse(new, done=False) if new else []
 
     def finish(self) -> list[Gesture]:
-        return self._parse(self.builder.finish(), done=True)
+        found = self._parse(self.builder.finish(), done=True)
+        self.track.geo_cache.clear()    # no more questions: a kept stroke keeps no answers
+        return found
 
     def result(self) -> StrokeAnalysis:
         return StrokeAnalysis(tuple(self.tokens), tuple(self.gestures), self.track)
@@ -193,4 +196,5 @@ def analyze_stroke(points: Iterable[Sequence[float]],
         tokens += builder.add(float(p[0]), float(p[1]), float(p[2]))
     tokens += builder.finish()
     found, _ = parse(tokens, Context(builder.track, params), done=True)
+    builder.track.geo_cache.clear()
     return StrokeAnalysis(tuple(tokens), tuple(found), builder.track)

@@ -39,6 +39,13 @@ class PenTrack:
         self._need = 0.0               # path still to travel before the next sample
         self.finished = False          # pen-up has come
         self.token_cache: dict = {}    # tokens.make_token's last answers
+        self.geo_cache: dict = {}      # grammar.Context's last answers (turning, crossings...)
+        # the rules analyser's work, a count no other program can disturb (bench/analysis.py,
+        # tests/test_rules_cost.py): samples measured (a closing segment's corner search and
+        # pieces, each token labelled, each grammar measurement of a token span), and how
+        # many measurements (labels and grammar answers) were made rather than remembered
+        self.work = 0
+        self.measures = 0
 
     def __len__(self) -> int:
         return len(self.xs)
@@ -98,10 +105,14 @@ class PenTrack:
         rested = dt > self.p.pause_s   # the pen sat at a, then moved: the rest goes first
         made = 0
         along = self._need
+        xs, ys, ts, raw, gap = self.xs, self.ys, self.ts, self.raw, self.gap   # as _emit
         while along <= dist:
             f = along / dist
-            t = bt if rested else at + f * dt
-            self._emit(ax + f * (bx - ax), ay + f * (by - ay), t, ai if f < 0.5 else bi, dist)
+            xs.append(ax + f * (bx - ax))
+            ys.append(ay + f * (by - ay))
+            ts.append(bt if rested else at + f * dt)
+            raw.append(ai if f < 0.5 else bi)
+            gap.append(dist)
             made += 1
             along += spacing
         self._need = min(along - dist, self.p.resample_spacing_px)
