@@ -54,7 +54,7 @@ SEAM_BLEND_S = 0.12          # the hips ease from the last motion into this one 
 # after touch-down the hips keep the contact's fall and absorb it (_carried; thesis A.1
 # LANDING; issue 16: no stop dead)
 LANDING_STOP_S = 0.03        # on both feet the fall slows by e every this long,
-LANDING_CARRY_LEG = 0.25     # the hips going on at most this share of the leg below the keys
+LANDING_CARRY_LEG = 0.15     # the hips going on at most this share of the leg below the keys
 LANDING_CARRY_S = 0.25       # on one foot, over at most this long (and within LANDING)
 LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the CoM on its way
 LANDING_FIT_PX = 0.05        # ... until it is this close
@@ -298,7 +298,10 @@ class ControllerRun:
         p0 = p1 if i == 0 else self.entry_keys[i - 1]
         p3 = self.next_keys[i]
         assert p0 is not None and p1 is not None and p3 is not None   # set entering state i
-        key = keyed_between(p0, p1, self.kfs[i], p3, s)
+        if self._absorbing(i):
+            key = p1 + (self.kfs[i] - p1) * (1.0 - (1.0 - s) ** 2)
+        else:
+            key = keyed_between(p0, p1, self.kfs[i], p3, s)
         draft = Draft(self.skeleton, key)
         for name, params in self.spec.states[i].behaviours:
             BEHAVIOURS[name](Ctx(self, i, t, s, params), draft)
@@ -383,6 +386,18 @@ class ControllerRun:
             along.append(float(self.evaluate(j, x, wind=False)[0].com[0]) * self.dir)
             yield
         self._wind_grids[j] = (times, np.maximum.accumulate(np.array(along)))
+
+    def _absorbing(self, i: int) -> bool:
+        """Is state i the one a flight touches down into on both feet, not spinning (a
+        flip lands out of its tuck: along the spline, as its legs open)? Its keyframe is
+        reached straight from the touch-down pose, fast first and slowly last (1 - (1 -
+        s)^2, not the Catmull-Rom spline through the flight's keys): the crouch goes on
+        down at the contact's speed and slows into the keyframe (thesis A.1 LANDING
+        absorbs the ground-contact velocity; issue 16's fourth outside review: keyed
+        along the spline, the crouch slowed after touch-down, sank faster again and
+        stopped dead, the hips dropping 12, 7, 5, 6, 8, 10, 8 px a frame)."""
+        return (self.touchdown is not None and i == self.touchdown[0] + 1
+                and len(self.landing_sites) == len(SIDES) and self.spin is None)
 
     def _carrying(self, i: int, t: float) -> bool:
         """Does state i, at time t, carry the landing's fall on (_carried)?"""
