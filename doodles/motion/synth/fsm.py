@@ -53,9 +53,8 @@ EVENT_BISECTIONS = 10        # an event is timed to 1/1024 of its state's length
 SEAM_BLEND_S = 0.12          # the hips ease from the last motion into this one over this long
 # after touch-down the hips keep the contact's fall and absorb it (_carried; thesis A.1
 # LANDING; issue 16: no stop dead)
-LANDING_STOP_S = 0.03        # on both feet the fall slows by e every this long,
+LANDING_STOP_S = 0.03        # the fall slows by e every this long,
 LANDING_CARRY_LEG = 0.15     # the hips going on at most this share of the leg below the keys
-LANDING_CARRY_S = 0.25       # on one foot, over at most this long (and within LANDING)
 LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the CoM on its way
 LANDING_FIT_PX = 0.05        # ... until it is this close
 WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
@@ -402,53 +401,41 @@ class ControllerRun:
     def _carrying(self, i: int, t: float) -> bool:
         """Does state i, at time t, carry the landing's fall on (_carried)?"""
         return (self.touchdown is not None and i > self.touchdown[0]
-                and 0.0 < t - self.touchdown[1] < self._carry()[1])
+                and t > self.touchdown[1] and self._carry() is not None)
 
-    def _carry(self) -> tuple[float, float]:
-        """The fall carried on after touch-down: its speed v at contact (px/s, + down on
-        screen) and how long it lasts, T (inf: to the motion's end; 0: none)."""
+    def _carry(self) -> float | None:
+        """The fall carried on after touch-down: its speed at contact (px/s, + down on
+        screen), or None before it."""
         if self.flight is None or self.touchdown is None:
-            return 0.0, 0.0
+            return None
         t_c, h = self.touchdown[1], 1e-3
         a, b = self.flight.com_at(t_c - h), self.flight.com_at(t_c)
-        fall = (b[1] - a[1]) / h
-        if len(self.landing_sites) == len(SIDES):
-            return fall, math.inf
-        cap = LANDING_CARRY_LEG * self.skeleton.leg_length(self.support)
-        landing = min(self.touchdown[0] + 1, len(self.bounds) - 1)
-        return fall, min(LANDING_CARRY_S, self.bounds[landing][1] - t_c,
-                         27.0 * cap / (4.0 * max(abs(fall), 1e-9)))
+        return (b[1] - a[1]) / h
 
     def _carried(self, t: float, draft: Draft) -> tuple[float, float]:
         """The hips after touch-down: where the behaviours put them, plus the flight's
         fall at contact carried on and absorbed (thesis A.1 LANDING keeps the
         ground-contact velocity). Along the ground the CoM is on its own way (landing_x).
 
-        On both feet the knees give as deep as the fall needs, and stay bent: the hips go
-        on d (1 - exp(-tau / s)) below where the keyframes put them, s = LANDING_STOP_S,
-        d = v s (at most LANDING_CARRY_LEG of the leg, stopping sooner), so they leave
-        the ground at its speed and slow by the same share every frame; the next move, or
-        the recovery to standing, rises out of it (issue 16: a fast jump's landing lost
-        75 % of its speed in a frame, and carried on into the rise it sprang back up).
-        On one foot (a leap, a hop) the other leg, still in the air, would go through the
-        ground: the fall is absorbed within the landing state and gone by its end, the
-        offset v tau (1 - tau / T)^2 (v at contact, 0 at T, at most LANDING_CARRY_LEG of
-        the leg down: T shorter), the free foot's way down left to the next state."""
+        The knees give as deep as the fall needs, and stay bent: the hips go on
+        d (1 - exp(-tau / s)) below where the keyframes put them, s = LANDING_STOP_S,
+        d = v s (at most LANDING_CARRY_LEG of the leg, stopping sooner), so they leave the
+        ground at its speed and slow by the same share every frame; the next move, or the
+        recovery to standing, rises out of it (issue 16: a fast jump's landing lost 75 %
+        of its speed in a frame; carried on into the rise it sprang back up; gone by the
+        landing state's end, a hop's free foot dipped with the hips and rose 15 px again
+        before it came down). A foot still in the air is never taken into the ground's
+        HOLD_FROM_LEG band (a 150 px hop's free toe dipped to 4.7 px at 2 m/s)."""
         assert draft.root is not None                # the behaviours placed the hips
-        fall, span = self._carry()
-        tau = t - self.touchdown[1] if self.touchdown is not None else 0.0
-        if span <= 0 or not 0.0 < tau < span:
+        fall = self._carry()
+        if fall is None or self.touchdown is None or t <= self.touchdown[1]:
             return draft.root
-        if math.isinf(span):
-            deep = LANDING_CARRY_LEG * self.skeleton.leg_length(self.support)
-            depth = max(-deep, min(deep, fall * LANDING_STOP_S))
-            stop = depth / fall if abs(fall) > 1e-9 else LANDING_STOP_S
-            dy = depth * (1.0 - math.exp(-tau / max(stop, 1e-9)))
-        else:
-            dy = fall * tau * (1.0 - tau / span) ** 2
-            # ... and never carries the free foot down into the ground's HOLD_FROM_LEG band
-            # (a 150 px hop's free toe dipped to 4.7 px above the ground at 2 m/s)
-            dy = max(dy, -max(self._free_foot_room(draft), 0.0))
+        tau = t - self.touchdown[1]
+        deep = LANDING_CARRY_LEG * self.skeleton.leg_length(self.support)
+        depth = max(-deep, min(deep, fall * LANDING_STOP_S))
+        stop = depth / fall if abs(fall) > 1e-9 else LANDING_STOP_S
+        dy = depth * (1.0 - math.exp(-tau / max(stop, 1e-9)))
+        dy = max(dy, -max(self._free_foot_room(draft), 0.0))
         return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
 
     def _free_foot_room(self, draft: Draft) -> float:
