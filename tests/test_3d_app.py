@@ -168,7 +168,9 @@ def test_an_opened_3d_session_makes_the_same_moves_after_an_orbit(app, tmp_path)
     key(app, pygame.K_UP)
     fresh = Stage3D(stage.config, app.size)
     fresh.load(stage.session())
-    assert [m.kind for m in fresh.drawing.motions()] == moves == ["walk", "walk", "leap"]
+    # (the arc is a stroke of its own: the character has recovered to standing, feet
+    # together, so it is a jump, not a leap)
+    assert [m.kind for m in fresh.drawing.motions()] == moves == ["walk", "walk", "jump"]
 
 
 def test_opening_a_3d_session_shows_it_in_3d(app, tmp_path):
