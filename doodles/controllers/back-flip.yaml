@@ -21,9 +21,9 @@ params:
 # chest up and the arms swung down behind, swings the arms up over the head as it
 # stands up onto its toes, leaning back, and drives the knees up into the tucked ball
 keyframes:
-  backflip_crouch: {pelvis: 12, belly: 0, chest: -4, head: -10, upper_arm_l: -60, upper_arm_r: -60,
+  backflip_crouch: {pelvis: 12, belly: 0, chest: -4, head: -10, upper_arm_l: -35, upper_arm_r: -35,
                     lower_arm_l: 10, lower_arm_r: 10, thigh_l: 75, thigh_r: 75, shin_l: 100, shin_r: 100}
-  backflip_launch: {pelvis: -10, belly: -6, chest: -6, head: -18, upper_arm_l: 175, upper_arm_r: 175,
+  backflip_launch: {pelvis: -10, belly: -6, chest: -6, head: -18, upper_arm_l: 125, upper_arm_r: 125,
                     lower_arm_l: 5, lower_arm_r: 5, thigh_l: -8, thigh_r: -8, shin_l: 2, shin_r: 2,
                     heel_l: 50, heel_r: 50}
   backflip_ascent: {pelvis: -12, head: -15, upper_arm_l: 180, upper_arm_r: 180, lower_arm_l: 10,

@@ -35,9 +35,9 @@ keyframes:
   cart_open: {pelvis: 6, upper_arm_l: 140, upper_arm_r: 140, lower_arm_l: 10, lower_arm_r: 10,
               thigh_l: 25, thigh_r: 25, shin_l: 30, shin_r: 30}
 states:
-  - {name: REACH, keyframe: cart_reach, backward: cart_back_reach, fraction: 0.14, behaviours: [plant_feet]}
-  - {name: PUSH, keyframe: cart_push, backward: cart_back_push, fraction: 0.10, behaviours: [plant_feet]}
-  - {name: RISE, keyframe: cart_star, fraction: 0.10, behaviours: [flight]}
+  - {name: REACH, keyframe: cart_reach, backward: cart_back_reach, fraction: 0.12, behaviours: [plant_feet]}
+  - {name: PUSH, keyframe: cart_push, backward: cart_back_push, fraction: 0.08, behaviours: [plant_feet]}
+  - {name: RISE, keyframe: cart_star, fraction: 0.14, behaviours: [spin, flight]}
   - {name: WHEEL, keyframe: cart_star, fraction: 0.34, until: loops, behaviours: [spin, flight]}
   - {name: OPEN, keyframe: cart_open, fraction: 0.10, until: contact, behaviours: [spin, flight]}
   - {name: LANDING, keyframe: flip_landing, backward: flip_back_landing, fraction: 0.12, behaviours: [plant_feet]}

@@ -15,10 +15,10 @@ params:
   catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
   catch_by: 0.6            # ... and is down by this share of the state (then it settles)
 states:
-  - {name: ANTICIPATE, keyframe: jumpstomp_anticipate, backward: jumpstomp_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: ANTICIPATE, keyframe: jumpstomp_anticipate, backward: jumpstomp_back_anticipate, fraction: 0.16, behaviours: [{plant_feet: {feet: both}}]}
   - {name: LAUNCH, keyframe: jumpstomp_launch, backward: jumpstomp_back_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: ASCENT, keyframe: jumpstomp_ascent, backward: jumpstomp_back_ascent, fraction: 0.21, behaviours: [flight]}
-  - {name: DESCENT, keyframe: jumpstomp_descent, backward: jumpstomp_back_descent, fraction: 0.21, until: contact,
+  - {name: ASCENT, keyframe: jumpstomp_ascent, backward: jumpstomp_back_ascent, fraction: 0.24, behaviours: [flight]}
+  - {name: DESCENT, keyframe: jumpstomp_descent, backward: jumpstomp_back_descent, fraction: 0.24, until: contact,
      behaviours: [{flight: {lands_on: both}}]}
-  - {name: LANDING, keyframe: jumpstomp_landing, backward: jumpstomp_back_landing, fraction: 0.18, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LANDING, keyframe: jumpstomp_landing, backward: jumpstomp_back_landing, fraction: 0.16, behaviours: [{plant_feet: {feet: both}}]}
   - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.06, behaviours: [plant_feet]}

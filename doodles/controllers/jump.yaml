@@ -19,10 +19,10 @@ params:
   catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
   catch_by: 0.6            # ... and is down by this share of the state (then it settles)
 states:
-  - {name: ANTICIPATE, keyframe: jump_anticipate, backward: jump_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: ANTICIPATE, keyframe: jump_anticipate, backward: jump_back_anticipate, fraction: 0.16, behaviours: [{plant_feet: {feet: both}}]}
   - {name: LAUNCH, keyframe: jump_launch, backward: jump_back_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: ASCENT, keyframe: jump_ascent, backward: jump_back_ascent, fraction: 0.21, behaviours: [flight]}
-  - {name: DESCENT, keyframe: jump_descent, backward: jump_back_descent, fraction: 0.21, until: contact,
+  - {name: ASCENT, keyframe: jump_ascent, backward: jump_back_ascent, fraction: 0.25, behaviours: [flight]}
+  - {name: DESCENT, keyframe: jump_descent, backward: jump_back_descent, fraction: 0.25, until: contact,
      behaviours: [{flight: {lands_on: both}}]}
   - {name: LANDING, keyframe: jump_landing, backward: jump_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.12, behaviours: [plant_feet]}
+  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.08, behaviours: [plant_feet]}

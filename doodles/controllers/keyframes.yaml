@@ -18,7 +18,7 @@ jump_launch: {pelvis: 8, head: -5, upper_arm_l: 105, upper_arm_r: 105, lower_arm
               thigh_l: -2, thigh_r: -2, shin_l: 2, shin_r: 2, heel_l: 50, heel_r: 50}
 jump_ascent: {pelvis: 8, upper_arm_l: 170, upper_arm_r: 170, lower_arm_l: 20, lower_arm_r: 20,
               thigh_l: 70, thigh_r: 70, shin_l: 100, shin_r: 100, heel_l: 25, heel_r: 25}
-jump_descent: {pelvis: 10, upper_arm_l: 100, upper_arm_r: 100, lower_arm_l: 30, lower_arm_r: 30,
+jump_descent: {pelvis: 10, upper_arm_l: 125, upper_arm_r: 125, lower_arm_l: 30, lower_arm_r: 30,
                thigh_l: 32, thigh_r: 32, shin_l: 38, shin_r: 38}
 jump_landing: {pelvis: 34, belly: 6, head: -18, upper_arm_l: 45, upper_arm_r: 45, lower_arm_l: 35,
                lower_arm_r: 35, thigh_l: 80, thigh_r: 80, shin_l: 100, shin_r: 100}
@@ -63,7 +63,7 @@ leap_launch: {base: jump_launch, thigh_l: -25, shin_l: 15, heel_l: 60, thigh_r: 
 leap_ascent: {pelvis: 14, upper_arm_l: -40, upper_arm_r: 130, lower_arm_l: 10, lower_arm_r: 10,
               thigh_l: 85, shin_l: 10, heel_l: 10, thigh_r: -45, shin_r: 60, heel_r: 40}
 leap_descent: {pelvis: 10, upper_arm_l: -20, upper_arm_r: 90, lower_arm_l: 20, lower_arm_r: 20,
-               thigh_l: 45, shin_l: 15, heel_l: 0, thigh_r: -20, shin_r: 35, heel_r: 30}
+               thigh_l: 45, shin_l: 15, heel_l: 0, thigh_r: 5, shin_r: 65, heel_r: 30}
 leap_landing: {pelvis: 25, upper_arm_l: 10, upper_arm_r: 50, lower_arm_l: 30, lower_arm_r: 30,
                thigh_l: 70, shin_l: 75, thigh_r: 0, shin_r: 60, heel_r: 35}
 # leaping backwards (leftwards; the character faces right; issue 16: it landed on its

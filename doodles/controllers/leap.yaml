@@ -23,5 +23,5 @@ states:
   - {name: ASCENT, keyframe: leap_ascent, backward: leap_back_ascent, fraction: 0.21, behaviours: [flight]}
   - {name: DESCENT, keyframe: leap_descent, backward: leap_back_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: lead}}]}   # the foot down first lands on the end
-  - {name: LANDING, keyframe: leap_landing, backward: leap_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.12, behaviours: [plant_feet]}
+  - {name: LANDING, keyframe: leap_landing, backward: leap_back_landing, fraction: 0.18, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.06, behaviours: [plant_feet]}
