@@ -1,0 +1,146 @@
+"""Issue 16 (a review of the speed governor): a move plays at the speed it was drawn unless
+the body itself cannot do it in that time; one limb bursting in one state change must not
+slow the whole move. The governor (doodles/motion/synth/governor.py) slows a move when any
+joint would cross more than 40 px in a 60 fps frame; these cases were slowed for a single
+limb whatever their drawn time:
+
+- a back flip's arms swung 235 degrees (from behind the hips to over the head) during
+  LAUNCH alone, a hand 44-53 px a frame: a 150 px flip drawn in 1 s played x1.42 and drawn
+  in 2 s still x1.18, where the front flip of the same drawing played as drawn;
+- a cartwheel turned its whole star only after it had opened (RISE did not spin), so the
+  star's foot went round at 87 px a frame: drawn in 0.5 s it played x3.3, in 1 s x1.66;
+- a leap's trailing foot, left 80 px behind the hips all through the descent, swung
+  through to the lead foot in the landing's 1-2 frames, 75-117 px in a frame.
+
+The cut-offs below come from what a body does, not from today's figures (see each test).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from bench.synthesis_check import character_from_dict, load_character, scene_for
+from doodles.character.skeleton import JOINT_NAMES
+from doodles.io.session import load_session
+from doodles.motion.simulate import perform
+from doodles.pipeline import analyze
+from tests.synth_helpers import CHARACTER, SCENE, motion
+
+CORPUS = Path(__file__).parent / "corpus"
+LIMIT_PX = 40.0                 # issue 3: a joint's move in a 60 fps frame
+
+
+def _stretch(kind: str, x0: float, x1: float, height: float, secs: float,
+             loops: int = 0) -> float:
+    _, timings = perform([motion(kind, x0, x1, height, secs, loops=loops)], CHARACTER, SCENE)
+    return timings[0].stretch
+
+
+@pytest.mark.parametrize("x0,x1", [(200, 350), (350, 200)])
+def test_a_back_flip_drawn_in_a_second_plays_at_its_drawn_time(x0, x1):
+    """A back tuck takes a gymnast about a second from the arm swing to the landing, the
+    same as a front tuck, and the front flip of this drawing plays as drawn: so does the
+    back flip, within a tenth (it was x1.42 rightwards: the arms' swing over the take-off
+    all happened in LAUNCH, a hand 53 px a frame)."""
+    assert _stretch("front-flip", x0, x1, 150, 1.0, loops=1) <= 1.1
+    assert _stretch("back-flip", x0, x1, 150, 1.0, loops=1) <= 1.1
+
+
+def test_a_slow_back_flip_is_never_slowed():
+    """Drawn in 2 s, twice a gymnast's time, nothing of a back flip needs to go at the
+    joint-speed limit: it plays at its drawn time (it was x1.18, the same arm burst)."""
+    assert _stretch("back-flip", 200, 350, 150, 2.0, loops=1) == 1.0
+
+
+def _star_reach_px() -> float:
+    """How far the cartwheel's star reaches from its CoM: its feet and hands go round on
+    this radius once per turn."""
+    frames, _ = perform([motion("cartwheel", 200, 350, 150, 1.0, loops=1)], CHARACTER, SCENE,
+                        governed=False)
+    wheel = [f for f in frames if f.state == "WHEEL"]
+    return max(max(np.hypot(*np.subtract(f.joints[n], f.com)) for n in JOINT_NAMES)
+               for f in wheel)
+
+
+def test_a_cartwheel_turns_over_the_time_it_has():
+    """A cartwheel drawn in 1 s plays in its drawn time (it was x1.66), and one flicked in
+    0.5 s takes no longer than its turn, its take-off and its landing need: the star's tips
+    going once round its reach at the limit take 2 pi r / (40 px a frame); the turn speeds
+    up from the take-off and slows into the landing, so it takes at least twice that, and
+    the ground states (wind-up, push, landing, at least 0.3 of a jump's time) come on top.
+    Drawn in 0.5 s it played 1.6 s (x3.3): its star only started turning once open."""
+    assert _stretch("cartwheel", 200, 350, 150, 1.0, loops=1) <= 1.05
+    turn_s = 2.0 * 2.0 * np.pi * _star_reach_px() / (LIMIT_PX * 60.0)
+    needed_s = max(0.5, turn_s / 0.7)
+    assert 0.5 * _stretch("cartwheel", 200, 350, 150, 0.5, loops=1) <= needed_s + 0.05
+
+
+def _leaps():
+    files = sorted((CORPUS / "tuning").glob("*leap*.json"))
+    return files + [CORPUS / "heldout" / "164_stomp-leap_right_2.json"]
+
+
+@pytest.mark.parametrize("path", _leaps(), ids=lambda p: p.stem)
+def test_a_leap_s_landing_moves_nothing_faster_than_the_fall(path):
+    """A landing brakes the fall: at its drawn time no foot moves in a leap's LANDING
+    faster than the body came down (the fastest joint of its DESCENT), or than the joint
+    limit when the fall was slower. The trailing foot swung through from 80 px behind the
+    hips in the landing's 1-2 frames, 45-117 px a frame (heldout 164, drawn in 0.32 s,
+    played x4.71; tuning's rightwards leaps were all slowed, median x1.51). (The knees may
+    fold faster as the contact loads them: that is the absorb of test_landing_absorb.)"""
+    session = load_session(path)
+    character = character_from_dict(load_character(session.character), session.character)
+    scene = scene_for(session.level, session.character)        # as synthesis_check plays it
+    motions = analyze(session.strokes, scene).motions
+    frames, _ = perform(motions, character, scene, governed=False, recover=True)
+    pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames])
+    moves = np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1))
+    feet = [JOINT_NAMES.index(f"{j}_{s}") for j in ("ankle", "heel", "toe") for s in "lr"]
+    leaps = [i for i, m in enumerate(motions) if m.kind == "leap"]
+    assert leaps
+    for i in leaps:
+        def fastest(state, joints=slice(None), i=i):
+            rows = [k for k in range(len(moves)) if frames[k + 1].motion_index == i
+                    and frames[k + 1].state == state]
+            assert rows, state
+            return float(moves[rows][:, joints].max())
+        assert fastest("LANDING", feet) <= max(fastest("DESCENT"), LIMIT_PX)
+
+
+def _played(path: Path):
+    """The session's motions and their timings, played as synthesis_check plays them."""
+    session = load_session(path)
+    character = character_from_dict(load_character(session.character), session.character)
+    scene = scene_for(session.level, session.character)
+    motions = analyze(session.strokes, scene).motions
+    return motions, perform(motions, character, scene, recover=True)[1]
+
+
+def test_forward_jumps_play_at_their_drawn_time():
+    """A jump's flight is planned so that the CoM keeps within the joint limit
+    (planning.air_time_needed), and the limbs add little to it: so half of the tuning
+    corpus's rightwards jumps at least play at their drawn time, within 5 %. The arms'
+    swing down into the landing added to the fall, and the flight had 0.42 of the move
+    while the wind-up and the follow-through had 0.32 and 0.12: the 18 of tuning's jump files were
+    slowed by x1.12 median (020, drawn in 0.8 s, x1.21)."""
+    stretches = []
+    for path in sorted((CORPUS / "tuning").glob("*jump*.json")):
+        motions, timings = _played(path)
+        stretches += [t.stretch for m, t in zip(motions, timings, strict=True)
+                      if m.kind == "jump" and m.direction == "right"]
+    assert len(stretches) >= 15
+    assert float(np.median(stretches)) <= 1.05
+
+
+@pytest.mark.parametrize("name", ["067_jump-stomp_right_1", "068_jump-stomp_right_2"])
+def test_a_jump_stomp_drawn_at_a_child_s_speed_plays_at_it(name):
+    """Two 140-160 px spikes drawn in 0.57 and 0.83 s: their flights keep the CoM within
+    the limit (as a jump's), so they play within a tenth of their drawn time (they were
+    x1.16 and x1.25: the flight had only 0.42 of the move, the hips and hands rising and
+    falling 41-47 px a frame)."""
+    motions, timings = _played(CORPUS / "tuning" / f"{name}.json")
+    assert [m.kind for m in motions] == ["jump-stomp"]
+    assert timings[0].stretch <= 1.1
