@@ -19,7 +19,10 @@ params:
   catch_by: 0.6            # a foot still in the air is down by this share of the state
 # a back tuck (issue 16: it used the front flip's diving crouch): it sits back with the
 # chest up and the arms swung down behind, swings the arms up over the head as it
-# stands up onto its toes, leaning back, and drives the knees up into the tucked ball
+# stands up onto its toes, leaning back, and drives the knees up into the tucked ball.
+# The arms start from just behind the hips and are past the shoulders at take-off, and
+# reach overhead in ASCENT (issue 16, speed review: swung 235 degrees in LAUNCH alone, a
+# hand 44-53 px a frame whatever the drawn time, a 1 s back flip played x1.42, 2 s x1.18)
 keyframes:
   backflip_crouch: {pelvis: 12, belly: 0, chest: -4, head: -10, upper_arm_l: -35, upper_arm_r: -35,
                     lower_arm_l: 10, lower_arm_r: 10, thigh_l: 75, thigh_r: 75, shin_l: 100, shin_r: 100}

@@ -34,6 +34,9 @@ keyframes:
               thigh_l: 50, thigh_r: -50, shin_l: 0, shin_r: 0, heel_l: 10, heel_r: 10}
   cart_open: {pelvis: 6, upper_arm_l: 140, upper_arm_r: 140, lower_arm_l: 10, lower_arm_r: 10,
               thigh_l: 25, thigh_r: 25, shin_l: 30, shin_r: 30}
+# The wheel turns from the take-off (RISE spins, and has 0.14 of the move, from REACH and
+# PUSH; issue 16's speed review: turning only once the star had opened, its foot went
+# round at 87 px a frame, a cartwheel drawn in 0.5 s played x3.3, in 1 s x1.66)
 states:
   - {name: REACH, keyframe: cart_reach, backward: cart_back_reach, fraction: 0.12, behaviours: [plant_feet]}
   - {name: PUSH, keyframe: cart_push, backward: cart_back_push, fraction: 0.08, behaviours: [plant_feet]}

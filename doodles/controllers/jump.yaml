@@ -6,6 +6,9 @@
 # move, or the recovery after a stroke's last move, straightens the body, so a landing
 # absorbs, holds low and rises over 0.3-0.5 s instead of springing up in 0.07 s (issue 16);
 # leap, hop, jump-stomp and the flips end their landings the same way.
+# The flight has 0.50 of the move (ANTICIPATE 0.16, FOLLOWTHROUGH 0.08; LAUNCH keeps 0.14,
+# the arms' swing): with 0.42 the hips fell 37-40 px a frame into the landing, and tuning's
+# forward jumps were slowed x1.12 median (issue 16's speed review).
 motion: jump
 priority: 40
 trigger: {pattern: [arc], when: [jump-sized, feet-together]}

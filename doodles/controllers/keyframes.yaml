@@ -18,6 +18,8 @@ jump_launch: {pelvis: 8, head: -5, upper_arm_l: 105, upper_arm_r: 105, lower_arm
               thigh_l: -2, thigh_r: -2, shin_l: 2, shin_r: 2, heel_l: 50, heel_r: 50}
 jump_ascent: {pelvis: 8, upper_arm_l: 170, upper_arm_r: 170, lower_arm_l: 20, lower_arm_r: 20,
               thigh_l: 70, thigh_r: 70, shin_l: 100, shin_r: 100, heel_l: 25, heel_r: 25}
+# coming down the arms stay raised (125) and swing down in the landing, as the body brakes:
+# swinging down as it fell, the hands went 4-8 px a frame faster than the hips (issue 16)
 jump_descent: {pelvis: 10, upper_arm_l: 125, upper_arm_r: 125, lower_arm_l: 30, lower_arm_r: 30,
                thigh_l: 32, thigh_r: 32, shin_l: 38, shin_r: 38}
 jump_landing: {pelvis: 34, belly: 6, head: -18, upper_arm_l: 45, upper_arm_r: 45, lower_arm_l: 35,
@@ -62,6 +64,8 @@ leap_launch: {base: jump_launch, thigh_l: -25, shin_l: 15, heel_l: 60, thigh_r: 
               upper_arm_l: 110, upper_arm_r: 30}
 leap_ascent: {pelvis: 14, upper_arm_l: -40, upper_arm_r: 130, lower_arm_l: 10, lower_arm_r: 10,
               thigh_l: 85, shin_l: 10, heel_l: 10, thigh_r: -45, shin_r: 60, heel_r: 40}
+# coming down the trailing leg swings forward under the hips (issue 16's speed review: left
+# 80 px behind, it crossed to the lead foot in the landing's 1-2 frames, 75-117 px a frame)
 leap_descent: {pelvis: 10, upper_arm_l: -20, upper_arm_r: 90, lower_arm_l: 20, lower_arm_r: 20,
                thigh_l: 45, shin_l: 15, heel_l: 0, thigh_r: 5, shin_r: 65, heel_r: 30}
 leap_landing: {pelvis: 25, upper_arm_l: 10, upper_arm_r: 50, lower_arm_l: 30, lower_arm_r: 30,

@@ -17,6 +17,9 @@ params:
   catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
   catch_by: 1.0            # ... over the whole landing: the trailing foot swings through to
                            # the lead foot, which landed on the end
+# LANDING has 0.18 of the move (FOLLOWTHROUGH 0.06): the trailing foot swings through to
+# the lead foot in it (catch_by), and in 0.12 it crossed 45-117 px a frame (issue 16's
+# speed review; see leap_descent, where it already comes forward under the hips)
 states:
   - {name: ANTICIPATE, keyframe: leap_anticipate, backward: leap_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
   - {name: LAUNCH, keyframe: leap_launch, backward: leap_back_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}
