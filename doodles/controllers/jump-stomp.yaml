@@ -2,8 +2,8 @@
 # States, keyframes and timing from thesis Table A.1. Each state ends on its keyframe;
 # 'fraction' is its share of the gesture's drawing time; DESCENT ends on ground contact
 # (its fraction is the time planned for it). Behaviours: doodles/motion/synth/behaviours.py.
-# The flight has 0.48 of the move (ANTICIPATE 0.16, LANDING's stamp 0.16), as a jump's
-# (jump.yaml; issue 16's speed review: with 0.42 the hips and hands fell 41-57 px a frame).
+# The flight has 0.48 of the move (ANTICIPATE 0.16, LANDING's stamp 0.16; issue 16's speed
+# review: with 0.42 the hips and hands rose and fell 41-57 px a frame).
 motion: jump-stomp
 priority: 120
 trigger: {pattern: [spike], when: [jump-sized]}

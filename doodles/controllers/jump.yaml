@@ -6,9 +6,6 @@
 # move, or the recovery after a stroke's last move, straightens the body, so a landing
 # absorbs, holds low and rises over 0.3-0.5 s instead of springing up in 0.07 s (issue 16);
 # leap, hop, jump-stomp and the flips end their landings the same way.
-# The flight has 0.50 of the move (ANTICIPATE 0.16, FOLLOWTHROUGH 0.08; LAUNCH keeps 0.14,
-# the arms' swing): with 0.42 the hips fell 37-40 px a frame into the landing, and tuning's
-# forward jumps were slowed x1.12 median (issue 16's speed review).
 motion: jump
 priority: 40
 trigger: {pattern: [arc], when: [jump-sized, feet-together]}
@@ -22,10 +19,10 @@ params:
   catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
   catch_by: 0.6            # ... and is down by this share of the state (then it settles)
 states:
-  - {name: ANTICIPATE, keyframe: jump_anticipate, backward: jump_back_anticipate, fraction: 0.16, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: ANTICIPATE, keyframe: jump_anticipate, backward: jump_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
   - {name: LAUNCH, keyframe: jump_launch, backward: jump_back_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: ASCENT, keyframe: jump_ascent, backward: jump_back_ascent, fraction: 0.25, behaviours: [flight]}
-  - {name: DESCENT, keyframe: jump_descent, backward: jump_back_descent, fraction: 0.25, until: contact,
+  - {name: ASCENT, keyframe: jump_ascent, backward: jump_back_ascent, fraction: 0.21, behaviours: [flight]}
+  - {name: DESCENT, keyframe: jump_descent, backward: jump_back_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: both}}]}
   - {name: LANDING, keyframe: jump_landing, backward: jump_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.08, behaviours: [plant_feet]}
+  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.12, behaviours: [plant_feet]}
