@@ -17,11 +17,14 @@ params:
   catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
   catch_by: 1.0            # ... over the whole landing: the trailing foot swings through to
                            # the lead foot, which landed on the end
+# LANDING has 0.18 of the move (FOLLOWTHROUGH 0.06): the trailing foot swings through to
+# the lead foot in it (catch_by), and in 0.12 it crossed 45-117 px a frame (issue 16's
+# speed review; see leap_descent, where it already comes forward under the hips)
 states:
   - {name: ANTICIPATE, keyframe: leap_anticipate, backward: leap_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
   - {name: LAUNCH, keyframe: leap_launch, backward: leap_back_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}
   - {name: ASCENT, keyframe: leap_ascent, backward: leap_back_ascent, fraction: 0.21, behaviours: [flight]}
   - {name: DESCENT, keyframe: leap_descent, backward: leap_back_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: lead}}]}   # the foot down first lands on the end
-  - {name: LANDING, keyframe: leap_landing, backward: leap_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.12, behaviours: [plant_feet]}
+  - {name: LANDING, keyframe: leap_landing, backward: leap_back_landing, fraction: 0.18, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.06, behaviours: [plant_feet]}
