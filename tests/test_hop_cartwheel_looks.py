@@ -43,6 +43,10 @@ HOPS = ((40, 60), (60, 120), (100, 120), (150, 200))   # (hat height, width) px
 # 0.09-0.12 and 0.06-0.10 both ways)
 FREE_STEP_LEG = {0.45: 0.22, 0.7: 0.15, 1.0: 0.125}
 CHARACTERS = sorted(p.stem for p in (DATA_DIR / "characters").glob("*.yaml"))
+# the default character in the default run; the others in .ci/run's slow run (each sweep
+# takes 2-4 s, and the default run stays under 90 s: issue 11)
+BY_CHARACTER = [name if name == "default" else pytest.param(name, marks=pytest.mark.slow)
+                for name in CHARACTERS]
 
 
 def _character(name: str):
@@ -108,7 +112,7 @@ def _cartwheel_skate(character, x0: float, x1: float, hat: float, loop_centre: b
     return check_frames("cartwheel", [m], frames, SCENE, character, FPS, timings).skate_frames
 
 
-@pytest.mark.parametrize("name", CHARACTERS)
+@pytest.mark.parametrize("name", BY_CHARACTER)
 def test_a_low_cartwheel_never_sweeps_a_foot_along_the_ground(name):
     """Every bundled character, each way, hats from 100 to 200 px (the cheat sheet's card is
     120): no frame of a foot below 5 cm moving along the ground over 0.5 m/s."""
@@ -118,7 +122,7 @@ def test_a_low_cartwheel_never_sweeps_a_foot_along_the_ground(name):
     assert swept == {k: 0 for k in swept}
 
 
-@pytest.mark.parametrize("name", CHARACTERS)
+@pytest.mark.parametrize("name", BY_CHARACTER)
 def test_a_drawn_cartwheel_never_sweeps_a_foot_along_the_ground(name):
     """Drawn, a cartwheel spins around its little loop's centre lifted clear of the ground
     (planning.flight_apex): whatever the hat, no foot sweeps the ground."""

@@ -81,6 +81,7 @@ def test_crossing_test_answers_as_every_pair_did():
     assert yes > 150 and no > 150          # both answers were tried, many times
 
 
+@pytest.mark.slow          # 4-5 s: .ci/run's slow run (the default run stays under 90 s)
 def test_pieces_on_one_line_read_as_they_always_were():
     """Points interpolated along one line: the old test of every pair read a crossing in
     some of these (rounding), which boxes alone would not see; it still does."""
