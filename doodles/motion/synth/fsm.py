@@ -116,6 +116,7 @@ class ControllerRun:
         self._ends: list[float] | None = None
         self._start_pose = body.pose
         self._planning: Iterator[None] | None = None
+        self._absorb: tuple[float, float] | None = None   # after touch-down (_absorb_of)
         # a settle (param settle_weight): the CoM goes straight from where the last move left
         # it to over the feet as the body stands, never back and forth (issue 16: rising out
         # of a deep landing crouch, the trunk coming upright drew it 2-5 px back)
@@ -259,6 +260,7 @@ class ControllerRun:
             rest = (sum(self.landing_sites.get(s, feet[s].site) for s in sides) / len(sides)
                     + planning.rest_offset(self, self.kfs[-1], sides))
             self.touchdown = (i, t, float(pose.com[0]), rest)
+            self._absorb = self._absorb_of(t)
         if i + 1 < len(self.kfs):
             if t < self.bounds[i][1] - 1e-9:            # ended early on its event: the
                 self.bounds = planning.schedule(self, i + 1, t)   # rest share what is left
@@ -400,17 +402,19 @@ class ControllerRun:
 
     def _carrying(self, i: int, t: float) -> bool:
         """Does state i, at time t, carry the landing's fall on (_carried)?"""
-        return (self.touchdown is not None and i > self.touchdown[0]
-                and t > self.touchdown[1] and self._carry() is not None)
+        return (self._absorb is not None and self.touchdown is not None
+                and i > self.touchdown[0] and t > self.touchdown[1])
 
-    def _carry(self) -> float | None:
-        """The fall carried on after touch-down: its speed at contact (px/s, + down on
-        screen), or None before it."""
-        if self.flight is None or self.touchdown is None:
-            return None
-        t_c, h = self.touchdown[1], 1e-3
+    def _absorb_of(self, t_c: float) -> tuple[float, float]:
+        """The fall carried on after a touch-down at t_c (_carried), made once: how deep
+        (px, + down on screen) and its time constant (s)."""
+        assert self.flight is not None
+        h = 1e-3
         a, b = self.flight.com_at(t_c - h), self.flight.com_at(t_c)
-        return (b[1] - a[1]) / h
+        fall = (b[1] - a[1]) / h                     # its speed at contact (px/s)
+        deep = LANDING_CARRY_LEG * self.skeleton.leg_length(self.support)
+        depth = max(-deep, min(deep, fall * LANDING_STOP_S))
+        return depth, depth / fall if abs(fall) > 1e-9 else LANDING_STOP_S
 
     def _carried(self, t: float, draft: Draft) -> tuple[float, float]:
         """The hips after touch-down: where the behaviours put them, plus the flight's
@@ -427,14 +431,10 @@ class ControllerRun:
         before it came down). A foot still in the air is never taken into the ground's
         HOLD_FROM_LEG band (a 150 px hop's free toe dipped to 4.7 px at 2 m/s)."""
         assert draft.root is not None                # the behaviours placed the hips
-        fall = self._carry()
-        if fall is None or self.touchdown is None or t <= self.touchdown[1]:
+        if self._absorb is None or self.touchdown is None or t <= self.touchdown[1]:
             return draft.root
-        tau = t - self.touchdown[1]
-        deep = LANDING_CARRY_LEG * self.skeleton.leg_length(self.support)
-        depth = max(-deep, min(deep, fall * LANDING_STOP_S))
-        stop = depth / fall if abs(fall) > 1e-9 else LANDING_STOP_S
-        dy = depth * (1.0 - math.exp(-tau / max(stop, 1e-9)))
+        depth, stop = self._absorb
+        dy = depth * (1.0 - math.exp(-(t - self.touchdown[1]) / max(stop, 1e-9)))
         dy = max(dy, -max(self._free_foot_room(draft), 0.0))
         return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
 
