@@ -13,6 +13,7 @@ from synth_helpers import (
     bone_errors,
     chain,
     joints_array,
+    knee_bend_deg,
     last_frame_of,
     max_sink,
     max_step,
@@ -216,6 +217,26 @@ def test_stiff_walk_keeps_legs_straight():
         for side in "lr":
             hip_ankle = math.dist(f.joints["pelvis"], f.joints[f"ankle_{side}"])
             assert hip_ankle > (0.97 if side in f.planted else 0.89) * 112
+
+
+@pytest.mark.parametrize("length, lift, duration", [(90, 30, 0.6), (60, 15, 0.5), (110, 40, 0.8),
+                                                    (80, 20, 1.2)])
+def test_stiff_walk_swings_a_straight_leg_forward(length, lift, duration):
+    """Thesis A.3: both legs straight. The knee gives at passing, where a straight leg's foot
+    would scuff (hips at the support leg's full reach), but not while the foot reaches ahead
+    to its contact: there the leg is straight, as a stiff walk's is. A fixed give bent it
+    33 degrees all the way (issue 16, fourth review F6), which read as a walk."""
+    motions = chain(*[("stiff-walk", 200 + k * length, 200 + (k + 1) * length, lift, duration)
+                      for k in range(3)])
+    bends = []
+    for f in run(motions):
+        swing = [s for s in "lr" if s not in f.planted]
+        if f.motion == "stiff-walk" and len(swing) == 1 \
+                and f.joints[f"ankle_{swing[0]}"][0] > f.joints["pelvis"][0] + 10:
+            bends.append(knee_bend_deg(f, swing[0]))
+    assert len(bends) > 10
+    # a knee bent under about 20 degrees reads as straight (the old give: 33)
+    assert np.median(bends) < 20.0
 
 
 def test_moonwalk_lifts_a_heel_and_drags_backwards():

@@ -39,7 +39,11 @@ HEEL_GRID_S = 1.0 / 240.0    # the keyed heel followed at this step
 HEEL_DOWN = 0.75             # a heel coming down turns at this share of that speed: its toe,
                              # at the leg's full reach, may hover and drift 0.5 px a frame
                              # (a tiptoe's contact into a walk, heldout 136: 0.59 m/s)
-STIFF_GIVE = 0.04            # a stiff walk's swing leg shortens by at most this share
+STIFF_GIVE = 0.04            # a stiff walk's swing leg shortens by at most this share, and
+STIFF_CLEAR_LEG = 0.07       # no more than keeps its foot this share of the leg above the
+                             # ground (the foot-skate's 5 cm is 0.056 of a 90 cm leg) ...
+STIFF_SET_DOWN = 6.0         # ... until over where it lands: it comes down this many px
+                             # for each px it still goes along the ground
 CATCH_ARC = 0.33             # a foot coming down from the air rises a third of its way,
 CATCH_ARC_LEG = 0.2          # at most this share of the leg, but a step of more than
 STEP_CLEAR_MIN_PX = 2.0      # this many px lifts the foot at least this share of the leg
@@ -369,9 +373,37 @@ def stiff_legs(ctx: Ctx, draft: Draft) -> None:
         draft.targets[run.swing] = ray
         draft.held.discard(run.swing)
         hold_low_feet(run, ctx.state, ctx.t, draft, (run.swing,))
-        dx = min(max(draft.targets[run.swing][0] - x, -0.99 * length), 0.99 * length)
+        dx = draft.targets[run.swing][0] - x
+        if not isinstance(run.arc, BackArcPlan):   # (stepping back it lands toe first,
+            # its knee bent under the hips as planned: tests/test_backward_knee.py)
+            length = max(length, _stiff_clear_length(ctx, draft, x + dx, y, dx, reach))
+        dx = min(max(dx, -0.99 * length), 0.99 * length)
         ray = (x + dx, y - math.sqrt(length * length - dx * dx))
         draft.targets[run.swing] = _lift_clear(ctx, draft, run.swing, ray)
+
+
+def _stiff_clear_length(ctx: Ctx, draft: Draft, ankle_x: float, hip_y: float, dx: float,
+                        reach: float) -> float:
+    """The longest the stiff walk's swing leg can be with its foot STIFF_CLEAR_LEG above the
+    ground (at most its reach). Thesis A.3 keeps both legs straight: the knee gives only
+    as much as the foot needs to clear the ground, where a fixed give bent it 33 degrees
+    from the top of the swing to contact and read as a walk (issue 16, fourth review F6).
+    A stiff leg does not chase the drawn lift: its foot rises as the hips vault over the
+    support leg."""
+    side = ctx.run.swing
+    pitch = float(draft.key[LINK[f"heel_{side}"]])
+    heel, toe = foot_points(draft.skeleton, side, (ankle_x, 0.0), pitch)
+    below = -min(heel[1], toe[1])          # the foot's lowest point under its ankle
+    ground = max(ctx.run.ground(heel[0]), ctx.run.ground(toe[0]))
+    # over the place it lands it comes down steeply (a straight leg setting its heel down,
+    # not hovering while the hips lower onto a bent knee): STIFF_SET_DOWN px for each px
+    # the arc has still to go along the ground
+    arc = ctx.run.arc          # (the planned foot's x, not the foot's: a straight leg
+    # reaches past the plan, and the foot then rose again as it went on: tuning 138)
+    remaining = abs(arc.end[0] - arc.ankle_at(ctx.t)[0])
+    clear = min(STIFF_CLEAR_LEG * draft.skeleton.leg_length(side), STIFF_SET_DOWN * remaining)
+    drop = hip_y - ground - below - clear
+    return min(reach, math.hypot(max(drop, 0.0), dx))
 
 
 @behaviour("slide_foot")
