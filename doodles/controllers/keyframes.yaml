@@ -206,10 +206,13 @@ tiptoe_back_contact: {base: tiptoe_contact, pelvis: -4, chest: -2, head: -4, thi
 # a heavy stomp (issue 16): the body rises as the knee is hauled up high (DOWN, PASSING,
 # UP: no squat before the lift), the foot is slammed down flat (CONTACT) and the body
 # drops INTO the footfall (IMPACT: the knees give, the trunk and head sag, the arms hang),
-# held there a moment (HOLD) before the next step rises out of it
-stomp_down: {pelvis: 14, belly: 4, head: 6, upper_arm_l: 20, upper_arm_r: -12, lower_arm_l: 40,
-             lower_arm_r: 40, thigh_r: 20, shin_r: 26, heel_r: 0, thigh_l: -20, shin_l: 34, heel_l: 15}
-stomp_passing: {base: stomp_down, pelvis: 10, thigh_r: 4, shin_r: 8, thigh_l: 85, shin_l: 90, heel_l: 0,
+# held there a moment (HOLD) before the next step rises out of it: the trunk stays bowed
+# and the foot behind rolls on up onto its toes as the step sets off (DOWN), and comes
+# upright as the body goes on over the support foot (PASSING, UP). Straightening first,
+# over still feet, drew the CoM 12 px back against the travel (fourth review F9)
+stomp_down: {pelvis: 24, belly: 8, head: 12, upper_arm_l: 20, upper_arm_r: -12, lower_arm_l: 40,
+             lower_arm_r: 40, thigh_r: 20, shin_r: 26, heel_r: 0, thigh_l: -20, shin_l: 34, heel_l: 40}
+stomp_passing: {base: stomp_down, pelvis: 18, thigh_r: 4, shin_r: 8, thigh_l: 85, shin_l: 90, heel_l: 0,
                 upper_arm_l: 10, upper_arm_r: 0}
 stomp_up: {base: stomp_down, pelvis: 8, thigh_r: 0, shin_r: 4, heel_r: 12, thigh_l: 80, shin_l: 60, heel_l: 0,
            upper_arm_l: -30, upper_arm_r: 40}
@@ -226,9 +229,9 @@ stomp_back_passing: {base: stomp_passing, pelvis: -8, belly: 2, head: 4, heel_l:
 stomp_back_up: {base: stomp_up, pelvis: -8, belly: 2, head: 4, heel_l: 30}
 stomp_back_contact: {base: stomp_contact, pelvis: -8, belly: 2, head: 4, heel_l: 12, heel_r: 0,
                      thigh_r: 16, shin_r: 22, upper_arm_l: 30, upper_arm_r: 10}
-stomp_back_impact: {base: stomp_impact, pelvis: -8, belly: 14, chest: 8, head: 12, thigh_r: 34, shin_r: 70,
+stomp_back_impact: {base: stomp_impact, pelvis: -8, belly: 6, chest: 2, head: 6, thigh_r: 34, shin_r: 70,
                     heel_r: 0, upper_arm_l: 25, upper_arm_r: 10}
-stomp_back_hold: {base: stomp_back_impact, head: 14}
+stomp_back_hold: {base: stomp_back_impact, head: 8}
 
 stiff_down: {pelvis: 0, upper_arm_l: 40, upper_arm_r: -40, thigh_r: 15, thigh_l: -15, heel_l: 8}
 stiff_passing: {pelvis: 0, upper_arm_l: 5, upper_arm_r: -5, heel_r: 35}
@@ -249,7 +252,7 @@ moon_lift_b: {mirror: moon_lift}
 moon_drag_b: {mirror: moon_drag}
 
 shuffle_lift: {pelvis: 8, upper_arm_l: 10, upper_arm_r: -10, lower_arm_l: 40, lower_arm_r: 40,
-               thigh_l: 18, shin_l: 28, thigh_r: 18, shin_r: 28}
+               thigh_l: 23, shin_l: 24, thigh_r: 23, shin_r: 24}
 shuffle_drag: {mirror: shuffle_lift}
 
 # --- slide (thesis A.5): support = right, the left leg rises behind ---
