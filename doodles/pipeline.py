@@ -8,6 +8,8 @@ from one stroke to the next.
 from __future__ import annotations
 
 import dataclasses
+import itertools
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -18,7 +20,7 @@ from doodles.motion.doodle import stroke_arrays
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
 from doodles.sketch.analyzer import Analyzer, analyze_stroke
-from doodles.sketch.clock import session_strokes
+from doodles.sketch.clock import PenClock, session_strokes
 from doodles.sketch.grammar import Next
 from doodles.sketch.types import Gesture, Token
 from doodles.world.scene import Scene
@@ -42,14 +44,69 @@ class Analysis:
                 "motions": motions}
 
 
+# The likely move (issue 14 item 4; thesis 4.2.6: a controller may be recognised before the
+# one before it has been performed, and ARC-LINE-ARC may turn out to be no moonwalk after
+# all). While the certain reading waits (an arc that may still become a loop, a step that
+# may still start a moonwalk), the stroke so far is read as if the pen lifted where its
+# last closed piece ends (RulesAnalyzer.likely, then parse_motions with done=True), and a
+# motion of that reading is handed to the character once its doodle has been over for
+# LIKELY_AFTER_S of pen time. Sooner, and most certain readings would not have come yet:
+# more likely moves would turn out wrong and have to be switched; later, and the delay
+# is that much longer for every motion that waits. Most certain readings come within
+# 0.1-0.25 s (the next piece's turn), so this only hands over what would otherwise have
+# waited longer.
+LIKELY_AFTER_S = 0.15
+# ... and only once its last doodle is back on the ground (within this of it, px): a doodle
+# starts and ends on the ground (SPEC 5; over the corpora 99 % of gestures end within
+# 10 px of it), so one that ends higher up is only the first piece of a longer one (the
+# climb of a stiff step, a stomp or a jump read as a line, the first turn of a loop)
+LIKELY_GROUND_PX = 12.0
+# The pen resting or dragging on the ground after a doodle's fall closes no rough segment,
+# so the fall stays open: while the pen is on the ground the likely reading also closes
+# the open fall at its lowest point (where the pen's next turn up would close it), every
+# LIKELY_EVERY_S of pen time, for an open segment of at most LIKELY_OPEN_SAMPLES resampled
+# samples (its cost is that segment's length: bounded, and spread thin).
+LIKELY_EVERY_S = 0.05
+LIKELY_OPEN_SAMPLES = 600
+
+
+class Handed(list):
+    """The motions one call hands to the character (a list, in order), after it takes back
+    the last `withdrawn` motions it was handed before: likely moves that the certain
+    reading has turned out otherwise (StrokeReader). A plain list withdraws nothing."""
+
+    def __init__(self, motions=(), withdrawn: int = 0) -> None:
+        super().__init__(motions)
+        self.withdrawn = withdrawn
+
+
+@dataclass(frozen=True)
+class Switch:
+    """A likely move taken back: the motions withdrawn (the wrong one and any after it),
+    the motion handed instead (None: at pen-up the stroke had no more motions), when the
+    wrong one was handed and when the switch came (pen time)."""
+
+    wrong: tuple[Motion, ...]
+    right: Motion | None
+    handed_at: float
+    at: float
+
+
 class StrokeReader:
     """One stroke read live, point by point, as the app reads it: gestures from the
     incremental analyser as soon as they are certain, parsed into motions at once with the
     batch pipeline's hold-back rules (parse_motions with done=False), told what the next
     gesture can still be (the rules analyser's next_gestures) so a step need not wait for a
-    moonwalk's line that can no longer come."""
+    moonwalk's line that can no longer come.
 
-    def __init__(self, index: int, state: ParseState, config: Config) -> None:
+    While the certain reading waits, the likely one (LIKELY_AFTER_S) hands the character
+    the move it most probably is; the certain motion then either is that move (nothing
+    changes) or replaces it (a Switch). `motions` are the certain motions (the batch
+    reading's), `handed` what the character holds of this stroke now, `committed_at` for
+    each certain motion the pen time at which the right one was handed over."""
+
+    def __init__(self, index: int, state: ParseState, config: Config,
+                 likely_after_s: float | None = LIKELY_AFTER_S) -> None:
         self.index = index
         self.state = state
         state.new_stroke()
@@ -57,23 +114,147 @@ class StrokeReader:
         self.points: list[tuple[float, float, float]] = []
         self.gestures: list[Gesture] = []
         self.motions: list[Motion] = []
+        self.handed: list[Motion] = []
+        self.handed_at: list[float] = []
+        self.committed_at: list[float] = []
+        self.switches: list[Switch] = []
+        self.likely_after_s = likely_after_s
+        self._clock = PenClock(config.sketch)
+        self._start: float | None = None
         self._pending: list[Gesture] = []
         self._next: Next | None = None
+        self._likely_key: tuple | None = None
+        self._likely: list[Motion] = []
+        self._reading: list[Gesture] = []       # the analyser's likely gestures, and
+        self._read_key: tuple | None = None     # when they were read
+        self._open_next = -math.inf             # the next open-segment reading (pen time)
 
-    def add(self, x: float, y: float, t: float) -> tuple[list[Gesture], list[Motion]]:
+    def add(self, x: float, y: float, t: float) -> tuple[list[Gesture], Handed]:
         if self.points and t < self.points[-1][2]:
             t = self.points[-1][2]  # a clock never runs backwards inside a stroke
         self.points.append((x, y, t))
+        if self._start is None:
+            self._start = t
+        now = self._start + self._clock(t)      # the motions' clock (parse_motions)
         new = self.analyzer.add(x, y, t)
         # what the next gesture can still be (the rules analyser says; None: anything):
         # when it narrows, a motion waiting for a longer pattern may be certain now
         ahead = getattr(self.analyzer, "next_gestures", None)
         narrowed, self._next = ahead != self._next, ahead
-        return self._take(new, done=False, again=narrowed)
+        found, made = self._take(new, done=False, again=narrowed)
+        handed = self._hand(made, t)
+        self._offer(handed, t, now)
+        return found, handed
 
-    def finish(self) -> tuple[list[Gesture], list[Motion]]:
+    def finish(self) -> tuple[list[Gesture], Handed]:
         self._next = None
-        return self._take(self.analyzer.finish(), done=True)
+        found, made = self._take(self.analyzer.finish(), done=True)
+        t = self.points[-1][2] if self.points else 0.0
+        handed = self._hand(made, t)
+        extra = len(self.handed) - len(self.motions)
+        if extra:                    # likely moves the whole stroke does not have
+            assert not handed, "withdrawals come before what is handed"
+            self.switches.append(Switch(tuple(self.handed[len(self.motions):]), None,
+                                        self.handed_at[len(self.motions)], t))
+            del self.handed[len(self.motions):], self.handed_at[len(self.motions):]
+            handed.withdrawn += extra
+        return found, handed
+
+    def _hand(self, made: list[Motion], t: float) -> Handed:
+        """Certain motions, against what the character was handed: the same likely move
+        stays (handed when it was), a different one is withdrawn with all after it."""
+        out = Handed()
+        for motion in made:
+            k = len(self.committed_at)
+            if k < len(self.handed) and self.handed[k] == motion:
+                self.committed_at.append(self.handed_at[k])
+                continue
+            if k < len(self.handed):
+                self.switches.append(Switch(tuple(self.handed[k:]), motion,
+                                            self.handed_at[k], t))
+                out.withdrawn += len(self.handed) - k
+                del self.handed[k:], self.handed_at[k:]
+            self.handed.append(motion)
+            self.handed_at.append(t)
+            self.committed_at.append(t)
+            out.append(motion)
+        return out
+
+    def _offer(self, out: Handed, t: float, now: float) -> None:
+        """Hand over the likely reading's next moves whose doodles have been over for
+        likely_after_s (now: the motions' clock) and are back on the ground. Where the
+        likely reading has changed its mind about a likely move handed before, that move
+        (and all after it) is switched for the new one as soon as the new one may be
+        offered; until then the character keeps the old one."""
+        if self.likely_after_s is None:
+            return
+        likely = self._likely_motions(now)
+        done = len(self.committed_at)
+        tentative = self.handed[done:]
+        same = next((k for k, (a, b) in enumerate(zip(tentative, likely)) if a != b),
+                    min(len(tentative), len(likely)))
+        ready = [m for m in itertools.takewhile(self._may_offer(now), likely[same:])]
+        if same < len(tentative):
+            if not ready:
+                return               # the old likely move stays until a new one is ready
+            if out:
+                return               # (certain motions handed this call: next time)
+            self.switches.append(Switch(tuple(tentative[same:]), ready[0],
+                                        self.handed_at[done + same], t))
+            out.withdrawn += len(tentative) - same
+            del self.handed[done + same:], self.handed_at[done + same:]
+        for motion in ready:
+            self.handed.append(motion)
+            self.handed_at.append(t)
+            out.append(motion)
+
+    def _may_offer(self, now: float):
+        def ok(motion: Motion) -> bool:
+            return now >= motion.end_time + self.likely_after_s and self._landed(motion)
+        return ok
+
+    def _landed(self, motion: Motion) -> bool:
+        """Does the motion's last doodle end on the ground (LIKELY_GROUND_PX)?"""
+        x, y, _ = self.points[motion.gestures[-1].end]
+        return self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
+
+    def _likely_gestures(self, now: float) -> list[Gesture]:
+        """The analyser's likely reading: read again when a rough segment closes or a
+        gesture is committed, and, with the pen on the ground, every LIKELY_EVERY_S with
+        the open segment closed where the pen is."""
+        analyzer = self.analyzer
+        reading = getattr(analyzer, "likely", None)
+        if reading is None:
+            return self._reading
+        key = (analyzer.builder.closed, len(self.gestures))
+        x, y, _ = self.points[-1]
+        grounded = (self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
+                    and 0 < analyzer.builder.open_length() <= LIKELY_OPEN_SAMPLES)
+        if grounded and now >= self._open_next:
+            self._open_next = now + LIKELY_EVERY_S
+            self._reading = reading(open_segment=True)
+        elif key != self._read_key or not grounded:
+            self._reading = reading()      # (the same list until a segment closes)
+        self._read_key = key
+        return self._reading
+
+    def _likely_motions(self, now: float) -> list[Motion]:
+        """The motions after the certain ones, if the pen lifted now (worked out again
+        only when the analyser's likely reading or the certain reading changes)."""
+        gestures = self._likely_gestures(now)
+        key = (len(self.gestures), len(self.motions))
+        if self._likely_key is not None and self._likely_key[0] is gestures \
+                and self._likely_key[1] == key:
+            return self._likely
+        mine = [dataclasses.replace(g, stroke=self.index) for g in gestures]
+        self._likely = []
+        if self._pending or mine:
+            arr = np.asarray(self.points, dtype=float).reshape(-1, 3)
+            self._likely, _ = parse_motions(
+                self._pending + mine, arr[:, 0], arr[:, 1], arr[:, 2],
+                dataclasses.replace(self.state), done=True)
+        self._likely_key = (gestures, key)
+        return self._likely
 
     def _take(self, new: list[Gesture], done: bool,
               again: bool = False) -> tuple[list[Gesture], list[Motion]]:
@@ -93,27 +274,34 @@ class StrokeReader:
 
 
 def commit_times(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
-                 config: Config, gestures: dict[tuple[int, int, int], float] | None = None
+                 config: Config, gestures: dict[tuple[int, int, int], float] | None = None,
+                 switches: list[Switch] | None = None,
+                 likely_after_s: float | None = LIKELY_AFTER_S,
                  ) -> list[tuple[Motion, float]]:
-    """Each motion the live reading gives, with the pen time it was handed over at (the
-    time of the point that made it certain; pen-up's for those certain only then).
+    """Each motion the live reading gives (the certain ones: the batch reading's), with the
+    pen time at which the right motion was handed to the character: the likely move's
+    when it turned out right, else when the certain reading came (the time of the point
+    that made it certain; pen-up's for those certain only then).
 
     gestures: if given, filled with the pen time at which the analyser handed over each
     gesture, by (stroke, start, end) (bench/latency.py: how much of a motion's delay is
-    the analyser's and how much the motion parser's)."""
+    the analyser's and how much the motion parser's). switches: if given, filled with
+    every likely move taken back. likely_after_s: None reads without likely moves."""
     state = ParseState(scene, config.motion, clock=config.sketch)
     out: list[tuple[Motion, float]] = []
     seen = {} if gestures is None else gestures
     for n, stroke in enumerate(session_strokes(strokes, config.sketch)):
-        reader = StrokeReader(n, state, config)
+        reader = StrokeReader(n, state, config, likely_after_s)
         t = 0.0
         for x, y, t in stroke:
-            found, made = reader.add(x, y, t)
+            found, _ = reader.add(x, y, t)
             seen.update(((g.stroke, g.start, g.end), t) for g in found)
-            out += [(m, t) for m in made]
-        found, made = reader.finish()
+        found, _ = reader.finish()
         seen.update(((g.stroke, g.start, g.end), t) for g in found)
-        out += [(m, t) for m in made]
+        assert reader.handed == reader.motions
+        out += list(zip(reader.motions, reader.committed_at, strict=True))
+        if switches is not None:
+            switches += reader.switches
     return out
 
 

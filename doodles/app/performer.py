@@ -86,8 +86,20 @@ class Performer:
         self.motion_kind: str | None = None
 
     def add(self, motions: list[Motion]) -> None:
+        """Queue motions as the live reading hands them over; first take back the ones it
+        withdraws (motions.withdrawn, doodles/pipeline.py Handed: likely moves the
+        certain reading turned out otherwise), switching if one has started
+        (Timeline.withdraw)."""
+        withdrawn = getattr(motions, "withdrawn", 0)
+        if withdrawn:
+            self.timeline.withdraw(withdrawn)
         self.timeline.add(motions)
-        self._added = self._added or bool(motions)
+        self._added = self._added or bool(motions) or bool(withdrawn)
+
+    @property
+    def switches(self) -> dict[str, int]:
+        """Likely moves taken back so far: "replaced" before they started, "cut" after."""
+        return self.timeline.switches
 
     @property
     def busy(self) -> bool:
@@ -118,7 +130,7 @@ class Performer:
         timeline = self.timeline
         started: list[str] = []
         added, self._added = self._added, False
-        if timeline.current is None and timeline.queue:
+        if timeline.current is None and (timeline.queue or timeline.pending is not None):
             kind = timeline.start(0 if added else START_POSES_PER_UPDATE)
             if kind is None:
                 self._rest(dt)                  # being prepared: the clock waits
@@ -144,8 +156,9 @@ class Performer:
         return started
 
     def _rest(self, dt: float) -> None:
-        """Standing as the last motion left the body (or as placed)."""
-        self.joints = self.timeline.body.pose.joints * SCREEN
+        """Standing as the last motion left the body (or as placed; after a switch, the
+        frame it cut at, until the right move is ready)."""
+        self.joints = self.timeline.shown().pose.joints * SCREEN
         self.motion_kind = None
         self._update_trail(dt)
 

@@ -43,9 +43,10 @@ from typing import Any, Protocol
 import numpy as np
 
 from doodles.character.model import Character
-from doodles.character.skeleton import LINK
+from doodles.character.skeleton import LINK, centre_of_mass, joint_positions
 from doodles.motion.synth.behaviours import clamp_reach
-from doodles.motion.synth.governor import Moves
+from doodles.motion.synth.governor import STEP_FPS, TARGET_STEP_PX, Moves
+from doodles.motion.synth.interp import smoothstep
 from doodles.motion.synth.ik import planted_ankle
 from doodles.motion.synth.pose import Draft, Pose, solve
 from doodles.motion.synth.recover import recovery
@@ -96,6 +97,10 @@ class Act:
     done: int = 0                   # poses of its preparation made so far
     index: int | None = None        # moves performed before it (its motion_index)
     travel: bool = False            # the jump to a far stroke's start, before its move
+    start: Body | None = None       # the body it starts from
+    blend: Blend | None = None      # a switch eases into it (Timeline.withdraw)
+    undo: tuple | None = None       # the timeline as it was before it started (a switch
+                                    # rewinds to it: previous, fresh, count, timings, ended)
 
     def advance(self, count: int | None) -> bool:
         """Prepare up to `count` more poses (None: all); is it ready to play?"""
@@ -108,6 +113,65 @@ class Act:
             next(self.steps, None)
             self.done += 1
         return self.run.prepared
+
+
+# A switch (issue 14: the character started a likely move that the certain reading has
+# turned out otherwise; Timeline.withdraw): the right move is played from the body the
+# wrong one started from, as far through its doodle as the wrong one had got through the
+# same drawing, and the pose shown eases from the frame shown at the switch into it
+# (link angles and hips, smoothstep) over the shortest of these that keeps every joint
+# within the joint-speed limit, seams included (issue 3: 40 px a 60 fps frame):
+BLEND_S = (0.15, 0.25, 0.4, 0.6, 0.9, 1.4)
+
+
+@dataclass
+class Blend:
+    """The pose shown at a switch, eased into the run it switched to from t0 over
+    seconds (Timeline.withdraw). Link angles go the short way round at first and then
+    follow the run continuously (a flip's turn is not undone when it passes half a turn
+    from the pose it left), so a blend is read in time order, as frames are."""
+
+    pose: Pose
+    t0: float
+    seconds: float = BLEND_S[0]
+    _turn: np.ndarray | None = field(default=None, repr=False)   # the run's angles less
+                                                                   # the pose's, unwrapped
+
+    def weight(self, t: float) -> float:
+        return smoothstep(min(1.0, max(0.0, (t - self.t0) / max(self.seconds, 1e-9))))
+
+    def apply(self, skeleton, b: Pose, t: float) -> Pose:
+        """What is shown at t: the blend's pose, w of the way to the run's pose b (link
+        angles and hips in between: a skeleton at every step, no bone stretches)."""
+        a, w = self.pose, self.weight(t)
+        raw = np.asarray(b.absolute) - np.asarray(a.absolute)
+        near = raw if self._turn is None else self._turn
+        self._turn = near + (raw - near + 180.0) % 360.0 - 180.0
+        if w >= 1.0:
+            return b
+        root = (a.root[0] + (b.root[0] - a.root[0]) * w,
+                a.root[1] + (b.root[1] - a.root[1]) * w)
+        absolute = tuple(float(v) for v in np.asarray(a.absolute) + self._turn * w)
+        joints = joint_positions(skeleton, root, list(absolute))
+        return Pose(root, absolute, joints, a.key + (b.key - a.key) * w,
+                    centre_of_mass(skeleton, joints), a.spin + (b.spin - a.spin) * w)
+
+
+def _largest_move(a: np.ndarray, b: np.ndarray) -> float:
+    step = b - a
+    return float(np.sqrt((step * step).sum(axis=1).max()))
+
+
+@dataclass
+class Pending:
+    """A switch waiting for the right move to be prepared: the pose shown meanwhile (the
+    frame the switch cut at), how far through the drawing the wrong moves had got (pen
+    time), and the act the right move follows (None: it starts from rest)."""
+
+    pose: Pose
+    drawn_to: float
+    base: Act | None
+    cue: Cue                    # the first move taken back
 
 
 @dataclass(frozen=True)
@@ -214,8 +278,12 @@ class Flat:
         return hop, self.held(before) if before is not None else timeline.where
 
 
+STARTED_KEPT = 64     # cues started that a switch may still take back (within a stroke)
+
+
 class Timeline:
-    """Motions queued (add), prepared (prepare), played (play), shown (shown)."""
+    """Motions queued (add), prepared (prepare), played (play), shown (shown); the last
+    ones added taken back (withdraw)."""
 
     def __init__(self, character: Character, ground: Ground, placer: Placer, x: float,
                  fresh: bool = True, governed: bool = True, recover: bool = True,
@@ -229,6 +297,7 @@ class Timeline:
         self.queue: deque[Cue] = deque()
         self.timings: list[Timing] = []
         self.ended: list[Shown] = []       # each move exactly as it ends (t: its run's end)
+        self.switches = {"replaced": 0, "cut": 0}    # withdraw(): not started / started
         self.rest_at(x, fresh, where)
 
     def rest_body(self, x: float) -> Body:
@@ -246,10 +315,59 @@ class Timeline:
         self.current: Act | None = None     # the run playing
         self.next: Act | None = None        # what follows it, being prepared
         self.count = 0
+        self.started: deque[Act] = deque(maxlen=STARTED_KEPT)   # each cue's first act
+        self.pending: Pending | None = None  # a switch, the right move being prepared
 
     def add(self, cues: Iterable[Cue | Motion]) -> None:
         """Queue motions (a Motion alone: a cue of its own stroke number)."""
         self.queue.extend(c if isinstance(c, Cue) else Cue(c, c.stroke) for c in cues)
+
+    def withdraw(self, count: int) -> str | None:
+        """Take back the last `count` motions added (likely moves the certain reading has
+        turned out otherwise), before adding the right ones. Those not started are simply
+        dropped ("replaced"). If one has started ("cut"), the timeline goes back to the
+        body and state it had before the first of them started, and the right move plays
+        from there, as far through its doodle as the wrong ones had got through the same
+        drawing, eased into from the frame shown now (Blend); until it is prepared the
+        character holds that frame. So everything after the switch is what the right
+        moves alone would have made: it ends where the batch reading ends."""
+        if count <= 0:
+            return None
+        queued = min(count, len(self.queue))
+        for _ in range(queued):
+            self.queue.pop()
+        if self.next is not None and not self.next.recovery and self.next.cue not in self.queue:
+            self.next = None
+        late = count - queued
+        if late <= 0:
+            self.switches["replaced"] += 1
+            return "replaced"
+        late = min(late, len(self.started))
+        first = self.started[-late]
+        newest = self.started[-1]
+        shown = self.shown()
+        if self.pending is not None:
+            drawn_to = self.pending.drawn_to
+        elif newest is self.current and not newest.recovery:
+            run = newest.run
+            drawn_to = (newest.cue.motion.start_time
+                        + max(0.0, self.t - run.t_begin) / max(run.stretch, 1e-9))
+        else:
+            drawn_to = newest.cue.motion.end_time
+        drawn_to = min(drawn_to, newest.cue.motion.end_time)
+        previous, fresh, count0, timings, ended = first.undo
+        for _ in range(late):
+            self.started.pop()
+        self.previous, self.fresh, self.count = previous, fresh, count0
+        del self.timings[timings:], self.ended[ended:]
+        assert first.start is not None          # every act knows its start body
+        self.body = first.start
+        self.where = first.where
+        self.current = self.next = None
+        self.queue.clear()
+        self.pending = Pending(shown.pose, drawn_to, first.base, first.cue)
+        self.switches["cut"] += 1
+        return "cut"
 
     @property
     def run(self) -> Run | None:
@@ -257,7 +375,7 @@ class Timeline:
 
     @property
     def busy(self) -> bool:
-        return self.current is not None or bool(self.queue)
+        return self.current is not None or bool(self.queue) or self.pending is not None
 
     # --- what follows -------------------------------------------------------------------
     def _stroke_ends(self, act: Act) -> bool:
@@ -272,6 +390,8 @@ class Timeline:
             if self.next is None or not self.next.recovery or self.next.base is not now:
                 self.next = self._recovery_after(now)
             return self.next
+        if now is None and self.pending is not None:       # a switch: what is right
+            return self._switched(self.pending)
         if not self.queue:
             return None
         cue = self.queue[0]
@@ -281,30 +401,58 @@ class Timeline:
             ready = self.next = self._move(cue, now)
         return ready
 
-    def _move(self, cue: Cue, before: Act | None) -> Act:
-        if before is None:
-            body, t_begin = self.body, self.t
-        else:
-            body, t_begin = before.run.body_after(), before.run.t_end
+    def _switched(self, pending: Pending) -> Act:
+        """After a switch: the right move from the body the wrong one started from, or,
+        when the stroke has no more moves, the recovery the move before would have had
+        (from rest: a settle where the character stood)."""
+        ready, base = self.next, pending.base
+        if self.queue:
+            cue = self.queue[0]
+            if ready is None or ready.cue is not cue or ready.recovery and not ready.travel:
+                ready = self.next = self._move(cue, base, self.body, self.t)
+            return ready
+        if ready is None or not ready.recovery or ready.travel:
+            if base is not None and not base.recovery and self.recover:
+                ready = self._recovery_after(base)
+            else:
+                motion, spec = recovery(pending.cue.motion, self.body, self.ground)
+                run = Run(motion, spec, self.character, self.ground, self.t, self.body,
+                          self.governed, deferred=True)
+                ready = Act(pending.cue, run, True, False, self.where, None,
+                            run.preparing(), start=self.body)
+            self.next = ready
+        return ready
+
+    def _move(self, cue: Cue, before: Act | None, body: Body | None = None,
+              t_begin: float | None = None) -> Act:
+        """The act of cue after `before` (None: from rest), from `body` at t_begin
+        (default: the body `before` leaves, when it ends; a switch gives both)."""
+        if body is None or t_begin is None:
+            if before is None:
+                body, t_begin = self.body, self.t
+            else:
+                body, t_begin = before.run.body_after(), before.run.t_end
         travel = self.placer.travel(self, cue, body, before)
         if travel is not None:                   # a far stroke: jump to its start first
             hop, where = travel
             spec = controller_for(hop.kind, self.controllers)
             run = Run(hop, spec, self.character, self.ground, t_begin, body, self.governed,
                       deferred=True)
-            return Act(cue, run, True, False, where, before, run.preparing(), travel=True)
+            return Act(cue, run, True, False, where, before, run.preparing(), travel=True,
+                       start=body)
         body, motion, placed, where = self.placer.begin(self, cue, body, before)
         spec = controller_for(motion.kind, self.controllers)
         run = Run(motion, spec, self.character, self.ground, t_begin, body, self.governed,
                   deferred=True)
-        return Act(cue, run, False, placed, where, before, run.preparing())
+        return Act(cue, run, False, placed, where, before, run.preparing(), start=body)
 
     def _recovery_after(self, act: Act) -> Act:
         body = act.run.body_after()
         motion, spec = recovery(act.run.motion, body, self.ground)
         run = Run(motion, spec, self.character, self.ground, act.run.t_end, body,
                   self.governed, deferred=True)
-        return Act(act.cue, run, True, False, self.placer.held(act), act, run.preparing())
+        return Act(act.cue, run, True, False, self.placer.held(act), act, run.preparing(),
+                   start=body)
 
     def prepare(self, budget: int | None) -> bool:
         """Prepare what follows by up to `budget` poses (None: all); is it ready?"""
@@ -319,6 +467,14 @@ class Timeline:
     # --- playing ------------------------------------------------------------------------
     def _start(self, act: Act) -> None:
         self.next = None
+        if act.travel or not act.recovery:
+            if act.travel or act.base is None or not act.base.travel:
+                act.undo = (self.previous, self.fresh, self.count, len(self.timings),
+                            len(self.ended))
+                self.started.append(act)
+        if self.pending is not None:
+            self._ease_into(act, self.pending)
+            self.pending = None
         if not act.recovery:
             popped = self.queue.popleft()
             assert popped is act.cue, "a move starts in the order it was queued"
@@ -334,12 +490,12 @@ class Timeline:
         the kind of the move begun ("" for the jump to a far stroke's start: its move
         begins later, in play), or None when it is not ready (the caller's clock waits)."""
         assert self.current is None, "start() is for a character at rest"
-        if not self.queue or not self.prepare(budget):
+        if (not self.queue and self.pending is None) or not self.prepare(budget):
             return None
         act = self.next
         assert act is not None
         self._start(act)
-        return "" if act.travel else act.cue.motion.kind
+        return "" if act.recovery else act.cue.motion.kind
 
     def _finish(self, act: Act) -> None:
         self.body = act.run.finish()
@@ -381,11 +537,46 @@ class Timeline:
         t = self.t if t is None else t
         act = self.current
         if act is None:
-            return Shown(t, self.body.pose, None, None, ("l", "r"), None, None, self.where)
+            pose = self.body.pose if self.pending is None else self.pending.pose
+            return Shown(t, pose, None, None, ("l", "r"), None, None, self.where)
         pose, draft = act.run.pose_at(min(t, act.run.t_end))
+        if act.blend is not None:
+            pose = act.blend.apply(self.character.skeleton, pose, t)
         kind = None if act.recovery else act.cue.motion.kind
         return Shown(t, pose, kind, act.run.state_name(), tuple(sorted(draft.sites)),
                      None if act.recovery else act.index, act, act.where)
+
+    def _ease_into(self, act: Act, pending: Pending) -> None:
+        """A switch's right move starts now (the clock: self.t): as far through its doodle
+        as the wrong moves had got (pending.drawn_to, leaving it at least the longest
+        blend), eased into from the frame the switch cut at, over the shortest BLEND_S
+        whose frames (at two phases of a 60 fps grid, from the cut frame on and into the
+        unblended move) keep every joint within TARGET_STEP_PX."""
+        run = act.run
+        played = run.drawn_s * run.stretch
+        motion = act.cue.motion
+        into = 0.0
+        if not act.recovery:
+            into = min(max(0.0, pending.drawn_to - motion.start_time) * run.stretch,
+                       max(0.0, played - BLEND_S[-1]))
+        run.t_begin = self.t - into
+        for seconds in BLEND_S:
+            if self._blend_ok(run, Blend(pending.pose, self.t, seconds)):
+                break
+        act.blend = Blend(pending.pose, self.t, seconds)
+
+    def _blend_ok(self, run: Run, blend: Blend) -> bool:
+        step = 1.0 / (2 * STEP_FPS)
+        frames = int(math.ceil((blend.seconds + 1.0 / STEP_FPS) / step)) + 1
+        skeleton = self.character.skeleton
+        joints = [blend.pose.joints]
+        for k in range(1, frames + 1):
+            t = blend.t0 + k * step
+            pose, _ = run.pose_at(min(t, run.t_end))
+            joints.append(blend.apply(skeleton, pose, t).joints)
+        return all(_largest_move(joints[k - 2], joints[k]) <= TARGET_STEP_PX
+                   for k in range(2, len(joints))) and \
+            _largest_move(joints[0], joints[1]) <= TARGET_STEP_PX
 
     def prepare_ahead(self, frames_left: float, minimum: int) -> None:
         """While a run plays: prepare what follows it a few poses (pacing.py), spread over

@@ -15,6 +15,7 @@ issue 14 (span_parse.py); Analyzer() and analyze_stroke() give whichever is chos
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -60,6 +61,7 @@ class TokenBuilder:
         self.prev_start = 0     # the segment before seg_start's, to judge their joint
         self.prev_prev_start = 0  # ...and the one before that (a fall's climb)
         self.done = False
+        self.closed = 0         # rough segments closed so far (what the tokens are made of)
 
     def add(self, x: float, y: float, t: float) -> list[Token]:
         before = len(self.track)
@@ -86,7 +88,33 @@ class TokenBuilder:
             out += self.hooks.push(token)
         return out + self.hooks.finish()
 
+    def held(self, open_segment: bool = False) -> list[Token]:
+        """Read-only: the tokens finish() would still let out of the pieces closed so far
+        (a flat piece that may merge with the next, short ones waiting to be judged as
+        hooks) and, with open_segment, of the pen's open rough segment too when it is a
+        fall: closed at its lowest point, where it will end if the pen turns up next
+        (work: that segment's length, once); nothing here changes."""
+        stream, hooks = self.stream, self.hooks
+        closed = self.closed
+        self.stream, self.hooks = copy.copy(stream), copy.copy(hooks)
+        self.hooks.held = list(hooks.held)
+        try:
+            out: list[Token] = []
+            low = self.rough.extreme
+            if open_segment and self.rough.direction < 0 and low > self.seg_start:
+                out += self._close(self.seg_start, low)
+            for token in self.stream.finish():
+                out += self.hooks.push(token)
+            return out + self.hooks.finish()
+        finally:
+            self.stream, self.hooks, self.closed = stream, hooks, closed
+
+    def open_length(self) -> int:
+        """Samples in the pen's open rough segment (not yet cut into tokens)."""
+        return len(self.track) - 1 - self.seg_start
+
     def _close(self, s: int, e: int) -> list[Token]:
+        self.closed += 1
         tr = self.track
         tr.work += e - s + 1
         lo = max(s, e - 100_000)   # guard: corner search on one huge segment stays linear
@@ -135,10 +163,34 @@ class RulesAnalyzer:
         # what the next gesture can still be (grammar.next_gestures; None: anything): the
         # motion parser need not wait for a moonwalk's line once it cannot come
         self.next_gestures: Next | None = None
+        self._likely: tuple[tuple, list[Gesture]] | None = None
 
     @property
     def track(self) -> PenTrack:
         return self.builder.track
+
+    def likely(self, open_segment: bool = False) -> list[Gesture]:
+        """Read-only (issue 14, the likely reading): the gestures still to come if the
+        pen lifted where the last closed piece ends (open_segment: after the fall the pen
+        is in, see TokenBuilder.held): the
+        tokens the grammar has not used yet, and those the token builder still holds,
+        read as finish() would read them (grammar.parse with done=True). Without
+        open_segment it changes only when a rough segment closes or a gesture is
+        committed, and is worked out once then (the same list is returned until then);
+        with it, each call costs the open segment's length. What the analyser commits is
+        untouched."""
+        key = (self.builder.closed, self._used,
+               self.builder.rough.extreme if open_segment else None)
+        if self._likely is not None and self._likely[0] == key:
+            return self._likely[1]
+        found: list[Gesture] = []
+        if not self.builder.done:
+            rest = self.tokens[self._used:] + self.builder.held(open_segment)
+            found, _ = parse(rest, self.ctx, done=True, at_start=self._used == 0,
+                             stroke_tokens=self._used + len(rest),
+                             previous=self.gestures[-1] if self.gestures else None)
+        self._likely = (key, found)
+        return found
 
     def add(self, x: float, y: float, t: float) -> list[Gesture]:
         new = self.builder.add(x, y, t)
