@@ -1,20 +1,36 @@
 """How long after the pen finishes a doodle its motion reaches the character (issue 14).
 
     python bench/latency.py [--analyser rules|parse] [--sets tuning,heldout,...]
+                            [--no-likely] [--play N] [--per-point]
 
 Each doodle of the sets is read live, point by point, as the app reads it
-(doodles.pipeline.commit_times). For each motion, the delay is the pen time at which it was
-handed over minus the pen time at which its doodle ended (the motion's end_time: both on
-the session's one clock). Prints the median, 95th percentile and worst delay per set and
-over all, and the share of motions only handed over at pen-up. Each delay is split in two:
-the analyser's (until it handed over the doodle's last gesture) and the motion parser's
-(the rest: waiting for a longer pattern, e.g. a step for a moonwalk's line); "over 0.6 s"
-counts the motions later than issue 14's p95 bar and says whose wait made them late.
+(doodles.pipeline.commit_times). For each motion, the delay is the pen time at which the
+right motion was handed to the character minus the pen time at which its doodle ended
+(the motion's end_time: both on the session's one clock). The right motion is handed
+over either as the likely move (pipeline.LIKELY_AFTER_S: the stroke read as if the pen
+lifted, while the certain reading waits) that the certain reading then confirms, or at
+a switch: when a likely move handed before turned out otherwise and was taken back for
+the right one (by a newer likely reading, or by the certain one). --no-likely reads as
+before the likely moves (the certain reading alone), for comparison.
+
+Prints the median, 95th percentile and worst delay per set and over all, the share of
+motions only handed over at pen-up, how many right motions came at a switch (and how
+many likely moves were taken back in all), and "over 0.6 s" (issue 14's p95 bar): how
+many were later than that, and why: the right one came at a switch, or no likely move
+was offered for it in time (the doodle's end still open, or the pen up first).
 It counts the doodles whose motions, handed over live, differ from the batch reading of
 the whole session (pipeline.analyze): that must stay 0, and each one is named. For the
 parse analyser it also prints how many doodles the live reading (committing early) reads
 otherwise than the exact best parse of the whole stroke would (the price of committing
 early).
+
+--play N plays every N-th doodle's first stroke through the app's Performer at 60 fps,
+the pen's points fed as their time comes (as the app does): how many likely moves were
+replaced before they started and how many were cut after, the largest joint move in a
+frame (issue 3: at most 40 px) over the whole live playback, and whether the character
+ends where the batch reading's playback ends. --per-point times StrokeReader.add (the
+analyser, the motion parser and the likely reading together) on bench/analysis.py's
+strokes: the mean and the worst single point, with and without the likely reading.
 """
 
 from __future__ import annotations
@@ -22,6 +38,8 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -33,40 +51,61 @@ if str(ROOT) not in sys.path:
 from bench.recognition import CORPUS, OUTSIDE, with_analyser  # noqa: E402
 
 DEFAULT_SETS = ("tuning", "heldout", *OUTSIDE)
+BAR_S = 0.6     # issue 14: p95 at most 0.6 s
+FPS = 60.0
 
 
-def delays(split: str, analyser: str | None
-           ) -> tuple[list[tuple[float, float]], int, int, int, list[str]]:
-    """(delay, the analyser's part of it) per motion (s), how many at pen-up, doodles,
-    doodles the live parse reads otherwise than the exact parse, and the doodles whose
-    live motions are not the batch ones."""
-    from doodles.pipeline import analyze, commit_times
+@dataclass
+class Delays:
+    delay: list[float] = field(default_factory=list)      # per motion (s)
+    switched: list[bool] = field(default_factory=list)    # ... the right one at a switch
+    at_pen_up: int = 0
+    doodles: int = 0
+    withdrawn: int = 0          # likely moves taken back (switches)
+    differ: int = 0             # parse analyser: live != exact
+    not_batch: list[str] = field(default_factory=list)
+
+    def __iadd__(self, other: Delays) -> Delays:
+        self.delay += other.delay
+        self.switched += other.switched
+        self.at_pen_up += other.at_pen_up
+        self.doodles += other.doodles
+        self.withdrawn += other.withdrawn
+        self.differ += other.differ
+        self.not_batch += other.not_batch
+        return self
+
+
+def doodle_files(split: str) -> list[Path]:
+    folder = OUTSIDE.get(split, CORPUS / split)
+    labels = json.loads((folder / "labels.json").read_text())
+    return [folder / name for name in sorted(labels) if not labels[name].get("unlabelled")]
+
+
+def delays(split: str, analyser: str | None, likely: bool = True) -> Delays:
+    from doodles.pipeline import LIKELY_AFTER_S, analyze, commit_times
     from doodles.sketch.clock import session_strokes
     from doodles.sketch.model import MODEL_PATH, load_model
     from doodles.sketch.span_parse import parse_stroke
     from doodles.world.scene import flat_scene
 
     scene, config = flat_scene(), with_analyser(analyser)
-    folder = OUTSIDE.get(split, CORPUS / split)
-    labels = json.loads((folder / "labels.json").read_text())
-    out: list[tuple[float, float]] = []
-    at_pen_up = doodles = differ = 0
-    not_batch: list[str] = []
-    for name in sorted(labels):
-        if labels[name].get("unlabelled"):
-            continue
-        strokes = json.loads((folder / name).read_text())["strokes"]
-        handed: dict[tuple[int, int, int], float] = {}
-        timed = commit_times(strokes, scene, config, handed)
+    out = Delays()
+    for path in doodle_files(split):
+        strokes = json.loads(path.read_text())["strokes"]
+        switches: list = []
+        switched: list[bool] = []
+        timed = commit_times(strokes, scene, config, switches=switches, switched=switched,
+                             likely_after_s=LIKELY_AFTER_S if likely else None)
         pen_up = max((p[2] for p in strokes[-1]), default=0.0) if strokes else 0.0
         for motion, t in timed:
-            last = motion.gestures[-1]
-            mine = handed.get((last.stroke, last.start, last.end), t)
-            out.append((max(0.0, t - motion.end_time), max(0.0, min(t, mine) - motion.end_time)))
-            at_pen_up += t >= pen_up
-        doodles += 1
+            out.delay.append(max(0.0, t - motion.end_time))
+            out.at_pen_up += t >= pen_up
+        out.switched += switched
+        out.withdrawn += len(switches)
+        out.doodles += 1
         if [m for m, _ in timed] != list(analyze(strokes, scene, config).motions):
-            not_batch.append(name)
+            out.not_batch.append(path.name)
         if config.sketch.analyser == "parse":
             model = load_model(MODEL_PATH)
             for stroke in session_strokes(strokes, config.sketch):
@@ -74,51 +113,160 @@ def delays(split: str, analyser: str | None
                 exact = parse_stroke(stroke, config.sketch, model, None)
                 if [(g.kind, g.direction, g.loops) for g in live] != \
                         [(g.kind, g.direction, g.loops) for g in exact]:
-                    differ += 1
+                    out.differ += 1
                     break
-    return out, at_pen_up, doodles, differ, not_batch
+    return out
 
 
-BAR_S = 0.6     # issue 14: p95 at most 0.6 s
-
-
-def line(name: str, values: list[tuple[float, float]], at_pen_up: int, extra: str = "") -> str:
-    if not values:
+def line(name: str, d: Delays, extra: str = "") -> str:
+    if not d.delay:
         return f"{name:12s} no motions"
-    v = np.asarray([d for d, _ in values])
-    own = np.asarray([a for _, a in values])
+    v = np.asarray(d.delay)
+    switched = np.asarray(d.switched, dtype=bool)
     late = v > BAR_S
     return (f"{name:12s} {len(v):5d} motions  median {np.median(v):.3f} s  "
             f"p95 {np.percentile(v, 95):.3f} s  worst {v.max():.3f} s  "
-            f"at pen-up {100 * at_pen_up / len(v):4.1f} %{extra}\n"
-            f"{'':12s} analyser's part: median {np.median(own):.3f} s  "
-            f"p95 {np.percentile(own, 95):.3f} s; over {BAR_S} s: {int(late.sum())} "
-            f"({int((late & (own > BAR_S)).sum())} the analyser's, "
-            f"{int((late & (own <= BAR_S)).sum())} the motion parser's)")
+            f"at pen-up {100 * d.at_pen_up / len(v):4.1f} %{extra}\n"
+            f"{'':12s} right one at a switch: {int(switched.sum())} "
+            f"({100 * switched.mean():.1f} %; likely moves taken back: {d.withdrawn}); "
+            f"over {BAR_S} s: {int(late.sum())} ({int((late & switched).sum())} at a switch, "
+            f"{int((late & ~switched).sum())} with no likely move in time)")
+
+
+def play(split: str, every: int) -> dict:
+    """Every `every`-th doodle's first stroke played live through the app's Performer."""
+    from doodles.app.live import Drawing
+    from doodles.app.performer import Performer
+    from doodles.config import default_config
+    from doodles.io.character import read_character
+    from doodles.sketch.clock import session_strokes
+    from doodles.world.scene import flat_scene
+
+    scene, config = flat_scene(), default_config()
+    character = read_character("default")
+    out = {"doodles": 0, "replaced": 0, "cut": 0, "worst_px": 0.0, "worst_at": "",
+           "ends_apart": 0}
+    for path in doodle_files(split)[::every]:
+        strokes = json.loads(path.read_text())["strokes"]
+        stroke = session_strokes(strokes, config.sketch)[0]
+        if len(stroke) < 2:
+            continue
+        drawing, performer = Drawing(scene, config), Performer(character, scene, config.app)
+        performer.rest_at(stroke[0][0], fresh=True)     # no placement pop at the start
+        frames = live_frames(stroke, drawing, performer)
+        batch = Performer(character, scene, config.app)
+        motions = list(drawing.strokes[-1].motions)
+        batch.rest_at(stroke[0][0], fresh=True)
+        batch.add(motions)
+        last = batch.joints
+        while batch.busy:
+            batch.update(1.0 / FPS)
+            last = batch.joints
+        out["doodles"] += 1
+        for kind in ("replaced", "cut"):
+            out[kind] += performer.switches[kind]
+        step = np.sqrt(((frames[1:] - frames[:-1]) ** 2).sum(axis=2)).max(axis=1)
+        if len(step) and step.max() > out["worst_px"]:
+            out["worst_px"], out["worst_at"] = float(step.max()), path.name
+        out["ends_apart"] += bool(np.abs(frames[-1] - last).max() > 1e-6)
+    return out
+
+
+def live_frames(stroke, drawing, performer) -> np.ndarray:
+    """The character's joints every 1/FPS s, the stroke's points fed as their time comes
+    (pen-up after the last), until the character has done everything."""
+    dt = 1.0 / FPS
+    x, y, t = stroke[0]
+    performer.add(drawing.begin(x, y, t).motions)
+    clock, k, frames = t, 1, []
+    while drawing.live is not None or performer.busy:
+        clock += dt
+        while k < len(stroke) and stroke[k][2] <= clock:
+            x, y, t = stroke[k]
+            performer.add(drawing.add(x, y, t).motions)
+            k += 1
+        if k >= len(stroke) and drawing.live is not None:
+            performer.add(drawing.end().motions)
+        performer.update(dt)
+        frames.append(performer.joints.copy())
+    return np.asarray(frames)
+
+
+def per_point() -> None:
+    """StrokeReader.add per point on bench/analysis.py's strokes, with and without the
+    likely reading (best of two runs per point, as bench/analysis.py times them)."""
+    from bench.analysis import corpus_doodles, scribble, stroke_of
+    from doodles.config import default_config
+    from doodles.motion.parse import ParseState
+    from doodles.pipeline import LIKELY_AFTER_S, StrokeReader
+    from doodles.world.scene import flat_scene
+
+    config, scene = default_config(), flat_scene()
+    source = corpus_doodles()
+    for label, points in (("10,000 points", stroke_of(10_000, source)),
+                          ("100,000 points", stroke_of(100_000, source)),
+                          ("scribble 10,000 points", scribble(10_000))):
+        for likely in (None, LIKELY_AFTER_S):
+            each = np.full(len(points), np.inf)
+            total = np.inf
+            for _ in range(2):
+                reader = StrokeReader(0, ParseState(scene, config.motion, clock=config.sketch),
+                                      config, likely)
+                times = np.empty(len(points))
+                start = time.process_time()
+                for k, (x, y, t) in enumerate(points):
+                    before = time.process_time()
+                    reader.add(x, y, t)
+                    times[k] = time.process_time() - before
+                reader.finish()
+                total = min(total, time.process_time() - start)
+                each = np.minimum(each, times)
+            print(f"StrokeReader {label:24s} likely {'on ' if likely else 'off'}: "
+                  f"{total / len(points) * 1e6:6.1f} us per point (CPU), worst point "
+                  f"{each.max() * 1e3:5.2f} ms", flush=True)
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--analyser", choices=["rules", "parse"], default=None)
     ap.add_argument("--sets", default=",".join(DEFAULT_SETS))
+    ap.add_argument("--no-likely", action="store_true",
+                    help="the certain reading alone (no likely moves), for comparison")
+    ap.add_argument("--play", type=int, default=0, metavar="N",
+                    help="also play every N-th doodle through the app's Performer")
+    ap.add_argument("--per-point", action="store_true",
+                    help="only time StrokeReader.add per point")
     args = ap.parse_args(argv)
+    if args.per_point:
+        per_point()
+        return 0
     name = args.analyser or with_analyser(None).sketch.analyser
-    print(f"analyser: {name}")
-    every: list[tuple[float, float]] = []
-    every_up = every_n = every_differ = every_not_batch = 0
+    print(f"analyser: {name}; likely moves {'off' if args.no_likely else 'on'}")
+    every = Delays()
     for split in args.sets.split(","):
-        values, up, n, differ, not_batch = delays(split, args.analyser)
-        extra = f"  live != exact: {differ} of {n} doodles" if name == "parse" else ""
-        print(line(split, values, up, f"  live != batch: {len(not_batch)}" + extra), flush=True)
-        for doodle in not_batch:
+        d = delays(split, args.analyser, likely=not args.no_likely)
+        extra = f"  live != exact: {d.differ} of {d.doodles} doodles" if name == "parse" else ""
+        print(line(split, d, f"  live != batch: {len(d.not_batch)}" + extra), flush=True)
+        for doodle in d.not_batch:
             print(f"  live != batch: {split}/{doodle}")
-        every_not_batch += len(not_batch)
-        every += values
-        every_up += up
-        every_n += n
-        every_differ += differ
-    extra = f"  live != exact: {every_differ} of {every_n} doodles" if name == "parse" else ""
-    print(line("all", every, every_up, f"  live != batch: {every_not_batch}" + extra))
+        every += d
+    extra = f"  live != exact: {every.differ} of {every.doodles} doodles" if name == "parse" else ""
+    print(line("all", every, f"  live != batch: {len(every.not_batch)}" + extra))
+    if args.play:
+        total: dict = {}
+        for split in args.sets.split(","):
+            got = play(split, args.play)
+            print(f"{split:12s} played {got['doodles']} doodles: likely moves replaced before "
+                  f"they started {got['replaced']}, cut after {got['cut']}; largest joint move "
+                  f"in a frame {got['worst_px']:.1f} px ({got['worst_at']}); ending elsewhere "
+                  f"than the batch playback: {got['ends_apart']}", flush=True)
+            for key in ("doodles", "replaced", "cut", "ends_apart"):
+                total[key] = total.get(key, 0) + got[key]
+            if got["worst_px"] >= total.get("worst_px", 0.0):
+                total["worst_px"], total["worst_at"] = got["worst_px"], f"{split}/{got['worst_at']}"
+        print(f"{'all':12s} played {total['doodles']} doodles: replaced {total['replaced']}, "
+              f"cut {total['cut']}; largest joint move {total['worst_px']:.1f} px "
+              f"({total['worst_at']}); ending elsewhere: {total['ends_apart']}")
     return 0
 
 

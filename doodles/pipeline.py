@@ -117,7 +117,9 @@ class StrokeReader:
         self.handed: list[Motion] = []
         self.handed_at: list[float] = []
         self.committed_at: list[float] = []
+        self.switched: list[bool] = []       # per certain motion: handed at a switch?
         self.switches: list[Switch] = []
+        self._by_switch: list[bool] = []     # per motion handed: ... at a switch?
         self.likely_after_s = likely_after_s
         self._clock = PenClock(config.sketch)
         self._start: float | None = None
@@ -128,14 +130,13 @@ class StrokeReader:
         self._reading: list[Gesture] = []       # the analyser's likely gestures, and
         self._read_key: tuple | None = None     # when they were read
         self._open_next = -math.inf             # the next open-segment reading (pen time)
+        self._arr = np.zeros((64, 4))            # x, y, t and t on the motions' clock
 
     def add(self, x: float, y: float, t: float) -> tuple[list[Gesture], Handed]:
         if self.points and t < self.points[-1][2]:
             t = self.points[-1][2]  # a clock never runs backwards inside a stroke
         self.points.append((x, y, t))
-        if self._start is None:
-            self._start = t
-        now = self._start + self._clock(t)      # the motions' clock (parse_motions)
+        now = self._keep(x, y, t)
         new = self.analyzer.add(x, y, t)
         # what the next gesture can still be (the rules analyser says; None: anything):
         # when it narrows, a motion waiting for a longer pattern may be certain now
@@ -145,6 +146,26 @@ class StrokeReader:
         handed = self._hand(made, t)
         self._offer(handed, t, now)
         return found, handed
+
+    def _keep(self, x: float, y: float, t: float) -> float:
+        """Keep the point in the arrays parse_motions reads (grown by doubling, so a
+        point costs O(1)), with its time on the motions' clock (sketch/clock.py clocked:
+        the stroke's first finite time plus the pen clock's); that time."""
+        n = len(self.points)
+        if n > len(self._arr):
+            grown = np.zeros((2 * len(self._arr), 4))
+            grown[:len(self._arr)] = self._arr
+            self._arr = grown
+        if self._start is None and math.isfinite(t):
+            self._start = t
+            self._arr[:n - 1, 3] = t            # points before it had no time: its own
+        now = (self._start or 0.0) + self._clock(t)
+        self._arr[n - 1] = (x, y, t, now)
+        return now
+
+    def _arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        arr = self._arr[:len(self.points)]
+        return arr[:, 0], arr[:, 1], arr[:, 3]
 
     def finish(self) -> tuple[list[Gesture], Handed]:
         self._next = None
@@ -156,7 +177,8 @@ class StrokeReader:
             assert not handed, "withdrawals come before what is handed"
             self.switches.append(Switch(tuple(self.handed[len(self.motions):]), None,
                                         self.handed_at[len(self.motions)], t))
-            del self.handed[len(self.motions):], self.handed_at[len(self.motions):]
+            cut = len(self.motions)
+            del self.handed[cut:], self.handed_at[cut:], self._by_switch[cut:]
             handed.withdrawn += extra
         return found, handed
 
@@ -168,16 +190,16 @@ class StrokeReader:
             k = len(self.committed_at)
             if k < len(self.handed) and self.handed[k] == motion:
                 self.committed_at.append(self.handed_at[k])
+                self.switched.append(self._by_switch[k])
                 continue
             if k < len(self.handed):
                 self.switches.append(Switch(tuple(self.handed[k:]), motion,
                                             self.handed_at[k], t))
                 out.withdrawn += len(self.handed) - k
-                del self.handed[k:], self.handed_at[k:]
-            self.handed.append(motion)
-            self.handed_at.append(t)
+                del self.handed[k:], self.handed_at[k:], self._by_switch[k:]
+            self._give(out, motion, t)
             self.committed_at.append(t)
-            out.append(motion)
+            self.switched.append(out.withdrawn > 0)
         return out
 
     def _offer(self, out: Handed, t: float, now: float) -> None:
@@ -202,11 +224,16 @@ class StrokeReader:
             self.switches.append(Switch(tuple(tentative[same:]), ready[0],
                                         self.handed_at[done + same], t))
             out.withdrawn += len(tentative) - same
-            del self.handed[done + same:], self.handed_at[done + same:]
+            cut = done + same
+            del self.handed[cut:], self.handed_at[cut:], self._by_switch[cut:]
         for motion in ready:
-            self.handed.append(motion)
-            self.handed_at.append(t)
-            out.append(motion)
+            self._give(out, motion, t)
+
+    def _give(self, out: Handed, motion: Motion, t: float) -> None:
+        self.handed.append(motion)
+        self.handed_at.append(t)
+        self._by_switch.append(out.withdrawn > 0)
+        out.append(motion)
 
     def _may_offer(self, now: float):
         def ok(motion: Motion) -> bool:
@@ -249,10 +276,9 @@ class StrokeReader:
         mine = [dataclasses.replace(g, stroke=self.index) for g in gestures]
         self._likely = []
         if self._pending or mine:
-            arr = np.asarray(self.points, dtype=float).reshape(-1, 3)
-            self._likely, _ = parse_motions(
-                self._pending + mine, arr[:, 0], arr[:, 1], arr[:, 2],
-                dataclasses.replace(self.state), done=True)
+            self._likely, _ = parse_motions(self._pending + mine, *self._arrays(),
+                                            dataclasses.replace(self.state), done=True,
+                                            on_clock=True)
         self._likely_key = (gestures, key)
         return self._likely
 
@@ -263,11 +289,8 @@ class StrokeReader:
         mine = [dataclasses.replace(g, stroke=self.index) for g in new]
         self.gestures += mine
         self._pending += mine
-        arr = np.asarray(self.points, dtype=float).reshape(-1, 3)
-        motions, used = parse_motions(
-            self._pending, arr[:, 0], arr[:, 1], arr[:, 2], self.state, done=done,
-            ahead=self._next,
-        )
+        motions, used = parse_motions(self._pending, *self._arrays(), self.state,
+                                      done=done, ahead=self._next, on_clock=True)
         self._pending = self._pending[used:]
         self.motions += motions
         return mine, motions
@@ -277,6 +300,7 @@ def commit_times(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
                  config: Config, gestures: dict[tuple[int, int, int], float] | None = None,
                  switches: list[Switch] | None = None,
                  likely_after_s: float | None = LIKELY_AFTER_S,
+                 switched: list[bool] | None = None,
                  ) -> list[tuple[Motion, float]]:
     """Each motion the live reading gives (the certain ones: the batch reading's), with the
     pen time at which the right motion was handed to the character: the likely move's
@@ -286,7 +310,8 @@ def commit_times(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
     gestures: if given, filled with the pen time at which the analyser handed over each
     gesture, by (stroke, start, end) (bench/latency.py: how much of a motion's delay is
     the analyser's and how much the motion parser's). switches: if given, filled with
-    every likely move taken back. likely_after_s: None reads without likely moves."""
+    every likely move taken back; switched: with, per motion, whether the right one was
+    handed over at a switch. likely_after_s: None reads without likely moves."""
     state = ParseState(scene, config.motion, clock=config.sketch)
     out: list[tuple[Motion, float]] = []
     seen = {} if gestures is None else gestures
@@ -302,6 +327,8 @@ def commit_times(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
         out += list(zip(reader.motions, reader.committed_at, strict=True))
         if switches is not None:
             switches += reader.switches
+        if switched is not None:
+            switched += reader.switched
     return out
 
 

@@ -55,8 +55,8 @@ class ParseState:
 
 def parse_motions(gestures: Sequence[Gesture], xs: np.ndarray, ys: np.ndarray,
                   ts: np.ndarray, state: ParseState, done: bool = True,
-                  ahead: Collection[tuple[str, str | None]] | None = None
-                  ) -> tuple[list[Motion], int]:
+                  ahead: Collection[tuple[str, str | None]] | None = None,
+                  on_clock: bool = False) -> tuple[list[Motion], int]:
     """Motions certain from gestures[0:], and how many gestures they used.
 
     ahead (with done=False): what the gesture after these can still be, (kind, direction
@@ -64,8 +64,10 @@ def parse_motions(gestures: Sequence[Gesture], xs: np.ndarray, ys: np.ndarray,
     whose next doodle can be none of them cannot grow, so nothing waits for it.
 
     The times go through the pen's clock (doodles/sketch/clock.py) whoever calls: a motion
-    lasts as long as its doodle took to draw, but never an hour for an hour's rest."""
-    if gestures:
+    lasts as long as its doodle took to draw, but never an hour for an hour's rest.
+    on_clock: ts are that clock's already (the live reader keeps them so, point by point,
+    rather than clocking the whole stroke again at every call)."""
+    if gestures and not on_clock:
         ts = np.asarray(clocked(np.asarray(ts, dtype=float).tolist(),
                                 state.clock or default_config().sketch))
     doodles = [doodle_of(g, xs, ys, ts, state.params.apex_band, state.scene) for g in gestures]
