@@ -548,19 +548,18 @@ class Timeline:
 
     def _ease_into(self, act: Act, pending: Pending) -> None:
         """A switch's right move starts now (the clock: self.t): as far through its doodle
-        as the wrong moves had got (pending.drawn_to, leaving it at least the longest
-        blend), eased into from the frame the switch cut at, over the shortest BLEND_S
-        whose frames (at two phases of a 60 fps grid, from the cut frame on and into the
-        unblended move) keep every joint within TARGET_STEP_PX."""
+        as the wrong moves had got (pending.drawn_to; at most so far that the blend ends
+        within it), eased into from the frame the switch cut at, over the shortest
+        BLEND_S whose frames (at two phases of a 60 fps grid, from the cut frame on and
+        into the unblended move) keep every joint within TARGET_STEP_PX."""
         run = act.run
         played = run.drawn_s * run.stretch
         motion = act.cue.motion
         into = 0.0
         if not act.recovery:
-            into = min(max(0.0, pending.drawn_to - motion.start_time) * run.stretch,
-                       max(0.0, played - BLEND_S[-1]))
-        run.t_begin = self.t - into
-        for seconds in BLEND_S:
+            into = max(0.0, pending.drawn_to - motion.start_time) * run.stretch
+        for seconds in BLEND_S:           # (a longer blend starts that much earlier on)
+            run.t_begin = self.t - min(into, max(0.0, played - seconds))
             if self._blend_ok(run, Blend(pending.pose, self.t, seconds)):
                 break
         act.blend = Blend(pending.pose, self.t, seconds)
