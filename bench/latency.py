@@ -139,6 +139,7 @@ def play(split: str, every: int) -> dict:
     from doodles.app.performer import Performer
     from doodles.config import default_config
     from doodles.io.character import read_character
+    from doodles.pipeline import analyze
     from doodles.sketch.clock import session_strokes
     from doodles.world.scene import flat_scene
 
@@ -149,14 +150,17 @@ def play(split: str, every: int) -> dict:
     for path in doodle_files(split)[::every]:
         strokes = json.loads(path.read_text())["strokes"]
         stroke = session_strokes(strokes, config.sketch)[0]
-        if len(stroke) < 2:
+        motions = list(analyze([stroke], scene, config).motions)
+        if len(stroke) < 2 or not motions:
             continue
+        # standing where the first move starts: no placement pop (Flat.begin) at the start
+        x = motions[0].start[0]
         drawing, performer = Drawing(scene, config), Performer(character, scene, config.app)
-        performer.rest_at(stroke[0][0], fresh=True)     # no placement pop at the start
+        performer.rest_at(x, fresh=True)
         frames = live_frames(stroke, drawing, performer)
+        assert list(drawing.strokes[-1].motions) == motions
         batch = Performer(character, scene, config.app)
-        motions = list(drawing.strokes[-1].motions)
-        batch.rest_at(stroke[0][0], fresh=True)
+        batch.rest_at(x, fresh=True)
         batch.add(motions)
         last = batch.joints
         while batch.busy:

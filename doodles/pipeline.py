@@ -61,12 +61,13 @@ LIKELY_AFTER_S = 0.15
 # 10 px of it), so one that ends higher up is only the first piece of a longer one (the
 # climb of a stiff step, a stomp or a jump read as a line, the first turn of a loop)
 LIKELY_GROUND_PX = 12.0
-# The pen resting or dragging on the ground after a doodle's fall closes no rough segment,
-# so the fall stays open: while the pen is on the ground the likely reading also closes
-# the open fall at its lowest point (where the pen's next turn up would close it), every
-# LIKELY_EVERY_S of pen time, for an open segment of at most LIKELY_OPEN_SAMPLES resampled
-# samples (its cost is that segment's length: bounded, and spread thin).
-LIKELY_EVERY_S = 0.05
+# The pen resting or dragging on the ground after a doodle closes no rough segment, so the
+# doodle's last piece stays open: with the pen on the ground the likely reading also
+# closes the open segment, at its lowest point once that has been the lowest for
+# LIKELY_AFTER_S (a fall: where the pen's next turn up would close it), or where the pen
+# is once it has rested there that long (a shuffle's step before a pause); not before (no
+# move from it could be offered yet), and again only when that point changes, for an open
+# segment of at most LIKELY_OPEN_SAMPLES resampled samples (its cost: that length, once).
 LIKELY_OPEN_SAMPLES = 600
 
 
@@ -129,7 +130,7 @@ class StrokeReader:
         self._likely: list[Motion] = []
         self._reading: list[Gesture] = []       # the analyser's likely gestures, and
         self._read_key: tuple | None = None     # when they were read
-        self._open_next = -math.inf             # the next open-segment reading (pen time)
+        self._read_open = False                 # ... with the open fall closed
         self._arr = np.zeros((64, 4))            # x, y, t and t on the motions' clock
 
     def add(self, x: float, y: float, t: float) -> tuple[list[Gesture], Handed]:
@@ -137,6 +138,8 @@ class StrokeReader:
             t = self.points[-1][2]  # a clock never runs backwards inside a stroke
         self.points.append((x, y, t))
         now = self._keep(x, y, t)
+        builder = getattr(self.analyzer, "builder", None)
+        closed = builder.closed if builder is not None else None
         new = self.analyzer.add(x, y, t)
         # what the next gesture can still be (the rules analyser says; None: anything):
         # when it narrows, a motion waiting for a longer pattern may be certain now
@@ -144,8 +147,9 @@ class StrokeReader:
         narrowed, self._next = ahead != self._next, ahead
         found, made = self._take(new, done=False, again=narrowed)
         handed = self._hand(made, t)
-        self._offer(handed, t, now)
-        return found, handed
+        if not (found or made or (builder is not None and builder.closed != closed)):
+            self._offer(handed, t, now)   # (a point the analyser closed a segment at, or
+        return found, handed              # that made certain moves, had its work: next)
 
     def _keep(self, x: float, y: float, t: float) -> float:
         """Keep the point in the arrays parse_motions reads (grown by doubling, so a
@@ -247,22 +251,29 @@ class StrokeReader:
 
     def _likely_gestures(self, now: float) -> list[Gesture]:
         """The analyser's likely reading: read again when a rough segment closes or a
-        gesture is committed, and, with the pen on the ground, every LIKELY_EVERY_S with
-        the open segment closed where the pen is."""
+        gesture is committed, and, with the pen on the ground, with the open segment closed
+        at its low point or where the pen rests (LIKELY_OPEN_SAMPLES)."""
         analyzer = self.analyzer
         reading = getattr(analyzer, "likely", None)
         if reading is None:
             return self._reading
-        key = (analyzer.builder.closed, len(self.gestures))
-        x, y, _ = self.points[-1]
-        grounded = (self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
-                    and 0 < analyzer.builder.open_length() <= LIKELY_OPEN_SAMPLES)
-        if grounded and now >= self._open_next:
-            self._open_next = now + LIKELY_EVERY_S
-            self._reading = reading(open_segment=True)
-        elif key != self._read_key or not grounded:
+        builder = analyzer.builder
+        key = (builder.closed, len(self.gestures))
+        x, y, t = self.points[-1]
+        track, rough = builder.track, builder.rough
+        wait = self.likely_after_s
+        open_to = None
+        if (self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
+                and 0 < builder.open_length() <= LIKELY_OPEN_SAMPLES):
+            if t - track.ts[-1] >= wait:        # resting on the ground: all of it
+                open_to = len(track) - 1
+            elif rough.direction < 0 and t - track.ts[rough.extreme] >= wait:
+                open_to = rough.extreme         # a fall down to the ground: to its low
+        if open_to is not None:   # (the analyser keeps it until that sample changes)
+            self._reading = reading(open_to=open_to)
+        elif key != self._read_key or self._read_open:
             self._reading = reading()      # (the same list until a segment closes)
-        self._read_key = key
+        self._read_key, self._read_open = key, open_to is not None
         return self._reading
 
     def _likely_motions(self, now: float) -> list[Motion]:

@@ -527,6 +527,9 @@ class Timeline:
             if ready is None:
                 break
             self._start(ready)
+            blend = ending.blend        # a switch's blend longer than its move: it eases
+            if blend is not None and blend.t0 + blend.seconds > ready.run.t_begin:
+                ready.blend = blend     # on into what follows it, the same way
             if not ready.recovery:
                 started.append(ready.cue.motion.kind)
         self.t = max(self.t, t)

@@ -88,21 +88,19 @@ class TokenBuilder:
             out += self.hooks.push(token)
         return out + self.hooks.finish()
 
-    def held(self, open_segment: bool = False) -> list[Token]:
+    def held(self, open_to: int | None = None) -> list[Token]:
         """Read-only: the tokens finish() would still let out of the pieces closed so far
         (a flat piece that may merge with the next, short ones waiting to be judged as
-        hooks) and, with open_segment, of the pen's open rough segment too when it is a
-        fall: closed at its lowest point, where it will end if the pen turns up next
-        (work: that segment's length, once); nothing here changes."""
+        hooks) and, with open_to (a sample), of the pen's open rough segment too, closed
+        there (work: that segment's length, once); nothing here changes."""
         stream, hooks = self.stream, self.hooks
         closed = self.closed
         self.stream, self.hooks = copy.copy(stream), copy.copy(hooks)
         self.hooks.held = list(hooks.held)
         try:
             out: list[Token] = []
-            low = self.rough.extreme
-            if open_segment and self.rough.direction < 0 and low > self.seg_start:
-                out += self._close(self.seg_start, low)
+            if open_to is not None and open_to > self.seg_start:
+                out += self._close(self.seg_start, open_to)
             for token in self.stream.finish():
                 out += self.hooks.push(token)
             return out + self.hooks.finish()
@@ -169,23 +167,21 @@ class RulesAnalyzer:
     def track(self) -> PenTrack:
         return self.builder.track
 
-    def likely(self, open_segment: bool = False) -> list[Gesture]:
+    def likely(self, open_to: int | None = None) -> list[Gesture]:
         """Read-only (issue 14, the likely reading): the gestures still to come if the
-        pen lifted where the last closed piece ends (open_segment: after the fall the pen
-        is in, see TokenBuilder.held): the
+        pen lifted where the last closed piece ends (open_to: at that sample of the open
+        rough segment, see TokenBuilder.held): the
         tokens the grammar has not used yet, and those the token builder still holds,
-        read as finish() would read them (grammar.parse with done=True). Without
-        open_segment it changes only when a rough segment closes or a gesture is
-        committed, and is worked out once then (the same list is returned until then);
-        with it, each call costs the open segment's length. What the analyser commits is
-        untouched."""
-        key = (self.builder.closed, self._used,
-               self.builder.rough.extreme if open_segment else None)
+        read as finish() would read them (grammar.parse with done=True). It is worked out
+        once for each closed piece, committed gesture and open_to (the same list is
+        returned until one changes); with open_to it costs the open segment's length.
+        What the analyser commits is untouched."""
+        key = (self.builder.closed, self._used, open_to)
         if self._likely is not None and self._likely[0] == key:
             return self._likely[1]
         found: list[Gesture] = []
         if not self.builder.done:
-            rest = self.tokens[self._used:] + self.builder.held(open_segment)
+            rest = self.tokens[self._used:] + self.builder.held(open_to)
             found, _ = parse(rest, self.ctx, done=True, at_start=self._used == 0,
                              stroke_tokens=self._used + len(rest),
                              previous=self.gestures[-1] if self.gestures else None)
