@@ -31,8 +31,9 @@ class Analysis:
     tokens: tuple[tuple[Token, ...], ...]     # per stroke
     gestures: tuple[Gesture, ...]             # all strokes, in order (Gesture.stroke says which)
     motions: tuple[Motion, ...]
-    # per motion: the pen time (its stroke's own clock, s) at which the live analyser handed
-    # it to the character (issue 14), when asked for (analyze(..., live=True))
+    # per motion: the pen time (its stroke's own clock, s) at which the live reading handed
+    # the right motion to the character (issue 14: the likely move's time when it turned
+    # out right, else the switch's), when asked for (analyze(..., live=True))
     committed_at: tuple[float | None, ...] = ()
 
     def to_json(self) -> dict:

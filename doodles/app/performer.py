@@ -1,9 +1,11 @@
 """The app's character: the one timeline (doodles/motion/timeline.py) fed live, on a clock.
 
-Motions are added as the analyser makes them certain; the timeline chains them back to
-back, places a far stroke, and recovers to standing after a stroke's last move, exactly
-as `simulate` does (it is the same timeline). What is the app's own is the clock and the
-pacing of the preparation (the timeline's module doc), so that no frame pays much of it:
+Motions are added as the live reading hands them over (likely moves too, taken back with
+Timeline.withdraw when the certain reading turns out otherwise: a switch); the timeline
+chains them back to back, places a far stroke, and recovers to standing after a stroke's
+last move, exactly as `simulate` does (it is the same timeline). What is the app's own is
+the clock and the pacing of the preparation (the timeline's module doc), so that no frame
+pays much of it:
 the next motion's Run is prepared while the current one plays, at least
 PREPARE_POSES_PER_UPDATE and at most PREPARE_POSES_MAX poses an update, spread to be done
 half-way through the current one, and none in the update a motion arrives (the analysis

@@ -29,6 +29,18 @@ frames (doodles/motion/synth/pacing.py); `play(t, budget)` hands over runs that 
 t, each prepared by up to `budget` poses first (None: all of it); one not ready then stops
 the clock at the end of the run before it (the caller's clock waits). Either way the same
 Runs: the result is the same whatever the budget, so the app shows what `simulate` prints.
+
+Switches (issue 14; thesis 4.2.6): the app is handed likely moves before they are certain,
+and `withdraw(n)` takes back the last n added when the certain reading turns out
+otherwise. One not started yet is simply dropped. One that has started is cut: the
+timeline goes back to the body, placement and count it had before the wrong move began,
+the right move is prepared from there (the character holds the frame it was cut at
+meanwhile, as the clock waits for any move not ready), and it plays as far through its
+doodle as the wrong move had got through the same drawing (a step that turns out a
+moonwalk's first arc goes on into the glide, not back to the start), the pose shown
+easing from the cut frame into it over the shortest blend that keeps every joint within
+the frame limit. Everything after is what the right moves alone would have made, so the
+character ends where `simulate` ends; a replay, having nothing to take back, is as before.
 """
 
 from __future__ import annotations
@@ -46,8 +58,8 @@ from doodles.character.model import Character
 from doodles.character.skeleton import LINK, centre_of_mass, joint_positions
 from doodles.motion.synth.behaviours import clamp_reach
 from doodles.motion.synth.governor import STEP_FPS, TARGET_STEP_PX, Moves
-from doodles.motion.synth.interp import smoothstep
 from doodles.motion.synth.ik import planted_ankle
+from doodles.motion.synth.interp import smoothstep
 from doodles.motion.synth.pose import Draft, Pose, solve
 from doodles.motion.synth.recover import recovery
 from doodles.motion.synth.registry import ControllerSpec, controller_for, default_controllers
@@ -346,15 +358,17 @@ class Timeline:
         first = self.started[-late]
         newest = self.started[-1]
         shown = self.shown()
+        now, motion = self.current, newest.cue.motion
         if self.pending is not None:
             drawn_to = self.pending.drawn_to
-        elif newest is self.current and not newest.recovery:
-            run = newest.run
-            drawn_to = (newest.cue.motion.start_time
-                        + max(0.0, self.t - run.t_begin) / max(run.stretch, 1e-9))
+        elif now is not None and now.cue is newest.cue and not now.recovery:
+            run = now.run                        # the wrong move playing: how far it is
+            drawn_to = motion.start_time + max(0.0, self.t - run.t_begin) / run.stretch
+        elif now is not None and now.cue is newest.cue and now.travel:
+            drawn_to = motion.start_time         # still jumping to its start
         else:
-            drawn_to = newest.cue.motion.end_time
-        drawn_to = min(drawn_to, newest.cue.motion.end_time)
+            drawn_to = motion.end_time           # played (its recovery, or resting)
+        drawn_to = min(drawn_to, motion.end_time)
         previous, fresh, count0, timings, ended = first.undo
         for _ in range(late):
             self.started.pop()
