@@ -138,35 +138,37 @@ BLEND_S = (0.15, 0.25, 0.4, 0.6, 0.9, 1.4)
 
 @dataclass
 class Blend:
-    """The pose shown at a switch, eased into the run it switched to from t0 over
-    seconds (Timeline.withdraw). Link angles go the short way round at first and then
-    follow the run continuously (a flip's turn is not undone when it passes half a turn
-    from the pose it left), so a blend is read in time order, as frames are."""
+    """A switch's ease from the frame shown at the cut into the right move's run: what is
+    shown is the run's own pose plus the difference the cut left (link angles the short
+    way round, and the hips), fading from all of it at t0 to none after `seconds`
+    (smoothstep). The run's own movement shows from the first frame (a flip's spin goes
+    on turning), and the difference is a fixed one that only fades: it cannot grow."""
 
-    pose: Pose
+    pose: Pose                  # the frame shown at the cut
+    start: Pose                 # the run's own pose then
     t0: float
     seconds: float = BLEND_S[0]
-    _turn: np.ndarray | None = field(default=None, repr=False)   # the run's angles less
-                                                                   # the pose's, unwrapped
+
+    def __post_init__(self) -> None:
+        turn = np.asarray(self.pose.absolute) - np.asarray(self.start.absolute)
+        self._turn = (turn + 180.0) % 360.0 - 180.0
+        self._shift = np.asarray(self.pose.root) - np.asarray(self.start.root)
+        self._key = self.pose.key - self.start.key
 
     def weight(self, t: float) -> float:
         return smoothstep(min(1.0, max(0.0, (t - self.t0) / max(self.seconds, 1e-9))))
 
     def apply(self, skeleton, b: Pose, t: float) -> Pose:
-        """What is shown at t: the blend's pose, w of the way to the run's pose b (link
-        angles and hips in between: a skeleton at every step, no bone stretches)."""
-        a, w = self.pose, self.weight(t)
-        raw = np.asarray(b.absolute) - np.asarray(a.absolute)
-        near = raw if self._turn is None else self._turn
-        self._turn = near + (raw - near + 180.0) % 360.0 - 180.0
-        if w >= 1.0:
+        """What is shown at t, the run's pose being b (a skeleton at every step: link
+        angles and hips are eased, joints follow by forward kinematics)."""
+        left = 1.0 - self.weight(t)
+        if left <= 0.0:
             return b
-        root = (a.root[0] + (b.root[0] - a.root[0]) * w,
-                a.root[1] + (b.root[1] - a.root[1]) * w)
-        absolute = tuple(float(v) for v in np.asarray(a.absolute) + self._turn * w)
+        root = (float(b.root[0] + self._shift[0] * left), float(b.root[1] + self._shift[1] * left))
+        absolute = tuple(float(v) for v in np.asarray(b.absolute) + self._turn * left)
         joints = joint_positions(skeleton, root, list(absolute))
-        return Pose(root, absolute, joints, a.key + (b.key - a.key) * w,
-                    centre_of_mass(skeleton, joints), a.spin + (b.spin - a.spin) * w)
+        return Pose(root, absolute, joints, b.key + self._key * left,
+                    centre_of_mass(skeleton, joints), b.spin)
 
 
 def _largest_move(a: np.ndarray, b: np.ndarray) -> float:
@@ -577,9 +579,10 @@ class Timeline:
             into = max(0.0, pending.drawn_to - motion.start_time) * run.stretch
         for seconds in BLEND_S:           # (a longer blend starts that much earlier on)
             run.t_begin = self.t - min(into, max(0.0, played - seconds))
-            if self._blend_ok(run, Blend(pending.pose, self.t, seconds)):
+            blend = Blend(pending.pose, run.pose_at(self.t)[0], self.t, seconds)
+            if self._blend_ok(run, blend):
                 break
-        act.blend = Blend(pending.pose, self.t, seconds)
+        act.blend = blend
 
     def _blend_ok(self, run: Run, blend: Blend) -> bool:
         step = 1.0 / (2 * STEP_FPS)
