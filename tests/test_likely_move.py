@@ -172,3 +172,30 @@ def test_a_switch_rewinds_to_the_body_the_wrong_move_started_from():
 
 def test_handed_lists_say_what_they_take_back():
     assert Handed().withdrawn == 0 and Handed([1], 2) == [1] and Handed([1], 2).withdrawn == 2
+
+
+def test_a_started_likely_move_the_stroke_does_not_have_eases_back_to_standing():
+    """At pen-up the whole stroke may have no move where a likely one was (withdrawn with
+    nothing after it): the character eases from the cut frame into a settle where it
+    stood before it, and stands there."""
+    timed, _, _ = read(walk())
+    wrong = timed[0][0]
+    character = read_character("default")
+    ground = lambda x: -SCENE.ground_at(x)          # noqa: E731
+    timeline = Timeline(character, ground, Flat(1e9), wrong.start[0], fresh=False)
+    before = timeline.body.feet_x
+    timeline.add([wrong])
+    timeline.start(None)
+    timeline.play(timeline.current.run.t_begin + 0.6 * wrong.duration_s)
+    assert abs(timeline.shown().pose.joints[:, 0].mean() - before) > 5.0   # it stepped
+    assert timeline.withdraw(1) == "cut" and not timeline.queue
+    assert timeline.start(None) == ""                 # a settle, no move
+    act = timeline.current
+    assert act.recovery and act.blend is not None
+    joints = [act.blend.pose.joints]
+    while timeline.busy:
+        timeline.play(timeline.t + 1.0 / FPS)
+        joints.append(timeline.shown().pose.joints)
+    moves = [float(np.sqrt(((b - a) ** 2).sum(axis=1)).max()) for a, b in zip(joints, joints[1:])]
+    assert max(moves) <= LIMIT_STEP_PX
+    assert timeline.body.feet_x == pytest.approx(before, abs=1e-6)
