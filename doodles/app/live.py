@@ -3,7 +3,10 @@
 Points go straight into the incremental Analyzer as they arrive; gestures come out as
 soon as they are certain and are parsed into motions at once, with the same hold-back
 rules as the batch pipeline (doodles.pipeline.analyze), so a session drawn live and the
-same session analysed from its file give the same motions (tested). Points are kept in
+same session analysed from its file give the same motions (tested). While the certain
+reading waits, the likely move is handed over too (doodles.pipeline.StrokeReader): what
+one call hands over is a pipeline.Handed, which also says how many moves handed before
+it takes back (the Performer switches); a stroke's record keeps the certain motions. Points are kept in
 scene pixels (y down) and session seconds, exactly as a session file stores them.
 """
 
@@ -35,7 +38,8 @@ class StrokeRecord:
 
 @dataclass
 class Found:
-    """What one call added: newly certain gestures and motions."""
+    """What one call added: newly certain gestures, and the motions handed to the
+    character (a pipeline.Handed: certain or likely, after taking back `withdrawn`)."""
 
     gestures: list[Gesture] = field(default_factory=list)
     motions: list[Motion] = field(default_factory=list)
