@@ -6,8 +6,9 @@ rules as the batch pipeline (doodles.pipeline.analyze), so a session drawn live 
 same session analysed from its file give the same motions (tested). While the certain
 reading waits, the likely move is handed over too (doodles.pipeline.StrokeReader): what
 one call hands over is a pipeline.Handed, which also says how many moves handed before
-it takes back (the Performer switches); a stroke's record keeps the certain motions. Points are kept in
-scene pixels (y down) and session seconds, exactly as a session file stores them.
+it takes back (the Performer switches); a stroke's record keeps the certain motions.
+Points are kept in scene pixels (y down) and session seconds, exactly as a session file
+stores them.
 """
 
 from __future__ import annotations
