@@ -25,9 +25,10 @@ RULES = dataclasses.replace(BASE, sketch=dataclasses.replace(BASE.sketch, analys
 
 
 def handed(points):
-    """[(motion kind, its doodle's end time, when it was handed over)], checked against
+    """[(motion kind, its doodle's end time, when it was handed over)] by the certain
+    reading alone (no likely moves: tests/test_likely_move.py has those), checked against
     the batch reading of the same stroke."""
-    timed = commit_times([points], SCENE, RULES)
+    timed = commit_times([points], SCENE, RULES, likely_after_s=None)
     assert [m for m, _ in timed] == list(analyze([points], SCENE, RULES).motions)
     return [(m.kind, m.end_time, t) for m, t in timed]
 
