@@ -146,7 +146,7 @@ def play(split: str, every: int) -> dict:
     scene, config = flat_scene(), default_config()
     character = read_character("default")
     out = {"doodles": 0, "replaced": 0, "cut": 0, "worst_px": 0.0, "worst_at": "",
-           "ends_apart": 0}
+           "ends_apart": 0, "apart": []}
     for path in doodle_files(split)[::every]:
         strokes = json.loads(path.read_text())["strokes"]
         stroke = session_strokes(strokes, config.sketch)[0]
@@ -172,7 +172,10 @@ def play(split: str, every: int) -> dict:
         step = np.sqrt(((frames[1:] - frames[:-1]) ** 2).sum(axis=2)).max(axis=1)
         if len(step) and step.max() > out["worst_px"]:
             out["worst_px"], out["worst_at"] = float(step.max()), path.name
-        out["ends_apart"] += bool(np.abs(frames[-1] - last).max() > 1e-6)
+        apart = float(np.abs(frames[-1] - last).max())
+        if apart > 1e-6:
+            out["ends_apart"] += 1
+            out["apart"].append(f"{path.name} ({apart:.1f} px)")
     return out
 
 
@@ -263,7 +266,8 @@ def main(argv=None) -> int:
             print(f"{split:12s} played {got['doodles']} doodles: likely moves replaced before "
                   f"they started {got['replaced']}, cut after {got['cut']}; largest joint move "
                   f"in a frame {got['worst_px']:.1f} px ({got['worst_at']}); ending elsewhere "
-                  f"than the batch playback: {got['ends_apart']}", flush=True)
+                  f"than the batch playback: {got['ends_apart']}"
+                  + "".join(f"\n  ends elsewhere: {split}/{a}" for a in got["apart"]), flush=True)
             for key in ("doodles", "replaced", "cut", "ends_apart"):
                 total[key] = total.get(key, 0) + got[key]
             if got["worst_px"] >= total.get("worst_px", 0.0):
