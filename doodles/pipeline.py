@@ -8,6 +8,8 @@ from one stroke to the next.
 from __future__ import annotations
 
 import dataclasses
+import itertools
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -18,7 +20,7 @@ from doodles.motion.doodle import stroke_arrays
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
 from doodles.sketch.analyzer import Analyzer, analyze_stroke
-from doodles.sketch.clock import session_strokes
+from doodles.sketch.clock import PenClock, session_strokes
 from doodles.sketch.grammar import Next
 from doodles.sketch.types import Gesture, Token
 from doodles.world.scene import Scene
@@ -29,8 +31,9 @@ class Analysis:
     tokens: tuple[tuple[Token, ...], ...]     # per stroke
     gestures: tuple[Gesture, ...]             # all strokes, in order (Gesture.stroke says which)
     motions: tuple[Motion, ...]
-    # per motion: the pen time (its stroke's own clock, s) at which the live analyser handed
-    # it to the character (issue 14), when asked for (analyze(..., live=True))
+    # per motion: the pen time (its stroke's own clock, s) at which the live reading handed
+    # the right motion to the character (issue 14: the likely move's time when it turned
+    # out right, else the switch's), when asked for (analyze(..., live=True))
     committed_at: tuple[float | None, ...] = ()
 
     def to_json(self) -> dict:
@@ -42,14 +45,70 @@ class Analysis:
                 "motions": motions}
 
 
+# The likely move (issue 14 item 4; thesis 4.2.6: a controller may be recognised before the
+# one before it has been performed, and ARC-LINE-ARC may turn out to be no moonwalk after
+# all). While the certain reading waits (an arc that may still become a loop, a step that
+# may still start a moonwalk), the stroke so far is read as if the pen lifted where its
+# last closed piece ends (RulesAnalyzer.likely, then parse_motions with done=True), and a
+# motion of that reading is handed to the character once its doodle has been over for
+# LIKELY_AFTER_S of pen time. Sooner, and most certain readings would not have come yet:
+# more likely moves would turn out wrong and have to be switched; later, and the delay
+# is that much longer for every motion that waits. Most certain readings come within
+# 0.1-0.25 s (the next piece's turn), so this only hands over what would otherwise have
+# waited longer.
+LIKELY_AFTER_S = 0.15
+# ... and only once its last doodle is back on the ground (within this of it, px): a doodle
+# starts and ends on the ground (SPEC 5; over the corpora 99 % of gestures end within
+# 10 px of it), so one that ends higher up is only the first piece of a longer one (the
+# climb of a stiff step, a stomp or a jump read as a line, the first turn of a loop)
+LIKELY_GROUND_PX = 12.0
+# The pen resting or dragging on the ground after a doodle closes no rough segment, so the
+# doodle's last piece stays open: with the pen on the ground the likely reading also
+# closes the open segment, at its lowest point once that has been the lowest for
+# LIKELY_AFTER_S (a fall: where the pen's next turn up would close it), or where the pen
+# is once it has rested there that long (a shuffle's step before a pause); not before (no
+# move from it could be offered yet), and again only when that point changes, for an open
+# segment of at most LIKELY_OPEN_SAMPLES resampled samples (its cost: that length, once).
+LIKELY_OPEN_SAMPLES = 600
+
+
+class Handed(list):
+    """The motions one call hands to the character (a list, in order), after it takes back
+    the last `withdrawn` motions it was handed before: likely moves that the certain
+    reading has turned out otherwise (StrokeReader). A plain list withdraws nothing."""
+
+    def __init__(self, motions=(), withdrawn: int = 0) -> None:
+        super().__init__(motions)
+        self.withdrawn = withdrawn
+
+
+@dataclass(frozen=True)
+class Switch:
+    """A likely move taken back: the motions withdrawn (the wrong one and any after it),
+    the motion handed instead (None: at pen-up the stroke had no more motions), when the
+    wrong one was handed and when the switch came (pen time)."""
+
+    wrong: tuple[Motion, ...]
+    right: Motion | None
+    handed_at: float
+    at: float
+
+
 class StrokeReader:
     """One stroke read live, point by point, as the app reads it: gestures from the
     incremental analyser as soon as they are certain, parsed into motions at once with the
     batch pipeline's hold-back rules (parse_motions with done=False), told what the next
     gesture can still be (the rules analyser's next_gestures) so a step need not wait for a
-    moonwalk's line that can no longer come."""
+    moonwalk's line that can no longer come.
 
-    def __init__(self, index: int, state: ParseState, config: Config) -> None:
+    While the certain reading waits, the likely one (LIKELY_AFTER_S) hands the character
+    the move it most probably is; the certain motion then either is that move (nothing
+    changes) or replaces it (a Switch). `motions` are the certain motions (the batch
+    reading's), `handed` what the character holds of this stroke now, `committed_at` for
+    each certain motion the pen time at which the right one was handed over."""
+
+    def __init__(self, index: int, state: ParseState, config: Config,
+                 likely_after_s: float | None = LIKELY_AFTER_S) -> None:
         self.index = index
         self.state = state
         state.new_stroke()
@@ -57,23 +116,183 @@ class StrokeReader:
         self.points: list[tuple[float, float, float]] = []
         self.gestures: list[Gesture] = []
         self.motions: list[Motion] = []
+        self.handed: list[Motion] = []
+        self.handed_at: list[float] = []
+        self.committed_at: list[float] = []
+        self.switched: list[bool] = []       # per certain motion: handed at a switch?
+        self.switches: list[Switch] = []
+        self._by_switch: list[bool] = []     # per motion handed: ... at a switch?
+        self.likely_after_s = likely_after_s
+        self._clock = PenClock(config.sketch)
+        self._start: float | None = None
         self._pending: list[Gesture] = []
         self._next: Next | None = None
+        self._likely_key: tuple | None = None
+        self._likely: list[Motion] = []
+        self._reading: list[Gesture] = []       # the analyser's likely gestures, and
+        self._read_key: tuple | None = None     # when they were read
+        self._read_open = False                 # ... with the open fall closed
+        self._arr = np.zeros((64, 4))            # x, y, t and t on the motions' clock
 
-    def add(self, x: float, y: float, t: float) -> tuple[list[Gesture], list[Motion]]:
+    def add(self, x: float, y: float, t: float) -> tuple[list[Gesture], Handed]:
         if self.points and t < self.points[-1][2]:
             t = self.points[-1][2]  # a clock never runs backwards inside a stroke
         self.points.append((x, y, t))
+        now = self._keep(x, y, t)
+        builder = getattr(self.analyzer, "builder", None)
+        closed = builder.closed if builder is not None else None
         new = self.analyzer.add(x, y, t)
         # what the next gesture can still be (the rules analyser says; None: anything):
         # when it narrows, a motion waiting for a longer pattern may be certain now
         ahead = getattr(self.analyzer, "next_gestures", None)
         narrowed, self._next = ahead != self._next, ahead
-        return self._take(new, done=False, again=narrowed)
+        found, made = self._take(new, done=False, again=narrowed)
+        handed = self._hand(made, t)
+        if not (found or made or (builder is not None and builder.closed != closed)):
+            self._offer(handed, t, now)   # (a point the analyser closed a segment at, or
+        return found, handed              # that made certain moves, had its work: next)
 
-    def finish(self) -> tuple[list[Gesture], list[Motion]]:
+    def _keep(self, x: float, y: float, t: float) -> float:
+        """Keep the point in the arrays parse_motions reads (grown by doubling, so a
+        point costs O(1)), with its time on the motions' clock (sketch/clock.py clocked:
+        the stroke's first finite time plus the pen clock's); that time."""
+        n = len(self.points)
+        if n > len(self._arr):
+            grown = np.zeros((2 * len(self._arr), 4))
+            grown[:len(self._arr)] = self._arr
+            self._arr = grown
+        if self._start is None and math.isfinite(t):
+            self._start = t
+            self._arr[:n - 1, 3] = t            # points before it had no time: its own
+        now = (self._start or 0.0) + self._clock(t)
+        self._arr[n - 1] = (x, y, t, now)
+        return now
+
+    def _arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        arr = self._arr[:len(self.points)]
+        return arr[:, 0], arr[:, 1], arr[:, 3]
+
+    def finish(self) -> tuple[list[Gesture], Handed]:
         self._next = None
-        return self._take(self.analyzer.finish(), done=True)
+        found, made = self._take(self.analyzer.finish(), done=True)
+        t = self.points[-1][2] if self.points else 0.0
+        handed = self._hand(made, t)
+        extra = len(self.handed) - len(self.motions)
+        if extra:                    # likely moves the whole stroke does not have
+            assert not handed, "withdrawals come before what is handed"
+            self.switches.append(Switch(tuple(self.handed[len(self.motions):]), None,
+                                        self.handed_at[len(self.motions)], t))
+            cut = len(self.motions)
+            del self.handed[cut:], self.handed_at[cut:], self._by_switch[cut:]
+            handed.withdrawn += extra
+        return found, handed
+
+    def _hand(self, made: list[Motion], t: float) -> Handed:
+        """Certain motions, against what the character was handed: the same likely move
+        stays (handed when it was), a different one is withdrawn with all after it."""
+        out = Handed()
+        for motion in made:
+            k = len(self.committed_at)
+            if k < len(self.handed) and self.handed[k] == motion:
+                self.committed_at.append(self.handed_at[k])
+                self.switched.append(self._by_switch[k])
+                continue
+            if k < len(self.handed):
+                self.switches.append(Switch(tuple(self.handed[k:]), motion,
+                                            self.handed_at[k], t))
+                out.withdrawn += len(self.handed) - k
+                del self.handed[k:], self.handed_at[k:], self._by_switch[k:]
+            self._give(out, motion, t)
+            self.committed_at.append(t)
+            self.switched.append(out.withdrawn > 0)
+        return out
+
+    def _offer(self, out: Handed, t: float, now: float) -> None:
+        """Hand over the likely reading's next moves whose doodles have been over for
+        likely_after_s (now: the motions' clock) and are back on the ground. Where the
+        likely reading has changed its mind about a likely move handed before, that move
+        (and all after it) is switched for the new one as soon as the new one may be
+        offered; until then the character keeps the old one."""
+        if self.likely_after_s is None:
+            return
+        likely = self._likely_motions(now)
+        done = len(self.committed_at)
+        tentative = self.handed[done:]
+        same = next((k for k, (a, b) in enumerate(zip(tentative, likely)) if a != b),
+                    min(len(tentative), len(likely)))
+        ready = [m for m in itertools.takewhile(self._may_offer(now), likely[same:])]
+        if same < len(tentative):
+            if not ready:
+                return               # the old likely move stays until a new one is ready
+            if out:
+                return               # (certain motions handed this call: next time)
+            self.switches.append(Switch(tuple(tentative[same:]), ready[0],
+                                        self.handed_at[done + same], t))
+            out.withdrawn += len(tentative) - same
+            cut = done + same
+            del self.handed[cut:], self.handed_at[cut:], self._by_switch[cut:]
+        for motion in ready:
+            self._give(out, motion, t)
+
+    def _give(self, out: Handed, motion: Motion, t: float) -> None:
+        self.handed.append(motion)
+        self.handed_at.append(t)
+        self._by_switch.append(out.withdrawn > 0)
+        out.append(motion)
+
+    def _may_offer(self, now: float):
+        def ok(motion: Motion) -> bool:
+            return now >= motion.end_time + self.likely_after_s and self._landed(motion)
+        return ok
+
+    def _landed(self, motion: Motion) -> bool:
+        """Does the motion's last doodle end on the ground (LIKELY_GROUND_PX)?"""
+        x, y, _ = self.points[motion.gestures[-1].end]
+        return self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
+
+    def _likely_gestures(self, now: float) -> list[Gesture]:
+        """The analyser's likely reading: read again when a rough segment closes or a
+        gesture is committed, and, with the pen on the ground, with the open segment closed
+        at its low point or where the pen rests (LIKELY_OPEN_SAMPLES)."""
+        analyzer = self.analyzer
+        reading = getattr(analyzer, "likely", None)
+        if reading is None:
+            return self._reading
+        builder = analyzer.builder
+        key = (builder.closed, len(self.gestures))
+        x, y, t = self.points[-1]
+        track, rough = builder.track, builder.rough
+        wait = self.likely_after_s
+        open_to = None
+        if (self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
+                and 0 < builder.open_length() <= LIKELY_OPEN_SAMPLES):
+            if t - track.ts[-1] >= wait:        # resting on the ground: all of it
+                open_to = len(track) - 1
+            elif rough.direction < 0 and t - track.ts[rough.extreme] >= wait:
+                open_to = rough.extreme         # a fall down to the ground: to its low
+        if open_to is not None:   # (the analyser keeps it until that sample changes)
+            self._reading = reading(open_to=open_to)
+        elif key != self._read_key or self._read_open:
+            self._reading = reading()      # (the same list until a segment closes)
+        self._read_key, self._read_open = key, open_to is not None
+        return self._reading
+
+    def _likely_motions(self, now: float) -> list[Motion]:
+        """The motions after the certain ones, if the pen lifted now (worked out again
+        only when the analyser's likely reading or the certain reading changes)."""
+        gestures = self._likely_gestures(now)
+        key = (len(self.gestures), len(self.motions))
+        if self._likely_key is not None and self._likely_key[0] is gestures \
+                and self._likely_key[1] == key:
+            return self._likely
+        mine = [dataclasses.replace(g, stroke=self.index) for g in gestures]
+        self._likely = []
+        if self._pending or mine:
+            self._likely, _ = parse_motions(self._pending + mine, *self._arrays(),
+                                            dataclasses.replace(self.state), done=True,
+                                            on_clock=True)
+        self._likely_key = (gestures, key)
+        return self._likely
 
     def _take(self, new: list[Gesture], done: bool,
               again: bool = False) -> tuple[list[Gesture], list[Motion]]:
@@ -82,38 +301,46 @@ class StrokeReader:
         mine = [dataclasses.replace(g, stroke=self.index) for g in new]
         self.gestures += mine
         self._pending += mine
-        arr = np.asarray(self.points, dtype=float).reshape(-1, 3)
-        motions, used = parse_motions(
-            self._pending, arr[:, 0], arr[:, 1], arr[:, 2], self.state, done=done,
-            ahead=self._next,
-        )
+        motions, used = parse_motions(self._pending, *self._arrays(), self.state,
+                                      done=done, ahead=self._next, on_clock=True)
         self._pending = self._pending[used:]
         self.motions += motions
         return mine, motions
 
 
 def commit_times(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
-                 config: Config, gestures: dict[tuple[int, int, int], float] | None = None
+                 config: Config, gestures: dict[tuple[int, int, int], float] | None = None,
+                 switches: list[Switch] | None = None,
+                 likely_after_s: float | None = LIKELY_AFTER_S,
+                 switched: list[bool] | None = None,
                  ) -> list[tuple[Motion, float]]:
-    """Each motion the live reading gives, with the pen time it was handed over at (the
-    time of the point that made it certain; pen-up's for those certain only then).
+    """Each motion the live reading gives (the certain ones: the batch reading's), with the
+    pen time at which the right motion was handed to the character: the likely move's
+    when it turned out right, else when the certain reading came (the time of the point
+    that made it certain; pen-up's for those certain only then).
 
     gestures: if given, filled with the pen time at which the analyser handed over each
     gesture, by (stroke, start, end) (bench/latency.py: how much of a motion's delay is
-    the analyser's and how much the motion parser's)."""
+    the analyser's and how much the motion parser's). switches: if given, filled with
+    every likely move taken back; switched: with, per motion, whether the right one was
+    handed over at a switch. likely_after_s: None reads without likely moves."""
     state = ParseState(scene, config.motion, clock=config.sketch)
     out: list[tuple[Motion, float]] = []
     seen = {} if gestures is None else gestures
     for n, stroke in enumerate(session_strokes(strokes, config.sketch)):
-        reader = StrokeReader(n, state, config)
+        reader = StrokeReader(n, state, config, likely_after_s)
         t = 0.0
         for x, y, t in stroke:
-            found, made = reader.add(x, y, t)
+            found, _ = reader.add(x, y, t)
             seen.update(((g.stroke, g.start, g.end), t) for g in found)
-            out += [(m, t) for m in made]
-        found, made = reader.finish()
+        found, _ = reader.finish()
         seen.update(((g.stroke, g.start, g.end), t) for g in found)
-        out += [(m, t) for m in made]
+        assert reader.handed == reader.motions
+        out += list(zip(reader.motions, reader.committed_at, strict=True))
+        if switches is not None:
+            switches += reader.switches
+        if switched is not None:
+            switched += reader.switched
     return out
 
 
