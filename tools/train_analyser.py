@@ -29,6 +29,7 @@ import hashlib
 import json
 import math
 import subprocess
+import zlib
 import sys
 from collections import Counter, defaultdict
 from dataclasses import dataclass
@@ -102,6 +103,27 @@ def load_touch(test: bool) -> list[Doodle]:
             for k, s in enumerate(samples) if test_participant(s["subject"]) == test]
 
 
+def augmented(d: Doodle, copy: int) -> Doodle:
+    """Another hand drawing the same doodle: the stroke scaled (about its first point, so
+    it stays on its ground) by up to 1.3x either way, drawn up to 1.35x faster or slower,
+    with up to 0.8 px of fresh jitter, rounded to whole pixels again if it was (a
+    deterministic function of the doodle's name and the copy's number)."""
+    rng = np.random.default_rng([zlib.crc32(d.name.encode()), zlib.crc32(d.source.encode()), copy])
+    pts = np.array(d.points, dtype=float).reshape(-1, 3)
+    if not len(pts):
+        return d
+    scale = math.exp(rng.uniform(-0.26, 0.26))
+    pace = math.exp(rng.uniform(-0.3, 0.3))
+    jitter = rng.uniform(0.0, 0.8)
+    whole = bool(np.all(pts[:, :2] == np.round(pts[:, :2])))
+    xy = pts[0, :2] + (pts[:, :2] - pts[0, :2]) * scale + rng.normal(0.0, jitter, (len(pts), 2))
+    if whole:
+        xy = np.round(xy)
+    t = pts[0, 2] + (pts[:, 2] - pts[0, 2]) * pace
+    out = [[float(x), float(y), float(tt)] for (x, y), tt in zip(xy, t)]
+    return Doodle(f"{d.name}#aug{copy}", d.source, out, d.labels)
+
+
 TRAIN_SEEDS = (201, 202)      # extra builds of the three outside generators to train on
 CACHE = ROOT / "build" / "train-data"
 
@@ -135,11 +157,34 @@ EVAL_SEED = 303      # fresh builds the figures are reported on (never looked at
 DEV_SEED = 101       # fresh builds the design was tried on while it was being written
 
 
+# strokegen's held-out hand was only ever scored as tests/corpus/heldout (committed, its
+# totals seen) up to seed 404; from this seed on its fresh builds are the held-out hand with
+# the seed in place of the heldout split's (tests/corpus/build.py SPLIT_SEEDS)
+FRESH_STROKEGEN_FROM = 505
+
+
+def build_strokegen(seed: int, folder: Path) -> None:
+    """tests/corpus/build.py's heldout split (its hand, devices, scenarios) with another seed."""
+    from tests.corpus import build as corpus_build
+    kept = corpus_build.SPLIT_SEEDS
+    corpus_build.SPLIT_SEEDS = dict(kept, heldout=seed)
+    try:
+        corpus_build.build("heldout", folder)
+    finally:
+        corpus_build.SPLIT_SEEDS = kept
+
+
 def fresh_set(generator: str, seed: int) -> list[Doodle]:
     """A fresh, never-committed build of one generator (evaluation only), cached in
-    build/; strokegen's is tests/corpus/heldout (its held-out hand, devices and seeds)."""
+    build/; strokegen's is its held-out hand (devices and seeds: tests/corpus/heldout
+    before FRESH_STROKEGEN_FROM, a build with the seed from then on)."""
     if generator == "strokegen":
-        return load_folder(ROOT / "tests/corpus/heldout", "strokegen")
+        if seed < FRESH_STROKEGEN_FROM:
+            return load_folder(ROOT / "tests/corpus/heldout", "strokegen")
+        root = ROOT / "build" / "eval-data" / f"strokegen-{seed}"
+        if not (root / "heldout" / "labels.json").exists():
+            build_strokegen(seed, root)
+        return load_folder(root / "heldout", "strokegen")
     folder = ROOT / "build" / "eval-data" / f"{generator}-{seed}"
     if not (folder / "labels.json").exists():
         build(generator, seed, folder)
@@ -157,6 +202,17 @@ class Table:
     right: np.ndarray          # (S,) drawn left to right
     bvalues: np.ndarray        # (n, G) boundary features
     counts: np.ndarray         # (S, LIMIT_NAMES) span_parse.span_counts of each span
+
+
+_TABLES: dict = {}
+
+
+def measured(d: Doodle, params) -> Table:
+    """measure(d.points), once per doodle per process (cross-validation reuses them)."""
+    key = (d.source, d.name, len(d.points))
+    if key not in _TABLES:
+        _TABLES[key] = measure(d.points, params)
+    return _TABLES[key]
 
 
 def measure(points: list, params) -> Table:
@@ -215,6 +271,7 @@ class Binned:
     loops: np.ndarray     # (S,) the loop count a loop reading of the span has
     bbins: np.ndarray     # (n, G)
     by_end: list          # per j: span rows ending at j
+    banned: np.ndarray | None = None   # (S, C): outside the class's grammar limits
 
 
 def bin_table(t: Table, edges, loop_edges, bedges) -> Binned:
@@ -250,12 +307,17 @@ def residual_bins_all(b: Binned, loop_edges) -> np.ndarray:
     return (res[:, :, None] > loop_edges[None]).sum(axis=2)
 
 
-def decode(b: Binned, w: Weights, loop_edges, labels=None):
+def decode(b: Binned, w: Weights, loop_edges, labels=None, aug=None):
     """Best path: list of (row, cls, loops). labels: the gesture sequence it must read.
     The same grammar as span_parse.SpanParser: a lead-in of no move from the start, then
-    gestures, then a tail of no move at the end, or the whole stroke as no move."""
+    gestures, then a tail of no move at the end, or the whole stroke as no move.
+    aug: (S, C) added to the span scores (the loss of loss-augmented decoding)."""
     t = b.table
     span, bound = scored(b, w, loop_edges)
+    if aug is not None:
+        span = span + aug
+    if b.banned is not None:
+        span = np.where(b.banned, -math.inf, span)
     NEG = -math.inf
     if labels is None:
         gest = span.copy()
@@ -378,9 +440,45 @@ def quantile_edges(values: np.ndarray) -> np.ndarray:
     return np.round(edges, 4)
 
 
-def train(doodles: list[Doodle], params, log=print) -> SpanModel:
+@dataclass(frozen=True)
+class Recipe:
+    """How the weights are learned (the shipped model's is the default)."""
+    epochs: int = EPOCHS
+    margin: float = 0.0        # loss-augmented: every span not on the gold path gets this
+    always: bool = False       # with a margin: update also where the reading was right
+    copies: int = 0            # augmented copies of each training doodle (augmented())
+    limited: bool = False      # train again with the first model's grammar limits applied
+
+
+RECIPE = Recipe()
+
+
+def loss_matrix(b: Binned, gold, margin: float) -> np.ndarray:
+    """Segment-level loss (Sarawagi & Cohen 2004): margin for every span and class that is
+    not one of the gold path's spans."""
+    aug = np.full((len(b.table.starts), len(CLASSES)), margin)
+    for row, cls, _ in gold:
+        aug[row, cls] = 0.0
+    return aug
+
+
+def banned_by(b: Binned, limits: dict) -> np.ndarray:
+    """(S, C): which spans the grammar's limits rule out for each class (as SpanParser)."""
+    most = np.array([[limits.get(c, {}).get(k, MAX_SPAN) for k in LIMIT_NAMES] for c in CLASSES])
+    return (b.table.counts[:, None, :] > most[None]).any(axis=2)
+
+
+def train(doodles: list[Doodle], params, log=print, recipe: Recipe = RECIPE) -> SpanModel:
+    model = _train(doodles, params, log, recipe)
+    if not recipe.limited:
+        return model
+    return _train(doodles, params, log, recipe, model.limits)
+
+
+def _train(doodles: list[Doodle], params, log, recipe: Recipe, limits=None) -> SpanModel:
     labelled = [d for d in doodles if d.labels]
-    tables = [measure(d.points, params) for d in labelled]
+    labelled += [augmented(d, c) for c in range(recipe.copies) for d in labelled]
+    tables = [measured(d, params) for d in labelled]
     allv = np.concatenate([t.values for t in tables])
     allb = np.concatenate([t.bvalues for t in tables])
     edges = quantile_edges(allv)
@@ -389,11 +487,14 @@ def train(doodles: list[Doodle], params, log=print) -> SpanModel:
     # are whole numbers. Fixed edges, a sixth of a loop apart round the count
     loop_edges = np.tile(np.round(np.linspace(-1.25, 1.25, BINS - 1), 4), (len(LOOP_RESIDUALS), 1))
     binned = [bin_table(t, edges, loop_edges, bedges) for t in tables]
+    if limits is not None:
+        for b in binned:
+            b.banned = banned_by(b, limits)
     w = Weights.zeros()
     total = Weights.zeros()          # running sum for averaging
     steps = 0
     order = np.random.default_rng(14).permutation(len(binned))
-    for epoch in range(EPOCHS):
+    for epoch in range(recipe.epochs):
         wrong = unreachable = 0
         for k in order:
             b, want = binned[k], labelled[k].labels
@@ -402,9 +503,11 @@ def train(doodles: list[Doodle], params, log=print) -> SpanModel:
             if gold is None:
                 unreachable += 1
             else:
-                pred = decode(b, w, loop_edges)
-                if pred is None or reading(b, pred) != want:
-                    wrong += 1
+                aug = loss_matrix(b, gold, recipe.margin) if recipe.margin else None
+                pred = decode(b, w, loop_edges, aug=aug)
+                misread = pred is None or reading(b, pred) != want
+                wrong += misread
+                if misread or (recipe.always and pred != gold):
                     g = path_counts(b, gold, loop_edges)
                     p = path_counts(b, pred, loop_edges) if pred else Weights.zeros()
                     for a, ga, pa in zip(w.arrays(), g.arrays(), p.arrays()):
@@ -415,7 +518,8 @@ def train(doodles: list[Doodle], params, log=print) -> SpanModel:
             f"{unreachable} without a matching parse")
     avg = [s / steps for s in total.arrays()]
     final = Weights(*avg)
-    limits = grammar_limits(binned, labelled, final, loop_edges)
+    if limits is None:
+        limits = grammar_limits(binned, labelled, final, loop_edges)
     log("grammar: " + "; ".join(f"{c} " + " ".join(str(v) for v in most.values())
                                 for c, most in limits.items()))
     return SpanModel(FEATURE_NAMES, edges, avg[0], avg[1], loop_edges, avg[2], bedges, avg[3],
@@ -493,6 +597,53 @@ def evaluate_rules(doodles: list[Doodle], params) -> float:
     return right / max(1, n)
 
 
+def touch_fold(d: Doodle) -> int:
+    """Which of the four cross-validation folds a train participant's strokes are in."""
+    return hashlib.sha256(d.name.split("/")[1].encode()).digest()[1] % len(GENERATORS)
+
+
+def cross_validate(params, recipe: Recipe, only=None, wrong_dir: Path | None = None) -> list[str]:
+    """Design decisions are made here, inside the training data alone: per generator, a
+    model trained on the other three generators' training sets (and on three quarters of
+    the train participants) is scored on that generator's training sets (and on the
+    fourth quarter: touch_fold). Nothing held out for the reported figures is read."""
+    sets = training_sets()
+    touch = load_touch(test=False)
+    lines = []
+    totals = Counter()
+    for k, g in enumerate(GENERATORS):
+        if only and g not in only:
+            continue
+        train_on = [d for name, ds in sets.items() if name != g for d in ds]
+        train_on += [d for d in touch if touch_fold(d) != k]
+        model = train(train_on, params, log=lambda *_: None, recipe=recipe)
+        rate, n, _, wrong, silent = evaluate(model, sets[g], params)
+        if wrong_dir is not None:     # training data: these may be looked at one by one
+            wrong_dir.mkdir(parents=True, exist_ok=True)
+            write_atomic(wrong_dir / f"cv-{g}.txt", "".join(
+                f"{name}  want {want}  got {got}\n" for name, want, got in wrong).encode())
+        held = [d for d in touch if touch_fold(d) == k]
+        by_kind = {}
+        for kind, names in (("M", ("letter_M",)), ("swipe", ("left", "right"))):
+            part = [d for d in held if (d.labels == TOUCH_EXPECTED["letter_M"]) == (kind == "M")]
+            r, m, _, _, _ = evaluate(model, part, params)
+            by_kind[kind] = (r, m)
+            totals[kind + "_right"] += round(r * m)
+            totals[kind + "_n"] += m
+        totals["right"] += round(rate * n)
+        totals["n"] += n
+        lines.append(f"cv {g:10s}: {100 * rate:5.1f} % of {n} ({silent} silent); touch fold "
+                     f"M's {100 * by_kind['M'][0]:5.1f} % of {by_kind['M'][1]}, swipes "
+                     f"{100 * by_kind['swipe'][0]:5.1f} % of {by_kind['swipe'][1]}")
+        print(lines[-1], flush=True)
+    if totals["n"]:
+        lines.append(f"cv all: {100 * totals['right'] / totals['n']:5.1f} %, M's "
+                     f"{100 * totals['M_right'] / max(1, totals['M_n']):5.1f} %, swipes "
+                     f"{100 * totals['swipe_right'] / max(1, totals['swipe_n']):5.1f} %")
+        print(lines[-1], flush=True)
+    return lines
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=MODEL_PATH)
@@ -504,25 +655,48 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=EVAL_SEED,
                     help=f"the fresh builds to test on (reported: {EVAL_SEED}; "
                          f"{DEV_SEED} for trying)")
+    ap.add_argument("--cv", action="store_true",
+                    help="cross-validate inside the training data (where designs are decided)")
+    ap.add_argument("--write-wrong", type=Path, default=None, metavar="DIR",
+                    help="with --logo: the names each held-out build reads wrong")
+    ap.add_argument("--cv-wrong", type=Path, default=None, metavar="DIR",
+                    help="with --cv: write each fold's misread training doodles there")
+    ap.add_argument("--margin", type=float, default=RECIPE.margin)
+    ap.add_argument("--epochs", type=int, default=RECIPE.epochs)
+    ap.add_argument("--always", action="store_true", default=RECIPE.always)
+    ap.add_argument("--copies", type=int, default=RECIPE.copies)
+    ap.add_argument("--limited", action="store_true", default=RECIPE.limited)
     args = ap.parse_args(argv)
     params = default_config().sketch
+    recipe = Recipe(args.epochs, args.margin, args.always, args.copies, args.limited)
+    if args.cv:
+        cross_validate(params, recipe, args.leave_out, args.cv_wrong)
+        return 0
     sets = training_sets()
     if args.logo:
+        tested = load_touch(test=True)
+        parts = {kind: [d for d in tested if (d.labels == TOUCH_EXPECTED["letter_M"]) == (kind == "M")]
+                 for kind in ("M", "swipe")}
         for g in args.leave_out or GENERATORS:
             train_on = [d for name, ds in sets.items() if name != g for d in ds]
             train_on += load_touch(test=False)
-            model = train(train_on, params, log=lambda *_: None)
+            model = train(train_on, params, log=lambda *_: None, recipe=recipe)
             test = fresh_set(g, args.seed)
             rate, n, _, wrong, silent = evaluate(model, test, params)
             rules = evaluate_rules(test, params)
-            touch, _, _, _, _ = evaluate(model, load_touch(test=True), params)
+            touch = {k: evaluate(model, ds, params)[0] for k, ds in parts.items()}
             print(f"held out {g:10s}: parse {100 * rate:5.1f} %, rules {100 * rules:5.1f} % of {n} "
                   f"doodles every gesture right ({silent} read as nothing by the parse); "
-                  f"touch test participants {100 * touch:5.1f} %", flush=True)
+                  f"touch test participants M's {100 * touch['M']:5.1f} % of {len(parts['M'])}, "
+                  f"swipes {100 * touch['swipe']:5.1f} % of {len(parts['swipe'])}", flush=True)
+            if args.write_wrong is not None:     # names only: not to be read one by one
+                args.write_wrong.mkdir(parents=True, exist_ok=True)
+                write_atomic(args.write_wrong / f"parse-logo{args.seed}-{g}.txt",
+                             "".join(name + "\n" for name, _, _ in wrong).encode())
         return 0
     train_on = [d for name, ds in sets.items() if name not in args.leave_out for d in ds]
     train_on += load_touch(test=False)
-    model = train(train_on, params)
+    model = train(train_on, params, recipe=recipe)
     model.trained_on = ("strokegen tuning+stress, othergen, thirdgen, fourthgen committed sets, "
                         "touch train participants") if not args.leave_out else \
         f"as the shipped model without {', '.join(args.leave_out)}"
