@@ -10,7 +10,11 @@ structured perceptron: for each labelled doodle the best reading that matches it
 found by a constrained parse, the best reading overall by the same parse unconstrained;
 where their gesture sequences differ, the weights move towards the gold path's features
 and away from the other's. Averaged over all steps, in a fixed order: the same data gives
-the same file, byte for byte.
+the same file, byte for byte. The unconstrained parse is loss-augmented (Recipe.margin:
+each span not on the gold path scores a margin more), so the gold reading has to win by a
+margin, not just win: the structured hinge loss's subgradient (Sarawagi & Cohen 2004).
+Designs are decided by --cv, cross-validation inside the training data alone (Recipe's
+comment has what was tried and what each gave).
 
 Data (what each set is; none of the real finger strokes of TEST_PARTICIPANTS, and no set
 named in --leave-out, is ever trained on):
@@ -440,11 +444,27 @@ def quantile_edges(values: np.ndarray) -> np.ndarray:
     return np.round(edges, 4)
 
 
+# What was tried, each decided by --cv alone (cross-validation inside the training data:
+# per training generator, trained without it; all doodles / the held-out quarter of the
+# train participants' M's / their swipes; the folds' doodles are not the same in number,
+# so "all" is over all 3,186 of them):
+#   the plain perceptron (update only where the reading is wrong)      92.8 / 96.2 / 93.4 %
+#   loss-augmented, margin 2 (shipped)                                 93.4 / 95.7 / 93.9 %
+#   loss-augmented, margin 8                                           93.4 / 92.5 / 93.7 %
+#   one augmented copy of each doodle, no margin                       93.2 / 96.8 / 91.9 %
+#   margin 2 and one augmented copy                                    93.2 / 96.2 / 92.0 %
+#   margin 2, trained again under the first model's grammar limits     93.1 / 91.4 / 94.1 %
+# (per fold, strokegen / othergen / thirdgen / fourthgen: plain 87.4, 91.9, 94.6, 94.9;
+# margin 2: 87.8, 92.3, 95.3, 95.8.) Every gain is within about 20 doodles of 3,186.
 @dataclass(frozen=True)
 class Recipe:
-    """How the weights are learned (the shipped model's is the default)."""
+    """How the weights are learned (the shipped model's is the default). With a margin,
+    the perceptron is a structured hinge loss's subgradient step (Collins 2002; Sarawagi
+    & Cohen 2004): the stroke is decoded with every span that is not one of the gold
+    path's spans scored `margin` higher, and the weights move where that reading is wrong,
+    so a right reading has to win by a margin per span it differs in, not only win."""
     epochs: int = EPOCHS
-    margin: float = 0.0        # loss-augmented: every span not on the gold path gets this
+    margin: float = 2.0        # loss-augmented: every span not on the gold path gets this
     always: bool = False       # with a margin: update also where the reading was right
     copies: int = 0            # augmented copies of each training doodle (augmented())
     limited: bool = False      # train again with the first model's grammar limits applied
