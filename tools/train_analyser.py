@@ -33,8 +33,8 @@ import hashlib
 import json
 import math
 import subprocess
-import zlib
 import sys
+import zlib
 from collections import Counter, defaultdict
 from dataclasses import dataclass
 from pathlib import Path
@@ -644,7 +644,7 @@ def cross_validate(params, recipe: Recipe, only=None, wrong_dir: Path | None = N
                 f"{name}  want {want}  got {got}\n" for name, want, got in wrong).encode())
         held = [d for d in touch if touch_fold(d) == k]
         by_kind = {}
-        for kind, names in (("M", ("letter_M",)), ("swipe", ("left", "right"))):
+        for kind in ("M", "swipe"):
             part = [d for d in held if (d.labels == TOUCH_EXPECTED["letter_M"]) == (kind == "M")]
             r, m, _, _, _ = evaluate(model, part, params)
             by_kind[kind] = (r, m)
@@ -695,7 +695,8 @@ def main(argv=None) -> int:
     sets = training_sets()
     if args.logo:
         tested = load_touch(test=True)
-        parts = {kind: [d for d in tested if (d.labels == TOUCH_EXPECTED["letter_M"]) == (kind == "M")]
+        m_labels = TOUCH_EXPECTED["letter_M"]
+        parts = {kind: [d for d in tested if (d.labels == m_labels) == (kind == "M")]
                  for kind in ("M", "swipe")}
         for g in args.leave_out or GENERATORS:
             train_on = [d for name, ds in sets.items() if name != g for d in ds]
