@@ -34,6 +34,12 @@ Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
 - rest:      after the last move of each stroke the character recovers: within 1 s every
              joint is within 2 px of the standing pose at its feet, nothing moving more
              than 40 px a frame on the way (doodles/motion/synth/recover.py)
+- (figures, not checks) the recovery's CoM past its rest: how far the CoM goes beyond
+             where it comes to rest over the feet, per motion and direction (a recovery
+             goes straight to over the feet, never past and back: issue 16); after a
+             move travelling leftwards (backwards: the character faces right) the
+             stepping knee's lead in front of the hips while its foot is in the air,
+             beyond where a straight leg to the foot would put it
 - seams:     between two motions no pop (a step more than 3x its neighbours' + 3 px) and
              no frozen stretch (0.2 s with no joint moving 0.05 px); a new stroke that
              starts far from the character places it there (the app's rule), which is
@@ -123,6 +129,10 @@ class Result:
     skate_of: int = 0              # ... of this many frames
     skate_worst: list = field(default_factory=list)
     skate_by: dict = field(default_factory=lambda: defaultdict(int))   # (motion, state): frames
+    # "kind direction" -> the worst recovery after it: CoM past its rest (px, name), and
+    # (after backwards moves) the stepping knee's lead in front of the hips (px, name)
+    past_rest: dict = field(default_factory=dict)
+    knee_lead: dict = field(default_factory=dict)
 
     def add(self, check: str, ok: bool, text: str) -> None:
         self.tried[check] += 1
@@ -144,6 +154,10 @@ class Result:
         self.skate_worst.extend(other.skate_worst)
         for k, v in other.skate_by.items():
             self.skate_by[k] += v
+        for mine, theirs in ((self.past_rest, other.past_rest), (self.knee_lead, other.knee_lead)):
+            for k, v in theirs.items():
+                if k not in mine or v[0] > mine[k][0]:
+                    mine[k] = v
 
     def rate(self, check: str) -> float:
         n = self.tried[check]
@@ -374,6 +388,32 @@ def _rest_checks(res: Result, name: str, motions, frames, pts, index, scene, cha
         step = np.hypot(*(seg[1:] - seg[:-1]).transpose(2, 0, 1)).max() * step_scale
         res.add("rest", err <= REST_PX and step <= STEP_PX,
                 f"{tag}: {err:.1f} px from standing {REST_S:.0f} s on, steps up to {step:.1f} px")
+        _recovery_figures(res, tag, m, frames, rows, pts)
+
+
+def _recovery_figures(res: Result, tag: str, m, frames, rows, pts) -> None:
+    """The recovery's CoM past where it comes to rest (along its way from the move's last
+    frame), and after a move travelling leftwards the stepping knee's lead in front of
+    the hips while its foot is off the ground, beyond a straight leg's (Result.past_rest,
+    knee_lead)."""
+    com = np.array([frames[r].com[0] for r in [rows[0] - 1, *rows]])
+    travel = m.end[0] - m.start[0]
+    way = np.sign(com[-1] - com[0]) if abs(com[-1] - com[0]) > 0.5 else np.sign(travel) or 1.0
+    key = f"{m.kind} {'left' if travel < 0 else 'right'}"
+    past = float((way * (com - com[-1])).max())
+    if key not in res.past_rest or past > res.past_rest[key][0]:
+        res.past_rest[key] = (past, tag)
+    if travel >= 0:
+        return
+
+    def ahead(r: int, joint: str) -> float:
+        return float(pts[r, JOINT_NAMES.index(joint), 0] - pts[r, JOINT_NAMES.index("pelvis"), 0])
+
+    # (beyond where a straight leg to the foot puts it: tests/test_backward_knee.py)
+    lead = [ahead(r, f"knee_{s}") - 0.5 * max(ahead(r, f"ankle_{s}"), 0.0)
+            for r in rows for s in "lr" if s not in frames[r].planted]
+    if lead and (key not in res.knee_lead or max(lead) > res.knee_lead[key][0]):
+        res.knee_lead[key] = (float(max(lead)), tag)
 
 
 def _seam_checks(res: Result, name: str, motions, pts, index, fps: float,
@@ -482,6 +522,16 @@ def print_report(res: Result, show: int) -> None:
             f"{m} {st} {n}" for (m, st), n in sorted(res.skate_by.items(), key=lambda kv: -kv[1])))
     for line in res.skate_worst[:show]:
         print(f"  skate: {line}")
+    if res.past_rest:
+        worst = max(res.past_rest.values())
+        print(f"recovery  CoM past its rest over the feet: {worst[0]:.1f} px at most ({worst[1]}); "
+              + ", ".join(f"{k} {v[0]:.1f}" for k, v in sorted(res.past_rest.items())))
+    if res.knee_lead:
+        worst = max(res.knee_lead.values())
+        print(f"recovery  after backward moves the stepping knee in front of the hips "
+              f"(beyond a straight leg's): "
+              f"{worst[0]:.1f} px at most ({worst[1]}); "
+              + ", ".join(f"{k} {v[0]:.1f}" for k, v in sorted(res.knee_lead.items())))
     print(f"teleports {res.teleports} (placed at a far stroke's start in one frame), travels "
           f"{res.travels} (jumped there first; their frames count in speed and seams)")
     speed = res.animated_s / max(res.synth_s, 1e-9)
