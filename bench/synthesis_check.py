@@ -8,7 +8,8 @@ Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
 
 - landing:   after a jump, hop, jump-stomp or flip the ankles' mean x is within 3 px of
              the motion's end x (thesis A.1: the feet land on the doodle's end); after a
-             leap (lands_on: lead) the ankle of the foot that came down first
+             leap (lands_on: lead) the ankle of the foot that came down first; after a
+             skip (a step after the landing) the ankle of the stepping foot
 - sink:      no toe or heel more than 1 px below the ground
 - planted:   in walk, tiptoe and stomp a heel or toe on the ground (within 0.5 px) in two
              frames in a row moves < 1 px between them (thesis A.3: the support foot does
@@ -92,6 +93,12 @@ JUMPS = ("jump", "leap", "hop", "jump-stomp")
 LEAD_FIRST = frozenset(spec.motion for spec in default_controllers().values()
                        if any(dict(st.behaviours).get("flight", {}).get("lands_on") == "lead"
                               for st in spec.states))
+# a step after the landing (a skip: the hop comes down where its hat ends, then steps onto
+# the spike's end): the stepping foot lands on the end
+STEP_AFTER = frozenset(spec.motion for spec in default_controllers().values()
+                       if any(dict(st.behaviours).get("flight") is not None
+                              for st in spec.states)
+                       and any("swing_arc" in dict(st.behaviours) for st in spec.states))
 PLANTED_KINDS = ("walk", "tiptoe", "stomp")
 FEET = ("heel_l", "toe_l", "heel_r", "toe_r")
 LANDING_PX, SINK_PX, PLANTED_PX, BONE_RATIO, STEP_PX, APEX_PX = 3.0, 1.0, 1.0, 0.01, 40.0, 5.0
@@ -265,6 +272,9 @@ def check_frames(name: str, motions, frames, scene, character, fps: float,
                             + pts[rows[-1], JOINT_NAMES.index("ankle_r"), 0])
             if m.kind in LEAD_FIRST:         # the foot down first lands on the end
                 ankles = pts[rows[-1], JOINT_NAMES.index(f"ankle_{_first_down(frames, rows)}"), 0]
+            if m.kind in STEP_AFTER:         # the foot stepping after the landing on it
+                ankles = min((pts[rows[-1], JOINT_NAMES.index(f"ankle_{s}"), 0] for s in "lr"),
+                             key=lambda x: abs(x - m.end[0]))
             res.add("landing", abs(ankles - m.end[0]) <= LANDING_PX,
                     f"{tag}: ankles at x {ankles:.1f}, doodle ends at {m.end[0]:.1f}")
         if m.kind in JUMPS and FEET_CLEAR_APEX:

@@ -18,6 +18,7 @@ import pytest
 
 from bench.landing_check import touchdown_states
 from doodles.motion.simulate import perform
+from doodles.motion.synth.registry import default_controllers
 from doodles.pipeline import analyze
 from tests.shapes import GROUND, arc_path, loop_path, mirror, polyline_path, stroke
 from tests.synth_helpers import CHARACTER, SCENE, max_step, touchdown_and_rest
@@ -56,6 +57,12 @@ AIRBORNE = ("jump", "leap", "hop", "jump-stomp", "front-flip", "back-flip", "ski
 
 
 TOUCHDOWN = touchdown_states()    # kind -> the state its flight touches down into
+# moves whose landing runs on into a step (a swing_arc state after the flight: the skip, a
+# hop then a step onto the spike's end): the CoM comes to rest at the step's end
+STEP_AFTER = frozenset(spec.motion for spec in default_controllers().values()
+                       if any(dict(st.behaviours).get("flight") is not None
+                              for st in spec.states)
+                       and any("swing_arc" in dict(st.behaviours) for st in spec.states))
 
 
 @functools.cache
@@ -122,14 +129,17 @@ def test_a_landing_goes_on_and_never_springs_back(performed, name, way):
 def test_a_landing_keeps_its_speed_then_slows_to_rest(performed, name, way):
     """The first two frames on the ground keep KEPT of the speed the CoM flew at; then it
     slows (never faster by more than SPEED_UP_PX a frame) and is at rest over the feet by
-    the end of the move (before: 18 px a frame to 1.4 in one frame)."""
+    the end of the move (before: 18 px a frame to 1.4 in one frame). A skip's landing runs
+    on into its step (STEP_AFTER): its CoM goes on a step's length (40-50 px) and comes to
+    rest at the step's end, where the recovery takes over (the step from its last frame,
+    the tail of the ease, is 0.6-0.7 px; from the next it is under REST_PX)."""
     landings, _ = performed[(name, way)]
     for m, frames, last in landings:
         v = np.diff(_along(frames, m))          # v[0]: the last frame in the air
         if v[0] > 1.0:
             assert v[1] >= KEPT * v[0] and v[2] >= KEPT * v[0], f"{m.kind} {way}: {v[:3]}"
         assert np.diff(v[1:last]).max() <= SPEED_UP_PX, f"{m.kind} {way}: speeds up"
-        assert abs(v[last - 1]) <= REST_PX
+        assert abs(v[last if m.kind in STEP_AFTER else last - 1]) <= REST_PX
 
 
 @pytest.mark.parametrize("name,way", CASES)

@@ -18,6 +18,8 @@ from doodles.errors import DataError
 from doodles.motion.doodle import stroke_arrays
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.simulate import simulate_motions
+from doodles.motion.synth.runner import Run
+from doodles.motion.timeline import rest_body
 from doodles.motion.synth.registry import default_registry, load_registry
 from doodles.pipeline import analyze
 from doodles.places import CONTROLLERS_DIR
@@ -82,14 +84,22 @@ def test_a_new_motion_from_a_folder_of_yaml_is_read_and_drawn(folders, name, lef
     spec = registry.controllers[name]
     seen = list(dict.fromkeys(f.state for f in frames))
     assert seen == list(dict.fromkeys(spec.state_names()))      # every state, in order
-    assert ankles_mean_x(frames[-1]) == pytest.approx(m.end[0], abs=3)   # lands at the end
+    if name == "cartwheel":           # lands at the end (a skip: its step onto it)
+        assert ankles_mean_x(frames[-1]) == pytest.approx(m.end[0], abs=3)
+    else:
+        assert min(abs(frames[-1].joints[f"ankle_{s}"][0] - m.end[0]) for s in "lr") <= 3
     assert max_sink(frames) <= 1.0 and bone_errors(frames) <= 0.01 and max_step(frames) <= 40
     if name == "cartwheel":       # over like a wheel: upside down at some moment
         assert any(f.joints["head"][1] > f.joints["pelvis"][1] + 20 for f in frames)
-    else:                         # a hop on one foot, then the other steps down beside it
+    else:                         # a hop on one foot, then a step onto the other
         landing = [f for f in frames if f.state == "LAND"]
         assert landing and all(len(f.planted) == 1 for f in landing)
-        assert len(frames[-1].planted) == 2
+        # ... and both feet planted at the end (the stepping foot comes down at the step's
+        # very end, between the last two 60 fps frames: the body the move leaves)
+        ground = lambda x: -SCENE.ground_at(x)  # noqa: E731
+        body = rest_body(CHARACTER, ground, m.start[0], spec.keyframes["stand"])
+        run = Run(m, spec, CHARACTER, ground, 0.0, body)
+        assert all(foot.planted for foot in run.body_after().feet.values())
 
 
 def test_the_shipped_new_motions_are_the_same_files(folders):

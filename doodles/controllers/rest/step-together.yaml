@@ -6,6 +6,7 @@
 motion: step-together
 params:
   end_still: 1             # the body comes to rest, not to its pose at speed
+  settle_weight: 1         # its CoM goes straight to over the support foot, never past and back
   catch_lift_px: 8         # the stepping foot comes down on an arc this high
   catch_by: 0.45           # ... and is down by this share of SETTLE (then it settles): it
                            # was 14 px and 0.8, so the foot hung 40 px up under the hips
@@ -21,7 +22,8 @@ keyframes:
   # a step, not a knee raise (thigh 40, shin 80 lifted the ankle 40 px: the second review;
   # lower than this a foot swung down from a slide skims the ground at 5 cm, tuning 089)
   recover_lift: {base: stand, pelvis: 0, thigh_l: 27, shin_l: 53, heel_l: 15}
+  recover_back_lift: {base: stand, pelvis: 0, thigh_l: 25, shin_l: 45, heel_l: 15}
 states:
-  - {name: GATHER, side: swing, keyframe: recover_lift, fraction: 0.35,
+  - {name: GATHER, side: swing, keyframe: recover_lift, backward: recover_back_lift, fraction: 0.35,
      behaviours: [{plant_feet: {feet: support}}]}
   - {name: SETTLE, keyframe: stand, fraction: 0.65, behaviours: [plant_feet]}

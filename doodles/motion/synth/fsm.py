@@ -117,10 +117,18 @@ class ControllerRun:
         self._start_pose = body.pose
         self._planning: Iterator[None] | None = None
         self._absorb: tuple[float, float] | None = None   # after touch-down (_absorb_of)
-        # a settle (param settle_weight): the CoM goes straight from where the last move left
-        # it to over the feet as the body stands, never back and forth (issue 16: rising out
-        # of a deep landing crouch, the trunk coming upright drew it 2-5 px back)
+        # a recovery (param settle_weight): the CoM goes straight from where the last move
+        # left it to over the feet as the body stands, never back and forth (issue 16:
+        # rising out of a deep landing crouch, the trunk coming upright drew it 2-5 px back;
+        # stepping up from feet apart, the lifted knee carried it 3-5 px past the feet). A
+        # first state standing on the support foot alone (step-together) takes it over that
+        # foot by its end (the balance rule: the weight on the foot that stays, before the
+        # other steps up beside it; walking's momentum, not a slow topple) and holds it there
         planted = tuple(s for s in SIDES if body.feet[s].planted)
+        self._settle_by = self.duration_s
+        if (self.uses(0, "plant_feet") or {}).get("feet") == "support" \
+                and body.feet[self.support].planted:
+            planted, self._settle_by = (self.support,), self.bounds[0][1]
         self._settle_x: tuple[float, float] | None = None
         if self.param("settle_weight", 0.0) and planted:
             sites = sum(body.feet[s].site for s in planted) / len(planted)
@@ -257,8 +265,10 @@ class ControllerRun:
         self.ends[i] = t
         if landing and self.flight is not None and self.touchdown is None:
             sides = tuple(self.landing_sites) or SIDES
-            rest = (sum(self.landing_sites.get(s, feet[s].site) for s in sides) / len(sides)
-                    + planning.rest_offset(self, self.kfs[-1], sides))
+            sites = [self.landing_sites.get(s, feet[s].site) for s in sides]
+            if any(self.uses(j, "swing_arc") is not None for j in range(i + 1, len(self.kfs))):
+                sites.append(self.motion.end[0])    # a step after it: to between the feet
+            rest = sum(sites) / len(sites) + planning.rest_offset(self, self.kfs[-1], sides)
             self.touchdown = (i, t, float(pose.com[0]), rest)
             self._absorb = self._absorb_of(t)
         if i + 1 < len(self.kfs):
@@ -320,12 +330,16 @@ class ControllerRun:
         if wind and i < self.wind_up and draft.sites:
             draft.root = self._toward_travel(i, t, draft)
         if carry and self.touchdown is not None and i > self.touchdown[0] and draft.sites:
-            draft.root = self._carried(t, draft)
+            # a step after the landing (a skip's onto the spike's end) rises out of it by
+            # the step's end (else, the stepping foot planted, its hold on the hips let go
+            # and they dropped 13 px in an instant: the skip slowed x1.5)
+            rise = 1.0 - smoothstep(s) if self.uses(i, "swing_arc") is not None else 1.0
+            draft.root = self._carried(t, draft, rise)
         if self.touchdown is not None and i > self.touchdown[0] and draft.sites:
             draft.root = self._com_at(self.landing_x(t), draft)
         if self._settle_x is not None and draft.sites:
             x0, x1 = self._settle_x
-            w = smoothstep(t / max(self.duration_s, 1e-9))
+            w = smoothstep(t / max(self._settle_by, 1e-9))
             draft.root = self._com_at(x0 + (x1 - x0) * w, draft)
         hold_low_feet(self, i, t, draft)
         pose = solve(draft)
@@ -416,7 +430,7 @@ class ControllerRun:
         depth = max(-deep, min(deep, fall * LANDING_STOP_S))
         return depth, depth / fall if abs(fall) > 1e-9 else LANDING_STOP_S
 
-    def _carried(self, t: float, draft: Draft) -> tuple[float, float]:
+    def _carried(self, t: float, draft: Draft, share: float = 1.0) -> tuple[float, float]:
         """The hips after touch-down: where the behaviours put them, plus the flight's
         fall at contact carried on and absorbed (thesis A.1 LANDING keeps the
         ground-contact velocity). Along the ground the CoM is on its own way (landing_x).
@@ -434,7 +448,7 @@ class ControllerRun:
         if self._absorb is None or self.touchdown is None or t <= self.touchdown[1]:
             return draft.root
         depth, stop = self._absorb
-        dy = depth * (1.0 - math.exp(-(t - self.touchdown[1]) / max(stop, 1e-9)))
+        dy = depth * (1.0 - math.exp(-(t - self.touchdown[1]) / max(stop, 1e-9))) * share
         dy = max(dy, -max(self._free_foot_room(draft), 0.0))
         return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
 

@@ -270,10 +270,11 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
     sites = {s: site_of(run.skeleton, s, tuple(draft.relative(f"heel_{s}")),
                         tuple(draft.relative(f"toe_{s}")), float(key[LINK[f"heel_{s}"]]))
              for s in feet}
-    root_x = run.motion.end[0] - sum(sites.values()) / len(sites)
+    target = landing_target(run, last)
+    root_x = target - sum(sites.values()) / len(sites)
     if lands_on == "lead":          # the foot that lands first (the lower one) on the end
         lead = lowest_foot(run, key, feet)
-        root_x = run.motion.end[0] - sites[lead]
+        root_x = target - sites[lead]
         feet = (lead,)              # ... and the other comes down beside it (plant_feet)
     root_y = max(planted_ankle(run.skeleton, s, root_x + sites[s],
                                float(key[LINK[f"heel_{s}"]]), run.ground)[1]
@@ -281,12 +282,13 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
     com = draft.relative_com()
     end = (root_x + com[0], root_y + com[1])
     apex = flight_apex(run, i)
-    if feet_clear_apex(run, i) and abs(run.span) > 1e-6:
+    flown = target - run.motion.start[0]
+    if feet_clear_apex(run, i) and abs(flown) > 1e-6:
         # the flight peaks as far through it as the drawn apex is through the doodle: the
         # wind-up carries the CoM ahead of the feet (54 px of a 120 px jump), and peaking
         # at the apex's own x peaked it at the clamp, a quarter of the way, the hips
         # rising 72 px in a frame and the governor slowing the whole jump x2.2 (issue 16)
-        u = (run.motion.apex[0] - run.motion.start[0]) / run.span
+        u = (apex[0] - run.motion.start[0]) / flown
         apex = (float(pose.com[0]) + u * (end[0] - float(pose.com[0])), apex[1])
     else:
         # the CoM lands short of where the keyframe put it (the feet reach ahead): the
@@ -302,6 +304,17 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
         lifted = (apex[0], apex[1] + feet_below_com(run, i, key))
         plan = plan_flight(t0, t1, tuple(pose.com), end, lifted, margin)
     return plan, {s: root_x + sites[s] for s in feet}
+
+
+def landing_target(run: ControllerRun, last: int) -> float:
+    """Where along the ground (x) the flight ending in state `last` comes down: the
+    doodle's end, or (its flight's lands_at: first) the end of the doodle's first part: a
+    skip's hop comes down where its hat ends, and the step after it (swing_arc) onto the
+    spike's end (issue 16: the hop landed on the spike's end, the other foot beside it)."""
+    m = run.motion
+    if (run.uses(last, "flight") or {}).get("lands_at") == "first" and m.parts:
+        return float(m.parts[0][2])
+    return float(m.end[0])
 
 
 def lowest_foot(run: ControllerRun, key: np.ndarray, feet: tuple[str, ...]) -> str:
@@ -325,7 +338,7 @@ def landing_lead(run: ControllerRun, i: int, last: int, pose: Pose) -> float:
     the feet (thesis A.1 LANDING keeps the ground-contact velocity and absorbs it): at the
     flight's speed slowing evenly to 0 by the motion's end, at most LANDING_LEAD_LEG."""
     t0, t1 = run.bounds[i][0], run.bounds[last][1]
-    speed = run.dir * (run.motion.end[0] - float(pose.com[0])) / max(t1 - t0, 1e-9)
+    speed = run.dir * (landing_target(run, last) - float(pose.com[0])) / max(t1 - t0, 1e-9)
     after = max(run.duration_s - t1, 0.0)
     return min(max(speed, 0.0) * after / 2.0,
                LANDING_LEAD_LEG * run.skeleton.leg_length(run.support))
@@ -389,6 +402,10 @@ def flight_apex(run: ControllerRun, i: int) -> tuple[float, float]:
     last = run.run_of(i, "flight")
     spins = [j for j in range(i, last + 1) if run.uses(j, "spin") is not None]
     if not spins:
+        target = landing_target(run, last)
+        lo, hi = sorted((m.start[0], target))
+        if target != m.end[0] and not lo <= m.apex[0] <= hi:
+            return (lo + hi) / 2, -m.apex[1]    # (a skip's hop: over the hat it flies)
         return m.apex[0], -m.apex[1]
     tuck = max(spins, key=lambda j: run.spec.states[j].fraction)
     draft = Draft(run.skeleton, run.kfs[tuck])
