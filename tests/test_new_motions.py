@@ -18,9 +18,9 @@ from doodles.errors import DataError
 from doodles.motion.doodle import stroke_arrays
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.simulate import simulate_motions
+from doodles.motion.synth.registry import default_registry, load_registry
 from doodles.motion.synth.runner import Run
 from doodles.motion.timeline import rest_body
-from doodles.motion.synth.registry import default_registry, load_registry
 from doodles.pipeline import analyze
 from doodles.places import CONTROLLERS_DIR
 from doodles.sketch.analyzer import analyze_stroke
