@@ -126,8 +126,8 @@ class ControllerRun:
         # other steps up beside it; walking's momentum, not a slow topple) and holds it there
         planted = tuple(s for s in SIDES if body.feet[s].planted)
         self._settle_by = self.duration_s
-        if (self.uses(0, "plant_feet") or {}).get("feet") == "support" \
-                and body.feet[self.support].planted:
+        if ((self.uses(0, "plant_feet") or {}).get("feet") == "support"
+                or self.uses(0, "support_leg") is not None) and body.feet[self.support].planted:
             planted, self._settle_by = (self.support,), self.bounds[0][1]
         self._settle_x: tuple[float, float] | None = None
         if self.param("settle_weight", 0.0) and planted:

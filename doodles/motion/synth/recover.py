@@ -6,7 +6,8 @@ long as nothing is drawn, the next stroke would snap to standing. So after a str
 move a recovery plays: with the feet apart the foot behind steps up beside the other and
 the body settles (doodles/controllers/rest/step-together.yaml), with them together the
 body only settles (rest/settle.yaml). A recovery is a controller run like a move (same FSM,
-same speed governor), over RECOVER_S, on a Motion no doodle made (kind: its file's name).
+same speed governor), over RECOVER_S, on a Motion no doodle made (kind: its file's name):
+the step-together's goes from the stepping foot to the other (its swing arc's ends).
 """
 
 from __future__ import annotations
@@ -49,7 +50,26 @@ def recovery(previous: Motion, body: Body, ground: Callable[[float], float]
              or abs(feet["l"].site - feet["r"].site) > TOGETHER_PX)
     spec = rest_controllers()["step-together" if apart else "settle"]
     x = body.feet_x
-    at = (x, -ground(x))
-    motion = Motion(spec.motion, 0, previous.end_time, previous.end_time + RECOVER_S, at, at,
-                    at, previous.direction, stroke=previous.stroke)
+    start = end = apex = (x, -ground(x))
+    if apart:        # the step: from the stepping foot to beside the other, drawn flat
+        swing = stepping_foot(previous, body)      # (a step's least lift: plan_arc)
+        support = "r" if swing == "l" else "l"
+        x0 = feet[swing].site if feet[swing].planted else feet[swing].ankle[0]
+        x1 = feet[support].site
+        mid = 0.5 * (x0 + x1)
+        start, end, apex = (x0, -ground(x0)), (x1, -ground(x1)), (mid, -ground(mid))
+    motion = Motion(spec.motion, 0, previous.end_time, previous.end_time + RECOVER_S, start,
+                    end, apex, previous.direction, stroke=previous.stroke)
     return motion, spec
+
+
+def stepping_foot(previous: Motion, body: Body) -> str:
+    """The foot that steps up beside the other: the one in the air, else the one behind
+    (along the way `previous` went); the controller run picks the same (fsm.py)."""
+    feet = body.feet
+    for side in SIDES:
+        if not feet[side].planted:
+            return side
+    way = previous.end[0] - previous.start[0]
+    ahead = 1.0 if (way > 0 if way != 0 else previous.direction == "right") else -1.0
+    return "l" if (feet["l"].site - feet["r"].site) * ahead < 0 else "r"
