@@ -402,11 +402,12 @@ def _rest_checks(res: Result, name: str, motions, frames, pts, index, scene, cha
 
 
 def _recovery_figures(res: Result, tag: str, m, frames, rows, pts) -> None:
-    """The recovery's CoM past where it comes to rest (along its way from the move's last
-    frame), and after a move travelling leftwards the stepping knee's lead in front of
-    the hips while its foot is off the ground, beyond a straight leg's (Result.past_rest,
-    knee_lead)."""
-    com = np.array([frames[r].com[0] for r in [rows[0] - 1, *rows]])
+    """The recovery's CoM past where it comes to rest (along its way, over its own frames:
+    a move drawn in 0.05 s can end between two frames with its CoM 11 px past its feet,
+    stress 080, which the settle after it takes straight back), and after a move
+    travelling leftwards the stepping knee's lead in front of the hips while its foot is
+    off the ground, beyond a straight leg's (Result.past_rest, knee_lead)."""
+    com = np.array([frames[r].com[0] for r in rows])
     travel = m.end[0] - m.start[0]
     way = np.sign(com[-1] - com[0]) if abs(com[-1] - com[0]) > 0.5 else np.sign(travel) or 1.0
     key = f"{m.kind} {'left' if travel < 0 else 'right'}"
