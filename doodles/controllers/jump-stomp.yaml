@@ -14,6 +14,8 @@ sample:
     - {gesture: spike, corners: [[200, 620], [280, 450], [360, 620]]}
 params:
   apex_margin_px: 8        # thesis A.1: a too-low apex is raised this far above take-off
+  landing_hold: 1          # FOLLOWTHROUGH holds the landing crouch a beat (its keyframe only
+                           # moves the head and arms); the next move or the recovery rises out
   catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
   catch_by: 0.6            # ... and is down by this share of the state (then it settles)
 states:
@@ -23,4 +25,4 @@ states:
   - {name: DESCENT, keyframe: jumpstomp_descent, backward: jumpstomp_back_descent, fraction: 0.24, until: contact,
      behaviours: [{flight: {lands_on: both}}]}
   - {name: LANDING, keyframe: jumpstomp_landing, backward: jumpstomp_back_landing, fraction: 0.16, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.06, behaviours: [plant_feet]}
+  - {name: FOLLOWTHROUGH, keyframe: jumpstomp_landing_hold, backward: jumpstomp_back_landing_hold, fraction: 0.06, behaviours: [plant_feet]}

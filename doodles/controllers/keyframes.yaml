@@ -57,6 +57,13 @@ jump_landing_rise: {head: -4, upper_arm_l: 25, upper_arm_r: 25, lower_arm_l: 25,
                     thigh_l: 38, thigh_r: 38, shin_l: 65, shin_r: 65}
 jump_back_landing_rise: {pelvis: -12, head: -1, upper_arm_l: 45, upper_arm_r: 45, lower_arm_l: 25,
                          lower_arm_r: 25, thigh_l: 21, thigh_r: 21, shin_l: 65, shin_r: 65}
+# the landing crouch held a beat (a jump's and a jump-stomp's FOLLOWTHROUGH; issue 16: it
+# rose 2-5 px a frame at once, held, and the recovery stood up after): the legs as the
+# landing left them, the head coming up and the arms settling a little (a moving hold);
+# the next move, or the recovery to standing, rises out of it once
+jump_landing_hold: {base: jump_landing, head: -12, upper_arm_l: 35, upper_arm_r: 35, lower_arm_l: 30,
+                    lower_arm_r: 30}
+jump_back_landing_hold: {base: jump_back_landing, head: -4, upper_arm_l: 38, upper_arm_r: 38}
 
 leap_anticipate: {base: jump_anticipate, thigh_l: 40, shin_l: 90, heel_l: 30, thigh_r: 80, shin_r: 80,
                   upper_arm_l: 40, upper_arm_r: -60}
@@ -67,7 +74,7 @@ leap_ascent: {pelvis: 14, upper_arm_l: -40, upper_arm_r: 130, lower_arm_l: 10, l
 # coming down the trailing leg swings forward under the hips (issue 16's speed review: left
 # 80 px behind, it crossed to the lead foot in the landing's 1-2 frames, 75-117 px a frame)
 leap_descent: {pelvis: 10, upper_arm_l: -20, upper_arm_r: 90, lower_arm_l: 20, lower_arm_r: 20,
-               thigh_l: 45, shin_l: 15, heel_l: 0, thigh_r: 5, shin_r: 65, heel_r: 30}
+               thigh_l: 35, shin_l: 15, heel_l: 0, thigh_r: 20, shin_r: 60, heel_r: 30}
 leap_landing: {pelvis: 25, upper_arm_l: 10, upper_arm_r: 50, lower_arm_l: 30, lower_arm_r: 30,
                thigh_l: 70, shin_l: 75, thigh_r: 0, shin_r: 60, heel_r: 35}
 # leaping backwards (leftwards; the character faces right; issue 16: it landed on its
@@ -148,6 +155,11 @@ jumpstomp_back_descent: {pelvis: -4, head: 15, upper_arm_l: 10, upper_arm_r: 10,
                          lower_arm_r: 15, thigh_l: 4, thigh_r: 4, shin_l: 5, shin_r: 5, heel_l: 0, heel_r: 0}
 # ... landing backwards the trunk stays over the heels (see jump_back_landing), still angry
 jumpstomp_back_landing: {base: jumpstomp_landing, pelvis: -6, belly: 0, head: 12, thigh_l: 50, thigh_r: 50}
+# ... held a beat, as the jump's (jump_landing_hold): the slam's weight stays down
+jumpstomp_landing_hold: {base: jumpstomp_landing, head: 8, upper_arm_l: 30, upper_arm_r: 30, lower_arm_l: 14,
+                         lower_arm_r: 14}
+jumpstomp_back_landing_hold: {base: jumpstomp_back_landing, head: 6, upper_arm_l: 30, upper_arm_r: 30,
+                              lower_arm_l: 14, lower_arm_r: 14}
 
 # --- flips (thesis A.2, [Muy1955]) ---
 flip_crouch: {base: jump_anticipate, upper_arm_l: -50, upper_arm_r: -50}

@@ -81,6 +81,7 @@ class ControllerRun:
         keys = [spec.keyframes[s.backward if self.dir < 0 and s.backward else s.keyframe]
                 for s in spec.states]
         self.kfs = [mirrored(k) if self.swing == "r" else k for k in keys]   # authored: swing = l
+        self.authored = [k.copy() for k in self.kfs]      # (kfs: as far as they are reached)
         count = len(keys)
         self.limited: set[int] = set()
         # the spinning states' keys whole (limits.py rule 1 not applied to them): a flip
@@ -258,7 +259,7 @@ class ControllerRun:
         if landing and self.flight is not None and self.touchdown is None:
             sides = tuple(self.landing_sites) or SIDES
             rest = (sum(self.landing_sites.get(s, feet[s].site) for s in sides) / len(sides)
-                    + planning.rest_offset(self, self.kfs[-1], sides))
+                    + planning.end_offset(self, sides))
             self.touchdown = (i, t, float(pose.com[0]), rest)
             self._absorb = self._absorb_of(t)
         if i + 1 < len(self.kfs):
@@ -301,6 +302,12 @@ class ControllerRun:
         assert p0 is not None and p1 is not None and p3 is not None   # set entering state i
         if self._absorbing(i):
             key = p1 + (self.kfs[i] - p1) * (1.0 - (1.0 - s) ** 2)
+        elif self._absorbing(i - 1) and self.param("landing_hold", 0.0):
+            # the crouch held a beat where the absorb stopped (issue 16: it rose at once,
+            # then held, then the recovery stood up): only what the keyframe changes from
+            # the landing's (a moving hold: head, arms), eased in and out; limited to the
+            # landing's short time, the crouch went on down 6-10 px a frame here
+            key = p1 + (self.authored[i] - self.authored[i - 1]) * smoothstep(s)
         else:
             key = keyed_between(p0, p1, self.kfs[i], p3, s)
         draft = Draft(self.skeleton, key)
@@ -396,8 +403,10 @@ class ControllerRun:
         down at the contact's speed and slows into the keyframe (thesis A.1 LANDING
         absorbs the ground-contact velocity; issue 16's fourth outside review: keyed
         along the spline, the crouch slowed after touch-down, sank faster again and
-        stopped dead, the hips dropping 12, 7, 5, 6, 8, 10, 8 px a frame)."""
-        return (self.touchdown is not None and i == self.touchdown[0] + 1
+        stopped dead, the hips dropping 12, 7, 5, 6, 8, 10, 8 px a frame). The state after
+        it may hold the crouch (param landing_hold; evaluate): a follow-through held a
+        beat (jump.yaml), out of which the next move or the recovery rises once."""
+        return (i >= 0 and self.touchdown is not None and i == self.touchdown[0] + 1
                 and len(self.landing_sites) == len(SIDES) and self.spin is None)
 
     def _carrying(self, i: int, t: float) -> bool:
@@ -435,22 +444,27 @@ class ControllerRun:
             return draft.root
         depth, stop = self._absorb
         dy = depth * (1.0 - math.exp(-(t - self.touchdown[1]) / max(stop, 1e-9)))
-        dy = max(dy, -max(self._free_foot_room(draft), 0.0))
-        return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
-
-    def _free_foot_room(self, draft: Draft) -> float:
-        """How far the hips can go down before a foot in the air, posed as keyed, comes
-        within HOLD_FROM_LEG of the leg of the ground (inf: no foot in the air)."""
-        assert draft.root is not None
-        room = math.inf
         for side in SIDES:
             if side in draft.sites:
                 continue
-            band = HOLD_FROM_LEG * self.skeleton.leg_length(side)
-            for joint in (f"heel_{side}", f"toe_{side}"):
-                rel = draft.relative(joint)
-                x = draft.root[0] + float(rel[0])
-                room = min(room, draft.root[1] + float(rel[1]) - self.ground(x) - band)
+            held = max(dy, -max(self._free_foot_room(draft, side), 0.0))
+            # a foot being caught (brought down to be planted: plant_feet) lets the hips
+            # go on down as it comes: released all at once as it was planted, the hips
+            # dropped 15-17 px in a frame (issue 16: a hop's, a leftwards leap's catch)
+            caught = draft.guided.get(side)
+            dy = held + (dy - held) * (smoothstep(caught[4]) if caught is not None else 0.0)
+        return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
+
+    def _free_foot_room(self, draft: Draft, side: str) -> float:
+        """How far the hips can go down before a foot in the air, posed as keyed, comes
+        within HOLD_FROM_LEG of the leg of the ground."""
+        assert draft.root is not None
+        room = math.inf
+        band = HOLD_FROM_LEG * self.skeleton.leg_length(side)
+        for joint in (f"heel_{side}", f"toe_{side}"):
+            rel = draft.relative(joint)
+            x = draft.root[0] + float(rel[0])
+            room = min(room, draft.root[1] + float(rel[1]) - self.ground(x) - band)
         return room
 
     def landing_x(self, t: float) -> float:

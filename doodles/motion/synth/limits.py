@@ -12,8 +12,9 @@ is the amplitude. Three rules, each the way an animator shortens a move:
    from there, so nothing pops);
 2. the airborne states of a big or spinning jump borrow time from the ground states, down
    to MIN_GROUND_SHARE of the motion (the crouch and the landing stay visible, just quick);
-3. the flip's spin is capped in speed (plans.py); the CoM's rise and fall stay parabolae
-   and borrow time from the ground states (min_rise_time); the governor does the rest.
+3. the flip's spin is capped in speed (plans.py); the CoM's rise and fall stay parabolae,
+   leaving and meeting the ground at FLIGHT_SHARE of the cap, and borrow time from the
+   ground states (min_rise_time); the governor does the rest.
 
 What a body still cannot do in the drawn time (a flip, a hop or a slide drawn faster
 than any body moves) is then slowed down, that motion alone and by just enough: the
@@ -98,9 +99,14 @@ def body_radius(skeleton: Skeleton, joints: np.ndarray, com: np.ndarray) -> floa
     return float(max(np.hypot(*(joints[t] - com)) for t in TIPS))
 
 
-def min_rise_time(height_px: float, max_speed: float = MAX_SPEED_PX_S) -> float:
-    """The shortest time to rise (or fall) height_px at a capped speed, easing at the top."""
-    return 1.3 * max(height_px, 0.0) / (FLIGHT_SHARE * max_speed)
+def min_rise_time(height_px: float, travel_px: float = 0.0,
+                  max_speed: float = MAX_SPEED_PX_S) -> float:
+    """The shortest time to rise (or fall) height_px on a half-parabola while going
+    travel_px along: the CoM is fastest where it leaves (or meets) the ground, 2 h / T up
+    and travel / T along, and that speed is at most FLIGHT_SHARE of the cap, the rest left
+    to the limbs moving about it (issue 16: 1.3 h / (FLIGHT_SHARE cap) let it leave and
+    land at exactly the cap, a leap's trailing foot 46-52 px a frame)."""
+    return math.hypot(2.0 * max(height_px, 0.0), travel_px) / (FLIGHT_SHARE * max_speed)
 
 
 def min_spin_time(total_deg: float, radius_px: float, travel_px: float, spin_share: float,

@@ -80,6 +80,13 @@ def state_fractions(run: ControllerRun, need: float | None) -> list[float]:
     planned = sum(out[i] for i in air)
     if need is None or planned >= 1.0:
         return out
+    return borrowed(out, air, need)
+
+
+def borrowed(out: list[float], air: list[int], need: float) -> list[float]:
+    """The states' shares `out` with the airborne states `air` taking `need` of the motion
+    from the ground states, down to MIN_GROUND_SHARE for these (limits.py rule 2)."""
+    planned = sum(out[i] for i in air)
     share = min(max(planned, need), 1.0 - MIN_GROUND_SHARE)
     if share <= planned:
         return out
@@ -101,17 +108,53 @@ def spin_outruns_drawing(run: ControllerRun, need: float | None) -> bool:
     return need > 1.0 - MIN_GROUND_SHARE
 
 
+ESTIMATES = 3               # air_time_needed: the flight's need worked out this many times
+
+
 def air_time_needed(run: ControllerRun, body: Body, air: list[int],
                     fractions: list[float]) -> float:
-    """The shortest flight that keeps the CoM's rise and fall, and the spin, drawable."""
+    """The shortest flight that keeps the CoM's rise and fall, and the spin, drawable.
+
+    The rise is from the CoM as the push-off leaves it (the wind-up's keys as far as
+    rule 1 reaches them in their time) to the apex as the body is posed there, and the
+    fall from there to the CoM over the landing's keys: with a standing body's CoM and
+    the first airborne key a leap's rise was taken as 101 px where it flew 153-178, and
+    it left and landed 39-44 px a frame (issue 16). The keys' times depend on the
+    flight's share, so the share is worked out again from the times it gives (ESTIMATES
+    times, the longest kept: shorter ground states reach less far)."""
+    need, shares = 0.0, fractions
+    for _ in range(ESTIMATES):
+        need = max(need, _air_time(run, body, air, shares))
+        shares = borrowed(fractions, air, need / run.duration_s)
+    return need
+
+
+def _air_time(run: ControllerRun, body: Body, air: list[int], fractions: list[float]) -> float:
+    """air_time_needed for one set of the states' shares."""
     m = run.motion
-    com_y = float(body.pose.com[1])
-    land_y = com_y + run.ground(m.end[0]) - run.ground(m.start[0])
-    apex_y = flight_apex(run, air[0])[1] + feet_below_com(run, air[0], run.kfs[air[0]])
+    last = run.run_of(air[0], "flight")
+    total = sum(fractions) or 1.0
+    spans = [run.duration_s * f / total for f in fractions]
+    keys, entry = [], body.pose.key                  # as limit_keys will reach them
+    for j in range(last + 1):
+        entry = limit_key(run.skeleton, entry, run.kfs[j], spans[j])
+        keys.append(entry)
     ratio = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
     ratio = min(0.75, max(0.25, ratio))
-    need = max(min_rise_time(apex_y - com_y) / ratio,
-               min_rise_time(apex_y - land_y) / (1 - ratio))
+    # the key the body is posed as at the apex: between its flight state's entry and key
+    t_apex = sum(spans[air[0]:last + 1]) * ratio
+    at = air[0]
+    while at < last and t_apex > spans[at]:
+        t_apex -= spans[at]
+        at += 1
+    w = min(1.0, t_apex / max(spans[at], 1e-9))
+    top = keys[at - 1] + (keys[at] - keys[at - 1]) * w if at > 0 else keys[at]
+    take_off = keys[air[0] - 1] if air[0] > 0 else body.pose.key
+    com_y = run.ground(m.start[0]) + _com_height(run, take_off)
+    land_y = run.ground(m.end[0]) + _com_height(run, keys[last])
+    apex_y = flight_apex(run, air[0])[1] + feet_below_com(run, air[0], top)
+    need = max(min_rise_time(apex_y - com_y, run.span * ratio) / ratio,
+               min_rise_time(apex_y - land_y, run.span * (1 - ratio)) / (1 - ratio))
     spins = [i for i in air if run.uses(i, "spin") is not None]
     if spins:
         tuck = max(spins, key=lambda i: fractions[i])
@@ -311,6 +354,16 @@ def lowest_foot(run: ControllerRun, key: np.ndarray, feet: tuple[str, ...]) -> s
                                        draft.relative(f"toe_{s}")[1]))
 
 
+def end_offset(run: ControllerRun, feet: tuple[str, ...]) -> float:
+    """Where the body comes to rest after its landing: its CoM's x from the feet's sites'
+    mean, as the last keyframe stands over them; or over them (0) after a crouch held a
+    beat (param landing_hold: jump.yaml), whose keyframe leans the CoM 23-35 px ahead of
+    the feet: the legs take the hips back over them, and the recovery rises straight up."""
+    if run.param("landing_hold", 0.0):
+        return 0.0
+    return rest_offset(run, run.kfs[-1], feet)
+
+
 def rest_offset(run: ControllerRun, key: np.ndarray, feet: tuple[str, ...]) -> float:
     """The body posed as `key` with its feet planted: its CoM's x from their sites' mean."""
     draft = Draft(run.skeleton, key)
@@ -342,7 +395,7 @@ def reach_for_landing(run: ControllerRun, i: int, last: int, pose: Pose,
     hips are as high at touch-down as the keyframe has them, so the fall is absorbed as
     before. Leftwards the body, facing right, reaches back."""
     key = run.kfs[last]
-    want = rest_offset(run, run.kfs[-1], feet) - run.dir * landing_lead(run, i, last, pose)
+    want = end_offset(run, feet) - run.dir * landing_lead(run, i, last, pose)
     draft = Draft(run.skeleton, key)
     ankles = {s: tuple(draft.relative(f"ankle_{s}")) for s in feet}
 
@@ -404,6 +457,12 @@ def feet_clear_apex(run: ControllerRun, i: int) -> bool:
     is placed by its loops instead."""
     spins = any(run.uses(j, "spin") is not None for j in range(i, run.run_of(i, "flight") + 1))
     return not spins and default_config().motion.jump_apex == "feet"
+
+
+def _com_height(run: ControllerRun, key: np.ndarray) -> float:
+    """How high the CoM of the body posed as `key` is above its lowest point (its feet)."""
+    draft = Draft(run.skeleton, key)
+    return float(draft.relative_com()[1] - draft.relative_joints()[:, 1].min())
 
 
 def feet_below_com(run: ControllerRun, i: int, key: np.ndarray) -> float:
