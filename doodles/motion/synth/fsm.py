@@ -59,6 +59,7 @@ LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the
 LANDING_FIT_PX = 0.05        # ... until it is this close
 WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
 LANDING_MAX_POWER = 4.0      # the CoM slows as (1 - u)^p after touch-down, p at most this
+PUSH_MAX_POWER = 3.0         # the push-off's hips rise as s^p, p at most this (_plan_push)
 
 
 class ControllerRun:
@@ -118,6 +119,7 @@ class ControllerRun:
         self._start_pose = body.pose
         self._planning: Iterator[None] | None = None
         self._absorb: tuple[float, float] | None = None   # after touch-down (_absorb_of)
+        self._push: tuple[int, float, float, float] | None = None   # the push-off (_plan_push)
         # a settle (param settle_weight): the CoM goes straight from where the last move left
         # it to over the feet as the body stands, never back and forth (issue 16: rising out
         # of a deep landing crouch, the trunk coming upright drew it 2-5 px back)
@@ -203,10 +205,30 @@ class ControllerRun:
         self.next_keys[i] = self.kfs[(i + 1) % len(self.kfs)]   # as it is while i plays
         if i == len(self.kfs) - 1 and self.param("end_still", 0.0):
             self.next_keys[i] = self.entry_keys[i]   # Catmull-Rom: arrives with no speed
+        if i + 1 == self.wind_up and i > 0 and self.uses(i, "flight") is None:
+            yield from self._plan_push(i)
         if i < self.wind_up:                 # a wind-up: where its CoM goes, unheld
             yield from self._wind_grid_steps(i)
         if self.spec.states[i].until and i < len(self.kfs) - 1:
             self.event_at[i] = yield from self._event_time(i)
+
+    def _plan_push(self, i: int) -> Generator[None, None, None]:
+        """The push-off (state i, the last before the flight): its hips rise from where
+        the crouch left them to where its keyframe stands them as s^p, slowly first and
+        fastest as the feet leave the ground, p set so that they leave at the flight's
+        own upward speed (planning.take_off_speed), at most PUSH_MAX_POWER: keyed along
+        the spline they rose 2-4 px a frame, slowing, and the first frame in the air
+        jumped 15-22 px (issue 16). The legs (IK, feet planted) extend to follow."""
+        start, end = self.bounds[i]
+        r0 = self.hold_roots[i]
+        assert r0 is not None                        # set leaving the state before
+        pose, _ = self.evaluate(i, end, wind=False)
+        yield
+        rise = float(pose.root[1]) - float(r0[1])
+        speed = planning.take_off_speed(self, i, float(pose.com[1]))
+        if rise > 1e-6 and speed > 0.0:
+            power = min(max(speed * (end - start) / rise, 1.0), PUSH_MAX_POWER)
+            self._push = (i, float(r0[1]), float(pose.root[1]), power)
 
     def _event_time(self, i: int) -> Generator[None, None, float | None]:
         """When state i's event first holds within the state (None: not before its end),
@@ -324,6 +346,10 @@ class ControllerRun:
             assert r0 is not None                    # the body's own, from the start
             draft.root = (r0[0] + (draft.root[0] - r0[0]) * w,
                           r0[1] + (draft.root[1] - r0[1]) * w)
+        if self._push is not None and self._push[0] == i and draft.sites:
+            _, y0, y1, power = self._push          # the push-off's rise (_plan_push)
+            draft.root = clamp_reach(draft, (draft.root[0], y0 + (y1 - y0) * s ** power),
+                                     draft.targets)
         if wind and i < self.wind_up and draft.sites:
             draft.root = self._toward_travel(i, t, draft)
         if carry and self.touchdown is not None and i > self.touchdown[0] and draft.sites:

@@ -43,7 +43,7 @@ from doodles.character.skeleton import (
 from doodles.motion.synth.pose import keyed_absolute
 
 MAX_SPEED_PX_S = 2400.0      # issue 3: 40 px per frame at 60 fps
-FLIGHT_SHARE = 0.65          # of it, what the CoM's own rise and fall may use
+FLIGHT_SHARE = 0.75          # of it, what the CoM's own rise and fall may use
 ROTATION_SHARE = 0.4         # of it, what one channel's turning may use (several turn at once)
 CATMULL_PEAK = 1.5           # a Catmull-Rom segment's peak speed over its mean (ease in, out)
 SPIN_SHARE = 0.85           # of the cap, what a flip's tips may use turning and travelling

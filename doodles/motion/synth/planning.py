@@ -80,17 +80,25 @@ def state_fractions(run: ControllerRun, need: float | None) -> list[float]:
     planned = sum(out[i] for i in air)
     if need is None or planned >= 1.0:
         return out
-    return borrowed(out, air, need)
+    return borrowed(run, out, air, need)
 
 
-def borrowed(out: list[float], air: list[int], need: float) -> list[float]:
+def borrowed(run: ControllerRun, out: list[float], air: list[int], need: float) -> list[float]:
     """The states' shares `out` with the airborne states `air` taking `need` of the motion
-    from the ground states, down to MIN_GROUND_SHARE for these (limits.py rule 2)."""
+    from the ground states, down to MIN_GROUND_SHARE for these (limits.py rule 2). A
+    landing's held crouch (param landing_hold: the last state) keeps its share, as much
+    as the ground has: lent too, a fast jump held it 2 frames, and stood up within 0.4 s
+    of touch-down (issue 16: the crouch bottoms out and holds a beat)."""
     planned = sum(out[i] for i in air)
     share = min(max(planned, need), 1.0 - MIN_GROUND_SHARE)
     if share <= planned:
         return out
-    return [f * (share / planned if i in air else (1.0 - share) / (1.0 - planned))
+    kept = {len(out) - 1} if run.param("landing_hold", 0.0) else set()
+    keep = min(sum(out[i] for i in kept), 0.5 * (1.0 - share))
+    lend = 1.0 - planned - sum(out[i] for i in kept)
+    scale = (1.0 - share - keep) / lend if lend > 1e-9 else 0.0
+    hold = keep / sum(out[i] for i in kept) if kept else 1.0
+    return [f * (share / planned if i in air else hold if i in kept else scale)
             for i, f in enumerate(out)]
 
 
@@ -125,7 +133,7 @@ def air_time_needed(run: ControllerRun, body: Body, air: list[int],
     need, shares = 0.0, fractions
     for _ in range(ESTIMATES):
         need = max(need, _air_time(run, body, air, shares))
-        shares = borrowed(fractions, air, need / run.duration_s)
+        shares = borrowed(run, fractions, air, need / run.duration_s)
     return need
 
 
@@ -135,24 +143,12 @@ def _air_time(run: ControllerRun, body: Body, air: list[int], fractions: list[fl
     last = run.run_of(air[0], "flight")
     total = sum(fractions) or 1.0
     spans = [run.duration_s * f / total for f in fractions]
-    keys, entry = [], body.pose.key                  # as limit_keys will reach them
-    for j in range(last + 1):
-        entry = limit_key(run.skeleton, entry, run.kfs[j], spans[j])
-        keys.append(entry)
-    ratio = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
-    ratio = min(0.75, max(0.25, ratio))
-    # the key the body is posed as at the apex: between its flight state's entry and key
-    t_apex = sum(spans[air[0]:last + 1]) * ratio
-    at = air[0]
-    while at < last and t_apex > spans[at]:
-        t_apex -= spans[at]
-        at += 1
-    w = min(1.0, t_apex / max(spans[at], 1e-9))
-    top = keys[at - 1] + (keys[at] - keys[at - 1]) * w if at > 0 else keys[at]
+    keys = _reached(run, body.pose.key, 0, last, spans)
+    ratio = apex_ratio(run)
     take_off = keys[air[0] - 1] if air[0] > 0 else body.pose.key
     com_y = run.ground(m.start[0]) + _com_height(run, take_off)
     land_y = run.ground(m.end[0]) + _com_height(run, keys[last])
-    apex_y = flight_apex(run, air[0])[1] + feet_below_com(run, air[0], top)
+    apex_y = _apex_y(run, air[0], keys, spans, ratio)
     need = max(min_rise_time(apex_y - com_y, run.span * ratio) / ratio,
                min_rise_time(apex_y - land_y, run.span * (1 - ratio)) / (1 - ratio))
     spins = [i for i in air if run.uses(i, "spin") is not None]
@@ -166,6 +162,54 @@ def _air_time(run: ControllerRun, body: Body, air: list[int], fractions: list[fl
         need = max(need, min_spin_time(360.0 * max(1, m.loops), radius, run.span,
                                        ramped / sum(fractions[i] for i in air)))
     return need
+
+
+def apex_ratio(run: ControllerRun) -> float:
+    """How far through the flight its CoM peaks (as plan_flight clamps it)."""
+    m = run.motion
+    ratio = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
+    return min(0.75, max(0.25, ratio))
+
+
+def _reached(run: ControllerRun, entry: np.ndarray, first: int, last: int,
+             spans: list[float]) -> list[np.ndarray]:
+    """The keys of states first..last as limit_keys will reach them from `entry` in their
+    spans (index j - first: state j's)."""
+    keys = []
+    for j in range(first, last + 1):
+        entry = limit_key(run.skeleton, entry, run.kfs[j], spans[j])
+        keys.append(entry)
+    return keys
+
+
+def _apex_y(run: ControllerRun, air0: int, keys: list[np.ndarray], spans: list[float],
+            ratio: float, first: int = 0) -> float:
+    """The CoM's height at the flight's top: the drawn apex, and (feet mode) as far above
+    it as the body, posed there, reaches below its CoM (keys: _reached's from `first`;
+    the body at the top is between its flight state's entry key and its key)."""
+    last = run.run_of(air0, "flight")
+    t_apex = sum(spans[air0:last + 1]) * ratio
+    at = air0
+    while at < last and t_apex > spans[at]:
+        t_apex -= spans[at]
+        at += 1
+    w = min(1.0, t_apex / max(spans[at], 1e-9))
+    k = at - first
+    top = keys[k - 1] + (keys[k] - keys[k - 1]) * w if k > 0 else keys[k]
+    return flight_apex(run, air0)[1] + feet_below_com(run, air0, top)
+
+
+def take_off_speed(run: ControllerRun, launch: int, com_y: float) -> float:
+    """How fast (px/s, up) the CoM will leave the ground after state `launch`, the state
+    before the flight, with the CoM at height com_y there: the flight's half-parabola to
+    its apex (estimated as air_time_needed does, from the planned states' times)."""
+    air0 = launch + 1
+    last = run.run_of(air0, "flight")
+    spans = [b - a for a, b in run.bounds]
+    keys = _reached(run, run.kfs[launch], air0, last, spans)
+    ratio = apex_ratio(run)
+    rise_s = ratio * (run.bounds[last][1] - run.bounds[air0][0])
+    return 2.0 * (_apex_y(run, air0, keys, spans, ratio, first=air0) - com_y) / max(rise_s, 1e-9)
 
 
 def limit_keys(run: ControllerRun, i: int, pose: Pose) -> None:
