@@ -128,3 +128,60 @@ def test_a_jump_stomp_drawn_at_a_child_s_speed_plays_at_it(name):
     motions, timings = _played(CORPUS / "tuning" / f"{name}.json")
     assert [m.kind for m in motions] == ["jump-stomp"]
     assert timings[0].stretch <= 1.1
+
+
+@pytest.mark.parametrize("x0,x1", [(200, 350), (350, 200)])
+def test_a_quick_leap_plays_at_its_drawn_time(x0, x1):
+    """A leap over 150 px, its feet clearing 150 px, drawn in 0.5 s: its CoM rises and
+    falls about 120 px, which at the joint limit (40 px a frame, 2400 px/s, a parabola
+    leaving at twice its mean speed) takes 2 x 2 x 120 / 2400 = 0.2 s, 0.4 of the move, so
+    it can leave and land under the limit with room for the limbs and still keep the
+    wind-up and landing (0.3 of a jump's time at least, limits.MIN_GROUND_SHARE): it plays
+    within a tenth of its drawn time. It was x1.40 rightwards and x1.29 leftwards: its rise
+    was taken from the standing body (101 px where it flew 153), so the CoM left and landed
+    at the limit, the trailing foot 46-52 px a frame, and that foot then swung 85 px
+    through to the lead foot in the landing alone."""
+    assert _stretch("leap", x0, x1, 150, 0.5) <= 1.1
+
+
+@pytest.mark.parametrize("height", [100, 150, 180])
+def test_a_fast_backward_jump_is_not_slowed_for_its_height(height):
+    """Backward jumps over 150 px drawn in 0.5 s, 100-180 px high: the CoM's rise of up
+    to ~160 px needs 2 x 2 x 160 / 2400 = 0.27 s at the joint limit, within the 0.7 of
+    the move a flight may take, so each plays within a tenth of its drawn time, whatever
+    its height. They were x1.00 at 100 px but x1.39 at 150 and x1.35 at 180: the fall,
+    planned to meet the ground at the limit, drove the knees through the touch-down at
+    60-120 px a frame (found by the governor's finer trial)."""
+    assert _stretch("jump", 350, 200, height, 0.5) <= 1.1
+
+
+def _landing_hips(kind: str, x0: float, x1: float, height: float, secs: float):
+    """The hips' heights (screen y, + down) from the touch-down to the end of the
+    recovery, split where the landing's own states end, performed as the app does."""
+    m = motion(kind, x0, x1, height, secs)
+    frames, _ = perform([m], CHARACTER, SCENE, recover=True)
+    touch = next(k for k, f in enumerate(frames) if f.state == "LANDING")
+    own = [k for k, f in enumerate(frames) if f.motion_index == 0]
+    y = np.array([f.joints["pelvis"][1] for f in frames[touch - 1:]])
+    return y[:own[-1] - touch + 2], y[own[-1] - touch + 1:]
+
+
+@pytest.mark.parametrize("x0,x1", [(200, 400), (400, 200)])
+@pytest.mark.parametrize("kind,height,secs", [("jump", 150, 0.6), ("jump", 150, 1.2),
+                                              ("jump-stomp", 170, 0.66)])
+def test_a_landing_crouch_bottoms_out_holds_then_rises_once(kind, height, secs, x0, x1):
+    """After a two-footed landing the hips go down (the absorb) and stay down through the
+    follow-through, then rise once, into standing, never going down again (an animator's
+    absorb, hold, rise). They rose 2-5 px a frame as soon as the follow-through began,
+    stopped, and rose again with the recovery. A hold is a beat: at least 3 frames with
+    the hips within 1 px a frame, at the bottom. (0.05 px: rounding of the solved pose.)"""
+    landing, after = _landing_hips(kind, x0, x1, height, secs)
+    down = np.diff(landing)
+    assert down.min() >= -0.05, down                     # never up before the move ends
+    assert after[0] - after[-1] > 10.0                   # it does stand up after
+    up = -np.diff(after)
+    assert up.min() >= -0.05, up                         # one rise, from the bottom
+    calm = np.abs(np.diff(np.concatenate([landing, after[1:]])))
+    bottom = int(np.argmax(np.concatenate([landing, after[1:]])))
+    held = calm[max(bottom - 3, 0):bottom + 3] < 1.0
+    assert held.sum() >= 3, calm

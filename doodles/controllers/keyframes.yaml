@@ -74,7 +74,7 @@ leap_ascent: {pelvis: 14, upper_arm_l: -40, upper_arm_r: 130, lower_arm_l: 10, l
 # coming down the trailing leg swings forward under the hips (issue 16's speed review: left
 # 80 px behind, it crossed to the lead foot in the landing's 1-2 frames, 75-117 px a frame)
 leap_descent: {pelvis: 10, upper_arm_l: -20, upper_arm_r: 90, lower_arm_l: 20, lower_arm_r: 20,
-               thigh_l: 35, shin_l: 15, heel_l: 0, thigh_r: 20, shin_r: 60, heel_r: 30}
+               thigh_l: 30, shin_l: 15, heel_l: 0, thigh_r: 40, shin_r: 90, heel_r: 30}
 leap_landing: {pelvis: 25, upper_arm_l: 10, upper_arm_r: 50, lower_arm_l: 30, lower_arm_r: 30,
                thigh_l: 70, shin_l: 75, thigh_r: 0, shin_r: 60, heel_r: 35}
 # leaping backwards (leftwards; the character faces right; issue 16: it landed on its

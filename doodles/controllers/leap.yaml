@@ -17,6 +17,10 @@ params:
   catch_lift_px: 10        # a foot still in the air comes down on a low arc this high
   catch_by: 1.0            # ... over the whole landing: the trailing foot swings through to
                            # the lead foot, which landed on the end
+  end_still: 1             # the follow-through arrives at rest (its spline aimed at the next
+                           # wind-up's arms swung a hand 66 px a frame in its last moments)
+  catch_keeps_share: 1     # ... and the landing keeps its share of the move when the flight
+                           # borrows time from the ground (planning.borrowed)
 # LANDING has 0.18 of the move (FOLLOWTHROUGH 0.06): the trailing foot swings through to
 # the lead foot in it (catch_by), and in 0.12 it crossed 45-117 px a frame (issue 16's
 # speed review; see leap_descent, where it already comes forward under the hips)

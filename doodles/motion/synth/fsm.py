@@ -205,12 +205,16 @@ class ControllerRun:
         self.next_keys[i] = self.kfs[(i + 1) % len(self.kfs)]   # as it is while i plays
         if i == len(self.kfs) - 1 and self.param("end_still", 0.0):
             self.next_keys[i] = self.entry_keys[i]   # Catmull-Rom: arrives with no speed
-        if i + 1 == self.wind_up and i > 0 and self.uses(i, "flight") is None:
+        if i + 1 == self.wind_up and i > 0 and not self._spins(i + 1):
             yield from self._plan_push(i)
         if i < self.wind_up:                 # a wind-up: where its CoM goes, unheld
             yield from self._wind_grid_steps(i)
         if self.spec.states[i].until and i < len(self.kfs) - 1:
             self.event_at[i] = yield from self._event_time(i)
+
+    def _spins(self, i: int) -> bool:
+        """Does the flight from state i spin (a flip, a cartwheel)?"""
+        return any(self.uses(j, "spin") is not None for j in range(i, self.run_of(i, "flight") + 1))
 
     def _plan_push(self, i: int) -> Generator[None, None, None]:
         """The push-off (state i, the last before the flight): its hips rise from where
@@ -218,7 +222,8 @@ class ControllerRun:
         fastest as the feet leave the ground, p set so that they leave at the flight's
         own upward speed (planning.take_off_speed), at most PUSH_MAX_POWER: keyed along
         the spline they rose 2-4 px a frame, slowing, and the first frame in the air
-        jumped 15-22 px (issue 16). The legs (IK, feet planted) extend to follow."""
+        jumped 15-22 px (issue 16). The legs (IK, feet planted) extend to follow. (A flip's
+        push-off is its arms' swing: keyed, its hips as they were.)"""
         start, end = self.bounds[i]
         r0 = self.hold_roots[i]
         assert r0 is not None                        # set leaving the state before

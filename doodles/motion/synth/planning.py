@@ -42,6 +42,8 @@ HOLD_LEND = 0.6              # a state holding the key before lends at most this
 BACK_APEX_U = 0.95           # a step backwards peaks this far through its swing ...
 BACK_RISE_U = 0.3            # ... rising over at least this much of it ...
 BACK_THIGH_DEG = 8.0         # ... no higher than a thigh this far forward of upright lifts it
+KEEP_SHARE = 0.4             # a state keeping its share keeps at most this of the ground's
+                             # (borrowed: the rest for the wind-up)
 LANDING_LEAD_LEG = 0.3       # a landing's feet reach at most this share of the leg ahead
                              # of where the body comes to rest over them (issue 16)
 
@@ -85,16 +87,20 @@ def state_fractions(run: ControllerRun, need: float | None) -> list[float]:
 
 def borrowed(run: ControllerRun, out: list[float], air: list[int], need: float) -> list[float]:
     """The states' shares `out` with the airborne states `air` taking `need` of the motion
-    from the ground states, down to MIN_GROUND_SHARE for these (limits.py rule 2). A
-    landing's held crouch (param landing_hold: the last state) keeps its share, as much
-    as the ground has: lent too, a fast jump held it 2 frames, and stood up within 0.4 s
-    of touch-down (issue 16: the crouch bottoms out and holds a beat)."""
+    from the ground states, down to MIN_GROUND_SHARE for these (limits.py rule 2). Two
+    keep their share, up to KEEP_SHARE of what the ground has: a landing's held crouch (param
+    landing_hold: the last state; lent, a fast jump held it 2 frames and stood up within
+    0.4 s of touch-down: issue 16, the crouch bottoms out and holds a beat) and a leap's
+    catch (param catch_keeps_share: the state after the flight, where the trailing foot
+    comes through to the lead one; lent, it swung 53-77 px in 2-3 frames)."""
     planned = sum(out[i] for i in air)
     share = min(max(planned, need), 1.0 - MIN_GROUND_SHARE)
     if share <= planned:
         return out
     kept = {len(out) - 1} if run.param("landing_hold", 0.0) else set()
-    keep = min(sum(out[i] for i in kept), 0.5 * (1.0 - share))
+    if run.param("catch_keeps_share", 0.0):
+        kept.add(max(air) + 1)
+    keep = min(sum(out[i] for i in kept), KEEP_SHARE * (1.0 - share))
     lend = 1.0 - planned - sum(out[i] for i in kept)
     scale = (1.0 - share - keep) / lend if lend > 1e-9 else 0.0
     hold = keep / sum(out[i] for i in kept) if kept else 1.0
