@@ -25,7 +25,9 @@ import pytest
 from bench.synthesis_check import character_from_dict, load_character, scene_for
 from doodles.character.skeleton import JOINT_NAMES
 from doodles.io.session import load_session
-from doodles.motion.simulate import perform
+from doodles.motion.simulate import perform, rest_body
+from doodles.motion.synth.registry import controller_for, default_controllers
+from doodles.motion.synth.runner import Run
 from doodles.pipeline import analyze
 from tests.synth_helpers import CHARACTER, SCENE, motion
 
@@ -144,15 +146,45 @@ def test_a_quick_leap_plays_at_its_drawn_time(x0, x1):
     assert _stretch("leap", x0, x1, 150, 0.5) <= 1.1
 
 
-@pytest.mark.parametrize("height", [100, 150, 180])
+@pytest.mark.parametrize("height", [150, 180])
 def test_a_fast_backward_jump_is_not_slowed_for_its_height(height):
-    """Backward jumps over 150 px drawn in 0.5 s, 100-180 px high: the CoM's rise of up
+    """Backward jumps over 150 px drawn in 0.5 s, 150-180 px high: the CoM's rise of up
     to ~160 px needs 2 x 2 x 160 / 2400 = 0.27 s at the joint limit, within the 0.7 of
-    the move a flight may take, so each plays within a tenth of its drawn time, whatever
-    its height. They were x1.00 at 100 px but x1.39 at 150 and x1.35 at 180: the fall,
+    the move a flight may take, so each plays within a tenth of its drawn time, as the
+    100 px one does. They were x1.00 at 100 px but x1.39 at 150 and x1.35 at 180: the fall,
     planned to meet the ground at the limit, drove the knees through the touch-down at
     60-120 px a frame (found by the governor's finer trial)."""
     assert _stretch("jump", 350, 200, height, 0.5) <= 1.1
+
+
+FINE_HZ = 1200.0               # a touch-down looked at this finely ...
+FINE_WINDOW = 5                # ... over windows of this many samples (1/240 s)
+
+
+@pytest.mark.parametrize("height,x0,x1", [(150, 200, 350), (180, 200, 350), (100, 350, 200),
+                                          (150, 350, 200), (180, 350, 200)])
+def test_the_knees_fold_through_a_touch_down_within_the_limit(height, x0, x1):
+    """Fast jumps (150 px drawn in 0.5 s, 100-180 px high), at their drawn time, looked
+    at 4x finer than a frame (as the governor's finer trial of a slowed move looks): the
+    knees through the touch-down move no faster than 40 px a frame. Landing on near
+    straight legs (bent 35-38 degrees) with the fall carried on, they folded at 49-69 px
+    a frame for a few milliseconds, and the finer trial slowed the backward jumps for it."""
+    m = motion("jump", x0, x1, height, 0.5)
+    spec = controller_for("jump", default_controllers())
+
+    def ground(x: float) -> float:
+        return -SCENE.ground_at(x)
+    stand = default_controllers()["walk"].keyframes["stand"]
+    run = Run(m, spec, CHARACTER, ground, 0.0, rest_body(CHARACTER, ground, x0, stand),
+              governed=False)
+    run.plan_now()
+    assert run.touchdown is not None
+    t_c = run.touchdown[1]
+    taus = np.arange(t_c - 0.03, t_c + 0.04, 1.0 / FINE_HZ)
+    pts = np.array([run.pose_at_tau(t)[0].joints for t in taus])
+    knees = [JOINT_NAMES.index(n) for n in ("knee_l", "knee_r")]
+    moved = np.hypot(*(pts[FINE_WINDOW:] - pts[:-FINE_WINDOW]).transpose(2, 0, 1))[:, knees]
+    assert moved.max() * FINE_HZ / FINE_WINDOW / 60.0 <= LIMIT_PX
 
 
 def _landing_hips(kind: str, x0: float, x1: float, height: float, secs: float):

@@ -19,9 +19,12 @@ jump_launch: {pelvis: 8, head: -5, upper_arm_l: 105, upper_arm_r: 105, lower_arm
 jump_ascent: {pelvis: 8, upper_arm_l: 170, upper_arm_r: 170, lower_arm_l: 20, lower_arm_r: 20,
               thigh_l: 70, thigh_r: 70, shin_l: 100, shin_r: 100, heel_l: 25, heel_r: 25}
 # coming down the arms stay raised (125) and swing down in the landing, as the body brakes:
-# swinging down as it fell, the hands went 4-8 px a frame faster than the hips (issue 16)
+# swinging down as it fell, the hands went 4-8 px a frame faster than the hips (issue 16);
+# the knees come down bent (55): near straight, the fall carried on at touch-down folded
+# them 60-120 px a frame for a few milliseconds (issue 16's speed review: fast backward
+# jumps slowed x1.35-1.48 for it)
 jump_descent: {pelvis: 10, upper_arm_l: 125, upper_arm_r: 125, lower_arm_l: 30, lower_arm_r: 30,
-               thigh_l: 32, thigh_r: 32, shin_l: 38, shin_r: 38}
+               thigh_l: 40, thigh_r: 40, shin_l: 55, shin_r: 55}
 jump_landing: {pelvis: 34, belly: 6, head: -18, upper_arm_l: 45, upper_arm_r: 45, lower_arm_l: 35,
                lower_arm_r: 35, thigh_l: 80, thigh_r: 80, shin_l: 100, shin_r: 100}
 # jumping backwards (leftwards; the character faces right; issue 16: it took off with the
@@ -36,8 +39,9 @@ jump_back_launch: {pelvis: -14, head: -4, upper_arm_l: -40, upper_arm_r: -40, lo
                    lower_arm_r: 20, thigh_l: 6, thigh_r: 6, shin_l: 2, shin_r: 2, heel_l: 50, heel_r: 50}
 jump_back_ascent: {pelvis: -8, head: -4, upper_arm_l: -45, upper_arm_r: -45, lower_arm_l: 25, lower_arm_r: 25,
                    thigh_l: 62, thigh_r: 62, shin_l: 100, shin_r: 100, heel_l: 25, heel_r: 25}
+# (its knees bent as the forward jump's: jump_descent)
 jump_back_descent: {pelvis: -5, head: -4, upper_arm_l: 0, upper_arm_r: 0, lower_arm_l: 25, lower_arm_r: 25,
-                    thigh_l: 8, thigh_r: 8, shin_l: 35, shin_r: 35}
+                    thigh_l: 20, thigh_r: 20, shin_l: 55, shin_r: 55}
 # landing travelling backwards (leftwards; the character faces right): weight back, the
 # trunk upright and the hips straight over the heels, knees forward (thigh half the knee
 # bend), arms forward for balance (issue 16: the forward lean lurched it the wrong way, and
@@ -72,7 +76,10 @@ leap_launch: {base: jump_launch, thigh_l: -25, shin_l: 15, heel_l: 60, thigh_r: 
 leap_ascent: {pelvis: 14, upper_arm_l: -40, upper_arm_r: 130, lower_arm_l: 10, lower_arm_r: 10,
               thigh_l: 85, shin_l: 10, heel_l: 10, thigh_r: -45, shin_r: 60, heel_r: 40}
 # coming down the trailing leg swings forward under the hips (issue 16's speed review: left
-# 80 px behind, it crossed to the lead foot in the landing's 1-2 frames, 75-117 px a frame)
+# 80 px behind, it crossed to the lead foot in the landing's 1-2 frames, 75-117 px a frame),
+# its knee forward and its foot tucked up under them, the lead leg reaching less far
+# (the feet 57-78 px apart at touch-down, where they were 93-109: a quick leap's landing
+# catches it in 3-4 frames)
 leap_descent: {pelvis: 10, upper_arm_l: -20, upper_arm_r: 90, lower_arm_l: 20, lower_arm_r: 20,
                thigh_l: 30, shin_l: 15, heel_l: 0, thigh_r: 40, shin_r: 90, heel_r: 30}
 leap_landing: {pelvis: 25, upper_arm_l: 10, upper_arm_r: 50, lower_arm_l: 30, lower_arm_r: 30,

@@ -23,7 +23,8 @@ params:
                            # borrows time from the ground (planning.borrowed)
 # LANDING has 0.18 of the move (FOLLOWTHROUGH 0.06): the trailing foot swings through to
 # the lead foot in it (catch_by), and in 0.12 it crossed 45-117 px a frame (issue 16's
-# speed review; see leap_descent, where it already comes forward under the hips)
+# speed review; see leap_descent, where it already comes forward under the hips); a quick
+# leap's flight borrowing time from the ground leaves it that share (catch_keeps_share)
 states:
   - {name: ANTICIPATE, keyframe: leap_anticipate, backward: leap_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
   - {name: LAUNCH, keyframe: leap_launch, backward: leap_back_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}

@@ -21,7 +21,9 @@ from doodles.motion.synth.flight import FlightPlan, plan_flight
 from doodles.motion.synth.ik import REACH, planted_ankle, site_of, two_link_ik
 from doodles.motion.synth.interp import keyed_between
 from doodles.motion.synth.limits import (
+    CATMULL_PEAK,
     MIN_GROUND_SHARE,
+    ROTATION_SHARE,
     TUCK_MARGIN,
     body_radius,
     limit_key,
@@ -42,6 +44,7 @@ HOLD_LEND = 0.6              # a state holding the key before lends at most this
 BACK_APEX_U = 0.95           # a step backwards peaks this far through its swing ...
 BACK_RISE_U = 0.3            # ... rising over at least this much of it ...
 BACK_THIGH_DEG = 8.0         # ... no higher than a thigh this far forward of upright lifts it
+ABSORB_PEAK = 2.0            # a landing's absorb, keyed 1 - (1 - s)^2, peaks at twice its mean
 KEEP_SHARE = 0.4             # a state keeping its share keeps at most this of the ground's
                              # (borrowed: the rest for the wind-up)
 LANDING_LEAD_LEG = 0.3       # a landing's feet reach at most this share of the leg ahead
@@ -229,8 +232,12 @@ def limit_keys(run: ControllerRun, i: int, pose: Pose) -> None:
     for j in range(i, last + 1):
         if not (run.whole_spin and run.uses(j, "spin") is not None):
             lend_to_reach(run, j, last, entry)
+            # a landing's absorb is keyed fast first (fsm._absorbing: its speed at
+            # touch-down twice its mean, not CATMULL_PEAK times: the arms swinging down
+            # went 46-55 px a frame as the body still fell)
+            share = ROTATION_SHARE * (CATMULL_PEAK / ABSORB_PEAK if run._absorbing(j) else 1.0)
             run.kfs[j] = limit_key(run.skeleton, entry, run.kfs[j],
-                                   run.bounds[j][1] - run.bounds[j][0])
+                                   run.bounds[j][1] - run.bounds[j][0], share)
         entry = run.kfs[j]
         run.limited.add(j)
 
