@@ -101,7 +101,7 @@ def borrowed(run: ControllerRun, out: list[float], air: list[int], need: float) 
     if share <= planned:
         return out
     kept = {len(out) - 1} if run.param("landing_hold", 0.0) else set()
-    if run.param("catch_keeps_share", 0.0):
+    if run.param("catch_keeps_share", 0.0) and max(air) + 1 < len(out):
         kept.add(max(air) + 1)
     keep = min(sum(out[i] for i in kept), KEEP_SHARE * (1.0 - share))
     lend = 1.0 - planned - sum(out[i] for i in kept)
