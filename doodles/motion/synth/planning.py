@@ -100,9 +100,12 @@ def borrowed(run: ControllerRun, out: list[float], air: list[int], need: float) 
     share = min(max(planned, need), 1.0 - MIN_GROUND_SHARE)
     if share <= planned:
         return out
-    kept = {len(out) - 1} if run.param("landing_hold", 0.0) else set()
-    if run.param("catch_keeps_share", 0.0) and max(air) + 1 < len(out):
-        kept.add(max(air) + 1)
+    kept = set()
+    if need <= 1.0 - MIN_GROUND_SHARE:      # (one the governor slows anyway lends evenly:
+        if run.param("landing_hold", 0.0):  # a fast leap's wind-up skated 0.54 m/s)
+            kept.add(len(out) - 1)
+        if run.param("catch_keeps_share", 0.0) and max(air) + 1 < len(out):
+            kept.add(max(air) + 1)
     keep = min(sum(out[i] for i in kept), KEEP_SHARE * (1.0 - share))
     lend = 1.0 - planned - sum(out[i] for i in kept)
     scale = (1.0 - share - keep) / lend if lend > 1e-9 else 0.0
