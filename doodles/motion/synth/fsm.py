@@ -349,8 +349,9 @@ class ControllerRun:
             w = smoothstep((t - start) / max(min(SEAM_BLEND_S, end - start), 1e-9))
             r0 = self.hold_roots[0]
             assert r0 is not None                    # the body's own, from the start
-            draft.root = clamp_reach(draft, (r0[0] + (draft.root[0] - r0[0]) * w,
-                                             r0[1] + (draft.root[1] - r0[1]) * w), draft.targets)
+            eased = (r0[0] + (draft.root[0] - r0[0]) * w, r0[1] + (draft.root[1] - r0[1]) * w)
+            folded = clamp_reach(draft, eased, draft.targets)    # never lower than the legs
+            draft.root = folded if folded[1] > eased[1] else eased   # fold (a held crouch)
         if self._push is not None and self._push[0] == i and draft.sites:
             _, y0, y1, power = self._push          # the push-off's rise (_plan_push)
             draft.root = clamp_reach(draft, (draft.root[0], y0 + (y1 - y0) * s ** power),
