@@ -59,6 +59,7 @@ LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the
 LANDING_FIT_PX = 0.05        # ... until it is this close
 WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
 LANDING_MAX_POWER = 4.0      # the CoM slows as (1 - u)^p after touch-down, p at most this
+PUSH_MAX_POWER = 3.0         # the push-off's hips rise as s^p, p at most this (_plan_push)
 
 
 class ControllerRun:
@@ -81,6 +82,7 @@ class ControllerRun:
         keys = [spec.keyframes[s.backward if self.dir < 0 and s.backward else s.keyframe]
                 for s in spec.states]
         self.kfs = [mirrored(k) if self.swing == "r" else k for k in keys]   # authored: swing = l
+        self.authored = [k.copy() for k in self.kfs]      # (kfs: as far as they are reached)
         count = len(keys)
         self.limited: set[int] = set()
         # the spinning states' keys whole (limits.py rule 1 not applied to them): a flip
@@ -117,6 +119,7 @@ class ControllerRun:
         self._start_pose = body.pose
         self._planning: Iterator[None] | None = None
         self._absorb: tuple[float, float] | None = None   # after touch-down (_absorb_of)
+        self._push: tuple[int, float, float, float] | None = None   # the push-off (_plan_push)
         # a recovery (param settle_weight): the CoM goes straight from where the last move
         # left it to over the feet as the body stands, never back and forth (issue 16:
         # rising out of a deep landing crouch, the trunk coming upright drew it 2-5 px back;
@@ -210,10 +213,35 @@ class ControllerRun:
         self.next_keys[i] = self.kfs[(i + 1) % len(self.kfs)]   # as it is while i plays
         if i == len(self.kfs) - 1 and self.param("end_still", 0.0):
             self.next_keys[i] = self.entry_keys[i]   # Catmull-Rom: arrives with no speed
+        if i + 1 == self.wind_up and i > 0 and not self._spins(i + 1):
+            yield from self._plan_push(i)
         if i < self.wind_up:                 # a wind-up: where its CoM goes, unheld
             yield from self._wind_grid_steps(i)
         if self.spec.states[i].until and i < len(self.kfs) - 1:
             self.event_at[i] = yield from self._event_time(i)
+
+    def _spins(self, i: int) -> bool:
+        """Does the flight from state i spin (a flip, a cartwheel)?"""
+        return any(self.uses(j, "spin") is not None for j in range(i, self.run_of(i, "flight") + 1))
+
+    def _plan_push(self, i: int) -> Generator[None, None, None]:
+        """The push-off (state i, the last before the flight): its hips rise from where
+        the crouch left them to where its keyframe stands them as s^p, slowly first and
+        fastest as the feet leave the ground, p set so that they leave at the flight's
+        own upward speed (planning.take_off_speed), at most PUSH_MAX_POWER: keyed along
+        the spline they rose 2-4 px a frame, slowing, and the first frame in the air
+        jumped 15-22 px (issue 16). The legs (IK, feet planted) extend to follow. (A flip's
+        push-off is its arms' swing: keyed, its hips as they were.)"""
+        start, end = self.bounds[i]
+        r0 = self.hold_roots[i]
+        assert r0 is not None                        # set leaving the state before
+        pose, _ = self.evaluate(i, end, wind=False)
+        yield
+        rise = float(pose.root[1]) - float(r0[1])
+        speed = planning.take_off_speed(self, i, float(pose.com[1]))
+        if rise > 1e-6 and speed > 0.0:
+            power = min(max(speed * (end - start) / rise, 1.0), PUSH_MAX_POWER)
+            self._push = (i, float(r0[1]), float(pose.root[1]), power)
 
     def _event_time(self, i: int) -> Generator[None, None, float | None]:
         """When state i's event first holds within the state (None: not before its end),
@@ -268,7 +296,7 @@ class ControllerRun:
             sites = [self.landing_sites.get(s, feet[s].site) for s in sides]
             if any(self.uses(j, "swing_arc") is not None for j in range(i + 1, len(self.kfs))):
                 sites.append(self.motion.end[0])    # a step after it: to between the feet
-            rest = sum(sites) / len(sites) + planning.rest_offset(self, self.kfs[-1], sides)
+            rest = sum(sites) / len(sites) + planning.end_offset(self, sides)
             self.touchdown = (i, t, float(pose.com[0]), rest)
             self._absorb = self._absorb_of(t)
         if i + 1 < len(self.kfs):
@@ -311,6 +339,12 @@ class ControllerRun:
         assert p0 is not None and p1 is not None and p3 is not None   # set entering state i
         if self._absorbing(i):
             key = p1 + (self.kfs[i] - p1) * (1.0 - (1.0 - s) ** 2)
+        elif self._absorbing(i - 1) and self.param("landing_hold", 0.0):
+            # the crouch held a beat where the absorb stopped (issue 16: it rose at once,
+            # then held, then the recovery stood up): only what the keyframe changes from
+            # the landing's (a moving hold: head, arms), eased in and out; limited to the
+            # landing's short time, the crouch went on down 6-10 px a frame here
+            key = p1 + (self.authored[i] - self.authored[i - 1]) * smoothstep(s)
         else:
             key = keyed_between(p0, p1, self.kfs[i], p3, s)
         draft = Draft(self.skeleton, key)
@@ -325,8 +359,13 @@ class ControllerRun:
             w = smoothstep((t - start) / max(min(SEAM_BLEND_S, end - start), 1e-9))
             r0 = self.hold_roots[0]
             assert r0 is not None                    # the body's own, from the start
-            draft.root = (r0[0] + (draft.root[0] - r0[0]) * w,
-                          r0[1] + (draft.root[1] - r0[1]) * w)
+            eased = (r0[0] + (draft.root[0] - r0[0]) * w, r0[1] + (draft.root[1] - r0[1]) * w)
+            folded = clamp_reach(draft, eased, draft.targets)    # never lower than the legs
+            draft.root = folded if folded[1] > eased[1] else eased   # fold (a held crouch)
+        if self._push is not None and self._push[0] == i and draft.sites:
+            _, y0, y1, power = self._push          # the push-off's rise (_plan_push)
+            draft.root = clamp_reach(draft, (draft.root[0], y0 + (y1 - y0) * s ** power),
+                                     draft.targets)
         if wind and i < self.wind_up and draft.sites:
             draft.root = self._toward_travel(i, t, draft)
         if carry and self.touchdown is not None and i > self.touchdown[0] and draft.sites:
@@ -410,8 +449,10 @@ class ControllerRun:
         down at the contact's speed and slows into the keyframe (thesis A.1 LANDING
         absorbs the ground-contact velocity; issue 16's fourth outside review: keyed
         along the spline, the crouch slowed after touch-down, sank faster again and
-        stopped dead, the hips dropping 12, 7, 5, 6, 8, 10, 8 px a frame)."""
-        return (self.touchdown is not None and i == self.touchdown[0] + 1
+        stopped dead, the hips dropping 12, 7, 5, 6, 8, 10, 8 px a frame). The state after
+        it may hold the crouch (param landing_hold; evaluate): a follow-through held a
+        beat (jump.yaml), out of which the next move or the recovery rises once."""
+        return (i >= 0 and self.touchdown is not None and i == self.touchdown[0] + 1
                 and len(self.landing_sites) == len(SIDES) and self.spin is None)
 
     def _carrying(self, i: int, t: float) -> bool:
@@ -449,22 +490,27 @@ class ControllerRun:
             return draft.root
         depth, stop = self._absorb
         dy = depth * (1.0 - math.exp(-(t - self.touchdown[1]) / max(stop, 1e-9))) * share
-        dy = max(dy, -max(self._free_foot_room(draft), 0.0))
-        return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
-
-    def _free_foot_room(self, draft: Draft) -> float:
-        """How far the hips can go down before a foot in the air, posed as keyed, comes
-        within HOLD_FROM_LEG of the leg of the ground (inf: no foot in the air)."""
-        assert draft.root is not None
-        room = math.inf
         for side in SIDES:
             if side in draft.sites:
                 continue
-            band = HOLD_FROM_LEG * self.skeleton.leg_length(side)
-            for joint in (f"heel_{side}", f"toe_{side}"):
-                rel = draft.relative(joint)
-                x = draft.root[0] + float(rel[0])
-                room = min(room, draft.root[1] + float(rel[1]) - self.ground(x) - band)
+            held = max(dy, -max(self._free_foot_room(draft, side), 0.0))
+            # a foot being caught (brought down to be planted: plant_feet) lets the hips
+            # go on down as it comes: released all at once as it was planted, the hips
+            # dropped 15-17 px in a frame (issue 16: a hop's, a leftwards leap's catch)
+            caught = draft.guided.get(side)
+            dy = held + (dy - held) * (smoothstep(caught[4]) if caught is not None else 0.0)
+        return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
+
+    def _free_foot_room(self, draft: Draft, side: str) -> float:
+        """How far the hips can go down before a foot in the air, posed as keyed, comes
+        within HOLD_FROM_LEG of the leg of the ground."""
+        assert draft.root is not None
+        room = math.inf
+        band = HOLD_FROM_LEG * self.skeleton.leg_length(side)
+        for joint in (f"heel_{side}", f"toe_{side}"):
+            rel = draft.relative(joint)
+            x = draft.root[0] + float(rel[0])
+            room = min(room, draft.root[1] + float(rel[1]) - self.ground(x) - band)
         return room
 
     def landing_x(self, t: float) -> float:

@@ -21,7 +21,9 @@ from doodles.motion.synth.flight import FlightPlan, plan_flight
 from doodles.motion.synth.ik import REACH, planted_ankle, site_of, two_link_ik
 from doodles.motion.synth.interp import keyed_between
 from doodles.motion.synth.limits import (
+    CATMULL_PEAK,
     MIN_GROUND_SHARE,
+    ROTATION_SHARE,
     TUCK_MARGIN,
     body_radius,
     limit_key,
@@ -42,6 +44,9 @@ HOLD_LEND = 0.6              # a state holding the key before lends at most this
 BACK_APEX_U = 0.95           # a step backwards peaks this far through its swing ...
 BACK_RISE_U = 0.3            # ... rising over at least this much of it ...
 BACK_THIGH_DEG = 8.0         # ... no higher than a thigh this far forward of upright lifts it
+ABSORB_PEAK = 2.0            # a landing's absorb, keyed 1 - (1 - s)^2, peaks at twice its mean
+KEEP_SHARE = 0.4             # a state keeping its share keeps at most this of the ground's
+                             # (borrowed: the rest for the wind-up)
 LANDING_LEAD_LEG = 0.3       # a landing's feet reach at most this share of the leg ahead
                              # of where the body comes to rest over them (issue 16)
 
@@ -80,10 +85,32 @@ def state_fractions(run: ControllerRun, need: float | None) -> list[float]:
     planned = sum(out[i] for i in air)
     if need is None or planned >= 1.0:
         return out
+    return borrowed(run, out, air, need)
+
+
+def borrowed(run: ControllerRun, out: list[float], air: list[int], need: float) -> list[float]:
+    """The states' shares `out` with the airborne states `air` taking `need` of the motion
+    from the ground states, down to MIN_GROUND_SHARE for these (limits.py rule 2). Two
+    keep their share, up to KEEP_SHARE of what the ground has: a landing's held crouch (param
+    landing_hold: the last state; lent, a fast jump held it 2 frames and stood up within
+    0.4 s of touch-down: issue 16, the crouch bottoms out and holds a beat) and a leap's
+    catch (param catch_keeps_share: the state after the flight, where the trailing foot
+    comes through to the lead one; lent, it swung 53-77 px in 2-3 frames)."""
+    planned = sum(out[i] for i in air)
     share = min(max(planned, need), 1.0 - MIN_GROUND_SHARE)
     if share <= planned:
         return out
-    return [f * (share / planned if i in air else (1.0 - share) / (1.0 - planned))
+    kept = set()
+    if need <= 1.0 - MIN_GROUND_SHARE:      # (one the governor slows anyway lends evenly:
+        if run.param("landing_hold", 0.0):  # a fast leap's wind-up skated 0.54 m/s)
+            kept.add(len(out) - 1)
+        if run.param("catch_keeps_share", 0.0) and max(air) + 1 < len(out):
+            kept.add(max(air) + 1)
+    keep = min(sum(out[i] for i in kept), KEEP_SHARE * (1.0 - share))
+    lend = 1.0 - planned - sum(out[i] for i in kept)
+    scale = (1.0 - share - keep) / lend if lend > 1e-9 else 0.0
+    hold = keep / sum(out[i] for i in kept) if kept else 1.0
+    return [f * (share / planned if i in air else hold if i in kept else scale)
             for i, f in enumerate(out)]
 
 
@@ -101,17 +128,41 @@ def spin_outruns_drawing(run: ControllerRun, need: float | None) -> bool:
     return need > 1.0 - MIN_GROUND_SHARE
 
 
+ESTIMATES = 3               # air_time_needed: the flight's need worked out this many times
+
+
 def air_time_needed(run: ControllerRun, body: Body, air: list[int],
                     fractions: list[float]) -> float:
-    """The shortest flight that keeps the CoM's rise and fall, and the spin, drawable."""
+    """The shortest flight that keeps the CoM's rise and fall, and the spin, drawable.
+
+    The rise is from the CoM as the push-off leaves it (the wind-up's keys as far as
+    rule 1 reaches them in their time) to the apex as the body is posed there, and the
+    fall from there to the CoM over the landing's keys: with a standing body's CoM and
+    the first airborne key a leap's rise was taken as 101 px where it flew 153-178, and
+    it left and landed 39-44 px a frame (issue 16). The keys' times depend on the
+    flight's share, so the share is worked out again from the times it gives (ESTIMATES
+    times, the longest kept: shorter ground states reach less far)."""
+    need, shares = 0.0, fractions
+    for _ in range(ESTIMATES):
+        need = max(need, _air_time(run, body, air, shares))
+        shares = borrowed(run, fractions, air, need / run.duration_s)
+    return need
+
+
+def _air_time(run: ControllerRun, body: Body, air: list[int], fractions: list[float]) -> float:
+    """air_time_needed for one set of the states' shares."""
     m = run.motion
-    com_y = float(body.pose.com[1])
-    land_y = com_y + run.ground(m.end[0]) - run.ground(m.start[0])
-    apex_y = flight_apex(run, air[0])[1] + feet_below_com(run, air[0], run.kfs[air[0]])
-    ratio = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
-    ratio = min(0.75, max(0.25, ratio))
-    need = max(min_rise_time(apex_y - com_y) / ratio,
-               min_rise_time(apex_y - land_y) / (1 - ratio))
+    last = run.run_of(air[0], "flight")
+    total = sum(fractions) or 1.0
+    spans = [run.duration_s * f / total for f in fractions]
+    keys = _reached(run, body.pose.key, 0, last, spans)
+    ratio = apex_ratio(run)
+    take_off = keys[air[0] - 1] if air[0] > 0 else body.pose.key
+    com_y = run.ground(m.start[0]) + _com_height(run, take_off)
+    land_y = run.ground(m.end[0]) + _com_height(run, keys[last])
+    apex_y = _apex_y(run, air[0], keys, spans, ratio)
+    need = max(min_rise_time(apex_y - com_y, run.span * ratio) / ratio,
+               min_rise_time(apex_y - land_y, run.span * (1 - ratio)) / (1 - ratio))
     spins = [i for i in air if run.uses(i, "spin") is not None]
     if spins:
         tuck = max(spins, key=lambda i: fractions[i])
@@ -125,6 +176,54 @@ def air_time_needed(run: ControllerRun, body: Body, air: list[int],
     return need
 
 
+def apex_ratio(run: ControllerRun) -> float:
+    """How far through the flight its CoM peaks (as plan_flight clamps it)."""
+    m = run.motion
+    ratio = 0.5 if abs(run.span) < 1e-6 else (m.apex[0] - m.start[0]) / run.span
+    return min(0.75, max(0.25, ratio))
+
+
+def _reached(run: ControllerRun, entry: np.ndarray, first: int, last: int,
+             spans: list[float]) -> list[np.ndarray]:
+    """The keys of states first..last as limit_keys will reach them from `entry` in their
+    spans (index j - first: state j's)."""
+    keys = []
+    for j in range(first, last + 1):
+        entry = limit_key(run.skeleton, entry, run.kfs[j], spans[j])
+        keys.append(entry)
+    return keys
+
+
+def _apex_y(run: ControllerRun, air0: int, keys: list[np.ndarray], spans: list[float],
+            ratio: float, first: int = 0) -> float:
+    """The CoM's height at the flight's top: the drawn apex, and (feet mode) as far above
+    it as the body, posed there, reaches below its CoM (keys: _reached's from `first`;
+    the body at the top is between its flight state's entry key and its key)."""
+    last = run.run_of(air0, "flight")
+    t_apex = sum(spans[air0:last + 1]) * ratio
+    at = air0
+    while at < last and t_apex > spans[at]:
+        t_apex -= spans[at]
+        at += 1
+    w = min(1.0, t_apex / max(spans[at], 1e-9))
+    k = at - first
+    top = keys[k - 1] + (keys[k] - keys[k - 1]) * w if k > 0 else keys[k]
+    return flight_apex(run, air0)[1] + feet_below_com(run, air0, top)
+
+
+def take_off_speed(run: ControllerRun, launch: int, com_y: float) -> float:
+    """How fast (px/s, up) the CoM will leave the ground after state `launch`, the state
+    before the flight, with the CoM at height com_y there: the flight's half-parabola to
+    its apex (estimated as air_time_needed does, from the planned states' times)."""
+    air0 = launch + 1
+    last = run.run_of(air0, "flight")
+    spans = [b - a for a, b in run.bounds]
+    keys = _reached(run, run.kfs[launch], air0, last, spans)
+    ratio = apex_ratio(run)
+    rise_s = ratio * (run.bounds[last][1] - run.bounds[air0][0])
+    return 2.0 * (_apex_y(run, air0, keys, spans, ratio, first=air0) - com_y) / max(rise_s, 1e-9)
+
+
 def limit_keys(run: ControllerRun, i: int, pose: Pose) -> None:
     """Approach the keyframes only as far as their time allows (limits.py rule 1); a
     flight's keyframes all at take-off, since its landing is planned with the last. A run
@@ -136,8 +235,12 @@ def limit_keys(run: ControllerRun, i: int, pose: Pose) -> None:
     for j in range(i, last + 1):
         if not (run.whole_spin and run.uses(j, "spin") is not None):
             lend_to_reach(run, j, last, entry)
+            # a landing's absorb is keyed fast first (fsm._absorbing: its speed at
+            # touch-down twice its mean, not CATMULL_PEAK times: the arms swinging down
+            # went 46-55 px a frame as the body still fell)
+            share = ROTATION_SHARE * (CATMULL_PEAK / ABSORB_PEAK if run._absorbing(j) else 1.0)
             run.kfs[j] = limit_key(run.skeleton, entry, run.kfs[j],
-                                   run.bounds[j][1] - run.bounds[j][0])
+                                   run.bounds[j][1] - run.bounds[j][0], share)
         entry = run.kfs[j]
         run.limited.add(j)
 
@@ -324,6 +427,16 @@ def lowest_foot(run: ControllerRun, key: np.ndarray, feet: tuple[str, ...]) -> s
                                        draft.relative(f"toe_{s}")[1]))
 
 
+def end_offset(run: ControllerRun, feet: tuple[str, ...]) -> float:
+    """Where the body comes to rest after its landing: its CoM's x from the feet's sites'
+    mean, as the last keyframe stands over them; or over them (0) after a crouch held a
+    beat (param landing_hold: jump.yaml), whose keyframe leans the CoM 23-35 px ahead of
+    the feet: the legs take the hips back over them, and the recovery rises straight up."""
+    if run.param("landing_hold", 0.0):
+        return 0.0
+    return rest_offset(run, run.kfs[-1], feet)
+
+
 def rest_offset(run: ControllerRun, key: np.ndarray, feet: tuple[str, ...]) -> float:
     """The body posed as `key` with its feet planted: its CoM's x from their sites' mean."""
     draft = Draft(run.skeleton, key)
@@ -355,7 +468,7 @@ def reach_for_landing(run: ControllerRun, i: int, last: int, pose: Pose,
     hips are as high at touch-down as the keyframe has them, so the fall is absorbed as
     before. Leftwards the body, facing right, reaches back."""
     key = run.kfs[last]
-    want = rest_offset(run, run.kfs[-1], feet) - run.dir * landing_lead(run, i, last, pose)
+    want = end_offset(run, feet) - run.dir * landing_lead(run, i, last, pose)
     draft = Draft(run.skeleton, key)
     ankles = {s: tuple(draft.relative(f"ankle_{s}")) for s in feet}
 
@@ -421,6 +534,12 @@ def feet_clear_apex(run: ControllerRun, i: int) -> bool:
     is placed by its loops instead."""
     spins = any(run.uses(j, "spin") is not None for j in range(i, run.run_of(i, "flight") + 1))
     return not spins and default_config().motion.jump_apex == "feet"
+
+
+def _com_height(run: ControllerRun, key: np.ndarray) -> float:
+    """How high the CoM of the body posed as `key` is above its lowest point (its feet)."""
+    draft = Draft(run.skeleton, key)
+    return float(draft.relative_com()[1] - draft.relative_joints()[:, 1].min())
 
 
 def feet_below_com(run: ControllerRun, i: int, key: np.ndarray) -> float:
