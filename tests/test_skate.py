@@ -114,6 +114,69 @@ def test_a_raised_heel_comes_down_without_sliding(path):
     assert frames and skate_frames(frames) == []
 
 
+PLANTED_TOL_PX = 0.1      # a planted foot's lower point: this close to the ground, and moving
+                          # along it at most this much a frame (a heel or a toe held still)
+OUT_OF_REACH = {          # a move ending with its legs at full reach, then feet planted
+    "fast stiff walk into a leap": (("stiff-walk", 300, 376, 20, 0.123),
+                                    ("leap", 376, 650, 60, 0.236)),
+    "stress 223's stiff walk into a leap": (("stiff-walk", 544, 468, 20, 0.123),
+                                            ("leap", 468, 186, 60, 0.236)),
+    "stiff walk into a jump-stomp": (("stiff-walk", 300, 370, 20, 0.3),
+                                     ("jump-stomp", 370, 450, 80, 0.5)),
+    "stiff walk into a walk": (("stiff-walk", 300, 370, 20, 0.15), ("walk", 370, 450, 30, 0.5)),
+    "two stiff steps": (("stiff-walk", 300, 370, 20, 0.5), ("stiff-walk", 370, 440, 20, 0.5)),
+}
+
+
+def planted_slip(frames) -> tuple[float, float]:
+    """Over every frame (seams and the recovery too, gliding states left out): how high a
+    planted foot's lower point (heel or toe) is ever above the ground, and the most a
+    planted foot moves along the ground in a frame (the less of its heel's and its toe's
+    moves: a heel turning up about its toe moves the heel only)."""
+    up = slip = 0.0
+    for a, b in zip(frames, frames[1:], strict=False):
+        glide = _state_of(a) in GLIDING or _state_of(b) in GLIDING
+        for side in b.planted:
+            heel, toe = b.joints[f"heel_{side}"], b.joints[f"toe_{side}"]
+            up = max(up, min(GROUND_Y - heel[1], GROUND_Y - toe[1]))
+            if side in a.planted and not glide:
+                slip = max(slip, min(abs(heel[0] - a.joints[f"heel_{side}"][0]),
+                                     abs(toe[0] - a.joints[f"toe_{side}"][0])))
+    return up, slip
+
+
+@pytest.mark.parametrize("way", ["right", "left"])
+@pytest.mark.parametrize("name", sorted(OUT_OF_REACH))
+def test_a_planted_foot_out_of_reach_is_drawn_where_it_is_planted(name, way):
+    """A stiff walk ends with both legs straight, its hips as high as the support leg
+    reaches: the foot it lands on (or rolls onto its toes) was out of its leg's reach, and
+    the next move, blending its hips from there, kept it so. The leg IK points a leg at a
+    target out of reach, so the planted foot was drawn short of it, 0.4-2.2 px above the
+    ground, drifting 0.13-0.44 px a frame as the hips moved (a leap's ANTICIPATE after a
+    stiff walk drawn in 0.12 s, stress 223: 0.54 m/s, issue 16's foot-skate count). The
+    hips are kept within reach of the planted feet (contact.keep_planted)."""
+    specs = OUT_OF_REACH[name] if way == "right" else tuple(map(_mirrored, OUT_OF_REACH[name]))
+    frames, _ = perform(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
+    assert frames and any(f.motion == specs[-1][0] and len(f.planted) == 2 for f in frames)
+    up, slip = planted_slip(frames)
+    assert up <= PLANTED_TOL_PX and slip <= PLANTED_TOL_PX, (up, slip)
+    assert skate_frames(frames) == []
+
+
+@SLOW
+def test_a_leap_after_a_fast_stiff_walk_keeps_its_planted_toe_still():
+    """The drawn chain (tests/corpus/stress 223: shuffle, jump, moonwalk, a stiff walk drawn
+    in 0.12 s, a leap) whose leap ANTICIPATE skated (0.54 m/s) once a shuffle keyframe
+    change shifted its timing: its right toe, planted, floated and drifted as the heel
+    came down, the hips out of the leg's reach."""
+    session = load_session("tests/corpus/stress/223_random-chain_left_01.json")
+    motions = analyze(session.strokes, SCENE).motions
+    assert [m.kind for m in motions][-2:] == ["stiff-walk", "leap"]
+    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    up, slip = planted_slip(frames)
+    assert skate_frames(frames) == [] and up <= PLANTED_TOL_PX and slip <= PLANTED_TOL_PX
+
+
 def test_the_count_finds_a_skating_foot():
     """The measure itself: a toe slid along the ground 2 px a frame (1.6 m/s) 1 px above
     it is counted in every frame it slides; a standing walk's frames are not."""

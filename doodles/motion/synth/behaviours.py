@@ -20,14 +20,12 @@ import numpy as np
 
 from doodles.character.skeleton import LINK
 from doodles.motion.synth.contact import HOLD_FROM_LEG, hold_low_feet
-from doodles.motion.synth.ik import REACH, flat_offsets, planted_ankle
+from doodles.motion.synth.ik import REACH, flat_offsets, hips_within_reach, planted_ankle
 from doodles.motion.synth.interp import keyed_between, smoothstep
 from doodles.motion.synth.planning import BACK_THIGH_DEG
 from doodles.motion.synth.plans import BackArcPlan
 from doodles.motion.synth.pose import Draft, foot_points
 
-MAX_LEG_LEAN_DEG = 60.0      # a leg reaching farther out than this pulls the hips sideways
-LEAN_SIN = math.sin(math.radians(MAX_LEG_LEAN_DEG))
 LEAVE_UP = 0.3              # a foot leaving the ground rises over this share of the state ...
 LEAVE_LIFT = 0.12            # ... this share of the leg above where the keyframe puts it (a
                              # toe pointed down still clears 5 cm at leg = 90 cm), then across
@@ -176,38 +174,10 @@ def _planted_target(ctx: Ctx, draft: Draft, side: str) -> tuple[float, float]:
 
 def clamp_reach(draft: Draft, root: tuple[float, float],
                 targets: dict[str, tuple[float, float]]) -> tuple[float, float]:
-    """Lower the hips until every targeted leg can reach its ankle target.
-
-    The hips go down over a foot until the hip-ankle line leans MAX_LEG_LEAN_DEG from
-    the vertical, then towards the foot (a leap's trailing foot landing far behind).
-    A leg folds no shorter than |thigh - shin|: for strange proportions (very long thighs,
-    tiny shins, thesis Figure 6.27) the hips are also kept that far from each ankle target,
-    raised first, then moved the least way that keeps every leg within both reaches.
-    """
-    x, y = root
-    reach = {s: draft.skeleton.leg_length(s) * REACH * 0.999 for s in targets}
-    folded = {s: abs(draft.skeleton.length(f"thigh_{s}") - draft.skeleton.length(f"shin_{s}"))
-              * 1.01 + 0.5 for s in targets}
-    for side, (ax, ay) in targets.items():
-        if abs(x - ax) < folded[side]:
-            y = max(y, ay + math.sqrt(folded[side] ** 2 - (x - ax) ** 2))
-    for side, (ax, ay) in targets.items():     # lower the hips over a foot ...
-        dx = min(abs(x - ax), reach[side] * LEAN_SIN)
-        y = min(y, ay + math.sqrt(reach[side] ** 2 - dx * dx))
-    # ... a foot farther out than MAX_LEG_LEAN_DEG draws the hips towards it as well (the
-    # projections below), so they never squat to the floor to reach a foot far behind
-    for _ in range(12):              # alternating projections onto the rings of reach
-        moved = False
-        for side, (ax, ay) in targets.items():
-            d = math.hypot(x - ax, y - ay)
-            limit = (folded[side] if d < folded[side]
-                     else reach[side] if d > reach[side] + 1e-6 else None)
-            if limit is not None and d > 1e-9:
-                x, y = ax + (x - ax) * limit / d, ay + (y - ay) * limit / d
-                moved = True
-        if not moved:
-            break
-    return x, y
+    """Lower the hips until every targeted leg can reach its ankle target
+    (ik.hips_within_reach: over a foot, then towards one farther out than
+    MAX_LEG_LEAN_DEG; never closer than a folded leg)."""
+    return hips_within_reach(draft.skeleton, root, targets)
 
 
 def _leave(start: tuple[float, float], end: tuple[float, float], s: float,

@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 
 from doodles.character.skeleton import LINK, centre_of_mass, joint_positions, relative_angles
 from doodles.motion.synth.body import SIDES, clearance
-from doodles.motion.synth.ik import REACH, planted_ankle, site_of, two_link_ik
+from doodles.motion.synth.ik import REACH, hips_within_reach, planted_ankle, site_of, two_link_ik
 from doodles.motion.synth.interp import smoothstep
 from doodles.motion.synth.pose import Draft, Pose, foot_points, solve
 
@@ -113,7 +113,12 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
     it moves along the ground only as it rises clear of it (issue 16: the foot-skate ratio,
     a foot below 5 cm moving faster than 0.5 m/s, is 0). Feet on a planned path (the
     swing arc, a catch) and planted feet are left as they are. Runs on the draft, so the
-    legs' IK reaches for the held feet (a take-off pushes off, a landing reaches ahead)."""
+    legs' IK reaches for the held feet (a take-off pushes off, a landing reaches ahead).
+
+    The FSM runs it last on every frame's draft (fsm.ControllerRun.evaluate), after
+    whatever placed the hips: it first keeps them within reach of the planted feet
+    (keep_planted)."""
+    keep_planted(run, draft)
     leg = run.skeleton.leg_length
     for side in sides:
         if side in draft.sites or side in draft.held:
@@ -162,6 +167,24 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
                 dx = min(max(x - rx, -0.99 * reach), 0.99 * reach)
                 x, y = rx + dx, max(y, ry - math.sqrt(reach * reach - dx * dx))
             draft.targets[side] = (x, y)
+
+
+def keep_planted(run: ControllerRun, draft: Draft) -> None:
+    """Planted feet are drawn where they are planted: the hips go no farther from a
+    planted foot's ankle target than its leg reaches (ik.hips_within_reach), however
+    they were placed. Out of reach, the leg IK points the straight leg at its target
+    and the foot is drawn short of it, floating and drifting as the hips move: the
+    blend of the hips from where the last move left them (the first 0.12 s of a move),
+    a stiff walk's hips on its straight support leg (its other foot landing or rolling
+    onto its toes), a wind-up's lean. A leap's ANTICIPATE after a stiff walk drawn in
+    0.12 s had its planted toe 0.4-0.8 px above the ground, drifting 0.3-1.1 px a frame
+    as its heel came down (0.54 m/s: issue 16's foot-skate count, stress 223). Hips
+    within reach are left where they are."""
+    if draft.root is None or not draft.sites:
+        return
+    planted = {side: draft.targets[side] for side in draft.sites if side in draft.targets}
+    if planted:
+        draft.root = hips_within_reach(run.skeleton, draft.root, planted)
 
 
 def _hold_band(run: ControllerRun, i: int, side: str) -> float:

@@ -11,6 +11,9 @@ from collections.abc import Callable
 from doodles.character.skeleton import HEEL_FLAT_DEG, TOE_FLAT_DEG, Skeleton
 
 REACH = 0.9995          # never ask for a perfectly straight leg: the knee would flicker
+MAX_LEG_LEAN_DEG = 60.0      # a leg reaching farther out than this pulls the hips sideways
+LEAN_SIN = math.sin(math.radians(MAX_LEG_LEAN_DEG))
+REACH_PROJECTIONS = 12       # alternating projections onto the legs' rings at most
 
 
 def direction_deg(dx: float, dy: float) -> float:
@@ -77,3 +80,45 @@ def site_of(skeleton: Skeleton, side: str, heel_pt: tuple[float, float],
     if pitch_deg >= 0:
         return toe_pt[0] - toe_dx
     return heel_pt[0] - heel_dx
+
+
+def leg_reach(skeleton: Skeleton, side: str) -> float:
+    """How far from the hip a leg puts its ankle on target: a little under straight."""
+    return skeleton.leg_length(side) * REACH * 0.999
+
+
+def hips_within_reach(skeleton: Skeleton, root: tuple[float, float],
+                      targets: dict[str, tuple[float, float]]) -> tuple[float, float]:
+    """The hips lowered until every targeted leg can reach its ankle target.
+
+    The hips go down over a foot until the hip-ankle line leans MAX_LEG_LEAN_DEG from
+    the vertical, then towards the foot (a leap's trailing foot landing far behind).
+    A leg folds no shorter than |thigh - shin|: for strange proportions (very long thighs,
+    tiny shins, thesis Figure 6.27) the hips are also kept that far from each ankle target,
+    raised first, then moved the least way that keeps every leg within both reaches.
+    Hips already within every reach are returned as they are.
+    """
+    x, y = root
+    reach = {s: leg_reach(skeleton, s) for s in targets}
+    folded = {s: abs(skeleton.length(f"thigh_{s}") - skeleton.length(f"shin_{s}"))
+              * 1.01 + 0.5 for s in targets}
+    for side, (ax, ay) in targets.items():
+        if abs(x - ax) < folded[side]:
+            y = max(y, ay + math.sqrt(folded[side] ** 2 - (x - ax) ** 2))
+    for side, (ax, ay) in targets.items():     # lower the hips over a foot ...
+        dx = min(abs(x - ax), reach[side] * LEAN_SIN)
+        y = min(y, ay + math.sqrt(reach[side] ** 2 - dx * dx))
+    # ... a foot farther out than MAX_LEG_LEAN_DEG draws the hips towards it as well (the
+    # projections below), so they never squat to the floor to reach a foot far behind
+    for _ in range(REACH_PROJECTIONS):    # alternating projections onto the rings of reach
+        moved = False
+        for side, (ax, ay) in targets.items():
+            d = math.hypot(x - ax, y - ay)
+            limit = (folded[side] if d < folded[side]
+                     else reach[side] if d > reach[side] + 1e-6 else None)
+            if limit is not None and d > 1e-9:
+                x, y = ax + (x - ax) * limit / d, ay + (y - ay) * limit / d
+                moved = True
+        if not moved:
+            break
+    return x, y
