@@ -11,7 +11,15 @@ from typing import TYPE_CHECKING
 
 from doodles.character.skeleton import LINK, centre_of_mass, joint_positions, relative_angles
 from doodles.motion.synth.body import SIDES, clearance
-from doodles.motion.synth.ik import REACH, hips_within_reach, planted_ankle, site_of, two_link_ik
+from doodles.motion.synth.ik import (
+    REACH,
+    hips_within_reach,
+    leg_reach,
+    planted_ankle,
+    rings_meet,
+    site_of,
+    two_link_ik,
+)
 from doodles.motion.synth.interp import smoothstep
 from doodles.motion.synth.pose import Draft, Pose, foot_points, solve
 
@@ -37,6 +45,7 @@ RISE = 1.2 * HOLD_FROM_LEG / HOLD_LAG_LEG   # ... and, held, this many px per px
                              # pulls away (or is still to come): clear of the ground before
                              # it is dragged (a take-off) or over its place before it comes
                              # down onto it (a landing) (issue 16: foot skate)
+STRAIGHT_PX = 0.05           # a planted leg this close to its full reach is held straight
 FLIGHT_SWITCH = (0.25, 0.75)  # a flight's low feet are held at take-off, let go by the middle
                              # of these shares of the airborne time, held at the landing site
                              # again from its end
@@ -183,8 +192,22 @@ def keep_planted(run: ControllerRun, draft: Draft) -> None:
     if draft.root is None or not draft.sites:
         return
     planted = {side: draft.targets[side] for side in draft.sites if side in draft.targets}
-    if planted:
-        draft.root = hips_within_reach(run.skeleton, draft.root, planted)
+    reach = {side: leg_reach(run.skeleton, side) for side in planted}
+    gap = {side: math.dist(draft.root, planted[side]) - reach[side] for side in planted}
+    out = [side for side in planted if gap[side] > 1e-6]
+    if not out:
+        return
+    # a leg the hips were put at full reach of (a stiff walk's straight support leg) stays
+    # straight: the hips go round its reach to where the other leg reaches too ...
+    straight = [side for side in planted if side not in out and gap[side] > -STRAIGHT_PX]
+    if len(out) == 1 and len(straight) == 1:
+        a, b = straight[0], out[0]
+        met = rings_meet(draft.root, planted[a], reach[a], planted[b], reach[b])
+        if met is not None:
+            draft.root = met
+            return
+    # ... else they move the least way that brings every planted foot within reach
+    draft.root = hips_within_reach(run.skeleton, draft.root, planted, lower=False)
 
 
 def _hold_band(run: ControllerRun, i: int, side: str) -> float:

@@ -88,7 +88,8 @@ def leg_reach(skeleton: Skeleton, side: str) -> float:
 
 
 def hips_within_reach(skeleton: Skeleton, root: tuple[float, float],
-                      targets: dict[str, tuple[float, float]]) -> tuple[float, float]:
+                      targets: dict[str, tuple[float, float]],
+                      lower: bool = True) -> tuple[float, float]:
     """The hips lowered until every targeted leg can reach its ankle target.
 
     The hips go down over a foot until the hip-ankle line leans MAX_LEG_LEAN_DEG from
@@ -96,6 +97,8 @@ def hips_within_reach(skeleton: Skeleton, root: tuple[float, float],
     A leg folds no shorter than |thigh - shin|: for strange proportions (very long thighs,
     tiny shins, thesis Figure 6.27) the hips are also kept that far from each ankle target,
     raised first, then moved the least way that keeps every leg within both reaches.
+    lower=False: only that least way, with no going down over a foot first (a leg on its
+    reach stays straight while the hips come within another's: both end at full reach).
     Hips already within every reach are returned as they are.
     """
     x, y = root
@@ -106,6 +109,8 @@ def hips_within_reach(skeleton: Skeleton, root: tuple[float, float],
         if abs(x - ax) < folded[side]:
             y = max(y, ay + math.sqrt(folded[side] ** 2 - (x - ax) ** 2))
     for side, (ax, ay) in targets.items():     # lower the hips over a foot ...
+        if not lower:
+            break
         dx = min(abs(x - ax), reach[side] * LEAN_SIN)
         y = min(y, ay + math.sqrt(reach[side] ** 2 - dx * dx))
     # ... a foot farther out than MAX_LEG_LEAN_DEG draws the hips towards it as well (the
@@ -122,3 +127,18 @@ def hips_within_reach(skeleton: Skeleton, root: tuple[float, float],
         if not moved:
             break
     return x, y
+
+
+def rings_meet(near: tuple[float, float], a: tuple[float, float], ra: float,
+               b: tuple[float, float], rb: float) -> tuple[float, float] | None:
+    """Where the circles about a (radius ra) and b (radius rb) cross, the crossing nearer
+    `near` (None: they do not cross): hips there hold both legs at those lengths."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    d = math.hypot(dx, dy)
+    if d < 1e-9 or d > ra + rb or d < abs(ra - rb):
+        return None
+    along = (ra * ra - rb * rb + d * d) / (2.0 * d)
+    off = math.sqrt(max(ra * ra - along * along, 0.0))
+    mx, my = a[0] + dx * along / d, a[1] + dy * along / d
+    ends = ((mx - dy * off / d, my + dx * off / d), (mx + dy * off / d, my - dx * off / d))
+    return min(ends, key=lambda q: math.hypot(q[0] - near[0], q[1] - near[1]))
