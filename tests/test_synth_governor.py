@@ -41,7 +41,9 @@ from doodles.services.scene import scene_for
 
 CORPUS = "tests/corpus/tuning/"
 FAST_FLIP = CORPUS + "038_up-loop-3_right_2.json"     # a triple back flip drawn too fast
-FAST_HOP = CORPUS + "182_hops_right_2.json"           # its first hop: 68 px in 0.4 s, too fast
+# its first hop, drawn in 0.30 s, too fast (tuning 182's, 0.40 s, was until the flights'
+# take-off and landing speeds were planned under the joint limit: now it only just is)
+FAST_HOP = "tests/corpus/stress/181_hops_right_1.json"
 # (076_hop_left_1, 0.6 s, was too fast only by the lurch right before its take-off, gone)
 NORMAL = CORPUS + "199_fig6.18-step-leap-flip-shuffle-hop_right_1.json"   # five moves
 

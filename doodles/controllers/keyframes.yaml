@@ -258,6 +258,10 @@ stiff_up: {pelvis: 0, upper_arm_l: -35, upper_arm_r: 35, thigh_r: -15, thigh_l: 
 stiff_contact: {pelvis: 0, upper_arm_l: -45, upper_arm_r: 45, thigh_r: -18, thigh_l: 18, heel_r: 15, heel_l: -10}
 # stiff-walking backwards (leftwards, facing right): the weight a little back, the foot in
 # front rocks back onto its heel as the body leaves it, the one reaching back lands toe first
+# the stamp that ends a stiff step (its foot held down): the arms swing on through, so
+# the body is never still between steps (issue 16's seams: 0.2 s frozen before a leap)
+stiff_stamp: {base: stiff_contact, upper_arm_l: -58, upper_arm_r: 58}
+stiff_back_stamp: {base: stiff_back_contact, upper_arm_l: -58, upper_arm_r: 58}
 stiff_back_down: {base: stiff_down, pelvis: -3, heel_l: -8}
 stiff_back_passing: {base: stiff_passing, pelvis: -3}
 stiff_back_up: {base: stiff_up, pelvis: -3}

@@ -31,5 +31,5 @@ states:
   # at the step's very end, so the last frame shown had it 3-30 px up and it came down at
   # the next move's first frame (issue 16). (No `until: contact`: that event is a flight's
   # touch-down, fsm.py; a stiff walk never flies.)
-  - {name: CONTACT, side: swing, keyframe: stiff_contact, backward: stiff_back_contact, fraction: 0.10,
+  - {name: CONTACT, side: swing, keyframe: stiff_stamp, backward: stiff_back_stamp, fraction: 0.10,
      behaviours: [support_leg, swing_planted, hips_over_feet, stiff_legs]}
