@@ -19,7 +19,7 @@ from doodles.config import Config, default_config
 from doodles.motion.doodle import stroke_arrays
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
-from doodles.sketch.analyzer import Analyzer, analyze_stroke
+from doodles.sketch.analyzer import Analyzer, RulesAnalyzer, analyze_stroke
 from doodles.sketch.clock import PenClock, session_strokes
 from doodles.sketch.grammar import Next
 from doodles.sketch.types import Gesture, Token
@@ -241,8 +241,11 @@ class StrokeReader:
         out.append(motion)
 
     def _may_offer(self, now: float):
+        after = self.likely_after_s
+        assert after is not None                 # (only asked with likely moves on)
+
         def ok(motion: Motion) -> bool:
-            return now >= motion.end_time + self.likely_after_s and self._landed(motion)
+            return now >= motion.end_time + after and self._landed(motion)
         return ok
 
     def _landed(self, motion: Motion) -> bool:
@@ -258,11 +261,13 @@ class StrokeReader:
         reading = getattr(analyzer, "likely", None)
         if reading is None:
             return self._reading
+        assert isinstance(analyzer, RulesAnalyzer)   # (the one with a likely reading)
         builder = analyzer.builder
         key = (builder.closed, len(self.gestures))
         x, y, t = self.points[-1]
         track, rough = builder.track, builder.rough
         wait = self.likely_after_s
+        assert wait is not None
         open_to = None
         if (self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
                 and 0 < builder.open_length() <= LIKELY_OPEN_SAMPLES):

@@ -371,6 +371,7 @@ class Timeline:
         else:
             drawn_to = motion.end_time           # played (its recovery, or resting)
         drawn_to = min(drawn_to, motion.end_time)
+        assert first.undo is not None           # (every act a switch reaches has one)
         previous, fresh, count0, timings, ended = first.undo
         for _ in range(late):
             self.started.pop()

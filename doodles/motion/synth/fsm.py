@@ -364,6 +364,7 @@ class ControllerRun:
             draft.root = folded if folded[1] > eased[1] else eased   # fold (a held crouch)
         if self._push is not None and self._push[0] == i and draft.sites:
             _, y0, y1, power = self._push          # the push-off's rise (_plan_push)
+            assert draft.root is not None
             draft.root = clamp_reach(draft, (draft.root[0], y0 + (y1 - y0) * s ** power),
                                      draft.targets)
         if wind and i < self.wind_up and draft.sites:
