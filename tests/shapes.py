@@ -69,6 +69,17 @@ def polyline_path(corners: list[tuple[float, float]],
     return pts
 
 
+def hat_path(x: float, w: float, h: float) -> list[tuple[float, float]]:
+    """A hat (a hop's doodle): up, across and down, w wide and h high, from x."""
+    return polyline_path([(x, GROUND), (x + 6, GROUND - h), (x + w - 6, GROUND - h),
+                          (x + w, GROUND)])
+
+
+def spike_path(x: float, w: float, h: float) -> list[tuple[float, float]]:
+    """A spike (a stiff step's, a jump-stomp's doodle): up to a point and down."""
+    return polyline_path([(x, GROUND), (x + w / 2, GROUND - h), (x + w, GROUND)])
+
+
 def loop_path(x0: float, loops: int, radius: float, advance: float, down: bool,
               leftward: bool = False) -> list[tuple[float, float]]:
     """Trochoid loops. up-loop: counter-clockwise cursive l's (for rightward drawing), a

@@ -20,7 +20,7 @@ from bench.landing_check import touchdown_states
 from doodles.motion.simulate import perform
 from doodles.motion.synth.registry import default_controllers
 from doodles.pipeline import analyze
-from tests.shapes import GROUND, arc_path, loop_path, mirror, polyline_path, stroke
+from tests.shapes import arc_path, hat_path, loop_path, mirror, spike_path, stroke
 from tests.synth_helpers import CHARACTER, SCENE, max_step, touchdown_and_rest
 
 BACK_PX = 1.0            # the CoM goes back against the travel at most this far in all ...
@@ -33,25 +33,16 @@ REST_PX = 0.5            # ... and moves less than this a frame by the end of th
 STEP_PX = 40.0
 
 
-def _hat(x: float, w: float, h: float):
-    return polyline_path([(x, GROUND), (x + 6, GROUND - h), (x + w - 6, GROUND - h),
-                          (x + w, GROUND)])
-
-
-def _spike(x: float, w: float, h: float):
-    return polyline_path([(x, GROUND), (x + w / 2, GROUND - h), (x + w, GROUND)])
-
-
 STROKES = {              # drawn rightwards; each is mirrored for leftwards
     "jump": stroke(arc_path(300, 200, 150)),
     "long jump": stroke(arc_path(300, 300, 220)),
     "leap": stroke(arc_path(300, 80, 30), arc_path(380, 220, 150)),
-    "hop": stroke(_hat(300, 120, 100)),
-    "jump-stomp": stroke(_spike(300, 160, 170)),
+    "hop": stroke(hat_path(300, 120, 100)),
+    "jump-stomp": stroke(spike_path(300, 160, 170)),
     "up-loop": stroke(loop_path(300, 1, 80, 200, down=False)),
     "down-loop": stroke(loop_path(300, 1, 75, 200, down=True)),
-    "skip": stroke(_hat(300, 70, 50), _spike(370, 80, 45)),
-    "cartwheel": stroke(loop_path(300, 1, 25, 40, down=False), _hat(340, 120, 120)),
+    "skip": stroke(hat_path(300, 70, 50), spike_path(370, 80, 45)),
+    "cartwheel": stroke(loop_path(300, 1, 25, 40, down=False), hat_path(340, 120, 120)),
 }
 AIRBORNE = ("jump", "leap", "hop", "jump-stomp", "front-flip", "back-flip", "skip", "cartwheel")
 

@@ -22,7 +22,7 @@ import pytest
 
 from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
-from tests.shapes import GROUND, mirror, polyline_path, stroke
+from tests.shapes import hat_path, mirror, spike_path, stroke
 from tests.synth_helpers import CHARACTER, SCENE, chain, max_step
 
 LAND_PX = 3.0            # a foot lands this close to the end of the doodle it lands on
@@ -36,18 +36,9 @@ KNEE_PX = 27.0           # a step back's knee in front of the hips beyond a stra
                          # they cannot be higher)
 
 
-def _hat(x: float, w: float, h: float):
-    return polyline_path([(x, GROUND), (x + 6, GROUND - h), (x + w - 6, GROUND - h),
-                          (x + w, GROUND)])
-
-
-def _spike(x: float, w: float, h: float):
-    return polyline_path([(x, GROUND), (x + w / 2, GROUND - h), (x + w, GROUND)])
-
-
 SKIPS = {                # drawn rightwards; each is mirrored for leftwards
-    "small": stroke(_hat(300, 70, 50), _spike(370, 80, 45)),
-    "wide": stroke(_hat(300, 90, 60), _spike(390, 110, 55)),
+    "small": stroke(hat_path(300, 70, 50), spike_path(370, 80, 45)),
+    "wide": stroke(hat_path(300, 90, 60), spike_path(390, 110, 55)),
 }
 
 
