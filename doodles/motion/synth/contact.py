@@ -122,12 +122,7 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
     it moves along the ground only as it rises clear of it (issue 16: the foot-skate ratio,
     a foot below 5 cm moving faster than 0.5 m/s, is 0). Feet on a planned path (the
     swing arc, a catch) and planted feet are left as they are. Runs on the draft, so the
-    legs' IK reaches for the held feet (a take-off pushes off, a landing reaches ahead).
-
-    The FSM runs it last on every frame's draft (fsm.ControllerRun.evaluate), after
-    whatever placed the hips: it first keeps them within reach of the planted feet
-    (keep_planted)."""
-    keep_planted(run, draft)
+    legs' IK reaches for the held feet (a take-off pushes off, a landing reaches ahead)."""
     leg = run.skeleton.leg_length
     for side in sides:
         if side in draft.sites or side in draft.held:

@@ -34,6 +34,7 @@ from doodles.motion.synth.contact import (
     clear_arms,
     clear_floor,
     hold_low_feet,
+    keep_planted,
     touched_down,
 )
 from doodles.motion.synth.flight import FlightPlan
@@ -381,6 +382,8 @@ class ControllerRun:
             x0, x1 = self._settle_x
             w = smoothstep(t / max(self._settle_by, 1e-9))
             draft.root = self._com_at(x0 + (x1 - x0) * w, draft)
+        # once, last, after whatever placed the hips: within reach of the planted feet
+        keep_planted(self, draft)
         hold_low_feet(self, i, t, draft)
         pose = solve(draft)
         free = tuple(side for side in SIDES if side not in draft.sites)
