@@ -269,3 +269,19 @@ def test_a_tiptoe_from_standing_does_not_lurch_against_the_travel(direction):
     bound = 0.1 if direction == "right" else 3.0
     assert com <= bound and hips <= bound, (com, hips)
     assert worst <= (1.0 if direction == "right" else 2.0), worst
+
+
+@pytest.mark.parametrize("direction", ["right", "left"])
+def test_a_tiptoe_raises_its_hands_without_flinging_them(direction):
+    """The tiptoe's sneaky hands come up in front of the chest. Leftwards the first DOWN
+    swung the upper arm 32 degrees forward and then back to 20 and 15, so with the forearm
+    passing level the hands flung out ahead of the body and folded back (fifth review F9:
+    10.5 px past the pose, median of 26 corpus tiptoes; 13.7 at worst). Over the first
+    step the hands reach at most 4 px further ahead of the CoM than they are as it ends."""
+    frames = [f for f in _frames(STEPS["tiptoe"], direction) if f.motion_index == 0]
+    sign = 1.0 if direction == "right" else -1.0
+
+    def ahead(f) -> float:  # the hand furthest the way the character faces, from the CoM
+        return max(f.joints["hand_l"][0], f.joints["hand_r"][0]) - f.com[0]
+
+    assert max(ahead(f) for f in frames) - ahead(frames[-1]) <= 4.0

@@ -202,8 +202,10 @@ walk_back_up: {base: walk_up, pelvis: -6, head: -3, heel_l: 25, heel_r: -8}
 walk_back_contact: {base: walk_contact, pelvis: -5, head: -3, heel_l: 28, heel_r: -12}
 
 # an airy tiptoe (issue 16: it read as a crouched sneak): up on the toes, the trunk
-# upright and the chest lifted, the knees only soft, the hands floating in front
-tiptoe_down: {pelvis: 2, chest: -3, head: -5, upper_arm_l: 32, upper_arm_r: 10, lower_arm_l: 112,
+# upright and the chest lifted, the knees only soft, the hands floating in front (the
+# leading upper arm 22 degrees forward in DOWN, not 32: coming up from standing the hands
+# swung out past their pose, fifth review F9)
+tiptoe_down: {pelvis: 2, chest: -3, head: -5, upper_arm_l: 22, upper_arm_r: 10, lower_arm_l: 112,
               lower_arm_r: 105, thigh_r: 10, shin_r: 14, heel_r: 40, thigh_l: -14, shin_l: 22, heel_l: 55}
 tiptoe_passing: {base: tiptoe_down, thigh_r: 4, shin_r: 6, heel_r: 55, thigh_l: 30, shin_l: 55, heel_l: 45,
                  upper_arm_l: 20, upper_arm_r: 20}
@@ -217,7 +219,11 @@ tiptoe_contact: {base: tiptoe_down, thigh_r: -12, shin_r: 12, heel_r: 55, thigh_
 # little less (issue 16: rising onto the toes carries the ankles, and the hips over them,
 # forwards, which leftwards is against the travel: the first step from standing lurched
 # that way 8-12 px in 0.08 s; now 1-5)
-tiptoe_back_down: {base: tiptoe_down, pelvis: -4, chest: -2, head: -4, thigh_r: 6, shin_r: 8, heel_r: 35, heel_l: 0}
+# The hands come up close in front (upper arms at 0 and -4 degrees, then forwards in
+# PASSING): from the forward DOWN's 32 the forearm passed level 40 px ahead and the hands
+# folded back 10 px as the body went back (fifth review F9)
+tiptoe_back_down: {base: tiptoe_down, pelvis: -4, chest: -2, head: -4, thigh_r: 6, shin_r: 8, heel_r: 35, heel_l: 0,
+                   upper_arm_l: 0, upper_arm_r: -4}
 tiptoe_back_passing: {base: tiptoe_passing, pelvis: -5, chest: -2, head: -4, thigh_r: 2, shin_r: 3}
 tiptoe_back_up: {base: tiptoe_up, pelvis: -5, chest: -2, head: -4, thigh_r: -2, shin_r: 3, heel_l: 55}
 tiptoe_back_contact: {base: tiptoe_contact, pelvis: -4, chest: -2, head: -4, thigh_r: -6, shin_r: 8, heel_l: 55}
