@@ -14,13 +14,15 @@ starts after it.
 
 Placement (Placer.begin): in 2D (Flat, the app's rule) the very first motion of a fresh
 timeline starts where it is drawn. One that begins a new stroke farther than far_px from
-where the character stands (from rest: any far one) is reached by a jump first (Placer.
-travel: a run with no motion, like a recovery, from standing to standing at the stroke's
-start, as high as a fifth of the way and governed like any move): placed there in one
-frame, the whole body popped hundreds of px, where between strokes nothing may move more
-than a frame's joint-speed limit (issue 16). 3D places each motion on the ground, and a
-stroke begun afresh far away is jumped to the same way, turning towards it
-(doodles/world/perform3d.py, Ground3D.travel).
+where the character stands (from rest: any far one) is reached by bounds first (Placer.
+travel: runs with no motion, like a recovery, from standing to the stroke's start, each a
+jump within a body's reach, BOUND_LEGS, the way split into the fewest equal ones, each
+governed like any move; one Act per bound, the first standing in for the cue in a
+switch's undo): placed there in one frame, the whole body popped hundreds of px, where
+between strokes nothing may move more than a frame's joint-speed limit (issue 16); one
+jump of any length flew up to a screen's width holding one shape (fifth review, F8). 3D
+places each motion on the ground, and a stroke begun afresh far away is bounded to the
+same way, forwards, turning towards it (doodles/world/perform3d.py, Ground3D.travel).
 
 Preparation: a Run is planned and timed before it plays (a trial of the whole motion,
 10-60 ms of work at once). `prepare(budget)` does up to `budget` poses of that work for
@@ -236,22 +238,41 @@ class Placer(Protocol):
         ...
 
 
-# The jump to a far stroke's start (Flat.travel): its drawn time and height for a distance
-# d px, like a child's bound across the page (the governor slows it if a body cannot).
-TRAVEL_PX_S = 800.0                 # d / this s, within:
-TRAVEL_S = (0.5, 1.4)
-TRAVEL_HEIGHT = 0.2                 # the feet clear a fifth of d above the higher end ...
-TRAVEL_HEIGHT_PX = (40.0, 150.0)    # ... within these (px)
+# The way to a far stroke's start (Placer.travel), as a body gets there: a run of bounds,
+# each a real jump (the jump controller's crouch, push, tuck, reach and landing, backwards
+# with its backward keys) within a body's reach, the way split into the fewest equal ones.
+# It was one jump of any length: across the bundled `moves` 910 px backwards in 1.05 s of
+# flight, 150 px high, its two flight keys spread over the whole second, so the shape
+# changed ~1 px a frame while the body flew 15: a cut-out thrown across the screen, the
+# biggest move of the session and one nobody drew (fifth review, F8).
+BOUND_LEGS = {"right": 2.0, "left": 1.6}  # a bound's longest reach, in leg lengths (224 and
+                                    # 179 px for the default character): a standing long
+                                    # jump is about a body's height (two legs); a backward
+                                    # one, blind and braking, shorter (at 1.4 legs `moves`
+                                    # took 7 bounds, 3.15 s, to cross the screen)
+BOUND_PX_S = 400.0                  # a bound of d px is drawn in d / this s, within:
+BOUND_S = (0.4, 0.55)               # a quick bunny hop (the governor slows it if need be)
+BOUND_HEIGHT = 0.25                 # the feet clear a quarter of the bound ...
+BOUND_HEIGHT_PX = (30.0, 60.0)      # ... within these (px): low, quick bounds, not a leap
+ARRIVED_LEGS = 0.1                  # bounding ends within this many legs of the start
+
+
+def bound_px(distance_px: float, reach_px: float) -> float:
+    """The next bound's length towards a point distance_px away: the way left split into
+    the fewest equal bounds within reach_px (each bound of one travel the same length)."""
+    bounds = max(1, math.ceil(distance_px / reach_px - 1e-6))
+    return distance_px / bounds
 
 
 def travel_jump(x0: float, y0: float, x1: float, y1: float, t0: float, stroke: int
                 ) -> Motion:
-    """The jump to a far stroke's start: from (x0, y0) to (x1, y1) (screen px, y down),
-    drawn from t0 (a run's own clock: only its length counts)."""
+    """One bound on the way to a far stroke's start: from (x0, y0) to (x1, y1) (screen px,
+    y down; within a bound's reach), drawn from t0 (a run's own clock: only its length
+    counts)."""
     distance = abs(x1 - x0)
-    lo, hi = TRAVEL_HEIGHT_PX
-    height = min(max(TRAVEL_HEIGHT * distance, lo), hi)
-    seconds = min(max(distance / TRAVEL_PX_S, TRAVEL_S[0]), TRAVEL_S[1])
+    lo, hi = BOUND_HEIGHT_PX
+    height = min(max(BOUND_HEIGHT * distance, lo), hi)
+    seconds = min(max(distance / BOUND_PX_S, BOUND_S[0]), BOUND_S[1])
     return Motion("jump", 0, t0, t0 + seconds, (x0, y0), (x1, y1),
                   ((x0 + x1) / 2, min(y0, y1) - height),
                   "right" if x1 >= x0 else "left", stroke=stroke)
@@ -278,17 +299,22 @@ class Flat:
     def travel(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
                ) -> tuple[Motion, Any] | None:
         motion, previous = cue.motion, timeline.previous
-        if before is not None and before.travel:
-            return None                          # it has just jumped there
-        if before is None and timeline.fresh:
-            return None                          # the first move: starts where drawn
-        if before is not None and previous is not None and previous.stroke == cue.stroke:
-            return None                          # its stroke goes on from the body
         x0, x1 = body.feet_x, motion.start[0]
-        if not abs(x1 - x0) > self.far_px:
+        leg = timeline.character.skeleton.leg_length("l")
+        if before is not None and before.travel:
+            if abs(x1 - x0) <= ARRIVED_LEGS * leg:
+                return None                      # the last bound has landed there
+        elif before is None and timeline.fresh:
+            return None                          # the first move: starts where drawn
+        elif before is not None and previous is not None and previous.stroke == cue.stroke:
+            return None                          # its stroke goes on from the body
+        elif not abs(x1 - x0) > self.far_px:
             return None
+        way = "right" if x1 >= x0 else "left"
+        land = x0 + math.copysign(bound_px(abs(x1 - x0), BOUND_LEGS[way] * leg), x1 - x0)
         ground = timeline.ground                 # screen y (down) of the ground at both ends
-        hop = travel_jump(x0, -ground(x0), x1, -ground(x1), motion.start_time, motion.stroke)
+        hop = travel_jump(x0, -ground(x0), land, -ground(land), motion.start_time,
+                          motion.stroke)
         return hop, self.held(before) if before is not None else timeline.where
 
 
@@ -484,8 +510,8 @@ class Timeline:
     # --- playing ------------------------------------------------------------------------
     def _start(self, act: Act) -> None:
         self.next = None
-        if act.travel or not act.recovery:
-            if act.travel or act.base is None or not act.base.travel:
+        if act.travel or not act.recovery:      # a cue's first run (its first bound, or
+            if act.base is None or not act.base.travel:     # its move): a switch's undo
                 act.undo = (self.previous, self.fresh, self.count, len(self.timings),
                             len(self.ended))
                 self.started.append(act)

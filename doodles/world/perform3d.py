@@ -7,13 +7,13 @@ every pose is placed on the ground with its motion's placement and heading
 (doodles/world/place3d.py), turning on the heel. A motion that starts where the body does
 not stand (a stroke continued from the character's feet, points between gestures that
 belong to none) has the body moved there along the unrolled axis first; a stroke that
-starts afresh (Plan3D.teleport: far from where the character stands) is reached by a jump
-to its start, turning towards it on the heel as it goes (Ground3D.travel, the same jump as
-2D's: it popped there in one frame; issue 16, nothing moves more than a frame's joint-speed
-limit between strokes). Only the very first move of a fresh timeline starts standing where
-it is drawn. The heading always carries over. A
-motion too quick for its turn is slowed down (place3d.turn_time_s). A recovery stays where
-its move left the character, facing the way it ended.
+starts afresh (Plan3D.teleport: far from where the character stands) is reached by bounds
+to its start, turning towards it on the heel in the first (Ground3D.travel, the same bounds
+as 2D's, always forwards: it popped there in one frame, issue 16, nothing moves more than a
+frame's joint-speed limit between strokes; then it was one jump of any length). Only
+the very first move of a fresh timeline starts standing where it is drawn. The heading
+always carries over. A motion too quick for its turn is slowed down (place3d.turn_time_s).
+A recovery stays where its move left the character, facing the way it ended.
 
 Runs end when they say (Run.t_end: the 2D speed governor may slow a motion down), so
 nothing here assumes a motion lasts as drawn. Frames are in metres, y up (Frame3D).
@@ -30,7 +30,16 @@ import numpy as np
 from doodles.character.model import Character
 from doodles.character.skeleton import JOINT_NAMES
 from doodles.motion.synth.runner import Body, Foot
-from doodles.motion.timeline import Act, Cue, Shown, Timeline, travel_jump
+from doodles.motion.timeline import (
+    ARRIVED_LEGS,
+    BOUND_LEGS,
+    Act,
+    Cue,
+    Shown,
+    Timeline,
+    bound_px,
+    travel_jump,
+)
 from doodles.motion.types import Motion
 from doodles.world.camera import Camera
 from doodles.world.map3d import PX_PER_M, UNROLL_GROUND_Y, UNROLL_START_X, Mapped
@@ -149,8 +158,6 @@ class Ground3D:
             return None                          # it goes on from where the body stands
         if before is None and timeline.fresh:
             return None                          # the very first move: starts where drawn
-        if before is not None and before.travel:
-            return None                          # it has just jumped there
         was: Where3D = before.where if before is not None else timeline.where
         heading = was.after(before)
         x0 = body.feet_x                         # the body's ground point, as placed
@@ -158,16 +165,22 @@ class Ground3D:
         there = plan.placements[0].start
         way = np.array([there[0] - here[0], 0.0, there[2] - here[2]])
         metres = float(np.hypot(way[0], way[2]))
+        leg = timeline.character.skeleton.leg_length("l")
+        if before is not None and before.travel and metres * PX_PER_M <= ARRIVED_LEGS * leg:
+            return None                          # the last bound has landed there
         if metres * PX_PER_M < 1.0:
             return None                          # it stands there already
+        # 2D's bounds (timeline.BOUND_LEGS), always forward: in 3D it turns to face the way
         toward = math.atan2(way[2], way[0])
-        hop = travel_jump(x0, UNROLL_GROUND_Y, x0 + metres * PX_PER_M, UNROLL_GROUND_Y,
+        bound = bound_px(metres * PX_PER_M, BOUND_LEGS["right"] * leg)
+        hop = travel_jump(x0, UNROLL_GROUND_Y, x0 + bound, UNROLL_GROUND_Y,
                           cue.motion.start_time, cue.motion.stroke)
         need = turn_time_s(heading, toward)
         if hop.duration_s < need:                # too quick for its turn: slowed down
             hop = replace(hop, end_time=hop.start_time + need)
         start = np.array([here[0], 0.0, here[2]])
-        place = Placement(start, np.array([there[0], 0.0, there[2]]), toward, x0)
+        land = start + bound / PX_PER_M * forward_of(toward)
+        place = Placement(start, np.array([land[0], 0.0, land[2]]), toward, x0)
         return hop, Where3D(place, heading, hop.end[0], plan, True)
 
 

@@ -1,0 +1,177 @@
+"""How the character gets to a far stroke's start (timeline.Flat.travel): figures per travel.
+
+    python bench/travel_check.py [--sessions] [--fps 60]
+
+For hand-made pairs of strokes (a step, then a step drawn 300, 600 or 900 px away, each
+way, on flat ground) and, with --sessions, the bundled 2D sessions (doodles/data/sessions),
+every travel (frames of no motion that are not at rest: Frame.at_rest) is measured:
+- px, s: how far the feet went and how long it took, first frame to the move's start;
+- bounds: how many times it left the ground; longest: the longest bound (feet x, px);
+- spread: over each flight (both feet up), how far each joint's offset from the CoM
+  strays from its mean over the flight, the median over joints (px; ~0: one held shape,
+  a cut-out thrown); the worst (smallest) over the travel's flights;
+- shape/px: over the flights, the mean joint's change of offset per frame over the CoM's
+  movement per frame (how much the body moves itself while it flies; a held shape ~0);
+- drop: the pelvis's fall within the 0.2 s before each lift-off (px; <= 0: it only rises
+  there, the crouch long over, no wind-up right before the push), the worst over bounds;
+- step: the most any joint moves in a 60 fps frame (the joint-speed limit is 40 px);
+- off: the feet's distance from the stroke's start when its move begins (px).
+Prints one line per travel; never part of the pass/fail suite.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from doodles.character.skeleton import JOINT_NAMES  # noqa: E402
+from doodles.io.character import default_character  # noqa: E402
+from doodles.motion.simulate import Frame, perform  # noqa: E402
+from doodles.motion.types import Motion  # noqa: E402
+from doodles.world.scene import flat_scene  # noqa: E402
+
+GROUND_Y = 620.0
+DISTANCES = (300, 600, 900)
+PRE_LIFT_S = 0.2
+
+
+def step_pair(d: float, way: int) -> list[Motion]:
+    """A 70 px step, then (another stroke) a step d px away from where it ended."""
+    x0 = 40.0 if way > 0 else 1240.0
+    x1 = x0 + 70 * way
+    x2 = x1 + d * way
+    first = Motion("walk", 0, 0.0, 0.5, (x0, GROUND_Y), (x1, GROUND_Y),
+                   ((x0 + x1) / 2, GROUND_Y - 30), "right" if way > 0 else "left", stroke=0)
+    second = Motion("walk", 0, 1.0, 1.5, (x2, GROUND_Y), (x2 + 70 * way, GROUND_Y),
+                    (x2 + 35 * way, GROUND_Y - 30), "right" if way > 0 else "left",
+                    stroke=1)
+    return [first, second]
+
+
+def feet_x(f: Frame) -> float:
+    return (f.joints["ankle_l"][0] + f.joints["ankle_r"][0]) / 2
+
+
+def travels(frames: list[Frame]) -> list[tuple[int, int]]:
+    """[start, end) frame ranges of the travels."""
+    out, start = [], None
+    for k, f in enumerate(frames):
+        moving = f.motion is None and not f.at_rest
+        if moving and start is None:
+            start = k
+        if not moving and start is not None:
+            out.append((start, k))
+            start = None
+    if start is not None:
+        out.append((start, len(frames)))
+    return out
+
+
+def flights(frames: list[Frame], a: int, b: int) -> list[tuple[int, int]]:
+    out, start = [], None
+    for k in range(a, b):
+        up = not frames[k].planted
+        if up and start is None:
+            start = k
+        if not up and start is not None:
+            out.append((start, k))
+            start = None
+    if start is not None:
+        out.append((start, b))
+    return [(s, e) for s, e in out if e - s >= 3]
+
+
+def offsets(frames: list[Frame]) -> np.ndarray:
+    """frames x joints x 2: each joint less the CoM."""
+    return np.array([[np.subtract(f.joints[n], f.com) for n in JOINT_NAMES] for f in frames])
+
+
+def measure(frames: list[Frame], a: int, b: int, fps: float, start_x: float | None) -> dict:
+    seg = frames[a:b]
+    ups = flights(frames, a, b)
+    spreads: list[float] = []
+    shapes: list[float] = []
+    drops: list[float] = []
+    for s, e in ups:
+        off = offsets(frames[s:e])
+        stray = np.hypot(*(off - off.mean(axis=0)).transpose(2, 0, 1)).max(axis=0)
+        spreads.append(float(np.median(stray)))
+        change = np.hypot(*np.diff(off, axis=0).transpose(2, 0, 1)).mean(axis=1).sum()
+        com = np.array([f.com for f in frames[s:e]])
+        moved = np.hypot(*np.diff(com, axis=0).T).sum()
+        shapes.append(float(change / max(moved, 1e-9)))
+        w = max(a, s - int(round(PRE_LIFT_S * fps)))
+        pelvis = [frames[k].joints["pelvis"][1] for k in range(w, s + 1)]   # y down
+        drops.append(max(pelvis) - pelvis[0])
+    stops = [feet_x(frames[a])] + [feet_x(frames[min(e, b - 1)]) for _, e in ups]
+    lengths = [abs(stops[i + 1] - stops[i]) for i in range(len(stops) - 1)]
+    pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames[max(a - 1, 0):b + 1]])
+    step = float(np.hypot(*np.diff(pts, axis=0).transpose(2, 0, 1)).max()) * fps / 60.0
+    end = frames[min(b, len(frames) - 1)]
+    return {"px": abs(feet_x(end) - feet_x(seg[0])), "s": seg[-1].t - seg[0].t + 1 / fps,
+            "bounds": len(ups), "longest": max(lengths, default=0.0),
+            "spread": min(spreads, default=0.0),
+            "spread_med": statistics.median(spreads) if spreads else 0.0,
+            "shape": min(shapes, default=0.0), "drop": min(drops, default=0.0),
+            "step": step,
+            "off": abs(feet_x(end) - start_x) if start_x is not None else float("nan")}
+
+
+def line(name: str, m: dict) -> str:
+    return (f"{name:28s} {m['px']:6.0f} px {m['s']:5.2f} s  bounds {m['bounds']}"
+            f"  longest {m['longest']:4.0f}  spread {m['spread']:5.1f} (median "
+            f"{m['spread_med']:5.1f})  shape/px {m['shape']:4.2f}  drop {m['drop']:5.1f}"
+            f"  step {m['step']:4.1f}  off {m['off']:4.1f}")
+
+
+def pairs(fps: float) -> list[tuple[str, dict]]:
+    character, scene = default_character(), flat_scene()
+    out = []
+    for d in DISTANCES:
+        for way in (1, -1):
+            motions = step_pair(d, way)
+            frames, _ = perform(motions, character, scene, fps, recover=True)
+            for a, b in travels(frames):
+                name = f"{d} px {'right' if way > 0 else 'left'}"
+                out.append((name, measure(frames, a, b, fps, motions[1].start[0])))
+    return out
+
+
+def sessions(fps: float) -> list[tuple[str, dict]]:
+    from doodles.io.session import load_session
+    from doodles.services.simulate import perform_session
+    out = []
+    for path in sorted((ROOT / "doodles" / "data" / "sessions").glob("*.yaml")):
+        session = load_session(path)
+        if getattr(session, "mode", "2d") != "2d":
+            continue
+        part = perform_session(session, fps)
+        frames = part.frames
+        for a, b in travels(frames):           # type: ignore[arg-type]
+            nxt = frames[b] if b < len(frames) else None
+            index = nxt.motion_index if nxt is not None else None
+            start = part.motions[index].start[0] if index is not None else None
+            out.append((f"{path.stem} {frames[a].t:.2f} s", measure(frames, a, b, fps, start)))
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--sessions", action="store_true")
+    parser.add_argument("--fps", type=float, default=60.0)
+    args = parser.parse_args()
+    rows = pairs(args.fps) + (sessions(args.fps) if args.sessions else [])
+    for name, m in rows:
+        print(line(name, m))
+
+
+if __name__ == "__main__":
+    main()
