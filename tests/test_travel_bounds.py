@@ -42,6 +42,32 @@ def test_a_far_stroke_is_reached_by_bounds_a_body_can_make(distance, way):
     assert got["s"] <= 3.0, got                        # across the screen within 3 s
 
 
+@pytest.mark.parametrize("x0, x2", [(100, 1000), (1100, 150)], ids=["right", "left"])
+def test_bounds_clear_a_pit_on_the_way(x0, x2):
+    """levels/gap.yaml (a pit 90 px deep at x 560-740): split equally, a bound landed in
+    the pit and climbed out (5.9 s, a joint 57 px in a frame); a body bounds to the edge
+    and over, a backward one stretched past its reach if the pit is wider."""
+    from doodles.motion.types import Motion
+    from doodles.services.scene import scene_for
+    scene = scene_for("gap", "default")
+    g = scene.ground_at
+    way = 1 if x2 > x0 else -1
+    x1, x3 = x0 + 70 * way, x2 + 70 * way
+    side = "right" if way > 0 else "left"
+    motions = [Motion("walk", 0, 0.0, 0.5, (x0, g(x0)), (x1, g(x1)), ((x0 + x1) / 2, g(x0) - 30),
+                      side, stroke=0),
+               Motion("walk", 0, 1.0, 1.5, (x2, g(x2)), (x3, g(x3)), ((x2 + x3) / 2, g(x2) - 30),
+                      side, stroke=1)]
+    frames, _ = perform(motions, CHARACTER, scene, 60.0, recover=True)
+    (a, b), = travels(frames)
+    got = measure(frames, a, b, 60.0, x2)
+    assert got["longest"] <= BOUND_LEGS["right"] * LEG + 2.0, got     # within a forward reach
+    landings = [(frames[e]) for _, e in flights(frames, a, b)]
+    assert all(not 560 - 10 < (f.joints["ankle_l"][0] + f.joints["ankle_r"][0]) / 2 < 740 + 10
+               for f in landings), got                                # never into the pit
+    assert got["step"] <= 40.0 and got["s"] <= 3.5 and got["off"] <= 2.0, got
+
+
 def test_every_bound_takes_off_and_lands_with_both_feet():
     motions = step_pair(600, -1)
     frames, _ = perform(motions, CHARACTER, flat_scene(), 60.0, recover=True)

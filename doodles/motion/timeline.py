@@ -264,6 +264,52 @@ def bound_px(distance_px: float, reach_px: float) -> float:
     return distance_px / bounds
 
 
+# Holes on the way (a level's pit): a body bounds to the edge and over, it does not land in
+# one and climb out (levels/gap.yaml: an equal split put a bound in the pit, 5.9 s and a
+# joint 57 px in a frame climbing out, where the one jump had cleared it). A hole is
+# ground this far below both ends of the way behind a cliff (a drop as deep within a
+# foot's length); a valley between hills is ground to land on (levels/hills.yaml).
+PIT_LEGS = 0.25                     # (28 px for the default character; steps.yaml's are 25)
+EDGE_LEGS = 0.15                    # the feet land no nearer a hole's edge than this
+PIT_STRETCH = 1.25                  # a hole wider than a bound's reach: one this much longer
+
+
+def bound_landing(x0: float, x1: float, reach_px: float, leg_px: float, ground: Ground
+                  ) -> float:
+    """Where the next bound from x0 towards x1 lands (ground: world height, y up): the way
+    split into the fewest equal bounds within reach_px (bound_px); if that is in a hole,
+    the farthest solid ground within reach (not nearer than a quarter of it), else the
+    nearest past the hole within PIT_STRETCH x reach, else the hole after all."""
+    way = x1 - x0
+    if abs(way) <= reach_px:
+        return x1                                # the last bound: on the stroke's start
+    even = x0 + math.copysign(bound_px(abs(way), reach_px), way)
+    sign = 1.0 if way > 0 else -1.0
+    deep, edge = PIT_LEGS * leg_px, EDGE_LEGS * leg_px
+    along = np.arange(0.0, abs(way) + edge, 2.0)
+    height = np.array([ground(x0 + sign * d) for d in along])
+    window = max(1, int(round(edge / 2.0)))
+    drops = np.abs(height[window:] - height[:-window]) > deep
+    if not drops.any():
+        return even                              # no cliff on the way: land anywhere
+    cliff = float(along[int(np.argmax(drops))])  # the first cliff's distance from x0
+    floor = min(ground(x0), ground(x1)) - deep
+
+    def solid(d: float) -> bool:
+        return all(d + e < cliff or ground(x0 + sign * (d + e)) >= floor
+                   for e in (-edge, 0.0, edge))
+
+    if solid(abs(even - x0)):
+        return even
+    for d in np.arange(reach_px, 0.25 * reach_px, -2.0):
+        if solid(float(d)):
+            return float(x0 + sign * d)
+    for d in np.arange(reach_px, min(abs(way), PIT_STRETCH * reach_px), 2.0):
+        if solid(float(d)):
+            return float(x0 + sign * d)
+    return even
+
+
 def travel_jump(x0: float, y0: float, x1: float, y1: float, t0: float, stroke: int
                 ) -> Motion:
     """One bound on the way to a far stroke's start: from (x0, y0) to (x1, y1) (screen px,
@@ -311,8 +357,8 @@ class Flat:
         elif not abs(x1 - x0) > self.far_px:
             return None
         way = "right" if x1 >= x0 else "left"
-        land = x0 + math.copysign(bound_px(abs(x1 - x0), BOUND_LEGS[way] * leg), x1 - x0)
         ground = timeline.ground                 # screen y (down) of the ground at both ends
+        land = bound_landing(x0, x1, BOUND_LEGS[way] * leg, leg, ground)
         hop = travel_jump(x0, -ground(x0), land, -ground(land), motion.start_time,
                           motion.stroke)
         return hop, self.held(before) if before is not None else timeline.where
