@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from shapes import arc_path, loop_path, mirror, polyline_path, spike_path, stroke
+from shapes import arc_path, loop_path, mirror, polyline_path, stroke
 
 from doodles.config import default_config
 from doodles.errors import DataError
@@ -347,41 +347,3 @@ def test_a_long_scribble_keeps_its_caches_small():
             sizes.append(len(an.parser._allowed) + len(an.parser.scores) + len(an.parser.dead))
     assert len(an.parser.cands) > 20 * MAX_SPAN                     # many candidates came
     assert max(sizes) <= 8 * MAX_SPAN * MAX_SPAN                    # ... their caches did not
-
-
-def _features_of(points, a_frac: float, b_frac: float = 1.0):
-    """The span features from the sample a_frac of the way along the resampled track to
-    the sample b_frac of it (spans.span_features)."""
-    from doodles.sketch.span_parse import CandidateStream
-    from doodles.sketch.spans import FEATURE_NAMES, span_features
-    s = CandidateStream(P)
-    for x, y, t in points:
-        s.add(x, y, t)
-    s.finish()
-    n = s.pre.n - 1
-    f = span_features(s.pre, int(a_frac * n), int(b_frac * n), s.finder, a_frac == 0, True)
-    return dict(zip(FEATURE_NAMES, f))
-
-
-@pytest.mark.parametrize("size", [40.0, 90.0, 200.0])
-def test_a_spike_turns_at_its_tip_an_arc_all_along_at_any_size(size):
-    """tip_share: the share of a span's turning within an eighth of it of its top, the
-    same at every size (the 9 and 30 px bends are not) and drawn either way."""
-    for draw in (lambda p: p, mirror):
-        spike = _features_of(draw(stroke(spike_path(300, size, size))), 0.0)
-        arc = _features_of(draw(stroke(arc_path(300, size, size / 2))), 0.0)
-        assert spike["tip_share"] > 0.8, spike["tip_share"]
-        assert arc["tip_share"] < 0.45, arc["tip_share"]
-
-
-def test_a_span_set_off_in_the_air_is_measured_as_such():
-    """start_rise: a step's own span starts on the ground; one starting half way down it
-    (where a trembling pen made a knot) starts half its height up, at any size."""
-    for size in (60.0, 150.0):
-        pts = stroke(arc_path(200, size, size / 2), arc_path(200 + size, size, size / 2))
-        whole = _features_of(pts, 0.5)
-        assert abs(whole["start_rise"]) < 0.05
-        midway = _features_of(pts, 0.35)
-        assert midway["start_rise"] > 0.2
-        assert _features_of(mirror(pts), 0.35)["start_rise"] == pytest.approx(
-            midway["start_rise"], abs=0.02)

@@ -158,8 +158,6 @@ FEATURE_NAMES = (
     "side_up",          # the start -> top side's farthest stray from its chord / its chord:
     "side_down",        # ... and the top -> end side's (0: ruled straight, as a spike's)
     "top_flat",         # share of the path within a sixth of the height of the top (a hat's lid)
-    "tip_share",        # share of the net turning within an eighth of the span of the top
-    "start_rise",       # height of the start above the last footfall before it / scale
     "at_start",         # the span begins the stroke
     "at_end",           # the span ends the stroke (known only at pen-up)
 )
@@ -282,22 +280,6 @@ def _span_row(p: Prefix, a: int, b: int, apex: int, ymin: float, x_lo: float, x_
     k_top = max(a + 1, min(b - 1, apex))
     v_apex = speed(k_top - 1, k_top + 1) / mean_v if b - a >= 2 else 1.0
     rests = p.cum_rest[b] - p.cum_rest[a + 1] if b > a + 1 else 0.0
-    # how much of the span's turning is at its top, the window an eighth of the span
-    # either side (scale-free, unlike the bends at 9 and 30 px): about 1 for a spike, whose
-    # sides are ruled and whose whole turn is its tip, a quarter for an arc's even curve
-    # (thesis 4.2.5: spike and arc differ by the tip, whatever their size)
-    w = max(CHORD, (b - a) // 8)
-    ct = p.cum_turn
-    net = ct[b] - ct[min(a + CHORD, b)]
-    near = ct[min(b, apex + w)] - ct[min(b, max(a + CHORD, apex - w))]
-    tip_share = max(-1.0, min(2.0, near / net)) if abs(net) > 0.25 else 0.0
-    # a gesture sets off from the ground (thesis 4.2.2: footfalls are the low turns): how
-    # high its start lies above the last footfall before it (the start of the stroke if
-    # none), so a stretch that begins in the air (at a tremor knot half way down a step,
-    # the pen wavering on the way down) is not read as a move of its own
-    k_low = bisect_right(lows, a + CHORD) - 1   # a footfall merged into a (MERGE)
-    ground = Y[lows[k_low]] if k_low >= 0 else Y[0]
-    start_rise = max(-1.0, min(2.0, (y0 - ground) / scale))
     return [
         math.log(max(length, 1e-6) / max(chord, 1.0)),
         sign * turn / (2 * math.pi),
@@ -327,8 +309,6 @@ def _span_row(p: Prefix, a: int, b: int, apex: int, ymin: float, x_lo: float, x_
         stray_up,
         stray_down,
         top_flat,
-        tip_share,
-        start_rise,
         1.0 if at_start else 0.0,
         1.0 if at_end else 0.0,
     ]
