@@ -347,3 +347,29 @@ def test_a_long_scribble_keeps_its_caches_small():
             sizes.append(len(an.parser._allowed) + len(an.parser.scores) + len(an.parser.dead))
     assert len(an.parser.cands) > 20 * MAX_SPAN                     # many candidates came
     assert max(sizes) <= 8 * MAX_SPAN * MAX_SPAN                    # ... their caches did not
+
+
+def _rested(points, at: list[int], rest_s: float = 0.35):
+    """The stroke with the pen held still for rest_s at each point index in `at`."""
+    out, delay = [], 0.0
+    for k, (x, y, t) in enumerate(points):
+        out.append([x, y, round(t + delay, 3)])
+        if k in at:
+            delay += rest_s
+            out.append([x, y, round(t + delay, 3)])
+    return out
+
+
+def test_steps_the_pen_rests_in_on_the_way_read_as_steps():
+    """A hesitant hand rests in the air half way up and half way down a step (the stress
+    corpus's slow, trembling pen). A rest inside a gesture is weighed by the span's learned
+    `rests` feature; it used to be a hard grammar limit as well (at most one in an arc),
+    which cut the step in two at the rests and read the stretch between as a loop or a
+    spike."""
+    steps = [arc_path(150 + 100 * k, 100, 45) for k in range(3)]
+    pts = stroke(*steps)
+    middle = [k for k, (x, _, _) in enumerate(pts) if 250 <= x <= 350]
+    rests = [middle[len(middle) // 4], middle[3 * len(middle) // 4]]
+    for drawn, way in ((_rested(pts, rests), "right"), (mirror(_rested(pts, rests)), "left")):
+        assert read(drawn) == [("arc", way, 0)] * 3
+

@@ -456,6 +456,12 @@ def quantile_edges(values: np.ndarray) -> np.ndarray:
 #   margin 2, trained again under the first model's grammar limits     93.1 / 91.4 / 94.1 %
 # (per fold, strokegen / othergen / thirdgen / fourthgen: plain 87.4, 91.9, 94.6, 94.9;
 # margin 2: 87.8, 92.3, 95.3, 95.8.) Every gain is within about 20 doodles of 3,186.
+# Issue 14's third round (the grammar's limits are set after training, so these change no
+# weight; folds as above, doodles right of 492 / 894 / 900 / 900):
+#   margin 2, every limit (as shipped before)       432 / 825 / 858 / 862  93.4 / 95.7 / 93.9 %
+#   margin 2, rests not limited (UNLIMITED, shipped) 437 / 828 / 856 / 862  93.6 / 95.7 / 94.4 %
+#   no limits at all (cost: nothing is pruned)       442 / 824 / 854 / 856  93.4 / 96.2 / 94.4 %
+#   + spans' tip_share and start_rise (reverted)     439 / 829 / 839 / (not run)
 @dataclass(frozen=True)
 class Recipe:
     """How the weights are learned (the shipped model's is the default). With a margin,
@@ -555,6 +561,13 @@ LIMIT_SLACK = {"candidates": 2, "gap": 2, "lows_in_a_row": 0, "rests": 0, "back_
 # ...except what follows from what a class is: no move never loops (few training parses
 # have a span of no move at all, too few for a quantile)
 FIXED_LIMITS = {"none": {"back_runs": 0, "lows_in_a_row": 0}}
+# Pen rests are not limited: a slow, trembling hand rests in the air inside a gesture (the
+# stress corpus's steps hold up to five), and a limit of the training parses' 99.5 % (one
+# in an arc) cut such a step at its rests and read the stretch between as a loop or a
+# spike. The span's `rests` feature weighs them instead, as it was trained to (training
+# decodes without the limits). --cv: 2,977 -> 2,983 of the 3,186 training doodles (Recipe's
+# comment); the shipped model reads 13 more of the 246 stress doodles it was trained on
+UNLIMITED = ("rests",)
 
 
 def grammar_limits(binned, labelled, w: Weights, loop_edges) -> dict:
@@ -568,7 +581,8 @@ def grammar_limits(binned, labelled, w: Weights, loop_edges) -> dict:
     for c in CLASSES:
         if seen[c]:
             q = np.ceil(np.quantile(np.array(seen[c]), LIMIT_QUANTILE, axis=0)).astype(int)
-            limits[c] = {k: min(MAX_SPAN, int(v) + LIMIT_SLACK[k]) for k, v in zip(LIMIT_NAMES, q)}
+            limits[c] = {k: min(MAX_SPAN, int(v) + LIMIT_SLACK[k])
+                         for k, v in zip(LIMIT_NAMES, q) if k not in UNLIMITED}
             limits[c].update(FIXED_LIMITS.get(c, {}))
     return limits
 

@@ -2239,43 +2239,36 @@ grammar:
     max_candidates: 4
     max_gap: 4
     max_lows_in_a_row: 0
-    max_rests: 1
     max_back_runs: 0
   arc:
     max_candidates: 6
     max_gap: 6
     max_lows_in_a_row: 0
-    max_rests: 1
     max_back_runs: 1
   spike:
     max_candidates: 5
     max_gap: 5
     max_lows_in_a_row: 0
-    max_rests: 1
     max_back_runs: 0
   hat:
     max_candidates: 5
     max_gap: 5
     max_lows_in_a_row: 0
-    max_rests: 1
     max_back_runs: 1
   line:
     max_candidates: 4
     max_gap: 4
     max_lows_in_a_row: 1
-    max_rests: 0
     max_back_runs: 0
   up-loop:
     max_candidates: 17
     max_gap: 10
     max_lows_in_a_row: 1
-    max_rests: 4
     max_back_runs: 3
   down-loop:
     max_candidates: 24
     max_gap: 10
     max_lows_in_a_row: 1
-    max_rests: 2
     max_back_runs: 3
 boundary:
   bias: -20.1673
