@@ -59,6 +59,9 @@ FPS = 60.0
 class Delays:
     delay: list[float] = field(default_factory=list)      # per motion (s)
     switched: list[bool] = field(default_factory=list)    # ... the right one at a switch
+    exact: list[float] = field(default_factory=list)      # ... to that exact motion (s)
+    grown_px: list[float] = field(default_factory=list)   # per growth: how much further
+    grown_s: list[float] = field(default_factory=list)    # ... and how much longer
     at_pen_up: int = 0
     doodles: int = 0
     withdrawn: int = 0          # likely moves taken back (switches)
@@ -68,6 +71,9 @@ class Delays:
     def __iadd__(self, other: Delays) -> Delays:
         self.delay += other.delay
         self.switched += other.switched
+        self.exact += other.exact
+        self.grown_px += other.grown_px
+        self.grown_s += other.grown_s
         self.at_pen_up += other.at_pen_up
         self.doodles += other.doodles
         self.withdrawn += other.withdrawn
@@ -76,8 +82,11 @@ class Delays:
         return self
 
 
+FOLDERS: dict[str, Path] = {}     # --folder NAME=PATH: a set outside the repository
+
+
 def doodle_files(split: str) -> list[Path]:
-    folder = OUTSIDE.get(split, CORPUS / split)
+    folder = FOLDERS.get(split) or OUTSIDE.get(split, CORPUS / split)
     labels = json.loads((folder / "labels.json").read_text())
     return [folder / name for name in sorted(labels) if not labels[name].get("unlabelled")]
 
@@ -95,13 +104,21 @@ def delays(split: str, analyser: str | None, likely: bool = True) -> Delays:
         strokes = json.loads(path.read_text())["strokes"]
         switches: list = []
         switched: list[bool] = []
+        growths: list = []
+        exact: list[float] = []
         timed = commit_times(strokes, scene, config, switches=switches, switched=switched,
+                             growths=growths, exact=exact,
                              likely_after_s=LIKELY_AFTER_S if likely else None)
         pen_up = max((p[2] for p in strokes[-1]), default=0.0) if strokes else 0.0
         for motion, t in timed:
             out.delay.append(max(0.0, t - motion.end_time))
             out.at_pen_up += t >= pen_up
         out.switched += switched
+        out.exact += [max(0.0, t - m.end_time) for (m, _), t in zip(timed, exact)]
+        for g in growths:
+            sign = 1.0 if g.long.direction == "right" else -1.0
+            out.grown_px.append(sign * (g.long.end[0] - g.short.end[0]))
+            out.grown_s.append(g.long.end_time - g.short.end_time)
         out.withdrawn += len(switches)
         out.doodles += 1
         if [m for m, _ in timed] != list(analyze(strokes, scene, config).motions):
@@ -124,13 +141,22 @@ def line(name: str, d: Delays, extra: str = "") -> str:
     v = np.asarray(d.delay)
     switched = np.asarray(d.switched, dtype=bool)
     late = v > BAR_S
+    grown = ""
+    if d.grown_px:
+        e = np.asarray(d.exact)
+        grown = (f"\n{'':12s} grown (the same line drawn further, handed on; its time is "
+                 f"its first version's): {len(d.grown_px)}, by median "
+                 f"{np.median(d.grown_px):.1f} px / {np.median(d.grown_s):.2f} s, most "
+                 f"{max(d.grown_px):.1f} px / {max(d.grown_s):.2f} s, least "
+                 f"{min(d.grown_px):+.1f} px; to the exact motion: median {np.median(e):.3f} s"
+                 f"  p95 {np.percentile(e, 95):.3f} s  worst {e.max():.3f} s")
     return (f"{name:12s} {len(v):5d} motions  median {np.median(v):.3f} s  "
             f"p95 {np.percentile(v, 95):.3f} s  worst {v.max():.3f} s  "
             f"at pen-up {100 * d.at_pen_up / len(v):4.1f} %{extra}\n"
             f"{'':12s} right one at a switch: {int(switched.sum())} "
             f"({100 * switched.mean():.1f} %; likely moves taken back: {d.withdrawn}); "
             f"over {BAR_S} s: {int(late.sum())} ({int((late & switched).sum())} at a switch, "
-            f"{int((late & ~switched).sum())} with no likely move in time)")
+            f"{int((late & ~switched).sum())} with no likely move in time)" + grown)
 
 
 def play(split: str, every: int) -> dict:
@@ -241,12 +267,20 @@ def main(argv=None) -> int:
                     help="the certain reading alone (no likely moves), for comparison")
     ap.add_argument("--play", type=int, default=0, metavar="N",
                     help="also play every N-th doodle through the app's Performer")
+    ap.add_argument("--folder", action="append", default=[], metavar="NAME=PATH",
+                    help="also a set of doodles outside the repository (a labels.json "
+                         "folder), named NAME in --sets")
     ap.add_argument("--per-point", action="store_true",
                     help="only time StrokeReader.add per point")
     args = ap.parse_args(argv)
     if args.per_point:
         per_point()
         return 0
+    for spec in args.folder:
+        label, _, folder = spec.partition("=")
+        if not folder or not (Path(folder) / "labels.json").is_file():
+            ap.error(f"--folder {spec!r}: expected NAME=PATH to a folder with labels.json")
+        FOLDERS[label] = Path(folder)
     name = args.analyser or with_analyser(None).sketch.analyser
     print(f"analyser: {name}; likely moves {'off' if args.no_likely else 'on'}")
     every = Delays()

@@ -7,6 +7,7 @@ from one stroke to the next.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import itertools
 import math
@@ -70,6 +71,10 @@ LIKELY_GROUND_PX = 12.0
 # move from it could be offered yet), and again only when that point changes, for an open
 # segment of at most LIKELY_OPEN_SAMPLES resampled samples (its cost: that length, once).
 LIKELY_OPEN_SAMPLES = 600
+# The app asks the reader every frame whether a pen that sends no points has rested long
+# enough (StrokeReader.wait); commit_times does the same between points, at the app's
+# 60 fps, for as long as the pen clock counts a rest (pause_s + rest_max_s)
+LIVE_FRAME_S = 1.0 / 60.0
 
 
 class Handed(list):
@@ -92,6 +97,39 @@ class Switch:
     right: Motion | None
     handed_at: float
     at: float
+
+
+@dataclass(frozen=True)
+class Growth:
+    """A likely move handed on as the same move drawn further (grows): the version the
+    character had, the longer one handed instead, when the first was handed and when the
+    longer one came (pen time), and how many likely moves after it were taken back."""
+
+    short: Motion
+    long: Motion
+    handed_at: float
+    at: float
+    dropped: int = 0
+
+
+def grows(short: Motion, long: Motion, jitter_px: float) -> bool:
+    """Is `long` the move `short` is, drawn on further? A line along the ground ends only
+    where the pen leaves it (its next turn up, a pause), so the move it makes is handed
+    over before its end is known: the same kind, direction, start and doodles, only the
+    last doodle, a line, ending later (thesis 4.3.2: the time drawn is the time moved; the
+    longer line is the same shuffle or slide lasting longer) and never behind where the
+    shorter one ended (by more than jitter_px, the point filter's jitter): the character
+    is never taken back over ground it has covered."""
+    if (short.kind != long.kind or short.direction != long.direction
+            or short.start != long.start or short.start_time != long.start_time
+            or len(short.gestures) != len(long.gestures)
+            or short.gestures[:-1] != long.gestures[:-1]):
+        return False
+    a, b = short.gestures[-1], long.gestures[-1]
+    if a.kind != "line" or b.kind != "line" or a.start != b.start or b.end < a.end:
+        return False
+    ahead = (long.end[0] - short.end[0]) * (1.0 if long.direction == "right" else -1.0)
+    return ahead >= -jitter_px and long.end_time >= short.end_time
 
 
 class StrokeReader:
@@ -121,6 +159,11 @@ class StrokeReader:
         self.committed_at: list[float] = []
         self.switched: list[bool] = []       # per certain motion: handed at a switch?
         self.switches: list[Switch] = []
+        self.growths: list[Growth] = []
+        self.exact_at: list[float] = []      # per certain motion: when that exact one came
+        self._first_at: list[float] = []     # per motion handed: when its move began (the
+                                             # first version of a move that grew)
+        self._jitter_px = config.sketch.min_point_distance_px
         self._by_switch: list[bool] = []     # per motion handed: ... at a switch?
         self.likely_after_s = likely_after_s
         self._clock = PenClock(config.sketch)
@@ -132,6 +175,10 @@ class StrokeReader:
         self._reading: list[Gesture] = []       # the analyser's likely gestures, and
         self._read_key: tuple | None = None     # when they were read
         self._read_open = False                 # ... with the open fall closed
+        self._ground_from = -1                  # the open segment's samples on the
+        self._ground_seen = 0                   # ground (_ground_since)
+        self._ground: tuple[int, int] | None = None
+        self._cut_raw: int | None = None         # a raw point the likely reading cut at
         self._arr = np.zeros((64, 4))            # x, y, t and t on the motions' clock
 
     def add(self, x: float, y: float, t: float) -> tuple[list[Gesture], Handed]:
@@ -151,6 +198,20 @@ class StrokeReader:
         if not (found or made or (builder is not None and builder.closed != closed)):
             self._offer(handed, t, now)   # (a point the analyser closed a segment at, or
         return found, handed              # that made certain moves, had its work: next)
+
+    def wait(self, t: float) -> Handed:
+        """No new point by pen time t, the pen still down (the app asks every frame): a
+        pen held still may report nothing at all (a mouse), and it is resting all the same,
+        so the likely reading may hand over the move its rest ends. Only likely moves come
+        of this (the certain reading is the points'); nothing is kept."""
+        out = Handed()
+        if (self.likely_after_s is None or not self.points or not t > self.points[-1][2]
+                or getattr(self.analyzer, "builder", None) is None
+                or self.analyzer.builder.done):
+            return out
+        now = (self._start or 0.0) + copy.copy(self._clock)(t)   # (the clock unmoved)
+        self._offer(out, t, now)
+        return out
 
     def _keep(self, x: float, y: float, t: float) -> float:
         """Keep the point in the arrays parse_motions reads (grown by doubling, so a
@@ -182,8 +243,7 @@ class StrokeReader:
             assert not handed, "withdrawals come before what is handed"
             self.switches.append(Switch(tuple(self.handed[len(self.motions):]), None,
                                         self.handed_at[len(self.motions)], t))
-            cut = len(self.motions)
-            del self.handed[cut:], self.handed_at[cut:], self._by_switch[cut:]
+            self._drop(len(self.motions))
             handed.withdrawn += extra
         return found, handed
 
@@ -194,18 +254,37 @@ class StrokeReader:
         for motion in made:
             k = len(self.committed_at)
             if k < len(self.handed) and self.handed[k] == motion:
-                self.committed_at.append(self.handed_at[k])
+                self.committed_at.append(self._first_at[k])
+                self.exact_at.append(self.handed_at[k])
                 self.switched.append(self._by_switch[k])
                 continue
+            first = None
             if k < len(self.handed):
-                self.switches.append(Switch(tuple(self.handed[k:]), motion,
-                                            self.handed_at[k], t))
-                out.withdrawn += len(self.handed) - k
-                del self.handed[k:], self.handed_at[k:], self._by_switch[k:]
-            self._give(out, motion, t)
-            self.committed_at.append(t)
-            self.switched.append(out.withdrawn > 0)
+                first = self._replace(out, k, motion, t)
+            self._give(out, motion, t, first)
+            self.committed_at.append(t if first is None else first)
+            self.exact_at.append(t)
+            self.switched.append(out.withdrawn > 0 and first is None)
         return out
+
+    def _replace(self, out: Handed, k: int, motion: Motion, t: float) -> float | None:
+        """Take back the k-th motion handed and all after it for `motion`: a Growth when
+        motion is the same move drawn further (then when that move began), else a
+        Switch (None)."""
+        first = None
+        if grows(self.handed[k], motion, self._jitter_px):
+            first = self._first_at[k]
+            self.growths.append(Growth(self.handed[k], motion, self.handed_at[k], t,
+                                       len(self.handed) - k - 1))
+        else:
+            self.switches.append(Switch(tuple(self.handed[k:]), motion,
+                                        self.handed_at[k], t))
+        out.withdrawn += len(self.handed) - k
+        self._drop(k)
+        return first
+
+    def _drop(self, k: int) -> None:
+        del self.handed[k:], self.handed_at[k:], self._by_switch[k:], self._first_at[k:]
 
     def _offer(self, out: Handed, t: float, now: float) -> None:
         """Hand over the likely reading's next moves whose doodles have been over for
@@ -215,7 +294,7 @@ class StrokeReader:
         offered; until then the character keeps the old one."""
         if self.likely_after_s is None:
             return
-        likely = self._likely_motions(now)
+        likely = self._likely_motions(now, t)
         done = len(self.committed_at)
         tentative = self.handed[done:]
         same = next((k for k, (a, b) in enumerate(zip(tentative, likely)) if a != b),
@@ -226,18 +305,19 @@ class StrokeReader:
                 return               # the old likely move stays until a new one is ready
             if out:
                 return               # (certain motions handed this call: next time)
-            self.switches.append(Switch(tuple(tentative[same:]), ready[0],
-                                        self.handed_at[done + same], t))
-            out.withdrawn += len(tentative) - same
-            cut = done + same
-            del self.handed[cut:], self.handed_at[cut:], self._by_switch[cut:]
+            first = self._replace(out, done + same, ready[0], t)
+            self._give(out, ready[0], t, first)
+            ready = ready[1:]
         for motion in ready:
             self._give(out, motion, t)
 
-    def _give(self, out: Handed, motion: Motion, t: float) -> None:
+    def _give(self, out: Handed, motion: Motion, t: float, first: float | None = None
+              ) -> None:
+        """Hand a motion over at t (first: when the move it grew from began)."""
         self.handed.append(motion)
         self.handed_at.append(t)
-        self._by_switch.append(out.withdrawn > 0)
+        self._first_at.append(t if first is None else first)
+        self._by_switch.append(out.withdrawn > 0 and first is None)
         out.append(motion)
 
     def _may_offer(self, now: float):
@@ -245,6 +325,8 @@ class StrokeReader:
         assert after is not None                 # (only asked with likely moves on)
 
         def ok(motion: Motion) -> bool:
+            if self._cut_raw is not None and motion.gestures[-1].end >= self._cut_raw:
+                return False
             return now >= motion.end_time + after and self._landed(motion)
         return ok
 
@@ -253,7 +335,7 @@ class StrokeReader:
         x, y, _ = self.points[motion.gestures[-1].end]
         return self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
 
-    def _likely_gestures(self, now: float) -> list[Gesture]:
+    def _likely_gestures(self, t: float) -> list[Gesture]:
         """The analyser's likely reading: read again when a rough segment closes or a
         gesture is committed, and, with the pen on the ground, with the open segment closed
         at its low point or where the pen rests (LIKELY_OPEN_SAMPLES)."""
@@ -264,17 +346,15 @@ class StrokeReader:
         assert isinstance(analyzer, RulesAnalyzer)   # (the one with a likely reading)
         builder = analyzer.builder
         key = (builder.closed, len(self.gestures))
-        x, y, t = self.points[-1]
-        track, rough = builder.track, builder.rough
+        x, y, _ = self.points[-1]
+        track = builder.track
         wait = self.likely_after_s
         assert wait is not None
-        open_to = None
-        if (self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
-                and 0 < builder.open_length() <= LIKELY_OPEN_SAMPLES):
-            if t - track.ts[-1] >= wait:        # resting on the ground: all of it
-                open_to = len(track) - 1
-            elif rough.direction < 0 and t - track.ts[rough.extreme] >= wait:
-                open_to = rough.extreme         # a fall down to the ground: to its low
+        open_to, cut = None, False
+        if 0 < builder.open_length() <= LIKELY_OPEN_SAMPLES:
+            open_to, cut = self._open_to(x, y, t, wait)
+        # a doodle the reading cuts off where the pen still goes on is not over
+        self._cut_raw = track.raw[open_to] if cut and open_to is not None else None
         if open_to is not None:   # (the analyser keeps it until that sample changes)
             self._reading = reading(open_to=open_to)
         elif key != self._read_key or self._read_open:
@@ -282,10 +362,49 @@ class StrokeReader:
         self._read_key, self._read_open = key, open_to is not None
         return self._reading
 
-    def _likely_motions(self, now: float) -> list[Motion]:
+    def _open_to(self, x: float, y: float, t: float, wait: float) -> tuple[int | None, bool]:
+        """Where the likely reading closes the pen's open rough segment (None: it does
+        not): resting on the ground, where the pen is; falling to the ground, at the
+        fall's low point; dragging along the ground (a line: the low point left behind by
+        a line's length), where the pen is, every corner arm's length of path; risen off
+        the ground after a line along it, at the last sample on the ground."""
+        builder = self.analyzer.builder
+        track, rough = builder.track, builder.rough
+        last = len(track) - 1
+        ground = self._ground_since(builder.seg_start)
+        p = self.analyzer.params
+        line = max(1, int(round(p.line_min_px / p.resample_spacing_px)))
+        if self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX:
+            if t - track.ts[-1] >= wait:        # resting on the ground: all of it
+                return last, False
+            dragged = rough.direction < 0 and last - rough.extreme >= line
+            if rough.direction < 0 and not dragged and t - track.ts[rough.extreme] >= wait:
+                return rough.extreme, False     # a fall down to the ground: to its low
+            if ground is not None and ground[1] - ground[0] >= line:
+                every = max(1, int(round(p.corner_d_max_px / p.resample_spacing_px)))
+                return builder.seg_start + (last - builder.seg_start) // every * every, True
+            return None, False
+        if ground is not None and ground[1] - ground[0] >= line and ground[1] < last:
+            return ground[1], True              # risen off a line along the ground
+        return None, False
+
+    def _ground_since(self, start: int) -> tuple[int, int] | None:
+        """The first and last samples from `start` on within LIKELY_GROUND_PX of the
+        ground (None: none), kept up to date sample by sample (O(1) a sample)."""
+        track = self.analyzer.builder.track
+        if self._ground_from != start:
+            self._ground_from, self._ground_seen, self._ground = start, start, None
+        ground_at = self.state.scene.ground_at
+        for i in range(self._ground_seen, len(track)):
+            if ground_at(track.xs[i]) + track.ys[i] <= LIKELY_GROUND_PX:   # (ys: y up)
+                self._ground = (i, i) if self._ground is None else (self._ground[0], i)
+        self._ground_seen = len(track)
+        return self._ground
+
+    def _likely_motions(self, now: float, t: float) -> list[Motion]:
         """The motions after the certain ones, if the pen lifted now (worked out again
         only when the analyser's likely reading or the certain reading changes)."""
-        gestures = self._likely_gestures(now)
+        gestures = self._likely_gestures(t)
         key = (len(self.gestures), len(self.motions))
         if self._likely_key is not None and self._likely_key[0] is gestures \
                 and self._likely_key[1] == key:
@@ -318,6 +437,8 @@ def commit_times(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
                  switches: list[Switch] | None = None,
                  likely_after_s: float | None = LIKELY_AFTER_S,
                  switched: list[bool] | None = None,
+                 growths: list[Growth] | None = None,
+                 exact: list[float] | None = None,
                  ) -> list[tuple[Motion, float]]:
     """Each motion the live reading gives (the certain ones: the batch reading's), with the
     pen time at which the right motion was handed to the character: the likely move's
@@ -328,14 +449,24 @@ def commit_times(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
     gesture, by (stroke, start, end) (bench/latency.py: how much of a motion's delay is
     the analyser's and how much the motion parser's). switches: if given, filled with
     every likely move taken back; switched: with, per motion, whether the right one was
-    handed over at a switch. likely_after_s: None reads without likely moves."""
+    handed over at a switch. growths: with every likely move handed on as the same move
+    drawn further (a line's shuffle or slide: its time is when the first version was
+    handed, the move's start); exact: with, per motion, when that exact motion was handed
+    (after its last growth). likely_after_s: None reads without likely moves."""
     state = ParseState(scene, config.motion, clock=config.sketch)
     out: list[tuple[Motion, float]] = []
     seen = {} if gestures is None else gestures
     for n, stroke in enumerate(session_strokes(strokes, config.sketch)):
         reader = StrokeReader(n, state, config, likely_after_s)
         t = 0.0
-        for x, y, t in stroke:
+        rest_s = config.sketch.pause_s + config.sketch.rest_max_s
+        for k, (x, y, t) in enumerate(stroke):
+            if k and likely_after_s is not None:      # the frames with no point
+                before = stroke[k - 1][2]
+                frames = int(min(t - before, rest_s) / LIVE_FRAME_S) if t > before else 0
+                for f in range(1, frames + 1):
+                    if before + f * LIVE_FRAME_S < t:
+                        reader.wait(before + f * LIVE_FRAME_S)
             found, _ = reader.add(x, y, t)
             seen.update(((g.stroke, g.start, g.end), t) for g in found)
         found, _ = reader.finish()
@@ -346,6 +477,10 @@ def commit_times(strokes: Sequence[Sequence[Sequence[float]]], scene: Scene,
             switches += reader.switches
         if switched is not None:
             switched += reader.switched
+        if growths is not None:
+            growths += reader.growths
+        if exact is not None:
+            exact += reader.exact_at
     return out
 
 
