@@ -214,10 +214,14 @@ def live_frames(stroke, drawing, performer) -> np.ndarray:
     clock, k, frames = t, 1, []
     while drawing.live is not None or performer.busy:
         clock += dt
+        fed = False
         while k < len(stroke) and stroke[k][2] <= clock:
             x, y, t = stroke[k]
             performer.add(drawing.add(x, y, t).motions)
             k += 1
+            fed = True
+        if not fed and k < len(stroke) and drawing.live is not None:
+            performer.add(drawing.wait(clock).motions)     # a frame with no point (the app)
         if k >= len(stroke) and drawing.live is not None:
             performer.add(drawing.end().motions)
         performer.update(dt)

@@ -80,11 +80,14 @@ LIVE_FRAME_S = 1.0 / 60.0
 class Handed(list):
     """The motions one call hands to the character (a list, in order), after it takes back
     the last `withdrawn` motions it was handed before: likely moves that the certain
-    reading has turned out otherwise (StrokeReader). A plain list withdraws nothing."""
+    reading has turned out otherwise (StrokeReader). A plain list withdraws nothing.
+    grown: the first motion is the first one taken back drawn further (a Growth: the
+    character goes on with it from where it is, Timeline.withdraw)."""
 
-    def __init__(self, motions=(), withdrawn: int = 0) -> None:
+    def __init__(self, motions=(), withdrawn: int = 0, grown: bool = False) -> None:
         super().__init__(motions)
         self.withdrawn = withdrawn
+        self.grown = grown
 
 
 @dataclass(frozen=True)
@@ -179,6 +182,7 @@ class StrokeReader:
         self._ground_seen = 0                   # ground (_ground_since)
         self._ground: tuple[int, int] | None = None
         self._cut_raw: int | None = None         # a raw point the likely reading cut at
+        self._cut_lines = False                  # ... only lines ending there cut off
         self._arr = np.zeros((64, 4))            # x, y, t and t on the motions' clock
 
     def add(self, x: float, y: float, t: float) -> tuple[list[Gesture], Handed]:
@@ -276,6 +280,7 @@ class StrokeReader:
             first = self._first_at[k]
             self.growths.append(Growth(self.handed[k], motion, self.handed_at[k], t,
                                        len(self.handed) - k - 1))
+            out.grown = True
         else:
             self.switches.append(Switch(tuple(self.handed[k:]), motion,
                                         self.handed_at[k], t))
@@ -325,7 +330,9 @@ class StrokeReader:
         assert after is not None                 # (only asked with likely moves on)
 
         def ok(motion: Motion) -> bool:
-            if self._cut_raw is not None and motion.gestures[-1].end >= self._cut_raw:
+            last = motion.gestures[-1]
+            if (self._cut_raw is not None and last.end >= self._cut_raw
+                    and (last.kind == "line" or not self._cut_lines)):
                 return False
             return now >= motion.end_time + after and self._landed(motion)
         return ok
@@ -353,8 +360,14 @@ class StrokeReader:
         open_to, cut = None, False
         if 0 < builder.open_length() <= LIKELY_OPEN_SAMPLES:
             open_to, cut = self._open_to(x, y, t, wait)
-        # a doodle the reading cuts off where the pen still goes on is not over
-        self._cut_raw = track.raw[open_to] if cut and open_to is not None else None
+        # a doodle the reading cuts off where the pen still goes on is not over: any
+        # doodle at an open segment cut where the pen drags or climbs on, and a line at
+        # the last closed piece's end while the pen is still on the ground (it may go on)
+        self._cut_raw, self._cut_lines = None, False
+        if cut and open_to is not None:
+            self._cut_raw = track.raw[open_to]
+        elif open_to is None and self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX:
+            self._cut_raw, self._cut_lines = track.raw[builder.seg_start], True
         if open_to is not None:   # (the analyser keeps it until that sample changes)
             self._reading = reading(open_to=open_to)
         elif key != self._read_key or self._read_open:
@@ -364,28 +377,26 @@ class StrokeReader:
 
     def _open_to(self, x: float, y: float, t: float, wait: float) -> tuple[int | None, bool]:
         """Where the likely reading closes the pen's open rough segment (None: it does
-        not): resting on the ground, where the pen is; falling to the ground, at the
-        fall's low point; dragging along the ground (a line: the low point left behind by
-        a line's length), where the pen is, every corner arm's length of path; risen off
-        the ground after a line along it, at the last sample on the ground."""
+        not), and whether that cuts off a doodle the pen is still drawing: resting on the
+        ground, where the pen is; falling to the ground, at the fall's low point; after a
+        line along the ground (the open segment on the ground for a corner arm's length,
+        and the pen a line's length past any low point), where the pen is, every corner
+        arm's length of path (a corner is seen once its arms are drawn: reading more
+        often finds none), whether the pen still drags or rises into the next doodle (the
+        line's end is the corner there)."""
         builder = self.analyzer.builder
         track, rough = builder.track, builder.rough
         last = len(track) - 1
-        ground = self._ground_since(builder.seg_start)
         p = self.analyzer.params
-        line = max(1, int(round(p.line_min_px / p.resample_spacing_px)))
-        if self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX:
-            if t - track.ts[-1] >= wait:        # resting on the ground: all of it
-                return last, False
-            dragged = rough.direction < 0 and last - rough.extreme >= line
-            if rough.direction < 0 and not dragged and t - track.ts[rough.extreme] >= wait:
-                return rough.extreme, False     # a fall down to the ground: to its low
-            if ground is not None and ground[1] - ground[0] >= line:
-                every = max(1, int(round(p.corner_d_max_px / p.resample_spacing_px)))
-                return builder.seg_start + (last - builder.seg_start) // every * every, True
-            return None, False
-        if ground is not None and ground[1] - ground[0] >= line and ground[1] < last:
-            return ground[1], True              # risen off a line along the ground
+        arm = max(1, int(round(p.corner_d_max_px / p.resample_spacing_px)))
+        on_ground = self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
+        if on_ground and t - track.ts[-1] >= wait:   # resting on the ground: all of it
+            return last, False
+        ground = self._ground_since(builder.seg_start)
+        if ground is not None and ground[1] - ground[0] >= arm:
+            return builder.seg_start + (last - builder.seg_start) // arm * arm, True
+        if on_ground and rough.direction < 0 and t - track.ts[rough.extreme] >= wait:
+            return rough.extreme, False         # a fall down to the ground: to its low
         return None, False
 
     def _ground_since(self, start: int) -> tuple[int, int] | None:

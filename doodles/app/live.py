@@ -53,6 +53,10 @@ class LiveStroke(StrokeReader):
     def add(self, x: float, y: float, t: float) -> Found:  # type: ignore[override]
         return Found(*super().add(x, y, t))
 
+    def wait(self, t: float) -> Found:  # type: ignore[override]
+        """The pen still down at session time t with no new point (asked every frame)."""
+        return Found([], super().wait(t))
+
     def finish(self) -> tuple[StrokeRecord, Found]:  # type: ignore[override]
         found = Found(*super().finish())
         points = np.asarray(self.points, dtype=float).reshape(-1, 3)
@@ -101,6 +105,10 @@ class Drawing(Undoable):
 
     def add(self, x: float, y: float, t: float) -> Found:
         return self.live.add(x, y, t) if self.live is not None else Found()
+
+    def wait(self, t: float) -> Found:
+        """The pen still down at t, no new point: a likely move its rest ends, if any."""
+        return self.live.wait(t) if self.live is not None else Found()
 
     def end(self) -> Found:
         """Finish the stroke; it becomes one undo step."""

@@ -94,7 +94,7 @@ class Performer:
         (Timeline.withdraw)."""
         withdrawn = getattr(motions, "withdrawn", 0)
         if withdrawn:
-            self.timeline.withdraw(withdrawn)
+            self.timeline.withdraw(withdrawn, grown=getattr(motions, "grown", False))
         self.timeline.add(motions)
         self._added = self._added or bool(motions) or bool(withdrawn)
 

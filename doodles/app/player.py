@@ -96,6 +96,11 @@ class StrokePlayer:
             self._feed(stage, step, self.start_s + step.at_s)
             stage.pen = None if step.kind == "up" else (step.x, step.y)
             self.next += 1
+        wait = getattr(stage, "pen_wait", None)   # its pens held still, as a live pen's
+        if wait is not None:
+            for pointer in list(getattr(stage, "pointers", ())):
+                if pointer == "pen" or pointer.startswith("play:"):
+                    wait(self.start_s + self.elapsed, pointer)
 
     def _feed(self, stage, step: PenStep, t: float) -> None:
         if not self.cast:

@@ -186,6 +186,16 @@ class Stage(SessionClock):
         self._take(actor, actor.drawing.add(x, y, t))
         self.ink.add_segment(before, (x, y))
 
+    def pen_wait(self, t: float, pointer: str = "pen") -> None:
+        """The pen is still down at session time t and has sent no point since its last
+        (a mouse held still sends none): asked every frame, so a rest hands over the
+        move it ends as a rest with a jittering pen would (pipeline.StrokeReader.wait)."""
+        who = self.pointers.get(pointer)
+        if who is None or self.actors[who].drawing.live is None:
+            return
+        actor = self.actors[who]
+        self._take(actor, actor.drawing.wait(t))
+
     def pen_up(self, x: float, y: float, t: float, pointer: str = "pen") -> None:
         who = self.pointers.get(pointer)
         if who is None:

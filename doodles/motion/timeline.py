@@ -186,6 +186,8 @@ class Pending:
     drawn_to: float
     base: Act | None
     cue: Cue                    # the first move taken back
+    by_place: bool = False      # the right move is the wrong one drawn further (a grown
+                                # line): go on from where the body is along it
 
 
 @dataclass(frozen=True)
@@ -336,7 +338,7 @@ class Timeline:
         """Queue motions (a Motion alone: a cue of its own stroke number)."""
         self.queue.extend(c if isinstance(c, Cue) else Cue(c, c.stroke) for c in cues)
 
-    def withdraw(self, count: int) -> str | None:
+    def withdraw(self, count: int, grown: bool = False) -> str | None:
         """Take back the last `count` motions added (likely moves the certain reading has
         turned out otherwise), before adding the right ones. Those not started are simply
         dropped ("replaced"). If one has started ("cut"), the timeline goes back to the
@@ -344,7 +346,12 @@ class Timeline:
         from there, as far through its doodle as the wrong ones had got through the same
         drawing, eased into from the frame shown now (Blend); until it is prepared the
         character holds that frame. So everything after the switch is what the right
-        moves alone would have made: it ends where the batch reading ends."""
+        moves alone would have made: it ends where the batch reading ends.
+
+        grown: the right move is the first one taken back drawn further (a line read
+        longer, pipeline.grows): its time drawn is not its place (a step's rest is part of
+        it), so it goes on from the point of its run where the hips are as far along as
+        they are in the frame shown, never back over ground already covered."""
         if count <= 0:
             return None
         queued = min(count, len(self.queue))
@@ -382,7 +389,7 @@ class Timeline:
         self.where = first.where
         self.current = self.next = None
         self.queue.clear()
-        self.pending = Pending(shown.pose, drawn_to, first.base, first.cue)
+        self.pending = Pending(shown.pose, drawn_to, first.base, first.cue, grown)
         self.switches["cut"] += 1
         return "cut"
 
@@ -576,7 +583,9 @@ class Timeline:
         played = run.drawn_s * run.stretch
         motion = act.cue.motion
         into = 0.0
-        if not act.recovery:
+        if not act.recovery and pending.by_place:
+            into = self._as_far_along(run, motion, pending.pose)
+        elif not act.recovery:
             into = max(0.0, pending.drawn_to - motion.start_time) * run.stretch
         for seconds in BLEND_S:           # (a longer blend starts that much earlier on)
             run.t_begin = self.t - min(into, max(0.0, played - seconds))
@@ -584,6 +593,19 @@ class Timeline:
             if self._blend_ok(run, blend):
                 break
         act.blend = blend
+
+    def _as_far_along(self, run: Run, motion: Motion, pose: Pose) -> float:
+        """How far into the run (playback s) its hips first get as far along the travel
+        as they are in `pose` (a grown line goes on from there; frames at STEP_FPS)."""
+        played = run.drawn_s * run.stretch
+        sign = -1.0 if motion.direction == "left" else 1.0
+        frames = int(math.ceil(played * STEP_FPS))
+        for k in range(frames + 1):
+            s = min(played, k / STEP_FPS)
+            here, _ = run.pose_at(run.t_begin + s)
+            if (here.root[0] - pose.root[0]) * sign >= 0.0:
+                return s
+        return played
 
     def _blend_ok(self, run: Run, blend: Blend) -> bool:
         step = 1.0 / (2 * STEP_FPS)
