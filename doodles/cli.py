@@ -238,8 +238,8 @@ def cmd_analyze(args: argparse.Namespace) -> int:
 def analyze_file(file: str, config: Config, live: bool = False) -> dict:
     """The analysis of one session file as JSON-ready data; Problem if it cannot be had.
     live: each motion also says when the live reading handed the right motion to the
-    character (committed_at: a likely move's time when it turned out right, else the
-    switch's, doodles/pipeline.py)."""
+    character (committed_at: a likely move's time when it turned out right or grew into
+    it, else the switch's, doodles/pipeline.py)."""
     session = read_session(file)
     try:
         scene = scene_for(session.level, session.character, config)

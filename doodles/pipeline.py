@@ -34,7 +34,8 @@ class Analysis:
     motions: tuple[Motion, ...]
     # per motion: the pen time (its stroke's own clock, s) at which the live reading handed
     # the right motion to the character (issue 14: the likely move's time when it turned
-    # out right, else the switch's), when asked for (analyze(..., live=True))
+    # out right, or when the first version of a line that grew into it was, else the
+    # switch's), when asked for (analyze(..., live=True))
     committed_at: tuple[float | None, ...] = ()
 
     def to_json(self) -> dict:
@@ -64,12 +65,18 @@ LIKELY_AFTER_S = 0.15
 # climb of a stiff step, a stomp or a jump read as a line, the first turn of a loop)
 LIKELY_GROUND_PX = 12.0
 # The pen resting or dragging on the ground after a doodle closes no rough segment, so the
-# doodle's last piece stays open: with the pen on the ground the likely reading also
-# closes the open segment, at its lowest point once that has been the lowest for
-# LIKELY_AFTER_S (a fall: where the pen's next turn up would close it), or where the pen
-# is once it has rested there that long (a shuffle's step before a pause); not before (no
-# move from it could be offered yet), and again only when that point changes, for an open
-# segment of at most LIKELY_OPEN_SAMPLES resampled samples (its cost: that length, once).
+# doodle's last piece stays open, and a line along the ground closes only at the pen's
+# next turn up (issue 14: most of the latency tail). So the likely reading also closes the
+# open segment (StrokeReader._open_to): where the pen is once it has rested there for
+# LIKELY_AFTER_S (a shuffle's step before a pause; a pen held still may send no points,
+# StrokeReader.wait); where the pen is, every corner arm (corner_d_max_px) of path, once
+# the open segment has gone a corner arm along the ground (a line: its end is the corner
+# where the pen rises into the next doodle, seen once that corner's arms are drawn, so
+# reading more often finds nothing new; a doodle ending where it was cut is not offered,
+# the pen is still on it); else at a fall's lowest point once that has been the lowest
+# for LIKELY_AFTER_S (where the pen's next turn up would close it). Each again only when
+# that point changes, for an open segment of at most LIKELY_OPEN_SAMPLES resampled
+# samples (its cost: that length, once per corner arm of path at most).
 LIKELY_OPEN_SAMPLES = 600
 # The app asks the reader every frame whether a pen that sends no points has rested long
 # enough (StrokeReader.wait); commit_times does the same between points, at the app's
@@ -143,10 +150,13 @@ class StrokeReader:
     moonwalk's line that can no longer come.
 
     While the certain reading waits, the likely one (LIKELY_AFTER_S) hands the character
-    the move it most probably is; the certain motion then either is that move (nothing
-    changes) or replaces it (a Switch). `motions` are the certain motions (the batch
-    reading's), `handed` what the character holds of this stroke now, `committed_at` for
-    each certain motion the pen time at which the right one was handed over."""
+    the move it most probably is; the certain motion (or a newer likely one) then either is
+    that move (nothing changes), is that move drawn further (a line read longer: a Growth,
+    the character goes on with it) or replaces it (a Switch). `motions` are the certain
+    motions (the batch reading's), `handed` what the character holds of this stroke now,
+    `committed_at` for each certain motion the pen time at which its move was handed over
+    (the right one, or the first version of a line that grew into it), `exact_at` when
+    that exact motion was."""
 
     def __init__(self, index: int, state: ParseState, config: Config,
                  likely_after_s: float | None = LIKELY_AFTER_S) -> None:
@@ -209,9 +219,9 @@ class StrokeReader:
         so the likely reading may hand over the move its rest ends. Only likely moves come
         of this (the certain reading is the points'); nothing is kept."""
         out = Handed()
+        builder = getattr(self.analyzer, "builder", None)
         if (self.likely_after_s is None or not self.points or not t > self.points[-1][2]
-                or getattr(self.analyzer, "builder", None) is None
-                or self.analyzer.builder.done):
+                or builder is None or builder.done):
             return out
         now = (self._start or 0.0) + copy.copy(self._clock)(t)   # (the clock unmoved)
         self._offer(out, t, now)
@@ -343,9 +353,9 @@ class StrokeReader:
         return self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
 
     def _likely_gestures(self, t: float) -> list[Gesture]:
-        """The analyser's likely reading: read again when a rough segment closes or a
-        gesture is committed, and, with the pen on the ground, with the open segment closed
-        at its low point or where the pen rests (LIKELY_OPEN_SAMPLES)."""
+        """The analyser's likely reading at pen time t: read again when a rough segment
+        closes or a gesture is committed, and with the open segment closed where _open_to
+        says (LIKELY_OPEN_SAMPLES)."""
         analyzer = self.analyzer
         reading = getattr(analyzer, "likely", None)
         if reading is None:
@@ -378,12 +388,12 @@ class StrokeReader:
     def _open_to(self, x: float, y: float, t: float, wait: float) -> tuple[int | None, bool]:
         """Where the likely reading closes the pen's open rough segment (None: it does
         not), and whether that cuts off a doodle the pen is still drawing: resting on the
-        ground, where the pen is; falling to the ground, at the fall's low point; after a
-        line along the ground (the open segment on the ground for a corner arm's length,
-        and the pen a line's length past any low point), where the pen is, every corner
-        arm's length of path (a corner is seen once its arms are drawn: reading more
-        often finds none), whether the pen still drags or rises into the next doodle (the
-        line's end is the corner there)."""
+        ground, where the pen is; after a line along the ground (the open segment on the
+        ground for a corner arm's length), where the pen is, every corner arm's length of
+        path (a corner is seen once its arms are drawn: reading more often finds none),
+        whether the pen still drags or rises into the next doodle (the line's end is the
+        corner there); else, falling to the ground, at the fall's low point."""
+        assert isinstance(self.analyzer, RulesAnalyzer)   # (the one with a likely reading)
         builder = self.analyzer.builder
         track, rough = builder.track, builder.rough
         last = len(track) - 1
@@ -402,6 +412,7 @@ class StrokeReader:
     def _ground_since(self, start: int) -> tuple[int, int] | None:
         """The first and last samples from `start` on within LIKELY_GROUND_PX of the
         ground (None: none), kept up to date sample by sample (O(1) a sample)."""
+        assert isinstance(self.analyzer, RulesAnalyzer)
         track = self.analyzer.builder.track
         if self._ground_from != start:
             self._ground_from, self._ground_seen, self._ground = start, start, None

@@ -458,11 +458,11 @@ class DrawScreen(Screen):
     # --- stepping -------------------------------------------------------------------------
     def update(self, dt: float) -> None:
         replaying = self.mode == PLAYING
+        if self.player is None and isinstance(self.work, Stage):
+            for name in list(self.work.pointers):    # pens held still send nothing: ask
+                self.work.pen_wait(self.work.session_time(self.app.now), name)
         if self.player is not None:
             self.player.update(self.stage, dt)
-        elif isinstance(self.work, Stage):      # pens held still send nothing: ask
-            for name in list(self.work.pointers):
-                self.work.pen_wait(self.work.session_time(self.app.now), name)
             if self.player.done and not self.stage.drawing_now:
                 self.player = None
                 if self.mode == PLAYING:
