@@ -6,6 +6,8 @@ step's last tenth holds the landed foot down)."""
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from doodles.motion.simulate import perform
@@ -35,3 +37,54 @@ def test_a_stiff_step_ends_with_both_feet_down(way, duration):
     # ... having been in the air: the swing foot went over the ground, clear of it
     swing = "l" if last.state.endswith("LEFT") else "r"
     assert max(_low(f, swing) for f in step) > 5.0
+
+
+HALT_PX = 0.5          # a swing foot moving less than this in a frame has halted ...
+MOVING_PX = 1.0        # ... between frames in which it moved at least this much before
+JUMP_PX = 3.0          # ... and this much after: it waited, then jumped to catch up
+
+
+def _swing_path_faults(frames, step_px: float) -> tuple[list, float]:
+    """In each swing foot's path (the frames it is in the air): the halts-then-jumps, and
+    the farthest it goes back against the step (px)."""
+    halts, back = [], 0.0
+    way = 1.0 if step_px > 0 else -1.0
+    for side in "lr":
+        path = [(f.t, side not in f.planted, f.joints[f"ankle_{side}"]) for f in frames
+                if f.motion == "stiff-walk"]
+        for k in range(2, len(path) - 1):
+            if not path[k][1]:
+                continue
+            before, now, after = (math.dist(path[j][2], path[j - 1][2]) for j in (k - 1, k, k + 1))
+            if now < HALT_PX and before >= MOVING_PX and after > JUMP_PX:
+                halts.append((round(path[k][0], 3), side, round(before, 2), round(now, 2),
+                              round(after, 2)))
+        furthest = None
+        for _, up, ankle in path:
+            if not up:
+                furthest = None
+                continue
+            x = ankle[0] * way
+            furthest = x if furthest is None else max(furthest, x)
+            back = max(back, furthest - x)
+    return halts, back
+
+
+@pytest.mark.parametrize("step_px,duration,lift", [
+    (-90, 0.8, 15), (-90, 1.0, 30), (-90, 1.0, 45), (-120, 0.6, 45), (-60, 0.6, 30),
+    (-120, 1.2, 30)])
+def test_a_backward_stiff_step_sets_its_foot_down_without_halting(step_px, duration, lift):
+    """Stepping backwards the straight swing leg holds the foot lower than the arc (its
+    knee gives at most behaviours.STIFF_GIVE); at the end of the swing the foot used to
+    reach back past where it lands (up to 7 px), come forward onto it, halt a frame and
+    then drop 4-7 px as the arc's own late descent caught it up (issue 16: 0.53 -> 0.55 s
+    in a 90 px step). The leg now lengthens onto the landing over the swing's end and the
+    foot goes where the arc has it along the ground: no halt-then-jump, and it comes back
+    against the step at most 2 px onto its landing (it was 6.6-10 px; what is left is the
+    low foot held over where it lands, contact.hold_low_feet, as it settles)."""
+    specs = [("stiff-walk", 600 + k * step_px, 600 + (k + 1) * step_px, lift, duration)
+             for k in range(3)]
+    frames, _ = perform(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
+    halts, back = _swing_path_faults(frames, step_px)
+    assert halts == []
+    assert back <= 2.0

@@ -42,6 +42,8 @@ STIFF_CLEAR_LEG = 0.07       # no more than keeps its foot this share of the leg
                              # ground (the foot-skate's 5 cm is 0.056 of a 90 cm leg) ...
 STIFF_SET_DOWN = 6.0         # ... until over where it lands: it comes down this many px
                              # for each px it still goes along the ground
+STIFF_SET_FROM = 0.35        # over this last share of the swing its give goes to what
+                             # reaches the landing (_stiff_set_length)
 CATCH_ARC = 0.33             # a foot coming down from the air rises a third of its way,
 CATCH_ARC_LEG = 0.2          # at most this share of the leg, but a step of more than
 STEP_CLEAR_MIN_PX = 2.0      # this many px lifts the foot at least this share of the leg
@@ -333,9 +335,14 @@ def stiff_legs(ctx: Ctx, draft: Draft) -> None:
         dist = math.hypot(wx - x, wy - y) or 1.0
         # straight, or nearly: a swing foot the arc lifts keeps most of that lift (the knee
         # gives at most STIFF_GIVE of the leg) rather than being pushed back to the ground
-        # at full reach, where it scuffed (issue 16)
-        length = min(reach, max(dist, (1.0 - STIFF_GIVE) * reach))
-        ray = (x + (wx - x) * length / dist, y + (wy - y) * length / dist)
+        # at full reach, where it scuffed (issue 16); over the end of the swing that give
+        # goes to what the leg needs to reach where the foot lands (_stiff_set_length)
+        length = min(reach, max(dist, _stiff_set_length(ctx, x, y, reach)))
+        # the foot where the arc has it along the ground, the leg's length setting only its
+        # height: along the ray from the hip to the arc's foot it went out past the arc
+        # (stepping back it reached 7 px past where it lands and came forward onto it)
+        reach_dx = min(max(wx - x, -0.99 * length), 0.99 * length)
+        ray = (x + reach_dx, y - math.sqrt(length * length - reach_dx * reach_dx))
         # the ray moves the foot swing_arc held: a foot still low is held again
         # (contact.hold_low_feet) and kept on the straight leg's circle, so it rises as the
         # hips pass rather than being carried along the ground (a toe 5-6 px up went
@@ -350,6 +357,22 @@ def stiff_legs(ctx: Ctx, draft: Draft) -> None:
         dx = min(max(dx, -0.99 * length), 0.99 * length)
         ray = (x + dx, y - math.sqrt(length * length - dx * dx))
         draft.targets[run.swing] = _lift_clear(ctx, draft, run.swing, ray)
+
+
+def _stiff_set_length(ctx: Ctx, hip_x: float, hip_y: float, reach: float) -> float:
+    """The shortest the stiff walk's swing leg is: (1 - STIFF_GIVE) of its reach, going
+    over the last STIFF_SET_FROM of the swing's progress to the length from the hips to
+    where the foot lands, so the leg lengthens (or gives) onto its landing as the foot
+    comes down. With the give kept to the end, the foot, lowered by the straight leg,
+    waited for the arc's own descent to catch it up and then dropped with it: the
+    backward stiff walk's foot halted a frame and moved 4-7 px (issue 16)."""
+    arc = ctx.run.arc
+    give = (1.0 - STIFF_GIVE) * reach
+    w = smoothstep((arc.progress(ctx.t) - (1.0 - STIFF_SET_FROM)) / STIFF_SET_FROM)
+    if w <= 0.0:
+        return give
+    land = min(reach, math.hypot(arc.end[0] - hip_x, arc.end[1] - hip_y))
+    return give + (land - give) * w
 
 
 def _stiff_clear_length(ctx: Ctx, draft: Draft, ankle_x: float, hip_y: float, dx: float,

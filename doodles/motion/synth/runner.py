@@ -28,7 +28,6 @@ from doodles.motion.synth.fsm import ControllerRun
 from doodles.motion.synth.governor import (
     LITERAL,
     TRIAL_HZ,
-    Moves,
     Stretch,
     first_guess,
     settled,
