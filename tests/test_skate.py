@@ -145,6 +145,21 @@ def planted_slip(frames) -> tuple[float, float]:
     return up, slip
 
 
+def test_a_heel_coming_down_turns_as_fast_as_it_may_go_up():
+    """behaviours.HEEL_DOWN was 0.75 (a heel came down at 3/4 of the speed it may go up) for
+    a toe at the leg's full reach, which hovered and drifted while the heel came down;
+    contact.keep_planted now keeps planted feet within reach, and the slower heel left
+    the tiptoe-stomp-walk chain tuning 135 drawn leftwards with a planted foot slipping
+    0.13 px in a frame as it rolled down (0.05 at 1.0, over 118 raised-heel chains of
+    the corpus at most 0.07, and no skate either way)."""
+    session = load_session("tests/corpus/tuning/135_walk-styles_left_0.json")
+    motions = analyze(session.strokes, SCENE).motions
+    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    up, slip = planted_slip(frames)
+    assert up <= PLANTED_TOL_PX and slip <= PLANTED_TOL_PX, (up, slip)
+    assert skate_frames(frames) == []
+
+
 @pytest.mark.parametrize("way", ["right", "left"])
 @pytest.mark.parametrize("name", sorted(OUT_OF_REACH))
 def test_a_planted_foot_out_of_reach_is_drawn_where_it_is_planted(name, way):

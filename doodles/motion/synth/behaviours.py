@@ -34,9 +34,11 @@ HEEL_SLIDE_LEG_S = 0.4 / 0.9  # a heel turning up about its planted toe moves al
                              # under the foot-skate bound 0.5) while it is low ...
 HEEL_CATCH = 4.0             # ... and then this many times as fast, catching the keyframe up
 HEEL_GRID_S = 1.0 / 240.0    # the keyed heel followed at this step
-HEEL_DOWN = 0.75             # a heel coming down turns at this share of that speed: its toe,
-                             # at the leg's full reach, may hover and drift 0.5 px a frame
-                             # (a tiptoe's contact into a walk, heldout 136: 0.59 m/s)
+HEEL_DOWN = 1.0              # a heel coming down turns at this share of that speed (0.75
+                             # was for a toe at the leg's full reach hovering and drifting
+                             # 0.5 px a frame, heldout 136; contact.keep_planted now keeps
+                             # planted feet within reach, and at 1.0 the worst planted slip
+                             # over 118 raised-heel chains is 0.07 px a frame, 0.13 at 0.75)
 STIFF_GIVE = 0.04            # a stiff walk's swing leg shortens by at most this share, and
 STIFF_CLEAR_LEG = 0.07       # no more than keeps its foot this share of the leg above the
                              # ground (the foot-skate's 5 cm is 0.056 of a 90 cm leg) ...
