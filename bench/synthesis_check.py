@@ -28,7 +28,8 @@ Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
 - clearance: (config.yaml motion.jump_apex: feet, issue 16) at a jump's top (the frame
              its CoM peaks) the body's lowest point is within 3 px of the drawn apex (in
              thesis mode, jump_apex: com, this is the `apex` check instead)
-- over:      (issue 16, review 5 F4) a hop, skip or jump clears its doodle's drawn top along
+- over:      (issue 16, review 5 F4) a hop or skip (an airborne move a hat starts, not
+             spinning) clears its doodle's drawn top along
              its length, not at one point: over the frames in the air (no foot planted), no
              joint whose x lies within the middle half of the top (the points drawn within
              8 px of its highest, the first doodle's: a skip's hat), and farther than a
@@ -119,7 +120,11 @@ SPLITS = ("tuning", "stress", "heldout", "sessions")
 LEG_CM, SKATE_CM, SKATE_M_S = 90.0, 5.0, 0.5      # foot skate: leg = 90 cm, below 5 cm, > 0.5 m/s
 CLEARANCE_PX, REST_S, REST_PX = 3.0, 1.0, 2.0
 OVER_PX, TOP_BAND_PX, OVER_FIGURE_PX = 3.0, 8.0, 10.0   # the `over` check (its docstring)
-OVER_KINDS = tuple(k for k in AIRBORNE if k in JUMPS or k == "skip")   # not the spins (F3)
+# the `over` check's motions: the airborne ones a hat starts (hop, skip), not the spins (a
+# cartwheel: review 5 F3)
+OVER_KINDS = frozenset(spec.motion for spec in default_controllers().values()
+                       if spec.motion in AIRBORNE and "flip" not in spec.tags
+                       and any(t.pattern[:1] == ("hat",) for t in spec.triggers))
 FEET_CLEAR_APEX = default_config().motion.jump_apex == "feet"
 
 
