@@ -48,7 +48,7 @@ STEP_CLEAR_MIN_PX = 2.0      # this many px lifts the foot at least this share o
 STEP_CLEAR_LEG = 0.17        # (above contact.py's hold band: it goes across clear of the ground)
 TUCK_FOLD_LEG = 0.3          # a tucked leg folds no closer than this share of the leg, hip
                              # to ankle (the knee bent about 145 degrees)
-TUCK_LEG_S = 0.12            # ... and is pulled up by at most one leg in this long after
+TUCK_LEG_S = 0.15            # ... and is pulled up by at most one leg in this long after
                              # take-off, and let down as fast before touch-down
 TUCK_CORNER_SLOPE = 1.0      # outside the drawn top the floor falls away this steeply (px a px)
 TUCK_FITS = 3                # the hips moved this many times to keep the CoM on its parabola
@@ -310,7 +310,7 @@ def _tuck_feet(ctx: Ctx, draft: Draft, rooms: dict[str, float], fl: Any) -> None
             top = hy - math.sqrt(max(fold * fold - dx * dx, 0.0))   # as high as it folds
             targets[side] = (ankle[0], min(ankle[1] + lift, max(top, ankle[1])))
         draft.targets.update(targets)
-        mine = set(targets)
+        mine = draft.tucked = set(targets)
         if not targets or fl is None:
             return
         com = fl.com_at(ctx.t)
