@@ -21,6 +21,18 @@ signed along the travel (+: the way the doodle goes), px per 60 fps frame:
 - drop px:    how far the body still travels after touch-down (the landing's stopping
               distance)
 
+and vertically (the CoM's fall, px per 60 fps frame, y down; --vertical prints these; the
+definitions of /tmp/review20's vert.py, the fifth outside review's F2):
+
+- v kept1:    the fall speed in the first frame after the touch-down frame (the first in
+              the landing state) as a share of the speed in the touch-down frame (1: keeps
+              falling as fast; 0: stops dead)
+- sink px:    how far the CoM goes on down after the touch-down frame, to its lowest
+- stop frames: frames after the touch-down frame until the fall is below STOP_SHARE of
+              its speed in the touch-down frame (the give's length)
+- fold:       the least height of the hips over the ankles in the landing, a share of the
+              leg (the legs' reach: how deep the knees give)
+
 per motion kind and direction: how many, the worst (max) and the median. --before REV
 runs the same check on the synthesis of git revision REV (its doodles/ package, exported
 with `git archive` into a temporary folder) on the same data, in the same run, and prints
@@ -53,6 +65,8 @@ elif str(ROOT) not in sys.path:
 
 import numpy as np  # noqa: E402
 
+STOP_SHARE = 0.1              # a fall this much slower than at touch-down has stopped
+FALLING_PX = 2.0              # landings falling slower than this a frame have no vertical figures
 BACK_PX = 1.0                  # a landing going back more than this in all is counted
 TAKEOFF_BACK_PX = 5.0          # a take-off's wind-up going back more than this is counted
 HAND = [                       # (kind, x0, x1, apex height, seconds, loops): both ways
@@ -123,8 +137,36 @@ def measure(motions, frames, timings) -> list[dict]:
                 "kept2": float(v[1] / v_in) if abs(v_in) > 0.5 and v.size > 1 else None,
                 "drop_px": float(along.max() - along[0]),
                 "v_in": float(v_in)}
+        row["vert"] = _vertical(frames, k, end)
         rows.append(row)
     return rows
+
+
+def _vertical(frames, k: int, end: int) -> dict | None:
+    """The vertical figures of a landing whose touch-down frame is k (see the module doc);
+    None if it was falling slower than FALLING_PX a frame (a flip coming out of its tuck)."""
+    y = np.array([f.com[1] for f in frames[k - 1:end + 1]])
+    v = np.diff(y)                           # v[0]: the touch-down frame's fall
+    if v.size < 2 or v[0] <= FALLING_PX:
+        return None
+    slow = np.flatnonzero(v[1:] < STOP_SHARE * v[0])
+    fold = min(_fold(f) for f in frames[k:end + 1])
+    return {"kept1": float(v[1] / v[0]), "v_in": float(v[0]),
+            "sink_px": float(y[1:].max() - y[1]),
+            "stop_frames": int(slow[0] + 1) if slow.size else int(v.size - 1),
+            "fold": float(fold)}
+
+
+def _fold(frame) -> float:
+    """The hips' height over the higher ankle, a share of that leg (its bones' lengths)."""
+    j = {n: np.asarray(frame.joints[n], float) for n in ("pelvis", "knee_l", "ankle_l",
+                                                         "knee_r", "ankle_r")}
+    out = []
+    for s in "lr":
+        leg = (np.linalg.norm(j[f"knee_{s}"] - j["pelvis"])
+               + np.linalg.norm(j[f"ankle_{s}"] - j[f"knee_{s}"]))
+        out.append((j[f"ankle_{s}"][1] - j["pelvis"][1]) / max(leg, 1e-9))
+    return float(min(out))
 
 
 def measure_takeoff(motions, frames, timings) -> list[dict]:
@@ -241,6 +283,15 @@ def summary(rows: list[dict]) -> dict:
                 "kept1": _median([r[what]["kept1"] for r in rs]),
                 "kept2": _median([r[what]["kept2"] for r in rs]),
                 "drop_px": float(np.median([r[what]["drop_px"] for r in rs]))}
+        vs = [r["vert"] for r in rs if r.get("vert")]
+        if vs:
+            worst = min(range(len(vs)), key=lambda n: vs[n]["kept1"])
+            fig["vert"] = {"n": len(vs),
+                           **{f"{w}_{how}": float(f([v[w] for v in vs]))
+                              for w in ("kept1", "sink_px", "stop_frames", "fold", "v_in")
+                              for how, f in (("median", np.median), ("min", np.min),
+                                             ("max", np.max))},
+                           "worst": [r for r in rs if r.get("vert")][worst]["where"]}
         out[key] = fig
     return out
 
@@ -286,6 +337,21 @@ def print_table(title: str, fig: dict) -> None:
               f"{_fmt(p['kept1'])}, {_fmt(p['kept2'])}")
 
 
+def print_vertical(title: str, fig: dict) -> None:
+    print(title)
+    print(f"  {'motion dir':18s} {'n':>4s} | {'fall px/fr: med':>15s} {'max':>5s} | "
+          f"{'v kept1: med':>12s} {'min':>5s} | {'sink px: med':>12s} {'min':>5s} "
+          f"{'max':>5s} | {'stop fr: med':>12s} {'min':>4s} | {'fold: min':>9s} | worst kept1")
+    for key, f in fig.items():
+        v = f.get("vert")
+        if not v:
+            continue
+        print(f"  {key:18s} {v['n']:4d} | {v['v_in_median']:15.1f} {v['v_in_max']:5.1f} | "
+              f"{v['kept1_median']:12.2f} {v['kept1_min']:5.2f} | {v['sink_px_median']:12.1f} "
+              f"{v['sink_px_min']:5.1f} {v['sink_px_max']:5.1f} | {v['stop_frames_median']:12.1f}"
+              f" {v['stop_frames_min']:4.0f} | {v['fold_min']:9.2f} | {v['worst']}")
+
+
 def before(rev: str, args) -> dict:
     """The same check on revision `rev`'s synthesis (its doodles/ and bench/), same data."""
     with tempfile.TemporaryDirectory(prefix="landing-before-") as tmp:
@@ -311,11 +377,15 @@ def main() -> None:
     parser.add_argument("--worst", type=int, default=0, help="list the N worst landings")
     parser.add_argument("--takeoff", action="store_true",
                         help="the take-offs instead: how far the wind-up goes against the travel")
+    parser.add_argument("--vertical", action="store_true",
+                        help="the landings' vertical figures (the fall's give) instead")
     parser.add_argument("--json", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--root", help=argparse.SUPPRESS)
     args = parser.parse_args()
     rows, errors = corpus_rows(args.split, args.hand, args.takeoff)
     summarise, table = (summary_takeoff, print_takeoff) if args.takeoff else (summary, print_table)
+    if args.vertical and not args.takeoff:
+        table = print_vertical
     if args.json:
         print(json.dumps({"summary": summarise(rows), "errors": errors}))
         return

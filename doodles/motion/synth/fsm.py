@@ -53,9 +53,11 @@ MAX_DURATION_S = 120.0       # ...and one "drawn" longer (only a caller that ski
 EVENT_BISECTIONS = 10        # an event is timed to 1/1024 of its state's length
 SEAM_BLEND_S = 0.12          # the hips ease from the last motion into this one over this long
 # after touch-down the hips keep the contact's fall and absorb it (_carried; thesis A.1
-# LANDING; issue 16: no stop dead)
-LANDING_STOP_S = 0.03        # the fall slows by e every this long,
-LANDING_CARRY_LEG = 0.15     # the hips going on at most this share of the leg below the keys
+# LANDING; issue 16: no stop dead, along the ground nor down)
+LANDING_STOP_S = 0.035       # the fall slows by e every this long (62 % kept a 60 fps frame),
+LANDING_STOP_BY = 3.0        # ... or sooner, so that this many of them pass by the motion's end
+LANDING_CARRY_LEG = 0.4      # the hips going on at most this share of the leg below the keys
+LANDING_FOLD_LEG = 0.45      # ... and never lower than this share of the leg over the ankles
 LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the CoM on its way
 LANDING_FIT_PX = 0.05        # ... until it is this close
 WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
@@ -471,9 +473,16 @@ class ControllerRun:
         h = 1e-3
         a, b = self.flight.com_at(t_c - h), self.flight.com_at(t_c)
         fall = (b[1] - a[1]) / h                     # its speed at contact (px/s)
+        # the time the fall takes to slow is the same however fast it comes (a deeper give
+        # for a faster fall, up to the legs' reach): stopping within the reach by slowing
+        # sooner stopped a 33 px a frame stomp dead in 8 ms (review 5, F2: it kept 0.14-0.4
+        # of its fall in the first frame on the ground); a landing drawn too short for it
+        # slows sooner, so that the knees have given by the motion's end (the next move or
+        # the recovery rises from there)
+        stop = min(LANDING_STOP_S, (self.duration_s - t_c) / LANDING_STOP_BY)
         deep = LANDING_CARRY_LEG * self.skeleton.leg_length(self.support)
-        depth = max(-deep, min(deep, fall * LANDING_STOP_S))
-        return depth, depth / fall if abs(fall) > 1e-9 else LANDING_STOP_S
+        depth = max(-deep, min(deep, fall * stop))
+        return depth, max(stop, 1e-6)
 
     def _carried(self, t: float, draft: Draft, share: float = 1.0) -> tuple[float, float]:
         """The hips after touch-down: where the behaviours put them, plus the flight's
@@ -503,6 +512,10 @@ class ControllerRun:
             # dropped 15-17 px in a frame (issue 16: a hop's, a leftwards leap's catch)
             caught = draft.guided.get(side)
             dy = held + (dy - held) * (smoothstep(caught[4]) if caught is not None else 0.0)
+        if dy < 0.0 and draft.targets:       # the knees give no deeper than the legs fold
+            low = max(y for _, y in draft.targets.values()) \
+                + LANDING_FOLD_LEG * self.skeleton.leg_length(self.support)
+            dy = min(0.0, max(dy, low - draft.root[1]))
         return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
 
     def _free_foot_room(self, draft: Draft, side: str) -> float:
