@@ -135,38 +135,44 @@ hop_back_landing: {base: hop_landing, pelvis: -6, head: -4, upper_arm_l: 40, upp
                    # hips over the heel, the free foot up clear of the ground as it crouches,
                    # under the hips (as forwards: it only steps down in FOLLOWTHROUGH)
 
-# angry (thesis Figure 6.3; issue 16: it read as a happy jump): the head down, fists
-# pulled up to the chest on the way up (not arms flung up), then arms driven down and
-# forward, legs stamped straight down and the feet slammed flat, the body dropping low
-jumpstomp_anticipate: {base: jump_anticipate, head: -5, upper_arm_l: 30, upper_arm_r: 30,
+# angry (thesis Figure 6.3; issue 16: it read as a happy jump): the head down, glaring,
+# from the wind-up on, fists pulled up to the chest on the way up (not arms flung up),
+# then, coming down, the arms driven down hard, straight, the fists by the hips, the
+# trunk hunched and both legs stamped straight down together, the feet slammed flat, the
+# body dropping low (review 5 F5: the arms came down to hang half forward, 40 degrees,
+# and stayed there limp in the crouch, the head as the jump's: it read as a big jump)
+jumpstomp_anticipate: {base: jump_anticipate, head: 12, upper_arm_l: 30, upper_arm_r: 30,
                        lower_arm_l: 110, lower_arm_r: 110}
-jumpstomp_launch: {base: jump_launch, head: 10, upper_arm_l: 70, upper_arm_r: 70, lower_arm_l: 120,
+jumpstomp_launch: {base: jump_launch, head: 18, upper_arm_l: 70, upper_arm_r: 70, lower_arm_l: 120,
                    lower_arm_r: 120}
-jumpstomp_ascent: {pelvis: 12, head: 15, upper_arm_l: 60, upper_arm_r: 60, lower_arm_l: 125,
+jumpstomp_ascent: {pelvis: 12, head: 20, upper_arm_l: 60, upper_arm_r: 60, lower_arm_l: 125,
                    lower_arm_r: 125, thigh_l: 105, thigh_r: 105, shin_l: 120, shin_r: 120}
-jumpstomp_descent: {pelvis: 15, head: 15, upper_arm_l: 40, upper_arm_r: 40, lower_arm_l: 15,
-                    lower_arm_r: 15, thigh_l: 10, thigh_r: 10, shin_l: 5, shin_r: 5, heel_l: 0, heel_r: 0}
-jumpstomp_landing: {pelvis: 30, belly: 6, head: 15, upper_arm_l: 35, upper_arm_r: 35, lower_arm_l: 10,
-                    lower_arm_r: 10, thigh_l: 85, thigh_r: 85, shin_l: 100, shin_r: 100, heel_l: 0,
-                    heel_r: 0}
+jumpstomp_descent: {pelvis: 15, chest: 8, head: 28, upper_arm_l: -4, upper_arm_r: -4, lower_arm_l: 4,
+                    lower_arm_r: 4, thigh_l: 6, thigh_r: 6, shin_l: 2, shin_r: 2, heel_l: 0, heel_r: 0}
+jumpstomp_landing: {pelvis: 30, belly: 6, chest: 8, head: 28, upper_arm_l: 18, upper_arm_r: 18,
+                    lower_arm_l: 4, lower_arm_r: 4, thigh_l: 85, thigh_r: 85, shin_l: 100,
+                    shin_r: 100, heel_l: 0, heel_r: 0}
 # ... jump-stomping backwards (issue 16: the forward lean, 25-27 degrees away from the
-# travel): still angry (head down, fists to the chest, legs stamped straight down), the
-# wind-up sitting back and the push-off leaning into the travel (see jump_back_launch)
-jumpstomp_back_anticipate: {base: jump_back_anticipate, head: 2, upper_arm_l: 30, upper_arm_r: 30,
+# travel): still angry (head down, fists to the chest, arms driven down, legs stamped
+# straight down), the wind-up sitting back and the push-off leaning into the travel (see
+# jump_back_launch)
+jumpstomp_back_anticipate: {base: jump_back_anticipate, head: 14, upper_arm_l: 30, upper_arm_r: 30,
                             lower_arm_l: 110, lower_arm_r: 110}
-jumpstomp_back_launch: {base: jump_back_launch, head: 10, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 120,
+jumpstomp_back_launch: {base: jump_back_launch, head: 18, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 120,
                         lower_arm_r: 120}
-jumpstomp_back_ascent: {pelvis: -6, head: 15, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 125,
+jumpstomp_back_ascent: {pelvis: -6, head: 20, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 125,
                         lower_arm_r: 125, thigh_l: 94, thigh_r: 94, shin_l: 120, shin_r: 120}
-jumpstomp_back_descent: {pelvis: -4, head: 15, upper_arm_l: 10, upper_arm_r: 10, lower_arm_l: 15,
-                         lower_arm_r: 15, thigh_l: 4, thigh_r: 4, shin_l: 5, shin_r: 5, heel_l: 0, heel_r: 0}
+jumpstomp_back_descent: {pelvis: -4, chest: 6, head: 28, upper_arm_l: -4, upper_arm_r: -4, lower_arm_l: 4,
+                         lower_arm_r: 4, thigh_l: 2, thigh_r: 2, shin_l: 2, shin_r: 2, heel_l: 0, heel_r: 0}
 # ... landing backwards the trunk stays over the heels (see jump_back_landing), still angry
-jumpstomp_back_landing: {base: jumpstomp_landing, pelvis: -6, belly: 0, head: 12, thigh_l: 50, thigh_r: 50}
-# ... held a beat, as the jump's (jump_landing_hold): the slam's weight stays down
-jumpstomp_landing_hold: {base: jumpstomp_landing, head: 8, upper_arm_l: 30, upper_arm_r: 30, lower_arm_l: 14,
-                         lower_arm_r: 14}
-jumpstomp_back_landing_hold: {base: jumpstomp_back_landing, head: 6, upper_arm_l: 30, upper_arm_r: 30,
-                              lower_arm_l: 14, lower_arm_r: 14}
+jumpstomp_back_landing: {base: jumpstomp_landing, pelvis: -6, belly: 0, chest: 6, head: 24, thigh_l: 50,
+                         thigh_r: 50, upper_arm_l: 6, upper_arm_r: 6}
+# ... held a beat, as the jump's (jump_landing_hold): the slam's weight stays down, the
+# fists still driven down
+jumpstomp_landing_hold: {base: jumpstomp_landing, head: 24, upper_arm_l: 20, upper_arm_r: 20,
+                         lower_arm_l: 8, lower_arm_r: 8}
+jumpstomp_back_landing_hold: {base: jumpstomp_back_landing, head: 22, upper_arm_l: 8,
+                              upper_arm_r: 8, lower_arm_l: 8, lower_arm_r: 8}
 
 # --- flips (thesis A.2, [Muy1955]) ---
 flip_crouch: {base: jump_anticipate, upper_arm_l: -50, upper_arm_r: -50}
