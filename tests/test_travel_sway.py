@@ -41,3 +41,39 @@ def _stomps(x0: float, way: int):
                          ids=["shuffle-right", "shuffle-left", "stomp-right", "stomp-left"])
 def test_the_body_does_not_rock_back_against_its_travel(motions):
     assert _most_back(motions) <= 0.05 * LEG
+
+
+STAMP_BACK_PX = 0.5      # after a stamp, over still feet, the CoM goes back at most this far
+LIFT_SHARE = 0.8         # ... and a stomp's foot rises at least this share of the drawn lift
+
+
+def _stamps(motions):
+    """Each stomp step's IMPACT..HOLD: (how far the CoM went back against the travel over
+    it, px), and the swing ankle's highest rise above the ground over the whole stroke."""
+    frames = run(motions, recover=True)
+    way = 1.0 if motions[-1].end[0] > motions[0].start[0] else -1.0
+    backs, spell = [], []
+    for f in frames + [None]:
+        if f is not None and (f.state or "").startswith(("IMPACT", "HOLD")):
+            spell.append(f.com[0] * way)
+            continue
+        if spell:
+            backs.append(max(max(spell[:k + 1]) - x for k, x in enumerate(spell)))
+            spell = []
+    ground = frames[0].joints["ankle_l"][1]                 # standing: both ankles level
+    rise = max(ground - min(f.joints["ankle_l"][1], f.joints["ankle_r"][1]) for f in frames)
+    return backs, rise
+
+
+@pytest.mark.parametrize("way", [1, -1], ids=["right", "left"])
+def test_a_stomp_stamps_and_settles_onto_the_foot(way):
+    """Review 5 F6: a stomp backwards (leftwards) kept its foot low, a walk's step back
+    (planning.BackArcPlan: these 40 px arcs lifted the ankle 27 px, tuning 015's 34 px arc
+    9 px), and in IMPACT/HOLD, its feet still, the CoM went 2.8 px forward, against the
+    travel, as the trunk bowed and the arms swung forward (rightwards: 0.2 px, 41 px).
+    Now it lifts the foot as drawn (thesis A.3: the arc's height), the knee up in front,
+    and the weight settles back onto the foot that stamped, either way."""
+    backs, rise = _stamps(_stomps(200 if way > 0 else 500, way))
+    assert len(backs) == 3
+    assert max(backs) <= STAMP_BACK_PX, backs
+    assert rise >= LIFT_SHARE * 40.0, rise

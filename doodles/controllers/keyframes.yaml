@@ -254,9 +254,13 @@ stomp_back_passing: {base: stomp_passing, pelvis: -8, belly: 2, head: 4, heel_l:
 stomp_back_up: {base: stomp_up, pelvis: -8, belly: 2, head: 4, heel_l: 30}
 stomp_back_contact: {base: stomp_contact, pelvis: -8, belly: 2, head: 4, heel_l: 12, heel_r: 0,
                      thigh_r: 16, shin_r: 22, upper_arm_l: 30, upper_arm_r: 10}
-stomp_back_impact: {base: stomp_impact, pelvis: -8, belly: 6, chest: 2, head: 6, thigh_r: 34, shin_r: 70,
-                    heel_r: 0, upper_arm_l: 25, upper_arm_r: 10}
-stomp_back_hold: {base: stomp_back_impact, head: 8}
+# ... and the weight settles back onto the foot that stamped: the drop bends the support
+# knee (its shin and thigh go forward), so the trunk leans back a little more and the arms
+# are driven down rather than forward, the head still bowed (review 5 F6: bowing the belly
+# and swinging the arms forward over still feet drew the CoM 2-3 px back against the travel)
+stomp_back_impact: {base: stomp_impact, pelvis: -14, belly: 2, chest: 0, head: 12, thigh_r: 34, shin_r: 70,
+                    heel_r: 0, upper_arm_l: -6, upper_arm_r: -10}
+stomp_back_hold: {base: stomp_back_impact, pelvis: -15, head: 14}
 
 stiff_down: {pelvis: 0, upper_arm_l: 40, upper_arm_r: -40, thigh_r: 15, thigh_l: -15, heel_l: 8}
 stiff_passing: {pelvis: 0, upper_arm_l: 5, upper_arm_r: -5, heel_r: 35}

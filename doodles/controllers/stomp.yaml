@@ -16,6 +16,10 @@ sample:
 params:
   lift_scale: 1.0            # thesis A.3: the arc's height is how high the foot lifts ...
   lift_cap_leg_ratio: 0.45   # ... up to this share of the leg length
+  back_lift_front_u: 0.4     # stomping backwards the knee is hauled up in front too: the
+                             # foot at its top this far through the swing, still in front,
+                             # then driven down and back (planning.plan_arc; review 5 F6: a
+                             # walk's step back, low under the body, hardly lifted the knee)
 # heavy (issue 16: it read as a brisk march, then squatted before its first lift): the
 # body rises as the knee is hauled up high (DOWN, PASSING, UP), the foot is slammed down
 # (CONTACT, where the arc ends) and the body drops into the footfall (IMPACT: the knees

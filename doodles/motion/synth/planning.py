@@ -300,6 +300,13 @@ def plan_arc(run: ControllerRun, i: int, pose: Pose) -> ArcPlan:
     apex_u = min(0.85, max(0.15, apex_u))
     start = tuple(pose.joint(f"ankle_{side}"))
     pitches = (float(pose.key[LINK[f"heel_{side}"]]), float(run.kfs[last][LINK[f"heel_{side}"]]))
+    lift_front = run.param("back_lift_front_u", 0.0)
+    if run.dir < 0 and lift_front > 0.0:
+        # a stomp backwards still stamps (review 5 F6): the knee hauled up in front first,
+        # the foot at its top lift_front through the swing, then driven down and back to
+        # land behind (the knee out in front is the point here, not a walk's fault)
+        return ArcPlan(run.bounds[i][0], run.bounds[last][1], start, land, site, height,
+                       lift_front, *pitches)
     if run.dir < 0:               # stepping backwards: the foot reaches back
         # going back with its lower point just clear of the ground (above contact.py's hold
         # band, so it is not held in front and lifted there), flat under the body, its
