@@ -30,7 +30,7 @@ definitions of /tmp/review20's vert.py, the fifth outside review's F2):
 - sink px:    how far the CoM goes on down after the touch-down frame, to its lowest
 - stop frames: frames after the touch-down frame until the fall is below STOP_SHARE of
               its speed in the touch-down frame (the give's length)
-- fold:       the least height of the hips over the ankles in the landing, a share of the
+- fold:       the least height of the hips over a planted ankle in the landing, a share of the
               leg (the legs' reach: how deep the knees give)
 
 per motion kind and direction: how many, the worst (max) and the median. --before REV
@@ -158,11 +158,12 @@ def _vertical(frames, k: int, end: int) -> dict | None:
 
 
 def _fold(frame) -> float:
-    """The hips' height over the higher ankle, a share of that leg (its bones' lengths)."""
+    """The hips' height over the ankle of a planted foot (the higher one), a share of that
+    leg (its bones' lengths); a foot swinging through folds its own leg as it comes."""
     j = {n: np.asarray(frame.joints[n], float) for n in ("pelvis", "knee_l", "ankle_l",
                                                          "knee_r", "ankle_r")}
     out = []
-    for s in "lr":
+    for s in (frame.planted or "lr"):
         leg = (np.linalg.norm(j[f"knee_{s}"] - j["pelvis"])
                + np.linalg.norm(j[f"ankle_{s}"] - j[f"knee_{s}"]))
         out.append((j[f"ankle_{s}"][1] - j["pelvis"][1]) / max(leg, 1e-9))

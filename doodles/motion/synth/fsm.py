@@ -504,17 +504,20 @@ class ControllerRun:
         depth, stop = self._absorb
         dy = depth * (1.0 - math.exp(-(t - self.touchdown[1]) / max(stop, 1e-9))) * share
         for side in SIDES:
-            if side in draft.sites:
+            # a foot being caught (brought down to be planted: plant_feet) or stepping is on
+            # its own path to the ground, its leg folding as the hips go on down: it holds
+            # them up no more (held as a free foot and let go as it came, a leap's landing
+            # on its lead foot stopped dead at touch-down, its trailing toe 12 px up, and
+            # sank on 1-3 px a frame after; fifth review F2). Released all at once as it
+            # was planted, the hips had dropped 15-17 px in a frame (issue 16)
+            if side in draft.sites or side in draft.guided:
                 continue
-            held = max(dy, -max(self._free_foot_room(draft, side), 0.0))
-            # a foot being caught (brought down to be planted: plant_feet) lets the hips
-            # go on down as it comes: released all at once as it was planted, the hips
-            # dropped 15-17 px in a frame (issue 16: a hop's, a leftwards leap's catch)
-            caught = draft.guided.get(side)
-            dy = held + (dy - held) * (smoothstep(caught[4]) if caught is not None else 0.0)
-        if dy < 0.0 and draft.targets:       # the knees give no deeper than the legs fold
-            low = max(y for _, y in draft.targets.values()) \
-                + LANDING_FOLD_LEG * self.skeleton.leg_length(self.support)
+            dy = max(dy, -max(self._free_foot_room(draft, side), 0.0))
+        planted = [draft.targets[s][1] for s in draft.sites if s in draft.targets]
+        if dy < 0.0 and planted:   # the knees give no deeper than the planted legs fold (a
+            # foot swinging through folds its own leg as it comes: over it, a leap's landing
+            # stalled for 3 frames with its trailing foot rising)
+            low = max(planted) + LANDING_FOLD_LEG * self.skeleton.leg_length(self.support)
             dy = min(0.0, max(dy, low - draft.root[1]))
         return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
 
