@@ -4,7 +4,7 @@ several frames, it does not stop dead in the crouch (before: a 33 px a frame sto
 0.14-0.40 of its fall in the first frame on the ground and sank 3-17 px; the hips' carry
 below the keys was capped at 0.15 of the leg by stopping it sooner, in 8 ms; a leap
 landing on its lead foot backwards stopped dead, held up by its trailing foot 12 px above
-the ground, and sank on after: kept -0.03). The legs' reach bounds the give: the hips
+the ground, and sank on after: kept -0.03, now 0.62). The legs' reach bounds the give: the hips
 never go lower over a planted ankle than fsm.LANDING_FOLD_LEG of the leg.
 
 Drawn strokes (tests/shapes.py), each both ways, performed at 60 fps with the recovery;
