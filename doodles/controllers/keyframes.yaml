@@ -137,7 +137,8 @@ hop_back_landing: {base: hop_landing, pelvis: -6, head: -4, upper_arm_l: 40, upp
 
 # angry (thesis Figure 6.3; issue 16: it read as a happy jump): the head down, glaring,
 # from the wind-up on, fists pulled up to the chest on the way up (not arms flung up),
-# then, coming down, the arms driven down hard, straight, the fists by the hips, the
+# then, coming down, the arms driven down hard, straight, the fists just ahead of the
+# shoulders' plumb line (tests/test_motion_looks.py), the
 # trunk hunched and both legs stamped straight down together, the feet slammed flat, the
 # body dropping low (review 5 F5: the arms came down to hang half forward, 40 degrees,
 # and stayed there limp in the crouch, the head as the jump's: it read as a big jump)
@@ -147,7 +148,7 @@ jumpstomp_launch: {base: jump_launch, head: 18, upper_arm_l: 70, upper_arm_r: 70
                    lower_arm_r: 120}
 jumpstomp_ascent: {pelvis: 12, head: 20, upper_arm_l: 60, upper_arm_r: 60, lower_arm_l: 125,
                    lower_arm_r: 125, thigh_l: 105, thigh_r: 105, shin_l: 120, shin_r: 120}
-jumpstomp_descent: {pelvis: 15, chest: 8, head: 28, upper_arm_l: -4, upper_arm_r: -4, lower_arm_l: 4,
+jumpstomp_descent: {pelvis: 15, chest: 8, head: 28, upper_arm_l: 30, upper_arm_r: 30, lower_arm_l: 4,
                     lower_arm_r: 4, thigh_l: 6, thigh_r: 6, shin_l: 2, shin_r: 2, heel_l: 0, heel_r: 0}
 jumpstomp_landing: {pelvis: 30, belly: 6, chest: 8, head: 28, upper_arm_l: 18, upper_arm_r: 18,
                     lower_arm_l: 4, lower_arm_r: 4, thigh_l: 85, thigh_r: 85, shin_l: 100,
@@ -162,7 +163,7 @@ jumpstomp_back_launch: {base: jump_back_launch, head: 18, upper_arm_l: -20, uppe
                         lower_arm_r: 120}
 jumpstomp_back_ascent: {pelvis: -6, head: 20, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 125,
                         lower_arm_r: 125, thigh_l: 94, thigh_r: 94, shin_l: 120, shin_r: 120}
-jumpstomp_back_descent: {pelvis: -4, chest: 6, head: 28, upper_arm_l: -4, upper_arm_r: -4, lower_arm_l: 4,
+jumpstomp_back_descent: {pelvis: -4, chest: 6, head: 28, upper_arm_l: 10, upper_arm_r: 10, lower_arm_l: 4,
                          lower_arm_r: 4, thigh_l: 2, thigh_r: 2, shin_l: 2, shin_r: 2, heel_l: 0, heel_r: 0}
 # ... landing backwards the trunk stays over the heels (see jump_back_landing), still angry
 jumpstomp_back_landing: {base: jumpstomp_landing, pelvis: -6, belly: 0, chest: 6, head: 24, thigh_l: 50,
