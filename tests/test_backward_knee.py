@@ -77,7 +77,12 @@ def _ahead(frame, joint: str) -> float:
     return frame.joints[joint][0] - frame.joints["pelvis"][0]
 
 
-@pytest.mark.parametrize("name", sorted(STEPS))
+# a stomp backwards stamps instead (review 5 F6: the knee hauled up in front, the foot driven
+# down and back; stomp.yaml back_lift_front_u, tests/test_travel_sway.py)
+WALKED_BACK = sorted(n for n in STEPS if "stomp" not in n)
+
+
+@pytest.mark.parametrize("name", WALKED_BACK)
 def test_stepping_backwards_the_foot_reaches_back_with_the_thigh_upright(name):
     """At the top of every backward swing the knee is at most 10 px in front of the hips
     (it was 22-48) and the foot at least 20 px behind them."""
@@ -121,7 +126,7 @@ def _beyond_straight(frame, side: str) -> float:
     return _ahead(frame, f"knee_{side}") - 0.5 * max(ankle, 0.0)
 
 
-@pytest.mark.parametrize("kind", sorted(SHAPES))
+@pytest.mark.parametrize("kind", sorted(k for k in SHAPES if k != "stomp"))
 @pytest.mark.parametrize("size", sorted(LENGTHS))
 def test_stepping_backwards_the_knee_is_not_thrown_forward_all_through_the_swing(kind, size):
     """All through a backward swing, from the frame the foot leaves the ground to the frame

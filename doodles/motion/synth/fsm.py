@@ -58,7 +58,7 @@ LANDING_STOP_S = 0.035       # the fall slows by e every this long (62 % kept a 
 LANDING_STOP_BY = 3.0        # ... or sooner, so that this many of them pass by the motion's end
 LANDING_CARRY_LEG = 0.4      # the hips going on at most this share of the leg below the keys
 LANDING_FOLD_LEG = 0.45      # ... and never lower than this share of the leg over the ankles
-LANDING_LET_GO = 8.0         # a foot being caught lets the hips go by 1 / this of its way
+LANDING_LET_GO = 3.0         # a foot being caught lets the hips go by 1 / this of its way
 LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the CoM on its way
 LANDING_FIT_PX = 0.05        # ... until it is this close
 WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
@@ -509,8 +509,10 @@ class ControllerRun:
             # its own path to the ground, its leg folding as the hips go on down: it lets
             # them go by 1 / LANDING_LET_GO of its way (let go over all of it, a leap's
             # landing on its lead foot stopped dead at touch-down, its trailing toe 12 px
-            # up, and sank on 1-3 px a frame after, fifth review F2; at once, a hop's free
-            # leg folded so fast that the governor slowed the hop x1.6). Released all at
+            # up, and sank on 1-3 px a frame after, fifth review F2; at once or by an
+            # eighth, a hop's free leg folded so fast that the governor slowed the hop x1.6
+            # or x1.07: tests/test_hop_cartwheel_looks.py; at a third the leap backwards
+            # still stops near dead, kept 0.10: left open). Released all at
             # once as it was planted, the hips had dropped 15-17 px in a frame (issue 16)
             if side in draft.sites:
                 continue
