@@ -157,25 +157,6 @@ def test_a_fast_backward_jump_is_not_slowed_for_its_height(height):
     assert _stretch("jump", 350, 200, height, 0.5) <= 1.1
 
 
-@pytest.mark.parametrize("x0,x1", [(300, 420), (420, 300)])
-@pytest.mark.parametrize("secs", [0.25, 0.3])
-def test_a_flight_borrowing_time_never_slows_the_move_more(monkeypatch, x0, x1, secs):
-    """A flight borrows time from the ground states to keep its rise and fall under the
-    limit (limits.py rule 2); borrowing is to help, so a move the governor slows anyway
-    is never slowed more than it would be with its states' authored shares. A hop 120 px
-    wide whose feet clear 80 px, drawn in 0.25-0.3 s, played x1.69-1.85 (authored shares:
-    x1.26-1.44): the flight took what it needed of the drawn time, the wind-up and the
-    landing were squeezed into the rest, the governor slowed the whole hop for them and
-    the flight flew slower than it needed (issue 16: stress hops x1.25 -> x1.54)."""
-    played = _stretch("hop", x0, x1, 80, secs)
-    authored = [s.fraction for s in controller_for("hop", default_controllers()).states]
-    monkeypatch.setattr("doodles.motion.synth.planning.state_fractions",
-                        lambda run, need: list(authored))
-    unborrowed = _stretch("hop", x0, x1, 80, secs)
-    assert unborrowed > 1.0                  # (the premise: too fast to play as drawn)
-    assert played <= unborrowed + 1e-9
-
-
 FINE_HZ = 1200.0               # a touch-down looked at this finely ...
 FINE_WINDOW = 5                # ... over windows of this many samples (1/240 s)
 

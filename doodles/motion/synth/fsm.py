@@ -71,8 +71,7 @@ class ControllerRun:
 
     def __init__(self, motion: Motion, spec: ControllerSpec, character: Character,
                  ground: Callable[[float], float], body: Body, duration_s: float,
-                 whole_spin: bool = False, pace: float = 1.0) -> None:
-        self._setup = (motion, spec, character, ground, body, duration_s, whole_spin)
+                 whole_spin: bool = False) -> None:
         self.motion, self.spec, self.ground = motion, spec, ground
         self.skeleton = character.skeleton
         self.duration_s = min(max(duration_s, MIN_DURATION_S), MAX_DURATION_S) \
@@ -96,11 +95,7 @@ class ControllerRun:
         self.bounds: list[tuple[float, float]] = []     # each state's planned span
         self.ends = [0.0] * count                         # ... and when it really ended
         need = planning.flight_share_needed(self, body)
-        # a motion the governor will play pace x slower has pace x its drawn time: its
-        # flight borrows from the ground only what it needs of that (runner.py)
-        self.pace = pace
-        self.fractions = planning.state_fractions(self, None if need is None else need / pace)
-        self.borrowed = self.fractions != [s.fraction for s in spec.states]
+        self.fractions = planning.state_fractions(self, need)
         self.whole_spin = whole_spin or planning.spin_outruns_drawing(self, need)
         self.bounds = planning.schedule(self, 0, 0.0)
         # what each state starts from (filled in as planning reaches it)
@@ -148,11 +143,6 @@ class ControllerRun:
             self._settle_x = (float(body.pose.com[0]), sites + stand)
 
     # --- set-up -----------------------------------------------------------------------
-    def paced(self, pace: float) -> None:
-        """Plan again from the start, the flight's borrowing shared over pace x the drawn
-        time (runner.Run: for a motion the governor slows)."""
-        ControllerRun.__init__(self, *self._setup, pace=pace)
-
     @staticmethod
     def other(side: str) -> str:
         return "r" if side == "l" else "l"

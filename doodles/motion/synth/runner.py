@@ -19,8 +19,7 @@ drawn_s x stretch). The decision and its figures: README, "Timing".
 
 from __future__ import annotations
 
-import math
-from collections.abc import Callable, Generator, Iterator
+from collections.abc import Callable, Iterator
 
 from doodles.character.model import Character
 from doodles.motion.synth.body import Body, Foot, clearance
@@ -42,10 +41,6 @@ __all__ = ["Body", "Foot", "Run", "clearance"]
 
 RETRIALS = 3      # trials of a slowed motion at most (a short burst its first slowed
                   # frames straddled is found faster at finer ones: issue 16's fast catches)
-PACES = (1.0, 0.5, math.inf)   # a slowed motion whose flight borrowed from the ground
-                     # is planned again for its stretch to these powers (_repaced: its
-                     # stretch, halfway there in ratio, and no borrowing at all; how much
-                     # the ground states need of the flight's time only a trial finds)
 
 
 class Run(ControllerRun):
@@ -81,54 +76,20 @@ class Run(ControllerRun):
 
     def _prepare(self) -> Iterator[None]:
         yield from self.planning_steps()
-        if self._governor is None:
-            stretch = yield from self._governed()
-            if stretch.factor > 1.0 and self.borrowed:
-                stretch = yield from self._repaced(stretch)
+        if self._governor is None:                 # a 60 fps playback from t_begin keeps
+            literal = yield from trial(self, self.t_begin, keep=True)   # the poses it hits
+            cap = stretch_cap(self.drawn_s)
+            factor = first_guess(literal, cap)
+            stretch = Stretch(1.0, literal, literal)
+            if factor > 1.0:                       # slowed: its frames fall elsewhere, and
+                self.posed.clear()                 # it is tried again at its own frames
+                for _ in range(RETRIALS):          # ... again while the finer frames find
+                    slowed = yield from trial(self, hz=TRIAL_HZ * factor)   # it faster
+                    stretch = settled(literal, factor, slowed, cap)   # than it allows
+                    if stretch.factor <= factor * (1.0 + 1e-6) or stretch.factor >= cap:
+                        break
+                    factor = stretch.factor
             self._governor = stretch
-
-    def _governed(self) -> Generator[None, None, Stretch]:
-        """The planned motion's stretch: a trial at its drawn time (a 60 fps playback from
-        t_begin keeps the poses it hits), and, slowed, trials at its own frames."""
-        literal = yield from trial(self, self.t_begin, keep=True)
-        cap = stretch_cap(self.drawn_s)
-        factor = first_guess(literal, cap)
-        stretch = Stretch(1.0, literal, literal)
-        if factor > 1.0:                       # slowed: its frames fall elsewhere, and
-            self.posed.clear()                 # it is tried again at its own frames
-            for _ in range(RETRIALS):          # ... again while the finer frames find
-                slowed = yield from trial(self, hz=TRIAL_HZ * factor)   # it faster
-                stretch = settled(literal, factor, slowed, cap)   # than it allows
-                if stretch.factor <= factor * (1.0 + 1e-6) or stretch.factor >= cap:
-                    break
-                factor = stretch.factor
-        return stretch
-
-    def _repaced(self, stretch: Stretch) -> Generator[None, None, Stretch]:
-        """A slowed motion whose flight borrowed time from its ground states, planned
-        again for the time it will be played in (PACES of its stretch) and governed as
-        any plan is: planned for the drawn time, the flight took all it needed of that and
-        the ground states were squeezed into what was left, so the governor slowed the
-        whole motion for them and the flight, slowed as much, flew slower than it needed
-        (issue 16: stress hops x1.25 -> x1.54 median once flights left the ground more
-        slowly, limits.FLIGHT_SHARE). The plan the governor slows least is kept; each is
-        the same drawing (lands, peaks and spins as drawn), its time only shared
-        otherwise; not borrowing at all is one of them (borrowing is to help the flight: a
-        hop 80 px high drawn in 0.25 s played x1.85, x1.44 with the authored shares)."""
-        first = stretch
-        best, best_pace = stretch, 1.0
-        for power in PACES:
-            pace = first.factor ** power
-            self.paced(pace)
-            yield from self.planning_steps()
-            tried = yield from self._governed()
-            if tried.factor < best.factor - 1e-9:
-                best, best_pace = tried, pace
-        if self.pace != best_pace:
-            self.paced(best_pace)
-            yield from self.planning_steps()
-        # the drawn motion's own trial: what it would have needed as drawn
-        return Stretch(best.factor, first.literal, best.played)
 
     @property
     def prepared(self) -> bool:
