@@ -279,7 +279,6 @@ def test_a_tiptoe_raises_its_hands_without_flinging_them(direction):
     10.5 px past the pose, median of 26 corpus tiptoes; 13.7 at worst). Over the first
     step the hands reach at most 4 px further ahead of the CoM than they are as it ends."""
     frames = [f for f in _frames(STEPS["tiptoe"], direction) if f.motion_index == 0]
-    sign = 1.0 if direction == "right" else -1.0
 
     def ahead(f) -> float:  # the hand furthest the way the character faces, from the CoM
         return max(f.joints["hand_l"][0], f.joints["hand_r"][0]) - f.com[0]
