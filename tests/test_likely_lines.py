@@ -16,15 +16,13 @@ import numpy as np
 import pytest
 from shapes import GROUND, arc_path, mirror, polyline_path, stroke
 
-from bench.latency import FPS, live_frames
-from doodles.app.live import Drawing
-from doodles.app.performer import Performer
+from bench.latency import FPS
 from doodles.character.skeleton import JOINT
 from doodles.config import default_config
-from doodles.io.character import read_character
 from doodles.motion.synth.governor import LIMIT_STEP_PX
 from doodles.pipeline import LIKELY_AFTER_S, LIVE_FRAME_S, analyze, commit_times, grows
 from doodles.world.scene import flat_scene
+from tests.test_likely_move import play_both
 
 SCENE = flat_scene()
 CONFIG = default_config()
@@ -132,25 +130,13 @@ def test_lines_played_live_end_as_batch_and_never_go_back(points):
     behind the furthest they had got than in the batch playback (a step's own sway) and
     the point filter's jitter either side (grows' tolerance). Played from its time drawn
     instead, the step grown over its rest went back 37-41 px."""
-    character = read_character("default")
-    drawing, performer = Drawing(SCENE, CONFIG), Performer(character, SCENE, CONFIG.app)
-    performer.rest_at(points[0][0], fresh=True)
-    frames = live_frames(points, drawing, performer)
-    motions = list(drawing.strokes[-1].motions)
-    assert motions == list(analyze([points], SCENE, CONFIG).motions)
-    batch = Performer(character, SCENE, CONFIG.app)
-    batch.rest_at(points[0][0], fresh=True)
-    batch.add(motions)
-    played = []
-    while batch.busy:
-        batch.update(1.0 / FPS)
-        played.append(batch.joints.copy())
+    _, frames, motions, played = play_both(points)
     step = np.sqrt(((frames[1:] - frames[:-1]) ** 2).sum(axis=2)).max(axis=1)
     assert step.max() <= LIMIT_STEP_PX
-    assert np.abs(frames[-1] - batch.joints).max() < 1e-6
+    assert np.abs(frames[-1] - played[-1]).max() < 1e-6
     moved = np.flatnonzero(np.abs(frames - frames[0]).max(axis=(1, 2)) > 1.0)
     assert moved.size and moved[0] < int((points[-1][2] - points[0][2]) * FPS)
     direction = motions[0].direction
-    allowed = back_from_furthest(np.asarray(played), direction) \
+    allowed = back_from_furthest(played, direction) \
         + 2 * CONFIG.sketch.min_point_distance_px
     assert back_from_furthest(frames, direction) <= allowed

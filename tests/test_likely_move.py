@@ -80,10 +80,10 @@ def test_a_step_that_turns_out_a_moonwalk_is_switched(flip):
     assert switches[0].handed_at < timed[0][0].end_time
 
 
-def play(points):
+def play_both(points):
     """The stroke drawn live into the app's Drawing and Performer at 60 fps, and the
-    batch reading's playback of the same motions: (live performer, live frames, batch
-    end joints)."""
+    batch reading's playback of the same motions (the live motions must equal it):
+    (live performer, live frames, motions, batch frames)."""
     character = read_character("default")
     drawing, performer = Drawing(SCENE, CONFIG), Performer(character, SCENE, CONFIG.app)
     performer.rest_at(points[0][0], fresh=True)
@@ -93,9 +93,17 @@ def play(points):
     batch = Performer(character, SCENE, CONFIG.app)
     batch.rest_at(points[0][0], fresh=True)
     batch.add(motions)
+    played = []
     while batch.busy:
         batch.update(1.0 / FPS)
-    return performer, frames, batch.joints
+        played.append(batch.joints.copy())
+    return performer, frames, motions, np.asarray(played)
+
+
+def play(points):
+    """play_both's (live performer, live frames, batch end joints)."""
+    performer, frames, _, played = play_both(points)
+    return performer, frames, played[-1]
 
 
 @pytest.mark.parametrize("flip", [False, True], ids=["rightwards", "leftwards"])
