@@ -39,6 +39,7 @@ HEEL_DOWN = 1.0              # a heel coming down turns at this share of that sp
                              # 0.5 px a frame, heldout 136; contact.keep_planted now keeps
                              # planted feet within reach, and at 1.0 the worst planted slip
                              # over 118 raised-heel chains is 0.07 px a frame, 0.13 at 0.75)
+BACK_RISE_S = 0.12           # a step back rises out of a low start over at least this long
 STIFF_GIVE = 0.04            # a stiff walk's swing leg shortens by at most this share, and
 STIFF_CLEAR_LEG = 0.07       # no more than keeps its foot this share of the leg above the
                              # ground (the foot-skate's 5 cm is 0.056 of a 90 cm leg) ...
@@ -292,9 +293,27 @@ def hips_over_feet(ctx: Ctx, draft: Draft) -> None:
         u = smoothstep(ctx.s)
         x = run.start_root[0] + (x - run.start_root[0]) * u
         y = run.start_root[1] + (y - run.start_root[1]) * u
-    if run.dir < 0 and run.swing not in draft.sites and isinstance(run.arc, BackArcPlan):
-        y = _back_swing_hips(ctx, draft, x, y)
+    if run.dir < 0 and isinstance(run.arc, BackArcPlan):
+        lifted = run.swing not in draft.sites
+        if lifted and ctx.state == 0:    # lifted at once (a recovery's step): as high at once
+            y = _back_swing_hips(ctx, draft, x, y)
+        elif lifted or ctx.state == 0:
+            y = _back_rise(ctx, y, _back_swing_hips(ctx, draft, x, y))
     draft.root = clamp_reach(draft, (x, y), {run.support: sup, run.swing: swg})
+
+
+def _back_rise(ctx: Ctx, y: float, need: float) -> float:
+    """A step back's hips on their way from where the motion started them to the height
+    the swing will need (_back_swing_hips), over the first state or BACK_RISE_S, whichever
+    is longer, the swing foot still down in that state: lifted only as the foot left the
+    ground, hips left low (a landing's crouch, feet together) rose 26-37 px in one frame,
+    which no stretch removes, and the governor slowed the step x7-x16 (the sixth outside
+    review's F1: a quick step back after a landing). Never below the keyed y."""
+    run = ctx.run
+    start, end = run.bounds[0]
+    u = smoothstep((ctx.t - start) / max(end - start, BACK_RISE_S))
+    rise = run.start_root[1] + (need - run.start_root[1]) * u
+    return max(y, rise)
 
 
 def _back_swing_hips(ctx: Ctx, draft: Draft, x: float, y: float) -> float:
