@@ -1,6 +1,7 @@
 """How much the sketch analyser costs per point, and how that grows with the stroke.
 
-    python bench/analysis.py [--repeat N] [--analyser rules|parse]
+    python bench/analysis.py [--repeat N] [--analyser rules|parse] [--sizes 1000,10000,100000]
+                             [--shapes chain,scribble,glitches] [--scribble-points N]
 
 Feeds a long stroke made of the human-like corpus doodles, chained end to end (walks,
 jumps, loops, hats, spikes, lines; turning round, mirrored, before the pen would leave
@@ -15,8 +16,11 @@ rules analyser's samples measured and measurements made). Each figure is given i
 time and in CPU time (time.process_time: what the shared cores' other programs took
 is not in it). A scribble (a
 random walk in whole pixels, the kind of stroke that used to cost the rules 70-110 ms
-for one point) is timed the same way. A figure, not a test: this machine is shared and
-noisy, so it is printed, never asserted.
+for one point) is timed the same way, and so are glitches (the chain with a far-off point every 40th
+point, a point with no time step every 97th and the clock stepping back every 151st:
+what a lost touch or a stalled event queue sends). --sizes and --shapes choose what is
+timed (the default: the chain at 10,000 and 100,000 points and the scribble at 10,000).
+A figure, not a test: this machine is shared and noisy, so it is printed, never asserted.
 """
 
 from __future__ import annotations
@@ -84,6 +88,23 @@ def scribble(n: int, seed: int = 14) -> list[list[float]]:
         x = min(1200.0, max(80.0, x + rng.normal(0, 9)))
         y = min(680.0, max(80.0, y + rng.normal(0, 9)))
         out.append([round(x), round(y), k / 120])
+    return out
+
+
+def glitches(n: int, doodles: list[list[list[float]]]) -> list[list[float]]:
+    """The chain of stroke_of with glitches: every 40th point 400-700 px off (a stray
+    touch), every 97th at the time of the point before (no time step), every 151st
+    0.2 s back in time (a clock stepping back)."""
+    rng = np.random.default_rng(21)
+    out = []
+    for k, (x, y, t) in enumerate(stroke_of(n, doodles)):
+        if k % 40 == 39:
+            x, y = x + rng.uniform(400, 700) * rng.choice([-1, 1]), y - rng.uniform(0, 300)
+        if k % 97 == 96 and out:
+            t = out[-1][2]
+        if k % 151 == 150:
+            t -= 0.2
+        out.append([x, y, t])
     return out
 
 
@@ -159,21 +180,36 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3, help="best of N runs")
     parser.add_argument("--analyser", choices=["rules", "parse"], default=None)
+    parser.add_argument("--sizes", default="10000,100000",
+                        help="chain (and glitches) lengths in points, comma-separated")
+    parser.add_argument("--shapes", default="chain,scribble",
+                        help="any of chain, scribble, glitches")
+    parser.add_argument("--scribble-points", type=int, default=10_000)
     args = parser.parse_args(argv)
+    sizes = [int(s) for s in args.sizes.split(",")]
+    shapes = args.shapes.split(",")
     sketch = default_config().sketch
     if args.analyser:
         sketch = dataclasses.replace(sketch, analyser=args.analyser)
     print(f"analyser: {sketch.analyser}")
     source = corpus_doodles()
-    results = {}
-    for n in (10_000, 100_000):
-        timing = time_per_point(stroke_of(n, source), args.repeat if n <= 10_000 else 2, sketch)
-        results[n] = timing
-        print(timing_text(f"{n:>7,} points", timing))
-    print(f"growth 10k -> 100k: {results[100_000].us / results[10_000].us:.2f}x per point "
-          f"(CPU {results[100_000].cpu_us / results[10_000].cpu_us:.2f}x; 1.00 = linear)")
-    print(timing_text("scribble 10,000 points", time_per_point(scribble(10_000), args.repeat,
-                                                                sketch)))
+    for shape, make in (("chain", stroke_of), ("glitches", glitches)):
+        if shape not in shapes:
+            continue
+        results = {}
+        for n in sizes:
+            timing = time_per_point(make(n, source), args.repeat if n <= 10_000 else 2, sketch)
+            results[n] = timing
+            label = f"{n:>7,} points" if shape == "chain" else f"glitches {n:>7,} points"
+            print(timing_text(label, timing))
+        if len(sizes) > 1:
+            lo, hi = results[sizes[0]], results[sizes[-1]]
+            print(f"growth {sizes[0]:,} -> {sizes[-1]:,}: {hi.us / lo.us:.2f}x per point "
+                  f"(CPU {hi.cpu_us / lo.cpu_us:.2f}x; 1.00 = linear)")
+    if "scribble" in shapes:
+        n = args.scribble_points
+        print(timing_text(f"scribble {n:,} points", time_per_point(scribble(n), args.repeat,
+                                                                    sketch)))
     return 0
 
 

@@ -12,6 +12,7 @@ perceptron, deterministic); `doodles/data/analyser-model.yaml` holds them.
 
 from __future__ import annotations
 
+from bisect import bisect_left
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -86,22 +87,30 @@ class SpanModel:
 
     def loop_score(self, loop_class: int, residuals) -> float:
         """The loop class's term for how far a span is from its loop count (residuals:
-        one per LOOP_RESIDUALS). Plain floats: two numbers, looked up per span."""
+        one per LOOP_RESIDUALS). Plain floats: two numbers, looked up per span (a bin is
+        the count of edges below the value: bisect_left in the sorted edges)."""
         table = self._loop_table
         total = 0.0
         for q, r in enumerate(residuals):
             edges, weights = table[q]
-            total += weights[loop_class][sum(1 for e in edges if r > e)]
+            total += weights[loop_class][bisect_left(edges, r) if edges is not None
+                                         else sum(1 for e in table[q + 2] if r > e)]
         return total
 
     @property
-    def _loop_table(self) -> list[tuple[list[float], list[list[float]]]]:
+    def _loop_table(self) -> list:
+        """Per loop residual: its edges (None if not sorted: then counted one by one, the
+        edges after the residuals) and per loop class its weights."""
         table = self.__dict__.get("_loop_lists")
         if table is None:
-            table = [([float(e) for e in self.loop_edges[q]],
-                      [[float(w) for w in self.loop_weights[k, q]]
-                       for k in range(len(LOOP_CLASSES))])
-                     for q in range(len(LOOP_RESIDUALS))]
+            table = []
+            for q in range(len(LOOP_RESIDUALS)):
+                edges = [float(e) for e in self.loop_edges[q]]
+                ordered = all(u <= v for u, v in zip(edges, edges[1:]))
+                table.append((edges if ordered else None,
+                              [[float(w) for w in self.loop_weights[k, q]]
+                               for k in range(len(LOOP_CLASSES))]))
+            table += [[float(e) for e in self.loop_edges[q]] for q in range(len(LOOP_RESIDUALS))]
             self.__dict__["_loop_lists"] = table
         return table
 

@@ -56,6 +56,7 @@ NEVER_SILENT_RISE_PX = 20.0   # a stroke this tall is some move (the smallest st
 END_SLACK = 5          # samples (15 px)
 CORNER_DEG = 60.0      # a bend this sharp at 30 px is a corner (a hat's, a spike's tip)
 SLOW_RATIO = 2.5       # a sample this much slower than its neighbourhood is a candidate
+LOG_SLOW_RATIO = math.log(SLOW_RATIO)
 NONE = CLASSES.index("none")
 LOOP_INDEX = {CLASSES.index(c): k for k, c in enumerate(LOOP_CLASSES)}
 LOW, HIGH, BEND, REST, SLOW, END = 1, 2, 4, 8, 16, 32
@@ -106,11 +107,17 @@ class CandidateFinder:
 
     def update(self, pre: Prefix, finished: bool) -> list[Candidate]:
         n = pre.n
+        ymin, ymax, ys = self.ymin, self.ymax, pre.y
         for i in range(self.pushed, n):
-            y = float(pre.y[i])
-            self.ymin.append(min(y, self.ymin[-1]) if self.ymin else y)
-            self.ymax.append(max(y, self.ymax[-1]) if self.ymax else y)
-            b = self.rough.push(i, pre.y)
+            y = ys[i]
+            if ymin:
+                low, high = ymin[-1], ymax[-1]
+                ymin.append(low if low < y else y)           # min(y, low)
+                ymax.append(high if high > y else y)         # max(y, high)
+            else:
+                ymin.append(y)
+                ymax.append(y)
+            b = self.rough.push(i, ys)
             if b is not None:
                 kind = HIGH if self.rough.direction < 0 else LOW
                 self.turns[b] = kind
@@ -119,8 +126,8 @@ class CandidateFinder:
         # bends: sample k needs k + BEND_SCALES[1]; its local-maximum test 5 more
         ready = n if finished else max(0, n - BEND_SCALES[1])
         for k in range(len(self.bs), ready):
-            self.bs.append(bend_at(pre, k, 0, pre.n - 1, BEND_SCALES[0]))
-            self.bw.append(bend_at(pre, k, 0, pre.n - 1, BEND_SCALES[1]))
+            self.bs.append(bend_at(pre, k, 0, n - 1, BEND_SCALES[0]))
+            self.bw.append(bend_at(pre, k, 0, n - 1, BEND_SCALES[1]))
         test_to = n if finished else max(0, n - LAG)
         for k in range(self.scanned, test_to):
             flags = self._flags(pre, k, n)
@@ -130,13 +137,14 @@ class CandidateFinder:
         # final: below the horizon, and not where the rough segmenter may still put a turn
         horizon = n if finished else min(test_to, self._rough_pending())
         out = []
-        keep = []
-        for k, flags in sorted(self.pending):
-            if k < horizon:
-                out.append(self._candidate(pre, k, flags | self.turns.get(k, 0)))
-            else:
-                keep.append((k, flags))
-        self.pending = keep
+        if self.pending:
+            keep = []
+            for k, flags in sorted(self.pending):
+                if k < horizon:
+                    out.append(self._candidate(pre, k, flags | self.turns.get(k, 0)))
+                else:
+                    keep.append((k, flags))
+            self.pending = keep
         # rough turns that were not bend/slow/rest candidates themselves
         for b, kind in sorted(self.turns.items()):
             if self.emitted <= b < horizon and not any(c.index == b for c in out):
@@ -146,14 +154,20 @@ class CandidateFinder:
         # where the parse looks again for what it can commit: at tops, and every
         # CHECK_EVERY samples (a long line or a pause has no candidates to look at)
         tops = [c.index for c in out if c.flags & HIGH]
-        regular = list(range(self.next_check, horizon, CHECK_EVERY))
-        if regular:
+        if self.next_check < horizon:
+            regular = list(range(self.next_check, horizon, CHECK_EVERY))
             self.next_check = regular[-1] + CHECK_EVERY
-        self.checkpoints += sorted(tops + regular)
-        out = sorted((c for c in out if not c.flags & HIGH), key=lambda c: c.index)
+            self.checkpoints += sorted(tops + regular)
+        elif tops:
+            self.checkpoints += sorted(tops)
+        if out:
+            out = sorted((c for c in out if not c.flags & HIGH), key=lambda c: c.index)
         # turns already handled: forget the ones below the horizon
-        self.turns = {b: k for b, k in self.turns.items() if b >= horizon}
+        if self.turns and min(self.turns) < horizon:
+            self.turns = {b: k for b, k in self.turns.items() if b >= horizon}
         self.emitted = max(self.emitted, horizon)
+        if not out and self.held is None:
+            return []                 # (what _merged makes of nothing held and nothing new)
         return self._merged(pre, out, horizon, finished)
 
     def _merged(self, pre: Prefix, out: list[Candidate], horizon: int,
@@ -196,7 +210,7 @@ class CandidateFinder:
         if k + 2 < n and pre.t[k + 2] - pre.t[k] > self.p.pause_s:
             flags |= REST
         slow = self._slowness(pre, k, n)
-        if slow >= math.log(SLOW_RATIO) and all(
+        if slow >= LOG_SLOW_RATIO and all(
                 slow >= self._slowness(pre, j, n) for j in range(max(1, k - 3), min(n - 1, k + 4))):
             flags |= SLOW
         return flags
@@ -208,9 +222,13 @@ class CandidateFinder:
             return 0.0
         if k + 15 < n and k in self._slow:
             return self._slow[k]
-        here = max(float(pre.t[k + 1] - pre.t[k - 1]) / 2, 1e-4)
-        lo, hi = max(0, k - 15), min(n - 1, k + 15)
-        local = max(float(pre.t[hi] - pre.t[lo]) / max(1, hi - lo), 1e-4)
+        t = pre.t                             # (max(u, c) written `c if c > u else u`)
+        here = float(t[k + 1] - t[k - 1]) / 2
+        here = 1e-4 if 1e-4 > here else here
+        lo = k - 15 if k > 15 else 0
+        hi = k + 15 if k + 15 < n - 1 else n - 1
+        local = float(t[hi] - t[lo]) / (hi - lo if hi - lo > 1 else 1)
+        local = 1e-4 if 1e-4 > local else local
         slow = math.log(here / local)
         if hi == k + 15:                      # final: every sample it reads has come
             self._slow[k] = slow
@@ -460,18 +478,20 @@ class SpanParser:
         feats = spans_to(self.pre, [self.cands[i].index for i in starts], b, self.finder,
                          [i == 0 for i in starts], at_end)
         every = self.m.class_scores_many(self.m.span_bins_many(feats))
+        if oks is not None:           # (one masked assignment for all the rows)
+            none_masked = [False] * len(CLASSES)
+            masked = [[not k for k in oks[i]] if i in oks else none_masked for i in starts]
+            every[np.array(masked, dtype=bool)] = -math.inf
+        loop_score = self.m.loop_score
         out = []
-        for r, i in enumerate(starts):
-            f = feats[r]
+        for r, (winding, runs) in enumerate(zip(np.abs(feats[:, 1]).tolist(),
+                                                (feats[:, BACK_RUNS] * 4.0).tolist())):
             scores = every[r]
-            ok = oks.get(i) if oks is not None else None
-            if ok is not None:
-                scores[[not k for k in ok]] = -math.inf
-            loops = [0] * len(CLASSES)
-            winding, runs = abs(float(f[1])), float(f[BACK_RUNS]) * 4.0   # loop_measures(f)
-            n = max(1, int(round(runs)))                                   # loop_count
+            n = max(1, int(round(runs)))                        # loop_count(loop_measures(f))
             for cls, k in LOOP_INDEX.items():
-                scores[cls] += self.m.loop_score(k, (winding - n, runs - n))
+                scores[cls] += loop_score(k, (winding - n, runs - n))
+            loops = [0] * len(CLASSES)
+            for cls in LOOP_INDEX:
                 loops[cls] = n
             out.append((scores, loops))
         return out
@@ -598,13 +618,24 @@ class SpanParser:
             self._commit(common, j)
 
     def _grow_mask(self, i: int, j: int) -> list[bool]:
-        """The classes a span from i may still be once it grows past j (either way)."""
-        return [a or b for a, b in zip(self.allowed(i, j, 1, growing=True),
-                                       self.allowed(i, j, -1, growing=True))]
+        """The classes a span from i may still be once it grows past j (either way);
+        remembered with allowed's answers (key sign 0: either way)."""
+        known = self._allowed.setdefault(i, {})
+        key = (j, 0, True)
+        mask = known.get(key)
+        if mask is None:
+            mask = [a or b for a, b in zip(self.allowed(i, j, 1, growing=True),
+                                           self.allowed(i, j, -1, growing=True))]
+            known[key] = mask
+        return mask
 
     def _growing(self, i: int, j: int, scores: np.ndarray) -> float:
         """The best of a span's class scores among the classes that may still grow past j."""
-        return max((v for v, ok in zip(scores, self._grow_mask(i, j)) if ok), default=-math.inf)
+        best = None                   # (max over plain floats: what max() of them gives)
+        for v, ok in zip(scores.tolist(), self._grow_mask(i, j)):
+            if ok and (best is None or v > best):
+                best = v
+        return -math.inf if best is None else best
 
     def _commit(self, readings: list[Reading], newest: int) -> None:
         """Fix readings: from now on every reading starts where they end."""

@@ -63,6 +63,10 @@ class Prefix:
         self.cum_enter_right: list[float] = []
         self.ax = np.zeros(0)
         self.ay = np.zeros(0)
+        # spans.py's memory of the spans measured from each start (they only read samples
+        # already appended, which never change): its last scan, its first side's stray
+        self.scans: dict[int, tuple] = {}
+        self.strays: dict[int, tuple[int, float]] = {}
 
     def extend(self, xs: list[float], ys: list[float], ts: list[float]) -> None:
         """Append the track's samples that are new since the last call."""
@@ -78,8 +82,9 @@ class Prefix:
                 grown[:i] = getattr(self, name)[:i]
                 setattr(self, name, grown)
         self.ax[i], self.ay[i] = x, y
-        self.x.append(x)
-        self.y.append(y)
+        X, Y = self.x, self.y
+        X.append(x)
+        Y.append(y)
         self.t.append(t)
         if i == 0:
             for cum in (self.cum_len, self.cum_turn, self.cum_abs_turn, self.cum_dx_pos,
@@ -88,35 +93,39 @@ class Prefix:
                 cum.append(0.0)
             self.n = 1
             return
-        px, py, pt = self.x[i - 1], self.y[i - 1], self.t[i - 1]
+        # (written out: every sample costs this; max(u, 0.0) as `0.0 if 0.0 > u else u`,
+        # which is what max does)
+        h = i - 1
+        px, py, pt = X[h], Y[h], self.t[h]
         dx, dy = x - px, y - py
-        self.cum_len.append(self.cum_len[i - 1] + math.hypot(dx, dy))
-        self.cum_dx_pos.append(self.cum_dx_pos[i - 1] + max(dx, 0.0))
-        self.cum_dx_neg.append(self.cum_dx_neg[i - 1] + max(-dx, 0.0))
-        self.cum_cross.append(self.cum_cross[i - 1] + px * y - x * py)
-        self.cum_rest.append(self.cum_rest[i - 1] + (1.0 if t - pt > self.pause_s else 0.0))
+        self.cum_len.append(self.cum_len[h] + math.hypot(dx, dy))
+        self.cum_dx_pos.append(self.cum_dx_pos[h] + (0.0 if 0.0 > dx else dx))
+        self.cum_dx_neg.append(self.cum_dx_neg[h] + (0.0 if 0.0 > -dx else -dx))
+        self.cum_cross.append(self.cum_cross[h] + px * y - x * py)
+        self.cum_rest.append(self.cum_rest[h] + (1.0 if t - pt > self.pause_s else 0.0))
         # headings of 9 px chords (i - 3 -> i): tremor at the 3 px spacing does not turn
         # them, and a cusp turns them one way in a few steps rather than by an ambiguous 180
-        j = max(0, i - CHORD)
-        heading = math.atan2(y - self.y[j], x - self.x[j])
+        j = i - CHORD if i > CHORD else 0
+        heading = math.atan2(y - Y[j], x - X[j])
         level = abs(math.degrees(heading))
         flat = level <= FLAT_HEADING_DEG or level >= 180 - FLAT_HEADING_DEG
-        self.cum_flat.append(self.cum_flat[i - 1] + (1.0 if flat else 0.0))
+        self.cum_flat.append(self.cum_flat[h] + (1.0 if flat else 0.0))
         turn = 0.0 if i == 1 else (heading - self._heading + math.pi) % (2 * math.pi) - math.pi
-        self.cum_turn.append(self.cum_turn[i - 1] + turn)
-        self.cum_abs_turn.append(self.cum_abs_turn[i - 1] + abs(turn))
+        self.cum_turn.append(self.cum_turn[h] + turn)
+        self.cum_abs_turn.append(self.cum_abs_turn[h] + abs(turn))
         # runs left and right, with hysteresis (a 15 px chord must point within 60 degrees
         # of the way): each loop is one run backwards (thesis 4.2.5: a loop goes back over
         # itself), however round or slanted; a slow, trembling pen turns a 9 px chord
         # back and forth where a 15 px one holds its way
-        k = max(0, i - BACK_CHORD)
-        dx_back, dy_back = x - self.x[k], y - self.y[k]
-        cos = dx_back / max(math.hypot(dx_back, dy_back), 1e-9)
-        way = 1 if cos > 0.5 else -1 if cos < -0.5 else self._way
-        left, right = way < 0 <= self._way, way > 0 >= self._way
-        self.cum_enter_left.append(self.cum_enter_left[i - 1] + (1.0 if left else 0.0))
-        self.cum_enter_right.append(self.cum_enter_right[i - 1] + (1.0 if right else 0.0))
-        if way != self._way and way != 0:
+        k = i - BACK_CHORD if i > BACK_CHORD else 0
+        dx_back, dy_back = x - X[k], y - Y[k]
+        norm = math.hypot(dx_back, dy_back)
+        cos = dx_back / (1e-9 if 1e-9 > norm else norm)
+        last = self._way
+        way = 1 if cos > 0.5 else -1 if cos < -0.5 else last
+        self.cum_enter_left.append(self.cum_enter_left[h] + (1.0 if way < 0 <= last else 0.0))
+        self.cum_enter_right.append(self.cum_enter_right[h] + (1.0 if way > 0 >= last else 0.0))
+        if way != last and way != 0:
             self.set_off[way].append(i)
         self._way = way
         self._heading = heading
@@ -178,136 +187,233 @@ def span_features(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
 
 def spans_to(p: Prefix, starts: Sequence[int], b: int, turns: Turns,
              at_start: Sequence[bool], at_end: bool) -> np.ndarray:
-    """Every span from one of `starts` to sample b measured at once: one row of
-    FEATURE_NAMES per start (span_features is the one-start case, so a span reads the
-    same measured alone or with others).
+    """Every span from one of `starts` to sample b measured: one row of FEATURE_NAMES per
+    start (span_features is the one-start case, so a span reads the same measured alone or
+    with others).
 
     The measures that scan a span (its top, box, the top's flat share, each side's
-    stray) are a handful of array operations over the window from the earliest start to
-    b for all the spans together: the top and the box from running maxima and minima
-    taken backwards from b, the strays and the flat share over the window masked to each
-    span. The rest comes from the prefix sums, one span at a time in plain floats."""
-    rows = len(starts)
-    a0 = min(starts)
-    X, Y = p.ax[a0:b + 1], p.ay[a0:b + 1]
-    width_w = b - a0 + 1
-    off = np.asarray(starts, dtype=np.intp) - a0
-    y_hi = np.maximum.accumulate(Y[::-1])[::-1]        # the top of each span i..b
-    y_lo = np.minimum.accumulate(Y[::-1])[::-1]
-    x_hi = np.maximum.accumulate(X[::-1])[::-1]
-    x_lo = np.minimum.accumulate(X[::-1])[::-1]
-    # the first sample at its span's top (np.argmax's choice): the first sample from i on
-    # that is as high as everything after it
-    cols = np.arange(width_w)
-    firsts = np.minimum.accumulate(np.where(Y >= y_hi, cols, width_w)[::-1])[::-1]
-    top = firsts[off]                                   # apex offsets
-    ymax, ymin = y_hi[off], y_lo[off]
+    stray) scan the span's own samples, every number the one a plain scan gives (the top
+    is the first highest sample, as np.argmax's; each stray's distances are worked out
+    element by element alike); the rest comes from the prefix sums. In plain floats where
+    the span is short (a numpy call costs what some 60 samples of plain arithmetic do),
+    with arrays where it is long. Issue 14, Deliver 6: a span costs its few O(1) look-ups
+    and one scan of its samples."""
+    out = np.empty((len(starts), len(FEATURE_NAMES)))
+    for r, a in enumerate(starts):
+        out[r] = _span_row(p, a, b, turns, at_start[r], at_end)
+    return out
+
+
+SHORT = 48      # samples: a span or side this short is scanned in plain floats
+
+
+def _scan(p: Prefix, a: int, b: int) -> tuple[int, float, float, float, float]:
+    """The span a..b's top (the first highest sample), its lowest y, its box's x extent,
+    and the share of its samples within a sixth of its height of the top.
+
+    Remembered per start (Prefix.scans): the parse measures the spans from one start to
+    ends further and further on (its looks every few samples), and a span's scan is its
+    last one's extended over the samples since (the top moves only to a higher sample
+    further on, the box only grows, the lid's count goes on while the top and the bottom
+    stay): the same numbers a scan of the whole span gives."""
+    known = p.scans.get(a)
+    if known is not None and known[0] <= b:
+        b0, apex, ymax, ymin, x_lo, x_hi, lid_count = known
+        if b0 == b:
+            return apex, ymin, x_lo, x_hi, _lid_share(ymax, ymin, lid_count, b - a + 1)
+        ys, xs = p.y, p.x
+        top, bottom = ymax, ymin
+        for k in range(b0 + 1, b + 1):
+            y, x = ys[k], xs[k]
+            if y > ymax:
+                ymax, apex = y, k
+            if y < ymin:
+                ymin = y
+            if x < x_lo:
+                x_lo = x
+            if x > x_hi:
+                x_hi = x
+        if ymax == top and ymin == bottom:
+            lid = ymax - (ymax - ymin) / 6.0
+            lid_count += sum(1 for y in ys[b0 + 1:b + 1] if y >= lid)
+        else:
+            lid_count = _lid_count(p, a, b, ymax, ymin)
+    else:
+        if b - a < SHORT:
+            ys, xs = p.y[a:b + 1], p.x[a:b + 1]
+            ymax, ymin = max(ys), min(ys)
+            apex = a + ys.index(ymax)
+            x_lo, x_hi = min(xs), max(xs)
+        else:
+            Y, X = p.ay[a:b + 1], p.ax[a:b + 1]
+            apex = a + int(Y.argmax())
+            ymax, ymin = float(Y[apex - a]), float(Y.min())
+            x_lo, x_hi = float(X.min()), float(X.max())
+        lid_count = _lid_count(p, a, b, ymax, ymin)
+    if len(p.scans) >= SCANS_KEPT:               # the oldest starts: no span reaches back
+        for old in sorted(p.scans)[:SCANS_KEPT // 2]:
+            del p.scans[old]
+    p.scans[a] = (b, apex, ymax, ymin, x_lo, x_hi, lid_count)
+    return apex, ymin, x_lo, x_hi, _lid_share(ymax, ymin, lid_count, b - a + 1)
+
+
+SCANS_KEPT = 256       # starts whose last scan is remembered (a parse uses MAX_SPAN or so)
+
+
+def _lid_count(p: Prefix, a: int, b: int, ymax: float, ymin: float) -> int:
+    """How many samples of a..b lie within a sixth of its height of its top."""
     height = ymax - ymin
-    inside = cols[None, :] >= off[:, None]
-    flat_top = np.count_nonzero(inside & (Y[None, :] >= (ymax - height / 6.0)[:, None]), axis=1)
-    # each side's stray (start -> top, top -> end), both sides of every span at once
-    strays = _strays(X, Y, np.concatenate((off, top)),
-                     np.concatenate((top, np.full(rows, width_w - 1))), cols)
-    stray_up, stray_down = strays[:rows], strays[rows:]
-    out = np.empty((rows, len(FEATURE_NAMES)))
-    for r in range(rows):
-        o, t = int(off[r]), int(top[r])
-        out[r] = _span_row(p, a0 + o, b, a0 + t, float(ymin[r]), float(x_lo[o]),
-                           float(x_hi[o]), turns, at_start[r], at_end,
-                           float(flat_top[r]) / (b - a0 - o + 1) if height[r] > 0 else 0.0,
-                           float(stray_up[r]), float(stray_down[r]))
-    return out
+    if not height > 0:
+        return 0
+    lid = ymax - height / 6.0
+    if b - a < SHORT:
+        return sum(1 for y in p.y[a:b + 1] if y >= lid)
+    return int(np.count_nonzero(p.ay[a:b + 1] >= lid))
 
 
-def _strays(X: np.ndarray, Y: np.ndarray, lo: np.ndarray, hi: np.ndarray,
-            cols: np.ndarray) -> np.ndarray:
-    """Per row, the farthest distance of the window's samples lo..hi from their chord,
-    over the chord's length (0 for fewer than three samples or a chord under 1 px)."""
-    xi, yi = X[lo], Y[lo]
-    dx, dy = X[hi] - xi, Y[hi] - yi
-    far = np.abs((X[None, :] - xi[:, None]) * dy[:, None]
-                 - (Y[None, :] - yi[:, None]) * dx[:, None])
-    far = np.where((cols[None, :] >= lo[:, None]) & (cols[None, :] <= hi[:, None]), far, 0.0)
-    most = far.max(axis=1)
-    out = np.zeros(len(lo))
-    for r in range(len(lo)):
-        chord = math.hypot(float(dx[r]), float(dy[r]))
-        if hi[r] - lo[r] >= 2 and chord >= 1.0:
-            out[r] = float(most[r]) / (chord * chord)
-    return out
+def _lid_share(ymax: float, ymin: float, count: int, samples: int) -> float:
+    return float(count) / samples if ymax - ymin > 0 else 0.0
 
 
-def _span_row(p: Prefix, a: int, b: int, apex: int, ymin: float, x_lo: float, x_hi: float,
-              turns: Turns, at_start: bool, at_end: bool, top_flat: float, stray_up: float,
-              stray_down: float) -> list[float]:
-    """One span's features from its scanned measures and the prefix sums."""
-    lows, highs = turns.lows, turns.highs
+def _stray(p: Prefix, lo: int, hi: int) -> float:
+    """The farthest distance of samples lo..hi from their chord, over the chord's length
+    squared (0 for fewer than three samples or a chord under 1 px)."""
+    xs, ys = p.x, p.y
+    xi, yi = xs[lo], ys[lo]
+    dx, dy = xs[hi] - xi, ys[hi] - yi
+    chord = math.hypot(dx, dy)
+    if hi - lo < 2 or chord < 1.0:
+        return 0.0
+    if hi - lo < SHORT:
+        most = 0.0
+        for x, y in zip(xs[lo:hi + 1], ys[lo:hi + 1]):
+            d = abs((x - xi) * dy - (y - yi) * dx)
+            if d > most:
+                most = d
+    else:
+        most = float(np.abs((p.ax[lo:hi + 1] - xi) * dy - (p.ay[lo:hi + 1] - yi) * dx).max())
+    return most / (chord * chord)
+
+
+def _stray_up(p: Prefix, a: int, apex: int) -> float:
+    """_stray of the side from a span's start to its top, remembered per start (the spans
+    from one start to further ends often share their top)."""
+    known = p.strays.get(a)
+    if known is not None and known[0] == apex:
+        return known[1]
+    if len(p.strays) >= SCANS_KEPT:
+        for old in sorted(p.strays)[:SCANS_KEPT // 2]:
+            del p.strays[old]
+    value = _stray(p, a, apex)
+    p.strays[a] = (apex, value)
+    return value
+
+
+def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
+              at_end: bool) -> list[float]:
+    """One span's features: its scan (_scan, _stray) and the prefix sums. Written out
+    (no helpers, max(u, v) as `v if v > u else u`, which is what max does) because every
+    span the parse looks at costs this: every number is the one the plain formula gives."""
+    apex, ymin, x_lo, x_hi, top_flat = _scan(p, a, b)
+    lows, highs, corners = turns.lows, turns.highs, turns.corners
     X, Y, T, cum_len = p.x, p.y, p.t, p.cum_len
     x0, y0, x1, y1 = X[a], Y[a], X[b], Y[b]
-    sign = 1.0 if x1 >= x0 else -1.0
+    right = x1 >= x0
+    sign = 1.0 if right else -1.0
     length = cum_len[b] - cum_len[a]
     chord = math.hypot(x1 - x0, y1 - y0)
     ymax = Y[apex]
-    xmin, xmax = (x_lo, x_hi) if sign > 0 else (-x_hi, -x_lo)    # mirrored: x -> -x
+    xmin, xmax = (x_lo, x_hi) if right else (-x_hi, -x_lo)    # mirrored: x -> -x
     width, height = xmax - xmin, ymax - ymin
-    scale = max(chord, height, width, 1.0)
-    turn, abs_turn = p.turning(a, b)
-    back = p.cum_dx_neg[b] - p.cum_dx_neg[a] if sign > 0 else p.cum_dx_pos[b] - p.cum_dx_pos[a]
-    n_seg = max(1, b - a)
+    scale = height if height > chord else chord               # max(chord, height, width, 1)
+    if width > scale:
+        scale = width
+    if 1.0 > scale:
+        scale = 1.0
+    lo = a + CHORD if a + CHORD < b else b                     # p.turning(a, b)
+    turn = float(p.cum_turn[b] - p.cum_turn[lo])
+    abs_turn = float(p.cum_abs_turn[b] - p.cum_abs_turn[lo])
+    back = p.cum_dx_neg[b] - p.cum_dx_neg[a] if right else p.cum_dx_pos[b] - p.cum_dx_pos[a]
+    n_seg = b - a if b - a > 1 else 1
     flat = (p.cum_flat[b] - p.cum_flat[a]) / n_seg
     cross = p.cum_cross
-
-    def area(i: int, j: int) -> float:
-        # twice the signed area of the polygon path i..j closed by its chord, mirrored
-        if j - i < 2:
-            return 0.0
-        s = (cross[j] - cross[i]) + (X[j] * Y[i] - X[i] * Y[j])
-        c2 = max((X[j] - X[i]) ** 2 + (Y[j] - Y[i]) ** 2, 1.0)
-        return 0.5 * s * sign / c2
-
-    dur = max(T[b] - T[a], 1e-3)
-    mean_v = max(length / dur, 1e-6)
-    k = min(3, max(1, (b - a) // 3))
-
-    def speed(i: int, j: int) -> float:
-        return (cum_len[j] - cum_len[i]) / max(T[j] - T[i], 1e-3)
-
-    v_in = speed(a, a + k) / mean_v
-    v_out = speed(b - k, b) / mean_v
+    # twice the signed area of the polygon path i..j closed by its chord, mirrored
+    if b - a < 2:
+        area_all = 0.0
+    else:
+        c2 = (x1 - x0) ** 2 + (y1 - y0) ** 2
+        area_all = 0.5 * ((cross[b] - cross[a]) + (x1 * y0 - x0 * y1)) * sign / \
+            (1.0 if 1.0 > c2 else c2)
+    xa = X[apex]
+    if apex - a < 2:
+        area_up = 0.0
+    else:
+        c2 = (xa - x0) ** 2 + (ymax - y0) ** 2
+        area_up = 0.5 * ((cross[apex] - cross[a]) + (xa * y0 - x0 * ymax)) * sign / \
+            (1.0 if 1.0 > c2 else c2)
+    if b - apex < 2:
+        area_down = 0.0
+    else:
+        c2 = (x1 - xa) ** 2 + (y1 - ymax) ** 2
+        area_down = 0.5 * ((cross[b] - cross[apex]) + (x1 * ymax - xa * y1)) * sign / \
+            (1.0 if 1.0 > c2 else c2)
+    dur = T[b] - T[a]
+    if 1e-3 > dur:
+        dur = 1e-3
+    mean_v = length / dur
+    if 1e-6 > mean_v:
+        mean_v = 1e-6
+    k = (b - a) // 3
+    k = 3 if k > 3 else 1 if k < 1 else k                      # min(3, max(1, ...))
+    dt = T[a + k] - T[a]
+    v_in = (cum_len[a + k] - cum_len[a]) / (dt if dt > 1e-3 else 1e-3) / mean_v
+    dt = T[b] - T[b - k]
+    v_out = (cum_len[b] - cum_len[b - k]) / (dt if dt > 1e-3 else 1e-3) / mean_v
     n_lows = bisect_left(lows, b) - bisect_right(lows, a)
     n_highs = bisect_left(highs, b) - bisect_right(highs, a)
-    n_corners = bisect_left(turns.corners, b) - bisect_right(turns.corners, a)
-    k_top = max(a + 1, min(b - 1, apex))
-    v_apex = speed(k_top - 1, k_top + 1) / mean_v if b - a >= 2 else 1.0
+    n_corners = bisect_left(corners, b) - bisect_right(corners, a)
+    if b - a >= 2:
+        k_top = apex if apex < b - 1 else b - 1
+        if a + 1 > k_top:
+            k_top = a + 1
+        dt = T[k_top + 1] - T[k_top - 1]
+        v_apex = (cum_len[k_top + 1] - cum_len[k_top - 1]) / (dt if dt > 1e-3 else 1e-3) / mean_v
+    else:
+        v_apex = 1.0
     rests = p.cum_rest[b] - p.cum_rest[a + 1] if b > a + 1 else 0.0
+    lo = a + CHORD if a + CHORD < b else b                     # back_runs(p, a, b, sign)
+    enter = p.cum_enter_left if right else p.cum_enter_right
+    span_len = 1e-6 if 1e-6 > length else length
+    hi_y = y1 if y1 > y0 else y0
+    lo_y = y1 if y1 < y0 else y0
     return [
-        math.log(max(length, 1e-6) / max(chord, 1.0)),
+        math.log(span_len / (1.0 if 1.0 > chord else chord)),
         sign * turn / (2 * math.pi),
         abs_turn / (2 * math.pi),
-        (ymax - max(y0, y1)) / scale,
-        (min(y0, y1) - ymin) / scale,
-        math.log(max(height, 1.0) / max(width, 1.0)),
-        (sign * X[apex] - xmin) / max(width, 1.0),
+        (ymax - hi_y) / scale,
+        (lo_y - ymin) / scale,
+        math.log((1.0 if 1.0 > height else height) / (1.0 if 1.0 > width else width)),
+        (sign * xa - xmin) / (1.0 if 1.0 > width else width),
         (y1 - y0) / scale,
-        back / max(length, 1e-6),
+        back / span_len,
         flat,
-        area(a, b),
-        area(a, apex),
-        area(apex, b),
+        area_all,
+        area_up,
+        area_down,
         bend_at(p, apex, a, b, BEND_SCALES[0]) / 180.0,
         bend_at(p, apex, a, b, BEND_SCALES[1]) / 180.0,
         math.degrees(math.atan2(y1 - y0, abs(x1 - x0))) / 90.0,
-        math.log(max(length, 1.0) / 100.0),
+        math.log((1.0 if 1.0 > length else length) / 100.0),
         rests,
-        math.log(max(v_in, 1e-3)),
-        math.log(max(v_out, 1e-3)),
+        math.log(1e-3 if 1e-3 > v_in else v_in),
+        math.log(1e-3 if 1e-3 > v_out else v_out),
         n_lows / 4.0,
         n_highs / 4.0,
-        back_runs(p, a, b, sign) / 4.0,
+        float(enter[b] - enter[lo]) / 4.0,
         n_corners / 4.0,
-        math.log(max(v_apex, 1e-3)),
-        stray_up,
-        stray_down,
+        math.log(1e-3 if 1e-3 > v_apex else v_apex),
+        _stray_up(p, a, apex),
+        _stray(p, apex, b),
         top_flat,
         1.0 if at_start else 0.0,
         1.0 if at_end else 0.0,
