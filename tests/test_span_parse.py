@@ -117,6 +117,40 @@ def test_spans_measured_together_read_as_each_measured_alone():
     assert checked == rows
 
 
+def test_a_span_measured_again_reads_as_measured_afresh():
+    """spans.spans_to remembers each start's last scan (its top, box and lid count) and
+    the stray up to its top, and extends the scan to a later end (issue 14, Deliver 6:
+    the parse's looks measure the same starts to ends further on). Whatever order spans
+    are asked in (ends further on, the same end again, an end before the last, long and
+    short spans, whole-pixel wobbles with tied tops), each row must be the very numbers
+    a fresh prefix, with nothing remembered, gives."""
+    from doodles.sketch.span_parse import CandidateStream
+    from doodles.sketch.spans import Prefix, spans_to
+    pts = stroke(arc_path(200, 90, 40), loop_path(290, 2, 40, 60, down=False),
+                 polyline_path([(400, GROUND), (470, GROUND - 120), (540, GROUND)]),
+                 arc_path(540, 260, 150))
+    rng = np.random.default_rng(14)
+    pts += [[p[0] + 300, round(p[1] + rng.normal(0, 2)), p[2] + 4] for p in pts]
+    s = CandidateStream(P)
+    for x, y, t in pts:
+        s.add(x, y, t)
+    s.finish()
+    pre, n = s.pre, s.pre.n
+    assert n > 400
+    remembered = 0
+    for _ in range(600):
+        a = int(rng.integers(0, n - 4))
+        starts = sorted({a, *(int(v) for v in rng.integers(max(0, a - 80), a + 1, 2))})
+        b = int(rng.integers(a + 3, min(n, a + 300)))
+        remembered += sum(1 for i in starts if i in pre.scans and pre.scans[i][0] <= b)
+        got = spans_to(pre, starts, b, s.finder, [False] * len(starts), False)
+        fresh = Prefix(P.pause_s)
+        fresh.extend(pre.x, pre.y, pre.t)
+        want = spans_to(fresh, starts, b, s.finder, [False] * len(starts), False)
+        assert got.tolist() == want.tolist(), (starts, b)
+    assert remembered > 100           # the remembered scans were used, many times
+
+
 def test_clean_doodles_read_as_drawn_both_ways():
     chains = {
         (("arc", 0),) * 3: stroke(arc_path(200, 90, 40), arc_path(290, 90, 40),

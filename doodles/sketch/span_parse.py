@@ -293,23 +293,33 @@ def span_counts(cands: Sequence[Candidate], pre: Prefix, i: int, j: int, sign: i
     hi = last + (MERGE + 1 if growing else 0) - END_SLACK
     # one pass over the candidates inside: which stretch between two runs backwards
     # setting off (only those after `after` count) each lies in, and whether it is a
-    # footfall or a rest away from the span's ends
+    # footfall or a rest away from the span's ends. The candidates come in stroke order,
+    # so each stretch's are consecutive: a running count per stretch, and a pointer
+    # through set_off where a bisection per candidate would find the same place
     first = bisect_right(set_off, after)
-    in_a_row: dict[int, int] = {}
-    lows_in_a_row: dict[int, int] = {}
-    rests = 0
+    at = bisect_right(set_off, cands[i + 1].index)
+    size = len(set_off)
+    stretch, run, lows, gap, most_lows, rests = -1, 0, 0, 0, 0, 0
     for k in range(i + 1, end):
         c = cands[k]
-        e = bisect_right(set_off, c.index) - first
-        in_a_row[e] = in_a_row.get(e, 0) + 1
-        if lo < c.index < hi:
+        index = c.index
+        while at < size and set_off[at] <= index:
+            at += 1
+        if at - first != stretch:
+            stretch, run, lows = at - first, 0, 0
+        run += 1
+        if run > gap:
+            gap = run
+        if lo < index < hi:
             if c.flags & LOW:
-                lows_in_a_row[e] = lows_in_a_row.get(e, 0) + 1
+                lows += 1
+                if lows > most_lows:
+                    most_lows = lows
             if c.flags & REST:
                 rests += 1
     return {"candidates": inside,
-            "gap": max(in_a_row.values(), default=0),
-            "lows_in_a_row": max(lows_in_a_row.values(), default=0),
+            "gap": gap,
+            "lows_in_a_row": most_lows,
             "rests": rests,
             "back_runs": back}
 
