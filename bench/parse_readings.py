@@ -106,13 +106,18 @@ def diff(old: Path, new: Path) -> int:
             out[(row.pop("set"), row.pop("doodle"))] = row
         return out
     a, b = rows(old), rows(new)
+    both = sorted(set(a) & set(b))          # (a dump of every K-th doodle: those)
     bad = 0
-    for key in sorted(set(a) | set(b)):
-        if a.get(key) != b.get(key):
+    for key in both:
+        if a[key] != b[key]:
             bad += 1
             if bad <= 20:
-                print(f"DIFFERS {key[0]} {key[1]}:\n  old {a.get(key)}\n  new {b.get(key)}")
-    print(f"{len(a)} doodles old, {len(b)} new, {bad} read otherwise")
+                print(f"DIFFERS {key[0]} {key[1]}:\n  old {a[key]}\n  new {b[key]}")
+    per_set: dict = {}
+    for key in both:
+        per_set[key[0]] = per_set.get(key[0], 0) + 1
+    print(f"{len(a)} doodles old, {len(b)} new, {len(both)} in both "
+          f"({', '.join(f'{k} {v}' for k, v in per_set.items())}): {bad} read otherwise")
     return 1 if bad else 0
 
 

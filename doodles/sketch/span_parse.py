@@ -18,9 +18,9 @@ than a pile of rules. Here:
    committed is never taken back, and the batch reading (the same decoder run to the end)
    is the same by construction.
 
-Work per point: a new candidate scores at most MAX_SPAN spans, measured together (the
-prefix sums for most measures, a few array operations over the spans' common window for
-the rest: spans.spans_to).
+Work per point: a new candidate scores at most MAX_SPAN spans (the prefix sums for most
+measures, one scan of the span's samples for the rest, its top and box remembered per
+start and extended to the next end: spans.spans_to).
 """
 
 from __future__ import annotations
