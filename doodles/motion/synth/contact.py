@@ -46,6 +46,10 @@ RISE = 1.2 * HOLD_FROM_LEG / HOLD_LAG_LEG   # ... and, held, this many px per px
                              # it is dragged (a take-off) or over its place before it comes
                              # down onto it (a landing) (issue 16: foot skate)
 STRAIGHT_PX = 0.05           # a planted leg this close to its full reach is held straight
+MEET_ROUND = 8.0             # ... by hips going round its reach at most this many times as far
+                             # as the least move that brings the other foot within reach (the
+                             # legs at least 7 degrees apart: nearer parallel, the rings' crossing
+                             # runs away from the hips)
 FLIGHT_SWITCH = (0.25, 0.75)  # a flight's low feet are held at take-off, let go by the middle
                              # of these shares of the airborne time, held at the landing site
                              # again from its end
@@ -195,14 +199,20 @@ def keep_planted(run: ControllerRun, draft: Draft) -> None:
     # a leg the hips were put at full reach of (a stiff walk's straight support leg) stays
     # straight: the hips go round its reach to where the other leg reaches too ...
     straight = [side for side in planted if side not in out and gap[side] > -STRAIGHT_PX]
+    least = hips_within_reach(run.skeleton, draft.root, planted, lower=False)
     if len(out) == 1 and len(straight) == 1:
         a, b = straight[0], out[0]
         met = rings_meet(draft.root, planted[a], reach[a], planted[b], reach[b])
-        if met is not None:
+        # ... unless that is far round: with the feet close together the rings cross
+        # along the line square to the one between them, and a toe's height of
+        # difference put the crossing 44 px to one side (a one-frame jump of the whole
+        # body, stress 223's stiff walk; the governor slowed it x25.9 to no avail)
+        if met is not None and math.dist(met, draft.root) <= (
+                MEET_ROUND * math.dist(least, draft.root) + 1e-6):
             draft.root = met
             return
     # ... else they move the least way that brings every planted foot within reach
-    draft.root = hips_within_reach(run.skeleton, draft.root, planted, lower=False)
+    draft.root = least
 
 
 def _hold_band(run: ControllerRun, i: int, side: str) -> float:
