@@ -65,40 +65,6 @@ def _stray(xs, ys, u: int, v: int) -> float:
     return float(np.abs((xs[u:v + 1] - xs[u]) * dy - (ys[u:v + 1] - ys[u]) * dx).max()) / c / c
 
 
-def _corners_scanned(pre, a: int, b: int) -> int:
-    """A span's corners at its own scale, plainly: bend_at at every sample inside with arms
-    a tenth of the span, a corner where it is sharp enough and the sharpest within an arm."""
-    from doodles.sketch.spans import CHORD, CORNER_ARM_SHARE, CORNER_DEG, bend_at
-    k = max(CHORD, int((b - a) * CORNER_ARM_SHARE))
-    bends = [0.0] + [bend_at(pre, i, a, b, k) for i in range(a + 1, b)] + [0.0]
-    return sum(1 for m in range(1, len(bends) - 1)
-               if bends[m] >= CORNER_DEG and bends[m] >= max(bends[max(0, m - k):m + k + 1]))
-
-
-def _whole_span(points, name: str) -> float:
-    """One feature of the whole stroke as one span (first sample to last)."""
-    from doodles.sketch.span_parse import CandidateStream
-    from doodles.sketch.spans import FEATURE_NAMES, span_features
-    s = CandidateStream(P)
-    for x, y, t in points:
-        s.add(x, y, t)
-    s.finish()
-    f = span_features(s.pre, 0, s.pre.n - 1, s.finder, True, True)
-    return float(f[FEATURE_NAMES.index(name)]) * 4.0
-
-
-@pytest.mark.parametrize("scale", [0.4, 1.0, 2.5])
-def test_a_span_counts_its_corners_at_its_own_scale(scale):
-    """A hat has two corners, a spike one, an arc none, at any size (spans.CORNER_ARM_SHARE):
-    with fixed 30 px arms a small hat's lid was shorter than the arms, it showed one corner
-    and read as an arc (the commonest confusion --cv found, tools/parse_errors.py)."""
-    def sized(corners):
-        return stroke(polyline_path([(100 + scale * x, GROUND - scale * y) for x, y in corners]))
-    assert _whole_span(sized([(0, 0), (15, 100), (85, 100), (100, 0)]), "span_corners") == 2
-    assert _whole_span(sized([(0, 0), (50, 110), (100, 0)]), "span_corners") == 1
-    assert _whole_span(stroke(arc_path(100, 100 * scale, 60 * scale)), "span_corners") == 0
-
-
 def test_spans_measured_together_read_as_each_measured_alone():
     """The live parse measures all the spans to one candidate at once (spans.spans_to);
     each row must be the very numbers span_features gives that span alone (the model was
@@ -147,7 +113,6 @@ def test_spans_measured_together_read_as_each_measured_alone():
             assert f[names.index("side_down")] == pytest.approx(_stray(xs, ys, top, len(xs) - 1))
             lid = np.count_nonzero(ys >= ys.max() - height / 6) / len(ys) if height > 0 else 0.0
             assert f[names.index("top_flat")] == pytest.approx(lid)
-            assert f[names.index("span_corners")] == _corners_scanned(pre, a, b) / 4.0
             checked += 1
     assert checked == rows
 

@@ -54,6 +54,7 @@ LAG = 16               # samples after a point before its bend test is complete 
 UNREADABLE = -1e4      # the score of a stretch no gesture of the grammar can read
 NEVER_SILENT_RISE_PX = 20.0   # a stroke this tall is some move (the smallest step is ~20 px)
 END_SLACK = 5          # samples (15 px)
+CORNER_DEG = 60.0      # a bend this sharp at 30 px is a corner (a hat's, a spike's tip)
 SLOW_RATIO = 2.5       # a sample this much slower than its neighbourhood is a candidate
 NONE = CLASSES.index("none")
 LOOP_INDEX = {CLASSES.index(c): k for k, c in enumerate(LOOP_CLASSES)}
@@ -89,6 +90,7 @@ class CandidateFinder:
         self.turns: dict[int, int] = {}       # sample -> LOW / HIGH, from the rough segmenter
         self.lows: list[int] = []
         self.highs: list[int] = []
+        self.corners: list[int] = []          # samples bent at least CORNER_DEG (30 px arms)
         self.pushed = 0
         self.scanned = 0                      # samples whose candidate test is done
         self.bs: list[float] = []             # bend at the small and the wide scale
@@ -189,6 +191,8 @@ class CandidateFinder:
             flags |= BEND
         if bw[k] >= CANDIDATE_BEND_DEG and bw[k] >= max(bw[max(0, k - 5):k + 6]):
             flags |= BEND
+            if bw[k] >= CORNER_DEG:
+                self.corners.append(k)
         if k + 2 < n and pre.t[k + 2] - pre.t[k] > self.p.pause_s:
             flags |= REST
         slow = self._slowness(pre, k, n)

@@ -26,14 +26,6 @@ BACK_CHORD = 5                 # samples in the chord that tells which way the p
 BEND_SCALES = (3, 10)          # samples either side: 9 px and 30 px at 3 px spacing
 FLAT_HEADING_DEG = 18.0        # a pen moving within this of level is "flat"
 CANDIDATE_BEND_DEG = 35.0      # a local maximum of bend at least this sharp is a candidate
-# A span's corners are counted at the span's own scale, so that they are scale-free: the
-# bend at each sample with arms of a tenth of the span's samples (at least a chord), and a
-# corner where it is at least CORNER_DEG and the sharpest within an arm either side. With
-# fixed 30 px arms a small hat's lid (shorter than the arms) showed one corner, not two,
-# and the hat read as an arc: 29 of the 244 doodles --cv misread, the most of any one
-# confusion of gestures (tools/parse_errors.py)
-CORNER_ARM_SHARE = 0.1
-CORNER_DEG = 60.0
 
 
 class Prefix:
@@ -161,7 +153,7 @@ FEATURE_NAMES = (
     "lows",             # rough low turns strictly inside / 4
     "highs",            # rough high turns strictly inside / 4
     "back_runs",        # runs backwards (against the chord's way) / 4: one per loop
-    "span_corners",     # corners at the span's scale (CORNER_ARM_SHARE) strictly inside / 4
+    "corners",          # bends of 60 degrees or more at 30 px strictly inside / 4
     "speed_apex",       # pen speed at the top / the span's mean speed (log): a corner slows it
     "side_up",          # the start -> top side's farthest stray from its chord / its chord:
     "side_down",        # ... and the top -> end side's (0: ruled straight, as a spike's)
@@ -175,6 +167,7 @@ class Turns(Protocol):
     """Where the front end saw the pen turn (span_parse.CandidateFinder)."""
     lows: list[int]       # rough low turns (samples, ascending)
     highs: list[int]      # rough high turns
+    corners: list[int]    # sharp bends
 
 
 def span_features(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
@@ -216,14 +209,13 @@ def spans_to(p: Prefix, starts: Sequence[int], b: int, turns: Turns,
     strays = _strays(X, Y, np.concatenate((off, top)),
                      np.concatenate((top, np.full(rows, width_w - 1))), cols)
     stray_up, stray_down = strays[:rows], strays[rows:]
-    corners = _corners(X, Y, off, cols)
     out = np.empty((rows, len(FEATURE_NAMES)))
     for r in range(rows):
         o, t = int(off[r]), int(top[r])
         out[r] = _span_row(p, a0 + o, b, a0 + t, float(ymin[r]), float(x_lo[o]),
                            float(x_hi[o]), turns, at_start[r], at_end,
                            float(flat_top[r]) / (b - a0 - o + 1) if height[r] > 0 else 0.0,
-                           float(stray_up[r]), float(stray_down[r]), corners[r])
+                           float(stray_up[r]), float(stray_down[r]))
     return out
 
 
@@ -245,31 +237,9 @@ def _strays(X: np.ndarray, Y: np.ndarray, lo: np.ndarray, hi: np.ndarray,
     return out
 
 
-def _corners(X: np.ndarray, Y: np.ndarray, off: np.ndarray, cols: np.ndarray) -> list[int]:
-    """Per row (a span from window sample off[r] to the window's last), how many corners
-    lie strictly inside it at its own scale (CORNER_ARM_SHARE, CORNER_DEG): the bend at
-    every sample with its arms kept inside the span, as bend_at, for every span at once."""
-    last = len(X) - 1
-    arms = np.maximum(CHORD, ((last - off) * CORNER_ARM_SHARE).astype(np.intp))
-    lo = np.maximum(cols[None, :] - arms[:, None], off[:, None])
-    hi = np.minimum(cols[None, :] + arms[:, None], last)
-    ux, uy = X[None, :] - X[lo], Y[None, :] - Y[lo]
-    vx, vy = X[hi] - X[None, :], Y[hi] - Y[None, :]
-    norms = np.hypot(ux, uy) * np.hypot(vx, vy)
-    inside = (cols[None, :] > off[:, None]) & (cols[None, :] < last) & (norms > 1e-18)
-    cos = np.where(inside, (ux * vx + uy * vy) / np.where(inside, norms, 1.0), 1.0)
-    bend = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
-    out = []
-    for r in range(len(off)):
-        row, k, o = bend[r], int(arms[r]), int(off[r])
-        out.append(sum(1 for i in np.flatnonzero(row >= CORNER_DEG)
-                       if row[i] >= row[max(o, i - k):i + k + 1].max()))
-    return out
-
-
 def _span_row(p: Prefix, a: int, b: int, apex: int, ymin: float, x_lo: float, x_hi: float,
               turns: Turns, at_start: bool, at_end: bool, top_flat: float, stray_up: float,
-              stray_down: float, n_corners: int) -> list[float]:
+              stray_down: float) -> list[float]:
     """One span's features from its scanned measures and the prefix sums."""
     lows, highs = turns.lows, turns.highs
     X, Y, T, cum_len = p.x, p.y, p.t, p.cum_len
@@ -306,6 +276,7 @@ def _span_row(p: Prefix, a: int, b: int, apex: int, ymin: float, x_lo: float, x_
     v_out = speed(b - k, b) / mean_v
     n_lows = bisect_left(lows, b) - bisect_right(lows, a)
     n_highs = bisect_left(highs, b) - bisect_right(highs, a)
+    n_corners = bisect_left(turns.corners, b) - bisect_right(turns.corners, a)
     k_top = max(a + 1, min(b - 1, apex))
     v_apex = speed(k_top - 1, k_top + 1) / mean_v if b - a >= 2 else 1.0
     rests = p.cum_rest[b] - p.cum_rest[a + 1] if b > a + 1 else 0.0
