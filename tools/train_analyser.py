@@ -462,6 +462,9 @@ def quantile_edges(values: np.ndarray) -> np.ndarray:
 #   margin 2, rests not limited (UNLIMITED, shipped) 437 / 828 / 856 / 862  93.6 / 95.7 / 94.4 %
 #   no limits at all (cost: nothing is pruned)       442 / 824 / 854 / 856  93.4 / 96.2 / 94.4 %
 #   + spans' tip_share and start_rise (reverted)     439 / 829 / 839 / (not run)
+# Issue 14's fourth round (tools/parse_errors.py: 71 % of the misreads are the span scorer's,
+# the commonest a hat read as an arc): the spans' corners counted at a tenth of the span
+# instead of at 30 px (commit b3f4949 and its revert)  438 / 820 / 846 / (not run)
 @dataclass(frozen=True)
 class Recipe:
     """How the weights are learned (the shipped model's is the default). With a margin,
