@@ -300,3 +300,21 @@ def test_a_stroke_that_ends_in_the_pit_says_how_to_get_out(app) -> None:
     draw_stroke(app, one_stroke("gap", [("arc", 300, 800, 170)]))
     app.frame()
     assert not (app.toast.visible(app.now) and app.toast.text == PIT_HINT)
+
+
+@pytest.mark.parametrize("level", known_names(LEVELS_DIR))
+def test_heights_at_is_height_at_to_the_last_bit(level: str) -> None:
+    """The ground under every point of a doodle at once (motion/doodle.py asks it for
+    every point of every doodle, the live reading again at every reading): the same
+    numbers as asking point by point, on every level's profile (boxes, steps, hills),
+    beyond both ends, on its own corners and at whole and fractional pixels."""
+    import numpy as np
+
+    from doodles.world.ground import height_at, heights_at
+    profile = scene_for(level).ground
+    lo, hi = profile[0][0] - 50.0, profile[-1][0] + 50.0
+    xs = np.concatenate([np.linspace(lo, hi, 4001), np.round(np.linspace(lo, hi, 997)),
+                         np.array([x for x, _ in profile])])
+    want = np.array([height_at(profile, float(x)) for x in xs])
+    got = heights_at(profile, xs)
+    assert got.dtype == want.dtype and np.array_equal(got.view(np.int64), want.view(np.int64))

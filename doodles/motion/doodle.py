@@ -79,7 +79,7 @@ def doodle_of(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray,
     drawn = (np.abs(seg_x) <= DRAWING_RANGE_PX) & (np.abs(seg_y) <= DRAWING_RANGE_PX)
     if not drawn.all():          # points the analyser ignored (clock.py) make no apex
         seg_x, seg_y = seg_x[drawn], seg_y[drawn]
-    lift = np.array([scene.ground_at(float(x)) for x in seg_x]) - seg_y
+    lift = scene.grounds_at(seg_x) - seg_y
     top = int(np.argmax(lift))
     height = max(float(lift[top] - lift.min()), 0.0)
     near = seg_x[lift >= lift[top] - max(1.0, apex_band * height)]

@@ -9,6 +9,10 @@ from __future__ import annotations
 
 from bisect import bisect_right
 from collections.abc import Sequence
+from contextlib import nullcontext
+from functools import lru_cache
+
+import numpy as np
 
 Profile = tuple[tuple[float, float], ...]
 
@@ -24,6 +28,34 @@ def height_at(profile: Sequence[tuple[float, float]], x: float) -> float:
     if xb == xa:
         return min(ya, yb)
     return ya + (yb - ya) * (x - xa) / (xb - xa)
+
+
+def heights_at(profile: Sequence[tuple[float, float]], xs: np.ndarray) -> np.ndarray:
+    """height_at for every x of xs at once, the same numbers to the last bit (the same
+    arithmetic, element by element): a doodle's every point asks it (motion/doodle.py)."""
+    px, py, flat, steps = _columns(tuple(profile))
+    xs = np.asarray(xs, dtype=float)
+    if flat:                               # (one height everywhere: the flat scenes)
+        return np.full(xs.shape, py[0])
+    i = np.searchsorted(px, xs, side="right") - 1     # as bisect_right
+    np.clip(i, 0, len(px) - 2, out=i)
+    xa, xb, ya, yb = px[i], px[i + 1], py[i], py[i + 1]
+    # inside the profile xa < x < xb (a vertical step's two x are never both); only the
+    # clamped ends can divide by a step's zero width, and those are overwritten
+    with np.errstate(divide="ignore", invalid="ignore") if steps else nullcontext():
+        out = ya + (yb - ya) * (xs - xa) / (xb - xa)
+    out[xs >= px[-1]] = py[-1]
+    out[xs <= px[0]] = py[0]
+    return out
+
+
+@lru_cache(maxsize=64)
+def _columns(profile: Profile) -> tuple[np.ndarray, np.ndarray, bool, bool]:
+    """A profile's x and y as arrays, whether it is one height everywhere (or one point),
+    and whether it has a vertical step (kept: a scene's profile is asked over and over)."""
+    arr = np.asarray(profile, dtype=float).reshape(-1, 2)
+    px, py = arr[:, 0].copy(), arr[:, 1].copy()
+    return px, py, bool(len(px) < 2 or np.all(py == py[0])), bool(np.any(np.diff(px) == 0))
 
 
 def highest_between(profile: Sequence[tuple[float, float]], x0: float, x1: float) -> float:

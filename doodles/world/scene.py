@@ -10,7 +10,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from doodles.world.ground import height_at
+import numpy as np
+
+from doodles.world.ground import height_at, heights_at
 from doodles.world.parts import GROUND_COLOUR, SKY, Colour, Goal, Prop
 
 
@@ -30,6 +32,10 @@ class Scene:
     def ground_at(self, x: float) -> float:
         """Screen y of the ground under x (clamped to the profile's ends)."""
         return height_at(self.ground, x)
+
+    def grounds_at(self, xs: np.ndarray) -> np.ndarray:
+        """ground_at for every x of xs at once (the same numbers)."""
+        return heights_at(self.ground, xs)
 
     @property
     def ground_y(self) -> float:
