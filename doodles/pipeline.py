@@ -76,7 +76,10 @@ LIKELY_GROUND_PX = 12.0
 # the pen is still on it); else at a fall's lowest point once that has been the lowest
 # for LIKELY_AFTER_S (where the pen's next turn up would close it). Each again only when
 # that point changes, for an open segment of at most LIKELY_OPEN_SAMPLES resampled
-# samples (its cost: that length, once per corner arm of path at most).
+# samples (its cost: that length), and along the ground not where a new reading could
+# hand nothing new over (StrokeReader._arm_cut: once the pen has climbed clear of every
+# corner on the ground; while it drags on along the line it was read to, until
+# LIKELY_AFTER_S later or a move is to be handed over).
 LIKELY_OPEN_SAMPLES = 600
 # The app asks the reader every frame whether a pen that sends no points has rested long
 # enough (StrokeReader.wait); commit_times does the same between points, at the app's
@@ -191,9 +194,15 @@ class StrokeReader:
         self._ground_from = -1                  # the open segment's samples on the
         self._ground_seen = 0                   # ground (_ground_since)
         self._ground: tuple[int, int] | None = None
+        self._aloft = -1                        # ... and the last one off it
+        self._arm_read: tuple[int, int, bool, float] | None = None   # the last reading
+                                                # along the ground (_arm_cut) ...
+        self._stale = False                     # ... put off since
+        self._fresh = False                     # ... not to be put off now (_offer)
         self._cut_raw: int | None = None         # a raw point the likely reading cut at
         self._cut_lines = False                  # ... only lines ending there cut off
         self._arr = np.zeros((64, 4))            # x, y, t and t on the motions' clock
+        self._doodles: dict = {}                 # ... and the doodles read of them
 
     def add(self, x: float, y: float, t: float) -> tuple[list[Gesture], Handed]:
         if self.points and t < self.points[-1][2]:
@@ -239,6 +248,7 @@ class StrokeReader:
         if self._start is None and math.isfinite(t):
             self._start = t
             self._arr[:n - 1, 3] = t            # points before it had no time: its own
+            self._doodles.clear()               # (so doodles read before are not)
         now = (self._start or 0.0) + self._clock(t)
         self._arr[n - 1] = (x, y, t, now)
         return now
@@ -309,12 +319,13 @@ class StrokeReader:
         offered; until then the character keeps the old one."""
         if self.likely_after_s is None:
             return
-        likely = self._likely_motions(now, t)
         done = len(self.committed_at)
         tentative = self.handed[done:]
-        same = next((k for k, (a, b) in enumerate(zip(tentative, likely)) if a != b),
-                    min(len(tentative), len(likely)))
-        ready = [m for m in itertools.takewhile(self._may_offer(now), likely[same:])]
+        same, ready = self._ready(tentative, now, t)
+        if ready and self._stale:      # a reading along the ground put off (_arm_cut):
+            self._fresh = True         # what is handed over is read where the pen is now
+            same, ready = self._ready(tentative, now, t)
+            self._fresh = False
         if same < len(tentative):
             if not ready:
                 return               # the old likely move stays until a new one is ready
@@ -325,6 +336,15 @@ class StrokeReader:
             ready = ready[1:]
         for motion in ready:
             self._give(out, motion, t)
+
+    def _ready(self, tentative: list[Motion], now: float, t: float
+               ) -> tuple[int, list[Motion]]:
+        """How many of the likely moves handed over the likely reading still has, and
+        its next moves that may be offered now."""
+        likely = self._likely_motions(now, t)
+        same = next((k for k, (a, b) in enumerate(zip(tentative, likely)) if a != b),
+                    min(len(tentative), len(likely)))
+        return same, list(itertools.takewhile(self._may_offer(now), likely[same:]))
 
     def _give(self, out: Handed, motion: Motion, t: float, first: float | None = None
               ) -> None:
@@ -383,6 +403,13 @@ class StrokeReader:
         elif key != self._read_key or self._read_open:
             self._reading = reading()      # (the same list until a segment closes)
         self._read_key, self._read_open = key, open_to is not None
+        if not cut:
+            self._arm_read, self._stale = None, False
+        elif not self._stale and open_to is not None and self._cut_raw is not None:
+            last_g = self._reading[-1] if self._reading else None   # (read to the cut:
+            on_line = (last_g is not None and last_g.kind == "line"  # a line still drawn)
+                       and last_g.end >= self._cut_raw)
+            self._arm_read = (builder.seg_start, open_to, on_line, t)
         return self._reading
 
     def _open_to(self, x: float, y: float, t: float, wait: float) -> tuple[int | None, bool]:
@@ -404,10 +431,44 @@ class StrokeReader:
             return last, False
         ground = self._ground_since(builder.seg_start)
         if ground is not None and ground[1] - ground[0] >= arm:
-            return builder.seg_start + (last - builder.seg_start) // arm * arm, True
+            return self._arm_cut(builder.seg_start, last, arm, ground[1], t), True
         if on_ground and rough.direction < 0 and t - track.ts[rough.extreme] >= wait:
             return rough.extreme, False         # a fall down to the ground: to its low
         return None, False
+
+    def _arm_cut(self, start: int, last: int, arm: int, ground_last: int, t: float) -> int:
+        """Where a reading along the ground cuts the open segment (from `start`; the pen at
+        sample `last`, its last sample on the ground `ground_last`, pen time t): every
+        corner arm of path, but not again (the last reading's cut again: the analyser
+        keeps that reading) where a new one could hand nothing new over:
+        - the pen has climbed three of the widest corner arms (corners.py: the bend at 3d
+          beside the bend at d, thesis 4.2.3) past its last sample on the ground: every
+          corner on the ground, where a doodle can end (LIKELY_GROUND_PX), was seen with
+          all its arms by that reading, and a doodle ending up in the air is not offered;
+        - the pen has dragged on along the ground since a reading whose last doodle is a
+          line running to where it cut: read again, that line is only longer (and not
+          offered, the pen is still on it), until something in it can have changed: a
+          rest within the line (a shuffle's step, at least pause_s), or the doodles
+          before it refined as the segment grows (corner arms grow with its length), so
+          again LIKELY_AFTER_S after the last reading, and at once before a move of the
+          reading put off is handed over (_offer: it is read where the pen is now).
+        What was read every corner arm (ten samples) is then read about once a climb and
+        once every LIKELY_AFTER_S of a drag (issue 14 Deliver 6: bounded work a point)."""
+        cut = start + (last - start) // arm * arm
+        self._stale = False
+        prev = self._arm_read
+        if prev is None or prev[0] != start or cut == prev[1] or self._fresh:
+            return cut
+        _, before, on_line, read_at = prev
+        p = self.analyzer.params
+        k_max = max(arm, int(round(p.corner_d_max_ratio * (before - start))))
+        assert self.likely_after_s is not None
+        if (ground_last + 3 * k_max <= before
+                or (on_line and self._aloft <= before
+                    and t - read_at < self.likely_after_s)):
+            self._stale = True
+            return before
+        return cut
 
     def _ground_since(self, start: int) -> tuple[int, int] | None:
         """The first and last samples from `start` on within LIKELY_GROUND_PX of the
@@ -416,27 +477,34 @@ class StrokeReader:
         track = self.analyzer.builder.track
         if self._ground_from != start:
             self._ground_from, self._ground_seen, self._ground = start, start, None
+            self._aloft = -1
         ground_at = self.state.scene.ground_at
         for i in range(self._ground_seen, len(track)):
             if ground_at(track.xs[i]) + track.ys[i] <= LIKELY_GROUND_PX:   # (ys: y up)
                 self._ground = (i, i) if self._ground is None else (self._ground[0], i)
+            else:
+                self._aloft = i
         self._ground_seen = len(track)
         return self._ground
 
     def _likely_motions(self, now: float, t: float) -> list[Motion]:
         """The motions after the certain ones, if the pen lifted now (worked out again
-        only when the analyser's likely reading or the certain reading changes)."""
+        only when the analyser's likely reading or the certain reading changes: a reading
+        along the ground read again often finds the same gestures, and then the same
+        motions: parse_motions reads nothing else that can change, the points being
+        kept as they came and the parse state only moving with the certain motions)."""
         gestures = self._likely_gestures(t)
-        key = (len(self.gestures), len(self.motions))
-        if self._likely_key is not None and self._likely_key[0] is gestures \
-                and self._likely_key[1] == key:
+        key = (len(self.gestures), len(self.motions), self._start is None)
+        if self._likely_key is not None and self._likely_key[1] == key and (
+                self._likely_key[0] is gestures or self._likely_key[0] == gestures):
+            self._likely_key = (gestures, key)
             return self._likely
         mine = [dataclasses.replace(g, stroke=self.index) for g in gestures]
         self._likely = []
         if self._pending or mine:
             self._likely, _ = parse_motions(self._pending + mine, *self._arrays(),
                                             dataclasses.replace(self.state), done=True,
-                                            on_clock=True)
+                                            on_clock=True, doodles_of=self._doodles)
         self._likely_key = (gestures, key)
         return self._likely
 
@@ -448,7 +516,8 @@ class StrokeReader:
         self.gestures += mine
         self._pending += mine
         motions, used = parse_motions(self._pending, *self._arrays(), self.state,
-                                      done=done, ahead=self._next, on_clock=True)
+                                      done=done, ahead=self._next, on_clock=True,
+                                      doodles_of=self._doodles)
         self._pending = self._pending[used:]
         self.motions += motions
         return mine, motions

@@ -20,7 +20,14 @@ from bench.latency import FPS
 from doodles.character.skeleton import JOINT
 from doodles.config import default_config
 from doodles.motion.synth.governor import LIMIT_STEP_PX
-from doodles.pipeline import LIKELY_AFTER_S, LIVE_FRAME_S, analyze, commit_times, grows
+from doodles.pipeline import (
+    LIKELY_AFTER_S,
+    LIKELY_GROUND_PX,
+    LIVE_FRAME_S,
+    analyze,
+    commit_times,
+    grows,
+)
 from doodles.world.scene import flat_scene
 from tests.test_likely_move import play_both
 
@@ -140,3 +147,61 @@ def test_lines_played_live_end_as_batch_and_never_go_back(points):
     allowed = back_from_furthest(played, direction) \
         + 2 * CONFIG.sketch.min_point_distance_px
     assert back_from_furthest(frames, direction) <= allowed
+
+
+def readings_along_the_ground(points) -> tuple[list[int], list]:
+    """Where the likely reading closed the open segment (TokenBuilder.held with a sample:
+    the open segment read again, its cost that segment's length), as points of the
+    stroke, and the motions with when they were handed over."""
+    from doodles.sketch.analyzer import TokenBuilder
+    held = TokenBuilder.held
+    reads = []
+
+    def counted(self, open_to=None):
+        if open_to is not None:
+            reads.append(self.track.raw[open_to])
+        return held(self, open_to)
+
+    TokenBuilder.held = counted
+    try:
+        timed, _, _, _ = read(points)
+    finally:
+        TokenBuilder.held = held
+    return reads, timed
+
+
+@pytest.mark.parametrize("flip", [False, True], ids=["rightwards", "leftwards"])
+def test_a_long_line_is_not_read_again_every_corner_arm(flip):
+    """Issue 14 Deliver 6 (bounded work a point): a 600 px line along the ground drawn in
+    1.5 s, then a jump. The open segment used to be read again every corner arm (30 px)
+    of the drag and of the climb, 25 times, though a line read longer where the pen still
+    is hands nothing over; now along the line once every LIKELY_AFTER_S of pen time and
+    on the climb until it is clear of the corner the line ends at, with the slide handed
+    over just as soon (a quarter second after its end, long before the jump's top)."""
+    points = stroke(polyline_path([(150, GROUND), (750, GROUND)]), arc_path(750, 150, 110),
+                    speed_px_s=400)
+    points = mirror(points) if flip else points
+    reads, timed = readings_along_the_ground(points)
+    assert [m.kind for m, _ in timed] == ["slide", "jump"]
+    line_s = 600 / 400
+    assert len(reads) <= line_s / LIKELY_AFTER_S + 5
+    slide, at = timed[0]
+    assert at - slide.end_time <= 0.3
+    top = min(range(len(points)), key=lambda k: points[k][1])
+    assert at < points[top][2]
+
+
+def test_a_climb_off_a_line_is_not_read_again_once_clear_of_the_ground():
+    """A step, a 120 px line, then a straight climb 300 px up: the climb was read again
+    every corner arm (30 px) to its top, 9 times; once the pen has climbed three of the
+    widest corner arms past its last sample on the ground (here 11 samples: about 100 px
+    of path) no corner a doodle could end at is left to find, and the shuffle is handed
+    over as before."""
+    points = stroke(arc_path(150, 80, 30),
+                    polyline_path([(230, GROUND), (350, GROUND), (390, GROUND - 300)]))
+    reads, timed = readings_along_the_ground(points)
+    assert [m.kind for m, _ in timed] == ["walk", "shuffle"]
+    aloft = [k for k in reads if points[k][1] < GROUND - LIKELY_GROUND_PX]
+    assert 1 <= len(aloft) <= 5
+    shuffle, at = timed[1]
+    assert at - shuffle.end_time <= 0.3

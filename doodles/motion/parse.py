@@ -10,6 +10,7 @@ The controllers come from the ParseState (default_registry() when it names none)
 from __future__ import annotations
 
 from collections.abc import Collection, Sequence
+import dataclasses
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -56,7 +57,9 @@ class ParseState:
 def parse_motions(gestures: Sequence[Gesture], xs: np.ndarray, ys: np.ndarray,
                   ts: np.ndarray, state: ParseState, done: bool = True,
                   ahead: Collection[tuple[str, str | None]] | None = None,
-                  on_clock: bool = False) -> tuple[list[Motion], int]:
+                  on_clock: bool = False,
+                  doodles_of: dict[tuple[int, int], Doodle] | None = None,
+                  ) -> tuple[list[Motion], int]:
     """Motions certain from gestures[0:], and how many gestures they used.
 
     ahead (with done=False): what the gesture after these can still be, (kind, direction
@@ -66,11 +69,14 @@ def parse_motions(gestures: Sequence[Gesture], xs: np.ndarray, ys: np.ndarray,
     The times go through the pen's clock (doodles/sketch/clock.py) whoever calls: a motion
     lasts as long as its doodle took to draw, but never an hour for an hour's rest.
     on_clock: ts are that clock's already (the live reader keeps them so, point by point,
-    rather than clocking the whole stroke again at every call)."""
+    rather than clocking the whole stroke again at every call).
+    doodles_of: the doodles of gestures read before, by (start, end), kept by a caller
+    whose points only ever grow (the live reader, which parses the same gestures again
+    at every reading): a doodle is a function of its gesture's points alone."""
     if gestures and not on_clock:
         ts = np.asarray(clocked(np.asarray(ts, dtype=float).tolist(),
                                 state.clock or default_config().sketch))
-    doodles = [doodle_of(g, xs, ys, ts, state.params.apex_band, state.scene) for g in gestures]
+    doodles = [_doodle(g, xs, ys, ts, state, doodles_of) for g in gestures]
     registry = state.registry()
     out: list[Motion] = []
     pos = 0
@@ -89,6 +95,18 @@ def parse_motions(gestures: Sequence[Gesture], xs: np.ndarray, ys: np.ndarray,
         out.append(motion)
         pos += n
     return out, pos
+
+
+def _doodle(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray, state: ParseState,
+            known: dict[tuple[int, int], Doodle] | None) -> Doodle:
+    """doodle_of, or the one read before for the same points (known)."""
+    if known is None:
+        return doodle_of(g, xs, ys, ts, state.params.apex_band, state.scene)
+    doodle = known.get((g.start, g.end))
+    if doodle is None:
+        doodle = known[(g.start, g.end)] = doodle_of(g, xs, ys, ts, state.params.apex_band,
+                                                     state.scene)
+    return doodle if doodle.gesture == g else dataclasses.replace(doodle, gesture=g)
 
 
 def make_motion(kind: str, doodles: Sequence[Doodle], scene: Scene,
