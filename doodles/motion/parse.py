@@ -9,8 +9,8 @@ The controllers come from the ParseState (default_registry() when it names none)
 
 from __future__ import annotations
 
-from collections.abc import Collection, Sequence
 import dataclasses
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
