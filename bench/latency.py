@@ -30,7 +30,8 @@ replaced before they started and how many were cut after, the largest joint move
 frame (issue 3: at most 40 px) over the whole live playback, and whether the character
 ends where the batch reading's playback ends. --per-point times StrokeReader.add (the
 analyser, the motion parser and the likely reading together) on bench/analysis.py's
-strokes: the mean and the worst single point, with and without the likely reading.
+chain and scribble and the chain with glitches, at 1,000, 10,000 and 100,000 points: the
+mean and the worst single point (at 10,000 also without the likely reading).
 """
 
 from __future__ import annotations
@@ -229,9 +230,24 @@ def live_frames(stroke, drawing, performer) -> np.ndarray:
     return np.asarray(frames)
 
 
-def per_point() -> None:
-    """StrokeReader.add per point on bench/analysis.py's strokes, with and without the
-    likely reading (best of two runs per point, as bench/analysis.py times them)."""
+def glitches(n: int, seed: int = 21) -> list[list[float]]:
+    """bench/analysis.py's chain of corpus doodles with a touchscreen's stray reports: one
+    point in 40 (at random) thrown 500-5000 px away for that one report."""
+    from bench.analysis import corpus_doodles, stroke_of
+    out = [list(p) for p in stroke_of(n, corpus_doodles())]
+    rng = np.random.default_rng(seed)
+    for k in rng.choice(np.arange(1, n - 1), size=n // 40, replace=False):
+        x, y, t = out[k]
+        far, angle = rng.uniform(500, 5000), rng.uniform(0, 2 * np.pi)
+        out[k] = [x + far * np.cos(angle), y + far * np.sin(angle), t]
+    return out
+
+
+def per_point(sizes: tuple[int, ...] = (1_000, 10_000, 100_000)) -> None:
+    """StrokeReader.add per point (CPU) on bench/analysis.py's chain and scribble and on
+    the chain with glitches, at each size: the mean and the worst single point (best of
+    two runs per point, as bench/analysis.py times them; one run at 100,000 points),
+    with the likely reading (and at 10,000 points without it, for comparison)."""
     from bench.analysis import corpus_doodles, scribble, stroke_of
     from doodles.config import default_config
     from doodles.motion.parse import ParseState
@@ -240,27 +256,29 @@ def per_point() -> None:
 
     config, scene = default_config(), flat_scene()
     source = corpus_doodles()
-    for label, points in (("10,000 points", stroke_of(10_000, source)),
-                          ("100,000 points", stroke_of(100_000, source)),
-                          ("scribble 10,000 points", scribble(10_000))):
-        for likely in (None, LIKELY_AFTER_S):
-            each = np.full(len(points), np.inf)
-            total = np.inf
-            for _ in range(2):
-                reader = StrokeReader(0, ParseState(scene, config.motion, clock=config.sketch),
-                                      config, likely)
-                times = np.empty(len(points))
-                start = time.process_time()
-                for k, (x, y, t) in enumerate(points):
-                    before = time.process_time()
-                    reader.add(x, y, t)
-                    times[k] = time.process_time() - before
-                reader.finish()
-                total = min(total, time.process_time() - start)
-                each = np.minimum(each, times)
-            print(f"StrokeReader {label:24s} likely {'on ' if likely else 'off'}: "
-                  f"{total / len(points) * 1e6:6.1f} us per point (CPU), worst point "
-                  f"{each.max() * 1e3:5.2f} ms", flush=True)
+    kinds = {"chain": lambda n: stroke_of(n, source), "scribble": scribble,
+             "glitches": glitches}
+    for n in sizes:
+        for kind, make in kinds.items():
+            points = make(n)
+            for likely in ((None, LIKELY_AFTER_S) if n == 10_000 else (LIKELY_AFTER_S,)):
+                each = np.full(len(points), np.inf)
+                total = np.inf
+                for _ in range(1 if n >= 100_000 else 2):
+                    reader = StrokeReader(0, ParseState(scene, config.motion,
+                                                        clock=config.sketch), config, likely)
+                    times = np.empty(len(points))
+                    start = time.process_time()
+                    for k, (x, y, t) in enumerate(points):
+                        before = time.process_time()
+                        reader.add(x, y, t)
+                        times[k] = time.process_time() - before
+                    reader.finish()
+                    total = min(total, time.process_time() - start)
+                    each = np.minimum(each, times)
+                print(f"StrokeReader {kind:9s} {n:7,d} points likely "
+                      f"{'on ' if likely else 'off'}: {total / len(points) * 1e6:6.1f} us per "
+                      f"point (CPU), worst point {each.max() * 1e3:5.2f} ms", flush=True)
 
 
 def main(argv=None) -> int:
