@@ -44,6 +44,7 @@ from doodles.motion.synth.keyframes import mirrored
 from doodles.motion.synth.plans import ArcPlan, SpinPlan
 from doodles.motion.synth.pose import Draft, Pose, solve
 from doodles.motion.synth.registry import ControllerSpec
+from doodles.motion.synth.wheel import WheelPlan, plan_wheel
 from doodles.motion.types import Motion
 
 MIN_DURATION_S = 1e-3        # a motion drawn in no time still takes this long
@@ -108,6 +109,7 @@ class ControllerRun:
         self.flight: FlightPlan | None = None     # plans, made on entering a state
         self.arc: ArcPlan | None = None
         self.spin: SpinPlan | None = None
+        self.wheel: WheelPlan | None = None       # a cartwheel over its hands (wheel.py)
         self.flight_state: int | None = None            # ... the flight's, on entering this
         self.landing_sites: dict[str, float] = {}
         # after the flight touches down: (its state, when, the CoM's x then, where it rests)
@@ -203,6 +205,8 @@ class ControllerRun:
         self._ends = self.ends
 
     def _enter(self, i: int, pose: Pose) -> Generator[None, None, None]:
+        if self.uses(i, "wheel") is not None and self.wheel is None:
+            self.wheel = plan_wheel(self, i, pose)      # (its keys' spread, before rule 1)
         planning.limit_keys(self, i, pose)
         if self.uses(i, "flight") is not None and self.flight is None:
             self.flight, self.landing_sites = planning.plan_landing(self, i, pose)
