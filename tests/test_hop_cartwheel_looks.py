@@ -114,7 +114,7 @@ def _cartwheel_skate(character, x0: float, x1: float, hat: float, loop_centre: b
 
 @pytest.mark.xfail(strict=True, reason=(
     "fifth review F3 (wheel20): over its hands (synth/wheel.py) a foot coming down still "
-    "passes its place near the ground: 4-5 skating frames a cartwheel (0 as an aerial); "
+    "passes its place near the ground: 5-7 skating frames a cartwheel (0 as an aerial); "
     "left to do"))
 @pytest.mark.parametrize("name", BY_CHARACTER)
 def test_a_low_cartwheel_never_sweeps_a_foot_along_the_ground(name):
@@ -128,7 +128,7 @@ def test_a_low_cartwheel_never_sweeps_a_foot_along_the_ground(name):
 
 @pytest.mark.xfail(strict=True, reason=(
     "fifth review F3 (wheel20): over its hands (synth/wheel.py) a foot coming down still "
-    "passes its place near the ground: 4-5 skating frames a cartwheel (0 as an aerial); "
+    "passes its place near the ground: 5-7 skating frames a cartwheel (0 as an aerial); "
     "left to do"))
 @pytest.mark.parametrize("name", BY_CHARACTER)
 def test_a_drawn_cartwheel_never_sweeps_a_foot_along_the_ground(name):

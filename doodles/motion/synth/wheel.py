@@ -52,7 +52,7 @@ if TYPE_CHECKING:
 # still where the pen went. Which limb is down when is planned from that path: a hand is
 # put down once its shoulder is within its reach, a foot leaves once the hips go out of
 # its leg's (but not before the first hand is down), and comes down once they are in it.
-ON_HANDS_DEG = (100.0, 165.0)  # the hips go from the feet's path onto the hands' over this
+ON_HANDS_DEG = (140.0, 175.0)  # the hips go from the feet's path onto the hands' over this
                               # part of the turn (and back over its mirror, 360 - these)
 FOLD_LEG = 0.85              # over the feet the hips this share of the leg's reach high
 FOLD_AHEAD_LEG = 0.35        # ... and this share of the leg past the foot along the travel
