@@ -135,38 +135,45 @@ hop_back_landing: {base: hop_landing, pelvis: -6, head: -4, upper_arm_l: 40, upp
                    # hips over the heel, the free foot up clear of the ground as it crouches,
                    # under the hips (as forwards: it only steps down in FOLLOWTHROUGH)
 
-# angry (thesis Figure 6.3; issue 16: it read as a happy jump): the head down, fists
-# pulled up to the chest on the way up (not arms flung up), then arms driven down and
-# forward, legs stamped straight down and the feet slammed flat, the body dropping low
-jumpstomp_anticipate: {base: jump_anticipate, head: -5, upper_arm_l: 30, upper_arm_r: 30,
+# angry (thesis Figure 6.3; issue 16: it read as a happy jump): the head down, glaring,
+# from the wind-up on, fists pulled up to the chest on the way up (not arms flung up),
+# then, coming down, the arms driven down hard, straight, the fists just ahead of the
+# shoulders' plumb line (tests/test_motion_looks.py), the
+# trunk hunched and both legs stamped straight down together, the feet slammed flat, the
+# body dropping low (review 5 F5: the arms came down to hang half forward, 40 degrees,
+# and stayed there limp in the crouch, the head as the jump's: it read as a big jump)
+jumpstomp_anticipate: {base: jump_anticipate, head: 12, upper_arm_l: 30, upper_arm_r: 30,
                        lower_arm_l: 110, lower_arm_r: 110}
-jumpstomp_launch: {base: jump_launch, head: 10, upper_arm_l: 70, upper_arm_r: 70, lower_arm_l: 120,
+jumpstomp_launch: {base: jump_launch, head: 18, upper_arm_l: 70, upper_arm_r: 70, lower_arm_l: 120,
                    lower_arm_r: 120}
-jumpstomp_ascent: {pelvis: 12, head: 15, upper_arm_l: 60, upper_arm_r: 60, lower_arm_l: 125,
+jumpstomp_ascent: {pelvis: 12, head: 20, upper_arm_l: 60, upper_arm_r: 60, lower_arm_l: 125,
                    lower_arm_r: 125, thigh_l: 105, thigh_r: 105, shin_l: 120, shin_r: 120}
-jumpstomp_descent: {pelvis: 15, head: 15, upper_arm_l: 40, upper_arm_r: 40, lower_arm_l: 15,
-                    lower_arm_r: 15, thigh_l: 10, thigh_r: 10, shin_l: 5, shin_r: 5, heel_l: 0, heel_r: 0}
-jumpstomp_landing: {pelvis: 30, belly: 6, head: 15, upper_arm_l: 35, upper_arm_r: 35, lower_arm_l: 10,
-                    lower_arm_r: 10, thigh_l: 85, thigh_r: 85, shin_l: 100, shin_r: 100, heel_l: 0,
-                    heel_r: 0}
+jumpstomp_descent: {pelvis: 15, chest: 8, head: 28, upper_arm_l: 30, upper_arm_r: 30, lower_arm_l: 4,
+                    lower_arm_r: 4, thigh_l: 6, thigh_r: 6, shin_l: 2, shin_r: 2, heel_l: 0, heel_r: 0}
+jumpstomp_landing: {pelvis: 30, belly: 6, chest: 8, head: 28, upper_arm_l: 18, upper_arm_r: 18,
+                    lower_arm_l: 4, lower_arm_r: 4, thigh_l: 85, thigh_r: 85, shin_l: 100,
+                    shin_r: 100, heel_l: 0, heel_r: 0}
 # ... jump-stomping backwards (issue 16: the forward lean, 25-27 degrees away from the
-# travel): still angry (head down, fists to the chest, legs stamped straight down), the
-# wind-up sitting back and the push-off leaning into the travel (see jump_back_launch)
-jumpstomp_back_anticipate: {base: jump_back_anticipate, head: 2, upper_arm_l: 30, upper_arm_r: 30,
+# travel): still angry (head down, fists to the chest, arms driven down, legs stamped
+# straight down), the wind-up sitting back and the push-off leaning into the travel (see
+# jump_back_launch)
+jumpstomp_back_anticipate: {base: jump_back_anticipate, head: 14, upper_arm_l: 30, upper_arm_r: 30,
                             lower_arm_l: 110, lower_arm_r: 110}
-jumpstomp_back_launch: {base: jump_back_launch, head: 10, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 120,
+jumpstomp_back_launch: {base: jump_back_launch, head: 18, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 120,
                         lower_arm_r: 120}
-jumpstomp_back_ascent: {pelvis: -6, head: 15, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 125,
+jumpstomp_back_ascent: {pelvis: -6, head: 20, upper_arm_l: -20, upper_arm_r: -20, lower_arm_l: 125,
                         lower_arm_r: 125, thigh_l: 94, thigh_r: 94, shin_l: 120, shin_r: 120}
-jumpstomp_back_descent: {pelvis: -4, head: 15, upper_arm_l: 10, upper_arm_r: 10, lower_arm_l: 15,
-                         lower_arm_r: 15, thigh_l: 4, thigh_r: 4, shin_l: 5, shin_r: 5, heel_l: 0, heel_r: 0}
+jumpstomp_back_descent: {pelvis: -4, chest: 6, head: 28, upper_arm_l: 10, upper_arm_r: 10, lower_arm_l: 4,
+                         lower_arm_r: 4, thigh_l: 2, thigh_r: 2, shin_l: 2, shin_r: 2, heel_l: 0, heel_r: 0}
 # ... landing backwards the trunk stays over the heels (see jump_back_landing), still angry
-jumpstomp_back_landing: {base: jumpstomp_landing, pelvis: -6, belly: 0, head: 12, thigh_l: 50, thigh_r: 50}
-# ... held a beat, as the jump's (jump_landing_hold): the slam's weight stays down
-jumpstomp_landing_hold: {base: jumpstomp_landing, head: 8, upper_arm_l: 30, upper_arm_r: 30, lower_arm_l: 14,
-                         lower_arm_r: 14}
-jumpstomp_back_landing_hold: {base: jumpstomp_back_landing, head: 6, upper_arm_l: 30, upper_arm_r: 30,
-                              lower_arm_l: 14, lower_arm_r: 14}
+jumpstomp_back_landing: {base: jumpstomp_landing, pelvis: -6, belly: 0, chest: 6, head: 24, thigh_l: 50,
+                         thigh_r: 50, upper_arm_l: 6, upper_arm_r: 6}
+# ... held a beat, as the jump's (jump_landing_hold): the slam's weight stays down, the
+# fists still driven down
+jumpstomp_landing_hold: {base: jumpstomp_landing, head: 24, upper_arm_l: 20, upper_arm_r: 20,
+                         lower_arm_l: 8, lower_arm_r: 8}
+jumpstomp_back_landing_hold: {base: jumpstomp_back_landing, head: 22, upper_arm_l: 8,
+                              upper_arm_r: 8, lower_arm_l: 8, lower_arm_r: 8}
 
 # --- flips (thesis A.2, [Muy1955]) ---
 flip_crouch: {base: jump_anticipate, upper_arm_l: -50, upper_arm_r: -50}
@@ -202,8 +209,10 @@ walk_back_up: {base: walk_up, pelvis: -6, head: -3, heel_l: 25, heel_r: -8}
 walk_back_contact: {base: walk_contact, pelvis: -5, head: -3, heel_l: 28, heel_r: -12}
 
 # an airy tiptoe (issue 16: it read as a crouched sneak): up on the toes, the trunk
-# upright and the chest lifted, the knees only soft, the hands floating in front
-tiptoe_down: {pelvis: 2, chest: -3, head: -5, upper_arm_l: 32, upper_arm_r: 10, lower_arm_l: 112,
+# upright and the chest lifted, the knees only soft, the hands floating in front (the
+# leading upper arm 22 degrees forward in DOWN, not 32: coming up from standing the hands
+# swung out past their pose, fifth review F9)
+tiptoe_down: {pelvis: 2, chest: -3, head: -5, upper_arm_l: 22, upper_arm_r: 10, lower_arm_l: 112,
               lower_arm_r: 105, thigh_r: 10, shin_r: 14, heel_r: 40, thigh_l: -14, shin_l: 22, heel_l: 55}
 tiptoe_passing: {base: tiptoe_down, thigh_r: 4, shin_r: 6, heel_r: 55, thigh_l: 30, shin_l: 55, heel_l: 45,
                  upper_arm_l: 20, upper_arm_r: 20}
@@ -217,7 +226,11 @@ tiptoe_contact: {base: tiptoe_down, thigh_r: -12, shin_r: 12, heel_r: 55, thigh_
 # little less (issue 16: rising onto the toes carries the ankles, and the hips over them,
 # forwards, which leftwards is against the travel: the first step from standing lurched
 # that way 8-12 px in 0.08 s; now 1-5)
-tiptoe_back_down: {base: tiptoe_down, pelvis: -4, chest: -2, head: -4, thigh_r: 6, shin_r: 8, heel_r: 35, heel_l: 0}
+# The hands come up close in front (upper arms at 0 and -4 degrees, then forwards in
+# PASSING): from the forward DOWN's 32 the forearm passed level 40 px ahead and the hands
+# folded back 10 px as the body went back (fifth review F9)
+tiptoe_back_down: {base: tiptoe_down, pelvis: -4, chest: -2, head: -4, thigh_r: 6, shin_r: 8, heel_r: 35, heel_l: 0,
+                   upper_arm_l: 0, upper_arm_r: -4}
 tiptoe_back_passing: {base: tiptoe_passing, pelvis: -5, chest: -2, head: -4, thigh_r: 2, shin_r: 3}
 tiptoe_back_up: {base: tiptoe_up, pelvis: -5, chest: -2, head: -4, thigh_r: -2, shin_r: 3, heel_l: 55}
 tiptoe_back_contact: {base: tiptoe_contact, pelvis: -4, chest: -2, head: -4, thigh_r: -6, shin_r: 8, heel_l: 55}
@@ -248,9 +261,13 @@ stomp_back_passing: {base: stomp_passing, pelvis: -8, belly: 2, head: 4, heel_l:
 stomp_back_up: {base: stomp_up, pelvis: -8, belly: 2, head: 4, heel_l: 30}
 stomp_back_contact: {base: stomp_contact, pelvis: -8, belly: 2, head: 4, heel_l: 12, heel_r: 0,
                      thigh_r: 16, shin_r: 22, upper_arm_l: 30, upper_arm_r: 10}
-stomp_back_impact: {base: stomp_impact, pelvis: -8, belly: 6, chest: 2, head: 6, thigh_r: 34, shin_r: 70,
-                    heel_r: 0, upper_arm_l: 25, upper_arm_r: 10}
-stomp_back_hold: {base: stomp_back_impact, head: 8}
+# ... and the weight settles back onto the foot that stamped: the drop bends the support
+# knee (its shin and thigh go forward), so the trunk leans back a little more and the arms
+# are driven down rather than forward, the head still bowed (review 5 F6: bowing the belly
+# and swinging the arms forward over still feet drew the CoM 2-3 px back against the travel)
+stomp_back_impact: {base: stomp_impact, pelvis: -14, belly: 2, chest: 0, head: 12, thigh_r: 34, shin_r: 70,
+                    heel_r: 0, upper_arm_l: -6, upper_arm_r: -10}
+stomp_back_hold: {base: stomp_back_impact, pelvis: -15, head: 14}
 
 stiff_down: {pelvis: 0, upper_arm_l: 40, upper_arm_r: -40, thigh_r: 15, thigh_l: -15, heel_l: 8}
 stiff_passing: {pelvis: 0, upper_arm_l: 5, upper_arm_r: -5, heel_r: 35}

@@ -14,13 +14,15 @@ starts after it.
 
 Placement (Placer.begin): in 2D (Flat, the app's rule) the very first motion of a fresh
 timeline starts where it is drawn. One that begins a new stroke farther than far_px from
-where the character stands (from rest: any far one) is reached by a jump first (Placer.
-travel: a run with no motion, like a recovery, from standing to standing at the stroke's
-start, as high as a fifth of the way and governed like any move): placed there in one
-frame, the whole body popped hundreds of px, where between strokes nothing may move more
-than a frame's joint-speed limit (issue 16). 3D places each motion on the ground, and a
-stroke begun afresh far away is jumped to the same way, turning towards it
-(doodles/world/perform3d.py, Ground3D.travel).
+where the character stands (from rest: any far one) is reached by bounds first (Placer.
+travel: runs with no motion, like a recovery, from standing to the stroke's start, each a
+jump within a body's reach, BOUND_LEGS, the way split into the fewest equal ones, each
+governed like any move; one Act per bound, the first standing in for the cue in a
+switch's undo): placed there in one frame, the whole body popped hundreds of px, where
+between strokes nothing may move more than a frame's joint-speed limit (issue 16); one
+jump of any length flew up to a screen's width holding one shape (fifth review, F8). 3D
+places each motion on the ground, and a stroke begun afresh far away is bounded to the
+same way, forwards, turning towards it (doodles/world/perform3d.py, Ground3D.travel).
 
 Preparation: a Run is planned and timed before it plays (a trial of the whole motion,
 10-60 ms of work at once). `prepare(budget)` does up to `budget` poses of that work for
@@ -186,6 +188,8 @@ class Pending:
     drawn_to: float
     base: Act | None
     cue: Cue                    # the first move taken back
+    by_place: bool = False      # the right move is the wrong one drawn further (a grown
+                                # line): go on from where the body is along it
 
 
 @dataclass(frozen=True)
@@ -236,22 +240,87 @@ class Placer(Protocol):
         ...
 
 
-# The jump to a far stroke's start (Flat.travel): its drawn time and height for a distance
-# d px, like a child's bound across the page (the governor slows it if a body cannot).
-TRAVEL_PX_S = 800.0                 # d / this s, within:
-TRAVEL_S = (0.5, 1.4)
-TRAVEL_HEIGHT = 0.2                 # the feet clear a fifth of d above the higher end ...
-TRAVEL_HEIGHT_PX = (40.0, 150.0)    # ... within these (px)
+# The way to a far stroke's start (Placer.travel), as a body gets there: a run of bounds,
+# each a real jump (the jump controller's crouch, push, tuck, reach and landing, backwards
+# with its backward keys) within a body's reach, the way split into the fewest equal ones.
+# It was one jump of any length: across the bundled `moves` 910 px backwards in 1.05 s of
+# flight, 150 px high, its two flight keys spread over the whole second, so the shape
+# changed ~1 px a frame while the body flew 15: a cut-out thrown across the screen, the
+# biggest move of the session and one nobody drew (fifth review, F8).
+BOUND_LEGS = {"right": 2.0, "left": 1.6}  # a bound's longest reach, in leg lengths (224 and
+                                    # 179 px for the default character): a standing long
+                                    # jump is about a body's height (two legs); a backward
+                                    # one, blind and braking, shorter (at 1.4 legs `moves`
+                                    # took 7 bounds, 3.15 s, to cross the screen)
+BOUND_PX_S = 400.0                  # a bound of d px is drawn in d / this s, within:
+BOUND_S = (0.4, 0.55)               # a quick bunny hop (the governor slows it if need be)
+BOUND_HEIGHT = 0.25                 # the feet clear a quarter of the bound ...
+BOUND_HEIGHT_PX = (30.0, 60.0)      # ... within these (px): low, quick bounds, not a leap
+ARRIVED_LEGS = 0.1                  # bounding ends within this many legs of the start
+
+
+def bound_px(distance_px: float, reach_px: float) -> float:
+    """The next bound's length towards a point distance_px away: the way left split into
+    the fewest equal bounds within reach_px (each bound of one travel the same length)."""
+    bounds = max(1, math.ceil(distance_px / reach_px - 1e-6))
+    return distance_px / bounds
+
+
+# Holes on the way (a level's pit): a body bounds to the edge and over, it does not land in
+# one and climb out (levels/gap.yaml: an equal split put a bound in the pit, 5.9 s and a
+# joint 57 px in a frame climbing out, where the one jump had cleared it). A hole is
+# ground this far below both ends of the way behind a cliff (a drop as deep within a
+# foot's length); a valley between hills is ground to land on (levels/hills.yaml).
+PIT_LEGS = 0.25                     # (28 px for the default character; steps.yaml's are 25)
+EDGE_LEGS = 0.15                    # the feet land no nearer a hole's edge than this
+PIT_STRETCH = 1.25                  # a hole wider than a bound's reach: one this much longer
+
+
+def bound_landing(x0: float, x1: float, reach_px: float, leg_px: float, ground: Ground
+                  ) -> float:
+    """Where the next bound from x0 towards x1 lands (ground: world height, y up): the way
+    split into the fewest equal bounds within reach_px (bound_px); if that is in a hole,
+    the farthest solid ground within reach (not nearer than a quarter of it), else the
+    nearest past the hole within PIT_STRETCH x reach, else the hole after all."""
+    way = x1 - x0
+    if abs(way) <= reach_px:
+        return x1                                # the last bound: on the stroke's start
+    even = x0 + math.copysign(bound_px(abs(way), reach_px), way)
+    sign = 1.0 if way > 0 else -1.0
+    deep, edge = PIT_LEGS * leg_px, EDGE_LEGS * leg_px
+    along = np.arange(0.0, abs(way) + edge, 2.0)
+    height = np.array([ground(x0 + sign * d) for d in along])
+    window = max(1, int(round(edge / 2.0)))
+    drops = np.abs(height[window:] - height[:-window]) > deep
+    if not drops.any():
+        return even                              # no cliff on the way: land anywhere
+    cliff = float(along[int(np.argmax(drops))])  # the first cliff's distance from x0
+    floor = min(ground(x0), ground(x1)) - deep
+
+    def solid(d: float) -> bool:
+        return all(d + e < cliff or ground(x0 + sign * (d + e)) >= floor
+                   for e in (-edge, 0.0, edge))
+
+    if solid(abs(even - x0)):
+        return even
+    for d in np.arange(reach_px, 0.25 * reach_px, -2.0):
+        if solid(float(d)):
+            return float(x0 + sign * d)
+    for d in np.arange(reach_px, min(abs(way), PIT_STRETCH * reach_px), 2.0):
+        if solid(float(d)):
+            return float(x0 + sign * d)
+    return even
 
 
 def travel_jump(x0: float, y0: float, x1: float, y1: float, t0: float, stroke: int
                 ) -> Motion:
-    """The jump to a far stroke's start: from (x0, y0) to (x1, y1) (screen px, y down),
-    drawn from t0 (a run's own clock: only its length counts)."""
+    """One bound on the way to a far stroke's start: from (x0, y0) to (x1, y1) (screen px,
+    y down; within a bound's reach), drawn from t0 (a run's own clock: only its length
+    counts)."""
     distance = abs(x1 - x0)
-    lo, hi = TRAVEL_HEIGHT_PX
-    height = min(max(TRAVEL_HEIGHT * distance, lo), hi)
-    seconds = min(max(distance / TRAVEL_PX_S, TRAVEL_S[0]), TRAVEL_S[1])
+    lo, hi = BOUND_HEIGHT_PX
+    height = min(max(BOUND_HEIGHT * distance, lo), hi)
+    seconds = min(max(distance / BOUND_PX_S, BOUND_S[0]), BOUND_S[1])
     return Motion("jump", 0, t0, t0 + seconds, (x0, y0), (x1, y1),
                   ((x0 + x1) / 2, min(y0, y1) - height),
                   "right" if x1 >= x0 else "left", stroke=stroke)
@@ -278,17 +347,22 @@ class Flat:
     def travel(self, timeline: Timeline, cue: Cue, body: Body, before: Act | None
                ) -> tuple[Motion, Any] | None:
         motion, previous = cue.motion, timeline.previous
-        if before is not None and before.travel:
-            return None                          # it has just jumped there
-        if before is None and timeline.fresh:
-            return None                          # the first move: starts where drawn
-        if before is not None and previous is not None and previous.stroke == cue.stroke:
-            return None                          # its stroke goes on from the body
         x0, x1 = body.feet_x, motion.start[0]
-        if not abs(x1 - x0) > self.far_px:
+        leg = timeline.character.skeleton.leg_length("l")
+        if before is not None and before.travel:
+            if abs(x1 - x0) <= ARRIVED_LEGS * leg:
+                return None                      # the last bound has landed there
+        elif before is None and timeline.fresh:
+            return None                          # the first move: starts where drawn
+        elif before is not None and previous is not None and previous.stroke == cue.stroke:
+            return None                          # its stroke goes on from the body
+        elif not abs(x1 - x0) > self.far_px:
             return None
+        way = "right" if x1 >= x0 else "left"
         ground = timeline.ground                 # screen y (down) of the ground at both ends
-        hop = travel_jump(x0, -ground(x0), x1, -ground(x1), motion.start_time, motion.stroke)
+        land = bound_landing(x0, x1, BOUND_LEGS[way] * leg, leg, ground)
+        hop = travel_jump(x0, -ground(x0), land, -ground(land), motion.start_time,
+                          motion.stroke)
         return hop, self.held(before) if before is not None else timeline.where
 
 
@@ -336,7 +410,7 @@ class Timeline:
         """Queue motions (a Motion alone: a cue of its own stroke number)."""
         self.queue.extend(c if isinstance(c, Cue) else Cue(c, c.stroke) for c in cues)
 
-    def withdraw(self, count: int) -> str | None:
+    def withdraw(self, count: int, grown: bool = False) -> str | None:
         """Take back the last `count` motions added (likely moves the certain reading has
         turned out otherwise), before adding the right ones. Those not started are simply
         dropped ("replaced"). If one has started ("cut"), the timeline goes back to the
@@ -344,7 +418,12 @@ class Timeline:
         from there, as far through its doodle as the wrong ones had got through the same
         drawing, eased into from the frame shown now (Blend); until it is prepared the
         character holds that frame. So everything after the switch is what the right
-        moves alone would have made: it ends where the batch reading ends."""
+        moves alone would have made: it ends where the batch reading ends.
+
+        grown: the right move is the first one taken back drawn further (a line read
+        longer, pipeline.grows): its time drawn is not its place (a step's rest is part of
+        it), so it goes on from the point of its run where the hips are as far along as
+        they are in the frame shown, never back over ground already covered."""
         if count <= 0:
             return None
         queued = min(count, len(self.queue))
@@ -382,7 +461,7 @@ class Timeline:
         self.where = first.where
         self.current = self.next = None
         self.queue.clear()
-        self.pending = Pending(shown.pose, drawn_to, first.base, first.cue)
+        self.pending = Pending(shown.pose, drawn_to, first.base, first.cue, grown)
         self.switches["cut"] += 1
         return "cut"
 
@@ -484,8 +563,8 @@ class Timeline:
     # --- playing ------------------------------------------------------------------------
     def _start(self, act: Act) -> None:
         self.next = None
-        if act.travel or not act.recovery:
-            if act.travel or act.base is None or not act.base.travel:
+        if act.travel or not act.recovery:      # a cue's first run (its first bound, or
+            if act.base is None or not act.base.travel:     # its move): a switch's undo
                 act.undo = (self.previous, self.fresh, self.count, len(self.timings),
                             len(self.ended))
                 self.started.append(act)
@@ -576,7 +655,9 @@ class Timeline:
         played = run.drawn_s * run.stretch
         motion = act.cue.motion
         into = 0.0
-        if not act.recovery:
+        if not act.recovery and pending.by_place:
+            into = self._as_far_along(run, motion, pending.pose)
+        elif not act.recovery:
             into = max(0.0, pending.drawn_to - motion.start_time) * run.stretch
         for seconds in BLEND_S:           # (a longer blend starts that much earlier on)
             run.t_begin = self.t - min(into, max(0.0, played - seconds))
@@ -584,6 +665,19 @@ class Timeline:
             if self._blend_ok(run, blend):
                 break
         act.blend = blend
+
+    def _as_far_along(self, run: Run, motion: Motion, pose: Pose) -> float:
+        """How far into the run (playback s) its hips first get as far along the travel
+        as they are in `pose` (a grown line goes on from there; frames at STEP_FPS)."""
+        played = run.drawn_s * run.stretch
+        sign = -1.0 if motion.direction == "left" else 1.0
+        frames = int(math.ceil(played * STEP_FPS))
+        for k in range(frames + 1):
+            s = min(played, k / STEP_FPS)
+            here, _ = run.pose_at(run.t_begin + s)
+            if (here.root[0] - pose.root[0]) * sign >= 0.0:
+                return s
+        return played
 
     def _blend_ok(self, run: Run, blend: Blend) -> bool:
         step = 1.0 / (2 * STEP_FPS)
