@@ -67,10 +67,6 @@ def _star_reach_px() -> float:
                for f in wheel)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "fifth review F3 (wheel20): the cartwheel now goes over on its hands (synth/wheel.py); "
-    "its limbs' coming down and leaving sweep faster than its turn: drawn in 1 s it plays "
-    "x1.85 (150 px hat; x1.0 drawn in 1.9 s), the aerial star x1.0; left to do"))
 def test_a_cartwheel_turns_over_the_time_it_has():
     """A cartwheel drawn in 1 s plays in its drawn time (it was x1.66), and one flicked in
     0.5 s takes no longer than its turn, its take-off and its landing need: the star's tips

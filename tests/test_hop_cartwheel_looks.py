@@ -112,10 +112,6 @@ def _cartwheel_skate(character, x0: float, x1: float, hat: float, loop_centre: b
     return check_frames("cartwheel", [m], frames, SCENE, character, FPS, timings).skate_frames
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "fifth review F3 (wheel20): over its hands (synth/wheel.py) a foot coming down still "
-    "passes its place near the ground: 5-7 skating frames a cartwheel (0 as an aerial); "
-    "left to do"))
 @pytest.mark.parametrize("name", BY_CHARACTER)
 def test_a_low_cartwheel_never_sweeps_a_foot_along_the_ground(name):
     """Every bundled character, each way, hats from 100 to 200 px (the cheat sheet's card is
@@ -126,10 +122,6 @@ def test_a_low_cartwheel_never_sweeps_a_foot_along_the_ground(name):
     assert swept == {k: 0 for k in swept}
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "fifth review F3 (wheel20): over its hands (synth/wheel.py) a foot coming down still "
-    "passes its place near the ground: 5-7 skating frames a cartwheel (0 as an aerial); "
-    "left to do"))
 @pytest.mark.parametrize("name", BY_CHARACTER)
 def test_a_drawn_cartwheel_never_sweeps_a_foot_along_the_ground(name):
     """Drawn, a cartwheel spins around its little loop's centre lifted clear of the ground

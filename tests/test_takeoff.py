@@ -43,23 +43,8 @@ HAND_CASES = [(kind, a, b, h, secs, loops, walk)
 
 # after a walk: in the long checks (`-m slow`); each kind alone, both ways, and the drawn
 # strokes (steps before flights among them) stay in the default run (issue 15: under 90 s)
-# fifth review F3 (wheel20): the cartwheel now goes over on its hands; as the body folds
-# over its front foot towards hands put down near it, the CoM goes back 6-10 px before
-# the feet leave: leftwards alone, rightwards after a walk (left to do: the hands farther
-# ahead, or the fold leaning on into the travel)
-BACK_FOLD = pytest.mark.xfail(strict=True, reason="cartwheel: CoM back 6-10 px folding "
-                              "over its front foot onto its hands (wheel20, F3)")
-FOLDS_BACK = {(520, 300, False), (300, 520, True)}     # (x0, x1, after a walk)
-
-
-def _marks(case) -> list:
-    kind, x0, x1, walk = case[0], case[1], case[2], case[-1]
-    return (([pytest.mark.slow] if walk else [])
-            + ([BACK_FOLD] if kind == "cartwheel" and (x0, x1, walk) in FOLDS_BACK else []))
-
-
 @pytest.mark.parametrize("kind,x0,x1,h,secs,loops,walk", [
-    pytest.param(*case, marks=_marks(case)) for case in HAND_CASES])
+    pytest.param(*case, marks=[pytest.mark.slow] if case[-1] else []) for case in HAND_CASES])
 def test_a_hand_made_take_off_never_lurches_against_the_travel(kind, x0, x1, h, secs,
                                                                loops, walk):
     motions, frames, timings = _hand(kind, x0, x1, h, secs, loops, walk)

@@ -44,9 +44,9 @@ keyframes:
 # end, apart (the recovery steps them together); the hat's top is how high the feet go as
 # they pass over, within reach of a body on its hands (synth/wheel.py says how).
 states:
-  - {name: REACH, keyframe: cart_reach, backward: cart_back_reach, fraction: 0.09, behaviours: [plant_feet]}
-  - {name: PUSH, keyframe: cart_push, backward: cart_back_push, fraction: 0.06, behaviours: [plant_feet]}
-  - {name: WHEEL, keyframe: cart_star, fraction: 0.32, behaviours: [wheel]}
-  - {name: OVER, keyframe: cart_over, fraction: 0.32, behaviours: [wheel]}
-  - {name: LANDING, keyframe: cart_land, fraction: 0.11, behaviours: [plant_feet]}
-  - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.10, behaviours: [plant_feet]}
+  - {name: REACH, keyframe: cart_reach, backward: cart_back_reach, fraction: 0.07, behaviours: [plant_feet]}
+  - {name: PUSH, keyframe: cart_push, backward: cart_back_push, fraction: 0.05, behaviours: [plant_feet]}
+  - {name: WHEEL, keyframe: cart_star, fraction: 0.36, behaviours: [wheel]}
+  - {name: OVER, keyframe: cart_over, fraction: 0.36, behaviours: [wheel]}
+  - {name: LANDING, keyframe: cart_land, fraction: 0.08, behaviours: [plant_feet]}
+  - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.08, behaviours: [plant_feet]}

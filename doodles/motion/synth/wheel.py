@@ -36,7 +36,7 @@ from doodles.motion.synth.body import SIDES
 from doodles.motion.synth.contact import ARM_CLEAR_PX
 from doodles.motion.synth.ik import leg_reach, planted_ankle, two_link_ik
 from doodles.motion.synth.interp import smoothstep
-from doodles.motion.synth.pose import Draft, Pose, foot_points, keyed_absolute
+from doodles.motion.synth.pose import Draft, Pose, foot_points, keyed_absolute, solve
 
 if TYPE_CHECKING:
     from doodles.motion.synth.fsm import ControllerRun
@@ -77,11 +77,27 @@ LAND_LAST_DEG = 300.0        # first, and not before this point of the turn (the
 ORDER_DEG = 20.0             # the second hand down, and the first up, this long after the
                              # other's (hand, hand, then foot, foot)
 KICK_DEG = (20.0, 80.0)      # the foot behind is down until, and lifted by
-TURN_EASE = 0.4             # the turn's share eased in and out (the rest at an even rate)
-SETTLE_FROM = 0.6            # a foot this near down (of its blend) eases onto its place
+TURN_EASE = 0.25            # the turn's share eased in and out (the rest at an even rate)
+SETTLE_DEG = 25.0            # a foot this near leaving or going down (degrees of the
+                             # turn) is drawn over its place
 CLEAR_SLOPE = 1.5            # a foot off its place this many px up for each px away ...
-CLEAR_LEG = 0.15             # ... up to this share of the leg (the 5 cm band is 0.056)
+CLEAR_LEG = 0.15             # ... up to this share of the leg (the 5 cm band is 0.056),
+CLEAR_BAND_LEG = 0.08        # and above the 5 cm band (this share of the leg) once it is
+CLEAR_OFF_PX = 0.2           # this far off its place (it would skate, low, going to it)
+CLOCK_DEG = np.arange(0.0, 361.0, 3.0)  # the turn's pace is measured this often (deg)
+CLOCK_SMOOTH_DEG = 15        # the turn's pace (_timed) smoothed over this either side,
+CLOCK_FLOOR = 0.3            # ... and no faster than this share of its mean slowness
+SWING_RATE_CAP = 1.0         # a swing ends no faster than this times its mean rate
+PATH_DEG = np.arange(0.0, 361.0, 1.0)   # the hips' path is tabulated each degree ...
+PATH_SMOOTH_DEG = 20         # ... and smoothed over this much either side (along the
+PATH_SMOOTH_Y_DEG = 8        # travel; up and down less: upside down it is on straight arms)
+TOP_KEEP_DEG = 30.0
 PROJECTIONS = 16             # alternating projections onto the planted limbs' reaches
+
+
+# a limb's swing off the ground: (from, to) degrees of the turn and, at both ends, its
+# two channels (thigh and shin, or upper and lower arm) and their rates per degree
+Swing = tuple[float, float, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 
 @dataclass(frozen=True)
@@ -110,13 +126,19 @@ class WheelPlan:
     key0: np.ndarray           # the pose it starts from (the push-off's end), the top's
     top_key: np.ndarray        # (the legs spread for the drawn height) and coming up's,
     over_key: np.ndarray       # whole (rule 1 of limits.py is the governor's here)
+    path: tuple[np.ndarray, np.ndarray] | None = None     # the hips each degree (_hips)
+    # "leg_l", "arm_r", ...: the limb's swings between its contacts, each (from, to, its
+    # channels and their rates per degree at both ends): _swings
+    swings: dict[str, list[Swing]] | None = None
+    clock: np.ndarray | None = None   # the share of the time at each degree (_timed)
 
     def turn_at(self, t: float) -> float:
-        """Degrees of the turn done at time t (0 .. 360): partly eased in and out (the
-        push-off's swing goes on into it; it comes up onto its feet slowing), at most
-        1 + TURN_EASE / 2 times its mean rate: the feet go round 200-280 px from the hand
-        or foot the body turns on."""
+        """Degrees of the turn done at time t (0 .. 360): as timed (_timed: the limbs'
+        fastest point moving at one speed all the way round), else partly eased in and
+        out at an even rate between."""
         u = min(1.0, max(0.0, (t - self.t0) / max(self.t1 - self.t0, 1e-9)))
+        if self.clock is not None:
+            return float(np.interp(u, self.clock, PATH_DEG))
         return 360.0 * ((1.0 - TURN_EASE) * u + TURN_EASE * smoothstep(u))
 
     def contact(self, role: str, turn: float) -> tuple[float, bool]:
@@ -157,8 +179,47 @@ def _on_hands(draft: Draft, at: tuple[float, float], arm_px: float,
 
 
 def _hips(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
-    """The hips before the limbs' reach is kept: over the front foot, on the hands, over
-    the foot down first, handed over from path to path (ON_HANDS_DEG)."""
+    """The hips before the limbs' reach is kept: _supported's path, made to go only the
+    way the wheel travels and smoothed (plan_wheel tabulates it each degree)."""
+    if plan.path is None:
+        return _supported(plan, draft, turn)
+    u = min(max(turn, 0.0), 360.0)
+    return (float(np.interp(u, PATH_DEG, plan.path[0])),
+            float(np.interp(u, PATH_DEG, plan.path[1])))
+
+
+def _smoothed(values: np.ndarray, width: int = 0) -> np.ndarray:
+    """A moving mean over `width` (PATH_SMOOTH_DEG) either side, narrowing to nothing at
+    the ends (the path still starts at the push-off's hips and ends standing)."""
+    out = values.copy()
+    n = len(values)
+    for k in range(1, n - 1):
+        w = min(width or PATH_SMOOTH_DEG, k, n - 1 - k)
+        out[k] = float(values[k - w:k + w + 1].mean())
+    return out
+
+
+def _tabulate(run: ControllerRun, plan: WheelPlan) -> tuple[np.ndarray, np.ndarray]:
+    """The hips' path each degree: _supported's, never going back against the travel (it
+    handed over from over the front foot to over the hands 15-25 px behind it: the CoM
+    went back 6-10 px before the feet left, and 10 px again as the hips went over onto the
+    foot down first), then smoothed (the handing over moved the hips 40 px in 15 degrees)."""
+    pts = np.array([_supported(plan, Draft(run.skeleton, _key_at(run, plan, float(u)),
+                                           spin=plan.sign * float(u)), float(u))
+                    for u in PATH_DEG])
+    along = np.maximum.accumulate(plan.sign * pts[:, 0])
+    along = np.maximum.accumulate(_smoothed(along))
+    # upside down on straight arms all the same (smoothed, the top was 5 px lower): the
+    # difference put back there, tapering off over TOP_KEEP_DEG either side
+    ys = _smoothed(pts[:, 1], PATH_SMOOTH_Y_DEG)
+    near = np.clip(1.0 - np.abs(PATH_DEG - 180.0) / TOP_KEEP_DEG, 0.0, 1.0)
+    ys = ys + (pts[180, 1] - ys[180]) * (near * near * (3.0 - 2.0 * near))
+    return plan.sign * along, ys
+
+
+def _supported(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
+    """The hips on the supports: over the front foot, on the hands, over the foot down
+    first, handed over from path to path (ON_HANDS_DEG)."""
     hand1, hand2 = plan.hands["hand_first"][1], plan.hands["hand_second"][1]
     shift = smoothstep((turn - ON_HANDS_DEG[0]) / (360.0 - 2.0 * ON_HANDS_DEG[0]))
     on = (hand1[0] + (hand2[0] - hand1[0]) * shift, hand1[1] + (hand2[1] - hand1[1]) * shift)
@@ -230,14 +291,18 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
         ankles = sum(float(d.relative(f"ankle_{s}")[1]) for s in SIDES) / 2.0
         return ARM_CLEAR_PX + arm_px + ankles - float(d.relative("neck")[1])
 
-    lo, hi = SPREAD_DEG
-    for _ in range(30):
-        half = 0.5 * (lo + hi)
-        if top_of(_star(run, run.kfs[i], half)) > drawn:
-            lo = half
-        else:
-            hi = half
-    spread = 0.5 * (lo + hi)
+    def spread_for(lower: float) -> float:
+        lo, hi = SPREAD_DEG
+        for _ in range(30):
+            half = 0.5 * (lo + hi)
+            if top_of(_star(run, run.kfs[i], half)) - lower > drawn:
+                lo = half
+            else:
+                hi = half
+        return 0.5 * (lo + hi)
+
+    keyed_top = run.kfs[i].copy()
+    spread = spread_for(0.0)
     run.kfs[i] = _star(run, run.kfs[i], spread)
     # standing at the end: over the feet's middle, as high as the last key's legs reach
     stand = Draft(skel, run.kfs[last])
@@ -254,7 +319,63 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
     plan = WheelPlan(run.bounds[i][0], run.bounds[last][1], sign, feet, pitch, site, hands, {},
                      arm_px, pose.root, root1, spread, top_of(run.kfs[i]), i, last,
                      pose.key.copy(), run.kfs[i].copy(), run.kfs[last].copy())
-    return replace(plan, timing=_timing(run, plan))
+    plan = replace(plan, path=_tabulate(run, plan))
+    # the path is smoothed: upside down the hips are lower than on straight arms (by 10
+    # px); the legs are spread again for where they are (the feet at the drawn height)
+    assert plan.path is not None
+    lower = (ARM_CLEAR_PX + arm_px
+             - float(Draft(skel, run.kfs[i], spin=180.0 * sign).relative("neck")[1])
+             - (float(plan.path[1][180]) - run.ground(float(plan.path[0][180]))))
+    if abs(lower) > 0.5:
+        spread = spread_for(lower)
+        run.kfs[i] = _star(run, keyed_top, spread)
+        plan = replace(plan, spread_deg=spread, top_key=run.kfs[i].copy(),
+                       top_px=top_of(run.kfs[i]) - lower)
+        plan = replace(plan, path=_tabulate(run, plan))
+    plan = replace(plan, timing=_timing(run, plan))
+    plan = replace(plan, swings=_swings(run, plan))
+    _, coms = _sampled(run, plan, CLOCK_DEG[::2])
+    # the CoM, not only the hips, goes only the way of the travel: upside down the legs
+    # going over behind the hips drew it 6 px back before the front foot left (the hips
+    # held where they were): the hips go on so much further there
+    along = plan.sign * coms[:, 0]
+    back = np.interp(PATH_DEG, CLOCK_DEG[::2], np.maximum.accumulate(along) - along)
+    if float(back.max()) > 0.25:
+        assert plan.path is not None
+        xs = plan.path[0] + plan.sign * np.maximum.accumulate(_smoothed(back, PATH_SMOOTH_DEG))
+        plan = replace(plan, path=(xs, plan.path[1]))
+        plan = replace(plan, timing=_timing(run, plan))
+        plan = replace(plan, swings=_swings(run, plan))
+    return replace(plan, clock=_timed(_sampled(run, plan, CLOCK_DEG)[0]))
+
+
+def _sampled(run: ControllerRun, plan: WheelPlan, turns: np.ndarray
+             ) -> tuple[np.ndarray, np.ndarray]:
+    """The wheel's joints and CoM at these degrees of its turn, posed as the frames are."""
+    joints, coms = [], []
+    for u in turns:
+        draft = Draft(run.skeleton, plan.key0.copy())
+        _pose_turn(run, plan, float(u), draft)
+        pose = solve(draft)
+        joints.append(pose.joints)
+        coms.append(pose.com)
+    return np.array(joints), np.array(coms)
+
+
+def _timed(joints: np.ndarray) -> np.ndarray:
+    """The share of the wheel's time by each degree of its turn: in proportion to how far
+    the fastest joint moves over that degree (smoothed over CLOCK_SMOOTH_DEG, and no less
+    than CLOCK_FLOOR of its mean), so that nothing is faster than it needs to be anywhere
+    round (issue 3's 40 px a frame). At an even rate, a foot coming down off the hands
+    or leaving the ground for the far side swept 45-50 px a frame while the trunk turned
+    slowly: drawn in 1 s it played x1.35 (the governor slowing the whole move)."""
+    step = (np.hypot(*(joints[1:] - joints[:-1]).transpose(2, 0, 1)).max(axis=1)
+            / np.diff(CLOCK_DEG))
+    step = np.interp(PATH_DEG, 0.5 * (CLOCK_DEG[1:] + CLOCK_DEG[:-1]), step)  # px a degree
+    step = _smoothed(step, CLOCK_SMOOTH_DEG)
+    step = np.maximum(step, CLOCK_FLOOR * float(step.mean()))
+    clock = np.concatenate([[0.0], np.cumsum(0.5 * (step[1:] + step[:-1]))])
+    return clock / clock[-1]
 
 
 def _timing(run: ControllerRun, plan: WheelPlan
@@ -306,8 +427,11 @@ def _timing(run: ControllerRun, plan: WheelPlan
                 if lo <= turn <= hi and share <= DOWN_REACH]
         return min(best)[1] if best else first(role, DOWN_REACH, lo, hi)
 
-    b_down = nearest("land_first", 195.0, LAND_FIRST_BY_DEG)
-    h2_up = max(leaves("hand_second", 181.0, 300.0), b_down + 5.0)
+    # the foot over first is down by the time the second hand has to leave (it was held
+    # down to 305 degrees waiting for it, the trunk lying flat), the hand up after it
+    h2_leaves = leaves("hand_second", 181.0, 300.0)
+    b_down = nearest("land_first", 195.0, max(min(LAND_FIRST_BY_DEG, h2_leaves - 5.0), 196.0))
+    h2_up = max(h2_leaves, b_down + 5.0)
     h1_up = min(max(leaves("hand_first", 160.0, 300.0), h2 + ORDER_DEG), h2_up - ORDER_DEG)
     a_down = nearest("land_last", max(b_down + LAST_AFTER_DEG, LAND_LAST_DEG), 352.0)
     return {"foot_back": (None, 0.0, KICK_DEG[0], KICK_DEG[1]),
@@ -320,33 +444,144 @@ def _timing(run: ControllerRun, plan: WheelPlan
             "land_last": (max(a_down - LAST_APPROACH_DEG, b_down), a_down, 360.0, 360.0)}
 
 
+def _channels(limb: str, side: str) -> tuple[int, int]:
+    upper, lower = (("thigh", "shin") if limb == "leg" else ("upper_arm", "lower_arm"))
+    return LINK[f"{upper}_{side}"], LINK[f"{lower}_{side}"]
+
+
+def _keyed_channels(run: ControllerRun, plan: WheelPlan, limb: str, side: str,
+                    turn: float) -> np.ndarray:
+    key = _key_at(run, plan, turn)
+    return np.array([float(key[c]) for c in _channels(limb, side)])
+
+
+def _near_keyed(run: ControllerRun, plan: WheelPlan, limb: str, side: str, turn: float,
+                value: tuple[float, float]) -> np.ndarray:
+    """The channels as the angles nearest the keyed ones (not wrapped), as _set_limb."""
+    keyed = _keyed_channels(run, plan, limb, side, turn)
+    return keyed + np.array([_wrap(v - k) for v, k in zip(value, keyed, strict=True)])
+
+
+def _swings(run: ControllerRun, plan: WheelPlan) -> dict[str, list[Swing]]:
+    """How each limb swings between its contacts, in the body's own angles (the channels),
+    smoothly from how it is as it leaves its place to how it is as it goes down on the
+    next: the feet go round with the wheel, the one that kicked up first through the top's
+    spread (the drawn height) on its way, the arms from overhead down to their hands'
+    places and back up. Each swing starts and ends at the rate the limb has on the ground
+    (the hips moving over it), so that a foot or a hand leaves and lands without sliding.
+    (The limbs came down as keyed then were pulled onto their places over 60-70 degrees:
+    the foot over first went 100 px past its place and swung back, 57-86 px a frame in a
+    cartwheel drawn in 1 s, which played x2.7; the front foot's leaving swung it to the
+    top's spread in 35 degrees, 55 px a frame.)"""
+    tm = plan.timing
+    front, back = plan.feet["foot_front"][0], plan.feet["foot_back"][0]
+
+    def on(role: str, turn: float) -> tuple[np.ndarray, np.ndarray]:
+        limb = "arm" if role.startswith("hand") else "leg"
+        side = (plan.hands if limb == "arm" else plan.feet)[role][0]
+        a = _near_keyed(run, plan, limb, side, turn, _limb_at(run, plan, role, turn))
+        b = _near_keyed(run, plan, limb, side, turn + 1.0,
+                        _limb_at(run, plan, role, turn + 1.0))
+        b = a + np.array([_wrap(v) for v in b - a])
+        return a, b - a
+
+    def keyed(limb: str, side: str, turn: float) -> tuple[np.ndarray, np.ndarray]:
+        a = _keyed_channels(run, plan, limb, side, turn)
+        b = _keyed_channels(run, plan, limb, side, min(turn + 1.0, 360.0))
+        return a, (b - a) if turn < 360.0 else np.zeros(2)
+
+    def swing(a: float, b: float, start: tuple[np.ndarray, np.ndarray],
+              end: tuple[np.ndarray, np.ndarray]) -> Swing:
+        v1 = start[0] + np.array([_wrap(v) for v in end[0] - start[0]])
+        return a, b, start[0], _capped(start[1], v1 - start[0], b - a), v1, \
+            _capped(end[1], v1 - start[0], b - a)
+
+    out: dict[str, list[Swing]] = {}
+    kick, down = tm["foot_back"][2], tm["land_first"][1]
+    lead = [swing(kick, down, on("foot_back", kick), on("land_first", down))]
+    if kick < 180.0 < down:           # the leading leg through the top's spread
+        top = keyed("leg", back, 180.0)[0]
+        top = lead[0][2] + np.array([_wrap(v) for v in top - lead[0][2]])
+        end = lead[0][4]
+        # through the top at the rate of a monotone cubic (Fritsch and Carlson: the
+        # harmonic mean of the two sides' mean rates, none where they differ in sign; the
+        # mean rate of the whole swing sent the foot 50 px past its place and back)
+        m1, m2 = (top - lead[0][2]) / (180.0 - kick), (end - top) / (down - 180.0)
+        rate = np.where(m1 * m2 > 0.0, 2.0 * m1 * m2 / np.where(m1 * m2 > 0.0, m1 + m2, 1.0),
+                        0.0)
+        lead = [(kick, 180.0, lead[0][2], _capped(on("foot_back", kick)[1], top - lead[0][2],
+                                                  180.0 - kick), top, rate),
+                (180.0, down, top, rate, end, _capped(on("land_first", down)[1], end - top,
+                                                      down - 180.0))]
+    out[f"leg_{back}"] = lead
+    up, down = tm["foot_front"][2], tm["land_last"][1]
+    out[f"leg_{front}"] = [swing(up, down, on("foot_front", up), on("land_last", down))]
+    for role, (side, _) in plan.hands.items():
+        _, hand_down, hand_up, _ = tm[role]
+        out[f"arm_{side}"] = [swing(0.0, hand_down, keyed("arm", side, 0.0), on(role, hand_down)),
+                              swing(hand_up, 360.0, on(role, hand_up), keyed("arm", side, 360.0))]
+    return out
+
+
+def _capped(rate: np.ndarray, change: np.ndarray, span: float) -> np.ndarray:
+    """A swing's end rate, no faster than SWING_RATE_CAP times its mean rate, nor against
+    it (Fritsch and Carlson's bounds for a monotone cubic): the front leg leaving the
+    ground as the hips rise off it had its shin turning 8 degrees a degree of the turn,
+    which over its 200-degree swing bent the knee round backwards."""
+    mean = change / max(span, 1e-9)
+    out = np.where(np.sign(rate) == np.sign(mean), rate, 0.0)
+    return np.clip(out, -SWING_RATE_CAP * np.abs(mean), SWING_RATE_CAP * np.abs(mean))
+
+
+def _hermite(sw: Swing, turn: float) -> np.ndarray:
+    a, b, v0, s0, v1, s1 = sw
+    span = max(b - a, 1e-9)
+    u = min(1.0, max(0.0, (turn - a) / span))
+    h00, h10 = 2 * u ** 3 - 3 * u ** 2 + 1, u ** 3 - 2 * u ** 2 + u
+    h01, h11 = -2 * u ** 3 + 3 * u ** 2, u ** 3 - u ** 2
+    return h00 * v0 + h10 * span * s0 + h01 * v1 + h11 * span * s1
+
+
+def _swinging(plan: WheelPlan, limb: str, side: str, turn: float) -> np.ndarray | None:
+    for sw in (plan.swings or {}).get(f"{limb}_{side}", []):
+        if sw[0] <= turn <= sw[1]:
+            return _hermite(sw, turn)
+    return None
+
+
 def _wrap(deg: float) -> float:
     return (deg + 180.0) % 360.0 - 180.0
 
 
 def _limb_ik(draft: Draft, limb: str, side: str, base: tuple[float, float],
-             target: tuple[float, float]) -> tuple[float, float]:
+             target: tuple[float, float],
+             like: tuple[float, float] | None = None) -> tuple[float, float]:
     """The keyframe channels (relative angles) of one limb reaching `target` from `base`
     in the body as drafted (two-link IK: a leg's knee forwards, an arm's elbow backwards
-    as contact.clear_arms bends it)."""
+    as contact.clear_arms bends it); given `like`, the knee or elbow on whichever side
+    keeps the channels nearer those (a swinging limb lifted clear of the ground keeps its
+    bend: the other side flipped the knee 100 px in a frame)."""
     skel = draft.skeleton
-    upper, lower = (("thigh", "shin") if limb == "leg" else ("upper_arm", "lower_arm"))
-    iu, il = LINK[f"{upper}_{side}"], LINK[f"{lower}_{side}"]
-    if limb == "leg":
-        up, low = two_link_ik(base, target, skel.lengths[iu], skel.lengths[il])
-    else:
-        up, low = two_link_ik((-base[0], base[1]), (-target[0], target[1]),
-                              skel.lengths[iu], skel.lengths[il])
-        up, low = -up, -low
+    iu, il = _channels(limb, side)
     # absolute = parent + offset + sign * relative (skeleton.LINK_TABLE): thigh and upper
     # arm 180, -1 from the pelvis and the chest; shin +1, forearm -1 from them
     parent = keyed_absolute(draft.key, draft.spin)[LINK["pelvis" if limb == "leg" else "chest"]]
-    return parent + 180.0 - up, (low - up if limb == "leg" else up - low)
+    out = []
+    for mirror in ((False, True) if like is not None else (limb == "arm",)):
+        if mirror:
+            up, low = two_link_ik((-base[0], base[1]), (-target[0], target[1]),
+                                  skel.lengths[iu], skel.lengths[il])
+            up, low = -up, -low
+        else:
+            up, low = two_link_ik(base, target, skel.lengths[iu], skel.lengths[il])
+        out.append((parent + 180.0 - up, (low - up if limb == "leg" else up - low)))
+    if like is None:
+        return out[0]
+    return min(out, key=lambda c: abs(_wrap(c[0] - like[0])) + abs(_wrap(c[1] - like[1])))
 
 
 def _set_limb(draft: Draft, limb: str, side: str, rel: tuple[float, float]) -> None:
-    upper, lower = (("thigh", "shin") if limb == "leg" else ("upper_arm", "lower_arm"))
-    for link, value in ((LINK[f"{upper}_{side}"], rel[0]), (LINK[f"{lower}_{side}"], rel[1])):
+    for link, value in zip(_channels(limb, side), rel, strict=True):
         keyed = float(draft.key[link])         # the angle nearest the keyed one, not wrapped
         draft.set_key(link, keyed + _wrap(value - keyed))
 
@@ -396,7 +631,12 @@ def _root(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
     rings = []
     for role, (side, at) in (*plan.feet.items(), *plan.hands.items()):
         share, planted = plan.contact(role, turn)
-        if share <= 0.0:
+        if not planted:
+            # a limb coming down or leaving follows the body: it does not hold the hips
+            # (they are planned within its reach as it goes down: _timing); a second hand
+            # leaving, its reach growing as it rose, pulled the hips down to 17 px (the
+            # body lay flat on the ground as the feet came down), a first hand coming
+            # down drew them 5 px back against the travel
             continue
         if role.startswith("hand"):
             reach = ARM_REACH * (skel.length(f"upper_arm_{side}")
@@ -404,7 +644,7 @@ def _root(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
             centre = (at[0] - float(neck[0]), at[1] - float(neck[1]))   # for the hips
         else:
             reach, centre = leg_reach(skel, side), at
-        rings.append((centre, reach * (1.0 + 2.0 * (1.0 - smoothstep(share)))))
+        rings.append((centre, reach))
     for _ in range(PROJECTIONS):
         moved = False
         for centre, reach in rings:
@@ -418,7 +658,10 @@ def _root(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
 
 def pose_wheel(run: ControllerRun, plan: WheelPlan, t: float, draft: Draft) -> None:
     """The frame at time t: the turn, the hips on the supports, the limbs on the ground."""
-    turn = plan.turn_at(t)
+    _pose_turn(run, plan, plan.turn_at(t), draft)
+
+
+def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -> None:
     draft.key = _key_at(run, plan, turn)
     draft.spin = plan.sign * turn
     draft._rel = None
@@ -454,42 +697,53 @@ def pose_wheel(run: ControllerRun, plan: WheelPlan, t: float, draft: Draft) -> N
             draft.sites[side] = plan.site[role]
         elif planted:
             _set_limb(draft, limb, side, _limb_ik(draft, limb, side, shoulder, at))
-        else:
-            # coming down or leaving, in the body's own angles: from (or to) as keyed, to
-            # (or from) how it is on its place as it goes down (or leaves); it turns with
-            # the body rather than being swung across to the ground
-            _, down, up, _ = plan.timing[role]
-            on = _limb_at(run, plan, role, down if turn < down else up)
-            keyed = (float(draft.key[LINK[("thigh" if limb == "leg" else "upper_arm")
-                                          + "_" + side]]),
-                     float(draft.key[LINK[("shin" if limb == "leg" else "lower_arm")
-                                          + "_" + side]]))
-            _set_limb(draft, limb, side, (keyed[0] + _wrap(on[0] - keyed[0]) * u,
-                                          keyed[1] + _wrap(on[1] - keyed[1]) * u))
-            if limb == "leg":                 # (a foot leaving turns with the body)
-                _foot_clear(run, draft, side, at, u if turn < down else 0.0)
+    for limb in ("leg", "arm"):
+        for side in SIDES:
+            if any(planted and (limb == "arm") == role.startswith("hand")
+                   and side == limbs[role][0]
+                   for role, (_, _, _, planted) in limbs.items()):
+                continue
+            swung = _swinging(plan, limb, side, turn)
+            if swung is None:
+                continue
+            _set_limb(draft, limb, side, (float(swung[0]), float(swung[1])))
+            # off the ground but near it: over its place, not along the ground (the
+            # place it left or goes down on, whichever is nearer in the turn)
+            places = [(min(abs(turn - tm[1]), abs(turn - tm[2])), at)
+                      for r, (sd, at) in (plan.hands if limb == "arm" else plan.feet).items()
+                      for tm in (plan.timing[r],) if sd == side]
+            away, at = min(places, key=lambda p: p[0])
+            if limb == "leg":
+                _foot_clear(run, draft, side, at, away)
             else:
                 _hand_clear(run, draft, side, shoulder, at)
 
 
 def _foot_clear(run: ControllerRun, draft: Draft, side: str, at: tuple[float, float],
-                u: float) -> None:
-    """A foot coming down or leaving goes up and down over its place, not along the
-    ground (the foot-skate rule: bench/synthesis_check.py): near its place (u past
-    SETTLE_FROM, coming down) its ankle eases onto it in the world, not with the turning
-    body (it would touch down still moving), and its lower point is at least CLEAR_SLOPE
-    px above the ground for each px its ankle is from its place, up to CLEAR_LEG of the
-    leg; lower, the leg IK lifts it there."""
+                away: float) -> None:
+    """A foot off the ground goes up and down over its place, not along the ground (the
+    foot-skate rule: bench/synthesis_check.py): within SETTLE_DEG of the turn of leaving
+    or going down its ankle is drawn over its place (all the way as it leaves or lands),
+    and its lower point is above the 5 cm band once it is CLEAR_OFF_PX off its place, and
+    CLEAR_SLOPE px higher for each px more, up to CLEAR_LEG of the leg; the leg reaches (two-link IK, keeping
+    its knee's side) for the point so placed. (Swinging as the body turned, a foot left
+    and landed 2-5 px a frame along the ground: 2 skating frames a cartwheel.)"""
     assert draft.root is not None
     rel = draft.relative(f"ankle_{side}")
-    ankle = (draft.root[0] + float(rel[0]), draft.root[1] + float(rel[1]))
-    w = smoothstep((u - SETTLE_FROM) / (1.0 - SETTLE_FROM))
-    ankle = (ankle[0] + (at[0] - ankle[0]) * w, ankle[1] + (at[1] - ankle[1]) * w)
+    swung = (draft.root[0] + float(rel[0]), draft.root[1] + float(rel[1]))
+    w = 1.0 - smoothstep(away / SETTLE_DEG)
+    ankle = (swung[0] + (at[0] - swung[0]) * w, swung[1])
     pitch = float(draft.key[LINK[f"heel_{side}"]])
     heel, toe = foot_points(draft.skeleton, side, ankle, pitch, draft.spin)
     low = min(heel[1] - run.ground(heel[0]), toe[1] - run.ground(toe[0]))
-    need = min(CLEAR_SLOPE * abs(ankle[0] - at[0]), CLEAR_LEG * draft.skeleton.leg_length(side))
-    draft.targets[side] = (ankle[0], ankle[1] + max(need - low, 0.0))
+    off, leg = abs(ankle[0] - at[0]), draft.skeleton.leg_length(side)
+    need = min(CLEAR_SLOPE * off + CLEAR_BAND_LEG * leg * smoothstep(off / CLEAR_OFF_PX),
+               CLEAR_LEG * leg)
+    target = (ankle[0], ankle[1] + max(need - low, 0.0))
+    if math.dist(target, swung) > 1e-6:
+        iu, il = _channels("leg", side)
+        like = (float(draft.key[iu]), float(draft.key[il]))
+        _set_limb(draft, "leg", side, _limb_ik(draft, "leg", side, draft.root, target, like))
 
 
 def _hand_clear(run: ControllerRun, draft: Draft, side: str, shoulder: tuple[float, float],
