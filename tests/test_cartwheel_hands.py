@@ -19,6 +19,7 @@ import math
 import numpy as np
 import pytest
 
+from bench.synthesis_check import check_frames
 from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
 from tests.shapes import GROUND, hat_path, loop_path, mirror, stroke
@@ -150,3 +151,46 @@ def test_a_drawn_cartwheel_goes_over_its_hands(hat, width, speed, way):
     want = min(max(hat, reach[0]), reach[1])
     assert abs(_top(wheel) - want) <= TOP_PX
     assert max_sink(frames) <= 1.0
+
+
+# both ways, low to tall hats, 150-220 px long, drawn in 0.8-2.4 s
+GRID = [(300, 450, 120, 1.0), (600, 450, 120, 1.0), (300, 520, 250, 1.6), (650, 430, 200, 2.4),
+        (520, 300, 180, 0.8)]
+BAND_CM, SKATE_M_S, LEG_CM = 5.0, 0.5, 90.0     # bench/synthesis_check.py's foot-skate rule
+
+
+def _hand_skate(frames) -> int:
+    """Frames in which a hand within 5 cm of the ground moves along it faster than 0.5 m/s
+    (the foot-skate rule, for the hands a cartwheel stands on)."""
+    px_cm = CHARACTER.skeleton.leg_length("l") / LEG_CM
+    count = 0
+    for s in "lr":
+        h = np.array([_height(f, f"hand_{s}") for f in frames])
+        x = np.array([f.joints[f"hand_{s}"][0] for f in frames])
+        low = (h[1:] < BAND_CM * px_cm) & (h[:-1] < BAND_CM * px_cm)
+        count += int((low & (np.abs(np.diff(x)) * 60.0 / (100.0 * px_cm) > SKATE_M_S)).sum())
+    return count
+
+
+@pytest.mark.parametrize("x0,x1,hat,secs", GRID, ids=lambda v: str(v))
+def test_a_cartwheel_keeps_every_joint_over_the_floor_and_its_hands_and_feet_still(
+        x0, x1, hat, secs):
+    """Fifth review F3, what kept wheel20's cartwheel off main: no joint of any frame below
+    the ground (a knee went 24-39 px through the floor as a leg came down off the hands),
+    the hips never lower than half a leg as it goes over (the body lay on the ground, the
+    hips 14-17 px up), no foot or hand sliding along the ground (4-7 and 2-4 frames), at
+    its drawn time when drawn in a second or more (the limbs swept 45-86 px a frame: it
+    played x1.8-2.1), the feet down within 2 px of the doodle's end. (The governor on.)"""
+    m = motion("cartwheel", x0, x1, hat, secs, 1)
+    frames, timings = perform([m], CHARACTER, SCENE, 60.0, recover=True)
+    pts = joints_array(frames)
+    assert float((pts[..., 1] - GROUND).max()) <= 1.0            # every joint, every frame
+    wheel = _wheel(frames)
+    assert min(_height(f, "pelvis") for f in wheel) >= 0.5 * CHARACTER.skeleton.leg_length("l")
+    res = check_frames("cartwheel", [m], frames, SCENE, CHARACTER, 60.0, timings)
+    assert res.skate_frames == 0, res.skate_worst
+    assert _hand_skate(frames) == 0
+    if secs >= 1.0:
+        assert timings[0].stretch == 1.0
+    end = [f for f in frames if f.motion == "cartwheel"][-1]
+    assert 0.5 * (end.joints["ankle_l"][0] + end.joints["ankle_r"][0]) == pytest.approx(x1, abs=2.0)

@@ -42,7 +42,9 @@ keyframes:
 # above the hat, no hand lower than 62 px): WHEEL and OVER run the `wheel` behaviour, one
 # turn over the hands, upside down as WHEEL ends; the feet come down about the doodle's
 # end, apart (the recovery steps them together); the hat's top is how high the feet go as
-# they pass over, within reach of a body on its hands (synth/wheel.py says how).
+# they pass over, within reach of a body on its hands (synth/wheel.py says how). The
+# turn has 0.72 of the time (its pace within follows its fastest joint): drawn in 1 s it
+# plays in 1 s, nothing over 36 px a frame.
 states:
   - {name: REACH, keyframe: cart_reach, backward: cart_back_reach, fraction: 0.07, behaviours: [plant_feet]}
   - {name: PUSH, keyframe: cart_push, backward: cart_back_push, fraction: 0.05, behaviours: [plant_feet]}

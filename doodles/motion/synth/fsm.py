@@ -106,8 +106,10 @@ class ControllerRun:
         self.next_keys: list[np.ndarray | None] = [None] * count   # each one's Catmull p3
         self.event_at: list[float | None] = [None] * count
         self.start_root = body.pose.root
-        # the wind-up: the states before the first flight (none in a motion that never flies)
-        self.wind_up = next((j for j in range(count) if self.uses(j, "flight") is not None), 0)
+        # the wind-up: the states before the first flight, or a cartwheel's turn over its
+        # hands (none in a motion that never leaves its feet)
+        self.wind_up = next((j for j in range(count) if self.uses(j, "flight") is not None
+                             or self.uses(j, "wheel") is not None), 0)
         self._wind_grids: dict[int, tuple[list[float], np.ndarray]] = {}
         self.flight: FlightPlan | None = None     # plans, made on entering a state
         self.arc: ArcPlan | None = None
@@ -221,7 +223,8 @@ class ControllerRun:
         self.next_keys[i] = self.kfs[(i + 1) % len(self.kfs)]   # as it is while i plays
         if i == len(self.kfs) - 1 and self.param("end_still", 0.0):
             self.next_keys[i] = self.entry_keys[i]   # Catmull-Rom: arrives with no speed
-        if i + 1 == self.wind_up and i > 0 and not self._spins(i + 1):
+        if (i + 1 == self.wind_up and i > 0 and self.uses(i + 1, "wheel") is None
+                and not self._spins(i + 1)):
             yield from self._plan_push(i)
         if i < self.wind_up:                 # a wind-up: where its CoM goes, unheld
             yield from self._wind_grid_steps(i)

@@ -14,6 +14,15 @@ the way a wheel rolls over its spokes), then moved the least way that keeps ever
 planted hand within its arm's reach and every planted foot within its leg's; planted
 arms are posed by two-link IK onto their hands' places, planted legs by the leg IK.
 
+How it moves (wheel21, what kept the first version off main: a knee 25-43 px through
+the floor, a foot skating 5-7 frames, the body lying on the ground, the CoM 6-12 px back,
+x1.85 drawn in 1 s): the hips' path is tabulated each degree of the turn, made to go
+only the way of the travel and smoothed, and moved on where the CoM would go back; a
+limb off the ground swings between its contacts in the body's own angles (a cubic from
+how it leaves its place to how it goes down on the next), drawn over its place and above
+the foot-skate band near the ground; the turn's pace follows its fastest joint, so that
+no joint is faster than it must be anywhere round (issue 3's 40 px a frame).
+
 What the drawn height means: the hat's top is how high the feet go as they pass over,
 the body upside down on straight arms over its hands (SPEC 5: "the apex is the height
 the character's feet clear at the top"), within reach of a body standing on its hands:
@@ -85,8 +94,10 @@ CLEAR_LEG = 0.15             # ... up to this share of the leg (the 5 cm band is
 CLEAR_BAND_LEG = 0.08        # and above the 5 cm band (this share of the leg) once it is
 CLEAR_OFF_PX = 0.2           # this far off its place (it would skate, low, going to it)
 CLOCK_DEG = np.arange(0.0, 361.0, 3.0)  # the turn's pace is measured this often (deg)
-CLOCK_SMOOTH_DEG = 15        # the turn's pace (_timed) smoothed over this either side,
+CLOCK_SMOOTH_DEG = 8        # the turn's pace (_timed) smoothed over this either side,
 CLOCK_FLOOR = 0.3            # ... and no faster than this share of its mean slowness
+DESCENT_DEG = 50.0           # the leading foot comes down from the top over this at least
+RELEASE_DEG = 20.0           # a foot leaving lets the hips go over this much of the turn
 SWING_RATE_CAP = 1.0         # a swing ends no faster than this times its mean rate
 PATH_DEG = np.arange(0.0, 361.0, 1.0)   # the hips' path is tabulated each degree ...
 PATH_SMOOTH_DEG = 20         # ... and smoothed over this much either side (along the
@@ -342,7 +353,9 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
     back = np.interp(PATH_DEG, CLOCK_DEG[::2], np.maximum.accumulate(along) - along)
     if float(back.max()) > 0.25:
         assert plan.path is not None
-        xs = plan.path[0] + plan.sign * np.maximum.accumulate(_smoothed(back, PATH_SMOOTH_DEG))
+        u = np.clip((PATH_DEG - 300.0) / 60.0, 0.0, 1.0)
+        taper = 1.0 - u * u * (3.0 - 2.0 * u)
+        xs = plan.path[0] + plan.sign * _smoothed(back, PATH_SMOOTH_DEG) * taper
         plan = replace(plan, path=(xs, plan.path[1]))
         plan = replace(plan, timing=_timing(run, plan))
         plan = replace(plan, swings=_swings(run, plan))
@@ -499,20 +512,24 @@ def _swings(run: ControllerRun, plan: WheelPlan) -> dict[str, list[Swing]]:
     out: dict[str, list[Swing]] = {}
     kick, down = tm["foot_back"][2], tm["land_first"][1]
     lead = [swing(kick, down, on("foot_back", kick), on("land_first", down))]
-    if kick < 180.0 < down:           # the leading leg through the top's spread
-        top = keyed("leg", back, 180.0)[0]
+    # the leading leg through the top's spread (the drawn height) upside down, or as near
+    # it as leaves the foot DESCENT_DEG to come down on the far side (a doodle shorter than
+    # a body lands it soon after the top: 16 degrees, the foot 50-60 px a frame)
+    over = min(180.0, down - DESCENT_DEG)
+    if over > kick + DESCENT_DEG:
+        top = keyed("leg", back, over)[0]
         top = lead[0][2] + np.array([_wrap(v) for v in top - lead[0][2]])
         end = lead[0][4]
         # through the top at the rate of a monotone cubic (Fritsch and Carlson: the
         # harmonic mean of the two sides' mean rates, none where they differ in sign; the
         # mean rate of the whole swing sent the foot 50 px past its place and back)
-        m1, m2 = (top - lead[0][2]) / (180.0 - kick), (end - top) / (down - 180.0)
+        m1, m2 = (top - lead[0][2]) / (over - kick), (end - top) / (down - over)
         rate = np.where(m1 * m2 > 0.0, 2.0 * m1 * m2 / np.where(m1 * m2 > 0.0, m1 + m2, 1.0),
                         0.0)
-        lead = [(kick, 180.0, lead[0][2], _capped(on("foot_back", kick)[1], top - lead[0][2],
-                                                  180.0 - kick), top, rate),
-                (180.0, down, top, rate, end, _capped(on("land_first", down)[1], end - top,
-                                                      down - 180.0))]
+        lead = [(kick, over, lead[0][2], _capped(on("foot_back", kick)[1], top - lead[0][2],
+                                                 over - kick), top, rate),
+                (over, down, top, rate, end, _capped(on("land_first", down)[1], end - top,
+                                                     down - over))]
     out[f"leg_{back}"] = lead
     up, down = tm["foot_front"][2], tm["land_last"][1]
     out[f"leg_{front}"] = [swing(up, down, on("foot_front", up), on("land_last", down))]
@@ -554,30 +571,24 @@ def _wrap(deg: float) -> float:
 
 
 def _limb_ik(draft: Draft, limb: str, side: str, base: tuple[float, float],
-             target: tuple[float, float],
-             like: tuple[float, float] | None = None) -> tuple[float, float]:
+             target: tuple[float, float]) -> tuple[float, float]:
     """The keyframe channels (relative angles) of one limb reaching `target` from `base`
     in the body as drafted (two-link IK: a leg's knee forwards, an arm's elbow backwards
-    as contact.clear_arms bends it); given `like`, the knee or elbow on whichever side
-    keeps the channels nearer those (a swinging limb lifted clear of the ground keeps its
-    bend: the other side flipped the knee 100 px in a frame)."""
+    as contact.clear_arms bends it; always the same side, so that a swinging leg lifted
+    clear of the ground bends as it does on its place: the nearer of the two flipped a
+    knee 70-100 px in a frame)."""
     skel = draft.skeleton
     iu, il = _channels(limb, side)
+    if limb == "leg":
+        up, low = two_link_ik(base, target, skel.lengths[iu], skel.lengths[il])
+    else:
+        up, low = two_link_ik((-base[0], base[1]), (-target[0], target[1]),
+                              skel.lengths[iu], skel.lengths[il])
+        up, low = -up, -low
     # absolute = parent + offset + sign * relative (skeleton.LINK_TABLE): thigh and upper
     # arm 180, -1 from the pelvis and the chest; shin +1, forearm -1 from them
     parent = keyed_absolute(draft.key, draft.spin)[LINK["pelvis" if limb == "leg" else "chest"]]
-    out = []
-    for mirror in ((False, True) if like is not None else (limb == "arm",)):
-        if mirror:
-            up, low = two_link_ik((-base[0], base[1]), (-target[0], target[1]),
-                                  skel.lengths[iu], skel.lengths[il])
-            up, low = -up, -low
-        else:
-            up, low = two_link_ik(base, target, skel.lengths[iu], skel.lengths[il])
-        out.append((parent + 180.0 - up, (low - up if limb == "leg" else up - low)))
-    if like is None:
-        return out[0]
-    return min(out, key=lambda c: abs(_wrap(c[0] - like[0])) + abs(_wrap(c[1] - like[1])))
+    return parent + 180.0 - up, (low - up if limb == "leg" else up - low)
 
 
 def _set_limb(draft: Draft, limb: str, side: str, rel: tuple[float, float]) -> None:
@@ -622,21 +633,22 @@ def _within(centre: tuple[float, float], reach: float, p: tuple[float, float]
 
 def _root(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
     """The hips on their path (_hips), moved the least way that keeps every planted limb
-    within its reach; a limb coming down or leaving counts as its reach plus twice that
+    within its reach; a foot coming down or leaving counts as its reach plus twice that
     as far as it is from being down, so that the hips are drawn in as it comes (they
-    would jump as it is planted out of reach)."""
+    would jump as it is planted out of reach) and let go as it leaves."""
     skel = draft.skeleton
     root = _hips(plan, draft, turn)
     neck = draft.relative("neck")
     rings = []
     for role, (side, at) in (*plan.feet.items(), *plan.hands.items()):
         share, planted = plan.contact(role, turn)
-        if not planted:
-            # a limb coming down or leaving follows the body: it does not hold the hips
-            # (they are planned within its reach as it goes down: _timing); a second hand
-            # leaving, its reach growing as it rose, pulled the hips down to 17 px (the
-            # body lay flat on the ground as the feet came down), a first hand coming
-            # down drew them 5 px back against the travel
+        if share <= 0.0 or (role.startswith("hand") and not planted):
+            # a hand off the ground follows the body: leaving, it does not hold the hips
+            # (the second hand, its reach growing as it rose, pulled them down to 17 px:
+            # the body lay flat on the ground as the feet came down), coming down it does
+            # not draw them in (back against the travel, 9 px: the hips are planned within
+            # its reach as it goes down, _timing); a foot leaving lets them go gradually
+            # (let go at once, the hips jumped 41 px as the front foot left)
             continue
         if role.startswith("hand"):
             reach = ARM_REACH * (skel.length(f"upper_arm_{side}")
@@ -644,7 +656,9 @@ def _root(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
             centre = (at[0] - float(neck[0]), at[1] - float(neck[1]))   # for the hips
         else:
             reach, centre = leg_reach(skel, side), at
-        rings.append((centre, reach))
+        if not planted and turn > plan.timing[role][2]:     # a foot letting go
+            share = 1.0 - smoothstep((turn - plan.timing[role][2]) / RELEASE_DEG)
+        rings.append((centre, reach * (1.0 + 2.0 * (1.0 - smoothstep(share)))))
     for _ in range(PROJECTIONS):
         moved = False
         for centre, reach in rings:
@@ -683,14 +697,18 @@ def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -
             _, down, up, _ = plan.timing[role]   # coming down or leaving: as it is there)
             at_turn = turn if planted else (down if turn < down else up)
             was = float(draft.key[link])
-            draft.set_key(link, was + _wrap(plan.pitch[role] - plan.sign * at_turn - was) * u)
+            # (the way round as it is on its place: wrapped about the pitch keyed now, a
+            # foot part-way round flipped over as the keys went on, its toe 27 px a frame)
+            then = float(_key_at(run, plan, at_turn)[link])
+            on = then + _wrap(plan.pitch[role] - plan.sign * at_turn - then)
+            draft.set_key(link, was + (on - was) * u)
         limbs[role] = (side, at, u, planted)
     draft.root = root
     # the wheel places its own feet (contact.hold_low_feet would hold one coming down
     # over where it last stood, the other side of the wheel)
     draft.held.update(SIDES)
     shoulder = (root[0] + float(neck[0]), root[1] + float(neck[1]))
-    for role, (side, at, u, planted) in limbs.items():
+    for role, (side, at, _, planted) in limbs.items():
         limb = "arm" if role.startswith("hand") else "leg"
         if planted and limb == "leg":         # the leg IK holds it (fsm: keep_planted)
             draft.targets[side] = at
@@ -725,9 +743,10 @@ def _foot_clear(run: ControllerRun, draft: Draft, side: str, at: tuple[float, fl
     foot-skate rule: bench/synthesis_check.py): within SETTLE_DEG of the turn of leaving
     or going down its ankle is drawn over its place (all the way as it leaves or lands),
     and its lower point is above the 5 cm band once it is CLEAR_OFF_PX off its place, and
-    CLEAR_SLOPE px higher for each px more, up to CLEAR_LEG of the leg; the leg reaches (two-link IK, keeping
-    its knee's side) for the point so placed. (Swinging as the body turned, a foot left
-    and landed 2-5 px a frame along the ground: 2 skating frames a cartwheel.)"""
+    CLEAR_SLOPE px higher for each px more, up to CLEAR_LEG of the leg; the leg reaches
+    (two-link IK, its knee forwards as on its place) for the point so placed. (Swinging
+    as the body turned, a foot left and landed 2-5 px a frame along the ground: 2
+    skating frames a cartwheel.)"""
     assert draft.root is not None
     rel = draft.relative(f"ankle_{side}")
     swung = (draft.root[0] + float(rel[0]), draft.root[1] + float(rel[1]))
@@ -740,22 +759,22 @@ def _foot_clear(run: ControllerRun, draft: Draft, side: str, at: tuple[float, fl
     need = min(CLEAR_SLOPE * off + CLEAR_BAND_LEG * leg * smoothstep(off / CLEAR_OFF_PX),
                CLEAR_LEG * leg)
     target = (ankle[0], ankle[1] + max(need - low, 0.0))
-    if math.dist(target, swung) > 1e-6:
-        iu, il = _channels("leg", side)
-        like = (float(draft.key[iu]), float(draft.key[il]))
-        _set_limb(draft, "leg", side, _limb_ik(draft, "leg", side, draft.root, target, like))
+    if math.dist(target, swung) > 1e-6:          # (the knee forwards, as on its place)
+        _set_limb(draft, "leg", side, _limb_ik(draft, "leg", side, draft.root, target))
 
 
 def _hand_clear(run: ControllerRun, draft: Draft, side: str, shoulder: tuple[float, float],
                 at: tuple[float, float]) -> None:
     """A hand coming down or leaving touches the ground only on its place (it would rest
-    on the floor, contact.clear_arms, and slide along it there): CLEAR_SLOPE px up for
-    each px it is from its place, up to CLEAR_LEG of the leg; lower, the arm reaches
+    on the floor, contact.clear_arms, and slide along it there): above the 5 cm band
+    once CLEAR_OFF_PX off its place (as a foot: 1-3 frames of a hand skating), and
+    CLEAR_SLOPE px up for each px more, up to CLEAR_LEG of the leg; lower, the arm reaches
     (two-link IK) for the point that high over where it is."""
     assert draft.root is not None
     rel = draft.relative(f"hand_{side}")
     hand = (draft.root[0] + float(rel[0]), draft.root[1] + float(rel[1]))
-    need = run.ground(hand[0]) + ARM_CLEAR_PX + min(CLEAR_SLOPE * abs(hand[0] - at[0]),
-                                                    CLEAR_LEG * draft.skeleton.leg_length(side))
+    off, leg = abs(hand[0] - at[0]), draft.skeleton.leg_length(side)
+    lift = CLEAR_SLOPE * off + CLEAR_BAND_LEG * leg * smoothstep(off / CLEAR_OFF_PX)
+    need = run.ground(hand[0]) + ARM_CLEAR_PX + min(lift, CLEAR_LEG * leg)
     if hand[1] < need:
         _set_limb(draft, "arm", side, _limb_ik(draft, "arm", side, shoulder, (hand[0], need)))
