@@ -4,9 +4,9 @@ several frames, it does not stop dead in the crouch (before: a 33 px a frame sto
 0.14-0.40 of its fall in the first frame on the ground and sank 3-17 px; the hips' carry
 below the keys was capped at 0.15 of the leg by stopping it sooner, in 8 ms; a leap
 landing on its lead foot backwards stopped dead, held up by its trailing foot 12 px above
-the ground, and sank on after: kept -0.03, still 0.10, see fsm.LANDING_LET_GO). The legs'
-reach bounds the give: the hips never go lower over a planted ankle than
-fsm.LANDING_FOLD_LEG of the leg.
+the ground, and sank on after: kept -0.03, then 0.10, its trailing foot being caught holding
+the hips up as if it were keyed, see fsm._carried). The legs' reach bounds the give: the
+hips never go lower over a planted ankle than fsm.LANDING_FOLD_LEG of the leg.
 
 Drawn strokes (tests/shapes.py), each both ways, performed at 60 fps with the recovery;
 figures as bench/landing_check.py --vertical prints them (the fall in the first frame
@@ -40,7 +40,8 @@ def _vertical(motions, frames, timings) -> list[dict]:
 
 
 @pytest.mark.parametrize("way", ["right", "left"])
-@pytest.mark.parametrize("name", ["jump", "long jump", "jump-stomp", "hop", *HIGH])
+@pytest.mark.parametrize("name", ["jump", "long jump", "jump-stomp", "hop", "leap", "skip",
+                                  *HIGH])
 def test_a_landing_gives_into_the_knees(name, way):
     if name in HIGH:
         points = HIGH[name] if way == "right" else mirror(HIGH[name])

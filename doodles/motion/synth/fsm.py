@@ -58,7 +58,8 @@ LANDING_STOP_S = 0.035       # the fall slows by e every this long (62 % kept a 
 LANDING_STOP_BY = 3.0        # ... or sooner, so that this many of them pass by the motion's end
 LANDING_CARRY_LEG = 0.4      # the hips going on at most this share of the leg below the keys
 LANDING_FOLD_LEG = 0.45      # ... and never lower than this share of the leg over the ankles
-LANDING_LET_GO = 3.0         # a foot being caught lets the hips go by 1 / this of its way
+LANDING_LET_GO = 3.0         # what a foot held back before it was caught, let go by 1 / this
+                             # of its way (_carried)
 LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the CoM on its way
 LANDING_FIT_PX = 0.05        # ... until it is this close
 WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
@@ -123,6 +124,8 @@ class ControllerRun:
         self._start_pose = body.pose
         self._planning: Iterator[None] | None = None
         self._absorb: tuple[float, float] | None = None   # after touch-down (_absorb_of)
+        # the fall's carry held back by the free feet when each state began (_carried)
+        self.carry_held_px = [0.0] * count
         self._push: tuple[int, float, float, float] | None = None   # the push-off (_plan_push)
         # a recovery (param settle_weight): the CoM goes straight from where the last move
         # left it to over the feet as the body stands, never back and forth (issue 16:
@@ -295,6 +298,8 @@ class ControllerRun:
                 feet[side] = Foot(False, ankle[0], ankle, pitch)
         self.last_feet = feet
         self.ends[i] = t
+        if i + 1 < len(self.kfs):
+            self.carry_held_px[i + 1] = draft.carry_held_px
         if landing and self.flight is not None and self.touchdown is None:
             sides = tuple(self.landing_sites) or SIDES
             sites = [self.landing_sites.get(s, feet[s].site) for s in sides]
@@ -378,7 +383,7 @@ class ControllerRun:
             # the step's end (else, the stepping foot planted, its hold on the hips let go
             # and they dropped 13 px in an instant: the skip slowed x1.5)
             rise = 1.0 - smoothstep(s) if self.uses(i, "swing_arc") is not None else 1.0
-            draft.root = self._carried(t, draft, rise)
+            draft.root = self._carried(i, t, draft, rise)
         if self.touchdown is not None and i > self.touchdown[0] and draft.sites:
             draft.root = self._com_at(self.landing_x(t), draft)
         if self._settle_x is not None and draft.sites:
@@ -485,10 +490,12 @@ class ControllerRun:
         depth = max(-deep, min(deep, fall * stop))
         return depth, max(stop, 1e-6)
 
-    def _carried(self, t: float, draft: Draft, share: float = 1.0) -> tuple[float, float]:
-        """The hips after touch-down: where the behaviours put them, plus the flight's
-        fall at contact carried on and absorbed (thesis A.1 LANDING keeps the
-        ground-contact velocity). Along the ground the CoM is on its own way (landing_x).
+    def _carried(self, i: int, t: float, draft: Draft,
+                 share: float = 1.0) -> tuple[float, float]:
+        """The hips after touch-down (state i at time t): where the behaviours put them,
+        plus the flight's fall at contact carried on and absorbed (thesis A.1 LANDING
+        keeps the ground-contact velocity). Along the ground the CoM is on its own way
+        (landing_x).
 
         The knees give as deep as the fall needs, and stay bent: the hips go on
         d (1 - exp(-tau / s)) below where the keyframes put them, s = LANDING_STOP_S,
@@ -497,29 +504,33 @@ class ControllerRun:
         recovery to standing, rises out of it (issue 16: a fast jump's landing lost 75 %
         of its speed in a frame; carried on into the rise it sprang back up; gone by the
         landing state's end, a hop's free foot dipped with the hips and rose 15 px again
-        before it came down). A foot still in the air is never taken into the ground's
-        HOLD_FROM_LEG band (a 150 px hop's free toe dipped to 4.7 px at 2 m/s)."""
+        before it came down). A foot still in the air, posed as keyed, is never taken into
+        the ground's HOLD_FROM_LEG band (a 150 px hop's free toe dipped to 4.7 px at 2 m/s).
+        A foot being caught (brought down to be planted: plant_feet) or stepping is on its
+        own path to the ground, which does not go down with the hips (its leg folds as they
+        go on: held up by it as if it were keyed, a leap landing backwards on its lead foot,
+        its trailing foot's keyed toe low, kept 0.10-0.15 of its fall, then sank on 6-7 px a
+        frame, issue 16); only what was held back when it was caught (a hop's free foot,
+        keyed low over the landing, caught by the follow-through) is let go, over
+        1 / LANDING_LET_GO of its way (at once or by an eighth, the hop's free leg folded so
+        fast that the governor slowed the hop x1.6 or x1.07:
+        tests/test_hop_cartwheel_looks.py; released all at once as it was planted, the hips
+        had dropped 15-17 px in a frame)."""
         assert draft.root is not None                # the behaviours placed the hips
         if self._absorb is None or self.touchdown is None or t <= self.touchdown[1]:
             return draft.root
         depth, stop = self._absorb
-        dy = depth * (1.0 - math.exp(-(t - self.touchdown[1]) / max(stop, 1e-9))) * share
+        full = depth * (1.0 - math.exp(-(t - self.touchdown[1]) / max(stop, 1e-9))) * share
+        dy = full
         for side in SIDES:
-            # a foot being caught (brought down to be planted: plant_feet) or stepping is on
-            # its own path to the ground, its leg folding as the hips go on down: it lets
-            # them go by 1 / LANDING_LET_GO of its way (let go over all of it, a leap's
-            # landing on its lead foot stopped dead at touch-down, its trailing toe 12 px
-            # up, and sank on 1-3 px a frame after, fifth review F2; at once or by an
-            # eighth, a hop's free leg folded so fast that the governor slowed the hop x1.6
-            # or x1.07: tests/test_hop_cartwheel_looks.py; at a third the leap backwards
-            # still stops near dead, kept 0.10: left open). Released all at
-            # once as it was planted, the hips had dropped 15-17 px in a frame (issue 16)
-            if side in draft.sites:
-                continue
-            held = max(dy, -max(self._free_foot_room(draft, side), 0.0))
+            if side not in draft.sites and side not in draft.guided:
+                dy = max(dy, -max(self._free_foot_room(draft, side), 0.0))
+        for side in SIDES:
             caught = draft.guided.get(side)
-            let_go = smoothstep(min(1.0, caught[4] * LANDING_LET_GO)) if caught else 0.0
-            dy = held + (dy - held) * let_go
+            if side not in draft.sites and caught is not None:
+                let_go = smoothstep(min(1.0, caught[4] * LANDING_LET_GO))
+                dy = max(dy, full + self.carry_held_px[i] * (1.0 - let_go))
+        draft.carry_held_px = dy - full
         planted = [draft.targets[s][1] for s in draft.sites if s in draft.targets]
         if dy < 0.0 and planted:   # the knees give no deeper than the planted legs fold (a
             # foot swinging through folds its own leg as it comes: over it, a leap's landing
