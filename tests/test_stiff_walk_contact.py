@@ -88,3 +88,20 @@ def test_a_backward_stiff_step_sets_its_foot_down_without_halting(step_px, durat
     halts, back = _swing_path_faults(frames, step_px)
     assert halts == []
     assert back <= 2.0
+
+
+@pytest.mark.parametrize("step_px,duration,lift", [
+    (60, 0.4, 15), (60, 0.6, 30), (90, 0.8, 45), (120, 0.8, 30), (120, 1.2, 15)])
+def test_a_forward_stiff_step_lifts_its_foot_without_halting(step_px, duration, lift):
+    """Stepping forwards the straight swing leg keeps its foot only STIFF_CLEAR_LEG (0.07
+    of the leg) over the ground, inside the band over which contact.hold_low_feet lets a
+    low foot go (0.06-0.21 of the leg): it was held over its take-off while it rose, then,
+    risen as far as the straight leg lets it, halted a frame (0.14-0.37 px) until the hips
+    dragged it on 4.4-7.3 px (issue 16: 5 of 45 hand-made forward walks, these). A foot
+    kept lower than the band's top is let go by the height it can reach."""
+    specs = [("stiff-walk", 300 + k * step_px, 300 + (k + 1) * step_px, lift, duration)
+             for k in range(3)]
+    frames, _ = perform(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
+    halts, back = _swing_path_faults(frames, step_px)
+    assert halts == []
+    assert back <= 2.0

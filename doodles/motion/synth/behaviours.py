@@ -351,10 +351,17 @@ def stiff_legs(ctx: Ctx, draft: Draft) -> None:
         # forward 1.5 px a frame: issue 16's foot-skate count, tuning 170)
         draft.targets[run.swing] = ray
         draft.held.discard(run.swing)
-        hold_low_feet(run, ctx.state, ctx.t, draft, (run.swing,))
+        # (stepping back it lands toe first, its knee bent under the hips as planned:
+        # tests/test_backward_knee.py; stepping forwards the leg is kept as straight as
+        # lets the foot clear the ground, STIFF_CLEAR_LEG, inside the hold's band: it is
+        # let go by then, or it was held over its take-off until the hips dragged it, the
+        # foot halting a frame as it stopped rising and then jumping 4-7 px, issue 16)
+        kept_low = not isinstance(run.arc, BackArcPlan)
+        hold_low_feet(run, ctx.state, ctx.t, draft, (run.swing,),
+                      STIFF_CLEAR_LEG * draft.skeleton.leg_length(run.swing)
+                      if kept_low else None)
         dx = draft.targets[run.swing][0] - x
-        if not isinstance(run.arc, BackArcPlan):   # (stepping back it lands toe first,
-            # its knee bent under the hips as planned: tests/test_backward_knee.py)
+        if kept_low:
             length = max(length, _stiff_clear_length(ctx, draft, x + dx, y, dx, reach))
         dx = min(max(dx, -0.99 * length), 0.99 * length)
         ray = (x + dx, y - math.sqrt(length * length - dx * dx))

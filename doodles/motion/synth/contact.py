@@ -36,6 +36,8 @@ HOLD_BAND_BACK_LEG = 0.03    # ... a step backwards' swing foot over this much (
                              # back under the body just clear of the ground: plans.
                              # BackArcPlan; held up to the wider band it rose in front of
                              # the hips, the knee thrown forwards: issue 16)
+HOLD_BAND_MIN_LEG = 0.005    # ... a foot kept lower than the band's top (highest_px) over
+                             # what it can rise, at least this much
 HOLD_SPIN_DEG = 20.0         # ... unless the body has turned this far (a flip's spin)
 HOLD_LAG_LEG = 0.15          # a held foot lags its keyed place by at most this share of the
                              # leg (a body leaving faster than its legs reach drags it)
@@ -117,7 +119,7 @@ def touched_down(run: ControllerRun, pose: Pose) -> bool:
 
 
 def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
-                  sides: tuple[str, ...] = SIDES) -> None:
+                  sides: tuple[str, ...] = SIDES, highest_px: float | None = None) -> None:
     """A free foot near the ground stays over the place it left (or is about to land on):
     it moves along the ground only as it rises clear of it (issue 16: the foot-skate ratio,
     a foot below 5 cm moving faster than 0.5 m/s, is 0). Feet on a planned path (the
@@ -137,6 +139,8 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
         heel, toe = foot_points(run.skeleton, side, ankle, pitch, draft.spin)
         height = min(heel[1] - run.ground(heel[0]), toe[1] - run.ground(toe[0]))
         band = _hold_band(run, i, side)
+        if highest_px is not None:
+            band = min(band, max(highest_px / leg(side) - HOLD_FROM_LEG, HOLD_BAND_MIN_LEG))
         g = smoothstep((height - HOLD_FROM_LEG * leg(side)) / (band * leg(side)))
         # a turning body lets go (the leg IK bends the knee towards +x, not the body's front)
         turned = abs((draft.spin + 180.0) % 360.0 - 180.0)
