@@ -42,10 +42,9 @@ STROKES = {              # drawn rightwards; each is mirrored for leftwards
     "up-loop": stroke(loop_path(300, 1, 80, 200, down=False)),
     "down-loop": stroke(loop_path(300, 1, 75, 200, down=True)),
     "skip": stroke(hat_path(300, 70, 50), spike_path(370, 80, 45)),
+    "cartwheel": stroke(loop_path(300, 1, 25, 40, down=False), hat_path(340, 120, 120)),
 }
-# (the cartwheel does not fly: it goes over on its hands and steps down off them, one foot
-# then the other, synth/wheel.py; tests/test_cartwheel_hands.py)
-AIRBORNE = ("jump", "leap", "hop", "jump-stomp", "front-flip", "back-flip", "skip")
+AIRBORNE = ("jump", "leap", "hop", "jump-stomp", "front-flip", "back-flip", "skip", "cartwheel")
 
 
 TOUCHDOWN = touchdown_states()    # kind -> the state its flight touches down into
