@@ -58,8 +58,10 @@ LANDING_STOP_S = 0.035       # the fall slows by e every this long (62 % kept a 
 LANDING_STOP_BY = 3.0        # ... or sooner, so that this many of them pass by the motion's end
 LANDING_CARRY_LEG = 0.4      # the hips going on at most this share of the leg below the keys
 LANDING_FOLD_LEG = 0.45      # ... and never lower than this share of the leg over the ankles
-LANDING_LET_GO = 3.0         # what a foot held back before it was caught, let go by 1 / this
-                             # of its way (_carried)
+LANDING_LET_GO = 1.0         # what a foot held back before it was caught, let go by 1 / this
+                             # of its way (_carried): over a third of a hop's five-frame
+                             # follow-through it dropped the hips 16-22 px in one frame (the
+                             # sixth outside review's F2: 13 of 24 tuning hop landings)
 LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the CoM on its way
 LANDING_FIT_PX = 0.05        # ... until it is this close
 WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
