@@ -26,6 +26,7 @@ from doodles.app import palette
 
 ROOT = Path(__file__).resolve().parent.parent
 TOOLS = ("Xvfb", "xdotool", "import")
+HEAD_LEAN_PX = 15.0      # a head leans this far past the feet it stands on (the default character)
 pytestmark = [pytest.mark.slow, pytest.mark.skipif(
     any(shutil.which(t) is None for t in TOOLS), reason="needs Xvfb, xdotool and import")]
 
@@ -191,7 +192,10 @@ def test_after_the_demo_a_hint_is_shown_and_3d_is_live_before_pen_up(screen, tmp
     s.x("xdotool", "mouseup", "1")
     assert count(held, palette.BLUE, top) > 150         # coloured as read, pen still down
     assert None not in heads and abs(heads[1] - heads[0]) > 40   # it moved meanwhile...
-    assert 300 <= heads[1] <= 700                       # ...onto the doodles it performs
+    # ...onto the doodles it performs (x 300-700; shot[x, y]): its head may lean a little
+    # behind the first point its feet stand on (297.8 px in one CI run under load, the
+    # character just arrived at the stroke's start; 342 px alone)
+    assert 300 - HEAD_LEAN_PX <= heads[1] <= 700 + HEAD_LEAN_PX
 
 
 @pytest.mark.parametrize("size", [(800, 600), (1280, 720), (1920, 1080)])
