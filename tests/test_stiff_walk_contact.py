@@ -70,6 +70,16 @@ def _swing_path_faults(frames, step_px: float) -> tuple[list, float]:
     return halts, back
 
 
+def _three_stiff_steps(start_x: float, step_px: float, lift: float,
+                       duration: float) -> tuple[list, float]:
+    """Three stiff steps of step_px from start_x, played with the recovery: their swing
+    paths' faults (_swing_path_faults)."""
+    specs = [("stiff-walk", start_x + k * step_px, start_x + (k + 1) * step_px, lift, duration)
+             for k in range(3)]
+    frames, _ = perform(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
+    return _swing_path_faults(frames, step_px)
+
+
 @pytest.mark.parametrize("step_px,duration,lift", [
     (-90, 0.8, 15), (-90, 1.0, 30), (-90, 1.0, 45), (-120, 0.6, 45), (-60, 0.6, 30),
     (-120, 1.2, 30)])
@@ -82,10 +92,7 @@ def test_a_backward_stiff_step_sets_its_foot_down_without_halting(step_px, durat
     foot goes where the arc has it along the ground: no halt-then-jump, and it comes back
     against the step at most 2 px onto its landing (it was 6.6-10 px; what is left is the
     low foot held over where it lands, contact.hold_low_feet, as it settles)."""
-    specs = [("stiff-walk", 600 + k * step_px, 600 + (k + 1) * step_px, lift, duration)
-             for k in range(3)]
-    frames, _ = perform(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
-    halts, back = _swing_path_faults(frames, step_px)
+    halts, back = _three_stiff_steps(600, step_px, lift, duration)
     assert halts == []
     assert back <= 2.0
 
@@ -99,9 +106,6 @@ def test_a_forward_stiff_step_lifts_its_foot_without_halting(step_px, duration, 
     risen as far as the straight leg lets it, halted a frame (0.14-0.37 px) until the hips
     dragged it on 4.4-7.3 px (issue 16: 5 of 45 hand-made forward walks, these). A foot
     kept lower than the band's top is let go by the height it can reach."""
-    specs = [("stiff-walk", 300 + k * step_px, 300 + (k + 1) * step_px, lift, duration)
-             for k in range(3)]
-    frames, _ = perform(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
-    halts, back = _swing_path_faults(frames, step_px)
+    halts, back = _three_stiff_steps(300, step_px, lift, duration)
     assert halts == []
     assert back <= 2.0
