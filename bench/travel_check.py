@@ -2,8 +2,8 @@
 
     python bench/travel_check.py [--sessions] [--fps 60]
 
-For hand-made pairs of strokes (a step, then a step drawn 300, 600 or 900 px away, each
-way, on flat ground) and, with --sessions, the bundled 2D sessions (doodles/data/sessions),
+For hand-made pairs of strokes (a step, then a step drawn 300, 600, 900 or 1200 px away,
+each way, on flat ground) and, with --sessions, the bundled 2D sessions (doodles/data/sessions),
 every travel (frames of no motion that are not at rest: Frame.at_rest) is measured:
 - px, s: how far the feet went and how long it took, first frame to the move's start;
 - bounds: how many times it left the ground; longest: the longest bound (feet x, px);
@@ -12,9 +12,14 @@ every travel (frames of no motion that are not at rest: Frame.at_rest) is measur
   a cut-out thrown); the worst (smallest) over the travel's flights;
 - shape/px: over the flights, the mean joint's change of offset per frame over the CoM's
   movement per frame (how much the body moves itself while it flies; a held shape ~0);
+  shape/f: the same change per 60 fps frame (px; a drawn jump's: 5.9 and 6.4, tuning 018
+  and 021; the one jump thrown across the screen, fifth review F8: ~1), the worst flight;
 - drop: the pelvis's fall within the 0.2 s before each lift-off (px; <= 0: it only rises
   there, the crouch long over, no wind-up right before the push), the worst over bounds;
 - step: the most any joint moves in a 60 fps frame (the joint-speed limit is 40 px);
+- slowed: the speed governor's largest factor over the bounds (1.00: every bound is planned
+  within the joint-speed limit, none had to be slowed to it);
+- still: the longest run of frames in which no joint moves 0.5 px (a freeze);
 - off: the feet's distance from the stroke's start when its move begins (px).
 Prints one line per travel; never part of the pass/fail suite.
 """
@@ -34,12 +39,13 @@ if str(ROOT) not in sys.path:
 
 from doodles.character.skeleton import JOINT_NAMES  # noqa: E402
 from doodles.io.character import default_character  # noqa: E402
-from doodles.motion.simulate import Frame, perform  # noqa: E402
+from doodles.motion.simulate import Frame, frame_of, timeline_2d  # noqa: E402
 from doodles.motion.types import Motion  # noqa: E402
 from doodles.world.scene import flat_scene  # noqa: E402
 
 GROUND_Y = 620.0
-DISTANCES = (300, 600, 900)
+DISTANCES = (300, 600, 900, 1200)
+STILL_PX = 0.5
 PRE_LIFT_S = 0.2
 
 
@@ -94,11 +100,13 @@ def offsets(frames: list[Frame]) -> np.ndarray:
     return np.array([[np.subtract(f.joints[n], f.com) for n in JOINT_NAMES] for f in frames])
 
 
-def measure(frames: list[Frame], a: int, b: int, fps: float, start_x: float | None) -> dict:
+def measure(frames: list[Frame], a: int, b: int, fps: float, start_x: float | None,
+            slowed: float = float("nan")) -> dict:
     seg = frames[a:b]
     ups = flights(frames, a, b)
     spreads: list[float] = []
     shapes: list[float] = []
+    per_frame: list[float] = []
     drops: list[float] = []
     for s, e in ups:
         off = offsets(frames[s:e])
@@ -108,28 +116,55 @@ def measure(frames: list[Frame], a: int, b: int, fps: float, start_x: float | No
         com = np.array([f.com for f in frames[s:e]])
         moved = np.hypot(*np.diff(com, axis=0).T).sum()
         shapes.append(float(change / max(moved, 1e-9)))
+        per_frame.append(float(change / max(e - s - 1, 1)) * fps / 60.0)
         w = max(a, s - int(round(PRE_LIFT_S * fps)))
         pelvis = [frames[k].joints["pelvis"][1] for k in range(w, s + 1)]   # y down
         drops.append(max(pelvis) - pelvis[0])
     stops = [feet_x(frames[a])] + [feet_x(frames[min(e, b - 1)]) for _, e in ups]
     lengths = [abs(stops[i + 1] - stops[i]) for i in range(len(stops) - 1)]
     pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames[max(a - 1, 0):b + 1]])
-    step = float(np.hypot(*np.diff(pts, axis=0).transpose(2, 0, 1)).max()) * fps / 60.0
+    moves = np.hypot(*np.diff(pts, axis=0).transpose(2, 0, 1)).max(axis=1)
+    step = float(moves.max()) * fps / 60.0
+    still = longest_run(moves[1:-1] < STILL_PX * 60.0 / fps)      # (within the travel)
     end = frames[min(b, len(frames) - 1)]
     return {"px": abs(feet_x(end) - feet_x(seg[0])), "s": seg[-1].t - seg[0].t + 1 / fps,
             "bounds": len(ups), "longest": max(lengths, default=0.0),
             "spread": min(spreads, default=0.0),
             "spread_med": statistics.median(spreads) if spreads else 0.0,
-            "shape": min(shapes, default=0.0), "drop": min(drops, default=0.0),
-            "step": step,
+            "shape": min(shapes, default=0.0), "shape_f": min(per_frame, default=0.0),
+            "drop": min(drops, default=0.0), "step": step, "slowed": slowed, "still": still,
             "off": abs(feet_x(end) - start_x) if start_x is not None else float("nan")}
 
 
+def longest_run(flags: np.ndarray) -> int:
+    best = run = 0
+    for flag in flags:
+        run = run + 1 if flag else 0
+        best = max(best, run)
+    return best
+
+
 def line(name: str, m: dict) -> str:
-    return (f"{name:28s} {m['px']:6.0f} px {m['s']:5.2f} s  bounds {m['bounds']}"
-            f"  longest {m['longest']:4.0f}  spread {m['spread']:5.1f} (median "
-            f"{m['spread_med']:5.1f})  shape/px {m['shape']:4.2f}  drop {m['drop']:5.1f}"
-            f"  step {m['step']:4.1f}  off {m['off']:4.1f}")
+    return (f"{name:20s} {m['px']:5.0f} px {m['s']:4.2f} s  bounds {m['bounds']}"
+            f"  longest {m['longest']:4.0f}  spread {m['spread']:4.1f} (median "
+            f"{m['spread_med']:4.1f})  shape/px {m['shape']:4.2f} /f {m['shape_f']:4.1f}"
+            f"  drop {m['drop']:5.1f}  step {m['step']:4.1f}  slowed {m['slowed']:4.2f}"
+            f"  still {m['still']}  off {m['off']:4.1f}")
+
+
+def performed(motions: list[Motion], character, scene, fps: float
+              ) -> tuple[list[Frame], list[float]]:
+    """perform()'s frames (recovering after each stroke, as the app does), and for each
+    frame the governor's factor of the run it comes from (1.0 at rest)."""
+    timeline = timeline_2d(character, scene, motions[0].start[0], recover=True)
+    timeline.add(motions)
+    shown = timeline.run_to_end(fps)
+    return ([frame_of(s) for s in shown],
+            [s.act.run.stretch if s.act is not None else 1.0 for s in shown])
+
+
+def slowed_over(factors: list[float], a: int, b: int) -> float:
+    return max(factors[a:b], default=1.0)
 
 
 def pairs(fps: float) -> list[tuple[str, dict]]:
@@ -138,28 +173,35 @@ def pairs(fps: float) -> list[tuple[str, dict]]:
     for d in DISTANCES:
         for way in (1, -1):
             motions = step_pair(d, way)
-            frames, _ = perform(motions, character, scene, fps, recover=True)
+            frames, factors = performed(motions, character, scene, fps)
             for a, b in travels(frames):
                 name = f"{d} px {'right' if way > 0 else 'left'}"
-                out.append((name, measure(frames, a, b, fps, motions[1].start[0])))
+                out.append((name, measure(frames, a, b, fps, motions[1].start[0],
+                                          slowed_over(factors, a, b))))
     return out
 
 
 def sessions(fps: float) -> list[tuple[str, dict]]:
     from doodles.io.session import load_session
-    from doodles.services.simulate import perform_session
+    from doodles.pipeline import analyze
+    from doodles.services.scene import scene_for
+    from doodles.services.simulate import character_of
     out = []
     for path in sorted((ROOT / "doodles" / "data" / "sessions").glob("*.yaml")):
         session = load_session(path)
-        if getattr(session, "mode", "2d") != "2d":
+        if getattr(session, "mode", "2d") != "2d" or len(session.cast) > 1:
+            continue                 # (as services.simulate.perform_session, one character)
+        scene = scene_for(session.level, session.character)
+        motions = list(analyze(session.strokes, scene).motions)
+        if not motions:
             continue
-        part = perform_session(session, fps)
-        frames = part.frames
-        for a, b in travels(frames):           # type: ignore[arg-type]
+        frames, factors = performed(motions, character_of(session.character), scene, fps)
+        for a, b in travels(frames):
             nxt = frames[b] if b < len(frames) else None
             index = nxt.motion_index if nxt is not None else None
-            start = part.motions[index].start[0] if index is not None else None
-            out.append((f"{path.stem} {frames[a].t:.2f} s", measure(frames, a, b, fps, start)))
+            start = motions[index].start[0] if index is not None else None
+            out.append((f"{path.stem} {frames[a].t:.2f} s",
+                        measure(frames, a, b, fps, start, slowed_over(factors, a, b))))
     return out
 
 

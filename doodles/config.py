@@ -158,6 +158,10 @@ class AppParams:
     trail_length: int
     parabola_count: int
     teleport_step_ratio: float
+    travel_bound_legs: float
+    travel_flight_share: float
+    travel_bound_min_s: float
+    travel_arrive_s: float
     stroke_gap_max_s: float
     stroke_gap_default_s: float
     undo_levels: int
@@ -389,6 +393,9 @@ SETTING_LIMITS: dict[str, Limits] = {
     "linearity_pieces": Limits(1, 100),             # a count of pieces (divides)
     "jump_threshold_leg_ratio": Limits(0, 5, above_low=True),   # of the leg's length
     "teleport_step_ratio": Limits(0, 10, above_low=True),       # of max_step_length
+    "travel_bound_legs": Limits(0.5, 20),           # leg lengths: a bound reaches somewhere
+    "travel_flight_share": Limits(0.1, 0.9),        # of the joint-speed limit (limbs need some)
+    "travel_bound_min_s": Limits(0.1, 5, "s"),
     "stroke_gap_max_s": Limits(0, 3600, "s"),       # 0: strokes follow at once
     "stroke_gap_default_s": Limits(0, 3600, "s"),
     "window_width_px": Limits(320, 7680, "px", whole=True),

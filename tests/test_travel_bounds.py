@@ -1,12 +1,24 @@
-"""The way to a far stroke's start is a run of real bounds (fifth review, F8).
+"""The way to a far stroke's start is a run of real bounds (fifth review, F8), and brief
+(sixth review, F4).
 
 It was one jump of any length: 900 px in one flight, the flight's two keys spread over up
-to a second, so the body's shape changed 0.10-0.18 px per px it flew (bench/travel_check.py
-shape/px) where a drawn jump's changes 0.31-0.37 (tuning 018_jump_right_0, 021_jump_left_0):
-a cut-out thrown across the screen; and stretched so long, its wind-up was over before the
-push (the pelvis only rose in the 0.2 s before lift-off). Now each bound is within a body's
-reach (timeline.BOUND_LEGS), winds up right before it pushes, and moves like a drawn jump;
-the feet land on the stroke's start; nothing moves more than 40 px a 60 fps frame.
+to a second, so the body's shape changed 1.2-1.7 px a frame (bench/travel_check.py
+shape/f; 0.10-0.13 px per px it flew) where a drawn jump's changes 5.9-6.4 (tuning
+018_jump_right_0, 021_jump_left_0): a cut-out thrown across the screen; and stretched so
+long, its wind-up was over before the push (the pelvis only rose in the 0.2 s before
+lift-off). Then it was bounds within a standing jump's reach, 0.4-0.55 s each, a held
+landing after each: 900 px took 2.2-2.6 s in 5-6 bounds, 1200 px 3.0-3.5 s, and the
+governor slowed the backward ones by up to 1.28 (a joint 40.5 px in a frame): in the
+bundled `moves` 4.85 s of backward bunny hops nobody drew. The travel is not a move of its
+own (owners' decision): now the fewest bounds within app.travel_bound_legs, each as quick
+as the joint-speed limit lets its flight be, a rebound from each landing; each winds up
+right before it pushes and moves itself in the air; the feet land on the stroke's start;
+nothing moves more than 40 px a 60 fps frame and the governor never has to slow a bound.
+
+Each flight's shape change is checked per frame (shape/f), no longer per px flown
+(shape/px >= 0.3, a drawn jump's): the bounds now fly two to three times as fast as a
+drawn jump, and with the CoM at 60 % of the joint-speed limit in flight the limbs cannot
+also change the shape 0.3 px per px flown (6-7 px a frame) without going past the limit.
 """
 
 from __future__ import annotations
@@ -15,31 +27,41 @@ import numpy as np
 import pytest
 from synth_helpers import CHARACTER
 
-from bench.travel_check import flights, measure, step_pair, travels
+from bench.travel_check import flights, measure, performed, slowed_over, step_pair, travels
 from doodles.motion.simulate import perform
-from doodles.motion.timeline import BOUND_LEGS
+from doodles.motion.timeline import bound_reach_px
 from doodles.world.scene import flat_scene
 
 LEG = CHARACTER.skeleton.leg_length("l")
-DRAWN_JUMP_SHAPE = 0.3      # shape/px of a drawn jump (tuning 018 and 021: 0.31, 0.37)
+REACH = bound_reach_px(CHARACTER)     # 672 px: config.yaml app.travel_bound_legs (6 legs)
+MOVING_SHAPE = 2.0          # shape/f: twice the thrown cut-out's (1.2-1.7 px a frame at
+                            # 900-1200 px); the bounds' own: 2.6-3.4
+# The travel's time, settling over the feet included (owners' decision, sixth review F4:
+# about a second up to the scene's width): within a second up to 600 px (it takes 0.48 and
+# 0.77 s), 1.2 s for 900 (1.10); 1200 px cannot be flown in a second within the
+# joint-speed limit with the limbs moving (the flights alone, at 60 % of it, take 0.9 s),
+# so within 1.5 s (1.37). On main before this: 0.88-0.92, 1.50-1.73, 2.23-2.62 and
+# 3.00-3.52 s.
+TRAVEL_S = {300: 1.0, 600: 1.0, 900: 1.2, 1200: 1.5}
 
 
 @pytest.mark.parametrize("way", [1, -1], ids=["right", "left"])
-@pytest.mark.parametrize("distance", [300, 600, 900])
-def test_a_far_stroke_is_reached_by_bounds_a_body_can_make(distance, way):
+@pytest.mark.parametrize("distance", [300, 600, 900, 1200])
+def test_a_far_stroke_is_reached_by_a_few_quick_bounds_a_body_can_make(distance, way):
     motions = step_pair(distance, way)
-    frames, timings = perform(motions, CHARACTER, flat_scene(), 60.0, recover=True)
-    assert timings[1].travelled
+    frames, factors = performed(motions, CHARACTER, flat_scene(), 60.0)
     (a, b), = travels(frames)
-    got = measure(frames, a, b, 60.0, motions[1].start[0])
-    reach = BOUND_LEGS["right" if way > 0 else "left"] * LEG
-    assert got["bounds"] == int(np.ceil(distance / reach)), got       # the fewest that reach
-    assert got["longest"] <= reach + 2.0, got                         # each within reach
-    assert got["shape"] >= DRAWN_JUMP_SHAPE, got       # every flight moves like a jump's
+    assert frames[b].motion_index == 1                 # then the far stroke's move
+    got = measure(frames, a, b, 60.0, motions[1].start[0], slowed_over(factors, a, b))
+    assert got["s"] <= TRAVEL_S[distance], got         # brief: not a move of its own
+    assert got["bounds"] == int(np.ceil(distance / REACH)), got       # the fewest that reach
+    assert got["longest"] <= REACH + 2.0, got                         # each within reach
+    assert got["slowed"] == 1.0, got                   # planned within the joint-speed
+    assert got["step"] <= 40.0, got                    # limit, seams and all (never slowed)
+    assert got["shape_f"] >= MOVING_SHAPE, got         # every flight moves itself
     assert got["drop"] >= 10.0, got                    # a crouch right before each push
+    assert got["still"] <= 2, got                      # never frozen
     assert got["off"] <= 2.0, got                      # lands on the stroke's start
-    assert got["step"] <= 40.0, got                    # the joint-speed limit, seams and all
-    assert got["s"] <= 3.0, got                        # across the screen within 3 s
 
 
 @pytest.mark.parametrize("x0, x2", [(100, 1000), (1100, 150)], ids=["right", "left"])
@@ -61,26 +83,53 @@ def test_bounds_clear_a_pit_on_the_way(x0, x2):
     frames, _ = perform(motions, CHARACTER, scene, 60.0, recover=True)
     (a, b), = travels(frames)
     got = measure(frames, a, b, 60.0, x2)
-    assert got["longest"] <= BOUND_LEGS["right"] * LEG + 2.0, got     # within a forward reach
+    assert got["longest"] <= REACH + 2.0, got                         # within a bound's reach
     landings = [(frames[e]) for _, e in flights(frames, a, b)]
     assert all(not 560 - 10 < (f.joints["ankle_l"][0] + f.joints["ankle_r"][0]) / 2 < 740 + 10
                for f in landings), got                                # never into the pit
     assert got["step"] <= 40.0 and got["s"] <= 3.5 and got["off"] <= 2.0, got
 
 
+@pytest.mark.parametrize("level", ["park", "steps"])
+@pytest.mark.parametrize("x0, x2", [(100, 1000), (1100, 150)], ids=["right", "left"])
+def test_bounds_go_onto_a_bump_not_past_its_corner(level, x0, x2):
+    """levels/park.yaml's box (50 px high, x 760-930) and levels/steps.yaml's platform (55
+    px over the top stair): a bound's arc cleared them by 10 px or not at all, its feet
+    were pushed up over the corner 60-95 px a frame and the governor slowed it x5-x9 (4.6-8
+    s). Now a bound flies only over ground no higher than its ends (it lands on the box,
+    the platform), its feet's arc clear of it (timeline.clearing_apex)."""
+    from doodles.motion.types import Motion
+    from doodles.services.scene import scene_for
+    scene = scene_for(level, "default")
+    g = scene.ground_at
+    way = 1 if x2 > x0 else -1
+    x1, x3 = x0 + 70 * way, x2 + 70 * way
+    side = "right" if way > 0 else "left"
+    motions = [Motion("walk", 0, 0.0, 0.5, (x0, g(x0)), (x1, g(x1)), ((x0 + x1) / 2, g(x0) - 30),
+                      side, stroke=0),
+               Motion("walk", 0, 1.0, 1.5, (x2, g(x2)), (x3, g(x3)), ((x2 + x3) / 2, g(x2) - 30),
+                      side, stroke=1)]
+    frames, factors = performed(motions, CHARACTER, scene, 60.0)
+    (a, b), = travels(frames)
+    got = measure(frames, a, b, 60.0, x2, slowed_over(factors, a, b))
+    assert got["s"] <= 2.1, got                        # 1.2-2.0 s (main: 2.2-2.5 s)
+    assert got["slowed"] <= 1.1, got                   # (main: x1.16-1.25)
+    assert got["step"] <= 40.0 and got["off"] <= 2.0 and got["still"] <= 2, got
+
+
 def test_every_bound_takes_off_and_lands_with_both_feet():
-    motions = step_pair(600, -1)
+    motions = step_pair(1200, -1)
     frames, _ = perform(motions, CHARACTER, flat_scene(), 60.0, recover=True)
     (a, b), = travels(frames)
     ups = flights(frames, a, b)
-    assert len(ups) == 4
+    assert len(ups) == int(np.ceil(1200 / REACH))     # 2
     for s, e in ups:                  # on the ground between bounds: a landing, not a glide
         assert frames[s - 1].planted == ("l", "r") and frames[e].planted == ("l", "r")
 
 
 def test_in_3d_a_far_stroke_is_reached_by_forward_bounds():
     """3D (Ground3D.travel): the same bounds, always forwards (it turns to face the way):
-    the 595 px to the zig-zag's start behind it were one jump of 0.73 s."""
+    the 595 px to the zig-zag's start behind it were one jump of 0.73 s, then 3 bounds."""
     from shapes import arc_chain
 
     from doodles.services.scene import scene_for
@@ -93,14 +142,37 @@ def test_in_3d_a_far_stroke_is_reached_by_forward_bounds():
     lifts = [k for k in range(1, len(frames)) if frames[k].motion is None
              and (frames[k].state or "").startswith("ASCENT")
              and not (frames[k - 1].state or "").startswith("ASCENT")]
-    assert len(lifts) == int(np.ceil(595 / (BOUND_LEGS["right"] * LEG)))   # 3 bounds
+    assert len(lifts) == int(np.ceil(595 / REACH))    # 1 bound
 
     def feet(f):
         return (np.asarray(f.joints["ankle_l"]) + np.asarray(f.joints["ankle_r"]))[[0, 2]] / 2
     zigzag_begins = next(f for f in frames if f.motion_index == 1)   # (far: one step)
     stops = [feet(frames[k - 1]) for k in lifts] + [feet(zigzag_begins)]
     lengths = [np.linalg.norm(b - a) * PX_PER_M for a, b in zip(stops, stops[1:])]
-    assert max(lengths) <= BOUND_LEGS["right"] * LEG + 4.0, lengths
+    assert max(lengths) <= REACH + 4.0, lengths
+
+
+@pytest.mark.slow    # the bundled session analysed and performed: with the long checks
+def test_the_travels_of_the_bundled_moves_session_are_brief():
+    """doodles/data/sessions/moves.yaml: its three travels took 2.78, 0.42 and 2.10 s (5.3 s
+    of a 21.3 s session, 974 px in 6 backward bunny hops the longest continuous move of
+    it); now 1.17, 0.48 and 0.92 s, none slowed, each landing on its stroke's start."""
+    from bench.travel_check import ROOT
+    from doodles.io.session import load_session
+    from doodles.pipeline import analyze
+    from doodles.services.scene import scene_for
+    session = load_session(ROOT / "doodles" / "data" / "sessions" / "moves.yaml")
+    scene = scene_for(session.level, session.character)
+    motions = list(analyze(session.strokes, scene).motions)
+    frames, factors = performed(motions, CHARACTER, scene, 60.0)
+    got = []
+    for a, b in travels(frames):
+        start = motions[frames[b].motion_index].start[0]
+        got.append(measure(frames, a, b, 60.0, start, slowed_over(factors, a, b)))
+    assert [round(g["px"], -1) for g in got] == [970, 130, 690], got    # the same ways
+    assert sum(g["s"] for g in got) <= 2.8, got       # was 5.3 s
+    assert max(g["s"] for g in got) <= 1.25, got      # the 974 px one was 2.78 s
+    assert all(g["slowed"] == 1.0 and g["step"] <= 40.0 and g["off"] <= 2.0 for g in got), got
 
 
 @pytest.mark.app    # starts the app's loop: with the long checks
@@ -109,6 +181,6 @@ def test_the_app_bounds_as_simulate_does_each_bound_ready_in_time():
     motions = step_pair(900, -1)
     _, timings = perform(motions, CHARACTER, flat_scene(), 60.0, recover=True)
     runs, _, _ = _perform_in_the_app(motions, CHARACTER, flat_scene())
-    assert len(travels) == 6                          # the bounds, as simulate's
+    assert len(travels) == int(np.ceil(900 / REACH))  # the bounds (2), as simulate's
     assert holds == []                                # each prepared while one played
     assert [r.t_begin for r in runs if r.motion in motions] == [t.t_begin for t in timings]

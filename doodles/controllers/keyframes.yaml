@@ -175,6 +175,26 @@ jumpstomp_landing_hold: {base: jumpstomp_landing, head: 24, upper_arm_l: 20, upp
 jumpstomp_back_landing_hold: {base: jumpstomp_back_landing, head: 22, upper_arm_l: 8,
                               upper_arm_r: 8, lower_arm_l: 8, lower_arm_r: 8}
 
+# --- the travel's bounds (controllers/travel/: the way to a far stroke's start) ---
+# A jump's crouch, push, tuck, reach and landing, flown two to three times as fast as a
+# drawn jump (a whole travel in about a second: sixth outside review, F4), so the limbs
+# move less about the CoM: every joint's speed is the CoM's plus its own, and a bound's
+# CoM already uses 60 % of the joint-speed limit (config.yaml app.travel_flight_share). The arms
+# swing forward and up, not overhead (the jump's 215 degree swing in a 0.04 s push: hands
+# 22-28 px a frame about the CoM); tucked, the knees come up less; coming down backwards
+# the thighs stay forward and the shins reach back a little (jump_back_descent's thighs,
+# swinging back with the travel, took the knees 46 px a frame; shins at 65, 43 px just
+# before touch-down)
+bound_anticipate: {base: jump_anticipate, upper_arm_l: -20, upper_arm_r: -20}
+bound_launch: {base: jump_launch, upper_arm_l: 70, upper_arm_r: 70}
+bound_ascent: {base: jump_ascent, upper_arm_l: 100, upper_arm_r: 100, thigh_l: 50, thigh_r: 50,
+               shin_l: 80, shin_r: 80}
+bound_descent: {base: jump_descent, upper_arm_l: 75, upper_arm_r: 75}
+bound_landing: {base: jump_landing, upper_arm_l: 45, upper_arm_r: 45}
+bound_back_ascent: {base: jump_back_ascent, thigh_l: 50, thigh_r: 50, shin_l: 90, shin_r: 90}
+bound_back_descent: {base: jump_back_descent, upper_arm_l: -20, upper_arm_r: -20, thigh_l: 45,
+                     thigh_r: 45, shin_l: 75, shin_r: 75}
+
 # --- flips (thesis A.2, [Muy1955]) ---
 flip_crouch: {base: jump_anticipate, upper_arm_l: -50, upper_arm_r: -50}
 flip_launch: {base: jump_launch, upper_arm_l: 120, upper_arm_r: 120}

@@ -191,6 +191,20 @@ app:
   parabola_count: 6               # the fitted half-parabolae of the last this-many jumps are shown
   teleport_step_ratio: 0.75       # a stroke starting farther than this x max_step_length from the
                                   # character: it jumps to the stroke's start first (2D and 3D; no pop, issue 16)
+  # --- the way there (doodles/motion/timeline.py, travel): not a move of its own, so brief
+  # (owners' decision, sixth outside review F4: 974 px in 6 bounds took 4.85 s of `moves`);
+  # the fewest bounds within the reach, each as quick as its flight allows ---
+  travel_bound_legs: 6.0          # a bound reaches at most this many leg lengths (672 px for the
+                                  # default character: the scene's width in 2 bounds; a triple
+                                  # jumper's bound is about 3 body heights, 6 legs)
+  travel_flight_share: 0.6        # of the joint-speed limit (40 px a frame), what a bound's CoM may
+                                  # use in flight, the rest the limbs' tuck and reach: at 0.63 and
+                                  # 0.66 the governor had to slow 11 and 24 of 52 bounds (130-670
+                                  # px, both ways, first and later ones) by 1-6 and 1-12 %
+  travel_bound_min_s: 0.4         # a short bound still takes this long: a crouch, a push, a flight
+                                  # and a landing a child can see
+  travel_arrive_s: 0.08           # after the last bound the crouch settles over the feet this long
+                                  # (controllers/travel/arrive.yaml), then the stroke's move begins
   stroke_gap_max_s: 1.5           # playing a session: the longest wait between two strokes...
   stroke_gap_default_s: 0.8       # ...and the wait when a file's strokes all start at t = 0
   undo_levels: 50                 # undo remembers this many steps (memory stays bounded)

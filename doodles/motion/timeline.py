@@ -16,11 +16,13 @@ Placement (Placer.begin): in 2D (Flat, the app's rule) the very first motion of 
 timeline starts where it is drawn. One that begins a new stroke farther than far_px from
 where the character stands (from rest: any far one) is reached by bounds first (Placer.
 travel: runs with no motion, like a recovery, from standing to the stroke's start, each a
-jump within a body's reach, BOUND_LEGS, the way split into the fewest equal ones, each
-governed like any move; one Act per bound, the first standing in for the cue in a
-switch's undo): placed there in one frame, the whole body popped hundreds of px, where
-between strokes nothing may move more than a frame's joint-speed limit (issue 16); one
-jump of any length flew up to a screen's width holding one shape (fifth review, F8). 3D
+bound within a bound's reach, bound_reach_px, the way split into the fewest equal ones,
+each as quick as the joint-speed limit lets its flight be; one Act per bound, the first
+standing in for the cue in a switch's undo): placed there in one frame, the whole body
+popped hundreds of px, where between strokes nothing may move more than a frame's
+joint-speed limit (issue 16); one jump of any length flew up to a screen's width holding
+one shape (fifth review, F8); six bunny hops took 2.8 s, a move of its own nobody drew
+(sixth review, F4: the travel is not a move of its own, so it is brief). 3D
 places each motion on the ground, and a stroke begun afresh far away is bounded to the
 same way, forwards, turning towards it (doodles/world/perform3d.py, Ground3D.travel).
 
@@ -52,21 +54,32 @@ import math
 from collections import deque
 from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any, Protocol
 
 import numpy as np
 
 from doodles.character.model import Character
 from doodles.character.skeleton import LINK, centre_of_mass, joint_positions
+from doodles.config import default_config, read_yaml
 from doodles.motion.synth.behaviours import clamp_reach
+from doodles.motion.synth.flight import rise
 from doodles.motion.synth.governor import STEP_FPS, TARGET_STEP_PX, Moves
 from doodles.motion.synth.ik import planted_ankle
 from doodles.motion.synth.interp import smoothstep
+from doodles.motion.synth.keyframes import parse_keyframes
+from doodles.motion.synth.limits import MAX_SPEED_PX_S
 from doodles.motion.synth.pose import Draft, Pose, solve
 from doodles.motion.synth.recover import recovery
-from doodles.motion.synth.registry import ControllerSpec, controller_for, default_controllers
+from doodles.motion.synth.registry import (
+    ControllerSpec,
+    controller_for,
+    default_controllers,
+    parse_controller,
+)
 from doodles.motion.synth.runner import Body, Foot, Run
 from doodles.motion.types import Motion
+from doodles.places import CONTROLLERS_DIR
 
 Ground = Callable[[float], float]        # world height (y up) of the ground at x
 
@@ -241,22 +254,28 @@ class Placer(Protocol):
 
 
 # The way to a far stroke's start (Placer.travel), as a body gets there: a run of bounds,
-# each a real jump (the jump controller's crouch, push, tuck, reach and landing, backwards
-# with its backward keys) within a body's reach, the way split into the fewest equal ones.
-# It was one jump of any length: across the bundled `moves` 910 px backwards in 1.05 s of
-# flight, 150 px high, its two flight keys spread over the whole second, so the shape
-# changed ~1 px a frame while the body flew 15: a cut-out thrown across the screen, the
-# biggest move of the session and one nobody drew (fifth review, F8).
-BOUND_LEGS = {"right": 2.0, "left": 1.6}  # a bound's longest reach, in leg lengths (224 and
-                                    # 179 px for the default character): a standing long
-                                    # jump is about a body's height (two legs); a backward
-                                    # one, blind and braking, shorter (at 1.4 legs `moves`
-                                    # took 7 bounds, 3.15 s, to cross the screen)
-BOUND_PX_S = 400.0                  # a bound of d px is drawn in d / this s, within:
-BOUND_S = (0.4, 0.55)               # a quick bunny hop (the governor slows it if need be)
+# each a real jump (crouch, push, tuck, reach and landing, backwards with the jump's
+# backward keys: doodles/controllers/travel/), the way split into the fewest equal ones
+# within a bound's reach (config.yaml app.travel_bound_legs). It was placed there in one
+# frame (issue 16), then one jump of any length, a cut-out thrown across the screen (fifth
+# review, F8), then bounds within a standing jump's reach (2 legs, 1.6 backwards) of
+# 0.4-0.55 s each with a held landing: in the bundled `moves` 974 px in 6 bounds, 4.85 s
+# of the session's 21.3 with the 690 px one, the longest continuous move of the session,
+# one nobody drew (sixth review, F4). The travel is not a move of its own (the owners'
+# decision): fewer, bigger bounds, each as quick as the joint-speed limit lets its flight
+# be (travel_jump; config.yaml app.travel_flight_share), a rebound from each landing.
 BOUND_HEIGHT = 0.25                 # the feet clear a quarter of the bound ...
 BOUND_HEIGHT_PX = (30.0, 60.0)      # ... within these (px): low, quick bounds, not a leap
 ARRIVED_LEGS = 0.1                  # bounding ends within this many legs of the start
+ARRIVE = "arrive"                   # ... and then settles there (travel/arrive.yaml)
+CLEAR_PX = 45.0                     # the feet's arc passes this far over ground on the way
+                                    # (the legs reach down for the landing below it: at 20
+                                    # px levels/steps.yaml's bounds were slowed x5.9)
+
+
+def bound_reach_px(character: Character) -> float:
+    """The longest bound of the way to a far stroke (config.yaml app.travel_bound_legs)."""
+    return default_config().app.travel_bound_legs * character.skeleton.leg_length("l")
 
 
 def bound_px(distance_px: float, reach_px: float) -> float:
@@ -279,30 +298,40 @@ PIT_STRETCH = 1.25                  # a hole wider than a bound's reach: one thi
 def bound_landing(x0: float, x1: float, reach_px: float, leg_px: float, ground: Ground
                   ) -> float:
     """Where the next bound from x0 towards x1 lands (ground: world height, y up): the way
-    split into the fewest equal bounds within reach_px (bound_px); if that is in a hole,
-    the farthest solid ground within reach (not nearer than a quarter of it), else the
-    nearest past the hole within PIT_STRETCH x reach, else the hole after all."""
+    split into the fewest equal bounds within reach_px (bound_px); if that is in a hole or
+    the way to it crosses a bump, the farthest solid ground within reach (not nearer than a
+    quarter of it) it can fly to clear, else the nearest past the hole within PIT_STRETCH x
+    reach, else the even split after all."""
     way = x1 - x0
-    if abs(way) <= reach_px:
-        return x1                                # the last bound: on the stroke's start
-    even = x0 + math.copysign(bound_px(abs(way), reach_px), way)
     sign = 1.0 if way > 0 else -1.0
     deep, edge = PIT_LEGS * leg_px, EDGE_LEGS * leg_px
     along = np.arange(0.0, abs(way) + edge, 2.0)
     height = np.array([ground(x0 + sign * d) for d in along])
     window = max(1, int(round(edge / 2.0)))
     drops = np.abs(height[window:] - height[:-window]) > deep
-    if not drops.any():
-        return even                              # no cliff on the way: land anywhere
-    cliff = float(along[int(np.argmax(drops))])  # the first cliff's distance from x0
-    floor = min(ground(x0), ground(x1)) - deep
+    cliff = float(along[int(np.argmax(drops))]) if drops.any() else math.inf   # the first
+    floor = min(ground(x0), ground(x1)) - deep                                 # cliff's
 
     def solid(d: float) -> bool:
         return all(d + e < cliff or ground(x0 + sign * (d + e)) >= floor
                    for e in (-edge, 0.0, edge))
 
-    if solid(abs(even - x0)):
+    def clear(d: float) -> bool:        # nothing on the way higher than both ends by more
+        over = height[along <= d]       # than a hole is deep (a box, a platform: bumps)
+        return over.max() <= max(ground(x0), ground(x0 + sign * d)) + deep
+
+    if abs(way) <= reach_px and clear(abs(way)):
+        return x1                                # the last bound: on the stroke's start
+    even = x0 + math.copysign(bound_px(abs(way), reach_px), way)
+    if solid(abs(even - x0)) and clear(abs(even - x0)):
         return even
+    for d in np.arange(min(reach_px, abs(way)), 0.25 * reach_px, -2.0):
+        if solid(float(d)) and clear(float(d)):
+            return float(x0 + sign * d)
+    for d in np.arange(reach_px, min(abs(way), PIT_STRETCH * reach_px), 2.0):
+        if solid(float(d)) and clear(float(d)):
+            return float(x0 + sign * d)
+    return even if abs(way) > reach_px else x1
     for d in np.arange(reach_px, 0.25 * reach_px, -2.0):
         if solid(float(d)):
             return float(x0 + sign * d)
@@ -312,18 +341,78 @@ def bound_landing(x0: float, x1: float, reach_px: float, leg_px: float, ground: 
     return even
 
 
-def travel_jump(x0: float, y0: float, x1: float, y1: float, t0: float, stroke: int
-                ) -> Motion:
+def travel_jump(x0: float, y0: float, x1: float, y1: float, t0: float, stroke: int,
+                kind: str = "bound", top: float = math.inf) -> Motion:
     """One bound on the way to a far stroke's start: from (x0, y0) to (x1, y1) (screen px,
     y down; within a bound's reach), drawn from t0 (a run's own clock: only its length
-    counts)."""
+    counts); kind: "bound" from standing, "rebound" from the landing of the one before
+    (doodles/controllers/travel/); top: the screen y the apex must reach at least for the
+    feet to clear the ground on the way (clearing_apex). It is drawn in its flight's time
+    over the flight's share
+    of its controller: the CoM rising and falling its height on two half-parabolae as it
+    goes the bound's length, leaving and meeting the ground at app.travel_flight_share of the
+    joint-speed limit (limits.min_rise_time's rule, with the travel's share): the body can
+    do it as planned, so the speed governor never has to slow it; never shorter than
+    app.travel_bound_min_s."""
+    settings = default_config().app
     distance = abs(x1 - x0)
     lo, hi = BOUND_HEIGHT_PX
     height = min(max(BOUND_HEIGHT * distance, lo), hi)
-    seconds = min(max(distance / BOUND_PX_S, BOUND_S[0]), BOUND_S[1])
-    return Motion("jump", 0, t0, t0 + seconds, (x0, y0), (x1, y1),
-                  ((x0 + x1) / 2, min(y0, y1) - height),
+    speed = settings.travel_flight_share * MAX_SPEED_PX_S
+    # the rise from the take-off's ground and the fall to the landing's, each half of the
+    # flight, half the way along (flight.plan_flight)
+    apex_y = min(min(y0, y1) - height, top)
+    climb = max(y0, y1) - apex_y
+    flight_s = 2.0 * math.hypot(2.0 * climb, distance / 2.0) / speed
+    seconds = max(flight_s / air_share(travel_controllers()[kind]), settings.travel_bound_min_s)
+    return Motion(kind, 0, t0, t0 + seconds, (x0, y0), (x1, y1), ((x0 + x1) / 2, apex_y),
                   "right" if x1 >= x0 else "left", stroke=stroke)
+
+
+def clearing_apex(x0: float, x1: float, ground: Ground) -> float:
+    """The screen y a bound's apex (half-way) must reach at least for the feet's arc, two
+    half-parabolae from the ground at x0 to the ground at x1 (flight.rise), to pass over
+    any ground on the way higher than the end it rises from or falls to, by CLEAR_PX at
+    the apex and by that share of it nearer the ends (ground: world height, y up). A box
+    between the ends was cleared by 10 px (levels/park.yaml): the feet were pushed up
+    over its corner 60-95 px a frame and the governor slowed the bound x5-x9."""
+    y0, y1, mid = -ground(x0), -ground(x1), 0.5 * (x0 + x1)
+    top = math.inf
+    for x in np.linspace(x0, x1, 2 + int(abs(x1 - x0) // 4))[1:-1]:
+        rising = abs(x - x0) <= abs(mid - x0)
+        base = y0 if rising else y1
+        u = abs(x - x0) / abs(mid - x0) if rising else abs(x1 - x) / abs(x1 - mid)
+        above = base + ground(x)                # how much higher than this half's end
+        if above > 0.0:                         # the arc over it by CLEAR_PX at the apex,
+            top = min(top, base - above / max(rise(u), 1e-3) - CLEAR_PX)   # less near the
+    return top                                                            # ends
+
+
+def arrival(before: Act, t0: float) -> Motion | None:
+    """After the last bound has landed on the stroke's start (before): the settle over the
+    feet there (doodles/controllers/travel/arrive.yaml), or None once it has settled."""
+    landed = before.run.motion
+    if landed.kind == ARRIVE:
+        return None
+    seconds = default_config().app.travel_arrive_s
+    return Motion(ARRIVE, 0, t0, t0 + seconds, landed.end, landed.end, landed.end,
+                  landed.direction, stroke=landed.stroke)
+
+
+def air_share(spec: ControllerSpec) -> float:
+    """The share of a controller's time its flight states have (its YAML's fractions)."""
+    return sum(st.fraction for st in spec.states
+               if any(name == "flight" for name, _ in st.behaviours))
+
+
+@lru_cache(maxsize=1)
+def travel_controllers() -> dict[str, ControllerSpec]:
+    """The travel's bounds (doodles/controllers/travel/*.yaml) by name; no doodle makes them."""
+    keyframes = CONTROLLERS_DIR / "keyframes.yaml"
+    shared = parse_keyframes(read_yaml(keyframes), str(keyframes))
+    specs = [parse_controller(read_yaml(p), str(p), shared, triggered=False)
+             for p in sorted((CONTROLLERS_DIR / "travel").glob("*.yaml"))]
+    return {spec.motion: spec for spec in specs}
 
 
 class Flat:
@@ -350,19 +439,21 @@ class Flat:
         x0, x1 = body.feet_x, motion.start[0]
         leg = timeline.character.skeleton.leg_length("l")
         if before is not None and before.travel:
-            if abs(x1 - x0) <= ARRIVED_LEGS * leg:
-                return None                      # the last bound has landed there
+            if abs(x1 - x0) <= ARRIVED_LEGS * leg:   # the last bound has landed there
+                settle = arrival(before, motion.start_time)
+                return None if settle is None else (settle, self.held(before))
         elif before is None and timeline.fresh:
             return None                          # the first move: starts where drawn
         elif before is not None and previous is not None and previous.stroke == cue.stroke:
             return None                          # its stroke goes on from the body
         elif not abs(x1 - x0) > self.far_px:
             return None
-        way = "right" if x1 >= x0 else "left"
         ground = timeline.ground                 # screen y (down) of the ground at both ends
-        land = bound_landing(x0, x1, BOUND_LEGS[way] * leg, leg, ground)
+        land = bound_landing(x0, x1, bound_reach_px(timeline.character), leg, ground)
+        kind = "rebound" if before is not None and before.travel else "bound"
+        top = clearing_apex(x0, land, ground)
         hop = travel_jump(x0, -ground(x0), land, -ground(land), motion.start_time,
-                          motion.stroke)
+                          motion.stroke, kind, top)
         return hop, self.held(before) if before is not None else timeline.where
 
 
@@ -531,7 +622,7 @@ class Timeline:
         travel = self.placer.travel(self, cue, body, before)
         if travel is not None:                   # a far stroke: jump to its start first
             hop, where = travel
-            spec = controller_for(hop.kind, self.controllers)
+            spec = travel_controllers()[hop.kind]
             run = Run(hop, spec, self.character, self.ground, t_begin, body, self.governed,
                       deferred=True)
             return Act(cue, run, True, False, where, before, run.preparing(), travel=True,

@@ -32,12 +32,13 @@ from doodles.character.skeleton import JOINT_NAMES
 from doodles.motion.synth.runner import Body, Foot
 from doodles.motion.timeline import (
     ARRIVED_LEGS,
-    BOUND_LEGS,
     Act,
     Cue,
     Shown,
     Timeline,
+    arrival,
     bound_px,
+    bound_reach_px,
     travel_jump,
 )
 from doodles.motion.types import Motion
@@ -167,14 +168,18 @@ class Ground3D:
         metres = float(np.hypot(way[0], way[2]))
         leg = timeline.character.skeleton.leg_length("l")
         if before is not None and before.travel and metres * PX_PER_M <= ARRIVED_LEGS * leg:
-            return None                          # the last bound has landed there
+            settle = arrival(before, cue.motion.start_time)   # the last bound has landed:
+            if settle is None:                                # it settles, facing the way
+                return None                                   # it came, then the move
+            return settle, Where3D(was.place, heading, x0, plan)
         if metres * PX_PER_M < 1.0:
             return None                          # it stands there already
-        # 2D's bounds (timeline.BOUND_LEGS), always forward: in 3D it turns to face the way
+        # 2D's bounds (timeline.bound_reach_px), always forward: in 3D it turns to face the way
         toward = math.atan2(way[2], way[0])
-        bound = bound_px(metres * PX_PER_M, BOUND_LEGS["right"] * leg)
+        bound = bound_px(metres * PX_PER_M, bound_reach_px(timeline.character))
+        kind = "rebound" if before is not None and before.travel else "bound"
         hop = travel_jump(x0, UNROLL_GROUND_Y, x0 + bound, UNROLL_GROUND_Y,
-                          cue.motion.start_time, cue.motion.stroke)
+                          cue.motion.start_time, cue.motion.stroke, kind)
         need = turn_time_s(heading, toward)
         if hop.duration_s < need:                # too quick for its turn: slowed down
             hop = replace(hop, end_time=hop.start_time + need)

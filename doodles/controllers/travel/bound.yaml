@@ -1,0 +1,27 @@
+# bound: the first bound of the way to a far stroke's start, from standing
+# (doodles/motion/timeline.py, Flat.travel; 3D: doodles/world/perform3d.py, Ground3D.travel).
+# No doodle makes it (no trigger): the travel is not a move of its own (owners' decision on
+# the sixth outside review, F4), only the way to where the next stroke begins, so it is
+# brief: about a second for 900 px, 1.3 s for 1200 (README, "the way to a far stroke").
+# A jump's look, crouch, push, tuck, reach and land (keyframes.yaml bound_*; backwards the
+# jump's backward keys), its time mostly the flight's: the bound is drawn in its flight's
+# time over the flight's share here, the flight as long as the CoM needs at
+# app.travel_flight_share of the joint-speed limit, so the speed governor never has to
+# slow it. From standing a fifth of it is the crouch (a rebound's twelfth: in 0.05 s the
+# knees hardly bent) and a twentieth the push, a snap: given 0.08-0.12 of the bound the hips
+# left the ground slower than the flight begins, the knees jerked 52-72 px a frame for an
+# instant at lift-off and the governor slowed forward bounds of 500-640 px by 6-27 %.
+# After its landing the next bound (rebound.yaml) or the stroke's first move rises out of
+# the crouch: no hold.
+motion: bound
+params:
+  apex_margin_px: 8        # as jump.yaml's
+  catch_lift_px: 10
+  catch_by: 0.6
+states:
+  - {name: ANTICIPATE, keyframe: bound_anticipate, backward: jump_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LAUNCH, keyframe: bound_launch, backward: jump_back_launch, fraction: 0.05, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: ASCENT, keyframe: bound_ascent, backward: bound_back_ascent, fraction: 0.325, behaviours: [flight]}
+  - {name: DESCENT, keyframe: bound_descent, backward: bound_back_descent, fraction: 0.325, until: contact,
+     behaviours: [{flight: {lands_on: both}}]}
+  - {name: LANDING, keyframe: bound_landing, backward: jump_back_landing, fraction: 0.10, behaviours: [{plant_feet: {feet: both}}]}

@@ -1,0 +1,16 @@
+# rebound: a bound of the way to a far stroke's start after the one before (bound.yaml):
+# from its landing crouch straight into the next push, less crouch between bounds than
+# from standing (sixth outside review, F4: the bounds took the travel's time, 0.46 s each
+# with a 0.2 s wind-up and a held landing). No doodle makes it (no trigger).
+motion: rebound
+params:
+  apex_margin_px: 8        # as jump.yaml's
+  catch_lift_px: 10
+  catch_by: 0.6
+states:
+  - {name: ANTICIPATE, keyframe: bound_anticipate, backward: jump_back_anticipate, fraction: 0.08, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LAUNCH, keyframe: bound_launch, backward: jump_back_launch, fraction: 0.07, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: ASCENT, keyframe: bound_ascent, backward: bound_back_ascent, fraction: 0.37, behaviours: [flight]}
+  - {name: DESCENT, keyframe: bound_descent, backward: bound_back_descent, fraction: 0.37, until: contact,
+     behaviours: [{flight: {lands_on: both}}]}
+  - {name: LANDING, keyframe: bound_landing, backward: jump_back_landing, fraction: 0.11, behaviours: [{plant_feet: {feet: both}}]}
