@@ -181,6 +181,7 @@ def test_the_app_bounds_as_simulate_does_each_bound_ready_in_time():
     motions = step_pair(900, -1)
     _, timings = perform(motions, CHARACTER, flat_scene(), 60.0, recover=True)
     runs, _, _ = _perform_in_the_app(motions, CHARACTER, flat_scene())
-    assert len(travels) == int(np.ceil(900 / REACH))  # the bounds (2), as simulate's
+    assert len(travels) == int(np.ceil(900 / REACH)) + 1   # the bounds (2) and the
+                                                             # settle, as simulate's
     assert holds == []                                # each prepared while one played
     assert [r.t_begin for r in runs if r.motion in motions] == [t.t_begin for t in timings]
