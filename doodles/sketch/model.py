@@ -85,6 +85,26 @@ class SpanModel:
         f = np.arange(bins.shape[1])
         return (self.weights[:, f[None, :], bins].sum(axis=2) + self.bias[:, None]).T.copy()
 
+    def class_score_rows(self, values: np.ndarray) -> list[list[float]]:
+        """class_scores_many(span_bins_many(values)) as plain lists, one per row: the
+        same numbers (the same weights summed in the same order, over the last axis of a
+        C-ordered (classes, rows, features) array), in fewer numpy calls: the weights
+        flattened to (classes, features * bins) and gathered with one index array. The
+        parse scores spans a few at a time (span_parse.SpanParser.spans_scores), where a
+        numpy call's fixed cost, not the arithmetic, is what a span costs (issue 14,
+        Deliver 6)."""
+        flat = self.__dict__.get("_flat")
+        if flat is None:
+            flat = np.ascontiguousarray(self.weights.reshape(self.weights.shape[0], -1))
+            offsets = np.arange(self.weights.shape[1]) * self.weights.shape[2]
+            self.__dict__["_flat"] = flat = (flat, offsets, self.bias[:, None].copy())
+        weights, offsets, bias = flat
+        index = (values[:, :, None] > self.edges).sum(axis=2)
+        index += offsets
+        scores = weights[:, index].sum(axis=2)
+        scores += bias
+        return scores.T.tolist()
+
     def loop_score(self, loop_class: int, residuals) -> float:
         """The loop class's term for how far a span is from its loop count (residuals:
         one per LOOP_RESIDUALS). Plain floats: two numbers, looked up per span (a bin is

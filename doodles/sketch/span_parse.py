@@ -108,32 +108,39 @@ class CandidateFinder:
     def update(self, pre: Prefix, finished: bool) -> list[Candidate]:
         n = pre.n
         ymin, ymax, ys = self.ymin, self.ymax, pre.y
-        for i in range(self.pushed, n):
-            y = ys[i]
-            if ymin:
-                low, high = ymin[-1], ymax[-1]
-                ymin.append(low if low < y else y)           # min(y, low)
-                ymax.append(high if high > y else y)         # max(y, high)
-            else:
-                ymin.append(y)
-                ymax.append(y)
-            b = self.rough.push(i, ys)
-            if b is not None:
-                kind = HIGH if self.rough.direction < 0 else LOW
-                self.turns[b] = kind
-                (self.highs if kind == HIGH else self.lows).append(b)
-        self.pushed = n
+        if self.pushed < n:             # (local names: every sample costs this)
+            push, rough = self.rough.push, self.rough
+            for i in range(self.pushed, n):
+                y = ys[i]
+                if ymin:
+                    low, high = ymin[-1], ymax[-1]
+                    ymin.append(low if low < y else y)           # min(y, low)
+                    ymax.append(high if high > y else y)         # max(y, high)
+                else:
+                    ymin.append(y)
+                    ymax.append(y)
+                b = push(i, ys)
+                if b is not None:
+                    kind = HIGH if rough.direction < 0 else LOW
+                    self.turns[b] = kind
+                    (self.highs if kind == HIGH else self.lows).append(b)
+            self.pushed = n
         # bends: sample k needs k + BEND_SCALES[1]; its local-maximum test 5 more
         ready = n if finished else max(0, n - BEND_SCALES[1])
-        for k in range(len(self.bs), ready):
-            self.bs.append(bend_at(pre, k, 0, n - 1, BEND_SCALES[0]))
-            self.bw.append(bend_at(pre, k, 0, n - 1, BEND_SCALES[1]))
+        bs, bw = self.bs, self.bw
+        if len(bs) < ready:
+            small, wide = BEND_SCALES
+            for k in range(len(bs), ready):
+                bs.append(bend_at(pre, k, 0, n - 1, small))
+                bw.append(bend_at(pre, k, 0, n - 1, wide))
         test_to = n if finished else max(0, n - LAG)
-        for k in range(self.scanned, test_to):
-            flags = self._flags(pre, k, n)
-            if flags:
-                self.pending.append((k, flags))
-        self.scanned = max(self.scanned, test_to)
+        if self.scanned < test_to:
+            flags_of, pending = self._flags, self.pending
+            for k in range(self.scanned, test_to):
+                flags = flags_of(pre, k, n)
+                if flags:
+                    pending.append((k, flags))
+            self.scanned = test_to
         # final: below the horizon, and not where the rough segmenter may still put a turn
         horizon = n if finished else min(test_to, self._rough_pending())
         out = []
@@ -146,9 +153,10 @@ class CandidateFinder:
                     keep.append((k, flags))
             self.pending = keep
         # rough turns that were not bend/slow/rest candidates themselves
-        for b, kind in sorted(self.turns.items()):
-            if self.emitted <= b < horizon and not any(c.index == b for c in out):
-                out.append(self._candidate(pre, b, kind))
+        if self.turns:
+            for b, kind in sorted(self.turns.items()):
+                if self.emitted <= b < horizon and not any(c.index == b for c in out):
+                    out.append(self._candidate(pre, b, kind))
         # no gesture begins or ends at a top the pen turned at (of 1,750 such candidates in
         # the training parses one was a boundary): they stay features of the spans
         # where the parse looks again for what it can commit: at tops, and every
@@ -324,6 +332,75 @@ def span_counts(cands: Sequence[Candidate], pre: Prefix, i: int, j: int, sign: i
             "back_runs": back}
 
 
+class SpanCounter:
+    """span_counts for the spans from one candidate i drawn one way, kept as the parse
+    asks for them: the grammar's limits are looked at for every span from i to each later
+    candidate (and for it growing past each), and the one pass of span_counts over the
+    candidates inside is the same pass each time, one candidate longer. So the pass's
+    state after each candidate is kept (`states[m]`: candidates i+1..i+m counted), and a
+    span's counts are its state at the last candidate it counts footfalls and rests at,
+    carried over the few it does not (those within END_SLACK of its end): O(1) per span
+    where span_counts is O(candidates inside), the same numbers (the same steps in the
+    same order; tests/test_span_parse.py compares them). Issue 14, Deliver 6."""
+
+    __slots__ = ("cands", "set_off", "i", "lo", "after", "first", "states")
+
+    def __init__(self, cands: Sequence[Candidate], pre: Prefix, i: int, sign: int) -> None:
+        self.cands = cands
+        self.set_off = pre.set_off[-sign]
+        self.i = i
+        self.lo = cands[i].index + END_SLACK
+        self.after = cands[i].index + CHORD
+        # (samples up to after are final once candidate i is: its LAG has passed)
+        self.first = bisect_right(self.set_off, self.after)
+        # (at, stretch, run, lows, gap, most_lows, rests) after 0, 1, ... candidates
+        self.states = [(bisect_right(self.set_off, cands[i].index), -1, 0, 0, 0, 0, 0)]
+
+    def counts(self, j: int, growing: bool) -> tuple[int, int, int, int, int]:
+        """span_counts(cands, pre, i, j, sign, growing) in LIMIT_NAMES order."""
+        cands, i = self.cands, self.i
+        end = j + 1 if growing else j
+        inside = end - i - 1
+        last = cands[j].index
+        set_off, after = self.set_off, self.after
+        back = bisect_right(set_off, last) - self.first if last > after else 0
+        if not inside:
+            return (0, 0, 0, 0, back)
+        hi = last + (MERGE + 1 if growing else 0) - END_SLACK
+        m = end - 1                    # the last candidate counting footfalls and rests
+        while m > i and cands[m].index >= hi:
+            m -= 1
+        states = self.states
+        while len(states) <= m - i:    # the pass extended to candidate m
+            states.append(self._step(states[-1], cands[i + len(states)], True))
+        state = states[m - i]
+        for k in range(m + 1, end):    # the rest: in the span's run, not counted
+            state = self._step(state, cands[k], False)
+        return (inside, state[4], state[5], state[6], back)
+
+    def _step(self, state: tuple[int, int, int, int, int, int, int], c: Candidate,
+              counted: bool) -> tuple[int, int, int, int, int, int, int]:
+        """span_counts' loop body for one candidate (counted: it is below hi)."""
+        at, stretch, run, lows, gap, most_lows, rests = state
+        set_off, index = self.set_off, c.index
+        size = len(set_off)
+        while at < size and set_off[at] <= index:
+            at += 1
+        if at - self.first != stretch:
+            stretch, run, lows = at - self.first, 0, 0
+        run += 1
+        if run > gap:
+            gap = run
+        if counted and self.lo < index:
+            if c.flags & LOW:
+                lows += 1
+                if lows > most_lows:
+                    most_lows = lows
+            if c.flags & REST:
+                rests += 1
+        return (at, stretch, run, lows, gap, most_lows, rests)
+
+
 class SpanParser:
     """The semi-Markov parse over candidates, fed one final candidate at a time.
 
@@ -352,7 +429,7 @@ class SpanParser:
         # per (i, whether the reading before i is the lead-in alone), for spans i..j
         self.close: dict[tuple[int, bool], float] = {}
         # caches, per span's first candidate i (so forgetting is per candidate, not per span)
-        self.scores: dict[int, dict[int, tuple[np.ndarray, list[int]]]] = {}
+        self.scores: dict[int, dict[int, tuple[list[float], list[int]]]] = {}
         self.committed: list[Reading] = []
         self.floor = 0
         # candidates no span can grow from past a candidate (the grammar's limits only
@@ -360,6 +437,7 @@ class SpanParser:
         # skipped beyond it, which changes no reading, only the work
         self.dead: dict[int, int] = {}
         self._allowed: dict[int, dict[tuple[int, int, bool], list[bool]]] = {}
+        self._counters: dict[int, dict[int, SpanCounter]] = {}   # i -> sign -> its counter
         self._looping_at: tuple[tuple[int, int], set[int]] = ((-1, -1), set())
         self.work = 0                         # span measurements so far (the unit of cost)
 
@@ -382,7 +460,7 @@ class SpanParser:
         out again alike when asked), so this only bounds the memory: a long stroke's
         caches no longer grow, nor does the time the garbage collector spends on them."""
         low = min(low, self.floor)
-        for cache in (self.scores, self._allowed, self.dead):
+        for cache in (self.scores, self._allowed, self.dead, self._counters):
             for i in [i for i in cache if i < low]:
                 del cache[i]
 
@@ -436,12 +514,12 @@ class SpanParser:
                 measure.append(i)
                 oks[i] = ok
             else:
-                self.scores.setdefault(i, {})[j] = (np.full(len(CLASSES), -math.inf),
+                self.scores.setdefault(i, {})[j] = ([-math.inf] * len(CLASSES),
                                                     [0] * len(CLASSES))
         for i, scored in zip(measure, self.spans_scores(measure, b, at_end, oks)):
             self.scores.setdefault(i, {})[j] = scored
 
-    def _scores(self, i: int, j: int, at_end: bool) -> tuple[np.ndarray, list[int]]:
+    def _scores(self, i: int, j: int, at_end: bool) -> tuple[list[float], list[int]]:
         self._measure_to([i], j, at_end)
         return self.scores[i][j]
 
@@ -452,8 +530,11 @@ class SpanParser:
         known = self._allowed.setdefault(i, {})
         key = (j, sign, growing)
         if key not in known:
-            counts = span_counts(self.cands, self.pre, i, j, sign, growing)
-            c = [counts[k] for k in LIMIT_NAMES]
+            counters = self._counters.setdefault(i, {})
+            counter = counters.get(sign)
+            if counter is None:
+                counter = counters[sign] = SpanCounter(self.cands, self.pre, i, sign)
+            c = counter.counts(j, growing)         # span_counts(...), LIMIT_NAMES order
             known[key] = [c[0] <= most[0] and c[1] <= most[1] and c[2] <= most[2]
                           and c[3] <= most[3] and c[4] <= most[4] for most in self.most]
         return known[key]
@@ -469,7 +550,7 @@ class SpanParser:
         return False
 
     def span_scores(self, i: int, j: int, at_end: bool,
-                    end_sample: int | None = None) -> tuple[np.ndarray, list[int]]:
+                    end_sample: int | None = None) -> tuple[list[float], list[int]]:
         """Class scores of the span from candidate i to candidate j (or to end_sample, a
         sample past j: then the grammar is the caller's to apply)."""
         if end_sample is None:
@@ -478,7 +559,7 @@ class SpanParser:
 
     def spans_scores(self, starts: list[int], b: int, at_end: bool,
                      oks: dict[int, list[bool]] | None = None
-                     ) -> list[tuple[np.ndarray, list[int]]]:
+                     ) -> list[tuple[list[float], list[int]]]:
         """Class scores and loop counts of the spans from candidates `starts` to sample b,
         measured together (spans.spans_to); oks: the classes the grammar lets each be
         (others score -inf)."""
@@ -487,23 +568,24 @@ class SpanParser:
         self.work += len(starts)
         feats = spans_to(self.pre, [self.cands[i].index for i in starts], b, self.finder,
                          [i == 0 for i in starts], at_end)
-        every = self.m.class_scores_many(self.m.span_bins_many(feats))
-        if oks is not None:           # (one masked assignment for all the rows)
-            none_masked = [False] * len(CLASSES)
-            masked = [[not k for k in oks[i]] if i in oks else none_masked for i in starts]
-            every[np.array(masked, dtype=bool)] = -math.inf
+        every = self.m.class_score_rows(feats)
         loop_score = self.m.loop_score
+        inf = -math.inf
         out = []
-        for r, (winding, runs) in enumerate(zip(np.abs(feats[:, 1]).tolist(),
-                                                (feats[:, BACK_RUNS] * 4.0).tolist())):
-            scores = every[r]
+        # plain lists (a list's item costs a fraction of a numpy scalar's, and the parse
+        # reads every score one at a time); the same numbers: -inf where the grammar
+        # forbids the class, then each loop class's term added (IEEE adds either way)
+        for scores, i, (winding, runs) in zip(every, starts,
+                                               zip(np.abs(feats[:, 1]).tolist(),
+                                                   (feats[:, BACK_RUNS] * 4.0).tolist())):
+            if oks is not None and i in oks:
+                for cls, ok in enumerate(oks[i]):
+                    if not ok:
+                        scores[cls] = inf
             n = max(1, int(round(runs)))                        # loop_count(loop_measures(f))
             for cls, k in LOOP_INDEX.items():
                 scores[cls] += loop_score(k, (winding - n, runs - n))
-            loops = [0] * len(CLASSES)
-            for cls in LOOP_INDEX:
-                loops[cls] = n
-            out.append((scores, loops))
+            out.append((scores, [n if cls in LOOP_INDEX else 0 for cls in range(len(CLASSES))]))
         return out
 
     def _left_the_ground(self) -> bool:
@@ -639,10 +721,10 @@ class SpanParser:
             known[key] = mask
         return mask
 
-    def _growing(self, i: int, j: int, scores: np.ndarray) -> float:
+    def _growing(self, i: int, j: int, scores: list[float]) -> float:
         """The best of a span's class scores among the classes that may still grow past j."""
         best = None                   # (max over plain floats: what max() of them gives)
-        for v, ok in zip(scores.tolist(), self._grow_mask(i, j)):
+        for v, ok in zip(scores, self._grow_mask(i, j)):
             if ok and (best is None or v > best):
                 best = v
         return -math.inf if best is None else best

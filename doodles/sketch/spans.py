@@ -69,9 +69,73 @@ class Prefix:
         self.strays: dict[int, tuple[int, float]] = {}
 
     def extend(self, xs: list[float], ys: list[float], ts: list[float]) -> None:
-        """Append the track's samples that are new since the last call."""
-        for i in range(self.n, len(xs)):
-            self._append(float(xs[i]), float(ys[i]), float(ts[i]))
+        """Append the track's samples that are new since the last call.
+
+        Each sample is what _append makes of it (the same arithmetic in the same order),
+        written out here over local names: every sample of every stroke costs this, and
+        attribute look-ups were a third of it (issue 14, Deliver 6)."""
+        i = self.n
+        if i >= len(xs):
+            return
+        if i == 0:
+            self._append(float(xs[0]), float(ys[0]), float(ts[0]))
+            i = 1
+        if len(xs) > len(self.ax):
+            cap = len(self.ax)
+            while cap < len(xs):
+                cap = max(256, 2 * cap)
+            for name in ("ax", "ay"):
+                grown = np.zeros(cap)
+                grown[:i] = getattr(self, name)[:i]
+                setattr(self, name, grown)
+        ax, ay = self.ax, self.ay
+        X, Y, T = self.x, self.y, self.t
+        cum_len, cum_dx_pos, cum_dx_neg = self.cum_len, self.cum_dx_pos, self.cum_dx_neg
+        cum_cross, cum_rest, cum_flat = self.cum_cross, self.cum_rest, self.cum_flat
+        cum_turn, cum_abs_turn = self.cum_turn, self.cum_abs_turn
+        enter_left, enter_right = self.cum_enter_left, self.cum_enter_right
+        set_off = self.set_off
+        pause_s = self.pause_s
+        hypot, atan2, degrees = math.hypot, math.atan2, math.degrees
+        two_pi, pi = 2 * math.pi, math.pi
+        flat_lo, flat_hi = FLAT_HEADING_DEG, 180 - FLAT_HEADING_DEG
+        last_heading, last = self._heading, self._way
+        for i in range(i, len(xs)):
+            x, y, t = float(xs[i]), float(ys[i]), float(ts[i])
+            ax[i] = x
+            ay[i] = y
+            h = i - 1
+            px, py, pt = X[h], Y[h], T[h]
+            X.append(x)
+            Y.append(y)
+            T.append(t)
+            dx, dy = x - px, y - py
+            cum_len.append(cum_len[h] + hypot(dx, dy))
+            cum_dx_pos.append(cum_dx_pos[h] + (0.0 if 0.0 > dx else dx))
+            cum_dx_neg.append(cum_dx_neg[h] + (0.0 if 0.0 > -dx else -dx))
+            cum_cross.append(cum_cross[h] + px * y - x * py)
+            cum_rest.append(cum_rest[h] + (1.0 if t - pt > pause_s else 0.0))
+            j = i - CHORD if i > CHORD else 0
+            heading = atan2(y - Y[j], x - X[j])
+            level = abs(degrees(heading))
+            flat = level <= flat_lo or level >= flat_hi
+            cum_flat.append(cum_flat[h] + (1.0 if flat else 0.0))
+            turn = 0.0 if i == 1 else (heading - last_heading + pi) % two_pi - pi
+            cum_turn.append(cum_turn[h] + turn)
+            cum_abs_turn.append(cum_abs_turn[h] + abs(turn))
+            k = i - BACK_CHORD if i > BACK_CHORD else 0
+            dx_back, dy_back = x - X[k], y - Y[k]
+            norm = hypot(dx_back, dy_back)
+            cos = dx_back / (1e-9 if 1e-9 > norm else norm)
+            way = 1 if cos > 0.5 else -1 if cos < -0.5 else last
+            enter_left.append(enter_left[h] + (1.0 if way < 0 <= last else 0.0))
+            enter_right.append(enter_right[h] + (1.0 if way > 0 >= last else 0.0))
+            if way != last and way != 0:
+                set_off[way].append(i)
+            last = way
+            last_heading = heading
+        self._way, self._heading = last, last_heading
+        self.n = len(xs)
 
     def _append(self, x: float, y: float, t: float) -> None:
         i = self.n
