@@ -407,3 +407,75 @@ def test_steps_the_pen_rests_in_on_the_way_read_as_steps():
     for drawn, way in ((_rested(pts, rests), "right"), (mirror(_rested(pts, rests)), "left")):
         assert read(drawn) == [("arc", way, 0)] * 3
 
+
+
+def test_span_counter_counts_as_span_counts_does():
+    """SpanParser keeps each start's pass over the candidates inside (span_parse.SpanCounter)
+    where span_counts makes it anew for every span (issue 14, Deliver 6): asked in any order
+    (ends further on, earlier ends again, growing or not, either way), every span's counts
+    must be the very numbers span_counts gives, on a whole-pixel scribble (many loops, the
+    grammar's limits reached) and on a chain of doodles (footfalls, rests, tops)."""
+    from doodles.sketch.span_parse import LIMIT_NAMES, SpanCounter, span_counts
+    pts = stroke(arc_path(200, 90, 40), loop_path(290, 2, 40, 60, down=False),
+                 polyline_path([(400, GROUND), (470, GROUND - 120), (540, GROUND)]),
+                 arc_path(540, 260, 150), loop_path(800, 3, 30, 50, down=True))
+    rng = np.random.default_rng(22)
+    checked = 0
+    for points in (whole_pixel_scribble(900), _rested(pts, [60, 140, 200])):
+        an = ParseAnalyzer(P, MODEL, P.parse_commit_margin)
+        for x, y, t in points:
+            an.add(x, y, t)
+        an.finish()
+        cands, pre = an.parser.cands, an.stream.pre
+        assert len(cands) > 20
+        for i in range(len(cands) - 1):
+            for sign in (1, -1):
+                counter = SpanCounter(cands, pre, i, sign)
+                ends = [(j, growing) for j in range(i + 1, min(len(cands), i + MAX_SPAN + 1))
+                        for growing in (False, True)]
+                for k in rng.permutation(len(ends)):
+                    j, growing = ends[k]
+                    want = span_counts(cands, pre, i, j, sign, growing)
+                    assert counter.counts(j, growing) == tuple(want[n] for n in LIMIT_NAMES), \
+                        (i, j, sign, growing)
+                    checked += 1
+    assert checked > 5000
+
+
+def test_prefix_extended_in_any_steps_is_appended_sample_by_sample():
+    """Prefix.extend is Prefix._append written out over local names (every sample costs
+    it): the same numbers, whether the track grows one sample at a time, in bursts or in
+    one go."""
+    from doodles.sketch.track import PenTrack
+    rng = np.random.default_rng(7)
+    track = PenTrack(P)
+    grown = Prefix(P.pause_s)
+    for x, y, t in whole_pixel_scribble(1500):
+        if track.add(x, y, t) and rng.random() < 0.6:
+            grown.extend(track.xs, track.ys, track.ts)
+    track.finish()
+    grown.extend(track.xs, track.ys, track.ts)
+    one = Prefix(P.pause_s)
+    for x, y, t in zip(track.xs, track.ys, track.ts):
+        one._append(float(x), float(y), float(t))
+    assert grown.n == one.n == len(track.xs) > 1000
+    for name in Prefix.FIELDS:
+        assert getattr(grown, name) == getattr(one, name), name
+    assert grown.set_off == one.set_off
+    assert grown.ax[:grown.n].tolist() == one.ax[:one.n].tolist()
+    assert grown.ay[:grown.n].tolist() == one.ay[:one.n].tolist()
+
+
+def test_class_score_rows_are_class_scores_many():
+    """The parse's one-gather scorer gives the very numbers of span_bins_many and
+    class_scores_many (the same weights summed in the same order), values on the bin
+    edges included."""
+    rng = np.random.default_rng(3)
+    lo, hi = MODEL.edges.min(axis=1), MODEL.edges.max(axis=1)
+    for rows in range(1, 30):
+        values = rng.uniform(lo - 1, hi + 1, size=(rows, len(lo)))
+        on_edges = MODEL.edges[np.arange(len(lo)), rng.integers(0, MODEL.edges.shape[1],
+                                                                 size=(rows, len(lo)))]
+        for v in (values, on_edges):
+            want = MODEL.class_scores_many(MODEL.span_bins_many(v)).tolist()
+            assert MODEL.class_score_rows(v) == want

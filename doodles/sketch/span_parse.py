@@ -438,6 +438,7 @@ class SpanParser:
         self.dead: dict[int, int] = {}
         self._allowed: dict[int, dict[tuple[int, int, bool], list[bool]]] = {}
         self._counters: dict[int, dict[int, SpanCounter]] = {}   # i -> sign -> its counter
+        self._masks: dict[tuple[int, ...], list[bool]] = {}     # counts -> classes allowed
         self._looping_at: tuple[tuple[int, int], set[int]] = ((-1, -1), set())
         self.work = 0                         # span measurements so far (the unit of cost)
 
@@ -535,8 +536,14 @@ class SpanParser:
             if counter is None:
                 counter = counters[sign] = SpanCounter(self.cands, self.pre, i, sign)
             c = counter.counts(j, growing)         # span_counts(...), LIMIT_NAMES order
-            known[key] = [c[0] <= most[0] and c[1] <= most[1] and c[2] <= most[2]
-                          and c[3] <= most[3] and c[4] <= most[4] for most in self.most]
+            # (a stroke's spans have few distinct counts: each one's classes worked out
+            # once; the lists are shared, and read only)
+            mask = self._masks.get(c)
+            if mask is None:
+                mask = self._masks[c] = [
+                    c[0] <= most[0] and c[1] <= most[1] and c[2] <= most[2]
+                    and c[3] <= most[3] and c[4] <= most[4] for most in self.most]
+            known[key] = mask
         return known[key]
 
     def alive(self, i: int, j: int) -> bool:
@@ -544,7 +551,7 @@ class SpanParser:
         can: i is dead.)"""
         if j >= self.dead.get(i, j + 1):
             return False
-        if any(any(self.allowed(i, j, sign, growing=True)) for sign in (1, -1)):
+        if True in self.allowed(i, j, 1, True) or True in self.allowed(i, j, -1, True):
             return True
         self.dead[i] = j
         return False

@@ -262,10 +262,14 @@ def spans_to(p: Prefix, starts: Sequence[int], b: int, turns: Turns,
     the span is short (a numpy call costs what some 60 samples of plain arithmetic do),
     with arrays where it is long. Issue 14, Deliver 6: a span costs its few O(1) look-ups
     and one scan of its samples."""
-    out = np.empty((len(starts), len(FEATURE_NAMES)))
-    for r, a in enumerate(starts):
-        out[r] = _span_row(p, a, b, turns, at_start[r], at_end)
-    return out
+    # the spans to b from several starts often share their top (the highest sample of
+    # the longest is the highest of every one that reaches it): the top -> b side's stray
+    # and the top's bends (their arms clipped at the span's start only within 30 px of
+    # it) are then one and the same number, worked out once per call
+    shared: dict[tuple[int, int], tuple[float, float, float]] = {}
+    return np.array([_span_row(p, a, b, turns, at_start[r], at_end, shared)
+                     for r, a in enumerate(starts)], dtype=float).reshape(
+                         len(starts), len(FEATURE_NAMES))
 
 
 SHORT = 48      # samples: a span or side this short is scanned in plain floats
@@ -374,7 +378,7 @@ def _stray_up(p: Prefix, a: int, apex: int) -> float:
 
 
 def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
-              at_end: bool) -> list[float]:
+              at_end: bool, shared: dict[tuple[int, int], tuple[float, float, float]]) -> list[float]:
     """One span's features: its scan (_scan, _stray) and the prefix sums. Written out
     (no helpers, max(u, v) as `v if v > u else u`, which is what max does) because every
     span the parse looks at costs this: every number is the one the plain formula gives."""
@@ -450,6 +454,15 @@ def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
     span_len = 1e-6 if 1e-6 > length else length
     hi_y = y1 if y1 > y0 else y0
     lo_y = y1 if y1 < y0 else y0
+    # the top's bends and the side after it: one per (top, start's clip) per call
+    clip = apex - a if apex - a < BEND_SCALES[1] else BEND_SCALES[1]
+    key = (apex, clip)
+    known = shared.get(key)
+    if known is None:
+        known = shared[key] = (bend_at(p, apex, a, b, BEND_SCALES[0]) / 180.0,
+                               bend_at(p, apex, a, b, BEND_SCALES[1]) / 180.0,
+                               _stray(p, apex, b))
+    tip_small, tip_wide, side_down = known
     return [
         math.log(span_len / (1.0 if 1.0 > chord else chord)),
         sign * turn / (2 * math.pi),
@@ -464,8 +477,8 @@ def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
         area_all,
         area_up,
         area_down,
-        bend_at(p, apex, a, b, BEND_SCALES[0]) / 180.0,
-        bend_at(p, apex, a, b, BEND_SCALES[1]) / 180.0,
+        tip_small,
+        tip_wide,
         math.degrees(math.atan2(y1 - y0, abs(x1 - x0))) / 90.0,
         math.log((1.0 if 1.0 > length else length) / 100.0),
         rests,
@@ -477,7 +490,7 @@ def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
         n_corners / 4.0,
         math.log(1e-3 if 1e-3 > v_apex else v_apex),
         _stray_up(p, a, apex),
-        _stray(p, apex, b),
+        side_down,
         top_flat,
         1.0 if at_start else 0.0,
         1.0 if at_end else 0.0,
