@@ -43,7 +43,7 @@ from doodles.sketch.spans import (
     FEATURE_NAMES,
     Prefix,
     bend_at,
-    spans_to,
+    span_rows,
 )
 from doodles.sketch.track import PenTrack
 from doodles.sketch.types import Gesture
@@ -573,18 +573,17 @@ class SpanParser:
         if not starts:
             return []
         self.work += len(starts)
-        feats = spans_to(self.pre, [self.cands[i].index for i in starts], b, self.finder,
-                         [i == 0 for i in starts], at_end)
-        every = self.m.class_score_rows(feats)
+        rows = span_rows(self.pre, [self.cands[i].index for i in starts], b, self.finder,
+                         [i == 0 for i in starts], at_end)        # (spans_to's, as lists)
+        every = self.m.class_score_rows(np.array(rows, dtype=float))
         loop_score = self.m.loop_score
         inf = -math.inf
         out = []
         # plain lists (a list's item costs a fraction of a numpy scalar's, and the parse
         # reads every score one at a time); the same numbers: -inf where the grammar
         # forbids the class, then each loop class's term added (IEEE adds either way)
-        for scores, i, (winding, runs) in zip(every, starts,
-                                               zip(np.abs(feats[:, 1]).tolist(),
-                                                   (feats[:, BACK_RUNS] * 4.0).tolist())):
+        for scores, i, row in zip(every, starts, rows):
+            winding, runs = abs(row[1]), row[BACK_RUNS] * 4.0     # loop_measures(row)
             if oks is not None and i in oks:
                 for cls, ok in enumerate(oks[i]):
                     if not ok:
