@@ -69,9 +69,74 @@ class Prefix:
         self.strays: dict[int, tuple[int, float]] = {}
 
     def extend(self, xs: list[float], ys: list[float], ts: list[float]) -> None:
-        """Append the track's samples that are new since the last call."""
-        for i in range(self.n, len(xs)):
-            self._append(float(xs[i]), float(ys[i]), float(ts[i]))
+        """Append the track's samples that are new since the last call.
+
+        Each sample is what _append makes of it (the same arithmetic in the same order),
+        written out here over local names: every sample of every stroke costs this (4.7 ->
+        3.9 us a sample on the loaded 2-core VM, a 27,000-sample chain; issue 14,
+        Deliver 6)."""
+        first = self.n
+        if first >= len(xs):
+            return
+        if first == 0:
+            self._append(float(xs[0]), float(ys[0]), float(ts[0]))
+            first = 1
+        if len(xs) > len(self.ax):
+            cap = len(self.ax)
+            while cap < len(xs):
+                cap = max(256, 2 * cap)
+            for name in ("ax", "ay"):
+                grown = np.zeros(cap)
+                grown[:first] = getattr(self, name)[:first]
+                setattr(self, name, grown)
+        ax, ay = self.ax, self.ay
+        X, Y, T = self.x, self.y, self.t
+        cum_len, cum_dx_pos, cum_dx_neg = self.cum_len, self.cum_dx_pos, self.cum_dx_neg
+        cum_cross, cum_rest, cum_flat = self.cum_cross, self.cum_rest, self.cum_flat
+        cum_turn, cum_abs_turn = self.cum_turn, self.cum_abs_turn
+        enter_left, enter_right = self.cum_enter_left, self.cum_enter_right
+        set_off = self.set_off
+        pause_s = self.pause_s
+        hypot, atan2, degrees = math.hypot, math.atan2, math.degrees
+        two_pi, pi = 2 * math.pi, math.pi
+        flat_lo, flat_hi = FLAT_HEADING_DEG, 180 - FLAT_HEADING_DEG
+        last_heading, last = self._heading, self._way
+        for i in range(first, len(xs)):
+            x, y, t = float(xs[i]), float(ys[i]), float(ts[i])
+            ax[i] = x
+            ay[i] = y
+            h = i - 1
+            px, py, pt = X[h], Y[h], T[h]
+            X.append(x)
+            Y.append(y)
+            T.append(t)
+            dx, dy = x - px, y - py
+            cum_len.append(cum_len[h] + hypot(dx, dy))
+            cum_dx_pos.append(cum_dx_pos[h] + (0.0 if 0.0 > dx else dx))
+            cum_dx_neg.append(cum_dx_neg[h] + (0.0 if 0.0 > -dx else -dx))
+            cum_cross.append(cum_cross[h] + px * y - x * py)
+            cum_rest.append(cum_rest[h] + (1.0 if t - pt > pause_s else 0.0))
+            j = i - CHORD if i > CHORD else 0
+            heading = atan2(y - Y[j], x - X[j])
+            level = abs(degrees(heading))
+            flat = level <= flat_lo or level >= flat_hi
+            cum_flat.append(cum_flat[h] + (1.0 if flat else 0.0))
+            turn = 0.0 if i == 1 else (heading - last_heading + pi) % two_pi - pi
+            cum_turn.append(cum_turn[h] + turn)
+            cum_abs_turn.append(cum_abs_turn[h] + abs(turn))
+            k = i - BACK_CHORD if i > BACK_CHORD else 0
+            dx_back, dy_back = x - X[k], y - Y[k]
+            norm = hypot(dx_back, dy_back)
+            cos = dx_back / (1e-9 if 1e-9 > norm else norm)
+            way = 1 if cos > 0.5 else -1 if cos < -0.5 else last
+            enter_left.append(enter_left[h] + (1.0 if way < 0 <= last else 0.0))
+            enter_right.append(enter_right[h] + (1.0 if way > 0 >= last else 0.0))
+            if way != last and way != 0:
+                set_off[way].append(i)
+            last = way
+            last_heading = heading
+        self._way, self._heading = last, last_heading
+        self.n = len(xs)
 
     def _append(self, x: float, y: float, t: float) -> None:
         i = self.n
@@ -198,10 +263,20 @@ def spans_to(p: Prefix, starts: Sequence[int], b: int, turns: Turns,
     the span is short (a numpy call costs what some 60 samples of plain arithmetic do),
     with arrays where it is long. Issue 14, Deliver 6: a span costs its few O(1) look-ups
     and one scan of its samples."""
-    out = np.empty((len(starts), len(FEATURE_NAMES)))
-    for r, a in enumerate(starts):
-        out[r] = _span_row(p, a, b, turns, at_start[r], at_end)
-    return out
+    # the spans to b from several starts often share their top (the highest sample of
+    # the longest is the highest of every one that reaches it): the top -> b side's stray
+    # and the top's bends (their arms clipped at the span's start only within 30 px of
+    # it) are then one and the same number, worked out once per call
+    return np.array(span_rows(p, starts, b, turns, at_start, at_end),
+                    dtype=float).reshape(len(starts), len(FEATURE_NAMES))
+
+
+def span_rows(p: Prefix, starts: Sequence[int], b: int, turns: Turns,
+              at_start: Sequence[bool], at_end: bool) -> list[list[float]]:
+    """spans_to's rows as plain lists (the parse reads a few of their numbers one by one)."""
+    shared: Shared = {}
+    return [_span_row(p, a, b, turns, at_start[r], at_end, shared)
+            for r, a in enumerate(starts)]
 
 
 SHORT = 48      # samples: a span or side this short is scanned in plain floats
@@ -309,8 +384,11 @@ def _stray_up(p: Prefix, a: int, apex: int) -> float:
     return value
 
 
+Shared = dict[tuple[int, int], tuple[float, float, float]]   # (top, clip) -> its bends, stray
+
+
 def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
-              at_end: bool) -> list[float]:
+              at_end: bool, shared: Shared) -> list[float]:
     """One span's features: its scan (_scan, _stray) and the prefix sums. Written out
     (no helpers, max(u, v) as `v if v > u else u`, which is what max does) because every
     span the parse looks at costs this: every number is the one the plain formula gives."""
@@ -386,6 +464,15 @@ def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
     span_len = 1e-6 if 1e-6 > length else length
     hi_y = y1 if y1 > y0 else y0
     lo_y = y1 if y1 < y0 else y0
+    # the top's bends and the side after it: one per (top, start's clip) per call
+    clip = apex - a if apex - a < BEND_SCALES[1] else BEND_SCALES[1]
+    key = (apex, clip)
+    known = shared.get(key)
+    if known is None:
+        known = shared[key] = (bend_at(p, apex, a, b, BEND_SCALES[0]) / 180.0,
+                               bend_at(p, apex, a, b, BEND_SCALES[1]) / 180.0,
+                               _stray(p, apex, b))
+    tip_small, tip_wide, side_down = known
     return [
         math.log(span_len / (1.0 if 1.0 > chord else chord)),
         sign * turn / (2 * math.pi),
@@ -400,8 +487,8 @@ def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
         area_all,
         area_up,
         area_down,
-        bend_at(p, apex, a, b, BEND_SCALES[0]) / 180.0,
-        bend_at(p, apex, a, b, BEND_SCALES[1]) / 180.0,
+        tip_small,
+        tip_wide,
         math.degrees(math.atan2(y1 - y0, abs(x1 - x0))) / 90.0,
         math.log((1.0 if 1.0 > length else length) / 100.0),
         rests,
@@ -413,7 +500,7 @@ def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
         n_corners / 4.0,
         math.log(1e-3 if 1e-3 > v_apex else v_apex),
         _stray_up(p, a, apex),
-        _stray(p, apex, b),
+        side_down,
         top_flat,
         1.0 if at_start else 0.0,
         1.0 if at_end else 0.0,
