@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
+import os
+from collections.abc import Sequence
 
 import numpy as np
 
 from doodles.character.skeleton import END, JOINT_NAMES, START
 from doodles.io.character import default_character
-from doodles.motion.simulate import simulate_motions
+from doodles.motion.simulate import Frame, Timing, perform, simulate_motions
 from doodles.motion.types import Motion
 from doodles.world.scene import flat_scene
 
@@ -37,6 +40,44 @@ def chain(*specs: tuple) -> list[Motion]:
 
 def run(motions, fps: float = 60.0, **kw):
     return simulate_motions(motions, CHARACTER, SCENE, fps, **kw)
+
+
+# Performances already synthesised in this process (each pytest-xdist worker has its own),
+# keyed by the exact inputs: many tests check different things of the same chain, and
+# synthesis is most of the default run's time (issue 11: under 90 s). The character and
+# scene are keyed by identity (and kept alive in the entry, so an id is never reused);
+# Motions are frozen and hashable. Kept for one test file at a time (the repeats are within
+# a file; pytest-xdist's --dist loadfile runs a file's tests together), so its memory is
+# one file's performances, not the run's.
+_PERFORMED: dict[tuple, tuple[object, object, list[Frame], list[Timing]]] = {}
+_PERFORMED_FOR: list[str] = [""]           # the test file the entries were made for
+
+
+def performed(motions: Sequence[Motion], character=CHARACTER, scene=SCENE, fps: float = 60.0,
+              far_px: float | None = None, governed: bool = True,
+              recover: bool = False) -> tuple[list[Frame], list[Timing]]:
+    """perform(motions, ...) with the default controllers, computed once per test file (in
+    each process).
+
+    Only for tests that change nothing global the synthesis reads (no monkeypatch of a
+    config or a module constant): the key is the arguments alone. The frames come back as
+    copies (a Frame's joints are a dict a test could change); Timings are frozen."""
+    test_file = os.environ.get("PYTEST_CURRENT_TEST", "").split("::")[0]
+    if test_file != _PERFORMED_FOR[0]:
+        _PERFORMED.clear()
+        _PERFORMED_FOR[0] = test_file
+    key = (tuple(motions), id(character), id(scene), float(fps), far_px, governed, recover)
+    hit = _PERFORMED.get(key)
+    if hit is None:
+        frames, timings = perform(motions, character, scene, fps, far_px=far_px,
+                                  governed=governed, recover=recover)
+        hit = _PERFORMED[key] = (character, scene, frames, timings)
+    return [dataclasses.replace(f, joints=dict(f.joints)) for f in hit[2]], list(hit[3])
+
+
+def run_once(motions, fps: float = 60.0, recover: bool = False) -> list[Frame]:
+    """run() computed once per process (performed(): only where nothing global changes)."""
+    return performed(motions, CHARACTER, SCENE, fps, recover=recover)[0]
 
 
 def joints_array(frames) -> np.ndarray:

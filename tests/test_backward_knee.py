@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.synth_helpers import GROUND_Y, chain, run
+from tests.synth_helpers import GROUND_Y, chain, run_once
 from tests.test_motion_looks import _mirrored
 
 STEPS = {
@@ -54,7 +54,7 @@ def _steps(kind: str, length: float) -> tuple:
 def _swings(name, direction: str):
     """Per step: (swing side, the frames its foot is off the ground, the frame it lands)."""
     specs = STEPS[name] if isinstance(name, str) else name
-    frames = run(chain(*(specs if direction == "right" else [_mirrored(s) for s in specs])))
+    frames = run_once(chain(*(specs if direction == "right" else [_mirrored(s) for s in specs])))
     out = []
     for index in range(len(specs)):
         step = [f for f in frames if f.motion_index == index]

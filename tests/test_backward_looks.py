@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.synth_helpers import GROUND_Y, chain, knee_bend_deg, motion, run
+from tests.synth_helpers import GROUND_Y, chain, knee_bend_deg, motion, run_once
 from tests.test_motion_looks import _lean_deg, _mirrored  # the trunk's lean; leftwards
 
 STEPS = {
@@ -23,7 +23,7 @@ STEPS = {
 
 
 def _frames(specs, direction: str):
-    return run(chain(*(specs if direction == "right" else [_mirrored(s) for s in specs])))
+    return run_once(chain(*(specs if direction == "right" else [_mirrored(s) for s in specs])))
 
 
 def _hips(frame) -> float:
@@ -97,7 +97,7 @@ def test_a_stomp_lifts_before_it_drops():
 def _skip(direction: str):
     m = motion("skip", 300, 440, 50, 0.7) if direction == "right" \
         else motion("skip", 700, 560, 50, 0.7)
-    return [f for f in run([m]) if f.motion_index == 0]
+    return [f for f in run_once([m]) if f.motion_index == 0]
 
 
 def test_a_backward_skip_keeps_its_knee_in():
@@ -157,7 +157,7 @@ def test_a_cartwheel_turns_the_way_it_travels():
     """The wheel turns towards the travel: clockwise on screen rightwards (the head goes
     right and down), anticlockwise leftwards, so the hands go down on the side it goes to."""
     for (x0, x1), sign in (((300, 460), 1.0), ((700, 540), -1.0)):
-        frames = [f for f in run([motion("cartwheel", x0, x1, 120, 1.2, 1)])
+        frames = [f for f in run_once([motion("cartwheel", x0, x1, 120, 1.2, 1)])
                   if f.motion_index == 0 and f.state == "WHEEL"]
         leans = [_lean_deg(f) for f in frames]
         turned = sum((b - a + 180.0) % 360.0 - 180.0 for a, b in zip(leans, leans[1:]))
@@ -172,7 +172,7 @@ def _jump_frames(kind: str, direction: str):
     from tests.test_motion_looks import moves
     motions = moves(kind, direction)
     index = next(i for i, m in enumerate(motions) if m.kind == kind)
-    return [f for f in run(motions) if f.motion_index == index]
+    return [f for f in run_once(motions) if f.motion_index == index]
 
 
 def _states(frames, *names: str) -> list:

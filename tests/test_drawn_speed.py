@@ -25,11 +25,11 @@ import pytest
 from bench.synthesis_check import character_from_dict, load_character, scene_for
 from doodles.character.skeleton import JOINT_NAMES
 from doodles.io.session import load_session
-from doodles.motion.simulate import perform, rest_body
+from doodles.motion.simulate import rest_body
 from doodles.motion.synth.registry import controller_for, default_controllers
 from doodles.motion.synth.runner import Run
 from doodles.pipeline import analyze
-from tests.synth_helpers import CHARACTER, SCENE, motion
+from tests.synth_helpers import CHARACTER, SCENE, motion, performed
 
 CORPUS = Path(__file__).parent / "corpus"
 LIMIT_PX = 40.0                 # issue 3: a joint's move in a 60 fps frame
@@ -37,7 +37,7 @@ LIMIT_PX = 40.0                 # issue 3: a joint's move in a 60 fps frame
 
 def _stretch(kind: str, x0: float, x1: float, height: float, secs: float,
              loops: int = 0) -> float:
-    _, timings = perform([motion(kind, x0, x1, height, secs, loops=loops)], CHARACTER, SCENE)
+    _, timings = performed([motion(kind, x0, x1, height, secs, loops=loops)], CHARACTER, SCENE)
     return timings[0].stretch
 
 
@@ -60,8 +60,8 @@ def test_a_slow_back_flip_is_never_slowed():
 def _star_reach_px() -> float:
     """How far the cartwheel's star reaches from its CoM: its feet and hands go round on
     this radius once per turn."""
-    frames, _ = perform([motion("cartwheel", 200, 350, 150, 1.0, loops=1)], CHARACTER, SCENE,
-                        governed=False)
+    frames, _ = performed([motion("cartwheel", 200, 350, 150, 1.0, loops=1)], CHARACTER, SCENE,
+                          governed=False)
     wheel = [f for f in frames if f.state == "WHEEL"]
     return max(max(np.hypot(*np.subtract(f.joints[n], f.com)) for n in JOINT_NAMES)
                for f in wheel)
@@ -97,7 +97,7 @@ def test_a_leap_s_landing_moves_nothing_faster_than_the_fall(path):
     character = character_from_dict(load_character(session.character), session.character)
     scene = scene_for(session.level, session.character)        # as synthesis_check plays it
     motions = analyze(session.strokes, scene).motions
-    frames, _ = perform(motions, character, scene, governed=False, recover=True)
+    frames, _ = performed(motions, character, scene, governed=False, recover=True)
     pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames])
     moves = np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1))
     feet = [JOINT_NAMES.index(f"{j}_{s}") for j in ("ankle", "heel", "toe") for s in "lr"]
@@ -118,7 +118,7 @@ def _played(path: Path):
     character = character_from_dict(load_character(session.character), session.character)
     scene = scene_for(session.level, session.character)
     motions = analyze(session.strokes, scene).motions
-    return motions, perform(motions, character, scene, recover=True)[1]
+    return motions, performed(motions, character, scene, recover=True)[1]
 
 
 @pytest.mark.parametrize("name", ["067_jump-stomp_right_1", "068_jump-stomp_right_2"])
@@ -191,7 +191,7 @@ def _landing_hips(kind: str, x0: float, x1: float, height: float, secs: float):
     """The hips' heights (screen y, + down) from the touch-down to the end of the
     recovery, split where the landing's own states end, performed as the app does."""
     m = motion(kind, x0, x1, height, secs)
-    frames, _ = perform([m], CHARACTER, SCENE, recover=True)
+    frames, _ = performed([m], CHARACTER, SCENE, recover=True)
     touch = next(k for k, f in enumerate(frames) if f.state == "LANDING")
     own = [k for k, f in enumerate(frames) if f.motion_index == 0]
     y = np.array([f.joints["pelvis"][1] for f in frames[touch - 1:]])

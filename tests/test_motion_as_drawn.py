@@ -8,7 +8,7 @@ import math
 import pytest
 
 from doodles.config import default_config
-from doodles.motion.simulate import frame_of, perform, rest_body
+from doodles.motion.simulate import frame_of, rest_body
 from doodles.motion.synth import planning
 from doodles.motion.synth.registry import default_controllers
 from doodles.motion.timeline import Shown
@@ -20,7 +20,9 @@ from tests.synth_helpers import (
     knee_bend_deg,
     max_step,
     motion,
+    performed,
     run,
+    run_once,
 )
 
 STAND = default_controllers()["walk"].keyframes["stand"]
@@ -47,7 +49,7 @@ def test_the_feet_clear_the_drawn_apex(kind, x0, x1, height):
     legs tuck 4-6 px a frame there (bench/synthesis_check.py reads it by fitting the
     flight's two half-parabolae instead)."""
     m = motion(kind, x0, x1, height, 0.9)
-    top = _top(run([m], fps=240.0))
+    top = _top(run_once([m], fps=240.0))
     assert abs(_lowest(top) - (GROUND_Y - height)) <= 3.0
 
 
@@ -58,7 +60,7 @@ def test_a_jump_drawn_at_a_child_s_speed_plays_at_it(x0, x1, secs):
     midway. Forwards it was slowed x1.1-x1.35 (a reviewer's x2.2): the wind-up carries the
     CoM 55 px ahead of the feet, so peaking at the apex's own x put the peak at a quarter
     of the flight, the hips rising 40 px in a frame."""
-    frames, timings = perform([motion("jump", x0, x1, 100, secs)], CHARACTER, SCENE)
+    frames, timings = performed([motion("jump", x0, x1, 100, secs)], CHARACTER, SCENE)
     assert timings[0].stretch == 1.0
     air = [j for j, f in enumerate(frames) if f.state in ("ASCENT", "DESCENT")]
     top = min(air, key=lambda j: frames[j].com[1])
@@ -68,7 +70,7 @@ def test_a_jump_drawn_at_a_child_s_speed_plays_at_it(x0, x1, secs):
 def test_a_higher_arc_is_a_higher_jump():
     """Every apex between the jump threshold and the standing CoM height no longer
     gives the same small hop: 100 px and 140 px arcs lift the feet 100 and 140 px."""
-    lows = [_lowest(_top(run([motion("jump", 300, 460, h, 0.9)]))) for h in (100, 140)]
+    lows = [_lowest(_top(run_once([motion("jump", 300, 460, h, 0.9)]))) for h in (100, 140)]
     assert lows[0] - lows[1] == pytest.approx(40.0, abs=4.0)
 
 
@@ -100,7 +102,7 @@ def test_the_moonwalk_travels_back_by_its_line(a0, a1, l1, a2):
     character faces right, so back is leftwards however the doodle was drawn (a leftward
     moonwalk glided forwards before: issue 16's outside review)."""
     m = _moonwalk(a0, a1, l1, a2)
-    frames = run([m])
+    frames = run_once([m])
     start = (frames[0].joints["toe_l"][0] + frames[0].joints["toe_r"][0]) / 2
     end = (frames[-1].joints["toe_l"][0] + frames[-1].joints["toe_r"][0]) / 2
     assert end - start == pytest.approx(-abs(l1 - a1), abs=3.0)
@@ -129,7 +131,7 @@ def test_after_a_stroke_the_character_stands_within_a_second(moves):
     """Thesis Figure A.6: it ends at rest; within 1 s of the last move every joint is within
     2 px of the standing pose at the feet's place, and nothing moves over 40 px a frame."""
     motions = chain(*moves)
-    frames, timings = perform(motions, CHARACTER, SCENE, recover=True)
+    frames, timings = performed(motions, CHARACTER, SCENE, recover=True)
     end = timings[-1].t_end
     after = [f for f in frames if end < f.t <= end + 1.0]
     assert after and all(f.motion is None for f in after)
@@ -153,7 +155,7 @@ def test_the_recovery_steps_up_beside_the_foot_without_overshooting(move):
     9 px past the feet). A joint that ends the move already past its resting place (a
     slide leftwards sits back into the travel) may only come back. Bound: 5 px, a sway of
     3 % of the character's height, not a step."""
-    frames, _ = perform(chain(move), CHARACTER, SCENE, recover=True)
+    frames, _ = performed(chain(move), CHARACTER, SCENE, recover=True)
     rest = [f for f in frames if f.motion is None]
     assert rest
     way = 1.0 if move[2] >= move[1] else -1.0
@@ -174,7 +176,7 @@ def test_the_recovery_is_a_step_not_a_knee_raise(move):
     dropped straight down (rest/step-together.yaml). The stepping foot now rises at most a
     quarter of the leg above where it stands and is back on the ground within 0.5 s of the
     move's end, the rest of the second being the body settling."""
-    frames, timings = perform(chain(move), CHARACTER, SCENE, recover=True)
+    frames, timings = performed(chain(move), CHARACTER, SCENE, recover=True)
     rest = [f for f in frames if f.motion is None]
     final = rest[-1].joints
     leg = CHARACTER.skeleton.leg_length("l")
@@ -192,7 +194,7 @@ def test_a_slide_comes_to_rest_where_it_ends_without_bouncing_back(move):
     recovery pulled it back as far (keyframes.yaml slide_push, slide_back_push). The CoM
     now ends the glide over the foot: it never gets more than 5 px further along the travel
     than where it comes to rest, and the recovery steps up beside it."""
-    frames, _ = perform(chain(move), CHARACTER, SCENE, recover=True)
+    frames, _ = performed(chain(move), CHARACTER, SCENE, recover=True)
     way = 1.0 if move[2] >= move[1] else -1.0
     rest = frames[-1].com[0]
     assert max((f.com[0] - rest) * way for f in frames) <= 5.0
@@ -204,7 +206,7 @@ def test_the_next_stroke_starts_from_standing_without_a_snap():
     within the joint-speed limit (it snapped 174 px in one frame before)."""
     first = chain(("walk", 200, 290, 30, 0.6), ("leap", 290, 520, 150, 1.6))
     second = [dataclasses.replace(m, stroke=1) for m in chain(("walk", 520, 610, 30, 0.6))]
-    frames, timings = perform(first + second, CHARACTER, SCENE, recover=True)
+    frames, timings = performed(first + second, CHARACTER, SCENE, recover=True)
     assert not timings[-1].teleported and not timings[-1].travelled
     assert max_step(frames) <= 40.0
 
@@ -215,7 +217,7 @@ def test_a_flip_spins_where_its_loops_are_drawn(kind, x0, x1, loops):
     """The CoM passes within 5 px of the loops' centre, mid-spin (not at the loop's top)."""
     centre = ((x0 + x1) / 2, GROUND_Y - 170)
     m = dataclasses.replace(motion(kind, x0, x1, 250, 2.2, loops), centre=centre)
-    frames = [f for f in run([m]) if f.motion_index == 0]
+    frames = [f for f in run_once([m]) if f.motion_index == 0]
     near = min(frames, key=lambda f: math.dist(f.com, centre))
     assert math.dist(near.com, centre) <= 5.0
     assert near.state.startswith("SPIN")
@@ -225,9 +227,9 @@ def test_a_small_loop_spins_as_low_as_the_tucked_body_can():
     """Loops drawn lower than a body can spin: the CoM peaks no higher than it must."""
     m = dataclasses.replace(motion("front-flip", 300, 500, 200, 2.0, 1),
                             centre=(400, GROUND_Y - 40))
-    frames = run([m])
+    frames = run_once([m])
     high = dataclasses.replace(m, centre=None)            # the loop's top, as before
-    assert min(f.com[1] for f in frames) > min(f.com[1] for f in run([high])) + 10
+    assert min(f.com[1] for f in frames) > min(f.com[1] for f in run_once([high])) + 10
     assert all(max(p[1] for p in f.joints.values()) <= GROUND_Y + 1 for f in frames)
 
 
@@ -239,7 +241,7 @@ def test_a_landing_keeps_its_contact_velocity(spec):
     """Thesis A.1 LANDING: the hips go on at the speed they touched down with and slow
     down over the landing; they do not stop dead in a frame or two (13-22 px a frame to 0
     before): the first frame on the ground keeps 60 % of it, each next one 40 % of the last."""
-    frames = run([motion(*spec)])
+    frames = run_once([motion(*spec)])
     pelvis = [f.joints["pelvis"] for f in frames]
     k = next(j for j, f in enumerate(frames) if f.state.startswith("LANDING"))
     speeds = [math.dist(pelvis[j], pelvis[j - 1]) for j in range(k - 1, k + 3)]
@@ -252,7 +254,7 @@ def test_a_landing_keeps_its_contact_velocity(spec):
 def test_a_leap_s_first_foot_down_lands_on_the_end(moves):
     """It landed 68 px past the end before (the end midway between the feet)."""
     motions = chain(*moves)
-    rows = [f for f in run(motions) if f.motion_index == 1]
+    rows = [f for f in run_once(motions) if f.motion_index == 1]
     down = next(f for f in rows if f.state.startswith("LANDING"))
     (side,) = down.planted                           # one foot down first ...
     assert down.joints[f"ankle_{side}"][0] == pytest.approx(motions[1].end[0], abs=2.0)
@@ -263,7 +265,7 @@ def test_a_leap_s_first_foot_down_lands_on_the_end(moves):
 def test_a_stiff_walk_clears_the_ground(x0, x1):
     """The swing foot cleared it by 2-5 px and its toes dragged 12-18 px: now it is above
     5 cm (leg = 90 cm) mid-swing, and near the ground it travels at most 6 px."""
-    frames = run([motion("stiff-walk", x0, x1, 30, 0.6)])
+    frames = run_once([motion("stiff-walk", x0, x1, 30, 0.6)])
     leg = CHARACTER.skeleton.leg_length("l")
     swing = [f for f in frames if f.state.startswith("PASSING") or f.state.startswith("UP")]
     side = "l" if "l" not in swing[len(swing) // 2].planted else "r"
@@ -286,7 +288,7 @@ def test_a_cartwheel_leans_into_its_travel(x0, x1, duration):
     against the travel, both ways (17 px: issue 16's outside review, the forward reach
     reused). The neck at least 10 px past the hips into the travel when it pushes off."""
     way = 1.0 if x1 > x0 else -1.0
-    frames = [f for f in run([motion("cartwheel", x0, x1, 120, duration, 1)])
+    frames = [f for f in run_once([motion("cartwheel", x0, x1, 120, duration, 1)])
               if f.motion_index == 0 and f.state == "PUSH"]
     assert frames
     last = frames[-1].joints
@@ -316,7 +318,7 @@ def test_a_flip_drawn_at_a_usual_speed_spins_holding_its_shins(kind, drawn, way)
     the same key (planning.lend_to_reach): through SPIN the hands hold the shins (the
     tuck's key puts them 14 px off the shin line), and the flip plays as long as before."""
     x0 = 400.0 if way > 0 else 700.0
-    frames = [f for f in run([motion(kind, x0, x0 + way * 120, 160, drawn, 1)])
+    frames = [f for f in run_once([motion(kind, x0, x0 + way * 120, 160, drawn, 1)])
               if f.motion_index == 0]
     spin = [f for f in frames if f.state.startswith("SPIN")]
     assert spin and max(_hand_to_shin(f) for f in spin) <= 20.0
@@ -331,7 +333,7 @@ def test_a_flip_drawn_fast_still_spins_as_a_tucked_ball(kind, x0, x1):
     time, so the governor slows it anyway, and it keeps its whole tuck
     (planning.spin_outruns_drawing): every spinning frame has the knees folded (45 degrees
     or less between thigh and shin; the tuck's key is 25)."""
-    frames = [f for f in run([motion(kind, x0, x1, 80, 0.24, 1)]) if f.motion_index == 0]
+    frames = [f for f in run_once([motion(kind, x0, x1, 80, 0.24, 1)]) if f.motion_index == 0]
     spin = [f for f in frames if f.state.startswith("SPIN")]
     assert spin
     folded = [180.0 - max(knee_bend_deg(f, "l"), knee_bend_deg(f, "r")) for f in spin]

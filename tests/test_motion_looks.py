@@ -18,8 +18,7 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from bench.synthesis_check import check_frames  # noqa: E402
-from doodles.motion.simulate import perform  # noqa: E402
-from tests.synth_helpers import CHARACTER, SCENE, chain  # noqa: E402
+from tests.synth_helpers import CHARACTER, SCENE, chain, performed  # noqa: E402
 
 MIRROR_X = 1000.0            # a rightwards chain mirrored about x = 500 goes leftwards
 
@@ -55,7 +54,7 @@ def moves(name: str, direction: str):
 
 def checked(name: str, direction: str):
     motions = moves(name, direction)
-    frames, timings = perform(motions, CHARACTER, SCENE, recover=True)
+    frames, timings = performed(motions, CHARACTER, SCENE, recover=True)
     return check_frames(f"{name} {direction}", motions, frames, SCENE, CHARACTER, 60.0,
                         timings), frames
 
@@ -76,8 +75,8 @@ FLIPS = [("front-flip", 300, 520, 220, 2.0, 1), ("front-flip", 700, 480, 220, 2.
 
 
 def _flip_frames(spec):
-    from tests.synth_helpers import motion, run
-    return [f for f in run([motion(*spec)]) if f.motion_index == 0]
+    from tests.synth_helpers import motion, run_once
+    return [f for f in run_once([motion(*spec)]) if f.motion_index == 0]
 
 
 def _lean_deg(frame) -> float:
@@ -117,10 +116,10 @@ def test_the_back_flip_is_a_back_tuck(spec):
 
 def _after_footfall(kind: str, index: int = 1, window_s: float = 0.3) -> list[float]:
     """The hips' heights from the moment step `index`'s swing foot lands, for window_s."""
-    from tests.synth_helpers import GROUND_Y, run
+    from tests.synth_helpers import GROUND_Y, run_once
     steps = chain((kind, 200, 280, 40, 0.6, 0, 265), (kind, 280, 360, 40, 0.6, 0, 345),
                   (kind, 360, 440, 40, 0.6, 0, 425))
-    frames = run(steps)
+    frames = run_once(steps)
     passing = next(f for f in frames if f.motion_index == index
                    and f.state.startswith("PASSING"))
     (support,) = passing.planted
@@ -147,8 +146,9 @@ def test_a_jump_stomp_is_angry():
     """Thesis Figure 6.3: it lands with the arms driven down and forward (the hands 50 px
     or more below the shoulders, in front of them; the jump's are up at them), the feet
     flat on the ground, the body slammed low (the hips under 88 px, 93 before)."""
-    from tests.synth_helpers import GROUND_Y, motion, run
-    frames = [f for f in run([motion("jump-stomp", 300, 420, 200, 0.9)]) if f.motion_index == 0]
+    from tests.synth_helpers import GROUND_Y, motion, run_once
+    frames = [f for f in run_once([motion("jump-stomp", 300, 420, 200, 0.9)])
+              if f.motion_index == 0]
     landing = [f for f in frames if f.state.startswith("LANDING")]
     down = landing[0]
     for side in ("l", "r"):
@@ -157,12 +157,13 @@ def test_a_jump_stomp_is_angry():
         for p in ("heel", "toe"):
             assert abs(down.joints[f"{p}_{side}"][1] - GROUND_Y) <= 1.0
     assert min(GROUND_Y - f.joints["pelvis"][1] for f in landing) <= 88.0
-    jump = [f for f in run([motion("jump", 300, 420, 200, 0.9)]) if f.state.startswith("LANDING")]
+    jump = [f for f in run_once([motion("jump", 300, 420, 200, 0.9)])
+            if f.state.startswith("LANDING")]
     assert jump[0].joints["hand_l"][1] < jump[0].joints["neck"][1] + 50.0    # not the jump's
 
 
 def _run_moves(name: str, direction: str):
-    return perform(moves(name, direction), CHARACTER, SCENE)[0]
+    return performed(moves(name, direction), CHARACTER, SCENE)[0]
 
 
 @pytest.mark.parametrize("direction", ["right", "left"])
@@ -233,7 +234,7 @@ def test_a_flat_slow_step_lifts_its_foot(kind, x1):
     the ground), no planted foot moves, and no foot skates."""
     from tests.synth_helpers import GROUND_Y, motion
     motions = [motion(kind, 1100.0, x1, 0.0, 3.5)]
-    frames, timings = perform(motions, CHARACTER, SCENE, recover=True)
+    frames, timings = performed(motions, CHARACTER, SCENE, recover=True)
     res = check_frames(f"flat {kind}", motions, frames, SCENE, CHARACTER, 60.0, timings)
     assert res.skate_frames == 0, "\n".join(res.skate_worst)
     for check in ("planted", "sink", "bones", "speed", "rest"):
@@ -259,7 +260,7 @@ def test_a_tiptoe_chain_never_stands_still_while_the_pen_moves(name):
     session = load_session(f"tests/corpus/tuning/{name}.json")
     motions = analyze(session.strokes, SCENE).motions
     assert [m.kind for m in motions] == ["tiptoe"] * len(motions) and len(motions) >= 2
-    frames, _ = perform(motions, CHARACTER, SCENE, 60.0)
+    frames, _ = performed(motions, CHARACTER, SCENE, 60.0)
     pts = [[f.joints[n] for n in JOINT_NAMES] for f in frames]
     still = run = 0
     for k in range(1, len(frames)):

@@ -21,9 +21,8 @@ import pytest
 from bench.synthesis_check import FEET, GLIDING, LEG_CM, SKATE_CM, SKATE_M_S, _state_of
 from doodles.character.skeleton import JOINT_NAMES
 from doodles.io.session import load_session
-from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
-from tests.synth_helpers import CHARACTER, GROUND_Y, SCENE, chain
+from tests.synth_helpers import CHARACTER, GROUND_Y, SCENE, chain, performed
 from tests.test_landing import STROKES, drawn
 
 FPS = 60.0
@@ -71,7 +70,7 @@ def test_a_drawn_move_never_skates(name, way):
 @pytest.mark.parametrize("name", sorted(GROUND_MOVES))
 def test_a_hand_made_move_never_skates(name, way):
     specs = GROUND_MOVES[name] if way == "right" else tuple(map(_mirrored, GROUND_MOVES[name]))
-    frames, _ = perform(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
+    frames, _ = performed(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
     assert frames and skate_frames(frames) == []
 
 
@@ -89,7 +88,7 @@ def test_a_push_off_heel_does_not_slide(name):
     above it (jump-stomp, front flip, jump LAUNCH; tests/corpus/tuning)."""
     session = load_session(f"tests/corpus/tuning/{name}.json")
     motions = analyze(session.strokes, SCENE).motions
-    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    frames, _ = performed(motions, CHARACTER, SCENE, FPS, recover=True)
     assert frames and skate_frames(frames) == []
 
 
@@ -110,7 +109,7 @@ def test_a_raised_heel_comes_down_without_sliding(path):
     frame, 0.59 m/s in all (behaviours._heel_eased)."""
     session = load_session(f"tests/corpus/{path}.json")
     motions = analyze(session.strokes, SCENE).motions
-    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    frames, _ = performed(motions, CHARACTER, SCENE, FPS, recover=True)
     assert frames and skate_frames(frames) == []
 
 
@@ -154,7 +153,7 @@ def test_a_heel_coming_down_turns_as_fast_as_it_may_go_up():
     the corpus at most 0.07, and no skate either way)."""
     session = load_session("tests/corpus/tuning/135_walk-styles_left_0.json")
     motions = analyze(session.strokes, SCENE).motions
-    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    frames, _ = performed(motions, CHARACTER, SCENE, FPS, recover=True)
     up, slip = planted_slip(frames)
     assert up <= PLANTED_TOL_PX and slip <= PLANTED_TOL_PX, (up, slip)
     assert skate_frames(frames) == []
@@ -171,7 +170,7 @@ def test_a_planted_foot_out_of_reach_is_drawn_where_it_is_planted(name, way):
     stiff walk drawn in 0.12 s, stress 223: 0.54 m/s, issue 16's foot-skate count). The
     hips are kept within reach of the planted feet (contact.keep_planted)."""
     specs = OUT_OF_REACH[name] if way == "right" else tuple(map(_mirrored, OUT_OF_REACH[name]))
-    frames, _ = perform(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
+    frames, _ = performed(chain(*specs), CHARACTER, SCENE, FPS, recover=True)
     assert frames and any(f.motion == specs[-1][0] and len(f.planted) == 2 for f in frames)
     up, slip = planted_slip(frames)
     assert up <= PLANTED_TOL_PX and slip <= PLANTED_TOL_PX, (up, slip)
@@ -187,7 +186,7 @@ def test_a_leap_after_a_fast_stiff_walk_keeps_its_planted_toe_still():
     session = load_session("tests/corpus/stress/223_random-chain_left_01.json")
     motions = analyze(session.strokes, SCENE).motions
     assert [m.kind for m in motions][-2:] == ["stiff-walk", "leap"]
-    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    frames, _ = performed(motions, CHARACTER, SCENE, FPS, recover=True)
     up, slip = planted_slip(frames)
     assert skate_frames(frames) == [] and up <= PLANTED_TOL_PX and slip <= PLANTED_TOL_PX
 
@@ -195,8 +194,8 @@ def test_a_leap_after_a_fast_stiff_walk_keeps_its_planted_toe_still():
 def test_the_count_finds_a_skating_foot():
     """The measure itself: a toe slid along the ground 2 px a frame (1.6 m/s) 1 px above
     it is counted in every frame it slides; a standing walk's frames are not."""
-    frames, _ = perform(chain(("walk", 300, 380, 30, 0.5)), CHARACTER, SCENE, FPS,
-                        recover=True)
+    frames, _ = performed(chain(("walk", 300, 380, 30, 0.5)), CHARACTER, SCENE, FPS,
+                          recover=True)
     assert skate_frames(frames) == []
     slid = [dataclasses.replace(f, joints={**f.joints, "toe_l": (300.0 + 2.0 * k,
                                                                  GROUND_Y - 1.0)})
@@ -211,7 +210,7 @@ def test_a_stiff_walk_does_not_carry_its_lifting_foot_along_the_ground():
     session = load_session("tests/corpus/tuning/170_stiff-walk-leap_right_2.json")
     motions = analyze(session.strokes, SCENE).motions
     assert [m.kind for m in motions] == ["stiff-walk", "leap"]
-    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    frames, _ = performed(motions, CHARACTER, SCENE, FPS, recover=True)
     assert frames and skate_frames(frames) == []
 
 
@@ -224,5 +223,5 @@ def test_a_backward_hop_lands_with_its_free_foot_clear(path):
     session = load_session(f"tests/corpus/{path}.json")
     motions = analyze(session.strokes, SCENE).motions
     assert motions and all(m.kind == "hop" for m in motions)
-    frames, _ = perform(motions, CHARACTER, SCENE, FPS, recover=True)
+    frames, _ = performed(motions, CHARACTER, SCENE, FPS, recover=True)
     assert frames and skate_frames(frames) == []

@@ -20,10 +20,9 @@ import functools
 import numpy as np
 import pytest
 
-from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
 from tests.shapes import hat_path, mirror, spike_path, stroke
-from tests.synth_helpers import CHARACTER, SCENE, chain, max_step
+from tests.synth_helpers import CHARACTER, SCENE, chain, max_step, performed
 
 LAND_PX = 3.0            # a foot lands this close to the end of the doodle it lands on
 BACK_PX = 1.0            # from touch-down to standing the CoM goes back at most this far
@@ -46,7 +45,7 @@ SKIPS = {                # drawn rightwards; each is mirrored for leftwards
 def _skip(size: str, way: str):
     points = SKIPS[size] if way == "right" else mirror(SKIPS[size])
     motions = analyze([points], SCENE).motions
-    frames, timings = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
+    frames, timings = performed(motions, CHARACTER, SCENE, 60.0, recover=True)
     return motions, frames, timings
 
 
@@ -116,8 +115,8 @@ def test_the_recovery_takes_the_com_straight_to_over_the_feet(move, way):
     the feet apart, over the foot that stays while the other steps up beside it; a leap's
     trailing foot comes down beside the lead one, so it only settles): it never passes
     where it comes to rest by more than PAST_PX and never goes back more than PAST_PX."""
-    frames, _ = perform(chain(move if way == "right" else _mirrored(move)), CHARACTER,
-                        SCENE, recover=True)
+    frames, _ = performed(chain(move if way == "right" else _mirrored(move)), CHARACTER,
+                          SCENE, recover=True)
     seg = _recovery(frames)
     com = np.array([f.com[0] for f in seg])
     sign = 1.0 if com[-1] >= com[0] else -1.0
@@ -143,7 +142,7 @@ def test_after_steps_backwards_the_recovery_step_goes_back_knee_down(kind, lengt
     height = 25 if kind == "tiptoe" else 30
     specs = [(kind, 500 - k * length, 500 - (k + 1) * length, height, 0.6, 0,
               500 - (k + 0.5) * length) for k in range(3)]
-    frames, _ = perform(chain(*specs), CHARACTER, SCENE, recover=True)
+    frames, _ = performed(chain(*specs), CHARACTER, SCENE, recover=True)
     seg = _recovery(frames)
     (stays,) = next(f.planted for f in seg[1:] if len(f.planted) == 1)
     side = "l" if stays == "r" else "r"

@@ -20,6 +20,7 @@ from synth_helpers import (
     motion,
     planted_drift,
     run,
+    run_once,
 )
 
 from doodles.character.skeleton import LINK
@@ -59,7 +60,7 @@ ALL = {**AIRBORNE, **GROUNDED, "mixed": MIXED}
 
 @pytest.mark.parametrize("name", sorted(AIRBORNE))
 def test_feet_land_where_the_doodle_ends(name):
-    frames = run(AIRBORNE[name])
+    frames = run_once(AIRBORNE[name])
     for i, m in enumerate(AIRBORNE[name]):
         if m.kind == "leap":                  # the foot down first: tests/test_motion_as_drawn
             continue
@@ -68,7 +69,7 @@ def test_feet_land_where_the_doodle_ends(name):
 
 
 def test_feet_land_where_the_doodle_ends_in_a_chain():
-    frames = run(MIXED)
+    frames = run_once(MIXED)
     for i, m in enumerate(MIXED):
         if m.kind in ("jump", "hop", "front-flip"):
             assert ankles_mean_x(last_frame_of(frames, i)) == pytest.approx(m.end[0], abs=3)
@@ -76,7 +77,7 @@ def test_feet_land_where_the_doodle_ends_in_a_chain():
 
 @pytest.mark.parametrize("name", sorted(ALL))
 def test_sound_frames(name):
-    frames = run(ALL[name])
+    frames = run_once(ALL[name])
     pts = joints_array(frames)
     assert np.isfinite(pts).all() and np.isfinite([f.com for f in frames]).all()
     assert max_sink(frames) <= 1.0                       # no toe or heel > 1 px underground
@@ -86,14 +87,14 @@ def test_sound_frames(name):
 
 @pytest.mark.parametrize("name", ["walk", "tiptoe", "stomp", "stiff-walk", "walk-back"])
 def test_planted_feet_stay_planted(name):
-    frames = run(GROUNDED[name])
+    frames = run_once(GROUNDED[name])
     assert any(len(f.planted) == 1 for f in frames)     # a foot really swings
     assert planted_drift(frames, ("walk", "tiptoe", "stomp", "stiff-walk")) < 1.0
 
 
 def test_walk_steps_land_on_the_arc_ends_and_alternate():
     motions = GROUNDED["walk"]
-    frames = run(motions)
+    frames = run_once(motions)
     swings = []
     for i, m in enumerate(motions):
         end = last_frame_of(frames, i)
@@ -107,7 +108,7 @@ def test_walk_steps_land_on_the_arc_ends_and_alternate():
 
 
 def test_walk_hips_over_the_feet_midpoint():
-    frames = run(GROUNDED["walk"])
+    frames = run_once(GROUNDED["walk"])
     for f in frames:
         if f.state.startswith("DOWN"):        # the first state eases in from the last pose
             continue
@@ -116,8 +117,8 @@ def test_walk_hips_over_the_feet_midpoint():
 
 
 def test_swing_foot_lifts_as_high_as_the_arc():
-    low = run(chain(("walk", 200, 290, 15, 0.6)))
-    high = run(chain(("walk", 200, 290, 45, 0.6)))
+    low = run_once(chain(("walk", 200, 290, 15, 0.6)))
+    high = run_once(chain(("walk", 200, 290, 45, 0.6)))
     lift = [min(f.joints[a][1] for f in fr for a in ("ankle_l", "ankle_r")) for fr in (low, high)]
     assert lift[0] - lift[1] > 20                         # screen y: smaller is higher
 
@@ -127,24 +128,25 @@ def test_feet_clear_the_apex(name):
     """config.yaml motion.jump_apex: feet (issue 16): at the CoM's peak the body's lowest
     point is at the drawn apex (the thesis's reading: tests/test_motion_as_drawn.py)."""
     motions = AIRBORNE[name]
-    top = min(run(motions), key=lambda f: f.com[1])
+    top = min(run_once(motions), key=lambda f: f.com[1])
     assert max(p[1] for p in top.joints.values()) == pytest.approx(motions[-1].apex[1], abs=3)
 
 
 @pytest.mark.parametrize("name", ["front-flip", "back-flip"])
 def test_com_peaks_at_the_apex(name):
     motions = AIRBORNE[name]
-    frames = run(motions)
+    frames = run_once(motions)
     assert min(f.com[1] for f in frames) == pytest.approx(motions[-1].apex[1], abs=5)
 
 
 def test_low_apex_is_raised_above_take_off():
-    frames = run(chain(("jump", 200, 400, 10, 1.2)))     # apex below the standing CoM
+    frames = run_once(chain(("jump", 200, 400, 10, 1.2)))     # apex below the standing CoM
     assert min(f.com[1] for f in frames) < frames[0].com[1] - 5     # still goes up
 
 
 def test_motion_lasts_as_long_as_its_doodle_and_speed_scales():
-    slow, fast = run(chain(("jump", 200, 400, 40, 1.2))), run(chain(("jump", 200, 400, 40, 0.6)))
+    slow = run_once(chain(("jump", 200, 400, 40, 1.2)))
+    fast = run_once(chain(("jump", 200, 400, 40, 0.6)))
     assert (slow[-1].t == pytest.approx(1.2, abs=1 / 60)
             and fast[-1].t == pytest.approx(0.6, abs=1 / 60))
     def first(frames, state):
@@ -153,7 +155,7 @@ def test_motion_lasts_as_long_as_its_doodle_and_speed_scales():
 
 
 def test_chain_plays_back_to_back_without_pops():
-    frames = run(MIXED)
+    frames = run_once(MIXED)
     total = sum(m.duration_s for m in MIXED)
     assert frames[-1].t == pytest.approx(total, abs=1 / 60)
     assert all(f.motion is not None for f in frames)
@@ -169,7 +171,7 @@ def test_chain_plays_back_to_back_without_pops():
 def test_flip_spins_once_per_loop_at_the_drawn_rate():
     for loops in (1, 2, 3):
         m = motion("back-flip", 200, 420, 240, 1.0 + loops * 0.6, loops=loops)
-        frames = run([m])
+        frames = run_once([m])
         # the body's turn: the angle of the pelvis->neck line, unwrapped
         ang = np.unwrap([math.atan2(f.joints["neck"][0] - f.joints["pelvis"][0],
                                     -(f.joints["neck"][1] - f.joints["pelvis"][1]))
@@ -178,18 +180,18 @@ def test_flip_spins_once_per_loop_at_the_drawn_rate():
         spin = [f for f in frames if f.state == "SPIN"]
         assert spin and frames.index(spin[-1]) < next(i for i, f in enumerate(frames)
                                                       if f.state == "UNCURL")
-    front = run([motion("front-flip", 200, 420, 240, 1.6, loops=1)])
+    front = run_once([motion("front-flip", 200, 420, 240, 1.6, loops=1)])
     ang = np.unwrap([math.atan2(f.joints["neck"][0] - f.joints["pelvis"][0],
                                 -(f.joints["neck"][1] - f.joints["pelvis"][1])) for f in front])
     assert ang[-1] - ang[0] == pytest.approx(2 * math.pi, abs=0.05)
 
 
 def test_flip_tucks_and_jump_crouches():
-    frames = run(AIRBORNE["front-flip"])
+    frames = run_once(AIRBORNE["front-flip"])
     spin = [f for f in frames if f.state == "SPIN"]
     knee_to_chest = min(math.dist(f.joints["knee_l"], f.joints["chest"]) for f in spin)
     assert knee_to_chest < 35                              # tucked into a ball
-    jump = run(AIRBORNE["jump"])
+    jump = run_once(AIRBORNE["jump"])
     stand_hip = jump[0].joints["pelvis"][1]
     crouch = max(f.joints["pelvis"][1] for f in jump if f.state == "ANTICIPATE")
     assert crouch - stand_hip > 25                          # crouches before the take-off
@@ -203,7 +205,7 @@ def test_walk_styles_differ_visibly():
         kb = np.array([keys[b].keyframes[s.keyframe] for s in keys[b].states if s.name in names])
         assert len(names) == 4                       # DOWN, PASSING, UP, CONTACT
         assert np.abs(ka - kb).max() > 20
-    tiptoe = run(GROUNDED["tiptoe"])
+    tiptoe = run_once(GROUNDED["tiptoe"])
     heels_up = [f.joints["heel_r"][1] < GROUND_Y - 4 or f.joints["heel_l"][1] < GROUND_Y - 4
                 for f in tiptoe]
     assert all(heels_up[5:])                                # a tiptoe never puts a heel down
@@ -212,7 +214,7 @@ def test_walk_styles_differ_visibly():
 def test_stiff_walk_keeps_legs_straight():
     """Straight, or nearly: the support leg straight, the swing leg giving at most a tenth
     of its length at the knee so its foot clears the ground (issue 16)."""
-    frames = run(GROUNDED["stiff-walk"])
+    frames = run_once(GROUNDED["stiff-walk"])
     for f in frames[10:]:
         for side in "lr":
             hip_ankle = math.dist(f.joints["pelvis"], f.joints[f"ankle_{side}"])
@@ -229,7 +231,7 @@ def test_stiff_walk_swings_a_straight_leg_forward(length, lift, duration):
     motions = chain(*[("stiff-walk", 200 + k * length, 200 + (k + 1) * length, lift, duration)
                       for k in range(3)])
     bends = []
-    for f in run(motions):
+    for f in run_once(motions):
         swing = [s for s in "lr" if s not in f.planted]
         if f.motion == "stiff-walk" and len(swing) == 1 \
                 and f.joints[f"ankle_{swing[0]}"][0] > f.joints["pelvis"][0] + 10:
@@ -240,7 +242,7 @@ def test_stiff_walk_swings_a_straight_leg_forward(length, lift, duration):
 
 
 def test_moonwalk_lifts_a_heel_and_drags_backwards():
-    frames = run(GROUNDED["moonwalk"])
+    frames = run_once(GROUNDED["moonwalk"])
     ends = [a for a, b in zip(frames, frames[1:], strict=False)
             if a.state.startswith("LIFT") and a.state != b.state]
     assert len(ends) == 4
@@ -255,7 +257,7 @@ def test_moonwalk_lifts_a_heel_and_drags_backwards():
 
 
 def test_slide_glides_on_one_foot():
-    frames = run(GROUNDED["slide"])
+    frames = run_once(GROUNDED["slide"])
     glide = [f for f in frames if f.state.startswith("GLIDE")]
     assert all(len(f.planted) == 1 for f in glide)
     assert max(min(f.joints["heel_l"][1], f.joints["heel_r"][1]) for f in glide) < GROUND_Y - 15
@@ -269,7 +271,7 @@ def test_replay_is_bit_identical():
 
 
 def test_character_always_faces_right():
-    frames = run(GROUNDED["walk-back"] + [])
+    frames = run_once(GROUNDED["walk-back"] + [])
     for f in frames:                                        # knees bend forward (+x)
         for side in "lr":
             hip, knee, ankle = (f.joints[n] for n in ("pelvis", f"knee_{side}", f"ankle_{side}"))
@@ -279,7 +281,7 @@ def test_character_always_faces_right():
 
 
 def test_no_motions_gives_one_resting_frame():
-    frames = run([])
+    frames = run_once([])
     assert len(frames) == 1 and frames[0].motion is None and frames[0].state is None
 
 
