@@ -106,7 +106,9 @@ def _heel_eased(ctx: Ctx, draft: Draft, side: str, foot: Any) -> float:
     speed = HEEL_SLIDE_LEG_S * leg
 
     def cost(deg: np.ndarray) -> np.ndarray:       # the least time to turn up this far
-        slid = length * (1.0 - np.cos(np.radians(np.clip(deg, 0.0, 90.0))))
+        # (np.clip's values, signed zeros and NaN too, without its wrappers; interp.py.
+        # With number bounds np.clip keeps a -0.0 as np.maximum(0.0, x) does, not (x, 0.0))
+        slid = length * (1.0 - np.cos(np.radians(np.minimum(np.maximum(0.0, deg), 90.0))))
         return (np.minimum(slid, slid_low) + np.maximum(slid - slid_low, 0.0) / HEEL_CATCH) \
             / speed
 
@@ -126,8 +128,9 @@ def _heel_eased(ctx: Ctx, draft: Draft, side: str, foot: Any) -> float:
         p0 = p1 if i == 0 else run.entry_keys[i - 1]
         a, b, c, d = (k[link:link + 1] for k in (p0, p1, run.kfs[i], run.next_keys[i]))
         taus = start + HEEL_GRID_S * np.arange(int(max(ctx.t - start, 0.0) / HEEL_GRID_S) + 1)
-        keyed = keyed_between(a, b, c, d, np.clip((taus - start) / max(end - start, 1e-9),
-                                                  0, 1))
+        keyed = keyed_between(a, b, c, d,
+                              np.minimum(np.maximum(0.0, (taus - start)
+                                                    / max(end - start, 1e-9)), 1.0))
         # (the foot as it came into the state, then the keyed heel so far)
         most = min(float(cost(np.float64(entry))) - start,
                    float((cost(keyed) - taus).min())) + ctx.t   # the time it may have had

@@ -20,7 +20,11 @@ def keyed_between(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray
     (a state holding its entry pose, a flip's SPIN holding the tuck CURL reached, would
     otherwise swing through and back; issue 16: the tucked ball opened into a sprawl)."""
     key = catmull_rom(p0, p1, p2, p3, s)
-    return np.clip(key, np.minimum(p1, p2), np.maximum(p1, p2))
+    # np.minimum/np.maximum in this order, not np.clip: bit for bit np.clip's values with
+    # array bounds (signed zeros, NaN and inf too: tests/test_interp_clip.py), without its
+    # Python wrappers, which cost more than the clip on a pose's few numbers (every keyed
+    # pose: issue 11, the default test run's time)
+    return np.minimum(np.maximum(key, np.minimum(p1, p2)), np.maximum(p1, p2))
 
 
 def smoothstep(u: float) -> float:
