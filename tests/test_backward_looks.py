@@ -284,3 +284,28 @@ def test_a_tiptoe_raises_its_hands_without_flinging_them(direction):
         return max(f.joints["hand_l"][0], f.joints["hand_r"][0]) - f.com[0]
 
     assert max(ahead(f) for f in frames) - ahead(frames[-1]) <= 4.0
+
+
+def _retreat_px(frames, sign: float) -> float:
+    """The CoM's largest retreat against the travel: how far (px) it falls back from the
+    farthest along the travel it has been since the move began (its start included)."""
+    best, worst = -float("inf"), 0.0
+    for f in frames:
+        along = sign * (f.com[0] - frames[0].com[0])
+        best = max(best, along)
+        worst = max(worst, best - along)
+    return worst
+
+
+def test_a_backward_tiptoe_does_not_rock_forwards_first():
+    """Stepping back, the support foot rolls up onto its toes, its ankle going forwards
+    (the way the character faces), and the hips followed the feet's midpoint: leftwards
+    the CoM went 5-6 px forwards before the step back (sixth outside review F7: median
+    4.9 px over 44 corpus tiptoes drawn leftwards, worst 6.3; rightwards 1.1, 2.3). The
+    hips of a step back stay behind where it started them (behaviours.hips_over_feet), so
+    over each step of a leftward chain from standing the CoM never falls back more than
+    1.5 px from its farthest along the travel (rightwards the rise goes with the travel)."""
+    frames = _frames(STEPS["tiptoe"], "left")
+    for index in range(len(STEPS["tiptoe"])):
+        step = [f for f in frames if f.motion_index == index]
+        assert _retreat_px(step, -1.0) <= 1.5, (index, _retreat_px(step, -1.0))

@@ -283,8 +283,8 @@ def swing_arc(ctx: Ctx, draft: Draft) -> None:
 @behaviour("hips_over_feet")
 def hips_over_feet(ctx: Ctx, draft: Draft) -> None:
     """Hips above the feet's midpoint, height from the support leg's keyframe (thesis A.3);
-    stepping backwards, raised on the support leg as the swing foot passes under them
-    (_back_swing_hips)."""
+    stepping backwards, never forwards of where the step began them, and raised on the
+    support leg as the swing foot passes under them (_back_swing_hips)."""
     run = ctx.run
     sup, swg = draft.targets[run.support], draft.targets[run.swing]
     x = 0.5 * (sup[0] + swg[0])
@@ -294,6 +294,12 @@ def hips_over_feet(ctx: Ctx, draft: Draft) -> None:
         x = run.start_root[0] + (x - run.start_root[0]) * u
         y = run.start_root[1] + (y - run.start_root[1]) * u
     if run.dir < 0 and isinstance(run.arc, BackArcPlan):
+        # never forwards of where the step began: the support foot rolling up onto its
+        # toes takes its ankle, and the feet's midpoint, forwards (the way the character
+        # faces), and the hips went 5-6 px against the travel before the step back
+        # (sixth outside review F7); held, the body leans back off the toes into the
+        # step, as one does stepping back (thesis A.3: the hips over the feet otherwise)
+        x = min(x, run.start_root[0])
         lifted = run.swing not in draft.sites
         if lifted and ctx.state == 0:    # lifted at once (a recovery's step): as high at once
             y = _back_swing_hips(ctx, draft, x, y)
