@@ -161,6 +161,22 @@ def test_a_jump_stomp_is_angry():
     assert jump[0].joints["hand_l"][1] < jump[0].joints["neck"][1] + 50.0    # not the jump's
 
 
+def test_a_jump_stomp_punches_down_not_out():
+    """Coming down the fists go from the chest straight down into the slam (sixth outside
+    review F5: from the chest, the elbow straightening as the upper arm went down swung
+    them out to horizontal, 78-82 px ahead of the hips, a "superman" arm, before they
+    drove down). The descent's key pulls the elbows in by the ribs with the forearms still
+    bent, and the landing drives them down: in DESCENT the hands are never more than
+    70 px ahead of the hips (81 before), and at touch-down they are still down in front
+    (test_a_jump_stomp_is_angry)."""
+    from tests.synth_helpers import motion, run
+    frames = [f for f in run([motion("jump-stomp", 300, 420, 200, 0.9)])
+              if f.motion_index == 0 and f.state.startswith("DESCENT")]
+    lead = max(max(f.joints["hand_l"][0], f.joints["hand_r"][0]) - f.joints["pelvis"][0]
+               for f in frames)
+    assert lead <= 70.0, lead
+
+
 def _run_moves(name: str, direction: str):
     return perform(moves(name, direction), CHARACTER, SCENE)[0]
 

@@ -142,16 +142,22 @@ hop_back_landing: {base: hop_landing, pelvis: -6, head: -4, upper_arm_l: 40, upp
 # trunk hunched and both legs stamped straight down together, the feet slammed flat, the
 # body dropping low (review 5 F5: the arms came down to hang half forward, 40 degrees,
 # and stayed there limp in the crouch, the head as the jump's: it read as a big jump)
+# Coming down the elbows are pulled in by the ribs (the upper arm just behind the trunk,
+# the forearm still bent: the fists in front of the chest, then the belly) and the landing
+# drives the fists down, the forearm only near straight (20: straightened in the landing's
+# fast-first absorb as the body still fell, the hands went 41-55 px a frame): keyed
+# straight at the descent's end, the elbow opened as the upper arm went down and swung the
+# fists out to horizontal, 78-82 px ahead of the hips (sixth outside review F5)
 jumpstomp_anticipate: {base: jump_anticipate, head: 12, upper_arm_l: 30, upper_arm_r: 30,
                        lower_arm_l: 110, lower_arm_r: 110}
 jumpstomp_launch: {base: jump_launch, head: 18, upper_arm_l: 70, upper_arm_r: 70, lower_arm_l: 120,
                    lower_arm_r: 120}
 jumpstomp_ascent: {pelvis: 12, head: 20, upper_arm_l: 60, upper_arm_r: 60, lower_arm_l: 125,
                    lower_arm_r: 125, thigh_l: 105, thigh_r: 105, shin_l: 120, shin_r: 120}
-jumpstomp_descent: {pelvis: 15, chest: 8, head: 28, upper_arm_l: 30, upper_arm_r: 30, lower_arm_l: 4,
-                    lower_arm_r: 4, thigh_l: 6, thigh_r: 6, shin_l: 2, shin_r: 2, heel_l: 0, heel_r: 0}
+jumpstomp_descent: {pelvis: 15, chest: 8, head: 28, upper_arm_l: -5, upper_arm_r: -5, lower_arm_l: 75,
+                    lower_arm_r: 75, thigh_l: 6, thigh_r: 6, shin_l: 2, shin_r: 2, heel_l: 0, heel_r: 0}
 jumpstomp_landing: {pelvis: 30, belly: 6, chest: 8, head: 28, upper_arm_l: 18, upper_arm_r: 18,
-                    lower_arm_l: 4, lower_arm_r: 4, thigh_l: 85, thigh_r: 85, shin_l: 100,
+                    lower_arm_l: 20, lower_arm_r: 20, thigh_l: 85, thigh_r: 85, shin_l: 100,
                     shin_r: 100, heel_l: 0, heel_r: 0}
 # ... jump-stomping backwards (issue 16: the forward lean, 25-27 degrees away from the
 # travel): still angry (head down, fists to the chest, arms driven down, legs stamped
@@ -167,7 +173,7 @@ jumpstomp_back_descent: {pelvis: -4, chest: 6, head: 28, upper_arm_l: 10, upper_
                          lower_arm_r: 4, thigh_l: 2, thigh_r: 2, shin_l: 2, shin_r: 2, heel_l: 0, heel_r: 0}
 # ... landing backwards the trunk stays over the heels (see jump_back_landing), still angry
 jumpstomp_back_landing: {base: jumpstomp_landing, pelvis: -6, belly: 0, chest: 6, head: 24, thigh_l: 50,
-                         thigh_r: 50, upper_arm_l: 6, upper_arm_r: 6}
+                         thigh_r: 50, upper_arm_l: 6, upper_arm_r: 6, lower_arm_l: 4, lower_arm_r: 4}
 # ... held a beat, as the jump's (jump_landing_hold): the slam's weight stays down, the
 # fists still driven down
 jumpstomp_landing_hold: {base: jumpstomp_landing, head: 24, upper_arm_l: 20, upper_arm_r: 20,
