@@ -57,6 +57,26 @@ def test_a_slow_back_flip_is_never_slowed():
     assert _stretch("back-flip", 200, 350, 150, 2.0, loops=1) == 1.0
 
 
+@pytest.mark.parametrize("x0,x1", [(700, 480), (480, 700)])
+@pytest.mark.parametrize("height", [160, 220])
+def test_a_quick_back_flip_opens_out_within_the_limit(height, x0, x1):
+    """A 220 px back flip drawn in 0.7 s (jump-flip-steps draws them in 0.36-0.54 s): it
+    spins its tucked ball within the limit, so it plays at its drawn time, and drawn in
+    0.5 s, where the spin itself is over the limit, at most x1.45. It was x1.32-1.61 and
+    x1.86-2.25 (sixth outside review F8: x2.0-3.0 in chains): opening out of the tuck in
+    0.09 of the move, the arms flung up overhead and the back unrolling turned the way a
+    back flip spins, a hand and the head 73-103 px a frame. The ball is as tucked as ever:
+    mid-spin no tip is farther than 0.58 of a leg from the CoM (test_motion_looks)."""
+    assert _stretch("back-flip", x0, x1, height, 0.7, loops=1) <= 1.02
+    assert _stretch("back-flip", x0, x1, height, 0.5, loops=1) <= 1.45
+    frames, _ = perform([motion("back-flip", x0, x1, height, 0.7, loops=1)], CHARACTER, SCENE)
+    spin = [f for f in frames if f.state.startswith("SPIN")]
+    leg = CHARACTER.skeleton.leg_length("l")
+    for f in spin[len(spin) // 4: 3 * len(spin) // 4]:
+        assert max(np.hypot(*np.subtract(f.joints[j], f.com))
+                   for j in ("head", "hand_l", "hand_r", "toe_l", "toe_r")) <= 0.58 * leg
+
+
 def _star_reach_px() -> float:
     """How far the cartwheel's star reaches from its CoM: its feet and hands go round on
     this radius once per turn."""

@@ -32,12 +32,22 @@ keyframes:
   backflip_ascent: {pelvis: -12, head: -15, upper_arm_l: 180, upper_arm_r: 180, lower_arm_l: 10,
                     lower_arm_r: 10, thigh_l: 100, thigh_r: 100, shin_l: 115, shin_r: 115,
                     heel_l: 20, heel_r: 20}
+  # opening out of the ball (thesis A.2 UNCURL) the arms reach forward to the landing's
+  # (60, as jump_back_landing's 45) and the back stays a little round, the landing
+  # straightens it: in a back flip the arms swinging up and the spine unrolling turn the
+  # way the body spins, so flip_uncurl's arms flung overhead (120) and its straight back
+  # added to the last of the spin, the hands and head 73-103 px a frame. UNCURL has 0.15
+  # of the move, not 0.09 (SPIN 0.20, not 0.26: the same ball, spinning a little faster,
+  # tuning 215's tips 37.5 px a frame at most), so the legs have time to reach down for
+  # the landing (sixth outside review F8: back flips in chains played x2.0-3.0)
+  backflip_uncurl: {base: flip_uncurl, belly: 6, chest: 6, head: 10, upper_arm_l: 60, upper_arm_r: 60,
+                    lower_arm_l: 30, lower_arm_r: 30}
 states:
   - {name: CROUCH, keyframe: backflip_crouch, fraction: 0.15, behaviours: [plant_feet]}
   - {name: LAUNCH, keyframe: backflip_launch, fraction: 0.10, behaviours: [plant_feet]}
   - {name: ASCENT, keyframe: backflip_ascent, fraction: 0.08, behaviours: [flight]}
   - {name: CURL, keyframe: flip_curl, fraction: 0.10, behaviours: [spin, flight]}
-  - {name: SPIN, keyframe: flip_spin, fraction: 0.26, until: loops, behaviours: [spin, flight]}
-  - {name: UNCURL, keyframe: flip_uncurl, fraction: 0.09, until: contact, behaviours: [spin, flight]}
+  - {name: SPIN, keyframe: flip_spin, fraction: 0.20, until: loops, behaviours: [spin, flight]}
+  - {name: UNCURL, keyframe: backflip_uncurl, fraction: 0.15, until: contact, behaviours: [spin, flight]}
   - {name: LANDING, keyframe: flip_landing, backward: flip_back_landing, fraction: 0.12, behaviours: [plant_feet]}
   - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.10, behaviours: [plant_feet]}
