@@ -115,8 +115,11 @@ def test_a_flip_flicked_in_a_tenth_of_a_second_keeps_the_speed_limit(kind, loops
 
 
 def test_a_double_flip_flicked_fast_plays_longer_than_a_single():
-    """Both hit the old 8x cap and played in the same 0.80 s."""
-    played = [perform(chain(("back-flip", 400, 520, 160, 0.10, n)), CHARACTER, SCENE)[1][0]
+    """Both hit the old 8x cap and played in the same 0.80 s (drawn in 0.10 s). Drawn in
+    0.08 s (FASTEST_DRAWN_S): since the back flip opens out of its tuck within the limit
+    (back-flip.yaml backflip_uncurl, sixth outside review F8) a single one flicked in 0.10 s
+    needs x6.9, under the old cap, so the flick is a little faster here to stay past it."""
+    played = [perform(chain(("back-flip", 400, 520, 160, 0.08, n)), CHARACTER, SCENE)[1][0]
               for n in (1, 2)]
     assert all(t.stretch > MAX_STRETCH for t in played)
     assert played[1].t_end - played[1].t_begin > played[0].t_end - played[0].t_begin + 0.1
