@@ -69,7 +69,7 @@ def test_a_quick_back_flip_opens_out_within_the_limit(height, x0, x1):
     mid-spin no tip is farther than 0.58 of a leg from the CoM (test_motion_looks)."""
     assert _stretch("back-flip", x0, x1, height, 0.7, loops=1) <= 1.02
     assert _stretch("back-flip", x0, x1, height, 0.5, loops=1) <= 1.45
-    frames, _ = perform([motion("back-flip", x0, x1, height, 0.7, loops=1)], CHARACTER, SCENE)
+    frames, _ = performed([motion("back-flip", x0, x1, height, 0.7, loops=1)], CHARACTER, SCENE)
     spin = [f for f in frames if f.state.startswith("SPIN")]
     leg = CHARACTER.skeleton.leg_length("l")
     for f in spin[len(spin) // 4: 3 * len(spin) // 4]:
