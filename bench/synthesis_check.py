@@ -28,6 +28,17 @@ Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
 - clearance: (config.yaml motion.jump_apex: feet, issue 16) at a jump's top (the frame
              its CoM peaks) the body's lowest point is within 3 px of the drawn apex (in
              thesis mode, jump_apex: com, this is the `apex` check instead)
+- over:      (issue 16, review 5 F4) a hop or skip (an airborne move a hat starts, not
+             spinning) clears its doodle's drawn top along
+             its length, not at one point: over the frames in the air (no foot planted), no
+             joint whose x lies within the middle half of the top (the points drawn within
+             8 px of its highest, the first doodle's: a skip's hat), and farther than a
+             foot's length (heel and toe) from where the feet take off and land (a hat drawn
+             with its sides leaning in has its bar over them: no foot can be above the bar
+             where it stands), is more than 3 px below the top's height; its figures
+             (median and worst depth, how many over 10 px) are printed too. With no
+             stroke at hand (a hand-made motion) the motion's own `top` is the top, and a
+             motion without one is not checked
 - skate:     the foot-skate ratio as the motion-synthesis literature measures it: the
              share of frames in which a heel or toe below 5 cm moves faster than 0.5 m/s
              along the ground, at the character's scale (its leg = 90 cm); states that
@@ -87,7 +98,7 @@ from doodles.world.goals import airborne_kinds  # noqa: E402
 from doodles.world.scene import flat_scene  # noqa: E402
 
 CHECKS = ("landing", "sink", "planted", "bones", "finite", "speed", "apex", "clearance",
-          "duration", "rest", "seams")
+          "over", "duration", "rest", "seams")
 AIRBORNE = airborne_kinds()      # the controller files' tag: both feet land on the doodle's end
 JUMPS = ("jump", "leap", "hop", "jump-stomp")
 LEAD_FIRST = frozenset(spec.motion for spec in default_controllers().values()
@@ -108,6 +119,12 @@ FROZEN_S, FROZEN_PX = 0.2, 0.05
 SPLITS = ("tuning", "stress", "heldout", "sessions")
 LEG_CM, SKATE_CM, SKATE_M_S = 90.0, 5.0, 0.5      # foot skate: leg = 90 cm, below 5 cm, > 0.5 m/s
 CLEARANCE_PX, REST_S, REST_PX = 3.0, 1.0, 2.0
+OVER_PX, TOP_BAND_PX, OVER_FIGURE_PX = 3.0, 8.0, 10.0   # the `over` check (its docstring)
+# the `over` check's motions: the airborne ones a hat starts (hop, skip), not the spins (a
+# cartwheel: review 5 F3)
+OVER_KINDS = frozenset(spec.motion for spec in default_controllers().values()
+                       if spec.motion in AIRBORNE and "flip" not in spec.tags
+                       and any(t.pattern[:1] == ("hat",) for t in spec.triggers))
 FEET_CLEAR_APEX = default_config().motion.jump_apex == "feet"
 
 
@@ -140,6 +157,7 @@ class Result:
     # (after backwards moves) the stepping knee's lead in front of the hips (px, name)
     past_rest: dict = field(default_factory=dict)
     knee_lead: dict = field(default_factory=dict)
+    over: list = field(default_factory=list)     # (px below the drawn top, name) per motion
 
     def add(self, check: str, ok: bool, text: str) -> None:
         self.tried[check] += 1
@@ -159,6 +177,7 @@ class Result:
         self.skate_frames += other.skate_frames
         self.skate_of += other.skate_of
         self.skate_worst.extend(other.skate_worst)
+        self.over.extend(other.over)
         for k, v in other.skate_by.items():
             self.skate_by[k] += v
         for mine, theirs in ((self.past_rest, other.past_rest), (self.knee_lead, other.knee_lead)):
@@ -246,8 +265,9 @@ def _duration_check(res: Result, tag: str, m, shown: float, timing, fps: float) 
 
 
 def check_frames(name: str, motions, frames, scene, character, fps: float,
-                 timings=None) -> Result:
-    """Every check on one simulated chain of motions (timings: simulate.perform's)."""
+                 timings=None, strokes=None) -> Result:
+    """Every check on one simulated chain of motions (timings: simulate.perform's; strokes:
+    the drawn points, where the `over` check finds each doodle's top)."""
     res = Result()
     pts, com, index = _arrays(frames)
     lengths = np.asarray(character.skeleton.lengths)
@@ -277,6 +297,8 @@ def check_frames(name: str, motions, frames, scene, character, fps: float,
                              key=lambda x: abs(x - m.end[0]))
             res.add("landing", abs(ankles - m.end[0]) <= LANDING_PX,
                     f"{tag}: ankles at x {ankles:.1f}, doodle ends at {m.end[0]:.1f}")
+        if m.kind in OVER_KINDS:
+            _over_check(res, tag, m, frames, rows, pts, strokes, character)
         if m.kind in JUMPS and FEET_CLEAR_APEX:
             _clearance_check(res, tag, m, rows, pts, com)
         elif m.kind in JUMPS:
@@ -286,6 +308,56 @@ def check_frames(name: str, motions, frames, scene, character, fps: float,
     _skate(res, name, frames, pts, index, scene, character, fps, jumps)
     _rest_checks(res, name, motions, frames, pts, index, scene, character, timings, step_scale)
     return res
+
+
+def drawn_top(m, strokes=None) -> tuple[float, float, float] | None:
+    """(x0, x1, y) of the motion's first doodle's drawn top, screen px: its points within
+    TOP_BAND_PX of its highest (a hat's bar); from the motion's `top` without strokes."""
+    if strokes is not None and m.gestures:
+        g = m.gestures[0]
+        points = np.asarray(strokes[g.stroke][g.start:g.end + 1], dtype=float)[:, :2]
+        y = float(points[:, 1].min())
+        xs = points[points[:, 1] <= y + TOP_BAND_PX, 0]
+        return float(xs.min()), float(xs.max()), y
+    if m.top is None:
+        return None
+    return m.top[0], m.top[1], m.apex[1]
+
+
+def over_depth(m, frames, rows, pts, strokes=None, foot_px: float = 0.0) -> float | None:
+    """How far (px) the body's lowest point is below the drawn top (drawn_top) at worst,
+    over the frames in the air, among the joints whose x is within the top's middle half
+    and not within foot_px of the take-off or landing site (the first doodle's ends: a
+    skip's hop lands where its hat ends) (None: no top, or no such frame)."""
+    top = drawn_top(m, strokes)
+    if top is None:
+        return None
+    x0, x1, y = top
+    lo, hi = x0 + 0.25 * (x1 - x0), x1 - 0.25 * (x1 - x0)
+    sites = (m.parts[0][1], m.parts[0][2]) if m.parts else (m.start[0], m.end[0])
+    worst = None
+    for r in rows:
+        if frames[r].planted:
+            continue
+        p = pts[r]
+        inside = (p[:, 0] >= lo) & (p[:, 0] <= hi)
+        for site in sites:
+            inside &= np.abs(p[:, 0] - site) >= foot_px
+        if inside.any():
+            depth = float(p[inside, 1].max() - y)
+            worst = depth if worst is None else max(worst, depth)
+    return worst
+
+
+def _over_check(res: Result, tag: str, m, frames, rows, pts, strokes, character) -> None:
+    skel = character.skeleton
+    foot = max(skel.length(f"heel_{s}") + skel.length(f"toe_{s}") for s in "lr")
+    depth = over_depth(m, frames, rows, pts, strokes, foot)
+    if depth is None:
+        return
+    res.over.append((depth, tag))
+    res.add("over", depth <= OVER_PX,
+            f"{tag}: {depth:.1f} px below the drawn top in its middle half")
 
 
 def _first_down(frames, rows) -> str:
@@ -454,7 +526,7 @@ def check_strokes(name: str, strokes, scene, character, fps: float = 60.0) -> Re
     t0 = time.perf_counter()
     frames, timings = perform(motions, character, scene, fps, recover=True)
     synth = time.perf_counter() - t0
-    res = check_frames(name, motions, frames, scene, character, fps, timings)
+    res = check_frames(name, motions, frames, scene, character, fps, timings, strokes)
     res.animated_s, res.synth_s = frames[-1].t, synth
     return res
 
@@ -525,6 +597,13 @@ def print_report(res: Result, show: int) -> None:
           f"({n - len(stretched)}/{n}); {len(stretched)} slowed to be within the speed limit"
           + (f", by x{np.median(stretched):.3f} median, x{stretched[-1]:.3f} at most"
              if stretched else ""))
+    if res.over:
+        depths = sorted(d for d, _ in res.over)
+        worst = max(res.over)
+        print(f"over      below the drawn top in its middle half: "
+              f"median {np.median(depths):.1f} px, "
+              f"worst {worst[0]:.1f} px ({worst[1]}), {sum(d > OVER_FIGURE_PX for d in depths)}"
+              f"/{len(depths)} more than {OVER_FIGURE_PX:.0f} px")
     ratio = res.skate_frames / max(res.skate_of, 1)
     print(f"skate     ratio {ratio:.4f} ({res.skate_frames}/{res.skate_of} frames with a foot "
           f"below {SKATE_CM:.0f} cm moving over {SKATE_M_S} m/s, gliding states not counted)")

@@ -17,9 +17,9 @@ params:
                            # short follow-through does not snap the free foot down
 states:
   - {name: ANTICIPATE, keyframe: hop_anticipate, backward: hop_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: support}}]}
-  - {name: LAUNCH, keyframe: hop_launch, backward: hop_back_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: support}}]}
-  - {name: ASCENT, keyframe: hop_ascent, backward: hop_back_ascent, fraction: 0.21, behaviours: [flight]}
+  - {name: LAUNCH, keyframe: hop_launch, backward: hop_back_launch, fraction: 0.14, behaviours: [{plant_feet: {feet: support}}, tuck]}
+  - {name: ASCENT, keyframe: hop_ascent, backward: hop_back_ascent, fraction: 0.21, behaviours: [flight, tuck]}
   - {name: DESCENT, keyframe: hop_coming_down, backward: hop_back_descent, fraction: 0.21, until: contact,
-     behaviours: [{flight: {lands_on: support}}]}
+     behaviours: [{flight: {lands_on: support}}, tuck]}
   - {name: LANDING, keyframe: hop_landing, backward: hop_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
   - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.12, behaviours: [plant_feet]}

@@ -51,9 +51,9 @@ keyframes:
                    thigh_l: 40, shin_l: 60}
 states:
   - {name: GATHER, keyframe: skip_gather, backward: skip_back_gather, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
-  - {name: DRIVE, keyframe: skip_drive, backward: skip_back_drive, fraction: 0.10, behaviours: [{plant_feet: {feet: support}}]}
-  - {name: FLOAT, keyframe: skip_float, backward: skip_back_float, fraction: 0.20, behaviours: [flight]}
+  - {name: DRIVE, keyframe: skip_drive, backward: skip_back_drive, fraction: 0.10, behaviours: [{plant_feet: {feet: support}}, tuck]}
+  - {name: FLOAT, keyframe: skip_float, backward: skip_back_float, fraction: 0.20, behaviours: [flight, tuck]}
   - {name: DESCENT, keyframe: hop_descent, backward: skip_back_descent, fraction: 0.20, until: contact,
-     behaviours: [{flight: {lands_on: support, lands_at: first}}]}
+     behaviours: [{flight: {lands_on: support, lands_at: first}}, tuck]}
   - {name: LAND, keyframe: skip_land, backward: skip_back_land, fraction: 0.10, behaviours: [{plant_feet: {feet: support}}]}
   - {name: STEP, keyframe: stand, fraction: 0.28, behaviours: [support_leg, swing_arc, hips_over_feet]}

@@ -31,6 +31,10 @@ class Doodle:
     t0: float
     t1: float
     centre: tuple[float, float] = (0.0, 0.0)    # the middle of its drawn points' box (a loop's)
+    # the x extent of its drawn top (the points the apex's x is the middle of): a hat's bar,
+    # a box drawn as a square arc; a round arc's is a few px about its apex (SPEC 5: the
+    # apex is the height the feet clear, along all of the top the child drew)
+    top_x: tuple[float, float] = (0.0, 0.0)
 
 
 def highest(doodles: Sequence[Doodle], scene: Scene) -> Doodle:
@@ -85,7 +89,7 @@ def doodle_of(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray,
     near = seg_x[lift >= lift[top] - max(1.0, apex_band * height)]
     centre = (0.5 * float(seg_x.min() + seg_x.max()), 0.5 * float(seg_y.min() + seg_y.max()))
     return Doodle(g, float(xs[a]), float(xs[b]), float(near.mean()), float(seg_y[top]),
-                  float(ts[a]), float(ts[b]), centre)
+                  float(ts[a]), float(ts[b]), centre, (float(near.min()), float(near.max())))
 
 
 def stroke_arrays(stroke: Sequence[Sequence[float]]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

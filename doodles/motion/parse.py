@@ -114,4 +114,5 @@ def make_motion(kind: str, doodles: Sequence[Doodle], scene: Scene,
                   end=(last.x1, scene.ground_at(last.x1)), apex=(apex_x, apex_y),
                   direction=travel, gestures=tuple(d.gesture for d in doodles),
                   stroke=first.gesture.stroke,
-                  parts=tuple((d.gesture.kind, d.x0, d.x1) for d in doodles), centre=centre)
+                  parts=tuple((d.gesture.kind, d.x0, d.x1) for d in doodles), centre=centre,
+                  top=top.top_x)

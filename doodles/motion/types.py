@@ -22,6 +22,9 @@ class Motion:
     parts: each doodle's gesture kind and where it starts and ends (x, screen px), in
     drawing order (a moonwalk travels by its lines: doodles/controllers/moonwalk.yaml).
     centre: where a flip's loops were drawn (screen px): the body spins there (issue 16).
+    top: the x extent (screen px) of the highest doodle's drawn top, the points at its apex
+    height (doodle.py doodle_of): a hat's bar, which the feet clear along its length
+    (SPEC 5; the tuck behaviour); None when not known (a hand-made motion).
     """
 
     kind: str
@@ -36,6 +39,7 @@ class Motion:
     stroke: int = 0
     parts: tuple[tuple[str, float, float], ...] = ()
     centre: tuple[float, float] | None = None     # a flip's loops: the middle of their box
+    top: tuple[float, float] | None = None        # the apex's drawn extent (x0 <= x1)
 
     def drawn_px(self, gesture: str) -> float | None:
         """The signed x travel of this motion's doodles of one gesture kind, summed

@@ -24,7 +24,7 @@ from doodles.motion.synth.ik import REACH, flat_offsets, hips_within_reach, plan
 from doodles.motion.synth.interp import keyed_between, smoothstep
 from doodles.motion.synth.planning import BACK_THIGH_DEG
 from doodles.motion.synth.plans import BackArcPlan
-from doodles.motion.synth.pose import Draft, foot_points
+from doodles.motion.synth.pose import Draft, foot_points, solve
 
 LEAVE_UP = 0.3              # a foot leaving the ground rises over this share of the state ...
 LEAVE_LIFT = 0.12            # ... this share of the leg above where the keyframe puts it (a
@@ -50,6 +50,12 @@ CATCH_ARC = 0.33             # a foot coming down from the air rises a third of 
 CATCH_ARC_LEG = 0.2          # at most this share of the leg, but a step of more than
 STEP_CLEAR_MIN_PX = 2.0      # this many px lifts the foot at least this share of the leg
 STEP_CLEAR_LEG = 0.17        # (above contact.py's hold band: it goes across clear of the ground)
+TUCK_FOLD_LEG = 0.3          # a tucked leg folds no closer than this share of the leg, hip
+                             # to ankle (the knee bent about 145 degrees)
+TUCK_LEG_S = 0.15            # ... and is pulled up by at most one leg in this long after
+                             # take-off, and let down as fast before touch-down
+TUCK_CORNER_SLOPE = 1.0      # outside the drawn top the floor falls away this steeply (px a px)
+TUCK_FITS = 3                # the hips moved this many times to keep the CoM on its parabola
 BEHAVIOURS: dict[str, Callable[[Ctx, Draft], None]] = {}
 EASES: dict[str, Callable[[float], float]] = {
     "linear": lambda u: u, "inout": smoothstep,
@@ -236,6 +242,87 @@ def flight(ctx: Ctx, draft: Draft) -> None:
     com = ctx.run.flight.com_at(ctx.t)
     rel = draft.relative_com()
     draft.root = (com[0] - rel[0], com[1] - rel[1])
+
+
+@behaviour("tuck")
+def tuck(ctx: Ctx, draft: Draft) -> None:
+    """The feet held at or above the doodle's drawn top over all of it, not only at the
+    apex (SPEC 5: the apex is the height the feet clear; a child draws a hat over the thing
+    to hop over). The flight's parabola peaks the body's lowest point at the apex, so away
+    from the top the CoM has come down and the keyed feet cut through the bar (review 5
+    F4: 44 px below it, median, in its middle half). A foot that would be below the floor
+    (the apex's height over the drawn top, falling away past its ends) is pulled up to
+    it, its leg folding (IK, knee forward) no closer than TUCK_FOLD_LEG; in the air the
+    hips then move so the solved CoM stays on the flight's parabola (thesis A.1: physics).
+    The lift grows no faster than a leg per TUCK_LEG_S: a foot leaving the ground at
+    take-off from then, a foot already up (a hop's free one) from the first state that
+    tucks (the push-off: it is over the bar before the body leaves); a landing foot's
+    goes as fast before the planned touch-down, so the take-off and the landing are as
+    keyed. A free foot stays up until the landing catches it (plant_feet): let down, it
+    trailed through the bar behind the landing foot. Run after flight / plant_feet."""
+    run, m = ctx.run, ctx.run.motion
+    if m.top is None or draft.root is None:
+        return
+    fl = run.flight if run.uses(ctx.state, "flight") is not None else None
+    first = next(j for j in range(len(run.spec.states)) if run.uses(j, "tuck") is not None)
+    rate = run.skeleton.leg_length(run.support) / TUCK_LEG_S
+    rooms = {}
+    for side in ("l", "r"):
+        if side in draft.sites or side in draft.targets:     # planted, or placed already
+            continue
+        if not run.entry_feet[first][side].planted:
+            since = ctx.t - run.bounds[first][0]
+        elif fl is not None:
+            since = ctx.t - fl.t0
+        else:
+            continue
+        if fl is not None and side in run.landing_sites:
+            since = min(since, fl.t1 - ctx.t)
+        if since > 0.0:
+            rooms[side] = rate * since
+    if rooms:
+        _tuck_feet(ctx, draft, rooms, fl)
+
+
+def _tuck_feet(ctx: Ctx, draft: Draft, rooms: dict[str, float], fl: Any) -> None:
+    """tuck's lift of the feet in `rooms` (side: the most it may lift), the hips moved to
+    keep the CoM on the flight `fl` (None: on the ground, the hips stay)."""
+    run, m = ctx.run, ctx.run.motion
+    assert m.top is not None and draft.root is not None
+    bar_y, (x0, x1) = -m.apex[1], m.top
+
+    def floor(x: float) -> float:
+        return bar_y - TUCK_CORNER_SLOPE * max(x0 - x, x - x1, 0.0)
+
+    mine: set[str] = set()
+    for _ in range(TUCK_FITS):
+        root = draft.root
+        for side in mine:
+            draft.targets.pop(side, None)
+        targets = {}
+        for side, room in rooms.items():
+            rel = draft.relative(f"ankle_{side}")
+            ankle = (root[0] + float(rel[0]), root[1] + float(rel[1]))
+            heel, toe = foot_points(run.skeleton, side, ankle, _pitch(draft, side), draft.spin)
+            lift = min(max(floor(heel[0]) - heel[1], floor(toe[0]) - toe[1], 0.0), room)
+            if lift <= 0.0:
+                continue
+            hip = draft.relative("pelvis")
+            hx, hy = root[0] + float(hip[0]), root[1] + float(hip[1])
+            fold = TUCK_FOLD_LEG * run.skeleton.leg_length(side)
+            dx = ankle[0] - hx
+            top = hy - math.sqrt(max(fold * fold - dx * dx, 0.0))   # as high as it folds
+            targets[side] = (ankle[0], min(ankle[1] + lift, max(top, ankle[1])))
+        draft.targets.update(targets)
+        mine = draft.tucked = set(targets)
+        if not targets or fl is None:
+            return
+        com = fl.com_at(ctx.t)
+        solved = solve(draft).com
+        miss = (com[0] - float(solved[0]), com[1] - float(solved[1]))
+        if abs(miss[0]) + abs(miss[1]) < 0.05:
+            return
+        draft.root = (root[0] + miss[0], root[1] + miss[1])
 
 
 @behaviour("spin")

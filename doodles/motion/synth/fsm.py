@@ -309,9 +309,24 @@ class ControllerRun:
             # the next state starts from this one's keyed legs, not from the fall carried
             # on below them (which goes on over it, _carried: else counted twice)
             self.entry_keys[i + 1] = (self.evaluate(i, t, carry=False)[0].key
-                                      if self._carrying(i, t) else pose.key)
+                                      if self._carrying(i, t) else self._untucked(i, pose, draft))
             self.entry_feet[i + 1] = feet
             self.hold_roots[i + 1] = pose.root
+
+    def _untucked(self, i: int, pose: Pose, draft: Draft) -> np.ndarray:
+        """The key the state after state i starts from: the pose it ended in, but between two
+        states that tuck the legs the tuck lifted as keyed (the tuck lifts them again, by as
+        much, so nothing pops): the flight was planned, its feet at the apex at the top,
+        with the keys as keyed (planning.key_at), and a leg tucked at the end of ASCENT
+        carried into DESCENT's keys put the feet 3-4 px above the apex at the top; a free
+        foot tucked in the push-off was lifted twice as the flight began (20 px at once)."""
+        if self.uses(i, "tuck") is None or self.uses(i + 1, "tuck") is None:
+            return pose.key
+        key = pose.key.copy()
+        for side in draft.tucked:
+            for link in (LINK[f"thigh_{side}"], LINK[f"shin_{side}"]):
+                key[link] = draft.key[link]
+        return key
 
     # --- posing ---------------------------------------------------------------------------
     def spin_at(self, t: float) -> float:

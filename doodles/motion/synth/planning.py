@@ -410,7 +410,9 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
     t0, t1, margin = run.bounds[i][0], run.bounds[last][1], run.param("apex_margin_px", 8.0)
     plan = plan_flight(t0, t1, tuple(pose.com), end, apex, margin)
     if feet_clear_apex(run, i):    # the CoM that far above the drawn apex as the body at
-        key = key_at(run, i, last, plan.t_apex, pose.key)      # the top is tall below it
+        entry = run.entry_keys[i]          # (the tuck's legs as keyed: fsm._untucked)
+        key = key_at(run, i, last, plan.t_apex,                # the top is tall below it
+                     pose.key if entry is None else entry)
         lifted = (apex[0], apex[1] + feet_below_com(run, i, key))
         plan = plan_flight(t0, t1, tuple(pose.com), end, lifted, margin)
     return plan, {s: root_x + sites[s] for s in feet}

@@ -58,6 +58,7 @@ class Draft:
     # (from ankle x, its pitch, to ankle x, its pitch, progress 0..1), see contact.hold_low_feet
     guided: dict[str, tuple[float, float, float, float, float]] = field(default_factory=dict)
     held: set[str] = field(default_factory=set)     # free feet contact.hold_low_feet has seen
+    tucked: set[str] = field(default_factory=set)   # feet behaviours.tuck lifted this frame
     _rel: np.ndarray | None = None
 
     def relative_joints(self) -> np.ndarray:
