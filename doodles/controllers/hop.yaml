@@ -21,5 +21,5 @@ states:
   - {name: ASCENT, keyframe: hop_ascent, backward: hop_back_ascent, fraction: 0.21, behaviours: [flight, tuck]}
   - {name: DESCENT, keyframe: hop_coming_down, backward: hop_back_descent, fraction: 0.21, until: contact,
      behaviours: [{flight: {lands_on: support}}, tuck]}
-  - {name: LANDING, keyframe: hop_landing, backward: hop_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}]}
+  - {name: LANDING, keyframe: hop_landing, backward: hop_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: support}}, tuck]}
   - {name: FOLLOWTHROUGH, keyframe: jump_landing_rise, backward: jump_back_landing_rise, fraction: 0.12, behaviours: [plant_feet]}

@@ -54,6 +54,12 @@ TUCK_FOLD_LEG = 0.3          # a tucked leg folds no closer than this share of t
                              # to ankle (the knee bent about 145 degrees)
 TUCK_LEG_S = 0.15            # ... and is pulled up by at most one leg in this long after
                              # take-off, and let down as fast before touch-down
+TUCK_SPEED_PX_S = 30.0 * 60.0  # ... and climbs (or comes down), with the flight, no faster
+                             # than this (10 px a frame under issue 3's limit: the knee,
+                             # folding, moves faster than the ankle; 34: the same on tuning)
+TUCK_LET_DOWN_PX_S = 15.0 * 60.0   # a foot held up through the flight comes down after
+                             # touch-down no faster than this (relative to the hips)
+TUCK_RAMP_S = 0.05           # the tuck's lift speeds up (and slows down) over this long
 TUCK_CORNER_SLOPE = 1.0      # outside the drawn top the floor falls away this steeply (px a px)
 TUCK_FITS = 3                # the hips moved this many times to keep the CoM on its parabola
 BEHAVIOURS: dict[str, Callable[[Ctx, Draft], None]] = {}
@@ -254,34 +260,111 @@ def tuck(ctx: Ctx, draft: Draft) -> None:
     (the apex's height over the drawn top, falling away past its ends) is pulled up to
     it, its leg folding (IK, knee forward) no closer than TUCK_FOLD_LEG; in the air the
     hips then move so the solved CoM stays on the flight's parabola (thesis A.1: physics).
-    The lift grows no faster than a leg per TUCK_LEG_S: a foot leaving the ground at
-    take-off from then, a foot already up (a hop's free one) from the first state that
-    tucks (the push-off: it is over the bar before the body leaves); a landing foot's
-    goes as fast before the planned touch-down, so the take-off and the landing are as
-    keyed. A free foot stays up until the landing catches it (plant_feet): let down, it
-    trailed through the bar behind the landing foot. Run after flight / plant_feet."""
+
+    How far it may be lifted (_tuck_rooms) is planned so that the tuck makes no joint
+    faster than the flight and the keys already do (issue 3's 40 px a frame: tucked as
+    fast as a leg per TUCK_LEG_S from take-off to touch-down, the governor slowed 12 more
+    corpus hops, up to x1.4 -> x1.15 at 0.5-1.4 s drawn): a foot leaving the ground is
+    lifted, and a landing one let down, only as fast as keeps its climb (descent), the
+    body's on the parabola plus the lift's, within TUCK_SPEED_PX_S (_tuck_eased: none at
+    take-off and touch-down, where the body is fastest, most over the middle of the
+    flight); both no faster than a leg per TUCK_LEG_S. A foot already up (a hop's free
+    one) is tucked from the first state that tucks (the push-off: it is over the bar
+    before the body leaves; its target moves with the hips the push-off moves after the
+    behaviours, fsm._tucked_follow) and stays up until touch-down (let down in the air,
+    it trailed through the bar behind the landing foot), no higher than the state after
+    the flight lets down at TUCK_LET_DOWN_PX_S (_let_down_room: "tuck less when time is
+    short"); that state, tucking too, lets it down from its lift at touch-down
+    (smoothstep), so the catch after it starts from the keyed foot. Run after flight /
+    plant_feet."""
     run, m = ctx.run, ctx.run.motion
     if m.top is None or draft.root is None:
         return
-    fl = run.flight if run.uses(ctx.state, "flight") is not None else None
+    rooms = _tuck_rooms(ctx, draft)
+    if rooms:
+        _tuck_feet(ctx, draft, rooms, run.flight if run.uses(ctx.state, "flight") is not None
+                   else None)
+
+
+def _tuck_rooms(ctx: Ctx, draft: Draft) -> dict[str, float]:
+    """tuck's most lift (px) per foot at ctx.t (its docstring): none for a foot planted or
+    placed already."""
+    run, draft_fl = ctx.run, ctx.run.flight
+    airborne = run.uses(ctx.state, "flight") is not None
     first = next(j for j in range(len(run.spec.states)) if run.uses(j, "tuck") is not None)
     rate = run.skeleton.leg_length(run.support) / TUCK_LEG_S
+    after = run.touchdown is not None and ctx.state > run.touchdown[0]
     rooms = {}
     for side in ("l", "r"):
         if side in draft.sites or side in draft.targets:     # planted, or placed already
             continue
-        if not run.entry_feet[first][side].planted:
-            since = ctx.t - run.bounds[first][0]
-        elif fl is not None:
-            since = ctx.t - fl.t0
+        if after:                          # down from its lift at touch-down, eased
+            lift = run.tuck_lifts.get(side, 0.0)
+            if lift > 0.0:
+                rooms[side] = lift * (1.0 - smoothstep(ctx.s))
+            continue
+        free = not run.entry_feet[first][side].planted
+        if free:
+            room = min(_ramped(rate, ctx.t - run.bounds[first][0]), _let_down_room(run))
+        elif airborne:
+            room = min(_ramped(rate, ctx.t - draft_fl.t0), _tuck_eased(draft_fl, ctx.t, True))
         else:
             continue
-        if fl is not None and side in run.landing_sites:
-            since = min(since, fl.t1 - ctx.t)
-        if since > 0.0:
-            rooms[side] = rate * since
-    if rooms:
-        _tuck_feet(ctx, draft, rooms, fl)
+        if airborne and side in run.landing_sites:
+            room = min(room, rate * (draft_fl.t1 - ctx.t), _tuck_eased(draft_fl, ctx.t, False))
+        if room > 0.0:
+            rooms[side] = room
+    return rooms
+
+
+def _ramped(rate: float, since: float) -> float:
+    """A lift growing at `rate` px/s, reached over TUCK_RAMP_S from none (`since` s from
+    its start): at once, near a straight leg's full reach, the knee swung 36 px a frame as
+    a slow hop's foot began to tuck at take-off (9 px untucked)."""
+    if since <= 0.0:
+        return 0.0
+    if since < TUCK_RAMP_S:
+        return 0.5 * rate * since * since / TUCK_RAMP_S
+    return rate * (since - 0.5 * TUCK_RAMP_S)
+
+
+def _let_down_room(run: Any) -> float:
+    """The most a foot in the air at touch-down (a hop's free one) is held up: as much as
+    the state after the flight, as first planned, lets down at TUCK_LET_DOWN_PX_S (eased:
+    smoothstep's top speed is 1.5 x its mean). Held up to the bar whatever the time, a
+    hop drawn in 0.3 s brought it down 60-100 px in the landing's 4 frames, and the
+    governor slowed it x1.6 -> x1.9 (stress 181)."""
+    last = run.run_of(next(j for j in range(len(run.spec.states))
+                           if run.uses(j, "flight") is not None), "flight")
+    if last + 1 >= len(run.first_bounds):
+        return math.inf
+    start, end = run.first_bounds[last + 1]
+    return TUCK_LET_DOWN_PX_S * (end - start) / 1.5
+
+
+def _tuck_eased(fl: Any, t: float, rising: bool) -> float:
+    """The most a foot leaving (rising) or landing is lifted at time t of the flight fl, so
+    that its climb (descent), the CoM's on the half-parabola plus the lift's, is never
+    more than TUCK_SPEED_PX_S with the flight's own speed along the ground: at w, the
+    share of the half-flight (T long, the CoM rising or falling h) from take-off (back
+    from touch-down), the CoM climbs at 2 h (1 - w) / T, so the lift may grow by
+    T climb - 2 h (1 - w) per unit of w, where that is positive: none where the body is
+    as fast as that already (take-off, touch-down), and most over the middle of the
+    flight, where it is slow (tuck's docstring)."""
+    if rising:
+        span, height = fl.t_apex - fl.t0, fl.apex[1] - fl.start[1]
+        w = (t - fl.t0) / max(span, 1e-9)
+    else:
+        span, height = fl.t1 - fl.t_apex, fl.apex[1] - fl.end[1]
+        w = (fl.t1 - t) / max(span, 1e-9)
+    w = min(max(w, 0.0), 1.0)
+    along = (fl.end[0] - fl.start[0]) / max(fl.t1 - fl.t0, 1e-9)
+    climb = math.sqrt(max(TUCK_SPEED_PX_S ** 2 - along * along, 0.0))
+    a, b = span * climb - 2.0 * max(height, 0.0), 2.0 * max(height, 0.0)
+    w0 = min(max(-a / b, 0.0), 1.0) if b > 0.0 else (0.0 if a > 0.0 else 1.0)
+    if w <= w0:
+        return 0.0
+    return a * (w - w0) + 0.5 * b * (w * w - w0 * w0)
 
 
 def _tuck_feet(ctx: Ctx, draft: Draft, rooms: dict[str, float], fl: Any) -> None:
@@ -315,6 +398,7 @@ def _tuck_feet(ctx: Ctx, draft: Draft, rooms: dict[str, float], fl: Any) -> None
             targets[side] = (ankle[0], min(ankle[1] + lift, max(top, ankle[1])))
         draft.targets.update(targets)
         mine = draft.tucked = set(targets)
+        draft.tuck_root = root
         if not targets or fl is None:
             return
         com = fl.com_at(ctx.t)
@@ -323,6 +407,7 @@ def _tuck_feet(ctx: Ctx, draft: Draft, rooms: dict[str, float], fl: Any) -> None
         if abs(miss[0]) + abs(miss[1]) < 0.05:
             return
         draft.root = (root[0] + miss[0], root[1] + miss[1])
+        draft.tuck_root = draft.root
 
 
 @behaviour("spin")

@@ -98,6 +98,7 @@ class ControllerRun:
         self.fractions = planning.state_fractions(self, need)
         self.whole_spin = whole_spin or planning.spin_outruns_drawing(self, need)
         self.bounds = planning.schedule(self, 0, 0.0)
+        self.first_bounds = list(self.bounds)          # (as first planned: behaviours.tuck)
         # what each state starts from (filled in as planning reaches it)
         self.entry_keys: list[np.ndarray | None] = [body.pose.key] + [None] * (count - 1)
         self.entry_feet = [copy.deepcopy(body.feet)] + [None] * (count - 1)
@@ -115,6 +116,9 @@ class ControllerRun:
         self.landing_sites: dict[str, float] = {}
         # after the flight touches down: (its state, when, the CoM's x then, where it rests)
         self.touchdown: tuple[int, float, float, float] | None = None
+        # the feet in the air at touch-down that behaviours.tuck held up, and by how much
+        # (px above the keyed foot): the state after lets them down from there
+        self.tuck_lifts: dict[str, float] = {}
         self.state = 0                      # the state of the pose last asked for
         self.last_feet = body.feet
         self.end_body: Body | None = None
@@ -302,6 +306,11 @@ class ControllerRun:
                 sites.append(self.motion.end[0])    # a step after it: to between the feet
             rest = sum(sites) / len(sites) + planning.end_offset(self, sides)
             self.touchdown = (i, t, float(pose.com[0]), rest)
+            assert draft.root is not None
+            for side in draft.tucked:
+                if not feet[side].planted and side in draft.targets:
+                    keyed = draft.root[1] + float(draft.relative(f"ankle_{side}")[1])
+                    self.tuck_lifts[side] = max(draft.targets[side][1] - keyed, 0.0)
             self._absorb = self._absorb_of(t)
         if i + 1 < len(self.kfs):
             if t < self.bounds[i][1] - 1e-9:            # ended early on its event: the
@@ -400,6 +409,8 @@ class ControllerRun:
             x0, x1 = self._settle_x
             w = smoothstep(t / max(self._settle_by, 1e-9))
             draft.root = self._com_at(x0 + (x1 - x0) * w, draft)
+        if draft.tucked and draft.tuck_root is not None:
+            self._tucked_follow(draft)
         # once, last, after whatever placed the hips: within reach of the planted feet
         keep_planted(self, draft)
         hold_low_feet(self, i, t, draft)
@@ -408,6 +419,23 @@ class ControllerRun:
         if free:                              # feet in the air: never through the floor
             pose = clear_floor(self, draft, pose, free)
         return clear_arms(self, pose), draft
+
+    @staticmethod
+    def _tucked_follow(draft: Draft) -> None:
+        """The feet the tuck lifted (behaviours.tuck) moved with the hips where they were
+        moved after it (the push-off's rise, the wind-up's weight kept toward the travel):
+        the tuck's target is the keyed foot lifted, and the keyed foot hangs from the hips.
+        Held where the tuck put them, a free foot tucked in the push-off jumped by the
+        push's lowering of the hips (16-18 px in a 240th of a second) the moment its lift
+        began, and the governor slowed the hop for it (tuning 073, 180, 181: x1.02-1.10)."""
+        assert draft.root is not None and draft.tuck_root is not None
+        dx, dy = draft.root[0] - draft.tuck_root[0], draft.root[1] - draft.tuck_root[1]
+        if abs(dx) + abs(dy) < 1e-9:
+            return
+        for side in draft.tucked:
+            x, y = draft.targets[side]
+            draft.targets[side] = (x + dx, y + dy)
+        draft.tuck_root = draft.root
 
     def _toward_travel(self, i: int, t: float, draft: Draft) -> tuple[float, float]:
         """The hips of a wind-up (a state before the flight) moved so that the body's

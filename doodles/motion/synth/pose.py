@@ -59,6 +59,7 @@ class Draft:
     guided: dict[str, tuple[float, float, float, float, float]] = field(default_factory=dict)
     held: set[str] = field(default_factory=set)     # free feet contact.hold_low_feet has seen
     tucked: set[str] = field(default_factory=set)   # feet behaviours.tuck lifted this frame
+    tuck_root: tuple[float, float] | None = None    # ... the root their targets were set for
     _rel: np.ndarray | None = None
 
     def relative_joints(self) -> np.ndarray:

@@ -1,0 +1,66 @@
+"""The hop's tuck (behaviours.tuck) does not make the hop faster than a body can move.
+
+Issue 16 / review 5 F4: the feet are tucked up over the hat's whole bar. Tucked as fast as
+a leg per 0.15 s from take-off to touch-down, on top of the flight's own speed, the feet
+and knees went 41-78 px a frame where the untucked hop stayed under 40 (a free foot also
+jumped 16-18 px as its lift began in the push-off), and the speed governor slowed 12 more
+corpus hops (x1.01-x1.15, drawn in 0.45-1.4 s) and the fast ones more (stress 181 x1.64 ->
+x1.85, its landing then 3.3 px short). The tuck is now planned under the limit: its lift
+grows only as fast as keeps the foot's climb within TUCK_SPEED_PX_S (none at take-off and
+touch-down), the free foot is held no higher than the landing can let down.
+
+Measured as the governor measures (runner.Run: the need is the literal plan's fastest
+joint over the 40 px a frame limit, with its margins): the same hop with its drawn top
+known (tucked) and not (Motion.top None: no tuck) on hats of tests/shapes.py hat_path, both
+ways, at three pen speeds.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+from synth_helpers import CHARACTER, SCENE
+
+from doodles.motion.simulate import perform
+from doodles.pipeline import analyze
+from tests.shapes import hat_path, mirror, stroke
+
+HATS = ((60, 40), (100, 60), (80, 60), (140, 50))     # (width, height) px
+SPEEDS = (300.0, 600.0, 900.0)                        # pen px/s
+STRETCH_SLACK = 0.03   # a hop slowed untucked may be slowed this share more tucked
+
+
+def _timing(shape, speed: float, way: str, tucked: bool):
+    points = stroke(hat_path(300, *shape), speed_px_s=speed)
+    if way == "left":
+        points = mirror(points)
+    motions = analyze([points], SCENE).motions
+    assert [m.kind for m in motions] == ["hop"] and motions[0].top is not None
+    if not tucked:
+        motions = [dataclasses.replace(motions[0], top=None)]
+    frames, timings = perform(motions, CHARACTER, SCENE, 60.0)
+    return timings[0]
+
+
+# a wide, low hat hopped backwards, drawn fast: the landing knee, the leg let down from
+# the tuck to straight at touch-down, still moves a little faster than untucked (the
+# governor's need 0.98 -> 1.09): left
+KNOWN_FAST = {((140, 50), 900.0, "left")}
+CASES = [pytest.param(shape, speed, way, marks=pytest.mark.xfail(
+             strict=True, reason="landing knee at touch-down, wide low hat backwards"))
+         if (shape, speed, way) in KNOWN_FAST else (shape, speed, way)
+         for shape in HATS for speed in SPEEDS for way in ("right", "left")]
+
+
+@pytest.mark.parametrize("shape,speed,way", CASES)
+def test_the_tuck_does_not_make_a_hop_too_fast(shape, speed, way):
+    """A hop the governor leaves at its drawn time untucked it leaves there tucked too;
+    one it slows anyway it slows at most STRETCH_SLACK more."""
+    tucked = _timing(shape, speed, way, True)
+    plain = _timing(shape, speed, way, False)
+    if plain.stretch == 1.0:
+        assert tucked.stretch == 1.0, (tucked.literal.need, plain.literal.need)
+    else:
+        assert tucked.stretch <= plain.stretch * (1.0 + STRETCH_SLACK), (
+            tucked.stretch, plain.stretch)
