@@ -64,3 +64,25 @@ def test_the_tuck_does_not_make_a_hop_too_fast(shape, speed, way):
     else:
         assert tucked.stretch <= plain.stretch * (1.0 + STRETCH_SLACK), (
             tucked.stretch, plain.stretch)
+
+
+# corpus hops the governor keeps at their drawn time untucked (main), which hat20's tuck
+# slowed x1.01-x1.15 (tests/corpus/tuning; the session and the hop's index)
+KEPT = (("073_hop_right_1.json", 0), ("077_hop_left_2.json", 0), ("180_hops_right_0.json", 0),
+        ("258_odd-zigzag_0.json", 2))
+
+
+@pytest.mark.parametrize("name,index", KEPT)
+def test_a_corpus_hop_drawn_at_a_body_s_speed_keeps_its_time_tucked(name, index):
+    from doodles.character.model import character_from_dict
+    from doodles.io.character import load_character
+    from doodles.io.session import load_session
+    from doodles.services.scene import scene_for
+
+    session = load_session(f"tests/corpus/tuning/{name}")
+    scene = scene_for(session.level, session.character)
+    character = character_from_dict(load_character(session.character), "default")
+    motions = analyze(session.strokes, scene).motions
+    assert motions[index].kind == "hop" and motions[index].top is not None
+    _, timings = perform(motions, character, scene, 60.0)
+    assert timings[index].stretch == 1.0, (timings[index].stretch, timings[index].literal.need)

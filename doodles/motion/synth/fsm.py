@@ -397,20 +397,23 @@ class ControllerRun:
                                      draft.targets)
         if wind and i < self.wind_up and draft.sites:
             draft.root = self._toward_travel(i, t, draft)
+        if draft.tucked and draft.tuck_root is not None:
+            # (before the landing's placements, which solve the body with the targets set)
+            self._tucked_follow(draft)
         if carry and self.touchdown is not None and i > self.touchdown[0] and draft.sites:
             # a step after the landing (a skip's onto the spike's end) rises out of it by
             # the step's end (else, the stepping foot planted, its hold on the hips let go
             # and they dropped 13 px in an instant: the skip slowed x1.5)
             rise = 1.0 - smoothstep(s) if self.uses(i, "swing_arc") is not None else 1.0
             draft.root = self._carried(t, draft, rise)
+            if draft.tucked and draft.tuck_root is not None:
+                self._tucked_follow(draft)      # (down with the hips, before the CoM's fit)
         if self.touchdown is not None and i > self.touchdown[0] and draft.sites:
             draft.root = self._com_at(self.landing_x(t), draft)
         if self._settle_x is not None and draft.sites:
             x0, x1 = self._settle_x
             w = smoothstep(t / max(self._settle_by, 1e-9))
             draft.root = self._com_at(x0 + (x1 - x0) * w, draft)
-        if draft.tucked and draft.tuck_root is not None:
-            self._tucked_follow(draft)
         # once, last, after whatever placed the hips: within reach of the planted feet
         keep_planted(self, draft)
         hold_low_feet(self, i, t, draft)
@@ -422,8 +425,9 @@ class ControllerRun:
 
     @staticmethod
     def _tucked_follow(draft: Draft) -> None:
-        """The feet the tuck lifted (behaviours.tuck) moved with the hips where they were
-        moved after it (the push-off's rise, the wind-up's weight kept toward the travel):
+        """The feet the tuck lifted (behaviours.tuck) moved with the hips where the push-off
+        moved them after it (its rise, the wind-up's weight kept toward the travel), or the
+        landing's fall carried on (_carried), before the CoM is fitted to its way:
         the tuck's target is the keyed foot lifted, and the keyed foot hangs from the hips.
         Held where the tuck put them, a free foot tucked in the push-off jumped by the
         push's lowering of the hips (16-18 px in a 240th of a second) the moment its lift
