@@ -55,5 +55,5 @@ states:
   - {name: FLOAT, keyframe: skip_float, backward: skip_back_float, fraction: 0.20, behaviours: [flight, tuck]}
   - {name: DESCENT, keyframe: hop_descent, backward: skip_back_descent, fraction: 0.20, until: contact,
      behaviours: [{flight: {lands_on: support, lands_at: first}}, tuck]}
-  - {name: LAND, keyframe: skip_land, backward: skip_back_land, fraction: 0.10, behaviours: [{plant_feet: {feet: support}}, tuck]}
+  - {name: LAND, keyframe: skip_land, backward: skip_back_land, fraction: 0.10, behaviours: [{plant_feet: {feet: support}}]}
   - {name: STEP, keyframe: stand, fraction: 0.28, behaviours: [support_leg, swing_arc, hips_over_feet]}
