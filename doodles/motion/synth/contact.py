@@ -36,6 +36,8 @@ HOLD_BAND_BACK_LEG = 0.03    # ... a step backwards' swing foot over this much (
                              # back under the body just clear of the ground: plans.
                              # BackArcPlan; held up to the wider band it rose in front of
                              # the hips, the knee thrown forwards: issue 16)
+HOLD_BAND_MIN_LEG = 0.005    # ... a foot kept lower than the band's top (highest_px) over
+                             # what it can rise, at least this much
 HOLD_SPIN_DEG = 20.0         # ... unless the body has turned this far (a flip's spin)
 HOLD_LAG_LEG = 0.15          # a held foot lags its keyed place by at most this share of the
                              # leg (a body leaving faster than its legs reach drags it)
@@ -46,6 +48,10 @@ RISE = 1.2 * HOLD_FROM_LEG / HOLD_LAG_LEG   # ... and, held, this many px per px
                              # it is dragged (a take-off) or over its place before it comes
                              # down onto it (a landing) (issue 16: foot skate)
 STRAIGHT_PX = 0.05           # a planted leg this close to its full reach is held straight
+MEET_ROUND = 8.0             # ... by hips going round its reach at most this many times as far
+                             # as the least move that brings the other foot within reach (the
+                             # legs at least 7 degrees apart: nearer parallel, the rings' crossing
+                             # runs away from the hips)
 FLIGHT_SWITCH = (0.25, 0.75)  # a flight's low feet are held at take-off, let go by the middle
                              # of these shares of the airborne time, held at the landing site
                              # again from its end
@@ -117,7 +123,7 @@ def touched_down(run: ControllerRun, pose: Pose) -> bool:
 
 
 def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
-                  sides: tuple[str, ...] = SIDES) -> None:
+                  sides: tuple[str, ...] = SIDES, highest_px: float | None = None) -> None:
     """A free foot near the ground stays over the place it left (or is about to land on):
     it moves along the ground only as it rises clear of it (issue 16: the foot-skate ratio,
     a foot below 5 cm moving faster than 0.5 m/s, is 0). Feet on a planned path (the
@@ -137,6 +143,8 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
         heel, toe = foot_points(run.skeleton, side, ankle, pitch, draft.spin)
         height = min(heel[1] - run.ground(heel[0]), toe[1] - run.ground(toe[0]))
         band = _hold_band(run, i, side)
+        if highest_px is not None:
+            band = min(band, max(highest_px / leg(side) - HOLD_FROM_LEG, HOLD_BAND_MIN_LEG))
         g = smoothstep((height - HOLD_FROM_LEG * leg(side)) / (band * leg(side)))
         # a turning body lets go (the leg IK bends the knee towards +x, not the body's front)
         turned = abs((draft.spin + 180.0) % 360.0 - 180.0)
@@ -195,14 +203,20 @@ def keep_planted(run: ControllerRun, draft: Draft) -> None:
     # a leg the hips were put at full reach of (a stiff walk's straight support leg) stays
     # straight: the hips go round its reach to where the other leg reaches too ...
     straight = [side for side in planted if side not in out and gap[side] > -STRAIGHT_PX]
+    least = hips_within_reach(run.skeleton, draft.root, planted, lower=False)
     if len(out) == 1 and len(straight) == 1:
         a, b = straight[0], out[0]
         met = rings_meet(draft.root, planted[a], reach[a], planted[b], reach[b])
-        if met is not None:
+        # ... unless that is far round: with the feet close together the rings cross
+        # along the line square to the one between them, and a toe's height of
+        # difference put the crossing 44 px to one side (a one-frame jump of the whole
+        # body, stress 223's stiff walk; the governor slowed it x25.9 to no avail)
+        if met is not None and math.dist(met, draft.root) <= (
+                MEET_ROUND * math.dist(least, draft.root) + 1e-6):
             draft.root = met
             return
     # ... else they move the least way that brings every planted foot within reach
-    draft.root = hips_within_reach(run.skeleton, draft.root, planted, lower=False)
+    draft.root = least
 
 
 def _hold_band(run: ControllerRun, i: int, side: str) -> float:
