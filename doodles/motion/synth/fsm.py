@@ -627,7 +627,13 @@ class ControllerRun:
 
     def _com_at(self, want: float, draft: Draft) -> tuple[float, float]:
         """The hips moved along the ground so that the solved body's CoM is at x `want`:
-        the keyframes pose the body, the legs (IK, feet planted) take up the difference."""
+        the keyframes pose the body, the legs (IK, feet planted) take up the difference.
+        A tucked foot (behaviours.tuck: the keyed foot lifted) moves with the hips as they
+        are fitted: left where the tuck put it, over the hips plant_feet had set (above
+        the landing foot), a hop's free foot stayed 30-36 px ahead of where it hangs from
+        the fitted hips, and jumped back there in an instant when the tuck ended with the
+        landing (heldout 200 #4: 33 px in a 4000th of a second; no slowing helps a jump,
+        so the governor slowed the hop to its x8 cap)."""
         assert draft.root is not None                # the behaviours placed the hips
         root = draft.root
         for _ in range(LANDING_FIT_STEPS):
@@ -636,6 +642,8 @@ class ControllerRun:
                 break
             root = clamp_reach(draft, (root[0] + miss, root[1]), draft.targets)
             draft.root = root
+            if draft.tucked and draft.tuck_root is not None:
+                self._tucked_follow(draft)
         return root
 
     def pose_at_tau(self, tau: float) -> tuple[Pose, Draft]:
