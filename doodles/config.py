@@ -133,6 +133,7 @@ class MotionParams:
     tiptoe_apex_max: float
     stomp_apex_min: float
     apex_band: float
+    top_band_px: float
     step_legs_angle_deg: float
     jump_threshold_leg_ratio: float
     jump_apex: str

@@ -160,6 +160,9 @@ motion:
   stomp_apex_min: 0.67            # apex in the last third: stomp; in between: walk
   apex_band: 0.05                  # the apex's x is the middle of the points this close to the top
                                   # (a fraction of the doodle's height): a flat top has no one highest pixel
+  top_band_px: 8.0                # the drawn top (a hat's bar: what a hop's feet clear, SPEC 5) is the
+                                  # points this close to the highest (a bar drawn by hand wobbles 3-8 px;
+                                  # bench/synthesis_check.py's `over` check: the same band)
   step_legs_angle_deg: 70.0       # max_step_length: heel distance with the legs at this angle (thesis 4.3.1)
   jump_threshold_leg_ratio: 0.75  # jump_threshold = this x leg length above the ground (thesis: "arbitrary")
   # --- motion synthesis ---

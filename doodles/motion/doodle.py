@@ -31,9 +31,9 @@ class Doodle:
     t0: float
     t1: float
     centre: tuple[float, float] = (0.0, 0.0)    # the middle of its drawn points' box (a loop's)
-    # the x extent of its drawn top (the points the apex's x is the middle of): a hat's bar,
-    # a box drawn as a square arc; a round arc's is a few px about its apex (SPEC 5: the
-    # apex is the height the feet clear, along all of the top the child drew)
+    # the x extent of its drawn top (the points within top_band_px of the highest): a hat's
+    # bar, a box drawn as a square arc; a round arc's is a few px about its apex (SPEC 5:
+    # the apex is the height the feet clear, along all of the top the child drew)
     top_x: tuple[float, float] = (0.0, 0.0)
 
 
@@ -70,13 +70,17 @@ def apex_place(doodles: Sequence[Doodle], scene: Scene) -> float:
 
 
 def doodle_of(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray,
-              apex_band: float, scene: Scene) -> Doodle:
+              apex_band: float, scene: Scene, top_band_px: float = 8.0) -> Doodle:
     """Ends, apex and times of a gesture, from the raw points.
 
     The apex is the point highest above the ground under it (on flat ground simply the
     highest; on a hill, not the uphill end); its x is the middle of the points within
     apex_band of the doodle's height from the top, so tremor on a flat top does not throw
-    it from one end of the top to the other.
+    it from one end of the top to the other. Its drawn top (top_x: what a hop's feet clear,
+    behaviours.tuck) is the points within top_band_px of the highest: within apex_band (a
+    share of the height, 3.4 px for a 68 px hat) a hand-drawn bar sloping by a few px had
+    its top end 30-70 px short of the bar's end, and past there the tuck let the feet down
+    through the rest of the bar (stress 237 #2: 29 px under it).
     """
     a, b = g.start, g.end
     seg_x, seg_y = xs[a:b + 1], ys[a:b + 1]
@@ -87,9 +91,10 @@ def doodle_of(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray,
     top = int(np.argmax(lift))
     height = max(float(lift[top] - lift.min()), 0.0)
     near = seg_x[lift >= lift[top] - max(1.0, apex_band * height)]
+    bar = seg_x[lift >= lift[top] - max(1.0, top_band_px)]
     centre = (0.5 * float(seg_x.min() + seg_x.max()), 0.5 * float(seg_y.min() + seg_y.max()))
     return Doodle(g, float(xs[a]), float(xs[b]), float(near.mean()), float(seg_y[top]),
-                  float(ts[a]), float(ts[b]), centre, (float(near.min()), float(near.max())))
+                  float(ts[a]), float(ts[b]), centre, (float(bar.min()), float(bar.max())))
 
 
 def stroke_arrays(stroke: Sequence[Sequence[float]]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

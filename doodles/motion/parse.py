@@ -101,11 +101,12 @@ def _doodle(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray, state: P
             known: dict[tuple[int, int], Doodle] | None) -> Doodle:
     """doodle_of, or the one read before for the same points (known)."""
     if known is None:
-        return doodle_of(g, xs, ys, ts, state.params.apex_band, state.scene)
+        return doodle_of(g, xs, ys, ts, state.params.apex_band, state.scene,
+                         state.params.top_band_px)
     doodle = known.get((g.start, g.end))
     if doodle is None:
         doodle = known[(g.start, g.end)] = doodle_of(g, xs, ys, ts, state.params.apex_band,
-                                                     state.scene)
+                                                     state.scene, state.params.top_band_px)
     return doodle if doodle.gesture == g else dataclasses.replace(doodle, gesture=g)
 
 
