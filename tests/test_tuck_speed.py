@@ -67,19 +67,26 @@ def test_the_tuck_does_not_make_a_hop_too_fast(shape, speed, way):
 
 
 # corpus hops the governor keeps at their drawn time untucked (main), which hat20's tuck
-# slowed x1.01-x1.15 (tests/corpus/tuning; the session and the hop's index)
-KEPT = (("073_hop_right_1.json", 0), ("077_hop_left_2.json", 0), ("180_hops_right_0.json", 0),
-        ("258_odd-zigzag_0.json", 2))
+# slowed x1.01-x1.15 (tests/corpus/tuning; the session and the hop's index), and slow
+# hops (drawn in 1.9-3.3 s) that hat21's tuck slowed to x5.1-x8: its free foot, tucked over
+# the hips plant_feet had put over the landing foot, stayed there as the landing moved the
+# hips 30-36 px back (the CoM on its way) and jumped to them as the tuck ended (33 px in an
+# instant; fsm._com_at): a jump no slowing shrinks (tests/corpus/<split>)
+KEPT = (("tuning", "073_hop_right_1.json", 0), ("tuning", "077_hop_left_2.json", 0),
+        ("tuning", "180_hops_right_0.json", 0), ("tuning", "258_odd-zigzag_0.json", 2),
+        ("stress", "073_hop_right_1.json", 0), ("stress", "180_hops_right_0.json", 0),
+        ("stress", "180_hops_right_0.json", 1), ("stress", "238_random-chain_right_16.json", 1),
+        ("heldout", "200_fig6.18-step-leap-flip-shuffle-hop_right_2.json", 4))
 
 
-@pytest.mark.parametrize("name,index", KEPT)
-def test_a_corpus_hop_drawn_at_a_body_s_speed_keeps_its_time_tucked(name, index):
+@pytest.mark.parametrize("split,name,index", KEPT)
+def test_a_corpus_hop_drawn_at_a_body_s_speed_keeps_its_time_tucked(split, name, index):
     from doodles.character.model import character_from_dict
     from doodles.io.character import load_character
     from doodles.io.session import load_session
     from doodles.services.scene import scene_for
 
-    session = load_session(f"tests/corpus/tuning/{name}")
+    session = load_session(f"tests/corpus/{split}/{name}")
     scene = scene_for(session.level, session.character)
     character = character_from_dict(load_character(session.character), "default")
     motions = analyze(session.strokes, scene).motions
