@@ -276,9 +276,7 @@ def tuck(ctx: Ctx, draft: Draft) -> None:
     it trailed through the bar behind the landing foot), no higher than the state after
     the flight lets down at TUCK_LET_DOWN_PX_S (_let_down_room: "tuck less when time is
     short"); that state, tucking too, lets it down from its lift at touch-down
-    (smoothstep), so the catch after it starts from the keyed foot. In the air the free
-    foot also goes from behind to beside the hopping one (_beside), and the landing keeps
-    it there as it lets it down (the catch goes on from there). Run after flight /
+    (smoothstep), so the catch after it starts from the keyed foot. Run after flight /
     plant_feet."""
     run, m = ctx.run, ctx.run.motion
     if m.top is None or draft.root is None:
@@ -303,7 +301,7 @@ def _tuck_rooms(ctx: Ctx, draft: Draft) -> dict[str, float]:
             continue
         if after:                          # down from its lift at touch-down, eased
             lift = run.tuck_lifts.get(side, 0.0)
-            if lift > 0.0 or run.tuck_shifts.get(side, 0.0) != 0.0:   # (or moved: _beside)
+            if lift > 0.0:
                 rooms[side] = lift * (1.0 - smoothstep(ctx.s))
             continue
         free = not run.entry_feet[first][side].planted
@@ -380,85 +378,37 @@ def _tuck_feet(ctx: Ctx, draft: Draft, rooms: dict[str, float], fl: Any) -> None
     def floor(x: float) -> float:
         return bar_y - TUCK_CORNER_SLOPE * max(x0 - x, x - x1, 0.0)
 
-    after = run.touchdown is not None and ctx.state > run.touchdown[0]
     mine: set[str] = set()
     for _ in range(TUCK_FITS):
         root = draft.root
         for side in mine:
             draft.targets.pop(side, None)
         targets = {}
-        beside: set[str] = set()      # held beside the planted foot: not moved with the hips
         for side, room in rooms.items():
             rel = draft.relative(f"ankle_{side}")
             ankle = (root[0] + float(rel[0]), root[1] + float(rel[1]))
-            shifted = after and side in run.tuck_shifts
-            planted = draft.targets.get(run.other(side))
-            if shifted and planted is not None and run.other(side) in draft.sites:
-                # the landing lets it down beside the foot that landed (_beside; where it
-                # hangs from the hips as the landing fits them, a leftwards hop's free foot
-                # went 20 px past the landing foot, and a short follow-through had not
-                # brought it back by the hop's end: its ankles 2.9 px off the hat's end)
-                ankle = (planted[0], ankle[1])
-                beside.add(side)
-            elif shifted:
-                ankle = (ankle[0] + run.tuck_shifts[side], ankle[1])
-            if fl is not None and side not in run.landing_sites:
-                ankle, shifted = _beside(ctx, draft, side, ankle, fl), True
-            target = _lifted(ctx, draft, side, ankle, room, floor)
-            if target is None and shifted:       # (not lifted: still where it was moved)
-                target = ankle
-            if target is not None:
-                targets[side] = target
+            heel, toe = foot_points(run.skeleton, side, ankle, _pitch(draft, side), draft.spin)
+            lift = min(max(floor(heel[0]) - heel[1], floor(toe[0]) - toe[1], 0.0), room)
+            if lift <= 0.0:
+                continue
+            hip = draft.relative("pelvis")
+            hx, hy = root[0] + float(hip[0]), root[1] + float(hip[1])
+            fold = TUCK_FOLD_LEG * run.skeleton.leg_length(side)
+            dx = ankle[0] - hx
+            top = hy - math.sqrt(max(fold * fold - dx * dx, 0.0))   # as high as it folds
+            targets[side] = (ankle[0], min(ankle[1] + lift, max(top, ankle[1])))
         draft.targets.update(targets)
         mine = draft.tucked = set(targets)
-        draft.beside = beside & mine
         draft.tuck_root = root
         if not targets or fl is None:
             return
         com = fl.com_at(ctx.t)
         solved = solve(draft).com
-        # up and down only: the free foot brought beside the hopping one (_beside) moves
-        # the CoM forward, and the hips moved back for it took the landing foot 3-5 px off
-        # its site (planned with the legs as keyed): it missed the touch-down, was caught
-        # late in the landing, and the hips then jumped 18 px (heldout 183 #1, x2.4). Along
-        # the ground the CoM is that much (a leg's share of the shift) ahead of its parabola
-        miss = (0.0, com[1] - float(solved[1]))
+        miss = (com[0] - float(solved[0]), com[1] - float(solved[1]))
         if abs(miss[0]) + abs(miss[1]) < 0.05:
             return
         draft.root = (root[0] + miss[0], root[1] + miss[1])
         draft.tuck_root = draft.root
-
-
-def _lifted(ctx: Ctx, draft: Draft, side: str, ankle: tuple[float, float], room: float,
-            floor: Callable[[float], float]) -> tuple[float, float] | None:
-    """The keyed ankle (here at `ankle`) lifted so the foot clears `floor`, by at most
-    `room`, and no higher than its leg folds (TUCK_FOLD_LEG from the hip); None: no lift."""
-    run = ctx.run
-    heel, toe = foot_points(run.skeleton, side, ankle, _pitch(draft, side), draft.spin)
-    lift = min(max(floor(heel[0]) - heel[1], floor(toe[0]) - toe[1], 0.0), room)
-    if lift <= 0.0:
-        return None
-    assert draft.root is not None
-    hip = draft.relative("pelvis")
-    hx, hy = draft.root[0] + float(hip[0]), draft.root[1] + float(hip[1])
-    fold = TUCK_FOLD_LEG * run.skeleton.leg_length(side)
-    dx = ankle[0] - hx
-    top = hy - math.sqrt(max(fold * fold - dx * dx, 0.0))   # as high as it folds
-    return ankle[0], min(ankle[1] + lift, max(top, ankle[1]))
-
-
-def _beside(ctx: Ctx, draft: Draft, side: str, ankle: tuple[float, float],
-            fl: Any) -> tuple[float, float]:
-    """A hop's free foot in the air, tucked, goes from where it is keyed (behind) to beside
-    the hopping foot over the flight (smoothstep of its time): kept where keyed, it trailed
-    a leg's length behind the body and went 8-68 px through the bar's last quarter as the
-    body came down onto its end, its leg folded as far as it goes (review 5 F4; stress 180
-    #0 62 px, heldout 076 68 px). (The landing brings it back as it lets it down.)"""
-    assert draft.root is not None
-    other = draft.relative(f"ankle_{ctx.run.other(side)}")
-    u = smoothstep((ctx.t - fl.t0) / max(fl.t1 - fl.t0, 1e-9))
-    x = ankle[0] + (draft.root[0] + float(other[0]) - ankle[0]) * u
-    return x, ankle[1]
 
 
 @behaviour("spin")

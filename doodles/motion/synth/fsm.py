@@ -122,8 +122,6 @@ class ControllerRun:
         # the feet in the air at touch-down that behaviours.tuck held up, and by how much
         # (px above the keyed foot): the state after lets them down from there
         self.tuck_lifts: dict[str, float] = {}
-        # ... and how far along the ground (px from the keyed foot: behaviours._shifted)
-        self.tuck_shifts: dict[str, float] = {}
         self.state = 0                      # the state of the pose last asked for
         self.last_feet = body.feet
         self.end_body: Body | None = None
@@ -320,8 +318,6 @@ class ControllerRun:
                 if not feet[side].planted and side in draft.targets:
                     keyed = draft.root[1] + float(draft.relative(f"ankle_{side}")[1])
                     self.tuck_lifts[side] = max(draft.targets[side][1] - keyed, 0.0)
-                    self.tuck_shifts[side] = (draft.targets[side][0] - draft.root[0]
-                                              - float(draft.relative(f"ankle_{side}")[0]))
             self._absorb = self._absorb_of(t)
         if i + 1 < len(self.kfs):
             if t < self.bounds[i][1] - 1e-9:            # ended early on its event: the
@@ -448,8 +444,8 @@ class ControllerRun:
         if abs(dx) + abs(dy) < 1e-9:
             return
         for side in draft.tucked:
-            x, y = draft.targets[side]    # (one held beside a planted foot stays beside it)
-            draft.targets[side] = (x + (0.0 if side in draft.beside else dx), y + dy)
+            x, y = draft.targets[side]
+            draft.targets[side] = (x + dx, y + dy)
         draft.tuck_root = draft.root
 
     def _toward_travel(self, i: int, t: float, draft: Draft) -> tuple[float, float]:
@@ -644,10 +640,7 @@ class ControllerRun:
             miss = want - float(solve(draft).com[0])
             if abs(miss) < LANDING_FIT_PX:
                 break
-            # (the feet it holds within reach: a tucked one goes with the hips, and held
-            # to its target it lowered them, 15-18 px in an instant once out of reach)
-            held = {s: v for s, v in draft.targets.items() if s not in draft.tucked}
-            root = clamp_reach(draft, (root[0] + miss, root[1]), held)
+            root = clamp_reach(draft, (root[0] + miss, root[1]), draft.targets)
             draft.root = root
             if draft.tucked and draft.tuck_root is not None:
                 self._tucked_follow(draft)

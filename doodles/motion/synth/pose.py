@@ -60,7 +60,6 @@ class Draft:
     held: set[str] = field(default_factory=set)     # free feet contact.hold_low_feet has seen
     tucked: set[str] = field(default_factory=set)   # feet behaviours.tuck lifted this frame
     tuck_root: tuple[float, float] | None = None    # ... the root their targets were set for
-    beside: set[str] = field(default_factory=set)   # ... of them, held beside a planted foot
     carry_held_px: float = 0.0      # how much of a landing's carried fall free feet held back
     _rel: np.ndarray | None = None
 
