@@ -101,11 +101,12 @@ def _doodle(g: Gesture, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray, state: P
             known: dict[tuple[int, int], Doodle] | None) -> Doodle:
     """doodle_of, or the one read before for the same points (known)."""
     if known is None:
-        return doodle_of(g, xs, ys, ts, state.params.apex_band, state.scene)
+        return doodle_of(g, xs, ys, ts, state.params.apex_band, state.scene,
+                         state.params.top_band_px)
     doodle = known.get((g.start, g.end))
     if doodle is None:
         doodle = known[(g.start, g.end)] = doodle_of(g, xs, ys, ts, state.params.apex_band,
-                                                     state.scene)
+                                                     state.scene, state.params.top_band_px)
     return doodle if doodle.gesture == g else dataclasses.replace(doodle, gesture=g)
 
 
@@ -132,4 +133,5 @@ def make_motion(kind: str, doodles: Sequence[Doodle], scene: Scene,
                   end=(last.x1, scene.ground_at(last.x1)), apex=(apex_x, apex_y),
                   direction=travel, gestures=tuple(d.gesture for d in doodles),
                   stroke=first.gesture.stroke,
-                  parts=tuple((d.gesture.kind, d.x0, d.x1) for d in doodles), centre=centre)
+                  parts=tuple((d.gesture.kind, d.x0, d.x1) for d in doodles), centre=centre,
+                  top=top.top_x)

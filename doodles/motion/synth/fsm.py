@@ -101,6 +101,7 @@ class ControllerRun:
         self.fractions = planning.state_fractions(self, need)
         self.whole_spin = whole_spin or planning.spin_outruns_drawing(self, need)
         self.bounds = planning.schedule(self, 0, 0.0)
+        self.first_bounds = list(self.bounds)          # (as first planned: behaviours.tuck)
         # what each state starts from (filled in as planning reaches it)
         self.entry_keys: list[np.ndarray | None] = [body.pose.key] + [None] * (count - 1)
         self.entry_feet = [copy.deepcopy(body.feet)] + [None] * (count - 1)
@@ -118,6 +119,9 @@ class ControllerRun:
         self.landing_sites: dict[str, float] = {}
         # after the flight touches down: (its state, when, the CoM's x then, where it rests)
         self.touchdown: tuple[int, float, float, float] | None = None
+        # the feet in the air at touch-down that behaviours.tuck held up, and by how much
+        # (px above the keyed foot): the state after lets them down from there
+        self.tuck_lifts: dict[str, float] = {}
         self.state = 0                      # the state of the pose last asked for
         self.last_feet = body.feet
         self.end_body: Body | None = None
@@ -309,6 +313,11 @@ class ControllerRun:
                 sites.append(self.motion.end[0])    # a step after it: to between the feet
             rest = sum(sites) / len(sites) + planning.end_offset(self, sides)
             self.touchdown = (i, t, float(pose.com[0]), rest)
+            assert draft.root is not None
+            for side in draft.tucked:
+                if not feet[side].planted and side in draft.targets:
+                    keyed = draft.root[1] + float(draft.relative(f"ankle_{side}")[1])
+                    self.tuck_lifts[side] = max(draft.targets[side][1] - keyed, 0.0)
             self._absorb = self._absorb_of(t)
         if i + 1 < len(self.kfs):
             if t < self.bounds[i][1] - 1e-9:            # ended early on its event: the
@@ -316,9 +325,24 @@ class ControllerRun:
             # the next state starts from this one's keyed legs, not from the fall carried
             # on below them (which goes on over it, _carried: else counted twice)
             self.entry_keys[i + 1] = (self.evaluate(i, t, carry=False)[0].key
-                                      if self._carrying(i, t) else pose.key)
+                                      if self._carrying(i, t) else self._untucked(i, pose, draft))
             self.entry_feet[i + 1] = feet
             self.hold_roots[i + 1] = pose.root
+
+    def _untucked(self, i: int, pose: Pose, draft: Draft) -> np.ndarray:
+        """The key the state after state i starts from: the pose it ended in, but between two
+        states that tuck the legs the tuck lifted as keyed (the tuck lifts them again, by as
+        much, so nothing pops): the flight was planned, its feet at the apex at the top,
+        with the keys as keyed (planning.key_at), and a leg tucked at the end of ASCENT
+        carried into DESCENT's keys put the feet 3-4 px above the apex at the top; a free
+        foot tucked in the push-off was lifted twice as the flight began (20 px at once)."""
+        if self.uses(i, "tuck") is None or self.uses(i + 1, "tuck") is None:
+            return pose.key
+        key = pose.key.copy()
+        for side in draft.tucked:
+            for link in (LINK[f"thigh_{side}"], LINK[f"shin_{side}"]):
+                key[link] = draft.key[link]
+        return key
 
     # --- posing ---------------------------------------------------------------------------
     def spin_at(self, t: float) -> float:
@@ -380,12 +404,17 @@ class ControllerRun:
                                      draft.targets)
         if wind and i < self.wind_up and draft.sites:
             draft.root = self._toward_travel(i, t, draft)
+        if draft.tucked and draft.tuck_root is not None:
+            # (before the landing's placements, which solve the body with the targets set)
+            self._tucked_follow(draft)
         if carry and self.touchdown is not None and i > self.touchdown[0] and draft.sites:
             # a step after the landing (a skip's onto the spike's end) rises out of it by
             # the step's end (else, the stepping foot planted, its hold on the hips let go
             # and they dropped 13 px in an instant: the skip slowed x1.5)
             rise = 1.0 - smoothstep(s) if self.uses(i, "swing_arc") is not None else 1.0
             draft.root = self._carried(i, t, draft, rise)
+            if draft.tucked and draft.tuck_root is not None:
+                self._tucked_follow(draft)      # (down with the hips, before the CoM's fit)
         if self.touchdown is not None and i > self.touchdown[0] and draft.sites:
             draft.root = self._com_at(self.landing_x(t), draft)
         if self._settle_x is not None and draft.sites:
@@ -400,6 +429,24 @@ class ControllerRun:
         if free:                              # feet in the air: never through the floor
             pose = clear_floor(self, draft, pose, free)
         return clear_arms(self, pose), draft
+
+    @staticmethod
+    def _tucked_follow(draft: Draft) -> None:
+        """The feet the tuck lifted (behaviours.tuck) moved with the hips where the push-off
+        moved them after it (its rise, the wind-up's weight kept toward the travel), or the
+        landing's fall carried on (_carried), before the CoM is fitted to its way:
+        the tuck's target is the keyed foot lifted, and the keyed foot hangs from the hips.
+        Held where the tuck put them, a free foot tucked in the push-off jumped by the
+        push's lowering of the hips (16-18 px in a 240th of a second) the moment its lift
+        began, and the governor slowed the hop for it (tuning 073, 180, 181: x1.02-1.10)."""
+        assert draft.root is not None and draft.tuck_root is not None
+        dx, dy = draft.root[0] - draft.tuck_root[0], draft.root[1] - draft.tuck_root[1]
+        if abs(dx) + abs(dy) < 1e-9:
+            return
+        for side in draft.tucked:
+            x, y = draft.targets[side]
+            draft.targets[side] = (x + dx, y + dy)
+        draft.tuck_root = draft.root
 
     def _toward_travel(self, i: int, t: float, draft: Draft) -> tuple[float, float]:
         """The hips of a wind-up (a state before the flight) moved so that the body's
@@ -580,7 +627,13 @@ class ControllerRun:
 
     def _com_at(self, want: float, draft: Draft) -> tuple[float, float]:
         """The hips moved along the ground so that the solved body's CoM is at x `want`:
-        the keyframes pose the body, the legs (IK, feet planted) take up the difference."""
+        the keyframes pose the body, the legs (IK, feet planted) take up the difference.
+        A tucked foot (behaviours.tuck: the keyed foot lifted) moves with the hips as they
+        are fitted: left where the tuck put it, over the hips plant_feet had set (above
+        the landing foot), a hop's free foot stayed 30-36 px ahead of where it hangs from
+        the fitted hips, and jumped back there in an instant when the tuck ended with the
+        landing (heldout 200 #4: 33 px in a 4000th of a second; no slowing helps a jump,
+        so the governor slowed the hop to its x8 cap)."""
         assert draft.root is not None                # the behaviours placed the hips
         root = draft.root
         for _ in range(LANDING_FIT_STEPS):
@@ -589,6 +642,8 @@ class ControllerRun:
                 break
             root = clamp_reach(draft, (root[0] + miss, root[1]), draft.targets)
             draft.root = root
+            if draft.tucked and draft.tuck_root is not None:
+                self._tucked_follow(draft)
         return root
 
     def pose_at_tau(self, tau: float) -> tuple[Pose, Draft]:
