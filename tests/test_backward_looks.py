@@ -155,10 +155,12 @@ def test_a_stiff_walk_swings_a_straight_leg(direction):
 
 def test_a_cartwheel_turns_the_way_it_travels():
     """The wheel turns towards the travel: clockwise on screen rightwards (the head goes
-    right and down), anticlockwise leftwards, so the hands go down on the side it goes to."""
+    right and down), anticlockwise leftwards, so the hands go down on the side it goes to.
+    (The turn is WHEEL, up to upside down over the hands, and OVER, down onto the feet:
+    the cartwheel goes over on its hands, synth/wheel.py.)"""
     for (x0, x1), sign in (((300, 460), 1.0), ((700, 540), -1.0)):
         frames = [f for f in run([motion("cartwheel", x0, x1, 120, 1.2, 1)])
-                  if f.motion_index == 0 and f.state == "WHEEL"]
+                  if f.motion_index == 0 and f.state in ("WHEEL", "OVER")]
         leans = [_lean_deg(f) for f in frames]
         turned = sum((b - a + 180.0) % 360.0 - 180.0 for a, b in zip(leans, leans[1:]))
         assert sign * turned > 180.0, (x0, x1, turned)

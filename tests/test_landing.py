@@ -42,9 +42,10 @@ STROKES = {              # drawn rightwards; each is mirrored for leftwards
     "up-loop": stroke(loop_path(300, 1, 80, 200, down=False)),
     "down-loop": stroke(loop_path(300, 1, 75, 200, down=True)),
     "skip": stroke(hat_path(300, 70, 50), spike_path(370, 80, 45)),
-    "cartwheel": stroke(loop_path(300, 1, 25, 40, down=False), hat_path(340, 120, 120)),
 }
-AIRBORNE = ("jump", "leap", "hop", "jump-stomp", "front-flip", "back-flip", "skip", "cartwheel")
+# (the cartwheel does not fly: it goes over on its hands and steps down off them, one foot
+# then the other, synth/wheel.py; tests/test_cartwheel_hands.py)
+AIRBORNE = ("jump", "leap", "hop", "jump-stomp", "front-flip", "back-flip", "skip")
 
 
 TOUCHDOWN = touchdown_states()    # kind -> the state its flight touches down into

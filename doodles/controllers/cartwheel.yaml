@@ -1,24 +1,23 @@
-# cartwheel: a little loop, then a tall hat: arms up, over like a wheel with the arms and
-# legs spread wide (a star), one turn per loop drawn, and down on both feet where the hat
-# ends. Made of data only (doodles/controllers/README.md, "Adding a motion"): the flips'
-# states and behaviours with poses of its own; the hat's top is how high it goes.
+# cartwheel: a little loop, then a tall hat: arms up, hand, hand on the ground, over them
+# with the legs spread, then foot, foot, about where the hat ends. One turn (a loop drawn
+# twice still turns once: left to do). The hat's top is how high the feet go as they pass
+# over, within reach of a body standing on its straight arms (the `wheel` behaviour,
+# doodles/motion/synth/wheel.py: the legs spread as wide as puts them there).
 motion: cartwheel
 priority: 150
 trigger:                     # a big loop stays a flip, a little hat a hop
   pattern: [up-loop, hat]
   when: [{step-sized: [1]}, {jump-sized: [2]}]
-tags: [airborne, flip]
+tags: [airborne, flip]        # (both feet leave the ground; it turns over)
 sound: whoosh
 sample:
   parts:
     - {gesture: up-loop, from: 200, width: 40, radius: 28}
-    - {gesture: hat, corners: [[242, 620], [252, 500], [352, 500], [362, 620]]}
+    - {gesture: hat, corners: [[242, 620], [252, 410], [352, 410], [362, 620]]}   # how high
+                              # the feet go over the hands (210 px: within a body's reach)
   moves: [[cartwheel, 1, 2]]
-params:
-  spin: travel                # the wheel turns the way the character travels: clockwise on
-                              # screen rightwards, anticlockwise leftwards (hands down on the
-                              # side it goes to; it turned clockwise both ways before)
-  apex_margin_px: 8
+params:                      # (the wheel turns the way it travels, clockwise on screen
+                             # rightwards: synth/wheel.py, as `spin: travel` turned the star)
   catch_lift_px: 10
   catch_by: 0.6
 keyframes:
@@ -30,18 +29,26 @@ keyframes:
   cart_back_reach: {base: cart_reach, pelvis: -12, belly: -6, chest: -6, head: 12,
                     thigh_l: 55, thigh_r: 55, shin_l: 100, shin_r: 100}
   cart_back_push: {base: cart_push, pelvis: -14, head: 8}
-  cart_star: {pelvis: 0, upper_arm_l: 150, upper_arm_r: 210, lower_arm_l: 0, lower_arm_r: 0,
-              thigh_l: 50, thigh_r: -50, shin_l: 0, shin_r: 0, heel_l: 10, heel_r: 10}
-  cart_open: {pelvis: 6, upper_arm_l: 140, upper_arm_r: 140, lower_arm_l: 10, lower_arm_r: 10,
-              thigh_l: 25, thigh_r: 25, shin_l: 30, shin_r: 30}
-# The wheel turns from the take-off (RISE spins, and has 0.14 of the move, from REACH and
-# PUSH; issue 16's speed review: turning only once the star had opened, its foot went
-# round at 87 px a frame, a cartwheel drawn in 0.5 s played x3.3, in 1 s x1.66)
+  # the wheel's top (upside down over the hands, as WHEEL ends): the arms overhead, the
+  # legs spread; how far apart is planned from the drawn height (synth/wheel.py)
+  cart_star: {pelvis: 0, upper_arm_l: 160, upper_arm_r: 200, lower_arm_l: 0, lower_arm_r: 0,
+              thigh_l: 45, thigh_r: -45, shin_l: 0, shin_r: 0, heel_l: 0, heel_r: 0}
+  # coming up onto the feet (as OVER ends): the legs closing to a stance, arms still up
+  cart_over: {pelvis: 0, upper_arm_l: 165, upper_arm_r: 195, lower_arm_l: 5, lower_arm_r: 5,
+              thigh_l: 18, thigh_r: -18, shin_l: 4, shin_r: 4, heel_l: 0, heel_r: 0}
+  cart_land: {base: stand, upper_arm_l: 110, upper_arm_r: 110, lower_arm_l: 15,
+              lower_arm_r: 15, thigh_l: 12, thigh_r: -12, shin_l: 8, shin_r: 8}
+# Hand, hand, foot, foot (issue 16, fifth outside review F3: it turned a star in the air
+# above the hat, no hand lower than 62 px): WHEEL and OVER run the `wheel` behaviour, one
+# turn over the hands, upside down as WHEEL ends; the feet come down about the doodle's
+# end, apart (the recovery steps them together); the hat's top is how high the feet go as
+# they pass over, within reach of a body on its hands (synth/wheel.py says how). The
+# turn has 0.72 of the time (its pace within follows its fastest joint): drawn in 1 s it
+# plays in 1 s, nothing over 36 px a frame.
 states:
-  - {name: REACH, keyframe: cart_reach, backward: cart_back_reach, fraction: 0.12, behaviours: [plant_feet]}
-  - {name: PUSH, keyframe: cart_push, backward: cart_back_push, fraction: 0.08, behaviours: [plant_feet]}
-  - {name: RISE, keyframe: cart_star, fraction: 0.14, behaviours: [spin, flight]}
-  - {name: WHEEL, keyframe: cart_star, fraction: 0.34, until: loops, behaviours: [spin, flight]}
-  - {name: OPEN, keyframe: cart_open, fraction: 0.10, until: contact, behaviours: [spin, flight]}
-  - {name: LANDING, keyframe: flip_landing, backward: flip_back_landing, fraction: 0.12, behaviours: [plant_feet]}
-  - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.10, behaviours: [plant_feet]}
+  - {name: REACH, keyframe: cart_reach, backward: cart_back_reach, fraction: 0.07, behaviours: [plant_feet]}
+  - {name: PUSH, keyframe: cart_push, backward: cart_back_push, fraction: 0.05, behaviours: [plant_feet]}
+  - {name: WHEEL, keyframe: cart_star, fraction: 0.36, behaviours: [wheel]}
+  - {name: OVER, keyframe: cart_over, fraction: 0.36, behaviours: [wheel]}
+  - {name: LANDING, keyframe: cart_land, fraction: 0.08, behaviours: [plant_feet]}
+  - {name: FOLLOWTHROUGH, keyframe: stand, fraction: 0.08, behaviours: [plant_feet]}

@@ -25,6 +25,7 @@ from doodles.motion.synth.interp import keyed_between, smoothstep
 from doodles.motion.synth.planning import BACK_THIGH_DEG
 from doodles.motion.synth.plans import BackArcPlan
 from doodles.motion.synth.pose import Draft, foot_points
+from doodles.motion.synth.wheel import pose_wheel
 
 LEAVE_UP = 0.3              # a foot leaving the ground rises over this share of the state ...
 LEAVE_LIFT = 0.12            # ... this share of the leg above where the keyframe puts it (a
@@ -243,6 +244,13 @@ def flight(ctx: Ctx, draft: Draft) -> None:
 def spin(ctx: Ctx, draft: Draft) -> None:
     """Turn the whole body: loops x 360 degrees at one turn per spin time (thesis A.2)."""
     draft.spin = ctx.run.spin_at(ctx.t)
+
+
+@behaviour("wheel")
+def wheel(ctx: Ctx, draft: Draft) -> None:
+    """A cartwheel over the hands: hand, hand, foot, foot (synth/wheel.py); the turn, the
+    hips on the supports, the planted hands and feet on their places."""
+    pose_wheel(ctx.run, ctx.run.wheel, ctx.t, draft)
 
 
 @behaviour("support_leg")

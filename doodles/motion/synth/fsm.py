@@ -44,6 +44,7 @@ from doodles.motion.synth.keyframes import mirrored
 from doodles.motion.synth.plans import ArcPlan, SpinPlan
 from doodles.motion.synth.pose import Draft, Pose, solve
 from doodles.motion.synth.registry import ControllerSpec
+from doodles.motion.synth.wheel import WheelPlan, plan_wheel
 from doodles.motion.types import Motion
 
 MIN_DURATION_S = 1e-3        # a motion drawn in no time still takes this long
@@ -108,12 +109,15 @@ class ControllerRun:
         self.next_keys: list[np.ndarray | None] = [None] * count   # each one's Catmull p3
         self.event_at: list[float | None] = [None] * count
         self.start_root = body.pose.root
-        # the wind-up: the states before the first flight (none in a motion that never flies)
-        self.wind_up = next((j for j in range(count) if self.uses(j, "flight") is not None), 0)
+        # the wind-up: the states before the first flight, or a cartwheel's turn over its
+        # hands (none in a motion that never leaves its feet)
+        self.wind_up = next((j for j in range(count) if self.uses(j, "flight") is not None
+                             or self.uses(j, "wheel") is not None), 0)
         self._wind_grids: dict[int, tuple[list[float], np.ndarray]] = {}
         self.flight: FlightPlan | None = None     # plans, made on entering a state
         self.arc: ArcPlan | None = None
         self.spin: SpinPlan | None = None
+        self.wheel: WheelPlan | None = None       # a cartwheel over its hands (wheel.py)
         self.flight_state: int | None = None            # ... the flight's, on entering this
         self.landing_sites: dict[str, float] = {}
         # after the flight touches down: (its state, when, the CoM's x then, where it rests)
@@ -211,6 +215,8 @@ class ControllerRun:
         self._ends = self.ends
 
     def _enter(self, i: int, pose: Pose) -> Generator[None, None, None]:
+        if self.uses(i, "wheel") is not None and self.wheel is None:
+            self.wheel = plan_wheel(self, i, pose)      # (its keys' spread, before rule 1)
         planning.limit_keys(self, i, pose)
         if self.uses(i, "flight") is not None and self.flight is None:
             self.flight, self.landing_sites = planning.plan_landing(self, i, pose)
@@ -222,7 +228,8 @@ class ControllerRun:
         self.next_keys[i] = self.kfs[(i + 1) % len(self.kfs)]   # as it is while i plays
         if i == len(self.kfs) - 1 and self.param("end_still", 0.0):
             self.next_keys[i] = self.entry_keys[i]   # Catmull-Rom: arrives with no speed
-        if i + 1 == self.wind_up and i > 0 and not self._spins(i + 1):
+        if (i + 1 == self.wind_up and i > 0 and self.uses(i + 1, "wheel") is None
+                and not self._spins(i + 1)):
             yield from self._plan_push(i)
         if i < self.wind_up:                 # a wind-up: where its CoM goes, unheld
             yield from self._wind_grid_steps(i)
