@@ -727,35 +727,45 @@ def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -
             _set_limb(draft, limb, side, (float(swung[0]), float(swung[1])))
             # off the ground but near it: over its place, not along the ground (the
             # place it left or goes down on, whichever is nearer in the turn)
-            places = [(min(abs(turn - tm[1]), abs(turn - tm[2])), at)
+            places = [(min(abs(turn - tm[1]), abs(turn - tm[2])), r, at)
                       for r, (sd, at) in (plan.hands if limb == "arm" else plan.feet).items()
                       for tm in (plan.timing[r],) if sd == side]
-            away, at = min(places, key=lambda p: p[0])
+            away, role, at = min(places, key=lambda p: p[0])
             if limb == "leg":
-                _foot_clear(run, draft, side, at, away)
+                _foot_clear(run, draft, side, at, plan.pitch[role], away)
             else:
                 _hand_clear(run, draft, side, shoulder, at)
 
 
 def _foot_clear(run: ControllerRun, draft: Draft, side: str, at: tuple[float, float],
-                away: float) -> None:
+                pitch_at: float, away: float) -> None:
     """A foot off the ground goes up and down over its place, not along the ground (the
     foot-skate rule: bench/synthesis_check.py): within SETTLE_DEG of the turn of leaving
-    or going down its ankle is drawn over its place (all the way as it leaves or lands),
-    and its lower point is above the 5 cm band once it is CLEAR_OFF_PX off its place, and
-    CLEAR_SLOPE px higher for each px more, up to CLEAR_LEG of the leg; the leg reaches
-    (two-link IK, its knee forwards as on its place) for the point so placed. (Swinging
-    as the body turned, a foot left and landed 2-5 px a frame along the ground: 2
-    skating frames a cartwheel.)"""
+    or going down its lower point (toe or heel, as low now) is drawn over where that
+    point is on its place (all the way as it leaves or lands: it peels off about its toe,
+    or its heel, as a real foot does), and it is above the 5 cm band once it is
+    CLEAR_OFF_PX off there, and CLEAR_SLOPE px higher for each px more, up to CLEAR_LEG
+    of the leg; the leg reaches (two-link IK, its knee forwards as on its place) for the
+    ankle so placed. (Swinging as the body turned, a foot left and landed 2-5 px a frame
+    along the ground: 2 skating frames a cartwheel; its ankle held over its place, the
+    foot pitching about it as it left slid its toe 0.8 px a frame along the ground as it
+    rose 1.6, wheel21, the bobble character: 0.64 m/s.)"""
     assert draft.root is not None
     rel = draft.relative(f"ankle_{side}")
     swung = (draft.root[0] + float(rel[0]), draft.root[1] + float(rel[1]))
     w = 1.0 - smoothstep(away / SETTLE_DEG)
-    ankle = (swung[0] + (at[0] - swung[0]) * w, swung[1])
-    pitch = float(draft.key[LINK[f"heel_{side}"]])
+    pitch, leg = float(draft.key[LINK[f"heel_{side}"]]), draft.skeleton.leg_length(side)
+    heel, toe = foot_points(draft.skeleton, side, swung, pitch, draft.spin)
+    heel0, toe0 = foot_points(draft.skeleton, side, at, pitch_at)
+    # which point is held: the lower one, blended over the 5 cm band's height (level,
+    # both are: on the ground each is over its own place at once)
+    toe_w = smoothstep(0.5 + (heel[1] - toe[1]) / (2.0 * CLEAR_BAND_LEG * leg))
+    low_x = heel[0] + (toe[0] - heel[0]) * toe_w            # the held point, swung ...
+    low_at = heel0[0] + (toe0[0] - heel0[0]) * toe_w        # ... and on its place
+    ankle = (swung[0] + (low_at - low_x) * w, swung[1])
     heel, toe = foot_points(draft.skeleton, side, ankle, pitch, draft.spin)
     low = min(heel[1] - run.ground(heel[0]), toe[1] - run.ground(toe[0]))
-    off, leg = abs(ankle[0] - at[0]), draft.skeleton.leg_length(side)
+    off = abs(low_x + ankle[0] - swung[0] - low_at)
     need = min(CLEAR_SLOPE * off + CLEAR_BAND_LEG * leg * smoothstep(off / CLEAR_OFF_PX),
                CLEAR_LEG * leg)
     target = (ankle[0], ankle[1] + max(need - low, 0.0))
