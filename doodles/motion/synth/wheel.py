@@ -43,6 +43,7 @@ import numpy as np
 from doodles.character.skeleton import LINK
 from doodles.motion.synth.body import SIDES
 from doodles.motion.synth.contact import ARM_CLEAR_PX
+from doodles.motion.synth.governor import STEP_FPS, TARGET_STEP_PX
 from doodles.motion.synth.ik import leg_reach, planted_ankle, two_link_ik
 from doodles.motion.synth.interp import smoothstep
 from doodles.motion.synth.pose import Draft, Pose, foot_points, keyed_absolute, solve
@@ -96,6 +97,11 @@ CLEAR_OFF_PX = 0.2           # this far off its place (it would skate, low, goin
 CLOCK_DEG = np.arange(0.0, 361.0, 3.0)  # the turn's pace is measured this often (deg)
 CLOCK_SMOOTH_DEG = 8        # the turn's pace (_timed) smoothed over this either side,
 CLOCK_FLOOR = 0.3            # ... and no faster than this share of its mean slowness
+TOP_LINGER = 1.0             # upside down up to this much more time a degree (_lingered)
+TOP_LINGER_DEG = 45.0        # ... tapering off over this either side of the top
+LINGER_SPEED_SHARE = 0.8     # ... while its fastest joint stays under this share of the limit
+                             # (as sampled each 3 degrees: a foot's pop off the ground is
+                             # faster between; at the whole limit, x1.0 drawn in 2.4 s at 39.9)
 DESCENT_DEG = 50.0           # the leading foot comes down from the top over this at least
 RELEASE_DEG = 20.0           # a foot leaving lets the hips go over this much of the turn
 SWING_RATE_CAP = 1.0         # a swing ends no faster than this times its mean rate
@@ -359,7 +365,7 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
         plan = replace(plan, path=(xs, plan.path[1]))
         plan = replace(plan, timing=_timing(run, plan))
         plan = replace(plan, swings=_swings(run, plan))
-    return replace(plan, clock=_timed(_sampled(run, plan, CLOCK_DEG)[0]))
+    return replace(plan, clock=_timed(_sampled(run, plan, CLOCK_DEG)[0], plan.t1 - plan.t0))
 
 
 def _sampled(run: ControllerRun, plan: WheelPlan, turns: np.ndarray
@@ -375,20 +381,60 @@ def _sampled(run: ControllerRun, plan: WheelPlan, turns: np.ndarray
     return np.array(joints), np.array(coms)
 
 
-def _timed(joints: np.ndarray) -> np.ndarray:
+def _timed(joints: np.ndarray, duration_s: float) -> np.ndarray:
     """The share of the wheel's time by each degree of its turn: in proportion to how far
     the fastest joint moves over that degree (smoothed over CLOCK_SMOOTH_DEG, and no less
     than CLOCK_FLOOR of its mean), so that nothing is faster than it needs to be anywhere
-    round (issue 3's 40 px a frame). At an even rate, a foot coming down off the hands
-    or leaving the ground for the far side swept 45-50 px a frame while the trunk turned
-    slowly: drawn in 1 s it played x1.35 (the governor slowing the whole move)."""
-    step = (np.hypot(*(joints[1:] - joints[:-1]).transpose(2, 0, 1)).max(axis=1)
-            / np.diff(CLOCK_DEG))
-    step = np.interp(PATH_DEG, 0.5 * (CLOCK_DEG[1:] + CLOCK_DEG[:-1]), step)  # px a degree
-    step = _smoothed(step, CLOCK_SMOOTH_DEG)
+    round (issue 3's 40 px a frame), then lingering upside down as long as that leaves
+    every joint under the speed limit (_lingered). At an even rate, a foot coming down
+    off the hands or leaving the ground for the far side swept 45-50 px a frame while the
+    trunk turned slowly: drawn in 1 s it played x1.35 (the governor slowing the whole
+    move)."""
+    moved = (np.hypot(*(joints[1:] - joints[:-1]).transpose(2, 0, 1)).max(axis=1)
+             / np.diff(CLOCK_DEG))
+    mids = 0.5 * (CLOCK_DEG[1:] + CLOCK_DEG[:-1])
+    step = np.interp(PATH_DEG, mids, moved)                      # px a degree
+    # smoothed, but no faster than the fastest joint's own pace anywhere (smoothed alone,
+    # a foot's kick off the ground went by at 39.4-39.5 px a frame drawn in 1 s: x1.01)
+    step = np.maximum(_smoothed(step, CLOCK_SMOOTH_DEG), step)
     step = np.maximum(step, CLOCK_FLOOR * float(step.mean()))
-    clock = np.concatenate([[0.0], np.cumsum(0.5 * (step[1:] + step[:-1]))])
+    return _lingered(step, np.interp(PATH_DEG, mids, moved), duration_s)
+
+
+def _clock(slowness: np.ndarray) -> np.ndarray:
+    clock = np.concatenate([[0.0], np.cumsum(0.5 * (slowness[1:] + slowness[:-1]))])
     return clock / clock[-1]
+
+
+def _lingered(step: np.ndarray, moved: np.ndarray, duration_s: float) -> np.ndarray:
+    """The clock with the turn slowed about the top (upside down, where the drawn height
+    shows) by up to TOP_LINGER more time a degree, as much as keeps the fastest joint
+    anywhere round under the speed limit (governor.TARGET_STEP_PX a 60 fps frame; none
+    when it is not under it at the fastest joint's pace alone). A wide straddle's leading
+    foot falls 3 px a degree as the body passes upside down: drawn small and quick (120
+    by 120 px at 400 px/s) the frames fell 4.2 degrees apart there, and the frame nearest
+    upside down showed the feet 6.4 px off their planned height (tests/
+    test_cartwheel_hands.py). Drawn in a second it has no speed to spare and turns at
+    its fastest joint's pace."""
+    near = np.clip(1.0 - np.abs(PATH_DEG - 180.0) / TOP_LINGER_DEG, 0.0, 1.0)
+    bump = near * near * (3.0 - 2.0 * near)
+
+    def fastest(linger: float) -> float:
+        slowness = step * (1.0 + linger * bump)
+        per_deg_s = duration_s * slowness / float(np.trapezoid(slowness, PATH_DEG))
+        return float((moved / per_deg_s).max())         # px/s
+
+    limit = LINGER_SPEED_SHARE * TARGET_STEP_PX * STEP_FPS
+    lo, hi = 0.0, TOP_LINGER
+    if fastest(0.0) >= limit:
+        hi = 0.0
+    elif fastest(hi) <= limit:
+        lo = hi
+    else:
+        for _ in range(12):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if fastest(mid) <= limit else (lo, mid)
+    return _clock(step * (1.0 + lo * bump))
 
 
 def _timing(run: ControllerRun, plan: WheelPlan
@@ -762,6 +808,13 @@ def _foot_clear(run: ControllerRun, draft: Draft, side: str, at: tuple[float, fl
     toe_w = smoothstep(0.5 + (heel[1] - toe[1]) / (2.0 * CLEAR_BAND_LEG * leg))
     low_x = heel[0] + (toe[0] - heel[0]) * toe_w            # the held point, swung ...
     low_at = heel0[0] + (toe0[0] - heel0[0]) * toe_w        # ... and on its place
+    # the point held goes from the lower one, on the ground, to the ankle once that is
+    # above the 5 cm band (it cannot skate there; held there, the foot caught up after
+    # at 39.4 px a 60 fps frame: drawn in 1 s it played x1.06)
+    band = CLEAR_BAND_LEG * draft.skeleton.leg_length(side)
+    up = smoothstep(min(heel[1] - run.ground(heel[0]), toe[1] - run.ground(toe[0])) / band)
+    low_x += (swung[0] - low_x) * up
+    low_at += (at[0] - low_at) * up
     ankle = (swung[0] + (low_at - low_x) * w, swung[1])
     heel, toe = foot_points(draft.skeleton, side, ankle, pitch, draft.spin)
     low = min(heel[1] - run.ground(heel[0]), toe[1] - run.ground(toe[0]))
