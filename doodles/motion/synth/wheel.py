@@ -208,22 +208,32 @@ def _hips(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
 def _smoothed(values: np.ndarray, width: int = 0) -> np.ndarray:
     """A moving mean over `width` (PATH_SMOOTH_DEG) either side, narrowing to nothing at
     the ends (the path still starts at the push-off's hips and ends standing)."""
-    out = values.copy()
     n = len(values)
-    for k in range(1, n - 1):
-        w = min(width or PATH_SMOOTH_DEG, k, n - 1 - k)
-        out[k] = float(values[k - w:k + w + 1].mean())
+    k = np.arange(n)
+    w = np.minimum(np.minimum(width or PATH_SMOOTH_DEG, k), n - 1 - k)
+    sums = np.concatenate([[0.0], np.cumsum(values)])     # (each window's sum at once)
+    return (sums[k + w + 1] - sums[k - w]) / (2 * w + 1)
+
+
+def _bodies(run: ControllerRun, plan: WheelPlan) -> list[Draft]:
+    """The body as keyed by the turn alone (_key_at) each degree, its keyed pose worked
+    out once: _tabulate and _timing both read it (each worked it out again, twice over:
+    0.3-0.5 s of a cartwheel's planning)."""
+    out = []
+    for u in PATH_DEG:
+        draft = Draft(run.skeleton, _key_at(run, plan, float(u)), spin=plan.sign * float(u))
+        draft.relative_joints()
+        out.append(draft)
     return out
 
 
-def _tabulate(run: ControllerRun, plan: WheelPlan) -> tuple[np.ndarray, np.ndarray]:
+def _tabulate(plan: WheelPlan, bodies: list[Draft]) -> tuple[np.ndarray, np.ndarray]:
     """The hips' path each degree: _supported's, never going back against the travel (it
     handed over from over the front foot to over the hands 15-25 px behind it: the CoM
     went back 6-10 px before the feet left, and 10 px again as the hips went over onto the
     foot down first), then smoothed (the handing over moved the hips 40 px in 15 degrees)."""
-    pts = np.array([_supported(plan, Draft(run.skeleton, _key_at(run, plan, float(u)),
-                                           spin=plan.sign * float(u)), float(u))
-                    for u in PATH_DEG])
+    pts = np.array([_supported(plan, body, float(u)) for u, body in zip(PATH_DEG, bodies,
+                                                                       strict=True)])
     along = np.maximum.accumulate(plan.sign * pts[:, 0])
     along = np.maximum.accumulate(_smoothed(along))
     # upside down on straight arms all the same (smoothed, the top was 5 px lower): the
@@ -336,7 +346,8 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
     plan = WheelPlan(run.bounds[i][0], run.bounds[last][1], sign, feet, pitch, site, hands, {},
                      arm_px, pose.root, root1, spread, top_of(run.kfs[i]), i, last,
                      pose.key.copy(), run.kfs[i].copy(), run.kfs[last].copy())
-    plan = replace(plan, path=_tabulate(run, plan))
+    bodies = _bodies(run, plan)
+    plan = replace(plan, path=_tabulate(plan, bodies))
     # the path is smoothed: upside down the hips are lower than on straight arms (by 10
     # px); the legs are spread again for where they are (the feet at the drawn height)
     assert plan.path is not None
@@ -348,8 +359,9 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
         run.kfs[i] = _star(run, keyed_top, spread)
         plan = replace(plan, spread_deg=spread, top_key=run.kfs[i].copy(),
                        top_px=top_of(run.kfs[i]) - lower)
-        plan = replace(plan, path=_tabulate(run, plan))
-    plan = replace(plan, timing=_timing(run, plan))
+        bodies = _bodies(run, plan)
+        plan = replace(plan, path=_tabulate(plan, bodies))
+    plan = replace(plan, timing=_timing(run, plan, bodies))
     plan = replace(plan, swings=_swings(run, plan))
     _, coms = _sampled(run, plan, CLOCK_DEG[::2])
     # the CoM, not only the hips, goes only the way of the travel: upside down the legs
@@ -363,7 +375,7 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
         taper = 1.0 - u * u * (3.0 - 2.0 * u)
         xs = plan.path[0] + plan.sign * _smoothed(back, PATH_SMOOTH_DEG) * taper
         plan = replace(plan, path=(xs, plan.path[1]))
-        plan = replace(plan, timing=_timing(run, plan))
+        plan = replace(plan, timing=_timing(run, plan, bodies))
         plan = replace(plan, swings=_swings(run, plan))
     return replace(plan, clock=_timed(_sampled(run, plan, CLOCK_DEG)[0], plan.t1 - plan.t0))
 
@@ -437,7 +449,7 @@ def _lingered(step: np.ndarray, moved: np.ndarray, duration_s: float) -> np.ndar
     return _clock(step * (1.0 + lo * bump))
 
 
-def _timing(run: ControllerRun, plan: WheelPlan
+def _timing(run: ControllerRun, plan: WheelPlan, bodies: list[Draft]
             ) -> dict[str, tuple[float | None, float, float, float]]:
     """When each limb is down, from the hips' path (sampled each degree): a hand once its
     shoulder is within DOWN_REACH of its reach, until it would be beyond UP_REACH; the
@@ -447,8 +459,9 @@ def _timing(run: ControllerRun, plan: WheelPlan
     turns = np.arange(0.0, 361.0, 1.0)
     near: dict[str, list[float]] = {role: [] for role in (*plan.feet, *plan.hands)}
     keyed: dict[str, list[float]] = {"land_first": [], "land_last": []}
-    for turn in turns:
-        draft = Draft(skel, _key_at(run, plan, float(turn)), spin=plan.sign * turn)
+    arms = {s: skel.length(f"upper_arm_{s}") + skel.length(f"lower_arm_{s}") for s in SIDES}
+    legs = {s: leg_reach(skel, s) for s in SIDES}
+    for turn, draft in zip(turns, bodies, strict=True):
         hips = _hips(plan, draft, float(turn))
         for role in keyed:
             side, at = plan.feet[role]
@@ -458,10 +471,9 @@ def _timing(run: ControllerRun, plan: WheelPlan
         neck = draft.relative("neck")
         shoulder = (hips[0] + float(neck[0]), hips[1] + float(neck[1]))
         for role, (side, at) in plan.hands.items():
-            arm = skel.length(f"upper_arm_{side}") + skel.length(f"lower_arm_{side}")
-            near[role].append(math.dist(shoulder, at) / arm)
+            near[role].append(math.dist(shoulder, at) / arms[side])
         for role, (side, at) in plan.feet.items():
-            near[role].append(math.dist(hips, at) / leg_reach(skel, side))
+            near[role].append(math.dist(hips, at) / legs[side])
 
     def first(role: str, below: float, lo: float, hi: float) -> float:
         for turn, share in zip(turns, near[role], strict=True):
