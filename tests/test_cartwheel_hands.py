@@ -194,3 +194,26 @@ def test_a_cartwheel_keeps_every_joint_over_the_floor_and_its_hands_and_feet_sti
         assert timings[0].stretch == 1.0
     end = [f for f in frames if f.motion == "cartwheel"][-1]
     assert 0.5 * (end.joints["ankle_l"][0] + end.joints["ankle_r"][0]) == pytest.approx(x1, abs=2.0)
+
+
+def _upside(frame) -> float:
+    (px, py), (nx, ny) = frame.joints["pelvis"], frame.joints["neck"]
+    return abs(math.degrees(math.atan2(nx - px, ny - py)))   # 0: the neck straight down
+
+
+@pytest.mark.parametrize("x0,x1,hat,secs", [(300, 460, 220, 1.6), (700, 540, 220, 1.6),
+                                            (300, 450, 120, 1.0), (520, 300, 180, 0.8)],
+                         ids=lambda v: str(v))
+def test_a_cartwheel_comes_up_off_its_hands_as_it_went_down_onto_them(x0, x1, hat, secs):
+    """Past the top the weight stays on the hands until the foot over first is down, so
+    the body comes up out of the turn as it went down into it, its head never lower than
+    on the way down (the cheat-sheet card at 1.12 s: handed off the hands onto that foot
+    20-30 degrees before it was down, the body crouched like a crab, the top of its head
+    11.9-13.0 px off the ground against 14.0-16.4 on the way down)."""
+    frames, _ = perform([motion("cartwheel", x0, x1, hat, secs, 1)], CHARACTER, SCENE, 60.0,
+                        recover=True)
+    wheel = _wheel(frames)
+    top = min(range(len(wheel)), key=lambda k: _upside(wheel[k]))
+    going_down = min(_height(f, "head") for f in wheel[:top])
+    coming_up = min(_height(f, "head") for f in wheel[top:])
+    assert coming_up >= going_down, (going_down, coming_up)

@@ -130,3 +130,25 @@ def test_a_drawn_cartwheel_never_sweeps_a_foot_along_the_ground(name):
     swept = {(hat, x0, x1): _cartwheel_skate(character, x0, x1, hat, True)
              for hat in (100, 160) for x0, x1 in ((300, 450), (600, 450))}
     assert swept == {k: 0 for k in swept}
+
+
+def test_a_push_off_foot_peels_off_about_its_toe():
+    """The foot that pushes off last leaves the ground about its lower point, the toe,
+    held over where it stood while the heel rises (a real foot peels off so): pivoting
+    about its ankle, the bobble character's toe went 0.8 px along the ground as it rose
+    1.6 px (0.64 m/s, wheel21; the slow run's sweep above found it, hat 160 leftwards).
+    Here, in the default run, that one case: no skating frame, the toe moving along the
+    ground at most the skate rule's speed while it is in the 5 cm band."""
+    character = _character("bobble")
+    m = motion("cartwheel", 600, 450, 160, 1.0, loops=1)
+    frames, timings = perform([m], character, SCENE, FPS, recover=True)
+    res = check_frames("cartwheel", [m], frames, SCENE, character, FPS, timings)
+    assert res.skate_frames == 0, res.skate_worst
+    px_cm = character.skeleton.leg_length("l") / 90.0          # leg = 90 cm
+    band, fastest = 5.0 * px_cm, 0.0
+    for a, b in zip(frames, frames[1:]):
+        for side in "lr":
+            low = max(GROUND_Y - a.joints[f"toe_{side}"][1], GROUND_Y - b.joints[f"toe_{side}"][1])
+            if low < band:
+                fastest = max(fastest, abs(b.joints[f"toe_{side}"][0] - a.joints[f"toe_{side}"][0]))
+    assert fastest * FPS / (100.0 * px_cm) <= 0.5, fastest

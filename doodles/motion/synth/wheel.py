@@ -62,6 +62,8 @@ if TYPE_CHECKING:
 # still where the pen went. Which limb is down when is planned from that path: a hand is
 # put down once its shoulder is within its reach, a foot leaves once the hips go out of
 # its leg's (but not before the first hand is down), and comes down once they are in it.
+OFF_HANDS_REACH = 1.2        # the weight stays on the hands until the first foot is down
+                             # if that foot is this share of its reach from its place then
 ON_HANDS_DEG = (140.0, 175.0)  # the hips go from the feet's path onto the hands' over this
                               # part of the turn (and back over its mirror, 360 - these)
 FOLD_LEG = 0.85              # over the feet the hips this share of the leg's reach high
@@ -94,6 +96,7 @@ CLEAR_SLOPE = 1.5            # a foot off its place this many px up for each px 
 CLEAR_LEG = 0.15             # ... up to this share of the leg (the 5 cm band is 0.056),
 CLEAR_BAND_LEG = 0.08        # and above the 5 cm band (this share of the leg) once it is
 CLEAR_OFF_PX = 0.2           # this far off its place (it would skate, low, going to it)
+HAND_RISE_DEG = 8.0          # a hand rises to above the band over this much of the turn
 CLOCK_DEG = np.arange(0.0, 361.0, 3.0)  # the turn's pace is measured this often (deg)
 CLOCK_SMOOTH_DEG = 8        # the turn's pace (_timed) smoothed over this either side,
 CLOCK_FLOOR = 0.3            # ... and no faster than this share of its mean slowness
@@ -148,6 +151,9 @@ class WheelPlan:
     # channels and their rates per degree at both ends): _swings
     swings: dict[str, list[Swing]] | None = None
     clock: np.ndarray | None = None   # the share of the time at each degree (_timed)
+    # off the hands onto the foot down first over this part of the turn (_supported; the
+    # mirror of ON_HANDS_DEG, or ending as that foot is down, whichever is later)
+    off_hands: tuple[float, float] = (360.0 - ON_HANDS_DEG[1], 360.0 - ON_HANDS_DEG[0])
 
     def turn_at(self, t: float) -> float:
         """Degrees of the turn done at time t (0 .. 360): as timed (_timed: the limbs'
@@ -244,13 +250,19 @@ def _tabulate(plan: WheelPlan, bodies: list[Draft]) -> tuple[np.ndarray, np.ndar
     return plan.sign * along, ys
 
 
-def _supported(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
-    """The hips on the supports: over the front foot, on the hands, over the foot down
-    first, handed over from path to path (ON_HANDS_DEG)."""
+def _hands_hips(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
+    """The hips on the hands' path: on straight arms over the hand the weight is on as it
+    passes from the first to the second (_on_hands)."""
     hand1, hand2 = plan.hands["hand_first"][1], plan.hands["hand_second"][1]
     shift = smoothstep((turn - ON_HANDS_DEG[0]) / (360.0 - 2.0 * ON_HANDS_DEG[0]))
     on = (hand1[0] + (hand2[0] - hand1[0]) * shift, hand1[1] + (hand2[1] - hand1[1]) * shift)
-    hands = _on_hands(draft, on, plan.arm_px, turn, plan.sign)
+    return _on_hands(draft, on, plan.arm_px, turn, plan.sign)
+
+
+def _supported(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
+    """The hips on the supports: over the front foot, on the hands, over the foot down
+    first, handed over from path to path (ON_HANDS_DEG)."""
+    hands = _hands_hips(plan, draft, turn)
     lo, hi = ON_HANDS_DEG
     if turn <= 180.0:
         w = smoothstep((turn - lo) / (hi - lo))
@@ -259,7 +271,7 @@ def _supported(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float
         over = _over(draft, fold, plan.sign)
         feet = (start[0] + (over[0] - start[0]) * v, start[1] + (over[1] - start[1]) * v)
     else:
-        w = smoothstep((360.0 - turn - lo) / (hi - lo))
+        w = 1.0 - smoothstep((turn - plan.off_hands[0]) / (plan.off_hands[1] - plan.off_hands[0]))
         fold, v = plan.feet["land_first"][1], smoothstep((turn - 180.0) / 180.0)
         over = _over(draft, fold, -plan.sign)
         feet = (over[0] + (plan.root1[0] - over[0]) * v, over[1] + (plan.root1[1] - over[1]) * v)
@@ -362,6 +374,20 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
         bodies = _bodies(run, plan)
         plan = replace(plan, path=_tabulate(plan, bodies))
     plan = replace(plan, timing=_timing(run, plan, bodies))
+    # the weight stays on the hands until the foot over first is down (handed over as
+    # the mirror of the way onto them, the hips came down over that foot 20-30 degrees
+    # before it was: the body crouched like a crab, its head 13 px off the ground)
+    # (where the foot nearly reaches its place from the hands' path, OFF_HANDS_REACH of
+    # its reach, as _root draws the hips in to it: with arms twice as long as its legs,
+    # the reach character, the body on them holds its feet 2.3 reaches off their place,
+    # and drawn down onto it from the hands it was slowed x5.5)
+    down = plan.timing["land_first"][1]
+    side, place = plan.feet["land_first"]
+    if (down > plan.off_hands[1] and math.dist(_hands_hips(plan, bodies[int(down)], down),
+                                               place) <= OFF_HANDS_REACH * leg_reach(skel, side)):
+        plan = replace(plan, off_hands=(down - (ON_HANDS_DEG[1] - ON_HANDS_DEG[0]), down))
+        plan = replace(plan, path=_tabulate(plan, bodies))
+        plan = replace(plan, timing=_timing(run, plan, bodies))
     plan = replace(plan, swings=_swings(run, plan))
     _, coms = _sampled(run, plan, CLOCK_DEG[::2])
     # the CoM, not only the hips, goes only the way of the travel: upside down the legs
@@ -792,7 +818,7 @@ def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -
             if limb == "leg":
                 _foot_clear(run, draft, side, at, plan.pitch[role], away)
             else:
-                _hand_clear(run, draft, side, shoulder, at)
+                _hand_clear(run, draft, side, shoulder, at, away)
 
 
 def _foot_clear(run: ControllerRun, draft: Draft, side: str, at: tuple[float, float],
@@ -820,11 +846,13 @@ def _foot_clear(run: ControllerRun, draft: Draft, side: str, at: tuple[float, fl
     toe_w = smoothstep(0.5 + (heel[1] - toe[1]) / (2.0 * CLEAR_BAND_LEG * leg))
     low_x = heel[0] + (toe[0] - heel[0]) * toe_w            # the held point, swung ...
     low_at = heel0[0] + (toe0[0] - heel0[0]) * toe_w        # ... and on its place
-    # the point held goes from the lower one, on the ground, to the ankle once that is
-    # above the 5 cm band (it cannot skate there; held there, the foot caught up after
-    # at 39.4 px a 60 fps frame: drawn in 1 s it played x1.06)
+    # the point held goes from the lower one to the ankle as that rises from the top of
+    # the 5 cm band to twice as high (it cannot skate there; held there, the foot caught
+    # up after at 39.4 px a 60 fps frame: drawn in 1 s it played x1.06; gone over by the
+    # top of the band, a toe rising 3.6 px went 0.74 along the ground, bobble)
     band = CLEAR_BAND_LEG * draft.skeleton.leg_length(side)
-    up = smoothstep(min(heel[1] - run.ground(heel[0]), toe[1] - run.ground(toe[0])) / band)
+    up = smoothstep(min(heel[1] - run.ground(heel[0]), toe[1] - run.ground(toe[0])) / band
+                    - 1.0)
     low_x += (swung[0] - low_x) * up
     low_at += (at[0] - low_at) * up
     ankle = (swung[0] + (low_at - low_x) * w, swung[1])
@@ -839,17 +867,25 @@ def _foot_clear(run: ControllerRun, draft: Draft, side: str, at: tuple[float, fl
 
 
 def _hand_clear(run: ControllerRun, draft: Draft, side: str, shoulder: tuple[float, float],
-                at: tuple[float, float]) -> None:
+                at: tuple[float, float], away: float) -> None:
     """A hand coming down or leaving touches the ground only on its place (it would rest
-    on the floor, contact.clear_arms, and slide along it there): above the 5 cm band
-    once CLEAR_OFF_PX off its place (as a foot: 1-3 frames of a hand skating), and
-    CLEAR_SLOPE px up for each px more, up to CLEAR_LEG of the leg; lower, the arm reaches
-    (two-link IK) for the point that high over where it is."""
+    on the floor, contact.clear_arms, and slide along it there): as a foot (_foot_clear),
+    within SETTLE_DEG of the turn of leaving or going down it is drawn over its place,
+    and it is above the 5 cm band once CLEAR_OFF_PX off its place (1-3 frames of a hand
+    skating), and CLEAR_SLOPE px up for each px more, up to CLEAR_LEG of the leg; lower,
+    the arm reaches (two-link IK) for the point that high over where it is."""
     assert draft.root is not None
     rel = draft.relative(f"hand_{side}")
-    hand = (draft.root[0] + float(rel[0]), draft.root[1] + float(rel[1]))
+    swung = (draft.root[0] + float(rel[0]), draft.root[1] + float(rel[1]))
+    w = 1.0 - smoothstep(away / SETTLE_DEG)
+    hand = (swung[0] + (at[0] - swung[0]) * w, swung[1])
     off, leg = abs(hand[0] - at[0]), draft.skeleton.leg_length(side)
-    lift = CLEAR_SLOPE * off + CLEAR_BAND_LEG * leg * smoothstep(off / CLEAR_OFF_PX)
-    need = run.ground(hand[0]) + ARM_CLEAR_PX + min(lift, CLEAR_LEG * leg)
-    if hand[1] < need:
-        _set_limb(draft, "arm", side, _limb_ik(draft, "arm", side, shoulder, (hand[0], need)))
+    # above the band as it goes away from its place, but risen to it over HAND_RISE_DEG of
+    # the turn (once off its place by CLEAR_OFF_PX at once, the hand popped 9 px up as it
+    # left and the elbow 15 px in a tenth of a degree: the governor slowed the 1 s
+    # cartwheel x1.13 for it; it starts off its place at the speed of the ground, still)
+    band = CLEAR_BAND_LEG * leg * smoothstep(off / CLEAR_OFF_PX) * smoothstep(away / HAND_RISE_DEG)
+    need = run.ground(hand[0]) + ARM_CLEAR_PX + min(CLEAR_SLOPE * off + band, CLEAR_LEG * leg)
+    target = (hand[0], max(hand[1], need))
+    if math.dist(target, swung) > 1e-6:
+        _set_limb(draft, "arm", side, _limb_ik(draft, "arm", side, shoulder, target))
