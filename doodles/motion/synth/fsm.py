@@ -78,6 +78,10 @@ class ControllerRun:
                  whole_spin: bool = False) -> None:
         self.motion, self.spec, self.ground = motion, spec, ground
         self.skeleton = character.skeleton
+        # the head is drawn as a circle about the middle of its link (render/draw.py): a
+        # body upside down keeps that circle, not only its joints, off the ground
+        self.head_radius_px = character.skeleton.length("head") * float(
+            character.drawing.get("head_radius_ratio", 0.42))
         self.duration_s = min(max(duration_s, MIN_DURATION_S), MAX_DURATION_S) \
             if math.isfinite(duration_s) else MIN_DURATION_S
         self.span = motion.end[0] - motion.start[0]

@@ -233,7 +233,8 @@ def _bodies(run: ControllerRun, plan: WheelPlan) -> list[Draft]:
     return out
 
 
-def _tabulate(plan: WheelPlan, bodies: list[Draft]) -> tuple[np.ndarray, np.ndarray]:
+def _tabulate(plan: WheelPlan, bodies: list[Draft], run: ControllerRun | None = None
+              ) -> tuple[np.ndarray, np.ndarray]:
     """The hips' path each degree: _supported's, never going back against the travel (it
     handed over from over the front foot to over the hands 15-25 px behind it: the CoM
     went back 6-10 px before the feet left, and 10 px again as the hips went over onto the
@@ -247,7 +248,29 @@ def _tabulate(plan: WheelPlan, bodies: list[Draft]) -> tuple[np.ndarray, np.ndar
     ys = _smoothed(pts[:, 1], PATH_SMOOTH_Y_DEG)
     near = np.clip(1.0 - np.abs(PATH_DEG - 180.0) / TOP_KEEP_DEG, 0.0, 1.0)
     ys = ys + (pts[180, 1] - ys[180]) * (near * near * (3.0 - 2.0 * near))
+    if run is None:
+        return plan.sign * along, ys
+    # never lower than keeps the trunk and the head's circle off the ground (_trunk_floor):
+    # in the path, so that a foot leaves and a hand is put down where the body so lifted
+    # is out of and within their reach (_timing); smoothed again, and kept so
+    floor = np.array([_trunk_floor(run, body, float(x)) for x, body in
+                      zip(plan.sign * along, bodies, strict=True)])
+    lift = np.maximum(floor - ys, 0.0)      # (none: the path as it was)
+    ys = ys + np.maximum(_smoothed(lift, PATH_SMOOTH_Y_DEG), lift)
     return plan.sign * along, ys
+
+
+def _trunk_floor(run: ControllerRun, draft: Draft, x: float) -> float:
+    """The lowest the hips can be (world y, at x) with the trunk's joints and the head's
+    drawn circle (about the middle of its link, render/draw.py) GROUND_KEEP_PX above the
+    ground under each."""
+    need = -math.inf
+    for joint in TRUNK_JOINTS:
+        rel = draft.relative(joint)
+        need = max(need, run.ground(x + float(rel[0])) + GROUND_KEEP_PX - float(rel[1]))
+    mid = 0.5 * (draft.relative("neck") + draft.relative("head"))
+    return max(need, run.ground(x + float(mid[0])) + run.head_radius_px + GROUND_KEEP_PX
+               - float(mid[1]))
 
 
 def _hands_hips(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
@@ -359,7 +382,7 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
                      arm_px, pose.root, root1, spread, top_of(run.kfs[i]), i, last,
                      pose.key.copy(), run.kfs[i].copy(), run.kfs[last].copy())
     bodies = _bodies(run, plan)
-    plan = replace(plan, path=_tabulate(plan, bodies))
+    plan = replace(plan, path=_tabulate(plan, bodies, run))
     # the path is smoothed: upside down the hips are lower than on straight arms (by 10
     # px); the legs are spread again for where they are (the feet at the drawn height)
     assert plan.path is not None
@@ -372,7 +395,7 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
         plan = replace(plan, spread_deg=spread, top_key=run.kfs[i].copy(),
                        top_px=top_of(run.kfs[i]) - lower)
         bodies = _bodies(run, plan)
-        plan = replace(plan, path=_tabulate(plan, bodies))
+        plan = replace(plan, path=_tabulate(plan, bodies, run))
     plan = replace(plan, timing=_timing(run, plan, bodies))
     # the weight stays on the hands until the foot over first is down (handed over as
     # the mirror of the way onto them, the hips came down over that foot 20-30 degrees
@@ -386,7 +409,7 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
     if (down > plan.off_hands[1] and math.dist(_hands_hips(plan, bodies[int(down)], down),
                                                place) <= OFF_HANDS_REACH * leg_reach(skel, side)):
         plan = replace(plan, off_hands=(down - (ON_HANDS_DEG[1] - ON_HANDS_DEG[0]), down))
-        plan = replace(plan, path=_tabulate(plan, bodies))
+        plan = replace(plan, path=_tabulate(plan, bodies, run))
         plan = replace(plan, timing=_timing(run, plan, bodies))
     plan = replace(plan, swings=_swings(run, plan))
     _, coms = _sampled(run, plan, CLOCK_DEG[::2])
@@ -696,7 +719,7 @@ def _limb_at(run: ControllerRun, plan: WheelPlan, role: str, turn: float) -> tup
     """A limb's channels on its place at this point of the turn (the hips on their path):
     what one coming down turns to by the time it is down, or one leaving turns from."""
     draft = Draft(run.skeleton, _key_at(run, plan, turn), spin=plan.sign * turn)
-    hips = _root(plan, draft, turn)
+    hips, _ = _root(plan, draft, turn, run)
     if role.startswith("hand"):
         side, at = plan.hands[role]
         neck = draft.relative("neck")
@@ -715,7 +738,8 @@ def _within(centre: tuple[float, float], reach: float, p: tuple[float, float]
             centre[1] + (p[1] - centre[1]) * reach / d)
 
 
-def _root(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
+def _root(plan: WheelPlan, draft: Draft, turn: float, run: ControllerRun
+          ) -> tuple[tuple[float, float], bool]:
     """The hips on their path (_hips), moved the least way that keeps every planted limb
     within its reach; a foot coming down or leaving counts as its reach plus twice that
     as far as it is from being down, so that the hips are drawn in as it comes (they
@@ -751,7 +775,66 @@ def _root(plan: WheelPlan, draft: Draft, turn: float) -> tuple[float, float]:
                 root, moved = got, True
         if not moved:
             break
-    return root
+    kept = _kept_up(run, plan, draft, turn, root)
+    return kept, math.dist(kept, root) > 1e-6
+
+
+TRUNK_JOINTS = ("pelvis", "belly", "chest", "neck", "head")
+GROUND_KEEP_PX = 1.0         # the trunk, head and elbows at least this far above the ground
+
+
+def _elbow(draft: Draft, side: str, shoulder: tuple[float, float],
+           hand: tuple[float, float]) -> tuple[float, float]:
+    """Where the elbow of an arm reaching from `shoulder` to `hand` is (as _limb_ik
+    bends it: backwards, two-link IK mirrored)."""
+    skel = draft.skeleton
+    upper = skel.length(f"upper_arm_{side}")
+    up, _ = two_link_ik((-shoulder[0], shoulder[1]), (-hand[0], hand[1]), upper,
+                        skel.length(f"lower_arm_{side}"))
+    r = math.radians(up)
+    return shoulder[0] - upper * math.sin(r), shoulder[1] + upper * math.cos(r)
+
+
+def _kept_up(run: ControllerRun, plan: WheelPlan, draft: Draft, turn: float,
+             root: tuple[float, float]) -> tuple[float, float]:
+    """The hips no lower than keeps the trunk, the head (its drawn circle) and the elbows
+    of the planted arms above the ground (issue 16: a body whose head is longer than its
+    arms, the bobble character, went 60 px into the ground upside down on its hands; one
+    whose arms are twice its legs, reach, bent its elbows 47-77 px through the floor as
+    its shoulders came nearer its hands than the arms are long; thighs, its head 11 px).
+    Lifted off straight arms, the hands reach for their places but do not get there: a
+    body that cannot stand on its hands turns with them just off the ground, as the
+    aerial cartwheel did (thesis 4.3: the contacts are the motion's, the body's own
+    proportions decide which it can make). A planted arm whose elbow would go under is
+    straightened (the shoulder moved away from the hand, towards its whole reach: a
+    straight arm is above the ground wherever its hand is on it)."""
+    x, y = root
+    # the trunk and head lifted straight up (the path is, _tabulate; the reach of the
+    # planted limbs may have drawn the hips down again)
+    y = max(y, _trunk_floor(run, draft, x))
+    neck = draft.relative("neck")
+    for role, (side, at) in plan.hands.items():
+        _, planted = plan.contact(role, turn)
+        if not planted:
+            continue
+        shoulder = (x + float(neck[0]), y + float(neck[1]))
+        elbow = _elbow(draft, side, shoulder, at)
+        floor = run.ground(elbow[0]) + GROUND_KEEP_PX
+        if elbow[1] >= floor:
+            continue
+        arm = ARM_REACH * (draft.skeleton.length(f"upper_arm_{side}")
+                           + draft.skeleton.length(f"lower_arm_{side}"))
+        d = math.dist(shoulder, at)
+        if d < 1e-9 or d >= arm:
+            continue
+        ux, uy = (shoulder[0] - at[0]) / d, (shoulder[1] - at[1]) / d
+        lo, hi = d, arm                      # the least straightening that keeps it up
+        for _ in range(20):
+            m = 0.5 * (lo + hi)
+            e = _elbow(draft, side, (at[0] + ux * m, at[1] + uy * m), at)
+            lo, hi = (lo, m) if e[1] >= run.ground(e[0]) + GROUND_KEEP_PX else (m, hi)
+        x, y = at[0] + ux * hi - float(neck[0]), at[1] + uy * hi - float(neck[1])
+    return x, y
 
 
 def pose_wheel(run: ControllerRun, plan: WheelPlan, t: float, draft: Draft) -> None:
@@ -768,7 +851,7 @@ def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -
         tips[role] = (side, f"ankle_{side}", at)
     for role, (side, at) in plan.hands.items():
         tips[role] = (side, f"hand_{side}", at)
-    root = _root(plan, draft, turn)
+    root, held_up = _root(plan, draft, turn, run)
     neck = draft.relative("neck")
     limbs: dict[str, tuple[str, tuple[float, float], float, bool]] = {}
     for role, (side, joint, at) in tips.items():
@@ -794,7 +877,13 @@ def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -
     shoulder = (root[0] + float(neck[0]), root[1] + float(neck[1]))
     for role, (side, at, _, planted) in limbs.items():
         limb = "arm" if role.startswith("hand") else "leg"
-        if planted and limb == "leg":         # the leg IK holds it (fsm: keep_planted)
+        if (planted and limb == "leg" and held_up
+                and math.dist(root, at) > leg_reach(draft.skeleton, side)):
+            # the hips held up off the ground (_kept_up) out of its reach: the leg reaches
+            # for its place but is not held there (keep_planted would pull the hips down
+            # to it, the head of the bobble character 60-80 px into the ground)
+            _set_limb(draft, limb, side, _limb_ik(draft, limb, side, root, at))
+        elif planted and limb == "leg":       # the leg IK holds it (fsm: keep_planted)
             draft.targets[side] = at
             draft.sites[side] = plan.site[role]
         elif planted:
@@ -887,5 +976,28 @@ def _hand_clear(run: ControllerRun, draft: Draft, side: str, shoulder: tuple[flo
     band = CLEAR_BAND_LEG * leg * smoothstep(off / CLEAR_OFF_PX) * smoothstep(away / HAND_RISE_DEG)
     need = run.ground(hand[0]) + ARM_CLEAR_PX + min(CLEAR_SLOPE * off + band, CLEAR_LEG * leg)
     target = (hand[0], max(hand[1], need))
-    if math.dist(target, swung) > 1e-6:
-        _set_limb(draft, "arm", side, _limb_ik(draft, "arm", side, shoulder, target))
+    elbow = draft.relative(f"elbow_{side}")
+    low = draft.root[1] + float(elbow[1]) - run.ground(draft.root[0] + float(elbow[0]))
+    if math.dist(target, swung) > 1e-6 or low < GROUND_KEEP_PX:
+        _set_limb(draft, "arm", side, _limb_ik(draft, "arm", side, shoulder,
+                                               _elbow_up(run, draft, side, shoulder, target)))
+
+
+def _elbow_up(run: ControllerRun, draft: Draft, side: str, shoulder: tuple[float, float],
+              target: tuple[float, float]) -> tuple[float, float]:
+    """The hand's target raised as little as keeps its elbow GROUND_KEEP_PX above the
+    ground (issue 16: a hand of the reach character, its arms twice its legs, leaving the
+    ground with its shoulder low put the elbow 4-10 px through the floor)."""
+    def ok(y: float) -> bool:
+        e = _elbow(draft, side, shoulder, (target[0], y))
+        return e[1] >= run.ground(e[0]) + GROUND_KEEP_PX
+
+    if ok(target[1]):
+        return target
+    lo, hi = target[1], max(target[1], shoulder[1]) + draft.skeleton.length(f"upper_arm_{side}")
+    if not ok(hi):
+        return target
+    for _ in range(20):
+        m = 0.5 * (lo + hi)
+        lo, hi = (lo, m) if ok(m) else (m, hi)
+    return target[0], hi
