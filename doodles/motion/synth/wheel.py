@@ -767,16 +767,24 @@ def _root(plan: WheelPlan, draft: Draft, turn: float, run: ControllerRun
         if not planted and turn > plan.timing[role][2]:     # a foot letting go
             share = 1.0 - smoothstep((turn - plan.timing[role][2]) / RELEASE_DEG)
         rings.append((centre, reach * (1.0 + 2.0 * (1.0 - smoothstep(share)))))
+    held = False
     for _ in range(PROJECTIONS):
         moved = False
         for centre, reach in rings:
             got = _within(centre, reach, root)
             if got is not None:
                 root, moved = got, True
+        # never drawn below the trunk's floor (_trunk_floor): the reach of the limbs kept
+        # with it where they can, else the hips held up off them (drawn down to a foot
+        # the bobble character could not reach, then let go of it, its hips jumped 31 px)
+        floor = _trunk_floor(run, draft, root[0])
+        held = root[1] < floor + 1e-6 and moved
+        if root[1] < floor:
+            root = (root[0], floor)
         if not moved:
             break
     kept = _kept_up(run, plan, draft, turn, root)
-    return kept, math.dist(kept, root) > 1e-6
+    return kept, held or math.dist(kept, root) > 1e-6
 
 
 TRUNK_JOINTS = ("pelvis", "belly", "chest", "neck", "head")
