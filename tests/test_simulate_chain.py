@@ -118,7 +118,11 @@ def test_the_app_plays_the_same_timeline_as_simulate():
     runs = [r for r in runs if r not in rests + jumps]
     assert [r.motion for r in runs] == list(motions)
     assert [r.motion.stroke for r in rests] == [0, 1, 2]
-    assert [r.motion.stroke for r in jumps] == [1]         # to the far stroke, as simulate
+    # to the far stroke, as simulate: its bounds and the settle after the last
+    # (doodles/controllers/travel/: bound, rebound, arrive; travel22)
+    assert [r.motion.stroke for r in jumps] == [1] * len(jumps)
+    assert [r.motion.kind for r in jumps][0] == "bound"
+    assert [r.motion.kind for r in jumps][-1] == "arrive"
     assert [r.stretch for r in runs] == [t.stretch for t in timings]
     assert [r.t_begin for r in runs] == [t.t_begin for t in timings]
     assert [r.t_end for r in runs] == [t.t_end for t in timings]
