@@ -65,12 +65,7 @@ def test_a_hop_keeps_its_feet_over_the_hats_bar(shape, speed, way):
     it (before: 5-34 px below for these hats, 8-27 for the skips); every other check
     passes (landing on the end, the feet at the apex at the top, no joint faster than 40 px
     a frame, bones, rest) and no foot skates."""
-    motions, res = _performed(shape, speed, way)
-    assert [m.kind for m in motions] == ["hop"]
-    assert len(res.over) == 1, res.over
-    assert res.over[0][0] <= OVER_PX, res.over
-    assert not any(res.failures.values()), dict(res.failures)
-    assert res.skate_frames == 0, res.skate_worst
+    _clears_its_bar(shape, speed, way, "hop")
 
 
 @pytest.mark.parametrize("way", ["right", "left"])
@@ -79,8 +74,14 @@ def test_a_hop_keeps_its_feet_over_the_hats_bar(shape, speed, way):
 def test_a_skips_hop_keeps_its_feet_over_the_hats_bar(shape, speed, way):
     """The skip's hop (a little hat, then a little spike) clears its hat's bar the same
     way, and still steps onto the spike's end."""
+    _clears_its_bar(shape, speed, way, "skip")
+
+
+def _clears_its_bar(shape, speed: float, way: str, kind: str) -> None:
+    """The doodle reads as one `kind`; in the air nothing in its bar's middle half is more
+    than OVER_PX below it; every other check passes and no foot skates."""
     motions, res = _performed(shape, speed, way)
-    assert [m.kind for m in motions] == ["skip"]
+    assert [m.kind for m in motions] == [kind]
     assert len(res.over) == 1, res.over
     assert res.over[0][0] <= OVER_PX, res.over
     assert not any(res.failures.values()), dict(res.failures)

@@ -69,17 +69,7 @@ def test_bounds_clear_a_pit_on_the_way(x0, x2):
     """levels/gap.yaml (a pit 90 px deep at x 560-740): split equally, a bound landed in
     the pit and climbed out (5.9 s, a joint 57 px in a frame); a body bounds to the edge
     and over, a backward one stretched past its reach if the pit is wider."""
-    from doodles.motion.types import Motion
-    from doodles.services.scene import scene_for
-    scene = scene_for("gap", "default")
-    g = scene.ground_at
-    way = 1 if x2 > x0 else -1
-    x1, x3 = x0 + 70 * way, x2 + 70 * way
-    side = "right" if way > 0 else "left"
-    motions = [Motion("walk", 0, 0.0, 0.5, (x0, g(x0)), (x1, g(x1)), ((x0 + x1) / 2, g(x0) - 30),
-                      side, stroke=0),
-               Motion("walk", 0, 1.0, 1.5, (x2, g(x2)), (x3, g(x3)), ((x2 + x3) / 2, g(x2) - 30),
-                      side, stroke=1)]
+    scene, motions = _two_steps_on("gap", x0, x2)
     frames, _ = perform(motions, CHARACTER, scene, 60.0, recover=True)
     (a, b), = travels(frames)
     got = measure(frames, a, b, 60.0, x2)
@@ -98,17 +88,7 @@ def test_bounds_go_onto_a_bump_not_past_its_corner(level, x0, x2):
     were pushed up over the corner 60-95 px a frame and the governor slowed it x5-x9 (4.6-8
     s). Now a bound flies only over ground no higher than its ends (it lands on the box,
     the platform), its feet's arc clear of it (timeline.clearing_apex)."""
-    from doodles.motion.types import Motion
-    from doodles.services.scene import scene_for
-    scene = scene_for(level, "default")
-    g = scene.ground_at
-    way = 1 if x2 > x0 else -1
-    x1, x3 = x0 + 70 * way, x2 + 70 * way
-    side = "right" if way > 0 else "left"
-    motions = [Motion("walk", 0, 0.0, 0.5, (x0, g(x0)), (x1, g(x1)), ((x0 + x1) / 2, g(x0) - 30),
-                      side, stroke=0),
-               Motion("walk", 0, 1.0, 1.5, (x2, g(x2)), (x3, g(x3)), ((x2 + x3) / 2, g(x2) - 30),
-                      side, stroke=1)]
+    scene, motions = _two_steps_on(level, x0, x2)
     frames, factors = performed(motions, CHARACTER, scene, 60.0)
     (a, b), = travels(frames)
     got = measure(frames, a, b, 60.0, x2, slowed_over(factors, a, b))
@@ -185,3 +165,19 @@ def test_the_app_bounds_as_simulate_does_each_bound_ready_in_time():
                                                              # settle, as simulate's
     assert holds == []                                # each prepared while one played
     assert [r.t_begin for r in runs if r.motion in motions] == [t.t_begin for t in timings]
+
+
+def _two_steps_on(level: str, x0: float, x2: float):
+    """A level's scene and two 70 px steps, one a stroke, the second starting at x2 (far
+    off: the way there is a travel)."""
+    from doodles.motion.types import Motion
+    from doodles.services.scene import scene_for
+    scene = scene_for(level, "default")
+    g = scene.ground_at
+    way = 1 if x2 > x0 else -1
+    x1, x3 = x0 + 70 * way, x2 + 70 * way
+    side = "right" if way > 0 else "left"
+    return scene, [Motion("walk", 0, 0.0, 0.5, (x0, g(x0)), (x1, g(x1)),
+                          ((x0 + x1) / 2, g(x0) - 30), side, stroke=0),
+                   Motion("walk", 0, 1.0, 1.5, (x2, g(x2)), (x3, g(x3)),
+                          ((x2 + x3) / 2, g(x2) - 30), side, stroke=1)]
