@@ -8,7 +8,8 @@ check; a foot's length from the take-off and landing sites is not counted: a hat
 with its sides leaning in has its bar over them). Before (main, bd44c13): the hopping foot
 came down through the bar, 23 px below it (median), 117 of 120 hand-made hats more than
 3 px (50 px at worst); it is tucked up to the bar (behaviours.tuck) over all of it now
-(17 of the 120 still more than 3 px under it, all drawn fast leftwards: KNOWN_LOW).
+(hat22: 17 of the 120 still more than 3 px under it, all drawn fast leftwards; hat23, the
+backward hop's ascent key: 2 of 120, both rightwards, 6.4 px at worst).
 
 Hats of tests/shapes.py hat_path (sides 6 px wide), analysed as the app analyses them,
 performed with the recovery, 60 fps, default character: several widths, heights and pen
@@ -34,14 +35,13 @@ LANDING_PX = 2.0
 STEP_PX = 40.0
 HATS = ((60, 40), (100, 60), (140, 40), (80, 80), (200, 60))   # (width, height) px
 SPEEDS = (300.0, 900.0)                                        # pen px/s
-# drawn fast leftwards: the hopping foot is let down before the bar's end (6.2, 6.3 and
-# 14.3 px under it; main 25.4, 17.2, 30.0): its let-down before touch-down is rate-limited
-# (behaviours.TUCK_LEG_S, TUCK_SPEED_PX_S) so the governor does not slow the hop, and
-# going leftwards its toe trails over the bar (the character faces right): left
-KNOWN_LOW = {((100, 60), 900.0, "left"), ((140, 40), 900.0, "left"), ((80, 80), 900.0, "left")}
-CASES = [pytest.param(shape, speed, way, marks=pytest.mark.xfail(
-             strict=True, reason="fast leftwards: let down before the bar's end"))
-         if (shape, speed, way) in KNOWN_LOW else (shape, speed, way)
+# Drawn fast leftwards the hopping foot was let down before the bar's end (6.2, 6.3 and
+# 14.3 px under it for (100, 60), (140, 40), (80, 80) at 900 px/s; strict xfails until
+# hat23): the backward hop's ascent key had it trailing behind the hips (over the bar, the
+# character facing right), so in the descent it swung 40 px to its landing reach in the
+# last frames, coming down as it went. Keyed under the hips (hop_back_ascent) it swings
+# half as far, and its let-down is over the landing site.
+CASES = [(shape, speed, way)
          for shape in HATS for speed in SPEEDS for way in ("right", "left")]
 
 

@@ -49,13 +49,9 @@ def _performed(shape: tuple, speed: float, way: str):
                                  [points])
 
 
-# drawn fast leftwards, the 80 x 60 hat's free foot (tucked up behind, over the bar at
-# take-off) is 8 px under it in the first frames of the flight: its lift is rate-limited
-# (behaviours.TUCK_LEG_S) so that the governor does not slow fast hops more (left)
-KNOWN_SHORT = {((80, 60), 600.0, "left")}
-HOP_CASES = [pytest.param(shape, speed, way, marks=pytest.mark.xfail(
-                 strict=True, reason="free foot 8 px under the bar at take-off"))
-             if (shape, speed, way) in KNOWN_SHORT else (shape, speed, way)
+# (drawn fast leftwards, the 80 x 60 hat's free foot was 8 px under the bar at take-off, a
+# strict xfail until hat23's backward ascent key)
+HOP_CASES = [(shape, speed, way)
              for shape in HOPS for speed in SPEEDS for way in ("right", "left")]
 
 

@@ -43,13 +43,10 @@ def _timing(shape, speed: float, way: str, tucked: bool):
     return timings[0]
 
 
-# a wide, low hat hopped backwards, drawn fast: the landing knee, the leg let down from
-# the tuck to straight at touch-down, still moves a little faster than untucked (the
-# governor's need 0.98 -> 1.09): left
-KNOWN_FAST = {((140, 50), 900.0, "left")}
-CASES = [pytest.param(shape, speed, way, marks=pytest.mark.xfail(
-             strict=True, reason="landing knee at touch-down, wide low hat backwards"))
-         if (shape, speed, way) in KNOWN_FAST else (shape, speed, way)
+# (a wide, low hat hopped backwards, drawn fast, had its landing knee faster than untucked,
+# the governor's need 0.98 -> 1.09, a strict xfail until hat23: the backward hop's ascent
+# key keeps the hopping foot under the hips, so the reach for the landing is shorter)
+CASES = [(shape, speed, way)
          for shape in HATS for speed in SPEEDS for way in ("right", "left")]
 
 

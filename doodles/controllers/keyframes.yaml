@@ -127,7 +127,11 @@ hop_back_anticipate: {pelvis: -2, head: -4, upper_arm_l: 15, upper_arm_r: 10, lo
                       thigh_r: 50, shin_r: 80, thigh_l: 10, shin_l: 90, heel_l: 30}
 hop_back_launch: {pelvis: -10, head: -4, upper_arm_l: -30, upper_arm_r: -20, lower_arm_l: 20, lower_arm_r: 20,
                   thigh_r: 10, shin_r: 3, heel_r: 50, thigh_l: 20, shin_l: 95, heel_l: 35}
-hop_back_ascent: {base: hop_back_launch, pelvis: -8, thigh_r: 30, shin_r: 50, heel_r: 25}
+# going up backwards the hopping foot is tucked under the hips, towards the travel (thesis
+# A.1: the landing leg reaches for the end as it comes down; issue 16: keyed trailing behind
+# them, thigh 30 / shin 50, over the bar, it swung 40 px to its landing reach in the
+# descent's last frames and came down through the bar's far end as it went)
+hop_back_ascent: {base: hop_back_launch, pelvis: -8, thigh_r: 10, shin_r: 45, heel_r: 25}
 hop_back_descent: {base: hop_back_launch, pelvis: -6, upper_arm_l: 5, upper_arm_r: 5, thigh_r: 8, shin_r: 30,
                    heel_r: 0, thigh_l: 35, shin_l: 95}
 hop_back_landing: {base: hop_landing, pelvis: -6, head: -4, upper_arm_l: 40, upper_arm_r: 20,   # backwards:
