@@ -117,8 +117,12 @@ hop_descent: {base: hop_launch, upper_arm_l: 80, upper_arm_r: 70, thigh_r: 25, s
 # left tucked 80 px behind and 40 px up, it came down in the follow-through's three frames
 # at 19-38 px a frame); in the landing's crouch it is held clear of the ground (the absorb
 # carries the hips 20-30 px lower than keyed: a foot under 5 cm moving with them skates),
-# knee up, toes not pointed down
-hop_coming_down: {base: hop_descent, thigh_l: 55, shin_l: 100, heel_l: 20}
+# knee up, toes not pointed down. The free knee comes up to 70 degrees (55 before), its
+# foot ahead of the hips, not under them: the body comes down onto the hat's end with its
+# hips over the bar's last quarter, and a foot under them went 25-37 px through the bar
+# (issue 16); further forward (80-85) clears more but the landing leg, reaching further
+# for the moved CoM, goes faster at touch-down and the governor slows more hops
+hop_coming_down: {base: hop_descent, thigh_l: 70, shin_l: 95, heel_l: 20}
 hop_landing: {base: hop_anticipate, thigh_l: 75, shin_l: 110, heel_l: 10}
 # hopping backwards (issue 16: the forward hop's lean, 21 degrees away from the travel,
 # and arms 75-80 px forward): the trunk upright, the hips over the heel, the arms reach
