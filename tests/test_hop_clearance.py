@@ -101,3 +101,21 @@ def test_the_hop_lands_on_the_hats_end_without_skating_or_bursts(shape, speed, w
     assert not res.failures["speed"], res.failures["speed"]
     pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames])
     assert np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1)).max() <= STEP_PX
+
+
+# hat23: the whole body (every joint) clears the bar's middle half over the frames in the
+# air (bench/synthesis_check's `over`) for hats it cut through at hat22 (px under the bar
+# there): fast leftward hops whose hopping foot swung back to its landing reach late,
+# through the bar (keyed trailing behind the hips going up: hop_back_ascent), and
+# rightward 80 px hats whose free foot, folded under the hips, came down through the
+# bar's last quarter (hop_coming_down: the free knee up, the foot ahead of the hips)
+CLEARED = {((60, 60), 900.0, "left"): 10.2, ((120, 60), 900.0, "left"): 10.7,
+           ((90, 40), 900.0, "left"): 9.5, ((200, 80), 600.0, "right"): 14.9,
+           ((200, 80), 900.0, "right"): 13.4, ((120, 80), 600.0, "right"): 12.0}
+
+
+@pytest.mark.parametrize("shape,speed,way", sorted(CLEARED))
+def test_the_whole_body_clears_the_bar(shape, speed, way):
+    points, m, frames, timings = _hop(shape, speed, way)
+    res = check_frames("hat", [m], frames, SCENE, CHARACTER, 60.0, timings, [points])
+    assert len(res.over) == 1 and res.over[0][0] <= OVER_PX, (res.over, CLEARED[shape, speed, way])
