@@ -56,6 +56,77 @@ def test_prefix_sums_measure_a_circle():
     assert 0.5 * p.cum_cross[200] == pytest.approx(math.pi * 2500, rel=1e-2)   # its area
 
 
+def _whole_span(points) -> tuple[Prefix, np.ndarray]:
+    """One stroke's track measured as a single span (no cuts inside)."""
+    from doodles.sketch.spans import span_features
+    from doodles.sketch.track import PenTrack
+    track = PenTrack(P)
+    for x, y, t in points:
+        track.add(x, y, t)
+    track.finish()
+    pre = Prefix(P.pause_s)
+    pre.extend(track.xs, track.ys, track.ts)
+
+    class NoTurns:
+        lows: list[int] = []
+        highs: list[int] = []
+        corners: list[int] = []
+    return pre, span_features(pre, 0, pre.n - 1, NoTurns(), True, True)
+
+
+def test_turn_spread_tells_a_spike_from_a_hat_and_an_arc_at_any_size():
+    """Issue 14's fourth round: where along a span it turns, measured without counting
+    corners at any one scale. A spike turns at its tip alone (about 0 at every size), a
+    hat at its lid's corners and an arc all along (well above it); the same shape drawn 6x
+    larger or mirrored reads about the same (scale-free, mirror-symmetric)."""
+    from doodles.sketch.spans import FEATURE_NAMES
+    from shapes import arc_path, hat_path, spike_path
+    k = FEATURE_NAMES.index("turn_spread")
+    for make in (spike_path, hat_path, arc_path):
+        spread = []
+        for size in (0.5, 1.0, 3.0):
+            pts = stroke(make(200, 120 * size, 80 * size))
+            spread.append(_whole_span(pts)[1][k])
+            assert _whole_span(mirror(pts))[1][k] == pytest.approx(spread[-1], abs=1e-9)
+        if make is spike_path:
+            assert max(abs(v) for v in spread) < 0.015, spread
+        else:
+            assert min(spread) > 0.045, (make.__name__, spread)
+        assert max(spread) - min(spread) < 0.025, (make.__name__, spread)
+
+
+def test_turn_spread_is_the_plain_second_moment():
+    """turn_spread from the prefix sums is the net turning's second moment about the top
+    worked out plainly, turn by turn, on spans that start and end anywhere."""
+    from doodles.sketch.spans import CHORD, FEATURE_NAMES, span_features
+    pts = stroke(arc_path(200, 90, 40), loop_path(290, 2, 40, 60, down=False),
+                 polyline_path([(400, GROUND), (470, GROUND - 120), (540, GROUND)]))
+    pre, _ = _whole_span(pts)
+    turns = np.diff(np.array(pre.cum_turn))            # turns[k - 1]: counted at sample k
+    ys = np.array(pre.y)
+    k_f = FEATURE_NAMES.index("turn_spread")
+    checked = 0
+
+    class NoTurns:
+        lows: list[int] = []
+        highs: list[int] = []
+        corners: list[int] = []
+    for a in range(0, pre.n - 20, 7):
+        for b in range(a + 12, pre.n, 11):
+            top = a + int(np.argmax(ys[a:b + 1]))
+            at = np.arange(min(a + CHORD, b) + 1, b + 1)
+            tau = turns[at - 1]
+            m0 = tau.sum()
+            got = span_features(pre, a, b, NoTurns(), False, False)[k_f]
+            if abs(m0) < math.radians(30):
+                assert got == -1.0
+                continue
+            want = float((tau * (at - top - 2.0) ** 2).sum() / (m0 * (b - a) ** 2))
+            assert got == pytest.approx(min(1.0, max(-1.0, want)), abs=1e-9)
+            checked += 1
+    assert checked > 100
+
+
 def _stray(xs, ys, u: int, v: int) -> float:
     """Farthest distance of samples u..v from their chord / the chord's length, plainly."""
     dx, dy = xs[v] - xs[u], ys[v] - ys[u]
