@@ -40,7 +40,7 @@ class Prefix:
 
     FIELDS = ("x", "y", "t", "cum_len", "cum_turn", "cum_abs_turn", "cum_dx_pos",
               "cum_dx_neg", "cum_flat", "cum_cross", "cum_rest", "cum_enter_left",
-              "cum_enter_right", "cum_turn_at", "cum_turn_at2")
+              "cum_enter_right")
 
     def __init__(self, pause_s: float) -> None:
         self.pause_s = pause_s
@@ -61,10 +61,6 @@ class Prefix:
         self.cum_rest: list[float] = []
         self.cum_enter_left: list[float] = []
         self.cum_enter_right: list[float] = []
-        # the turning's first and second moments along the track (turn * i, turn * i^2,
-        # i the sample the turn is counted at): where along a span it turns (span's spread)
-        self.cum_turn_at: list[float] = []
-        self.cum_turn_at2: list[float] = []
         self.ax = np.zeros(0)
         self.ay = np.zeros(0)
         # spans.py's memory of the spans measured from each start (they only read samples
@@ -99,7 +95,6 @@ class Prefix:
         cum_cross, cum_rest, cum_flat = self.cum_cross, self.cum_rest, self.cum_flat
         cum_turn, cum_abs_turn = self.cum_turn, self.cum_abs_turn
         enter_left, enter_right = self.cum_enter_left, self.cum_enter_right
-        turn_at, turn_at2 = self.cum_turn_at, self.cum_turn_at2
         set_off = self.set_off
         pause_s = self.pause_s
         hypot, atan2, degrees = math.hypot, math.atan2, math.degrees
@@ -129,8 +124,6 @@ class Prefix:
             turn = 0.0 if i == 1 else (heading - last_heading + pi) % two_pi - pi
             cum_turn.append(cum_turn[h] + turn)
             cum_abs_turn.append(cum_abs_turn[h] + abs(turn))
-            turn_at.append(turn_at[h] + turn * i)
-            turn_at2.append(turn_at2[h] + turn * i * i)
             k = i - BACK_CHORD if i > BACK_CHORD else 0
             dx_back, dy_back = x - X[k], y - Y[k]
             norm = hypot(dx_back, dy_back)
@@ -161,8 +154,7 @@ class Prefix:
         if i == 0:
             for cum in (self.cum_len, self.cum_turn, self.cum_abs_turn, self.cum_dx_pos,
                         self.cum_dx_neg, self.cum_flat, self.cum_cross, self.cum_rest,
-                        self.cum_enter_left, self.cum_enter_right, self.cum_turn_at,
-                        self.cum_turn_at2):
+                        self.cum_enter_left, self.cum_enter_right):
                 cum.append(0.0)
             self.n = 1
             return
@@ -186,8 +178,6 @@ class Prefix:
         turn = 0.0 if i == 1 else (heading - self._heading + math.pi) % (2 * math.pi) - math.pi
         self.cum_turn.append(self.cum_turn[h] + turn)
         self.cum_abs_turn.append(self.cum_abs_turn[h] + abs(turn))
-        self.cum_turn_at.append(self.cum_turn_at[h] + turn * i)
-        self.cum_turn_at2.append(self.cum_turn_at2[h] + turn * i * i)
         # runs left and right, with hysteresis (a 15 px chord must point within 60 degrees
         # of the way): each loop is one run backwards (thesis 4.2.5: a loop goes back over
         # itself), however round or slanted; a slow, trembling pen turns a 9 px chord
@@ -242,7 +232,6 @@ FEATURE_NAMES = (
     "side_up",          # the start -> top side's farthest stray from its chord / its chord:
     "side_down",        # ... and the top -> end side's (0: ruled straight, as a spike's)
     "top_flat",         # share of the path within a sixth of the height of the top (a hat's lid)
-    "turn_spread",      # the net turning's second moment about the top / (net turning * span^2)
     "at_start",         # the span begins the stroke
     "at_end",           # the span ends the stroke (known only at pen-up)
 )
@@ -470,25 +459,6 @@ def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
     else:
         v_apex = 1.0
     rests = p.cum_rest[b] - p.cum_rest[a + 1] if b > a + 1 else 0.0
-    # where along the span it turns, whatever its size and without counting corners (issue
-    # 14's fourth round: hats read as arcs and arcs as spikes; corners at any one scale
-    # split the hands apart): the net turning's second moment about the top, over the net
-    # turning and the span's length squared, from the prefix sums. A spike turns at its
-    # tip alone (0), a hat at its lid's two corners (a third of the way apart: about
-    # 0.03), an arc evenly along it (1/12 about its middle): thesis 4.2.3 and 4.2.5 tell
-    # them by where the bend is. The turn counted at sample k is between the chords
-    # k-4..k-1 and k-3..k, about two samples back. Mirrored, the span runs the same way
-    # and both sums change sign: mirror-symmetric by construction. A span that hardly turns (under 30 degrees net) has no such shape: -1.
-    ct, ct1, ct2 = p.cum_turn, p.cum_turn_at, p.cum_turn_at2
-    m0 = ct[b] - ct[lo]
-    if -0.5236 < m0 < 0.5236:
-        turn_spread = -1.0
-    else:
-        c = apex + 2.0
-        m2 = (ct2[b] - ct2[lo]) - 2.0 * c * (ct1[b] - ct1[lo]) + c * c * m0
-        n = b - a
-        turn_spread = m2 / (m0 * n * n)
-        turn_spread = -1.0 if -1.0 > turn_spread else 1.0 if turn_spread > 1.0 else turn_spread
     lo = a + CHORD if a + CHORD < b else b                     # back_runs(p, a, b, sign)
     enter = p.cum_enter_left if right else p.cum_enter_right
     span_len = 1e-6 if 1e-6 > length else length
@@ -532,7 +502,6 @@ def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
         _stray_up(p, a, apex),
         side_down,
         top_flat,
-        turn_spread,
         1.0 if at_start else 0.0,
         1.0 if at_end else 0.0,
     ]
