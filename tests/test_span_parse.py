@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from shapes import arc_path, hat_path, loop_path, mirror, polyline_path, spike_path, stroke
+from shapes import arc_path, loop_path, mirror, polyline_path, stroke
 
 from doodles.config import default_config
 from doodles.errors import DataError
@@ -54,79 +54,6 @@ def test_prefix_sums_measure_a_circle():
     assert turn / (2 * math.pi) == pytest.approx(1.0, abs=0.03)      # one turn anticlockwise
     assert p.cum_len[200] == pytest.approx(2 * math.pi * 50, rel=1e-3)
     assert 0.5 * p.cum_cross[200] == pytest.approx(math.pi * 2500, rel=1e-2)   # its area
-
-
-def _whole_span(points) -> tuple[Prefix, np.ndarray]:
-    """One stroke's track measured as a single span (no cuts inside)."""
-    from doodles.sketch.spans import span_features
-    from doodles.sketch.track import PenTrack
-    track = PenTrack(P)
-    for x, y, t in points:
-        track.add(x, y, t)
-    track.finish()
-    pre = Prefix(P.pause_s)
-    pre.extend(track.xs, track.ys, track.ts)
-
-    class NoTurns:
-        lows: list[int] = []
-        highs: list[int] = []
-        corners: list[int] = []
-    return pre, span_features(pre, 0, pre.n - 1, NoTurns(), True, True)
-
-
-def test_top_turn_tells_an_arc_from_a_spike_and_a_hat_at_any_size():
-    """Issue 14's fourth round: how much of a span's turning is made in the band of its
-    top, measured without counting corners at any one scale. A spike turns at its tip
-    and a hat at its lid's two corners, both in the band (about 1, at every size); a round
-    arc turns as much below it (about 0.4); drawn mirrored it reads the same."""
-    from doodles.sketch.spans import FEATURE_NAMES
-    k = FEATURE_NAMES.index("top_turn")
-    for make in (spike_path, hat_path, arc_path):
-        for size in (0.5, 1.0, 3.0):
-            pts = stroke(make(200, 120 * size, 80 * size))
-            share = _whole_span(pts)[1][k]
-            assert _whole_span(mirror(pts))[1][k] == pytest.approx(share, abs=1e-9)
-            if make is arc_path:
-                assert 0.3 < share < 0.6, (size, share)
-            else:
-                assert 0.85 < share < 1.15, (make.__name__, size, share)
-
-
-def test_top_turn_is_the_turning_between_the_first_and_last_samples_of_the_band():
-    """top_turn from the scan and the prefix sums (remembered per start, extended to ends
-    further on) is what a plain look at the span gives: the net turning from the first
-    to the last sample within a sixth of the height of the top (two samples on: where
-    their turns are counted), over the span's net turning."""
-    from doodles.sketch.spans import CHORD, FEATURE_NAMES, span_features
-    pts = stroke(arc_path(200, 90, 40), loop_path(290, 2, 40, 60, down=False),
-                 polyline_path([(400, GROUND), (470, GROUND - 120), (540, GROUND)]),
-                 hat_path(540, 80, 50))
-    pre, _ = _whole_span(pts)
-    ct = np.array(pre.cum_turn)
-    ys = np.array(pre.y)
-    k_f = FEATURE_NAMES.index("top_turn")
-    checked = 0
-
-    class NoTurns:
-        lows: list[int] = []
-        highs: list[int] = []
-        corners: list[int] = []
-    for a in range(0, pre.n - 20, 7):
-        for b in range(a + 12, pre.n, 11):
-            got = span_features(pre, a, b, NoTurns(), False, False)[k_f]
-            lo = min(a + CHORD, b)
-            net = ct[b] - ct[lo]
-            if abs(net) < math.radians(30):
-                assert got == -1.0
-                continue
-            top, bottom = ys[a:b + 1].max(), ys[a:b + 1].min()
-            band = a + np.flatnonzero(ys[a:b + 1] >= top - (top - bottom) / 6)
-            u = max(lo, min(b, band[0] + 2))
-            v = max(u, min(b, band[-1] + 2))
-            want = min(2.0, max(-1.0, (ct[v] - ct[u]) / net))
-            assert got == pytest.approx(want, abs=1e-9)
-            checked += 1
-    assert checked > 100
 
 
 def _stray(xs, ys, u: int, v: int) -> float:

@@ -232,7 +232,6 @@ FEATURE_NAMES = (
     "side_up",          # the start -> top side's farthest stray from its chord / its chord:
     "side_down",        # ... and the top -> end side's (0: ruled straight, as a spike's)
     "top_flat",         # share of the path within a sixth of the height of the top (a hat's lid)
-    "top_turn",         # share of the net turning made within that band of the top
     "at_start",         # the span begins the stroke
     "at_end",           # the span ends the stroke (known only at pen-up)
 )
@@ -283,7 +282,7 @@ def span_rows(p: Prefix, starts: Sequence[int], b: int, turns: Turns,
 SHORT = 48      # samples: a span or side this short is scanned in plain floats
 
 
-def _scan(p: Prefix, a: int, b: int) -> tuple[int, float, float, float, float, int, int]:
+def _scan(p: Prefix, a: int, b: int) -> tuple[int, float, float, float, float]:
     """The span a..b's top (the first highest sample), its lowest y, its box's x extent,
     and the share of its samples within a sixth of its height of the top.
 
@@ -294,10 +293,9 @@ def _scan(p: Prefix, a: int, b: int) -> tuple[int, float, float, float, float, i
     stay): the same numbers a scan of the whole span gives."""
     known = p.scans.get(a)
     if known is not None and known[0] <= b:
-        b0, apex, ymax, ymin, x_lo, x_hi, lid = known
+        b0, apex, ymax, ymin, x_lo, x_hi, lid_count = known
         if b0 == b:
-            return (apex, ymin, x_lo, x_hi, _lid_share(ymax, ymin, lid[0], b - a + 1),
-                    lid[1], lid[2])
+            return apex, ymin, x_lo, x_hi, _lid_share(ymax, ymin, lid_count, b - a + 1)
         ys, xs = p.y, p.x
         top, bottom = ymax, ymin
         for k in range(b0 + 1, b + 1):
@@ -310,16 +308,11 @@ def _scan(p: Prefix, a: int, b: int) -> tuple[int, float, float, float, float, i
                 x_lo = x
             if x > x_hi:
                 x_hi = x
-        if ymax == top and ymin == bottom and ymax - ymin > 0:
-            level = ymax - (ymax - ymin) / 6.0
-            count, first, last = lid
-            for k in range(b0 + 1, b + 1):
-                if ys[k] >= level:
-                    count += 1
-                    last = k
-            lid = (count, first, last)
+        if ymax == top and ymin == bottom:
+            lid = ymax - (ymax - ymin) / 6.0
+            lid_count += sum(1 for y in ys[b0 + 1:b + 1] if y >= lid)
         else:
-            lid = _lid_count(p, a, b, ymax, ymin)
+            lid_count = _lid_count(p, a, b, ymax, ymin)
     else:
         if b - a < SHORT:
             ys, xs = p.y[a:b + 1], p.x[a:b + 1]
@@ -331,29 +324,26 @@ def _scan(p: Prefix, a: int, b: int) -> tuple[int, float, float, float, float, i
             apex = a + int(Y.argmax())
             ymax, ymin = float(Y[apex - a]), float(Y.min())
             x_lo, x_hi = float(X.min()), float(X.max())
-        lid = _lid_count(p, a, b, ymax, ymin)
+        lid_count = _lid_count(p, a, b, ymax, ymin)
     if len(p.scans) >= SCANS_KEPT:               # the oldest starts: no span reaches back
         for old in sorted(p.scans)[:SCANS_KEPT // 2]:
             del p.scans[old]
-    p.scans[a] = (b, apex, ymax, ymin, x_lo, x_hi, lid)
-    return (apex, ymin, x_lo, x_hi, _lid_share(ymax, ymin, lid[0], b - a + 1), lid[1], lid[2])
+    p.scans[a] = (b, apex, ymax, ymin, x_lo, x_hi, lid_count)
+    return apex, ymin, x_lo, x_hi, _lid_share(ymax, ymin, lid_count, b - a + 1)
 
 
 SCANS_KEPT = 256       # starts whose last scan is remembered (a parse uses MAX_SPAN or so)
 
 
-def _lid_count(p: Prefix, a: int, b: int, ymax: float, ymin: float) -> tuple[int, int, int]:
-    """How many samples of a..b lie within a sixth of its height of its top, and the
-    first and last of them (a flat span: none, and its ends)."""
+def _lid_count(p: Prefix, a: int, b: int, ymax: float, ymin: float) -> int:
+    """How many samples of a..b lie within a sixth of its height of its top."""
     height = ymax - ymin
     if not height > 0:
-        return 0, a, b
+        return 0
     lid = ymax - height / 6.0
     if b - a < SHORT:
-        inside = [k for k, y in enumerate(p.y[a:b + 1]) if y >= lid]
-        return len(inside), a + inside[0], a + inside[-1]
-    inside_a = np.flatnonzero(p.ay[a:b + 1] >= lid)
-    return len(inside_a), a + int(inside_a[0]), a + int(inside_a[-1])
+        return sum(1 for y in p.y[a:b + 1] if y >= lid)
+    return int(np.count_nonzero(p.ay[a:b + 1] >= lid))
 
 
 def _lid_share(ymax: float, ymin: float, count: int, samples: int) -> float:
@@ -402,7 +392,7 @@ def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
     """One span's features: its scan (_scan, _stray) and the prefix sums. Written out
     (no helpers, max(u, v) as `v if v > u else u`, which is what max does) because every
     span the parse looks at costs this: every number is the one the plain formula gives."""
-    apex, ymin, x_lo, x_hi, top_flat, lid_first, lid_last = _scan(p, a, b)
+    apex, ymin, x_lo, x_hi, top_flat = _scan(p, a, b)
     lows, highs, corners = turns.lows, turns.highs, turns.corners
     X, Y, T, cum_len = p.x, p.y, p.t, p.cum_len
     x0, y0, x1, y1 = X[a], Y[a], X[b], Y[b]
@@ -469,26 +459,6 @@ def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
     else:
         v_apex = 1.0
     rests = p.cum_rest[b] - p.cum_rest[a + 1] if b > a + 1 else 0.0
-    # how much of the span's turning is made up in the band of its top (the samples within
-    # a sixth of its height of it, as top_flat; from the first of them to the last): a
-    # spike turns at its tip and a hat at its lid's two corners, both in the band (about
-    # 1), a round arc turns as much below it as in it (the band holds its middle 68
-    # degrees of 180: about 0.4). Scale-free and whatever sharp its corners (issue 14's
-    # fourth round: counted at any one scale, the corners split the hands); the band and
-    # both turnings are the same mirrored. The turn counted at sample k is between the
-    # chords k-4..k-1 and k-3..k, about two samples back, hence the +2. A span that
-    # hardly turns (under 30 degrees net) has no such shape: -1.
-    ct = p.cum_turn
-    net = ct[b] - ct[lo]
-    if -0.5236 < net < 0.5236:
-        top_turn = -1.0
-    else:
-        u = lid_first + 2 if lid_first + 2 < b else b
-        v = lid_last + 2 if lid_last + 2 < b else b
-        u = lo if lo > u else u
-        v = u if u > v else v
-        top_turn = (ct[v] - ct[u]) / net
-        top_turn = -1.0 if -1.0 > top_turn else 2.0 if top_turn > 2.0 else top_turn
     lo = a + CHORD if a + CHORD < b else b                     # back_runs(p, a, b, sign)
     enter = p.cum_enter_left if right else p.cum_enter_right
     span_len = 1e-6 if 1e-6 > length else length
@@ -532,7 +502,6 @@ def _span_row(p: Prefix, a: int, b: int, turns: Turns, at_start: bool,
         _stray_up(p, a, apex),
         side_down,
         top_flat,
-        top_turn,
         1.0 if at_start else 0.0,
         1.0 if at_end else 0.0,
     ]
