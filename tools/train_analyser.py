@@ -465,6 +465,13 @@ def quantile_edges(values: np.ndarray) -> np.ndarray:
 # Issue 14's fourth round (tools/parse_errors.py: 71 % of the misreads are the span scorer's,
 # the commonest a hat read as an arc): the spans' corners counted at a tenth of the span
 # instead of at 30 px (commit b3f4949 and its revert)  438 / 820 / 846 / (not run)
+# Issue 14's fifth round (a top's shape that does not count corners; the four folds run as
+# four processes, --leave-out G each; all / M's / swipes as above):
+#   + turn_spread, the net turning's second moment about the top (commit 9dd401f and its
+#     revert)                                  439 / 827 / 851 / 855  93.3 / 95.2 / 93.7 %
+#   + top_turn, the share of the net turning made in the band of the top (commit aafe77a and
+#     its revert; hats read as arcs 36 -> 17, a gesture too few 39 -> 49)
+#                                              435 / 841 / 850 / 854  93.5 / 95.2 / 94.2 %
 @dataclass(frozen=True)
 class Recipe:
     """How the weights are learned (the shipped model's is the default). With a margin,
