@@ -1,6 +1,6 @@
 """How the character gets to a far stroke's start (timeline.Flat.travel): figures per travel.
 
-    python bench/travel_check.py [--sessions] [--fps 60]
+    python bench/travel_check.py [--levels] [--sessions] [--fps 60]
 
 For hand-made pairs of strokes (a step, then a step drawn 300, 600, 900 or 1200 px away,
 each way, on flat ground) and, with --sessions, the bundled 2D sessions (doodles/data/sessions),
@@ -20,7 +20,16 @@ every travel (frames of no motion that are not at rest: Frame.at_rest) is measur
 - slowed: the speed governor's largest factor over the bounds (1.00: every bound is planned
   within the joint-speed limit, none had to be slowed to it);
 - still: the longest run of frames in which no joint moves 0.5 px (a freeze);
-- off: the feet's distance from the stroke's start when its move begins (px).
+- off: the feet's distance from the stroke's start when its move begins (px);
+- keep: between two bounds (from the frame before touch-down to the frame after lift-off)
+  the least CoM x speed per frame over the mean x speed of the flight before (seventh
+  outside review, F4: 0, a landing to a stop then a take-off); the worst contact; nan
+  with one bound;
+- stop: at the last landing, the frames from touch-down until the CoM's x speed is down
+  to a fifth of what it was in the flight's last frame (F4: 4, a dead stop; a drawn
+  jump's 6-8);
+- rise: each flight's CoM rise over standing (the higher end's) over its length (feet
+  x, px): the worst (lowest) bound (F4: 0.075; drawn jumps 0.21-1.56).
 Prints one line per travel; never part of the pass/fail suite.
 """
 
@@ -127,13 +136,41 @@ def measure(frames: list[Frame], a: int, b: int, fps: float, start_x: float | No
     step = float(moves.max()) * fps / 60.0
     still = longest_run(moves[1:-1] < STILL_PX * 60.0 / fps)      # (within the travel)
     end = frames[min(b, len(frames) - 1)]
-    return {"px": abs(feet_x(end) - feet_x(seg[0])), "s": seg[-1].t - seg[0].t + 1 / fps,
+    keep, stop, rise = contact_figures(frames, a, b, ups, lengths, fps)
+    return {"keep": keep, "stop": stop, "rise": rise,
+            "px": abs(feet_x(end) - feet_x(seg[0])), "s": seg[-1].t - seg[0].t + 1 / fps,
             "bounds": len(ups), "longest": max(lengths, default=0.0),
             "spread": min(spreads, default=0.0),
             "spread_med": statistics.median(spreads) if spreads else 0.0,
             "shape": min(shapes, default=0.0), "shape_f": min(per_frame, default=0.0),
             "drop": min(drops, default=0.0), "step": step, "slowed": slowed, "still": still,
             "off": abs(feet_x(end) - start_x) if start_x is not None else float("nan")}
+
+
+def contact_figures(frames: list[Frame], a: int, b: int, ups: list[tuple[int, int]],
+                    lengths: list[float], fps: float) -> tuple[float, float, float]:
+    """keep, stop and rise (module doc) of one travel."""
+    x = np.array([f.com[0] for f in frames])
+    speed = np.abs(np.diff(x)) * fps / 60.0            # px per 60 fps frame, frame k -> k+1
+    keeps = []
+    for (s0, e0), (s1, _) in zip(ups, ups[1:]):
+        flown = float(speed[s0:e0 - 1].mean())
+        keeps.append(float(speed[e0 - 1:s1 + 1].min()) / max(flown, 1e-9))
+    stop = float("nan")
+    if ups:
+        e = ups[-1][1]
+        v0 = speed[e - 2]                               # the flight's last frame
+        slow = [k for k in range(e - 1, min(b, len(speed))) if speed[k] <= 0.2 * v0]
+        stop = float(slow[0] - (e - 2)) * 60.0 / fps if slow else float("nan")   # (as F4 counts)
+    # standing CoM height over the ankles, from the body at rest before the travel
+    stand = frames[a].com[1] - (frames[a].joints["ankle_l"][1] + frames[a].joints["ankle_r"][1]) / 2
+    rises = []
+    for (s, e), length in zip(ups, lengths):
+        ends = [(frames[k].joints["ankle_l"][1] + frames[k].joints["ankle_r"][1]) / 2 + stand
+                for k in (s - 1, min(e, len(frames) - 1))]
+        top = min(f.com[1] for f in frames[s:e])
+        rises.append((min(ends) - top) / max(length, 1e-9))
+    return (min(keeps, default=float("nan")), stop, min(rises, default=float("nan")))
 
 
 def longest_run(flags: np.ndarray) -> int:
@@ -149,7 +186,8 @@ def line(name: str, m: dict) -> str:
             f"  longest {m['longest']:4.0f}  spread {m['spread']:4.1f} (median "
             f"{m['spread_med']:4.1f})  shape/px {m['shape']:4.2f} /f {m['shape_f']:4.1f}"
             f"  drop {m['drop']:5.1f}  step {m['step']:4.1f}  slowed {m['slowed']:4.2f}"
-            f"  still {m['still']}  off {m['off']:4.1f}")
+            f"  still {m['still']}  off {m['off']:4.1f}  keep {m['keep']:4.2f}"
+            f"  stop {m['stop']:3.0f}  rise {m['rise']:5.3f}")
 
 
 def performed(motions: list[Motion], character, scene, fps: float
@@ -181,6 +219,29 @@ def pairs(fps: float) -> list[tuple[str, dict]]:
     return out
 
 
+def levels(fps: float) -> list[tuple[str, dict]]:
+    """Two 70 px steps on levels/park.yaml and levels/steps.yaml (their box, platform and
+    stairs on the way), each way, as tests/test_travel_bounds.py's."""
+    from doodles.services.scene import scene_for
+    character, out = default_character(), []
+    for level in ("park", "steps"):
+        scene = scene_for(level, "default")
+        g = scene.ground_at
+        for x0, x2 in ((100, 1000), (1100, 150)):
+            way = 1 if x2 > x0 else -1
+            x1, x3 = x0 + 70 * way, x2 + 70 * way
+            side = "right" if way > 0 else "left"
+            motions = [Motion("walk", 0, 0.0, 0.5, (x0, g(x0)), (x1, g(x1)),
+                              ((x0 + x1) / 2, g(x0) - 30), side, stroke=0),
+                       Motion("walk", 0, 1.0, 1.5, (x2, g(x2)), (x3, g(x3)),
+                              ((x2 + x3) / 2, g(x2) - 30), side, stroke=1)]
+            frames, factors = performed(motions, character, scene, fps)
+            for a, b in travels(frames):
+                out.append((f"{level} {side}", measure(frames, a, b, fps, x2,
+                                                       slowed_over(factors, a, b))))
+    return out
+
+
 def sessions(fps: float) -> list[tuple[str, dict]]:
     from doodles.io.session import load_session
     from doodles.pipeline import analyze
@@ -208,9 +269,11 @@ def sessions(fps: float) -> list[tuple[str, dict]]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--sessions", action="store_true")
+    parser.add_argument("--levels", action="store_true")
     parser.add_argument("--fps", type=float, default=60.0)
     args = parser.parse_args()
-    rows = pairs(args.fps) + (sessions(args.fps) if args.sessions else [])
+    rows = (pairs(args.fps) + (levels(args.fps) if args.levels else [])
+            + (sessions(args.fps) if args.sessions else []))
     for name, m in rows:
         print(line(name, m))
 

@@ -53,7 +53,7 @@ import itertools
 import math
 from collections import deque
 from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from typing import Any, Protocol
 
@@ -63,6 +63,7 @@ from doodles.character.model import Character
 from doodles.character.skeleton import LINK, centre_of_mass, joint_positions
 from doodles.config import default_config, read_yaml
 from doodles.motion.synth.behaviours import clamp_reach
+from doodles.motion.synth.bounce import BoundRun
 from doodles.motion.synth.flight import rise
 from doodles.motion.synth.governor import STEP_FPS, TARGET_STEP_PX, Moves
 from doodles.motion.synth.ik import planted_ankle
@@ -268,6 +269,7 @@ BOUND_HEIGHT = 0.25                 # the feet clear a quarter of the bound ...
 BOUND_HEIGHT_PX = (30.0, 60.0)      # ... within these (px): low, quick bounds, not a leap
 ARRIVED_LEGS = 0.1                  # bounding ends within this many legs of the start
 ARRIVE = "arrive"                   # ... and then settles there (travel/arrive.yaml)
+BOUNCING = "-on"                    # a bound's kind when another follows (travel_controllers)
 CLEAR_PX = 45.0                     # the feet's arc passes this far over ground on the way
                                     # (the legs reach down for the landing below it: at 20
                                     # px levels/steps.yaml's bounds were slowed x5.9)
@@ -342,7 +344,7 @@ def bound_landing(x0: float, x1: float, reach_px: float, leg_px: float, ground: 
 
 
 def travel_jump(x0: float, y0: float, x1: float, y1: float, t0: float, stroke: int,
-                kind: str = "bound", top: float = math.inf) -> Motion:
+                kind: str = "bound", top: float = math.inf, goes_on: bool = False) -> Motion:
     """One bound on the way to a far stroke's start: from (x0, y0) to (x1, y1) (screen px,
     y down; within a bound's reach), drawn from t0 (a run's own clock: only its length
     counts); kind: "bound" from standing, "rebound" from the landing of the one before
@@ -353,8 +355,10 @@ def travel_jump(x0: float, y0: float, x1: float, y1: float, t0: float, stroke: i
     goes the bound's length, leaving and meeting the ground at app.travel_flight_share of the
     joint-speed limit (limits.min_rise_time's rule, with the travel's share): the body can
     do it as planned, so the speed governor never has to slow it; never shorter than
-    app.travel_bound_min_s."""
+    app.travel_bound_min_s. goes_on: another bound follows this one's landing, which is
+    then a bounce's contact (kind + BOUNCING: doodles/motion/synth/bounce.py)."""
     settings = default_config().app
+    kind = kind + BOUNCING if goes_on else kind
     distance = abs(x1 - x0)
     lo, hi = BOUND_HEIGHT_PX
     height = min(max(BOUND_HEIGHT * distance, lo), hi)
@@ -400,19 +404,36 @@ def arrival(before: Act, t0: float) -> Motion | None:
 
 
 def air_share(spec: ControllerSpec) -> float:
-    """The share of a controller's time its flight states have (its YAML's fractions)."""
+    """The share of a controller's time its flight states have (its YAML's fractions,
+    normalised to sum 1 as planning's are: a bounce's landing is not a bound's)."""
     return sum(st.fraction for st in spec.states
-               if any(name == "flight" for name, _ in st.behaviours))
+               if any(name == "flight" for name, _ in st.behaviours)) / sum(
+                   st.fraction for st in spec.states)
 
 
 @lru_cache(maxsize=1)
 def travel_controllers() -> dict[str, ControllerSpec]:
-    """The travel's bounds (doodles/controllers/travel/*.yaml) by name; no doodle makes them."""
+    """The travel's bounds (doodles/controllers/travel/*.yaml) by name; no doodle makes them.
+    A bound another follows is a bounce (kind + BOUNCING): the same controller with its
+    landing as brief as its param bounce_landing says (the contact, with the next one's
+    push, in about 0.08 s), where the travel's last landing runs out (seventh review F4)."""
     keyframes = CONTROLLERS_DIR / "keyframes.yaml"
     shared = parse_keyframes(read_yaml(keyframes), str(keyframes))
     specs = [parse_controller(read_yaml(p), str(p), shared, triggered=False)
              for p in sorted((CONTROLLERS_DIR / "travel").glob("*.yaml"))]
-    return {spec.motion: spec for spec in specs}
+    out = {spec.motion: spec for spec in specs}
+    for spec in specs:
+        share = spec.params.get("bounce_landing")
+        if share is None:
+            continue
+        last = max(j for j, st in enumerate(spec.states) if st.until == "contact") + 1
+        states = tuple(replace(st, fraction=float(share)) if j == last else st
+                       for j, st in enumerate(spec.states))
+        params = {**spec.params, "landing_keep": float(spec.params.get("bounce_keep", 0.7)),
+                  "landing_lead_leg": float(spec.params.get("bounce_lead_leg", 0.6))}
+        out[spec.motion + BOUNCING] = replace(spec, motion=spec.motion + BOUNCING,
+                                              states=states, params=params)
+    return out
 
 
 class Flat:
@@ -453,7 +474,7 @@ class Flat:
         kind = "rebound" if before is not None and before.travel else "bound"
         top = clearing_apex(x0, land, ground)
         hop = travel_jump(x0, -ground(x0), land, -ground(land), motion.start_time,
-                          motion.stroke, kind, top)
+                          motion.stroke, kind, top, abs(x1 - land) > ARRIVED_LEGS * leg)
         return hop, self.held(before) if before is not None else timeline.where
 
 
@@ -623,8 +644,11 @@ class Timeline:
         if travel is not None:                   # a far stroke: jump to its start first
             hop, where = travel
             spec = travel_controllers()[hop.kind]
-            run = Run(hop, spec, self.character, self.ground, t_begin, body, self.governed,
-                      deferred=True)
+            # a bound out of a bounce goes on at the speed the one before left it with
+            carry = (before.run.carry_out if before is not None and before.travel
+                     and isinstance(before.run, BoundRun) else None)
+            run = BoundRun(hop, spec, self.character, self.ground, t_begin, body,
+                           self.governed, deferred=True, carry_in=carry)
             return Act(cue, run, True, False, where, before, run.preparing(), travel=True,
                        start=body)
         body, motion, placed, where = self.placer.begin(self, cue, body, before)

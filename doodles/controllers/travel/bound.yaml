@@ -18,6 +18,8 @@ params:
   apex_margin_px: 8        # as jump.yaml's
   catch_lift_px: 10
   catch_by: 0.6
+  bounce_landing: 0.07     # LANDING's share when another bound follows (rebound.yaml)
+  bounce_keep: 0.7
 states:
   - {name: ANTICIPATE, keyframe: bound_anticipate, backward: jump_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
   - {name: LAUNCH, keyframe: bound_launch, backward: jump_back_launch, fraction: 0.05, behaviours: [{plant_feet: {feet: both}}]}

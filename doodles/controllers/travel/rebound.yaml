@@ -7,10 +7,12 @@ params:
   apex_margin_px: 8        # as jump.yaml's
   catch_lift_px: 10
   catch_by: 0.6
+  bounce_landing: 0.09     # LANDING's share when another bound follows (timeline.BOUNCING)
+  bounce_keep: 0.7         # ... and the share of the flight's x speed kept where they meet
 states:
-  - {name: ANTICIPATE, keyframe: bound_anticipate, backward: jump_back_anticipate, fraction: 0.08, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: LAUNCH, keyframe: bound_launch, backward: jump_back_launch, fraction: 0.07, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: ASCENT, keyframe: bound_ascent, backward: bound_back_ascent, fraction: 0.37, behaviours: [flight]}
-  - {name: DESCENT, keyframe: bound_descent, backward: bound_back_descent, fraction: 0.37, until: contact,
+  - {name: ANTICIPATE, keyframe: bound_anticipate, backward: jump_back_anticipate, fraction: 0.02, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LAUNCH, keyframe: bound_launch, backward: jump_back_launch, fraction: 0.06, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: ASCENT, keyframe: bound_ascent, backward: bound_back_ascent, fraction: 0.40, behaviours: [flight]}
+  - {name: DESCENT, keyframe: bound_descent, backward: bound_back_descent, fraction: 0.40, until: contact,
      behaviours: [{flight: {lands_on: both}}]}
-  - {name: LANDING, keyframe: bound_landing, backward: jump_back_landing, fraction: 0.11, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LANDING, keyframe: bound_landing, backward: jump_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: both}}]}

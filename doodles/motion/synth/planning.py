@@ -458,12 +458,17 @@ def rest_offset(run: ControllerRun, key: np.ndarray, feet: tuple[str, ...]) -> f
 def landing_lead(run: ControllerRun, i: int, last: int, pose: Pose) -> float:
     """How far (px, along the travel) the CoM goes on after touch-down, slowing to rest over
     the feet (thesis A.1 LANDING keeps the ground-contact velocity and absorbs it): at the
-    flight's speed slowing evenly to 0 by the motion's end, at most LANDING_LEAD_LEG."""
+    flight's speed slowing evenly to 0 by the motion's end, at most LANDING_LEAD_LEG (or the
+    controller's param landing_lead_leg). A landing that goes on at landing_keep of that
+    speed (the travel's bounce: doodles/motion/synth/bounce.py) reaches as far ahead as the
+    CoM goes by the motion's end, slowing evenly to that share, so it ends over the feet."""
     t0, t1 = run.bounds[i][0], run.bounds[last][1]
     speed = run.dir * (landing_target(run, last) - float(pose.com[0])) / max(t1 - t0, 1e-9)
     after = max(run.duration_s - t1, 0.0)
-    return min(max(speed, 0.0) * after / 2.0,
-               LANDING_LEAD_LEG * run.skeleton.leg_length(run.support))
+    keep = run.param("landing_keep", 0.0)
+    return min(max(speed, 0.0) * after * (1.0 + keep) / 2.0,
+               run.param("landing_lead_leg", LANDING_LEAD_LEG)
+               * run.skeleton.leg_length(run.support))
 
 
 def reach_for_landing(run: ControllerRun, i: int, last: int, pose: Pose,
@@ -477,7 +482,9 @@ def reach_for_landing(run: ControllerRun, i: int, last: int, pose: Pose,
     hips are as high at touch-down as the keyframe has them, so the fall is absorbed as
     before. Leftwards the body, facing right, reaches back."""
     key = run.kfs[last]
-    want = end_offset(run, feet) - run.dir * landing_lead(run, i, last, pose)
+    # (a landing that goes on, landing_keep, ends over the feet and on: bounce.py)
+    stand = 0.0 if run.param("landing_keep", 0.0) else end_offset(run, feet)
+    want = stand - run.dir * landing_lead(run, i, last, pose)
     draft = Draft(run.skeleton, key)
     ankles = {s: tuple(draft.relative(f"ankle_{s}")) for s in feet}
 
