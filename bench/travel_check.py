@@ -22,7 +22,7 @@ every travel (frames of no motion that are not at rest: Frame.at_rest) is measur
 - still: the longest run of frames in which no joint moves 0.5 px (a freeze);
 - off: the feet's distance from the stroke's start when its move begins (px);
 - keep: between two bounds (from the frame before touch-down to the frame after lift-off)
-  the least CoM x speed per frame over the mean x speed of the flight before (seventh
+  the least CoM x speed per frame over the mean x speed of the slower flight (seventh
   outside review, F4: 0, a landing to a stop then a take-off); the worst contact; nan
   with one bound;
 - stop: at the last landing, the frames from touch-down until the CoM's x speed is down
@@ -153,8 +153,9 @@ def contact_figures(frames: list[Frame], a: int, b: int, ups: list[tuple[int, in
     x = np.array([f.com[0] for f in frames])
     speed = np.abs(np.diff(x)) * fps / 60.0            # px per 60 fps frame, frame k -> k+1
     keeps = []
-    for (s0, e0), (s1, _) in zip(ups, ups[1:]):
-        flown = float(speed[s0:e0 - 1].mean())
+    for (s0, e0), (s1, e1) in zip(ups, ups[1:]):
+        # (over the slower of the two flights: a short bound off a box after a long one)
+        flown = min(float(speed[s0:e0 - 1].mean()), float(speed[s1:e1 - 1].mean()))
         keeps.append(float(speed[e0 - 1:s1 + 1].min()) / max(flown, 1e-9))
     stop = float("nan")
     if ups:

@@ -206,7 +206,7 @@ app:
                                   # px, both ways, first and later ones) by 1-6 and 1-12 %
   travel_bound_min_s: 0.4         # a short bound still takes this long: a crouch, a push, a flight
                                   # and a landing a child can see
-  travel_arrive_s: 0.08           # after the last bound the crouch settles over the feet this long
+  travel_arrive_s: 0.04           # after the last bound the crouch settles over the feet this long
                                   # (controllers/travel/arrive.yaml), then the stroke's move begins
   stroke_gap_max_s: 1.5           # playing a session: the longest wait between two strokes...
   stroke_gap_default_s: 0.8       # ...and the wait when a file's strokes all start at t = 0

@@ -266,7 +266,7 @@ class Placer(Protocol):
 # decision): fewer, bigger bounds, each as quick as the joint-speed limit lets its flight
 # be (travel_jump; config.yaml app.travel_flight_share), a rebound from each landing.
 BOUND_HEIGHT = 0.25                 # the feet clear a quarter of the bound ...
-BOUND_HEIGHT_PX = (30.0, 60.0)      # ... within these (px): low, quick bounds, not a leap
+BOUND_HEIGHT_PX = (30.0, 100.0)     # ... within these (px)
 ARRIVED_LEGS = 0.1                  # bounding ends within this many legs of the start
 ARRIVE = "arrive"                   # ... and then settles there (travel/arrive.yaml)
 BOUNCING = "-on"                    # a bound's kind when another follows (travel_controllers)

@@ -18,12 +18,13 @@ params:
   apex_margin_px: 8        # as jump.yaml's
   catch_lift_px: 10
   catch_by: 0.6
+  landing_lead_leg: 0.55   # the last landing's feet reach this far ahead: it runs out
   bounce_landing: 0.07     # LANDING's share when another bound follows (rebound.yaml)
   bounce_keep: 0.7
 states:
-  - {name: ANTICIPATE, keyframe: bound_anticipate, backward: jump_back_anticipate, fraction: 0.20, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: ANTICIPATE, keyframe: bound_anticipate, backward: jump_back_anticipate, fraction: 0.14, behaviours: [{plant_feet: {feet: both}}]}
   - {name: LAUNCH, keyframe: bound_launch, backward: jump_back_launch, fraction: 0.05, behaviours: [{plant_feet: {feet: both}}]}
   - {name: ASCENT, keyframe: bound_ascent, backward: bound_back_ascent, fraction: 0.325, behaviours: [flight]}
   - {name: DESCENT, keyframe: bound_descent, backward: bound_back_descent, fraction: 0.325, until: contact,
      behaviours: [{flight: {lands_on: both}}]}
-  - {name: LANDING, keyframe: bound_landing, backward: jump_back_landing, fraction: 0.10, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LANDING, keyframe: bound_landing, backward: jump_back_landing, fraction: 0.16, behaviours: [{plant_feet: {feet: both}}]}

@@ -7,6 +7,7 @@ params:
   apex_margin_px: 8        # as jump.yaml's
   catch_lift_px: 10
   catch_by: 0.6
+  landing_lead_leg: 0.55   # the last landing's feet reach this far ahead: it runs out
   bounce_landing: 0.09     # LANDING's share when another bound follows (timeline.BOUNCING)
   bounce_keep: 0.7         # ... and the share of the flight's x speed kept where they meet
 states:
@@ -15,4 +16,4 @@ states:
   - {name: ASCENT, keyframe: bound_ascent, backward: bound_back_ascent, fraction: 0.40, behaviours: [flight]}
   - {name: DESCENT, keyframe: bound_descent, backward: bound_back_descent, fraction: 0.40, until: contact,
      behaviours: [{flight: {lands_on: both}}]}
-  - {name: LANDING, keyframe: bound_landing, backward: jump_back_landing, fraction: 0.12, behaviours: [{plant_feet: {feet: both}}]}
+  - {name: LANDING, keyframe: bound_landing, backward: jump_back_landing, fraction: 0.16, behaviours: [{plant_feet: {feet: both}}]}
