@@ -64,6 +64,55 @@ def test_a_far_stroke_is_reached_by_a_few_quick_bounds_a_body_can_make(distance,
     assert got["off"] <= 2.0, got                      # lands on the stroke's start
 
 
+# Seventh outside review, F4: the bounds read as towed backwards on a wire. Between two
+# bounds the x speed went 20 -> 0 px a frame and stayed 0 for 2 frames (a landing to a
+# stop, then a take-off: keep 0.00-0.02 on main, bench/travel_check.py); each flew
+# 450-600 px with the CoM 33-43 px over standing (rise 0.055-0.092); the last landing lost
+# 80 % of its x speed in 3-4 frames (a drawn jump's: 6-8).
+BOUNCE_KEEP = 0.5           # the least x speed between bounds over the slower flight's: a
+                            # bounce keeps most of it (0.71-0.87 now; main 0.00-0.02)
+RISE = 0.11                 # CoM rise over standing per px flown (now 0.116-0.16 at
+                            # 600-1200 px; main 0.055-0.092; drawn jumps 0.21-1.56)
+RUN_OUT_FRAMES = 5          # the last landing loses 80 % of its x speed over at least
+                            # this many frames (now 5-7; main 3-4)
+
+
+@pytest.mark.parametrize("way", [1, -1], ids=["right", "left"])
+@pytest.mark.parametrize("distance", [900, 1200])
+def test_bounds_bounce_through_their_contact(distance, way):
+    motions = step_pair(distance, way)
+    frames, factors = performed(motions, CHARACTER, flat_scene(), 60.0)
+    (a, b), = travels(frames)
+    got = measure(frames, a, b, 60.0, motions[1].start[0], slowed_over(factors, a, b))
+    assert got["bounds"] == 2, got
+    assert got["keep"] >= BOUNCE_KEEP, got             # no dead stop between the bounds
+    assert got["slowed"] == 1.0 and got["step"] <= 40.0, got    # within the joint-speed limit
+
+
+@pytest.mark.parametrize("way", [1, -1], ids=["right", "left"])
+@pytest.mark.parametrize("distance", [600, 900, 1200])
+def test_bounds_rise_and_the_last_landing_runs_out(distance, way):
+    motions = step_pair(distance, way)
+    frames, factors = performed(motions, CHARACTER, flat_scene(), 60.0)
+    (a, b), = travels(frames)
+    got = measure(frames, a, b, 60.0, motions[1].start[0], slowed_over(factors, a, b))
+    assert got["rise"] >= RISE, got                    # a bound, not a glide on a wire
+    assert got["stop"] >= RUN_OUT_FRAMES, got          # no dead stop at the end either
+    assert got["slowed"] == 1.0, got                   # (the governor never slows it)
+
+
+@pytest.mark.parametrize("level", ["park", "steps"])
+@pytest.mark.parametrize("x0, x2", [(100, 1000), (1100, 150)], ids=["right", "left"])
+def test_bounds_bounce_over_a_level_s_bumps(level, x0, x2):
+    """levels/park.yaml and steps.yaml: bounds onto the box, the platform, the stairs and
+    off them bounce as on flat ground (main: keep 0.00)."""
+    scene, motions = _two_steps_on(level, x0, x2)
+    frames, factors = performed(motions, CHARACTER, scene, 60.0)
+    (a, b), = travels(frames)
+    got = measure(frames, a, b, 60.0, x2, slowed_over(factors, a, b))
+    assert got["bounds"] >= 2 and got["keep"] >= BOUNCE_KEEP, got
+
+
 @pytest.mark.parametrize("x0, x2", [(100, 1000), (1100, 150)], ids=["right", "left"])
 def test_bounds_clear_a_pit_on_the_way(x0, x2):
     """levels/gap.yaml (a pit 90 px deep at x 560-740): split equally, a bound landed in

@@ -195,6 +195,12 @@ bound_anticipate: {base: jump_anticipate, upper_arm_l: -20, upper_arm_r: -20}
 bound_launch: {base: jump_launch, upper_arm_l: 70, upper_arm_r: 70}
 bound_ascent: {base: jump_ascent, upper_arm_l: 100, upper_arm_r: 100, thigh_l: 50, thigh_r: 50,
                shin_l: 80, shin_r: 80}
+# a rebound's flight (travel/rebound.yaml) tucks deeper: it leaves a brief contact half-
+# pushed, not from the standing bound's straight push, and keyed as the bound it changed its
+# shape half as much (1.6-2.0 px a frame, bench/travel_check.py shape/f; a bound from
+# standing 3.0): the knees come up into a bounding tuck before the legs reach to land
+rebound_ascent: {base: bound_ascent, upper_arm_l: 115, upper_arm_r: 115, thigh_l: 70, thigh_r: 70,
+                 shin_l: 105, shin_r: 105}
 bound_descent: {base: jump_descent, upper_arm_l: 75, upper_arm_r: 75}
 bound_landing: {base: jump_landing, upper_arm_l: 45, upper_arm_r: 45}
 bound_back_ascent: {base: jump_back_ascent, thigh_l: 50, thigh_r: 50, shin_l: 90, shin_r: 90}

@@ -13,7 +13,7 @@ params:
 states:
   - {name: ANTICIPATE, keyframe: bound_anticipate, backward: jump_back_anticipate, fraction: 0.02, behaviours: [{plant_feet: {feet: both}}]}
   - {name: LAUNCH, keyframe: bound_launch, backward: jump_back_launch, fraction: 0.06, behaviours: [{plant_feet: {feet: both}}]}
-  - {name: ASCENT, keyframe: bound_ascent, backward: bound_back_ascent, fraction: 0.40, behaviours: [flight]}
+  - {name: ASCENT, keyframe: rebound_ascent, backward: bound_back_ascent, fraction: 0.40, behaviours: [flight]}
   - {name: DESCENT, keyframe: bound_descent, backward: bound_back_descent, fraction: 0.40, until: contact,
      behaviours: [{flight: {lands_on: both}}]}
   - {name: LANDING, keyframe: bound_landing, backward: jump_back_landing, fraction: 0.16, behaviours: [{plant_feet: {feet: both}}]}
