@@ -222,10 +222,11 @@ def pairs(fps: float) -> list[tuple[str, dict]]:
 
 def levels(fps: float) -> list[tuple[str, dict]]:
     """Two 70 px steps on levels/park.yaml and levels/steps.yaml (their box, platform and
-    stairs on the way), each way, as tests/test_travel_bounds.py's."""
+    stairs on the way: tuned on), hills.yaml and gap.yaml (its pit), each way, as
+    tests/test_travel_bounds.py's."""
     from doodles.services.scene import scene_for
     character, out = default_character(), []
-    for level in ("park", "steps"):
+    for level in ("park", "steps", "hills", "gap"):
         scene = scene_for(level, "default")
         g = scene.ground_at
         for x0, x2 in ((100, 1000), (1100, 150)):

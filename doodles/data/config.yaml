@@ -208,6 +208,8 @@ app:
                                   # and a landing a child can see
   travel_arrive_s: 0.04           # after the last bound the crouch settles over the feet this long
                                   # (controllers/travel/arrive.yaml), then the stroke's move begins
+                                  # (0.08 until the last landing ran out over 5-7 frames itself:
+                                  # seventh outside review F4)
   stroke_gap_max_s: 1.5           # playing a session: the longest wait between two strokes...
   stroke_gap_default_s: 0.8       # ...and the wait when a file's strokes all start at t = 0
   undo_levels: 50                 # undo remembers this many steps (memory stays bounded)

@@ -264,9 +264,15 @@ class Placer(Protocol):
 # of the session's 21.3 with the 690 px one, the longest continuous move of the session,
 # one nobody drew (sixth review, F4). The travel is not a move of its own (the owners'
 # decision): fewer, bigger bounds, each as quick as the joint-speed limit lets its flight
-# be (travel_jump; config.yaml app.travel_flight_share), a rebound from each landing.
+# be (travel_jump; config.yaml app.travel_flight_share), a rebound from each landing, the
+# landing between two a bounce (doodles/motion/synth/bounce.py; seventh review, F4).
 BOUND_HEIGHT = 0.25                 # the feet clear a quarter of the bound ...
-BOUND_HEIGHT_PX = (30.0, 100.0)     # ... within these (px)
+BOUND_HEIGHT_PX = (30.0, 100.0)     # ... within these (px): up to 60, a 450-600 px bound
+                                    # flew with the CoM 33-43 px over standing, towed on a
+                                    # wire (seventh review F4: rise 0.055-0.092 per px flown;
+                                    # drawn jumps 0.21-1.56); 100 doubles it (0.12-0.19) and
+                                    # keeps the travel's time within ~6 % (120: 0.16-0.21,
+                                    # but 900 px in 1.22 s, `moves`' 975 px 1.32)
 ARRIVED_LEGS = 0.1                  # bounding ends within this many legs of the start
 ARRIVE = "arrive"                   # ... and then settles there (travel/arrive.yaml)
 BOUNCING = "-on"                    # a bound's kind when another follows (travel_controllers)
@@ -647,9 +653,9 @@ class Timeline:
             # a bound out of a bounce goes on at the speed the one before left it with
             carry = (before.run.carry_out if before is not None and before.travel
                      and isinstance(before.run, BoundRun) else None)
-            run = BoundRun(hop, spec, self.character, self.ground, t_begin, body,
-                           self.governed, deferred=True, carry_in=carry)
-            return Act(cue, run, True, False, where, before, run.preparing(), travel=True,
+            bound = BoundRun(hop, spec, self.character, self.ground, t_begin, body,
+                             self.governed, deferred=True, carry_in=carry)
+            return Act(cue, bound, True, False, where, before, bound.preparing(), travel=True,
                        start=body)
         body, motion, placed, where = self.placer.begin(self, cue, body, before)
         spec = controller_for(motion.kind, self.controllers)
