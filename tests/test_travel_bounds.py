@@ -185,7 +185,8 @@ def test_in_3d_a_far_stroke_is_reached_by_forward_bounds():
 def test_the_travels_of_the_bundled_moves_session_are_brief():
     """doodles/data/sessions/moves.yaml: its three travels took 2.78, 0.42 and 2.10 s (5.3 s
     of a 21.3 s session, 974 px in 6 backward bunny hops the longest continuous move of
-    it); now 1.17, 0.48 and 0.92 s, none slowed, each landing on its stroke's start."""
+    it); then 1.17, 0.48 and 0.92 s (travel22), now 1.22, 0.43 and 0.97 s (travel24:
+    higher bounds that bounce), none slowed, each landing on its stroke's start."""
     from bench.travel_check import ROOT
     from doodles.io.session import load_session
     from doodles.pipeline import analyze
