@@ -479,3 +479,71 @@ def test_class_score_rows_are_class_scores_many():
         for v in (values, on_edges):
             want = MODEL.class_scores_many(MODEL.span_bins_many(v)).tolist()
             assert MODEL.class_score_rows(v) == want
+
+
+def _stream_reading(points, monkeypatch, chunk: int):
+    """What the candidate stream hands the parse, with the track's samples taken `chunk`
+    at a time: the candidates (place, kind, features), where it looks, the corners."""
+    from doodles.sketch import span_parse
+    monkeypatch.setattr(span_parse, "STREAM_CHUNK", chunk)
+    stream = span_parse.CandidateStream(P)
+    cands = []
+    for x, y, t in points:
+        cands += [(c.index, c.flags, c.features) for c in stream.add(x, y, t)]
+    cands += [(c.index, c.flags, c.features) for c in stream.finish()]
+    f = stream.finder
+    return cands, list(f.checkpoints), list(f.corners), f.lows, f.highs, f.bs, f.bw
+
+
+def _hesitant_line(seed: int = 62):
+    """A line drawn along the ground in a trembling hand, its pace changing every point
+    (a fast flick, a steady pace, a hesitation): its first rough turn comes only once the
+    tremor has added up to the hysteresis, far behind the pen."""
+    rng = np.random.default_rng(seed)
+    x, y, t, pts = 100.0, 500.0, 0.0, []
+    for _ in range(300):
+        x, y = x + 3.0, y + rng.normal(0, 0.3)
+        t += rng.choice([0.002, 0.008, 0.03], p=[0.3, 0.6, 0.1])
+        pts.append([x, y, round(t, 4)])
+    return pts
+
+
+@pytest.mark.parametrize("shape", ["chain", "scribble", "hesitant"])
+def test_the_stream_batched_proposes_what_it_proposes_sample_by_sample(shape, monkeypatch):
+    """Issue 14, Deliver 6: the stream takes the track's samples STREAM_CHUNK at a time.
+    Batched any way (one sample, the default, an odd 29, a whole stroke's worth), it must
+    propose the very candidates, features and places to look that it does sample by
+    sample: a slow-down's test near the newest sample reads the samples there were when
+    its point came, so that must hold across a batch too. The chain has rests (pen held
+    still), tops, footfalls and loops; the scribble a candidate nearly every few samples;
+    the hesitant line a first rough turn found far behind the pen (a candidate only if
+    nothing past it had been handed over yet, as sample by sample)."""
+    if shape == "chain":
+        pts = _rested(stroke(arc_path(200, 90, 40), loop_path(290, 2, 40, 60, down=False),
+                             polyline_path([(400, GROUND), (470, GROUND - 120),
+                                            (540, GROUND)]),
+                             arc_path(540, 260, 150), loop_path(800, 3, 30, 50, down=True)),
+                      [60, 140, 200])
+    elif shape == "scribble":
+        pts = whole_pixel_scribble(900)
+    else:
+        pts = _hesitant_line()
+    one = _stream_reading(pts, monkeypatch, 1)
+    assert len(one[0]) > (20 if shape != "hesitant" else 1)
+    for chunk in (8, 29, 10_000):
+        assert _stream_reading(pts, monkeypatch, chunk) == one, chunk
+
+
+def test_the_candidate_finder_keeps_no_memory_per_sample_beyond_its_features():
+    """The finder's bookkeeping (turns still to hand over, candidates not yet final, the
+    track's sizes still needed) stays a few entries however long the stroke: it kept a
+    slowness per sample, never trimmed (the pcost22 note)."""
+    an = ParseAnalyzer(P, MODEL, P.parse_commit_margin)
+    for x, y, t in whole_pixel_scribble(2400):
+        an.add(x, y, t)
+    finder = an.stream.finder
+    assert finder.pushed > 5000
+    kept = {name: len(v) for name, v in vars(finder).items() if isinstance(v, dict)}
+    kept["sizes"] = len(getattr(finder, "_sizes", ()))
+    kept["pending"] = len(finder.pending)
+    assert max(kept.values()) <= 64, kept

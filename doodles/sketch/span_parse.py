@@ -42,7 +42,6 @@ from doodles.sketch.spans import (
     CHORD,
     FEATURE_NAMES,
     Prefix,
-    bend_at,
     span_rows,
 )
 from doodles.sketch.track import PenTrack
@@ -63,6 +62,8 @@ LOW, HIGH, BEND, REST, SLOW, END = 1, 2, 4, 8, 16, 32
 PRIORITY = (LOW, REST, BEND, SLOW)
 MERGE = 3              # samples (9 px): candidates this close are one
 CHECK_EVERY = 8        # samples (24 px) between two looks for what can be committed
+STREAM_CHUNK = CHECK_EVERY   # samples the stream batches (CandidateStream): a look is due
+                             # about this often anyway
 
 
 @dataclass(frozen=True)
@@ -103,13 +104,24 @@ class CandidateFinder:
         self.checkpoints: list[int] = []      # samples where the parse looks again
         self.next_check = CHECK_EVERY
         self.emitted = 0
-        self._slow: dict[int, float] = {}     # sample -> its final slowness
+        self._sizes: list[int] = []           # the track's length after each point, from
+                                              # the first still to be tested (_test)
 
-    def update(self, pre: Prefix, finished: bool) -> list[Candidate]:
+    def update(self, pre: Prefix, finished: bool,
+               sizes: Sequence[int] = ()) -> list[Candidate]:
+        """The final candidates the samples since the last call make, a batch at a time
+        (issue 14, Deliver 6: the stream is worked in array operations, CandidateStream
+        calls this every STREAM_CHUNK samples). sizes: the track's length after each point
+        since the last call; a sample's slowness test reads its neighbours' slowness,
+        which near the newest sample is measured over the samples there were when the
+        test was made, so each sample is tested as it was when the point that completed
+        its LAG came (the same candidates, with the same features, however the samples
+        are batched: tests/test_span_parse.py)."""
         n = pre.n
         ymin, ymax, ys = self.ymin, self.ymax, pre.y
         if self.pushed < n:             # (local names: every sample costs this)
             push, rough = self.rough.push, self.rough
+            unknown = rough.direction == 0
             for i in range(self.pushed, n):
                 y = ys[i]
                 if ymin:
@@ -122,24 +134,20 @@ class CandidateFinder:
                 b = push(i, ys)
                 if b is not None:
                     kind = HIGH if rough.direction < 0 else LOW
-                    self.turns[b] = kind
+                    if not unknown or b >= self._handed_over_before(i, sizes):
+                        self.turns[b] = kind
                     (self.highs if kind == HIGH else self.lows).append(b)
+                if unknown and rough.direction != 0:
+                    unknown = False
             self.pushed = n
+        self._sizes += sizes
         # bends: sample k needs k + BEND_SCALES[1]; its local-maximum test 5 more
         ready = n if finished else max(0, n - BEND_SCALES[1])
-        bs, bw = self.bs, self.bw
-        if len(bs) < ready:
-            small, wide = BEND_SCALES
-            for k in range(len(bs), ready):
-                bs.append(bend_at(pre, k, 0, n - 1, small))
-                bw.append(bend_at(pre, k, 0, n - 1, wide))
+        if len(self.bs) < ready:
+            _bends(pre, len(self.bs), ready, n, self.bs, self.bw)
         test_to = n if finished else max(0, n - LAG)
         if self.scanned < test_to:
-            flags_of, pending = self._flags, self.pending
-            for k in range(self.scanned, test_to):
-                flags = flags_of(pre, k, n)
-                if flags:
-                    pending.append((k, flags))
+            self._test(pre, self.scanned, test_to, n)
             self.scanned = test_to
         # final: below the horizon, and not where the rough segmenter may still put a turn
         horizon = n if finished else min(test_to, self._rough_pending())
@@ -198,6 +206,17 @@ class CandidateFinder:
             self.held = None
         return merged
 
+    def _handed_over_before(self, i: int, sizes: Sequence[int]) -> int:
+        """The first turn the rough segmenter finds (at sample i, when the pen first went
+        hysteresis px up or down) may lie anywhere back to the start, behind candidates
+        already handed over: it is a candidate only if it lies at or past what had been
+        handed over when the point that brought sample i came (before that point, the
+        horizon was that point's predecessor's size less LAG: nothing held candidates
+        back), as sample by sample; else it is only a feature of the spans (lows)."""
+        at = bisect_right(sizes, i)
+        before = sizes[at - 1] if at > 0 else self.pushed
+        return max(self.emitted, before - LAG)
+
     def _rough_pending(self) -> int:
         """Where the rough segmenter's next turn may still fall: at its running extreme.
         Before the pen has gone 7 px up or down it might fall anywhere back to the start
@@ -206,30 +225,56 @@ class CandidateFinder:
         r = self.rough
         return r.extreme if r.direction != 0 else self.pushed
 
-    def _flags(self, pre: Prefix, k: int, n: int) -> int:
-        flags = 0
-        bs, bw = self.bs, self.bw
-        if bs[k] >= CANDIDATE_BEND_DEG and bs[k] >= max(bs[max(0, k - 3):k + 4]):
-            flags |= BEND
-        if bw[k] >= CANDIDATE_BEND_DEG and bw[k] >= max(bw[max(0, k - 5):k + 6]):
-            flags |= BEND
-            if bw[k] >= CORNER_DEG:
-                self.corners.append(k)
-        if k + 2 < n and pre.t[k + 2] - pre.t[k] > self.p.pause_s:
-            flags |= REST
-        slow = self._slowness(pre, k, n)
-        if slow >= LOG_SLOW_RATIO and all(
-                slow >= self._slowness(pre, j, n) for j in range(max(1, k - 3), min(n - 1, k + 4))):
-            flags |= SLOW
-        return flags
+    def _test(self, pre: Prefix, lo: int, hi: int, n: int) -> None:
+        """The candidate test of samples lo..hi-1: a bend that is a local maximum (at 9 px
+        over 3 samples either side, at 30 px over 5) and sharp enough, a pen rest, a sharp
+        slow-down (slower than SLOW_RATIO against its neighbourhood, and the slowest within
+        3 samples). Each sample is tested with the samples there were when its LAG was
+        complete (nk: the first of the sizes past it; at pen-up, all of them): a slow-down's
+        neighbours near the newest sample are measured over what had come then."""
+        sizes = self._sizes
+        count = len(sizes)
+        at = bisect_right(sizes, lo + LAG)
+        bs, bw, t, pending, corners = self.bs, self.bw, pre.t, self.pending, self.corners
+        pause_s, slowness = self.p.pause_s, self._slowness
+        log = math.log
+        for k in range(lo, hi):
+            while at < count and sizes[at] <= k + LAG:
+                at += 1
+            nk = sizes[at] if at < count else n
+            flags = 0
+            b = bs[k]
+            if b >= CANDIDATE_BEND_DEG and b >= max(bs[k - 3 if k > 3 else 0:k + 4]):
+                flags |= BEND
+            b = bw[k]
+            if b >= CANDIDATE_BEND_DEG and b >= max(bw[k - 5 if k > 5 else 0:k + 6]):
+                flags |= BEND
+                if b >= CORNER_DEG:
+                    corners.append(k)
+            if k + 2 < nk and t[k + 2] - t[k] > pause_s:
+                flags |= REST
+            # the slowness at k (_slowness written out: every sample costs it)
+            if 1 <= k < nk - 1:
+                here = (t[k + 1] - t[k - 1]) / 2
+                here = 1e-4 if 1e-4 > here else here
+                low = k - 15 if k > 15 else 0
+                high = k + 15 if k + 15 < nk - 1 else nk - 1
+                local = (t[high] - t[low]) / (high - low if high - low > 1 else 1)
+                local = 1e-4 if 1e-4 > local else local
+                slow = log(here / local)
+                if slow >= LOG_SLOW_RATIO and all(
+                        slow >= slowness(pre, j, nk)
+                        for j in range(max(1, k - 3), min(nk - 1, k + 4))):
+                    flags |= SLOW
+            if flags:
+                pending.append((k, flags))
+        self._sizes = sizes[at:]      # (later samples need none before these)
 
     def _slowness(self, pre: Prefix, k: int, n: int) -> float:
         """log(local mean time per sample / time per sample at k): samples are evenly spaced
         along the path, so time per sample is 1 / speed."""
         if k < 1 or k + 1 >= n:
             return 0.0
-        if k + 15 < n and k in self._slow:
-            return self._slow[k]
         t = pre.t                             # (max(u, c) written `c if c > u else u`)
         here = float(t[k + 1] - t[k - 1]) / 2
         here = 1e-4 if 1e-4 > here else here
@@ -237,10 +282,7 @@ class CandidateFinder:
         hi = k + 15 if k + 15 < n - 1 else n - 1
         local = float(t[hi] - t[lo]) / (hi - lo if hi - lo > 1 else 1)
         local = 1e-4 if 1e-4 > local else local
-        slow = math.log(here / local)
-        if hi == k + 15:                      # final: every sample it reads has come
-            self._slow[k] = slow
-        return slow
+        return math.log(here / local)
 
     def _candidate(self, pre: Prefix, k: int, flags: int) -> Candidate:
         n = pre.n
@@ -253,6 +295,32 @@ class CandidateFinder:
                  bs / 180.0, bw / 180.0, min(rest, 1.0), self._slowness(pre, k, n),
                  (float(pre.y[k]) - height) / span)
         return Candidate(k, flags, feats)
+
+
+def _bends(p: Prefix, first: int, last: int, n: int, small: list[float],
+           wide: list[float]) -> None:
+    """bend_at(p, i, 0, n - 1, arm) at both BEND_SCALES for samples first..last-1,
+    appended to small and wide (bend_at written out over local names, both scales
+    sharing the sample's place: every sample costs this)."""
+    X, Y = p.x, p.y
+    hypot, acos, degrees = math.hypot, math.acos, math.degrees
+    end = n - 1
+    for out, arm in ((small, BEND_SCALES[0]), (wide, BEND_SCALES[1])):
+        for i in range(first, last):
+            lo = i - arm if i - arm > 0 else 0
+            hi = i + arm if i + arm < end else end
+            if lo == i or hi == i:
+                out.append(0.0)
+                continue
+            xi, yi = X[i], Y[i]
+            ux, uy = xi - X[lo], yi - Y[lo]
+            vx, vy = X[hi] - xi, Y[hi] - yi
+            nu, nv = hypot(ux, uy), hypot(vx, vy)
+            if nu < 1e-9 or nv < 1e-9:
+                out.append(0.0)
+                continue
+            c = (ux * vx + uy * vy) / (nu * nv)
+            out.append(degrees(acos(1.0 if c > 1.0 else -1.0 if c < -1.0 else c)))
 
 
 BACK_RUNS = FEATURE_NAMES.index("back_runs")
@@ -775,7 +843,14 @@ NO_FEATURES = (0.0,) * 7     # the stroke's start and end are boundaries of no k
 
 class CandidateStream:
     """Points in, final candidates out: the track, its prefix sums and the finder, with the
-    stroke's first sample and (at pen-up) its last as candidates."""
+    stroke's first sample and (at pen-up) its last as candidates.
+
+    The track takes each point as it comes; its new samples wait until STREAM_CHUNK of
+    them have come, and the prefix sums and the finder then take them in one batch of
+    array operations (issue 14, Deliver 6: a sample's own Python work was about a third
+    of a point's cost, and numpy's per-call cost is only paid back over a few samples).
+    The candidates and places to look are the same as sample by sample (CandidateFinder.
+    update); they come up to STREAM_CHUNK - 1 samples (21 px of pen) later."""
 
     def __init__(self, params: SketchParams) -> None:
         self.track = PenTrack(params)
@@ -783,9 +858,15 @@ class CandidateStream:
         self.finder = CandidateFinder(params)
         self.started = False
         self.finished = False
+        self._sizes: list[int] = []     # the track's length after each point since the last
+                                        # batch (the finder tests samples as of then)
 
     def add(self, x: float, y: float, t: float) -> list[Candidate]:
         if self.finished or not self.track.add(x, y, t):
+            return []
+        n = len(self.track.xs)
+        self._sizes.append(n)
+        if self.started and n - self.pre.n < STREAM_CHUNK:
             return []
         return self._advance()
 
@@ -798,12 +879,14 @@ class CandidateStream:
 
     def _advance(self) -> list[Candidate]:
         self.pre.extend(self.track.xs, self.track.ys, self.track.ts)
+        sizes, self._sizes = self._sizes, []
         out = []
         if not self.started:
             self.started = True
             out.append(Candidate(0, END, NO_FEATURES))
         # a boundary within MERGE of the stroke's own ends is the end itself
-        new = [c for c in self.finder.update(self.pre, self.finished) if c.index > MERGE]
+        new = [c for c in self.finder.update(self.pre, self.finished, sizes)
+               if c.index > MERGE]
         last = self.pre.n - 1
         if self.finished and last > 0:
             while new and last - new[-1].index <= MERGE:
