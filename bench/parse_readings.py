@@ -17,7 +17,11 @@ writes one JSON line with:
 - "exact": per stroke, the exact best parse (margin None: nothing committed early).
 
 Run it on two versions of the code (PYTHONPATH at each) and --diff the files: it prints
-every doodle that reads otherwise and exits 1 if any does.
+every doodle that reads otherwise and exits 1 if any does. A change that moves only when
+gestures are handed over (the point of the live reading, a motion's committed_at) is a
+difference too; the summary tells those apart: "timing only" doodles read the same
+gestures and motions at other moments, with how far the hand-over moved (points and
+seconds of pen time, later +), and "read otherwise" are those whose readings differ.
 """
 
 from __future__ import annotations
@@ -98,6 +102,25 @@ def dump(path: Path, sets: list[str], every: int) -> None:
             print(f"{name}: {count} doodles, {time.perf_counter() - start:.1f} s", flush=True)
 
 
+def _untimed(row: dict) -> dict:
+    """The row without when anything was handed over (the live point, committed_at)."""
+    out = json.loads(json.dumps(row))
+    for motion in out.get("batch", {}).get("motions", []):
+        motion.pop("committed_at", None)
+    out["live"] = [[g for _, g in stroke] for stroke in out.get("live", [])]
+    return out
+
+
+def _shifts(a: dict, b: dict) -> tuple[list[int], list[float]]:
+    """How far each hand-over moved from a to b: live points, and motions' committed_at."""
+    points = [kb - ka for sa, sb in zip(a.get("live", []), b.get("live", []), strict=False)
+              for (ka, _), (kb, _) in zip(sa, sb, strict=False)]
+    ma, mb = a.get("batch", {}).get("motions", []), b.get("batch", {}).get("motions", [])
+    seconds = [y["committed_at"] - x["committed_at"] for x, y in zip(ma, mb, strict=False)
+               if x.get("committed_at") is not None and y.get("committed_at") is not None]
+    return points, seconds
+
+
 def diff(old: Path, new: Path) -> int:
     def rows(path: Path) -> dict:
         out = {}
@@ -107,18 +130,39 @@ def diff(old: Path, new: Path) -> int:
         return out
     a, b = rows(old), rows(new)
     both = sorted(set(a) & set(b))          # (a dump of every K-th doodle: those)
-    bad = 0
+    bad = timing = 0
+    points: list[int] = []
+    seconds: list[float] = []
     for key in both:
-        if a[key] != b[key]:
-            bad += 1
-            if bad <= 20:
-                print(f"DIFFERS {key[0]} {key[1]}:\n  old {a[key]}\n  new {b[key]}")
+        if a[key] == b[key]:
+            continue
+        if _untimed(a[key]) == _untimed(b[key]):
+            timing += 1
+            shift = _shifts(a[key], b[key])     # (the same readings: pairs in order)
+            points += shift[0]
+            seconds += shift[1]
+            continue
+        bad += 1
+        if bad <= 20:
+            print(f"DIFFERS {key[0]} {key[1]}:\n  old {a[key]}\n  new {b[key]}")
     per_set: dict = {}
     for key in both:
         per_set[key[0]] = per_set.get(key[0], 0) + 1
     print(f"{len(a)} doodles old, {len(b)} new, {len(both)} in both "
-          f"({', '.join(f'{k} {v}' for k, v in per_set.items())}): {bad} read otherwise")
-    return 1 if bad else 0
+          f"({', '.join(f'{k} {v}' for k, v in per_set.items())}): {bad} read otherwise, "
+          f"{timing} timing only")
+    if points:
+        moved = sorted(points)
+        print(f"timing-only doodles' live hand-overs: {len(moved)}, moved "
+              f"{sum(1 for p in moved if p)}; points later median {moved[len(moved) // 2]}, "
+              f"earliest {moved[0]}, latest {moved[-1]}")
+    if seconds:
+        moved_s = sorted(seconds)
+        print(f"motions: {len(moved_s)}, committed_at moved {sum(1 for s in moved_s if s)}; "
+              f"s later median {moved_s[len(moved_s) // 2]:+.3f}, mean "
+              f"{sum(moved_s) / len(moved_s):+.3f}, earliest {moved_s[0]:+.3f}, "
+              f"latest {moved_s[-1]:+.3f}")
+    return 1 if bad or timing else 0
 
 
 def main(argv=None) -> int:

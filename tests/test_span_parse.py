@@ -547,3 +547,32 @@ def test_the_candidate_finder_keeps_no_memory_per_sample_beyond_its_features():
     kept["sizes"] = len(getattr(finder, "_sizes", ()))
     kept["pending"] = len(finder.pending)
     assert max(kept.values()) <= 64, kept
+
+
+@pytest.mark.parametrize("doodle", ["tools/fourthgen/out/138_shuffle.json",
+                                    "tools/othergen/out/230_chain-R.json",
+                                    "tests/corpus/tuning/136_walk-styles_left_1.json"])
+def test_a_batched_stream_hands_gestures_over_when_the_pen_slows_not_when_it_moves_on(
+        doodle, monkeypatch):
+    """The stream's samples wait for a chunk (STREAM_CHUNK), but not past a point that
+    makes no sample: a pen slowing down to rest (a shuffle's step, a tiptoe) makes none,
+    and what it drew before must be looked at then, not once it moves on (these doodles
+    were handed over 12-82 points, 0.3-0.58 s, late when the samples waited for 8). Each
+    gesture is handed over within 3 points of when the stream sample by sample does."""
+    import json
+    from pathlib import Path
+
+    from doodles.sketch import span_parse
+    from doodles.sketch.clock import session_strokes
+    strokes = json.loads((Path(__file__).resolve().parent.parent / doodle).read_text())
+    for pts in session_strokes(strokes["strokes"], P):
+        handed, default = {}, span_parse.STREAM_CHUNK
+        for chunk in (1, default):
+            monkeypatch.setattr(span_parse, "STREAM_CHUNK", chunk)
+            seen, at = live([list(p) for p in pts])
+            handed[chunk] = ([(g.kind, g.start, g.end) for g in seen], at)
+        (one, at_one), (batched, at_batched) = handed[1], handed[default]
+        assert batched == one
+        assert len(at_one) >= 3
+        assert all(b - a <= 3 for a, b in zip(at_one, at_batched, strict=True)), \
+            (at_one, at_batched)

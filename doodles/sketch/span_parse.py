@@ -62,8 +62,11 @@ LOW, HIGH, BEND, REST, SLOW, END = 1, 2, 4, 8, 16, 32
 PRIORITY = (LOW, REST, BEND, SLOW)
 MERGE = 3              # samples (9 px): candidates this close are one
 CHECK_EVERY = 8        # samples (24 px) between two looks for what can be committed
-STREAM_CHUNK = CHECK_EVERY   # samples the stream batches (CandidateStream): a look is due
-                             # about this often anyway
+STREAM_CHUNK = 8       # samples the stream batches (CandidateStream): a look is due
+                       # about this often anyway
+STREAM_WAIT_S = 0.05   # ...or fewer, once the oldest has waited this long (pen time): a
+                       # pen that rests or crawls makes no samples, and what came before
+                       # must not wait for it to move on (a shuffle's steps)
 
 
 @dataclass(frozen=True)
@@ -850,7 +853,10 @@ class CandidateStream:
     array operations (issue 14, Deliver 6: a sample's own Python work was about a third
     of a point's cost, and numpy's per-call cost is only paid back over a few samples).
     The candidates and places to look are the same as sample by sample (CandidateFinder.
-    update); they come up to STREAM_CHUNK - 1 samples (21 px of pen) later."""
+    update); they come up to STREAM_CHUNK - 1 samples (21 px of pen) or STREAM_WAIT_S of
+    pen time later, whichever is first, and at once at a point that makes no sample (a
+    pen slowing down to rest, a rest's still points).
+    So the candidates and looks depend on the points alone, as before."""
 
     def __init__(self, params: SketchParams) -> None:
         self.track = PenTrack(params)
@@ -862,11 +868,18 @@ class CandidateStream:
                                         # batch (the finder tests samples as of then)
 
     def add(self, x: float, y: float, t: float) -> list[Candidate]:
-        if self.finished or not self.track.add(x, y, t):
+        if self.finished:
             return []
-        n = len(self.track.xs)
-        self._sizes.append(n)
-        if self.started and n - self.pre.n < STREAM_CHUNK:
+        track = self.track
+        made = track.add(x, y, t)
+        if made:
+            self._sizes.append(len(track.xs))
+        waiting = len(track.xs) - self.pre.n
+        # the samples wait for more unless the chunk is full, or the pen has slowed to
+        # under a sample a point (it may be about to rest: a resting pen may send no
+        # points at all), or the oldest has waited STREAM_WAIT_S
+        if not waiting or self.started and made and waiting < STREAM_CHUNK and \
+                track.clock.now - track.ts[self.pre.n] < STREAM_WAIT_S:
             return []
         return self._advance()
 
