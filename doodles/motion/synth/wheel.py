@@ -112,6 +112,8 @@ PATH_DEG = np.arange(0.0, 361.0, 1.0)   # the hips' path is tabulated each degre
 PATH_SMOOTH_DEG = 20         # ... and smoothed over this much either side (along the
 PATH_SMOOTH_Y_DEG = 8        # travel; up and down less: upside down it is on straight arms)
 TOP_KEEP_DEG = 30.0
+HANDS_DEG = (130.0, 230.0)   # the hands' places within reach of the path over this
+REACH_SLOPE = 0.015          # ... and out of it this share more of the reach a degree
 PROJECTIONS = 16             # alternating projections onto the planted limbs' reaches
 
 
@@ -241,6 +243,8 @@ def _tabulate(plan: WheelPlan, bodies: list[Draft], run: ControllerRun | None = 
     foot down first), then smoothed (the handing over moved the hips 40 px in 15 degrees)."""
     pts = np.array([_supported(plan, body, float(u)) for u, body in zip(PATH_DEG, bodies,
                                                                        strict=True)])
+    if run is not None:
+        pts = _reached(run, plan, bodies, pts)
     along = np.maximum.accumulate(plan.sign * pts[:, 0])
     along = np.maximum.accumulate(_smoothed(along))
     # upside down on straight arms all the same (smoothed, the top was 5 px lower): the
@@ -258,6 +262,44 @@ def _tabulate(plan: WheelPlan, bodies: list[Draft], run: ControllerRun | None = 
     lift = np.maximum(floor - ys, 0.0)      # (none: the path as it was)
     ys = ys + np.maximum(_smoothed(lift, PATH_SMOOTH_Y_DEG), lift)
     return plan.sign * along, ys
+
+
+def _reached(run: ControllerRun, plan: WheelPlan, bodies: list[Draft], pts: np.ndarray
+             ) -> np.ndarray:
+    """The supports' path moved the least way that keeps each hand's place within
+    DOWN_REACH of its arm over its part of the turn (HANDS_DEG, the first hand's ending
+    and the second's starting ORDER_DEG in), the reach widening by REACH_SLOPE a degree
+    outside that (issue 16, seventh review F1: a body whose legs are long for its arms,
+    stilts, was held over its front foot so high that its shoulders came within reach of
+    the hands only upside down, and the second hand went down as the first left: both
+    down in 1 of 7 cartwheels, the other hand held up at CLEAR_LEG). Where the path
+    already keeps them in reach it is as it was. (Keeping the front foot's reach too
+    held reach's hips back leftwards: x8.0.) Thesis 4.3: the contacts are the motion's,
+    the body moves to make them."""
+    skel = run.skeleton
+    lo, hi = HANDS_DEG
+    windows = {"hand_first": (lo, hi - ORDER_DEG), "hand_second": (lo + ORDER_DEG, hi)}
+    out = pts.copy()
+    for k, (u, body) in enumerate(zip(PATH_DEG, bodies, strict=True)):
+        neck = body.relative("neck")
+        rings = []
+        for role, (side, at) in plan.hands.items():
+            a, b = windows[role]
+            outside = max(a - u, u - b, 0.0)
+            arm = skel.length(f"upper_arm_{side}") + skel.length(f"lower_arm_{side}")
+            rings.append(((at[0] - float(neck[0]), at[1] - float(neck[1])),
+                          arm * (DOWN_REACH + REACH_SLOPE * outside)))
+        root = (float(out[k, 0]), float(out[k, 1]))
+        for _ in range(PROJECTIONS):
+            moved = False
+            for centre, reach in rings:
+                got = _within(centre, reach, root)
+                if got is not None:
+                    root, moved = got, True
+            if not moved:
+                break
+        out[k] = root
+    return out
 
 
 def _trunk_floor(run: ControllerRun, draft: Draft, x: float) -> float:
@@ -339,6 +381,11 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
     apart = max(HANDS_APART_MIN, min(apart, span - 2.0 * HAND_FROM_FOOT_LEG
                                      * skel.leg_length(front)))
     mid = 0.5 * (feet_ankle[front][0] + land_first[0])
+    # ... and the first no nearer than the hips as the push-off left them (the path goes
+    # only the way of the travel: thighs leftwards pushed off with its hips 84 px past its
+    # front foot, over the hands' middle, and its shoulders never came within reach of
+    # them until upside down; seventh review F1)
+    mid += sign * max(sign * (pose.root[0] - (mid - sign * 0.5 * apart)), 0.0)
     arm = skel.length(f"upper_arm_{first}") + skel.length(f"lower_arm_{first}")
     arm_px = math.sqrt(max((ARM_STRAIGHT * arm) ** 2 - (apart / 2.0) ** 2, 1.0))
     hands = {}
