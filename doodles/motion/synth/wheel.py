@@ -156,6 +156,10 @@ class WheelPlan:
     # off the hands onto the foot down first over this part of the turn (_supported; the
     # mirror of ON_HANDS_DEG, or ending as that foot is down, whichever is later)
     off_hands: tuple[float, float] = (360.0 - ON_HANDS_DEG[1], 360.0 - ON_HANDS_DEG[0])
+    # the turn by which the hands have left where the body cannot have them down as its
+    # head passes under (_last_reachable: bobble), going over its head in the air; else None
+    flight: float | None = None
+    head_keep_px: float = 0.0          # the head's circle this far above the ground, at least
 
     def turn_at(self, t: float) -> float:
         """Degrees of the turn done at time t (0 .. 360): as timed (_timed: the limbs'
@@ -257,7 +261,7 @@ def _tabulate(plan: WheelPlan, bodies: list[Draft], run: ControllerRun | None = 
     # never lower than keeps the trunk and the head's circle off the ground (_trunk_floor):
     # in the path, so that a foot leaves and a hand is put down where the body so lifted
     # is out of and within their reach (_timing); smoothed again, and kept so
-    floor = np.array([_trunk_floor(run, body, float(x)) for x, body in
+    floor = np.array([_trunk_floor(run, body, float(x), plan.head_keep_px) for x, body in
                       zip(plan.sign * along, bodies, strict=True)])
     lift = np.maximum(floor - ys, 0.0)      # (none: the path as it was)
     ys = ys + np.maximum(_smoothed(lift, PATH_SMOOTH_Y_DEG), lift)
@@ -279,6 +283,12 @@ def _reached(run: ControllerRun, plan: WheelPlan, bodies: list[Draft], pts: np.n
     skel = run.skeleton
     lo, hi = HANDS_DEG
     windows = {"hand_first": (lo, hi - ORDER_DEG), "hand_second": (lo + ORDER_DEG, hi)}
+    share = DOWN_REACH
+    if plan.flight is not None:      # (the hands down as the trunk is sideways: _flight)
+        # a little nearer: the trunk's floor lifts the path just after (smoothed, _tabulate)
+        share = DOWN_REACH - FLIGHT_REACH_MARGIN
+        windows = {"hand_first": (plan.flight - ORDER_DEG, plan.flight),
+                   "hand_second": (plan.flight - 0.5 * ORDER_DEG, plan.flight)}
     out = pts.copy()
     for k, (u, body) in enumerate(zip(PATH_DEG, bodies, strict=True)):
         neck = body.relative("neck")
@@ -288,7 +298,7 @@ def _reached(run: ControllerRun, plan: WheelPlan, bodies: list[Draft], pts: np.n
             outside = max(a - u, u - b, 0.0)
             arm = skel.length(f"upper_arm_{side}") + skel.length(f"lower_arm_{side}")
             rings.append(((at[0] - float(neck[0]), at[1] - float(neck[1])),
-                          arm * (DOWN_REACH + REACH_SLOPE * outside)))
+                          arm * (share + REACH_SLOPE * outside)))
         root = (float(out[k, 0]), float(out[k, 1]))
         for _ in range(PROJECTIONS):
             moved = False
@@ -298,11 +308,64 @@ def _reached(run: ControllerRun, plan: WheelPlan, bodies: list[Draft], pts: np.n
                     root, moved = got, True
             if not moved:
                 break
-        out[k] = root
+        # eased in from the start of the turn to the first hand's part (begun early, a
+        # flight's, bobble's, pulled the hips 20 px down at once as the wheel began: its
+        # head 44 px in a frame)
+        w = smoothstep(float(u) / max(windows["hand_first"][0], 1.0))
+        out[k] = out[k] + (np.array(root) - out[k]) * w
     return out
 
 
-def _trunk_floor(run: ControllerRun, draft: Draft, x: float) -> float:
+def _flight(run: ControllerRun, plan: WheelPlan, bodies: list[Draft]) -> WheelPlan:
+    """A body whose head is longer than its arms (bobble: head 109 px, its drawn circle
+    reaching 100 px past the neck pointing down, arms 66) cannot have a hand on the ground
+    as its head passes under it, nor a foot (its hips, at least 44 px up, 67 px legs... the
+    neck 101 px up): on main it rested on its head, both hands 31-56 px up (seventh review
+    F1). Its hands go down while the trunk is still sideways, the head beside them, and it
+    goes over its head in the air off them (a round-off's flight), its head's circle
+    FLIGHT_KEEP_LEG of its leg off the ground, then foot, foot. Every other bundled body
+    can have its hands down at HANDS_DEG[0] (a cartwheel on its hands, as before)."""
+    pts = np.array([_supported(plan, body, float(u)) for u, body in zip(PATH_DEG, bodies,
+                                                                       strict=True)])
+    if _last_reachable(run, plan, bodies, pts, HANDS_DEG[0], HEAD_KEEP_PX) >= HANDS_DEG[0]:
+        return replace(plan, flight=None, head_keep_px=HEAD_KEEP_PX)
+    keep = max(HEAD_KEEP_PX, FLIGHT_KEEP_LEG * run.skeleton.leg_length(plan.feet["foot_front"][0]))
+    last = _last_reachable(run, plan, bodies, pts, HANDS_DEG[0], keep)
+    if last <= 2.0 * ORDER_DEG + PATH_SMOOTH_Y_DEG:
+        return replace(plan, flight=None, head_keep_px=HEAD_KEEP_PX)
+    # (ended where the smoothed lift of the path, _tabulate, has not yet come) the hands
+    # side by side, so that both are within reach at once (45 px apart, as its arms are
+    # keyed upside down, the second came within reach as the first had to leave)
+    # keyed upside down, the second came within reach as the first had to leave), under
+    # the shoulders as they come sideways (the path goes only the way of the travel: put
+    # between the feet, they were behind them, and both were down for a degree)
+    (s1, _), (s2, _) = plan.hands["hand_first"], plan.hands["hand_second"]
+    k = int(last - PATH_SMOOTH_Y_DEG - 0.5 * ORDER_DEG)
+    mid = float(pts[k, 0]) + float(bodies[k].relative("neck")[0])
+    half = 0.5 * HANDS_APART_MIN * plan.sign
+    hands = {"hand_first": (s1, (mid - half, run.ground(mid - half) + ARM_CLEAR_PX + 0.05)),
+             "hand_second": (s2, (mid + half, run.ground(mid + half) + ARM_CLEAR_PX + 0.05))}
+    return replace(plan, flight=last - PATH_SMOOTH_Y_DEG, head_keep_px=keep, hands=hands)
+
+
+def _last_reachable(run: ControllerRun, plan: WheelPlan, bodies: list[Draft], pts: np.ndarray,
+                    by: float, head_keep: float) -> float:
+    """The last turn up to `by` at which both hands' places can be within DOWN_REACH of
+    their arms with the hips no lower than the trunk's floor (_trunk_floor); `by` if they
+    can there (every bundled character but bobble), 0 if nowhere."""
+    skel = run.skeleton
+    for k in range(int(by), int(SPREAD_DEG[0]), -1):
+        body = bodies[k]
+        y = _trunk_floor(run, body, float(pts[k, 0]), head_keep) + float(
+            body.relative("neck")[1])
+        if all(y - at[1] <= DOWN_REACH * (skel.length(f"upper_arm_{side}")
+                                          + skel.length(f"lower_arm_{side}"))
+               for side, at in plan.hands.values()):
+            return float(PATH_DEG[k])
+    return 0.0
+
+
+def _trunk_floor(run: ControllerRun, draft: Draft, x: float, head_keep: float) -> float:
     """The lowest the hips can be (world y, at x) with the trunk's joints and the head's
     drawn circle (about the middle of its link, render/draw.py) GROUND_KEEP_PX above the
     ground under each."""
@@ -311,7 +374,7 @@ def _trunk_floor(run: ControllerRun, draft: Draft, x: float) -> float:
         rel = draft.relative(joint)
         need = max(need, run.ground(x + float(rel[0])) + GROUND_KEEP_PX - float(rel[1]))
     mid = 0.5 * (draft.relative("neck") + draft.relative("head"))
-    return max(need, run.ground(x + float(mid[0])) + run.head_radius_px + GROUND_KEEP_PX
+    return max(need, run.ground(x + float(mid[0])) + run.head_radius_px + head_keep
                - float(mid[1]))
 
 
@@ -429,6 +492,7 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
                      arm_px, pose.root, root1, spread, top_of(run.kfs[i]), i, last,
                      pose.key.copy(), run.kfs[i].copy(), run.kfs[last].copy())
     bodies = _bodies(run, plan)
+    plan = _flight(run, plan, bodies)
     plan = replace(plan, path=_tabulate(plan, bodies, run))
     # the path is smoothed: upside down the hips are lower than on straight arms (by 10
     # px); the legs are spread again for where they are (the feet at the drawn height)
@@ -585,6 +649,10 @@ def _timing(run: ControllerRun, plan: WheelPlan, bodies: list[Draft]
 
     h1 = first("hand_first", DOWN_REACH, 60.0, 175.0)
     h2 = max(first("hand_second", DOWN_REACH, 60.0, 200.0), h1 + ORDER_DEG)
+    if plan.flight is not None:
+        # down before the head passes under (a head longer than the arms, _flight)
+        h1 = first("hand_first", DOWN_REACH, 0.0, plan.flight - 0.5 * ORDER_DEG)
+        h2 = max(first("hand_second", DOWN_REACH, 0.0, plan.flight), h1 + 1.0)
     # the front foot pushes off as the second hand takes the weight (or sooner, if the
     # hips go out of its reach)
     front_up = max(min(leaves("foot_front", 0.0, 180.0), h2 + 5.0), h1 + 5.0)
@@ -600,6 +668,10 @@ def _timing(run: ControllerRun, plan: WheelPlan, bodies: list[Draft]
     b_down = nearest("land_first", 195.0, max(min(LAND_FIRST_BY_DEG, h2_leaves - 5.0), 196.0))
     h2_up = max(h2_leaves, b_down + 5.0)
     h1_up = min(max(leaves("hand_first", 160.0, 300.0), h2 + ORDER_DEG), h2_up - ORDER_DEG)
+    if plan.flight is not None:
+        # ... and off them as they go out of reach, over its head in the air
+        h2_up = max(leaves("hand_second", h2 + 1.0, 180.0), h2 + 1.0)
+        h1_up = max(min(leaves("hand_first", h2 + 1.0, 180.0), h2_up), h2 + 1.0)
     a_down = nearest("land_last", max(b_down + LAST_AFTER_DEG, LAND_LAST_DEG), 352.0)
     return {"foot_back": (None, 0.0, KICK_DEG[0], KICK_DEG[1]),
             "foot_front": (None, 0.0, front_up, front_up + LEAVE_DEG),
@@ -824,7 +896,7 @@ def _root(plan: WheelPlan, draft: Draft, turn: float, run: ControllerRun
         # never drawn below the trunk's floor (_trunk_floor): the reach of the limbs kept
         # with it where they can, else the hips held up off them (drawn down to a foot
         # the bobble character could not reach, then let go of it, its hips jumped 31 px)
-        floor = _trunk_floor(run, draft, root[0])
+        floor = _trunk_floor(run, draft, root[0], plan.head_keep_px)
         held = root[1] < floor + 1e-6 and moved
         if root[1] < floor:
             root = (root[0], floor)
@@ -836,6 +908,10 @@ def _root(plan: WheelPlan, draft: Draft, turn: float, run: ControllerRun
 
 TRUNK_JOINTS = ("pelvis", "belly", "chest", "neck", "head")
 GROUND_KEEP_PX = 1.0         # the trunk, head and elbows at least this far above the ground
+HEAD_KEEP_PX = GROUND_KEEP_PX  # (the head's drawn circle)
+FLIGHT_KEEP_LEG = 0.3        # ... in a flight over the head, this share of the leg (_flight;
+                             # a head 1 px off the floor read as resting on it: bobble)
+FLIGHT_REACH_MARGIN = 0.03   # (_reached)
 
 
 def _elbow(draft: Draft, side: str, shoulder: tuple[float, float],
@@ -866,7 +942,7 @@ def _kept_up(run: ControllerRun, plan: WheelPlan, draft: Draft, turn: float,
     x, y = root
     # the trunk and head lifted straight up (the path is, _tabulate; the reach of the
     # planted limbs may have drawn the hips down again)
-    y = max(y, _trunk_floor(run, draft, x))
+    y = max(y, _trunk_floor(run, draft, x, plan.head_keep_px))
     neck = draft.relative("neck")
     for role, (side, at) in plan.hands.items():
         _, planted = plan.contact(role, turn)
