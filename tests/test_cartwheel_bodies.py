@@ -9,19 +9,30 @@ planted arms' elbows above the ground (synth/wheel.py: _trunk_floor, _kept_up), 
 hand leaving lifts as much as keeps its elbow up (_elbow_up): a body that cannot stand on
 its hands turns with them just off the ground.
 
-Measured on hand-made motions (tests/synth_helpers.motion) on flat ground, both ways, at
-60 fps with the governor on; the five characters are doodles/data/characters/*.yaml.
+And it is a cartwheel on the hands for every body, both ways (seventh outside review F1:
+bobble never got a hand within 31 px of the ground and rested on its big head; stilts had
+both hands down in 1 of 7 cartwheels; thighs leftwards went over on its head, a hand held
+at 20.5 px): frames with both hands on the ground, and none with the head's circle on it
+while both hands are up (synth/wheel.py: _reached, and _flight for a head longer than
+the arms).
+
+Measured on hand-made motions (tests/synth_helpers.motion) and the cartwheel card's
+doodle (up-loop + hat, analysed: bench/contact_sheet.from_card) on flat ground, both
+ways, at 60 fps with the governor on; the five characters are
+doodles/data/characters/*.yaml.
 """
 
 from __future__ import annotations
 
+from functools import lru_cache
 from pathlib import Path
 
 import pytest
 
+from bench.contact_sheet import from_card
 from doodles.io.character import read_character
 from doodles.motion.simulate import perform
-from tests.synth_helpers import SCENE, motion
+from tests.synth_helpers import SCENE, motion, performed
 
 SINK_PX = 0.5            # no joint more than this under the ground in any frame
 NAMES = sorted(p.stem for p in (Path(__file__).parents[1] / "doodles" / "data"
@@ -29,11 +40,43 @@ NAMES = sorted(p.stem for p in (Path(__file__).parents[1] / "doodles" / "data"
 # both ways, a tall hat and a low one, slow and quick
 CASES = [(300, 460, 220, 1.6), (700, 540, 220, 1.6), (600, 450, 120, 1.0),
          (650, 430, 200, 2.4), (520, 300, 180, 0.8)]
+DOWN_PX = 2.0            # a hand this near the ground is down on it
+HEAD_PX = 6.0            # the head's circle this near it, with both hands up ...
+UP_PX = 10.0             # ... more than this, is the head holding the body up
+
+
+@lru_cache(maxsize=None)
+def _character(name):
+    return read_character(name)
+
+
+@lru_cache(maxsize=None)
+def _card(direction):
+    """The cartwheel card's doodle as the app analyses it: (scene, motions)."""
+    _, scene, _, motions = from_card("cartwheel", direction)
+    return scene, tuple(motions)
+
+
+def _cases(direction):
+    """(label, scene, motions) of every cartwheel here going that way."""
+    out = [(f"card {direction}", *_card(direction))]
+    for case in CASES:
+        if (case[1] >= case[0]) == (direction == "right"):
+            out.append((str(case), SCENE, (motion("cartwheel", *case, 1),)))
+    return out
 
 
 def _sink(frames) -> tuple[float, str]:
     return max((y - SCENE.ground_at(x), name) for f in frames
                for name, (x, y) in f.joints.items())
+
+
+def _head_circle_low(f, character, scene) -> float:
+    """How far the bottom of the head's drawn circle is above the ground (px)."""
+    r = character.skeleton.length("head") * float(character.drawing["head_radius_ratio"])
+    (nx, ny), (hx, hy) = f.joints["neck"], f.joints["head"]
+    cx, cy = 0.5 * (nx + hx), 0.5 * (ny + hy)
+    return scene.ground_at(cx) - (cy + r)
 
 
 def _head_sink(frames, character) -> float:
@@ -62,3 +105,44 @@ def test_no_joint_of_any_character_goes_under_the_ground_in_a_cartwheel(name):
         sink, joint = _sink(frames)
         assert sink <= SINK_PX, (name, (x0, x1, hat, secs), joint, sink)
         assert _head_sink(frames, character) <= SINK_PX, (name, (x0, x1, hat, secs))
+
+
+F2 = pytest.mark.xfail(strict=True, reason="seventh review F2: thighs' REACH crouch "
+                       "(plant_feet, before the wheel: outside synth/wheel.py) puts both "
+                       "knees 7.1 px under the ground; a thighs jump does too (6-10 px)")
+
+
+@pytest.mark.parametrize("name,direction", [
+    pytest.param(n, d, marks=F2) if (n, d) == ("thighs", "right") else (n, d)
+    for n in NAMES for d in ("right", "left")])
+def test_no_joint_goes_under_the_ground_in_the_card_cartwheel(name, direction):
+    """The card's doodle (its analysed up-loop and hat, not a hand-made motion): every
+    joint and the head's circle at most SINK_PX under the ground, the recovery too."""
+    character = _character(name)
+    scene, motions = _card(direction)
+    frames, _ = performed(list(motions), character, scene, 60.0, recover=True)
+    sink, joint = max((y - scene.ground_at(x), j) for f in frames
+                      for j, (x, y) in f.joints.items())
+    assert sink <= SINK_PX, (name, direction, joint, sink)
+    assert max(-_head_circle_low(f, character, scene) for f in frames) <= SINK_PX
+
+
+@pytest.mark.parametrize("direction", ["right", "left"])
+@pytest.mark.parametrize("name", NAMES)
+def test_every_body_cartwheels_on_its_hands_not_its_head(name, direction):
+    """Each cartwheel, the card's and the hand-made ones, has frames with both hands within
+    DOWN_PX of the ground, and none with the head's circle within HEAD_PX of it while both
+    hands are more than UP_PX up (on main: bobble 0 frames on both hands in all seven and
+    11-75 on its head; stilts 0 on both hands in six; thighs leftwards, the card 0 and 6
+    on its head, the 2.4 s one 14 on its head)."""
+    character = _character(name)
+    for label, scene, motions in _cases(direction):
+        frames, _ = performed(list(motions), character, scene, 60.0, recover=True)
+        both = on_head = 0
+        for f in frames:
+            up = [scene.ground_at(f.joints[h][0]) - f.joints[h][1] for h in ("hand_l", "hand_r")]
+            both += max(up) <= DOWN_PX
+            on_head += (min(up) > UP_PX
+                        and _head_circle_low(f, character, scene) <= HEAD_PX)
+        assert both > 0, (name, label, "never on both hands")
+        assert on_head == 0, (name, label, on_head, "frames on its head")
