@@ -24,7 +24,7 @@ doodles/data/characters/*.yaml.
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import pytest
@@ -45,12 +45,12 @@ HEAD_PX = 6.0            # the head's circle this near it, with both hands up ..
 UP_PX = 10.0             # ... more than this, is the head holding the body up
 
 
-@lru_cache(maxsize=None)
+@cache
 def _character(name):
     return read_character(name)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _card(direction):
     """The cartwheel card's doodle as the app analyses it: (scene, motions)."""
     _, scene, _, motions = from_card("cartwheel", direction)
