@@ -83,11 +83,20 @@ class Skeleton:
         return cls(tuple(float(links[kind_of(n)]) for n in LINK_NAMES),
                    tuple(float(masses[kind_of(n)]) for n in LINK_NAMES))
 
+    def __post_init__(self) -> None:
+        # Asked ~2.7 M times in the default test run (tcost22): the lengths by name and each
+        # leg's sum, worked out once (the same sum, so the same float). Not fields: equality,
+        # hashing and repr stay the two tuples'.
+        by_name = dict(zip(LINK_NAMES, self.lengths, strict=True))
+        object.__setattr__(self, "_by_name", by_name)
+        object.__setattr__(self, "_legs", {side: by_name[f"thigh_{side}"] + by_name[f"shin_{side}"]
+                                           for side in SIDES})
+
     def length(self, link: str) -> float:
-        return self.lengths[LINK[link]]
+        return self._by_name[link]             # type: ignore[attr-defined, no-any-return]
 
     def leg_length(self, side: str = "l") -> float:
-        return self.length(f"thigh_{side}") + self.length(f"shin_{side}")
+        return self._legs[side]                # type: ignore[attr-defined, no-any-return]
 
 
 def absolute_angles(relative: Sequence[float]) -> list[float]:
@@ -116,10 +125,9 @@ def joint_positions(skeleton: Skeleton, root: tuple[float, float],
     xs = [0.0] * len(JOINT_NAMES)
     ys = [0.0] * len(JOINT_NAMES)
     xs[0], ys[0] = float(root[0]), float(root[1])
-    sin, cos, lengths = math.sin, math.cos, skeleton.lengths
-    for i, ang in enumerate(absolute):
+    sin, cos = math.sin, math.cos
+    for (start, end), length, ang in zip(_START_END, skeleton.lengths, absolute):
         rad = ang * _DEG            # math.radians' own factor: the same floats, fewer calls
-        start, end, length = START[i], END[i], lengths[i]
         xs[end] = xs[start] + length * sin(rad)
         ys[end] = ys[start] + length * cos(rad)
     out = np.empty((len(JOINT_NAMES), 2))
@@ -129,6 +137,7 @@ def joint_positions(skeleton: Skeleton, root: tuple[float, float],
 
 
 _DEG = math.pi / 180.0
+_START_END = tuple(zip(START, END))       # each link's two joints, in link order
 
 
 @lru_cache(maxsize=64)

@@ -11,10 +11,12 @@ from bisect import bisect_right
 from collections.abc import Sequence
 from contextlib import nullcontext
 from functools import lru_cache
+from operator import itemgetter
 
 import numpy as np
 
 Profile = tuple[tuple[float, float], ...]
+_x_of = itemgetter(0)                       # a profile point's x
 
 
 def height_at(profile: Sequence[tuple[float, float]], x: float) -> float:
@@ -23,7 +25,8 @@ def height_at(profile: Sequence[tuple[float, float]], x: float) -> float:
         return profile[0][1]
     if x >= profile[-1][0]:
         return profile[-1][1]
-    i = bisect_right([p[0] for p in profile], x) - 1
+    # by key, not over a new list of every x: the synthesis asks ~300 k times a test run
+    i = bisect_right(profile, x, key=_x_of) - 1
     (xa, ya), (xb, yb) = profile[i], profile[i + 1]
     if xb == xa:
         return min(ya, yb)

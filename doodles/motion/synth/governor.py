@@ -27,6 +27,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from doodles.character.skeleton import JOINT_NAMES
 from doodles.motion.synth.limits import MAX_SPEED_PX_S
 
 if TYPE_CHECKING:
@@ -96,9 +97,16 @@ def trial_times(duration_s: float, phase_s: float = 0.0, hz: float = TRIAL_HZ) -
     return [0.0] + [tau for tau in inner if 0.0 < tau < duration_s] + [duration_s]
 
 
-def _largest_move(a: np.ndarray, b: np.ndarray) -> float:
-    step = b - a
-    return float(np.sqrt((step * step).sum(axis=1).max()))
+def _largest_moves(joints: np.ndarray, apart: int) -> np.ndarray:
+    """The largest move of any joint between each sample and the one `apart` after it
+    (joints: samples x joints x 2)."""
+    step = joints[apart:] - joints[:-apart]
+    return np.sqrt((step * step).sum(axis=2).max(axis=1))
+
+
+def _largest(values: np.ndarray) -> float:
+    """The largest value, 0.0 if none, NaN passed over (as max(0.0, a, b, ...) would)."""
+    return float(np.fmax.reduce(values, initial=0.0))
 
 
 def trial(run: ControllerRun, phase_s: float = 0.0, keep: bool = False,
@@ -108,23 +116,26 @@ def trial(run: ControllerRun, phase_s: float = 0.0, keep: bool = False,
     keep: remember the poses in run.posed, for the playback to find."""
     if not run.planned:
         yield from run.planning_steps()
-    frame_px = speed_px = 0.0
     floor_s = 1.0 / hz                 # a sliver at either end counts as a full sample
-    before: tuple[float, np.ndarray] | None = None   # (tau, joints) two samples and one ago
-    last: tuple[float, np.ndarray] | None = None
-    for tau in trial_times(run.duration_s, phase_s, hz):
+    taus = trial_times(run.duration_s, phase_s, hz)
+    joints = np.empty((len(taus), len(JOINT_NAMES), 2))
+    for k, tau in enumerate(taus):
         pose, draft = run.pose_at_tau(tau)
         if keep:
             run.posed[tau] = (pose, draft, run.state)
-        if last is not None:
-            move = _largest_move(last[1], pose.joints)
-            speed_px = max(speed_px, move * 2.0 * floor_s / max(tau - last[0], floor_s))
-            frame_px = max(frame_px, move)
-        if before is not None:
-            frame_px = max(frame_px, _largest_move(before[1], pose.joints))
-        before, last = last, (tau, pose.joints)
+        joints[k] = pose.joints
         yield
     run.state = 0
+    # The moves measured once over all the samples, not pose by pose (tcost22: the trial is
+    # most of the synthesis): a frame's move spans one sample or two, the speed is one
+    # sample's move over its time (a sliver at either end as a full sample); the same
+    # float operations as one pose at a time, so the same figures to the last bit.
+    one = _largest_moves(joints, 1)
+    gaps = np.maximum(np.diff(np.asarray(taus)), floor_s)
+    speed_px = _largest(one * 2.0 * floor_s / gaps)
+    frame_px = _largest(one)
+    if len(taus) > 2:
+        frame_px = max(frame_px, _largest(_largest_moves(joints, 2)))
     return Moves(frame_px, speed_px)
 
 
