@@ -29,6 +29,28 @@ if str(REPO_ROOT) not in sys.path:
 
 import pytest  # noqa: E402
 
+# The performances tests share (tests/synth_helpers.performed): one folder for the whole run,
+# made by the first process (pytest-xdist's workers inherit it from the controller), removed
+# by it at the end.
+PERFORMED_ENV = "DOODLES_TEST_PERFORMED_DIR"
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    if not os.environ.get(PERFORMED_ENV):
+        folder = tempfile.mkdtemp(prefix="doodles-test-performed-")
+        os.environ[PERFORMED_ENV] = folder
+        config.stash[_MADE_PERFORMED] = folder
+
+
+def pytest_unconfigure(config: pytest.Config) -> None:
+    folder = config.stash.get(_MADE_PERFORMED, None)
+    if folder is not None:
+        shutil.rmtree(folder, True)
+        os.environ.pop(PERFORMED_ENV, None)
+
+
+_MADE_PERFORMED = pytest.StashKey[str]()
+
 
 @pytest.hookimpl(tryfirst=True)
 def pytest_cmdline_main(config: pytest.Config) -> None:

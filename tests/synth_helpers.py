@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import math
 import os
+import pickle
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
@@ -42,22 +45,54 @@ def run(motions, fps: float = 60.0, **kw):
     return simulate_motions(motions, CHARACTER, SCENE, fps, **kw)
 
 
-# Performances already synthesised in this process (each pytest-xdist worker has its own),
-# keyed by the exact inputs: many tests check different things of the same chain, and
-# synthesis is most of the default run's time (issue 11: under 90 s). The character and
-# scene are keyed by identity (and kept alive in the entry, so an id is never reused);
-# Motions are frozen and hashable. Kept for one test file at a time (the repeats are within
-# a file; pytest-xdist's --dist loadfile runs a file's tests together), so its memory is
-# one file's performances, not the run's.
-_PERFORMED: dict[tuple, tuple[object, object, list[Frame], list[Timing]]] = {}
+# Performances already synthesised in this test run, keyed by the exact inputs: many tests
+# check different things of the same chain, in one file and across files, and synthesis is
+# most of the default run's time (issue 11: under 90 s). Two layers:
+# - this process, one test file at a time (pytest-xdist's --dist loadfile runs a file's
+#   tests together), so its memory is one file's performances, not the run's;
+# - the run's folder (SHARED_DIR: one per run, every pytest-xdist worker's the same, removed
+#   when the run ends, tests/conftest.py), a pickle each, so a chain another file performed,
+#   in this worker or the other, is read back, not synthesised again.
+# The character and the scene are keyed by their contents (Character is not hashable: a
+# character read again from its file is the same key); Motions are frozen and hashable.
+_PERFORMED: dict[tuple, tuple[list[Frame], list[Timing]]] = {}
 _PERFORMED_FOR: list[str] = [""]           # the test file the entries were made for
+SHARED_ENV = "DOODLES_TEST_PERFORMED_DIR"  # set by tests/conftest.py for the whole run
+# whose code: a run of another checkout (a clean clone, an installed wheel) shares nothing
+CODE = str(Path(perform.__code__.co_filename).resolve().parents[1])
+
+
+def _shared_path(key: tuple) -> Path | None:
+    folder = os.environ.get(SHARED_ENV)
+    if not folder:
+        return None
+    return Path(folder) / (hashlib.sha256(repr(key).encode()).hexdigest() + ".pickle")
+
+
+def _from_shared(key: tuple) -> tuple[list[Frame], list[Timing]] | None:
+    path = _shared_path(key)
+    if path is None or not path.exists():
+        return None
+    with path.open("rb") as fh:
+        stored_key, value = pickle.load(fh)
+    return value if stored_key == key else None        # (a hash collision: not ours)
+
+
+def _to_shared(key: tuple, value: tuple[list[Frame], list[Timing]]) -> None:
+    path = _shared_path(key)
+    if path is None:
+        return
+    # whole or not at all: the other worker may read it at any moment
+    part = path.with_name(f"{path.name}.{os.getpid()}.part")
+    with part.open("wb") as fh:
+        pickle.dump((key, value), fh, protocol=pickle.HIGHEST_PROTOCOL)
+    os.replace(part, path)
 
 
 def performed(motions: Sequence[Motion], character=CHARACTER, scene=SCENE, fps: float = 60.0,
               far_px: float | None = None, governed: bool = True,
               recover: bool = False) -> tuple[list[Frame], list[Timing]]:
-    """perform(motions, ...) with the default controllers, computed once per test file (in
-    each process).
+    """perform(motions, ...) with the default controllers, computed once per test run.
 
     Only for tests that change nothing global the synthesis reads (no monkeypatch of a
     config or a module constant): the key is the arguments alone. The frames come back as
@@ -66,17 +101,21 @@ def performed(motions: Sequence[Motion], character=CHARACTER, scene=SCENE, fps: 
     if test_file != _PERFORMED_FOR[0]:
         _PERFORMED.clear()
         _PERFORMED_FOR[0] = test_file
-    key = (tuple(motions), id(character), id(scene), float(fps), far_px, governed, recover)
+    key = (CODE, tuple(motions), repr(character), repr(scene), float(fps), far_px, governed,
+           recover)
     hit = _PERFORMED.get(key)
     if hit is None:
-        frames, timings = perform(motions, character, scene, fps, far_px=far_px,
-                                  governed=governed, recover=recover)
-        hit = _PERFORMED[key] = (character, scene, frames, timings)
-    return [dataclasses.replace(f, joints=dict(f.joints)) for f in hit[2]], list(hit[3])
+        hit = _from_shared(key)
+        if hit is None:
+            hit = perform(motions, character, scene, fps, far_px=far_px, governed=governed,
+                          recover=recover)
+            _to_shared(key, hit)
+        _PERFORMED[key] = hit
+    return [dataclasses.replace(f, joints=dict(f.joints)) for f in hit[0]], list(hit[1])
 
 
 def run_once(motions, fps: float = 60.0, recover: bool = False) -> list[Frame]:
-    """run() computed once per process (performed(): only where nothing global changes)."""
+    """run() computed once per test run (performed(): only where nothing global changes)."""
     return performed(motions, CHARACTER, SCENE, fps, recover=recover)[0]
 
 

@@ -29,6 +29,15 @@ NAMES = sorted(p.stem for p in (Path(__file__).parents[1] / "doodles" / "data"
 # both ways, a tall hat and a low one, slow and quick
 CASES = [(300, 460, 220, 1.6), (700, 540, 220, 1.6), (600, 450, 120, 1.0),
          (650, 430, 200, 2.4), (520, 300, 180, 0.8)]
+# The default run (issue 11: under 90 s) tries each body on one case, the one that put it
+# under the ground before (b42c0c5: bobble's head 60.5 px and reach's elbow 65.3 px under
+# in the quick low one, thighs' head 11.7 px in the slow tall one; default and stilts
+# never went under: the quick one); .ci/run's slow run tries every body on the rest.
+QUICK = {"thighs": CASES[3]}
+QUICK_CASE = CASES[2]
+BODY_CASES = [pytest.param(name, case, id=f"{name}-{case[0]}-{case[1]}-{case[2]}-{case[3]}",
+                           marks=() if case == QUICK.get(name, QUICK_CASE) else pytest.mark.slow)
+              for name in NAMES for case in CASES]
 
 
 def _sink(frames) -> tuple[float, str]:
@@ -48,17 +57,17 @@ def _head_sink(frames, character) -> float:
     return worst
 
 
-@pytest.mark.parametrize("name", NAMES)
-def test_no_joint_of_any_character_goes_under_the_ground_in_a_cartwheel(name):
+@pytest.mark.parametrize(("name", "case"), BODY_CASES)
+def test_no_joint_of_any_character_goes_under_the_ground_in_a_cartwheel(name, case):
     """Every joint of every frame (the cartwheel and the recovery after it) at most
     SINK_PX under the ground, nor the head's drawn circle, for each bundled character,
     cartwheels both ways (before: bobble's head 60-61 px under, its circle 57-59, reach's
     elbows 46-66 px, thighs' head 11.7 px)."""
     character = read_character(name)
     assert len(NAMES) >= 5
-    for x0, x1, hat, secs in CASES:
-        frames, _ = perform([motion("cartwheel", x0, x1, hat, secs, 1)], character, SCENE,
-                            60.0, recover=True)
-        sink, joint = _sink(frames)
-        assert sink <= SINK_PX, (name, (x0, x1, hat, secs), joint, sink)
-        assert _head_sink(frames, character) <= SINK_PX, (name, (x0, x1, hat, secs))
+    x0, x1, hat, secs = case
+    frames, _ = perform([motion("cartwheel", x0, x1, hat, secs, 1)], character, SCENE,
+                        60.0, recover=True)
+    sink, joint = _sink(frames)
+    assert sink <= SINK_PX, (name, case, joint, sink)
+    assert _head_sink(frames, character) <= SINK_PX, (name, case)

@@ -19,6 +19,7 @@ from synth_helpers import (
     chain,
     last_frame_of,
     max_sink,
+    performed,
     planted_drift,
 )
 
@@ -31,7 +32,7 @@ from doodles.io.character import load_character
 from doodles.io.character import read_character as load
 from doodles.io.names import CHARACTERS_DIR, known_names
 from doodles.io.session import Session, save_session
-from doodles.motion.simulate import perform, simulate_motions
+from doodles.motion.simulate import simulate_motions
 from doodles.motion.types import Motion
 from doodles.places import user_characters_dir
 from doodles.render.draw import SKY, draw_character, draw_scene, drawn_link_points
@@ -181,7 +182,8 @@ def _must_shows(character, motions, what: str) -> None:
     """The synthesis issue's Must shows on one chain: landing, no sinking, no skating, no
     stretching, timing (the drawn time, or slowed only if a body could not do it: runner.py);
     and no hand through the floor (long arms in a crouch)."""
-    frames, timings = perform(motions, character, SCENE, 60)
+    frames, timings = performed(motions, character, SCENE, 60)   # (the default's: as
+    # test_synthesis_moves performs them, the same key)
     pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames])
     assert np.isfinite(pts).all(), what
     lengths = np.hypot(*(pts[:, list(END)] - pts[:, list(START)]).transpose(2, 0, 1))

@@ -1,7 +1,10 @@
 """tests/synth_helpers.performed: the shared performances (issue 11) are perform's own,
-computed once per test file, and no test can change what the next one is given."""
+computed once per test run (in a file, and across files and workers through the run's
+folder), keyed by what is performed, and no test can change what the next one is given."""
 
 from __future__ import annotations
+
+import dataclasses
 
 import synth_helpers
 from synth_helpers import CHARACTER, SCENE, chain, performed
@@ -11,7 +14,22 @@ from doodles.motion.simulate import perform
 MOVES = chain(("walk", 200, 290, 30, 0.6), ("jump", 290, 450, 120, 0.9))
 
 
-def test_performed_is_perform_and_synthesises_once(monkeypatch):
+def _counted(monkeypatch, tmp_path) -> list:
+    """perform's calls from performed, with an empty run folder of its own."""
+    calls: list = []
+
+    def counted(*args, **kw):
+        calls.append(args)
+        return perform(*args, **kw)
+
+    monkeypatch.setenv(synth_helpers.SHARED_ENV, str(tmp_path))
+    monkeypatch.setattr(synth_helpers, "perform", counted)
+    synth_helpers._PERFORMED.clear()
+    return calls
+
+
+def test_performed_is_perform_and_synthesises_once(monkeypatch, tmp_path):
+    monkeypatch.setenv(synth_helpers.SHARED_ENV, str(tmp_path))
     calls = []
 
     def counted(*args, **kw):
@@ -40,3 +58,25 @@ def test_a_test_changing_its_frames_changes_nobody_elses():
     timings.clear()
     again, timings_again = performed(MOVES)
     assert again[10].joints["head"] == before and timings_again
+
+
+def test_another_file_reads_the_performance_back_and_a_copied_character_is_the_same(
+        monkeypatch, tmp_path):
+    """A chain one test file performed is read back by the next (in this worker or the
+    other: the run's folder), not synthesised again; the character is keyed by what it is
+    (a copy is the same key, other bones another); what comes back is perform's own."""
+    calls = _counted(monkeypatch, tmp_path)
+    performed(MOVES)
+    assert len(list(tmp_path.glob("*.pickle"))) == 1
+    synth_helpers._PERFORMED.clear()                   # as the next file starts
+    frames, timings = performed(MOVES, dataclasses.replace(CHARACTER))
+    assert len(calls) == 1
+    want, want_timings = perform(MOVES, CHARACTER, SCENE)
+    assert [f.to_json() for f in frames] == [f.to_json() for f in want]
+    assert timings == want_timings
+    longer = CHARACTER.skeleton.lengths[:8] + tuple(v * 1.1 for v in CHARACTER.skeleton.lengths[8:])
+    other = dataclasses.replace(CHARACTER, skeleton=dataclasses.replace(CHARACTER.skeleton,
+                                                                        lengths=longer))
+    performed(MOVES, other)
+    assert len(calls) == 2
+    synth_helpers._PERFORMED.clear()

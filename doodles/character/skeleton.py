@@ -93,10 +93,10 @@ class Skeleton:
                                            for side in SIDES})
 
     def length(self, link: str) -> float:
-        return self._by_name[link]             # type: ignore[attr-defined, no-any-return]
+        return self._by_name[link]             # type: ignore[attr-defined]
 
     def leg_length(self, side: str = "l") -> float:
-        return self._legs[side]                # type: ignore[attr-defined, no-any-return]
+        return self._legs[side]                # type: ignore[attr-defined]
 
 
 def absolute_angles(relative: Sequence[float]) -> list[float]:
