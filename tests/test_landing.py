@@ -17,9 +17,9 @@ import numpy as np
 import pytest
 
 from bench.landing_check import touchdown_states
-from doodles.motion.simulate import perform
 from doodles.motion.synth.registry import default_controllers
 from doodles.pipeline import analyze
+from tests import synth_helpers
 from tests.shapes import arc_path, hat_path, loop_path, mirror, spike_path, stroke
 from tests.synth_helpers import CHARACTER, SCENE, max_step, touchdown_and_rest
 
@@ -61,10 +61,11 @@ STEP_AFTER = frozenset(spec.motion for spec in default_controllers().values()
 def drawn(name: str, way: str):
     """STROKES[name] drawn `way` (leftwards: mirrored), analysed as the app does and
     performed at 60 fps with its recoveries: (motions, frames, timings). Shared by the
-    landing, take-off and skate tests, so a test process synthesises each stroke once."""
+    landing, take-off, give and skate tests, so a test run synthesises each stroke once
+    (synth_helpers.performed: in other processes too)."""
     points = STROKES[name] if way == "right" else mirror(STROKES[name])
     motions = analyze([points], SCENE).motions
-    frames, timings = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
+    frames, timings = synth_helpers.performed(motions, CHARACTER, SCENE, 60.0, recover=True)
     return motions, frames, timings
 
 

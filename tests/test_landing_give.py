@@ -18,11 +18,10 @@ from __future__ import annotations
 import pytest
 
 from bench.landing_check import measure
-from doodles.motion.simulate import perform
 from doodles.motion.synth.fsm import LANDING_FOLD_LEG
 from doodles.pipeline import analyze
 from tests.shapes import arc_path, mirror, spike_path, stroke
-from tests.synth_helpers import CHARACTER, SCENE
+from tests.synth_helpers import CHARACTER, SCENE, performed
 from tests.test_landing import drawn
 
 KEPT_DOWN = 0.5          # the first frame after touch-down keeps this share of the fall
@@ -46,7 +45,7 @@ def test_a_landing_gives_into_the_knees(name, way):
     if name in HIGH:
         points = HIGH[name] if way == "right" else mirror(HIGH[name])
         motions = analyze([points], SCENE).motions
-        frames, timings = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
+        frames, timings = performed(motions, CHARACTER, SCENE, 60.0, recover=True)
     else:
         motions, frames, timings = drawn(name, way)
     for row in _vertical(motions, frames, timings):
