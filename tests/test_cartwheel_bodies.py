@@ -31,7 +31,6 @@ import pytest
 
 from bench.contact_sheet import from_card
 from doodles.io.character import read_character
-from doodles.motion.simulate import perform
 from tests.synth_helpers import SCENE, motion, performed
 
 SINK_PX = 0.5            # no joint more than this under the ground in any frame
@@ -57,13 +56,24 @@ def _card(direction):
     return scene, tuple(motions)
 
 
-def _cases(direction):
-    """(label, scene, motions) of every cartwheel here going that way."""
-    out = [(f"card {direction}", *_card(direction))]
-    for case in CASES:
-        if (case[1] >= case[0]) == (direction == "right"):
-            out.append((str(case), SCENE, (motion("cartwheel", *case, 1),)))
-    return out
+def _cases(direction, part):
+    """(label, scene, motions) of the cartwheels here going that way: the card's doodle
+    ("card") or the hand-made CASES ("hand-made")."""
+    if part == "card":
+        return [(f"card {direction}", *_card(direction))]
+    return [(str(case), SCENE, (motion("cartwheel", *case, 1),)) for case in CASES
+            if (case[1] >= case[0]) == (direction == "right")]
+
+
+# The default run (issue 11: under 90 s) tries each body on one case, the one that put it
+# under the ground before (b42c0c5: bobble's head 60.5 px and reach's elbow 65.3 px under
+# in the quick low one, thighs' head 11.7 px in the slow tall one; default and stilts
+# never went under: the quick one); .ci/run's slow run tries every body on the rest.
+QUICK = {"thighs": CASES[3]}
+QUICK_CASE = CASES[2]
+BODY_CASES = [pytest.param(name, case, id=f"{name}-{case[0]}-{case[1]}-{case[2]}-{case[3]}",
+                           marks=() if case == QUICK.get(name, QUICK_CASE) else pytest.mark.slow)
+              for name in NAMES for case in CASES]
 
 
 def _sink(frames) -> tuple[float, str]:
@@ -91,20 +101,20 @@ def _head_sink(frames, character) -> float:
     return worst
 
 
-@pytest.mark.parametrize("name", NAMES)
-def test_no_joint_of_any_character_goes_under_the_ground_in_a_cartwheel(name):
+@pytest.mark.parametrize(("name", "case"), BODY_CASES)
+def test_no_joint_of_any_character_goes_under_the_ground_in_a_cartwheel(name, case):
     """Every joint of every frame (the cartwheel and the recovery after it) at most
     SINK_PX under the ground, nor the head's drawn circle, for each bundled character,
     cartwheels both ways (before: bobble's head 60-61 px under, its circle 57-59, reach's
     elbows 46-66 px, thighs' head 11.7 px)."""
     character = read_character(name)
     assert len(NAMES) >= 5
-    for x0, x1, hat, secs in CASES:
-        frames, _ = perform([motion("cartwheel", x0, x1, hat, secs, 1)], character, SCENE,
-                            60.0, recover=True)
-        sink, joint = _sink(frames)
-        assert sink <= SINK_PX, (name, (x0, x1, hat, secs), joint, sink)
-        assert _head_sink(frames, character) <= SINK_PX, (name, (x0, x1, hat, secs))
+    x0, x1, hat, secs = case
+    frames, _ = performed([motion("cartwheel", x0, x1, hat, secs, 1)], character, SCENE,
+                          60.0, recover=True)
+    sink, joint = _sink(frames)
+    assert sink <= SINK_PX, (name, case, joint, sink)
+    assert _head_sink(frames, character) <= SINK_PX, (name, case)
 
 
 F2 = pytest.mark.xfail(strict=True, reason="seventh review F2: thighs' REACH crouch "
@@ -127,16 +137,18 @@ def test_no_joint_goes_under_the_ground_in_the_card_cartwheel(name, direction):
     assert max(-_head_circle_low(f, character, scene) for f in frames) <= SINK_PX
 
 
+# the card's doodle in the default run, the hand-made ones (the body grid's) in the slow run
+@pytest.mark.parametrize("part", ["card", pytest.param("hand-made", marks=pytest.mark.slow)])
 @pytest.mark.parametrize("direction", ["right", "left"])
 @pytest.mark.parametrize("name", NAMES)
-def test_every_body_cartwheels_on_its_hands_not_its_head(name, direction):
+def test_every_body_cartwheels_on_its_hands_not_its_head(name, direction, part):
     """Each cartwheel, the card's and the hand-made ones, has frames with both hands within
     DOWN_PX of the ground, and none with the head's circle within HEAD_PX of it while both
     hands are more than UP_PX up (on main: bobble 0 frames on both hands in all seven and
     11-75 on its head; stilts 0 on both hands in six; thighs leftwards, the card 0 and 6
     on its head, the 2.4 s one 14 on its head)."""
     character = _character(name)
-    for label, scene, motions in _cases(direction):
+    for label, scene, motions in _cases(direction, part):
         frames, _ = performed(list(motions), character, scene, 60.0, recover=True)
         both = on_head = 0
         for f in frames:
