@@ -147,6 +147,7 @@ class Result:
     synth_s: float = 0.0
     errors: list = field(default_factory=list)
     stretches: list = field(default_factory=list)      # every motion's stretch (1.0: literal)
+    stretch_of: list = field(default_factory=list)     # (kind direction, stretch, tag) per motion
     teleports: int = 0
     travels: int = 0
     skate_frames: int = 0          # frames with a skating foot (the foot-skate ratio's top)
@@ -172,6 +173,7 @@ class Result:
         self.synth_s += other.synth_s
         self.errors.extend(other.errors)
         self.stretches.extend(other.stretches)
+        self.stretch_of.extend(other.stretch_of)
         self.teleports += other.teleports
         self.travels += other.travels
         self.skate_frames += other.skate_frames
@@ -274,6 +276,8 @@ def check_frames(name: str, motions, frames, scene, character, fps: float,
     step_scale = fps / 60.0
     if timings is not None:
         res.stretches = [t.stretch for t in timings]
+        res.stretch_of = [(f"{m.kind} {m.direction}", t.stretch, f"{name} #{i}")
+                          for i, (m, t) in enumerate(zip(motions, timings))]
         res.teleports = sum(t.teleported for t in timings)
         res.travels = sum(t.travelled for t in timings)
     for i, m in enumerate(motions):
@@ -581,7 +585,21 @@ def run_all(files, fps: float, touch: int) -> Result:
     return total
 
 
-def print_report(res: Result, show: int) -> None:
+def print_by_kind(stretch_of: list) -> None:
+    """Per motion kind and direction: how many slowed, median and worst factor (and where)."""
+    kinds: dict = defaultdict(list)
+    for kind, k, tag in stretch_of:
+        kinds[kind].append((k, tag))
+    for kind, rows in sorted(kinds.items()):
+        slowed = sorted(r for r in rows if r[0] != 1.0)
+        line = f"  {kind:22s} {len(slowed):3d}/{len(rows):<3d} slowed"
+        if slowed:
+            line += (f", x{np.median([k for k, _ in slowed]):.3f} median, "
+                     f"x{slowed[-1][0]:.3f} worst ({slowed[-1][1]})")
+        print(line)
+
+
+def print_report(res: Result, show: int, args_by_kind: bool = False) -> None:
     for c in CHECKS:
         print(f"{c:9s} {100 * res.rate(c):6.2f} %  ({res.tried[c] - len(res.failures[c])}"
               f"/{res.tried[c]})")
@@ -597,6 +615,8 @@ def print_report(res: Result, show: int) -> None:
           f"({n - len(stretched)}/{n}); {len(stretched)} slowed to be within the speed limit"
           + (f", by x{np.median(stretched):.3f} median, x{stretched[-1]:.3f} at most"
              if stretched else ""))
+    if args_by_kind and res.stretch_of:
+        print_by_kind(res.stretch_of)
     if res.over:
         depths = sorted(d for d, _ in res.over)
         worst = max(res.over)
@@ -635,9 +655,11 @@ def main() -> None:
     parser.add_argument("--split", nargs="*", default=list(SPLITS), choices=SPLITS)
     parser.add_argument("--show-failures", type=int, default=15)
     parser.add_argument("--touch", type=int, default=None, help="how many touch M's (all)")
+    parser.add_argument("--by-kind", action="store_true",
+                        help="the timing figures per motion kind and direction too")
     args = parser.parse_args()
     res = run_all(session_files(args.split), args.fps, args.touch)
-    print_report(res, args.show_failures)
+    print_report(res, args.show_failures, args.by_kind)
 
 
 if __name__ == "__main__":
