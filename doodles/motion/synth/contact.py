@@ -176,6 +176,17 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
                                      + run.skeleton.length(f"shin_{side}"))
             if draft.root is not None:             # (a swing arc's: before the hips)
                 rx, ry = draft.root
+                if _landing_foot(run, i, side):
+                    # a flight's landing foot, held (at its take-off place or its landing
+                    # site), goes no farther from the hips than keyed (the knee bent as
+                    # keyed): short of its site it rises onto the keyed leg's circle and
+                    # comes down onto the site as the body arrives over it. Pulled onto
+                    # the site at the keyed height, the leg straightened to reach it and
+                    # the knee swung 70-110 px a frame for a few ms near full reach (the
+                    # body still 28-44 px short of the site as its feet came within the
+                    # hold band: long low jumps backwards, which the governor slowed
+                    # x1.5-2.0 for it; thesis A.1: the feet land where the doodle ends)
+                    reach = min(reach, math.hypot(ankle[0] - rx, ankle[1] - ry))
                 dx = min(max(x - rx, -0.99 * reach), 0.99 * reach)
                 x, y = rx + dx, max(y, ry - math.sqrt(reach * reach - dx * dx))
             draft.targets[side] = (x, y)
@@ -248,6 +259,14 @@ def _guided_anchor(run: ControllerRun, side: str, path: tuple[float, float, floa
     a = x0 + _low_offset(run, side, pitch, spin, p0)
     b = x1 + _low_offset(run, side, pitch, spin, p1)
     return a + (b - a) * w
+
+
+def _landing_foot(run: ControllerRun, i: int, side: str) -> bool:
+    """Does this foot land on a planned site of the flight state i belongs to (a flight that
+    does not spin: a flip's or a wheel's turn lets its feet go, HOLD_SPIN_DEG)?"""
+    return (run.flight_state is not None and side in run.landing_sites
+            and run.spin is None and run.wheel is None
+            and run.flight_state <= i <= run.run_of(run.flight_state, "flight"))
 
 
 def _anchor(run: ControllerRun, i: int, t: float, side: str, pitch: float,
