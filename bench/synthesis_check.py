@@ -1,7 +1,7 @@
 """The Must shows of issue 3, checked on the real motions the analyser gives for real doodles.
 
     python bench/synthesis_check.py [--fps 60] [--split tuning stress heldout sessions]
-                                    [--show-failures N] [--touch N]
+                                    [--show-failures N] [--touch N] [--by-kind]
 
 Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
 (doodles.pipeline.analyze) and simulated at `fps`; each motion is checked, frame by frame:
@@ -60,7 +60,8 @@ Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
 
 It prints each check's pass rate (over the motions, or the seams, it applies to), the
 failures, how many motions kept their drawn timing and how much the others were slowed
-(median and largest factor), and how many times faster than real time the synthesis ran.
+(median and largest factor; --by-kind: per motion kind and direction too, with the worst's
+session and motion), and how many times faster than real time the synthesis ran.
 A benchmark prints figures; tests/test_synthesis_corpus.py asserts the same checks on a
 fixed sample.
 """
