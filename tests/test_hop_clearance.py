@@ -34,11 +34,13 @@ LANDING_PX = 2.0
 STEP_PX = 40.0
 HATS = ((60, 40), (100, 60), (140, 40), (80, 80), (200, 60))   # (width, height) px
 SPEEDS = (300.0, 900.0)                                        # pen px/s
-# drawn fast leftwards: the hopping foot is let down before the bar's end (6.2, 6.3 and
-# 14.3 px under it; main 25.4, 17.2, 30.0): its let-down before touch-down is rate-limited
+# drawn fast leftwards: the hopping foot is let down before the bar's end (6.2 and 14.3 px
+# under it; main 25.4, 30.0): its let-down before touch-down is rate-limited
 # (behaviours.TUCK_LEG_S, TUCK_SPEED_PX_S) so the governor does not slow the hop, and
-# going leftwards its toe trails over the bar (the character faces right): left
-KNOWN_LOW = {((100, 60), 900.0, "left"), ((140, 40), 900.0, "left"), ((80, 80), 900.0, "left")}
+# going leftwards its toe trails over the bar (the character faces right): left. (The
+# 140 x 40 hat, 6.3 px under, clears it since jj23: its landing foot, held at its site, no
+# longer straightens the leg to reach it, so the hop plays x1.06, not x1.14.)
+KNOWN_LOW = {((100, 60), 900.0, "left"), ((80, 80), 900.0, "left")}
 CASES = [pytest.param(shape, speed, way, marks=pytest.mark.xfail(
              strict=True, reason="fast leftwards: let down before the bar's end"))
          if (shape, speed, way) in KNOWN_LOW else (shape, speed, way)
