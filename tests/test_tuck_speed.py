@@ -43,10 +43,11 @@ def _timing(shape, speed: float, way: str, tucked: bool):
     return timings[0]
 
 
-# a wide, low hat hopped backwards, drawn fast: the landing knee, the leg let down from
-# the tuck to straight at touch-down, still moves a little faster than untucked (the
-# governor's need 0.98 -> 1.09): left
-KNOWN_FAST = {((140, 50), 900.0, "left")}
+# (a wide, low hat hopped backwards, drawn fast, was one: the landing knee, the leg let
+# down from the tuck to straight at touch-down, moved a little faster than untucked, the
+# governor's need 0.98 -> 1.09; since jj23 the landing foot, held at its site, is no farther
+# from the hips than keyed, and tucked or not it plays at its drawn time)
+KNOWN_FAST: set = set()
 CASES = [pytest.param(shape, speed, way, marks=pytest.mark.xfail(
              strict=True, reason="landing knee at touch-down, wide low hat backwards"))
          if (shape, speed, way) in KNOWN_FAST else (shape, speed, way)
