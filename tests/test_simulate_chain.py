@@ -132,7 +132,7 @@ def test_the_app_plays_the_same_timeline_as_simulate():
 
 
 def test_the_app_slows_a_fast_motion_as_simulate_does():
-    moves = chain(("walk", 200, 290, 30, 0.6), ("front-flip", 290, 520, 200, 0.4, 1),
+    moves = chain(("walk", 200, 290, 30, 0.6), ("front-flip", 290, 520, 200, 0.3, 1),
                   ("hop", 520, 600, 90, 0.4))
     character, scene = default_character(), scene_for()
     frames, timings = perform(moves, character, scene, recover=True)

@@ -175,7 +175,7 @@ def test_a_doodle_drawn_at_a_body_s_speed_keeps_its_exact_timing(monkeypatch):
 
 
 def test_a_chain_stays_back_to_back_and_the_later_motions_start_later():
-    moves = chain(("walk", 200, 290, 30, 0.6), ("front-flip", 290, 520, 200, 0.4, 1),
+    moves = chain(("walk", 200, 290, 30, 0.6), ("front-flip", 290, 520, 200, 0.3, 1),
                   ("walk", 520, 610, 30, 0.6), ("jump", 610, 800, 150, 1.2))
     frames, timings = perform(moves, CHARACTER, SCENE)
     flip = timings[1]

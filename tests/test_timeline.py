@@ -21,7 +21,7 @@ from doodles.world.perform3d import foot_site, simulate_3d
 
 ROOT = Path(__file__).resolve().parent.parent
 # two strokes: a walk into a slowed front flip and a leap, then a step far away
-MOVES = chain(("walk", 200, 290, 30, 0.6), ("front-flip", 290, 520, 200, 0.45, 1),
+MOVES = chain(("walk", 200, 290, 30, 0.6), ("front-flip", 290, 520, 200, 0.3, 1),
               ("leap", 520, 700, 90, 0.5))
 FAR = chain(("walk", 1000, 1090, 30, 0.6))[0]
 STROKES = MOVES + [type(FAR)(FAR.kind, FAR.loops, 1.6, 2.2, FAR.start, FAR.end, FAR.apex,
