@@ -41,6 +41,7 @@ SPEEDS = (300.0, 900.0)                                        # pen px/s
 # character facing right), so in the descent it swung 40 px to its landing reach in the
 # last frames, coming down as it went. Keyed under the hips (hop_back_ascent) it swings
 # half as far, and its let-down is over the landing site.
+# (jj23's held landing foot, no farther from the hips than keyed, clears the 140 x 40 one too.)
 CASES = [(shape, speed, way)
          for shape in HATS for speed in SPEEDS for way in ("right", "left")]
 

@@ -46,6 +46,7 @@ def _timing(shape, speed: float, way: str, tucked: bool):
 # (a wide, low hat hopped backwards, drawn fast, had its landing knee faster than untucked,
 # the governor's need 0.98 -> 1.09, a strict xfail until hat23: the backward hop's ascent
 # key keeps the hopping foot under the hips, so the reach for the landing is shorter)
+# (jj23's held landing foot, no farther from the hips than keyed, makes it so too.)
 CASES = [(shape, speed, way)
          for shape in HATS for speed in SPEEDS for way in ("right", "left")]
 
