@@ -263,9 +263,13 @@ def _guided_anchor(run: ControllerRun, side: str, path: tuple[float, float, floa
 
 def _landing_foot(run: ControllerRun, i: int, side: str) -> bool:
     """Does this foot land on a planned site of the flight state i belongs to (a flight that
-    does not spin: a flip's or a wheel's turn lets its feet go, HOLD_SPIN_DEG)?"""
+    does not spin: a flip's or a wheel's turn lets its feet go, HOLD_SPIN_DEG; nor one that
+    tucks its feet over a bar, a hop: the tuck plans their way down, behaviours.tuck, and
+    held to the keyed leg as well the hop's foot landed 3.3 px short of the doodle's end,
+    stress 198 #4, with hat23's hopping foot keyed under the hips)?"""
     return (run.flight_state is not None and side in run.landing_sites
             and run.spin is None and run.wheel is None
+            and run.uses(i, "tuck") is None
             and run.flight_state <= i <= run.run_of(run.flight_state, "flight"))
 
 
