@@ -301,11 +301,7 @@ def _reached(run: ControllerRun, plan: WheelPlan, bodies: list[Draft], pts: np.n
                           arm * (share + REACH_SLOPE * outside)))
         root = (float(out[k, 0]), float(out[k, 1]))
         for _ in range(PROJECTIONS):
-            moved = False
-            for centre, reach in rings:
-                got = _within(centre, reach, root)
-                if got is not None:
-                    root, moved = got, True
+            root, moved = _onto_rings(rings, root)
             if not moved:
                 break
         # eased in from the start of the turn to the first hand's part (begun early, a
@@ -857,6 +853,18 @@ def _within(centre: tuple[float, float], reach: float, p: tuple[float, float]
             centre[1] + (p[1] - centre[1]) * reach / d)
 
 
+def _onto_rings(rings: list[tuple[tuple[float, float], float]], root: tuple[float, float]
+                ) -> tuple[tuple[float, float], bool]:
+    """One pass of the hips moved onto each ring (centre, reach) it is outside, in turn;
+    and whether any moved them (repeated up to PROJECTIONS times by the callers)."""
+    moved = False
+    for centre, reach in rings:
+        got = _within(centre, reach, root)
+        if got is not None:
+            root, moved = got, True
+    return root, moved
+
+
 def _root(plan: WheelPlan, draft: Draft, turn: float, run: ControllerRun
           ) -> tuple[tuple[float, float], bool]:
     """The hips on their path (_hips), moved the least way that keeps every planted limb
@@ -888,11 +896,7 @@ def _root(plan: WheelPlan, draft: Draft, turn: float, run: ControllerRun
         rings.append((centre, reach * (1.0 + 2.0 * (1.0 - smoothstep(share)))))
     held = False
     for _ in range(PROJECTIONS):
-        moved = False
-        for centre, reach in rings:
-            got = _within(centre, reach, root)
-            if got is not None:
-                root, moved = got, True
+        root, moved = _onto_rings(rings, root)
         # never drawn below the trunk's floor (_trunk_floor): the reach of the limbs kept
         # with it where they can, else the hips held up off them (drawn down to a foot
         # the bobble character could not reach, then let go of it, its hips jumped 31 px)
