@@ -18,12 +18,12 @@ rise, the flight) is the controller's. The last bound of a travel lands as a jum
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 
 from doodles.character.model import Character
 from doodles.motion.synth.body import SIDES, Body
 from doodles.motion.synth.contact import clear_arms, keep_planted
+from doodles.motion.synth.interp import hermite, monotone_rates
 from doodles.motion.synth.pose import Draft, Pose, solve
 from doodles.motion.synth.registry import ControllerSpec
 from doodles.motion.synth.runner import Run
@@ -31,19 +31,14 @@ from doodles.motion.types import Motion
 
 TAKE_OFF_LEAD_LEG = 0.5   # the CoM leaves the ground at most this share of the leg past the feet
 
-def hermite(x0: float, v0: float, x1: float, v1: float, span: float, s: float) -> float:
-    """A monotone cubic from x0 (speed v0) to x1 (speed v1) over span, at s in 0 .. 1
-    (the tangents cut to Fritsch-Carlson's bound, so it never turns back)."""
+def glide(x0: float, v0: float, x1: float, v1: float, span: float, s: float) -> float:
+    """From x0 (speed v0) to x1 (speed v1) over span, at s in 0 .. 1, never turning back
+    (interp.monotone_rates)."""
     d = x1 - x0
     if abs(d) < 1e-9:
         return x0
-    a, b = v0 * span / d, v1 * span / d
-    a, b = max(a, 0.0), max(b, 0.0)
-    norm = math.hypot(a, b)
-    if norm > 3.0:
-        a, b = 3.0 * a / norm, 3.0 * b / norm
-    s2, s3 = s * s, s * s * s
-    return x0 + d * ((s3 - 2 * s2 + s) * a + (-2 * s3 + 3 * s2) + (s3 - s2) * b)
+    a, b = monotone_rates(v0 * span / d, v1 * span / d)
+    return x0 + d * float(hermite(0.0, a, 1.0, b, s))
 
 
 class BoundRun(Run):
@@ -98,7 +93,7 @@ class BoundRun(Run):
             s = min(max(t / max(end, 1e-9), 0.0), 1.0)
             if self.dir * (x1 - x0) <= 1e-6:
                 return None
-            return hermite(x0, self.dir * self.carry_in, x1, self.dir * v1, end, s)
+            return glide(x0, self.dir * self.carry_in, x1, self.dir * v1, end, s)
         return None
 
     def _take_off_of(self) -> tuple[float, float]:

@@ -39,7 +39,7 @@ from doodles.motion.synth.contact import (
 )
 from doodles.motion.synth.flight import FlightPlan
 from doodles.motion.synth.ik import site_of
-from doodles.motion.synth.interp import keyed_between, smoothstep
+from doodles.motion.synth.interp import hermite, keyed_between, smoothstep
 from doodles.motion.synth.keyframes import mirrored
 from doodles.motion.synth.plans import ArcPlan, SpinPlan
 from doodles.motion.synth.pose import Draft, Pose, solve
@@ -633,7 +633,7 @@ class ControllerRun:
         m = speed * span / lead                 # the contact speed in lead per motion time
         if m >= 2.0:
             return rest - self.dir * lead * (1.0 - u) ** min(m, LANDING_MAX_POWER)
-        way = 3.0 * u * u - 2.0 * u ** 3 + m * (u - 2.0 * u * u + u ** 3)   # 0 .. 1, rising
+        way = float(hermite(0.0, m, 1.0, 0.0, u))    # 0 .. 1, rising (m < 2: no overshoot)
         return x_c + self.dir * lead * way
 
     def _com_at(self, want: float, draft: Draft) -> tuple[float, float]:

@@ -1,6 +1,9 @@
-"""Catmull-Rom interpolation between keyframes (thesis 4.3.2: keyframes treated as a loop)."""
+"""Interpolation: Catmull-Rom between keyframes (thesis 4.3.2: keyframes treated as a loop),
+the cubic Hermite between two ends with given rates, and smoothstep."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -25,6 +28,29 @@ def keyed_between(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray
     # Python wrappers, which cost more than the clip on a pose's few numbers (every keyed
     # pose: issue 11, the default test run's time)
     return np.minimum(np.maximum(key, np.minimum(p1, p2)), np.maximum(p1, p2))
+
+
+def hermite(p0: float | np.ndarray, m0: float | np.ndarray, p1: float | np.ndarray,
+            m1: float | np.ndarray, u: float) -> float | np.ndarray:
+    """The cubic Hermite from p0 (u=0) to p1 (u=1) with rates m0 and m1 per unit of u (a
+    rate per second times the span in seconds). The one cubic for every move planned
+    from a given speed to another: a landing's glide to rest, a bound's carried speed, a
+    cartwheel's limb swings."""
+    u2 = u * u
+    u3 = u2 * u
+    return ((2.0 * u3 - 3.0 * u2 + 1.0) * p0 + (u3 - 2.0 * u2 + u) * m0
+            + (-2.0 * u3 + 3.0 * u2) * p1 + (u3 - u2) * m1)
+
+
+def monotone_rates(m0: float, m1: float) -> tuple[float, float]:
+    """Rates (in units of the chord, so a straight run is 1, 1) cut to Fritsch and
+    Carlson's bound (none against the chord, their length at most 3), so that the
+    Hermite between the ends never turns back."""
+    m0, m1 = max(m0, 0.0), max(m1, 0.0)
+    norm = math.hypot(m0, m1)
+    if norm > 3.0:
+        m0, m1 = 3.0 * m0 / norm, 3.0 * m1 / norm
+    return m0, m1
 
 
 def smoothstep(u: float) -> float:

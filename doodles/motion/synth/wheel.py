@@ -45,7 +45,7 @@ from doodles.motion.synth.body import SIDES
 from doodles.motion.synth.contact import ARM_CLEAR_PX
 from doodles.motion.synth.governor import STEP_FPS, TARGET_STEP_PX
 from doodles.motion.synth.ik import leg_reach, planted_ankle, two_link_ik
-from doodles.motion.synth.interp import smoothstep
+from doodles.motion.synth.interp import hermite, smoothstep
 from doodles.motion.synth.pose import Draft, Pose, foot_points, keyed_absolute, solve
 
 if TYPE_CHECKING:
@@ -772,19 +772,18 @@ def _capped(rate: np.ndarray, change: np.ndarray, span: float) -> np.ndarray:
     return np.clip(out, -SWING_RATE_CAP * np.abs(mean), SWING_RATE_CAP * np.abs(mean))
 
 
-def _hermite(sw: Swing, turn: float) -> np.ndarray:
+def _swung(sw: Swing, turn: float) -> np.ndarray:
+    """A limb's channels along its swing at `turn` (degrees of the wheel)."""
     a, b, v0, s0, v1, s1 = sw
     span = max(b - a, 1e-9)
     u = min(1.0, max(0.0, (turn - a) / span))
-    h00, h10 = 2 * u ** 3 - 3 * u ** 2 + 1, u ** 3 - 2 * u ** 2 + u
-    h01, h11 = -2 * u ** 3 + 3 * u ** 2, u ** 3 - u ** 2
-    return h00 * v0 + h10 * span * s0 + h01 * v1 + h11 * span * s1
+    return np.asarray(hermite(v0, span * s0, v1, span * s1, u))
 
 
 def _swinging(plan: WheelPlan, limb: str, side: str, turn: float) -> np.ndarray | None:
     for sw in (plan.swings or {}).get(f"{limb}_{side}", []):
         if sw[0] <= turn <= sw[1]:
-            return _hermite(sw, turn)
+            return _swung(sw, turn)
     return None
 
 
