@@ -17,7 +17,7 @@ from doodles.motion.simulate import Frame
 from doodles.render.draw import draw_character
 
 from . import palette
-from .samples import GROUND_Y, Sample, all_samples, frames_of
+from .samples import GROUND_Y, Sample, all_samples, card_scale, frames_of
 from .shapes import draw_marker
 from .sheets import Sheet, caption
 
@@ -38,6 +38,7 @@ class HelpSheet(Sheet):
         self.samples: list[Sample] = []
         self.frames: list[list[Frame]] = []
         self.posed_for: Character | None = None     # the character the frames are of
+        self.size = 1.0                             # its doodles' size (samples.card_scale)
         self.t = 0.0
 
     def load(self) -> None:
@@ -46,7 +47,8 @@ class HelpSheet(Sheet):
             # posed again for another character: its own bones, not the last one's poses
             # drawn with its strokes
             self.posed_for = character
-            self.samples = all_samples()
+            self.size = card_scale(character)       # the doodles drawn for its legs
+            self.samples = all_samples(scale=self.size)
             self.frames = [frames_of(s, character, FPS) for s in self.samples]
             self.reach = [self._reach(s, f, character) for s, f in zip(self.samples, self.frames)]
         self.t = 0.0
@@ -69,12 +71,12 @@ class HelpSheet(Sheet):
         return mid_x, left, right, up
 
     def placement(self, index: int, rect: pygame.Rect) -> tuple[float, tuple[float, float]]:
-        """A card's scale and where its local (0, 0) goes: CARD_SPAN around the doodle,
-        more when the character reaches past it (a big-headed or tall one leaping or
-        flipping went off the card's top and sides)."""
+        """A card's scale and where its local (0, 0) goes: CARD_SPAN (for the default
+        character's size) around the doodle, more when the character reaches past it (a
+        big-headed or tall one leaping or flipping went off the card's top and sides)."""
         mid_x, left, right, up = self.reach[index]
-        width = max(CARD_SPAN[0], 2.0 * max(left, right))
-        height = max(CARD_SPAN[1], up + 40.0)
+        width = max(CARD_SPAN[0] * self.size, 2.0 * max(left, right))
+        height = max(CARD_SPAN[1] * self.size, up + 40.0 * self.size)
         scale = min(rect.w / width, (rect.h - 24) / height)
         return scale, (rect.centerx - mid_x * scale, rect.y + 8 - (GROUND_Y - height + 20) * scale)
 

@@ -5,6 +5,11 @@ clean doodle and the moves they make. They are built here from parametric paths 
 hand-made Motions (not through the analyser), so the pictures stay right while the
 analyser is tuned. Local scene pixels (y down, ground at GROUND_Y); each sample is timed at
 a steady pen speed, as a child would draw it. The cards come in the registry's order.
+
+The controller files give their samples in pixels for the default character; a card shows
+its doodle scaled to the child's character's legs (`card_scale`), since what the doodle
+means follows the legs (jump_threshold and max_step_length, thesis 4.3.1): bobble's walk
+card drawn at the default's size was two jumps, reach's cartwheel a back flip and a hop.
 """
 
 from __future__ import annotations
@@ -14,7 +19,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from doodles.character import proportions
 from doodles.character.model import Character
+from doodles.io.character import load_character
 from doodles.motion.cards import SamplePart, SampleSpec
 from doodles.motion.simulate import Frame, simulate_motions
 from doodles.motion.synth.registry import Registry, default_registry
@@ -38,9 +45,13 @@ class Sample:
 
 
 def arc(x0: float, x1: float, height: float, apex: float = 0.5, n: int = 40) -> np.ndarray:
-    power = math.log(apex) / math.log(0.5)
+    """Up a quarter sine to the apex `apex` of the way along, down another: a child's
+    skewed arc. (The x warp u^p it replaced kept the first half of a stomp's arc under a
+    third of its height, a ramp the analyser read as a line and a spike.)"""
     u = (1 - np.cos(np.linspace(0, math.pi, n))) / 2
-    return np.stack([x0 + (x1 - x0) * u**power, GROUND_Y - height * np.sin(math.pi * u)], 1)
+    rise = np.sin(0.5 * math.pi * np.minimum(u / apex, 1.0))
+    fall = np.sin(0.5 * math.pi * np.minimum((1.0 - u) / (1.0 - apex), 1.0))
+    return np.stack([x0 + (x1 - x0) * u, GROUND_Y - height * np.where(u <= apex, rise, fall)], 1)
 
 
 def line(x0: float, x1: float, n: int = 20) -> np.ndarray:
@@ -120,9 +131,19 @@ def path_of(part: SamplePart) -> np.ndarray:
     return SHAPE_OF[part.gesture](part.shape)
 
 
-def sample_of(move: str, spec: SampleSpec, registry: Registry) -> Sample:
-    """A controller file's sample, drawn and timed; a flip spins once per loop drawn."""
+def card_scale(character: Character) -> float:
+    """How much bigger than the controller files' samples a card draws its doodle for this
+    character: its leg over the default character's (the samples' numbers are for it)."""
+    default_leg = proportions.leg_length(load_character("default")["links"])
+    return character.skeleton.leg_length() / default_leg
+
+
+def sample_of(move: str, spec: SampleSpec, registry: Registry, scale: float = 1.0) -> Sample:
+    """A controller file's sample, drawn `scale` times its size (about its first point on
+    the ground) and timed at the same pen speed; a flip spins once per loop drawn."""
     paths = [(p.gesture, path_of(p)) for p in spec.parts]
+    x0 = float(paths[0][1][0, 0])
+    paths = [(g, (xy - (x0, GROUND_Y)) * scale + (x0, GROUND_Y)) for g, xy in paths]
     pauses = {i: p.pause_s for i, p in enumerate(spec.parts) if p.pause_s}
     parts = timed(paths, pauses)
     motions = []
@@ -133,11 +154,11 @@ def sample_of(move: str, spec: SampleSpec, registry: Registry) -> Sample:
     return Sample(move, parts, tuple(motions))
 
 
-def all_samples(registry: Registry | None = None) -> list[Sample]:
+def all_samples(registry: Registry | None = None, scale: float = 1.0) -> list[Sample]:
     """One card per motion with a sample, in the registry's order (SPEC section 5's table,
-    then any new motions)."""
+    then any new motions), `scale` times the size the controller files give."""
     registry = registry or default_registry()
-    return [sample_of(spec.motion, spec.sample, registry) for spec in registry.specs
+    return [sample_of(spec.motion, spec.sample, registry, scale) for spec in registry.specs
             if spec.sample is not None]
 
 
