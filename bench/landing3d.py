@@ -20,6 +20,10 @@ as the app does). For each motion:
       the foot farthest along the motion's travel, the one that arrived.
 - heading: the largest turn of the heading between two consecutive frames, scaled to
   60 fps (the bar: 30 degrees).
+- joint speed: the farthest any joint moves between two consecutive frames, scaled to
+  60 fps, as a share of the leg (the bar: 2D's 40 px a 60 fps frame for the default's
+  112 px leg, 0.357; issue 16, and the eighth outside review's N5: a 180-degree turn on
+  the spot swept the hands 0.40 leg a frame).
 
 Prints the pass rate (per kind and over all), the worst cases and the heading figure as
 one JSON line at the end. tests/test_3d_landing.py asserts the same on a sample.
@@ -53,6 +57,7 @@ FEET_TOGETHER = ("jump", "leap", "jump-stomp", "front-flip", "back-flip")
 SLIDING = ("shuffle", "slide", "moonwalk")
 LANDING_LEG_RATIO = 0.02
 HEADING_BAR_DEG = 30.0
+JOINT_BAR_LEG = 40.0 / 112.0
 
 
 def landed_point(first, last, kind: str, character: Character) -> np.ndarray:
@@ -80,7 +85,8 @@ def end_targets(result: Result3D) -> list[np.ndarray]:
 
 
 def measure(result: Result3D, character: Character, fps: float) -> dict:
-    """{"landing": [(error as share of the leg, kind, motion index)], "heading_deg": max}."""
+    """{"landing": [(error as share of the leg, kind, motion index)], "heading_deg": max,
+    "joint_leg": the largest joint move in a 60 fps frame, share of the leg}."""
     leg = character.skeleton.leg_length() / PX_PER_M
     ends = {f.motion_index: f for f in result.ends}
     first = {}
@@ -97,7 +103,11 @@ def measure(result: Result3D, character: Character, fps: float) -> dict:
     headings = np.radians([f.heading_deg for f in result.frames])
     steps = np.abs((np.diff(headings) + math.pi) % (2 * math.pi) - math.pi)
     worst = math.degrees(float(steps.max())) * fps / 60.0 if len(steps) else 0.0
-    return {"landing": landing, "heading_deg": worst}
+    names = sorted(result.frames[0].joints) if result.frames else []
+    at = np.array([[f.joints[n] for n in names] for f in result.frames]).reshape(-1, len(names), 3)
+    moves = np.linalg.norm(np.diff(at, axis=0), axis=2) if len(at) > 1 else np.zeros((0, 1))
+    joint = float(moves.max()) * fps / 60.0 / leg if moves.size else 0.0
+    return {"landing": landing, "heading_deg": worst, "joint_leg": joint}
 
 
 def measure_file(path: Path, character: Character, camera: Camera, fps: float) -> dict:
@@ -116,7 +126,7 @@ def main() -> None:
     args = parser.parse_args()
     character = character_from_dict(load_character("default"), "characters/default.yaml")
     camera = Camera()
-    rows, headings, errors = [], [], []
+    rows, headings, joints, errors = [], [], [], []
     for path in session_files(args.split)[::args.sample]:
         try:
             got = measure_file(path, character, camera, args.fps)
@@ -125,6 +135,7 @@ def main() -> None:
             continue
         rows += [(e, k, f"{path.parent.name}/{path.name}#{i}") for e, k, i in got["landing"]]
         headings.append((got["heading_deg"], path.name))
+        joints.append((got["joint_leg"], path.name))
     by_kind = defaultdict(list)
     for e, k, _ in rows:
         by_kind[k].append(e)
@@ -136,6 +147,12 @@ def main() -> None:
     for e, k, where in sorted(rows, reverse=True)[:args.worst]:
         print(f"  {100 * e:8.2f} % of the leg  {k:11s} {where}")
     worst_heading = max(headings, default=(0.0, ""))
+    worst_joint = max(joints, default=(0.0, ""))
+    over = sum(j > JOINT_BAR_LEG for j, _ in joints)
+    print(f"joint speed: {over} of {len(joints)} sessions have a joint moving more than "
+          f"{JOINT_BAR_LEG:.3f} leg in a 60 fps frame; median "
+          f"{float(np.median([j for j, _ in joints])) if joints else 0.0:.3f}, worst "
+          f"{worst_joint[0]:.3f} ({worst_joint[1]})")
     for line in errors:
         print("ERROR", line)
     passed = sum(e <= LANDING_LEG_RATIO for e, _, _ in rows)
@@ -144,7 +161,9 @@ def main() -> None:
                       "landing_pass_rate": round(passed / max(len(rows), 1), 4),
                       "landing_worst_leg_pct": round(100 * worst, 3),
                       "heading_max_deg_per_frame_60fps": round(worst_heading[0], 3),
-                      "heading_worst_file": worst_heading[1], "errors": len(errors)}))
+                      "heading_worst_file": worst_heading[1],
+                      "joint_max_leg_per_frame_60fps": round(worst_joint[0], 4),
+                      "joint_worst_file": worst_joint[1], "errors": len(errors)}))
 
 
 if __name__ == "__main__":

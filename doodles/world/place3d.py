@@ -27,9 +27,15 @@ sharp the turns before.
 Direction smoothing (thesis 5.2.2): a motion turns from the heading the character has when
 it begins to its own over the first TURN_FRACTION of its real duration, pivoting about
 `start`: it turns on its heel. A big turn takes at least |turn| / MAX_TURN_DEG_PER_S
-(25 degrees a frame at 60 fps), so the heading never snaps; a motion drawn too fast for
-its turn (a quick zig-zag) is slowed down until the turn takes at most TURN_MAX_SHARE of
-it (turn_time_s), so the turn is always done before the feet land.
+(20 degrees a frame at 60 fps), so the heading never snaps. The rate was 25 degrees a
+frame: a slide turning round on the spot swung its hand 0.40 leg a frame (the eighth
+outside review's N5), over 2D's joint-speed limit of 40 px a 60 fps frame (0.357 of the
+default's leg); at 20 that hand moves 0.3575 (moves.yaml, tuned on the bundled sessions;
+bench/landing3d.py prints it). A rate alone cannot do better: slower, the travel's turn
+runs into its take-off's arm swing (18 degrees: 0.39). Left: a turn paced by its pose.
+A motion drawn too fast for its turn (a quick zig-zag) is slowed down until the turn takes
+at most TURN_MAX_SHARE of it (turn_time_s), so the turn is always done before the feet
+land.
 """
 
 from __future__ import annotations
@@ -45,7 +51,7 @@ from doodles.world.map3d import PX_PER_M, UNROLL_GROUND_Y, UNROLL_START_X, Mappe
 HIP_HALF_WIDTH_RATIO = 0.4
 SHOULDER_HALF_WIDTH_RATIO = 0.5
 TURN_FRACTION = 0.2
-MAX_TURN_DEG_PER_S = 1500.0
+MAX_TURN_DEG_PER_S = 1200.0
 TURN_MAX_SHARE = 0.5
 LEG_JOINTS = ("knee", "ankle", "heel", "toe")
 ARM_JOINTS = ("elbow", "hand")
