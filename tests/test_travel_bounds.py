@@ -231,3 +231,16 @@ def _two_steps_on(level: str, x0: float, x2: float):
                           ((x0 + x1) / 2, g(x0) - 30), side, stroke=0),
                    Motion("walk", 0, 1.0, 1.5, (x2, g(x2)), (x3, g(x3)),
                           ((x2 + x3) / 2, g(x2) - 30), side, stroke=1)]
+
+
+@pytest.mark.parametrize("distance", [300.0, 450.0, 783.0])
+def test_a_bound_rises_the_same_share_of_the_leg_for_any_body(distance):
+    """The eighth outside review's N4: stilts (a 180 px leg) crossed 930 px in one bound of
+    783 px rising 0.10 of its length, sitting in the air, where the default's bounds rise
+    0.21-0.28: the bound's height was capped in px (30-100), its reach in legs. A body k
+    times as tall bounding k times as far rises k times as high."""
+    from doodles.motion.timeline import travel_jump
+    ground = 620.0
+    small = travel_jump(100.0, ground, 100.0 + distance / 1.6, ground, 0.0, 0, leg_px=LEG)
+    tall = travel_jump(100.0, ground, 100.0 + distance, ground, 0.0, 0, leg_px=1.6 * LEG)
+    assert ground - tall.apex[1] == pytest.approx(1.6 * (ground - small.apex[1]), rel=1e-9)

@@ -267,12 +267,16 @@ class Placer(Protocol):
 # be (travel_jump; config.yaml app.travel_flight_share), a rebound from each landing, the
 # landing between two a bounce (doodles/motion/synth/bounce.py; seventh review, F4).
 BOUND_HEIGHT = 0.25                 # the feet clear a quarter of the bound ...
-BOUND_HEIGHT_PX = (30.0, 100.0)     # ... within these (px): up to 60, a 450-600 px bound
-                                    # flew with the CoM 33-43 px over standing, towed on a
-                                    # wire (seventh review F4: rise 0.055-0.092 per px flown;
-                                    # drawn jumps 0.21-1.56); 100 doubles it (0.12-0.19) and
-                                    # keeps the travel's time within ~6 % (120: 0.16-0.21,
-                                    # but 900 px in 1.22 s, `moves`' 975 px 1.32)
+BOUND_HEIGHT_LEGS = (30.0 / 112.0, 100.0 / 112.0)   # ... within these (legs; 30-100 px
+                                    # for the default's 112 px leg): up to 60 px, a 450-600
+                                    # px bound flew with the CoM 33-43 px over standing,
+                                    # towed on a wire (seventh review F4: rise 0.055-0.092
+                                    # per px flown; drawn jumps 0.21-1.56); 100 doubles it
+                                    # (0.12-0.19) and keeps the travel's time within ~6 %
+                                    # (120: 0.16-0.21, but 900 px in 1.22 s, `moves`' 975 px
+                                    # 1.32). In legs, as the bound's reach is: in px, stilts'
+                                    # 783 px bound rose 0.10 of its length, sitting in the
+                                    # air (eighth review N4)
 ARRIVED_LEGS = 0.1                  # bounding ends within this many legs of the start
 ARRIVE = "arrive"                   # ... and then settles there (travel/arrive.yaml)
 BOUNCING = "-on"                    # a bound's kind when another follows (travel_controllers)
@@ -340,17 +344,11 @@ def bound_landing(x0: float, x1: float, reach_px: float, leg_px: float, ground: 
         if solid(float(d)) and clear(float(d)):
             return float(x0 + sign * d)
     return even if abs(way) > reach_px else x1
-    for d in np.arange(reach_px, 0.25 * reach_px, -2.0):
-        if solid(float(d)):
-            return float(x0 + sign * d)
-    for d in np.arange(reach_px, min(abs(way), PIT_STRETCH * reach_px), 2.0):
-        if solid(float(d)):
-            return float(x0 + sign * d)
-    return even
 
 
 def travel_jump(x0: float, y0: float, x1: float, y1: float, t0: float, stroke: int,
-                kind: str = "bound", top: float = math.inf, goes_on: bool = False) -> Motion:
+                kind: str = "bound", top: float = math.inf, goes_on: bool = False, *,
+                leg_px: float) -> Motion:
     """One bound on the way to a far stroke's start: from (x0, y0) to (x1, y1) (screen px,
     y down; within a bound's reach), drawn from t0 (a run's own clock: only its length
     counts); kind: "bound" from standing, "rebound" from the landing of the one before
@@ -362,11 +360,12 @@ def travel_jump(x0: float, y0: float, x1: float, y1: float, t0: float, stroke: i
     joint-speed limit (limits.min_rise_time's rule, with the travel's share): the body can
     do it as planned, so the speed governor never has to slow it; never shorter than
     app.travel_bound_min_s. goes_on: another bound follows this one's landing, which is
-    then a bounce's contact (kind + BOUNCING: doodles/motion/synth/bounce.py)."""
+    then a bounce's contact (kind + BOUNCING: doodles/motion/synth/bounce.py). leg_px:
+    the character's leg, which the bound's height follows (BOUND_HEIGHT_LEGS)."""
     settings = default_config().app
     kind = kind + BOUNCING if goes_on else kind
     distance = abs(x1 - x0)
-    lo, hi = BOUND_HEIGHT_PX
+    lo, hi = (legs * leg_px for legs in BOUND_HEIGHT_LEGS)
     height = min(max(BOUND_HEIGHT * distance, lo), hi)
     speed = settings.travel_flight_share * MAX_SPEED_PX_S
     # the rise from the take-off's ground and the fall to the landing's, each half of the
@@ -480,7 +479,8 @@ class Flat:
         kind = "rebound" if before is not None and before.travel else "bound"
         top = clearing_apex(x0, land, ground)
         hop = travel_jump(x0, -ground(x0), land, -ground(land), motion.start_time,
-                          motion.stroke, kind, top, abs(x1 - land) > ARRIVED_LEGS * leg)
+                          motion.stroke, kind, top, abs(x1 - land) > ARRIVED_LEGS * leg,
+                          leg_px=leg)
         return hop, self.held(before) if before is not None else timeline.where
 
 

@@ -180,7 +180,8 @@ class Ground3D:
         kind = "rebound" if before is not None and before.travel else "bound"
         hop = travel_jump(x0, UNROLL_GROUND_Y, x0 + bound, UNROLL_GROUND_Y,
                           cue.motion.start_time, cue.motion.stroke, kind,
-                          goes_on=metres * PX_PER_M - bound > ARRIVED_LEGS * leg)  # a bounce
+                          goes_on=metres * PX_PER_M - bound > ARRIVED_LEGS * leg,  # a bounce
+                          leg_px=leg)
         need = turn_time_s(heading, toward)
         if hop.duration_s < need:                # too quick for its turn: slowed down
             hop = replace(hop, end_time=hop.start_time + need)
