@@ -742,6 +742,9 @@ class SpanParser:
         j = len(self.cands) - 1
         if self.margin is None or j <= self.floor or v <= self.cands[j].index:
             return              # (at the floor itself every reading is the committed one)
+        keep = self._looping(j)
+        if self._kept_disagree(keep, j):
+            return
         # the newest boundary's reading and the floor's first: while the floor's (nothing
         # committed beyond it) stays within the margin of the newest's, no look can commit
         # anything, and the rest are not scored (this only ever waits, never misreads)
@@ -753,7 +756,34 @@ class SpanParser:
         rest = [i for i in range(j - 1, max(self.floor, j + 1 - MAX_SPAN) - 1, -1)
                 if i != self.floor]
         hyps += self._open_at(rest, j, v)
-        self._agree(hyps, j, self._looping(j))
+        self._agree(hyps, j, keep)
+
+    def _kept_disagree(self, keep: set[int], j: int) -> bool:
+        """Do the readings that survive a look whatever their score (a loop gesture still
+        open from a boundary in `keep`, _looping) already disagree on the first reading
+        past the floor? Then the look can commit nothing (_agree commits the common start
+        of every survivor's path, and these are among them), and its spans need not be
+        measured: on the corpus chain about 7 in 10 looks, whose spans were some 72 % of
+        all the parse measured (issue 14, Deliver 6; thesis 4.2.6: a gesture is reported
+        once no other reading could still win, and here one still can). Which readings
+        exist is known without measuring: a start with a reading so far, still alive past
+        j, with some class that may grow past j (_open_at's test; an open span's scores are
+        all finite, so it is then a reading)."""
+        first: Reading | None = None
+        for i in keep:
+            if not self.alive(i, j) or not any(self._grow_mask(i, j)):
+                continue
+            for base, state_n in ((self.best_g[i], False), (self.best_n[i], True)):
+                if not base > -math.inf:
+                    continue
+                path = self.path_to(i, state_n)
+                if not path:
+                    return True           # the floor's own reading: nothing past it
+                if first is None:
+                    first = path[0]
+                elif path[0] != first:
+                    return True
+        return False
 
     def _open_at(self, starts: list[int], j: int, v: int) -> list[tuple[float, int, bool]]:
         """The readings with a span open from one of candidates `starts`, scored as if it
