@@ -129,3 +129,17 @@ def test_skipping_a_look_commits_what_measuring_it_would(shape):
     assert both.calls > 50
     assert len(both.parser.committed) >= 4          # committed before pen-up
     assert both.twin.work > both.parser.work        # the twin did measure what was skipped
+
+
+def test_both_loop_classes_terms_at_once_are_each_one_s_term():
+    """SpanModel.loop_scores (both loop classes' terms, each residual's bin found once) gives
+    loop_score's numbers exactly, at the bins' edges too."""
+    import numpy as np
+    from doodles.sketch.model import LOOP_CLASSES
+    rng = np.random.default_rng(3)
+    edges = [float(e) for e in MODEL.loop_edges.ravel()]
+    values = list(rng.uniform(-4, 4, size=400)) + edges + [0.0, -0.0, 1e9, -1e9]
+    for u, w in zip(values, reversed(values)):
+        residuals = (float(u), float(w))
+        assert MODEL.loop_scores(residuals) == \
+            [MODEL.loop_score(k, residuals) for k in range(len(LOOP_CLASSES))]

@@ -117,6 +117,20 @@ class SpanModel:
                                          else sum(1 for e in table[q + 2] if r > e)]
         return total
 
+    def loop_scores(self, residuals) -> list[float]:
+        """loop_score of each loop class (LOOP_CLASSES order) for the same residuals: each
+        residual's bin found once for both (the parse scores both loop classes of every
+        span it measures), the same numbers (each class's terms added in the same order)."""
+        table = self._loop_table
+        totals = [0.0] * len(LOOP_CLASSES)
+        for q, r in enumerate(residuals):
+            edges, weights = table[q]
+            b = bisect_left(edges, r) if edges is not None else \
+                sum(1 for e in table[q + 2] if r > e)
+            for k, w in enumerate(weights):
+                totals[k] += w[b]
+        return totals
+
     @property
     def _loop_table(self) -> list:
         """Per loop residual: its edges (None if not sorted: then counted one by one, the

@@ -647,7 +647,7 @@ class SpanParser:
         rows = span_rows(self.pre, [self.cands[i].index for i in starts], b, self.finder,
                          [i == 0 for i in starts], at_end)        # (spans_to's, as lists)
         every = self.m.class_score_rows(np.array(rows, dtype=float))
-        loop_score = self.m.loop_score
+        loop_scores = self.m.loop_scores
         inf = -math.inf
         out = []
         # plain lists (a list's item costs a fraction of a numpy scalar's, and the parse
@@ -660,8 +660,9 @@ class SpanParser:
                     if not ok:
                         scores[cls] = inf
             n = max(1, int(round(runs)))                        # loop_count(loop_measures(f))
+            terms = loop_scores((winding - n, runs - n))      # (both loop classes at once)
             for cls, k in LOOP_INDEX.items():
-                scores[cls] += loop_score(k, (winding - n, runs - n))
+                scores[cls] += terms[k]
             out.append((scores, [n if cls in LOOP_INDEX else 0 for cls in range(len(CLASSES))]))
         return out
 
