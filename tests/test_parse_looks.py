@@ -12,11 +12,12 @@ from __future__ import annotations
 import dataclasses
 import math
 
+import numpy as np
 import pytest
 from shapes import GROUND, arc_path, loop_path, polyline_path, stroke
 
 from doodles.config import default_config
-from doodles.sketch.model import MODEL_PATH, load_model
+from doodles.sketch.model import LOOP_CLASSES, MODEL_PATH, load_model
 from doodles.sketch.span_parse import ParseAnalyzer, SpanParser
 
 P = dataclasses.replace(default_config().sketch, analyser="parse")
@@ -33,7 +34,6 @@ def loops_chain() -> list[list[float]]:
 
 
 def whole_pixel_scribble(n: int, seed: int = 5) -> list[list[float]]:
-    import numpy as np
     rng = np.random.default_rng(seed)
     x, y, out = 640.0, 400.0, []
     for k in range(n):
@@ -134,8 +134,6 @@ def test_skipping_a_look_commits_what_measuring_it_would(shape):
 def test_both_loop_classes_terms_at_once_are_each_one_s_term():
     """SpanModel.loop_scores (both loop classes' terms, each residual's bin found once) gives
     loop_score's numbers exactly, at the bins' edges too."""
-    import numpy as np
-    from doodles.sketch.model import LOOP_CLASSES
     rng = np.random.default_rng(3)
     edges = [float(e) for e in MODEL.loop_edges.ravel()]
     values = list(rng.uniform(-4, 4, size=400)) + edges + [0.0, -0.0, 1e9, -1e9]
