@@ -117,17 +117,12 @@ def test_no_joint_of_any_character_goes_under_the_ground_in_a_cartwheel(name, ca
     assert _head_sink(frames, character) <= SINK_PX, (name, case)
 
 
-F2 = pytest.mark.xfail(strict=True, reason="seventh review F2: thighs' REACH crouch "
-                       "(plant_feet, before the wheel: outside synth/wheel.py) puts both "
-                       "knees 7.1 px under the ground; a thighs jump does too (6-10 px)")
-
-
-@pytest.mark.parametrize("name,direction", [
-    pytest.param(n, d, marks=F2) if (n, d) == ("thighs", "right") else (n, d)
-    for n in NAMES for d in ("right", "left")])
+@pytest.mark.parametrize("name,direction", [(n, d) for n in NAMES for d in ("right", "left")])
 def test_no_joint_goes_under_the_ground_in_the_card_cartwheel(name, direction):
     """The card's doodle (its analysed up-loop and hat, not a hand-made motion): every
-    joint and the head's circle at most SINK_PX under the ground, the recovery too."""
+    joint and the head's circle at most SINK_PX under the ground, the recovery too (on
+    main 092c21d thighs rightwards knelt 7.1 px through the floor in the REACH crouch
+    before the wheel, seventh review F2: contact.keep_planted now keeps knees up)."""
     character = _character(name)
     scene, motions = _card(direction)
     frames, _ = performed(list(motions), character, scene, 60.0, recover=True)

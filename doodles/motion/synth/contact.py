@@ -29,6 +29,8 @@ if TYPE_CHECKING:
 CONTACT_TOL_PX = 0.5
 LANDING_TOL_PX = 2.0         # a landing foot this close to its planned site has landed
 ARM_CLEAR_PX = 0.5           # a hand stays this far above the ground
+KNEE_CLEAR_PX = 0.5          # ... and every knee a leg IK bends (keep_planted, clear_floor)
+KNEE_FIT_STEPS = 24          # the hips raised to that by bisection, to 2^-24 of the way
 HOLD_FROM_LEG = 0.06         # a free foot lower than this share of the leg (5.4 cm at leg =
                              # 90 cm) does not travel along the ground (issue 16: foot skate)
 HOLD_BAND_LEG = 0.15          # ... and catches up with where it is keyed over this much more
@@ -75,6 +77,31 @@ def clear_floor(run: ControllerRun, draft: Draft, pose: Pose, free: tuple[str, .
             draft.root = (draft.root[0], draft.root[1] + sink)
             pose = solve(draft)
         draft.targets = given
+    return _free_knees_up(run, draft, pose, free)
+
+
+def _free_knees_up(run: ControllerRun, draft: Draft, pose: Pose,
+                   free: tuple[str, ...]) -> Pose:
+    """A knee in the air never under the ground either (seventh review F2: thighs' long
+    thighs, folded for a flip's landing, put the knee 6-7 px under the floor the frame
+    before the feet touched, UNCURL): the hips go up by the least that clears it, every
+    foot left where it is (the legs straighten to reach it: _knees_up), so the feet touch
+    down where and when they did. Only a leg the IK bends as solve() does (knee towards
+    +x) is re-solved; a keyed leg bent the other way (a flip's, turned) is left as keyed."""
+    assert draft.root is not None                  # solve() placed the hips
+    legs = {side: draft.targets[side] for side in draft.sites if side in draft.targets}
+    for side in free:
+        ankle = (float(pose.joint(f"ankle_{side}")[0]), float(pose.joint(f"ankle_{side}")[1]))
+        if math.dist(_ik_knee(run, pose.root, ankle, side),
+                     pose.joint(f"knee_{side}")) < 1e-3 * run.skeleton.leg_length(side):
+            legs[side] = ankle
+    if not legs or _knee_low(run, draft.root, legs) <= 0.0:
+        return pose
+    given = dict(draft.targets)
+    _knees_up(run, draft, legs)
+    draft.targets.update(legs)
+    pose = solve(draft)
+    draft.targets = given
     return pose
 
 
@@ -202,10 +229,19 @@ def keep_planted(run: ControllerRun, draft: Draft) -> None:
     onto its toes), a wind-up's lean. A leap's ANTICIPATE after a stiff walk drawn in
     0.12 s had its planted toe 0.4-0.8 px above the ground, drifting 0.3-1.1 px a frame
     as its heel came down (0.54 m/s: issue 16's foot-skate count, stress 223). Hips
-    within reach are left where they are."""
+    within reach are left where they are. Then no planted knee under the ground
+    (_knees_up: the hips raised as little as clears them)."""
     if draft.root is None or not draft.sites:
         return
     planted = {side: draft.targets[side] for side in draft.sites if side in draft.targets}
+    _within_reach(run, draft, planted)
+    _knees_up(run, draft, planted)
+
+
+def _within_reach(run: ControllerRun, draft: Draft,
+                  planted: dict[str, tuple[float, float]]) -> None:
+    """keep_planted's reach: the hips no farther from a planted ankle than its leg."""
+    assert draft.root is not None
     reach = {side: leg_reach(run.skeleton, side) for side in planted}
     gap = {side: math.dist(draft.root, planted[side]) - reach[side] for side in planted}
     out = [side for side in planted if gap[side] > 1e-6]
@@ -228,6 +264,62 @@ def keep_planted(run: ControllerRun, draft: Draft) -> None:
             return
     # ... else they move the least way that brings every planted foot within reach
     draft.root = least
+
+
+def _knee_low(run: ControllerRun, root: tuple[float, float],
+              planted: dict[str, tuple[float, float]]) -> float:
+    """How far the lower planted knee is under KNEE_CLEAR_PX over the ground (the legs'
+    IK as pose.solve does it, knee forward; negative: clear)."""
+    worst = -math.inf
+    for side, ankle in planted.items():
+        kx, ky = _ik_knee(run, root, ankle, side)
+        worst = max(worst, run.ground(kx) + KNEE_CLEAR_PX - ky)
+    return worst
+
+
+def _ik_knee(run: ControllerRun, root: tuple[float, float], ankle: tuple[float, float],
+             side: str) -> tuple[float, float]:
+    """Where pose.solve's leg IK puts the knee for these hips and ankle."""
+    thigh = run.skeleton.length(f"thigh_{side}")
+    angle, _ = two_link_ik(root, ankle, thigh, run.skeleton.length(f"shin_{side}"))
+    r = math.radians(angle)
+    return root[0] + thigh * math.sin(r), root[1] + thigh * math.cos(r)
+
+
+def _knees_up(run: ControllerRun, draft: Draft,
+              planted: dict[str, tuple[float, float]]) -> None:
+    """No knee of a planted leg under the ground, in any move (seventh review F2): the
+    hips go up, straight, as little as lifts every planted knee clear of the floor.
+    A long thigh on a short shin (thighs: 110 px on 23) folded into a deep crouch (a
+    jump's wind-up and landing, a flip's, the cartwheel's REACH) swings its knee forward
+    and down below the ankle: 6-10 px under the floor. The hips, not the knee's side:
+    the leg's other solution (knee back) mirrors the knee across the hip-ankle line,
+    as low for hips over the feet, and a knee bent backwards is not a person's. Raising
+    the hips straightens the legs, which lifts the knee towards the hip-ankle line (over
+    the ground); never past the reach of any planted leg (straight there). Hips whose
+    knees clear the ground are left where they are (every bundled character's but
+    thighs')."""
+    assert draft.root is not None
+    x, y = draft.root
+    if _knee_low(run, (x, y), planted) <= 0.0:
+        return
+    top = math.inf                    # the highest the hips go with every foot reached
+    for side, (ax, ay) in planted.items():
+        reach = leg_reach(run.skeleton, side)
+        top = min(top, ay + math.sqrt(max(reach * reach - (x - ax) ** 2, 0.0)))
+    if top <= y:
+        return
+    low, high = y, top
+    if _knee_low(run, (x, high), planted) > 0.0:
+        draft.root = (x, high)        # (no height clears it: as straight as they go)
+        return
+    for _ in range(KNEE_FIT_STEPS):   # the least rise that clears (the knee rises with it)
+        mid = 0.5 * (low + high)
+        if _knee_low(run, (x, mid), planted) > 0.0:
+            low = mid
+        else:
+            high = mid
+    draft.root = (x, high)
 
 
 def _hold_band(run: ControllerRun, i: int, side: str) -> float:
