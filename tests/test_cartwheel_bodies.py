@@ -153,3 +153,23 @@ def test_every_body_cartwheels_on_its_hands_not_its_head(name, direction, part):
                         and _head_circle_low(f, character, scene) <= HEAD_PX)
         assert both > 0, (name, label, "never on both hands")
         assert on_head == 0, (name, label, on_head, "frames on its head")
+
+
+HEAD_OFF_LEG = 0.05      # with a hand down, the head's circle at least this share of the
+                         # leg off the floor (synth/wheel.py keeps it 0.1 of the leg)
+
+
+@pytest.mark.parametrize("direction", ["right", "left"])
+@pytest.mark.parametrize("name", NAMES)
+def test_the_head_stays_off_the_floor_while_the_hands_are_down(name, direction):
+    """The card's cartwheel: in no frame with a hand within DOWN_PX of the ground is the
+    head's drawn circle within HEAD_OFF_LEG of the leg of it (on main 092c21d reach
+    rightwards brushed the floor with it between its hands, 1.0 px, a tumble onto its
+    head rather than a wheel over its hands: review7 F1)."""
+    character = _character(name)
+    scene, motions = _card(direction)
+    frames, _ = performed(list(motions), character, scene, 60.0, recover=True)
+    low = min(_head_circle_low(f, character, scene) for f in frames
+              if min(scene.ground_at(f.joints[h][0]) - f.joints[h][1]
+                     for h in ("hand_l", "hand_r")) <= DOWN_PX)
+    assert low >= HEAD_OFF_LEG * character.skeleton.leg_length("r"), (name, direction, low)

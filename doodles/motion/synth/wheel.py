@@ -320,15 +320,18 @@ def _flight(run: ControllerRun, plan: WheelPlan, bodies: list[Draft]) -> WheelPl
     F1). Its hands go down while the trunk is still sideways, the head beside them, and it
     goes over its head in the air off them (a round-off's flight), its head's circle
     FLIGHT_KEEP_LEG of its leg off the ground, then foot, foot. Every other bundled body
-    can have its hands down at HANDS_DEG[0] (a cartwheel on its hands, as before)."""
+    can have its hands down at HANDS_DEG[0] (a cartwheel on its hands, as before), its
+    head's circle at least HEAD_KEEP_LEG of its leg off the ground all the way round."""
     pts = np.array([_supported(plan, body, float(u)) for u, body in zip(PATH_DEG, bodies,
                                                                        strict=True)])
-    if _last_reachable(run, plan, bodies, pts, HANDS_DEG[0], HEAD_KEEP_PX) >= HANDS_DEG[0]:
-        return replace(plan, flight=None, head_keep_px=HEAD_KEEP_PX)
-    keep = max(HEAD_KEEP_PX, FLIGHT_KEEP_LEG * run.skeleton.leg_length(plan.feet["foot_front"][0]))
+    leg = run.skeleton.leg_length(plan.feet["foot_front"][0])
+    on_hands = max(HEAD_KEEP_PX, HEAD_KEEP_LEG * leg)
+    if _last_reachable(run, plan, bodies, pts, HANDS_DEG[0], on_hands) >= HANDS_DEG[0]:
+        return replace(plan, flight=None, head_keep_px=on_hands)
+    keep = max(on_hands, FLIGHT_KEEP_LEG * leg)
     last = _last_reachable(run, plan, bodies, pts, HANDS_DEG[0], keep)
     if last <= 2.0 * ORDER_DEG + PATH_SMOOTH_Y_DEG:
-        return replace(plan, flight=None, head_keep_px=HEAD_KEEP_PX)
+        return replace(plan, flight=None, head_keep_px=on_hands)
     # (ended where the smoothed lift of the path, _tabulate, has not yet come) the hands
     # side by side, so that both are within reach at once (45 px apart, as its arms are
     # keyed upside down, the second came within reach as the first had to leave)
@@ -912,6 +915,11 @@ def _root(plan: WheelPlan, draft: Draft, turn: float, run: ControllerRun
 TRUNK_JOINTS = ("pelvis", "belly", "chest", "neck", "head")
 GROUND_KEEP_PX = 1.0         # the trunk, head and elbows at least this far above the ground
 HEAD_KEEP_PX = GROUND_KEEP_PX  # (the head's drawn circle)
+HEAD_KEEP_LEG = 0.1          # ... over the whole turn, this share of the leg (review7 F1:
+                             # reach, arms 178 px on 94 px legs, leant on its bent arms
+                             # until its head's circle was 1.0 px off the floor between its
+                             # hands, which read as going over on its head; the default's
+                             # is 14-16 px off, above it: unchanged)
 FLIGHT_KEEP_LEG = 0.3        # ... in a flight over the head, this share of the leg (_flight;
                              # a head 1 px off the floor read as resting on it: bobble)
 FLIGHT_REACH_MARGIN = 0.03   # (_reached)
