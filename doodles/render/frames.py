@@ -5,11 +5,15 @@ onto a background Surface; each frame is a blit of it plus the character (issue 
 10-second doodle exports in well under 10 s). For GIF the surfaces are 8-bit with a fixed
 palette built from the scene's and the character's colours: every colour drawn is exactly
 a palette entry (pygame draws without anti-aliasing), so no quantising or dithering is
-needed and every frame shares one palette.
+needed and every frame shares one palette. For MP4 the surfaces are 24-bit with their bytes
+in R, G, B order (RGB_MASKS), so a frame's pixels are the surface's own memory, copied as it
+is: pygame's tobytes(surface, "RGB") converts pixel by pixel, ~4.8 ms a 960x540 frame on
+this VM (0.7 s of the 3.8 s CPU that a 198-frame MP4 export took), the copy ~0.3 ms.
 """
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Mapping, Sequence
 
 import pygame
@@ -35,6 +39,9 @@ from doodles.render.props import PROP_COLOURS
 from doodles.world.scene import Scene
 
 Joints = Mapping[str, Sequence[float]]
+# A 24-bit pixel's R, G and B masks whose little- or big-endian bytes lie R, G, B in memory.
+RGB_MASKS = ((0x0000FF, 0x00FF00, 0xFF0000, 0) if sys.byteorder == "little"
+             else (0xFF0000, 0x00FF00, 0x0000FF, 0))
 
 
 def _cast(characters: Character | Sequence[Character]) -> list[Character]:
@@ -61,7 +68,8 @@ def scene_palette(characters: Character | Sequence[Character],
 
 
 class FramePainter:
-    """Draws frame after frame onto one Surface (8-bit with `palette`, else 24-bit RGB).
+    """Draws frame after frame onto one Surface (8-bit with `palette`, else 24-bit RGB,
+    its bytes in R, G, B order).
 
     The doodle is drawn as the app shows it (doodles/render/doodle.py: each gesture in its
     colour with its marker; gestures[i] are stroke i's). Several characters (issue 18):
@@ -90,7 +98,7 @@ class FramePainter:
 
     def _surface(self, size: tuple[int, int]) -> pygame.Surface:
         if self.palette is None:
-            return pygame.Surface(size, 0, 24)
+            return rgb_surface(size)
         surface = pygame.Surface(size, 0, 8)
         # the unused entries repeat the first colour, so none of them is ever picked
         surface.set_palette(self.palette + [self.palette[0]] * (256 - len(self.palette)))
@@ -115,4 +123,31 @@ class FramePainter:
 
     def tobytes(self) -> bytes:
         """The current frame's pixels: palette indices (8-bit) or RGB triples."""
-        return pygame.image.tobytes(self.surface, "P" if self.palette is not None else "RGB")
+        if self.palette is not None:
+            return pygame.image.tobytes(self.surface, "P")     # a copy of its memory
+        return rgb_bytes(self.surface)
+
+
+def rgb_surface(size: tuple[int, int]) -> pygame.Surface:
+    """A 24-bit surface whose memory holds each pixel's R, G, B bytes in that order."""
+    return pygame.Surface(size, 0, 24, RGB_MASKS)
+
+
+def rgb_bytes(surface: pygame.Surface) -> bytes:
+    """The pixels of an rgb_surface as RGB triples, row after row: what
+    pygame.image.tobytes(surface, "RGB") gives, byte for byte, copied from the surface's
+    memory rather than converted pixel by pixel (a row's padding to 4 bytes left out).
+    Any other surface is converted by pygame."""
+    if surface.get_bytesize() != 3 or surface.get_masks() != RGB_MASKS:
+        return pygame.image.tobytes(surface, "RGB")
+    width, height = surface.get_size()
+    row = 3 * width
+    view = surface.get_buffer()      # locks the surface until it is let go, below
+    try:
+        data = view.raw
+    finally:
+        del view
+    pitch = surface.get_pitch()
+    if pitch == row:
+        return data
+    return b"".join(data[y * pitch:y * pitch + row] for y in range(height))

@@ -26,7 +26,7 @@ import pygame
 from doodles.character.model import Character
 from doodles.render import draw3d
 from doodles.render.export import cast_frames, stroke_gestures
-from doodles.render.frames import FramePainter, scene_palette
+from doodles.render.frames import FramePainter, rgb_bytes, rgb_surface, scene_palette
 from doodles.world.camera import Camera
 from doodles.world.scene import Scene
 
@@ -98,7 +98,7 @@ class Pictures3D:
 
     def _surfaces(self) -> Iterator[pygame.Surface]:
         scale = min(self.size[0] / self.scene.width, self.size[1] / self.scene.height)
-        background = pygame.Surface(self.size)
+        background = rgb_surface(self.size)       # its memory is the frame's RGB bytes
         draw3d.draw_ground(background, self.camera, scale)
         for plan in self.result.plans:
             draw3d.draw_path(background, self.camera, plan.mapped.world_path(), scale)
@@ -121,7 +121,7 @@ class Pictures3D:
 
     def rgb(self) -> Iterator[bytes]:
         for surface in self._surfaces():
-            yield pygame.image.tobytes(surface, "RGB")
+            yield rgb_bytes(surface)
 
 
 def session_pictures(session, fps: float, size: tuple[int, int]) -> Pictures2D | Pictures3D:
