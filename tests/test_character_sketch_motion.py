@@ -12,16 +12,6 @@ import numpy as np
 import pygame
 import pytest
 from figure_strokes import Figure, strokes
-from synth_helpers import (
-    GROUND_Y,
-    SCENE,
-    ankles_mean_x,
-    chain,
-    last_frame_of,
-    max_sink,
-    performed,
-    planted_drift,
-)
 
 import main
 from doodles.character import proportions
@@ -39,6 +29,16 @@ from doodles.render.draw import SKY, draw_character, draw_scene, drawn_link_poin
 from doodles.render.gif import render_gif
 from doodles.services.scene import scene_for
 from doodles.world.goals import airborne_kinds
+from tests.synth_helpers import (
+    GROUND_Y,
+    SCENE,
+    ankles_mean_x,
+    chain,
+    last_frame_of,
+    max_sink,
+    performed,
+    planted_drift,
+)
 
 DRAWN = [n for n in known_names(CHARACTERS_DIR)
          if load_character(n).get("drawing", {}).get("strokes")]

@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import pytest
-from synth_helpers import motion, run
 
 from doodles.errors import DataError
 from doodles.motion.synth.registry import default_controllers, load_controllers, load_folder
+from tests.synth_helpers import motion, run
 
 STATES = {
     "jump": ["ANTICIPATE", "LAUNCH", "ASCENT", "DESCENT", "LANDING", "FOLLOWTHROUGH"],

@@ -26,10 +26,10 @@ import functools
 
 import numpy as np
 import pytest
-from synth_helpers import CHARACTER, SCENE, max_step, motion, touchdown_and_rest
 
 from bench.landing_check import touchdown_states
 from doodles.motion.simulate import perform
+from tests.synth_helpers import CHARACTER, SCENE, max_step, motion, touchdown_and_rest
 
 RISE_MIN_S = 0.2         # the rise out of the landing crouch takes at least this (real: 0.2-0.4)
 LANDING_MIN_S = 0.4      # ... and touch-down to standing at least this

@@ -11,7 +11,6 @@ import shutil
 
 import pytest
 from shapes import GROUND, loop_path, mirror, polyline_path, stroke
-from synth_helpers import CHARACTER, SCENE, ankles_mean_x, bone_errors, max_sink, max_step
 
 from doodles.config import default_config
 from doodles.errors import DataError
@@ -24,6 +23,7 @@ from doodles.motion.timeline import rest_body
 from doodles.pipeline import analyze
 from doodles.places import CONTROLLERS_DIR
 from doodles.sketch.analyzer import analyze_stroke
+from tests.synth_helpers import CHARACTER, SCENE, ankles_mean_x, bone_errors, max_sink, max_step
 
 CONFIG = default_config()
 NEW = ("skip", "cartwheel")

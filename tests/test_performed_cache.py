@@ -6,10 +6,9 @@ from __future__ import annotations
 
 import dataclasses
 
-import synth_helpers
-from synth_helpers import CHARACTER, SCENE, chain, performed
-
 from doodles.motion.simulate import perform
+from tests import synth_helpers
+from tests.synth_helpers import CHARACTER, SCENE, chain, performed
 
 MOVES = chain(("walk", 200, 290, 30, 0.6), ("jump", 290, 450, 120, 0.9))
 
@@ -80,3 +79,21 @@ def test_another_file_reads_the_performance_back_and_a_copied_character_is_the_s
     performed(MOVES, other)
     assert len(calls) == 2
     synth_helpers._PERFORMED.clear()
+
+
+def test_the_helpers_are_one_module_for_every_test_file():
+    """Every file imports tests/synth_helpers.py as `tests.synth_helpers`: imported also as
+    plain `synth_helpers` (tests/ is on sys.path too) it was a second module, with its own
+    CHARACTER read from its file again and its own memory of performances, so a chain one
+    file performed came back through the run's folder (a pickle read) instead of memory."""
+    import ast
+    from pathlib import Path
+
+    plain = []
+    for path in sorted(Path(__file__).parent.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            names = ([alias.name for alias in node.names] if isinstance(node, ast.Import)
+                     else [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            if "synth_helpers" in names:
+                plain.append(f"{path.name}:{node.lineno}")
+    assert not plain, f"import it as tests.synth_helpers: {plain}"

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import pygame
 import pytest
-from synth_helpers import CHARACTER, SCENE, chain, run
 
 from doodles.io.session import Session
 from doodles.render.draw import SKY, draw_character, draw_scene
 from doodles.render.gif import contact_sheet, render_gif
 from doodles.services.simulate import simulate_session
+from tests.synth_helpers import CHARACTER, SCENE, chain, run
 
 STROKE = ((200.0, 620.0, 0.0), (230.0, 590.0, 0.1), (260.0, 580.0, 0.2), (290.0, 590.0, 0.3),
           (320.0, 620.0, 0.4))

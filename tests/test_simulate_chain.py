@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from synth_helpers import ankles_mean_x, chain, max_step, planted_drift
 
 from doodles.app.performer import Performer
 from doodles.character.model import character_from_dict
@@ -17,6 +16,7 @@ from doodles.motion.simulate import perform, teleport_px
 from doodles.motion.synth.recover import rest_controllers
 from doodles.pipeline import analyze
 from doodles.services.scene import scene_for
+from tests.synth_helpers import ankles_mean_x, chain, max_step, planted_drift
 
 FLIPS = "doodles/data/sessions/flips.yaml"     # stroke 2 starts 200 px from where stroke 1 ends
 

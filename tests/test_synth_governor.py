@@ -9,16 +9,6 @@ import math
 
 import numpy as np
 import pytest
-from synth_helpers import (
-    CHARACTER,
-    SCENE,
-    ankles_mean_x,
-    chain,
-    joints_array,
-    last_frame_of,
-    max_step,
-    use_thesis_apex,
-)
 
 from doodles.character.model import character_from_dict
 from doodles.io.character import load_character
@@ -38,6 +28,16 @@ from doodles.motion.synth.registry import controller_for, default_controllers
 from doodles.motion.synth.runner import Run
 from doodles.pipeline import analyze
 from doodles.services.scene import scene_for
+from tests.synth_helpers import (
+    CHARACTER,
+    SCENE,
+    ankles_mean_x,
+    chain,
+    joints_array,
+    last_frame_of,
+    max_step,
+    use_thesis_apex,
+)
 
 CORPUS = "tests/corpus/tuning/"
 FAST_FLIP = CORPUS + "038_up-loop-3_right_2.json"     # a triple back flip drawn too fast

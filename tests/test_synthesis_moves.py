@@ -7,7 +7,10 @@ import math
 
 import numpy as np
 import pytest
-from synth_helpers import (
+
+from doodles.character.skeleton import LINK
+from doodles.motion.synth.registry import default_controllers
+from tests.synth_helpers import (
     GROUND_Y,
     ankles_mean_x,
     bone_errors,
@@ -22,9 +25,6 @@ from synth_helpers import (
     run,
     run_once,
 )
-
-from doodles.character.skeleton import LINK
-from doodles.motion.synth.registry import default_controllers
 
 AIRBORNE = {
     "jump": chain(("jump", 200, 400, 180, 1.2)),

@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from synth_helpers import CHARACTER, GROUND_Y, SCENE, chain, joints_array, use_thesis_apex
 from test_synth_governor import CORPUS, _corpus
 
 from doodles.character.skeleton import JOINT_NAMES
 from doodles.motion.simulate import perform
+from tests.synth_helpers import CHARACTER, GROUND_Y, SCENE, chain, joints_array, use_thesis_apex
 
 PELVIS = JOINT_NAMES.index("pelvis")
 LEAP = "tests/corpus/tuning/150_step-leap_right_0.json"      # a step, then a long leap

@@ -9,7 +9,6 @@ from pathlib import Path
 
 import numpy as np
 from shapes import arc_chain
-from synth_helpers import CHARACTER, SCENE, chain
 
 from doodles.io.character import read_character as load
 from doodles.motion.simulate import frame_of, perform, timeline_2d
@@ -18,6 +17,7 @@ from doodles.motion.synth.registry import controller_for, default_controllers
 from doodles.services.scene import scene_for
 from doodles.world.camera import Camera
 from doodles.world.perform3d import foot_site, simulate_3d
+from tests.synth_helpers import CHARACTER, SCENE, chain
 
 ROOT = Path(__file__).resolve().parent.parent
 # two strokes: a walk into a slowed front flip and a leap, then a step far away

@@ -25,12 +25,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from synth_helpers import CHARACTER
 
 from bench.travel_check import flights, measure, performed, slowed_over, step_pair, travels
 from doodles.motion.simulate import perform
 from doodles.motion.timeline import bound_reach_px
 from doodles.world.scene import flat_scene
+from tests.synth_helpers import CHARACTER
 
 LEG = CHARACTER.skeleton.leg_length("l")
 REACH = bound_reach_px(CHARACTER)     # 672 px: config.yaml app.travel_bound_legs (6 legs)

@@ -10,7 +10,8 @@ from the first frame to standing still.
 from __future__ import annotations
 
 import pytest
-from synth_helpers import CHARACTER, chain, run
+
+from tests.synth_helpers import CHARACTER, chain, run
 
 LEG = CHARACTER.skeleton.leg_length("l")
 

@@ -20,11 +20,11 @@ from __future__ import annotations
 import dataclasses
 
 import pytest
-from synth_helpers import CHARACTER, SCENE
 
 from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
 from tests.shapes import hat_path, mirror, stroke
+from tests.synth_helpers import CHARACTER, SCENE
 
 HATS = ((60, 40), (100, 60), (80, 60), (140, 50))     # (width, height) px
 SPEEDS = (300.0, 600.0, 900.0)                        # pen px/s
