@@ -293,7 +293,10 @@ def params(rows: list[Row]) -> list:
 def child_environment() -> dict[str, str]:
     env = dict(os.environ)
     env.pop("PYGAME_HIDE_SUPPORT_PROMPT", None)     # run as a user would: banner and all
-    env["PYTHONDONTWRITEBYTECODE"] = "1"
+    # nothing written into the checkout: compiled modules go to the run's folder
+    # (tests/conftest.py: compiled once, not by every child) or, without it, nowhere
+    if not env.get("PYTHONPYCACHEPREFIX"):
+        env["PYTHONDONTWRITEBYTECODE"] = "1"
     return env
 
 
