@@ -100,12 +100,23 @@ def test_a_cartwheel_turns_over_the_time_it_has():
     assert 0.5 * _stretch("cartwheel", 200, 350, 150, 0.5, loops=1) <= needed_s + 0.05
 
 
+# The default run keeps the doodle this was found on (heldout 164) and a plain step-leap
+# each way; every other leap of tuning (33 more, ~0.25 s of CPU each) is corpus-wide: the
+# slow run (.ci/run).
+LEAPS_IN_DEFAULT_RUN = {"heldout/164_stomp-leap_right_2", "tuning/150_step-leap_right_0",
+                        "tuning/153_step-leap_left_0"}
+
+
 def _leaps():
     files = sorted((CORPUS / "tuning").glob("*leap*.json"))
-    return files + [CORPUS / "heldout" / "164_stomp-leap_right_2.json"]
+    files.append(CORPUS / "heldout" / "164_stomp-leap_right_2.json")
+    named = {f"{p.parent.name}/{p.stem}": p for p in files}
+    assert LEAPS_IN_DEFAULT_RUN <= set(named)
+    return [pytest.param(p, id=p.stem, marks=() if name in LEAPS_IN_DEFAULT_RUN
+                         else pytest.mark.slow) for name, p in named.items()]
 
 
-@pytest.mark.parametrize("path", _leaps(), ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", _leaps())
 def test_a_leap_s_landing_moves_nothing_faster_than_the_fall(path):
     """A landing brakes the fall: at its drawn time no foot moves in a leap's LANDING
     faster than the body came down (the fastest joint of its DESCENT), or than the joint
