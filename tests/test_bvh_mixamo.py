@@ -6,6 +6,7 @@ comparison in bench/blender_bvh.py (Blender is not installed for the default run
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -59,6 +60,13 @@ def demo3d(tmp_path_factory):
     return exported(tmp_path_factory, "demo3d.yaml")
 
 
+@functools.cache
+def performed_2d(session):
+    """export's own 2D performance of the session (frames, character, scene), once for the
+    file: two tests read it (the export and simulate --json perform it on their own)."""
+    return session_frames(session, FPS)
+
+
 def simulated_cm_2d(session, simulated: dict) -> list[dict[str, np.ndarray]]:
     """simulate --json's 2D frames (screen px, y down) in the file's documented space:
     forward +x is +Z, up is Y, the leg LEG_CM, the origin on the ground under the first
@@ -67,7 +75,7 @@ def simulated_cm_2d(session, simulated: dict) -> list[dict[str, np.ndarray]]:
     frames = simulated["frames"]
     hip_x = frames[0]["joints"]["pelvis"][0]
     ground = scene.ground_at(hip_x)
-    _, character, _ = session_frames(session, FPS)
+    _, character, _ = performed_2d(session)
     cm = LEG_CM / character.skeleton.leg_length("l")
     return [{k: np.array([0.0, (ground - y) * cm, (x - hip_x) * cm])
              for k, (x, y) in f["joints"].items()} for f in frames]
@@ -226,7 +234,7 @@ def test_cli_writes_mixamo_by_default_and_native_on_request(tmp_path, capsys):
 def test_the_2d_mapping_is_the_one_simulated_cm_2d_assumes(flips):
     """The test's reading of the documented origin and scale is the export's."""
     session, _, _, simulated = flips
-    frames, character, scene = session_frames(session, FPS)
+    frames, character, scene = performed_2d(session)
     mapping = mapping_for(frames, character.skeleton, scene.ground_at)
     assert mapping.origin_px[0] == pytest.approx(simulated["frames"][0]["joints"]["pelvis"][0],
                                                  abs=1e-3)
