@@ -86,14 +86,14 @@ def test_the_helpers_are_one_module_for_every_test_file():
     plain `synth_helpers` (tests/ is on sys.path too) it was a second module, with its own
     CHARACTER read from its file again and its own memory of performances, so a chain one
     file performed came back through the run's folder (a pickle read) instead of memory."""
-    import ast
+    import re
     from pathlib import Path
 
+    plain_import = re.compile(r"^\s*(from\s+synth_helpers\s+import|import\s+synth_helpers\b)",
+                              re.MULTILINE)
     plain = []
     for path in sorted(Path(__file__).parent.glob("*.py")):
-        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            names = ([alias.name for alias in node.names] if isinstance(node, ast.Import)
-                     else [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
-            if "synth_helpers" in names:
-                plain.append(f"{path.name}:{node.lineno}")
+        text = path.read_text(encoding="utf-8")
+        plain += [f"{path.name}:{text.count(chr(10), 0, m.start()) + 1}"
+                  for m in plain_import.finditer(text)]
     assert not plain, f"import it as tests.synth_helpers: {plain}"
