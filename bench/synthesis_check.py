@@ -89,6 +89,7 @@ from doodles.config import default_config  # noqa: E402
 from doodles.io.character import load_character  # noqa: E402
 from doodles.io.session import load_session  # noqa: E402
 from doodles.motion.simulate import perform, rest_body  # noqa: E402
+from doodles.motion.synth.behaviours import TUCK_CLEAR_LEG  # noqa: E402
 from doodles.motion.synth.governor import stretch_cap  # noqa: E402
 from doodles.motion.synth.recover import last_of_stroke  # noqa: E402
 from doodles.motion.synth.registry import default_controllers  # noqa: E402
@@ -305,7 +306,10 @@ def check_frames(name: str, motions, frames, scene, character, fps: float,
         if m.kind in OVER_KINDS:
             _over_check(res, tag, m, frames, rows, pts, strokes, character)
         if m.kind in JUMPS and FEET_CLEAR_APEX:
-            _clearance_check(res, tag, m, rows, pts, com)
+            # a hop's feet are tucked clear of its bar by a margin (behaviours.tuck)
+            above = (TUCK_CLEAR_LEG * max(character.skeleton.leg_length(s) for s in "lr")
+                     if m.kind in OVER_KINDS else 0.0)
+            _clearance_check(res, tag, m, rows, pts, com, above)
         elif m.kind in JUMPS:
             _apex_check(res, tag, m, frames, rows, com)
     jumps = {i for i, t in enumerate(timings or ()) if t.teleported}
@@ -373,12 +377,13 @@ def _first_down(frames, rows) -> str:
     return "l"
 
 
-def _clearance_check(res: Result, tag: str, m, rows, pts, com) -> None:
+def _clearance_check(res: Result, tag: str, m, rows, pts, com, above_px: float = 0.0) -> None:
     """The body's lowest point when the CoM peaks: between frames, the peak's time from
     the two half-parabolae through the CoM of the top frame and two on either side
     (_peak_shift), the lowest point interpolated to it (a leg swinging at the top moves
     6 px a frame: the nearest frame alone can miss the drawn apex by that much when the
-    plan meets it exactly)."""
+    plan meets it exactly). It may be up to above_px higher (a hop's feet tucked clear of
+    its bar by a margin: behaviours.TUCK_CLEAR_LEG)."""
     k = int(np.argmin(com[rows, 1]))
     top = rows[k]
     lowest = pts[top, :, 1].max()
@@ -386,7 +391,7 @@ def _clearance_check(res: Result, tag: str, m, rows, pts, com) -> None:
         shift = _peak_shift(com[rows[max(0, k - 2):k + 3], 1], min(k, 2))
         other = pts[rows[k + 1] if shift > 0 else rows[k - 1], :, 1].max()
         lowest += abs(shift) * (other - lowest)
-    res.add("clearance", abs(lowest - m.apex[1]) <= CLEARANCE_PX,
+    res.add("clearance", -above_px - CLEARANCE_PX <= lowest - m.apex[1] <= CLEARANCE_PX,
             f"{tag}: lowest point {lowest:.1f} at the top vs apex {m.apex[1]:.1f}")
 
 

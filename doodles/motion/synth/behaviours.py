@@ -63,6 +63,9 @@ TUCK_LET_DOWN_PX_S = 15.0 * 60.0   # a foot held up through the flight comes dow
                              # touch-down no faster than this (relative to the hips)
 TUCK_RAMP_S = 0.05           # the tuck's lift speeds up (and slows down) over this long
 TUCK_CORNER_SLOPE = 1.0      # outside the drawn top the floor falls away this steeply (px a px)
+TUCK_CLEAR_LEG = 0.12        # the floor is this share of the leg above the drawn top (13 px at
+                             # leg 112: review 7 F3, held exactly at the bar the foot rode it,
+                             # within 4 px for 52-73 % of the flight: it read as standing on it)
 TUCK_FITS = 3                # the hips moved this many times to keep the CoM on its parabola
 BEHAVIOURS: dict[str, Callable[[Ctx, Draft], None]] = {}
 EASES: dict[str, Callable[[float], float]] = {
@@ -257,13 +260,13 @@ def flight(ctx: Ctx, draft: Draft) -> None:
 
 @behaviour("tuck")
 def tuck(ctx: Ctx, draft: Draft) -> None:
-    """The feet held at or above the doodle's drawn top over all of it, not only at the
-    apex (SPEC 5: the apex is the height the feet clear; a child draws a hat over the thing
-    to hop over). The flight's parabola peaks the body's lowest point at the apex, so away
-    from the top the CoM has come down and the keyed feet cut through the bar (review 5
-    F4: 44 px below it, median, in its middle half). A foot that would be below the floor
-    (the apex's height over the drawn top, falling away past its ends) is pulled up to
-    it, its leg folding (IK, knee forward) no closer than TUCK_FOLD_LEG; in the air the
+    """The feet held clear of the doodle's drawn top over all of it, not only at the apex,
+    by TUCK_CLEAR_LEG of the leg (SPEC 5: the apex is the height the feet clear; a child
+    draws a hat over the thing to hop over). The flight's parabola peaks the body's
+    lowest point at the apex, so away from the top the CoM has come down and the keyed
+    feet cut through the bar (review 5 F4: 44 px below it, median, in its middle half). A
+    foot that would be below the floor (that far over the drawn top, falling away past its
+    ends) is pulled up to it, its leg folding (IK, knee forward) no closer than TUCK_FOLD_LEG; in the air the
     hips then move so the solved CoM stays on the flight's parabola (thesis A.1: physics).
 
     How far it may be lifted (_tuck_rooms) is planned so that the tuck makes no joint
@@ -377,7 +380,7 @@ def _tuck_feet(ctx: Ctx, draft: Draft, rooms: dict[str, float], fl: Any) -> None
     keep the CoM on the flight `fl` (None: on the ground, the hips stay)."""
     run, m = ctx.run, ctx.run.motion
     assert m.top is not None and draft.root is not None
-    bar_y, (x0, x1) = -m.apex[1], m.top
+    bar_y, (x0, x1) = -m.apex[1] + TUCK_CLEAR_LEG * run.skeleton.leg_length(run.support), m.top
 
     def floor(x: float) -> float:
         return bar_y - TUCK_CORNER_SLOPE * max(x0 - x, x - x1, 0.0)

@@ -212,8 +212,14 @@ def hold_low_feet(run: ControllerRun, i: int, t: float, draft: Draft,
                     # the knee swung 70-110 px a frame for a few ms near full reach (the
                     # body still 28-44 px short of the site as its feet came within the
                     # hold band: long low jumps backwards, which the governor slowed
-                    # x1.5-2.0 for it; thesis A.1: the feet land where the doodle ends)
-                    reach = min(reach, math.hypot(ankle[0] - rx, ankle[1] - ry))
+                    # x1.5-2.0 for it; thesis A.1: the feet land where the doodle ends).
+                    # The longer of the keyed leg and the target's (a hop's foot the tuck
+                    # lifts towards the hips and plans down onto the site, behaviours.tuck):
+                    # held to the lifted one, the hop's foot landed 3.3 px short of the
+                    # doodle's end (stress 198 #4, its foot keyed under the hips)
+                    rel = draft.relative(f"ankle_{side}")
+                    keyed = math.hypot(float(rel[0]), float(rel[1]))
+                    reach = min(reach, max(keyed, math.hypot(ankle[0] - rx, ankle[1] - ry)))
                 dx = min(max(x - rx, -0.99 * reach), 0.99 * reach)
                 x, y = rx + dx, max(y, ry - math.sqrt(reach * reach - dx * dx))
             draft.targets[side] = (x, y)
@@ -355,13 +361,9 @@ def _guided_anchor(run: ControllerRun, side: str, path: tuple[float, float, floa
 
 def _landing_foot(run: ControllerRun, i: int, side: str) -> bool:
     """Does this foot land on a planned site of the flight state i belongs to (a flight that
-    does not spin: a flip's or a wheel's turn lets its feet go, HOLD_SPIN_DEG; nor one that
-    tucks its feet over a bar, a hop: the tuck plans their way down, behaviours.tuck, and
-    held to the keyed leg as well the hop's foot landed 3.3 px short of the doodle's end,
-    stress 198 #4, with hat23's hopping foot keyed under the hips)?"""
+    does not spin: a flip's or a wheel's turn lets its feet go, HOLD_SPIN_DEG)?"""
     return (run.flight_state is not None and side in run.landing_sites
             and run.spin is None and run.wheel is None
-            and run.uses(i, "tuck") is None
             and run.flight_state <= i <= run.run_of(run.flight_state, "flight"))
 
 

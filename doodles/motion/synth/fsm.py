@@ -66,7 +66,6 @@ LANDING_LET_GO = 1.0         # what a foot held back before it was caught, let g
 LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the CoM on its way
 LANDING_FIT_PX = 0.05        # ... until it is this close
 WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
-LANDING_MAX_POWER = 4.0      # the CoM slows as (1 - u)^p after touch-down, p at most this
 PUSH_MAX_POWER = 3.0         # the push-off's hips rise as s^p, p at most this (_plan_push)
 
 
@@ -619,20 +618,20 @@ class ControllerRun:
         motion's end: the cubic from the contact (that speed) to the rest (none), or, when
         the legs could not reach far enough ahead for it to slow that gently
         (planning.reach_for_landing), (1 - u)^p, slowing faster from as near that speed as
-        p <= LANDING_MAX_POWER allows. Landing already past its rest (no lead), it eases
+        p <= planning.LANDING_MAX_POWER allows. Landing already past its rest (no lead), it eases
         back by the least it must."""
         assert self.touchdown is not None and self.flight is not None
         _, t_c, x_c, rest = self.touchdown
         span = max(self.duration_s - t_c, 1e-9)
         u = min(1.0, max(0.0, (t - t_c) / span))
         fl = self.flight
-        speed = max(0.0, self.dir * (fl.end[0] - fl.start[0]) / max(fl.t1 - fl.t0, 1e-9))
+        speed = max(0.0, self.dir * fl.x_speed(t_c))        # (as it came down)
         lead = self.dir * (rest - x_c)
         if lead <= 1e-6:
             return x_c + (rest - x_c) * smoothstep(u)
         m = speed * span / lead                 # the contact speed in lead per motion time
         if m >= 2.0:
-            return rest - self.dir * lead * (1.0 - u) ** min(m, LANDING_MAX_POWER)
+            return rest - self.dir * lead * (1.0 - u) ** min(m, planning.LANDING_MAX_POWER)
         way = float(hermite(0.0, m, 1.0, 0.0, u))    # 0 .. 1, rising (m < 2: no overshoot)
         return x_c + self.dir * lead * way
 

@@ -42,6 +42,21 @@ def hermite(p0: float | np.ndarray, m0: float | np.ndarray, p1: float | np.ndarr
             + (-2.0 * u3 + 3.0 * u2) * p1 + (u3 - u2) * m1)
 
 
+def eased_way(u: float, m0: float, m1: float) -> tuple[float, float]:
+    """The quintic from 0 (u=0) to 1 (u=1) with rates m0 and m1 per unit of u at its ends
+    and no acceleration there, and its rate at u: a move that starts and ends at steady
+    speeds (a hop's flight along the ground: flight.FlightPlan.x_rates; the cubic
+    hermite's speed still changes at its ends, and a landing then lost its speed)."""
+    u2 = u * u
+    u3 = u2 * u
+    u4, u5 = u3 * u, u3 * u2
+    way = (10.0 * u3 - 15.0 * u4 + 6.0 * u5 + m0 * (u - 6.0 * u3 + 8.0 * u4 - 3.0 * u5)
+           + m1 * (-4.0 * u3 + 7.0 * u4 - 3.0 * u5))
+    rate = (30.0 * u2 - 60.0 * u3 + 30.0 * u4 + m0 * (1.0 - 18.0 * u2 + 32.0 * u3 - 15.0 * u4)
+            + m1 * (-12.0 * u2 + 28.0 * u3 - 15.0 * u4))
+    return way, rate
+
+
 def monotone_rates(m0: float, m1: float) -> tuple[float, float]:
     """Rates (in units of the chord, so a straight run is 1, 1) cut to Fritsch and
     Carlson's bound (none against the chord, their length at most 3), so that the

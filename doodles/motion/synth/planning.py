@@ -49,6 +49,12 @@ KEEP_SHARE = 0.4             # a state keeping its share keeps at most this of t
                              # (borrowed: the rest for the wind-up)
 LANDING_LEAD_LEG = 0.3       # a landing's feet reach at most this share of the leg ahead
                              # of where the body comes to rest over them (issue 16)
+LANDING_MAX_POWER = 4.0      # the CoM slows as (1 - u)^p after touch-down, p at most this
+                             # (fsm.landing_x)
+OVER_RATE = 0.3              # a flight over a drawn top (a hop's) leaves the ground and comes
+                             # down at this share of its mean speed along the ground (x_rates;
+                             # 0.5 cut more through tall bars: 21 hand-made hats of 48 more
+                             # than 3 px, 921 px in all, against 20 and 847 at 0.3)
 
 
 def schedule(run: ControllerRun, first: int, t_from: float) -> list[tuple[float, float]]:
@@ -408,13 +414,14 @@ def plan_landing(run: ControllerRun, i: int, pose: Pose) -> tuple[FlightPlan, di
             apex = (pose.com[0] + (apex[0] - pose.com[0]) * (end[0] - pose.com[0])
                     / (was - pose.com[0]), apex[1])
     t0, t1, margin = run.bounds[i][0], run.bounds[last][1], run.param("apex_margin_px", 8.0)
-    plan = plan_flight(t0, t1, tuple(pose.com), end, apex, margin)
+    rates = x_rates(run, i, last)
+    plan = plan_flight(t0, t1, tuple(pose.com), end, apex, margin, x_rates=rates)
     if feet_clear_apex(run, i):    # the CoM that far above the drawn apex as the body at
         entry = run.entry_keys[i]          # (the tuck's legs as keyed: fsm._untucked)
         key = key_at(run, i, last, plan.t_apex,                # the top is tall below it
                      pose.key if entry is None else entry)
         lifted = (apex[0], apex[1] + feet_below_com(run, i, key))
-        plan = plan_flight(t0, t1, tuple(pose.com), end, lifted, margin)
+        plan = plan_flight(t0, t1, tuple(pose.com), end, lifted, margin, x_rates=rates)
     return plan, {s: root_x + sites[s] for s in feet}
 
 
@@ -463,12 +470,49 @@ def landing_lead(run: ControllerRun, i: int, last: int, pose: Pose) -> float:
     speed (the travel's bounce: doodles/motion/synth/bounce.py) reaches as far ahead as the
     CoM goes by the motion's end, slowing evenly to that share, so it ends over the feet."""
     t0, t1 = run.bounds[i][0], run.bounds[last][1]
-    speed = run.dir * (landing_target(run, last) - float(pose.com[0])) / max(t1 - t0, 1e-9)
+    target = landing_target(run, last)
+    speed = run.dir * (target - float(pose.com[0])) / max(t1 - t0, 1e-9) \
+        * x_rates(run, i, last)[1]                    # (as it comes down)
     after = max(run.duration_s - t1, 0.0)
     keep = run.param("landing_keep", 0.0)
-    return min(max(speed, 0.0) * after * (1.0 + keep) / 2.0,
+    lead = min(max(speed, 0.0) * after * (1.0 + keep) / 2.0,
                run.param("landing_lead_leg", LANDING_LEAD_LEG)
                * run.skeleton.leg_length(run.support))
+    # (never so short that the glide after touch-down cannot keep the flight's speed:
+    # fsm.landing_x slows no more steeply than (1 - u)^LANDING_MAX_POWER)
+    return min(lead, max(_past_top(run, i, last, target),
+                         max(speed, 0.0) * after / LANDING_MAX_POWER))
+
+
+def over_top(run: ControllerRun, i: int, last: int) -> bool:
+    """Does the flight of states i..last tuck its feet over a drawn top (a hop's bar,
+    behaviours.tuck)?"""
+    return run.motion.top is not None and any(run.uses(j, "tuck") is not None
+                                              for j in range(i, last + 1))
+
+
+def x_rates(run: ControllerRun, i: int, last: int) -> tuple[float, float]:
+    """The flight's speed along the ground at take-off and touch-down, in shares of its
+    mean (FlightPlan.x_rates): uniform (thesis 4.3.2: no air drag), but over a drawn top
+    it rises beside the near end and comes down beside the far one, going across at the
+    top, at OVER_RATE (SPEC 5: the hat is drawn over the thing to hop over; review 7 F3:
+    at its mean speed the body came down inside the hat, its hips 10-52 px inside the far
+    post and its legs through the bar's far end)."""
+    return (OVER_RATE, OVER_RATE) if over_top(run, i, last) else (1.0, 1.0)
+
+
+def _past_top(run: ControllerRun, i: int, last: int, target: float) -> float:
+    """How far the CoM may still go on after touch-down for a flight over a drawn top (a
+    hop's tucked flight over its bar, behaviours.tuck): so far as keeps it past the top's
+    far end when it comes down (SPEC 5: a child draws the hat over the thing to hop over;
+    review 7 F3: 23-35 px short of the end, the body came down inside the hat, its hips
+    10-52 px inside the far post and its free leg through the bar; coming down at
+    OVER_RATE of its speed a hop needs little room to keep it); inf for other flights."""
+    m = run.motion
+    if m.top is None or not over_top(run, i, last):
+        return float("inf")
+    far = m.top[1] if run.dir > 0 else m.top[0]
+    return max(run.dir * (target - far), 0.0)
 
 
 def reach_for_landing(run: ControllerRun, i: int, last: int, pose: Pose,
