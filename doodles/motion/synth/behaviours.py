@@ -266,8 +266,9 @@ def tuck(ctx: Ctx, draft: Draft) -> None:
     lowest point at the apex, so away from the top the CoM has come down and the keyed
     feet cut through the bar (review 5 F4: 44 px below it, median, in its middle half). A
     foot that would be below the floor (that far over the drawn top, falling away past its
-    ends) is pulled up to it, its leg folding (IK, knee forward) no closer than TUCK_FOLD_LEG; in the air the
-    hips then move so the solved CoM stays on the flight's parabola (thesis A.1: physics).
+    ends) is pulled up to it, its leg folding (IK, knee forward) no closer than
+    TUCK_FOLD_LEG; in the air the hips then move so the solved CoM stays on the flight's
+    parabola (thesis A.1: physics).
 
     How far it may be lifted (_tuck_rooms) is planned so that the tuck makes no joint
     faster than the flight and the keys already do (issue 3's 40 px a frame: tucked as
