@@ -26,8 +26,10 @@ Every corpus session (tests/corpus/<split>/*.json, sessions/*.yaml) is analysed
              at the limit (doodles/motion/synth/governor.py: a frame's largest move at
              38 px, or the top speed at 39 px per 1/60 s, whichever is reached first)
 - clearance: (config.yaml motion.jump_apex: feet, issue 16) at a jump's top (the frame
-             its CoM peaks) the body's lowest point is within 3 px of the drawn apex (in
-             thesis mode, jump_apex: com, this is the `apex` check instead)
+             its CoM peaks) the body's lowest point is within 3 px of the drawn apex (a
+             hop's or skip's up to behaviours.TUCK_CLEAR_LEG of the leg higher: its feet
+             are tucked clear of the bar; in thesis mode, jump_apex: com, this is the
+             `apex` check instead)
 - over:      (issue 16, review 5 F4) a hop or skip (an airborne move a hat starts, not
              spinning) clears its doodle's drawn top along
              its length, not at one point: over the frames in the air (no foot planted), no
