@@ -41,9 +41,12 @@ from doodles.services.scene import scene_for
 
 CORPUS = "tests/corpus/tuning/"
 FAST_FLIP = CORPUS + "038_up-loop-3_right_2.json"     # a triple back flip drawn too fast
-# its first hop, drawn in 0.30 s, too fast (tuning 182's, 0.40 s, was until the flights'
-# take-off and landing speeds were planned under the joint limit: now it only just is)
-FAST_HOP = "tests/corpus/stress/181_hops_right_1.json"
+# its first hop, too fast as drawn (stress 181's, 0.30 s, was 44.2 px a frame until the
+# flight over a drawn top left and came down at planning.OVER_RATE of its speed along the
+# ground: 41.2 px now, still slowed x1.64 as before, by its top speed; tuning 182's was
+# too fast until the flights' take-off and landing speeds were planned under the joint
+# limit, and is again: 43.3 px, slowed x1.24, the same on main at 092c21d)
+FAST_HOP = "tests/corpus/tuning/182_hops_right_2.json"
 # (076_hop_left_1, 0.6 s, was too fast only by the lurch right before its take-off, gone)
 NORMAL = CORPUS + "199_fig6.18-step-leap-flip-shuffle-hop_right_1.json"   # five moves
 
