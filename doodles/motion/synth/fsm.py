@@ -66,7 +66,24 @@ LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the
 LANDING_FIT_PX = 0.05        # ... until it is this close
 WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
 LANDING_MAX_POWER = 4.0      # the CoM slows as (1 - u)^p after touch-down, p at most this
+# the sink after touch-down, re-timed so that the fall only slows (_plan_sink; thesis A.1
+# LANDING keeps the ground-contact velocity and absorbs it; sixth outside review F2, F3)
+SINK_GRID_S = 1.0 / 120.0    # the CoM's height as the landing places it, sampled this often
+SINK_WINDOW_S = 0.6          # ... over at most this long after touch-down
+SINK_POWER = 2.0             # the fall slows at an even rate to the bottom, as fast as it came,
+SINK_MIN_S = 0.07            # ... over at least this long (slowing faster first: (1 - u)^p),
+SINK_BOTTOM_PX = 0.25        # within this of its lowest, the CoM is at the bottom
 PUSH_MAX_POWER = 3.0         # the push-off's hips rise as s^p, p at most this (_plan_push)
+
+
+def slowing(u: float, m: float) -> float:
+    """The way (0 .. 1) gone by u (0 .. 1) of a landing's time, leaving at m times the
+    average speed and arriving at rest, never turning back: the cubic from that speed to
+    none, or, for m >= 2 (where the cubic would overshoot), (1 - u)^m, slowing faster
+    from as near that speed as m <= LANDING_MAX_POWER allows (landing_x, _sunk)."""
+    if m >= 2.0:
+        return 1.0 - (1.0 - u) ** min(m, LANDING_MAX_POWER)
+    return 3.0 * u * u - 2.0 * u ** 3 + m * (u - 2.0 * u * u + u ** 3)
 
 
 class ControllerRun:
@@ -129,6 +146,7 @@ class ControllerRun:
         # the fall's carry held back by the free feet when each state began (_carried)
         self.carry_held_px = [0.0] * count
         self._push: tuple[int, float, float, float] | None = None   # the push-off (_plan_push)
+        self._sink: tuple[np.ndarray, np.ndarray, float, float, float, float] | None = None
         # a recovery (param settle_weight): the CoM goes straight from where the last move
         # left it to over the feet as the body stands, never back and forth (issue 16:
         # rising out of a deep landing crouch, the trunk coming upright drew it 2-5 px back;
@@ -207,6 +225,7 @@ class ControllerRun:
             pose, draft = self.evaluate(i, end)
             yield
             self._exit(i, end, pose, draft)
+        yield from self._plan_sink()      # (the last pose is the same with it or without)
         self.end_body = Body(pose, self.last_feet, self.swing)
         self._ends = self.ends
 
@@ -388,6 +407,8 @@ class ControllerRun:
             draft.root = self._carried(i, t, draft, rise)
         if self.touchdown is not None and i > self.touchdown[0] and draft.sites:
             draft.root = self._com_at(self.landing_x(t), draft)
+            if carry and self._sink is not None:
+                draft.root = self._sunk(t, draft)
         if self._settle_x is not None and draft.sites:
             x0, x1 = self._settle_x
             w = smoothstep(t / max(self._settle_by, 1e-9))
@@ -541,6 +562,69 @@ class ControllerRun:
             dy = min(0.0, max(dy, low - draft.root[1]))
         return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
 
+    def _plan_sink(self) -> Generator[None, None, None]:
+        """The sink after touch-down re-timed (_sunk), planned once every state is: the
+        CoM's drop below its touch-down height as the landing's states place it (keys,
+        the carried fall, the fold's floor; every SINK_GRID_S over SINK_WINDOW_S) gives
+        how deep it goes (D) and by when at the latest; the curve it follows down leaves
+        the ground at the contact's speed v and arrives at D slowing to rest (`slowing`,
+        as landing_x along the ground) over T = SINK_POWER D / v (the fall slows at an
+        even rate), at least SINK_MIN_S (then faster first, (1 - u)^p, p <= LANDING_MAX
+        _POWER) and no later than the landing reaches D. Each piece placed the hips on its
+        own clock (the landing key's spline, the carry's e-fold, a follow-through's deeper
+        crouch, the floor), so the fall slowed, sped up again and stopped dead: a leap
+        landing backwards fell 16.0, 9.0, 6.4, 5.6, 4.1, 7.3, 4.4, 0 px a frame (tuning
+        154), a follow-through dropped 11.4 px in a frame onto the floor (tuning 161), a
+        flip's landing rose 1 px and sank again at 4 px a frame (tuning 030; sixth outside
+        review F2, F3). How deep the knees give is still theirs; the last pose is too."""
+        if self.touchdown is None or self.flight is None:
+            return
+        t_c = self.touchdown[1]
+        t_w = min(self.duration_s, t_c + SINK_WINDOW_S)
+        if t_w - t_c < 2.0 * SINK_GRID_S:
+            return
+        times = np.linspace(t_c, t_w, max(3, math.ceil((t_w - t_c) / SINK_GRID_S) + 1))
+        heights = []
+        for t in times:
+            state = min(bisect_left(self.ends, float(t)), len(self.ends) - 1)
+            heights.append(float(self.evaluate(state, float(t))[0].com[1]))
+            yield
+        drop = heights[0] - np.array(heights)                 # + down (y is up here)
+        below = np.maximum.accumulate(drop[::-1])[::-1]      # the lowest it will yet be
+        bottom = float(below[0])
+        h = 1e-3
+        speed = (self.flight.com_at(t_c - h)[1] - self.flight.com_at(t_c)[1]) / h
+        if bottom <= SINK_BOTTOM_PX or speed <= 0.0:
+            return
+        t_last = float(times[np.flatnonzero(drop >= bottom - SINK_BOTTOM_PX)[-1]]) - t_c
+        span = max(SINK_POWER * bottom / speed, SINK_MIN_S)
+        span = max(min(span, LANDING_MAX_POWER * bottom / speed, t_last), 1e-3)
+        power = speed * span / bottom           # (slowing: m, the contact speed kept)
+        self._sink = (times, below, heights[0], bottom, span, power)
+
+    def _sunk(self, t: float, draft: Draft) -> tuple[float, float]:
+        """The hips after touch-down moved up or down so that the CoM's drop is the sink's
+        curve (_plan_sink) until it reaches the bottom, and is never below where the
+        landing will yet take it (the lowest of what is to come: held at the bottom until
+        the rise goes above it, the rise as placed)."""
+        assert self._sink is not None and draft.root is not None
+        times, below, y0, bottom, span, power = self._sink
+        if not times[0] < t <= times[-1]:
+            return draft.root
+        u = min(1.0, (t - float(times[0])) / span)
+        want = y0 - min(bottom * slowing(u, power), float(np.interp(t, times, below)))
+        root = draft.root
+        com = solve(draft).com
+        along = float(com[0])              # (where landing_x put it: the legs' IK moves
+        for _ in range(LANDING_FIT_STEPS):  # it along as the hips go down, and back)
+            miss_x, miss_y = along - float(com[0]), want - float(com[1])
+            if abs(miss_y) < LANDING_FIT_PX and abs(miss_x) < LANDING_FIT_PX:
+                break
+            root = clamp_reach(draft, (root[0] + miss_x, root[1] + miss_y), draft.targets)
+            draft.root = root
+            com = solve(draft).com
+        return root
+
     def _free_foot_room(self, draft: Draft, side: str) -> float:
         """How far the hips can go down before a foot in the air, posed as keyed, comes
         within HOLD_FROM_LEG of the leg of the ground."""
@@ -573,10 +657,7 @@ class ControllerRun:
         if lead <= 1e-6:
             return x_c + (rest - x_c) * smoothstep(u)
         m = speed * span / lead                 # the contact speed in lead per motion time
-        if m >= 2.0:
-            return rest - self.dir * lead * (1.0 - u) ** min(m, LANDING_MAX_POWER)
-        way = 3.0 * u * u - 2.0 * u ** 3 + m * (u - 2.0 * u * u + u ** 3)   # 0 .. 1, rising
-        return x_c + self.dir * lead * way
+        return x_c + self.dir * lead * slowing(u, m)
 
     def _com_at(self, want: float, draft: Draft) -> tuple[float, float]:
         """The hips moved along the ground so that the solved body's CoM is at x `want`:

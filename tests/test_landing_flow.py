@@ -1,0 +1,73 @@
+"""A landing's sink flows: after touch-down the CoM keeps its fall and only slows it, to
+a stop (thesis A.1 LANDING keeps the ground-contact velocity and absorbs it; issue 16;
+the sixth outside review's F2 and F3; fsm._plan_sink).
+
+The landing's pieces each placed the hips on their own clock (the landing key's spline,
+the carried fall, a follow-through's deeper crouch, the fold's floor), so a leap landing
+backwards slowed, sped up again and stopped dead (tuning 154: 16.0, 9.0, 6.4, 5.6, 4.1,
+7.3, 4.4, 0 px a frame), a follow-through dropped 11.4 px in one frame onto the floor
+(tuning 161) and a fast one stopped from 9.7 px a frame (tuning 166). The figures are
+bench/landing_flow.py's: during the sink (to the first frame falling <= 0.5 px) the fall
+never grows by more than REACC_PX a frame, no frame drops SLUMP_PX after the give had
+slowed to half of it, and the sink's last frame falls less than ENDS_PX.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import shapes
+
+from bench.landing_flow import ENDS_PX, REACC_PX, SLUMP_PX, measure
+from doodles.character.model import character_from_dict
+from doodles.io.character import load_character
+from doodles.io.session import load_session
+from doodles.motion.simulate import perform
+from doodles.pipeline import analyze
+from doodles.services.scene import scene_for
+
+CORPUS = Path(__file__).resolve().parent / "corpus" / "tuning"
+
+
+def _landings(strokes, level="default", character="default") -> list[dict]:
+    scene = scene_for(level, character)
+    body = character_from_dict(load_character(character), f"characters/{character}.yaml")
+    motions = analyze(strokes, scene).motions
+    frames, _ = perform(motions, body, scene, 60.0, recover=True)
+    return measure(motions, frames)
+
+
+def _assert_flows(rows: list[dict], kind: str) -> None:
+    mine = [r for r in rows if r["kind"] == kind]
+    assert mine, f"no {kind} landing measured"
+    for r in mine:
+        where = f"{r['kind']} {r['dir']} at {r['t']} s, fall {r['frames']}"
+        assert r["reacc"] <= REACC_PX, f"sped up again by {r['reacc']:.1f} px/frame: {where}"
+        assert r["slump"] < SLUMP_PX, f"slumped {r['slump']:.1f} px in a frame: {where}"
+        assert r["ends"] < ENDS_PX, f"stopped dead from {r['ends']:.1f} px/frame: {where}"
+
+
+@pytest.mark.parametrize("name", ["154_step-leap_left_1", "161_tiptoe-leap_left_2",
+                                  "166_stomp-leap_left_1", "151_step-leap_right_1",
+                                  "202_fig6.18-step-leap-flip-shuffle-hop_left_1"])
+def test_a_corpus_leap_landing_flows(name):
+    session = load_session(CORPUS / f"{name}.json")
+    _assert_flows(_landings(session.strokes, session.level, session.character), "leap")
+
+
+@pytest.mark.parametrize("name", ["182_hops_right_2", "076_hop_left_1"])
+def test_a_corpus_hop_landing_flows(name):
+    session = load_session(CORPUS / f"{name}.json")
+    _assert_flows(_landings(session.strokes, session.level, session.character), "hop")
+
+
+@pytest.mark.parametrize("height,speed", [(200, 800), (180, 1000)])
+def test_a_drawn_step_and_leap_backwards_lands_flowing(height, speed):
+    """Doodles nobody tuned on: a step, then a leap, drawn leftwards (the character
+    facing right leaps backwards and lands on its lead foot; before, 200 px at 800 px/s
+    sped up again by 2.1 px a frame, 180 px at 1000 px/s by 5.4 and stopped dead from
+    11.2 px a frame)."""
+    points = shapes.stroke(shapes.arc_path(200, 80, 30), shapes.arc_path(280, 220, height),
+                           speed_px_s=speed)
+    _assert_flows(_landings([shapes.mirror(points, 640.0)]), "leap")
