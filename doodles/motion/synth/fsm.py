@@ -73,16 +73,18 @@ SINK_WINDOW_S = 0.6          # ... over at most this long after touch-down
 SINK_POWER = 2.0             # the fall slows at an even rate to the bottom, as fast as it came,
 SINK_MIN_S = 0.07            # ... over at least this long (slowing faster first: (1 - u)^p),
 SINK_BOTTOM_PX = 0.25        # within this of its lowest, the CoM is at the bottom
+SINK_SLOWER = 1.1            # the curve's time lengthened by this until the knees can follow,
+SINK_MAX_POWER = 8.0         # ... slowing faster first, (1 - u)^p, p at most this
 PUSH_MAX_POWER = 3.0         # the push-off's hips rise as s^p, p at most this (_plan_push)
 
 
-def slowing(u: float, m: float) -> float:
+def slowing(u: float, m: float, most: float = LANDING_MAX_POWER) -> float:
     """The way (0 .. 1) gone by u (0 .. 1) of a landing's time, leaving at m times the
     average speed and arriving at rest, never turning back: the cubic from that speed to
     none, or, for m >= 2 (where the cubic would overshoot), (1 - u)^m, slowing faster
-    from as near that speed as m <= LANDING_MAX_POWER allows (landing_x, _sunk)."""
+    from as near that speed as m <= most allows (landing_x, _sunk)."""
     if m >= 2.0:
-        return 1.0 - (1.0 - u) ** min(m, LANDING_MAX_POWER)
+        return 1.0 - (1.0 - u) ** min(m, most)
     return 3.0 * u * u - 2.0 * u ** 3 + m * (u - 2.0 * u * u + u ** 3)
 
 
@@ -584,13 +586,16 @@ class ControllerRun:
         if t_w - t_c < 2.0 * SINK_GRID_S:
             return
         times = np.linspace(t_c, t_w, max(3, math.ceil((t_w - t_c) / SINK_GRID_S) + 1))
-        heights = []
+        heights, floors = [], []
         for t in times:
             state = min(bisect_left(self.ends, float(t)), len(self.ends) - 1)
-            heights.append(float(self.evaluate(state, float(t))[0].com[1]))
+            pose, draft = self.evaluate(state, float(t))
+            heights.append(float(pose.com[1]))
+            floors.append(self._com_on_floor(draft))
             yield
         drop = heights[0] - np.array(heights)                 # + down (y is up here)
         below = np.maximum.accumulate(drop[::-1])[::-1]      # the lowest it will yet be
+        reach = heights[0] - np.array(floors)                # ... and may be, the hips folded
         bottom = float(below[0])
         h = 1e-3
         speed = (self.flight.com_at(t_c - h)[1] - self.flight.com_at(t_c)[1]) / h
@@ -598,9 +603,28 @@ class ControllerRun:
             return
         t_last = float(times[np.flatnonzero(drop >= bottom - SINK_BOTTOM_PX)[-1]]) - t_c
         span = max(SINK_POWER * bottom / speed, SINK_MIN_S)
-        span = max(min(span, LANDING_MAX_POWER * bottom / speed, t_last), 1e-3)
+        span = max(min(span, t_last), 1e-3)
+        # slower where the knees could not yet fold that deep (held on the fold's floor
+        # the CoM stalled, then sank on as the keys crouched): the curve's time longer,
+        # keeping the contact speed; where even then it could not, the CoM goes down as
+        # far as they yet can fold and no farther (never up again: the least room to come)
+        room = np.minimum.accumulate(reach[::-1])[::-1]
+        below = np.minimum(below, room)
+        fits = below[times <= t_c + t_last + 1e-9] + SINK_BOTTOM_PX
         power = speed * span / bottom           # (slowing: m, the contact speed kept)
+        while span < t_last and not self._sink_fits(times[:fits.size] - t_c, fits, bottom,
+                                                    span, power):
+            span = min(span * SINK_SLOWER, t_last)
+            power = speed * span / bottom
         self._sink = (times, below, heights[0], bottom, span, power)
+
+    @staticmethod
+    def _sink_fits(after: np.ndarray, room: np.ndarray, bottom: float, span: float,
+                   power: float) -> bool:
+        """Is the sink's curve (_plan_sink) nowhere deeper than there is room for?"""
+        u = np.clip(after / span, 0.0, 1.0)
+        return all(bottom * slowing(float(x), power, SINK_MAX_POWER) <= r
+                   for x, r in zip(u, room))
 
     def _sunk(self, t: float, draft: Draft) -> tuple[float, float]:
         """The hips after touch-down moved up or down so that the CoM's drop is the sink's
@@ -612,18 +636,39 @@ class ControllerRun:
         if not times[0] < t <= times[-1]:
             return draft.root
         u = min(1.0, (t - float(times[0])) / span)
-        want = y0 - min(bottom * slowing(u, power), float(np.interp(t, times, below)))
+        want = y0 - min(bottom * slowing(u, power, SINK_MAX_POWER),
+                        float(np.interp(t, times, below)))
         root = draft.root
+        floor = min(self._hips_floor(draft), root[1])      # (never raising the keys' own)
         com = solve(draft).com
-        along = float(com[0])              # (where landing_x put it: the legs' IK moves
-        for _ in range(LANDING_FIT_STEPS):  # it along as the hips go down, and back)
+        along = self.landing_x(t)          # (where it is along the ground: the legs' IK
+        for _ in range(LANDING_FIT_STEPS):  # moves it along as the hips go down)
             miss_x, miss_y = along - float(com[0]), want - float(com[1])
             if abs(miss_y) < LANDING_FIT_PX and abs(miss_x) < LANDING_FIT_PX:
                 break
-            root = clamp_reach(draft, (root[0] + miss_x, root[1] + miss_y), draft.targets)
+            y = max(root[1] + miss_y, floor)
+            root = clamp_reach(draft, (root[0] + miss_x, y), draft.targets)
             draft.root = root
             com = solve(draft).com
         return root
+
+    def _hips_floor(self, draft: Draft) -> float:
+        """The lowest the hips go over the planted feet (LANDING_FOLD_LEG, _carried)."""
+        planted = [draft.targets[s][1] for s in draft.sites if s in draft.targets]
+        if not planted:
+            return -math.inf
+        return max(planted) + LANDING_FOLD_LEG * self.skeleton.leg_length(self.support)
+
+    def _com_on_floor(self, draft: Draft) -> float:
+        """The CoM's height with the hips of a posed draft lowered to the fold's floor."""
+        assert draft.root is not None
+        root, floor = draft.root, self._hips_floor(draft)
+        if not math.isfinite(floor):
+            return -math.inf
+        draft.root = (root[0], min(root[1], floor))
+        com = float(solve(draft).com[1])
+        draft.root = root
+        return com
 
     def _free_foot_room(self, draft: Draft, side: str) -> float:
         """How far the hips can go down before a foot in the air, posed as keyed, comes
