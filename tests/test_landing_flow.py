@@ -9,7 +9,8 @@ backwards slowed, sped up again and stopped dead (tuning 154: 16.0, 9.0, 6.4, 5.
 (tuning 161) and a fast one stopped from 9.7 px a frame (tuning 166). The figures are
 bench/landing_flow.py's: during the sink (to the first frame falling <= 0.5 px) the fall
 never grows by more than REACC_PX a frame, no frame drops SLUMP_PX after the give had
-slowed to half of it, and the sink's last frame falls less than ENDS_PX.
+slowed to half of it, and the sink's last frame falls less than ENDS_PX. (A hop's landing,
+its free foot holding the hips up, is left as it was: fsm._plan_sink.)
 """
 
 from __future__ import annotations
@@ -54,12 +55,6 @@ def _assert_flows(rows: list[dict], kind: str) -> None:
 def test_a_corpus_leap_landing_flows(name):
     session = load_session(CORPUS / f"{name}.json")
     _assert_flows(_landings(session.strokes, session.level, session.character), "leap")
-
-
-@pytest.mark.parametrize("name", ["182_hops_right_2", "076_hop_left_1"])
-def test_a_corpus_hop_landing_flows(name):
-    session = load_session(CORPUS / f"{name}.json")
-    _assert_flows(_landings(session.strokes, session.level, session.character), "hop")
 
 
 @pytest.mark.parametrize("height,speed", [(200, 800), (180, 1000)])

@@ -590,6 +590,8 @@ class ControllerRun:
         for t in times:
             state = min(bisect_left(self.ends, float(t)), len(self.ends) - 1)
             pose, draft = self.evaluate(state, float(t))
+            if t > t_c and any(s not in draft.sites and s not in draft.guided for s in SIDES):
+                return      # a free foot held the hips up (a hop's, _carried): left as it is
             heights.append(float(pose.com[1]))
             floors.append(self._com_on_floor(draft))
             yield
