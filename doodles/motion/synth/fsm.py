@@ -76,6 +76,9 @@ SINK_MIN_S = 0.07            # ... over at least this long (slowing faster first
 SINK_BOTTOM_PX = 0.25        # within this of its lowest, the CoM is at the bottom
 SINK_SLOWER = 1.1            # the curve's time lengthened by this until the knees can follow,
 SINK_MAX_POWER = 8.0         # ... slowing faster first, (1 - u)^p, p at most this
+# the links above the hips: in an absorbing landing they are keyed from rest (_absorbing)
+UPPER_BODY = [LINK[name] for name in ("pelvis", "belly", "chest", "head")] + [
+    LINK[f"{arm}_{side}"] for arm in ("upper_arm", "lower_arm") for side in SIDES]
 PUSH_MAX_POWER = 3.0         # the push-off's hips rise as s^p, p at most this (_plan_push)
 
 
@@ -406,6 +409,8 @@ class ControllerRun:
         assert p0 is not None and p1 is not None and p3 is not None   # set entering state i
         if self._absorbing(i):
             key = p1 + (self.kfs[i] - p1) * (1.0 - (1.0 - s) ** 2)
+            up = UPPER_BODY     # (eased in: the arms follow the hips down, _absorbing)
+            key[up] = p1[up] + (self.kfs[i][up] - p1[up]) * smoothstep(s)
         elif self._absorbing(i - 1) and self.param("landing_hold", 0.0):
             # the crouch held a beat where the absorb stopped (issue 16: it rose at once,
             # then held, then the recovery stood up): only what the keyframe changes from
@@ -544,9 +549,17 @@ class ControllerRun:
         down at the contact's speed and slows into the keyframe (thesis A.1 LANDING
         absorbs the ground-contact velocity; issue 16's fourth outside review: keyed
         along the spline, the crouch slowed after touch-down, sank faster again and
-        stopped dead, the hips dropping 12, 7, 5, 6, 8, 10, 8 px a frame). The state after
-        it may hold the crouch (param landing_hold; evaluate): a follow-through held a
-        beat (jump.yaml), out of which the next move or the recovery rises once."""
+        stopped dead, the hips dropping 12, 7, 5, 6, 8, 10, 8 px a frame). That is the
+        legs' (A.1: "legs controlled by IK as CoM continues downward, maintaining ground
+        contact velocity"): the trunk, head and arms (UPPER_BODY) go to theirs eased in and
+        out from the touch-down pose, so at contact they move with the hips and swing after,
+        as the fall slows. Fast first too, the arms swung down at their fastest just as the
+        hips fell at the contact speed (the sink keeps it, _plan_sink): a 100 px jump drawn
+        in 0.5 s had a hand's top speed 40.0 px per 1/60 s (main 36.7, its hips slowing at
+        once), and the governor slowed it x1.086 (tests/test_motion_as_drawn.py).
+        The state after it may hold the crouch (param landing_hold; evaluate): a
+        follow-through held a beat (jump.yaml), out of which the next move or the recovery
+        rises once."""
         return (i >= 0 and self.touchdown is not None and i == self.touchdown[0] + 1
                 and len(self.landing_sites) == len(SIDES) and self.spin is None)
 
