@@ -10,11 +10,14 @@ backwards slowed, sped up again and stopped dead (tuning 154: 16.0, 9.0, 6.4, 5.
 bench/landing_flow.py's: during the sink (to the first frame falling <= 0.5 px) the fall
 never grows by more than REACC_PX a frame, no frame drops SLUMP_PX after the give had
 slowed to half of it, and the sink's last frame falls less than ENDS_PX. (A hop's landing,
-its free foot holding the hips up, is left as it was: fsm._plan_sink.)
+its free foot holding the hips up, is left as it was: fsm._plan_sink.) Above the hips the
+landing is keyed: the arms follow the hips down at touch-down and swing as the fall slows
+(fsm._absorbing, UPPER_BODY).
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pytest
@@ -27,6 +30,7 @@ from doodles.io.session import load_session
 from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
 from doodles.services.scene import scene_for
+from tests.synth_helpers import CHARACTER, SCENE, motion, performed
 
 CORPUS = Path(__file__).resolve().parent / "corpus" / "tuning"
 
@@ -66,3 +70,31 @@ def test_a_drawn_step_and_leap_backwards_lands_flowing(height, speed):
     points = shapes.stroke(shapes.arc_path(200, 80, 30), shapes.arc_path(280, 220, height),
                            speed_px_s=speed)
     _assert_flows(_landings([shapes.mirror(points, 640.0)]), "leap")
+
+
+def _arm_swing(a, b) -> float:
+    """The largest step of a hand about the neck (px) between two frames."""
+    def rel(f, side):
+        return (f.joints[f"hand_{side}"][0] - f.joints["neck"][0],
+                f.joints[f"hand_{side}"][1] - f.joints["neck"][1])
+    return max(math.dist(rel(a, side), rel(b, side)) for side in ("l", "r"))
+
+
+@pytest.mark.parametrize("kind,x0,x1,height,secs", [
+    ("jump", 300, 420, 100, 0.5), ("jump", 600, 480, 100, 0.5), ("jump", 300, 460, 100, 0.9),
+    ("jump", 460, 300, 100, 0.9), ("jump", 300, 500, 160, 0.9),
+    ("jump-stomp", 300, 420, 200, 0.9)])
+def test_the_arms_follow_the_hips_down_at_touch_down(kind, x0, x1, height, secs):
+    """Thesis A.1: the legs keep the contact speed (the sink, fsm._plan_sink); the arms do
+    not start to swing down at their fastest as the feet touch, on top of the hips' fall
+    at that speed: a hand's step about the neck in the first 1/120 s on the ground is no
+    larger than in the last in the air. Keyed fast first like the legs, it jumped from
+    0.4-5.1 px to 3.3-8.3 (the 0.5 s jump's hand then reached 40.0 px per 1/60 s and the
+    governor slowed it x1.086: test_motion_as_drawn's child-speed jump)."""
+    frames, _ = performed([motion(kind, x0, x1, height, secs)], CHARACTER, SCENE,
+                          fps=120.0, governed=False)
+    down = next(k for k in range(1, len(frames))
+                if frames[k - 1].state == "DESCENT" and frames[k].state != "DESCENT")
+    in_air = _arm_swing(frames[down - 2], frames[down - 1])
+    on_ground = _arm_swing(frames[down - 1], frames[down])
+    assert on_ground <= in_air, f"the arms' swing {in_air:.1f} -> {on_ground:.1f} px"

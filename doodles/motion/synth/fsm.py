@@ -76,6 +76,7 @@ SINK_MIN_S = 0.07            # ... over at least this long (slowing faster first
 SINK_BOTTOM_PX = 0.25        # within this of its lowest, the CoM is at the bottom
 SINK_SLOWER = 1.1            # the curve's time lengthened by this until the knees can follow,
 SINK_MAX_POWER = 8.0         # ... slowing faster first, (1 - u)^p, p at most this
+SINK_SHARE_MIN = 0.5         # the CoM's share of the hips' fall at contact, at least (_com_share)
 # the links above the hips: in an absorbing landing they are keyed from rest (_absorbing)
 UPPER_BODY = [LINK[name] for name in ("pelvis", "belly", "chest", "head")] + [
     LINK[f"{arm}_{side}"] for arm in ("upper_arm", "lower_arm") for side in SIDES]
@@ -672,6 +673,7 @@ class ControllerRun:
         bottom = float(below[0])
         h = 1e-3
         speed = (self.flight.com_at(t_c - h)[1] - self.flight.com_at(t_c)[1]) / h
+        speed *= self._com_share(float(times[1]))   # (the hips keep it: _com_share)
         if bottom <= SINK_BOTTOM_PX or speed <= 0.0:
             return
         t_last = float(times[np.flatnonzero(drop >= bottom - SINK_BOTTOM_PX)[-1]]) - t_c
@@ -690,6 +692,25 @@ class ControllerRun:
             span = min(span * SINK_SLOWER, t_last)
             power = speed * span / bottom
         self._sink = (times, below, heights[0], bottom, span, power)
+
+    def _com_share(self, t: float) -> float:
+        """How far the CoM goes down a px the hips go down at t, just after touch-down,
+        the feet planted (SINK_SHARE_MIN .. 1): the sink leaves the ground at the contact
+        speed of the hips, not of the CoM. The feet stop at contact and the legs fold under
+        the hips, so to keep the CoM at the flight's speed the hips had to speed up at
+        touch-down, 18-20 % (tuning 066's jump-stomp: 25.5 -> 30.1 px per 1/120 s, a hand
+        with them 31.4, so it played x1.66 where main's x1.46; kept, x1.50; thesis A.1: the
+        legs by IK under a body that carries on)."""
+        state = min(bisect_left(self.ends, t), len(self.ends) - 1)
+        _, draft = self.evaluate(state, t)
+        if not draft.sites or draft.root is None:
+            return 1.0
+        root = draft.root
+        y0 = float(solve(draft).com[1])
+        draft.root = (root[0], root[1] - 1.0)
+        y1 = float(solve(draft).com[1])
+        draft.root = root
+        return min(1.0, max(SINK_SHARE_MIN, y0 - y1))
 
     @staticmethod
     def _sink_fits(after: np.ndarray, room: np.ndarray, bottom: float, span: float,
