@@ -98,3 +98,25 @@ def test_the_arms_follow_the_hips_down_at_touch_down(kind, x0, x1, height, secs)
     in_air = _arm_swing(frames[down - 2], frames[down - 1])
     on_ground = _arm_swing(frames[down - 1], frames[down])
     assert on_ground <= in_air, f"the arms' swing {in_air:.1f} -> {on_ground:.1f} px"
+
+
+@pytest.mark.parametrize("kind,x0,x1,height,secs", [
+    ("jump", 300, 420, 100, 0.5), ("jump", 600, 480, 100, 0.5), ("jump", 300, 460, 100, 0.9),
+    ("jump", 460, 300, 100, 0.9), ("jump", 300, 500, 160, 0.9),
+    ("jump-stomp", 300, 420, 200, 0.9), ("leap", 300, 520, 150, 0.9),
+    ("leap", 520, 300, 150, 0.9)])
+def test_the_hips_keep_the_contact_speed_not_more(kind, x0, x1, height, secs):
+    """The sink leaves the ground at the hips' contact speed (fsm._com_share): the feet
+    stop and the legs fold, so a CoM kept at the flight's speed drew the hips faster at
+    touch-down than the flight would have (land22: 0.5-2.8 px per 1/120 s over the
+    flight's own next step, every one of these; a hand on them 40 px a frame). Their step
+    in the first 1/120 s on the ground is at most the flight's next (its last plus its
+    last growth) + 0.1 px."""
+    frames, _ = performed([motion(kind, x0, x1, height, secs)], CHARACTER, SCENE,
+                          fps=120.0, governed=False)
+    down = next(k for k in range(1, len(frames))
+                if frames[k - 1].state == "DESCENT" and frames[k].state != "DESCENT")
+    fall = [frames[k].joints["pelvis"][1] - frames[k - 1].joints["pelvis"][1]
+            for k in (down - 2, down - 1, down)]
+    flight_next = 2.0 * fall[1] - fall[0]
+    assert fall[2] <= flight_next + 0.1, f"hips {fall[1]:.2f} -> {fall[2]:.2f} px"
