@@ -165,6 +165,7 @@ class ControllerRun:
         self.carry_held_px = [0.0] * count
         self._push: tuple[int, float, float, float] | None = None   # the push-off (_plan_push)
         self._sink: tuple[np.ndarray, np.ndarray, float, float, float, float] | None = None
+        self._sink_hips: tuple[float, float] | None = None   # (when, hips' y) at its bottom
         # a recovery (param settle_weight): the CoM goes straight from where the last move
         # left it to over the feet as the body stands, never back and forth (issue 16:
         # rising out of a deep landing crouch, the trunk coming upright drew it 2-5 px back;
@@ -692,6 +693,17 @@ class ControllerRun:
             span = min(span * SINK_SLOWER, t_last)
             power = speed * span / bottom
         self._sink = (times, below, heights[0], bottom, span, power)
+        # the hips where the curve reaches the bottom: held there, never higher, while the
+        # landing holds its crouch (_sunk: the CoM held at the bottom as the arms and head
+        # went on down raised the hips 0.6 px a frame, an absorb that bobbed up before the
+        # hold; tests/test_drawn_speed.py's bottoms out, holds, then rises once)
+        self._sink_hips = None
+        t_b = float(times[0]) + span
+        if t_b < float(times[-1]):
+            state = min(bisect_left(self.ends, t_b), len(self.ends) - 1)
+            _, at_bottom = self.evaluate(state, t_b)
+            if at_bottom.root is not None:
+                self._sink_hips = (t_b, float(at_bottom.root[1]))
 
     def _com_share(self, t: float) -> float:
         """How far the CoM goes down a px the hips go down at t, just after touch-down,
@@ -744,6 +756,11 @@ class ControllerRun:
             root = clamp_reach(draft, (root[0] + miss_x, y), draft.targets)
             draft.root = root
             com = solve(draft).com
+        held = self._sink_hips
+        if (held is not None and t > held[0] and root[1] > held[1]
+                and float(np.interp(t, times, below)) >= bottom - SINK_BOTTOM_PX):
+            root = clamp_reach(draft, (root[0], max(held[1], floor)), draft.targets)
+            draft.root = root
         return root
 
     def _hips_floor(self, draft: Draft) -> float:
