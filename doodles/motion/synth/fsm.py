@@ -93,6 +93,26 @@ def slowing(u: float, m: float, most: float = LANDING_MAX_POWER) -> float:
     return float(hermite(0.0, m, 1.0, 0.0, u))    # rising (m < 2: no overshoot)
 
 
+def absorbed(u: float, m: float, most: float = SINK_MAX_POWER) -> float:
+    """The sink's way (0 .. 1) gone by u (0 .. 1) of its time (_plan_sink, _sunk), leaving
+    at m times the average speed and arriving at rest: for m >= 2 as `slowing`; for
+    1 <= m < 2 (the landing's time too short to slow evenly from the contact speed all
+    the way down, SINK_POWER) the contact speed kept for 2/m - 1 of the time, then slowed
+    at an even rate to rest, the least braking at the bottom a fall that never speeds up
+    can have (thesis A.1 LANDING keeps the ground-contact velocity, then absorbs it).
+    The cubic (`slowing`) kept the speed and braked hardest at the bottom, 6 - 2m against
+    m of this: a leap drawn with 0.064 s left after touch-down and played at x1.04 fell
+    11.6, 8.9, 5.1 px a frame and stopped dead at the seam with its recovery (tuning 151,
+    tests/test_landing_flow.py). Under m = 1 the fall must speed up: the cubic."""
+    if m >= 2.0 or m < 1.0:
+        return slowing(u, m, most)
+    kept = 2.0 / m - 1.0
+    if u <= kept:
+        return m * u
+    w = (u - kept) / (1.0 - kept)
+    return m * kept + m * (1.0 - kept) * (w - 0.5 * w * w)
+
+
 class ControllerRun:
     """One motion performed by its controller from `body`, over duration_s of its own clock."""
 
@@ -165,7 +185,9 @@ class ControllerRun:
         self.carry_held_px = [0.0] * count
         self._push: tuple[int, float, float, float] | None = None   # the push-off (_plan_push)
         self._sink: tuple[np.ndarray, np.ndarray, float, float, float, float] | None = None
-        self._sink_hips: tuple[float, float] | None = None   # (when, hips' y) at its bottom
+        # the lowest the hips have been (y up) on the sink's grid while its CoM target does
+        # not rise (_plan_sink, _sunk)
+        self._sink_hips: tuple[np.ndarray, np.ndarray] | None = None
         # a recovery (param settle_weight): the CoM goes straight from where the last move
         # left it to over the feet as the body stands, never back and forth (issue 16:
         # rising out of a deep landing crouch, the trunk coming upright drew it 2-5 px back;
@@ -693,17 +715,27 @@ class ControllerRun:
             span = min(span * SINK_SLOWER, t_last)
             power = speed * span / bottom
         self._sink = (times, below, heights[0], bottom, span, power)
-        # the hips where the curve reaches the bottom: held there, never higher, while the
-        # landing holds its crouch (_sunk: the CoM held at the bottom as the arms and head
-        # went on down raised the hips 0.6 px a frame, an absorb that bobbed up before the
-        # hold; tests/test_drawn_speed.py's bottoms out, holds, then rises once)
+        # the hips while the CoM's target does not rise (the curve down, the bottom held;
+        # until it rises by SINK_BOTTOM_PX): never higher than they have been since
+        # touch-down (_sunk). The CoM kept on its target as the arms and head went on down
+        # under it raised the hips 0.6 px a frame in the hold, and 0.14 px in the frame
+        # before the curve's bottom (tests/test_drawn_speed.py's bottoms out, holds, then
+        # rises once); a rule over the whole sink, not a hold from its bottom on (thesis
+        # A.1 LANDING absorbs the contact velocity: the knees give, they do not push up).
         self._sink_hips = None
-        t_b = float(times[0]) + span
-        if t_b < float(times[-1]):
-            state = min(bisect_left(self.ends, t_b), len(self.ends) - 1)
-            _, at_bottom = self.evaluate(state, t_b)
-            if at_bottom.root is not None:
-                self._sink_hips = (t_b, float(at_bottom.root[1]))
+        u = np.clip((times - times[0]) / span, 0.0, 1.0)
+        target = np.minimum([bottom * absorbed(float(x), power) for x in u],
+                            below)
+        rose = np.flatnonzero(target < np.maximum.accumulate(target) - SINK_BOTTOM_PX)
+        last = int(rose[0]) if rose.size else times.size
+        if last > 2:
+            hips = []
+            for t in times[1:last]:
+                state = min(bisect_left(self.ends, float(t)), len(self.ends) - 1)
+                _, draft = self.evaluate(state, float(t))
+                hips.append(float(draft.root[1]) if draft.root is not None else math.inf)
+                yield
+            self._sink_hips = (times[1:last], np.minimum.accumulate(np.array(hips)))
 
     def _com_share(self, t: float) -> float:
         """How far the CoM goes down a px the hips go down at t, just after touch-down,
@@ -729,7 +761,7 @@ class ControllerRun:
                    power: float) -> bool:
         """Is the sink's curve (_plan_sink) nowhere deeper than there is room for?"""
         u = np.clip(after / span, 0.0, 1.0)
-        return all(bottom * slowing(float(x), power, SINK_MAX_POWER) <= r
+        return all(bottom * absorbed(float(x), power) <= r
                    for x, r in zip(u, room))
 
     def _sunk(self, t: float, draft: Draft) -> tuple[float, float]:
@@ -742,7 +774,7 @@ class ControllerRun:
         if not times[0] < t <= times[-1]:
             return draft.root
         u = min(1.0, (t - float(times[0])) / span)
-        want = y0 - min(bottom * slowing(u, power, SINK_MAX_POWER),
+        want = y0 - min(bottom * absorbed(u, power),
                         float(np.interp(t, times, below)))
         root = draft.root
         floor = min(self._hips_floor(draft), root[1])      # (never raising the keys' own)
@@ -757,10 +789,11 @@ class ControllerRun:
             draft.root = root
             com = solve(draft).com
         held = self._sink_hips
-        if (held is not None and t > held[0] and root[1] > held[1]
-                and float(np.interp(t, times, below)) >= bottom - SINK_BOTTOM_PX):
-            root = clamp_reach(draft, (root[0], max(held[1], floor)), draft.targets)
-            draft.root = root
+        if held is not None and held[0][0] <= t <= held[0][-1]:
+            cap = float(np.interp(t, held[0], held[1]))   # (no higher than they have been)
+            if root[1] > cap:
+                root = clamp_reach(draft, (root[0], max(cap, floor)), draft.targets)
+                draft.root = root
         return root
 
     def _hips_floor(self, draft: Draft) -> float:
