@@ -120,3 +120,28 @@ def test_the_hips_keep_the_contact_speed_not_more(kind, x0, x1, height, secs):
             for k in (down - 2, down - 1, down)]
     flight_next = 2.0 * fall[1] - fall[0]
     assert fall[2] <= flight_next + 0.1, f"hips {fall[1]:.2f} -> {fall[2]:.2f} px"
+
+
+@pytest.mark.parametrize("kind,height,secs", [("jump", 100, 0.5), ("jump", 150, 0.6),
+                                              ("leap", 150, 0.6)])
+@pytest.mark.parametrize("x0,x1", [(200, 400), (400, 200)])
+def test_the_hips_never_rise_while_the_body_still_sinks(kind, height, secs, x0, x1):
+    """The knees give, they do not push up: from touch-down until the CoM first rises (the
+    move's own rise), the hips never go up (fsm._plan_sink's _sink_hips: while the sink's
+    CoM target does not rise, never higher than they have been). Kept on the CoM's target
+    as the arms and head went on down under it, the hips rose before the curve's bottom:
+    0.14 px a frame (the 150 px jump rightwards), a leap's 1.7 and 2.3 px rightwards and
+    0.6 leftwards; held only from the curve's bottom on, a 100 px jump's hips came down
+    past the held height between its samples and rose 0.07 px back to it. (0.05 px:
+    rounding of the solved pose, as test_drawn_speed's absorb, hold, rise.)"""
+    frames, _ = performed([motion(kind, x0, x1, height, secs)], CHARACTER, SCENE,
+                          recover=True)
+    touch = next(k for k, f in enumerate(frames) if (f.state or "").startswith("LANDING"))
+    own = [k for k, f in enumerate(frames) if f.motion_index == 0]
+    com = [f.com[1] for f in frames[touch - 1:own[-1] + 1]]              # screen y, + down
+    hips = [f.joints["pelvis"][1] for f in frames[touch - 1:own[-1] + 1]]
+    for j in range(1, len(com)):
+        if com[j] < com[j - 1] - 0.05:                                   # the CoM rises
+            break
+        assert hips[j] >= hips[j - 1] - 0.05, \
+            f"the hips rose {hips[j - 1] - hips[j]:.2f} px in frame {j}: {hips}"

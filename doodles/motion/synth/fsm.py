@@ -76,6 +76,7 @@ SINK_MIN_S = 0.07            # ... over at least this long (slowing faster first
 SINK_BOTTOM_PX = 0.25        # within this of its lowest, the CoM is at the bottom
 SINK_SLOWER = 1.1            # the curve's time lengthened by this until the knees can follow,
 SINK_MAX_POWER = 8.0         # ... slowing faster first, (1 - u)^p, p at most this
+SINK_HIPS_FINER = 4          # the hips' lowest looked for this much finer where they turn up
 SINK_SHARE_MIN = 0.5         # the CoM's share of the hips' fall at contact, at least (_com_share)
 # the links above the hips: in an absorbing landing they are keyed from rest (_absorbing)
 UPPER_BODY = [LINK[name] for name in ("pelvis", "belly", "chest", "head")] + [
@@ -729,13 +730,32 @@ class ControllerRun:
         rose = np.flatnonzero(target < np.maximum.accumulate(target) - SINK_BOTTOM_PX)
         last = int(rose[0]) if rose.size else times.size
         if last > 2:
+            grid = [float(t) for t in times[1:last]]
             hips = []
-            for t in times[1:last]:
-                state = min(bisect_left(self.ends, float(t)), len(self.ends) - 1)
-                _, draft = self.evaluate(state, float(t))
-                hips.append(float(draft.root[1]) if draft.root is not None else math.inf)
+            for t in grid:
+                hips.append(self._hips_at(t))
                 yield
-            self._sink_hips = (times[1:last], np.minimum.accumulate(np.array(hips)))
+            # where the hips turn up between two samples, their lowest lies between them:
+            # looked for SINK_HIPS_FINER times finer (held at the grid's lowest, the hips
+            # came down past it between samples, then rose to it: 0.07 px, a 100 px jump)
+            turns = [k for k in range(1, len(grid) - 1)
+                     if hips[k] <= min(hips[:k]) and hips[k + 1] > hips[k]]
+            for k in turns:
+                step = (grid[k + 1] - grid[k - 1]) / (2 * SINK_HIPS_FINER)
+                for j in range(1, 2 * SINK_HIPS_FINER):
+                    if j != SINK_HIPS_FINER:
+                        grid.append(grid[k - 1] + j * step)
+                        hips.append(self._hips_at(grid[-1]))
+                        yield
+            order = np.argsort(grid, kind="stable")
+            self._sink_hips = (np.array(grid)[order],
+                               np.minimum.accumulate(np.array(hips)[order]))
+
+    def _hips_at(self, t: float) -> float:
+        """The hips' height (y up) as the landing places them at t (_plan_sink)."""
+        state = min(bisect_left(self.ends, t), len(self.ends) - 1)
+        _, draft = self.evaluate(state, t)
+        return float(draft.root[1]) if draft.root is not None else math.inf
 
     def _com_share(self, t: float) -> float:
         """How far the CoM goes down a px the hips go down at t, just after touch-down,
