@@ -66,7 +66,51 @@ LANDING_LET_GO = 1.0         # what a foot held back before it was caught, let g
 LANDING_FIT_STEPS = 3        # the hips moved this many times at most to put the CoM on its way
 LANDING_FIT_PX = 0.05        # ... until it is this close
 WIND_UP_GRID_S = 1.0 / 120.0  # a wind-up's CoM is followed at this step (_wind_up_floor)
+# the sink after touch-down, re-timed so that the fall only slows (_plan_sink; thesis A.1
+# LANDING keeps the ground-contact velocity and absorbs it; sixth outside review F2, F3)
+SINK_GRID_S = 1.0 / 120.0    # the CoM's height as the landing places it, sampled this often
+SINK_WINDOW_S = 0.6          # ... over at most this long after touch-down
+SINK_POWER = 2.0             # the fall slows at an even rate to the bottom, as fast as it came,
+SINK_MIN_S = 0.07            # ... over at least this long (slowing faster first: (1 - u)^p),
+SINK_BOTTOM_PX = 0.25        # within this of its lowest, the CoM is at the bottom
+SINK_SLOWER = 1.1            # the curve's time lengthened by this until the knees can follow,
+SINK_MAX_POWER = 8.0         # ... slowing faster first, (1 - u)^p, p at most this
+SINK_HIPS_FINER = 4          # the hips' lowest looked for this much finer where they turn up
+SINK_SHARE_MIN = 0.5         # the CoM's share of the hips' fall at contact, at least (_com_share)
+# the links above the hips: in an absorbing landing they are keyed from rest (_absorbing)
+UPPER_BODY = [LINK[name] for name in ("pelvis", "belly", "chest", "head")] + [
+    LINK[f"{arm}_{side}"] for arm in ("upper_arm", "lower_arm") for side in SIDES]
 PUSH_MAX_POWER = 3.0         # the push-off's hips rise as s^p, p at most this (_plan_push)
+
+
+def slowing(u: float, m: float, most: float = planning.LANDING_MAX_POWER) -> float:
+    """The way (0 .. 1) gone by u (0 .. 1) of a landing's time, leaving at m times the
+    average speed and arriving at rest, never turning back: the cubic from that speed to
+    none, or, for m >= 2 (where the cubic would overshoot), (1 - u)^m, slowing faster
+    from as near that speed as m <= most allows (landing_x, _sunk)."""
+    if m >= 2.0:
+        return 1.0 - (1.0 - u) ** min(m, most)
+    return float(hermite(0.0, m, 1.0, 0.0, u))    # rising (m < 2: no overshoot)
+
+
+def absorbed(u: float, m: float, most: float = SINK_MAX_POWER) -> float:
+    """The sink's way (0 .. 1) gone by u (0 .. 1) of its time (_plan_sink, _sunk), leaving
+    at m times the average speed and arriving at rest: for m >= 2 as `slowing`; for
+    1 <= m < 2 (the landing's time too short to slow evenly from the contact speed all
+    the way down, SINK_POWER) the contact speed kept for 2/m - 1 of the time, then slowed
+    at an even rate to rest, the least braking at the bottom a fall that never speeds up
+    can have (thesis A.1 LANDING keeps the ground-contact velocity, then absorbs it).
+    The cubic (`slowing`) kept the speed and braked hardest at the bottom, 6 - 2m against
+    m of this: a leap drawn with 0.064 s left after touch-down and played at x1.04 fell
+    11.6, 8.9, 5.1 px a frame and stopped dead at the seam with its recovery (tuning 151,
+    tests/test_landing_flow.py). Under m = 1 the fall must speed up: the cubic."""
+    if m >= 2.0 or m < 1.0:
+        return slowing(u, m, most)
+    kept = 2.0 / m - 1.0
+    if u <= kept:
+        return m * u
+    w = (u - kept) / (1.0 - kept)
+    return m * kept + m * (1.0 - kept) * (w - 0.5 * w * w)
 
 
 class ControllerRun:
@@ -140,6 +184,10 @@ class ControllerRun:
         # the fall's carry held back by the free feet when each state began (_carried)
         self.carry_held_px = [0.0] * count
         self._push: tuple[int, float, float, float] | None = None   # the push-off (_plan_push)
+        self._sink: tuple[np.ndarray, np.ndarray, float, float, float, float] | None = None
+        # the lowest the hips have been (y up) on the sink's grid while its CoM target does
+        # not rise (_plan_sink, _sunk)
+        self._sink_hips: tuple[np.ndarray, np.ndarray] | None = None
         # a recovery (param settle_weight): the CoM goes straight from where the last move
         # left it to over the feet as the body stands, never back and forth (issue 16:
         # rising out of a deep landing crouch, the trunk coming upright drew it 2-5 px back;
@@ -218,6 +266,7 @@ class ControllerRun:
             pose, draft = self.evaluate(i, end)
             yield
             self._exit(i, end, pose, draft)
+        yield from self._plan_sink()      # (the last pose is the same with it or without)
         self.end_body = Body(pose, self.last_feet, self.swing)
         self._ends = self.ends
 
@@ -384,6 +433,8 @@ class ControllerRun:
         assert p0 is not None and p1 is not None and p3 is not None   # set entering state i
         if self._absorbing(i):
             key = p1 + (self.kfs[i] - p1) * (1.0 - (1.0 - s) ** 2)
+            up = UPPER_BODY     # (eased in: the arms follow the hips down, _absorbing)
+            key[up] = p1[up] + (self.kfs[i][up] - p1[up]) * smoothstep(s)
         elif self._absorbing(i - 1) and self.param("landing_hold", 0.0):
             # the crouch held a beat where the absorb stopped (issue 16: it rose at once,
             # then held, then the recovery stood up): only what the keyframe changes from
@@ -427,6 +478,8 @@ class ControllerRun:
                 self._tucked_follow(draft)      # (down with the hips, before the CoM's fit)
         if self.touchdown is not None and i > self.touchdown[0] and draft.sites:
             draft.root = self._com_at(self.landing_x(t), draft)
+            if carry and self._sink is not None:
+                draft.root = self._sunk(t, draft)
         if self._settle_x is not None and draft.sites:
             x0, x1 = self._settle_x
             w = smoothstep(t / max(self._settle_by, 1e-9))
@@ -520,9 +573,17 @@ class ControllerRun:
         down at the contact's speed and slows into the keyframe (thesis A.1 LANDING
         absorbs the ground-contact velocity; issue 16's fourth outside review: keyed
         along the spline, the crouch slowed after touch-down, sank faster again and
-        stopped dead, the hips dropping 12, 7, 5, 6, 8, 10, 8 px a frame). The state after
-        it may hold the crouch (param landing_hold; evaluate): a follow-through held a
-        beat (jump.yaml), out of which the next move or the recovery rises once."""
+        stopped dead, the hips dropping 12, 7, 5, 6, 8, 10, 8 px a frame). That is the
+        legs' (A.1: "legs controlled by IK as CoM continues downward, maintaining ground
+        contact velocity"): the trunk, head and arms (UPPER_BODY) go to theirs eased in and
+        out from the touch-down pose, so at contact they move with the hips and swing after,
+        as the fall slows. Fast first too, the arms swung down at their fastest just as the
+        hips fell at the contact speed (the sink keeps it, _plan_sink): a 100 px jump drawn
+        in 0.5 s had a hand's top speed 40.0 px per 1/60 s (main 36.7, its hips slowing at
+        once), and the governor slowed it x1.086 (tests/test_motion_as_drawn.py).
+        The state after it may hold the crouch (param landing_hold; evaluate): a
+        follow-through held a beat (jump.yaml), out of which the next move or the recovery
+        rises once."""
         return (i >= 0 and self.touchdown is not None and i == self.touchdown[0] + 1
                 and len(self.landing_sites) == len(SIDES) and self.spin is None)
 
@@ -598,6 +659,180 @@ class ControllerRun:
             dy = min(0.0, max(dy, low - draft.root[1]))
         return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
 
+    def _plan_sink(self) -> Generator[None, None, None]:
+        """The sink after touch-down re-timed (_sunk), planned once every state is: the
+        CoM's drop below its touch-down height as the landing's states place it (keys,
+        the carried fall, the fold's floor; every SINK_GRID_S over SINK_WINDOW_S) gives
+        how deep it goes (D) and by when at the latest; the curve it follows down leaves
+        the ground at the contact's speed v and arrives at D slowing to rest (`slowing`,
+        as landing_x along the ground) over T = SINK_POWER D / v (the fall slows at an
+        even rate), at least SINK_MIN_S (then faster first, (1 - u)^p, p <= LANDING_MAX
+        _POWER) and no later than the landing reaches D. Each piece placed the hips on its
+        own clock (the landing key's spline, the carry's e-fold, a follow-through's deeper
+        crouch, the floor), so the fall slowed, sped up again and stopped dead: a leap
+        landing backwards fell 16.0, 9.0, 6.4, 5.6, 4.1, 7.3, 4.4, 0 px a frame (tuning
+        154), a follow-through dropped 11.4 px in a frame onto the floor (tuning 161), a
+        flip's landing rose 1 px and sank again at 4 px a frame (tuning 030; sixth outside
+        review F2, F3). How deep the knees give is still theirs; the last pose is too."""
+        if self.touchdown is None or self.flight is None:
+            return
+        t_c = self.touchdown[1]
+        t_w = min(self.duration_s, t_c + SINK_WINDOW_S)
+        if t_w - t_c < 2.0 * SINK_GRID_S:
+            return
+        times = np.linspace(t_c, t_w, max(3, math.ceil((t_w - t_c) / SINK_GRID_S) + 1))
+        heights, floors = [], []
+        for t in times:
+            state = min(bisect_left(self.ends, float(t)), len(self.ends) - 1)
+            pose, draft = self.evaluate(state, float(t))
+            if t > t_c and any(s not in draft.sites and s not in draft.guided for s in SIDES):
+                return      # a free foot held the hips up (a hop's, _carried): left as it is
+            heights.append(float(pose.com[1]))
+            floors.append(self._com_on_floor(draft))
+            yield
+        drop = heights[0] - np.array(heights)                 # + down (y is up here)
+        below = np.maximum.accumulate(drop[::-1])[::-1]      # the lowest it will yet be
+        reach = heights[0] - np.array(floors)                # ... and may be, the hips folded
+        bottom = float(below[0])
+        h = 1e-3
+        speed = (self.flight.com_at(t_c - h)[1] - self.flight.com_at(t_c)[1]) / h
+        speed *= self._com_share(float(times[1]))   # (the hips keep it: _com_share)
+        if bottom <= SINK_BOTTOM_PX or speed <= 0.0:
+            return
+        t_last = float(times[np.flatnonzero(drop >= bottom - SINK_BOTTOM_PX)[-1]]) - t_c
+        span = max(SINK_POWER * bottom / speed, SINK_MIN_S)
+        span = max(min(span, t_last), 1e-3)
+        # slower where the knees could not yet fold that deep (held on the fold's floor
+        # the CoM stalled, then sank on as the keys crouched): the curve's time longer,
+        # keeping the contact speed; where even then it could not, the CoM goes down as
+        # far as they yet can fold and no farther (never up again: the least room to come)
+        room = np.minimum.accumulate(reach[::-1])[::-1]
+        below = np.minimum(below, room)
+        fits = below[times <= t_c + t_last + 1e-9] + SINK_BOTTOM_PX
+        power = speed * span / bottom           # (slowing: m, the contact speed kept)
+        while span < t_last and not self._sink_fits(times[:fits.size] - t_c, fits, bottom,
+                                                    span, power):
+            span = min(span * SINK_SLOWER, t_last)
+            power = speed * span / bottom
+        self._sink = (times, below, heights[0], bottom, span, power)
+        # the hips while the CoM's target does not rise (the curve down, the bottom held;
+        # until it rises by SINK_BOTTOM_PX): never higher than they have been since
+        # touch-down (_sunk). The CoM kept on its target as the arms and head went on down
+        # under it raised the hips 0.6 px a frame in the hold, and 0.14 px in the frame
+        # before the curve's bottom (tests/test_drawn_speed.py's bottoms out, holds, then
+        # rises once); a rule over the whole sink, not a hold from its bottom on (thesis
+        # A.1 LANDING absorbs the contact velocity: the knees give, they do not push up).
+        self._sink_hips = None
+        u = np.clip((times - times[0]) / span, 0.0, 1.0)
+        target = np.minimum([bottom * absorbed(float(x), power) for x in u],
+                            below)
+        rose = np.flatnonzero(target < np.maximum.accumulate(target) - SINK_BOTTOM_PX)
+        last = int(rose[0]) if rose.size else times.size
+        if last > 2:
+            grid = [float(t) for t in times[1:last]]
+            hips = []
+            for t in grid:
+                hips.append(self._hips_at(t))
+                yield
+            # where the hips turn up between two samples, their lowest lies between them:
+            # looked for SINK_HIPS_FINER times finer (held at the grid's lowest, the hips
+            # came down past it between samples, then rose to it: 0.07 px, a 100 px jump)
+            turns = [k for k in range(1, len(grid) - 1)
+                     if hips[k] <= min(hips[:k]) and hips[k + 1] > hips[k]]
+            for k in turns:
+                step = (grid[k + 1] - grid[k - 1]) / (2 * SINK_HIPS_FINER)
+                for j in range(1, 2 * SINK_HIPS_FINER):
+                    if j != SINK_HIPS_FINER:
+                        grid.append(grid[k - 1] + j * step)
+                        hips.append(self._hips_at(grid[-1]))
+                        yield
+            order = np.argsort(grid, kind="stable")
+            self._sink_hips = (np.array(grid)[order],
+                               np.minimum.accumulate(np.array(hips)[order]))
+
+    def _hips_at(self, t: float) -> float:
+        """The hips' height (y up) as the landing places them at t (_plan_sink)."""
+        state = min(bisect_left(self.ends, t), len(self.ends) - 1)
+        _, draft = self.evaluate(state, t)
+        return float(draft.root[1]) if draft.root is not None else math.inf
+
+    def _com_share(self, t: float) -> float:
+        """How far the CoM goes down a px the hips go down at t, just after touch-down,
+        the feet planted (SINK_SHARE_MIN .. 1): the sink leaves the ground at the contact
+        speed of the hips, not of the CoM. The feet stop at contact and the legs fold under
+        the hips, so to keep the CoM at the flight's speed the hips had to speed up at
+        touch-down, 18-20 % (tuning 066's jump-stomp: 25.5 -> 30.1 px per 1/120 s, a hand
+        with them 31.4, so it played x1.66 where main's x1.46; kept, x1.50; thesis A.1: the
+        legs by IK under a body that carries on)."""
+        state = min(bisect_left(self.ends, t), len(self.ends) - 1)
+        _, draft = self.evaluate(state, t)
+        if not draft.sites or draft.root is None:
+            return 1.0
+        root = draft.root
+        y0 = float(solve(draft).com[1])
+        draft.root = (root[0], root[1] - 1.0)
+        y1 = float(solve(draft).com[1])
+        draft.root = root
+        return min(1.0, max(SINK_SHARE_MIN, y0 - y1))
+
+    @staticmethod
+    def _sink_fits(after: np.ndarray, room: np.ndarray, bottom: float, span: float,
+                   power: float) -> bool:
+        """Is the sink's curve (_plan_sink) nowhere deeper than there is room for?"""
+        u = np.clip(after / span, 0.0, 1.0)
+        return all(bottom * absorbed(float(x), power) <= r
+                   for x, r in zip(u, room))
+
+    def _sunk(self, t: float, draft: Draft) -> tuple[float, float]:
+        """The hips after touch-down moved up or down so that the CoM's drop is the sink's
+        curve (_plan_sink) until it reaches the bottom, and is never below where the
+        landing will yet take it (the lowest of what is to come: held at the bottom until
+        the rise goes above it, the rise as placed)."""
+        assert self._sink is not None and draft.root is not None
+        times, below, y0, bottom, span, power = self._sink
+        if not times[0] < t <= times[-1]:
+            return draft.root
+        u = min(1.0, (t - float(times[0])) / span)
+        want = y0 - min(bottom * absorbed(u, power),
+                        float(np.interp(t, times, below)))
+        root = draft.root
+        floor = min(self._hips_floor(draft), root[1])      # (never raising the keys' own)
+        com = solve(draft).com
+        along = self.landing_x(t)          # (where it is along the ground: the legs' IK
+        for _ in range(LANDING_FIT_STEPS):  # moves it along as the hips go down)
+            miss_x, miss_y = along - float(com[0]), want - float(com[1])
+            if abs(miss_y) < LANDING_FIT_PX and abs(miss_x) < LANDING_FIT_PX:
+                break
+            y = max(root[1] + miss_y, floor)
+            root = clamp_reach(draft, (root[0] + miss_x, y), draft.targets)
+            draft.root = root
+            com = solve(draft).com
+        held = self._sink_hips
+        if held is not None and held[0][0] <= t <= held[0][-1]:
+            cap = float(np.interp(t, held[0], held[1]))   # (no higher than they have been)
+            if root[1] > cap:
+                root = clamp_reach(draft, (root[0], max(cap, floor)), draft.targets)
+                draft.root = root
+        return root
+
+    def _hips_floor(self, draft: Draft) -> float:
+        """The lowest the hips go over the planted feet (LANDING_FOLD_LEG, _carried)."""
+        planted = [draft.targets[s][1] for s in draft.sites if s in draft.targets]
+        if not planted:
+            return -math.inf
+        return max(planted) + LANDING_FOLD_LEG * self.skeleton.leg_length(self.support)
+
+    def _com_on_floor(self, draft: Draft) -> float:
+        """The CoM's height with the hips of a posed draft lowered to the fold's floor."""
+        assert draft.root is not None
+        root, floor = draft.root, self._hips_floor(draft)
+        if not math.isfinite(floor):
+            return -math.inf
+        draft.root = (root[0], min(root[1], floor))
+        com = float(solve(draft).com[1])
+        draft.root = root
+        return com
+
     def _free_foot_room(self, draft: Draft, side: str) -> float:
         """How far the hips can go down before a foot in the air, posed as keyed, comes
         within HOLD_FROM_LEG of the leg of the ground."""
@@ -630,10 +865,7 @@ class ControllerRun:
         if lead <= 1e-6:
             return x_c + (rest - x_c) * smoothstep(u)
         m = speed * span / lead                 # the contact speed in lead per motion time
-        if m >= 2.0:
-            return rest - self.dir * lead * (1.0 - u) ** min(m, planning.LANDING_MAX_POWER)
-        way = float(hermite(0.0, m, 1.0, 0.0, u))    # 0 .. 1, rising (m < 2: no overshoot)
-        return x_c + self.dir * lead * way
+        return x_c + self.dir * lead * slowing(u, m)
 
     def _com_at(self, want: float, draft: Draft) -> tuple[float, float]:
         """The hips moved along the ground so that the solved body's CoM is at x `want`:
