@@ -50,10 +50,7 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import subprocess
 import sys
-import tempfile
 from collections import defaultdict
 from pathlib import Path
 
@@ -355,18 +352,10 @@ def print_vertical(title: str, fig: dict) -> None:
 
 def before(rev: str, args) -> dict:
     """The same check on revision `rev`'s synthesis (its doodles/ and bench/), same data."""
-    with tempfile.TemporaryDirectory(prefix="landing-before-") as tmp:
-        archive = subprocess.run(["git", "-C", str(ROOT), "archive", rev, "doodles", "bench"],
-                                 check=True, capture_output=True).stdout
-        subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)
-        (Path(tmp) / "tests").symlink_to(ROOT / "tests")       # the same data
-        cmd = [sys.executable, str(Path(__file__).resolve()), "--root", tmp, "--json",
-               "--split", *args.split] + (["--hand"] if args.hand else []) \
-            + (["--takeoff"] if args.takeoff else [])
-        env = dict(os.environ, PYTHONPATH=tmp)
-        out = subprocess.run(cmd, check=True, capture_output=True, text=True, env=env,
-                             cwd=tmp).stdout
-    return json.loads(out)
+    from bench.revision import figures_at  # (here: a revision may not have it)
+    return figures_at(rev, Path(__file__).resolve(),
+                      ["--split", *args.split] + (["--hand"] if args.hand else [])
+                      + (["--takeoff"] if args.takeoff else []))
 
 
 def main() -> None:

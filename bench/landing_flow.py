@@ -32,9 +32,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
 import sys
-import tempfile
 from collections import defaultdict
 from pathlib import Path
 
@@ -161,21 +159,9 @@ def print_table(title: str, fig: dict) -> None:
 
 def before(rev: str, args) -> dict:
     """The same figures for revision `rev`'s synthesis (its doodles/ and bench/), same data."""
-    with tempfile.TemporaryDirectory(prefix="landing-flow-") as tmp:
-        archive = subprocess.run(["git", "-C", str(ROOT), "archive", rev, "doodles", "bench"],
-                                 check=True, capture_output=True).stdout
-        subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)
-        (Path(tmp) / "tests").symlink_to(ROOT / "tests")       # the same data
-        for name in ("characters", "levels", "config.yaml"):
-            if (ROOT / name).exists() and not (Path(tmp) / name).exists():
-                (Path(tmp) / name).symlink_to(ROOT / name)
-        (Path(tmp) / "bench" / "landing_flow.py").write_text(Path(__file__).read_text())
-        cmd = [sys.executable, str(Path(tmp) / "bench" / "landing_flow.py"), "--root", tmp,
-               "--json", "--split", *args.split] + (["--kinds", *args.kinds] if args.kinds else [])
-        env = dict(os.environ, PYTHONPATH=tmp)
-        out = subprocess.run(cmd, check=True, capture_output=True, text=True, env=env,
-                             cwd=tmp).stdout
-    return json.loads(out)
+    from bench.revision import figures_at  # (here: a revision may not have it)
+    return figures_at(rev, Path(__file__).resolve(),
+                      ["--split", *args.split] + (["--kinds", *args.kinds] if args.kinds else []))
 
 
 def main() -> None:

@@ -149,3 +149,16 @@ def arc_chain(points, height, dur):
         seg = screen_arc(a, b, c, d, height, n * dur, dur)
         out += seg[1:] if out else seg
     return tuple(out)
+
+
+def whole_pixel_scribble(n: int, seed: int = 5) -> list[list[float]]:
+    """A random walk of n points at whole pixels, 120 Hz, inside the window: a scribble
+    for the analyser's cost and bookkeeping (the same stroke for every seed)."""
+    import numpy as np
+    rng = np.random.default_rng(seed)
+    x, y, out = 640.0, 400.0, []
+    for k in range(n):
+        x = min(1200.0, max(80.0, x + rng.normal(0, 9)))
+        y = min(680.0, max(80.0, y + rng.normal(0, 9)))
+        out.append([round(x), round(y), k / 120])
+    return out

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import math
 import os
@@ -206,3 +207,19 @@ def use_thesis_apex(monkeypatch) -> None:
     base = default_config()
     com = dataclasses.replace(base, motion=dataclasses.replace(base.motion, jump_apex="com"))
     monkeypatch.setattr(planning, "default_config", lambda: com)
+
+
+@functools.cache
+def hop_over_hat(shape: tuple[int, int], speed: float, way: str):
+    """A hand-made hat (tests/shapes.py, w x h at x 300) drawn at `speed` px/s, rightwards
+    or mirrored leftwards, analysed (one hop) and performed at 60 fps with the recovery:
+    (points, motion, frames, timings)."""
+    from doodles.pipeline import analyze
+    from tests.shapes import hat_path, mirror, stroke
+    points = stroke(hat_path(300, *shape), speed_px_s=speed)
+    if way == "left":
+        points = mirror(points)
+    motions = analyze([points], SCENE).motions
+    assert [m.kind for m in motions] == ["hop"]
+    frames, timings = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
+    return points, motions[0], frames, timings

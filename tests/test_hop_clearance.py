@@ -19,17 +19,12 @@ that no foot skates and that no joint moves more than 40 px a frame.
 
 from __future__ import annotations
 
-import functools
-
 import numpy as np
 import pytest
 
 from bench.synthesis_check import OVER_PX, TOP_BAND_PX, check_frames
 from doodles.character.skeleton import JOINT_NAMES
-from doodles.motion.simulate import perform
-from doodles.pipeline import analyze
-from tests.shapes import hat_path, mirror, stroke
-from tests.synth_helpers import CHARACTER, SCENE
+from tests.synth_helpers import CHARACTER, SCENE, hop_over_hat
 
 LANDING_PX = 2.0
 STEP_PX = 40.0
@@ -46,15 +41,7 @@ CASES = [(shape, speed, way)
          for shape in HATS for speed in SPEEDS for way in ("right", "left")]
 
 
-@functools.cache
-def _hop(shape: tuple[int, int], speed: float, way: str):
-    points = stroke(hat_path(300, *shape), speed_px_s=speed)
-    if way == "left":
-        points = mirror(points)
-    motions = analyze([points], SCENE).motions
-    assert [m.kind for m in motions] == ["hop"]
-    frames, timings = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
-    return points, motions[0], frames, timings
+_hop = hop_over_hat
 
 
 def hopping_foot_depth(points, m, frames) -> float:

@@ -21,17 +21,13 @@ character, both ways.
 
 from __future__ import annotations
 
-import functools
-
 import numpy as np
 import pytest
 
 from bench.synthesis_check import OVER_PX, TOP_BAND_PX, check_frames
 from doodles.character.skeleton import JOINT_NAMES
-from doodles.motion.simulate import perform
-from doodles.pipeline import analyze
-from tests.shapes import GROUND, hat_path, mirror, stroke
-from tests.synth_helpers import CHARACTER, SCENE
+from tests.shapes import GROUND
+from tests.synth_helpers import CHARACTER, SCENE, hop_over_hat
 
 RIDE_PX = 4.0            # a foot this close to the bar, over it, rides it ...
 RIDE_FRAMES = 2          # ... in at most this many frames (rising past it, coming down)
@@ -41,15 +37,7 @@ STEP_PX = 40.0
 FEET = ("toe_l", "toe_r", "heel_l", "heel_r")
 
 
-@functools.cache
-def _hop(shape: tuple[int, int], speed: float, way: str):
-    points = stroke(hat_path(300, *shape), speed_px_s=speed)
-    if way == "left":
-        points = mirror(points)
-    motions = analyze([points], SCENE).motions
-    assert [m.kind for m in motions] == ["hop"]
-    frames, timings = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
-    return points, motions[0], frames, timings
+_hop = hop_over_hat
 
 
 def _bar(points) -> tuple[float, float, float]:

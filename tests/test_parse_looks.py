@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 import pytest
-from shapes import GROUND, arc_path, loop_path, polyline_path, stroke
+from shapes import GROUND, arc_path, loop_path, polyline_path, stroke, whole_pixel_scribble
 
 from doodles.config import default_config
 from doodles.sketch.model import LOOP_CLASSES, MODEL_PATH, load_model
@@ -31,16 +31,6 @@ def loops_chain() -> list[list[float]]:
                   polyline_path([(470, GROUND), (540, GROUND - 120), (610, GROUND)]),
                   loop_path(610, 3, 30, 50, down=True), arc_path(800, 260, 150),
                   loop_path(1060, 1, 35, 60, down=False), arc_path(1130, 90, 40))
-
-
-def whole_pixel_scribble(n: int, seed: int = 5) -> list[list[float]]:
-    rng = np.random.default_rng(seed)
-    x, y, out = 640.0, 400.0, []
-    for k in range(n):
-        x = min(1200.0, max(80.0, x + rng.normal(0, 9)))
-        y = min(680.0, max(80.0, y + rng.normal(0, 9)))
-        out.append([round(x), round(y), k / 120])
-    return out
 
 
 def kept_paths_disagree(parser: SpanParser, j: int) -> bool:

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from shapes import arc_path, loop_path, mirror, polyline_path, stroke
+from shapes import arc_path, loop_path, mirror, polyline_path, stroke, whole_pixel_scribble
 
 from doodles.config import default_config
 from doodles.errors import DataError
@@ -336,16 +336,6 @@ def climb_then_fall():
         x, y, t = x + 2.0, y + 3.0, t + 1 / 120
         pts.append([round(x), round(y), t])
     return pts
-
-
-def whole_pixel_scribble(n: int, seed: int = 5):
-    rng = __import__("numpy").random.default_rng(seed)
-    x, y, out = 640.0, 400.0, []
-    for k in range(n):
-        x = min(1200.0, max(80.0, x + rng.normal(0, 9)))
-        y = min(680.0, max(80.0, y + rng.normal(0, 9)))
-        out.append([round(x), round(y), k / 120])
-    return out
 
 
 # the long scribbles (1200 and 2400 points, 3-10 s) run with the long checks (-m slow)
