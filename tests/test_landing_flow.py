@@ -145,3 +145,22 @@ def test_the_hips_never_rise_while_the_body_still_sinks(kind, height, secs, x0, 
             break
         assert hips[j] >= hips[j - 1] - 0.05, \
             f"the hips rose {hips[j - 1] - hips[j]:.2f} px in frame {j}: {hips}"
+
+
+@pytest.mark.parametrize("name,kind", [("233_random-chain_left_11", "jump")])
+def test_a_sink_the_fold_floor_cuts_slows_to_rest_there(name, kind):
+    """The sink's curve is planned to the deepest the fold's floor leaves room for, not to
+    the landing's as-placed lowest (fsm._plan_sink, land25): tuning 233's leftward jump was
+    planned 40.3 px down with room for 38.0, so the curve was cut at the floor and the fall
+    stopped dead from 10.8 px a frame (28.0, 20.0, 10.8, 0); now it slows to rest there."""
+    session = load_session(CORPUS / f"{name}.json")
+    _assert_flows(_landings(session.strokes, session.level, session.character), kind)
+
+
+def test_a_drawn_backward_stomp_cut_by_the_floor_slows_to_rest():
+    """A doodle nobody tuned on, the same class: a 150 px jump-stomp drawn leftwards in
+    0.7 s (the character lands backwards, its sink planned deeper than the fold's floor
+    allows) fell 20.2, 18.3, 13.6, 6.6 px a frame and stopped dead on the floor."""
+    motions = [motion("jump-stomp", 520, 300, 150, 0.7)]
+    frames, _ = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
+    _assert_flows(measure(motions, frames), "jump-stomp")

@@ -693,7 +693,14 @@ class ControllerRun:
         drop = heights[0] - np.array(heights)                 # + down (y is up here)
         below = np.maximum.accumulate(drop[::-1])[::-1]      # the lowest it will yet be
         reach = heights[0] - np.array(floors)                # ... and may be, the hips folded
-        bottom = float(below[0])
+        # the least room to come (the fold's floor): the curve's bottom is the deepest the
+        # landing will yet take the CoM where the floor leaves room for it, so the fall
+        # slows to rest there (planned to the as-placed lowest, 40.3 px, with room for
+        # 38.0, the curve was cut at the floor and tuning 233's jump stopped dead from
+        # 10.8 px a frame; thesis A.1 LANDING absorbs the contact velocity, land25)
+        room = np.minimum.accumulate(reach[::-1])[::-1]
+        below = np.minimum(below, room)
+        bottom = float(below.max())
         h = 1e-3
         speed = (self.flight.com_at(t_c - h)[1] - self.flight.com_at(t_c)[1]) / h
         speed *= self._com_share(float(times[1]))   # (the hips keep it: _com_share)
@@ -706,8 +713,6 @@ class ControllerRun:
         # the CoM stalled, then sank on as the keys crouched): the curve's time longer,
         # keeping the contact speed; where even then it could not, the CoM goes down as
         # far as they yet can fold and no farther (never up again: the least room to come)
-        room = np.minimum.accumulate(reach[::-1])[::-1]
-        below = np.minimum(below, room)
         fits = below[times <= t_c + t_last + 1e-9] + SINK_BOTTOM_PX
         power = speed * span / bottom           # (slowing: m, the contact speed kept)
         while span < t_last and not self._sink_fits(times[:fits.size] - t_c, fits, bottom,
