@@ -660,20 +660,22 @@ class ControllerRun:
         return clamp_reach(draft, (draft.root[0], draft.root[1] + dy), draft.targets)
 
     def _plan_sink(self) -> Generator[None, None, None]:
-        """The sink after touch-down re-timed (_sunk), planned once every state is: the
-        CoM's drop below its touch-down height as the landing's states place it (keys,
-        the carried fall, the fold's floor; every SINK_GRID_S over SINK_WINDOW_S) gives
-        how deep it goes (D) and by when at the latest; the curve it follows down leaves
-        the ground at the contact's speed v and arrives at D slowing to rest (`slowing`,
-        as landing_x along the ground) over T = SINK_POWER D / v (the fall slows at an
-        even rate), at least SINK_MIN_S (then faster first, (1 - u)^p, p <= LANDING_MAX
-        _POWER) and no later than the landing reaches D. Each piece placed the hips on its
-        own clock (the landing key's spline, the carry's e-fold, a follow-through's deeper
-        crouch, the floor), so the fall slowed, sped up again and stopped dead: a leap
-        landing backwards fell 16.0, 9.0, 6.4, 5.6, 4.1, 7.3, 4.4, 0 px a frame (tuning
-        154), a follow-through dropped 11.4 px in a frame onto the floor (tuning 161), a
-        flip's landing rose 1 px and sank again at 4 px a frame (tuning 030; sixth outside
-        review F2, F3). How deep the knees give is still theirs; the last pose is too."""
+        """The sink after touch-down re-timed (_sunk), planned once every state is: the CoM's drop
+        below its touch-down height as the landing's states place it (keys, the carried
+        fall, the fold's floor; every SINK_GRID_S over SINK_WINDOW_S) gives how deep it goes
+        (D: the deepest it will yet be where the fold's floor leaves room, so the curve
+        slows to rest on the floor, not cut there) and by when at the latest; the curve it
+        follows down leaves the ground at the contact's speed v and arrives at D slowing to
+        rest (`slowing`, as landing_x along the ground) over T = SINK_POWER D / v (the fall
+        slows at an even rate), at least SINK_MIN_S (then faster first, (1 - u)^p, p <=
+        LANDING_MAX_POWER) and no later than the landing reaches D. Each piece placed the
+        hips on its own clock (the landing key's spline, the carry's e-fold, a
+        follow-through's deeper crouch, the floor), so the fall slowed, sped up again and
+        stopped dead: a leap landing backwards fell 16.0, 9.0, 6.4, 5.6, 4.1, 7.3, 4.4, 0 px
+        a frame (tuning 154), a follow-through dropped 11.4 px in a frame onto the floor
+        (tuning 161), a flip's landing rose 1 px and sank again at 4 px a frame (tuning 030;
+        sixth outside review F2, F3). How deep the knees give is still theirs; the last pose
+        is too."""
         if self.touchdown is None or self.flight is None:
             return
         t_c = self.touchdown[1]
