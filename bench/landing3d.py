@@ -86,7 +86,8 @@ def end_targets(result: Result3D) -> list[np.ndarray]:
 
 def measure(result: Result3D, character: Character, fps: float) -> dict:
     """{"landing": [(error as share of the leg, kind, motion index)], "heading_deg": max,
-    "joint_leg": the largest joint move in a 60 fps frame, share of the leg}."""
+    "joint_leg": the largest joint move in a 60 fps frame, share of the leg,
+    "turn_joint_leg": the same over the frames in which the heading turns}."""
     leg = character.skeleton.leg_length() / PX_PER_M
     ends = {f.motion_index: f for f in result.ends}
     first = {}
@@ -107,7 +108,10 @@ def measure(result: Result3D, character: Character, fps: float) -> dict:
     at = np.array([[f.joints[n] for n in names] for f in result.frames]).reshape(-1, len(names), 3)
     moves = np.linalg.norm(np.diff(at, axis=0), axis=2) if len(at) > 1 else np.zeros((0, 1))
     joint = float(moves.max()) * fps / 60.0 / leg if moves.size else 0.0
-    return {"landing": landing, "heading_deg": worst, "joint_leg": joint}
+    turning = steps > 1e-9                    # the frames the heading turns in (the sweep)
+    turn_joint = float(moves[turning].max()) * fps / 60.0 / leg if turning.any() else 0.0
+    return {"landing": landing, "heading_deg": worst, "joint_leg": joint,
+            "turn_joint_leg": turn_joint}
 
 
 def measure_file(path: Path, character: Character, camera: Camera, fps: float) -> dict:

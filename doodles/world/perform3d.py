@@ -12,7 +12,10 @@ to its start, turning towards it on the heel in the first (Ground3D.travel, the 
 as 2D's, always forwards: it popped there in one frame, issue 16, nothing moves more than a
 frame's joint-speed limit between strokes; then it was one jump of any length). Only
 the very first move of a fresh timeline starts standing where it is drawn. The heading
-always carries over. A motion too quick for its turn is slowed down (place3d.turn_time_s).
+always carries over. Each turn is paced by the body (place3d.Turn.paced: the run's own
+poses, sampled once when it is first shown, keep the sweep plus each joint's own move
+under 2D's joint-speed limit). A motion too quick for its turn is slowed down
+(place3d.turn_time_s, from how far its starting pose reaches from the pivot).
 A recovery stays where its move left the character, facing the way it ended.
 
 Runs end when they say (Run.t_end: the 2D speed governor may slow a motion down), so
@@ -46,11 +49,15 @@ from doodles.world.camera import Camera
 from doodles.world.map3d import PX_PER_M, UNROLL_GROUND_Y, UNROLL_START_X, Mapped
 from doodles.world.place3d import (
     HIP_HALF_WIDTH_RATIO,
+    PACE_STEP_S,
+    TURN_MAX_SHARE,
     Placement,
     Turn,
     forward_of,
+    joint_sides,
     left_of,
     place_joints,
+    reach_of,
     side_widths,
     turn_time_s,
 )
@@ -88,30 +95,67 @@ def shift_body(body: Body, dx: float) -> Body:
     return Body(pose, feet, body.last_swing)
 
 
+# The joints whose sweep paces a turn (place3d.Turn.paced): the skeleton's, and the hips'
+# and shoulders' side points (place_joints), one a side: the sweep is the same either side.
+PACED_NAMES = JOINT_NAMES + ("pelvis_l", "neck_l")
+
+
 @dataclass
 class Where3D:
     """Where one run of the timeline is on the ground: its placement, the heading it turns
     from (and to the placement's, turning: a move) or holds (not turning: rest, recovery),
-    and the unrolled x the body stands on after it (the next motion is moved from there)."""
+    and the unrolled x the body stands on after it (the next motion is moved from there).
+    pace: (each of PACED_NAMES' offset off Q in px, the leg in px) to pace the turn by
+    the body (place3d.Turn.paced); None: the even turn."""
 
     place: Placement
     previous: float
     body_x: float
     plan: Plan3D | None = None
     turning: bool = False
+    pace: tuple[np.ndarray, float] | None = None
     _turn: Turn | None = None
 
     def heading_at(self, t: float, act: Act | None) -> float:
         if not self.turning or act is None:
             return self.previous
         if self._turn is None:
-            run = act.run
-            self._turn = Turn.over(run.t_begin, run.t_end, self.previous, self.place.heading)
+            self._turn = self._turn_of(act)
         return self._turn.at(t)
+
+    def _turn_of(self, act: Act) -> Turn:
+        run = act.run
+        if self.pace is None:
+            return Turn.over(run.t_begin, run.t_end, self.previous, self.place.heading)
+        sides, leg_px = self.pace
+        span = TURN_MAX_SHARE * (run.t_end - run.t_begin)
+        times = run.t_begin + PACE_STEP_S * np.arange(int(span / PACE_STEP_S) + 2)
+        kept = getattr(run, "state", None)     # posing moves the run's state: kept as it was
+        poses = []
+        for t in np.minimum(times, run.t_end):
+            poses.append(paced_joints(run.pose_at(float(t))[0].joints))
+        if kept is not None:
+            run.state = kept
+        return Turn.paced(run.t_begin, run.t_end, self.previous, self.place.heading,
+                          np.asarray(poses), sides, self.place.x_from, leg_px)
 
     def after(self, act: Act | None) -> float:
         """The heading when the run ends."""
         return self.heading_at(act.run.t_end, act) if act is not None else self.previous
+
+
+def paced_joints(joints) -> np.ndarray:
+    """A pose's joints (J x 2 px) as PACED_NAMES: the hips' and shoulders' points added."""
+    j = np.asarray(joints, dtype=float)
+    return np.vstack((j, j[[JOINT_NAMES.index("pelvis"), JOINT_NAMES.index("neck")]]))
+
+
+def pace_of(character: Character) -> tuple[np.ndarray, float]:
+    """Where3D.pace for a character."""
+    hip, shoulder = (w * PX_PER_M for w in widths_of(character))
+    sides = joint_sides(hip, shoulder, JOINT_NAMES)
+    sides = np.concatenate((sides, [hip, shoulder]))
+    return sides, character.skeleton.leg_length("l")
 
 
 def resting(point, heading: float) -> Where3D:
@@ -143,10 +187,13 @@ class Ground3D:
         if abs(motion.start[0] - place.x_from) > 1e-6:    # ... and goes from there to its end
             motion = replace(motion, start=(place.x_from, motion.start[1]))
         previous = place.heading if timeline.fresh else heading
-        need = turn_time_s(previous, place.heading)
+        sides, leg_px = pace_of(timeline.character)
+        need = turn_time_s(previous, place.heading,
+                           reach_of(paced_joints(body.pose.joints), sides, place.x_from), leg_px)
         if motion.duration_s < need:                   # too quick for its turn: slowed down
             motion = replace(motion, end_time=motion.start_time + need)
-        return body, motion, placed, Where3D(place, previous, motion.end[0], plan, True)
+        return body, motion, placed, Where3D(place, previous, motion.end[0], plan, True,
+                                             pace_of(timeline.character))
 
     def held(self, act: Act) -> Where3D:
         was: Where3D = act.where
@@ -182,13 +229,15 @@ class Ground3D:
                           cue.motion.start_time, cue.motion.stroke, kind,
                           goes_on=metres * PX_PER_M - bound > ARRIVED_LEGS * leg,  # a bounce
                           leg_px=leg)
-        need = turn_time_s(heading, toward)
+        sides, leg_px = pace_of(timeline.character)
+        need = turn_time_s(heading, toward, reach_of(paced_joints(body.pose.joints), sides, x0),
+                           leg_px)
         if hop.duration_s < need:                # too quick for its turn: slowed down
             hop = replace(hop, end_time=hop.start_time + need)
         start = np.array([here[0], 0.0, here[2]])
         land = start + bound / PX_PER_M * forward_of(toward)
         place = Placement(start, np.array([land[0], 0.0, land[2]]), toward, x0)
-        return hop, Where3D(place, heading, hop.end[0], plan, True)
+        return hop, Where3D(place, heading, hop.end[0], plan, True, pace_of(timeline.character))
 
 
 def timeline_3d(character: Character, point=(0.0, 0.0, 0.0), heading: float = 0.0,

@@ -25,17 +25,27 @@ Foot placement (thesis 5.2.1, Figure 5.7b): the heading is the direction from `s
 sharp the turns before.
 
 Direction smoothing (thesis 5.2.2): a motion turns from the heading the character has when
-it begins to its own over the first TURN_FRACTION of its real duration, pivoting about
-`start`: it turns on its heel. A big turn takes at least |turn| / MAX_TURN_DEG_PER_S
-(20 degrees a frame at 60 fps), so the heading never snaps. The rate was 25 degrees a
-frame: a slide turning round on the spot swung its hand 0.40 leg a frame (the eighth
-outside review's N5), over 2D's joint-speed limit of 40 px a 60 fps frame (0.357 of the
-default's leg); at 20 that hand moves 0.3575 (moves.yaml, tuned on the bundled sessions;
-bench/landing3d.py prints it). A rate alone cannot do better: slower, the travel's turn
-runs into its take-off's arm swing (18 degrees: 0.39). Left: a turn paced by its pose.
+it begins to its own, pivoting about `start`: it turns on its heel. Unpaced (Turn.over) it
+turns at an even rate over the first TURN_FRACTION of its real duration, a big turn over at
+least |turn| / MAX_TURN_DEG_PER_S (20 degrees a frame at 60 fps), so the heading never
+snaps. A fixed rate cannot keep the body within 2D's joint-speed limit, 40 px a 60 fps
+frame (0.357 of the default's leg, JOINT_BAR_LEG; issue 16, the eighth outside review's
+N5): at 25 degrees a frame a slide turning round on the spot swung its hand 0.40 leg a
+frame, at 20 it was 0.3575, at 18 the travel's turn ran into its take-off's arm swing
+(0.39). So the turn is paced by the body (Turn.paced): a joint r from the pivot's
+vertical axis is swept r * dtheta by the turn on top of its own move in the plane Q, so
+each 1/120 s step turns at most (bar - own move) / r for the joint that binds, and never
+faster than the even rate above: where the limbs move slowly (a crouch) or stay near the
+pivot it turns as before; where they reach far or swing (a take-off's arms, a slide
+carried away from its heel) it waits. Should even that not finish within TURN_MAX_SHARE
+of the motion (the limbs never slow down), the allowance is scaled up, never past the
+even rate, to finish there: the feet land on their heading as before.
 A motion drawn too fast for its turn (a quick zig-zag) is slowed down until the turn takes
 at most TURN_MAX_SHARE of it (turn_time_s), so the turn is always done before the feet
-land.
+land; at the even rate, and, for a pose that reaches far from the pivot as it starts, at
+the rate whose sweep takes at most SWEEP_SHARE of the bar, so that the pacing has time to
+wait for the limbs (without it a shuffle turned at the capped rate throughout, 0.37 leg a
+frame: heldout/253_odd-scribble_1).
 """
 
 from __future__ import annotations
@@ -53,6 +63,11 @@ SHOULDER_HALF_WIDTH_RATIO = 0.5
 TURN_FRACTION = 0.2
 MAX_TURN_DEG_PER_S = 1200.0
 TURN_MAX_SHARE = 0.5
+JOINT_BAR_LEG = 40.0 / 112.0     # 2D's joint-speed limit, 40 px a 60 fps frame, per leg
+PACE_STEP_S = 1.0 / 120.0        # Turn.paced's step: two to a 60 fps frame
+PACE_MARGIN = 0.95               # the sweep plus the own move kept under this share of it
+SWEEP_SHARE = 0.5                # turn_time_s: the sweep's share of the bar at most
+PACE_FLOOR = 0.05                # a joint already at the bar still lets this share through
 LEG_JOINTS = ("knee", "ankle", "heel", "toe")
 ARM_JOINTS = ("elbow", "hand")
 
@@ -106,19 +121,36 @@ def place_motions(motions: Sequence, mapped: Mapped, heading: float,
     return out
 
 
-def turn_time_s(previous: float, heading: float) -> float:
-    """The shortest time a motion may last that turns from `previous` to `heading`."""
-    return math.degrees(abs(wrap(heading - previous))) / MAX_TURN_DEG_PER_S / TURN_MAX_SHARE
+def turn_time_s(previous: float, heading: float, reach_px: float = 0.0,
+                leg_px: float = 1.0) -> float:
+    """The shortest time a motion may last that turns from `previous` to `heading`; with
+    reach_px (how far its starting pose reaches from the pivot), long enough too that the
+    sweep takes at most SWEEP_SHARE of the joint-speed bar, so Turn.paced has room to wait
+    for the limbs (module doc)."""
+    turn = abs(wrap(heading - previous))
+    rate = math.radians(MAX_TURN_DEG_PER_S)
+    if reach_px > 0.0:
+        rate = min(rate, SWEEP_SHARE * JOINT_BAR_LEG * leg_px * 60.0 / reach_px)
+    return turn / rate / TURN_MAX_SHARE
+
+
+def reach_of(joints: np.ndarray, sides: np.ndarray, x_from: float) -> float:
+    """How far a pose's joints (unrolled px, J x 2) reach from the pivot's vertical axis."""
+    joints = np.asarray(joints, dtype=float)
+    return float(np.hypot(joints[:, 0] - x_from, np.asarray(sides, float)).max())
 
 
 @dataclass(frozen=True)
 class Turn:
-    """The heading over one motion: from `previous` at t_begin to `heading`, then held."""
+    """The heading over one motion: from `previous` at t_begin to `heading`, then held;
+    evenly over turn_s, or (paced) as the share of the turn done at `times`."""
 
     t_begin: float
     previous: float
     heading: float
     turn_s: float
+    times: tuple[float, ...] = ()
+    shares: tuple[float, ...] = ()
 
     @classmethod
     def over(cls, t_begin: float, t_end: float, previous: float, heading: float) -> Turn:
@@ -127,9 +159,63 @@ class Turn:
                      math.degrees(turn) / MAX_TURN_DEG_PER_S)
         return cls(t_begin, previous, heading, turn_s)
 
+    @classmethod
+    def paced(cls, t_begin: float, t_end: float, previous: float, heading: float,
+              joints: np.ndarray, sides: np.ndarray, x_from: float, leg_px: float) -> Turn:
+        """The turn paced by the body (module doc). joints: the motion's poses (unrolled
+        px, n x J x 2) every PACE_STEP_S from t_begin, to TURN_MAX_SHARE of it at least;
+        sides: each joint's offset off the plane Q (px); x_from: the pivot's unrolled x."""
+        even = cls.over(t_begin, t_end, previous, heading)
+        turn = abs(wrap(heading - previous))
+        joints = np.asarray(joints, dtype=float)
+        if turn < 1e-9 or len(joints) < 2:
+            return even
+        h = PACE_STEP_S
+        budget = PACE_MARGIN * JOINT_BAR_LEG * leg_px * h * 60.0      # px a step
+        reach = np.hypot(joints[:, :, 0] - x_from, np.asarray(sides, float)[None, :])
+        reach = np.maximum(np.maximum(reach[:-1], reach[1:]), 1e-6)   # over each step
+        own = np.linalg.norm(np.diff(joints, axis=0), axis=2)          # its move in Q
+        left = np.maximum(budget - own, PACE_FLOOR * budget)
+        allow = np.min(left / reach, axis=1)                            # rad a step
+        cap = turn / even.turn_s * h                                    # never faster
+        window = max(1, int(math.ceil(TURN_MAX_SHARE * max(t_end - t_begin, 1e-3) / h)))
+        allow = allow[:window]
+        done = np.cumsum(np.minimum(allow, cap))
+        if done[-1] < turn:                       # the limbs never slow: finish in time,
+            lo, hi = 1.0, 1.0                     # the allowance stretched evenly where it
+            while np.minimum(allow * hi, cap).sum() < turn and hi < 1e6:   # is largest,
+                hi *= 2.0                                       # never past the cap
+            for _ in range(40):
+                mid = 0.5 * (lo + hi)
+                lo, hi = (mid, hi) if np.minimum(allow * mid, cap).sum() < turn else (lo, mid)
+            done = np.cumsum(np.minimum(allow * hi, cap))
+            if done[-1] < turn:                   # the window is short of the cap's time:
+                done = np.concatenate((done, done[-1] + cap * np.arange(   # on at the cap
+                    1, int(math.ceil((turn - done[-1]) / cap)) + 1)))
+        k = int(np.searchsorted(done, turn))      # the step it is done in
+        shares = np.concatenate(([0.0], np.minimum(done[:k + 1] / turn, 1.0)))
+        shares[-1] = 1.0
+        times = t_begin + h * np.arange(len(shares))
+        return cls(t_begin, previous, heading, float(times[-1] - t_begin),
+                   tuple(times.tolist()), tuple(shares.tolist()))
+
     def at(self, t: float) -> float:
-        f = min(max((t - self.t_begin) / self.turn_s, 0.0), 1.0) if self.turn_s > 0 else 1.0
+        if self.times:
+            f = float(np.interp(t, self.times, self.shares))
+        else:
+            f = min(max((t - self.t_begin) / self.turn_s, 0.0), 1.0) if self.turn_s > 0 \
+                else 1.0
         return self.previous + wrap(self.heading - self.previous) * f
+
+
+def joint_sides(hip_px: float, shoulder_px: float, names: Sequence[str]) -> np.ndarray:
+    """Each joint's offset off the plane Q (px; left +), as place_joints places it."""
+    out = []
+    for name in names:
+        kind, _, s = name.rpartition("_")
+        width = hip_px if kind in LEG_JOINTS else shoulder_px if kind in ARM_JOINTS else 0.0
+        out.append(width if s == "l" else -width if s == "r" else 0.0)
+    return np.asarray(out, dtype=float)
 
 
 def side_widths(pelvis_px: float, chest_px: float) -> tuple[float, float]:
