@@ -52,12 +52,12 @@ from doodles.services.scene import scene_for  # noqa: E402
 from doodles.world.camera import Camera  # noqa: E402
 from doodles.world.map3d import PX_PER_M  # noqa: E402
 from doodles.world.perform3d import Result3D, foot_site, simulate_3d  # noqa: E402
+from doodles.world.place3d import JOINT_BAR_LEG  # noqa: E402  (the turn's own bar)
 
 FEET_TOGETHER = ("jump", "leap", "jump-stomp", "front-flip", "back-flip")
 SLIDING = ("shuffle", "slide", "moonwalk")
 LANDING_LEG_RATIO = 0.02
 HEADING_BAR_DEG = 30.0
-JOINT_BAR_LEG = 40.0 / 112.0
 
 
 def landed_point(first, last, kind: str, character: Character) -> np.ndarray:
