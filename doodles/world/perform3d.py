@@ -128,6 +128,13 @@ class Where3D:
         if self.pace is None:
             return Turn.over(run.t_begin, run.t_end, self.previous, self.place.heading)
         sides, leg_px = self.pace
+        sampled = getattr(run, "sampled", None)
+        if sampled is not None:      # the governor's trial posed it already: its samples
+            taus, joints = sampled   # (posing ~60 of them again here was a 10-85 ms frame)
+            stretch = getattr(run, "stretch", 1.0)
+            return Turn.paced(run.t_begin, run.t_end, self.previous, self.place.heading,
+                              paced_joints(joints), sides, self.place.x_from, leg_px,
+                              times=run.t_begin + taus * stretch)
         span = TURN_MAX_SHARE * (run.t_end - run.t_begin)
         times = run.t_begin + PACE_STEP_S * np.arange(int(span / PACE_STEP_S) + 2)
         kept = getattr(run, "state", None)     # posing moves the run's state: kept as it was
@@ -144,10 +151,14 @@ class Where3D:
         return self.heading_at(act.run.t_end, act) if act is not None else self.previous
 
 
+_SIDE_POINTS = [JOINT_NAMES.index("pelvis"), JOINT_NAMES.index("neck")]
+
+
 def paced_joints(joints) -> np.ndarray:
-    """A pose's joints (J x 2 px) as PACED_NAMES: the hips' and shoulders' points added."""
+    """A pose's joints (J x 2 px; or n poses, n x J x 2) as PACED_NAMES: the hips' and
+    shoulders' points added."""
     j = np.asarray(joints, dtype=float)
-    return np.vstack((j, j[[JOINT_NAMES.index("pelvis"), JOINT_NAMES.index("neck")]]))
+    return np.concatenate((j, j[..., _SIDE_POINTS, :]), axis=-2)
 
 
 def pace_of(character: Character) -> tuple[np.ndarray, float]:

@@ -161,25 +161,34 @@ class Turn:
 
     @classmethod
     def paced(cls, t_begin: float, t_end: float, previous: float, heading: float,
-              joints: np.ndarray, sides: np.ndarray, x_from: float, leg_px: float) -> Turn:
+              joints: np.ndarray, sides: np.ndarray, x_from: float, leg_px: float,
+              times: np.ndarray | None = None) -> Turn:
         """The turn paced by the body (module doc). joints: the motion's poses (unrolled
-        px, n x J x 2) every PACE_STEP_S from t_begin, to TURN_MAX_SHARE of it at least;
-        sides: each joint's offset off the plane Q (px); x_from: the pivot's unrolled x."""
+        px, n x J x 2) at `times` (increasing, from t_begin; default every PACE_STEP_S),
+        to TURN_MAX_SHARE of it at least; sides: each joint's offset off the plane Q (px);
+        x_from: the pivot's unrolled x. Each step between two samples has the bar's share
+        of its own length: the governor's trial samples (run.sampled) do, a sliver at
+        either end included."""
         even = cls.over(t_begin, t_end, previous, heading)
         turn = abs(wrap(heading - previous))
         joints = np.asarray(joints, dtype=float)
         if turn < 1e-9 or len(joints) < 2:
             return even
         h = PACE_STEP_S
-        budget = PACE_MARGIN * JOINT_BAR_LEG * leg_px * h * 60.0      # px a step
+        at = t_begin + h * np.arange(len(joints)) if times is None \
+            else np.asarray(times, dtype=float)
+        dt = np.maximum(np.diff(at), 1e-9)
+        budget = PACE_MARGIN * JOINT_BAR_LEG * leg_px * dt * 60.0     # px each step
         reach = np.hypot(joints[:, :, 0] - x_from, np.asarray(sides, float)[None, :])
         reach = np.maximum(np.maximum(reach[:-1], reach[1:]), 1e-6)   # over each step
         own = np.linalg.norm(np.diff(joints, axis=0), axis=2)          # its move in Q
-        left = np.maximum(budget - own, PACE_FLOOR * budget)
-        allow = np.min(left / reach, axis=1)                            # rad a step
-        cap = turn / even.turn_s * h                                    # never faster
-        window = max(1, int(math.ceil(TURN_MAX_SHARE * max(t_end - t_begin, 1e-3) / h)))
-        allow = allow[:window]
+        left = np.maximum(budget[:, None] - own, PACE_FLOOR * budget[:, None])
+        allow = np.min(left / reach, axis=1)                            # rad each step
+        rate = turn / even.turn_s                                       # never faster
+        cap = rate * dt
+        share_s = TURN_MAX_SHARE * max(t_end - t_begin, 1e-3)
+        window = max(1, int(np.searchsorted(at[1:] - t_begin, share_s - 1e-9) + 1))
+        allow, cap = allow[:window], cap[:window]
         done = np.cumsum(np.minimum(allow, cap))
         if done[-1] < turn:                       # the limbs never slow: finish in time,
             lo, hi = 1.0, 1.0                     # the allowance stretched evenly where it
@@ -189,15 +198,17 @@ class Turn:
                 mid = 0.5 * (lo + hi)
                 lo, hi = (mid, hi) if np.minimum(allow * mid, cap).sum() < turn else (lo, mid)
             done = np.cumsum(np.minimum(allow * hi, cap))
-            if done[-1] < turn:                   # the window is short of the cap's time:
-                done = np.concatenate((done, done[-1] + cap * np.arange(   # on at the cap
-                    1, int(math.ceil((turn - done[-1]) / cap)) + 1)))
+        steps = at[1:window + 1]
+        if done[-1] < turn:                       # the window is short of the cap's time:
+            more = np.arange(1, int(math.ceil((turn - done[-1]) / (rate * h))) + 1)
+            done = np.concatenate((done, done[-1] + rate * h * more))   # on at the cap
+            steps = np.concatenate((steps, steps[-1] + h * more))
         k = int(np.searchsorted(done, turn))      # the step it is done in
         shares = np.concatenate(([0.0], np.minimum(done[:k + 1] / turn, 1.0)))
         shares[-1] = 1.0
-        times = t_begin + h * np.arange(len(shares))
-        return cls(t_begin, previous, heading, float(times[-1] - t_begin),
-                   tuple(times.tolist()), tuple(shares.tolist()))
+        times_out = np.concatenate(([at[0]], steps[:k + 1]))
+        return cls(t_begin, previous, heading, float(times_out[-1] - t_begin),
+                   tuple(times_out.tolist()), tuple(shares.tolist()))
 
     def at(self, t: float) -> float:
         if self.times:

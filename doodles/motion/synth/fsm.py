@@ -177,6 +177,10 @@ class ControllerRun:
         self.last_feet = body.feet
         self.end_body: Body | None = None
         self.posed: dict[float, tuple[Pose, Draft, int]] = {}   # poses kept by a trial
+        # the last trial's samples (its taus, and the joints there: n x J x 2): the motion's
+        # path on its own clock for a reader that must not pose it again in one frame
+        # (the 3D turn paced by the body, doodles/world/perform3d.py)
+        self.sampled: tuple[np.ndarray, np.ndarray] | None = None
         self._ends: list[float] | None = None
         self._start_pose = body.pose
         self._planning: Iterator[None] | None = None

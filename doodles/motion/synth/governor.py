@@ -113,7 +113,8 @@ def trial(run: ControllerRun, phase_s: float = 0.0, keep: bool = False,
           hz: float = TRIAL_HZ) -> Generator[None, None, Moves]:
     """The planned motion sampled at hz on its own clock (two samples a frame of 2/hz s):
     its Moves (a generator: yields after each pose, returns the Moves).
-    keep: remember the poses in run.posed, for the playback to find."""
+    keep: remember the poses in run.posed, for the playback to find. The samples are kept
+    in run.sampled either way (the last trial's)."""
     if not run.planned:
         yield from run.planning_steps()
     floor_s = 1.0 / hz                 # a sliver at either end counts as a full sample
@@ -126,6 +127,7 @@ def trial(run: ControllerRun, phase_s: float = 0.0, keep: bool = False,
         joints[k] = pose.joints
         yield
     run.state = 0
+    run.sampled = (np.asarray(taus, dtype=float), joints)
     # The moves measured once over all the samples, not pose by pose (tcost22: the trial is
     # most of the synthesis): a frame's move spans one sample or two, the speed is one
     # sample's move over its time (a sliver at either end as a full sample); the same
