@@ -1,6 +1,6 @@
 """Frame times of the app loop for a busy scene at 1280x720 (issue 4: p99 under 8 ms).
 
-    python bench/frame.py [--repeat 2] [--cli] [--3d] [--runs N]
+    python bench/frame.py [--repeat 2] [--cli] [--3d] [--runs N] [--cpu]
     python bench/frame.py --idle 30 [--display]
 
 The busy scene: every bundled session's strokes drawn one after another into one stage
@@ -20,6 +20,11 @@ run, a virtual machine's stolen time, say, is taken out; a hitch of our own stay
 Each line also has "drawing": the same figures over only the frames in which a stroke
 is being drawn live (the pen down: its doodles read and coloured, the character starting
 each move as it is certain; issue 17).
+
+--cpu times each frame in the process's CPU time, not the wall clock: on a machine shared
+with other work (the VM's other engineers, a test run) the wall clock counts the time the
+process waited for a core; CPU time counts what the frame itself cost, so old and new code
+can be compared in the same minutes (the app's own loop still paces by the wall clock).
 
 --idle S (issue 17): the app on the real clock with a drawn page and nothing moving, for
 S seconds: the process's CPU time over that time, as % of one core ("idle_cpu_pct"), and
@@ -82,8 +87,9 @@ def figures(ms: np.ndarray) -> dict:
             "frames_over_16ms": int((ms > 16.0).sum())}
 
 
-def run_in_process(session: Session, times: list | None = None) -> dict:
-    """Play the session headless; its figures (and each frame's ms appended to times)."""
+def run_in_process(session: Session, times: list | None = None, cpu: bool = False) -> dict:
+    """Play the session headless; its figures (and each frame's ms appended to times);
+    cpu: each frame timed in CPU time (module doc)."""
     from doodles.app.app import App, AppOptions
     from doodles.config import default_config
 
@@ -96,6 +102,16 @@ def run_in_process(session: Session, times: list | None = None) -> dict:
         app.draw_screen.options.parabolae = True
         app.play(session)
         drawing: list[bool] = []
+        cpu_ms: list[float] = []
+        if cpu:
+            loop_frame = app.frame
+
+            def cpu_frame() -> None:
+                began = time.process_time()
+                loop_frame()
+                cpu_ms.append(1000.0 * (time.process_time() - began))
+
+            app.frame = cpu_frame  # type: ignore[method-assign]
 
         def done() -> bool:
             drawing.append(app.draw_screen.work.drawing_now)
@@ -103,7 +119,7 @@ def run_in_process(session: Session, times: list | None = None) -> dict:
 
         stats = app.run(until=done)
         work = app.draw_screen.work
-        ms = stats.ms().copy()
+        ms = np.asarray(cpu_ms) if cpu else stats.ms().copy()
         pen_down = np.asarray(drawing, dtype=bool)
         result = {
             "mode": session.mode,
@@ -115,6 +131,7 @@ def run_in_process(session: Session, times: list | None = None) -> dict:
                             else len(s.gestures) for s in work.drawing.strokes),
             "motions": len(work.drawing.motions()),
             "size": list(app.size),
+            "clock": "cpu" if cpu else "wall",
         }
         app.close()
     if times is not None:
@@ -175,6 +192,8 @@ def main() -> None:
                         help="the same strokes as a mode: 3d session")
     parser.add_argument("--runs", type=int, default=1,
                         help="play it this many times; then each frame's least time too")
+    parser.add_argument("--cpu", action="store_true",
+                        help="time each frame in CPU time (a shared machine), not wall")
     parser.add_argument("--idle", type=float, default=0.0,
                         help="seconds of a quiet app on the real clock: its CPU use")
     parser.add_argument("--display", action="store_true",
@@ -188,7 +207,7 @@ def main() -> None:
     points = sum(len(s) for s in session.strokes)
     times: list[np.ndarray] = []
     for _ in range(max(1, args.runs)):
-        result = run_cli(session) if args.cli else run_in_process(session, times)
+        result = run_cli(session) if args.cli else run_in_process(session, times, args.cpu)
         print(json.dumps({**result, "points": points}), flush=True)
     if len(times) > 1 and len({len(t) for t in times}) == 1:
         least = np.min(np.stack(times), axis=0)
