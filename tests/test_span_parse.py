@@ -471,11 +471,14 @@ def test_class_score_rows_are_class_scores_many():
             assert MODEL.class_score_rows(v) == want
 
 
-def _stream_reading(points, monkeypatch, chunk: int):
+def _stream_reading(points, monkeypatch, chunk: int, most: int | None = None):
     """What the candidate stream hands the parse, with the track's samples taken `chunk`
-    at a time: the candidates (place, kind, features), where it looks, the corners."""
+    at a time (and at most `most` worked in a point): the candidates (place, kind,
+    features), where it looks, the corners."""
     from doodles.sketch import span_parse
     monkeypatch.setattr(span_parse, "STREAM_CHUNK", chunk)
+    if most is not None:
+        monkeypatch.setattr(span_parse, "STREAM_MOST", most)
     stream = span_parse.CandidateStream(P)
     cands = []
     for x, y, t in points:
@@ -566,3 +569,68 @@ def test_a_batched_stream_hands_gestures_over_when_the_pen_slows_not_when_it_mov
         assert len(at_one) >= 3
         assert all(b - a <= 3 for a, b in zip(at_one, at_batched, strict=True)), \
             (at_one, at_batched)
+
+
+def _glitched(points, seed: int = 21):
+    """The points with what a lost touch or a stray one sends: every 40th point 400-700 px
+    off (the track covers the jump with up to 200 samples, and as many back), every 97th
+    at the time of the one before, every 151st 0.2 s back in time (bench/analysis.py's
+    glitches)."""
+    rng = np.random.default_rng(seed)
+    out: list[list[float]] = []
+    for k, (x, y, t) in enumerate(points):
+        if k % 40 == 39:
+            x, y = x + rng.uniform(400, 700) * rng.choice([-1, 1]), y - rng.uniform(0, 300)
+        if k % 97 == 96 and out:
+            t = out[-1][2]
+        if k % 151 == 150:
+            t -= 0.2
+        out.append([x, y, t])
+    return out
+
+
+def _chain_points():
+    return stroke(arc_path(200, 90, 40), loop_path(290, 2, 40, 60, down=False),
+                  polyline_path([(400, GROUND), (470, GROUND - 120), (540, GROUND)]),
+                  arc_path(540, 260, 150), loop_path(800, 3, 30, 50, down=True))
+
+
+@pytest.mark.parametrize("shape", ["glitches", "scribble", "hesitant"])
+def test_the_stream_bounded_per_point_proposes_what_it_proposes_unbounded(shape, monkeypatch):
+    """pcost26 (issue 14, Deliver 6: bounded work per point): a point far from the last
+    brings up to 200 samples, and the finder works at most STREAM_MOST of them in that
+    point, the rest in the next ones. However small the bound, it proposes the very
+    candidates, features and places to look it does with none (it only proposes them
+    later): the samples past the bound are read ahead where a test near the newest
+    reads them, and a first rough turn is judged against the point that brought it."""
+    if shape == "glitches":
+        pts = _glitched(_chain_points())
+    elif shape == "scribble":
+        pts = whole_pixel_scribble(900)
+    else:
+        pts = _hesitant_line()
+    free = _stream_reading(pts, monkeypatch, 8, 10**9)
+    assert len(free[0]) > (20 if shape != "hesitant" else 1)
+    for most in (1, 5, 17, 64):
+        assert _stream_reading(pts, monkeypatch, 8, most) == free, most
+
+
+def test_no_point_works_more_than_its_bound_of_samples():
+    """pcost26: every 40th point of a glitched chain lies 400-700 px off, and the track
+    covers the jump with about 150-200 samples; the candidate finder works at most
+    STREAM_MOST of them in one point (on 0f846e8 it worked every one at once: 2.6 ms of
+    a 7 ms point on the bench's glitches), and the rest in the next points."""
+    from doodles.sketch import span_parse
+    an = ParseAnalyzer(P, MODEL, P.parse_commit_margin)
+    finder, track = an.stream.finder, an.stream.track
+    most = brought = 0
+    for x, y, t in _glitched(_chain_points()):
+        pushed, size = finder.pushed, len(track.xs)
+        an.add(x, y, t)
+        most = max(most, finder.pushed - pushed)
+        brought = max(brought, len(track.xs) - size)
+    assert brought > 150                        # the far points did bring that many
+    assert most <= 64                           # (0f846e8: 200)
+    assert most <= span_parse.STREAM_MOST < brought
+    an.finish()
+    assert finder.pushed == len(track.xs)       # pen-up works what is left

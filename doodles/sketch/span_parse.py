@@ -57,6 +57,7 @@ CORNER_DEG = 60.0      # a bend this sharp at 30 px is a corner (a hat's, a spik
 SLOW_RATIO = 2.5       # a sample this much slower than its neighbourhood is a candidate
 LOG_SLOW_RATIO = math.log(SLOW_RATIO)
 NONE = CLASSES.index("none")
+assert NONE == 0, "SpanParser._relax reads the gesture classes as scores[1:]"
 LOOP_INDEX = {CLASSES.index(c): k for k, c in enumerate(LOOP_CLASSES)}
 LOW, HIGH, BEND, REST, SLOW, END = 1, 2, 4, 8, 16, 32
 PRIORITY = (LOW, REST, BEND, SLOW)
@@ -67,6 +68,12 @@ STREAM_CHUNK = 8       # samples the stream batches (CandidateStream): a look is
 STREAM_WAIT_S = 0.05   # ...or fewer, once the oldest has waited this long (pen time): a
                        # pen that rests or crawls makes no samples, and what came before
                        # must not wait for it to move on (a shuffle's steps)
+STREAM_MOST = 64       # samples the finder works in one point at most: a point far from
+                       # the last (a stray touch, a lost one) brings up to
+                       # track.MAX_SAMPLES_PER_POINT (200); the rest wait for the next
+                       # points (pcost26: the worst single point, issue 14 Deliver 6). No
+                       # point of the corpora brings more than 51
+READ_AHEAD = 2         # samples past the finder's last a test reads (a slow-down's window)
 
 
 @dataclass(frozen=True)
@@ -109,9 +116,11 @@ class CandidateFinder:
         self.emitted = 0
         self._sizes: list[int] = []           # the track's length after each point, from
                                               # the first still to be tested (_test)
+        self._given: list[int] = []           # ...and from the last at or before `pushed`
+                                              # (_handed_over_before)
 
-    def update(self, pre: Prefix, finished: bool,
-               sizes: Sequence[int] = ()) -> list[Candidate]:
+    def update(self, pre: Prefix, finished: bool, sizes: Sequence[int] = (),
+               upto: int | None = None) -> list[Candidate]:
         """The final candidates the samples since the last call make, a batch at a time
         (issue 14, Deliver 6: the stream is worked in array operations, CandidateStream
         calls this every STREAM_CHUNK samples). sizes: the track's length after each point
@@ -119,9 +128,15 @@ class CandidateFinder:
         which near the newest sample is measured over the samples there were when the
         test was made, so each sample is tested as it was when the point that completed
         its LAG came (the same candidates, with the same features, however the samples
-        are batched: tests/test_span_parse.py)."""
-        n = pre.n
+        are batched: tests/test_span_parse.py).
+        upto: work only the first upto samples (the stream's bound on a point's work,
+        STREAM_MOST; the READ_AHEAD samples after them are only read, as sample by sample
+        a test near the newest reads the samples of the point that completed it): the
+        rest wait for the next call, and what is found is what the whole batch finds."""
+        n = pre.n if upto is None else upto
         ymin, ymax, ys = self.ymin, self.ymax, pre.y
+        given = self._given
+        given += sizes
         if self.pushed < n:             # (local names: every sample costs this)
             push, rough = self.rough.push, self.rough
             unknown = rough.direction == 0
@@ -137,12 +152,15 @@ class CandidateFinder:
                 b = push(i, ys)
                 if b is not None:
                     kind = HIGH if rough.direction < 0 else LOW
-                    if not unknown or b >= self._handed_over_before(i, sizes):
+                    if not unknown or b >= self._handed_over_before(i, given):
                         self.turns[b] = kind
                     (self.highs if kind == HIGH else self.lows).append(b)
                 if unknown and rough.direction != 0:
                     unknown = False
             self.pushed = n
+        at = bisect_right(given, n)
+        if at > 1:
+            del given[:at - 1]           # (kept: the last point's at or before pushed on)
         self._sizes += sizes
         # bends: sample k needs k + BEND_SCALES[1]; its local-maximum test 5 more
         ready = n if finished else max(0, n - BEND_SCALES[1])
@@ -209,13 +227,15 @@ class CandidateFinder:
             self.held = None
         return merged
 
-    def _handed_over_before(self, i: int, sizes: Sequence[int]) -> int:
+    def _handed_over_before(self, i: int, sizes: list[int]) -> int:
         """The first turn the rough segmenter finds (at sample i, when the pen first went
         hysteresis px up or down) may lie anywhere back to the start, behind candidates
         already handed over: it is a candidate only if it lies at or past what had been
         handed over when the point that brought sample i came (before that point, the
         horizon was that point's predecessor's size less LAG: nothing held candidates
-        back), as sample by sample; else it is only a feature of the spans (lows)."""
+        back), as sample by sample; else it is only a feature of the spans (lows).
+        sizes: the track's length after each point, from the last point at or before the
+        first sample not yet pushed on (the stream may leave samples for the next call)."""
         at = bisect_right(sizes, i)
         before = sizes[at - 1] if at > 0 else self.pushed
         return max(self.emitted, before - LAG)
@@ -547,10 +567,11 @@ class SpanParser:
             if i == 0 and self.floor == 0 and j <= MAX_SPAN:
                 self.best_n[j] = scores[NONE]               # a lead-in from the start
             enter = self.bound[i] if i > 0 else 0.0
-            top, top_cls = -math.inf, 0
-            for cls in range(len(CLASSES)):
-                if cls != NONE and scores[cls] > top:
-                    top, top_cls = scores[cls], cls
+            # the best gesture class (NONE is class 0): the first of the highest, as a
+            # loop keeping a strictly higher one finds (where all are -inf no reading
+            # comes of it, so which one is moot); pcost26: one C loop for a Python one
+            top = max(scores[1:])
+            top_cls = scores.index(top, 1)
             for base, n_src in ((self.best_g[i], False), (self.best_n[i], True)):
                 s = base + enter + top
                 close[(i, n_src)] = base + enter
@@ -568,8 +589,9 @@ class SpanParser:
                     back, from_n = Reading(i, j, NONE, 0), self.best_g[i] < self.best_n[i]
                     break
         self.best_g[j], self.back_g[j], self.from_n[j] = best, back, from_n
-        if keep_close:
-            self.close = {k: v for k, v in close.items() if self.alive(k[0], j)}
+        if keep_close:                 # (alive asked once per start, not per state)
+            alive = {i: self.alive(i, j) for i in starts}
+            self.close = {k: v for k, v in close.items() if alive[k[0]]}
 
     def _measure_to(self, starts: list[int], j: int, at_end: bool) -> None:
         """Score the spans from `starts` to candidate j that are not known yet (at the
@@ -908,9 +930,11 @@ class CandidateStream:
         waiting = len(track.xs) - self.pre.n
         # the samples wait for more unless the chunk is full, or the pen has slowed to
         # under a sample a point (it may be about to rest: a resting pen may send no
-        # points at all), or the oldest has waited STREAM_WAIT_S
-        if not waiting or self.started and made and waiting < STREAM_CHUNK and \
-                track.clock.now - track.ts[self.pre.n] < STREAM_WAIT_S:
+        # points at all), or the oldest has waited STREAM_WAIT_S; samples a bounded
+        # batch left (STREAM_MOST) never wait
+        if self.finder.pushed >= self.pre.n and (
+                not waiting or self.started and made and waiting < STREAM_CHUNK and
+                track.clock.now - track.ts[self.pre.n] < STREAM_WAIT_S):
             return []
         return self._advance()
 
@@ -922,14 +946,20 @@ class CandidateStream:
         return self._advance() if self.track.xs else []
 
     def _advance(self) -> list[Candidate]:
-        self.pre.extend(self.track.xs, self.track.ys, self.track.ts)
+        track = self.track
+        upto = None                    # (all of them)
+        if not self.finished and \
+                len(track.xs) - self.finder.pushed > STREAM_MOST + READ_AHEAD:
+            upto = self.finder.pushed + STREAM_MOST
+        self.pre.extend(track.xs, track.ys, track.ts,
+                        None if upto is None else upto + READ_AHEAD)
         sizes, self._sizes = self._sizes, []
         out = []
         if not self.started:
             self.started = True
             out.append(Candidate(0, END, NO_FEATURES))
         # a boundary within MERGE of the stroke's own ends is the end itself
-        new = [c for c in self.finder.update(self.pre, self.finished, sizes)
+        new = [c for c in self.finder.update(self.pre, self.finished, sizes, upto)
                if c.index > MERGE]
         last = self.pre.n - 1
         if self.finished and last > 0:

@@ -63,33 +63,29 @@ class Prefix:
         self.cum_enter_right: list[float] = []
         self.ax = np.zeros(0)
         self.ay = np.zeros(0)
+        self._next: tuple[np.ndarray, np.ndarray] | None = None   # _store's bigger arrays
+        self._copied = 0                      # ...and how many samples they hold so far
         # spans.py's memory of the spans measured from each start (they only read samples
         # already appended, which never change): its last scan, its first side's stray
         self.scans: dict[int, tuple] = {}
         self.strays: dict[int, tuple[int, float]] = {}
 
-    def extend(self, xs: list[float], ys: list[float], ts: list[float]) -> None:
-        """Append the track's samples that are new since the last call.
+    def extend(self, xs: list[float], ys: list[float], ts: list[float],
+               end: int | None = None) -> None:
+        """Append the track's samples that are new since the last call (up to sample end,
+        if given: the stream bounds a point's work, span_parse.STREAM_MOST).
 
         Each sample is what _append makes of it (the same arithmetic in the same order),
         written out here over local names: every sample of every stroke costs this (4.7 ->
         3.9 us a sample on the loaded 2-core VM, a 27,000-sample chain; issue 14,
         Deliver 6)."""
         first = self.n
-        if first >= len(xs):
+        stop = len(xs) if end is None else end
+        if first >= stop:
             return
         if first == 0:
             self._append(float(xs[0]), float(ys[0]), float(ts[0]))
             first = 1
-        if len(xs) > len(self.ax):
-            cap = len(self.ax)
-            while cap < len(xs):
-                cap = max(256, 2 * cap)
-            for name in ("ax", "ay"):
-                grown = np.zeros(cap)
-                grown[:first] = getattr(self, name)[:first]
-                setattr(self, name, grown)
-        ax, ay = self.ax, self.ay
         X, Y, T = self.x, self.y, self.t
         cum_len, cum_dx_pos, cum_dx_neg = self.cum_len, self.cum_dx_pos, self.cum_dx_neg
         cum_cross, cum_rest, cum_flat = self.cum_cross, self.cum_rest, self.cum_flat
@@ -101,10 +97,8 @@ class Prefix:
         two_pi, pi = 2 * math.pi, math.pi
         flat_lo, flat_hi = FLAT_HEADING_DEG, 180 - FLAT_HEADING_DEG
         last_heading, last = self._heading, self._way
-        for i in range(first, len(xs)):
+        for i in range(first, stop):
             x, y, t = float(xs[i]), float(ys[i]), float(ts[i])
-            ax[i] = x
-            ay[i] = y
             h = i - 1
             px, py, pt = X[h], Y[h], T[h]
             X.append(x)
@@ -136,21 +130,51 @@ class Prefix:
             last = way
             last_heading = heading
         self._way, self._heading = last, last_heading
-        self.n = len(xs)
+        self.n = stop
+        self._store(first, stop)
+
+    def _store(self, first: int, stop: int) -> None:
+        """Samples first..stop-1 (appended to x and y) into the arrays ax and ay, one
+        copy per batch. The arrays grow by doubling, but not all at once: from half full
+        on, bigger ones fill beside them, each batch copying eight times its own size of
+        the old samples over (and 1,024 more), and take over once they hold them all
+        (pcost26: a doubling copied the whole stroke in one point, 12-23 ms on a
+        1,000,000-sample stroke, the bench's worst point at 100,000 glitched points;
+        issue 14, Deliver 6)."""
+        cap = len(self.ax)
+        if stop > cap:                # a batch bigger than the room left: grown at once
+            size = max(256, cap)
+            while size < stop:
+                size *= 2
+            grown = np.zeros(size), np.zeros(size)
+            grown[0][:first], grown[1][:first] = self.ax[:first], self.ay[:first]
+            self.ax, self.ay = grown
+            self._next, self._copied = None, 0
+            cap = size
+        ax, ay = self.ax, self.ay
+        ax[first:stop] = self.x[first:stop]
+        ay[first:stop] = self.y[first:stop]
+        if self._next is None and stop * 2 > cap:
+            self._next, self._copied = (np.zeros(2 * cap), np.zeros(2 * cap)), 0
+        if self._next is not None:
+            nx, ny = self._next
+            nx[first:stop], ny[first:stop] = ax[first:stop], ay[first:stop]
+            done = self._copied
+            upto = min(first, done + 8 * (stop - first) + 1024)
+            if upto > done:
+                nx[done:upto], ny[done:upto] = ax[done:upto], ay[done:upto]
+            self._copied = upto
+            if upto >= first:         # every sample is in the bigger arrays: theirs now
+                self.ax, self.ay = nx, ny
+                self._next, self._copied = None, 0
 
     def _append(self, x: float, y: float, t: float) -> None:
         i = self.n
-        if i >= len(self.ax):
-            cap = max(256, 2 * len(self.ax))
-            for name in ("ax", "ay"):
-                grown = np.zeros(cap)
-                grown[:i] = getattr(self, name)[:i]
-                setattr(self, name, grown)
-        self.ax[i], self.ay[i] = x, y
         X, Y = self.x, self.y
         X.append(x)
         Y.append(y)
         self.t.append(t)
+        self._store(i, i + 1)
         if i == 0:
             for cum in (self.cum_len, self.cum_turn, self.cum_abs_turn, self.cum_dx_pos,
                         self.cum_dx_neg, self.cum_flat, self.cum_cross, self.cum_rest,
@@ -296,21 +320,28 @@ def _scan(p: Prefix, a: int, b: int) -> tuple[int, float, float, float, float]:
         b0, apex, ymax, ymin, x_lo, x_hi, lid_count = known
         if b0 == b:
             return apex, ymin, x_lo, x_hi, _lid_share(ymax, ymin, lid_count, b - a + 1)
-        ys, xs = p.y, p.x
+        # the samples since, each extreme found by the builtins over their slice (pcost26:
+        # one C loop each for a Python loop per sample; a span row ~4 % cheaper on the
+        # bench's glitches). The same numbers as `if y > ymax: ymax, apex = y, k` sample
+        # by sample: the top moves only to a strictly higher sample, the first of the
+        # slice's highest (list.index), and min/max keep the running extreme on a tie as
+        # `<` does
+        ys = p.y[b0 + 1:b + 1]
+        xs = p.x[b0 + 1:b + 1]
         top, bottom = ymax, ymin
-        for k in range(b0 + 1, b + 1):
-            y, x = ys[k], xs[k]
-            if y > ymax:
-                ymax, apex = y, k
-            if y < ymin:
-                ymin = y
-            if x < x_lo:
-                x_lo = x
-            if x > x_hi:
-                x_hi = x
+        high, low = max(ys), min(ys)
+        if high > ymax:
+            ymax, apex = high, b0 + 1 + ys.index(high)
+        if low < ymin:
+            ymin = low
+        low, high = min(xs), max(xs)
+        if low < x_lo:
+            x_lo = low
+        if high > x_hi:
+            x_hi = high
         if ymax == top and ymin == bottom:
             lid = ymax - (ymax - ymin) / 6.0
-            lid_count += sum(1 for y in ys[b0 + 1:b + 1] if y >= lid)
+            lid_count += sum(1 for y in ys if y >= lid)
         else:
             lid_count = _lid_count(p, a, b, ymax, ymin)
     else:
@@ -360,11 +391,10 @@ def _stray(p: Prefix, lo: int, hi: int) -> float:
     if hi - lo < 2 or chord < 1.0:
         return 0.0
     if hi - lo < SHORT:
-        most = 0.0
-        for x, y in zip(xs[lo:hi + 1], ys[lo:hi + 1]):
-            d = abs((x - xi) * dy - (y - yi) * dx)
-            if d > most:
-                most = d
+        # (the largest of the distances, a first 0.0 included: what `if d > most` over
+        # them keeps, as one comprehension)
+        most = max([0.0] + [abs((x - xi) * dy - (y - yi) * dx)
+                            for x, y in zip(xs[lo:hi + 1], ys[lo:hi + 1])])
     else:
         most = float(np.abs((p.ax[lo:hi + 1] - xi) * dy - (p.ay[lo:hi + 1] - yi) * dx).max())
     return most / (chord * chord)
