@@ -56,6 +56,7 @@ END_SLACK = 5          # samples (15 px)
 CORNER_DEG = 60.0      # a bend this sharp at 30 px is a corner (a hat's, a spike's tip)
 SLOW_RATIO = 2.5       # a sample this much slower than its neighbourhood is a candidate
 LOG_SLOW_RATIO = math.log(SLOW_RATIO)
+NEAR_SLOW = 2.4        # (_test: a sample at most this much slower is surely not SLOW)
 NONE = CLASSES.index("none")
 assert NONE == 0, "SpanParser._relax reads the gesture classes as scores[1:]"
 LOOP_INDEX = {CLASSES.index(c): k for k, c in enumerate(LOOP_CLASSES)}
@@ -284,8 +285,9 @@ class CandidateFinder:
                 high = k + 15 if k + 15 < nk - 1 else nk - 1
                 local = (t[high] - t[low]) / (high - low if high - low > 1 else 1)
                 local = 1e-4 if 1e-4 > local else local
-                slow = log(here / local)
-                if slow >= LOG_SLOW_RATIO and all(
+                # (a ratio under NEAR_SLOW is surely under SLOW_RATIO: no log of it)
+                if here > NEAR_SLOW * local and \
+                        (slow := log(here / local)) >= LOG_SLOW_RATIO and all(
                         slow >= slowness(pre, j, nk)
                         for j in range(max(1, k - 3), min(nk - 1, k + 4))):
                     flags |= SLOW
