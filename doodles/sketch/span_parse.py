@@ -911,6 +911,9 @@ class CandidateStream:
     update); they come up to STREAM_CHUNK - 1 samples (21 px of pen) or STREAM_WAIT_S of
     pen time later, whichever is first, and at once at a point that makes no sample (a
     pen slowing down to rest, a rest's still points).
+    A point that brings more than STREAM_MOST samples (one far from the last: a stray or
+    lost touch) has the finder work STREAM_MOST of them, and the next points the rest
+    (the same candidates, later; no point of the corpora brings that many).
     So the candidates and looks depend on the points alone, as before."""
 
     def __init__(self, params: SketchParams) -> None:

@@ -15,6 +15,7 @@ All indices here are indices into the resampled track.
 from __future__ import annotations
 
 import math
+import mmap
 from bisect import bisect_left, bisect_right
 from collections.abc import Sequence
 from typing import Protocol
@@ -146,7 +147,7 @@ class Prefix:
             size = max(256, cap)
             while size < stop:
                 size *= 2
-            grown = np.zeros(size), np.zeros(size)
+            grown = _floats(size), _floats(size)
             grown[0][:first], grown[1][:first] = self.ax[:first], self.ay[:first]
             self.ax, self.ay = grown
             self._next, self._copied = None, 0
@@ -155,7 +156,7 @@ class Prefix:
         ax[first:stop] = self.x[first:stop]
         ay[first:stop] = self.y[first:stop]
         if self._next is None and stop * 2 > cap:
-            self._next, self._copied = (np.zeros(2 * cap), np.zeros(2 * cap)), 0
+            self._next, self._copied = (_floats(2 * cap), _floats(2 * cap)), 0
         if self._next is not None:
             nx, ny = self._next
             nx[first:stop], ny[first:stop] = ax[first:stop], ay[first:stop]
@@ -225,6 +226,16 @@ class Prefix:
         lo = min(a + CHORD, b)
         return (float(self.cum_turn[b] - self.cum_turn[lo]),
                 float(self.cum_abs_turn[b] - self.cum_abs_turn[lo]))
+
+
+def _floats(size: int) -> np.ndarray:
+    """An array of `size` floats (not zeroed: Prefix writes each before it is read) in an
+    anonymous map, whose 4 KB pages the kernel hands out as they are first written. numpy
+    asks for 2 MB pages for an array over 4 MB, and the first write into each such page
+    clears all of it at once: 3.7 ms in one point on the loaded VM each time the samples
+    reached a new 2 MB of ax and of ay (pcost26: bench/analysis.py's glitches at 100,000
+    points; issue 14, Deliver 6: the worst single point)."""
+    return np.frombuffer(mmap.mmap(-1, max(1, size) * 8), dtype=np.float64)
 
 
 FEATURE_NAMES = (
