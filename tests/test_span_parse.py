@@ -618,7 +618,7 @@ def test_the_stream_bounded_per_point_proposes_what_it_proposes_unbounded(shape,
 def test_no_point_works_more_than_its_bound_of_samples():
     """pcost26: every 40th point of a glitched chain lies 400-700 px off, and the track
     covers the jump with about 150-200 samples; the candidate finder works at most
-    STREAM_MOST of them in one point (on 0f846e8 it worked every one at once: 2.6 ms of
+    STREAM_MOST of them in one point (on 0f846e8 it worked every one at once: 1.9 ms of
     a 7 ms point on the bench's glitches), and the rest in the next points."""
     from doodles.sketch import span_parse
     an = ParseAnalyzer(P, MODEL, P.parse_commit_margin)
