@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from doodles.character.skeleton import END, JOINT_NAMES, START
 from doodles.io.character import default_character
@@ -40,6 +41,15 @@ def chain(*specs: tuple) -> list[Motion]:
         out.append(m)
         t = m.end_time
     return out
+
+
+def sweep(cases, keep) -> list:
+    """A parameter sweep's cases, each one keep(*case) refuses marked slow: the default run
+    keeps a case of each property and .ci/run's slow run (`-m "slow or app"`) every one
+    (issue 11: the default run under 90 s). Each case a tuple of the test's arguments, in
+    the order of its parametrize names (ids as pytest makes them from the values)."""
+    return [pytest.param(*case, marks=() if keep(*case) else pytest.mark.slow)
+            for case in cases]
 
 
 def run(motions, fps: float = 60.0, **kw):
@@ -221,5 +231,6 @@ def hop_over_hat(shape: tuple[int, int], speed: float, way: str):
         points = mirror(points)
     motions = analyze([points], SCENE).motions
     assert [m.kind for m in motions] == ["hop"]
-    frames, timings = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
+    # the run's shared performance (performed): three files hop the same hats
+    frames, timings = performed(motions, CHARACTER, SCENE, 60.0, recover=True)
     return points, motions[0], frames, timings

@@ -20,10 +20,17 @@ import numpy as np
 import pytest
 
 from bench.synthesis_check import check_frames
-from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
 from tests.shapes import GROUND, hat_path, loop_path, mirror, stroke
-from tests.synth_helpers import CHARACTER, SCENE, bone_errors, joints_array, max_sink, motion
+from tests.synth_helpers import (
+    CHARACTER,
+    SCENE,
+    bone_errors,
+    joints_array,
+    max_sink,
+    motion,
+    performed,
+)
 
 DOWN_PX = 1.0            # a foot this close to the ground is on it, a hand this close
 HAND_DOWN_PX = 0.6       # (contact.ARM_CLEAR_PX 0.5 keeps every hand that far up)
@@ -99,7 +106,7 @@ def test_a_cartwheel_puts_its_hands_down_then_its_feet(x, hat):
     doodle's end (before: no hand lower than 62 px, no contact on the hands at all)."""
     x0, x1 = x
     m = motion("cartwheel", x0, x1, hat, 1.6, 1)
-    frames, _ = perform([m], CHARACTER, SCENE, 60.0, recover=True)
+    frames, _ = performed([m], CHARACTER, SCENE, 60.0, recover=True)
     wheel = _wheel(frames)
     hands = min(min(_height(f, "hand_l"), _height(f, "hand_r")) for f in wheel)
     assert hands < HAND_DOWN_PX
@@ -119,8 +126,8 @@ def test_a_backward_cartwheel_turns_the_other_way_over_its_hands():
     """Leftwards it turns anticlockwise on the screen: the hand that goes down first is
     the one on the left, and the head passes left of the hips on the way down."""
     for (x0, x1), sign in (((300, 460), 1.0), ((700, 540), -1.0)):
-        frames, _ = perform([motion("cartwheel", x0, x1, 220, 1.6, 1)], CHARACTER, SCENE,
-                            60.0, recover=False)
+        frames, _ = performed([motion("cartwheel", x0, x1, 220, 1.6, 1)], CHARACTER, SCENE,
+                              60.0, recover=False)
         wheel = _wheel(frames)
         (k1, first), (k2, second) = _contacts(wheel)[:2]
         assert sign * (wheel[k2].joints[second][0] - wheel[k1].joints[first][0]) > 0.0
@@ -142,7 +149,7 @@ def test_a_drawn_cartwheel_goes_over_its_hands(hat, width, speed, way):
     points = mirror(points) if way == "left" else points
     motions = analyze([points], SCENE).motions
     assert [m.kind for m in motions] == ["cartwheel"]
-    frames, _ = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
+    frames, _ = performed(motions, CHARACTER, SCENE, 60.0, recover=True)
     wheel = _wheel(frames)
     assert min(min(_height(f, "hand_l"), _height(f, "hand_r")) for f in wheel) < HAND_DOWN_PX
     assert [n.split("_")[0] for _, n in _contacts(wheel)] == ["hand", "hand", "foot", "foot"]
@@ -182,7 +189,7 @@ def test_a_cartwheel_keeps_every_joint_over_the_floor_and_its_hands_and_feet_sti
     its drawn time when drawn in a second or more (the limbs swept 45-86 px a frame: it
     played x1.8-2.1), the feet down within 2 px of the doodle's end. (The governor on.)"""
     m = motion("cartwheel", x0, x1, hat, secs, 1)
-    frames, timings = perform([m], CHARACTER, SCENE, 60.0, recover=True)
+    frames, timings = performed([m], CHARACTER, SCENE, 60.0, recover=True)
     pts = joints_array(frames)
     assert float((pts[..., 1] - GROUND).max()) <= 1.0            # every joint, every frame
     wheel = _wheel(frames)
@@ -210,8 +217,8 @@ def test_a_cartwheel_comes_up_off_its_hands_as_it_went_down_onto_them(x0, x1, ha
     on the way down (the cheat-sheet card at 1.12 s: handed off the hands onto that foot
     20-30 degrees before it was down, the body crouched like a crab, the top of its head
     11.9-13.0 px off the ground against 14.0-16.4 on the way down)."""
-    frames, _ = perform([motion("cartwheel", x0, x1, hat, secs, 1)], CHARACTER, SCENE, 60.0,
-                        recover=True)
+    frames, _ = performed([motion("cartwheel", x0, x1, hat, secs, 1)], CHARACTER, SCENE, 60.0,
+                          recover=True)
     wheel = _wheel(frames)
     top = min(range(len(wheel)), key=lambda k: _upside(wheel[k]))
     going_down = min(_height(f, "head") for f in wheel[:top])

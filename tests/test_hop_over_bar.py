@@ -24,10 +24,9 @@ import functools
 import pytest
 
 from bench.synthesis_check import OVER_PX, check_frames
-from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
 from tests.shapes import hat_path, mirror, spike_path, stroke
-from tests.synth_helpers import CHARACTER, SCENE
+from tests.synth_helpers import CHARACTER, SCENE, performed
 
 HOPS = ((60, 40), (100, 60), (80, 60))          # (width, height) px of the hat
 SKIPS = ((72, 45, 72, 40), (96, 54, 96, 48))     # hat w, h, then spike w, h
@@ -44,7 +43,9 @@ def _performed(shape: tuple, speed: float, way: str):
     if way == "left":
         points = mirror(points)
     motions = analyze([points], SCENE).motions
-    frames, timings = perform(motions, CHARACTER, SCENE, 60.0, recover=True)
+    # (the run's shared performance: test_hop_clearance and test_hop_over_box hop the
+    # same hats, synth_helpers.hop_over_hat)
+    frames, timings = performed(motions, CHARACTER, SCENE, 60.0, recover=True)
     return motions, check_frames("hat", motions, frames, SCENE, CHARACTER, 60.0, timings,
                                  [points])
 

@@ -4,6 +4,7 @@ doodle ends, and a broken level file says which file and which key."""
 
 from __future__ import annotations
 
+import functools
 import math
 from pathlib import Path
 
@@ -58,6 +59,9 @@ def doodle(kind: str, x0: float, x1: float, height: float, ground_at):
     return shapes.stroke(along_ground(path, ground_at))
 
 
+# Six tests read the same levels' plays (the goals test only their motions): each level
+# analysed and performed once for the file (issue 11). The tests only read them.
+@functools.cache
 def played(level: str):
     scene = scene_for(level)
     strokes = [doodle(*spec, scene.ground_at) for spec in PLANS[level]]

@@ -36,6 +36,7 @@ from tests.synth_helpers import (
     joints_array,
     last_frame_of,
     max_step,
+    performed,
     use_thesis_apex,
 )
 
@@ -90,8 +91,8 @@ def _played_s(frames, index: int) -> float:
 @pytest.mark.parametrize("path", [FAST_FLIP, FAST_HOP])
 def test_a_fast_doodle_is_slowed_just_enough_for_the_speed_limit(path):
     motions, character, scene = _corpus(path)
-    literal, _ = perform(motions, character, scene, governed=False)
-    frames, timings = perform(motions, character, scene)
+    literal, _ = performed(motions, character, scene, governed=False)   # (both tests'
+    frames, timings = performed(motions, character, scene)              # same two)
     assert _steps(literal, 0).max() > LIMIT_STEP_PX + 3          # as drawn: too fast
     assert _steps(frames, 0).max() <= LIMIT_STEP_PX              # slowed: within the limit
     timing = timings[0]
@@ -148,8 +149,8 @@ def test_a_slowed_motion_is_the_same_motion_played_slower():
 @pytest.mark.parametrize("path", [FAST_FLIP, FAST_HOP])
 def test_a_slowed_motion_still_lands_where_drawn_and_peaks_as_high(path):
     motions, character, scene = _corpus(path)
-    literal, _ = perform(motions, character, scene, governed=False)
-    frames, timings = perform(motions, character, scene)
+    literal, _ = performed(motions, character, scene, governed=False)   # (both tests'
+    frames, timings = performed(motions, character, scene)              # same two)
     assert timings[0].stretch > 1.2
     m = motions[0]
     assert ankles_mean_x(last_frame_of(frames, 0)) == pytest.approx(m.end[0], abs=3)
@@ -204,7 +205,9 @@ def test_a_chain_stays_back_to_back_and_the_later_motions_start_later():
 
 def test_timing_and_frames_are_deterministic():
     motions, character, scene = _corpus(FAST_FLIP)
-    (a, ta), (b, tb) = perform(motions, character, scene), perform(motions, character, scene)
+    # a fresh synthesis against the run's shared one (made by the tests above, in this
+    # process, or fresh here if none has been): the same bits either way
+    (a, ta), (b, tb) = perform(motions, character, scene), performed(motions, character, scene)
     assert ta == tb
     assert joints_array(a).tobytes() == joints_array(b).tobytes()
     assert [f.to_json() for f in a] == [f.to_json() for f in b]

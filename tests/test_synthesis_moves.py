@@ -265,7 +265,10 @@ def test_slide_glides_on_one_foot():
 
 
 def test_replay_is_bit_identical():
-    a, b = run(MIXED), run(MIXED)
+    # A fresh synthesis against the run's shared one (synth_helpers.performed: made in
+    # this process or another, or fresh here if none has been): the same bits either way,
+    # and one synthesis fewer when test_character_sketch_motion made it (issue 11).
+    a, b = run(MIXED), run_once(MIXED)
     assert [f.to_json() for f in a] == [f.to_json() for f in b]
     assert joints_array(a).tobytes() == joints_array(b).tobytes()
 

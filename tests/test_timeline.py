@@ -17,7 +17,7 @@ from doodles.motion.synth.registry import controller_for, default_controllers
 from doodles.services.scene import scene_for
 from doodles.world.camera import Camera
 from doodles.world.perform3d import foot_site, simulate_3d
-from tests.synth_helpers import CHARACTER, SCENE, chain
+from tests.synth_helpers import CHARACTER, SCENE, chain, performed
 
 ROOT = Path(__file__).resolve().parent.parent
 # two strokes: a walk into a slowed front flip and a leap, then a step far away
@@ -57,7 +57,7 @@ def _of(states, names) -> bool:
 
 
 def test_each_stroke_ends_in_a_recovery_to_standing():
-    frames, timings = perform(STROKES, CHARACTER, SCENE, recover=True)
+    frames, timings = performed(STROKES, CHARACTER, SCENE, recover=True)
     names = {state.name for spec in rest_controllers().values() for state in spec.states}
     between = [f for f in frames if timings[2].t_end < f.t < timings[3].t_begin]
     assert between and all(f.motion is None for f in between)

@@ -23,6 +23,8 @@ also change the shape 0.3 px per px flown (6-7 px a frame) without going past th
 
 from __future__ import annotations
 
+from functools import cache
+
 import numpy as np
 import pytest
 
@@ -45,11 +47,26 @@ MOVING_SHAPE = 2.0          # shape/f: twice the thrown cut-out's (1.2-1.7 px a 
 TRAVEL_S = {300: 1.0, 600: 1.0, 900: 1.2, 1200: 1.5}
 
 
+# Three tests read different measures of the same step pairs, and two the same levels'
+# (issue 11: the default run under 90 s): each performed once for this file. Only the
+# tests read them (measure, travels and flights change nothing).
+@cache
+def _pair(distance: int, way: int):
+    """step_pair(distance, way) and bench/travel_check's performance of it."""
+    motions = step_pair(distance, way)
+    return motions, *performed(motions, CHARACTER, flat_scene(), 60.0)
+
+
+@cache
+def _on_level(level: str, x0: float, x2: float):
+    scene, motions = _two_steps_on(level, x0, x2)
+    return motions, *performed(motions, CHARACTER, scene, 60.0)
+
+
 @pytest.mark.parametrize("way", [1, -1], ids=["right", "left"])
 @pytest.mark.parametrize("distance", [300, 600, 900, 1200])
 def test_a_far_stroke_is_reached_by_a_few_quick_bounds_a_body_can_make(distance, way):
-    motions = step_pair(distance, way)
-    frames, factors = performed(motions, CHARACTER, flat_scene(), 60.0)
+    motions, frames, factors = _pair(distance, way)
     (a, b), = travels(frames)
     assert frames[b].motion_index == 1                 # then the far stroke's move
     got = measure(frames, a, b, 60.0, motions[1].start[0], slowed_over(factors, a, b))
@@ -80,8 +97,7 @@ RUN_OUT_FRAMES = 5          # the last landing loses 80 % of its x speed over at
 @pytest.mark.parametrize("way", [1, -1], ids=["right", "left"])
 @pytest.mark.parametrize("distance", [900, 1200])
 def test_bounds_bounce_through_their_contact(distance, way):
-    motions = step_pair(distance, way)
-    frames, factors = performed(motions, CHARACTER, flat_scene(), 60.0)
+    motions, frames, factors = _pair(distance, way)
     (a, b), = travels(frames)
     got = measure(frames, a, b, 60.0, motions[1].start[0], slowed_over(factors, a, b))
     assert got["bounds"] == 2, got
@@ -92,8 +108,7 @@ def test_bounds_bounce_through_their_contact(distance, way):
 @pytest.mark.parametrize("way", [1, -1], ids=["right", "left"])
 @pytest.mark.parametrize("distance", [600, 900, 1200])
 def test_bounds_rise_and_the_last_landing_runs_out(distance, way):
-    motions = step_pair(distance, way)
-    frames, factors = performed(motions, CHARACTER, flat_scene(), 60.0)
+    motions, frames, factors = _pair(distance, way)
     (a, b), = travels(frames)
     got = measure(frames, a, b, 60.0, motions[1].start[0], slowed_over(factors, a, b))
     assert got["rise"] >= RISE, got                    # a bound, not a glide on a wire
@@ -106,8 +121,7 @@ def test_bounds_rise_and_the_last_landing_runs_out(distance, way):
 def test_bounds_bounce_over_a_level_s_bumps(level, x0, x2):
     """levels/park.yaml and steps.yaml: bounds onto the box, the platform, the stairs and
     off them bounce as on flat ground (main: keep 0.00)."""
-    scene, motions = _two_steps_on(level, x0, x2)
-    frames, factors = performed(motions, CHARACTER, scene, 60.0)
+    _, frames, factors = _on_level(level, x0, x2)
     (a, b), = travels(frames)
     got = measure(frames, a, b, 60.0, x2, slowed_over(factors, a, b))
     assert got["bounds"] >= 2 and got["keep"] >= BOUNCE_KEEP, got
@@ -137,8 +151,7 @@ def test_bounds_go_onto_a_bump_not_past_its_corner(level, x0, x2):
     were pushed up over the corner 60-95 px a frame and the governor slowed it x5-x9 (4.6-8
     s). Now a bound flies only over ground no higher than its ends (it lands on the box,
     the platform), its feet's arc clear of it (timeline.clearing_apex)."""
-    scene, motions = _two_steps_on(level, x0, x2)
-    frames, factors = performed(motions, CHARACTER, scene, 60.0)
+    _, frames, factors = _on_level(level, x0, x2)
     (a, b), = travels(frames)
     got = measure(frames, a, b, 60.0, x2, slowed_over(factors, a, b))
     assert got["s"] <= 2.1, got                        # 1.2-2.0 s (main: 2.2-2.5 s)
