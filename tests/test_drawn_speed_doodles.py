@@ -31,7 +31,7 @@ import pytest
 from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
 from tests.shapes import arc_path, loop_path, mirror, stroke
-from tests.synth_helpers import CHARACTER, SCENE
+from tests.synth_helpers import CHARACTER, SCENE, sweep
 
 WITHIN = 1.2                  # played at most this many times its drawn time
 LANDING_PX = 2.0              # the ankles' mean within this of the doodle's end (thesis A.1)
@@ -51,8 +51,11 @@ def _jump_jump(width: float, height: float, speed: float) -> tuple:
     return tuple(tuple(p) for p in points)
 
 
-@pytest.mark.parametrize("width,height", [(300, 80), (350, 100), (400, 100), (400, 120)])
-@pytest.mark.parametrize("speed", [900.0, 1200.0])
+# the smallest and the largest jump at both pens in the default run, the two between with
+# the long checks
+@pytest.mark.parametrize("speed,width,height", sweep(
+    [(speed, w, h) for w, h in ((300, 80), (350, 100), (400, 100), (400, 120))
+     for speed in (900.0, 1200.0)], lambda speed, w, h: (w, h) in ((300, 80), (400, 120))))
 def test_a_long_low_backward_jump_jump_plays_at_its_drawn_time(width, height, speed):
     """Each jump plays within x1.2 of its drawn time (main: x1.07-2.01, at least one of the
     two over x1.2 in every case) and lands with its ankles within 2 px of its arc's end."""

@@ -29,7 +29,7 @@ import pytest
 
 from bench.landing_check import touchdown_states
 from doodles.motion.simulate import perform
-from tests.synth_helpers import CHARACTER, SCENE, max_step, motion, touchdown_and_rest
+from tests.synth_helpers import CHARACTER, SCENE, max_step, motion, sweep, touchdown_and_rest
 
 RISE_MIN_S = 0.2         # the rise out of the landing crouch takes at least this (real: 0.2-0.4)
 LANDING_MIN_S = 0.4      # ... and touch-down to standing at least this
@@ -107,8 +107,12 @@ def landed(kind: str, width: float, height: float, secs: float, way: str, loops:
     return figures[0], frames
 
 
-@pytest.mark.parametrize("way", WAYS)
-@pytest.mark.parametrize("kind,width,height,secs", JUMPS)
+# every case rightwards and the first of each kind leftwards in the default run; the other
+# leftward ones with the long checks
+@pytest.mark.parametrize("kind,width,height,secs,way", sweep(
+    [(*j, way) for way in WAYS for j in JUMPS],
+    lambda kind, *size_way: size_way[-1] == "right"
+    or next(j for j in JUMPS if j[0] == kind)[1:] == tuple(size_way[:-1])))
 def test_a_jump_absorbs_its_landing_then_rises(kind, width, height, secs, way):
     """A real fall and crouch; the absorb slows from the contact speed (at least EVEN_MIN
     of 2d/v); the rise out of it takes RISE_MIN_S or more, touch-down to standing
@@ -121,8 +125,12 @@ def test_a_jump_absorbs_its_landing_then_rises(kind, width, height, secs, way):
     assert max_step(frames) <= 40.0
 
 
-@pytest.mark.parametrize("way", WAYS)
-@pytest.mark.parametrize("kind,width,height,secs,loops", FLIPS)
+# every flip rightwards and each kind's first leftwards in the default run (the others
+# leftwards with the long checks)
+@pytest.mark.parametrize("kind,width,height,secs,loops,way", sweep(
+    [(*f, way) for way in WAYS for f in FLIPS],
+    lambda kind, *size_way: size_way[-1] == "right"
+    or next(f for f in FLIPS if f[0] == kind)[1:] == tuple(size_way[:-1])))
 def test_a_flip_rises_out_of_its_landing(kind, width, height, secs, loops, way):
     """Both flips, both ways: the rise out of the landing crouch takes FLIP_RISE_MIN_S or
     more: the hips, behind the feet at touch-down, come over them in it (the absorb is a

@@ -23,6 +23,7 @@ from tests.synth_helpers import (
     performed,
     run,
     run_once,
+    sweep,
 )
 
 STAND = default_controllers()["walk"].keyframes["stand"]
@@ -307,9 +308,11 @@ def _hand_to_shin(frame) -> float:
                for s in "lr")
 
 
-@pytest.mark.parametrize("kind", ["back-flip", "front-flip"])
-@pytest.mark.parametrize("drawn", [1.0, 1.5])
-@pytest.mark.parametrize("way", [1, -1])
+# both flips both ways drawn in 1 s (the shortest CURL) in the default run; in 1.5 s with
+# the long checks
+@pytest.mark.parametrize("way,drawn,kind", sweep(
+    [(way, drawn, kind) for kind in ("back-flip", "front-flip") for drawn in (1.0, 1.5)
+     for way in (1, -1)], lambda way, drawn, kind: drawn == 1.0))
 def test_a_flip_drawn_at_a_usual_speed_spins_holding_its_shins(kind, drawn, way):
     """Third outside review of issue 16: drawn in 1-1.5 s (a usual loop), a flip's CURL was
     too short to bring the hands from overhead to the shins, rule 1 shrank its key, and

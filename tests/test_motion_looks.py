@@ -18,7 +18,7 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from bench.synthesis_check import check_frames  # noqa: E402
-from tests.synth_helpers import CHARACTER, SCENE, chain, performed  # noqa: E402
+from tests.synth_helpers import CHARACTER, SCENE, chain, performed, sweep  # noqa: E402
 
 MIRROR_X = 1000.0            # a rightwards chain mirrored about x = 500 goes leftwards
 
@@ -241,8 +241,10 @@ def test_a_leap_s_trailing_foot_trails_either_way(direction):
     assert abs(frames[-1].joints[f"ankle_{trail}"][0] - end) <= 2.0
 
 
-@pytest.mark.parametrize("kind", ["walk", "tiptoe", "stomp", "stiff-walk"])
-@pytest.mark.parametrize("x1", [1163.0, 1037.0])
+# every kind to 1163 in the default run; to 1037 with the long checks
+@pytest.mark.parametrize("x1,kind", sweep(
+    [(x1, kind) for kind in ("walk", "tiptoe", "stomp", "stiff-walk") for x1 in (1163.0, 1037.0)],
+    lambda x1, kind: x1 == 1163.0))
 def test_a_flat_slow_step_lifts_its_foot(kind, x1):
     """A step drawn nearly flat and slowly, either way (tests/corpus/stress 094: a 127 px
     backward walk over 3.5 s with its apex at the ground) still lifts the swing foot: its

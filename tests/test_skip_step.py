@@ -22,7 +22,7 @@ import pytest
 
 from doodles.pipeline import analyze
 from tests.shapes import hat_path, mirror, spike_path, stroke
-from tests.synth_helpers import CHARACTER, SCENE, chain, max_step, performed
+from tests.synth_helpers import CHARACTER, SCENE, chain, max_step, performed, sweep
 
 LAND_PX = 3.0            # a foot lands this close to the end of the doodle it lands on
 BACK_PX = 1.0            # from touch-down to standing the CoM goes back at most this far
@@ -132,8 +132,11 @@ def _lead(frame, side: str) -> float:
     return frame.joints[f"knee_{side}"][0] - frame.joints["pelvis"][0] - 0.5 * max(ahead, 0.0)
 
 
-@pytest.mark.parametrize("kind", ["walk", "stomp", "tiptoe", "stiff-walk"])
-@pytest.mark.parametrize("length", [40, 55, 90, 120])
+# each kind at the shortest and the longest step in the default run, the two between with
+# the long checks
+@pytest.mark.parametrize("length,kind", sweep(
+    [(length, kind) for kind in ("walk", "stomp", "tiptoe", "stiff-walk")
+     for length in (40, 55, 90, 120)], lambda length, kind: length in (40, 120)))
 def test_after_steps_backwards_the_recovery_step_goes_back_knee_down(kind, length):
     """Three steps backwards (leftwards), then the recovery: its stepping knee, while the
     foot is in the air, is at most KNEE_PX in front of the hips beyond a straight leg's, or

@@ -24,7 +24,7 @@ import pytest
 from doodles.motion.simulate import perform
 from doodles.pipeline import analyze
 from tests.shapes import hat_path, mirror, stroke
-from tests.synth_helpers import CHARACTER, SCENE
+from tests.synth_helpers import CHARACTER, SCENE, sweep
 
 HATS = ((60, 40), (100, 60), (80, 60), (140, 50))     # (width, height) px
 SPEEDS = (300.0, 600.0, 900.0)                        # pen px/s
@@ -51,7 +51,10 @@ CASES = [(shape, speed, way)
          for shape in HATS for speed in SPEEDS for way in ("right", "left")]
 
 
-@pytest.mark.parametrize("shape,speed,way", CASES)
+# every hat both ways at the fastest pen (where the governor works hardest, and where the
+# backward hop above failed) in the default run; the slower pens with the long checks
+@pytest.mark.parametrize("shape,speed,way", sweep(CASES, lambda shape, speed, way:
+                                                   speed == max(SPEEDS)))
 def test_the_tuck_does_not_make_a_hop_too_fast(shape, speed, way):
     """A hop the governor leaves at its drawn time untucked it leaves there tucked too;
     one it slows anyway it slows at most STRETCH_SLACK more."""
