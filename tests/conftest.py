@@ -40,7 +40,30 @@ PERFORMED_ENV = "DOODLES_TEST_PERFORMED_DIR"
 # child compiled all of doodles from source, ~0.25 s of the CPU test_bad_input_table bounds
 # per command (0.6 s of imports, 0.37 s read back), which no user's run pays twice.
 # Nothing is written into the checkout either way; a prefix of the caller's own is kept.
+# The folder is the checkout's own and outlives the run (as a checkout's __pycache__ does):
+# both workers compiled all of doodles and rewrote every test module's asserts afresh in
+# each run, 11.5 s of CPU to collect in one process against 3.8 s with the folder kept
+# (issue 11: the default run under 90 s). Python and pytest check each compiled file
+# against its source's mtime and size, so an edited module is compiled again.
 PYCACHE_ENV = "PYTHONPYCACHEPREFIX"
+
+
+def _kept_pycache() -> str | None:
+    """This checkout's bytecode folder in the temp dir (made for this user only), or None
+    where it cannot be had as ours (then the run makes one of its own)."""
+    import hashlib
+    if not hasattr(os, "getuid"):
+        return None
+    key = hashlib.sha256(str(REPO_ROOT).encode()).hexdigest()[:16]
+    folder = Path(tempfile.gettempdir()) / f"doodles-test-pycache-{os.getuid()}-{key}"
+    try:
+        folder.mkdir(mode=0o700, exist_ok=True)
+        st = folder.lstat()
+    except OSError:
+        return None
+    if folder.is_symlink() or st.st_uid != os.getuid() or st.st_mode & 0o077:
+        return None                  # not ours alone: never read bytecode others can write
+    return str(folder)
 
 
 def pytest_configure(config: pytest.Config) -> None:
@@ -49,9 +72,10 @@ def pytest_configure(config: pytest.Config) -> None:
         os.environ[PERFORMED_ENV] = folder
         config.stash[_MADE_PERFORMED] = folder
         if not os.environ.get(PYCACHE_ENV):
-            cache = tempfile.mkdtemp(prefix="doodles-test-pycache-")
-            config.stash[_MADE_PYCACHE] = (cache, os.environ.pop("PYTHONDONTWRITEBYTECODE",
-                                                                 None))
+            kept = _kept_pycache()
+            cache = kept or tempfile.mkdtemp(prefix="doodles-test-pycache-")
+            config.stash[_MADE_PYCACHE] = (None if kept else cache,
+                                           os.environ.pop("PYTHONDONTWRITEBYTECODE", None))
             os.environ[PYCACHE_ENV] = cache
 
 
@@ -62,7 +86,8 @@ def pytest_unconfigure(config: pytest.Config) -> None:
         os.environ.pop(PERFORMED_ENV, None)
     made = config.stash.get(_MADE_PYCACHE, None)
     if made is not None:
-        shutil.rmtree(made[0], True)
+        if made[0] is not None:            # (the checkout's kept folder stays)
+            shutil.rmtree(made[0], True)
         os.environ.pop(PYCACHE_ENV, None)
         if made[1] is not None:
             os.environ["PYTHONDONTWRITEBYTECODE"] = made[1]

@@ -97,3 +97,20 @@ def test_the_helpers_are_one_module_for_every_test_file():
         plain += [f"{path.name}:{text.count(chr(10), 0, m.start()) + 1}"
                   for m in plain_import.finditer(text)]
     assert not plain, f"import it as tests.synth_helpers: {plain}"
+
+
+def test_the_runs_bytecode_folder_is_the_checkouts_own_and_outlives_the_run():
+    """conftest's bytecode folder for the run's processes (issue 11): one per checkout and
+    user, the same from run to run (each run's workers read back what the last compiled
+    instead of compiling all of doodles and rewriting every test module again), outside
+    the checkout, and writable by this user alone."""
+    import os
+    import stat
+    from pathlib import Path
+
+    import conftest
+    folder = conftest._kept_pycache()
+    assert folder is not None and folder == conftest._kept_pycache()
+    assert not Path(folder).resolve().is_relative_to(conftest.REPO_ROOT)
+    mode = Path(folder).stat()
+    assert mode.st_uid == os.getuid() and stat.S_IMODE(mode.st_mode) == 0o700
