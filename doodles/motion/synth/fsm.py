@@ -27,7 +27,7 @@ import numpy as np
 from doodles.character.model import Character
 from doodles.character.skeleton import LINK
 from doodles.motion.synth import planning
-from doodles.motion.synth.behaviours import BEHAVIOURS, Ctx, clamp_reach
+from doodles.motion.synth.behaviours import BEHAVIOURS, TUCK_FOLD_LEG, Ctx, clamp_reach
 from doodles.motion.synth.body import SIDE_NAMES, SIDES, Body, Foot, clearance
 from doodles.motion.synth.contact import (
     HOLD_FROM_LEG,
@@ -42,7 +42,7 @@ from doodles.motion.synth.ik import site_of
 from doodles.motion.synth.interp import hermite, keyed_between, smoothstep
 from doodles.motion.synth.keyframes import mirrored
 from doodles.motion.synth.plans import ArcPlan, SpinPlan
-from doodles.motion.synth.pose import Draft, Pose, solve
+from doodles.motion.synth.pose import Draft, Pose, foot_points, solve
 from doodles.motion.synth.registry import ControllerSpec
 from doodles.motion.synth.wheel import WheelPlan, plan_wheel
 from doodles.motion.types import Motion
@@ -480,6 +480,8 @@ class ControllerRun:
             draft.root = self._com_at(self.landing_x(t), draft)
             if carry and self._sink is not None:
                 draft.root = self._sunk(t, draft)
+            if carry:
+                self._free_feet_clear(draft)
         if self._settle_x is not None and draft.sites:
             x0, x1 = self._settle_x
             w = smoothstep(t / max(self._settle_by, 1e-9))
@@ -644,7 +646,8 @@ class ControllerRun:
         dy = full
         for side in SIDES:
             if side not in draft.sites and side not in draft.guided:
-                dy = max(dy, -max(self._free_foot_room(draft, side), 0.0))
+                dy = max(dy, -max(self._free_foot_room(draft, side)
+                                  + self._free_foot_fold(draft, side), 0.0))
         for side in SIDES:
             caught = draft.guided.get(side)
             if side not in draft.sites and caught is not None:
@@ -687,8 +690,6 @@ class ControllerRun:
         for t in times:
             state = min(bisect_left(self.ends, float(t)), len(self.ends) - 1)
             pose, draft = self.evaluate(state, float(t))
-            if t > t_c and any(s not in draft.sites and s not in draft.guided for s in SIDES):
-                return      # a free foot held the hips up (a hop's, _carried): left as it is
             heights.append(float(pose.com[1]))
             floors.append(self._com_on_floor(draft))
             yield
@@ -804,16 +805,24 @@ class ControllerRun:
                         float(np.interp(t, times, below)))
         root = draft.root
         floor = min(self._hips_floor(draft), root[1])      # (never raising the keys' own)
-        com = solve(draft).com
+        given = dict(draft.targets)
+
+        def com_now() -> np.ndarray:       # (a free foot drawn up as it will be, after)
+            draft.targets = dict(given)
+            self._free_feet_clear(draft)
+            return solve(draft).com
+
+        com = com_now()
         along = self.landing_x(t)          # (where it is along the ground: the legs' IK
         for _ in range(LANDING_FIT_STEPS):  # moves it along as the hips go down)
             miss_x, miss_y = along - float(com[0]), want - float(com[1])
             if abs(miss_y) < LANDING_FIT_PX and abs(miss_x) < LANDING_FIT_PX:
                 break
             y = max(root[1] + miss_y, floor)
-            root = clamp_reach(draft, (root[0] + miss_x, y), draft.targets)
+            root = clamp_reach(draft, (root[0] + miss_x, y), given)
             draft.root = root
-            com = solve(draft).com
+            com = com_now()
+        draft.targets = given
         held = self._sink_hips
         if held is not None and held[0][0] <= t <= held[0][-1]:
             cap = float(np.interp(t, held[0], held[1]))   # (no higher than they have been)
@@ -851,6 +860,44 @@ class ControllerRun:
             x = draft.root[0] + float(rel[0])
             room = min(room, draft.root[1] + float(rel[1]) - self.ground(x) - band)
         return room
+
+    def _free_foot_fold(self, draft: Draft, side: str) -> float:
+        """How far a foot in the air, posed as keyed, can yet be drawn up towards the hips
+        (its leg folding, hip to ankle no closer than TUCK_FOLD_LEG of the leg)."""
+        assert draft.root is not None
+        ankle, hip = draft.relative(f"ankle_{side}"), draft.relative("pelvis")
+        fold = TUCK_FOLD_LEG * self.skeleton.leg_length(side)
+        dx = float(ankle[0] - hip[0])
+        return max(float(hip[1]) - math.sqrt(max(fold * fold - dx * dx, 0.0))
+                   - float(ankle[1]), 0.0)
+
+    def _free_feet_clear(self, draft: Draft) -> None:
+        """After touch-down a foot still in the air and not yet being caught (a hop's free
+        foot) is kept HOLD_FROM_LEG of the leg over the ground by drawing it up, its own
+        leg folding (no closer than TUCK_FOLD_LEG), so the hips go on down and slow to
+        rest once: holding the hips up over it instead (_carried's room) stopped them,
+        then the follow-through's catch let them go and they sank again, 22 px at 5 px a
+        frame in a 140 x 140 hat's hop (thesis A.1 LANDING keeps the ground-contact
+        velocity and absorbs it; issue 16)."""
+        assert draft.root is not None
+        for side in SIDES:
+            if side in draft.sites or side in draft.guided:
+                continue
+            ankle = draft.targets.get(side)
+            if ankle is None:
+                rel = draft.relative(f"ankle_{side}")
+                ankle = (draft.root[0] + float(rel[0]), draft.root[1] + float(rel[1]))
+            pitch = float(draft.key[LINK[f"heel_{side}"]])
+            band = HOLD_FROM_LEG * self.skeleton.leg_length(side)
+            short = max(self.ground(p[0]) + band - p[1] for p in
+                        foot_points(self.skeleton, side, ankle, pitch, draft.spin))
+            if short <= 0.0:
+                continue
+            hip = draft.relative("pelvis")
+            hx, hy = draft.root[0] + float(hip[0]), draft.root[1] + float(hip[1])
+            fold = TUCK_FOLD_LEG * self.skeleton.leg_length(side)
+            top = hy - math.sqrt(max(fold * fold - (ankle[0] - hx) ** 2, 0.0))
+            draft.targets[side] = (ankle[0], min(ankle[1] + short, max(top, ankle[1])))
 
     def landing_x(self, t: float) -> float:
         """Where the CoM is along the ground at time t after touch-down (thesis A.1 LANDING
