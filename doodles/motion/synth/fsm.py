@@ -150,6 +150,7 @@ class ControllerRun:
         self.whole_spin = whole_spin or planning.spin_outruns_drawing(self, need)
         self.bounds = planning.schedule(self, 0, 0.0)
         self.first_bounds = list(self.bounds)          # (as first planned: behaviours.tuck)
+        self._lean = self._take_off_lean(body)        # (_take_off_cap)
         # what each state starts from (filled in as planning reaches it)
         self.entry_keys: list[np.ndarray | None] = [body.pose.key] + [None] * (count - 1)
         self.entry_feet = [copy.deepcopy(body.feet)] + [None] * (count - 1)
@@ -207,6 +208,28 @@ class ControllerRun:
             self._settle_x = (float(body.pose.com[0]), sites + stand)
 
     # --- set-up -----------------------------------------------------------------------
+    def _take_off_lean(self, body: Body) -> tuple[float, float, float] | None:
+        """For a flight over a drawn top, the way it leaves the ground, along over up (its
+        speed along the ground at take-off, x_rates' share of the drawn span over the
+        planned flight time, over the rise to the drawn height in half of it), and the
+        support foot's ankle (x, y) it pushes from (_take_off_cap); None otherwise."""
+        first = next((j for j in range(len(self.spec.states))
+                      if self.uses(j, "flight") is not None), None)
+        m = self.motion
+        if first is None or m.top is None or not body.feet[self.support].planted:
+            return None
+        last = self.run_of(first, "flight")
+        if not planning.over_top(self, first, last):
+            return None
+        air = self.bounds[last][1] - self.bounds[first][0]
+        height = -m.apex[1] - self.ground(m.apex[0])
+        if air <= 0.0 or height <= 0.0:
+            return None
+        along = planning.x_rates(self, first, last)[0] * abs(self.span) / air
+        up = 2.0 * height / (0.5 * air)
+        ankle = body.feet[self.support].ankle
+        return along / up, float(ankle[0]), float(ankle[1])
+
     @staticmethod
     def other(side: str) -> str:
         return "r" if side == "l" else "l"
@@ -464,7 +487,10 @@ class ControllerRun:
             draft.root = clamp_reach(draft, (draft.root[0], y0 + (y1 - y0) * s ** power),
                                      draft.targets)
         if wind and i < self.wind_up and draft.sites:
+            keyed = draft.root
             draft.root = self._toward_travel(i, t, draft)
+            if draft.root != keyed and self._lean is not None and draft.tucked:
+                self._retuck(i, t, s, draft)
         if draft.tucked and draft.tuck_root is not None:
             # (before the landing's placements, which solve the body with the targets set)
             self._tucked_follow(draft)
@@ -495,6 +521,18 @@ class ControllerRun:
             pose = clear_floor(self, draft, pose, free)
         return clear_arms(self, pose), draft
 
+    def _retuck(self, i: int, t: float, s: float, draft: Draft) -> None:
+        """The tuck (behaviours.tuck) done again at the hips a wind-up before a flight over
+        a drawn top has moved (_toward_travel, _take_off_cap): its lift depends on where
+        the foot is under the bar, and followed from where the hips were keyed a free foot
+        held 51 px up behind the near post dropped 46 px as the flight began (the flight's
+        tuck is made at the flight's own hips), a 140 x 100 hat's hop slowed x8."""
+        for side in draft.tucked:
+            draft.targets.pop(side, None)
+        draft.tucked, draft.tuck_root = set(), None
+        params = self.uses(i, "tuck")
+        BEHAVIOURS["tuck"](Ctx(self, i, t, s, params or {}), draft)
+
     @staticmethod
     def _tucked_follow(draft: Draft) -> None:
         """The feet the tuck lifted (behaviours.tuck) moved with the hips where the push-off
@@ -524,10 +562,29 @@ class ControllerRun:
         solved CoM would be behind, the hips take it up to there: the legs (IK, feet
         planted) lean the way the body will fly, the keyframes pose the rest."""
         assert draft.root is not None                # the behaviours placed the hips
-        floor = self._wind_up_floor(i, t)
-        if float(solve(draft).com[0]) * self.dir >= floor:
+        com = solve(draft).com
+        cap = self._take_off_cap(float(com[1]))
+        floor = min(self._wind_up_floor(i, t), cap)
+        along = float(com[0]) * self.dir
+        if floor <= along <= cap:
             return draft.root
-        return self._com_at(floor * self.dir, draft)
+        return self._com_at(min(max(along, floor), cap) * self.dir, draft)
+
+    def _take_off_cap(self, com_y: float) -> float:
+        """How far along the travel (dir * x) a wind-up's CoM at height com_y may be before
+        a flight over a drawn top (a hop's over its bar): no farther ahead of the support
+        foot's ankle than the flight's own way at take-off leans (thesis A.1: the legs push
+        the CoM along the way it flies, the foot under the line of the push): the flight
+        leaves beside the near post at planning.OVER_RATE of its speed along the ground and
+        rises at full speed, so its push is nearly straight up. Keyed, the push-off leaned
+        the hips 37-45 px past a 140 x 140 hat's near post before the feet left, and the
+        body rose through the bar's first half (38-81 px under it: issue 16). inf for
+        every other flight."""
+        lean = self._lean
+        if lean is None:
+            return math.inf
+        ratio, ankle_x, ankle_y = lean
+        return ankle_x * self.dir + ratio * max(com_y - ankle_y, 0.0)
 
     def _wind_up_floor(self, i: int, t: float) -> float:
         """The farthest along the travel (dir * x) the wind-up's CoM gets, as the
