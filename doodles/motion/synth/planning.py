@@ -51,7 +51,7 @@ LANDING_LEAD_LEG = 0.3       # a landing's feet reach at most this share of the 
                              # of where the body comes to rest over them (issue 16)
 LANDING_MAX_POWER = 4.0      # the CoM slows as (1 - u)^p after touch-down, p at most this
                              # (fsm.landing_x)
-OVER_RATE = 0.3              # a flight over a drawn top (a hop's) leaves the ground and comes
+OVER_RATE = 0.0              # a flight over a drawn top (a hop's) leaves the ground and comes
                              # down at this share of its mean speed along the ground (x_rates;
                              # 0.5 cut more through tall bars: 21 hand-made hats of 48 more
                              # than 3 px, 921 px in all, against 20 and 847 at 0.3)
