@@ -575,8 +575,9 @@ class ControllerRun:
         a flight over a drawn top (a hop's over its bar): no farther ahead of the support
         foot's ankle than the flight's own way at take-off leans (thesis A.1: the legs push
         the CoM along the way it flies, the foot under the line of the push): the flight
-        leaves beside the near post at planning.OVER_RATE of its speed along the ground and
-        rises at full speed, so its push is nearly straight up. Keyed, the push-off leaned
+        leaves beside the near post at planning.OVER_RATE of its speed along the ground (0:
+        straight up) and rises at full speed, so its push is (nearly) straight up. Keyed, the
+        push-off leaned
         the hips 37-45 px past a 140 x 140 hat's near post before the feet left, and the
         body rose through the bar's first half (38-81 px under it: issue 16). inf for
         every other flight."""

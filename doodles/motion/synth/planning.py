@@ -52,9 +52,13 @@ LANDING_LEAD_LEG = 0.3       # a landing's feet reach at most this share of the 
 LANDING_MAX_POWER = 4.0      # the CoM slows as (1 - u)^p after touch-down, p at most this
                              # (fsm.landing_x)
 OVER_RATE = 0.0              # a flight over a drawn top (a hop's) leaves the ground and comes
-                             # down at this share of its mean speed along the ground (x_rates;
-                             # 0.5 cut more through tall bars: 21 hand-made hats of 48 more
-                             # than 3 px, 921 px in all, against 20 and 847 at 0.3)
+                             # down at this share of its mean speed along the ground (x_rates):
+                             # straight up beside the near post, across at the top, straight
+                             # down beside the far one, as over a box; with the push-off leaning
+                             # only as the flight leaves (fsm._take_off_cap). 48 hand-made hats
+                             # (8 sizes, 300-900 px/s, both ways; tuned on): more than 3 px under
+                             # the bar 20 of 48 (847 px in all) at 0.3 -> 9 (371) at 0 (hop26;
+                             # without the lean, 0.5 was worse than 0.3: 21, 921)
 
 
 def schedule(run: ControllerRun, first: int, t_from: float) -> list[tuple[float, float]]:
