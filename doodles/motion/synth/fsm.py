@@ -27,7 +27,7 @@ import numpy as np
 from doodles.character.model import Character
 from doodles.character.skeleton import LINK
 from doodles.motion.synth import planning
-from doodles.motion.synth.behaviours import BEHAVIOURS, Ctx, clamp_reach
+from doodles.motion.synth.behaviours import BEHAVIOURS, TUCK_FOLD_LEG, Ctx, clamp_reach
 from doodles.motion.synth.body import SIDE_NAMES, SIDES, Body, Foot, clearance
 from doodles.motion.synth.contact import (
     HOLD_FROM_LEG,
@@ -42,7 +42,7 @@ from doodles.motion.synth.ik import site_of
 from doodles.motion.synth.interp import hermite, keyed_between, smoothstep
 from doodles.motion.synth.keyframes import mirrored
 from doodles.motion.synth.plans import ArcPlan, SpinPlan
-from doodles.motion.synth.pose import Draft, Pose, solve
+from doodles.motion.synth.pose import Draft, Pose, foot_points, solve
 from doodles.motion.synth.registry import ControllerSpec
 from doodles.motion.synth.wheel import WheelPlan, plan_wheel
 from doodles.motion.types import Motion
@@ -150,6 +150,7 @@ class ControllerRun:
         self.whole_spin = whole_spin or planning.spin_outruns_drawing(self, need)
         self.bounds = planning.schedule(self, 0, 0.0)
         self.first_bounds = list(self.bounds)          # (as first planned: behaviours.tuck)
+        self._lean = self._take_off_lean(body)        # (_take_off_cap)
         # what each state starts from (filled in as planning reaches it)
         self.entry_keys: list[np.ndarray | None] = [body.pose.key] + [None] * (count - 1)
         self.entry_feet = [copy.deepcopy(body.feet)] + [None] * (count - 1)
@@ -211,6 +212,28 @@ class ControllerRun:
             self._settle_x = (float(body.pose.com[0]), sites + stand)
 
     # --- set-up -----------------------------------------------------------------------
+    def _take_off_lean(self, body: Body) -> tuple[float, float, float] | None:
+        """For a flight over a drawn top, the way it leaves the ground, along over up (its
+        speed along the ground at take-off, x_rates' share of the drawn span over the
+        planned flight time, over the rise to the drawn height in half of it), and the
+        support foot's ankle (x, y) it pushes from (_take_off_cap); None otherwise."""
+        first = next((j for j in range(len(self.spec.states))
+                      if self.uses(j, "flight") is not None), None)
+        m = self.motion
+        if first is None or m.top is None or not body.feet[self.support].planted:
+            return None
+        last = self.run_of(first, "flight")
+        if not planning.over_top(self, first, last):
+            return None
+        air = self.bounds[last][1] - self.bounds[first][0]
+        height = -m.apex[1] - self.ground(m.apex[0])
+        if air <= 0.0 or height <= 0.0:
+            return None
+        along = planning.x_rates(self, first, last)[0] * abs(self.span) / air
+        up = 2.0 * height / (0.5 * air)
+        ankle = body.feet[self.support].ankle
+        return along / up, float(ankle[0]), float(ankle[1])
+
     @staticmethod
     def other(side: str) -> str:
         return "r" if side == "l" else "l"
@@ -468,7 +491,10 @@ class ControllerRun:
             draft.root = clamp_reach(draft, (draft.root[0], y0 + (y1 - y0) * s ** power),
                                      draft.targets)
         if wind and i < self.wind_up and draft.sites:
+            keyed = draft.root
             draft.root = self._toward_travel(i, t, draft)
+            if draft.root != keyed and self._lean is not None and draft.tucked:
+                self._retuck(i, t, s, draft)
         if draft.tucked and draft.tuck_root is not None:
             # (before the landing's placements, which solve the body with the targets set)
             self._tucked_follow(draft)
@@ -484,6 +510,8 @@ class ControllerRun:
             draft.root = self._com_at(self.landing_x(t), draft)
             if carry and self._sink is not None:
                 draft.root = self._sunk(t, draft)
+            if carry:
+                self._free_feet_clear(draft)
         if self._settle_x is not None and draft.sites:
             x0, x1 = self._settle_x
             w = smoothstep(t / max(self._settle_by, 1e-9))
@@ -496,6 +524,18 @@ class ControllerRun:
         if free:                              # feet in the air: never through the floor
             pose = clear_floor(self, draft, pose, free)
         return clear_arms(self, pose), draft
+
+    def _retuck(self, i: int, t: float, s: float, draft: Draft) -> None:
+        """The tuck (behaviours.tuck) done again at the hips a wind-up before a flight over
+        a drawn top has moved (_toward_travel, _take_off_cap): its lift depends on where
+        the foot is under the bar, and followed from where the hips were keyed a free foot
+        held 51 px up behind the near post dropped 46 px as the flight began (the flight's
+        tuck is made at the flight's own hips), a 140 x 100 hat's hop slowed x8."""
+        for side in draft.tucked:
+            draft.targets.pop(side, None)
+        draft.tucked, draft.tuck_root = set(), None
+        params = self.uses(i, "tuck")
+        BEHAVIOURS["tuck"](Ctx(self, i, t, s, params or {}), draft)
 
     @staticmethod
     def _tucked_follow(draft: Draft) -> None:
@@ -526,10 +566,30 @@ class ControllerRun:
         solved CoM would be behind, the hips take it up to there: the legs (IK, feet
         planted) lean the way the body will fly, the keyframes pose the rest."""
         assert draft.root is not None                # the behaviours placed the hips
-        floor = self._wind_up_floor(i, t)
-        if float(solve(draft).com[0]) * self.dir >= floor:
+        com = solve(draft).com
+        cap = self._take_off_cap(float(com[1]))
+        floor = min(self._wind_up_floor(i, t), cap)
+        along = float(com[0]) * self.dir
+        if floor <= along <= cap:
             return draft.root
-        return self._com_at(floor * self.dir, draft)
+        return self._com_at(min(max(along, floor), cap) * self.dir, draft)
+
+    def _take_off_cap(self, com_y: float) -> float:
+        """How far along the travel (dir * x) a wind-up's CoM at height com_y may be before
+        a flight over a drawn top (a hop's over its bar): no farther ahead of the support
+        foot's ankle than the flight's own way at take-off leans (thesis A.1: the legs push
+        the CoM along the way it flies, the foot under the line of the push): the flight
+        leaves beside the near post at planning.OVER_RATE of its speed along the ground (0:
+        straight up) and rises at full speed, so its push is (nearly) straight up. Keyed, the
+        push-off leaned
+        the hips 37-45 px past a 140 x 140 hat's near post before the feet left, and the
+        body rose through the bar's first half (38-81 px under it: issue 16). inf for
+        every other flight."""
+        lean = self._lean
+        if lean is None:
+            return math.inf
+        ratio, ankle_x, ankle_y = lean
+        return ankle_x * self.dir + ratio * max(com_y - ankle_y, 0.0)
 
     def _wind_up_floor(self, i: int, t: float) -> float:
         """The farthest along the travel (dir * x) the wind-up's CoM gets, as the
@@ -648,7 +708,8 @@ class ControllerRun:
         dy = full
         for side in SIDES:
             if side not in draft.sites and side not in draft.guided:
-                dy = max(dy, -max(self._free_foot_room(draft, side), 0.0))
+                dy = max(dy, -max(self._free_foot_room(draft, side)
+                                  + self._free_foot_fold(draft, side), 0.0))
         for side in SIDES:
             caught = draft.guided.get(side)
             if side not in draft.sites and caught is not None:
@@ -691,8 +752,6 @@ class ControllerRun:
         for t in times:
             state = min(bisect_left(self.ends, float(t)), len(self.ends) - 1)
             pose, draft = self.evaluate(state, float(t))
-            if t > t_c and any(s not in draft.sites and s not in draft.guided for s in SIDES):
-                return      # a free foot held the hips up (a hop's, _carried): left as it is
             heights.append(float(pose.com[1]))
             floors.append(self._com_on_floor(draft))
             yield
@@ -808,16 +867,24 @@ class ControllerRun:
                         float(np.interp(t, times, below)))
         root = draft.root
         floor = min(self._hips_floor(draft), root[1])      # (never raising the keys' own)
-        com = solve(draft).com
+        given = dict(draft.targets)
+
+        def com_now() -> np.ndarray:       # (a free foot drawn up as it will be, after)
+            draft.targets = dict(given)
+            self._free_feet_clear(draft)
+            return solve(draft).com
+
+        com = com_now()
         along = self.landing_x(t)          # (where it is along the ground: the legs' IK
         for _ in range(LANDING_FIT_STEPS):  # moves it along as the hips go down)
             miss_x, miss_y = along - float(com[0]), want - float(com[1])
             if abs(miss_y) < LANDING_FIT_PX and abs(miss_x) < LANDING_FIT_PX:
                 break
             y = max(root[1] + miss_y, floor)
-            root = clamp_reach(draft, (root[0] + miss_x, y), draft.targets)
+            root = clamp_reach(draft, (root[0] + miss_x, y), given)
             draft.root = root
-            com = solve(draft).com
+            com = com_now()
+        draft.targets = given
         held = self._sink_hips
         if held is not None and held[0][0] <= t <= held[0][-1]:
             cap = float(np.interp(t, held[0], held[1]))   # (no higher than they have been)
@@ -855,6 +922,44 @@ class ControllerRun:
             x = draft.root[0] + float(rel[0])
             room = min(room, draft.root[1] + float(rel[1]) - self.ground(x) - band)
         return room
+
+    def _free_foot_fold(self, draft: Draft, side: str) -> float:
+        """How far a foot in the air, posed as keyed, can yet be drawn up towards the hips
+        (its leg folding, hip to ankle no closer than TUCK_FOLD_LEG of the leg)."""
+        assert draft.root is not None
+        ankle, hip = draft.relative(f"ankle_{side}"), draft.relative("pelvis")
+        fold = TUCK_FOLD_LEG * self.skeleton.leg_length(side)
+        dx = float(ankle[0] - hip[0])
+        return max(float(hip[1]) - math.sqrt(max(fold * fold - dx * dx, 0.0))
+                   - float(ankle[1]), 0.0)
+
+    def _free_feet_clear(self, draft: Draft) -> None:
+        """After touch-down a foot still in the air and not yet being caught (a hop's free
+        foot) is kept HOLD_FROM_LEG of the leg over the ground by drawing it up, its own
+        leg folding (no closer than TUCK_FOLD_LEG), so the hips go on down and slow to
+        rest once: holding the hips up over it instead (_carried's room) stopped them,
+        then the follow-through's catch let them go and they sank again, 22 px at 5 px a
+        frame in a 140 x 140 hat's hop (thesis A.1 LANDING keeps the ground-contact
+        velocity and absorbs it; issue 16)."""
+        assert draft.root is not None
+        for side in SIDES:
+            if side in draft.sites or side in draft.guided:
+                continue
+            ankle = draft.targets.get(side)
+            if ankle is None:
+                rel = draft.relative(f"ankle_{side}")
+                ankle = (draft.root[0] + float(rel[0]), draft.root[1] + float(rel[1]))
+            pitch = float(draft.key[LINK[f"heel_{side}"]])
+            band = HOLD_FROM_LEG * self.skeleton.leg_length(side)
+            short = max(self.ground(p[0]) + band - p[1] for p in
+                        foot_points(self.skeleton, side, ankle, pitch, draft.spin))
+            if short <= 0.0:
+                continue
+            hip = draft.relative("pelvis")
+            hx, hy = draft.root[0] + float(hip[0]), draft.root[1] + float(hip[1])
+            fold = TUCK_FOLD_LEG * self.skeleton.leg_length(side)
+            top = hy - math.sqrt(max(fold * fold - (ankle[0] - hx) ** 2, 0.0))
+            draft.targets[side] = (ankle[0], min(ankle[1] + short, max(top, ankle[1])))
 
     def landing_x(self, t: float) -> float:
         """Where the CoM is along the ground at time t after touch-down (thesis A.1 LANDING
