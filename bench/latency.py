@@ -160,17 +160,17 @@ def line(name: str, d: Delays, extra: str = "") -> str:
             f"{int((late & ~switched).sum())} with no likely move in time)" + grown)
 
 
-def play(split: str, every: int) -> dict:
-    """Every `every`-th doodle's first stroke played live through the app's Performer."""
+def play(split: str, every: int, analyser: str | None = None) -> dict:
+    """Every `every`-th doodle's first stroke played live through the app's Performer,
+    read by `analyser` (None: as config.yaml says)."""
     from doodles.app.live import Drawing
     from doodles.app.performer import Performer
-    from doodles.config import default_config
     from doodles.io.character import read_character
     from doodles.pipeline import analyze
     from doodles.sketch.clock import session_strokes
     from doodles.world.scene import flat_scene
 
-    scene, config = flat_scene(), default_config()
+    scene, config = flat_scene(), with_analyser(analyser)
     character = read_character("default")
     out = {"doodles": 0, "replaced": 0, "cut": 0, "worst_px": 0.0, "worst_at": "",
            "ends_apart": 0, "apart": []}
@@ -243,18 +243,19 @@ def glitches(n: int, seed: int = 21) -> list[list[float]]:
     return out
 
 
-def per_point(sizes: tuple[int, ...] = (1_000, 10_000, 100_000)) -> None:
+def per_point(sizes: tuple[int, ...] = (1_000, 10_000, 100_000),
+              analyser: str | None = None) -> None:
     """StrokeReader.add per point (CPU) on bench/analysis.py's chain and scribble and on
     the chain with glitches, at each size: the mean and the worst single point (best of
     two runs per point, as bench/analysis.py times them; one run at 100,000 points),
-    with the likely reading (and at 10,000 points without it, for comparison)."""
+    with the likely reading (and at 10,000 points without it, for comparison); read by
+    `analyser` (None: as config.yaml says)."""
     from bench.analysis import corpus_doodles, scribble, stroke_of
-    from doodles.config import default_config
     from doodles.motion.parse import ParseState
     from doodles.pipeline import LIKELY_AFTER_S, StrokeReader
     from doodles.world.scene import flat_scene
 
-    config, scene = default_config(), flat_scene()
+    config, scene = with_analyser(analyser), flat_scene()
     source = corpus_doodles()
     kinds = {"chain": lambda n: stroke_of(n, source), "scribble": scribble,
              "glitches": glitches}
@@ -296,7 +297,7 @@ def main(argv=None) -> int:
                     help="only time StrokeReader.add per point")
     args = ap.parse_args(argv)
     if args.per_point:
-        per_point()
+        per_point(analyser=args.analyser)
         return 0
     for spec in args.folder:
         label, _, folder = spec.partition("=")
@@ -318,7 +319,7 @@ def main(argv=None) -> int:
     if args.play:
         total: dict = {}
         for split in args.sets.split(","):
-            got = play(split, args.play)
+            got = play(split, args.play, args.analyser)
             print(f"{split:12s} played {got['doodles']} doodles: likely moves replaced before "
                   f"they started {got['replaced']}, cut after {got['cut']}; largest joint move "
                   f"in a frame {got['worst_px']:.1f} px ({got['worst_at']}); ending elsewhere "

@@ -20,7 +20,7 @@ from doodles.config import Config, default_config
 from doodles.motion.doodle import stroke_arrays
 from doodles.motion.parse import ParseState, parse_motions
 from doodles.motion.types import Motion
-from doodles.sketch.analyzer import Analyzer, RulesAnalyzer, analyze_stroke
+from doodles.sketch.analyzer import Analyzer, ParsedStroke, RulesAnalyzer, analyze_stroke
 from doodles.sketch.clock import PenClock, session_strokes
 from doodles.sketch.grammar import Next
 from doodles.sketch.types import Gesture, Token
@@ -228,9 +228,11 @@ class StrokeReader:
         so the likely reading may hand over the move its rest ends. Only likely moves come
         of this (the certain reading is the points'); nothing is kept."""
         out = Handed()
-        builder = getattr(self.analyzer, "builder", None)
+        analyzer = self.analyzer
+        done = (analyzer.stream.finished if isinstance(analyzer, ParsedStroke)
+                else analyzer.builder.done)
         if (self.likely_after_s is None or not self.points or not t > self.points[-1][2]
-                or builder is None or builder.done):
+                or done):
             return out
         now = (self._start or 0.0) + copy.copy(self._clock)(t)   # (the clock unmoved)
         self._offer(out, t, now)
@@ -372,15 +374,16 @@ class StrokeReader:
         x, y, _ = self.points[motion.gestures[-1].end]
         return self.state.scene.ground_at(x) - y <= LIKELY_GROUND_PX
 
-    def _likely_gestures(self, t: float) -> list[Gesture]:
-        """The analyser's likely reading at pen time t: read again when a rough segment
-        closes or a gesture is committed, and with the open segment closed where _open_to
-        says (LIKELY_OPEN_SAMPLES)."""
+    def _likely_gestures(self, t: float, now: float) -> list[Gesture]:
+        """The analyser's likely reading at pen time t (now on the motions' clock): the
+        rules analyser's read again when a rough segment closes or a gesture is
+        committed, and with the open segment closed where _open_to says
+        (LIKELY_OPEN_SAMPLES); the parse analyser's to its newest boundary, final or not
+        (ParseAnalyzer.likely, told the pen's stroke time for its rests)."""
         analyzer = self.analyzer
-        reading = getattr(analyzer, "likely", None)
-        if reading is None:
-            return self._reading
-        assert isinstance(analyzer, RulesAnalyzer)   # (the one with a likely reading)
+        if isinstance(analyzer, ParsedStroke):
+            return analyzer.likely(now - (self._start or 0.0))
+        reading = analyzer.likely
         builder = analyzer.builder
         key = (builder.closed, len(self.gestures))
         x, y, _ = self.points[-1]
@@ -493,7 +496,7 @@ class StrokeReader:
         along the ground read again often finds the same gestures, and then the same
         motions: parse_motions reads nothing else that can change, the points being
         kept as they came and the parse state only moving with the certain motions)."""
-        gestures = self._likely_gestures(t)
+        gestures = self._likely_gestures(t, now)
         key = (len(self.gestures), len(self.motions), self._start is None)
         if self._likely_key is not None and self._likely_key[1] == key and (
                 self._likely_key[0] is gestures or self._likely_key[0] == gestures):

@@ -85,6 +85,16 @@ class Reading:
     loops: int
 
 
+@dataclass(frozen=True)
+class Provisional:
+    """A span of the likely reading past the final candidates (SpanParser.likely): from
+    sample a to sample b, read as class cls with loops."""
+    a: int
+    b: int
+    cls: int
+    loops: int
+
+
 class CandidateFinder:
     """Proposes cut candidates over a growing track; each is final once nothing to come can
     change it (LAG samples later, and not at the rough segmenter's pending extreme)."""
@@ -208,6 +218,35 @@ class CandidateFinder:
             merged.append(self.held)
             self.held = None
         return merged
+
+    def provisional(self, pre: Prefix, after: int, more: Iterable[tuple[int, int]] = ()
+                    ) -> list[Candidate]:
+        """The boundaries past sample `after` that are not final yet, as they would be
+        if they were (for the likely reading, SpanParser.likely): the candidate held for
+        merging, the tested ones the rough segmenter's open turn holds back, its low
+        turns (footfalls) not yet tested, and `more` (sample, flags); merged as final
+        candidates are (_merged), with the features known so far. Read-only."""
+        found: dict[int, int] = {}
+        if self.held is not None:
+            found[self.held.index] = self.held.flags
+        for k, flags in self.pending:
+            found[k] = found.get(k, 0) | flags | self.turns.get(k, 0)
+        for k, kind in self.turns.items():
+            if kind == LOW:
+                found[k] = found.get(k, 0) | LOW
+        for k, flags in more:
+            found[k] = found.get(k, 0) | flags
+        merged: list[tuple[int, int]] = []
+        for k, flags in sorted(found.items()):
+            if not after < k < pre.n:
+                continue
+            if merged and k - merged[-1][0] <= MERGE:
+                held_k, held_flags = merged[-1]
+                keep = min((held_k, held_flags), (k, flags), key=lambda c: (_rank(c[1]), c[0]))
+                merged[-1] = (keep[0], held_flags | flags)
+            else:
+                merged.append((k, flags))
+        return [self._candidate(pre, k, flags) for k, flags in merged]
 
     def _handed_over_before(self, i: int, sizes: Sequence[int]) -> int:
         """The first turn the rough segmenter finds (at sample i, when the pen first went
@@ -702,6 +741,13 @@ class SpanParser:
         j = len(self.cands) - 1
         if self.margin is None or j <= self.floor:
             return self.committed
+        self._agree(self._hypotheses(j), j, self._looping(j))
+        return self.committed
+
+    def _hypotheses(self, j: int) -> list[tuple[float, int, bool]]:
+        """The readings alive at the newest candidate j (certain()): (score, the boundary
+        its open part starts at, whether the reading before it is the lead-in alone).
+        Every span they read is measured already (_relax scored each span to j)."""
         hyps: list[tuple[float, int, bool]] = []
         for state_n in (False, True):
             base = self.best_n[j] if state_n else self.best_g[j]
@@ -713,8 +759,108 @@ class SpanParser:
                 grow = self._growing(i, j, scores)
                 if grow > -math.inf:
                     hyps.append((base + grow, i, state_n))
-        self._agree(hyps, j, self._looping(j))
-        return self.committed
+        return hyps
+
+    def likely(self, ends: Sequence[Candidate] = (), close: int | None = None
+               ) -> tuple[list[Reading], list[Provisional]]:
+        """The parse's likely reading (issue 14 item 4; thesis 4.2.6: the character may
+        start the likely move and switch when it turns out otherwise): the best reading
+        past the committed ones that closes at the newest boundary known, as the stroke
+        would read if it ended there. `ends`: boundaries past the newest candidate that
+        are not final yet (ParseAnalyzer._provisional, ascending): the reading then
+        closes at the last of them, its spans from a candidate or an earlier one of them
+        (a small Viterbi over these few, the grammar's limits counted with them among
+        the candidates). Returns the readings up to the candidate where the provisional
+        part starts, and that part (close: with no `ends`, the candidate to close at,
+        else the newest). Read-only: what is committed, the scores kept and the parse's
+        state are untouched (its measurements are a look's: about MAX_SPAN spans for each
+        of `ends`)."""
+        j = len(self.cands) - 1
+        if not ends:
+            k = j if close is None else close
+            if k <= self.floor or not self.best_g[k] > -math.inf:
+                return [], []
+            return self.path_to(k, False), []
+        if j < self.floor:
+            return [], []
+        lo = max(self.floor, j + 1 - MAX_SPAN)
+        window = self.cands[lo:] + list(ends)      # (span_counts over these alone)
+        finals = [i for i in range(lo, j + 1)
+                  if (self.best_g[i] > -math.inf or self.best_n[i] > -math.inf)
+                  and self.alive(i, j)]
+        enter_at = [self.m.boundary_score(self.m.boundary_bins(np.array(c.features)))
+                    for c in ends]
+        # per end: the best score of a reading closing there, and where its last span
+        # starts: ("cand", candidate, lead-in before it?) or ("end", an earlier end)
+        best: list[float] = []
+        back: list[tuple[tuple[str, int, bool], int, int, int] | None] = []
+        pre = self.pre
+        first = j + 1 - lo                         # the first end's place in `window`
+        for q, c in enumerate(ends):
+            b = c.index
+            froms: list[tuple[int | None, int, int]] = \
+                [(i, self.cands[i].index, i - lo) for i in finals]
+            froms += [(None, ends[r].index, first + r) for r in range(q) if best[r] > -math.inf]
+            rows = self._sample_scores([a for _, a, _ in froms],
+                                       [i == 0 for i, _, _ in froms], b)
+            top, how = -math.inf, None
+            for (i, a, at), (scores, loops) in zip(froms, rows):
+                sign = 1 if pre.x[b] >= pre.x[a] else -1
+                mask = self._mask_of(span_counts(window, pre, at, first + q, sign))
+                if i is None:
+                    r = at - first
+                    bases = [(best[r] + enter_at[r], ("end", r, False))]
+                else:
+                    enter = self.bound[i] if i > 0 else 0.0
+                    bases = [(base + enter, ("cand", i, state_n)) for base, state_n in
+                             ((self.best_g[i], False), (self.best_n[i], True))
+                             if base > -math.inf]
+                for cls, ok in enumerate(mask):
+                    if ok and cls != NONE:
+                        for base, src in bases:
+                            if base + scores[cls] > top:
+                                top, how = base + scores[cls], (src, a, cls, loops[cls])
+            best.append(top)
+            back.append(how)
+        # back from the last: the provisional spans, then the candidates' readings
+        part: list[Provisional] = []
+        q = len(ends) - 1
+        while True:
+            step = back[q]
+            if step is None:
+                return [], []
+            (kind, at, state_n), a, cls, n_loops = step
+            part.append(Provisional(a, ends[q].index, cls, n_loops))
+            if kind == "cand":
+                part.reverse()
+                return self.path_to(at, state_n), part
+            q = at
+
+    def _sample_scores(self, starts: list[int], at_start: list[bool], b: int
+                       ) -> list[tuple[list[float], list[int]]]:
+        """Class scores and loop counts of the spans from samples `starts` to sample b
+        (spans_scores' numbers, for spans that do not start at a candidate)."""
+        if not starts:
+            return []
+        self.work += len(starts)
+        rows = span_rows(self.pre, starts, b, self.finder, at_start, False)
+        every = self.m.class_score_rows(np.array(rows, dtype=float))
+        out = []
+        for scores, row in zip(every, rows):
+            n = loop_count(loop_measures(np.asarray(row)))
+            terms = self.m.loop_scores((abs(row[1]) - n, row[BACK_RUNS] * 4.0 - n))
+            for cls, k in LOOP_INDEX.items():
+                scores[cls] += terms[k]
+            out.append((scores, [n if cls in LOOP_INDEX else 0 for cls in range(len(CLASSES))]))
+        return out
+
+    def _mask_of(self, counts: dict[str, int]) -> list[bool]:
+        """The classes whose grammar limits these span counts are within (allowed's)."""
+        c = tuple(counts[k] for k in LIMIT_NAMES)
+        mask = self._masks.get(c)
+        if mask is None:
+            mask = self._masks[c] = [all(v <= m for v, m in zip(c, most)) for most in self.most]
+        return mask
 
     def _looping(self, j: int) -> set[int]:
         """Boundaries whose span has looped and may loop again: a loop gesture in progress,
@@ -965,6 +1111,7 @@ class ParseAnalyzer:
         self._tops_seen = 0
         # (candidate, at_end) to add, or (None, sample) to look at, in stroke order
         self.queue: deque[tuple[Candidate | None, int | bool]] = deque()
+        self._likely: tuple[tuple, list[Gesture]] | None = None
 
     @property
     def track(self) -> PenTrack:
@@ -1031,6 +1178,90 @@ class ParseAnalyzer:
         out = [self._gesture(r) for r in fresh if r.cls != NONE]
         self.gestures += out
         return out
+
+    def likely(self, now_s: float | None = None) -> list[Gesture]:
+        """The gestures after the committed ones that the parse's likely reading holds
+        (SpanParser.likely), for the live reader (pipeline.StrokeReader): read to the
+        newest boundary known, final or not yet (a footfall the rough segmenter has
+        seen, a tested candidate its open turn holds back, one waiting in the queue, and
+        a pen rest once now_s, the pen's stroke time, is pause_s past the sample before
+        the last: sample L - 1 is then a rest's candidate, the pen's next sample coming
+        later still). The same list until one of those changes; nothing here changes
+        what is committed."""
+        parser, stream = self.parser, self.stream
+        if stream.finished:
+            return []
+        finder, pre = stream.finder, stream.pre
+        more = [(c.index, c.flags) for c, _ in self.queue if c is not None]
+        if now_s is not None:
+            more += self._rests(now_s)
+        newest = parser.cands[-1].index if parser.cands else -1
+        ends = finder.provisional(pre, max(newest, 0) + MERGE, more)
+        # it closes at the newest boundary on the ground (_in_the_air)
+        while ends and self._in_the_air(ends[-1].index):
+            ends.pop()
+        close = None
+        if not ends:
+            close = len(parser.cands) - 1
+            while close > parser.floor and self._in_the_air(parser.cands[close].index):
+                close -= 1
+        key = (len(parser.cands), len(parser.committed), close,
+               tuple((c.index, c.flags) for c in ends))
+        if self._likely is None or self._likely[0] != key:
+            readings, part = parser.likely(ends, close)
+            out = [self._gesture(r) for r in readings if r.cls != NONE]
+            out += [self._gesture_to(p.a, p.b, p.cls, p.loops) for p in part if p.cls != NONE]
+            self._likely = (key, out)
+        return self._likely[1]
+
+    def _rests(self, now_s: float) -> list[tuple[int, int]]:
+        """The pen rests among the samples not yet tested (CandidateFinder._test's test,
+        the next samples' times, where they are still to come, at least now_s: the pen
+        is still where the last one is)."""
+        ts, pause = self.track.ts, self.params.pause_s
+        last = min(len(ts), self.stream.pre.n) - 1
+        out = []
+        for k in range(max(self.stream.finder.scanned, 1), last):
+            after = ts[k + 2] if k + 2 <= last else now_s
+            if after - ts[k] > pause:
+                out.append((k, REST))
+        return out
+
+    def _in_the_air(self, k: int) -> bool:
+        """Is sample k in the air: on the pen's way down to a low it has gone on to
+        (above that low by more than the point filter's jitter), or on its way up from
+        a low (above it by more than the rough segmenter's tremor band,
+        vertical_hysteresis_px: a line's corner where the pen rises, a rest beside its
+        low, lie within it)? Judged in the rough segmenter's newest climb and fall;
+        boundaries before them are a doodle's that is over. A doodle ends on the ground
+        (SPEC 5), so the likely reading does not close in the air: the pen went on
+        down, or is drawing the next doodle's climb."""
+        finder = self.stream.finder
+        rough, y, p = finder.rough, self.stream.pre.y, self.params
+        lows, highs = finder.lows, finder.highs
+        if rough.direction == 0:
+            return False
+        if rough.direction < 0:               # falling from highs[-1] to its running low
+            top = highs[-1] if highs else -1
+            if k > top:
+                low = rough.extreme
+                band = p.vertical_hysteresis_px if k > low else p.min_point_distance_px
+                return y[k] > y[low] + band
+            low = lows[-1] if lows and lows[-1] < top else 0
+            return k > low and y[k] > y[low] + p.vertical_hysteresis_px
+        low = lows[-1] if lows else 0         # climbing from its last low
+        if k > low:
+            return y[k] > y[low] + p.vertical_hysteresis_px
+        top = highs[-1] if highs and highs[-1] < low else -1
+        return k > top and y[k] > y[low] + p.min_point_distance_px
+
+    def _gesture_to(self, a: int, b: int, cls: int, loops: int) -> Gesture:
+        """A gesture of class cls from sample a to sample b."""
+        pre = self.stream.pre
+        direction = "right" if pre.x[b] >= pre.x[a] else "left"
+        raw = self.track.raw
+        return Gesture(CLASSES[cls], direction, loops if cls in LOOP_INDEX else 0,
+                       raw[a], raw[b])
 
     def _gesture(self, r: Reading) -> Gesture:
         a = self.parser.cands[r.i].index
