@@ -24,7 +24,8 @@ parse analyser it also prints how many doodles the live reading (committing earl
 otherwise than the exact best parse of the whole stroke would (the price of committing
 early).
 
---play N plays every N-th doodle's first stroke through the app's Performer at 60 fps,
+--play N plays every N-th doodle's first stroke through the app's Performer at 60 fps
+(read by --analyser's analyser, as are --per-point's strokes),
 the pen's points fed as their time comes (as the app does): how many likely moves were
 replaced before they started and how many were cut after, the largest joint move in a
 frame (issue 3: at most 40 px) over the whole live playback, and whether the character

@@ -51,7 +51,9 @@ class Analysis:
 # one before it has been performed, and ARC-LINE-ARC may turn out to be no moonwalk after
 # all). While the certain reading waits (an arc that may still become a loop, a step that
 # may still start a moonwalk), the stroke so far is read as if the pen lifted where its
-# last closed piece ends (RulesAnalyzer.likely, then parse_motions with done=True), and a
+# last closed piece ends (RulesAnalyzer.likely; the parse analyser's as if the stroke
+# ended at its newest boundary on the ground, final or not: ParseAnalyzer.likely), then
+# parse_motions with done=True, and a
 # motion of that reading is handed to the character once its doodle has been over for
 # LIKELY_AFTER_S of pen time. Sooner, and most certain readings would not have come yet:
 # more likely moves would turn out wrong and have to be switched; later, and the delay
@@ -382,7 +384,10 @@ class StrokeReader:
         (ParseAnalyzer.likely, told the pen's stroke time for its rests)."""
         analyzer = self.analyzer
         if isinstance(analyzer, ParsedStroke):
-            return analyzer.likely(now - (self._start or 0.0))
+            gestures = analyzer.likely(now - (self._start or 0.0))
+            # (an arc that may be a down-loop's first half: not offered, not taken back)
+            self._cut_raw, self._cut_lines = analyzer.likely_hold, False
+            return gestures
         reading = analyzer.likely
         builder = analyzer.builder
         key = (builder.closed, len(self.gestures))

@@ -82,6 +82,8 @@ def test_a_shuffle_step_goes_at_its_pause():
     assert [k for k, _ in got] == ["shuffle", "shuffle"]
     pause_s = PARSE.sketch.pause_s
     assert got[0][1] <= pause_s + 2 * FRAME_S             # main: 1.01 s (pen-up)
+    certain = delays(doodle("090_shuffle-paused-2_right_0.json"), likely=None)
+    assert certain[0][1] > BAR_S                          # what the likely reading saves
 
 
 def test_moves_on_the_ground_go_before_the_pen_leaves_it():
@@ -91,12 +93,6 @@ def test_moves_on_the_ground_go_before_the_pen_leaves_it():
     got = delays(doodle("233_random-chain_left_11.json"))
     assert [k for k, _ in got] == ["stiff-walk", "shuffle", "shuffle", "back-flip", "jump"]
     assert max(late for _, late in got) <= BAR_S         # main: 1.52, 4.49, 3.21, 0.90 s
-
-
-def test_without_likely_moves_the_parse_still_waits():
-    """What the likely reading saves: the certain reading alone is as late as before."""
-    got = delays(doodle("090_shuffle-paused-2_right_0.json"), likely=None)
-    assert got[0][1] > BAR_S
 
 
 @pytest.mark.parametrize("name", ["207_fig6.19-steps-moonwalk-flip_left_0.json",
@@ -166,3 +162,17 @@ def test_a_line_before_a_step_goes_at_its_corner():
     got = delays([points])
     assert [k for k, _ in got] == ["walk", "shuffle", "walk"]
     assert got[0][1] <= 0.3 and got[1][1] <= 0.3          # main: 0.49, 0.46 s
+
+
+@pytest.mark.parametrize("name", ["045_down-loop-1_left_0.json",
+                                  "047_down-loop-1_left_2.json", "056_down-loop-3_right_2.json"])
+def test_an_arc_is_not_offered_while_the_pen_goes_back_under_it(name):
+    """SPEC 4: an arc is held back until a down-loop is ruled out. The likely reading's
+    last arc is not offered once the pen has gone back past its end (the wheel's way
+    under), so the character never starts the step or jump a down-loop's first half
+    looks like (without the hold these three each handed one over and took it back
+    for the flip)."""
+    switches: list = []
+    timed = commit_times(doodle(name), SCENE, PARSE, switches=switches)
+    assert [m.kind for m, _ in timed] in (["front-flip"], ["back-flip"])
+    assert not [s for s in switches if s.wrong[0].gestures[-1].kind == "arc"]

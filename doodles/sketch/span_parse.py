@@ -17,6 +17,15 @@ than a pile of rules. Here:
    the best path to every one of them is certain. Those are committed at once; what is
    committed is never taken back, and the batch reading (the same decoder run to the end)
    is the same by construction.
+5. While it waits (the margin keeps a reading open until no other could win), the live
+   reader (pipeline.StrokeReader) hands the character the likely reading (thesis 4.2.6:
+   start the likely move, switch if it turns out otherwise): the best reading that
+   closes at the newest boundary on the ground, read as if the stroke ended there
+   (SpanParser.likely). A boundary is final only LAG samples (48 px of pen) later, and
+   not while the rough segmenter's turn is open (a line along the ground), so the
+   boundaries not final yet count too: a footfall the rough segmenter has seen, a tested
+   candidate held back, a pen rest (ParseAnalyzer.likely). Read-only: what is committed
+   is untouched, so live equals batch still.
 
 Work per point: a new candidate scores at most MAX_SPAN spans (the prefix sums for most
 measures, one scan of the span's samples for the rest, its top and box remembered per
@@ -1111,7 +1120,10 @@ class ParseAnalyzer:
         self._tops_seen = 0
         # (candidate, at_end) to add, or (None, sample) to look at, in stroke order
         self.queue: deque[tuple[Candidate | None, int | bool]] = deque()
-        self._likely: tuple[tuple, list[Gesture]] | None = None
+        self._likely: tuple[tuple, list[Gesture], int] | None = None
+        # the likely reading's last arc, while a down-loop may still follow (_went_back):
+        # its last point (raw), or None; no move ending there is offered yet
+        self.likely_hold: int | None = None
 
     @property
     def track(self) -> PenTrack:
@@ -1209,10 +1221,26 @@ class ParseAnalyzer:
                tuple((c.index, c.flags) for c in ends))
         if self._likely is None or self._likely[0] != key:
             readings, part = parser.likely(ends, close)
-            out = [self._gesture(r) for r in readings if r.cls != NONE]
-            out += [self._gesture_to(p.a, p.b, p.cls, p.loops) for p in part if p.cls != NONE]
-            self._likely = (key, out)
-        return self._likely[1]
+            spans = [(self.parser.cands[r.i].index, self.parser.cands[r.j].index, r.cls,
+                      r.loops) for r in readings]
+            spans += [(p.a, p.b, p.cls, p.loops) for p in part]
+            out = [self._gesture_to(*s) for s in spans if s[2] != NONE]
+            last = next((s for s in reversed(spans) if s[2] != NONE), None)
+            self._likely = (key, out, last[1] if last else -1)
+        _, out, end = self._likely
+        self.likely_hold = None
+        if out and out[-1].kind == "arc" and self._went_back(end, out[-1].direction):
+            self.likely_hold = out[-1].end
+        return out
+
+    def _went_back(self, b: int, direction: str) -> bool:
+        """Has the pen gone back (against `direction`, by more than the tremor band)
+        since sample b? An arc may be a down-loop's first half until the pen heads on
+        (SPEC 4: an arc is held back until a down-loop is ruled out): the loop goes back
+        under it from there, where a next step or a line heads on."""
+        pre = self.stream.pre
+        back = pre.cum_dx_neg if direction == "right" else pre.cum_dx_pos
+        return back[pre.n - 1] - back[b] > self.params.vertical_hysteresis_px
 
     def _rests(self, now_s: float) -> list[tuple[int, int]]:
         """The pen rests among the samples not yet tested (CandidateFinder._test's test,
