@@ -559,6 +559,8 @@ class SpanParser:
         self._counters: dict[int, dict[int, SpanCounter]] = {}   # i -> sign -> its counter
         self._masks: dict[tuple[int, ...], list[bool]] = {}     # counts -> classes allowed
         self._looping_at: tuple[tuple[int, int], set[int]] = ((-1, -1), set())
+        # the likely reading's spans to boundaries not final yet (_sample_scores)
+        self._likely_spans: dict[tuple[int, int, bool], tuple[list[float], list[int]]] = {}
         self.work = 0                         # span measurements so far (the unit of cost)
 
     def add(self, c: Candidate, at_end: bool = False) -> None:
@@ -848,20 +850,33 @@ class SpanParser:
     def _sample_scores(self, starts: list[int], at_start: list[bool], b: int
                        ) -> list[tuple[list[float], list[int]]]:
         """Class scores and loop counts of the spans from samples `starts` to sample b
-        (spans_scores' numbers, for spans that do not start at a candidate)."""
+        (spans_scores' numbers, for spans that need not start at a candidate).
+        Remembered per span while its end is past the newest candidate: a boundary not
+        final yet is an end of the likely reading again and again as the ones around it
+        come and go (held, tested, queued), and its spans are measured once (a span's
+        turns and corners inside may still be added to as the finder goes on: only the
+        likely reading reads these)."""
         if not starts:
             return []
-        self.work += len(starts)
-        rows = span_rows(self.pre, starts, b, self.finder, at_start, False)
-        every = self.m.class_score_rows(np.array(rows, dtype=float))
-        out = []
-        for scores, row in zip(every, rows):
-            n = loop_count(loop_measures(np.asarray(row)))
-            terms = self.m.loop_scores((abs(row[1]) - n, row[BACK_RUNS] * 4.0 - n))
-            for cls, k in LOOP_INDEX.items():
-                scores[cls] += terms[k]
-            out.append((scores, [n if cls in LOOP_INDEX else 0 for cls in range(len(CLASSES))]))
-        return out
+        known = self._likely_spans
+        newest = self.cands[-1].index if self.cands else -1
+        if known and min(k[1] for k in known) <= newest:
+            for key in [key for key in known if key[1] <= newest]:
+                del known[key]
+        todo = [(a, first) for a, first in zip(starts, at_start) if (a, b, first) not in known]
+        if todo:
+            self.work += len(todo)
+            rows = span_rows(self.pre, [a for a, _ in todo], b, self.finder,
+                             [first for _, first in todo], False)
+            every = self.m.class_score_rows(np.array(rows, dtype=float))
+            for (a, first), scores, row in zip(todo, every, rows):
+                n = loop_count(loop_measures(np.asarray(row)))
+                terms = self.m.loop_scores((abs(row[1]) - n, row[BACK_RUNS] * 4.0 - n))
+                for cls, at in LOOP_INDEX.items():
+                    scores[cls] += terms[at]
+                known[(a, b, first)] = (scores, [n if cls in LOOP_INDEX else 0
+                                                 for cls in range(len(CLASSES))])
+        return [known[(a, b, first)] for a, first in zip(starts, at_start)]
 
     def _mask_of(self, counts: dict[str, int]) -> list[bool]:
         """The classes whose grammar limits these span counts are within (allowed's)."""
@@ -1121,6 +1136,8 @@ class ParseAnalyzer:
         # (candidate, at_end) to add, or (None, sample) to look at, in stroke order
         self.queue: deque[tuple[Candidate | None, int | bool]] = deque()
         self._likely: tuple[tuple, list[Gesture], int] | None = None
+        self._ends: tuple[tuple, list[Candidate], int | None] | None = None
+        self._rests_known: tuple[tuple[int, int], list[tuple[int, int]]] | None = None
         # the likely reading's last arc, while a down-loop may still follow (_went_back):
         # its last point (raw), or None; no move ending there is offered yet
         self.likely_hold: int | None = None
@@ -1203,20 +1220,29 @@ class ParseAnalyzer:
         parser, stream = self.parser, self.stream
         if stream.finished:
             return []
-        finder, pre = stream.finder, stream.pre
+        finder, pre, rough = stream.finder, stream.pre, stream.finder.rough
         more = [(c.index, c.flags) for c, _ in self.queue if c is not None]
         if now_s is not None:
             more += self._rests(now_s)
-        newest = parser.cands[-1].index if parser.cands else -1
-        ends = finder.provisional(pre, max(newest, 0) + MERGE, more)
-        # it closes at the newest boundary on the ground (_in_the_air)
-        while ends and self._in_the_air(ends[-1].index):
-            ends.pop()
-        close = None
-        if not ends:
-            close = len(parser.cands) - 1
-            while close > parser.floor and self._in_the_air(parser.cands[close].index):
-                close -= 1
+        held = finder.held
+        # what the boundaries below are made of: most points change none of it
+        state = (len(parser.cands), len(parser.committed), parser.floor, tuple(more),
+                 None if held is None else (held.index, held.flags), tuple(finder.pending),
+                 tuple(finder.turns.items()), pre.n, rough.direction, rough.extreme,
+                 len(finder.lows), len(finder.highs))
+        if self._ends is None or self._ends[0] != state:
+            newest = parser.cands[-1].index if parser.cands else -1
+            ends = finder.provisional(pre, max(newest, 0) + MERGE, more)
+            # it closes at the newest boundary on the ground (_in_the_air)
+            while ends and self._in_the_air(ends[-1].index):
+                ends.pop()
+            close = None
+            if not ends:
+                close = len(parser.cands) - 1
+                while close > parser.floor and self._in_the_air(parser.cands[close].index):
+                    close -= 1
+            self._ends = (state, ends, close)
+        _, ends, close = self._ends
         key = (len(parser.cands), len(parser.committed), close,
                tuple((c.index, c.flags) for c in ends))
         if self._likely is None or self._likely[0] != key:
@@ -1248,10 +1274,16 @@ class ParseAnalyzer:
         is still where the last one is)."""
         ts, pause = self.track.ts, self.params.pause_s
         last = min(len(ts), self.stream.pre.n) - 1
-        out = []
-        for k in range(max(self.stream.finder.scanned, 1), last):
-            after = ts[k + 2] if k + 2 <= last else now_s
-            if after - ts[k] > pause:
+        first = max(self.stream.finder.scanned, 1)
+        if first >= last or not now_s - ts[first] > pause:
+            return []                         # (the times only grow: no rest at all)
+        key = (first, last)
+        if self._rests_known is None or self._rests_known[0] != key:
+            self._rests_known = (key, [(k, REST) for k in range(first, last - 1)
+                                       if ts[k + 2] - ts[k] > pause])
+        out = list(self._rests_known[1])      # (those with both next samples: fixed)
+        for k in range(max(first, last - 1), last):
+            if now_s - ts[k] > pause:
                 out.append((k, REST))
         return out
 
