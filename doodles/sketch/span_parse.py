@@ -17,6 +17,15 @@ than a pile of rules. Here:
    the best path to every one of them is certain. Those are committed at once; what is
    committed is never taken back, and the batch reading (the same decoder run to the end)
    is the same by construction.
+5. While it waits (the margin keeps a reading open until no other could win), the live
+   reader (pipeline.StrokeReader) hands the character the likely reading (thesis 4.2.6:
+   start the likely move, switch if it turns out otherwise): the best reading that
+   closes at the newest boundary on the ground, read as if the stroke ended there
+   (SpanParser.likely). A boundary is final only LAG samples (48 px of pen) later, and
+   not while the rough segmenter's turn is open (a line along the ground), so the
+   boundaries not final yet count too: a footfall the rough segmenter has seen, a tested
+   candidate held back, a pen rest (ParseAnalyzer.likely). Read-only: what is committed
+   is untouched, so live equals batch still.
 
 Work per point: a new candidate scores at most MAX_SPAN spans (the prefix sums for most
 measures, one scan of the span's samples for the rest, its top and box remembered per
@@ -89,6 +98,16 @@ class Reading:
     """One span of the best path: the class it was read as, over candidates i..j."""
     i: int
     j: int
+    cls: int
+    loops: int
+
+
+@dataclass(frozen=True)
+class Provisional:
+    """A span of the likely reading past the final candidates (SpanParser.likely): from
+    sample a to sample b, read as class cls with loops."""
+    a: int
+    b: int
     cls: int
     loops: int
 
@@ -228,7 +247,36 @@ class CandidateFinder:
             self.held = None
         return merged
 
-    def _handed_over_before(self, i: int, sizes: list[int]) -> int:
+    def provisional(self, pre: Prefix, after: int, more: Iterable[tuple[int, int]] = ()
+                    ) -> list[Candidate]:
+        """The boundaries past sample `after` that are not final yet, as they would be
+        if they were (for the likely reading, SpanParser.likely): the candidate held for
+        merging, the tested ones the rough segmenter's open turn holds back, its low
+        turns (footfalls) not yet tested, and `more` (sample, flags); merged as final
+        candidates are (_merged), with the features known so far. Read-only."""
+        found: dict[int, int] = {}
+        if self.held is not None:
+            found[self.held.index] = self.held.flags
+        for k, flags in self.pending:
+            found[k] = found.get(k, 0) | flags | self.turns.get(k, 0)
+        for k, kind in self.turns.items():
+            if kind == LOW:
+                found[k] = found.get(k, 0) | LOW
+        for k, flags in more:
+            found[k] = found.get(k, 0) | flags
+        merged: list[tuple[int, int]] = []
+        for k, flags in sorted(found.items()):
+            if not after < k < pre.n:
+                continue
+            if merged and k - merged[-1][0] <= MERGE:
+                held_k, held_flags = merged[-1]
+                keep = min((held_k, held_flags), (k, flags), key=lambda c: (_rank(c[1]), c[0]))
+                merged[-1] = (keep[0], held_flags | flags)
+            else:
+                merged.append((k, flags))
+        return [self._candidate(pre, k, flags) for k, flags in merged]
+
+    def _handed_over_before(self, i: int, sizes: Sequence[int]) -> int:
         """The first turn the rough segmenter finds (at sample i, when the pen first went
         hysteresis px up or down) may lie anywhere back to the start, behind candidates
         already handed over: it is a candidate only if it lies at or past what had been
@@ -533,6 +581,8 @@ class SpanParser:
         self._counters: dict[int, dict[int, SpanCounter]] = {}   # i -> sign -> its counter
         self._masks: dict[tuple[int, ...], list[bool]] = {}     # counts -> classes allowed
         self._looping_at: tuple[tuple[int, int], set[int]] = ((-1, -1), set())
+        # the likely reading's spans to boundaries not final yet (_sample_scores)
+        self._likely_spans: dict[tuple[int, int, bool], tuple[list[float], list[int]]] = {}
         self.work = 0                         # span measurements so far (the unit of cost)
 
     def add(self, c: Candidate, at_end: bool = False) -> None:
@@ -726,6 +776,13 @@ class SpanParser:
         j = len(self.cands) - 1
         if self.margin is None or j <= self.floor:
             return self.committed
+        self._agree(self._hypotheses(j), j, self._looping(j))
+        return self.committed
+
+    def _hypotheses(self, j: int) -> list[tuple[float, int, bool]]:
+        """The readings alive at the newest candidate j (certain()): (score, the boundary
+        its open part starts at, whether the reading before it is the lead-in alone).
+        Every span they read is measured already (_relax scored each span to j)."""
         hyps: list[tuple[float, int, bool]] = []
         for state_n in (False, True):
             base = self.best_n[j] if state_n else self.best_g[j]
@@ -737,8 +794,121 @@ class SpanParser:
                 grow = self._growing(i, j, scores)
                 if grow > -math.inf:
                     hyps.append((base + grow, i, state_n))
-        self._agree(hyps, j, self._looping(j))
-        return self.committed
+        return hyps
+
+    def likely(self, ends: Sequence[Candidate] = (), close: int | None = None
+               ) -> tuple[list[Reading], list[Provisional]]:
+        """The parse's likely reading (issue 14 item 4; thesis 4.2.6: the character may
+        start the likely move and switch when it turns out otherwise): the best reading
+        past the committed ones that closes at the newest boundary known, as the stroke
+        would read if it ended there. `ends`: boundaries past the newest candidate that
+        are not final yet (ParseAnalyzer._provisional, ascending): the reading then
+        closes at the last of them, its spans from a candidate or an earlier one of them
+        (a small Viterbi over these few, the grammar's limits counted with them among
+        the candidates). Returns the readings up to the candidate where the provisional
+        part starts, and that part (close: with no `ends`, the candidate to close at,
+        else the newest). Read-only: what is committed, the scores kept and the parse's
+        state are untouched (its measurements are a look's: about MAX_SPAN spans for each
+        of `ends`)."""
+        j = len(self.cands) - 1
+        if not ends:
+            k = j if close is None else close
+            if k <= self.floor or not self.best_g[k] > -math.inf:
+                return [], []
+            return self.path_to(k, False), []
+        if j < self.floor:
+            return [], []
+        lo = max(self.floor, j + 1 - MAX_SPAN)
+        window = self.cands[lo:] + list(ends)      # (span_counts over these alone)
+        finals = [i for i in range(lo, j + 1)
+                  if (self.best_g[i] > -math.inf or self.best_n[i] > -math.inf)
+                  and self.alive(i, j)]
+        enter_at = [self.m.boundary_score(self.m.boundary_bins(np.array(c.features)))
+                    for c in ends]
+        # per end: the best score of a reading closing there, and where its last span
+        # starts: ("cand", candidate, lead-in before it?) or ("end", an earlier end)
+        best: list[float] = []
+        back: list[tuple[tuple[str, int, bool], int, int, int] | None] = []
+        pre = self.pre
+        first = j + 1 - lo                         # the first end's place in `window`
+        for q, c in enumerate(ends):
+            b = c.index
+            froms: list[tuple[int | None, int, int]] = \
+                [(i, self.cands[i].index, i - lo) for i in finals]
+            froms += [(None, ends[r].index, first + r) for r in range(q) if best[r] > -math.inf]
+            rows = self._sample_scores([a for _, a, _ in froms],
+                                       [i == 0 for i, _, _ in froms], b)
+            top, how = -math.inf, None
+            for (i, a, at), (scores, loops) in zip(froms, rows):
+                sign = 1 if pre.x[b] >= pre.x[a] else -1
+                mask = self._mask_of(span_counts(window, pre, at, first + q, sign))
+                if i is None:
+                    r = at - first
+                    bases = [(best[r] + enter_at[r], ("end", r, False))]
+                else:
+                    enter = self.bound[i] if i > 0 else 0.0
+                    bases = [(base + enter, ("cand", i, state_n)) for base, state_n in
+                             ((self.best_g[i], False), (self.best_n[i], True))
+                             if base > -math.inf]
+                for cls, ok in enumerate(mask):
+                    if ok and cls != NONE:
+                        for base, src in bases:
+                            if base + scores[cls] > top:
+                                top, how = base + scores[cls], (src, a, cls, loops[cls])
+            best.append(top)
+            back.append(how)
+        # back from the last: the provisional spans, then the candidates' readings
+        part: list[Provisional] = []
+        q = len(ends) - 1
+        while True:
+            step = back[q]
+            if step is None:
+                return [], []
+            (kind, at, state_n), a, cls, n_loops = step
+            part.append(Provisional(a, ends[q].index, cls, n_loops))
+            if kind == "cand":
+                part.reverse()
+                return self.path_to(at, state_n), part
+            q = at
+
+    def _sample_scores(self, starts: list[int], at_start: list[bool], b: int
+                       ) -> list[tuple[list[float], list[int]]]:
+        """Class scores and loop counts of the spans from samples `starts` to sample b
+        (spans_scores' numbers, for spans that need not start at a candidate).
+        Remembered per span while its end is past the newest candidate: a boundary not
+        final yet is an end of the likely reading again and again as the ones around it
+        come and go (held, tested, queued), and its spans are measured once (a span's
+        turns and corners inside may still be added to as the finder goes on: only the
+        likely reading reads these)."""
+        if not starts:
+            return []
+        known = self._likely_spans
+        newest = self.cands[-1].index if self.cands else -1
+        if known and min(k[1] for k in known) <= newest:
+            for key in [key for key in known if key[1] <= newest]:
+                del known[key]
+        todo = [(a, first) for a, first in zip(starts, at_start) if (a, b, first) not in known]
+        if todo:
+            self.work += len(todo)
+            rows = span_rows(self.pre, [a for a, _ in todo], b, self.finder,
+                             [first for _, first in todo], False)
+            every = self.m.class_score_rows(np.array(rows, dtype=float))
+            for (a, first), scores, row in zip(todo, every, rows):
+                n = loop_count(loop_measures(np.asarray(row)))
+                terms = self.m.loop_scores((abs(row[1]) - n, row[BACK_RUNS] * 4.0 - n))
+                for cls, at in LOOP_INDEX.items():
+                    scores[cls] += terms[at]
+                known[(a, b, first)] = (scores, [n if cls in LOOP_INDEX else 0
+                                                 for cls in range(len(CLASSES))])
+        return [known[(a, b, first)] for a, first in zip(starts, at_start)]
+
+    def _mask_of(self, counts: dict[str, int]) -> list[bool]:
+        """The classes whose grammar limits these span counts are within (allowed's)."""
+        c = tuple(counts[k] for k in LIMIT_NAMES)
+        mask = self._masks.get(c)
+        if mask is None:
+            mask = self._masks[c] = [all(v <= m for v, m in zip(c, most)) for most in self.most]
+        return mask
 
     def _looping(self, j: int) -> set[int]:
         """Boundaries whose span has looped and may loop again: a loop gesture in progress,
@@ -1000,6 +1170,12 @@ class ParseAnalyzer:
         self._tops_seen = 0
         # (candidate, at_end) to add, or (None, sample) to look at, in stroke order
         self.queue: deque[tuple[Candidate | None, int | bool]] = deque()
+        self._likely: tuple[tuple, list[Gesture], int] | None = None
+        self._ends: tuple[tuple, list[Candidate], int | None] | None = None
+        self._rests_known: tuple[tuple[int, int], list[tuple[int, int]]] | None = None
+        # the likely reading's last arc, while a down-loop may still follow (_went_back):
+        # its last point (raw), or None; no move ending there is offered yet
+        self.likely_hold: int | None = None
 
     @property
     def track(self) -> PenTrack:
@@ -1066,6 +1242,121 @@ class ParseAnalyzer:
         out = [self._gesture(r) for r in fresh if r.cls != NONE]
         self.gestures += out
         return out
+
+    def likely(self, now_s: float | None = None) -> list[Gesture]:
+        """The gestures after the committed ones that the parse's likely reading holds
+        (SpanParser.likely), for the live reader (pipeline.StrokeReader): read to the
+        newest boundary known, final or not yet (a footfall the rough segmenter has
+        seen, a tested candidate its open turn holds back, one waiting in the queue, and
+        a pen rest once now_s, the pen's stroke time, is pause_s past the sample before
+        the last: sample L - 1 is then a rest's candidate, the pen's next sample coming
+        later still). The same list until one of those changes; nothing here changes
+        what is committed."""
+        parser, stream = self.parser, self.stream
+        if stream.finished:
+            return []
+        finder, pre, rough = stream.finder, stream.pre, stream.finder.rough
+        more = [(c.index, c.flags) for c, _ in self.queue if c is not None]
+        if now_s is not None:
+            more += self._rests(now_s)
+        held = finder.held
+        # what the boundaries below are made of: most points change none of it
+        state = (len(parser.cands), len(parser.committed), parser.floor, tuple(more),
+                 None if held is None else (held.index, held.flags), tuple(finder.pending),
+                 tuple(finder.turns.items()), pre.n, rough.direction, rough.extreme,
+                 len(finder.lows), len(finder.highs))
+        if self._ends is None or self._ends[0] != state:
+            newest = parser.cands[-1].index if parser.cands else -1
+            ends = finder.provisional(pre, max(newest, 0) + MERGE, more)
+            # it closes at the newest boundary on the ground (_in_the_air)
+            while ends and self._in_the_air(ends[-1].index):
+                ends.pop()
+            close = None
+            if not ends:
+                close = len(parser.cands) - 1
+                while close > parser.floor and self._in_the_air(parser.cands[close].index):
+                    close -= 1
+            self._ends = (state, ends, close)
+        _, ends, close = self._ends
+        key = (len(parser.cands), len(parser.committed), close,
+               tuple((c.index, c.flags) for c in ends))
+        if self._likely is None or self._likely[0] != key:
+            readings, part = parser.likely(ends, close)
+            spans = [(self.parser.cands[r.i].index, self.parser.cands[r.j].index, r.cls,
+                      r.loops) for r in readings]
+            spans += [(p.a, p.b, p.cls, p.loops) for p in part]
+            out = [self._gesture_to(*s) for s in spans if s[2] != NONE]
+            last = next((s for s in reversed(spans) if s[2] != NONE), None)
+            self._likely = (key, out, last[1] if last else -1)
+        _, out, end = self._likely
+        self.likely_hold = None
+        if out and out[-1].kind == "arc" and self._went_back(end, out[-1].direction):
+            self.likely_hold = out[-1].end
+        return out
+
+    def _went_back(self, b: int, direction: str) -> bool:
+        """Has the pen gone back (against `direction`, by more than the tremor band)
+        since sample b? An arc may be a down-loop's first half until the pen heads on
+        (SPEC 4: an arc is held back until a down-loop is ruled out): the loop goes back
+        under it from there, where a next step or a line heads on."""
+        pre = self.stream.pre
+        back = pre.cum_dx_neg if direction == "right" else pre.cum_dx_pos
+        return back[pre.n - 1] - back[b] > self.params.vertical_hysteresis_px
+
+    def _rests(self, now_s: float) -> list[tuple[int, int]]:
+        """The pen rests among the samples not yet tested (CandidateFinder._test's test,
+        the next samples' times, where they are still to come, at least now_s: the pen
+        is still where the last one is)."""
+        ts, pause = self.track.ts, self.params.pause_s
+        last = min(len(ts), self.stream.pre.n) - 1
+        first = max(self.stream.finder.scanned, 1)
+        if first >= last or not now_s - ts[first] > pause:
+            return []                         # (the times only grow: no rest at all)
+        key = (first, last)
+        if self._rests_known is None or self._rests_known[0] != key:
+            self._rests_known = (key, [(k, REST) for k in range(first, last - 1)
+                                       if ts[k + 2] - ts[k] > pause])
+        out = list(self._rests_known[1])      # (those with both next samples: fixed)
+        for k in range(max(first, last - 1), last):
+            if now_s - ts[k] > pause:
+                out.append((k, REST))
+        return out
+
+    def _in_the_air(self, k: int) -> bool:
+        """Is sample k in the air: on the pen's way down to a low it has gone on to
+        (above that low by more than the point filter's jitter), or on its way up from
+        a low (above it by more than the rough segmenter's tremor band,
+        vertical_hysteresis_px: a line's corner where the pen rises, a rest beside its
+        low, lie within it)? Judged in the rough segmenter's newest climb and fall;
+        boundaries before them are a doodle's that is over. A doodle ends on the ground
+        (SPEC 5), so the likely reading does not close in the air: the pen went on
+        down, or is drawing the next doodle's climb."""
+        finder = self.stream.finder
+        rough, y, p = finder.rough, self.stream.pre.y, self.params
+        lows, highs = finder.lows, finder.highs
+        if rough.direction == 0:
+            return False
+        if rough.direction < 0:               # falling from highs[-1] to its running low
+            top = highs[-1] if highs else -1
+            if k > top:
+                low = rough.extreme
+                band = p.vertical_hysteresis_px if k > low else p.min_point_distance_px
+                return y[k] > y[low] + band
+            low = lows[-1] if lows and lows[-1] < top else 0
+            return k > low and y[k] > y[low] + p.vertical_hysteresis_px
+        low = lows[-1] if lows else 0         # climbing from its last low
+        if k > low:
+            return y[k] > y[low] + p.vertical_hysteresis_px
+        top = highs[-1] if highs and highs[-1] < low else -1
+        return k > top and y[k] > y[low] + p.min_point_distance_px
+
+    def _gesture_to(self, a: int, b: int, cls: int, loops: int) -> Gesture:
+        """A gesture of class cls from sample a to sample b."""
+        pre = self.stream.pre
+        direction = "right" if pre.x[b] >= pre.x[a] else "left"
+        raw = self.track.raw
+        return Gesture(CLASSES[cls], direction, loops if cls in LOOP_INDEX else 0,
+                       raw[a], raw[b])
 
     def _gesture(self, r: Reading) -> Gesture:
         a = self.parser.cands[r.i].index
