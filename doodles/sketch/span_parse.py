@@ -720,19 +720,24 @@ class SpanParser:
         self.work += len(starts)
         rows = span_rows(self.pre, [self.cands[i].index for i in starts], b, self.finder,
                          [i == 0 for i in starts], at_end)        # (spans_to's, as lists)
-        every = self.m.class_score_rows(np.array(rows, dtype=float))
-        loop_scores = self.m.loop_scores
-        inf = -math.inf
-        out = []
-        # plain lists (a list's item costs a fraction of a numpy scalar's, and the parse
-        # reads every score one at a time); the same numbers: -inf where the grammar
-        # forbids the class, then each loop class's term added (IEEE adds either way)
-        for scores, i, row in zip(every, starts, rows):
-            winding, runs = abs(row[1]), row[BACK_RUNS] * 4.0     # loop_measures(row)
-            if oks is not None and i in oks:
-                for cls, ok in enumerate(oks[i]):
+        out = self._scored(rows)
+        if oks is not None:          # -inf where the grammar forbids the class (the loop
+            inf = -math.inf          # term added before or after: IEEE gives -inf either way)
+            for (scores, _), i in zip(out, starts):
+                for cls, ok in enumerate(oks.get(i, ())):
                     if not ok:
                         scores[cls] = inf
+        return out
+
+    def _scored(self, rows: list) -> list[tuple[list[float], list[int]]]:
+        """Span rows' class scores, each loop class's term added, and their loop counts:
+        plain lists (a list's item costs a fraction of a numpy scalar's, and the parse
+        reads every score one at a time)."""
+        every = self.m.class_score_rows(np.array(rows, dtype=float))
+        loop_scores = self.m.loop_scores
+        out = []
+        for scores, row in zip(every, rows):
+            winding, runs = abs(row[1]), row[BACK_RUNS] * 4.0     # loop_measures(row)
             n = max(1, int(round(runs)))                        # loop_count(loop_measures(f))
             terms = loop_scores((winding - n, runs - n))      # (both loop classes at once)
             for cls, k in LOOP_INDEX.items():
@@ -892,14 +897,8 @@ class SpanParser:
             self.work += len(todo)
             rows = span_rows(self.pre, [a for a, _ in todo], b, self.finder,
                              [first for _, first in todo], False)
-            every = self.m.class_score_rows(np.array(rows, dtype=float))
-            for (a, first), scores, row in zip(todo, every, rows):
-                n = loop_count(loop_measures(np.asarray(row)))
-                terms = self.m.loop_scores((abs(row[1]) - n, row[BACK_RUNS] * 4.0 - n))
-                for cls, at in LOOP_INDEX.items():
-                    scores[cls] += terms[at]
-                known[(a, b, first)] = (scores, [n if cls in LOOP_INDEX else 0
-                                                 for cls in range(len(CLASSES))])
+            for (a, first), scored in zip(todo, self._scored(rows)):
+                known[(a, b, first)] = scored
         return [known[(a, b, first)] for a, first in zip(starts, at_start)]
 
     def _mask_of(self, counts: dict[str, int]) -> list[bool]:
