@@ -132,4 +132,4 @@ class BoundRun(Run):
             return pose, draft
         draft.root = self._com_at(want, draft)
         keep_planted(self, draft)
-        return clear_arms(self, solve(draft)), draft
+        return clear_arms(self, solve(draft), draft.placed_arms), draft

@@ -7,6 +7,7 @@ ever goes through the floor (issue 3: no toe or heel more than 1 px below the gr
 from __future__ import annotations
 
 import math
+from collections.abc import Collection
 from typing import TYPE_CHECKING
 
 from doodles.character.skeleton import LINK, centre_of_mass, joint_positions, relative_angles
@@ -105,22 +106,34 @@ def _free_knees_up(run: ControllerRun, draft: Draft, pose: Pose,
     return pose
 
 
-def clear_arms(run: ControllerRun, pose: Pose) -> Pose:
-    """Long arms never reach through the floor (a landing crouch, a flip's take-off): a
-    hand that would rests on the floor under where the keyframe puts it, the arm bent
-    at the elbow (two-link IK, elbow back), so it slides along the ground as the arm
-    swings; arms that clear the ground are left exactly as keyed (the default's always)."""
+def clear_arms(run: ControllerRun, pose: Pose, placed: Collection[str] = ()) -> Pose:
+    """Long arms never reach through the floor (a landing crouch, a flip's take-off), nor
+    rest on it: a free hand keyed lower than twice the 5 cm band (HOLD_FROM_LEG of the
+    leg) is eased up to pass above the band, never lower than its top (the arm bent at
+    the elbow, two-link IK, elbow back), as a swinging foot clears the ground
+    (hold_low_feet). It rested on the floor under the keyed hand and slid along it as the
+    arm swung: the reach character's arms, twice its legs, swung up through its crouch
+    before a cartwheel (REACH), slid 15-18 px a frame along the floor for 2 frames (issue
+    16). Eased in from twice the band (the height drawn a parabola in the keyed one's,
+    meeting it with the same slope), the elbow bends no faster than it did at the floor.
+    Only a motion that plants a hand (the wheel, synth/wheel.py) puts one on the ground.
+    Arms keyed higher are left exactly as keyed (the default's always), and the arms a
+    behaviour placed itself (`placed`: Draft.placed_arms) as placed."""
     skel, ground = run.skeleton, run.ground
     absolute = list(pose.absolute)
     shoulder = pose.joint("neck")
+    ease = 2.0 * HOLD_FROM_LEG * skel.leg_length("l")
     for side in SIDES:
+        if side in placed:
+            continue
         upper, lower = LINK[f"upper_arm_{side}"], LINK[f"lower_arm_{side}"]
         hand = pose.joint(f"hand_{side}")
         floor = ground(float(hand[0])) + ARM_CLEAR_PX
-        if hand[1] >= floor:
+        above = (float(hand[1]) - floor) / ease
+        if above >= 1.0:
             continue
-        # the hand slides along the floor under the keyed hand, elbow bent back
-        bent_up, bent_low = two_link_ik((-shoulder[0], shoulder[1]), (-hand[0], floor),
+        lifted = floor + 0.5 * ease * (1.0 + max(above, 0.0) ** 2)
+        bent_up, bent_low = two_link_ik((-shoulder[0], shoulder[1]), (-hand[0], lifted),
                                         skel.lengths[upper], skel.lengths[lower])
         absolute[upper], absolute[lower] = -bent_up, -bent_low
     if absolute == list(pose.absolute):

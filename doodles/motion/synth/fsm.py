@@ -491,7 +491,7 @@ class ControllerRun:
         free = tuple(side for side in SIDES if side not in draft.sites)
         if free:                              # feet in the air: never through the floor
             pose = clear_floor(self, draft, pose, free)
-        return clear_arms(self, pose), draft
+        return clear_arms(self, pose, draft.placed_arms), draft
 
     @staticmethod
     def _tucked_follow(draft: Draft) -> None:

@@ -61,6 +61,9 @@ class Draft:
     tucked: set[str] = field(default_factory=set)   # feet behaviours.tuck lifted this frame
     tuck_root: tuple[float, float] | None = None    # ... the root their targets were set for
     carry_held_px: float = 0.0      # how much of a landing's carried fall free feet held back
+    # arms a behaviour placed on or over the ground itself (the wheel's hands): contact.
+    # clear_arms leaves them as placed
+    placed_arms: set[str] = field(default_factory=set)
     _rel: np.ndarray | None = None
 
     def relative_joints(self) -> np.ndarray:

@@ -1030,6 +1030,7 @@ def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -
             draft.sites[side] = plan.site[role]
         elif planted:
             _set_limb(draft, limb, side, _limb_ik(draft, limb, side, shoulder, at))
+            draft.placed_arms.add(side)      # (on its place: contact.clear_arms leaves it)
     for limb in ("leg", "arm"):
         for side in SIDES:
             if any(planted and (limb == "arm") == role.startswith("hand")
@@ -1050,6 +1051,7 @@ def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -
                 _foot_clear(run, draft, side, at, plan.pitch[role], away)
             else:
                 _hand_clear(run, draft, side, shoulder, at, away)
+                draft.placed_arms.add(side)  # (over its place, as low as it may be there)
 
 
 def _foot_clear(run: ControllerRun, draft: Draft, side: str, at: tuple[float, float],
