@@ -40,7 +40,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from doodles.character.skeleton import LINK
+from doodles.character.skeleton import JOINT, LINK
 from doodles.motion.synth.body import SIDES
 from doodles.motion.synth.contact import ARM_CLEAR_PX
 from doodles.motion.synth.governor import STEP_FPS, TARGET_STEP_PX
@@ -160,6 +160,7 @@ class WheelPlan:
     # head passes under (_last_reachable: bobble), going over its head in the air; else None
     flight: float | None = None
     head_keep_px: float = 0.0          # the head's circle this far above the ground, at least
+    head_tilt_deg: float = 0.0         # the head's tilt off the trunk's line (_head_tilt)
 
     def turn_at(self, t: float) -> float:
         """Degrees of the turn done at time t (0 .. 360): as timed (_timed: the limbs'
@@ -490,6 +491,9 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
     plan = WheelPlan(run.bounds[i][0], run.bounds[last][1], sign, feet, pitch, site, hands, {},
                      arm_px, pose.root, root1, spread, top_of(run.kfs[i]), i, last,
                      pose.key.copy(), run.kfs[i].copy(), run.kfs[last].copy())
+    leg = skel.leg_length(front)
+    plan = replace(plan, head_tilt_deg=_head_tilt(run, arm_px,
+                                                  max(HEAD_KEEP_PX, HEAD_KEEP_LEG * leg)))
     bodies = _bodies(run, plan)
     plan = _flight(run, plan, bodies)
     plan = replace(plan, path=_tabulate(plan, bodies, run))
@@ -536,7 +540,53 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
         plan = replace(plan, path=(xs, plan.path[1]))
         plan = replace(plan, timing=_timing(run, plan, bodies))
         plan = replace(plan, swings=_swings(run, plan))
-    return replace(plan, clock=_timed(_sampled(run, plan, CLOCK_DEG)[0], plan.t1 - plan.t0))
+    joints = _sampled(run, plan, CLOCK_DEG)[0]
+    clock = _timed(joints, plan.t1 - plan.t0)
+    airborne = _airborne(run, joints)
+    if airborne.any():
+        clock = _flown(clock, _sampled(run, plan, FLOWN_DEG)[0], airborne, plan.t1 - plan.t0)
+    return replace(plan, clock=clock)
+
+
+TIPS = tuple(JOINT[f"{tip}_{side}"] for tip in ("hand", "toe", "heel") for side in SIDES)
+BEARING_PX = 2.0             # a hand, toe or heel this near the ground bears the body
+FLOWN_DEG = np.arange(0.0, 360.001, 0.25)   # the pace off the ground measured this often
+
+
+def _airborne(run: ControllerRun, joints: np.ndarray) -> np.ndarray:
+    """Whether the body is off the ground (no hand, toe or heel within BEARING_PX of it)
+    at each sampled degree (CLOCK_DEG)."""
+    ground = np.vectorize(run.ground)
+    tips = joints[:, TIPS, :]
+    return np.asarray((tips[..., 1] - ground(tips[..., 0])).min(axis=1) > BEARING_PX)
+
+
+def _flown(clock: np.ndarray, joints: np.ndarray, airborne: np.ndarray,
+           duration_s: float) -> np.ndarray:
+    """The clock with the turn through any part off the ground (a head that passes under
+    the neck in the air, _head_tilt) at the pace of its fastest joint at
+    LINGER_SPEED_SHARE of the speed limit, the rest of the turn given the time it saves,
+    in the same shares as before: a body in the air is up only as long as it must be (a
+    cartwheel on the hands, hand, hand, foot, foot; thesis A.4). Paced as the rest, the
+    head's swing under the neck of the bobble character, fast for each degree, held it
+    in the air for a third of the turn's time. Unchanged where it is never off the ground
+    (every other bundled body) or the flight is already as quick."""
+    air = np.interp(0.5 * (PATH_DEG[1:] + PATH_DEG[:-1]), CLOCK_DEG, airborne.astype(float)) > 0.5
+    # (sampled finely, FLOWN_DEG: its limbs let go of the ground and swing round within a
+    # few degrees there, 20 px a degree, between CLOCK_DEG's samples; paced on those, the
+    # governor slowed the whole cartwheel x1.4)
+    moved = np.hypot(*(joints[1:] - joints[:-1]).transpose(2, 0, 1)).max(axis=1)
+    step = np.array([float(moved[(FLOWN_DEG[1:] > a) & (FLOWN_DEG[:-1] < b)].sum())
+                     for a, b in zip(PATH_DEG[:-1], PATH_DEG[1:], strict=True)])   # px
+    spent = np.diff(clock) * duration_s                                    # s a degree
+    quick = step / (LINGER_SPEED_SHARE * TARGET_STEP_PX * STEP_FPS)
+    fly = float(quick[air].sum())
+    rest = float(spent[~air].sum())
+    if fly >= float(spent[air].sum()) or rest <= 0.0:
+        return clock
+    spent = np.where(air, quick, spent * (duration_s - fly) / rest)
+    out = np.concatenate([[0.0], np.cumsum(spent)])
+    return out / out[-1]
 
 
 def _sampled(run: ControllerRun, plan: WheelPlan, turns: np.ndarray
@@ -824,12 +874,52 @@ def _set_limb(draft: Draft, limb: str, side: str, rel: tuple[float, float]) -> N
 def _key_at(run: ControllerRun, plan: WheelPlan, turn: float) -> np.ndarray:
     """The keys by the turn alone, not the states' own interpolation: from the push-off to
     the top (upside down), then to coming up, so that the limbs this behaviour places (in
-    the state's key as it ends) are not the next state's start."""
+    the state's key as it ends) are not the next state's start; the head tilted off the
+    trunk's line as _tilt_at says."""
     if turn <= 180.0:
         a, b, w = plan.key0, plan.top_key, smoothstep(turn / 180.0)
     else:
         a, b, w = plan.top_key, plan.over_key, smoothstep(turn / 180.0 - 1.0)
-    return a + (b - a) * w
+    key = a + (b - a) * w
+    if plan.head_tilt_deg:
+        key[LINK["head"]] += plan.sign * HEAD_TILT_SIGN * _tilt_at(plan.head_tilt_deg, turn)
+    return key
+
+
+TILT_LAG_BY_DEG = 150.0      # the head tilted back by this point of the turn, held so ...
+TILT_SWITCH_DEG = (180.0, 215.0)   # ... to the top, swung over to ahead over this part
+                             # of the turn (the body off the ground), back in line by 360
+HEAD_TILT_SIGN = 1.0
+
+
+def _tilt_at(tilt: float, turn: float) -> float:
+    """How far the head is tilted off the trunk's line at this point of the turn (degrees,
+    - back against the turn, + ahead of it): back while the hands go down and the body
+    goes over them (the head held up, the way it came from), swung over to ahead at the
+    top, in the air (it cannot pass under the neck with anything on the ground: _head_tilt),
+    so that it points the way the body comes up as the feet come down."""
+    lo, hi = TILT_SWITCH_DEG
+    if turn < lo:
+        return -tilt * smoothstep(turn / TILT_LAG_BY_DEG)
+    if turn < hi:
+        return tilt * (2.0 * smoothstep((turn - lo) / (hi - lo)) - 1.0)
+    return tilt * (1.0 - smoothstep((turn - hi) / (360.0 - hi)))
+
+
+def _head_tilt(run: ControllerRun, arm_px: float, keep_px: float) -> float:
+    """How far the head must tilt off the trunk's line for its drawn circle to be keep_px
+    above the ground with the body upside down on straight arms (arm_px from the hands to
+    the shoulders): 0 where the circle's reach past the neck (half the head and its radius,
+    render/draw.py) is within that, as for every bundled body but bobble; bobble's reaches
+    100.6 px past its neck on 65.5 px arms, so that on its hands its head would be 36 px
+    in the ground (review8 N2: the wheel held it up off its hands, 54 frames in the air).
+    Neither hand nor foot can be on the ground as such a head passes under the neck (the
+    neck would have to be 103 px up: the hands put it 64 up at most, a foot 70 plus the
+    trunk's rise), so it passes under in the air, as the head swings over from back to
+    ahead at the top (_tilt_at), and is tilted off the ground's way on either side."""
+    half = 0.5 * run.skeleton.length("head")
+    share = (arm_px - run.head_radius_px - keep_px) / max(half, 1e-9)
+    return 0.0 if share >= 1.0 else math.degrees(math.acos(max(share, -1.0)))
 
 
 def _limb_at(run: ControllerRun, plan: WheelPlan, role: str, turn: float) -> tuple[float, float]:
