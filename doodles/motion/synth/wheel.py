@@ -161,6 +161,8 @@ class WheelPlan:
     flight: float | None = None
     head_keep_px: float = 0.0          # the head's circle this far above the ground, at least
     head_tilt_deg: float = 0.0         # the head's tilt off the trunk's line (_head_tilt)
+    # the hips moved on from where the supports put them, each degree, in the air (_ballistic)
+    lofted: tuple[np.ndarray, np.ndarray] | None = None
 
     def turn_at(self, t: float) -> float:
         """Degrees of the turn done at time t (0 .. 360): as timed (_timed: the limbs'
@@ -540,12 +542,59 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
         plan = replace(plan, path=(xs, plan.path[1]))
         plan = replace(plan, timing=_timing(run, plan, bodies))
         plan = replace(plan, swings=_swings(run, plan))
+    plan = replace(plan, clock=_clocked(run, plan))
+    if plan.head_tilt_deg:
+        plan = _ballistic(run, plan)
+        plan = replace(plan, clock=_clocked(run, plan))
+    return plan
+
+
+def _clocked(run: ControllerRun, plan: WheelPlan) -> np.ndarray:
+    """The turn's clock: paced by its fastest joint (_timed), through the air at the
+    fastest pace it may have there (_flown)."""
     joints = _sampled(run, plan, CLOCK_DEG)[0]
     clock = _timed(joints, plan.t1 - plan.t0)
     airborne = _airborne(run, joints)
     if airborne.any():
         clock = _flown(clock, _sampled(run, plan, FLOWN_DEG)[0], airborne, plan.t1 - plan.t0)
-    return replace(plan, clock=clock)
+    return clock
+
+
+BALLISTIC_PASSES = 3         # the hips moved this many times onto the CoM's flight
+
+
+def _ballistic(run: ControllerRun, plan: WheelPlan) -> WheelPlan:
+    """Off the ground (a head that passes under the neck in the air: _head_tilt) the CoM
+    flies: along the travel at an even speed from where it leaves the ground to where it
+    comes down, and up and down on a parabola in time through both, as high as keeps the
+    body where the path held it up (the head's circle off the ground), never lower (the
+    hips moved on by the difference after the supports placed them, WheelPlan.lofted,
+    each degree, BALLISTIC_PASSES times). Left to the
+    supports' path, the heavy head's swing under the neck (a third of the body's mass)
+    drew the bobble character's CoM 25-36 px back against the travel in the air, and
+    15-31 px in a frame forwards (review8 N2)."""
+    assert plan.clock is not None
+    us = PATH_DEG
+    xs, ys = np.zeros(len(us)), np.zeros(len(us))
+    for _ in range(BALLISTIC_PASSES):
+        joints, coms = _sampled(run, plan, us)
+        air = np.flatnonzero(_airborne(run, joints))
+        if len(air) == 0 or air[0] == 0 or air[-1] == len(us) - 1:
+            break
+        k0, k1 = int(air[0]) - 1, int(air[-1]) + 1      # the last down, the first down again
+        t = np.interp(us[k0:k1 + 1], PATH_DEG, plan.clock)
+        tau = (t - t[0]) / max(t[-1] - t[0], 1e-9)
+        com = coms[k0:k1 + 1]
+        line = com[0] + (com[-1] - com[0]) * tau[:, None]
+        hump = 4.0 * tau * (1.0 - tau)
+        inner = hump > 0.1
+        lift = float(np.max((com[inner, 1] - line[inner, 1]) / hump[inner])) if inner.any() else 0.0
+        dx = line[:, 0] - com[:, 0]
+        dy = line[:, 1] + max(lift, 0.0) * hump - com[:, 1]
+        xs[k0:k1 + 1] += dx
+        ys[k0:k1 + 1] += np.maximum(dy, 0.0)
+        plan = replace(plan, lofted=(xs.copy(), ys.copy()))
+    return plan
 
 
 TIPS = tuple(JOINT[f"{tip}_{side}"] for tip in ("hand", "toe", "heel") for side in SIDES)
@@ -1074,6 +1123,20 @@ def pose_wheel(run: ControllerRun, plan: WheelPlan, t: float, draft: Draft) -> N
     _pose_turn(run, plan, plan.turn_at(t), draft)
 
 
+def _lofted_root(plan: WheelPlan, draft: Draft, turn: float, run: ControllerRun
+                 ) -> tuple[tuple[float, float], bool]:
+    """The hips on the supports (_root), moved on in the air (WheelPlan.lofted:
+    _ballistic), and whether they are held up off a limb planned down (moved on, they
+    are: pulled down onto a foot out of reach, keep_planted, they snapped 21 px)."""
+    root, held_up = _root(plan, draft, turn, run)
+    if plan.lofted is None:
+        return root, held_up
+    u = min(max(turn, 0.0), 360.0)
+    lofted = (float(np.interp(u, PATH_DEG, plan.lofted[0])),
+              float(np.interp(u, PATH_DEG, plan.lofted[1])))
+    return (root[0] + lofted[0], root[1] + lofted[1]), held_up or math.hypot(*lofted) > 1e-6
+
+
 def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -> None:
     draft.key = _key_at(run, plan, turn)
     draft.spin = plan.sign * turn
@@ -1083,7 +1146,7 @@ def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -
         tips[role] = (side, f"ankle_{side}", at)
     for role, (side, at) in plan.hands.items():
         tips[role] = (side, f"hand_{side}", at)
-    root, held_up = _root(plan, draft, turn, run)
+    root, held_up = _lofted_root(plan, draft, turn, run)
     neck = draft.relative("neck")
     limbs: dict[str, tuple[str, tuple[float, float], float, bool]] = {}
     for role, (side, joint, at) in tips.items():
