@@ -173,3 +173,89 @@ def test_the_head_stays_off_the_floor_while_the_hands_are_down(name, direction):
               if min(scene.ground_at(f.joints[h][0]) - f.joints[h][1]
                      for h in ("hand_l", "hand_r")) <= DOWN_PX)
     assert low >= HEAD_OFF_LEG * character.skeleton.leg_length("r"), (name, direction, low)
+
+
+# Supports (issue 16, review8 N2): a cartwheel is hand, hand, foot, foot on the ground in
+# turn (thesis A.4), not a headstand held in the air. A body whose head's drawn circle
+# reaches further past its neck than its arms (bobble: 100.6 px on 65.5 px arms) cannot
+# have a hand or a foot down as its head passes under its neck (synth/wheel.py:
+# _head_tilt), so it goes over in a short flight; every other bundled body never leaves
+# the ground. On main bobble was 37-65 frames (0.62-1.08 s) off the ground, its CoM
+# going 35-38 px back against the travel; now 7-17 frames (0.12-0.28 s), 2-6 px.
+BEAR_PX = 2.0            # a hand, toe or heel this near the ground holds the body up
+AIR_MAX_S = 0.3          # ... a body that has to fly over its head: no longer than this
+AIR_BACK_PX = 8.0        # ... nor its CoM more than this back against the travel in the air
+SLIDE_PX = 1.0           # a hand within BEAR_PX of the ground in two frames moves this little
+
+
+def _wheel_frames(frames):
+    return [f for f in frames if f.state in ("WHEEL", "OVER")]
+
+
+def _bearing(f, scene) -> float:
+    """How high the lowest hand, toe or heel is above the ground (px)."""
+    return min(scene.ground_at(f.joints[k][0]) - f.joints[k][1]
+               for k in ("hand_l", "hand_r", "toe_l", "toe_r", "heel_l", "heel_r"))
+
+
+def _head_fits(character) -> bool:
+    """Whether the head's drawn circle reaches no further past the neck than the arms."""
+    skel = character.skeleton
+    r = skel.length("head") * float(character.drawing["head_radius_ratio"])
+    return 0.5 * skel.length("head") + r <= (skel.length("upper_arm_l")
+                                              + skel.length("lower_arm_l"))
+
+
+def _air_runs(frames, scene):
+    """The cartwheel's runs of frames with nothing within BEAR_PX of the ground."""
+    runs, run = [], []
+    for f in _wheel_frames(frames):
+        if _bearing(f, scene) > BEAR_PX:
+            run.append(f)
+        elif run:
+            runs.append(run)
+            run = []
+    return runs + ([run] if run else [])
+
+
+@pytest.mark.parametrize("part", ["card", pytest.param("hand-made", marks=pytest.mark.slow)])
+@pytest.mark.parametrize("direction", ["right", "left"])
+@pytest.mark.parametrize("name", NAMES)
+def test_a_cartwheel_is_held_up_by_its_hands_and_feet_not_flown(name, direction, part):
+    """The card's cartwheel (and the hand-made ones, slow run), every frame of the wheel
+    (WHEEL, OVER): a hand, toe or heel within BEAR_PX of the ground, but for a body whose
+    head does not fit within its arms, which flies over its head for at most AIR_MAX_S,
+    its CoM never more than AIR_BACK_PX back against the travel while it does (on main:
+    bobble 54/49 frames on the card, 37-65 on the hand-made ones, 35-38 px back)."""
+    character = _character(name)
+    for label, scene, motions in _cases(direction, part):
+        frames, _ = performed(list(motions), character, scene, 60.0, recover=True)
+        runs = _air_runs(frames, scene)
+        if _head_fits(character):
+            assert not runs, (name, label, sum(map(len, runs)), "frames in the air")
+            continue
+        sign = 1.0 if motions[-1].end[0] >= motions[0].start[0] else -1.0
+        for run in runs:
+            assert run[-1].t - run[0].t <= AIR_MAX_S, (name, label, run[0].t, run[-1].t)
+            along = [sign * f.com[0] for f in run]
+            back = max(max(along[:k + 1]) - a for k, a in enumerate(along))
+            assert back <= AIR_BACK_PX, (name, label, run[0].t, back)
+
+
+@pytest.mark.parametrize("part", ["card", pytest.param("hand-made", marks=pytest.mark.slow)])
+@pytest.mark.parametrize("direction", ["right", "left"])
+@pytest.mark.parametrize("name", NAMES)
+def test_a_hand_on_the_ground_does_not_slide(name, direction, part):
+    """Every frame of the cartwheel and the recovery: a hand within BEAR_PX of the ground
+    in two frames running moves at most SLIDE_PX between them (on main reach's long arms,
+    rested on the floor by contact.clear_arms as they swung up through the crouch before
+    the wheel, slid 15-18 px a frame for 2 frames: the card R and three hand-made ones)."""
+    character = _character(name)
+    for label, scene, motions in _cases(direction, part):
+        frames, _ = performed(list(motions), character, scene, 60.0, recover=True)
+        for a, b in zip(frames, frames[1:]):
+            for hand in ("hand_l", "hand_r"):
+                low = [scene.ground_at(f.joints[hand][0]) - f.joints[hand][1] for f in (a, b)]
+                if max(low) <= BEAR_PX:
+                    moved = abs(b.joints[hand][0] - a.joints[hand][0])
+                    assert moved <= SLIDE_PX, (name, label, hand, b.t, b.state, moved)
