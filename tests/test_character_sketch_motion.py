@@ -240,8 +240,10 @@ def test_every_move_in_a_mixed_chain(name):
 
 
 def test_long_arms_never_reach_through_the_floor():
-    """A character whose hands hang near its feet crouches to land with its hands on the
-    floor, not under it; arms that clear the ground are left as keyed."""
+    """A character whose hands hang near its feet crouches to land with its hands over the
+    floor, not under it, and not resting on it either (contact.clear_arms: they slid along
+    it as the arms swung, 11-18 px a frame; issue 16): the lowest hand at least the 5 cm
+    band (0.06 of the leg) and at most twice that above it."""
     character = load("reach")
     assert character.skeleton.length("upper_arm_l") + character.skeleton.length("lower_arm_l") \
         > 0.8 * character.skeleton.leg_length()
@@ -249,6 +251,7 @@ def test_long_arms_never_reach_through_the_floor():
     motions = _scaled(chain(("walk", 200, 290, 30, 0.6), ("leap", 290, 520, 150, 1.6)), k)
     frames = simulate_motions(motions, character, SCENE, 60)
     lowest = max(f.joints[h][1] for f in frames for h in ("hand_l", "hand_r"))
-    assert GROUND_Y - 1.0 <= lowest <= GROUND_Y                       # resting on the floor
+    band = 0.06 * character.skeleton.leg_length()
+    assert GROUND_Y - 2.0 * band <= lowest <= GROUND_Y - band         # passing over the floor
     pts = np.array([[f.joints[n] for n in JOINT_NAMES] for f in frames])
     assert np.max(np.hypot(*(pts[1:] - pts[:-1]).transpose(2, 0, 1))) <= 40.0  # no pop
