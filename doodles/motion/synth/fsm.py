@@ -523,7 +523,7 @@ class ControllerRun:
         free = tuple(side for side in SIDES if side not in draft.sites)
         if free:                              # feet in the air: never through the floor
             pose = clear_floor(self, draft, pose, free)
-        return clear_arms(self, pose), draft
+        return clear_arms(self, pose, draft.placed_arms), draft
 
     def _retuck(self, i: int, t: float, s: float, draft: Draft) -> None:
         """The tuck (behaviours.tuck) done again at the hips a wind-up before a flight over

@@ -40,7 +40,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from doodles.character.skeleton import LINK
+from doodles.character.skeleton import JOINT, LINK
 from doodles.motion.synth.body import SIDES
 from doodles.motion.synth.contact import ARM_CLEAR_PX
 from doodles.motion.synth.governor import STEP_FPS, TARGET_STEP_PX
@@ -160,6 +160,9 @@ class WheelPlan:
     # head passes under (_last_reachable: bobble), going over its head in the air; else None
     flight: float | None = None
     head_keep_px: float = 0.0          # the head's circle this far above the ground, at least
+    head_tilt_deg: float = 0.0         # the head's tilt off the trunk's line (_head_tilt)
+    # the hips moved on from where the supports put them, each degree, in the air (_ballistic)
+    lofted: tuple[np.ndarray, np.ndarray] | None = None
 
     def turn_at(self, t: float) -> float:
         """Degrees of the turn done at time t (0 .. 360): as timed (_timed: the limbs'
@@ -490,6 +493,9 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
     plan = WheelPlan(run.bounds[i][0], run.bounds[last][1], sign, feet, pitch, site, hands, {},
                      arm_px, pose.root, root1, spread, top_of(run.kfs[i]), i, last,
                      pose.key.copy(), run.kfs[i].copy(), run.kfs[last].copy())
+    leg = skel.leg_length(front)
+    plan = replace(plan, head_tilt_deg=_head_tilt(run, arm_px,
+                                                  max(HEAD_KEEP_PX, HEAD_KEEP_LEG * leg)))
     bodies = _bodies(run, plan)
     plan = _flight(run, plan, bodies)
     plan = replace(plan, path=_tabulate(plan, bodies, run))
@@ -536,7 +542,100 @@ def plan_wheel(run: ControllerRun, i: int, pose: Pose) -> WheelPlan:
         plan = replace(plan, path=(xs, plan.path[1]))
         plan = replace(plan, timing=_timing(run, plan, bodies))
         plan = replace(plan, swings=_swings(run, plan))
-    return replace(plan, clock=_timed(_sampled(run, plan, CLOCK_DEG)[0], plan.t1 - plan.t0))
+    plan = replace(plan, clock=_clocked(run, plan))
+    if plan.head_tilt_deg:
+        plan = _ballistic(run, plan)
+        plan = replace(plan, clock=_clocked(run, plan))
+    return plan
+
+
+def _clocked(run: ControllerRun, plan: WheelPlan) -> np.ndarray:
+    """The turn's clock: paced by its fastest joint (_timed), through the air at the
+    fastest pace it may have there (_flown)."""
+    joints = _sampled(run, plan, CLOCK_DEG)[0]
+    clock = _timed(joints, plan.t1 - plan.t0)
+    airborne = _airborne(run, joints)
+    if airborne.any():
+        clock = _flown(clock, _sampled(run, plan, FLOWN_DEG)[0], airborne, plan.t1 - plan.t0)
+    return clock
+
+
+BALLISTIC_PASSES = 3         # the hips moved this many times onto the CoM's flight
+
+
+def _ballistic(run: ControllerRun, plan: WheelPlan) -> WheelPlan:
+    """Off the ground (a head that passes under the neck in the air: _head_tilt) the CoM
+    flies: along the travel at an even speed from where it leaves the ground to where it
+    comes down, and up and down on a parabola in time through both, as high as keeps the
+    body where the path held it up (the head's circle off the ground), never lower (the
+    hips moved on by the difference after the supports placed them, WheelPlan.lofted,
+    each degree, BALLISTIC_PASSES times). Left to the
+    supports' path, the heavy head's swing under the neck (a third of the body's mass)
+    drew the bobble character's CoM 25-36 px back against the travel in the air, and
+    15-31 px in a frame forwards (review8 N2)."""
+    assert plan.clock is not None
+    us = PATH_DEG
+    xs, ys = np.zeros(len(us)), np.zeros(len(us))
+    for _ in range(BALLISTIC_PASSES):
+        joints, coms = _sampled(run, plan, us)
+        air = np.flatnonzero(_airborne(run, joints))
+        if len(air) == 0 or air[0] == 0 or air[-1] == len(us) - 1:
+            break
+        k0, k1 = int(air[0]) - 1, int(air[-1]) + 1      # the last down, the first down again
+        t = np.interp(us[k0:k1 + 1], PATH_DEG, plan.clock)
+        tau = (t - t[0]) / max(t[-1] - t[0], 1e-9)
+        com = coms[k0:k1 + 1]
+        line = com[0] + (com[-1] - com[0]) * tau[:, None]
+        hump = 4.0 * tau * (1.0 - tau)
+        inner = hump > 0.1
+        lift = float(np.max((com[inner, 1] - line[inner, 1]) / hump[inner])) if inner.any() else 0.0
+        dx = line[:, 0] - com[:, 0]
+        dy = line[:, 1] + max(lift, 0.0) * hump - com[:, 1]
+        xs[k0:k1 + 1] += dx
+        ys[k0:k1 + 1] += np.maximum(dy, 0.0)
+        plan = replace(plan, lofted=(xs.copy(), ys.copy()))
+    return plan
+
+
+TIPS = tuple(JOINT[f"{tip}_{side}"] for tip in ("hand", "toe", "heel") for side in SIDES)
+BEARING_PX = 2.0             # a hand, toe or heel this near the ground bears the body
+FLOWN_DEG = np.arange(0.0, 360.001, 0.25)   # the pace off the ground measured this often
+
+
+def _airborne(run: ControllerRun, joints: np.ndarray) -> np.ndarray:
+    """Whether the body is off the ground (no hand, toe or heel within BEARING_PX of it)
+    at each sampled degree (CLOCK_DEG)."""
+    ground = np.vectorize(run.ground)
+    tips = joints[:, TIPS, :]
+    return np.asarray((tips[..., 1] - ground(tips[..., 0])).min(axis=1) > BEARING_PX)
+
+
+def _flown(clock: np.ndarray, joints: np.ndarray, airborne: np.ndarray,
+           duration_s: float) -> np.ndarray:
+    """The clock with the turn through any part off the ground (a head that passes under
+    the neck in the air, _head_tilt) at the pace of its fastest joint at
+    LINGER_SPEED_SHARE of the speed limit, the rest of the turn given the time it saves,
+    in the same shares as before: a body in the air is up only as long as it must be (a
+    cartwheel on the hands, hand, hand, foot, foot; thesis A.4). Paced as the rest, the
+    head's swing under the neck of the bobble character, fast for each degree, held it
+    in the air for a third of the turn's time. Unchanged where it is never off the ground
+    (every other bundled body) or the flight is already as quick."""
+    air = np.interp(0.5 * (PATH_DEG[1:] + PATH_DEG[:-1]), CLOCK_DEG, airborne.astype(float)) > 0.5
+    # (sampled finely, FLOWN_DEG: its limbs let go of the ground and swing round within a
+    # few degrees there, 20 px a degree, between CLOCK_DEG's samples; paced on those, the
+    # governor slowed the whole cartwheel x1.4)
+    moved = np.hypot(*(joints[1:] - joints[:-1]).transpose(2, 0, 1)).max(axis=1)
+    step = np.array([float(moved[(FLOWN_DEG[1:] > a) & (FLOWN_DEG[:-1] < b)].sum())
+                     for a, b in zip(PATH_DEG[:-1], PATH_DEG[1:], strict=True)])   # px
+    spent = np.diff(clock) * duration_s                                    # s a degree
+    quick = step / (LINGER_SPEED_SHARE * TARGET_STEP_PX * STEP_FPS)
+    fly = float(quick[air].sum())
+    rest = float(spent[~air].sum())
+    if fly >= float(spent[air].sum()) or rest <= 0.0:
+        return clock
+    spent = np.where(air, quick, spent * (duration_s - fly) / rest)
+    out = np.concatenate([[0.0], np.cumsum(spent)])
+    return out / out[-1]
 
 
 def _sampled(run: ControllerRun, plan: WheelPlan, turns: np.ndarray
@@ -824,12 +923,52 @@ def _set_limb(draft: Draft, limb: str, side: str, rel: tuple[float, float]) -> N
 def _key_at(run: ControllerRun, plan: WheelPlan, turn: float) -> np.ndarray:
     """The keys by the turn alone, not the states' own interpolation: from the push-off to
     the top (upside down), then to coming up, so that the limbs this behaviour places (in
-    the state's key as it ends) are not the next state's start."""
+    the state's key as it ends) are not the next state's start; the head tilted off the
+    trunk's line as _tilt_at says."""
     if turn <= 180.0:
         a, b, w = plan.key0, plan.top_key, smoothstep(turn / 180.0)
     else:
         a, b, w = plan.top_key, plan.over_key, smoothstep(turn / 180.0 - 1.0)
-    return a + (b - a) * w
+    key = a + (b - a) * w
+    if plan.head_tilt_deg:
+        key[LINK["head"]] += plan.sign * HEAD_TILT_SIGN * _tilt_at(plan.head_tilt_deg, turn)
+    return key
+
+
+TILT_LAG_BY_DEG = 150.0      # the head tilted back by this point of the turn, held so ...
+TILT_SWITCH_DEG = (180.0, 215.0)   # ... to the top, swung over to ahead over this part
+                             # of the turn (the body off the ground), back in line by 360
+HEAD_TILT_SIGN = 1.0
+
+
+def _tilt_at(tilt: float, turn: float) -> float:
+    """How far the head is tilted off the trunk's line at this point of the turn (degrees,
+    - back against the turn, + ahead of it): back while the hands go down and the body
+    goes over them (the head held up, the way it came from), swung over to ahead at the
+    top, in the air (it cannot pass under the neck with anything on the ground: _head_tilt),
+    so that it points the way the body comes up as the feet come down."""
+    lo, hi = TILT_SWITCH_DEG
+    if turn < lo:
+        return -tilt * smoothstep(turn / TILT_LAG_BY_DEG)
+    if turn < hi:
+        return tilt * (2.0 * smoothstep((turn - lo) / (hi - lo)) - 1.0)
+    return tilt * (1.0 - smoothstep((turn - hi) / (360.0 - hi)))
+
+
+def _head_tilt(run: ControllerRun, arm_px: float, keep_px: float) -> float:
+    """How far the head must tilt off the trunk's line for its drawn circle to be keep_px
+    above the ground with the body upside down on straight arms (arm_px from the hands to
+    the shoulders): 0 where the circle's reach past the neck (half the head and its radius,
+    render/draw.py) is within that, as for every bundled body but bobble; bobble's reaches
+    100.6 px past its neck on 65.5 px arms, so that on its hands its head would be 36 px
+    in the ground (review8 N2: the wheel held it up off its hands, 54 frames in the air).
+    Neither hand nor foot can be on the ground as such a head passes under the neck (the
+    neck would have to be 103 px up: the hands put it 64 up at most, a foot 70 plus the
+    trunk's rise), so it passes under in the air, as the head swings over from back to
+    ahead at the top (_tilt_at), and is tilted off the ground's way on either side."""
+    half = 0.5 * run.skeleton.length("head")
+    share = (arm_px - run.head_radius_px - keep_px) / max(half, 1e-9)
+    return 0.0 if share >= 1.0 else math.degrees(math.acos(max(share, -1.0)))
 
 
 def _limb_at(run: ControllerRun, plan: WheelPlan, role: str, turn: float) -> tuple[float, float]:
@@ -984,6 +1123,20 @@ def pose_wheel(run: ControllerRun, plan: WheelPlan, t: float, draft: Draft) -> N
     _pose_turn(run, plan, plan.turn_at(t), draft)
 
 
+def _lofted_root(plan: WheelPlan, draft: Draft, turn: float, run: ControllerRun
+                 ) -> tuple[tuple[float, float], bool]:
+    """The hips on the supports (_root), moved on in the air (WheelPlan.lofted:
+    _ballistic), and whether they are held up off a limb planned down (moved on, they
+    are: pulled down onto a foot out of reach, keep_planted, they snapped 21 px)."""
+    root, held_up = _root(plan, draft, turn, run)
+    if plan.lofted is None:
+        return root, held_up
+    u = min(max(turn, 0.0), 360.0)
+    lofted = (float(np.interp(u, PATH_DEG, plan.lofted[0])),
+              float(np.interp(u, PATH_DEG, plan.lofted[1])))
+    return (root[0] + lofted[0], root[1] + lofted[1]), held_up or math.hypot(*lofted) > 1e-6
+
+
 def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -> None:
     draft.key = _key_at(run, plan, turn)
     draft.spin = plan.sign * turn
@@ -993,7 +1146,7 @@ def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -
         tips[role] = (side, f"ankle_{side}", at)
     for role, (side, at) in plan.hands.items():
         tips[role] = (side, f"hand_{side}", at)
-    root, held_up = _root(plan, draft, turn, run)
+    root, held_up = _lofted_root(plan, draft, turn, run)
     neck = draft.relative("neck")
     limbs: dict[str, tuple[str, tuple[float, float], float, bool]] = {}
     for role, (side, joint, at) in tips.items():
@@ -1030,6 +1183,7 @@ def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -
             draft.sites[side] = plan.site[role]
         elif planted:
             _set_limb(draft, limb, side, _limb_ik(draft, limb, side, shoulder, at))
+            draft.placed_arms.add(side)      # (on its place: contact.clear_arms leaves it)
     for limb in ("leg", "arm"):
         for side in SIDES:
             if any(planted and (limb == "arm") == role.startswith("hand")
@@ -1050,6 +1204,7 @@ def _pose_turn(run: ControllerRun, plan: WheelPlan, turn: float, draft: Draft) -
                 _foot_clear(run, draft, side, at, plan.pitch[role], away)
             else:
                 _hand_clear(run, draft, side, shoulder, at, away)
+                draft.placed_arms.add(side)  # (over its place, as low as it may be there)
 
 
 def _foot_clear(run: ControllerRun, draft: Draft, side: str, at: tuple[float, float],
