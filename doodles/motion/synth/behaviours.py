@@ -200,8 +200,14 @@ def clamp_reach(draft: Draft, root: tuple[float, float],
                 targets: dict[str, tuple[float, float]]) -> tuple[float, float]:
     """Lower the hips until every targeted leg can reach its ankle target
     (ik.hips_within_reach: over a foot, then towards one farther out than
-    MAX_LEG_LEAN_DEG; never closer than a folded leg)."""
-    return hips_within_reach(draft.skeleton, root, targets)
+    MAX_LEG_LEAN_DEG; never closer than a folded leg). A tucked foot is no anchor:
+    behaviours.tuck lifts it from where it hangs from the hips, and it moves with them
+    (fsm._tucked_follow), so the hips kept within its leg's reach chase it. Lifted nearer
+    the hips than a long thigh on a short shin folds (thighs: 87 px of a 133 px leg) it
+    threw them round the planted leg's reach, 40-120 px between two samples 2 ms apart,
+    and every thighs hop played x8 (review 9 N1)."""
+    return hips_within_reach(draft.skeleton, root,
+                             {side: at for side, at in targets.items() if side not in draft.tucked})
 
 
 def _leave(start: tuple[float, float], end: tuple[float, float], s: float,
@@ -401,7 +407,12 @@ def _tuck_feet(ctx: Ctx, draft: Draft, rooms: dict[str, float], fl: Any) -> None
                 continue
             hip = draft.relative("pelvis")
             hx, hy = root[0] + float(hip[0]), root[1] + float(hip[1])
-            fold = TUCK_FOLD_LEG * run.skeleton.leg_length(side)
+            # ... and never nearer than the leg folds at all (thighs: 110 px on a 23 px
+            # shin, 87 px): lifted nearer, the folded leg was drawn pointing at the lift, a
+            # seam's two lifts 37 px apart in height put the foot 38 px apart (review 9 N1)
+            fold = max(TUCK_FOLD_LEG * run.skeleton.leg_length(side),
+                       abs(run.skeleton.length(f"thigh_{side}")
+                           - run.skeleton.length(f"shin_{side}")) * 1.01 + 0.5)
             dx = ankle[0] - hx
             top = hy - math.sqrt(max(fold * fold - dx * dx, 0.0))   # as high as it folds
             targets[side] = (ankle[0], min(ankle[1] + lift, max(top, ankle[1])))

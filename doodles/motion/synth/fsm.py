@@ -380,7 +380,8 @@ class ControllerRun:
             for side in draft.tucked:
                 if not feet[side].planted and side in draft.targets:
                     keyed = draft.root[1] + float(draft.relative(f"ankle_{side}")[1])
-                    self.tuck_lifts[side] = max(draft.targets[side][1] - keyed, 0.0)
+                    tucked = draft.unfolded.get(side, draft.targets[side])   # (the tuck's)
+                    self.tuck_lifts[side] = max(tucked[1] - keyed, 0.0)
             self._absorb = self._absorb_of(t)
         if i + 1 < len(self.kfs):
             if t < self.bounds[i][1] - 1e-9:            # ended early on its event: the
@@ -388,7 +389,9 @@ class ControllerRun:
             # the next state starts from this one's keyed legs, not from the fall carried
             # on below them (which goes on over it, _carried: else counted twice)
             self.entry_keys[i + 1] = (self.evaluate(i, t, carry=False)[0].key
-                                      if self._carrying(i, t) else self._untucked(i, pose, draft))
+                                      if self._carrying(i, t)
+                                      else self._unheld(i, self._untucked(i, pose, draft),
+                                                        draft, feet))
             self.entry_feet[i + 1] = feet
             self.hold_roots[i + 1] = pose.root
 
@@ -490,12 +493,74 @@ class ControllerRun:
             draft.root = self._com_at(x0 + (x1 - x0) * w, draft)
         # once, last, after whatever placed the hips: within reach of the planted feet
         keep_planted(self, draft)
+        before = dict(draft.targets)
         hold_low_feet(self, i, t, draft)
+        draft.unheld = {side: at for side, at in before.items()
+                        if side not in draft.sites and draft.targets.get(side) != at
+                        and self._folded_past(draft, side)}
+        self._free_in_range(draft)
         pose = solve(draft)
         free = tuple(side for side in SIDES if side not in draft.sites)
         if free:                              # feet in the air: never through the floor
             pose = clear_floor(self, draft, pose, free)
         return clear_arms(self, pose), draft
+
+    def _unheld(self, i: int, key: np.ndarray, draft: Draft,
+                feet: dict[str, Foot]) -> np.ndarray:
+        """The key the next state starts from, with a free leg that contact.hold_low_feet
+        held nearer the hips than the leg folds (it could not follow: drawn farther out,
+        _free_in_range) as it was before the hold: the next state holds it again, from
+        there, by as much. Started from the drawn leg, it was held twice, once by each
+        state: thighs' free foot (110 px thigh on a 23 px shin), too low to leave the hold
+        band in a hop's wind-up, jumped by the hold's lag (20 px) and its knee 43 px the
+        instant the push-off began (review 9 N1). A leg that reaches its held target
+        starts the next state from it, as it did (the default body's skip holds its free
+        foot so into DRIVE: from the leg before the hold, it dipped 17 px lower). A foot
+        that comes down as the state ends (a landing) starts the next one planted where it
+        is drawn, and one tucked on into a state that tucks from its keyed leg
+        (_untucked)."""
+        retucked = (draft.tucked if self.uses(i, "tuck") is not None
+                    and self.uses(i + 1, "tuck") is not None else set())   # (_untucked)
+        still = {side: at for side, at in draft.unheld.items()
+                 if not feet[side].planted and side not in retucked}
+        if not still:
+            return key
+        free = Draft(self.skeleton, draft.key, draft.spin, draft.root, still)
+        solved = solve(free).key
+        key = key.copy()
+        for side in still:
+            for link in (LINK[f"thigh_{side}"], LINK[f"shin_{side}"]):
+                key[link] = solved[link]
+        return key
+
+    def _fold(self, side: str) -> float:
+        """The shortest a leg folds, hip to ankle (ik.hips_within_reach's `folded`)."""
+        return abs(self.skeleton.length(f"thigh_{side}")
+                   - self.skeleton.length(f"shin_{side}")) * 1.01 + 0.5
+
+    def _folded_past(self, draft: Draft, side: str) -> bool:
+        """Is the foot's target nearer the hips than its leg folds?"""
+        assert draft.root is not None
+        return math.dist(draft.root, draft.targets[side]) < self._fold(side)
+
+    def _free_in_range(self, draft: Draft) -> None:
+        """A free foot's target no nearer the hips than its leg folds (|thigh - shin|,
+        1 % and 0.5 px short of it, as ik.hips_within_reach's `folded`), out along the line
+        from the hips, where the leg IK draws it anyway. At the fold itself the knee's
+        angle changes without bound for the least change of the ankle's distance (as a
+        straight leg's does, ik.REACH): thighs' free foot, passing under its hips in a
+        hop's wind-up, swung the knee 12 px in a 500th of a second (x2.2 slower, hop card
+        R). A body whose thigh and shin are about equal never folds that short."""
+        assert draft.root is not None
+        hx, hy = draft.root
+        for side, (ax, ay) in list(draft.targets.items()):
+            if side in draft.sites:
+                continue
+            fold = self._fold(side)
+            d = math.hypot(ax - hx, ay - hy)
+            if d < fold and d > 1e-9:
+                draft.unfolded[side] = (ax, ay)
+                draft.targets[side] = (hx + (ax - hx) * fold / d, hy + (ay - hy) * fold / d)
 
     @staticmethod
     def _tucked_follow(draft: Draft) -> None:

@@ -58,6 +58,12 @@ class Draft:
     # (from ankle x, its pitch, to ankle x, its pitch, progress 0..1), see contact.hold_low_feet
     guided: dict[str, tuple[float, float, float, float, float]] = field(default_factory=dict)
     held: set[str] = field(default_factory=set)     # free feet contact.hold_low_feet has seen
+    # free feet's targets before contact.hold_low_feet moved them (the legs the next state
+    # starts from, fsm.ControllerRun._unheld)
+    unheld: dict[str, tuple[float, float]] = field(default_factory=dict)
+    # free feet's targets before fsm.ControllerRun._free_in_range moved them out to where
+    # the folded leg reaches (a tuck's lift is planned from its own target)
+    unfolded: dict[str, tuple[float, float]] = field(default_factory=dict)
     tucked: set[str] = field(default_factory=set)   # feet behaviours.tuck lifted this frame
     tuck_root: tuple[float, float] | None = None    # ... the root their targets were set for
     carry_held_px: float = 0.0      # how much of a landing's carried fall free feet held back
