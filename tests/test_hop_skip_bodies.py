@@ -3,13 +3,19 @@
 thighs (a 110 px thigh on a 23 px shin) played every hop and skip at the governor's x8
 cap, joints jumping 40-135 px a frame and feet 10-15 px under the floor, while the other
 bodies played x1.00-1.32. It was no speed a slowing could fix: the solve jumped between
-two samples however close. A foot the tuck lifted (or the hold kept low) nearer the hips
-than that leg folds was taken as an anchor for the hips, which then went round the planted
-leg's reach from one sample to the next (behaviours.clamp_reach); and a free foot the hold
-could not bring within the leg's fold was held twice at a state's seam, once by each state
-(fsm.ControllerRun._unheld, _free_in_range).
+two samples however close. A foot the tuck lifted nearer the hips than that leg folds was
+taken as an anchor for the hips, which then went round the planted leg's reach from one
+sample to the next (behaviours.clamp_reach); a free foot the hold kept nearer than that
+was held twice at a state's seam, once by each state (fsm.ControllerRun._unheld); and a
+free leg asked to fold to its limit flicked its knee (_free_in_range).
 
-Measured on the cheat sheet's hop and skip cards drawn at each body's size
+And a body that steps before it leaps keeps its knees over the floor (review 9 N5): thighs'
+leap card, a walk step then a leap, drawn leftwards put the knee of the folded back leg
+8.9 px under the floor for 10 frames of the wind-up, its other leg straight (the hips
+could not rise); they now go along the straight leg's reach by the least that clears it
+(contact._knees_aside). tests/test_knee_floor.py has no step before a leap.
+
+Measured on the cheat sheet's hop, skip and leap cards drawn at each body's size
 (samples.card_scale), read by the analyser with the body's own scene, as the app does, and
 a hand-made hat (tests/shapes.hat_path, 180 x 120 at 300 px/s: thighs' worst on the
 review's hats), both ways, at 60 fps with the governor on; the five bodies are
@@ -68,6 +74,8 @@ def _card(name: str, move: str, direction: str) -> list[list[float]]:
 
 
 def _performed(name: str, source: str, direction: str):
+    """(scene, motions, frames, timings) of the source ("hop card", "skip card",
+    "leap card" or "hat") drawn that way, performed by the body."""
     if source == "hat":
         w, h, speed = HAT
         pts = stroke(hat_path(300, w, h), speed_px_s=speed)
@@ -92,4 +100,13 @@ def test_every_body_hops_and_skips_as_drawn(name, source, direction):
                             for f in frames for j in f.joints)
     assert stretch <= MOST_STRETCH, f"slowed x{stretch:.2f}"
     assert move <= LIMIT_STEP_PX, f"a joint moved {move:.1f} px in the frame at {at:.2f} s"
+    assert sink <= SINK_PX, f"{joint} {sink:.1f} px under the ground at {when:.2f} s"
+
+
+@pytest.mark.parametrize("direction", ["right", "left"])
+def test_thighs_leap_after_a_step_keeps_its_knees_over_the_floor(direction):
+    scene, motions, frames, _ = _performed("thighs", "leap card", direction)
+    assert [m.kind for m in motions] == ["walk", "leap"], [m.kind for m in motions]
+    sink, joint, when = max((f.joints[j][1] - scene.ground_at(f.joints[j][0]), j, f.t)
+                            for f in frames for j in ("knee_l", "knee_r"))
     assert sink <= SINK_PX, f"{joint} {sink:.1f} px under the ground at {when:.2f} s"

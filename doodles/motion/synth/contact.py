@@ -31,6 +31,7 @@ LANDING_TOL_PX = 2.0         # a landing foot this close to its planned site has
 ARM_CLEAR_PX = 0.5           # a hand stays this far above the ground
 KNEE_CLEAR_PX = 0.5          # ... and every knee a leg IK bends (keep_planted, clear_floor)
 KNEE_FIT_STEPS = 24          # the hips raised to that by bisection, to 2^-24 of the way
+KNEE_ASIDE_GRID = 32         # ... or moved aside (_knees_aside): the first clear place of these
 HOLD_FROM_LEG = 0.06         # a free foot lower than this share of the leg (5.4 cm at leg =
                              # 90 cm) does not travel along the ground (issue 16: foot skate)
 HOLD_BAND_LEG = 0.15          # ... and catches up with where it is keyed over this much more
@@ -292,6 +293,51 @@ def _ik_knee(run: ControllerRun, root: tuple[float, float], ankle: tuple[float, 
     return root[0] + thigh * math.sin(r), root[1] + thigh * math.cos(r)
 
 
+def _top_at(run: ControllerRun, x: float, planted: dict[str, tuple[float, float]]) -> float:
+    """The highest the hips go at x with every planted foot within its leg's reach."""
+    top = math.inf
+    for side, (ax, ay) in planted.items():
+        reach = leg_reach(run.skeleton, side)
+        top = min(top, ay + math.sqrt(max(reach * reach - (x - ax) ** 2, 0.0)))
+    return top
+
+
+def _knees_aside(run: ControllerRun, root: tuple[float, float],
+                 planted: dict[str, tuple[float, float]]) -> tuple[float, float]:
+    """Hips that no rise lifts a planted knee clear from (one leg straight, the other
+    folded under them: thighs' 110 px thigh on a 23 px shin, feet a stride apart after a
+    step, its knee 8.9 px under the floor in a backward leap's wind-up, review 9 N5) go
+    along the straight leg's reach towards its foot, as high as every leg reaches, by the
+    least that clears the knees: the folded leg then leans, its knee forward over the
+    ground. As they were if no place on the way to that foot clears them."""
+    x, y = root
+    tops = {side: ay + math.sqrt(max(leg_reach(run.skeleton, side) ** 2 - (x - ax) ** 2, 0.0))
+            for side, (ax, ay) in planted.items()}
+    straight = min(tops, key=lambda side: tops[side])
+    far = planted[straight][0]
+    if len(planted) < 2 or abs(far - x) < 1e-9:
+        return root
+
+    def at(u: float) -> tuple[float, float]:
+        px = x + (far - x) * u
+        return px, _top_at(run, px, planted)
+
+    # the first clear place on a grid (nearer the straight leg's foot its own knee folds
+    # under the hips in turn), then the least way to it by bisection
+    first = next((k for k in range(1, KNEE_ASIDE_GRID + 1)
+                  if _knee_low(run, at(k / KNEE_ASIDE_GRID), planted) <= 0.0), None)
+    if first is None:
+        return root
+    low, high = (first - 1) / KNEE_ASIDE_GRID, first / KNEE_ASIDE_GRID
+    for _ in range(KNEE_FIT_STEPS):
+        mid = 0.5 * (low + high)
+        if _knee_low(run, at(mid), planted) > 0.0:
+            low = mid
+        else:
+            high = mid
+    return at(high)
+
+
 def _knees_up(run: ControllerRun, draft: Draft,
               planted: dict[str, tuple[float, float]]) -> None:
     """No knee of a planted leg under the ground, in any move (seventh review F2): the
@@ -314,10 +360,12 @@ def _knees_up(run: ControllerRun, draft: Draft,
         reach = leg_reach(run.skeleton, side)
         top = min(top, ay + math.sqrt(max(reach * reach - (x - ax) ** 2, 0.0)))
     if top <= y:
+        draft.root = _knees_aside(run, (x, y), planted)
         return
     low, high = y, top
     if _knee_low(run, (x, high), planted) > 0.0:
-        draft.root = (x, high)        # (no height clears it: as straight as they go)
+        # (no height clears it: as straight as they go, then towards the straight leg)
+        draft.root = _knees_aside(run, (x, high), planted)
         return
     for _ in range(KNEE_FIT_STEPS):   # the least rise that clears (the knee rises with it)
         mid = 0.5 * (low + high)
