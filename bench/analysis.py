@@ -92,12 +92,17 @@ def scribble(n: int, seed: int = 14) -> list[list[float]]:
 
 
 def glitches(n: int, doodles: list[list[list[float]]]) -> list[list[float]]:
-    """The chain of stroke_of with glitches: every 40th point 400-700 px off (a stray
-    touch), every 97th at the time of the point before (no time step), every 151st
-    0.2 s back in time (a clock stepping back)."""
-    rng = np.random.default_rng(21)
-    out = []
-    for k, (x, y, t) in enumerate(stroke_of(n, doodles)):
+    """The chain of stroke_of with glitches (glitched)."""
+    return glitched(stroke_of(n, doodles))
+
+
+def glitched(points, seed: int = 21) -> list[list[float]]:
+    """The points with what a lost touch or a stray one sends: every 40th point 400-700
+    px off (a stray touch), every 97th at the time of the point before (no time step),
+    every 151st 0.2 s back in time (a clock stepping back)."""
+    rng = np.random.default_rng(seed)
+    out: list[list[float]] = []
+    for k, (x, y, t) in enumerate(points):
         if k % 40 == 39:
             x, y = x + rng.uniform(400, 700) * rng.choice([-1, 1]), y - rng.uniform(0, 300)
         if k % 97 == 96 and out:

@@ -14,6 +14,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from shapes import arc_path, loop_path, mirror, polyline_path, stroke, whole_pixel_scribble
 
+from bench.analysis import glitched
 from doodles.config import default_config
 from doodles.errors import DataError
 from doodles.sketch.analyzer import ParsedStroke, analyze_stroke
@@ -571,24 +572,6 @@ def test_a_batched_stream_hands_gestures_over_when_the_pen_slows_not_when_it_mov
             (at_one, at_batched)
 
 
-def _glitched(points, seed: int = 21):
-    """The points with what a lost touch or a stray one sends: every 40th point 400-700 px
-    off (the track covers the jump with up to 200 samples, and as many back), every 97th
-    at the time of the one before, every 151st 0.2 s back in time (bench/analysis.py's
-    glitches)."""
-    rng = np.random.default_rng(seed)
-    out: list[list[float]] = []
-    for k, (x, y, t) in enumerate(points):
-        if k % 40 == 39:
-            x, y = x + rng.uniform(400, 700) * rng.choice([-1, 1]), y - rng.uniform(0, 300)
-        if k % 97 == 96 and out:
-            t = out[-1][2]
-        if k % 151 == 150:
-            t -= 0.2
-        out.append([x, y, t])
-    return out
-
-
 def _chain_points():
     return stroke(arc_path(200, 90, 40), loop_path(290, 2, 40, 60, down=False),
                   polyline_path([(400, GROUND), (470, GROUND - 120), (540, GROUND)]),
@@ -604,7 +587,7 @@ def test_the_stream_bounded_per_point_proposes_what_it_proposes_unbounded(shape,
     later): the samples past the bound are read ahead where a test near the newest
     reads them, and a first rough turn is judged against the point that brought it."""
     if shape == "glitches":
-        pts = _glitched(_chain_points())
+        pts = glitched(_chain_points())
     elif shape == "scribble":
         pts = whole_pixel_scribble(900)
     else:
@@ -624,7 +607,7 @@ def test_no_point_works_more_than_its_bound_of_samples():
     an = ParseAnalyzer(P, MODEL, P.parse_commit_margin)
     finder, track = an.stream.finder, an.stream.track
     most = brought = 0
-    for x, y, t in _glitched(_chain_points()):
+    for x, y, t in glitched(_chain_points()):
         pushed, size = finder.pushed, len(track.xs)
         an.add(x, y, t)
         most = max(most, finder.pushed - pushed)
