@@ -20,7 +20,13 @@ import numpy as np
 
 from doodles.character.skeleton import LINK
 from doodles.motion.synth.contact import HOLD_FROM_LEG, hold_low_feet
-from doodles.motion.synth.ik import REACH, flat_offsets, hips_within_reach, planted_ankle
+from doodles.motion.synth.ik import (
+    REACH,
+    flat_offsets,
+    hips_within_reach,
+    leg_fold,
+    planted_ankle,
+)
 from doodles.motion.synth.interp import keyed_between, smoothstep
 from doodles.motion.synth.planning import BACK_THIGH_DEG
 from doodles.motion.synth.plans import BackArcPlan
@@ -411,8 +417,7 @@ def _tuck_feet(ctx: Ctx, draft: Draft, rooms: dict[str, float], fl: Any) -> None
             # shin, 87 px): lifted nearer, the folded leg was drawn pointing at the lift, a
             # seam's two lifts 37 px apart in height put the foot 38 px apart (review 9 N1)
             fold = max(TUCK_FOLD_LEG * run.skeleton.leg_length(side),
-                       abs(run.skeleton.length(f"thigh_{side}")
-                           - run.skeleton.length(f"shin_{side}")) * 1.01 + 0.5)
+                       leg_fold(run.skeleton, side))
             dx = ankle[0] - hx
             top = hy - math.sqrt(max(fold * fold - dx * dx, 0.0))   # as high as it folds
             targets[side] = (ankle[0], min(ankle[1] + lift, max(top, ankle[1])))

@@ -38,7 +38,7 @@ from doodles.motion.synth.contact import (
     touched_down,
 )
 from doodles.motion.synth.flight import FlightPlan
-from doodles.motion.synth.ik import site_of
+from doodles.motion.synth.ik import leg_fold, site_of
 from doodles.motion.synth.interp import hermite, keyed_between, smoothstep
 from doodles.motion.synth.keyframes import mirrored
 from doodles.motion.synth.plans import ArcPlan, SpinPlan
@@ -574,9 +574,8 @@ class ControllerRun:
         return key
 
     def _fold(self, side: str) -> float:
-        """The shortest a leg folds, hip to ankle (ik.hips_within_reach's `folded`)."""
-        return abs(self.skeleton.length(f"thigh_{side}")
-                   - self.skeleton.length(f"shin_{side}")) * 1.01 + 0.5
+        """The shortest a leg folds, hip to ankle (ik.leg_fold)."""
+        return leg_fold(self.skeleton, side)
 
     def _folded_past(self, draft: Draft, side: str) -> bool:
         """Is the foot's target nearer the hips than its leg folds?"""

@@ -87,6 +87,12 @@ def leg_reach(skeleton: Skeleton, side: str) -> float:
     return skeleton.leg_length(side) * REACH * 0.999
 
 
+def leg_fold(skeleton: Skeleton, side: str) -> float:
+    """The shortest a leg folds, hip to ankle: |thigh - shin|, 1 % and 0.5 px short of
+    the knee folding flat (there its angle changes without bound for the least change)."""
+    return abs(skeleton.length(f"thigh_{side}") - skeleton.length(f"shin_{side}")) * 1.01 + 0.5
+
+
 def hips_within_reach(skeleton: Skeleton, root: tuple[float, float],
                       targets: dict[str, tuple[float, float]],
                       lower: bool = True) -> tuple[float, float]:
@@ -103,8 +109,7 @@ def hips_within_reach(skeleton: Skeleton, root: tuple[float, float],
     """
     x, y = root
     reach = {s: leg_reach(skeleton, s) for s in targets}
-    folded = {s: abs(skeleton.length(f"thigh_{s}") - skeleton.length(f"shin_{s}"))
-              * 1.01 + 0.5 for s in targets}
+    folded = {s: leg_fold(skeleton, s) for s in targets}
     for side, (ax, ay) in targets.items():
         if abs(x - ax) < folded[side]:
             y = max(y, ay + math.sqrt(folded[side] ** 2 - (x - ax) ** 2))
